@@ -1,0 +1,27 @@
+cmake_minimum_required(VERSION 3.25)
+project(MaxLoad VERSION 0.1.0 LANGUAGES CXX
+        DESCRIPTION "Maximum load carrying capacity of mobile manipulators")
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+    set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
+
+option(MAXLOAD_BUILD_TESTS "Build the QtTest suites" ON)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(nlohmann_json 3.10 REQUIRED)
+find_package(LpSolve REQUIRED)
+
+add_compile_options(-Wall -Wextra -Wpedantic)
+
+add_subdirectory(core)
+add_subdirectory(app)
+
+if(MAXLOAD_BUILD_TESTS)
+    enable_testing()
+    add_subdirectory(tests)
+endif()

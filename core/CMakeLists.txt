@@ -1,0 +1,14 @@
+# The engine: plain C++20 with Eigen, lp_solve and nlohmann-json. No Qt here, so the CLI, the
+# app and the tests all link the same pure library.
+add_library(maxload_core STATIC
+    model/RobotModel.cpp
+    model/Scenario.cpp
+    scene/Expression.cpp
+    scene/SceneLoader.cpp
+    kinematics/Kinematics.cpp
+    dynamics/Dynamics.cpp
+)
+target_include_directories(maxload_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(maxload_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
+                                   PRIVATE LpSolve::LpSolve)
+set_target_properties(maxload_core PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -1,0 +1,83 @@
+#pragma once
+// Dynamics of eqs. (10)-(12) and their exact derivatives.
+//
+// tau = M(q, m_L) qdd + C(q, qd, m_L) (eq. 10) is evaluated by recursive Newton-Euler
+// (RigidBodyAlgorithms.h). Prescribed joints (those a redundancy function fixes, e.g. theta2
+// through beta) are not state variables: their q, qd, qdd are given at each node, and the state
+// is X = (q_f, qd_f) of the free joints (eq. 12). Partitioning eq. (10) into free (f) and
+// prescribed (p) rows,
+//     qdd_f = f(X, tau_f, m_L) = M_ff^-1 (tau_f - C_f - M_fp qdd_p)                  (eq. 11)
+//     tau_p = M_pf qdd_f + M_pp qdd_p + C_p     (the torque the prescribed joint needs)
+// Derivatives are exact: differentiating ID(q, qd, [f; qdd_p]) = tau_f gives
+//     df/dx = -M_ff^-1 dID_f/dx,  df/dtau_f = M_ff^-1,  df/dm_L = -M_ff^-1 dID_f/dm_L,
+// with dID/dx from forward-mode automatic differentiation of the recursion and dID/dm_L the
+// load's own share of the torques (tau is affine in m_L).
+
+#include "model/RobotModel.h"
+
+namespace maxload {
+
+/// tau = ID(q, qd, qdd, m_L), gravity included (eq. 10). N·m or N per joint.
+VecX inverseDynamics(const RobotModel& model, const VecX& q, const VecX& qd, const VecX& qdd,
+                     double loadMass);
+/// d tau / d m_L: the torques that a unit point mass at the tool point needs.
+VecX loadTorque(const RobotModel& model, const VecX& q, const VecX& qd, const VecX& qdd);
+/// M(q, m_L), symmetric positive definite, n x n.
+MatX massMatrix(const RobotModel& model, const VecX& q, double loadMass);
+/// C(q, qd, m_L): gravity, Coriolis and centrifugal terms.
+VecX biasForces(const RobotModel& model, const VecX& q, const VecX& qd, double loadMass);
+/// qdd = M^-1 (tau - C), all joints free.
+VecX forwardDynamics(const RobotModel& model, const VecX& q, const VecX& qd, const VecX& tau,
+                     double loadMass);
+/// Kinetic energy 1/2 qd^T M qd, and potential energy of bodies and load (J).
+double kineticEnergy(const RobotModel& model, const VecX& q, const VecX& qd, double loadMass);
+double potentialEnergy(const RobotModel& model, const VecX& q, double loadMass);
+
+/// q, qd, qdd of the prescribed joints at one instant (in model.prescribedJoints() order).
+struct PrescribedSample {
+    VecX q, qd, qdd;
+};
+
+/// The state-space dynamics of eq. (12) over the free joints, and its linearization.
+class StateSpaceDynamics {
+public:
+    explicit StateSpaceDynamics(const RobotModel& model);
+
+    int freeCount() const { return nf_; }
+    int stateSize() const { return 2 * nf_; }
+    int prescribedCount() const { return np_; }
+    const RobotModel& model() const { return model_; }
+
+    /// Full q from free values and prescribed values.
+    VecX assemble(const VecX& free, const VecX& prescribed) const;
+    VecX freePart(const VecX& full) const;
+    VecX prescribedPart(const VecX& full) const;
+
+    /// f(X, tau_f, m_L) of eq. (11): accelerations of the free joints.
+    VecX acceleration(const VecX& x, const VecX& tauFree, double loadMass,
+                      const PrescribedSample& p) const;
+
+    struct Linearization {
+        VecX f;        ///< qdd_f, n_f
+        MatX dfdx;     ///< n_f x 2 n_f
+        MatX dfdtau;   ///< n_f x n_f
+        VecX dfdm;     ///< n_f
+        VecX tauP;     ///< torques of the prescribed joints, n_p
+        MatX dtauPdx;  ///< n_p x 2 n_f
+        MatX dtauPdtau;///< n_p x n_f
+        VecX dtauPdm;  ///< n_p
+    };
+    Linearization linearize(const VecX& x, const VecX& tauFree, double loadMass,
+                            const PrescribedSample& p) const;
+
+    /// Torques of all joints for given free accelerations (the prescribed ones follow p).
+    VecX jointTorques(const VecX& x, const VecX& qddFree, double loadMass,
+                      const PrescribedSample& p) const;
+
+private:
+    const RobotModel& model_;
+    int nf_, np_;
+    std::vector<int> free_, presc_;
+};
+
+} // namespace maxload

@@ -1,0 +1,124 @@
+#include "kinematics/Kinematics.h"
+
+#include "dynamics/RigidBodyAlgorithms.h"
+
+#include <Eigen/LU>
+#include <cmath>
+
+namespace maxload {
+
+namespace {
+std::vector<rb::FrameState<double>> frames(const RobotModel& model, const VecX& q,
+                                           const VecX& qd) {
+    std::vector<rb::FrameState<double>> s;
+    const VecX zero = VecX::Zero(model.dof());
+    rb::forwardPass<double>(model, q, qd.size() ? qd : zero, zero, Vec3::Zero(), s);
+    return s;
+}
+} // namespace
+
+Vec3 toolPosition(const RobotModel& model, const VecX& q) {
+    const auto s = frames(model, q, VecX());
+    const auto& S = s[static_cast<size_t>(model.toolParent())];
+    return S.p + S.R * model.toolPoint();
+}
+
+MatX toolJacobian(const RobotModel& model, const VecX& q) {
+    const auto s = frames(model, q, VecX());
+    const auto& St = s[static_cast<size_t>(model.toolParent())];
+    const Vec3 tool = St.p + St.R * model.toolPoint();
+    MatX J = MatX::Zero(3, model.dof());
+    for (int k = 0; k < model.dof(); ++k) {
+        if (!model.supportsTool(k)) continue;
+        const auto& S = s[static_cast<size_t>(k)];
+        J.col(k) = model.joint(k).type == JointType::Revolute ? Vec3(S.a.cross(tool - S.p))
+                                                              : Vec3(S.a);
+    }
+    return J;
+}
+
+Vec3 toolJacobianDotTimesRate(const RobotModel& model, const VecX& q, const VecX& qd) {
+    const auto s = frames(model, q, qd);
+    const auto& S = s[static_cast<size_t>(model.toolParent())];
+    const Vec3 rt = S.R * model.toolPoint();
+    return S.dv + S.dw.cross(rt) + S.w.cross(S.w.cross(rt));
+}
+
+VecX redundancyValues(const RobotModel& model, const VecX& q) {
+    VecX xz(static_cast<Eigen::Index>(model.redundancy().size()));
+    for (size_t k = 0; k < model.redundancy().size(); ++k) {
+        const auto& g = model.redundancy()[k];
+        xz(static_cast<Eigen::Index>(k)) = g.offset + g.coefficients.dot(q);
+    }
+    return xz;
+}
+
+MatX augmentedJacobian(const RobotModel& model, const VecX& q) {
+    const int r = static_cast<int>(model.redundancy().size());
+    MatX Ja(3 + r, model.dof());
+    Ja.topRows(3) = toolJacobian(model, q);
+    for (int k = 0; k < r; ++k)
+        Ja.row(3 + k) = model.redundancy()[static_cast<size_t>(k)].coefficients.transpose();
+    return Ja;
+}
+
+double augmentedJacobianDeterminant(const RobotModel& model, const VecX& q) {
+    return augmentedJacobian(model, q).determinant();
+}
+
+VecX resolvedRates(const RobotModel& model, const VecX& q, const Vec3& xDot, const VecX& xzDot) {
+    VecX rhs(3 + xzDot.size());
+    rhs << xDot, xzDot;
+    return augmentedJacobian(model, q).partialPivLu().solve(rhs);
+}
+
+VecX resolvedAccelerations(const RobotModel& model, const VecX& q, const VecX& qd,
+                           const Vec3& xDdot, const VecX& xzDdot) {
+    // J_z is constant (g is affine), so Jdot_a qd has only the tool rows.
+    VecX rhs(3 + xzDdot.size());
+    rhs << xDdot - toolJacobianDotTimesRate(model, q, qd), xzDdot;
+    return augmentedJacobian(model, q).partialPivLu().solve(rhs);
+}
+
+IkResult inverseKinematics(const RobotModel& model, const Vec3& target, const VecX& xz,
+                           const VecX& seed, int maxIterations, double tolerance) {
+    IkResult res;
+    res.q = seed;
+    auto residual = [&](const VecX& q) {
+        VecX r(3 + xz.size());
+        r << toolPosition(model, q) - target, redundancyValues(model, q) - xz;
+        return r;
+    };
+    VecX r = residual(res.q);
+    for (res.iterations = 0; res.iterations < maxIterations; ++res.iterations) {
+        res.residual = r.cwiseAbs().maxCoeff();
+        if (res.residual <= tolerance) break;
+        const MatX Ja = augmentedJacobian(model, res.q);
+        Eigen::FullPivLU<MatX> lu(Ja);
+        if (!lu.isInvertible()) {
+            res.message = "J_a is singular at an IK iterate";
+            return res;
+        }
+        const VecX step = lu.solve(r);
+        // Backtracking keeps Newton's method on the seed's branch when far from it.
+        double alpha = 1.0;
+        VecX trial = res.q - step;
+        VecX rt = residual(trial);
+        while (rt.norm() > r.norm() && alpha > 1e-4) {
+            alpha *= 0.5;
+            trial = res.q - alpha * step;
+            rt = residual(trial);
+        }
+        res.q = trial;
+        r = rt;
+    }
+    res.residual = r.cwiseAbs().maxCoeff();
+    res.converged = res.residual <= std::max(tolerance, 1e-10);
+    if (!res.converged && res.message.empty())
+        res.message = "no joint values reach the point (IK residual " +
+                      std::to_string(res.residual) + " m after " +
+                      std::to_string(res.iterations) + " Newton steps)";
+    return res;
+}
+
+} // namespace maxload

@@ -1,0 +1,42 @@
+#pragma once
+// Forward kinematics of the tool point, the Jacobian J (eq. 2), the augmented Jacobian
+// J_a = (J; J_z) (eq. 5; the track base has no nonholonomic rows J_c), det(J_a) (eq. 7),
+// resolved rates (eqs. 8-9) and a Newton inverse kinematics whose branch is chosen by a seed.
+
+#include "model/RobotModel.h"
+
+#include <string>
+
+namespace maxload {
+
+Vec3 toolPosition(const RobotModel& model, const VecX& q);
+/// J = d(tool point)/dq, 3 x n, geometric (axis x lever arm; axis for prismatic joints).
+MatX toolJacobian(const RobotModel& model, const VecX& q);
+/// Jdot * qd: the tool acceleration with qdd = 0 and no gravity.
+Vec3 toolJacobianDotTimesRate(const RobotModel& model, const VecX& q, const VecX& qd);
+/// X_z = g(q), one entry per redundancy function (eq. 6).
+VecX redundancyValues(const RobotModel& model, const VecX& q);
+/// J_a = (J; J_z), (3 + r) x n (eq. 5).
+MatX augmentedJacobian(const RobotModel& model, const VecX& q);
+double augmentedJacobianDeterminant(const RobotModel& model, const VecX& q);
+
+/// qd = J_a^-1 (Xdot; Xz_dot) (eq. 8).
+VecX resolvedRates(const RobotModel& model, const VecX& q, const Vec3& xDot, const VecX& xzDot);
+/// qdd = J_a^-1 ((Xddot; Xz_ddot) - Jdot_a qd) (eq. 9).
+VecX resolvedAccelerations(const RobotModel& model, const VecX& q, const VecX& qd,
+                           const Vec3& xDdot, const VecX& xzDdot);
+
+struct IkResult {
+    bool converged = false;
+    VecX q;
+    double residual = 0.0; ///< max |task error| at the returned q
+    int iterations = 0;
+    std::string message;
+};
+
+/// Solve tool(q) = target, g(q) = xz by Newton's method on J_a from `seed`. The seed selects
+/// the branch: the solution returned is the one Newton's method reaches from it.
+IkResult inverseKinematics(const RobotModel& model, const Vec3& target, const VecX& xz,
+                           const VecX& seed, int maxIterations = 100, double tolerance = 1e-13);
+
+} // namespace maxload

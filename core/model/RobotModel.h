@@ -1,0 +1,95 @@
+#pragma once
+// The immutable description of a mobile manipulator: a tree of 1-DOF joints, one rigid body
+// behind each joint, DC motors, the tool point that carries the load m_L, and the redundancy
+// function X_z = g(q) of eq. (6). Nothing in here is specific to the paper's PUMA: that robot
+// is one scene file. Units: m, kg, s, rad, N, N·m.
+
+#include <Eigen/Core>
+#include <cmath>
+#include <limits>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace maxload {
+
+using Vec3 = Eigen::Vector3d;
+using Mat3 = Eigen::Matrix3d;
+using VecX = Eigen::VectorXd;
+using MatX = Eigen::MatrixXd;
+
+enum class JointType { Revolute, Prismatic };
+
+/// DC-motor torque-speed line (eqs. 36-37): tau_min = -K1 - K2 qd, tau_max = K1 - K2 qd.
+struct TorqueSpeedLimits {
+    double K1 = 0.0; ///< stall torque [N·m] or force [N]
+    double K2 = 0.0; ///< slope [N·m·s/rad] or [N·s/m]
+    double lower(double qd) const { return -K1 - K2 * qd; }
+    double upper(double qd) const { return K1 - K2 * qd; }
+};
+
+struct RigidBody {
+    std::string name;
+    double mass = 0.0; ///< kg
+    Vec3 com = Vec3::Zero(); ///< centre of mass in the joint frame (after the joint motion), m
+    Mat3 inertia = Mat3::Zero(); ///< inertia about the COM, joint-frame axes, kg·m^2
+};
+
+struct Joint {
+    std::string name;
+    JointType type = JointType::Revolute;
+    int parent = -1;             ///< index of the parent joint, -1 for the world
+    Vec3 origin = Vec3::Zero();  ///< joint frame origin in the parent joint frame, m
+    Mat3 rotation = Mat3::Identity(); ///< joint frame orientation in the parent frame (q = 0)
+    Vec3 axis = Vec3::UnitZ();   ///< unit axis in the joint frame
+    double lower = -std::numeric_limits<double>::infinity(); ///< joint limit (rad or m)
+    double upper = std::numeric_limits<double>::infinity();
+    TorqueSpeedLimits motor;
+    RigidBody body;              ///< the body this joint moves
+    bool hasLimits() const { return std::isfinite(lower) || std::isfinite(upper); }
+};
+
+/// Redundancy function, affine in q: X_z = offset + sum_i c_i q_i (eq. 6). J_z = c (eq. 4).
+/// When `prescribed` is set, X_z follows a time law and the joint it names is removed from the
+/// decision variables (the paper's theta2 through beta = pi + theta2, eq. 50).
+struct RedundancyFunction {
+    std::string name;      ///< e.g. "beta"
+    double offset = 0.0;
+    VecX coefficients;     ///< one per joint
+    int prescribed = -1;   ///< joint index that the function prescribes, or -1
+};
+
+class RobotModel {
+public:
+    RobotModel() = default;
+    RobotModel(std::vector<Joint> joints, int toolParent, Vec3 toolPoint, Vec3 gravity,
+               std::vector<RedundancyFunction> redundancy);
+
+    int dof() const { return static_cast<int>(joints_.size()); }
+    const std::vector<Joint>& joints() const { return joints_; }
+    const Joint& joint(int i) const { return joints_[static_cast<size_t>(i)]; }
+    int jointIndex(const std::string& name) const; ///< -1 if absent
+    /// Joint indices ordered so that every parent precedes its children.
+    const std::vector<int>& topologicalOrder() const { return order_; }
+    int toolParent() const { return toolParent_; }
+    const Vec3& toolPoint() const { return toolPoint_; }
+    const Vec3& gravity() const { return gravity_; }
+    const std::vector<RedundancyFunction>& redundancy() const { return redundancy_; }
+    /// Joints that are decision variables (not prescribed), in scene order.
+    const std::vector<int>& freeJoints() const { return free_; }
+    const std::vector<int>& prescribedJoints() const { return prescribed_; }
+    bool isPrescribed(int i) const;
+    /// Is joint `j` the tool's parent or one of its ancestors?
+    bool supportsTool(int j) const;
+
+private:
+    std::vector<Joint> joints_;
+    std::vector<int> order_;
+    int toolParent_ = -1;
+    Vec3 toolPoint_ = Vec3::Zero();
+    Vec3 gravity_ = Vec3(0, 0, -9.81);
+    std::vector<RedundancyFunction> redundancy_;
+    std::vector<int> free_, prescribed_;
+};
+
+} // namespace maxload

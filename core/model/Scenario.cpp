@@ -1,0 +1,18 @@
+#include "model/Scenario.h"
+
+namespace maxload {
+
+TimeLawValue evaluateTimeLaw(TimeLaw law, double u) {
+    switch (law) {
+    case TimeLaw::Cubic: // s = 3u^2 - 2u^3
+        return {u * u * (3 - 2 * u), 6 * u * (1 - u), 6 - 12 * u};
+    case TimeLaw::Quintic: // s = 10u^3 - 15u^4 + 6u^5
+        return {u * u * u * (10 + u * (-15 + 6 * u)), 30 * u * u * (1 - u) * (1 - u),
+                60 * u * (1 - u) * (1 - 2 * u)};
+    }
+    return {0, 0, 0};
+}
+
+const char* timeLawName(TimeLaw law) { return law == TimeLaw::Cubic ? "cubic" : "quintic"; }
+
+} // namespace maxload

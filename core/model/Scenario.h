@@ -1,0 +1,66 @@
+#pragma once
+// A scenario: the robot, the point-to-point task and the solver settings, as one value.
+
+#include "model/RobotModel.h"
+
+#include <string>
+#include <vector>
+
+namespace maxload {
+
+enum class TimeLaw { Cubic, Quintic };
+
+/// s(u), s'(u), s''(u) of a rest-to-rest law on u in [0, 1].
+struct TimeLawValue {
+    double s, ds, dds;
+};
+TimeLawValue evaluateTimeLaw(TimeLaw law, double u);
+const char* timeLawName(TimeLaw law);
+
+struct Task {
+    Vec3 start = Vec3::Zero(); ///< tool point at t = 0, m
+    Vec3 goal = Vec3::Zero();  ///< tool point at t = T, m
+    double duration = 1.0;     ///< T, s
+    int points = 50;           ///< m: intervals, nodes j = 0..m
+    TimeLaw timeLaw = TimeLaw::Cubic;
+    std::vector<double> redundancyStart; ///< X_z at t = 0, one per redundancy function
+    std::vector<double> redundancyEnd;   ///< X_z at t = T
+    VecX ikSeed;               ///< starting guess for the IK at the start point (the branch)
+    int detSign = 0;           ///< required sign of det(J_a) at the start (0: either)
+    double endTolerancePosition = 0.0; ///< e bound for end positions (eqs. 32-33), m or rad
+    double endToleranceVelocity = 0.0; ///< e bound for end velocities, m/s or rad/s
+    double endErrorWeight = 10.0;      ///< W of eq. (46), per unit of error
+    bool limitPrescribedTorque = false; ///< also hold prescribed joints to their motor window
+    double maxLoad = 1000.0;   ///< m_max of eq. (45), kg
+};
+
+enum class LpForm { Sparse, Condensed };
+
+struct SolverSettings {
+    LpForm lp = LpForm::Sparse;
+    int maxIterations = 100;        ///< cap on LP solves of the main loop
+    double initialRadius = 0.2;     ///< trust radius r at the start
+    double minRadius = 1e-6;        ///< below this the loop stops as stalled
+    double acceptDefect = 0.1;      ///< reject a step whose true Euler defect exceeds this
+    double targetDefect = 0.02;     ///< radius growth aims at this defect
+    double stopDefect = 1e-3;       ///< stop test: defect below this ...
+    double stopLoadChange = 2e-4;   ///< ... and |dm_L| below this fraction of m_L
+    double polishDefect = 1e-10;    ///< the returned trajectory's Euler defect target
+    double elasticWeight = 1e4;     ///< weight of the safeguard slacks on the dynamics
+    double singularityThreshold = 1e-3; ///< |det J_a| below this is flagged near-singular
+};
+
+struct Scenario {
+    std::string name;
+    std::string description;
+    RobotModel model;
+    Task task;
+    SolverSettings solver;
+};
+
+/// The largest m accepted (nodes); sizes beyond it are refused as absurd.
+constexpr int kMaxPoints = 20000;
+/// The largest number of joints (the automatic differentiation uses fixed-capacity vectors).
+constexpr int kMaxJoints = 16;
+
+} // namespace maxload

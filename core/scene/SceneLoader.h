@@ -1,0 +1,41 @@
+#pragma once
+// Scene files: versioned JSON <-> Scenario. Every error names its field by JSON pointer; all
+// errors of a document are reported together. Unknown keys are warnings (a newer file or a
+// typo), never silently accepted. See docs/scene-format.md.
+
+#include "model/Scenario.h"
+#include "scene/SceneError.h"
+
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+namespace maxload {
+
+using Json = nlohmann::ordered_json;
+
+constexpr int kSceneFormatVersion = 1;
+
+struct LoadedScenario {
+    Scenario scenario;
+    std::vector<SceneIssue> warnings;
+};
+
+/// Parse JSON text; a syntax error becomes a ScenarioError naming line and column.
+Json parseSceneText(const std::string& text);
+/// Read and parse a file; a missing or unreadable file is a ScenarioError too.
+Json readSceneFile(const std::string& path);
+
+/// Set the value at a dotted path ("joints.theta1.motor.K1"); array elements are addressed by
+/// their "name" or by index. The value is read as JSON when it parses, else as a string (so
+/// "2*pi/5" and "sparse" work unquoted). Throws ScenarioError naming the path.
+void applyOverride(Json& doc, const std::string& dottedPath, const std::string& value);
+
+/// Build and validate the scenario. Throws ScenarioError with every problem found.
+LoadedScenario scenarioFromJson(const Json& doc);
+LoadedScenario loadScenarioFile(const std::string& path);
+
+/// JSON pointer of a dotted path in this document ("task.duration" -> "/task/duration").
+std::string pointerOfPath(const Json& doc, const std::string& dottedPath);
+
+} // namespace maxload
