@@ -1,21 +1,239 @@
-#include "dynamics/Dynamics.h"
-#include "kinematics/Kinematics.h"
+// maxload-cli: the headless face of the engine, for batch studies and tests.
+//   maxload-cli solve SCENE [options]      see --help
+// Exit codes: 0 converged; 2 bad scene or arguments; 3 infeasible, cancelled or not converged
+// (the best dynamically consistent result is still written, marked).
+
+#include "ilp/IlpSolver.h"
+#include "io/Export.h"
 #include "scene/SceneLoader.h"
+
+#include <atomic>
+#include <csignal>
 #include <cstdio>
+#include <cstring>
 #include <iostream>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <vector>
+
 using namespace maxload;
+
+namespace {
+
+constexpr int kExitOk = 0, kExitBadInput = 2, kExitNotSolved = 3;
+
+std::atomic<bool> g_cancel{false};
+extern "C" void onSignal(int) { g_cancel.store(true); }
+
+const char* kHelp = R"(maxload-cli: the heaviest load a mobile manipulator can carry between two points.
+
+Usage:
+  maxload-cli solve SCENE [options]
+  maxload-cli --help | --version
+
+Runs the Iterative Linear Programming method (maximize m_L under DC-motor torque-speed limits,
+joint limits and end-state tolerances) on a scene file, prints one line per LP solve and a
+summary, and writes the optimal trajectory and a summary on request.
+
+Options:
+  --points M            number of intervals m                 (task.points)
+  --duration T          motion time T in s                    (task.duration)
+  --start X,Y,Z         start point of the tool in m          (task.start)
+  --goal X,Y,Z          goal point of the tool in m           (task.goal)
+  --set KEY=VALUE       override any scene value by its dotted path, e.g.
+                        --set joints.theta1.motor.K1=35 --set task.redundancy.beta.end=2*pi/5
+                        (array elements by name or index; VALUE is JSON or a bare word)
+  --lp condensed|sparse LP form: the paper's condensed eq. (45) or the sparse form (default)
+  --max-iterations N    cap on LP solves                      (solver.max_iterations)
+  --csv FILE            write the trajectory, one row per node (see docs/cli.md)
+  --json FILE           write the summary as JSON
+  --quiet               print only the summary
+
+Exit status: 0 converged; 2 bad scene or arguments (the message names the field);
+3 infeasible, cancelled (Ctrl-C) or not converged: the best dynamically consistent
+result is still written, marked by "status" in the JSON.
+)";
+
+struct Args {
+    std::string scene;
+    std::vector<std::pair<std::string, std::string>> sets; // dotted path, value
+    std::string csv, json;
+    bool quiet = false;
+};
+
+[[noreturn]] void usageError(const std::string& msg) {
+    std::cerr << "maxload-cli: " << msg << "\nTry 'maxload-cli --help'.\n";
+    std::exit(kExitBadInput);
+}
+
+std::string vectorJson(const std::string& flag, const std::string& v) {
+    std::stringstream ss(v);
+    std::string part;
+    std::vector<std::string> parts;
+    while (std::getline(ss, part, ',')) parts.push_back(part);
+    if (parts.size() != 3) usageError(flag + " needs X,Y,Z (three numbers separated by commas), got '" + v + "'");
+    std::string out = "[";
+    for (size_t i = 0; i < 3; ++i) {
+        char* end = nullptr;
+        const double d = std::strtod(parts[i].c_str(), &end);
+        if (end == parts[i].c_str() || *end != '\0' || !std::isfinite(d))
+            usageError(flag + ": '" + parts[i] + "' is not a finite number");
+        out += (i ? "," : "") + parts[i];
+    }
+    return out + "]";
+}
+
+Args parseArgs(int argc, char** argv) {
+    Args a;
+    if (argc < 2) usageError("missing command");
+    const std::string cmd = argv[1];
+    if (cmd == "--help" || cmd == "-h" || cmd == "help") {
+        std::cout << kHelp;
+        std::exit(kExitOk);
+    }
+    if (cmd == "--version") {
+        std::cout << "maxload-cli " << MAXLOAD_VERSION << "\n";
+        std::exit(kExitOk);
+    }
+    if (cmd != "solve") usageError("unknown command '" + cmd + "'");
+    for (int i = 2; i < argc; ++i) {
+        const std::string opt = argv[i];
+        auto value = [&]() -> std::string {
+            if (i + 1 >= argc) usageError(opt + " needs a value");
+            return argv[++i];
+        };
+        if (opt == "--help" || opt == "-h") {
+            std::cout << kHelp;
+            std::exit(kExitOk);
+        } else if (opt == "--points") a.sets.emplace_back("task.points", value());
+        else if (opt == "--duration") a.sets.emplace_back("task.duration", value());
+        else if (opt == "--start") a.sets.emplace_back("task.start", vectorJson(opt, value()));
+        else if (opt == "--goal") a.sets.emplace_back("task.goal", vectorJson(opt, value()));
+        else if (opt == "--max-iterations") a.sets.emplace_back("solver.max_iterations", value());
+        else if (opt == "--lp") {
+            const std::string v = value();
+            if (v != "sparse" && v != "condensed") usageError("--lp must be 'sparse' or 'condensed', not '" + v + "'");
+            a.sets.emplace_back("solver.lp", "\"" + v + "\"");
+        } else if (opt == "--set") {
+            const std::string kv = value();
+            const auto eq = kv.find('=');
+            if (eq == std::string::npos || eq == 0) usageError("--set needs KEY=VALUE, got '" + kv + "'");
+            a.sets.emplace_back(kv.substr(0, eq), kv.substr(eq + 1));
+        } else if (opt == "--csv") a.csv = value();
+        else if (opt == "--json") a.json = value();
+        else if (opt == "--quiet" || opt == "-q") a.quiet = true;
+        else if (!opt.empty() && opt[0] == '-') usageError("unknown option '" + opt + "'");
+        else if (a.scene.empty()) a.scene = opt;
+        else usageError("more than one scene file given ('" + a.scene + "', '" + opt + "')");
+    }
+    if (a.scene.empty()) usageError("solve needs a SCENE file");
+    return a;
+}
+
+std::string fmt(const char* f, double v) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, f, v);
+    return buf;
+}
+
+void printIteration(const IterationReport& it) {
+    std::printf("%5d  %-6s  %10.6f  %-8s  %8.4g  %9.2e  %9.3g  %9.2e  %5d x %-5d  %7.3f\n", it.index,
+                it.phase.c_str(), it.loadMass, it.lpStatus != "optimal" ? it.lpStatus.c_str() : (it.accepted ? "accepted" : "rejected"),
+                it.radius, it.endError, it.stateChange, it.defect, it.lpRows, it.lpCols, it.lpSeconds);
+    std::fflush(stdout);
+}
+
+} // namespace
+
 int main(int argc, char** argv) {
+    const Args args = parseArgs(argc, argv);
+    LoadedScenario loaded;
     try {
-        auto ls = loadScenarioFile(argv[1]);
-        const auto& m = ls.scenario.model;
-        VecX q(4); q << 4.14221, 0.50828, -2.35619, 0.37176;
-        std::cout << toolPosition(m, q).transpose() << "\n det " << augmentedJacobianDeterminant(m, q) << "\n";
-        auto& t = ls.scenario.task;
-        VecX xz(1); xz << t.redundancyStart[0];
-        auto ik = inverseKinematics(m, t.start, xz, t.ikSeed);
-        printf("%d %.6f %.6f %.6f %.6f res %g\n", ik.converged, ik.q(0), ik.q(1), ik.q(2), ik.q(3), ik.residual);
-        VecX z = VecX::Zero(4);
-        std::cout << "grav tau " << inverseDynamics(m, ik.q, z, z, 0).transpose() << "\n";
-        std::cout << "M\n" << massMatrix(m, ik.q, 0) << "\n";
-    } catch (const std::exception& e) { std::cerr << e.what() << "\n"; return 2; }
+        Json doc = readSceneFile(args.scene);
+        for (const auto& [path, value] : args.sets) applyOverride(doc, path, value);
+        loaded = scenarioFromJson(doc);
+    } catch (const ScenarioError& e) {
+        std::cerr << "maxload-cli: " << args.scene << ": invalid scene\n";
+        for (const auto& is : e.issues()) std::cerr << "  error: " << is.text() << "\n";
+        return kExitBadInput;
+    }
+    for (const auto& w : loaded.warnings) std::cerr << "  warning: " << w.text() << "\n";
+    const Scenario& sc = loaded.scenario;
+
+    std::signal(SIGINT, onSignal);
+    std::signal(SIGTERM, onSignal);
+
+    std::printf("MaxLoad %s: %s\n", MAXLOAD_VERSION, sc.name.c_str());
+    std::printf("  m = %d intervals, T = %g s, LP form: %s\n", sc.task.points, sc.task.duration,
+                sc.solver.lp == LpForm::Sparse ? "sparse" : "condensed (eq. 45)");
+    IlpResult r;
+    try {
+        IlpSolver solver(sc);
+        bool headerShown = false;
+        r = solver.solve(
+            [&](const IterationReport& it) {
+                if (args.quiet) return;
+                if (!headerShown) {
+                    std::printf("%5s  %-6s  %10s  %-8s  %8s  %9s  %9s  %9s  %13s  %7s\n", "LP", "phase",
+                                "m_L [kg]", "step", "radius", "end err", "dX max", "defect", "rows x cols", "LP [s]");
+                    headerShown = true;
+                }
+                printIteration(it);
+            },
+            &g_cancel);
+    } catch (const ScenarioError& e) {
+        std::cerr << "maxload-cli: " << args.scene << ": the task cannot be set up\n";
+        for (const auto& is : e.issues()) std::cerr << "  error: " << is.text() << "\n";
+        return kExitBadInput;
+    }
+
+    const auto& cap = r.initialCapacity;
+    if (cap.feasible)
+        std::printf("initial trajectory: fixed-path capacity m_L = %.6f kg (%s)\n", cap.capacity, cap.message.c_str());
+    else
+        std::printf("initial trajectory: %s\n", cap.message.c_str());
+    std::printf("result: %s: %s (%d LP solves, %.3f s)\n", ilpStatusName(r.status), r.message.c_str(),
+                r.lpSolves, r.solveSeconds);
+    if (r.status == IlpStatus::Converged || r.optimalSource == "ilp") {
+        std::printf("  m_L = %.6f kg", r.loadMass);
+        if (cap.feasible && cap.capacity > 0)
+            std::printf(" (initial trajectory %.6f kg, %+.1f %%)", cap.capacity, 100.0 * (r.loadMass / cap.capacity - 1.0));
+        std::printf("\n");
+    } else {
+        std::printf("  best consistent result: %s, m_L = %.6f kg\n", r.optimalSource.c_str(), r.loadMass);
+    }
+    const auto& ch = r.checks;
+    std::printf("  checks: Euler defect %.2e; torque windows at the nodes violated by at most %.2e;\n", ch.eulerDefect,
+                ch.maxTorqueViolationNodes);
+    std::printf("          %dx finer grid (inverse dynamics of the interpolated motion): %s;\n", ch.refine,
+                ch.maxTorqueViolationFine > 0
+                    ? (fmt("largest window violation %.3g", ch.maxTorqueViolationFine) + " (" +
+                       (ch.fineJoint >= 0 ? sc.model.joint(ch.fineJoint).name : std::string("?")) +
+                       fmt(" at t = %.4g s)", ch.fineTime))
+                          .c_str()
+                    : "within every window");
+    std::printf("          end error %.2e; open-loop RK4 of the torques drifts %.3g m from the goal (information)\n",
+                r.endError, ch.rk4TipError);
+    if (!r.singularities.nearNodes.empty())
+        std::printf("  warning: %zu node(s) near a singularity of J_a (|det| < %g); smallest |det(J_a)| = %.3g at t = %.4g s\n",
+                    r.singularities.nearNodes.size(), sc.solver.singularityThreshold, r.singularities.minAbsDet,
+                    r.optimal.time(r.singularities.minNode));
+    if (!r.infeasibleGroups.empty()) {
+        std::printf("  constraints that cannot all hold:\n");
+        for (const auto& g : r.infeasibleGroups) std::printf("    - %s\n", g.c_str());
+    }
+
+    try {
+        if (!args.csv.empty()) {
+            std::ostringstream os;
+            writeTrajectoryCsv(os, sc, r.optimal);
+            writeFileAtomically(args.csv, os.str());
+        }
+        if (!args.json.empty()) writeFileAtomically(args.json, resultSummaryJson(sc, r).dump(2) + "\n");
+    } catch (const std::exception& e) {
+        std::cerr << "maxload-cli: " << e.what() << "\n";
+        return kExitBadInput;
+    }
+    return r.status == IlpStatus::Converged ? kExitOk : kExitNotSolved;
 }

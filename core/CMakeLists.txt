@@ -7,6 +7,12 @@ add_library(maxload_core STATIC
     scene/SceneLoader.cpp
     kinematics/Kinematics.cpp
     dynamics/Dynamics.cpp
+    trajectory/Trajectory.cpp
+    ilp/LpSolveModel.cpp
+    ilp/LinearizedProblem.cpp
+    checks/SolutionChecks.cpp
+    ilp/IlpSolver.cpp
+    io/Export.cpp
 )
 target_include_directories(maxload_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(maxload_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json

@@ -603,7 +603,8 @@ LoadedScenario scenarioFromJson(const Json& doc) {
         const std::string p = "/solver";
         rd.checkKeys(*sj, p, {"lp", "max_iterations", "initial_radius", "accept_defect",
                               "target_defect", "stop_defect", "stop_load_change",
-                              "polish_defect", "elastic_weight", "singularity_threshold"});
+                              "polish_defect", "elastic_weight", "singularity_threshold",
+                              "torque_rate_weight", "lp_time_limit"});
         if (auto lp = rd.string(*sj, p, "lp", std::string("sparse"))) {
             if (*lp == "sparse") S.lp = LpForm::Sparse;
             else if (*lp == "condensed") S.lp = LpForm::Condensed;
@@ -627,6 +628,11 @@ LoadedScenario scenarioFromJson(const Json& doc) {
         positive("polish_defect", S.polishDefect);
         positive("elastic_weight", S.elasticWeight);
         positive("singularity_threshold", S.singularityThreshold);
+        positive("lp_time_limit", S.lpTimeLimit);
+        if (auto v = rd.number(*sj, p, "torque_rate_weight", S.torqueRateWeight)) {
+            if (*v < 0) rd.error("/solver/torque_rate_weight", "must be >= 0 (got " + fmt(*v) + ")");
+            else S.torqueRateWeight = *v;
+        }
     }
 
     if (!rd.errors.empty()) throw ScenarioError(rd.errors);

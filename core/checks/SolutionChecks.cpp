@@ -1,0 +1,124 @@
+#include "checks/SolutionChecks.h"
+
+#include "dynamics/Dynamics.h"
+#include "kinematics/Kinematics.h"
+
+#include <cmath>
+
+namespace maxload {
+
+void interpolateTrajectory(const Trajectory& t, double time, VecX& q, VecX& qd, VecX& qdd) {
+    const double H = t.h();
+    int j = static_cast<int>(std::floor(time / H));
+    j = std::clamp(j, 0, t.points - 1);
+    const double s = std::clamp((time - j * H) / H, 0.0, 1.0);
+    const Eigen::Index n = t.q.rows();
+    q.resize(n), qd.resize(n), qdd.resize(n);
+    for (Eigen::Index i = 0; i < n; ++i) {
+        const double c0 = t.q(i, j), c1 = H * t.qd(i, j), c2 = 0.5 * H * H * t.qdd(i, j);
+        const double P = t.q(i, j + 1) - c0 - c1 - c2;
+        const double V = H * t.qd(i, j + 1) - c1 - 2 * c2;
+        const double A = H * H * t.qdd(i, j + 1) - 2 * c2;
+        const double c3 = 10 * P - 4 * V + 0.5 * A, c4 = -15 * P + 7 * V - A, c5 = 6 * P - 3 * V + 0.5 * A;
+        q(i) = c0 + s * (c1 + s * (c2 + s * (c3 + s * (c4 + s * c5))));
+        qd(i) = (c1 + s * (2 * c2 + s * (3 * c3 + s * (4 * c4 + s * 5 * c5)))) / H;
+        qdd(i) = (2 * c2 + s * (6 * c3 + s * (12 * c4 + s * 20 * c5))) / (H * H);
+    }
+}
+
+Trajectory smoothedNodes(const Trajectory& t) {
+    Trajectory s = t;
+    const int m = t.points;
+    const double h = t.h();
+    for (int j = 1; j < m; ++j) {
+        s.qd.col(j) = (t.q.col(j + 1) - t.q.col(j - 1)) / (2 * h);
+        s.qdd.col(j) = (t.q.col(j + 1) - 2 * t.q.col(j) + t.q.col(j - 1)) / (h * h);
+    }
+    if (m >= 2) {
+        s.qdd.col(0) = (t.q.col(2) - 2 * t.q.col(1) + t.q.col(0)) / (h * h);
+        s.qdd.col(m) = (t.q.col(m) - 2 * t.q.col(m - 1) + t.q.col(m - 2)) / (h * h);
+    }
+    return s;
+}
+
+double trajectoryEulerDefect(const Trajectory& t) {
+    const double h = t.h();
+    double d = 0.0;
+    for (int j = 0; j < t.points; ++j) {
+        d = std::max(d, (t.q.col(j + 1) - t.q.col(j) - h * t.qd.col(j)).cwiseAbs().maxCoeff());
+        d = std::max(d, (t.qd.col(j + 1) - t.qd.col(j) - h * t.qdd.col(j)).cwiseAbs().maxCoeff());
+    }
+    return d;
+}
+
+SolutionChecks checkSolution(const Scenario& sc, const Trajectory& t, NodeRates rates, int refine,
+                             int rk4Substeps) {
+    SolutionChecks c;
+    c.refine = refine;
+    c.rk4Substeps = rk4Substeps;
+    const RobotModel& model = sc.model;
+    const auto limited = limitedJoints(sc);
+    c.eulerDefect = trajectoryEulerDefect(t);
+
+    for (int j = 0; j < t.points; ++j)
+        for (int i : limited) {
+            const auto& mo = model.joint(i).motor;
+            const double v = std::max(t.tau(i, j) - mo.upper(t.qd(i, j)), mo.lower(t.qd(i, j)) - t.tau(i, j));
+            c.maxTorqueViolationNodes = std::max(c.maxTorqueViolationNodes, v);
+        }
+
+    VecX q, qd, qdd;
+    const Trajectory smooth = rates == NodeRates::EulerForward ? smoothedNodes(t) : t;
+    const int N = t.points * refine;
+    for (int k = 0; k <= N; ++k) {
+        const double time = t.duration * k / N;
+        interpolateTrajectory(smooth, time, q, qd, qdd);
+        const VecX tau = inverseDynamics(model, q, qd, qdd, t.loadMass);
+        for (int i : limited) {
+            const auto& mo = model.joint(i).motor;
+            const double v = std::max(tau(i) - mo.upper(qd(i)), mo.lower(qd(i)) - tau(i));
+            if (v > c.maxTorqueViolationFine) {
+                c.maxTorqueViolationFine = v;
+                c.fineJoint = i;
+                c.fineTime = time;
+            }
+        }
+    }
+
+    const StateSpaceDynamics dyn(model);
+    const int nf = dyn.freeCount();
+    const VecX qGoal = t.q.col(t.points);
+    c.endToolError = (toolPosition(model, t.q.col(t.points)) - sc.task.goal).norm();
+    c.endRate = t.qd.col(t.points).cwiseAbs().maxCoeff();
+
+    // RK4 with zero-order-hold torques; prescribed joints follow their interpolant.
+    VecX x(2 * nf);
+    x << dyn.freePart(t.q.col(0)), dyn.freePart(t.qd.col(0));
+    auto rhs = [&](double time, const VecX& xs, const VecX& tauF) {
+        interpolateTrajectory(smooth, time, q, qd, qdd);
+        PrescribedSample p{dyn.prescribedPart(q), dyn.prescribedPart(qd), dyn.prescribedPart(qdd)};
+        VecX dx(2 * nf);
+        dx << xs.tail(nf), dyn.acceleration(xs, tauF, t.loadMass, p);
+        return dx;
+    };
+    const double H = t.h() / rk4Substeps;
+    for (int j = 0; j < t.points; ++j) {
+        const VecX tauF = dyn.freePart(t.tau.col(j));
+        for (int s = 0; s < rk4Substeps; ++s) {
+            const double t0 = t.time(j) + s * H;
+            const VecX k1 = rhs(t0, x, tauF);
+            const VecX k2 = rhs(t0 + H / 2, x + H / 2 * k1, tauF);
+            const VecX k3 = rhs(t0 + H / 2, x + H / 2 * k2, tauF);
+            const VecX k4 = rhs(t0 + H, x + H * k3, tauF);
+            x += H / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
+            if (!x.allFinite()) break;
+        }
+        if (!x.allFinite()) break;
+    }
+    const VecX qEnd = dyn.assemble(x.head(nf), dyn.prescribedPart(qGoal));
+    c.rk4Tip = x.allFinite() ? toolPosition(model, qEnd) : Vec3::Constant(std::nan(""));
+    c.rk4TipError = x.allFinite() ? (c.rk4Tip - sc.task.goal).norm() : std::numeric_limits<double>::infinity();
+    return c;
+}
+
+} // namespace maxload

@@ -1,0 +1,53 @@
+#pragma once
+// The checks of MODEL.md ("Checks of a solution"), run on every result:
+//  - dynamic consistency: the Euler defect of the returned nodes (eq. 13);
+//  - continuous-time feasibility: q(t) interpolated by quintic Hermite through the nodes, torques
+//    by inverse dynamics on a grid `refine` times finer, largest window violation. The Hermite
+//    data at each node are q(j) and the central differences of the node positions,
+//    qd = (q(j+1) - q(j-1)) / 2h and qdd = (q(j+1) - 2 q(j) + q(j-1)) / h^2 (the end nodes keep
+//    their rest velocity and a one-sided acceleration). Explicit Euler's own qd(j) is the
+//    forward difference of q and its qdd(j) the forward difference of qd: fed to a Hermite
+//    interpolant as they are, the O(h^2) mismatch q(j+1) - q(j) - h qd(j) - h^2/2 qdd(j) is
+//    absorbed by a wiggle whose acceleration is ~30 times the true one (a 180 N·m "violation"
+//    on the paper scene that is an artefact of the interpolant, not of the trajectory);
+//  - an open-loop RK4 re-simulation of the torques held over each interval (information: the
+//    arm is open-loop unstable, so the tip drifts).
+
+#include "model/Scenario.h"
+#include "trajectory/Trajectory.h"
+
+namespace maxload {
+
+/// The smooth motion through a trajectory's node positions used by the checks: node positions
+/// with central-difference velocities and accelerations (see above).
+Trajectory smoothedNodes(const Trajectory& t);
+/// q, qd, qdd at time t by quintic Hermite interpolation of the nodes' q, qd, qdd.
+void interpolateTrajectory(const Trajectory& t, double time, VecX& q, VecX& qd, VecX& qdd);
+
+struct SolutionChecks {
+    double eulerDefect = 0.0;           ///< max |X(j+1) - X(j) - h F| over all joints (rad, m, /s)
+    double maxTorqueViolationNodes = 0.0; ///< window violation at the nodes, N·m or N
+    double maxTorqueViolationFine = 0.0;  ///< on the fine grid
+    int fineJoint = -1;                 ///< where the fine-grid violation is largest
+    double fineTime = 0.0;
+    int refine = 20;
+    double endRate = 0.0;               ///< max |qd(m)|, rad/s or m/s (rest at the goal)
+    double endToolError = 0.0;          ///< |tool(q(m)) - goal|, m
+    double rk4TipError = 0.0;           ///< |tool(q_rk4(T)) - goal|, m
+    Vec3 rk4Tip = Vec3::Zero();
+    int rk4Substeps = 20;
+};
+
+/// Euler defect per node of a trajectory, all joints: max over rows of
+/// |q(j+1) - q(j) - h qd(j)| and |qd(j+1) - qd(j) - h qdd(j)|.
+double trajectoryEulerDefect(const Trajectory& t);
+
+/// How the nodes' qd and qdd relate to q: samples of a smooth motion (the initial trajectory),
+/// or explicit Euler's forward differences (an ILP result), which are interpolated through the
+/// node positions with central differences instead.
+enum class NodeRates { Exact, EulerForward };
+
+SolutionChecks checkSolution(const Scenario& sc, const Trajectory& t, NodeRates rates,
+                             int refine = 20, int rk4Substeps = 20);
+
+} // namespace maxload

@@ -1,0 +1,453 @@
+#include "ilp/IlpSolver.h"
+
+#include "dynamics/Dynamics.h"
+#include "kinematics/Kinematics.h"
+#include "scene/SceneError.h"
+
+#include <chrono>
+#include <cmath>
+#include <sstream>
+
+namespace maxload {
+
+const char* ilpStatusName(IlpStatus s) {
+    switch (s) {
+    case IlpStatus::Converged: return "converged";
+    case IlpStatus::NotConverged: return "not converged";
+    case IlpStatus::Cancelled: return "cancelled";
+    case IlpStatus::Infeasible: return "infeasible";
+    case IlpStatus::Failed: return "failed";
+    }
+    return "?";
+}
+
+namespace {
+using Clock = std::chrono::steady_clock;
+double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+
+std::string num(double v, int prec = 5) {
+    std::ostringstream os;
+    os.precision(prec);
+    os << v;
+    return os.str();
+}
+
+/// A discrete trajectory in the LP's variables: X = (q_f, qd_f) at nodes, tau_f, m_L.
+struct Iterate {
+    MatX X;   ///< nx x (m+1)
+    MatX u;   ///< nu x m
+    double m = 0.0;
+};
+
+/// Per-run workspace: the state-space dynamics, the prescribed motion and the fixed data.
+class Workspace {
+public:
+    explicit Workspace(const Scenario& sc)
+        : sc(sc), dyn(sc.model), pm(prescribedMotion(sc)), nf(dyn.freeCount()), nx(2 * nf),
+          m(sc.task.points), h(sc.task.duration / sc.task.points) {}
+
+    const Scenario& sc;
+    StateSpaceDynamics dyn;
+    PrescribedMotion pm;
+    int nf, nx, m;
+    double h;
+    VecX xTarget;
+    VecX scale; ///< per-state trust-region scale
+    double loadScale = 1.0;
+
+    PrescribedSample sample(int j) const {
+        return {pm.q.col(j), pm.qd.col(j), pm.qdd.col(j)};
+    }
+
+    Iterate fromTrajectory(const Trajectory& t) const {
+        Iterate z;
+        z.X.resize(nx, m + 1);
+        z.u.resize(nf, m);
+        for (int j = 0; j <= m; ++j) {
+            z.X.col(j) << dyn.freePart(t.q.col(j)), dyn.freePart(t.qd.col(j));
+            if (j < m) z.u.col(j) = dyn.freePart(t.tau.col(j));
+        }
+        z.m = t.loadMass;
+        return z;
+    }
+
+    /// max_j |X(j+1) - X(j) - h F(X(j), tau(j), m_L)| (eq. 13).
+    double defect(const Iterate& z) const {
+        double d = 0.0;
+        for (int j = 0; j < m; ++j) {
+            const VecX f = dyn.acceleration(z.X.col(j), z.u.col(j), z.m, sample(j));
+            VecX F(nx);
+            F << z.X.col(j).tail(nf), f;
+            d = std::max(d, (z.X.col(j + 1) - z.X.col(j) - h * F).cwiseAbs().maxCoeff());
+            if (!std::isfinite(d)) return kInf;
+        }
+        return d;
+    }
+
+    Trajectory toTrajectory(const Iterate& z) const {
+        Trajectory t;
+        t.duration = sc.task.duration;
+        t.points = m;
+        t.loadMass = z.m;
+        const int n = sc.model.dof();
+        t.q.resize(n, m + 1), t.qd.resize(n, m + 1), t.qdd.resize(n, m + 1), t.tau.resize(n, m);
+        for (int j = 0; j <= m; ++j) {
+            const PrescribedSample p = sample(j);
+            const VecX uj = z.u.col(std::min(j, m - 1)); // ZOH: tau(m-1) still acts at t_m
+            const VecX f = dyn.acceleration(z.X.col(j), uj, z.m, p);
+            t.q.col(j) = dyn.assemble(z.X.col(j).head(nf), p.q);
+            t.qd.col(j) = dyn.assemble(z.X.col(j).tail(nf), p.qd);
+            t.qdd.col(j) = dyn.assemble(f, p.qdd);
+            if (j < m) {
+                VecX tau = dyn.jointTorques(z.X.col(j), f, z.m, p);
+                // free joints: the control itself (equal to ID up to rounding)
+                for (int k = 0; k < nf; ++k) tau(sc.model.freeJoints()[static_cast<size_t>(k)]) = z.u(k, j);
+                t.tau.col(j) = tau;
+            }
+        }
+        return t;
+    }
+
+    /// The LP about iterate z with trust radius r (r <= 0: no trust box).
+    LinearizedProblem linearize(const Iterate& z, double r, bool elastic) const {
+        LinearizedProblem p;
+        p.m = m, p.nx = nx, p.nu = nf;
+        p.x0 = z.X.col(0);
+        p.G.resize(static_cast<size_t>(m)), p.H.resize(static_cast<size_t>(m));
+        p.B.resize(static_cast<size_t>(m)), p.D.resize(static_cast<size_t>(m));
+        const auto& model = sc.model;
+        const auto& freeJ = model.freeJoints();
+        const auto& prescJ = model.prescribedJoints();
+        std::vector<int> windowGroup;
+        for (int k = 0; k < nf; ++k)
+            windowGroup.push_back(static_cast<int>(p.groups.size())),
+                p.groups.push_back("torque window of " + model.joint(freeJ[static_cast<size_t>(k)]).name + " (eqs. 34-37)");
+        std::vector<int> prescGroup;
+        if (sc.task.limitPrescribedTorque)
+            for (int pj : prescJ)
+                prescGroup.push_back(static_cast<int>(p.groups.size())),
+                    p.groups.push_back("torque window of the prescribed joint " + model.joint(pj).name);
+
+        for (int j = 0; j < m; ++j) {
+            const PrescribedSample ps = sample(j);
+            const auto L = dyn.linearize(z.X.col(j), z.u.col(j), z.m, ps);
+            MatX A = MatX::Zero(nx, nx);
+            A.topRightCorner(nf, nf).setIdentity();
+            A.bottomRows(nf) = L.dfdx;
+            MatX Bt = MatX::Zero(nx, nf);
+            Bt.bottomRows(nf) = L.dfdtau;
+            VecX c = VecX::Zero(nx);
+            c.tail(nf) = L.dfdm;
+            VecX F(nx);
+            F << z.X.col(j).tail(nf), L.f;
+            const auto js = static_cast<size_t>(j);
+            p.G[js] = MatX::Identity(nx, nx) + h * A;                          // eq. (15)
+            p.H[js] = h * Bt;                                                  // eq. (16)
+            p.B[js] = h * c;                                                   // eq. (17)
+            p.D[js] = h * (F - A * z.X.col(j) - Bt * z.u.col(j) - c * z.m);    // eqs. (18-19)
+            p.G[js].topRightCorner(nf, nf) = h * MatX::Identity(nf, nf);       // exact zeros kept
+
+            // torque-speed windows: -K1 <= tau + K2 qd <= K1 (eqs. 36-37), exact
+            for (int k = 0; k < nf; ++k) {
+                const auto& mo = model.joint(freeJ[static_cast<size_t>(k)]).motor;
+                LinearizedProblem::NodeRow row;
+                row.node = j;
+                row.ax = VecX::Zero(nx);
+                row.ax(nf + k) = mo.K2;
+                row.au = VecX::Unit(nf, k);
+                row.lower = -mo.K1, row.upper = mo.K1;
+                row.group = windowGroup[static_cast<size_t>(k)];
+                p.nodeRows.push_back(std::move(row));
+            }
+            // prescribed joints' needed torque, linearized, within their window (switch)
+            if (sc.task.limitPrescribedTorque)
+                for (size_t k = 0; k < prescJ.size(); ++k) {
+                    const auto& mo = model.joint(prescJ[k]).motor;
+                    const auto kk = static_cast<Eigen::Index>(k);
+                    LinearizedProblem::NodeRow row;
+                    row.node = j;
+                    row.ax = L.dtauPdx.row(kk).transpose();
+                    row.au = L.dtauPdtau.row(kk).transpose();
+                    row.am = L.dtauPdm(kk);
+                    const double constant = L.tauP(kk) - row.ax.dot(z.X.col(j)) - row.au.dot(z.u.col(j)) - row.am * z.m;
+                    row.lower = mo.lower(ps.qd(kk)) - constant;
+                    row.upper = mo.upper(ps.qd(kk)) - constant;
+                    row.group = prescGroup[k];
+                    p.nodeRows.push_back(std::move(row));
+                }
+        }
+        // bounds: joint limits (eq. 29) at nodes 1..m, intersected with the trust box
+        p.xLower.resize(nx, m + 1), p.xUpper.resize(nx, m + 1);
+        for (int j = 1; j <= m; ++j)
+            for (int r2 = 0; r2 < nx; ++r2) {
+                double lo = -kInf, hi = kInf;
+                if (r2 < nf) {
+                    const Joint& J = model.joint(freeJ[static_cast<size_t>(r2)]);
+                    lo = J.lower, hi = J.upper;
+                }
+                if (r > 0) {
+                    lo = std::max(lo, z.X(r2, j) - r * scale(r2));
+                    hi = std::min(hi, z.X(r2, j) + r * scale(r2));
+                }
+                if (lo > hi) lo = hi = std::clamp(z.X(r2, j), lo, hi);
+                p.xLower(r2, j) = lo, p.xUpper(r2, j) = hi;
+            }
+        p.uLower = MatX::Constant(nf, m, -kInf);
+        p.uUpper = MatX::Constant(nf, m, kInf);
+        p.mLower = 0.0, p.mUpper = sc.task.maxLoad;
+        if (r > 0) {
+            p.mLower = std::max(0.0, z.m - r * loadScale);
+            p.mUpper = std::min(sc.task.maxLoad, z.m + r * loadScale);
+        }
+        p.xTarget = xTarget;
+        p.eMax.resize(nx);
+        p.eMax.head(nf).setConstant(sc.task.endTolerancePosition);
+        p.eMax.tail(nf).setConstant(sc.task.endToleranceVelocity);
+        p.eWeight = VecX::Constant(nx, sc.task.endErrorWeight);
+        p.elasticWeight = elastic ? sc.solver.elasticWeight : 0.0;
+        if (sc.solver.torqueRateWeight > 0) {
+            p.rateWeight.resize(nf);
+            for (int k = 0; k < nf; ++k)
+                p.rateWeight(k) = sc.solver.torqueRateWeight / model.joint(freeJ[static_cast<size_t>(k)]).motor.K1;
+        }
+        return p;
+    }
+};
+
+LinearizedSolution solveForm(const Scenario& sc, const LinearizedProblem& p, bool tight,
+                             const std::atomic<bool>* cancel) {
+    LpOptions o;
+    o.tight = tight;
+    o.timeLimitSeconds = sc.solver.lpTimeLimit;
+    return sc.solver.lp == LpForm::Sparse ? solveSparseForm(p, o, cancel)
+                                          : solveCondensedForm(p, o, cancel);
+}
+
+/// Which constraint groups make an LP infeasible: each group of node rows is dropped in turn,
+/// and the groups whose removal makes the LP feasible are named; failing that, the end state.
+std::vector<std::string> infeasibleGroups(const LinearizedProblem& p) {
+    LinearizedProblem q = p;
+    q.elasticWeight = 0.0;
+    std::vector<std::string> out;
+    // 1) relax the windows one group at a time and see which relaxations restore feasibility
+    const int ng = static_cast<int>(p.groups.size());
+    for (int g = 0; g < ng; ++g) {
+        LinearizedProblem r = q;
+        for (auto& row : r.nodeRows)
+            if (row.group == g) row.lower = -kInf, row.upper = kInf;
+        if (solveSparseForm(r).lp.ok()) out.push_back(p.groups[static_cast<size_t>(g)]);
+    }
+    if (out.empty()) {
+        LinearizedProblem r = q;
+        r.eMax = VecX::Constant(p.nx, kInf);
+        if (solveSparseForm(r).lp.ok()) out.push_back("end state (eqs. 32-33)");
+    }
+    if (out.empty()) out.push_back("the torque windows together with the joint limits");
+    return out;
+}
+} // namespace
+
+IlpSolver::IlpSolver(const Scenario& scenario) : sc_(scenario) {}
+
+LinearizedProblem IlpSolver::firstLinearization(double radius, bool elastic) {
+    Workspace ws(sc_);
+    Trajectory t0 = initialTrajectory(sc_, 0.0);
+    const auto cap = fixedPathCapacity(sc_, t0);
+    t0.loadMass = cap.feasible ? cap.capacity : 0.0;
+    t0.tau = trajectoryTorques(sc_, t0, t0.loadMass);
+    const Iterate z = ws.fromTrajectory(t0);
+    ws.xTarget = z.X.col(ws.m);
+    ws.xTarget.tail(ws.nf).setZero();
+    ws.scale = VecX::Constant(ws.nx, 0.1);
+    for (int r = 0; r < ws.nx; ++r)
+        ws.scale(r) = std::max(0.1, z.X.row(r).maxCoeff() - z.X.row(r).minCoeff());
+    ws.loadScale = std::max(1.0, z.m);
+    return ws.linearize(z, radius, elastic);
+}
+
+IlpResult IlpSolver::solve(const IlpProgress& progress, const std::atomic<bool>* cancel) {
+    const auto tStart = Clock::now();
+    const SolverSettings& S = sc_.solver;
+    IlpResult res;
+    Workspace ws(sc_);
+
+    // Initial trajectory and its fixed-path capacity.
+    Trajectory t0 = initialTrajectory(sc_, 0.0);
+    res.initialCapacity = fixedPathCapacity(sc_, t0);
+    t0.loadMass = res.initialCapacity.feasible ? res.initialCapacity.capacity : 0.0;
+    t0.tau = trajectoryTorques(sc_, t0, t0.loadMass);
+    res.initial = t0;
+    res.initialSingularities = singularityReport(sc_, t0);
+    auto finishWith = [&](IlpStatus st, const Trajectory& best, const std::string& source,
+                          const std::string& msg) {
+        res.status = st;
+        res.message = msg;
+        res.optimal = best;
+        res.optimalSource = source;
+        res.loadMass = best.loadMass;
+        res.checks = checkSolution(sc_, best, source == "ilp" ? NodeRates::EulerForward : NodeRates::Exact);
+        res.singularities = singularityReport(sc_, best);
+        const Iterate zb = ws.fromTrajectory(best);
+        res.endError = (zb.X.col(ws.m) - ws.xTarget).cwiseAbs().maxCoeff();
+        res.solveSeconds = since(tStart);
+        return res;
+    };
+
+    Iterate z = ws.fromTrajectory(t0);
+    ws.xTarget = z.X.col(ws.m);
+    ws.xTarget.tail(ws.nf).setZero();
+    if (!res.initialCapacity.feasible) {
+        return finishWith(IlpStatus::Infeasible, t0, "initial trajectory", res.initialCapacity.message);
+    }
+    ws.scale.resize(ws.nx);
+    for (int r = 0; r < ws.nx; ++r)
+        ws.scale(r) = std::max(0.1, z.X.row(r).maxCoeff() - z.X.row(r).minCoeff());
+    ws.loadScale = std::max(1.0, z.m);
+
+    double r = S.initialRadius;
+    double zDefect = ws.defect(z);
+    bool fell = false, converged = false;
+    Iterate best;            // best dynamically consistent iterate so far
+    bool haveBest = false;
+    constexpr double kConsistent = 1e-6;
+    auto cancelled = [&] { return cancel && cancel->load(); };
+    auto bestTrajectory = [&]() { return haveBest ? ws.toTrajectory(best) : t0; };
+    auto bestSource = [&]() { return std::string(haveBest ? "ilp" : "initial trajectory"); };
+
+    auto runLp = [&](const LinearizedProblem& p, const char* phase, IterationReport& rep,
+                     double buildSeconds) {
+        LinearizedSolution sol = solveForm(sc_, p, std::string(phase) == "polish", cancel);
+        ++res.lpSolves;
+        rep.index = res.lpSolves;
+        rep.phase = phase;
+        rep.lpRows = sol.rows, rep.lpCols = sol.cols, rep.lpNonZeros = sol.nonZeros;
+        rep.lpSeconds = sol.lp.seconds;
+        rep.buildSeconds = buildSeconds + sol.buildSeconds;
+        rep.lpStatus = lpStatusName(sol.lp.status);
+        return sol;
+    };
+
+    while (res.lpSolves < S.maxIterations) {
+        if (cancelled()) return finishWith(IlpStatus::Cancelled, bestTrajectory(), bestSource(), "cancelled");
+        const auto tb = Clock::now();
+        const LinearizedProblem p = ws.linearize(z, r, true);
+        IterationReport rep;
+        rep.radius = r;
+        LinearizedSolution sol = runLp(p, "ascent", rep, since(tb));
+        if (sol.lp.status == LpStatus::Cancelled || cancelled())
+            return finishWith(IlpStatus::Cancelled, bestTrajectory(), bestSource(), "cancelled");
+        if (!sol.lp.ok()) {
+            if (sol.lp.status == LpStatus::Infeasible) {
+                res.infeasibleGroups = infeasibleGroups(p);
+                std::string groups;
+                for (const auto& g : res.infeasibleGroups) groups += (groups.empty() ? "" : "; ") + g;
+                res.iterations.push_back(rep);
+                if (progress) progress(rep);
+                return finishWith(IlpStatus::Infeasible, bestTrajectory(), bestSource(),
+                                  "the LP is infeasible about the current trajectory; the constraints "
+                                  "that cannot all hold: " + groups);
+            }
+            // numerical trouble: shrink and retry
+            r *= 0.25;
+            rep.acceptedLoad = z.m;
+            res.iterations.push_back(rep);
+            if (progress) progress(rep);
+            if (r < S.minRadius) break;
+            continue;
+        }
+        Iterate cand{sol.X, sol.u, sol.m};
+        const double e = ws.defect(cand);
+        rep.loadMass = cand.m;
+        rep.defect = e;
+        rep.endError = sol.e.size() ? sol.e.maxCoeff() : 0.0;
+        rep.slack = sol.slack;
+        rep.stateChange = (cand.X - z.X).cwiseAbs().maxCoeff();
+        rep.loadChange = std::fabs(cand.m - z.m);
+        if (!(e <= S.acceptDefect)) {
+            rep.accepted = false;
+            r *= 0.5 * std::min(1.0, std::sqrt(S.acceptDefect / e));
+        } else {
+            rep.accepted = true;
+            const double dm = cand.m - z.m;
+            if (dm < 0) {
+                fell = true;
+                r *= 0.5;
+            } else {
+                r *= std::min(2.0, std::sqrt(S.targetDefect / std::max(e, 1e-300)));
+            }
+            z = cand;
+            zDefect = e;
+            res.history.push_back(z.m);
+            if (e <= kConsistent && (!haveBest || z.m > best.m)) best = z, haveBest = true;
+            if (fell && std::fabs(dm) < S.stopLoadChange * z.m && e < S.stopDefect) converged = true;
+        }
+        rep.acceptedLoad = z.m;
+        res.iterations.push_back(rep);
+        if (progress) progress(rep);
+        if (converged) break;
+        if (r < S.minRadius) break;
+    }
+
+    // Polish: minimum-norm Newton steps at m_L fixed a hair below, until the defect is ~1e-10.
+    // Also run when the cap was hit, so that the best consistent result is as good as it can be.
+    if (zDefect < S.stopDefect || converged) {
+        const Iterate start = z;
+        bool polished = false;
+        for (double backoff : {2e-5, 1e-4, 5e-4}) {
+            Iterate w = start;
+            w.m = start.m * (1.0 - backoff);
+            double e = ws.defect(w);
+            for (int k = 0; k < 3 && e > S.polishDefect; ++k) {
+                if (cancelled()) return finishWith(IlpStatus::Cancelled, bestTrajectory(), bestSource(), "cancelled");
+                const auto tb = Clock::now();
+                LinearizedProblem p = ws.linearize(w, -1.0, true);
+                p.mLower = p.mUpper = w.m;
+                p.loadWeight = 0.0;
+                p.rateWeight.resize(0);
+                p.uRef = w.u;
+                p.uWeight.resize(ws.nf);
+                for (int i = 0; i < ws.nf; ++i)
+                    p.uWeight(i) = 1.0 / sc_.model.joint(sc_.model.freeJoints()[static_cast<size_t>(i)]).motor.K1;
+                IterationReport rep;
+                rep.radius = 0.0;
+                LinearizedSolution sol = runLp(p, "polish", rep, since(tb));
+                if (!sol.lp.ok()) {
+                    res.iterations.push_back(rep);
+                    if (progress) progress(rep);
+                    break;
+                }
+                Iterate cand{sol.X, sol.u, w.m};
+                const double ec = ws.defect(cand);
+                rep.loadMass = cand.m;
+                rep.defect = ec;
+                rep.slack = sol.slack;
+                rep.endError = sol.e.size() ? sol.e.maxCoeff() : 0.0;
+                rep.stateChange = (cand.X - w.X).cwiseAbs().maxCoeff();
+                rep.accepted = ec < e;
+                if (rep.accepted) w = cand, e = ec;
+                rep.acceptedLoad = w.m;
+                res.iterations.push_back(rep);
+                if (progress) progress(rep);
+                if (!rep.accepted) break;
+            }
+            if (e <= S.polishDefect || (e <= kConsistent && backoff == 5e-4)) {
+                if (!haveBest || w.m >= best.m * (1 - 1e-3) || e <= S.polishDefect) best = w, haveBest = true;
+                polished = e <= kConsistent;
+                if (e <= S.polishDefect) break;
+            }
+        }
+        if (converged && polished) {
+            res.history.push_back(best.m);
+            return finishWith(IlpStatus::Converged, ws.toTrajectory(best), "ilp",
+                              "converged after " + std::to_string(res.lpSolves) + " LP solves");
+        }
+    }
+    std::string why = converged ? "the polish did not reach a consistent trajectory"
+                                : (res.lpSolves >= S.maxIterations
+                                       ? "no convergence within " + std::to_string(S.maxIterations) + " LP solves"
+                                       : "the trust radius collapsed (r = " + num(r) + ")");
+    return finishWith(IlpStatus::NotConverged, bestTrajectory(), bestSource(),
+                      why + "; returning the best dynamically consistent trajectory (" + bestSource() + ")");
+}
+
+} // namespace maxload

@@ -1,0 +1,86 @@
+#pragma once
+// Iterative Linear Programming (section 6 of the paper), globalized as MODEL.md requires.
+//
+// Each LP maximizes m_L about the current trajectory with the LINEARIZED EULER STEPS AS
+// EQUALITIES (eq. 14), so every LP is also a Newton correction of the dynamics (Newton-SLP).
+// The torque-speed windows (eqs. 34-37) and joint limits (eq. 29) enter exactly; a trust-region
+// box of radius r bounds the state changes (scaled per state) and the change of m_L. After each
+// LP the true Euler defect e of the candidate decides: reject if e > accept_defect, else accept
+// and resize r. The main loop stops once m_L has fallen at least once, |dm_L| is small and e is
+// small; a polish of minimum-norm Newton steps at m_L fixed a hair below then drives the defect
+// to ~1e-10. Convergence is judged on accepted, dynamically consistent trajectories only.
+//
+// The solver is a per-run workspace over an immutable scenario; results are values.
+
+#include "checks/SolutionChecks.h"
+#include "ilp/LinearizedProblem.h"
+#include "model/Scenario.h"
+#include "trajectory/Trajectory.h"
+
+#include <atomic>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace maxload {
+
+struct IterationReport {
+    int index = 0;            ///< LP solve number, 1-based
+    std::string phase;        ///< "ascent" or "polish"
+    double loadMass = 0.0;    ///< m_L of the LP's candidate, kg
+    double acceptedLoad = 0.0;///< m_L of the current accepted trajectory after this LP, kg
+    bool accepted = false;
+    double radius = 0.0;      ///< trust radius used by this LP
+    double endError = 0.0;    ///< max end error e of the LP (eq. 47)
+    double stateChange = 0.0; ///< max |X^{k+1}(j) - X^k(j)| (eq. 48)
+    double loadChange = 0.0;  ///< |m_L^{k+1} - m_L^k| (eq. 49), kg
+    double defect = 0.0;      ///< true Euler defect of the candidate
+    double slack = 0.0;       ///< largest elastic slack the LP used
+    int lpRows = 0, lpCols = 0;
+    size_t lpNonZeros = 0;
+    double lpSeconds = 0.0;   ///< simplex time
+    double buildSeconds = 0.0;///< linearization and LP assembly time
+    std::string lpStatus;
+};
+
+enum class IlpStatus { Converged, NotConverged, Cancelled, Infeasible, Failed };
+const char* ilpStatusName(IlpStatus s);
+
+struct IlpResult {
+    IlpStatus status = IlpStatus::Failed;
+    std::string message;
+    Trajectory initial;               ///< the initial trajectory at its fixed-path capacity
+    FixedPathCapacity initialCapacity;
+    SingularityReport initialSingularities;
+    Trajectory optimal;               ///< the best dynamically consistent trajectory found
+    std::string optimalSource;        ///< "ilp" or "initial trajectory"
+    double loadMass = 0.0;            ///< m_L of `optimal`
+    std::vector<double> history;      ///< m_L of every accepted iterate (Fig. 3)
+    std::vector<IterationReport> iterations;
+    int lpSolves = 0;
+    double solveSeconds = 0.0;
+    SolutionChecks checks;            ///< of `optimal`
+    SingularityReport singularities;  ///< of `optimal`
+    double endError = 0.0;            ///< max |X(m) - X_f| of `optimal`
+    std::vector<std::string> infeasibleGroups; ///< when infeasible: which constraints
+};
+
+using IlpProgress = std::function<void(const IterationReport&)>;
+
+class IlpSolver {
+public:
+    explicit IlpSolver(const Scenario& scenario);
+    /// Run to convergence, the iteration cap, infeasibility or cancellation. `cancel` is
+    /// polled before each LP and inside lp_solve, so a cancel returns within one LP solve.
+    /// Throws ScenarioError for a scenario whose initial trajectory cannot be built.
+    IlpResult solve(const IlpProgress& progress = {}, const std::atomic<bool>* cancel = nullptr);
+
+    /// The LP of the first iteration (about the initial trajectory at its capacity) with radius
+    /// r, for verifying the two forms against each other.
+    LinearizedProblem firstLinearization(double radius, bool elastic);
+
+private:
+    const Scenario& sc_;
+};
+
+} // namespace maxload

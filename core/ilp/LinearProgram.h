@@ -1,0 +1,99 @@
+#pragma once
+// A linear program as plain data (columns with bounds and costs, sparse range rows), and the
+// one wrapper around the lp_solve C library that solves it.
+
+#include <atomic>
+#include <limits>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace maxload {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+struct LinearProgram {
+    struct Row {
+        std::vector<int> index;    ///< 0-based column indices
+        std::vector<double> value;
+        double lower = -kInf, upper = kInf; ///< lower == upper: equality
+        int group = 0;             ///< index into `groups`, for diagnostics
+    };
+    int addColumn(double lower, double upper, double cost) {
+        columnLower.push_back(lower);
+        columnUpper.push_back(upper);
+        objective.push_back(cost);
+        return static_cast<int>(objective.size()) - 1;
+    }
+    int addGroup(std::string name) {
+        groups.push_back(std::move(name));
+        return static_cast<int>(groups.size()) - 1;
+    }
+    int columns() const { return static_cast<int>(objective.size()); }
+    int rowCount() const { return static_cast<int>(rows.size()); }
+    size_t nonZeros() const {
+        size_t nz = 0;
+        for (const auto& r : rows) nz += r.index.size();
+        return nz;
+    }
+
+    bool maximize = true;
+    std::vector<double> columnLower, columnUpper, objective;
+    std::vector<Row> rows;
+    std::vector<std::string> groups;
+};
+
+enum class LpStatus {
+    Optimal,
+    Infeasible,
+    Unbounded,
+    Degenerate,
+    NumericalFailure,
+    Suboptimal,
+    Cancelled,
+    Timeout,
+    OutOfMemory,
+    Failed,
+};
+const char* lpStatusName(LpStatus s);
+
+struct LpSolution {
+    LpStatus status = LpStatus::Failed;
+    std::vector<double> x;
+    double objective = 0.0;
+    double seconds = 0.0;
+    std::string message; ///< lp_solve's code and meaning when not optimal
+    bool ok() const { return status == LpStatus::Optimal; }
+};
+
+struct LpOptions {
+    bool tight = false;                  ///< tight tolerances below (else lp_solve's defaults)
+    double feasibilityTolerance = 1e-11; ///< primal (rhs/bounds) tolerance when tight
+    double optimalityTolerance = 1e-11;  ///< dual (reduced cost) tolerance when tight
+    double timeLimitSeconds = 0.0;       ///< 0: none
+};
+
+/// RAII owner of one lp_solve model (lprec). Columns are 1-based in lp_solve and 0-based here;
+/// infinite bounds map to lp_solve's 1e30; free columns are set unbounded; the objective is set
+/// before the rows are added in row mode; every return code maps to an LpStatus, and
+/// DEGENERATE, NUMFAILURE and SUBOPTIMAL count as failures.
+class LpSolveModel {
+public:
+    explicit LpSolveModel(const LinearProgram& lp, const LpOptions& options = {});
+    ~LpSolveModel();
+    LpSolveModel(const LpSolveModel&) = delete;
+    LpSolveModel& operator=(const LpSolveModel&) = delete;
+
+    /// Solve; `cancel` (may be null) aborts the simplex from lp_solve's abort callback.
+    LpSolution solve(const std::atomic<bool>* cancel = nullptr);
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> d_;
+};
+
+/// Convenience: build, solve, destroy.
+LpSolution solveLinearProgram(const LinearProgram& lp, const LpOptions& options = {},
+                              const std::atomic<bool>* cancel = nullptr);
+
+} // namespace maxload

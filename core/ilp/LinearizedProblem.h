@@ -1,0 +1,75 @@
+#pragma once
+// The LP of one ILP iteration, built from the dynamics linearized about the current trajectory
+// (eqs. 14-19), in two equivalent forms:
+//  - condensed (the paper's eq. 45): the states are eliminated by the recursions of eqs. 20-26,
+//    X(j) = X_h(j) + beta_j m_L + sum_i alpha_ji tau(i), leaving m_L, tau and e as variables;
+//  - sparse (the default): the states stay LP variables and the linearized Euler steps
+//    X(j+1) = G_j X(j) + H_j tau(j) + B_j m_L + D_j are equality rows. Same LP, far fewer
+//    non-zeros: O(m) instead of O(m^2).
+// Constraints on states (joint limits, trust-region box, torque-speed windows eqs. 34-37,
+// end-state tolerances eqs. 32-33) are written once, on X(j), and each form places them.
+
+#include "ilp/LinearProgram.h"
+#include "model/RobotModel.h"
+
+#include <atomic>
+#include <string>
+#include <vector>
+
+namespace maxload {
+
+struct LinearizedProblem {
+    int m = 0;     ///< intervals
+    int nx = 0;    ///< state size 2 n_f
+    int nu = 0;    ///< controls n_f
+    VecX x0;       ///< X(0), fixed
+    std::vector<MatX> G, H; ///< eq. (15) nx x nx, eq. (16) nx x nu; j = 0..m-1
+    std::vector<VecX> B, D; ///< eq. (17), eq. (18); j = 0..m-1
+
+    MatX xLower, xUpper; ///< nx x (m+1): bounds on X(j), j = 1..m (column 0 unused)
+    MatX uLower, uUpper; ///< nu x m: bounds on tau(j)
+    double mLower = 0.0, mUpper = kInf;
+
+    /// lower <= ax . X(node) + au . tau(node) + am m_L <= upper (au empty or node = m: none)
+    struct NodeRow {
+        int node = 0;
+        VecX ax, au;
+        double am = 0.0;
+        double lower = -kInf, upper = kInf;
+        int group = 0;
+    };
+    std::vector<NodeRow> nodeRows;
+    std::vector<std::string> groups; ///< names of NodeRow groups
+
+    VecX xTarget; ///< X_f
+    VecX eMax;    ///< bound on each end error e (>= 0)
+    VecX eWeight; ///< W of eq. (46)
+
+    double loadWeight = 1.0;    ///< objective coefficient of m_L
+    double elasticWeight = 0.0; ///< > 0: slacks on every linearized Euler step, at this cost
+    MatX uRef;                  ///< polish: minimize sum uWeight_i |tau_i(j) - uRef_i(j)|
+    VecX uWeight;               ///< (empty: no such term)
+    /// Torque-rate regularization: subtract sum_j,i rateWeight_i |tau_i(j+1) - tau_i(j)| from
+    /// the objective (empty: none). Without it the simplex returns a vertex, and wherever the
+    /// load is not limited the torques chatter between their limits from node to node.
+    VecX rateWeight;
+};
+
+struct LinearizedSolution {
+    LpSolution lp;
+    MatX X;        ///< nx x (m+1), X(0) = x0
+    MatX u;        ///< nu x m
+    double m = 0.0;
+    VecX e;        ///< end errors
+    double slack = 0.0; ///< largest elastic slack used
+    int rows = 0, cols = 0;
+    size_t nonZeros = 0;
+    double buildSeconds = 0.0;
+};
+
+LinearizedSolution solveSparseForm(const LinearizedProblem& p, const LpOptions& o = {},
+                                   const std::atomic<bool>* cancel = nullptr);
+LinearizedSolution solveCondensedForm(const LinearizedProblem& p, const LpOptions& o = {},
+                                      const std::atomic<bool>* cancel = nullptr);
+
+} // namespace maxload

@@ -1,0 +1,154 @@
+#include "ilp/LinearProgram.h"
+
+#include <chrono>
+#include <cmath>
+#include <lpsolve/lp_lib.h>
+#include <stdexcept>
+
+namespace maxload {
+
+const char* lpStatusName(LpStatus s) {
+    switch (s) {
+    case LpStatus::Optimal: return "optimal";
+    case LpStatus::Infeasible: return "infeasible";
+    case LpStatus::Unbounded: return "unbounded";
+    case LpStatus::Degenerate: return "degenerate";
+    case LpStatus::NumericalFailure: return "numerical failure";
+    case LpStatus::Suboptimal: return "suboptimal";
+    case LpStatus::Cancelled: return "cancelled";
+    case LpStatus::Timeout: return "time limit";
+    case LpStatus::OutOfMemory: return "out of memory";
+    case LpStatus::Failed: return "failed";
+    }
+    return "?";
+}
+
+namespace {
+constexpr double kLpInfinity = 1e30;
+
+double toLp(double v) {
+    if (v >= kLpInfinity || v == kInf) return kLpInfinity;
+    if (v <= -kLpInfinity || v == -kInf) return -kLpInfinity;
+    return v;
+}
+
+int __WINAPI abortCallback(lprec*, void* handle) {
+    const auto* flag = static_cast<const std::atomic<bool>*>(handle);
+    return (flag && flag->load(std::memory_order_relaxed)) ? TRUE : FALSE;
+}
+
+LpStatus mapStatus(int code, std::string& message) {
+    switch (code) {
+    case OPTIMAL:
+    case PRESOLVED: return LpStatus::Optimal;
+    case SUBOPTIMAL: message = "lp_solve: SUBOPTIMAL (1), the solve stopped early"; return LpStatus::Suboptimal;
+    case INFEASIBLE: message = "lp_solve: INFEASIBLE (2), no point satisfies every constraint"; return LpStatus::Infeasible;
+    case UNBOUNDED: message = "lp_solve: UNBOUNDED (3), the objective is unbounded"; return LpStatus::Unbounded;
+    case DEGENERATE: message = "lp_solve: DEGENERATE (4)"; return LpStatus::Degenerate;
+    case NUMFAILURE: message = "lp_solve: NUMFAILURE (5), numerical failure"; return LpStatus::NumericalFailure;
+    case USERABORT: message = "lp_solve: USERABORT (6), cancelled"; return LpStatus::Cancelled;
+    case TIMEOUT: message = "lp_solve: TIMEOUT (7), time limit reached"; return LpStatus::Timeout;
+    case NOMEMORY: message = "lp_solve: NOMEMORY (-2), out of memory"; return LpStatus::OutOfMemory;
+    case ACCURACYERROR: message = "lp_solve: ACCURACYERROR (25), the solution is not accurate"; return LpStatus::NumericalFailure;
+    case PROCFAIL: message = "lp_solve: PROCFAIL (10), the B&B routine failed"; return LpStatus::Failed;
+    case PROCBREAK: message = "lp_solve: PROCBREAK (11), break at first / break at value"; return LpStatus::Failed;
+    case NOFEASFOUND: message = "lp_solve: NOFEASFOUND (13)"; return LpStatus::Infeasible;
+    default: message = "lp_solve: unexpected return code " + std::to_string(code); return LpStatus::Failed;
+    }
+}
+} // namespace
+
+struct LpSolveModel::Impl {
+    lprec* lp = nullptr;
+    int ncols = 0;
+};
+
+LpSolveModel::LpSolveModel(const LinearProgram& prog, const LpOptions& options)
+    : d_(std::make_unique<Impl>()) {
+    d_->ncols = prog.columns();
+    d_->lp = make_lp(0, d_->ncols);
+    if (!d_->lp) throw std::runtime_error("lp_solve: make_lp failed (out of memory?)");
+    lprec* lp = d_->lp;
+    set_verbose(lp, CRITICAL);
+    set_infinite(lp, kLpInfinity);
+    // lp_solve's default tolerances leave the torque windows violated by ~1e-8 N·m; the tight
+    // set brings that to ~1e-12 (measured on the paper scene). It is used where the result is
+    // final (the polish); on the ascent LPs it made one simplex run for minutes (measured: 215 s
+    // against 0.05 s), so those keep lp_solve's defaults.
+    if (options.tight) {
+        set_epslevel(lp, EPS_TIGHT);
+        set_epsb(lp, options.feasibilityTolerance);
+        set_epsd(lp, options.optimalityTolerance);
+    }
+    if (options.timeLimitSeconds > 0) set_timeout(lp, static_cast<long>(std::ceil(options.timeLimitSeconds)));
+
+    // Objective first, then rows in row mode (lp_solve's fast path for building).
+    std::vector<int> colno;
+    std::vector<REAL> vals;
+    for (int c = 0; c < d_->ncols; ++c)
+        if (prog.objective[static_cast<size_t>(c)] != 0.0) {
+            colno.push_back(c + 1);
+            vals.push_back(prog.objective[static_cast<size_t>(c)]);
+        }
+    set_obj_fnex(lp, static_cast<int>(colno.size()), vals.data(), colno.data());
+    if (prog.maximize) set_maxim(lp);
+    else set_minim(lp);
+
+    set_add_rowmode(lp, TRUE);
+    std::vector<std::pair<int, double>> ranges; // (row number, width) for two-sided rows
+    int rownr = 0;
+    for (const auto& r : prog.rows) {
+        colno.resize(r.index.size());
+        vals.resize(r.index.size());
+        for (size_t k = 0; k < r.index.size(); ++k) {
+            colno[k] = r.index[k] + 1;
+            vals[k] = r.value[k];
+        }
+        const bool lo = std::isfinite(r.lower), hi = std::isfinite(r.upper);
+        int type = FR;
+        double rh = 0.0;
+        if (lo && hi && r.lower == r.upper) type = EQ, rh = r.lower;
+        else if (hi) type = LE, rh = r.upper;
+        else if (lo) type = GE, rh = r.lower;
+        if (!add_constraintex(lp, static_cast<int>(colno.size()), vals.data(), colno.data(), type, rh))
+            throw std::runtime_error("lp_solve: add_constraintex failed");
+        ++rownr;
+        if (lo && hi && r.lower != r.upper) ranges.emplace_back(rownr, r.upper - r.lower);
+    }
+    set_add_rowmode(lp, FALSE);
+    for (auto [row, width] : ranges) set_rh_range(lp, row, width); // LE row: [upper - width, upper]
+
+    for (int c = 0; c < d_->ncols; ++c) {
+        const double lo = prog.columnLower[static_cast<size_t>(c)];
+        const double hi = prog.columnUpper[static_cast<size_t>(c)];
+        if (std::isinf(lo) && lo < 0 && std::isinf(hi) && hi > 0) set_unbounded(lp, c + 1);
+        else set_bounds(lp, c + 1, toLp(lo), toLp(hi));
+    }
+}
+
+LpSolveModel::~LpSolveModel() {
+    if (d_ && d_->lp) delete_lp(d_->lp);
+}
+
+LpSolution LpSolveModel::solve(const std::atomic<bool>* cancel) {
+    LpSolution s;
+    put_abortfunc(d_->lp, abortCallback, const_cast<std::atomic<bool>*>(cancel));
+    const auto t0 = std::chrono::steady_clock::now();
+    const int code = ::solve(d_->lp);
+    s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    s.status = mapStatus(code, s.message);
+    if (s.status == LpStatus::Optimal) {
+        s.x.resize(static_cast<size_t>(d_->ncols));
+        get_variables(d_->lp, s.x.data());
+        s.objective = get_objective(d_->lp);
+    }
+    return s;
+}
+
+LpSolution solveLinearProgram(const LinearProgram& lp, const LpOptions& options,
+                              const std::atomic<bool>* cancel) {
+    LpSolveModel model(lp, options);
+    return model.solve(cancel);
+}
+
+} // namespace maxload

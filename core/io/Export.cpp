@@ -1,0 +1,109 @@
+#include "io/Export.h"
+
+#include "kinematics/Kinematics.h"
+
+#include <cstdio>
+#include <fstream>
+#include <iomanip>
+#include <sstream>
+#include <stdexcept>
+
+namespace maxload {
+
+namespace {
+std::string g17(double v) {
+    if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
+    if (std::isnan(v)) return "nan";
+    char buf[40];
+    std::snprintf(buf, sizeof buf, "%.17g", v);
+    return buf;
+}
+} // namespace
+
+void writeTrajectoryCsv(std::ostream& out, const Scenario& sc, const Trajectory& t) {
+    const RobotModel& model = sc.model;
+    const int n = model.dof();
+    std::vector<bool> limited(static_cast<size_t>(n), false);
+    for (int i : limitedJoints(sc)) limited[static_cast<size_t>(i)] = true;
+    out << "t";
+    for (const auto& J : model.joints())
+        out << ",q_" << J.name << ",qd_" << J.name << ",qdd_" << J.name << ",tau_" << J.name
+            << ",tau_min_" << J.name << ",tau_max_" << J.name;
+    out << ",x_e,y_e,z_e,det_Ja\n";
+    for (int j = 0; j <= t.points; ++j) {
+        out << g17(t.time(j));
+        for (int i = 0; i < n; ++i) {
+            const auto& mo = model.joint(i).motor;
+            const bool ctrl = j < t.points;
+            const bool lim = limited[static_cast<size_t>(i)];
+            out << ',' << g17(t.q(i, j)) << ',' << g17(t.qd(i, j)) << ','
+                << (ctrl ? g17(t.qdd(i, j)) : "") << ',' << (ctrl ? g17(t.tau(i, j)) : "") << ','
+                << g17(lim ? mo.lower(t.qd(i, j)) : -kInf) << ','
+                << g17(lim ? mo.upper(t.qd(i, j)) : kInf);
+        }
+        const Vec3 x = toolPosition(model, t.q.col(j));
+        out << ',' << g17(x.x()) << ',' << g17(x.y()) << ',' << g17(x.z()) << ','
+            << g17(augmentedJacobianDeterminant(model, t.q.col(j))) << '\n';
+    }
+}
+
+nlohmann::ordered_json resultSummaryJson(const Scenario& sc, const IlpResult& r) {
+    using J = nlohmann::ordered_json;
+    J j;
+    auto name = [&](int i) { return i >= 0 ? J(sc.model.joint(i).name) : J(nullptr); };
+    auto finite = [](double v) { return std::isfinite(v) ? J(v) : J(nullptr); };
+    j["scene"] = sc.name;
+    j["status"] = ilpStatusName(r.status);
+    j["message"] = r.message;
+    j["converged"] = r.status == IlpStatus::Converged;
+    j["m_load_initial"] = r.initialCapacity.feasible ? J(r.initialCapacity.capacity) : J(nullptr);
+    j["limiting_joint_initial"] = name(r.initialCapacity.joint);
+    j["limiting_time_initial"] = r.initialCapacity.node >= 0 ? J(r.initial.time(r.initialCapacity.node)) : J(nullptr);
+    j["m_load"] = r.loadMass;
+    j["result_source"] = r.optimalSource;
+    j["iterations"] = r.lpSolves;
+    j["accepted_iterations"] = r.history.size();
+    j["history"] = r.history;
+    j["max_torque_violation_fine"] = finite(r.checks.maxTorqueViolationFine);
+    j["max_torque_violation_fine_joint"] = name(r.checks.fineJoint);
+    j["max_torque_violation_fine_time"] = r.checks.fineTime;
+    j["max_torque_violation_nodes"] = finite(r.checks.maxTorqueViolationNodes);
+    j["euler_defect"] = finite(r.checks.eulerDefect);
+    j["end_error"] = finite(r.endError);
+    j["rk4_tip_error"] = finite(r.checks.rk4TipError);
+    j["min_abs_det_Ja"] = finite(r.singularities.minAbsDet);
+    j["near_singular_nodes"] = r.singularities.nearNodes;
+    j["solve_seconds"] = r.solveSeconds;
+    j["points"] = sc.task.points;
+    j["duration"] = sc.task.duration;
+    j["lp_form"] = sc.solver.lp == LpForm::Sparse ? "sparse" : "condensed";
+    if (!r.infeasibleGroups.empty()) j["infeasible_constraints"] = r.infeasibleGroups;
+    J its = J::array();
+    for (const auto& it : r.iterations)
+        its.push_back({{"lp", it.index}, {"phase", it.phase}, {"m_load", it.loadMass},
+                       {"accepted", it.accepted}, {"radius", it.radius}, {"end_error", it.endError},
+                       {"state_change", it.stateChange}, {"defect", finite(it.defect)},
+                       {"lp_rows", it.lpRows}, {"lp_cols", it.lpCols}, {"lp_seconds", it.lpSeconds},
+                       {"lp_status", it.lpStatus}});
+    j["iteration_log"] = its;
+    j["units"] = {{"mass", "kg"}, {"length", "m"}, {"angle", "rad"}, {"time", "s"},
+                  {"torque", "N·m (revolute) or N (prismatic)"}};
+    return j;
+}
+
+void writeFileAtomically(const std::string& path, const std::string& text) {
+    const std::string tmp = path + ".tmp-maxload";
+    {
+        std::ofstream f(tmp, std::ios::binary | std::ios::trunc);
+        if (!f) throw std::runtime_error("cannot write '" + path + "'");
+        f << text;
+        f.flush();
+        if (!f) throw std::runtime_error("error while writing '" + path + "'");
+    }
+    if (std::rename(tmp.c_str(), path.c_str()) != 0) {
+        std::remove(tmp.c_str());
+        throw std::runtime_error("cannot replace '" + path + "'");
+    }
+}
+
+} // namespace maxload

@@ -1,0 +1,23 @@
+#pragma once
+// CSV and JSON export of an ILP result. Units: kg, m, rad, s, N, N·m.
+//
+// CSV: one row per node j = 0..m; header `t`, then for each joint NAME in scene order
+// q_NAME,qd_NAME,qdd_NAME,tau_NAME,tau_min_NAME,tau_max_NAME, then x_e,y_e,z_e,det_Ja. Row m has
+// no control: its qdd and tau fields are empty. tau of a prescribed joint is the torque it
+// needs; a joint whose torque is not limited has the window -inf, inf.
+
+#include "ilp/IlpSolver.h"
+
+#include <nlohmann/json.hpp>
+#include <ostream>
+#include <string>
+
+namespace maxload {
+
+void writeTrajectoryCsv(std::ostream& out, const Scenario& sc, const Trajectory& t);
+nlohmann::ordered_json resultSummaryJson(const Scenario& sc, const IlpResult& r);
+
+/// Write text to a file atomically (temporary file, then rename); throws std::runtime_error.
+void writeFileAtomically(const std::string& path, const std::string& text);
+
+} // namespace maxload

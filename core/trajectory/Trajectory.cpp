@@ -1,0 +1,227 @@
+#include "trajectory/Trajectory.h"
+
+#include "dynamics/Dynamics.h"
+#include "kinematics/Kinematics.h"
+#include "scene/SceneError.h"
+
+#include <cmath>
+#include <sstream>
+
+namespace maxload {
+
+namespace {
+std::string num(double v, int prec = 4) {
+    std::ostringstream os;
+    os.precision(prec);
+    os << v;
+    return os.str();
+}
+} // namespace
+
+PrescribedMotion prescribedMotion(const Scenario& sc) {
+    const RobotModel& model = sc.model;
+    const int m = sc.task.points;
+    const double T = sc.task.duration, h = T / m;
+    const auto& presc = model.prescribedJoints();
+    const int np = static_cast<int>(presc.size());
+    PrescribedMotion pm{MatX::Zero(np, m + 1), MatX::Zero(np, m + 1), MatX::Zero(np, m + 1)};
+    for (int k = 0; k < np; ++k) {
+        // the redundancy function that prescribes this joint: X_z = offset + c q_p
+        size_t fi = 0;
+        while (model.redundancy()[fi].prescribed != presc[static_cast<size_t>(k)]) ++fi;
+        const auto& g = model.redundancy()[fi];
+        const double c = g.coefficients(g.prescribed);
+        const double q0 = (sc.task.redundancyStart[fi] - g.offset) / c;
+        const double q1 = (sc.task.redundancyEnd[fi] - g.offset) / c;
+        VecX v(m + 1);
+        for (int j = 0; j <= m; ++j)
+            v(j) = (q1 - q0) * evaluateTimeLaw(sc.task.timeLaw, double(j) / m).ds / T;
+        const double travelled = h * v.head(m).sum();
+        if (travelled != 0.0) v *= (q1 - q0) / travelled;
+        pm.q(k, 0) = q0;
+        for (int j = 0; j < m; ++j) pm.q(k, j + 1) = pm.q(k, j) + h * v(j);
+        pm.q(k, m) = q1; // exact up to rounding; make it exact
+        pm.qd.row(k) = v.transpose();
+        for (int j = 0; j < m; ++j) pm.qdd(k, j) = (v(j + 1) - v(j)) / h;
+        pm.qdd(k, m) = pm.qdd(k, m - 1);
+    }
+    return pm;
+}
+
+SingularityReport singularityReport(const Scenario& sc, const Trajectory& t) {
+    SingularityReport r;
+    r.detJa.resize(t.points + 1);
+    r.minAbsDet = std::numeric_limits<double>::infinity();
+    for (int j = 0; j <= t.points; ++j) {
+        r.detJa(j) = augmentedJacobianDeterminant(sc.model, t.q.col(j));
+        if (std::fabs(r.detJa(j)) < sc.solver.singularityThreshold) r.nearNodes.push_back(j);
+        if (std::fabs(r.detJa(j)) < r.minAbsDet) {
+            r.minAbsDet = std::fabs(r.detJa(j));
+            r.minNode = j;
+        }
+    }
+    return r;
+}
+
+namespace {
+void checkLimits(const Scenario& sc, const VecX& q, const std::string& ptr, const std::string& where) {
+    for (int i = 0; i < sc.model.dof(); ++i) {
+        const Joint& J = sc.model.joint(i);
+        const double tol = 1e-9;
+        if (q(i) < J.lower - tol || q(i) > J.upper + tol)
+            throw ScenarioError(ptr, where + " needs " + J.name + " = " + num(q(i), 6) +
+                                         ", outside its limits [" + num(J.lower, 6) + ", " +
+                                         num(J.upper, 6) + "]");
+    }
+}
+} // namespace
+
+Trajectory initialTrajectory(const Scenario& sc, double loadMass) {
+    const RobotModel& model = sc.model;
+    const Task& task = sc.task;
+    const int n = model.dof(), m = task.points;
+    const double T = task.duration;
+    const int r = static_cast<int>(model.redundancy().size());
+
+    // X_z at each node, on the same rest-to-rest law as the tool point. (The ILP's discrete
+    // model uses the Euler-consistent form of the prescribed joints' law, prescribedMotion();
+    // the initial trajectory is the designed continuous motion, sampled.)
+    auto redundancyAt = [&](int j, VecX& xz, VecX& xzd, VecX& xzdd) {
+        const TimeLawValue s = evaluateTimeLaw(task.timeLaw, double(j) / m);
+        xz.resize(r), xzd.resize(r), xzdd.resize(r);
+        for (int k = 0; k < r; ++k) {
+            const auto ks = static_cast<size_t>(k);
+            const double d = task.redundancyEnd[ks] - task.redundancyStart[ks];
+            xz(k) = task.redundancyStart[ks] + d * s.s;
+            xzd(k) = d * s.ds / T;
+            xzdd(k) = d * s.dds / (T * T);
+        }
+    };
+
+    Trajectory t;
+    t.duration = T;
+    t.points = m;
+    t.loadMass = loadMass;
+    t.q.resize(n, m + 1);
+    t.qd.resize(n, m + 1);
+    t.qdd.resize(n, m + 1);
+
+    VecX xz, xzd, xzdd;
+    redundancyAt(0, xz, xzd, xzdd);
+    VecX seed = task.ikSeed;
+    for (size_t k = 0; k < model.redundancy().size(); ++k) { // a prescribed joint's start is known
+        const auto& g = model.redundancy()[k];
+        if (g.prescribed >= 0) seed(g.prescribed) = (xz(static_cast<Eigen::Index>(k)) - g.offset) / g.coefficients(g.prescribed);
+    }
+    IkResult ik = inverseKinematics(model, task.start, xz, seed);
+    if (!ik.converged) throw ScenarioError("/task/start", "out of reach: " + ik.message);
+    checkLimits(sc, ik.q, "/task/start", "the start point");
+    const double det0 = augmentedJacobianDeterminant(model, ik.q);
+    if (std::fabs(det0) < 1e-12)
+        throw ScenarioError("/task/start", "the start pose is singular: det(J_a) = " + num(det0));
+    if (task.detSign != 0 && (det0 > 0 ? 1 : -1) != task.detSign)
+        throw ScenarioError("/task/branch/det_sign",
+                            "the IK solution from the seed has det(J_a) = " + num(det0) +
+                                ", not of sign " + std::to_string(task.detSign) +
+                                ": choose a seed on the other branch");
+
+    const Vec3 dx = task.goal - task.start;
+    VecX prev = ik.q;
+    for (int j = 0; j <= m; ++j) {
+        const TimeLawValue s = evaluateTimeLaw(task.timeLaw, double(j) / m);
+        redundancyAt(j, xz, xzd, xzdd);
+        const Vec3 target = task.start + dx * s.s;
+        IkResult ikj = j == 0 ? ik : inverseKinematics(model, target, xz, prev);
+        if (!ikj.converged) {
+            if (j == m) throw ScenarioError("/task/goal", "out of reach along the branch of the start: " + ikj.message);
+            throw ScenarioError("/task", "the straight path leaves the workspace at t = " +
+                                             num(t.time(j)) + " s: " + ikj.message);
+        }
+        const double det = augmentedJacobianDeterminant(model, ikj.q);
+        if (det * det0 <= 0.0 || std::fabs(det) < 1e-12)
+            throw ScenarioError(j == m ? "/task/goal" : "/task",
+                                std::string(j == m ? "the goal" : "the initial path") +
+                                    " passes through a singularity of J_a (det(J_a) = " + num(det) +
+                                    " at t = " + num(t.time(j)) + " s, " + num(det0) + " at the start)");
+        checkLimits(sc, ikj.q, j == m ? "/task/goal" : "/task",
+                    j == m ? "the goal point" : "the initial path at t = " + num(t.time(j)) + " s");
+        t.q.col(j) = ikj.q;
+        t.qd.col(j) = resolvedRates(model, ikj.q, dx * s.ds / T, xzd);
+        t.qdd.col(j) = resolvedAccelerations(model, ikj.q, t.qd.col(j), dx * s.dds / (T * T), xzdd);
+        prev = ikj.q;
+    }
+    t.tau = trajectoryTorques(sc, t, loadMass);
+    return t;
+}
+
+MatX trajectoryTorques(const Scenario& sc, const Trajectory& t, double loadMass) {
+    MatX tau(sc.model.dof(), t.points);
+    for (int j = 0; j < t.points; ++j)
+        tau.col(j) = inverseDynamics(sc.model, t.q.col(j), t.qd.col(j), t.qdd.col(j), loadMass);
+    return tau;
+}
+
+std::vector<int> limitedJoints(const Scenario& sc) {
+    std::vector<int> out = sc.model.freeJoints();
+    if (sc.task.limitPrescribedTorque)
+        for (int p : sc.model.prescribedJoints()) out.push_back(p);
+    return out;
+}
+
+FixedPathCapacity fixedPathCapacity(const Scenario& sc, const Trajectory& t) {
+    FixedPathCapacity c;
+    double lo = 0.0, hi = sc.task.maxLoad;
+    int hiJoint = -1, hiNode = -1;
+    bool hiUpper = true;
+    double worst = 0.0;
+    int worstJoint = -1, worstNode = -1;
+    const auto joints = limitedJoints(sc);
+    for (int j = 0; j < t.points; ++j) {
+        const VecX tau0 = inverseDynamics(sc.model, t.q.col(j), t.qd.col(j), t.qdd.col(j), 0.0);
+        const VecX tauL = loadTorque(sc.model, t.q.col(j), t.qd.col(j), t.qdd.col(j));
+        for (int i : joints) {
+            const auto& mot = sc.model.joint(i).motor;
+            const double tmin = mot.lower(t.qd(i, j)), tmax = mot.upper(t.qd(i, j));
+            const double viol = std::max(tau0(i) - tmax, tmin - tau0(i));
+            if (viol > worst) worst = viol, worstJoint = i, worstNode = j;
+            // tmin <= tau0 + m tauL <= tmax
+            if (std::fabs(tauL(i)) < 1e-14) continue;
+            const double a = (tmax - tau0(i)) / tauL(i), b = (tmin - tau0(i)) / tauL(i);
+            const double up = tauL(i) > 0 ? a : b, low = tauL(i) > 0 ? b : a;
+            if (up < hi) hi = up, hiJoint = i, hiNode = j, hiUpper = tauL(i) > 0;
+            lo = std::max(lo, low);
+        }
+    }
+    if (worst > 0.0 && worstJoint >= 0 && (hi < lo || hi < 0)) {
+        c.feasible = false;
+        c.joint = worstJoint;
+        c.node = worstNode;
+        c.violationAtZero = worst;
+        c.message = "the initial trajectory is infeasible even at m_L = 0: " +
+                    sc.model.joint(worstJoint).name + " needs " +
+                    num(std::fabs(inverseDynamics(sc.model, t.q.col(worstNode), t.qd.col(worstNode),
+                                                  t.qdd.col(worstNode), 0.0)(worstJoint))) +
+                    " at t = " + num(t.time(worstNode)) + " s, beyond its motor's window by " + num(worst);
+        return c;
+    }
+    if (hi < lo) {
+        c.feasible = false;
+        c.joint = hiJoint;
+        c.node = hiNode;
+        c.message = "no load satisfies every torque window on the initial trajectory";
+        return c;
+    }
+    c.feasible = true;
+    c.capacity = hi;
+    c.joint = hiJoint;
+    c.node = hiNode;
+    c.upperBound = hiUpper;
+    c.loadCap = hiJoint < 0;
+    c.message = c.loadCap ? "bounded by the task's max_load"
+                          : sc.model.joint(hiJoint).name + " reaches its " +
+                                (hiUpper ? "upper" : "lower") + " torque limit at t = " +
+                                num(t.time(hiNode)) + " s";
+    return c;
+}
+
+} // namespace maxload
