@@ -1,0 +1,37 @@
+find_package(Qt6 6.4 REQUIRED COMPONENTS Core Test)
+set(CMAKE_AUTOMOC ON)
+
+set(MAXLOAD_SCENES_DIR "${PROJECT_SOURCE_DIR}/scenes")
+
+function(maxload_test name)
+    add_executable(${name} ${name}.cpp)
+    target_link_libraries(${name} PRIVATE maxload_core Qt6::Core Qt6::Test)
+    target_compile_definitions(${name} PRIVATE MAXLOAD_SCENES_DIR="${MAXLOAD_SCENES_DIR}"
+                                               MAXLOAD_CLI="$<TARGET_FILE:maxload-cli>")
+    add_test(NAME ${name} COMMAND ${name})
+    set_tests_properties(${name} PROPERTIES TIMEOUT 300 ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+endfunction()
+
+maxload_test(tst_scene)
+maxload_test(tst_kinematics)
+maxload_test(tst_dynamics)
+maxload_test(tst_lp)
+maxload_test(tst_ilp)
+maxload_test(tst_cli)
+add_dependencies(tst_cli maxload-cli)
+
+# Batch-mode instance tests in the manner of HiGHS's check/: run the CLI on a scene file and
+# match what it prints.
+add_test(NAME cli_paper_scene_converges
+         COMMAND maxload-cli solve ${MAXLOAD_SCENES_DIR}/puma_tracked.json --quiet)
+set_tests_properties(cli_paper_scene_converges PROPERTIES
+    PASS_REGULAR_EXPRESSION "result: converged.*m_L = 3\\.4[0-9]+ kg" TIMEOUT 120)
+add_test(NAME cli_elbow_switch_is_infeasible
+         COMMAND maxload-cli solve ${MAXLOAD_SCENES_DIR}/puma_tracked.json --quiet
+                 --set task.limit_prescribed_torque=true)
+set_tests_properties(cli_elbow_switch_is_infeasible PROPERTIES
+    PASS_REGULAR_EXPRESSION "infeasible even at m_L = 0: theta2 needs" TIMEOUT 120)
+add_test(NAME cli_bad_value_names_field
+         COMMAND maxload-cli solve ${MAXLOAD_SCENES_DIR}/puma_tracked.json --set joints.theta1.motor.K1=-3)
+set_tests_properties(cli_bad_value_names_field PROPERTIES
+    PASS_REGULAR_EXPRESSION "/joints/1/motor/K1: stall torque K1 must be > 0" TIMEOUT 60)

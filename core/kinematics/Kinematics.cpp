@@ -96,7 +96,7 @@ IkResult inverseKinematics(const RobotModel& model, const Vec3& target, const Ve
         const MatX Ja = augmentedJacobian(model, res.q);
         Eigen::FullPivLU<MatX> lu(Ja);
         if (!lu.isInvertible()) {
-            res.message = "J_a is singular at an IK iterate";
+            res.message = "the point is at a singularity of J_a (J_a is singular at an IK iterate)";
             return res;
         }
         const VecX step = lu.solve(r);
@@ -114,10 +114,16 @@ IkResult inverseKinematics(const RobotModel& model, const Vec3& target, const Ve
     }
     res.residual = r.cwiseAbs().maxCoeff();
     res.converged = res.residual <= std::max(tolerance, 1e-10);
-    if (!res.converged && res.message.empty())
-        res.message = "no joint values reach the point (IK residual " +
+    if (!res.converged && res.message.empty()) {
+        const double det = augmentedJacobianDeterminant(model, res.q);
+        if (std::fabs(det) < 1e-6)
+            res.message = "the point is at a singularity of J_a (det(J_a) = " + std::to_string(det) +
+                          " where Newton's method stalls, residual " + std::to_string(res.residual) + ")";
+        else
+            res.message = "no joint values reach the point (IK residual " +
                       std::to_string(res.residual) + " m after " +
                       std::to_string(res.iterations) + " Newton steps)";
+    }
     return res;
 }
 

@@ -229,6 +229,11 @@ Json parseSceneText(const std::string& text) {
         if (pos != std::string::npos) what = what.substr(pos);
         throw ScenarioError("", "malformed JSON at line " + std::to_string(line) + ", column " +
                                     std::to_string(col) + ": " + what);
+    } catch (const Json::exception& e) {
+        // e.g. out_of_range 406 for a number like 1e999 that does not fit a double
+        std::string what = e.what();
+        const auto pos = what.find("] ");
+        throw ScenarioError("", "invalid JSON: " + (pos != std::string::npos ? what.substr(pos + 2) : what));
     }
 }
 
@@ -314,6 +319,8 @@ void applyOverride(Json& doc, const std::string& dottedPath, const std::string& 
         *node = Json::parse(value);
     } catch (const Json::parse_error&) {
         *node = value; // bare words and expressions are strings
+    } catch (const Json::exception&) {
+        throw ScenarioError(ptr, "--set " + dottedPath + ": '" + value + "' is not a finite number");
     }
 }
 

@@ -117,13 +117,26 @@ Trajectory initialTrajectory(const Scenario& sc, double loadMass) {
     if (!ik.converged) throw ScenarioError("/task/start", "out of reach: " + ik.message);
     checkLimits(sc, ik.q, "/task/start", "the start point");
     const double det0 = augmentedJacobianDeterminant(model, ik.q);
-    if (std::fabs(det0) < 1e-12)
+    if (std::fabs(det0) < kSingularDet)
         throw ScenarioError("/task/start", "the start pose is singular: det(J_a) = " + num(det0));
     if (task.detSign != 0 && (det0 > 0 ? 1 : -1) != task.detSign)
         throw ScenarioError("/task/branch/det_sign",
                             "the IK solution from the seed has det(J_a) = " + num(det0) +
                                 ", not of sign " + std::to_string(task.detSign) +
                                 ": choose a seed on the other branch");
+
+    // The goal first, from the start's branch: an unreachable goal is named as such, not as a
+    // path that leaves the workspace somewhere on the way.
+    {
+        VecX xzg, xzdg, xzddg;
+        redundancyAt(m, xzg, xzdg, xzddg);
+        const IkResult g = inverseKinematics(model, task.goal, xzg, ik.q);
+        if (!g.converged) throw ScenarioError("/task/goal", "out of reach: " + g.message);
+        checkLimits(sc, g.q, "/task/goal", "the goal point");
+        const double detg = augmentedJacobianDeterminant(model, g.q);
+        if (std::fabs(detg) < kSingularDet)
+            throw ScenarioError("/task/goal", "the goal pose is singular: det(J_a) = " + num(detg));
+    }
 
     const Vec3 dx = task.goal - task.start;
     VecX prev = ik.q;
@@ -138,7 +151,7 @@ Trajectory initialTrajectory(const Scenario& sc, double loadMass) {
                                              num(t.time(j)) + " s: " + ikj.message);
         }
         const double det = augmentedJacobianDeterminant(model, ikj.q);
-        if (det * det0 <= 0.0 || std::fabs(det) < 1e-12)
+        if (det * det0 <= 0.0 || std::fabs(det) < kSingularDet)
             throw ScenarioError(j == m ? "/task/goal" : "/task",
                                 std::string(j == m ? "the goal" : "the initial path") +
                                     " passes through a singularity of J_a (det(J_a) = " + num(det) +

@@ -30,6 +30,10 @@ struct PrescribedMotion {
 };
 PrescribedMotion prescribedMotion(const Scenario& sc);
 
+/// |det(J_a)| below this at a start, goal or path node is a singular pose: an error. (Nodes
+/// below SolverSettings::singularityThreshold are only flagged as near-singular.)
+constexpr double kSingularDet = 1e-6;
+
 /// det(J_a) below the threshold, or a change of its sign, along a trajectory.
 struct SingularityReport {
     VecX detJa;                 ///< det(J_a) at every node

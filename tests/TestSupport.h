@@ -1,0 +1,35 @@
+#pragma once
+// Shared helpers for the QtTest suites: the bundled scenes and small numerical tools.
+
+#include "scene/SceneLoader.h"
+
+#include <QString>
+#include <random>
+#include <string>
+
+namespace maxload::test {
+
+inline std::string scenePath(const char* file) { return std::string(MAXLOAD_SCENES_DIR) + "/" + file; }
+
+inline Scenario paperScenario() { return loadScenarioFile(scenePath("puma_tracked.json")).scenario; }
+
+inline Json paperDocument() { return readSceneFile(scenePath("puma_tracked.json")); }
+
+/// Relative difference, guarded near zero by `floor`.
+inline double relErr(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, double floor = 1.0) {
+    return (a - b).cwiseAbs().maxCoeff() / std::max(floor, b.cwiseAbs().maxCoeff());
+}
+
+/// A reproducible random state of the paper robot inside its limits.
+struct RandomStates {
+    std::mt19937 rng;
+    explicit RandomStates(unsigned seed) : rng(seed) {}
+    double uniform(double a, double b) { return std::uniform_real_distribution<double>(a, b)(rng); }
+    Eigen::VectorXd q(int n) {
+        Eigen::VectorXd v(n);
+        for (int i = 0; i < n; ++i) v(i) = uniform(-1.0, 1.0);
+        return v;
+    }
+};
+
+} // namespace maxload::test

@@ -1,0 +1,346 @@
+// Dynamics: recursive Newton-Euler (eq. 10) against an independent Lagrangian formulation
+// written here from the energies; M symmetric positive definite; the exact derivatives of the
+// state-space dynamics (eq. 11) against central finite differences; energy conservation.
+// Run on the paper robot and on a random tree with prismatic and revolute joints.
+
+#include "TestSupport.h"
+
+#include "dynamics/Dynamics.h"
+#include "trajectory/Trajectory.h"
+#include "kinematics/Kinematics.h"
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/Geometry>
+#include <QtTest>
+#include <unsupported/Eigen/AutoDiff>
+
+using namespace maxload;
+using namespace maxload::test;
+
+namespace {
+
+// ---- An independent formulation: Lagrange's equations from the kinetic and potential energy.
+// Poses by 4x4 homogeneous transforms with Eigen's AngleAxis; Jacobians of every COM and of
+// every body's orientation by forward-mode AD; M = sum m Jc^T Jc + Jw^T I Jw; the Christoffel
+// terms from dM/dq by Richardson-extrapolated central differences.
+// Fixed-size derivatives (up to 8 joints): constants then carry zero derivatives, which the
+// dynamic-size AutoDiffScalar does not guarantee in mixed products.
+using Deriv8 = Eigen::Matrix<double, 8, 1>;
+using ADS = Eigen::AutoDiffScalar<Deriv8>;
+
+template <typename T> using M4 = Eigen::Matrix<T, 4, 4>;
+
+template <typename T> std::vector<M4<T>> homogeneousPoses(const RobotModel& m, const Eigen::Matrix<T, -1, 1>& q) {
+    std::vector<M4<T>> Tw(static_cast<size_t>(m.dof()));
+    for (int i : m.topologicalOrder()) {
+        const Joint& J = m.joint(i);
+        M4<T> place = M4<T>::Identity();
+        place.template topLeftCorner<3, 3>() = J.rotation.cast<T>();
+        place.template topRightCorner<3, 1>() = J.origin.cast<T>();
+        M4<T> motion = M4<T>::Identity();
+        if (J.type == JointType::Revolute)
+            motion.template topLeftCorner<3, 3>() =
+                Eigen::AngleAxis<T>(q(i), J.axis.cast<T>()).toRotationMatrix();
+        else
+            motion.template topRightCorner<3, 1>() = J.axis.cast<T>() * q(i);
+        const M4<T> parent = J.parent >= 0 ? Tw[static_cast<size_t>(J.parent)] : M4<T>(M4<T>::Identity());
+        Tw[static_cast<size_t>(i)] = parent * place * motion;
+    }
+    return Tw;
+}
+
+struct Lagrange {
+    const RobotModel& model;
+    double mL;
+
+    // Jacobians of body i's COM (3 x n) and angular velocity (3 x n), and of the tool point.
+    void jacobians(const VecX& q, std::vector<MatX>& Jc, std::vector<MatX>& Jw, std::vector<Mat3>& R, MatX& Jt) const {
+        const int n = model.dof();
+        Eigen::Matrix<ADS, -1, 1> qa(n);
+        for (int i = 0; i < n; ++i) qa(i) = ADS(q(i), Deriv8::Unit(i));
+        const auto Tw = homogeneousPoses<ADS>(model, qa);
+        Jc.assign(static_cast<size_t>(n), MatX(3, n));
+        Jw.assign(static_cast<size_t>(n), MatX(3, n));
+        R.assign(static_cast<size_t>(n), Mat3());
+        for (int i = 0; i < n; ++i) {
+            const auto& T = Tw[static_cast<size_t>(i)];
+            const Eigen::Matrix<ADS, 4, 1> c = T * model.joint(i).body.com.cast<ADS>().homogeneous();
+            Mat3 Rv;
+            for (int r = 0; r < 3; ++r)
+                for (int k = 0; k < 3; ++k) Rv(r, k) = T(r, k).value();
+            R[static_cast<size_t>(i)] = Rv;
+            for (int k = 0; k < n; ++k) {
+                for (int r = 0; r < 3; ++r) Jc[static_cast<size_t>(i)](r, k) = c(r).derivatives()(k);
+                Mat3 dR;
+                for (int r = 0; r < 3; ++r)
+                    for (int cc = 0; cc < 3; ++cc) dR(r, cc) = T(r, cc).derivatives()(k);
+                const Mat3 W = dR * Rv.transpose(); // skew(omega_k)
+                Jw[static_cast<size_t>(i)].col(k) = Vec3(W(2, 1), W(0, 2), W(1, 0));
+            }
+        }
+        const auto& Tt = Tw[static_cast<size_t>(model.toolParent())];
+        const Eigen::Matrix<ADS, 4, 1> p = Tt * model.toolPoint().cast<ADS>().homogeneous();
+        Jt.resize(3, n);
+        for (int k = 0; k < n; ++k)
+            for (int r = 0; r < 3; ++r) Jt(r, k) = p(r).derivatives()(k);
+    }
+
+    MatX M(const VecX& q) const {
+        std::vector<MatX> Jc, Jw;
+        std::vector<Mat3> R;
+        MatX Jt;
+        jacobians(q, Jc, Jw, R, Jt);
+        MatX out = mL * Jt.transpose() * Jt;
+        for (int i = 0; i < model.dof(); ++i) {
+            const auto& b = model.joint(i).body;
+            const Mat3 Iw = R[static_cast<size_t>(i)] * b.inertia * R[static_cast<size_t>(i)].transpose();
+            out += b.mass * Jc[static_cast<size_t>(i)].transpose() * Jc[static_cast<size_t>(i)] +
+                   Jw[static_cast<size_t>(i)].transpose() * Iw * Jw[static_cast<size_t>(i)];
+        }
+        return out;
+    }
+
+    VecX G(const VecX& q) const { // dV/dq, V = -sum m g.c
+        std::vector<MatX> Jc, Jw;
+        std::vector<Mat3> R;
+        MatX Jt;
+        jacobians(q, Jc, Jw, R, Jt);
+        VecX g = -mL * Jt.transpose() * model.gravity();
+        for (int i = 0; i < model.dof(); ++i) g -= model.joint(i).body.mass * Jc[static_cast<size_t>(i)].transpose() * model.gravity();
+        return g;
+    }
+
+    MatX dM(const VecX& q, int k) const { // Richardson extrapolation of central differences
+        auto cd = [&](double h) {
+            VecX qp = q, qm = q;
+            qp(k) += h, qm(k) -= h;
+            return MatX((M(qp) - M(qm)) / (2 * h));
+        };
+        const double h = 1e-3;
+        return MatX((4 * cd(h / 2) - cd(h)) / 3); // Richardson: O(h^4)
+    }
+
+    VecX tau(const VecX& q, const VecX& qd, const VecX& qdd) const {
+        const int n = model.dof();
+        MatX Mdot = MatX::Zero(n, n);
+        VecX dTdq(n);
+        for (int k = 0; k < n; ++k) {
+            const MatX dMk = dM(q, k);
+            Mdot += dMk * qd(k);
+            dTdq(k) = 0.5 * qd.dot(dMk * qd);
+        }
+        return M(q) * qdd + Mdot * qd - dTdq + G(q);
+    }
+};
+
+RobotModel randomTree(unsigned seed) {
+    RandomStates rs(seed);
+    std::vector<Joint> js(5);
+    const int parents[5] = {-1, 0, 1, 1, 3};
+    for (int i = 0; i < 5; ++i) {
+        Joint& J = js[static_cast<size_t>(i)];
+        J.name = "j" + std::to_string(i);
+        J.type = (i == 0 || i == 3) ? JointType::Prismatic : JointType::Revolute;
+        J.parent = parents[i];
+        J.origin = Vec3(rs.uniform(-0.3, 0.3), rs.uniform(-0.3, 0.3), rs.uniform(0, 0.5));
+        J.rotation = Eigen::AngleAxisd(rs.uniform(-1, 1), Vec3(rs.q(3)).normalized()).toRotationMatrix();
+        J.axis = Vec3(rs.q(3)).normalized();
+        J.motor = {10, 1};
+        J.body.mass = rs.uniform(1, 10);
+        J.body.com = Vec3(rs.q(3)) * 0.3;
+        Mat3 A = Mat3::Random() * 0.3;
+        J.body.inertia = A * A.transpose() + 0.01 * Mat3::Identity();
+    }
+    RedundancyFunction g;
+    g.name = "g";
+    g.coefficients = VecX::Unit(5, 2);
+    g.prescribed = 2;
+    return RobotModel(js, 4, Vec3(0.1, 0.2, 0.3), Vec3(0, 0, -9.81), {g});
+}
+
+struct Sample {
+    VecX q, qd, qdd;
+    double mL;
+};
+Sample randomSample(int n, unsigned seed) {
+    RandomStates rs(seed);
+    return {rs.q(n) * 3.0, rs.q(n) * 2.0, rs.q(n) * 5.0, rs.uniform(0, 5)};
+}
+
+} // namespace
+
+class TstDynamics : public QObject {
+    Q_OBJECT
+    Scenario sc = paperScenario();
+    RobotModel tree = randomTree(42);
+    const RobotModel& robot(int which) const { return which == 0 ? sc.model : tree; }
+
+private slots:
+    void states_data();
+    void massMatrixSymmetricPositiveDefinite_data() { states_data(); }
+    void massMatrixSymmetricPositiveDefinite();
+    void newtonEulerAgainstLagrange_data() { states_data(); }
+    void newtonEulerAgainstLagrange();
+    void loadIsAffine_data() { states_data(); }
+    void loadIsAffine();
+    void derivativesAgainstFiniteDifferences_data() { states_data(); }
+    void derivativesAgainstFiniteDifferences();
+    void energyConserved_data();
+    void energyConserved();
+    void staticGravityTorques();
+};
+
+void TstDynamics::states_data() {
+    QTest::addColumn<int>("which");
+    QTest::addColumn<unsigned>("seed");
+    for (unsigned s = 1; s <= 6; ++s) {
+        QTest::newRow(qPrintable(QString("paper robot, state %1").arg(s))) << 0 << s;
+        QTest::newRow(qPrintable(QString("random tree, state %1").arg(s))) << 1 << s;
+    }
+}
+
+void TstDynamics::massMatrixSymmetricPositiveDefinite() {
+    QFETCH(int, which);
+    QFETCH(unsigned, seed);
+    const RobotModel& m = robot(which);
+    const Sample s = randomSample(m.dof(), seed);
+    // columns straight from Newton-Euler, before any symmetrization
+    MatX raw(m.dof(), m.dof());
+    for (int k = 0; k < m.dof(); ++k)
+        raw.col(k) = inverseDynamics(m, s.q, VecX::Zero(m.dof()), VecX::Unit(m.dof(), k), s.mL) -
+                     inverseDynamics(m, s.q, VecX::Zero(m.dof()), VecX::Zero(m.dof()), s.mL);
+    QVERIFY2(relErr(raw, raw.transpose()) < 1e-12, "M is symmetric");
+    const VecX ev = Eigen::SelfAdjointEigenSolver<MatX>(massMatrix(m, s.q, s.mL)).eigenvalues();
+    QVERIFY2(ev.minCoeff() > 1e-6, qPrintable(QString("smallest eigenvalue %1").arg(ev.minCoeff())));
+}
+
+void TstDynamics::newtonEulerAgainstLagrange() {
+    QFETCH(int, which);
+    QFETCH(unsigned, seed);
+    const RobotModel& m = robot(which);
+    const Sample s = randomSample(m.dof(), seed);
+    const Lagrange L{m, s.mL};
+    const VecX ne = inverseDynamics(m, s.q, s.qd, s.qdd, s.mL);
+    const VecX la = L.tau(s.q, s.qd, s.qdd);
+    const double e = relErr(ne, la);
+    QVERIFY2(e < 1e-8, qPrintable(QString("relative difference %1").arg(e)));
+    QVERIFY2(relErr(massMatrix(m, s.q, s.mL), L.M(s.q)) < 1e-12, "M against sum of Jacobian terms");
+}
+
+void TstDynamics::loadIsAffine() {
+    QFETCH(int, which);
+    QFETCH(unsigned, seed);
+    const RobotModel& m = robot(which);
+    const Sample s = randomSample(m.dof(), seed);
+    const VecX t0 = inverseDynamics(m, s.q, s.qd, s.qdd, 0.0);
+    const VecX t1 = inverseDynamics(m, s.q, s.qd, s.qdd, s.mL);
+    QVERIFY(relErr(t1, t0 + s.mL * loadTorque(m, s.q, s.qd, s.qdd)) < 1e-13);
+}
+
+void TstDynamics::derivativesAgainstFiniteDifferences() {
+    QFETCH(int, which);
+    QFETCH(unsigned, seed);
+    const RobotModel& m = robot(which);
+    const StateSpaceDynamics dyn(m);
+    const int nf = dyn.freeCount(), np = dyn.prescribedCount();
+    QCOMPARE(np, 1);
+    RandomStates rs(seed + 100);
+    const Sample s = randomSample(m.dof(), seed);
+    VecX x(2 * nf);
+    x << dyn.freePart(s.q), dyn.freePart(s.qd);
+    const VecX tau = rs.q(nf) * 10.0;
+    const PrescribedSample p{dyn.prescribedPart(s.q), dyn.prescribedPart(s.qd), dyn.prescribedPart(s.qdd)};
+    const auto L = dyn.linearize(x, tau, s.mL, p);
+
+    auto f = [&](const VecX& xx, const VecX& tt, double mm) { return dyn.acceleration(xx, tt, mm, p); };
+    auto tauP = [&](const VecX& xx, const VecX& tt, double mm) {
+        return dyn.prescribedPart(dyn.jointTorques(xx, f(xx, tt, mm), mm, p));
+    };
+    QVERIFY(relErr(L.f, f(x, tau, s.mL)) < 1e-14);
+    QVERIFY(relErr(L.tauP, tauP(x, tau, s.mL)) < 1e-12);
+
+    const double h = 1e-6;
+    MatX fx(nf, 2 * nf), px(np, 2 * nf);
+    for (int k = 0; k < 2 * nf; ++k) {
+        VecX xp = x, xm = x;
+        xp(k) += h, xm(k) -= h;
+        fx.col(k) = (f(xp, tau, s.mL) - f(xm, tau, s.mL)) / (2 * h);
+        px.col(k) = (tauP(xp, tau, s.mL) - tauP(xm, tau, s.mL)) / (2 * h);
+    }
+    MatX fu(nf, nf), pu(np, nf);
+    for (int k = 0; k < nf; ++k) {
+        VecX tp = tau, tm = tau;
+        tp(k) += h, tm(k) -= h;
+        fu.col(k) = (f(x, tp, s.mL) - f(x, tm, s.mL)) / (2 * h);
+        pu.col(k) = (tauP(x, tp, s.mL) - tauP(x, tm, s.mL)) / (2 * h);
+    }
+    const VecX fm = (f(x, tau, s.mL + h) - f(x, tau, s.mL - h)) / (2 * h);
+    const VecX pm = (tauP(x, tau, s.mL + h) - tauP(x, tau, s.mL - h)) / (2 * h);
+    const double tol = 1e-6;
+    QVERIFY2(relErr(L.dfdx, fx) < tol, qPrintable(QString("df/dX %1").arg(relErr(L.dfdx, fx))));
+    QVERIFY2(relErr(L.dfdtau, fu) < tol, qPrintable(QString("df/dtau %1").arg(relErr(L.dfdtau, fu))));
+    QVERIFY2(relErr(L.dfdm, fm) < tol, qPrintable(QString("df/dm_L %1").arg(relErr(L.dfdm, fm))));
+    QVERIFY2(relErr(L.dtauPdx, px) < tol, qPrintable(QString("dtau_p/dX %1").arg(relErr(L.dtauPdx, px))));
+    QVERIFY2(relErr(L.dtauPdtau, pu) < tol, "dtau_p/dtau");
+    QVERIFY2(relErr(L.dtauPdm, pm) < tol, "dtau_p/dm_L");
+}
+
+void TstDynamics::energyConserved_data() {
+    QTest::addColumn<int>("which");
+    QTest::newRow("paper robot") << 0;
+    QTest::newRow("random tree") << 1;
+}
+
+void TstDynamics::energyConserved() {
+    // Torque-free and gravity-free, all joints free: T = 1/2 qd^T M qd must stay constant.
+    QFETCH(int, which);
+    const RobotModel& src = robot(which);
+    const RobotModel m(src.joints(), src.toolParent(), src.toolPoint(), Vec3::Zero(), {});
+    const int n = m.dof();
+    const Sample s = randomSample(n, 5);
+    const double mL = 2.0;
+    VecX q = s.q, qd = s.qd;
+    const VecX zero = VecX::Zero(n);
+    const double E0 = kineticEnergy(m, q, qd, mL);
+    const double dt = 1e-3;
+    auto acc = [&](const VecX& qq, const VecX& vv) { return forwardDynamics(m, qq, vv, zero, mL); };
+    for (int k = 0; k < 1000; ++k) { // RK4 over 1 s
+        const VecX a1 = acc(q, qd);
+        const VecX a2 = acc(q + dt / 2 * qd, qd + dt / 2 * a1);
+        const VecX a3 = acc(q + dt / 2 * (qd + dt / 2 * a1), qd + dt / 2 * a2);
+        const VecX a4 = acc(q + dt * (qd + dt / 2 * a2), qd + dt * a3);
+        const VecX v2 = qd + dt / 2 * a1, v3 = qd + dt / 2 * a2, v4 = qd + dt * a3;
+        q += dt / 6 * (qd + 2 * v2 + 2 * v3 + v4);
+        qd += dt / 6 * (a1 + 2 * a2 + 2 * a3 + a4);
+    }
+    const double drift = std::fabs(kineticEnergy(m, q, qd, mL) - E0) / E0;
+    QVERIFY2(drift < 1e-8, qPrintable(QString("relative energy drift %1 over 1 s").arg(drift)));
+    // with gravity back: T + V conserved too
+    const RobotModel mg(src.joints(), src.toolParent(), src.toolPoint(), Vec3(0, 0, -9.81), {});
+    q = s.q, qd = s.qd;
+    const double H0 = kineticEnergy(mg, q, qd, mL) + potentialEnergy(mg, q, mL);
+    auto accg = [&](const VecX& qq, const VecX& vv) { return forwardDynamics(mg, qq, vv, zero, mL); };
+    for (int k = 0; k < 1000; ++k) {
+        const VecX a1 = accg(q, qd), v1 = qd;
+        const VecX v2 = qd + dt / 2 * a1, a2 = accg(q + dt / 2 * v1, v2);
+        const VecX v3 = qd + dt / 2 * a2, a3 = accg(q + dt / 2 * v2, v3);
+        const VecX v4 = qd + dt * a3, a4 = accg(q + dt * v3, v4);
+        q += dt / 6 * (v1 + 2 * v2 + 2 * v3 + v4);
+        qd += dt / 6 * (a1 + 2 * a2 + 2 * a3 + a4);
+    }
+    const double H1 = kineticEnergy(mg, q, qd, mL) + potentialEnergy(mg, q, mL);
+    QVERIFY2(std::fabs(H1 - H0) / std::max(1.0, std::fabs(H0)) < 1e-8, "T + V conserved with gravity");
+}
+
+void TstDynamics::staticGravityTorques() {
+    // MODEL.md: at the start pose, gravity alone needs about 11.8 N·m at the elbow.
+    const Trajectory t = initialTrajectory(sc);
+    const VecX zero = VecX::Zero(4);
+    const VecX g = inverseDynamics(sc.model, t.q.col(0), zero, zero, 0.0);
+    QVERIFY2(std::fabs(g(2) - 11.8) < 0.05, qPrintable(QString("elbow %1 N·m").arg(g(2))));
+    QCOMPARE(g(0), 0.0); // waist axis is vertical
+    QCOMPARE(g(3), 0.0); // track is horizontal
+}
+
+QTEST_GUILESS_MAIN(TstDynamics)
+#include "tst_dynamics.moc"

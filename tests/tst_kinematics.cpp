@@ -1,0 +1,192 @@
+// Kinematics: forward kinematics against eq. (51) of the paper, J and J_a against finite
+// differences, det(J_a) against eq. (52), IK against resolved-rate integration (eq. 8).
+
+#include "TestSupport.h"
+
+#include "kinematics/Kinematics.h"
+#include "trajectory/Trajectory.h"
+
+#include <QtTest>
+#include <cmath>
+#include <numbers>
+
+using namespace maxload;
+using namespace maxload::test;
+
+namespace {
+// eq. (51) with MODEL.md's conventions (l = 0.5, h = 0): written out independently.
+Vec3 paperTool(const VecX& q) {
+    const double l = 0.5, t0 = q(0), t1 = q(1), t2 = q(2), xb = q(3);
+    const double r = l * (std::sin(t1) + std::sin(t1 + t2));
+    return {xb + r * std::cos(t0), r * std::sin(t0), l * (std::cos(t1) + std::cos(t1 + t2))};
+}
+double paperDet(const VecX& q) {
+    const double S = std::sin(q(1)) + std::sin(q(1) + q(2));
+    return 0.25 * std::cos(q(0)) * S * S; // eq. (52) with the l^2 the paper drops
+}
+} // namespace
+
+class TstKinematics : public QObject {
+    Q_OBJECT
+    Scenario sc = paperScenario();
+
+private slots:
+    void modelPoses();
+    void randomStates_data();
+    void forwardKinematics();
+    void jacobianAgainstFiniteDifferences();
+    void augmentedJacobianAndDeterminant();
+    void jacobianDot();
+    void inverseKinematicsBranches();
+    void ikAgainstResolvedRateIntegration();
+    void initialTrajectoryOnTheLine();
+};
+
+void TstKinematics::modelPoses() {
+    // MODEL.md's start and goal poses on the cos(theta0) < 0 branch
+    const Trajectory t = initialTrajectory(sc);
+    VecX qs(4), qg(4);
+    qs << 4.14221, 0.50828, -2.35619, 0.37176;
+    qg << 4.05462, -0.09268, -1.88496, 0.99098;
+    QVERIFY2((t.q.col(0) - qs).cwiseAbs().maxCoeff() < 1e-5, "start pose");
+    QVERIFY2((t.q.col(t.points) - qg).cwiseAbs().maxCoeff() < 1e-5, "goal pose");
+    QVERIFY(std::cos(t.q(0, 0)) < 0);
+    QVERIFY(augmentedJacobianDeterminant(sc.model, t.q.col(0)) < 0);
+}
+
+void TstKinematics::randomStates_data() {
+    QTest::addColumn<unsigned>("seed");
+    for (unsigned s = 1; s <= 8; ++s) QTest::newRow(qPrintable(QString("state %1").arg(s))) << s;
+}
+
+void TstKinematics::forwardKinematics() {
+    RandomStates rs(7);
+    for (int k = 0; k < 50; ++k) {
+        const VecX q = rs.q(4) * 3.0;
+        QVERIFY((toolPosition(sc.model, q) - paperTool(q)).norm() < 1e-14);
+    }
+}
+
+void TstKinematics::jacobianAgainstFiniteDifferences() {
+    RandomStates rs(11);
+    for (int k = 0; k < 20; ++k) {
+        const VecX q = rs.q(4) * 3.0;
+        const MatX J = toolJacobian(sc.model, q);
+        MatX Jfd(3, 4);
+        const double h = 1e-6;
+        for (int i = 0; i < 4; ++i) {
+            VecX qp = q, qm = q;
+            qp(i) += h, qm(i) -= h;
+            Jfd.col(i) = (toolPosition(sc.model, qp) - toolPosition(sc.model, qm)) / (2 * h);
+        }
+        QVERIFY2(relErr(J, Jfd) < 1e-9, qPrintable(QString::number(relErr(J, Jfd))));
+    }
+}
+
+void TstKinematics::augmentedJacobianAndDeterminant() {
+    RandomStates rs(13);
+    for (int k = 0; k < 50; ++k) {
+        const VecX q = rs.q(4) * 3.0;
+        const MatX Ja = augmentedJacobian(sc.model, q);
+        // the beta row: d(pi + theta2)/dq
+        QVERIFY((Ja.row(3) - Eigen::RowVector4d(0, 0, 1, 0)).norm() == 0.0);
+        MatX Jfd(4, 4);
+        const double h = 1e-6;
+        for (int i = 0; i < 4; ++i) {
+            VecX qp = q, qm = q;
+            qp(i) += h, qm(i) -= h;
+            Jfd.col(i).head(3) = (paperTool(qp) - paperTool(qm)) / (2 * h);
+            Jfd(3, i) = (redundancyValues(sc.model, qp)(0) - redundancyValues(sc.model, qm)(0)) / (2 * h);
+        }
+        QVERIFY2(relErr(Ja, Jfd) < 1e-9, "J_a against finite differences of eq. (51)");
+        const double d = augmentedJacobianDeterminant(sc.model, q);
+        QVERIFY2(std::fabs(d - paperDet(q)) < 1e-13, qPrintable(QString("%1 vs %2").arg(d).arg(paperDet(q))));
+    }
+    // the two singular families of the paper
+    VecX q(4);
+    q << std::numbers::pi / 2, 0.3, -0.8, 0.5; // base: cos(theta0) = 0
+    QVERIFY(std::fabs(augmentedJacobianDeterminant(sc.model, q)) < 1e-15);
+    q << 4.0, 0.4, -0.8, 0.5; // arm: sin(theta1) + sin(theta1 + theta2) = 0
+    QVERIFY(std::fabs(augmentedJacobianDeterminant(sc.model, q)) < 1e-15);
+}
+
+void TstKinematics::jacobianDot() {
+    // Jdot qd against the finite difference of J(q + qd dt) qd
+    RandomStates rs(17);
+    for (int k = 0; k < 20; ++k) {
+        const VecX q = rs.q(4) * 3.0, qd = rs.q(4);
+        const double h = 1e-6;
+        const Vec3 fd = (toolJacobian(sc.model, q + h * qd) * qd - toolJacobian(sc.model, q - h * qd) * qd) / (2 * h);
+        QVERIFY((toolJacobianDotTimesRate(sc.model, q, qd) - fd).norm() < 1e-8);
+    }
+}
+
+void TstKinematics::inverseKinematicsBranches() {
+    VecX xz(1);
+    xz << sc.task.redundancyStart[0];
+    VecX seedA(4), seedB(4);
+    seedA << 4.1, 0.5, -2.356, 0.37;  // cos(theta0) < 0
+    seedB << 1.0, 0.5, -2.356, 0.9;   // the other branch, theta0 + pi
+    const IkResult a = inverseKinematics(sc.model, sc.task.start, xz, seedA);
+    const IkResult b = inverseKinematics(sc.model, sc.task.start, xz, seedB);
+    QVERIFY(a.converged && b.converged);
+    QVERIFY((toolPosition(sc.model, a.q) - sc.task.start).norm() < 1e-12);
+    QVERIFY((toolPosition(sc.model, b.q) - sc.task.start).norm() < 1e-12);
+    QVERIFY(std::cos(a.q(0)) < 0);
+    QVERIFY(std::cos(b.q(0)) > 0);
+    // same reach r, so the same sin(theta0) = y / r and opposite cos(theta0): mirrored about
+    // the track's normal, with the base elsewhere
+    QVERIFY(std::fabs(std::sin(a.q(0)) - std::sin(b.q(0))) < 1e-9);
+    QVERIFY(std::fabs(std::cos(a.q(0)) + std::cos(b.q(0))) < 1e-9);
+    QVERIFY(std::fabs(a.q(3) - b.q(3)) > 0.1); // different base positions
+}
+
+void TstKinematics::ikAgainstResolvedRateIntegration() {
+    // Integrate eq. (8) along the straight line with the cubic law (RK4, 4000 steps) from the
+    // start pose; it must arrive at the IK solution of the goal on the same branch.
+    const Trajectory t = initialTrajectory(sc);
+    const double T = sc.task.duration;
+    const Vec3 dx = sc.task.goal - sc.task.start;
+    const double db = sc.task.redundancyEnd[0] - sc.task.redundancyStart[0];
+    auto rate = [&](double time, const VecX& q) {
+        const TimeLawValue s = evaluateTimeLaw(TimeLaw::Cubic, time / T);
+        VecX xzd(1);
+        xzd << db * s.ds / T;
+        return resolvedRates(sc.model, q, dx * s.ds / T, xzd);
+    };
+    VecX q = t.q.col(0);
+    const int N = 4000;
+    const double H = T / N;
+    double worstNode = 0.0;
+    for (int k = 0; k < N; ++k) {
+        const double tk = k * H;
+        const VecX k1 = rate(tk, q), k2 = rate(tk + H / 2, q + H / 2 * k1);
+        const VecX k3 = rate(tk + H / 2, q + H / 2 * k2), k4 = rate(tk + H, q + H * k3);
+        q += H / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
+        if ((k + 1) % (N / sc.task.points) == 0) {
+            const int j = (k + 1) / (N / sc.task.points);
+            worstNode = std::max(worstNode, (q - t.q.col(j)).cwiseAbs().maxCoeff());
+        }
+    }
+    QVERIFY2(worstNode < 1e-9, qPrintable(QString("max |q_integrated - q_IK| at the nodes: %1").arg(worstNode)));
+    QVERIFY((toolPosition(sc.model, q) - sc.task.goal).norm() < 1e-9);
+}
+
+void TstKinematics::initialTrajectoryOnTheLine() {
+    const Trajectory t = initialTrajectory(sc);
+    for (int j = 0; j <= t.points; ++j) {
+        const double s = evaluateTimeLaw(TimeLaw::Cubic, double(j) / t.points).s;
+        const Vec3 expect = sc.task.start + s * (sc.task.goal - sc.task.start);
+        QVERIFY((toolPosition(sc.model, t.q.col(j)) - expect).norm() < 1e-12);
+        QVERIFY(std::fabs(redundancyValues(sc.model, t.q.col(j))(0) -
+                          (sc.task.redundancyStart[0] + s * (sc.task.redundancyEnd[0] - sc.task.redundancyStart[0]))) < 1e-12);
+    }
+    QCOMPARE(t.qd.col(0).norm(), 0.0);
+    QVERIFY(t.qd.col(t.points).norm() < 1e-14);
+    const SingularityReport sr = singularityReport(sc, t);
+    QVERIFY(sr.nearNodes.empty());
+    QVERIFY(sr.detJa.maxCoeff() < 0); // one branch throughout
+}
+
+QTEST_GUILESS_MAIN(TstKinematics)
+#include "tst_kinematics.moc"

@@ -1,0 +1,288 @@
+// Scene files: the paper scene loads as MODEL.md fixes it; every bad input of MODEL.md's list
+// gives a clear error naming its field by JSON pointer.
+
+#include "TestSupport.h"
+
+#include "ilp/IlpSolver.h"
+#include "kinematics/Kinematics.h"
+#include "scene/Expression.h"
+
+#include <QtTest>
+#include <numbers>
+
+using namespace maxload;
+using namespace maxload::test;
+
+class TstScene : public QObject {
+    Q_OBJECT
+private slots:
+    void paperSceneLoads();
+    void expressions_data();
+    void expressions();
+    void badExpressions();
+    void overrides();
+    void overrideErrors();
+    void unknownKeysWarn();
+    void badInput_data();
+    void badInput();
+    void badTask_data();
+    void badTask();
+    void singularGoal();
+    void malformedJson();
+    void hugeNumbers();
+    void allErrorsReported();
+};
+
+void TstScene::paperSceneLoads() {
+    const auto ls = loadScenarioFile(scenePath("puma_tracked.json"));
+    QVERIFY(ls.warnings.empty());
+    const Scenario& sc = ls.scenario;
+    const RobotModel& m = sc.model;
+    QCOMPARE(m.dof(), 4);
+    QCOMPARE(m.joint(0).name, std::string("theta0"));
+    QCOMPARE(m.joint(3).name, std::string("x_b"));
+    QCOMPARE(m.joint(3).type, JointType::Prismatic);
+    // Motors in the order (x_b, theta0, theta1, theta2) of MODEL.md.
+    QCOMPARE(m.joint(3).motor.K1, 40.62);
+    QCOMPARE(m.joint(0).motor.K2, 1.75);
+    QCOMPARE(m.joint(1).motor.K1, 30.0);
+    QCOMPARE(m.joint(2).motor.K1, 6.67);
+    QCOMPARE(m.joint(1).lower, -std::numbers::pi / 3);
+    // Link 2's COM (-0.25, 0, 0.1) from the elbow in its link frame is (0, 0.1, 0.25) in the
+    // shoulder joint frame; its inertia diag(0, 0.2, 0.2) becomes diag(0.2, 0.2, 0).
+    QVERIFY((m.joint(1).body.com - Vec3(0, 0.1, 0.25)).norm() < 1e-15);
+    QVERIFY((m.joint(1).body.inertia - Vec3(0.2, 0.2, 0).asDiagonal().toDenseMatrix()).norm() < 1e-15);
+    QVERIFY((m.joint(2).body.com - Vec3(0, 0, 0.25)).norm() < 1e-15);
+    QCOMPARE(m.prescribedJoints(), std::vector<int>{2});
+    QCOMPARE(m.freeJoints(), (std::vector<int>{0, 1, 3}));
+    QCOMPARE(sc.task.points, 50);
+    QCOMPARE(sc.task.redundancyEnd[0], 2 * std::numbers::pi / 5);
+}
+
+void TstScene::expressions_data() {
+    QTest::addColumn<QString>("text");
+    QTest::addColumn<double>("value");
+    QTest::newRow("number") << "2.5" << 2.5;
+    QTest::newRow("pi/4") << "pi/4" << std::numbers::pi / 4;
+    QTest::newRow("2*pi/5") << "2*pi/5" << 2 * std::numbers::pi / 5;
+    QTest::newRow("-3*pi/4") << "-3*pi/4" << -3 * std::numbers::pi / 4;
+    QTest::newRow("parens") << "(1 + 2) * 3 - 4 / 8" << 8.5;
+    QTest::newRow("exponent") << "1e-3" << 1e-3;
+}
+
+void TstScene::expressions() {
+    QFETCH(QString, text);
+    QFETCH(double, value);
+    const auto v = evaluateExpression(text.toStdString());
+    QVERIFY(v.has_value());
+    QCOMPARE(*v, value);
+}
+
+void TstScene::badExpressions() {
+    std::string why;
+    QVERIFY(!evaluateExpression("pi/", &why));
+    QVERIFY(why.find("unexpected end") != std::string::npos);
+    QVERIFY(!evaluateExpression("1/0", &why));
+    QVERIFY(why.find("division by zero") != std::string::npos);
+    QVERIFY(!evaluateExpression("nan", &why));
+    QVERIFY(!evaluateExpression("2 pi", &why));
+}
+
+void TstScene::overrides() {
+    Json doc = paperDocument();
+    applyOverride(doc, "joints.theta1.motor.K1", "35");
+    applyOverride(doc, "task.redundancy.beta.end", "pi/2");
+    applyOverride(doc, "solver.lp", "condensed");
+    applyOverride(doc, "joints.3.body.mass", "30");
+    const Scenario sc = scenarioFromJson(doc).scenario;
+    QCOMPARE(sc.model.joint(1).motor.K1, 35.0);
+    QCOMPARE(sc.task.redundancyEnd[0], std::numbers::pi / 2);
+    QCOMPARE(sc.solver.lp, LpForm::Condensed);
+    QCOMPARE(sc.model.joint(3).body.mass, 30.0);
+    QCOMPARE(pointerOfPath(doc, "joints.theta1.motor.K1"), std::string("/joints/1/motor/K1"));
+}
+
+void TstScene::overrideErrors() {
+    Json doc = paperDocument();
+    try {
+        applyOverride(doc, "joints.theta9.motor.K1", "1");
+        QFAIL("expected an error");
+    } catch (const ScenarioError& e) {
+        QVERIFY2(std::string(e.what()).find("no element named 'theta9'") != std::string::npos, e.what());
+    }
+    try {
+        applyOverride(doc, "task.nothing.here", "1");
+        QFAIL("expected an error");
+    } catch (const ScenarioError& e) {
+        QVERIFY2(std::string(e.what()).find("has no key 'nothing'") != std::string::npos, e.what());
+    }
+}
+
+void TstScene::unknownKeysWarn() {
+    Json doc = paperDocument();
+    doc["task"]["durration"] = 3.0;
+    const auto ls = scenarioFromJson(doc);
+    QCOMPARE(ls.warnings.size(), size_t(1));
+    QCOMPARE(ls.warnings[0].pointer, std::string("/task/durration"));
+    QVERIFY(ls.warnings[0].message.find("unknown key") != std::string::npos);
+}
+
+// Each row edits the paper scene at a dotted path (empty value: remove the key) and expects an
+// error at `pointer` whose message contains `message`.
+void TstScene::badInput_data() {
+    QTest::addColumn<QString>("path");
+    QTest::addColumn<QString>("value");
+    QTest::addColumn<QString>("pointer");
+    QTest::addColumn<QString>("message");
+    QTest::newRow("missing field") << "task.duration" << "" << "/task/duration" << "is missing";
+    QTest::newRow("wrong type") << "task.points" << "\"fifty\"" << "/task/points" << "must be an integer";
+    QTest::newRow("fractional m") << "task.points" << "50.5" << "/task/points" << "must be an integer";
+    QTest::newRow("wrong type vector") << "task.start" << "[0.5, 0.2]" << "/task/start" << "array of 3 numbers";
+    QTest::newRow("NaN") << "task.duration" << "\"nan\"" << "/task/duration" << "not a number";
+    QTest::newRow("infinite") << "task.duration" << "\"1e999\"" << "/task/duration" << "not finite";
+    QTest::newRow("expression inf") << "joints.theta0.motor.K1" << "\"1/0\"" << "/joints/0/motor/K1" << "division by zero";
+    QTest::newRow("zero mass") << "joints.theta1.body.mass" << "0" << "/joints/1/body/mass" << "mass must be > 0";
+    QTest::newRow("negative mass") << "joints.x_b.body.mass" << "-21" << "/joints/3/body/mass" << "mass must be > 0";
+    QTest::newRow("asymmetric inertia") << "joints.theta0.body.inertia" << "[[0.2,0.1,0],[0,0.2,0],[0,0,0]]"
+                                        << "/joints/0/body/inertia" << "symmetric";
+    QTest::newRow("indefinite inertia") << "joints.theta0.body.inertia" << "[[0.2,0,0],[0,-0.2,0],[0,0,0]]"
+                                        << "/joints/0/body/inertia" << "positive semi-definite";
+    QTest::newRow("K1 zero") << "joints.theta1.motor.K1" << "0" << "/joints/1/motor/K1" << "K1 must be > 0";
+    QTest::newRow("K2 negative") << "joints.theta1.motor.K2" << "-1" << "/joints/1/motor/K2" << "K2 must be >= 0";
+    QTest::newRow("T zero") << "task.duration" << "0" << "/task/duration" << "must be > 0";
+    QTest::newRow("T negative") << "task.duration" << "-2.4" << "/task/duration" << "must be > 0";
+    QTest::newRow("m too small") << "task.points" << "1" << "/task/points" << "at least 2";
+    QTest::newRow("m absurd") << "task.points" << "100000000" << "/task/points" << "beyond the supported maximum";
+    QTest::newRow("bad joint type") << "joints.theta0.type" << "\"spherical\"" << "/joints/0/type" << "revolute";
+    QTest::newRow("unknown parent") << "joints.theta0.parent" << "\"base\"" << "/joints/0/parent" << "no joint named 'base'";
+    QTest::newRow("zero axis") << "joints.theta0.axis" << "[0,0,0]" << "/joints/0/axis" << "zero vector";
+    QTest::newRow("limits crossed") << "joints.theta1.limits.lower" << "2" << "/joints/1/limits" << "must be below";
+    QTest::newRow("bad lp form") << "solver.lp" << "\"dense\"" << "/solver/lp" << "sparse";
+    QTest::newRow("bad version") << "format_version" << "7" << "/format_version" << "not supported";
+    QTest::newRow("tool joint") << "tool.joint" << "\"wrist\"" << "/tool/joint" << "no joint named 'wrist'";
+    QTest::newRow("negative tolerance") << "task.end_tolerance.position" << "-1" << "/task/end_tolerance/position" << ">= 0";
+}
+
+void TstScene::badInput() {
+    QFETCH(QString, path);
+    QFETCH(QString, value);
+    QFETCH(QString, pointer);
+    QFETCH(QString, message);
+    Json doc = paperDocument();
+    if (value.isEmpty()) {
+        const std::string ptr = pointerOfPath(doc, path.toStdString());
+        const auto slash = ptr.rfind('/');
+        doc[Json::json_pointer(ptr.substr(0, slash))].erase(ptr.substr(slash + 1));
+    } else {
+        applyOverride(doc, path.toStdString(), value.toStdString());
+    }
+    try {
+        scenarioFromJson(doc);
+        QFAIL("the scene was accepted");
+    } catch (const ScenarioError& e) {
+        bool found = false;
+        for (const auto& is : e.issues())
+            found = found || (is.pointer == pointer.toStdString() && is.message.find(message.toStdString()) != std::string::npos);
+        QVERIFY2(found, e.what());
+    }
+}
+
+// Tasks that load but cannot be set up: the initial trajectory names the field.
+void TstScene::badTask_data() {
+    QTest::addColumn<QString>("path");
+    QTest::addColumn<QString>("value");
+    QTest::addColumn<QString>("pointer");
+    QTest::addColumn<QString>("message");
+    QTest::newRow("start out of reach") << "task.start" << "[0.5, 0.2, 2.0]" << "/task/start" << "out of reach";
+    QTest::newRow("goal out of reach") << "task.goal" << "[1.3, 0.4, 1.5]" << "/task/goal" << "out of reach";
+    QTest::newRow("start beyond the track") << "task.start" << "[-0.5, 0.2, 0.3]" << "/task/start" << "outside its limits";
+    QTest::newRow("goal beyond the track") << "task.goal" << "[2.5, 0.4, 0.3]" << "/task/goal" << "outside its limits";
+    QTest::newRow("wrong branch") << "task.branch.det_sign" << "1" << "/task/branch/det_sign" << "other branch";
+}
+
+void TstScene::badTask() {
+    QFETCH(QString, path);
+    QFETCH(QString, value);
+    QFETCH(QString, pointer);
+    QFETCH(QString, message);
+    Json doc = paperDocument();
+    applyOverride(doc, path.toStdString(), value.toStdString());
+    const Scenario sc = scenarioFromJson(doc).scenario;
+    try {
+        initialTrajectory(sc);
+        QFAIL("the task was accepted");
+    } catch (const ScenarioError& e) {
+        const auto& is = e.issues().front();
+        QVERIFY2(is.pointer.rfind(pointer.toStdString(), 0) == 0, e.what());
+        QVERIFY2(is.message.find(message.toStdString()) != std::string::npos, e.what());
+    }
+}
+
+// A goal with the tool straight beside the base (theta0 = 3 pi / 2, cos(theta0) = 0): det(J_a)
+// vanishes there (eq. 52), and the straight path runs into the base singularity.
+void TstScene::singularGoal() {
+    Json doc = paperDocument();
+    Scenario sc = scenarioFromJson(doc).scenario;
+    const Trajectory t = initialTrajectory(sc);
+    VecX q = t.q.col(t.points);
+    q(0) = 1.5 * std::numbers::pi;
+    const Vec3 goal = toolPosition(sc.model, q);
+    QVERIFY(std::fabs(augmentedJacobianDeterminant(sc.model, q)) < 1e-12);
+    sc.task.goal = goal;
+    try {
+        initialTrajectory(sc);
+        QFAIL("the task was accepted");
+    } catch (const ScenarioError& e) {
+        const auto& is = e.issues().front();
+        QVERIFY2(is.pointer.rfind("/task", 0) == 0, e.what());
+        QVERIFY2(is.message.find("singular") != std::string::npos, e.what());
+    }
+}
+
+void TstScene::malformedJson() {
+    try {
+        parseSceneText("{\n  \"format_version\": 1,\n  \"name\": \"x\"\n  \"joints\": []\n}");
+        QFAIL("accepted");
+    } catch (const ScenarioError& e) {
+        QVERIFY2(std::string(e.what()).find("malformed JSON at line 4") != std::string::npos, e.what());
+    }
+    try {
+        readSceneFile(scenePath("does-not-exist.json"));
+        QFAIL("accepted");
+    } catch (const ScenarioError& e) {
+        QVERIFY(std::string(e.what()).find("cannot open") != std::string::npos);
+    }
+}
+
+void TstScene::hugeNumbers() {
+    // nlohmann-json refuses numbers beyond a double with out_of_range, not parse_error.
+    try {
+        parseSceneText("{\"format_version\": 1, \"x\": 1e999}");
+        QFAIL("accepted");
+    } catch (const ScenarioError& e) {
+        QVERIFY2(std::string(e.what()).find("invalid JSON") != std::string::npos, e.what());
+    }
+    Json doc = paperDocument();
+    try {
+        applyOverride(doc, "task.duration", "1e999");
+        QFAIL("accepted");
+    } catch (const ScenarioError& e) {
+        QVERIFY2(e.issues().front().pointer == "/task/duration", e.what());
+    }
+}
+
+void TstScene::allErrorsReported() {
+    Json doc = paperDocument();
+    applyOverride(doc, "joints.theta0.motor.K1", "-1");
+    applyOverride(doc, "task.duration", "-1");
+    applyOverride(doc, "joints.x_b.body.mass", "0");
+    try {
+        scenarioFromJson(doc);
+        QFAIL("accepted");
+    } catch (const ScenarioError& e) {
+        QCOMPARE(e.issues().size(), size_t(3));
+    }
+}
+
+QTEST_GUILESS_MAIN(TstScene)
+#include "tst_scene.moc"
