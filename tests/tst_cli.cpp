@@ -1,4 +1,184 @@
+// maxload-cli as a user runs it: the paper scene solves, and its CSV is checked column by
+// column against the problem it claims to solve (torque windows, end state, Euler steps);
+// bad input exits 2 naming the field; infeasible or capped runs exit 3 and still write results.
+
+#include "TestSupport.h"
+
+#include <QFile>
+#include <QJsonArray>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QProcess>
+#include <QTemporaryDir>
 #include <QtTest>
-class T : public QObject { Q_OBJECT };
-QTEST_GUILESS_MAIN(T)
+#include <numbers>
+
+using namespace maxload::test;
+
+namespace {
+struct Run {
+    int exitCode = -1;
+    QString out, err;
+};
+Run runCli(const QStringList& args) {
+    QProcess p;
+    p.start(QString(MAXLOAD_CLI), args);
+    p.waitForFinished(300000);
+    return {p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1, QString::fromUtf8(p.readAllStandardOutput()),
+            QString::fromUtf8(p.readAllStandardError())};
+}
+QString paperScene() { return QString::fromStdString(scenePath("puma_tracked.json")); }
+
+struct Csv {
+    QStringList header;
+    std::vector<QStringList> rows;
+    int col(const QString& name) const { return static_cast<int>(header.indexOf(name)); }
+    double at(size_t row, const QString& name) const { return rows[row][col(name)].toDouble(); }
+};
+Csv readCsv(const QString& path) {
+    QFile f(path);
+    Csv c;
+    if (!f.open(QIODevice::ReadOnly)) return c;
+    const QStringList lines = QString::fromUtf8(f.readAll()).split('\n', Qt::SkipEmptyParts);
+    c.header = lines.front().split(',');
+    for (int i = 1; i < lines.size(); ++i) c.rows.push_back(lines[i].split(','));
+    return c;
+}
+} // namespace
+
+class TstCli : public QObject {
+    Q_OBJECT
+private slots:
+    void help();
+    void paperSceneSolves();
+    void badInputExitsTwo_data();
+    void badInputExitsTwo();
+    void elbowSwitchExitsThree();
+    void iterationCapExitsThree();
+};
+
+void TstCli::help() {
+    const Run r = runCli({"--help"});
+    QCOMPARE(r.exitCode, 0);
+    QVERIFY(r.out.contains("--set KEY=VALUE"));
+    QVERIFY(r.out.contains("--lp condensed|sparse"));
+}
+
+void TstCli::paperSceneSolves() {
+    QTemporaryDir dir;
+    const QString csv = dir.filePath("out.csv"), json = dir.filePath("out.json");
+    const Run r = runCli({"solve", paperScene(), "--json", json, "--csv", csv});
+    QVERIFY2(r.exitCode == 0, qPrintable(r.out + r.err));
+    QVERIFY(r.out.contains("result: converged"));
+    QVERIFY(QRegularExpression("m_L = 3\\.\\d+ kg").match(r.out).hasMatch());
+
+    // JSON summary
+    QFile jf(json);
+    QVERIFY(jf.open(QIODevice::ReadOnly));
+    const QJsonObject j = QJsonDocument::fromJson(jf.readAll()).object();
+    for (const char* key : {"m_load_initial", "m_load", "converged", "iterations", "history", "limiting_joint_initial",
+                            "max_torque_violation_fine", "euler_defect", "rk4_tip_error", "solve_seconds"})
+        QVERIFY2(j.contains(key), key);
+    QVERIFY(j["converged"].toBool());
+    QCOMPARE(j["limiting_joint_initial"].toString(), QString("theta1"));
+    const double mL = j["m_load"].toDouble();
+    QVERIFY(mL > 1.4 * j["m_load_initial"].toDouble());
+    QVERIFY(j["history"].toArray().size() >= 2);
+    QCOMPARE(j["history"].toArray().last().toDouble(), mL);
+    QVERIFY(j["euler_defect"].toDouble() <= 1e-10);
+    QVERIFY(r.out.contains(QString::number(mL, 'f', 6)));
+
+    // CSV, column by column
+    const Csv c = readCsv(csv);
+    const QStringList joints{"theta0", "theta1", "theta2", "x_b"};
+    QStringList expect{"t"};
+    for (const auto& n : joints)
+        expect << "q_" + n << "qd_" + n << "qdd_" + n << "tau_" + n << "tau_min_" + n << "tau_max_" + n;
+    expect << "x_e" << "y_e" << "z_e" << "det_Ja";
+    QCOMPARE(c.header, expect);
+    const size_t m = 50;
+    QCOMPARE(c.rows.size(), m + 1);
+    const double h = 2.4 / 50;
+    double defect = 0.0, window = 0.0;
+    for (size_t j = 0; j <= m; ++j) {
+        QCOMPARE(c.rows[j].size(), expect.size());
+        QVERIFY(std::fabs(c.at(j, "t") - h * j) < 1e-12);
+        for (const auto& n : joints) {
+            if (j == m) {
+                QVERIFY(c.rows[j][c.col("qdd_" + n)].isEmpty()); // no control at the last node
+                QVERIFY(c.rows[j][c.col("tau_" + n)].isEmpty());
+                continue;
+            }
+            const double tau = c.at(j, "tau_" + n), lo = c.at(j, "tau_min_" + n), hi = c.at(j, "tau_max_" + n);
+            window = std::max(window, std::max(tau - hi, lo - tau));
+            // the Euler step of MODEL.md, every joint
+            defect = std::max(defect, std::fabs(c.at(j + 1, "q_" + n) - c.at(j, "q_" + n) - h * c.at(j, "qd_" + n)));
+            defect = std::max(defect, std::fabs(c.at(j + 1, "qd_" + n) - c.at(j, "qd_" + n) - h * c.at(j, "qdd_" + n)));
+        }
+    }
+    QVERIFY2(window <= 1e-9, qPrintable(QString("torque outside its window by %1").arg(window)));
+    QVERIFY2(defect <= 1e-6, qPrintable(QString("Euler defect %1").arg(defect)));
+    // theta2 has no window (the paper leaves its torque unlimited): -inf, inf
+    QVERIFY(std::isinf(c.at(0, "tau_max_theta2")));
+    // end state: the goal at rest (scene tolerances are 0), start at rest at the start point
+    QVERIFY(std::fabs(c.at(m, "x_e") - 1.30) < 1e-9 && std::fabs(c.at(m, "y_e") - 0.40) < 1e-9 &&
+            std::fabs(c.at(m, "z_e") - 0.30) < 1e-9);
+    QVERIFY(std::fabs(c.at(0, "x_e") - 0.50) < 1e-12 && std::fabs(c.at(0, "y_e") - 0.20) < 1e-12);
+    for (const auto& n : joints) {
+        QVERIFY(std::fabs(c.at(m, "qd_" + n)) <= 1e-9);
+        QCOMPARE(c.at(0, "qd_" + n), 0.0);
+    }
+    QVERIFY(std::fabs(c.at(m, "q_theta2") - (2 * std::numbers::pi / 5 - std::numbers::pi)) < 1e-12);
+    QVERIFY(std::fabs(c.at(m, "q_x_b") - 0.99098) < 1e-5);
+}
+
+void TstCli::badInputExitsTwo_data() {
+    QTest::addColumn<QStringList>("args");
+    QTest::addColumn<QString>("message");
+    QTest::newRow("negative K1") << QStringList{"--set", "joints.theta1.motor.K1=-3"} << "/joints/1/motor/K1";
+    QTest::newRow("T = 0") << QStringList{"--duration", "0"} << "/task/duration";
+    QTest::newRow("m = 1") << QStringList{"--points", "1"} << "/task/points";
+    QTest::newRow("unreachable start") << QStringList{"--start", "0.5,0.2,3"} << "/task/start";
+    QTest::newRow("bad vector") << QStringList{"--goal", "1,2"} << "--goal needs X,Y,Z";
+    QTest::newRow("unknown path") << QStringList{"--set", "joints.elbow.motor.K1=3"} << "no element named 'elbow'";
+    QTest::newRow("bad lp") << QStringList{"--lp", "dense"} << "--lp must be";
+    QTest::newRow("unknown option") << QStringList{"--fast"} << "unknown option '--fast'";
+}
+
+void TstCli::badInputExitsTwo() {
+    QFETCH(QStringList, args);
+    QFETCH(QString, message);
+    const Run r = runCli(QStringList{"solve", paperScene()} + args);
+    QCOMPARE(r.exitCode, 2);
+    QVERIFY2(r.err.contains(message), qPrintable(r.err));
+}
+
+void TstCli::elbowSwitchExitsThree() {
+    QTemporaryDir dir;
+    const QString json = dir.filePath("s.json"), csv = dir.filePath("s.csv");
+    const Run r = runCli({"solve", paperScene(), "--set", "task.limit_prescribed_torque=true", "--json", json, "--csv", csv});
+    QCOMPARE(r.exitCode, 3);
+    QVERIFY(r.out.contains("infeasible even at m_L = 0: theta2 needs"));
+    QFile jf(json);
+    QVERIFY(jf.open(QIODevice::ReadOnly));
+    const QJsonObject j = QJsonDocument::fromJson(jf.readAll()).object();
+    QCOMPARE(j["status"].toString(), QString("infeasible"));
+    QVERIFY(!j["converged"].toBool());
+    QVERIFY(QFile::exists(csv));
+}
+
+void TstCli::iterationCapExitsThree() {
+    QTemporaryDir dir;
+    const QString json = dir.filePath("c.json");
+    const Run r = runCli({"solve", paperScene(), "--max-iterations", "2", "--json", json, "--quiet"});
+    QCOMPARE(r.exitCode, 3);
+    QVERIFY(r.out.contains("not converged"));
+    QFile jf(json);
+    QVERIFY(jf.open(QIODevice::ReadOnly));
+    const QJsonObject j = QJsonDocument::fromJson(jf.readAll()).object();
+    QCOMPARE(j["status"].toString(), QString("not converged"));
+    QVERIFY(j.contains("result_source"));
+}
+
+QTEST_GUILESS_MAIN(TstCli)
 #include "tst_cli.moc"

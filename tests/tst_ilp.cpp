@@ -1,4 +1,189 @@
+// The ILP on the paper scene: convergence, the checks of MODEL.md on the result, the fixed-path
+// capacity, infeasibility named clearly, the iteration cap, and cancellation within one LP.
+
+#include "TestSupport.h"
+
+#include "dynamics/Dynamics.h"
+#include "ilp/IlpSolver.h"
+
+#include <QElapsedTimer>
 #include <QtTest>
-class T : public QObject { Q_OBJECT };
-QTEST_GUILESS_MAIN(T)
+#include <thread>
+
+using namespace maxload;
+using namespace maxload::test;
+
+class TstIlp : public QObject {
+    Q_OBJECT
+    Scenario sc = paperScenario();
+    IlpResult paper; // solved once in initTestCase
+
+private slots:
+    void initTestCase();
+    void paperSceneConverges();
+    void resultSatisfiesTheDiscreteProblem();
+    void fixedPathCapacity();
+    void eulerResimulationReproducesStates();
+    void elbowSwitchIsInfeasible();
+    void iterationCapReturnsBestConsistent();
+    void cancelFromProgress();
+    void cancelWithinOneLpSolve();
+};
+
+void TstIlp::initTestCase() {
+    IlpSolver solver(sc);
+    paper = solver.solve();
+}
+
+void TstIlp::paperSceneConverges() {
+    QCOMPARE(paper.status, IlpStatus::Converged);
+    QCOMPARE(paper.optimalSource, std::string("ilp"));
+    // MODEL.md: a capacity of a few kg on the initial trajectory, raised by roughly half again.
+    QVERIFY2(paper.initialCapacity.capacity > 2.0 && paper.initialCapacity.capacity < 2.5,
+             qPrintable(QString::number(paper.initialCapacity.capacity)));
+    QVERIFY2(paper.loadMass > 1.4 * paper.initialCapacity.capacity, qPrintable(QString::number(paper.loadMass)));
+    QVERIFY(paper.loadMass > 3.40 && paper.loadMass < 3.55);
+    QVERIFY(paper.lpSolves <= 40);
+    QVERIFY(!paper.history.empty());
+    QVERIFY(std::fabs(paper.history.back() - paper.loadMass) < 1e-12);
+    QCOMPARE(static_cast<int>(paper.iterations.size()), paper.lpSolves);
+    for (const auto& it : paper.iterations) {
+        QVERIFY(it.lpRows > 0 && it.lpCols > 0);
+        QVERIFY(it.phase == "ascent" || it.phase == "polish");
+    }
+    qInfo("capacity %.6f kg (%s) -> m_L %.6f kg in %d LP solves, %.2f s", paper.initialCapacity.capacity,
+          paper.initialCapacity.message.c_str(), paper.loadMass, paper.lpSolves, paper.solveSeconds);
+}
+
+void TstIlp::resultSatisfiesTheDiscreteProblem() {
+    const auto& c = paper.checks;
+    QVERIFY2(c.eulerDefect <= 1e-10, qPrintable(QString("Euler defect %1").arg(c.eulerDefect)));
+    QVERIFY2(c.maxTorqueViolationNodes <= 1e-9, qPrintable(QString("window %1").arg(c.maxTorqueViolationNodes)));
+    QVERIFY(paper.endError <= 1e-9);
+    QVERIFY(c.endToolError <= 1e-9);
+    const Trajectory& t = paper.optimal;
+    // joint limits at every node
+    for (int j = 0; j <= t.points; ++j)
+        for (int i = 0; i < sc.model.dof(); ++i) {
+            QVERIFY(t.q(i, j) >= sc.model.joint(i).lower - 1e-9);
+            QVERIFY(t.q(i, j) <= sc.model.joint(i).upper + 1e-9);
+        }
+    // the controls are the torques the motion needs (inverse dynamics, eq. 10)
+    for (int j = 0; j < t.points; ++j) {
+        const VecX tau = inverseDynamics(sc.model, t.q.col(j), t.qd.col(j), t.qdd.col(j), t.loadMass);
+        QVERIFY(relErr(tau, t.tau.col(j), 1.0) < 1e-9);
+    }
+    // the optimum uses the motors to their limits somewhere (the paper's observation)
+    QVERIFY(c.maxTorqueViolationFine >= 0.0);
+    QVERIFY(std::isfinite(c.rk4TipError));
+}
+
+void TstIlp::fixedPathCapacity() {
+    const Trajectory t = initialTrajectory(sc);
+    const FixedPathCapacity cap = maxload::fixedPathCapacity(sc, t);
+    QVERIFY(cap.feasible);
+    QCOMPARE(sc.model.joint(cap.joint).name, std::string("theta1"));
+    auto worst = [&](double m) {
+        const MatX tau = trajectoryTorques(sc, t, m);
+        double w = -kInf;
+        for (int j = 0; j < t.points; ++j)
+            for (int i : limitedJoints(sc)) {
+                const auto& mo = sc.model.joint(i).motor;
+                w = std::max(w, std::max(tau(i, j) - mo.upper(t.qd(i, j)), mo.lower(t.qd(i, j)) - tau(i, j)));
+            }
+        return w;
+    };
+    QVERIFY(std::fabs(worst(cap.capacity)) < 1e-9); // exactly at a bound
+    QVERIFY(worst(cap.capacity * 0.999) < 0);
+    QVERIFY(worst(cap.capacity * 1.001) > 0);
+    const MatX tau = trajectoryTorques(sc, t, cap.capacity);
+    QVERIFY(std::fabs(tau(cap.joint, cap.node) - sc.model.joint(cap.joint).motor.upper(t.qd(cap.joint, cap.node))) < 1e-9);
+}
+
+void TstIlp::eulerResimulationReproducesStates() {
+    // Re-simulate the optimal torques through the discrete dynamics (eq. 13) from X(0): the
+    // states must come back (the result is dynamically consistent, not just LP-feasible).
+    const Trajectory& t = paper.optimal;
+    const StateSpaceDynamics dyn(sc.model);
+    const PrescribedMotion pm = prescribedMotion(sc);
+    const int nf = dyn.freeCount();
+    VecX x(2 * nf);
+    x << dyn.freePart(t.q.col(0)), dyn.freePart(t.qd.col(0));
+    double worst = 0.0;
+    for (int j = 0; j < t.points; ++j) {
+        const PrescribedSample p{pm.q.col(j), pm.qd.col(j), pm.qdd.col(j)};
+        VecX F(2 * nf);
+        F << x.tail(nf), dyn.acceleration(x, dyn.freePart(t.tau.col(j)), t.loadMass, p);
+        x += t.h() * F;
+        VecX ref(2 * nf);
+        ref << dyn.freePart(t.q.col(j + 1)), dyn.freePart(t.qd.col(j + 1));
+        worst = std::max(worst, (x - ref).cwiseAbs().maxCoeff());
+    }
+    // explicit Euler amplifies the 1e-12 node defects along the way, but stays tiny
+    QVERIFY2(worst < 1e-8, qPrintable(QString("re-simulated state error %1").arg(worst)));
+}
+
+void TstIlp::elbowSwitchIsInfeasible() {
+    // MODEL.md: with the prescribed joint's torque limited too, gravity alone needs about
+    // 11.8 N·m at the elbow against 6.67: infeasible even at zero load, said clearly.
+    Scenario c = sc;
+    c.task.limitPrescribedTorque = true;
+    IlpSolver solver(c);
+    const IlpResult r = solver.solve();
+    QCOMPARE(r.status, IlpStatus::Infeasible);
+    QVERIFY2(r.message.find("theta2") != std::string::npos, r.message.c_str());
+    QVERIFY2(r.message.find("m_L = 0") != std::string::npos, r.message.c_str());
+    QCOMPARE(r.lpSolves, 0);
+}
+
+void TstIlp::iterationCapReturnsBestConsistent() {
+    Scenario c = sc;
+    c.solver.maxIterations = 3;
+    IlpSolver solver(c);
+    const IlpResult r = solver.solve();
+    QCOMPARE(r.status, IlpStatus::NotConverged);
+    QVERIFY(r.message.find("no convergence within 3 LP solves") != std::string::npos);
+    // whatever it returns is dynamically consistent or the initial trajectory itself
+    if (r.optimalSource == "ilp") QVERIFY(r.checks.eulerDefect <= 1e-6);
+    else QCOMPARE(r.loadMass, r.initialCapacity.capacity);
+}
+
+void TstIlp::cancelFromProgress() {
+    std::atomic<bool> cancel{false};
+    IlpSolver solver(sc);
+    const IlpResult r = solver.solve([&](const IterationReport& it) { if (it.index == 2) cancel = true; }, &cancel);
+    QCOMPARE(r.status, IlpStatus::Cancelled);
+    QCOMPARE(r.lpSolves, 2); // no LP started after the flag was set
+    QVERIFY(r.optimalSource == "ilp" || r.loadMass == r.initialCapacity.capacity);
+}
+
+void TstIlp::cancelWithinOneLpSolve() {
+    // Cancel from another thread at an arbitrary moment: the run must return within one LP
+    // solve (the flag is polled before each LP and by lp_solve's abort callback inside it).
+    std::atomic<bool> cancel{false};
+    std::atomic<int> done{0};
+    std::atomic<double> longestLp{0.0};
+    IlpResult r;
+    QElapsedTimer sinceCancel;
+    std::thread worker([&] {
+        IlpSolver solver(sc);
+        r = solver.solve(
+            [&](const IterationReport& it) {
+                longestLp = std::max(longestLp.load(), it.lpSeconds + it.buildSeconds);
+                ++done;
+            },
+            &cancel);
+    });
+    while (done.load() < 3) std::this_thread::sleep_for(std::chrono::milliseconds(1));
+    std::this_thread::sleep_for(std::chrono::milliseconds(7)); // land somewhere inside the next LP
+    cancel = true;
+    sinceCancel.start();
+    worker.join();
+    const double latency = sinceCancel.nsecsElapsed() * 1e-9;
+    qInfo("returned %.3f s after cancel; longest LP so far %.3f s", latency, longestLp.load());
+    QCOMPARE(r.status, IlpStatus::Cancelled);
+    QVERIFY(latency <= longestLp.load() + 0.5); // one LP, plus the checks of the returned result
+}
+
+QTEST_GUILESS_MAIN(TstIlp)
 #include "tst_ilp.moc"

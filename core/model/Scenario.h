@@ -47,8 +47,11 @@ struct SolverSettings {
     double stopLoadChange = 2e-4;   ///< ... and |dm_L| below this fraction of m_L
     double polishDefect = 1e-10;    ///< the returned trajectory's Euler defect target
     double elasticWeight = 1e4;     ///< weight of the safeguard slacks on the dynamics
-    /// weight of sum |tau_i(j+1) - tau_i(j)| / K1_i in the objective, kg per unit (0: none)
-    double torqueRateWeight = 1e-4;
+    /// weight of sum |tau_i(j+1) - tau_i(j)| / K1_i in the objective, kg per unit (0: none).
+    /// It removes the node-to-node chatter of torques wherever the load does not bind them, but
+    /// lp_solve's simplex slows badly on it (measured: 9-60 s per LP at m = 80 against 0.1 s
+    /// without), so it is off by default.
+    double torqueRateWeight = 0.0;
     double singularityThreshold = 1e-3; ///< |det J_a| below this is flagged near-singular
     double lpTimeLimit = 60.0;      ///< seconds per LP solve; a timed-out LP shrinks the radius
 };
