@@ -189,6 +189,10 @@ int main(int argc, char** argv) {
     }
 
     const auto& cap = r.initialCapacity;
+    if (!r.initialSingularities.nearNodes.empty())
+        std::printf("  warning: the initial trajectory passes near a singularity of J_a at %zu node(s); smallest |det(J_a)| = %.3g at t = %.4g s\n",
+                    r.initialSingularities.nearNodes.size(), r.initialSingularities.minAbsDet,
+                    r.initial.time(r.initialSingularities.minNode));
     if (cap.feasible)
         std::printf("initial trajectory: fixed-path capacity m_L = %.6f kg (%s)\n", cap.capacity, cap.message.c_str());
     else

@@ -25,6 +25,7 @@ private slots:
     void fixedPathCapacity();
     void eulerResimulationReproducesStates();
     void elbowSwitchIsInfeasible();
+    void strongerElbowMotorIsFeasible();
     void iterationCapReturnsBestConsistent();
     void cancelFromProgress();
     void cancelWithinOneLpSolve();
@@ -133,7 +134,27 @@ void TstIlp::elbowSwitchIsInfeasible() {
     QCOMPARE(r.status, IlpStatus::Infeasible);
     QVERIFY2(r.message.find("theta2") != std::string::npos, r.message.c_str());
     QVERIFY2(r.message.find("m_L = 0") != std::string::npos, r.message.c_str());
-    QCOMPARE(r.lpSolves, 0);
+    // the ILP still tries from m_L = 0; its LP is infeasible and names the elbow's window
+    QCOMPARE(r.infeasibleGroups.size(), size_t(1));
+    QVERIFY2(r.infeasibleGroups[0].find("prescribed joint theta2") != std::string::npos, r.infeasibleGroups[0].c_str());
+    QVERIFY(r.lpSolves <= 2);
+}
+
+void TstIlp::strongerElbowMotorIsFeasible() {
+    // With the switch on and an elbow motor that can hold the arm, the ILP carries a load and
+    // the elbow's needed torque stays within its window at every node.
+    Scenario c = sc;
+    c.task.limitPrescribedTorque = true;
+    c.model = RobotModel([&] {
+        auto js = sc.model.joints();
+        js[2].motor.K1 = 12.5;
+        return js;
+    }(), sc.model.toolParent(), sc.model.toolPoint(), sc.model.gravity(), sc.model.redundancy());
+    IlpSolver solver(c);
+    const IlpResult r = solver.solve();
+    QCOMPARE(r.status, IlpStatus::Converged);
+    QVERIFY(r.loadMass > r.initialCapacity.capacity);
+    QVERIFY2(r.checks.maxTorqueViolationNodes <= 1e-9, qPrintable(QString::number(r.checks.maxTorqueViolationNodes)));
 }
 
 void TstIlp::iterationCapReturnsBestConsistent() {

@@ -28,6 +28,7 @@ private slots:
     void badTask_data();
     void badTask();
     void singularGoal();
+    void singularStart();
     void malformedJson();
     void hugeNumbers();
     void allErrorsReported();
@@ -235,6 +236,26 @@ void TstScene::singularGoal() {
     } catch (const ScenarioError& e) {
         const auto& is = e.issues().front();
         QVERIFY2(is.pointer.rfind("/task", 0) == 0, e.what());
+        QVERIFY2(is.message.find("singular") != std::string::npos, e.what());
+    }
+}
+
+void TstScene::singularStart() {
+    // the start on the arm singularity sin(theta1) + sin(theta1 + theta2) = 0: zero reach
+    Scenario sc = paperScenario();
+    VecX q(4);
+    q << 4.1, std::numbers::pi / 4, -std::numbers::pi / 2, 0.4; // theta1 = -(theta1 + theta2)
+    sc.task.redundancyStart[0] = std::numbers::pi / 2;           // beta = pi + theta2
+    QVERIFY(std::fabs(augmentedJacobianDeterminant(sc.model, q)) < 1e-15);
+    sc.task.start = toolPosition(sc.model, q);
+    sc.task.ikSeed = q;
+    sc.task.ikSeed(1) += 0.05;
+    try {
+        initialTrajectory(sc);
+        QFAIL("the task was accepted");
+    } catch (const ScenarioError& e) {
+        const auto& is = e.issues().front();
+        QVERIFY2(is.pointer == "/task/start", e.what());
         QVERIFY2(is.message.find("singular") != std::string::npos, e.what());
     }
 }

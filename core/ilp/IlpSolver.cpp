@@ -296,9 +296,10 @@ IlpResult IlpSolver::solve(const IlpProgress& progress, const std::atomic<bool>*
     Iterate z = ws.fromTrajectory(t0);
     ws.xTarget = z.X.col(ws.m);
     ws.xTarget.tail(ws.nf).setZero();
-    if (!res.initialCapacity.feasible) {
-        return finishWith(IlpStatus::Infeasible, t0, "initial trajectory", res.initialCapacity.message);
-    }
+    // An initial trajectory that no load fits (not even m_L = 0) does not make the task
+    // infeasible: the ILP starts from it at m_L = 0 and either finds a feasible trajectory or an
+    // infeasible LP, whose constraints it names.
+    const std::string initialNote = res.initialCapacity.feasible ? std::string() : res.initialCapacity.message + "; ";
     ws.scale.resize(ws.nx);
     for (int r = 0; r < ws.nx; ++r)
         ws.scale(r) = std::max(0.1, z.X.row(r).maxCoeff() - z.X.row(r).minCoeff());
@@ -312,6 +313,7 @@ IlpResult IlpSolver::solve(const IlpProgress& progress, const std::atomic<bool>*
     constexpr double kConsistent = 1e-6;
     auto cancelled = [&] { return cancel && cancel->load(); };
     auto bestTrajectory = [&]() { return haveBest ? ws.toTrajectory(best) : t0; };
+    if (!res.initialCapacity.feasible) z.m = 0.0;
     auto bestSource = [&]() { return std::string(haveBest ? "ilp" : "initial trajectory"); };
 
     auto runLp = [&](const LinearizedProblem& p, const char* phase, IterationReport& rep,
@@ -336,16 +338,24 @@ IlpResult IlpSolver::solve(const IlpProgress& progress, const std::atomic<bool>*
         LinearizedSolution sol = runLp(p, "ascent", rep, since(tb));
         if (sol.lp.status == LpStatus::Cancelled || cancelled())
             return finishWith(IlpStatus::Cancelled, bestTrajectory(), bestSource(), "cancelled");
+        if (sol.lp.status == LpStatus::Infeasible) {
+            // Infeasible within the trust region; try once without it before concluding.
+            const LinearizedProblem wide = ws.linearize(z, -1.0, true);
+            LinearizedSolution solWide = solveForm(sc_, wide, false, cancel);
+            if (solWide.lp.ok()) sol = std::move(solWide);
+        }
         if (!sol.lp.ok()) {
             if (sol.lp.status == LpStatus::Infeasible) {
-                res.infeasibleGroups = infeasibleGroups(p);
+                res.infeasibleGroups = infeasibleGroups(ws.linearize(z, -1.0, true));
                 std::string groups;
                 for (const auto& g : res.infeasibleGroups) groups += (groups.empty() ? "" : "; ") + g;
                 res.iterations.push_back(rep);
                 if (progress) progress(rep);
                 return finishWith(IlpStatus::Infeasible, bestTrajectory(), bestSource(),
-                                  "the LP is infeasible about the current trajectory; the constraints "
-                                  "that cannot all hold: " + groups);
+                                  initialNote + "the LP about the " +
+                                      (res.history.empty() ? std::string("initial") : std::string("current")) +
+                                      " trajectory is infeasible, even without a trust region; the "
+                                      "constraints that cannot all hold: " + groups);
             }
             // numerical trouble: shrink and retry
             r *= 0.25;
@@ -442,6 +452,9 @@ IlpResult IlpSolver::solve(const IlpProgress& progress, const std::atomic<bool>*
                               "converged after " + std::to_string(res.lpSolves) + " LP solves");
         }
     }
+    if (!res.initialCapacity.feasible && !haveBest)
+        return finishWith(IlpStatus::Infeasible, t0, "initial trajectory",
+                          initialNote + "and the ILP found no feasible trajectory");
     std::string why = converged ? "the polish did not reach a consistent trajectory"
                                 : (res.lpSolves >= S.maxIterations
                                        ? "no convergence within " + std::to_string(S.maxIterations) + " LP solves"

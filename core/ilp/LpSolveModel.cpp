@@ -98,6 +98,7 @@ LpSolveModel::LpSolveModel(const LinearProgram& prog, const LpOptions& options)
     std::vector<std::pair<int, double>> ranges; // (row number, width) for two-sided rows
     int rownr = 0;
     for (const auto& r : prog.rows) {
+        if (!std::isfinite(r.lower) && !std::isfinite(r.upper)) continue; // constrains nothing
         colno.resize(r.index.size());
         vals.resize(r.index.size());
         for (size_t k = 0; k < r.index.size(); ++k) {
@@ -110,8 +111,13 @@ LpSolveModel::LpSolveModel(const LinearProgram& prog, const LpOptions& options)
         if (lo && hi && r.lower == r.upper) type = EQ, rh = r.lower;
         else if (hi) type = LE, rh = r.upper;
         else if (lo) type = GE, rh = r.lower;
-        if (!add_constraintex(lp, static_cast<int>(colno.size()), vals.data(), colno.data(), type, rh))
-            throw std::runtime_error("lp_solve: add_constraintex failed");
+        if (!add_constraintex(lp, static_cast<int>(colno.size()), vals.data(), colno.data(), type, rh)) {
+            std::string detail = "lp_solve: add_constraintex failed on row " + std::to_string(rownr + 1) +
+                                 " (" + std::to_string(colno.size()) + " entries, rhs " + std::to_string(rh) + ")";
+            for (size_t k = 0; k < colno.size(); ++k)
+                if (!std::isfinite(vals[k])) detail += ", non-finite coefficient at column " + std::to_string(colno[k]);
+            throw std::runtime_error(detail);
+        }
         ++rownr;
         if (lo && hi && r.lower != r.upper) ranges.emplace_back(rownr, r.upper - r.lower);
     }
@@ -147,8 +153,15 @@ LpSolution LpSolveModel::solve(const std::atomic<bool>* cancel) {
 
 LpSolution solveLinearProgram(const LinearProgram& lp, const LpOptions& options,
                               const std::atomic<bool>* cancel) {
-    LpSolveModel model(lp, options);
-    return model.solve(cancel);
+    try {
+        LpSolveModel model(lp, options);
+        return model.solve(cancel);
+    } catch (const std::exception& e) { // building the model failed: report, never crash
+        LpSolution s;
+        s.status = LpStatus::Failed;
+        s.message = e.what();
+        return s;
+    }
 }
 
 } // namespace maxload

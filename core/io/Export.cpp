@@ -71,6 +71,8 @@ nlohmann::ordered_json resultSummaryJson(const Scenario& sc, const IlpResult& r)
     j["euler_defect"] = finite(r.checks.eulerDefect);
     j["end_error"] = finite(r.endError);
     j["rk4_tip_error"] = finite(r.checks.rk4TipError);
+    j["min_abs_det_Ja_initial"] = finite(r.initialSingularities.minAbsDet);
+    j["near_singular_nodes_initial"] = r.initialSingularities.nearNodes;
     j["min_abs_det_Ja"] = finite(r.singularities.minAbsDet);
     j["near_singular_nodes"] = r.singularities.nearNodes;
     j["solve_seconds"] = r.solveSeconds;

@@ -210,11 +210,12 @@ FixedPathCapacity fixedPathCapacity(const Scenario& sc, const Trajectory& t) {
         c.joint = worstJoint;
         c.node = worstNode;
         c.violationAtZero = worst;
+        const std::string unit = sc.model.joint(worstJoint).type == JointType::Revolute ? " N·m" : " N";
         c.message = "the initial trajectory is infeasible even at m_L = 0: " +
                     sc.model.joint(worstJoint).name + " needs " +
                     num(std::fabs(inverseDynamics(sc.model, t.q.col(worstNode), t.qd.col(worstNode),
-                                                  t.qdd.col(worstNode), 0.0)(worstJoint))) +
-                    " at t = " + num(t.time(worstNode)) + " s, beyond its motor's window by " + num(worst);
+                                                  t.qdd.col(worstNode), 0.0)(worstJoint))) + unit +
+                    " at t = " + num(t.time(worstNode)) + " s, beyond its motor's window by " + num(worst) + unit;
         return c;
     }
     if (hi < lo) {
