@@ -24,9 +24,12 @@ namespace {
 constexpr int kExitOk = 0, kExitBadInput = 2, kExitNotSolved = 3;
 
 std::atomic<bool> g_cancel{false};
-extern "C" void onSignal(int) { g_cancel.store(true); }
+extern "C" void onSignal(int) {
+    g_cancel.store(true);
+}
 
-const char* kHelp = R"(maxload-cli: the heaviest load a mobile manipulator can carry between two points.
+const char* kHelp =
+    R"(maxload-cli: the heaviest load a mobile manipulator can carry between two points.
 
 Usage:
   maxload-cli solve SCENE [options]
@@ -72,7 +75,8 @@ std::string vectorJson(const std::string& flag, const std::string& v) {
     std::string part;
     std::vector<std::string> parts;
     while (std::getline(ss, part, ',')) parts.push_back(part);
-    if (parts.size() != 3) usageError(flag + " needs X,Y,Z (three numbers separated by commas), got '" + v + "'");
+    if (parts.size() != 3)
+        usageError(flag + " needs X,Y,Z (three numbers separated by commas), got '" + v + "'");
     std::string out = "[";
     for (size_t i = 0; i < 3; ++i) {
         char* end = nullptr;
@@ -106,26 +110,39 @@ Args parseArgs(int argc, char** argv) {
         if (opt == "--help" || opt == "-h") {
             std::cout << kHelp;
             std::exit(kExitOk);
-        } else if (opt == "--points") a.sets.emplace_back("task.points", value());
-        else if (opt == "--duration") a.sets.emplace_back("task.duration", value());
-        else if (opt == "--start") a.sets.emplace_back("task.start", vectorJson(opt, value()));
-        else if (opt == "--goal") a.sets.emplace_back("task.goal", vectorJson(opt, value()));
-        else if (opt == "--max-iterations") a.sets.emplace_back("solver.max_iterations", value());
+        } else if (opt == "--points")
+            a.sets.emplace_back("task.points", value());
+        else if (opt == "--duration")
+            a.sets.emplace_back("task.duration", value());
+        else if (opt == "--start")
+            a.sets.emplace_back("task.start", vectorJson(opt, value()));
+        else if (opt == "--goal")
+            a.sets.emplace_back("task.goal", vectorJson(opt, value()));
+        else if (opt == "--max-iterations")
+            a.sets.emplace_back("solver.max_iterations", value());
         else if (opt == "--lp") {
             const std::string v = value();
-            if (v != "sparse" && v != "condensed") usageError("--lp must be 'sparse' or 'condensed', not '" + v + "'");
+            if (v != "sparse" && v != "condensed")
+                usageError("--lp must be 'sparse' or 'condensed', not '" + v + "'");
             a.sets.emplace_back("solver.lp", "\"" + v + "\"");
         } else if (opt == "--set") {
             const std::string kv = value();
             const auto eq = kv.find('=');
-            if (eq == std::string::npos || eq == 0) usageError("--set needs KEY=VALUE, got '" + kv + "'");
+            if (eq == std::string::npos || eq == 0)
+                usageError("--set needs KEY=VALUE, got '" + kv + "'");
             a.sets.emplace_back(kv.substr(0, eq), kv.substr(eq + 1));
-        } else if (opt == "--csv") a.csv = value();
-        else if (opt == "--json") a.json = value();
-        else if (opt == "--quiet" || opt == "-q") a.quiet = true;
-        else if (!opt.empty() && opt[0] == '-') usageError("unknown option '" + opt + "'");
-        else if (a.scene.empty()) a.scene = opt;
-        else usageError("more than one scene file given ('" + a.scene + "', '" + opt + "')");
+        } else if (opt == "--csv")
+            a.csv = value();
+        else if (opt == "--json")
+            a.json = value();
+        else if (opt == "--quiet" || opt == "-q")
+            a.quiet = true;
+        else if (!opt.empty() && opt[0] == '-')
+            usageError("unknown option '" + opt + "'");
+        else if (a.scene.empty())
+            a.scene = opt;
+        else
+            usageError("more than one scene file given ('" + a.scene + "', '" + opt + "')");
     }
     if (a.scene.empty()) usageError("solve needs a SCENE file");
     return a;
@@ -138,9 +155,11 @@ std::string fmt(const char* f, double v) {
 }
 
 void printIteration(const IterationReport& it) {
-    std::printf("%5d  %-6s  %10.6f  %-8s  %8.4g  %9.2e  %9.3g  %9.2e  %5d x %-5d  %7.3f\n", it.index,
-                it.phase.c_str(), it.loadMass, it.lpStatus != "optimal" ? it.lpStatus.c_str() : (it.accepted ? "accepted" : "rejected"),
-                it.radius, it.endError, it.stateChange, it.defect, it.lpRows, it.lpCols, it.lpSeconds);
+    std::printf(
+        "%5d  %-6s  %10.6f  %-8s  %8.4g  %9.2e  %9.3g  %9.2e  %5d x %-5d  %7.3f\n", it.index,
+        it.phase.c_str(), it.loadMass,
+        it.lpStatus != "optimal" ? it.lpStatus.c_str() : (it.accepted ? "accepted" : "rejected"),
+        it.radius, it.endError, it.stateChange, it.defect, it.lpRows, it.lpCols, it.lpSeconds);
     std::fflush(stdout);
 }
 
@@ -175,8 +194,9 @@ int main(int argc, char** argv) {
             [&](const IterationReport& it) {
                 if (args.quiet) return;
                 if (!headerShown) {
-                    std::printf("%5s  %-6s  %10s  %-8s  %8s  %9s  %9s  %9s  %13s  %7s\n", "LP", "phase",
-                                "m_L [kg]", "step", "radius", "end err", "dX max", "defect", "rows x cols", "LP [s]");
+                    std::printf("%5s  %-6s  %10s  %-8s  %8s  %9s  %9s  %9s  %13s  %7s\n", "LP",
+                                "phase", "m_L [kg]", "step", "radius", "end err", "dX max",
+                                "defect", "rows x cols", "LP [s]");
                     headerShown = true;
                 }
                 printIteration(it);
@@ -190,39 +210,47 @@ int main(int argc, char** argv) {
 
     const auto& cap = r.initialCapacity;
     if (!r.initialSingularities.nearNodes.empty())
-        std::printf("  warning: the initial trajectory passes near a singularity of J_a at %zu node(s); smallest |det(J_a)| = %.3g at t = %.4g s\n",
+        std::printf("  warning: the initial trajectory passes near a singularity of J_a at %zu "
+                    "node(s); smallest |det(J_a)| = %.3g at t = %.4g s\n",
                     r.initialSingularities.nearNodes.size(), r.initialSingularities.minAbsDet,
                     r.initial.time(r.initialSingularities.minNode));
     if (cap.feasible)
-        std::printf("initial trajectory: fixed-path capacity m_L = %.6f kg (%s)\n", cap.capacity, cap.message.c_str());
+        std::printf("initial trajectory: fixed-path capacity m_L = %.6f kg (%s)\n", cap.capacity,
+                    cap.message.c_str());
     else
         std::printf("initial trajectory: %s\n", cap.message.c_str());
-    std::printf("result: %s: %s (%d LP solves, %.3f s)\n", ilpStatusName(r.status), r.message.c_str(),
-                r.lpSolves, r.solveSeconds);
+    std::printf("result: %s: %s (%d LP solves, %.3f s)\n", ilpStatusName(r.status),
+                r.message.c_str(), r.lpSolves, r.solveSeconds);
     if (r.status == IlpStatus::Converged || r.optimalSource == "ilp") {
         std::printf("  m_L = %.6f kg", r.loadMass);
         if (cap.feasible && cap.capacity > 0)
-            std::printf(" (initial trajectory %.6f kg, %+.1f %%)", cap.capacity, 100.0 * (r.loadMass / cap.capacity - 1.0));
+            std::printf(" (initial trajectory %.6f kg, %+.1f %%)", cap.capacity,
+                        100.0 * (r.loadMass / cap.capacity - 1.0));
         std::printf("\n");
     } else {
-        std::printf("  best consistent result: %s, m_L = %.6f kg\n", r.optimalSource.c_str(), r.loadMass);
+        std::printf("  best consistent result: %s, m_L = %.6f kg\n", r.optimalSource.c_str(),
+                    r.loadMass);
     }
     const auto& ch = r.checks;
-    std::printf("  checks: Euler defect %.2e; torque windows at the nodes violated by at most %.2e;\n", ch.eulerDefect,
-                ch.maxTorqueViolationNodes);
-    std::printf("          %dx finer grid (inverse dynamics of the interpolated motion): %s;\n", ch.refine,
+    std::printf(
+        "  checks: Euler defect %.2e; torque windows at the nodes violated by at most %.2e;\n",
+        ch.eulerDefect, ch.maxTorqueViolationNodes);
+    std::printf("          %dx finer grid (inverse dynamics of the interpolated motion): %s;\n",
+                ch.refine,
                 ch.maxTorqueViolationFine > 0
                     ? (fmt("largest window violation %.3g", ch.maxTorqueViolationFine) + " (" +
                        (ch.fineJoint >= 0 ? sc.model.joint(ch.fineJoint).name : std::string("?")) +
                        fmt(" at t = %.4g s)", ch.fineTime))
                           .c_str()
                     : "within every window");
-    std::printf("          end error %.2e; open-loop RK4 of the torques drifts %.3g m from the goal (information)\n",
+    std::printf("          end error %.2e; open-loop RK4 of the torques drifts %.3g m from the "
+                "goal (information)\n",
                 r.endError, ch.rk4TipError);
     if (!r.singularities.nearNodes.empty())
-        std::printf("  warning: %zu node(s) near a singularity of J_a (|det| < %g); smallest |det(J_a)| = %.3g at t = %.4g s\n",
-                    r.singularities.nearNodes.size(), sc.solver.singularityThreshold, r.singularities.minAbsDet,
-                    r.optimal.time(r.singularities.minNode));
+        std::printf("  warning: %zu node(s) near a singularity of J_a (|det| < %g); smallest "
+                    "|det(J_a)| = %.3g at t = %.4g s\n",
+                    r.singularities.nearNodes.size(), sc.solver.singularityThreshold,
+                    r.singularities.minAbsDet, r.optimal.time(r.singularities.minNode));
     if (!r.infeasibleGroups.empty()) {
         std::printf("  constraints that cannot all hold:\n");
         for (const auto& g : r.infeasibleGroups) std::printf("    - %s\n", g.c_str());
@@ -234,7 +262,8 @@ int main(int argc, char** argv) {
             writeTrajectoryCsv(os, sc, r.optimal);
             writeFileAtomically(args.csv, os.str());
         }
-        if (!args.json.empty()) writeFileAtomically(args.json, resultSummaryJson(sc, r).dump(2) + "\n");
+        if (!args.json.empty())
+            writeFileAtomically(args.json, resultSummaryJson(sc, r).dump(2) + "\n");
     } catch (const std::exception& e) {
         std::cerr << "maxload-cli: " << e.what() << "\n";
         return kExitBadInput;

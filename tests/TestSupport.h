@@ -9,11 +9,17 @@
 
 namespace maxload::test {
 
-inline std::string scenePath(const char* file) { return std::string(MAXLOAD_SCENES_DIR) + "/" + file; }
+inline std::string scenePath(const char* file) {
+    return std::string(MAXLOAD_SCENES_DIR) + "/" + file;
+}
 
-inline Scenario paperScenario() { return loadScenarioFile(scenePath("puma_tracked.json")).scenario; }
+inline Scenario paperScenario() {
+    return loadScenarioFile(scenePath("puma_tracked.json")).scenario;
+}
 
-inline Json paperDocument() { return readSceneFile(scenePath("puma_tracked.json")); }
+inline Json paperDocument() {
+    return readSceneFile(scenePath("puma_tracked.json"));
+}
 
 /// Relative difference, guarded near zero by `floor`.
 inline double relErr(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, double floor = 1.0) {

@@ -24,10 +24,13 @@ Run runCli(const QStringList& args) {
     QProcess p;
     p.start(QString(MAXLOAD_CLI), args);
     p.waitForFinished(300000);
-    return {p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1, QString::fromUtf8(p.readAllStandardOutput()),
+    return {p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1,
+            QString::fromUtf8(p.readAllStandardOutput()),
             QString::fromUtf8(p.readAllStandardError())};
 }
-QString paperScene() { return QString::fromStdString(scenePath("puma_tracked.json")); }
+QString paperScene() {
+    return QString::fromStdString(scenePath("puma_tracked.json"));
+}
 
 struct Csv {
     QStringList header;
@@ -76,8 +79,9 @@ void TstCli::paperSceneSolves() {
     QFile jf(json);
     QVERIFY(jf.open(QIODevice::ReadOnly));
     const QJsonObject j = QJsonDocument::fromJson(jf.readAll()).object();
-    for (const char* key : {"m_load_initial", "m_load", "converged", "iterations", "history", "limiting_joint_initial",
-                            "max_torque_violation_fine", "euler_defect", "rk4_tip_error", "solve_seconds"})
+    for (const char* key : {"m_load_initial", "m_load", "converged", "iterations", "history",
+                            "limiting_joint_initial", "max_torque_violation_fine", "euler_defect",
+                            "rk4_tip_error", "solve_seconds"})
         QVERIFY2(j.contains(key), key);
     QVERIFY(j["converged"].toBool());
     QCOMPARE(j["limiting_joint_initial"].toString(), QString("theta1"));
@@ -93,8 +97,12 @@ void TstCli::paperSceneSolves() {
     const QStringList joints{"theta0", "theta1", "theta2", "x_b"};
     QStringList expect{"t"};
     for (const auto& n : joints)
-        expect << "q_" + n << "qd_" + n << "qdd_" + n << "tau_" + n << "tau_min_" + n << "tau_max_" + n;
-    expect << "x_e" << "y_e" << "z_e" << "det_Ja";
+        expect << "q_" + n << "qd_" + n << "qdd_" + n << "tau_" + n << "tau_min_" + n
+               << "tau_max_" + n;
+    expect << "x_e"
+           << "y_e"
+           << "z_e"
+           << "det_Ja";
     QCOMPARE(c.header, expect);
     const size_t m = 50;
     QCOMPARE(c.rows.size(), m + 1);
@@ -109,11 +117,14 @@ void TstCli::paperSceneSolves() {
                 QVERIFY(c.rows[j][c.col("tau_" + n)].isEmpty());
                 continue;
             }
-            const double tau = c.at(j, "tau_" + n), lo = c.at(j, "tau_min_" + n), hi = c.at(j, "tau_max_" + n);
+            const double tau = c.at(j, "tau_" + n), lo = c.at(j, "tau_min_" + n),
+                         hi = c.at(j, "tau_max_" + n);
             window = std::max(window, std::max(tau - hi, lo - tau));
             // the Euler step of MODEL.md, every joint
-            defect = std::max(defect, std::fabs(c.at(j + 1, "q_" + n) - c.at(j, "q_" + n) - h * c.at(j, "qd_" + n)));
-            defect = std::max(defect, std::fabs(c.at(j + 1, "qd_" + n) - c.at(j, "qd_" + n) - h * c.at(j, "qdd_" + n)));
+            defect = std::max(defect, std::fabs(c.at(j + 1, "q_" + n) - c.at(j, "q_" + n) -
+                                                h * c.at(j, "qd_" + n)));
+            defect = std::max(defect, std::fabs(c.at(j + 1, "qd_" + n) - c.at(j, "qd_" + n) -
+                                                h * c.at(j, "qdd_" + n)));
         }
     }
     QVERIFY2(window <= 1e-9, qPrintable(QString("torque outside its window by %1").arg(window)));
@@ -135,12 +146,14 @@ void TstCli::paperSceneSolves() {
 void TstCli::badInputExitsTwo_data() {
     QTest::addColumn<QStringList>("args");
     QTest::addColumn<QString>("message");
-    QTest::newRow("negative K1") << QStringList{"--set", "joints.theta1.motor.K1=-3"} << "/joints/1/motor/K1";
+    QTest::newRow("negative K1") << QStringList{"--set", "joints.theta1.motor.K1=-3"}
+                                 << "/joints/1/motor/K1";
     QTest::newRow("T = 0") << QStringList{"--duration", "0"} << "/task/duration";
     QTest::newRow("m = 1") << QStringList{"--points", "1"} << "/task/points";
     QTest::newRow("unreachable start") << QStringList{"--start", "0.5,0.2,3"} << "/task/start";
     QTest::newRow("bad vector") << QStringList{"--goal", "1,2"} << "--goal needs X,Y,Z";
-    QTest::newRow("unknown path") << QStringList{"--set", "joints.elbow.motor.K1=3"} << "no element named 'elbow'";
+    QTest::newRow("unknown path") << QStringList{"--set", "joints.elbow.motor.K1=3"}
+                                  << "no element named 'elbow'";
     QTest::newRow("bad lp") << QStringList{"--lp", "dense"} << "--lp must be";
     QTest::newRow("unknown option") << QStringList{"--fast"} << "unknown option '--fast'";
 }
@@ -156,7 +169,8 @@ void TstCli::badInputExitsTwo() {
 void TstCli::elbowSwitchExitsThree() {
     QTemporaryDir dir;
     const QString json = dir.filePath("s.json"), csv = dir.filePath("s.csv");
-    const Run r = runCli({"solve", paperScene(), "--set", "task.limit_prescribed_torque=true", "--json", json, "--csv", csv});
+    const Run r = runCli({"solve", paperScene(), "--set", "task.limit_prescribed_torque=true",
+                          "--json", json, "--csv", csv});
     QCOMPARE(r.exitCode, 3);
     QVERIFY(r.out.contains("infeasible even at m_L = 0: theta2 needs"));
     QFile jf(json);
@@ -170,7 +184,8 @@ void TstCli::elbowSwitchExitsThree() {
 void TstCli::iterationCapExitsThree() {
     QTemporaryDir dir;
     const QString json = dir.filePath("c.json");
-    const Run r = runCli({"solve", paperScene(), "--max-iterations", "2", "--json", json, "--quiet"});
+    const Run r =
+        runCli({"solve", paperScene(), "--max-iterations", "2", "--json", json, "--quiet"});
     QCOMPARE(r.exitCode, 3);
     QVERIFY(r.out.contains("not converged"));
     QFile jf(json);

@@ -6,8 +6,8 @@
 #include "TestSupport.h"
 
 #include "dynamics/Dynamics.h"
-#include "trajectory/Trajectory.h"
 #include "kinematics/Kinematics.h"
+#include "trajectory/Trajectory.h"
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
@@ -30,7 +30,8 @@ using ADS = Eigen::AutoDiffScalar<Deriv8>;
 
 template <typename T> using M4 = Eigen::Matrix<T, 4, 4>;
 
-template <typename T> std::vector<M4<T>> homogeneousPoses(const RobotModel& m, const Eigen::Matrix<T, -1, 1>& q) {
+template <typename T>
+std::vector<M4<T>> homogeneousPoses(const RobotModel& m, const Eigen::Matrix<T, -1, 1>& q) {
     std::vector<M4<T>> Tw(static_cast<size_t>(m.dof()));
     for (int i : m.topologicalOrder()) {
         const Joint& J = m.joint(i);
@@ -43,7 +44,8 @@ template <typename T> std::vector<M4<T>> homogeneousPoses(const RobotModel& m, c
                 Eigen::AngleAxis<T>(q(i), J.axis.cast<T>()).toRotationMatrix();
         else
             motion.template topRightCorner<3, 1>() = J.axis.cast<T>() * q(i);
-        const M4<T> parent = J.parent >= 0 ? Tw[static_cast<size_t>(J.parent)] : M4<T>(M4<T>::Identity());
+        const M4<T> parent =
+            J.parent >= 0 ? Tw[static_cast<size_t>(J.parent)] : M4<T>(M4<T>::Identity());
         Tw[static_cast<size_t>(i)] = parent * place * motion;
     }
     return Tw;
@@ -54,7 +56,8 @@ struct Lagrange {
     double mL;
 
     // Jacobians of body i's COM (3 x n) and angular velocity (3 x n), and of the tool point.
-    void jacobians(const VecX& q, std::vector<MatX>& Jc, std::vector<MatX>& Jw, std::vector<Mat3>& R, MatX& Jt) const {
+    void jacobians(const VecX& q, std::vector<MatX>& Jc, std::vector<MatX>& Jw,
+                   std::vector<Mat3>& R, MatX& Jt) const {
         const int n = model.dof();
         Eigen::Matrix<ADS, -1, 1> qa(n);
         for (int i = 0; i < n; ++i) qa(i) = ADS(q(i), Deriv8::Unit(i));
@@ -64,13 +67,15 @@ struct Lagrange {
         R.assign(static_cast<size_t>(n), Mat3());
         for (int i = 0; i < n; ++i) {
             const auto& T = Tw[static_cast<size_t>(i)];
-            const Eigen::Matrix<ADS, 4, 1> c = T * model.joint(i).body.com.cast<ADS>().homogeneous();
+            const Eigen::Matrix<ADS, 4, 1> c =
+                T * model.joint(i).body.com.cast<ADS>().homogeneous();
             Mat3 Rv;
             for (int r = 0; r < 3; ++r)
                 for (int k = 0; k < 3; ++k) Rv(r, k) = T(r, k).value();
             R[static_cast<size_t>(i)] = Rv;
             for (int k = 0; k < n; ++k) {
-                for (int r = 0; r < 3; ++r) Jc[static_cast<size_t>(i)](r, k) = c(r).derivatives()(k);
+                for (int r = 0; r < 3; ++r)
+                    Jc[static_cast<size_t>(i)](r, k) = c(r).derivatives()(k);
                 Mat3 dR;
                 for (int r = 0; r < 3; ++r)
                     for (int cc = 0; cc < 3; ++cc) dR(r, cc) = T(r, cc).derivatives()(k);
@@ -93,7 +98,8 @@ struct Lagrange {
         MatX out = mL * Jt.transpose() * Jt;
         for (int i = 0; i < model.dof(); ++i) {
             const auto& b = model.joint(i).body;
-            const Mat3 Iw = R[static_cast<size_t>(i)] * b.inertia * R[static_cast<size_t>(i)].transpose();
+            const Mat3 Iw =
+                R[static_cast<size_t>(i)] * b.inertia * R[static_cast<size_t>(i)].transpose();
             out += b.mass * Jc[static_cast<size_t>(i)].transpose() * Jc[static_cast<size_t>(i)] +
                    Jw[static_cast<size_t>(i)].transpose() * Iw * Jw[static_cast<size_t>(i)];
         }
@@ -106,7 +112,9 @@ struct Lagrange {
         MatX Jt;
         jacobians(q, Jc, Jw, R, Jt);
         VecX g = -mL * Jt.transpose() * model.gravity();
-        for (int i = 0; i < model.dof(); ++i) g -= model.joint(i).body.mass * Jc[static_cast<size_t>(i)].transpose() * model.gravity();
+        for (int i = 0; i < model.dof(); ++i)
+            g -=
+                model.joint(i).body.mass * Jc[static_cast<size_t>(i)].transpose() * model.gravity();
         return g;
     }
 
@@ -143,7 +151,8 @@ RobotModel randomTree(unsigned seed) {
         J.type = (i == 0 || i == 3) ? JointType::Prismatic : JointType::Revolute;
         J.parent = parents[i];
         J.origin = Vec3(rs.uniform(-0.3, 0.3), rs.uniform(-0.3, 0.3), rs.uniform(0, 0.5));
-        J.rotation = Eigen::AngleAxisd(rs.uniform(-1, 1), Vec3(rs.q(3)).normalized()).toRotationMatrix();
+        J.rotation =
+            Eigen::AngleAxisd(rs.uniform(-1, 1), Vec3(rs.q(3)).normalized()).toRotationMatrix();
         J.axis = Vec3(rs.q(3)).normalized();
         J.motor = {10, 1};
         J.body.mass = rs.uniform(1, 10);
@@ -211,7 +220,8 @@ void TstDynamics::massMatrixSymmetricPositiveDefinite() {
                      inverseDynamics(m, s.q, VecX::Zero(m.dof()), VecX::Zero(m.dof()), s.mL);
     QVERIFY2(relErr(raw, raw.transpose()) < 1e-12, "M is symmetric");
     const VecX ev = Eigen::SelfAdjointEigenSolver<MatX>(massMatrix(m, s.q, s.mL)).eigenvalues();
-    QVERIFY2(ev.minCoeff() > 1e-6, qPrintable(QString("smallest eigenvalue %1").arg(ev.minCoeff())));
+    QVERIFY2(ev.minCoeff() > 1e-6,
+             qPrintable(QString("smallest eigenvalue %1").arg(ev.minCoeff())));
 }
 
 void TstDynamics::newtonEulerAgainstLagrange() {
@@ -249,10 +259,13 @@ void TstDynamics::derivativesAgainstFiniteDifferences() {
     VecX x(2 * nf);
     x << dyn.freePart(s.q), dyn.freePart(s.qd);
     const VecX tau = rs.q(nf) * 10.0;
-    const PrescribedSample p{dyn.prescribedPart(s.q), dyn.prescribedPart(s.qd), dyn.prescribedPart(s.qdd)};
+    const PrescribedSample p{dyn.prescribedPart(s.q), dyn.prescribedPart(s.qd),
+                             dyn.prescribedPart(s.qdd)};
     const auto L = dyn.linearize(x, tau, s.mL, p);
 
-    auto f = [&](const VecX& xx, const VecX& tt, double mm) { return dyn.acceleration(xx, tt, mm, p); };
+    auto f = [&](const VecX& xx, const VecX& tt, double mm) {
+        return dyn.acceleration(xx, tt, mm, p);
+    };
     auto tauP = [&](const VecX& xx, const VecX& tt, double mm) {
         return dyn.prescribedPart(dyn.jointTorques(xx, f(xx, tt, mm), mm, p));
     };
@@ -278,9 +291,11 @@ void TstDynamics::derivativesAgainstFiniteDifferences() {
     const VecX pm = (tauP(x, tau, s.mL + h) - tauP(x, tau, s.mL - h)) / (2 * h);
     const double tol = 1e-6;
     QVERIFY2(relErr(L.dfdx, fx) < tol, qPrintable(QString("df/dX %1").arg(relErr(L.dfdx, fx))));
-    QVERIFY2(relErr(L.dfdtau, fu) < tol, qPrintable(QString("df/dtau %1").arg(relErr(L.dfdtau, fu))));
+    QVERIFY2(relErr(L.dfdtau, fu) < tol,
+             qPrintable(QString("df/dtau %1").arg(relErr(L.dfdtau, fu))));
     QVERIFY2(relErr(L.dfdm, fm) < tol, qPrintable(QString("df/dm_L %1").arg(relErr(L.dfdm, fm))));
-    QVERIFY2(relErr(L.dtauPdx, px) < tol, qPrintable(QString("dtau_p/dX %1").arg(relErr(L.dtauPdx, px))));
+    QVERIFY2(relErr(L.dtauPdx, px) < tol,
+             qPrintable(QString("dtau_p/dX %1").arg(relErr(L.dtauPdx, px))));
     QVERIFY2(relErr(L.dtauPdtau, pu) < tol, "dtau_p/dtau");
     QVERIFY2(relErr(L.dtauPdm, pm) < tol, "dtau_p/dm_L");
 }
@@ -319,7 +334,9 @@ void TstDynamics::energyConserved() {
     const RobotModel mg(src.joints(), src.toolParent(), src.toolPoint(), Vec3(0, 0, -9.81), {});
     q = s.q, qd = s.qd;
     const double H0 = kineticEnergy(mg, q, qd, mL) + potentialEnergy(mg, q, mL);
-    auto accg = [&](const VecX& qq, const VecX& vv) { return forwardDynamics(mg, qq, vv, zero, mL); };
+    auto accg = [&](const VecX& qq, const VecX& vv) {
+        return forwardDynamics(mg, qq, vv, zero, mL);
+    };
     for (int k = 0; k < 1000; ++k) {
         const VecX a1 = accg(q, qd), v1 = qd;
         const VecX v2 = qd + dt / 2 * a1, a2 = accg(q + dt / 2 * v1, v2);
@@ -329,7 +346,8 @@ void TstDynamics::energyConserved() {
         qd += dt / 6 * (a1 + 2 * a2 + 2 * a3 + a4);
     }
     const double H1 = kineticEnergy(mg, q, qd, mL) + potentialEnergy(mg, q, mL);
-    QVERIFY2(std::fabs(H1 - H0) / std::max(1.0, std::fabs(H0)) < 1e-8, "T + V conserved with gravity");
+    QVERIFY2(std::fabs(H1 - H0) / std::max(1.0, std::fabs(H0)) < 1e-8,
+             "T + V conserved with gravity");
 }
 
 void TstDynamics::staticGravityTorques() {

@@ -42,7 +42,8 @@ void TstIlp::paperSceneConverges() {
     // MODEL.md: a capacity of a few kg on the initial trajectory, raised by roughly half again.
     QVERIFY2(paper.initialCapacity.capacity > 2.0 && paper.initialCapacity.capacity < 2.5,
              qPrintable(QString::number(paper.initialCapacity.capacity)));
-    QVERIFY2(paper.loadMass > 1.4 * paper.initialCapacity.capacity, qPrintable(QString::number(paper.loadMass)));
+    QVERIFY2(paper.loadMass > 1.4 * paper.initialCapacity.capacity,
+             qPrintable(QString::number(paper.loadMass)));
     QVERIFY(paper.loadMass > 3.40 && paper.loadMass < 3.55);
     QVERIFY(paper.lpSolves <= 40);
     QVERIFY(!paper.history.empty());
@@ -52,14 +53,16 @@ void TstIlp::paperSceneConverges() {
         QVERIFY(it.lpRows > 0 && it.lpCols > 0);
         QVERIFY(it.phase == "ascent" || it.phase == "polish");
     }
-    qInfo("capacity %.6f kg (%s) -> m_L %.6f kg in %d LP solves, %.2f s", paper.initialCapacity.capacity,
-          paper.initialCapacity.message.c_str(), paper.loadMass, paper.lpSolves, paper.solveSeconds);
+    qInfo("capacity %.6f kg (%s) -> m_L %.6f kg in %d LP solves, %.2f s",
+          paper.initialCapacity.capacity, paper.initialCapacity.message.c_str(), paper.loadMass,
+          paper.lpSolves, paper.solveSeconds);
 }
 
 void TstIlp::resultSatisfiesTheDiscreteProblem() {
     const auto& c = paper.checks;
     QVERIFY2(c.eulerDefect <= 1e-10, qPrintable(QString("Euler defect %1").arg(c.eulerDefect)));
-    QVERIFY2(c.maxTorqueViolationNodes <= 1e-9, qPrintable(QString("window %1").arg(c.maxTorqueViolationNodes)));
+    QVERIFY2(c.maxTorqueViolationNodes <= 1e-9,
+             qPrintable(QString("window %1").arg(c.maxTorqueViolationNodes)));
     QVERIFY(paper.endError <= 1e-9);
     QVERIFY(c.endToolError <= 1e-9);
     const Trajectory& t = paper.optimal;
@@ -71,7 +74,8 @@ void TstIlp::resultSatisfiesTheDiscreteProblem() {
         }
     // the controls are the torques the motion needs (inverse dynamics, eq. 10)
     for (int j = 0; j < t.points; ++j) {
-        const VecX tau = inverseDynamics(sc.model, t.q.col(j), t.qd.col(j), t.qdd.col(j), t.loadMass);
+        const VecX tau =
+            inverseDynamics(sc.model, t.q.col(j), t.qd.col(j), t.qdd.col(j), t.loadMass);
         QVERIFY(relErr(tau, t.tau.col(j), 1.0) < 1e-9);
     }
     // the optimum uses the motors to their limits somewhere (the paper's observation)
@@ -90,7 +94,8 @@ void TstIlp::fixedPathCapacity() {
         for (int j = 0; j < t.points; ++j)
             for (int i : limitedJoints(sc)) {
                 const auto& mo = sc.model.joint(i).motor;
-                w = std::max(w, std::max(tau(i, j) - mo.upper(t.qd(i, j)), mo.lower(t.qd(i, j)) - tau(i, j)));
+                w = std::max(w, std::max(tau(i, j) - mo.upper(t.qd(i, j)),
+                                         mo.lower(t.qd(i, j)) - tau(i, j)));
             }
         return w;
     };
@@ -98,7 +103,8 @@ void TstIlp::fixedPathCapacity() {
     QVERIFY(worst(cap.capacity * 0.999) < 0);
     QVERIFY(worst(cap.capacity * 1.001) > 0);
     const MatX tau = trajectoryTorques(sc, t, cap.capacity);
-    QVERIFY(std::fabs(tau(cap.joint, cap.node) - sc.model.joint(cap.joint).motor.upper(t.qd(cap.joint, cap.node))) < 1e-9);
+    QVERIFY(std::fabs(tau(cap.joint, cap.node) -
+                      sc.model.joint(cap.joint).motor.upper(t.qd(cap.joint, cap.node))) < 1e-9);
 }
 
 void TstIlp::eulerResimulationReproducesStates() {
@@ -136,7 +142,8 @@ void TstIlp::elbowSwitchIsInfeasible() {
     QVERIFY2(r.message.find("m_L = 0") != std::string::npos, r.message.c_str());
     // the ILP still tries from m_L = 0; its LP is infeasible and names the elbow's window
     QCOMPARE(r.infeasibleGroups.size(), size_t(1));
-    QVERIFY2(r.infeasibleGroups[0].find("prescribed joint theta2") != std::string::npos, r.infeasibleGroups[0].c_str());
+    QVERIFY2(r.infeasibleGroups[0].find("prescribed joint theta2") != std::string::npos,
+             r.infeasibleGroups[0].c_str());
     QVERIFY(r.lpSolves <= 2);
 }
 
@@ -145,16 +152,19 @@ void TstIlp::strongerElbowMotorIsFeasible() {
     // the elbow's needed torque stays within its window at every node.
     Scenario c = sc;
     c.task.limitPrescribedTorque = true;
-    c.model = RobotModel([&] {
-        auto js = sc.model.joints();
-        js[2].motor.K1 = 12.5;
-        return js;
-    }(), sc.model.toolParent(), sc.model.toolPoint(), sc.model.gravity(), sc.model.redundancy());
+    c.model = RobotModel(
+        [&] {
+            auto js = sc.model.joints();
+            js[2].motor.K1 = 12.5;
+            return js;
+        }(),
+        sc.model.toolParent(), sc.model.toolPoint(), sc.model.gravity(), sc.model.redundancy());
     IlpSolver solver(c);
     const IlpResult r = solver.solve();
     QCOMPARE(r.status, IlpStatus::Converged);
     QVERIFY(r.loadMass > r.initialCapacity.capacity);
-    QVERIFY2(r.checks.maxTorqueViolationNodes <= 1e-9, qPrintable(QString::number(r.checks.maxTorqueViolationNodes)));
+    QVERIFY2(r.checks.maxTorqueViolationNodes <= 1e-9,
+             qPrintable(QString::number(r.checks.maxTorqueViolationNodes)));
 }
 
 void TstIlp::iterationCapReturnsBestConsistent() {
@@ -165,14 +175,20 @@ void TstIlp::iterationCapReturnsBestConsistent() {
     QCOMPARE(r.status, IlpStatus::NotConverged);
     QVERIFY(r.message.find("no convergence within 3 LP solves") != std::string::npos);
     // whatever it returns is dynamically consistent or the initial trajectory itself
-    if (r.optimalSource == "ilp") QVERIFY(r.checks.eulerDefect <= 1e-6);
-    else QCOMPARE(r.loadMass, r.initialCapacity.capacity);
+    if (r.optimalSource == "ilp")
+        QVERIFY(r.checks.eulerDefect <= 1e-6);
+    else
+        QCOMPARE(r.loadMass, r.initialCapacity.capacity);
 }
 
 void TstIlp::cancelFromProgress() {
     std::atomic<bool> cancel{false};
     IlpSolver solver(sc);
-    const IlpResult r = solver.solve([&](const IterationReport& it) { if (it.index == 2) cancel = true; }, &cancel);
+    const IlpResult r = solver.solve(
+        [&](const IterationReport& it) {
+            if (it.index == 2) cancel = true;
+        },
+        &cancel);
     QCOMPARE(r.status, IlpStatus::Cancelled);
     QCOMPARE(r.lpSolves, 2); // no LP started after the flag was set
     QVERIFY(r.optimalSource == "ilp" || r.loadMass == r.initialCapacity.capacity);

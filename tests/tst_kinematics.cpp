@@ -96,11 +96,13 @@ void TstKinematics::augmentedJacobianAndDeterminant() {
             VecX qp = q, qm = q;
             qp(i) += h, qm(i) -= h;
             Jfd.col(i).head(3) = (paperTool(qp) - paperTool(qm)) / (2 * h);
-            Jfd(3, i) = (redundancyValues(sc.model, qp)(0) - redundancyValues(sc.model, qm)(0)) / (2 * h);
+            Jfd(3, i) =
+                (redundancyValues(sc.model, qp)(0) - redundancyValues(sc.model, qm)(0)) / (2 * h);
         }
         QVERIFY2(relErr(Ja, Jfd) < 1e-9, "J_a against finite differences of eq. (51)");
         const double d = augmentedJacobianDeterminant(sc.model, q);
-        QVERIFY2(std::fabs(d - paperDet(q)) < 1e-13, qPrintable(QString("%1 vs %2").arg(d).arg(paperDet(q))));
+        QVERIFY2(std::fabs(d - paperDet(q)) < 1e-13,
+                 qPrintable(QString("%1 vs %2").arg(d).arg(paperDet(q))));
     }
     // the two singular families of the paper
     VecX q(4);
@@ -116,7 +118,9 @@ void TstKinematics::jacobianDot() {
     for (int k = 0; k < 20; ++k) {
         const VecX q = rs.q(4) * 3.0, qd = rs.q(4);
         const double h = 1e-6;
-        const Vec3 fd = (toolJacobian(sc.model, q + h * qd) * qd - toolJacobian(sc.model, q - h * qd) * qd) / (2 * h);
+        const Vec3 fd =
+            (toolJacobian(sc.model, q + h * qd) * qd - toolJacobian(sc.model, q - h * qd) * qd) /
+            (2 * h);
         QVERIFY((toolJacobianDotTimesRate(sc.model, q, qd) - fd).norm() < 1e-8);
     }
 }
@@ -125,8 +129,8 @@ void TstKinematics::inverseKinematicsBranches() {
     VecX xz(1);
     xz << sc.task.redundancyStart[0];
     VecX seedA(4), seedB(4);
-    seedA << 4.1, 0.5, -2.356, 0.37;  // cos(theta0) < 0
-    seedB << 1.0, 0.5, -2.356, 0.9;   // the other branch, theta0 + pi
+    seedA << 4.1, 0.5, -2.356, 0.37; // cos(theta0) < 0
+    seedB << 1.0, 0.5, -2.356, 0.9;  // the other branch, theta0 + pi
     const IkResult a = inverseKinematics(sc.model, sc.task.start, xz, seedA);
     const IkResult b = inverseKinematics(sc.model, sc.task.start, xz, seedB);
     QVERIFY(a.converged && b.converged);
@@ -168,7 +172,8 @@ void TstKinematics::ikAgainstResolvedRateIntegration() {
             worstNode = std::max(worstNode, (q - t.q.col(j)).cwiseAbs().maxCoeff());
         }
     }
-    QVERIFY2(worstNode < 1e-9, qPrintable(QString("max |q_integrated - q_IK| at the nodes: %1").arg(worstNode)));
+    QVERIFY2(worstNode < 1e-9,
+             qPrintable(QString("max |q_integrated - q_IK| at the nodes: %1").arg(worstNode)));
     QVERIFY((toolPosition(sc.model, q) - sc.task.goal).norm() < 1e-9);
 }
 
@@ -179,7 +184,8 @@ void TstKinematics::initialTrajectoryOnTheLine() {
         const Vec3 expect = sc.task.start + s * (sc.task.goal - sc.task.start);
         QVERIFY((toolPosition(sc.model, t.q.col(j)) - expect).norm() < 1e-12);
         QVERIFY(std::fabs(redundancyValues(sc.model, t.q.col(j))(0) -
-                          (sc.task.redundancyStart[0] + s * (sc.task.redundancyEnd[0] - sc.task.redundancyStart[0]))) < 1e-12);
+                          (sc.task.redundancyStart[0] +
+                           s * (sc.task.redundancyEnd[0] - sc.task.redundancyStart[0]))) < 1e-12);
     }
     QCOMPARE(t.qd.col(0).norm(), 0.0);
     QVERIFY(t.qd.col(t.points).norm() < 1e-14);

@@ -44,7 +44,8 @@ void TstLp::freeColumnsAndRanges() {
     lp.rows.push_back({{x, y}, {1, -1}, -5, -2});
     LpSolution s = solveLinearProgram(lp);
     QVERIFY(s.ok());
-    QVERIFY(std::fabs(s.x[0] + 5.0) < 1e-12); // only reachable because x is free (lp_solve's default is x >= 0)
+    QVERIFY(std::fabs(s.x[0] + 5.0) <
+            1e-12); // only reachable because x is free (lp_solve's default is x >= 0)
     // equality row and maximize: x - y = -2 -> max x = -1 with y = 1
     lp.maximize = true;
     lp.rows[0].lower = lp.rows[0].upper = -2;
@@ -113,7 +114,9 @@ void TstLp::condensedEqualsSparse() {
     QVERIFY2(a.lp.ok(), a.lp.message.c_str());
     QVERIFY2(b.lp.ok(), b.lp.message.c_str());
     const double dm = std::fabs(a.m - b.m) / a.m;
-    QVERIFY2(dm < 1e-6, qPrintable(QString("m_L sparse %1, condensed %2").arg(a.m, 0, 'g', 12).arg(b.m, 0, 'g', 12)));
+    QVERIFY2(dm < 1e-6,
+             qPrintable(
+                 QString("m_L sparse %1, condensed %2").arg(a.m, 0, 'g', 12).arg(b.m, 0, 'g', 12)));
     QVERIFY(std::fabs(a.lp.objective - b.lp.objective) <= 1e-6 * std::fabs(a.lp.objective));
     QVERIFY(a.m > p.mLower); // the LP moved: not a trivially equal answer
     // the condensed form's states, rolled out through eqs. (20)-(26), satisfy the sparse form's
@@ -125,8 +128,8 @@ void TstLp::condensedEqualsSparse() {
         }
     // sizes: the sparse form has far fewer non-zeros
     QVERIFY(a.nonZeros < b.nonZeros);
-    qInfo("m_L = %.9f kg (sparse %d x %d, %zu nz) vs %.9f kg (condensed %d x %d, %zu nz)", a.m, a.rows, a.cols,
-          a.nonZeros, b.m, b.rows, b.cols, b.nonZeros);
+    qInfo("m_L = %.9f kg (sparse %d x %d, %zu nz) vs %.9f kg (condensed %d x %d, %zu nz)", a.m,
+          a.rows, a.cols, a.nonZeros, b.m, b.rows, b.cols, b.nonZeros);
 }
 
 QTEST_GUILESS_MAIN(TstLp)

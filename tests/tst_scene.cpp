@@ -52,7 +52,8 @@ void TstScene::paperSceneLoads() {
     // Link 2's COM (-0.25, 0, 0.1) from the elbow in its link frame is (0, 0.1, 0.25) in the
     // shoulder joint frame; its inertia diag(0, 0.2, 0.2) becomes diag(0.2, 0.2, 0).
     QVERIFY((m.joint(1).body.com - Vec3(0, 0.1, 0.25)).norm() < 1e-15);
-    QVERIFY((m.joint(1).body.inertia - Vec3(0.2, 0.2, 0).asDiagonal().toDenseMatrix()).norm() < 1e-15);
+    QVERIFY((m.joint(1).body.inertia - Vec3(0.2, 0.2, 0).asDiagonal().toDenseMatrix()).norm() <
+            1e-15);
     QVERIFY((m.joint(2).body.com - Vec3(0, 0, 0.25)).norm() < 1e-15);
     QCOMPARE(m.prescribedJoints(), std::vector<int>{2});
     QCOMPARE(m.freeJoints(), (std::vector<int>{0, 1, 3}));
@@ -109,7 +110,8 @@ void TstScene::overrideErrors() {
         applyOverride(doc, "joints.theta9.motor.K1", "1");
         QFAIL("expected an error");
     } catch (const ScenarioError& e) {
-        QVERIFY2(std::string(e.what()).find("no element named 'theta9'") != std::string::npos, e.what());
+        QVERIFY2(std::string(e.what()).find("no element named 'theta9'") != std::string::npos,
+                 e.what());
     }
     try {
         applyOverride(doc, "task.nothing.here", "1");
@@ -135,33 +137,106 @@ void TstScene::badInput_data() {
     QTest::addColumn<QString>("value");
     QTest::addColumn<QString>("pointer");
     QTest::addColumn<QString>("message");
-    QTest::newRow("missing field") << "task.duration" << "" << "/task/duration" << "is missing";
-    QTest::newRow("wrong type") << "task.points" << "\"fifty\"" << "/task/points" << "must be an integer";
-    QTest::newRow("fractional m") << "task.points" << "50.5" << "/task/points" << "must be an integer";
-    QTest::newRow("wrong type vector") << "task.start" << "[0.5, 0.2]" << "/task/start" << "array of 3 numbers";
-    QTest::newRow("NaN") << "task.duration" << "\"nan\"" << "/task/duration" << "not a number";
-    QTest::newRow("infinite") << "task.duration" << "\"1e999\"" << "/task/duration" << "not finite";
-    QTest::newRow("expression inf") << "joints.theta0.motor.K1" << "\"1/0\"" << "/joints/0/motor/K1" << "division by zero";
-    QTest::newRow("zero mass") << "joints.theta1.body.mass" << "0" << "/joints/1/body/mass" << "mass must be > 0";
-    QTest::newRow("negative mass") << "joints.x_b.body.mass" << "-21" << "/joints/3/body/mass" << "mass must be > 0";
-    QTest::newRow("asymmetric inertia") << "joints.theta0.body.inertia" << "[[0.2,0.1,0],[0,0.2,0],[0,0,0]]"
-                                        << "/joints/0/body/inertia" << "symmetric";
-    QTest::newRow("indefinite inertia") << "joints.theta0.body.inertia" << "[[0.2,0,0],[0,-0.2,0],[0,0,0]]"
-                                        << "/joints/0/body/inertia" << "positive semi-definite";
-    QTest::newRow("K1 zero") << "joints.theta1.motor.K1" << "0" << "/joints/1/motor/K1" << "K1 must be > 0";
-    QTest::newRow("K2 negative") << "joints.theta1.motor.K2" << "-1" << "/joints/1/motor/K2" << "K2 must be >= 0";
-    QTest::newRow("T zero") << "task.duration" << "0" << "/task/duration" << "must be > 0";
-    QTest::newRow("T negative") << "task.duration" << "-2.4" << "/task/duration" << "must be > 0";
-    QTest::newRow("m too small") << "task.points" << "1" << "/task/points" << "at least 2";
-    QTest::newRow("m absurd") << "task.points" << "100000000" << "/task/points" << "beyond the supported maximum";
-    QTest::newRow("bad joint type") << "joints.theta0.type" << "\"spherical\"" << "/joints/0/type" << "revolute";
-    QTest::newRow("unknown parent") << "joints.theta0.parent" << "\"base\"" << "/joints/0/parent" << "no joint named 'base'";
-    QTest::newRow("zero axis") << "joints.theta0.axis" << "[0,0,0]" << "/joints/0/axis" << "zero vector";
-    QTest::newRow("limits crossed") << "joints.theta1.limits.lower" << "2" << "/joints/1/limits" << "must be below";
-    QTest::newRow("bad lp form") << "solver.lp" << "\"dense\"" << "/solver/lp" << "sparse";
-    QTest::newRow("bad version") << "format_version" << "7" << "/format_version" << "not supported";
-    QTest::newRow("tool joint") << "tool.joint" << "\"wrist\"" << "/tool/joint" << "no joint named 'wrist'";
-    QTest::newRow("negative tolerance") << "task.end_tolerance.position" << "-1" << "/task/end_tolerance/position" << ">= 0";
+    QTest::newRow("missing field") << "task.duration"
+                                   << ""
+                                   << "/task/duration"
+                                   << "is missing";
+    QTest::newRow("wrong type") << "task.points"
+                                << "\"fifty\""
+                                << "/task/points"
+                                << "must be an integer";
+    QTest::newRow("fractional m") << "task.points"
+                                  << "50.5"
+                                  << "/task/points"
+                                  << "must be an integer";
+    QTest::newRow("wrong type vector") << "task.start"
+                                       << "[0.5, 0.2]"
+                                       << "/task/start"
+                                       << "array of 3 numbers";
+    QTest::newRow("NaN") << "task.duration"
+                         << "\"nan\""
+                         << "/task/duration"
+                         << "not a number";
+    QTest::newRow("infinite") << "task.duration"
+                              << "\"1e999\""
+                              << "/task/duration"
+                              << "not finite";
+    QTest::newRow("expression inf") << "joints.theta0.motor.K1"
+                                    << "\"1/0\""
+                                    << "/joints/0/motor/K1"
+                                    << "division by zero";
+    QTest::newRow("zero mass") << "joints.theta1.body.mass"
+                               << "0"
+                               << "/joints/1/body/mass"
+                               << "mass must be > 0";
+    QTest::newRow("negative mass") << "joints.x_b.body.mass"
+                                   << "-21"
+                                   << "/joints/3/body/mass"
+                                   << "mass must be > 0";
+    QTest::newRow("asymmetric inertia") << "joints.theta0.body.inertia"
+                                        << "[[0.2,0.1,0],[0,0.2,0],[0,0,0]]"
+                                        << "/joints/0/body/inertia"
+                                        << "symmetric";
+    QTest::newRow("indefinite inertia") << "joints.theta0.body.inertia"
+                                        << "[[0.2,0,0],[0,-0.2,0],[0,0,0]]"
+                                        << "/joints/0/body/inertia"
+                                        << "positive semi-definite";
+    QTest::newRow("K1 zero") << "joints.theta1.motor.K1"
+                             << "0"
+                             << "/joints/1/motor/K1"
+                             << "K1 must be > 0";
+    QTest::newRow("K2 negative") << "joints.theta1.motor.K2"
+                                 << "-1"
+                                 << "/joints/1/motor/K2"
+                                 << "K2 must be >= 0";
+    QTest::newRow("T zero") << "task.duration"
+                            << "0"
+                            << "/task/duration"
+                            << "must be > 0";
+    QTest::newRow("T negative") << "task.duration"
+                                << "-2.4"
+                                << "/task/duration"
+                                << "must be > 0";
+    QTest::newRow("m too small") << "task.points"
+                                 << "1"
+                                 << "/task/points"
+                                 << "at least 2";
+    QTest::newRow("m absurd") << "task.points"
+                              << "100000000"
+                              << "/task/points"
+                              << "beyond the supported maximum";
+    QTest::newRow("bad joint type") << "joints.theta0.type"
+                                    << "\"spherical\""
+                                    << "/joints/0/type"
+                                    << "revolute";
+    QTest::newRow("unknown parent") << "joints.theta0.parent"
+                                    << "\"base\""
+                                    << "/joints/0/parent"
+                                    << "no joint named 'base'";
+    QTest::newRow("zero axis") << "joints.theta0.axis"
+                               << "[0,0,0]"
+                               << "/joints/0/axis"
+                               << "zero vector";
+    QTest::newRow("limits crossed") << "joints.theta1.limits.lower"
+                                    << "2"
+                                    << "/joints/1/limits"
+                                    << "must be below";
+    QTest::newRow("bad lp form") << "solver.lp"
+                                 << "\"dense\""
+                                 << "/solver/lp"
+                                 << "sparse";
+    QTest::newRow("bad version") << "format_version"
+                                 << "7"
+                                 << "/format_version"
+                                 << "not supported";
+    QTest::newRow("tool joint") << "tool.joint"
+                                << "\"wrist\""
+                                << "/tool/joint"
+                                << "no joint named 'wrist'";
+    QTest::newRow("negative tolerance") << "task.end_tolerance.position"
+                                        << "-1"
+                                        << "/task/end_tolerance/position"
+                                        << ">= 0";
 }
 
 void TstScene::badInput() {
@@ -183,7 +258,8 @@ void TstScene::badInput() {
     } catch (const ScenarioError& e) {
         bool found = false;
         for (const auto& is : e.issues())
-            found = found || (is.pointer == pointer.toStdString() && is.message.find(message.toStdString()) != std::string::npos);
+            found = found || (is.pointer == pointer.toStdString() &&
+                              is.message.find(message.toStdString()) != std::string::npos);
         QVERIFY2(found, e.what());
     }
 }
@@ -194,11 +270,26 @@ void TstScene::badTask_data() {
     QTest::addColumn<QString>("value");
     QTest::addColumn<QString>("pointer");
     QTest::addColumn<QString>("message");
-    QTest::newRow("start out of reach") << "task.start" << "[0.5, 0.2, 2.0]" << "/task/start" << "out of reach";
-    QTest::newRow("goal out of reach") << "task.goal" << "[1.3, 0.4, 1.5]" << "/task/goal" << "out of reach";
-    QTest::newRow("start beyond the track") << "task.start" << "[-0.5, 0.2, 0.3]" << "/task/start" << "outside its limits";
-    QTest::newRow("goal beyond the track") << "task.goal" << "[2.5, 0.4, 0.3]" << "/task/goal" << "outside its limits";
-    QTest::newRow("wrong branch") << "task.branch.det_sign" << "1" << "/task/branch/det_sign" << "other branch";
+    QTest::newRow("start out of reach") << "task.start"
+                                        << "[0.5, 0.2, 2.0]"
+                                        << "/task/start"
+                                        << "out of reach";
+    QTest::newRow("goal out of reach") << "task.goal"
+                                       << "[1.3, 0.4, 1.5]"
+                                       << "/task/goal"
+                                       << "out of reach";
+    QTest::newRow("start beyond the track") << "task.start"
+                                            << "[-0.5, 0.2, 0.3]"
+                                            << "/task/start"
+                                            << "outside its limits";
+    QTest::newRow("goal beyond the track") << "task.goal"
+                                           << "[2.5, 0.4, 0.3]"
+                                           << "/task/goal"
+                                           << "outside its limits";
+    QTest::newRow("wrong branch") << "task.branch.det_sign"
+                                  << "1"
+                                  << "/task/branch/det_sign"
+                                  << "other branch";
 }
 
 void TstScene::badTask() {
@@ -245,7 +336,7 @@ void TstScene::singularStart() {
     Scenario sc = paperScenario();
     VecX q(4);
     q << 4.1, std::numbers::pi / 4, -std::numbers::pi / 2, 0.4; // theta1 = -(theta1 + theta2)
-    sc.task.redundancyStart[0] = std::numbers::pi / 2;           // beta = pi + theta2
+    sc.task.redundancyStart[0] = std::numbers::pi / 2;          // beta = pi + theta2
     QVERIFY(std::fabs(augmentedJacobianDeterminant(sc.model, q)) < 1e-15);
     sc.task.start = toolPosition(sc.model, q);
     sc.task.ikSeed = q;
@@ -265,7 +356,8 @@ void TstScene::malformedJson() {
         parseSceneText("{\n  \"format_version\": 1,\n  \"name\": \"x\"\n  \"joints\": []\n}");
         QFAIL("accepted");
     } catch (const ScenarioError& e) {
-        QVERIFY2(std::string(e.what()).find("malformed JSON at line 4") != std::string::npos, e.what());
+        QVERIFY2(std::string(e.what()).find("malformed JSON at line 4") != std::string::npos,
+                 e.what());
     }
     try {
         readSceneFile(scenePath("does-not-exist.json"));

@@ -19,7 +19,8 @@ void interpolateTrajectory(const Trajectory& t, double time, VecX& q, VecX& qd, 
         const double P = t.q(i, j + 1) - c0 - c1 - c2;
         const double V = H * t.qd(i, j + 1) - c1 - 2 * c2;
         const double A = H * H * t.qdd(i, j + 1) - 2 * c2;
-        const double c3 = 10 * P - 4 * V + 0.5 * A, c4 = -15 * P + 7 * V - A, c5 = 6 * P - 3 * V + 0.5 * A;
+        const double c3 = 10 * P - 4 * V + 0.5 * A, c4 = -15 * P + 7 * V - A,
+                     c5 = 6 * P - 3 * V + 0.5 * A;
         q(i) = c0 + s * (c1 + s * (c2 + s * (c3 + s * (c4 + s * c5))));
         qd(i) = (c1 + s * (2 * c2 + s * (3 * c3 + s * (4 * c4 + s * 5 * c5)))) / H;
         qdd(i) = (2 * c2 + s * (6 * c3 + s * (12 * c4 + s * 20 * c5))) / (H * H);
@@ -63,7 +64,8 @@ SolutionChecks checkSolution(const Scenario& sc, const Trajectory& t, NodeRates 
     for (int j = 0; j < t.points; ++j)
         for (int i : limited) {
             const auto& mo = model.joint(i).motor;
-            const double v = std::max(t.tau(i, j) - mo.upper(t.qd(i, j)), mo.lower(t.qd(i, j)) - t.tau(i, j));
+            const double v =
+                std::max(t.tau(i, j) - mo.upper(t.qd(i, j)), mo.lower(t.qd(i, j)) - t.tau(i, j));
             c.maxTorqueViolationNodes = std::max(c.maxTorqueViolationNodes, v);
         }
 
@@ -117,7 +119,8 @@ SolutionChecks checkSolution(const Scenario& sc, const Trajectory& t, NodeRates 
     }
     const VecX qEnd = dyn.assemble(x.head(nf), dyn.prescribedPart(qGoal));
     c.rk4Tip = x.allFinite() ? toolPosition(model, qEnd) : Vec3::Constant(std::nan(""));
-    c.rk4TipError = x.allFinite() ? (c.rk4Tip - sc.task.goal).norm() : std::numeric_limits<double>::infinity();
+    c.rk4TipError =
+        x.allFinite() ? (c.rk4Tip - sc.task.goal).norm() : std::numeric_limits<double>::infinity();
     return c;
 }
 

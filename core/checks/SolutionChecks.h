@@ -25,15 +25,15 @@ Trajectory smoothedNodes(const Trajectory& t);
 void interpolateTrajectory(const Trajectory& t, double time, VecX& q, VecX& qd, VecX& qdd);
 
 struct SolutionChecks {
-    double eulerDefect = 0.0;           ///< max |X(j+1) - X(j) - h F| over all joints (rad, m, /s)
+    double eulerDefect = 0.0; ///< max |X(j+1) - X(j) - h F| over all joints (rad, m, /s)
     double maxTorqueViolationNodes = 0.0; ///< window violation at the nodes, N·m or N
     double maxTorqueViolationFine = 0.0;  ///< on the fine grid
-    int fineJoint = -1;                 ///< where the fine-grid violation is largest
+    int fineJoint = -1;                   ///< where the fine-grid violation is largest
     double fineTime = 0.0;
     int refine = 20;
-    double endRate = 0.0;               ///< max |qd(m)|, rad/s or m/s (rest at the goal)
-    double endToolError = 0.0;          ///< |tool(q(m)) - goal|, m
-    double rk4TipError = 0.0;           ///< |tool(q_rk4(T)) - goal|, m
+    double endRate = 0.0;      ///< max |qd(m)|, rad/s or m/s (rest at the goal)
+    double endToolError = 0.0; ///< |tool(q(m)) - goal|, m
+    double rk4TipError = 0.0;  ///< |tool(q_rk4(T)) - goal|, m
     Vec3 rk4Tip = Vec3::Zero();
     int rk4Substeps = 20;
 };

@@ -105,8 +105,7 @@ VecX StateSpaceDynamics::jointTorques(const VecX& x, const VecX& qddFree, double
                            assemble(qddFree, p.qdd), loadMass);
 }
 
-StateSpaceDynamics::Linearization StateSpaceDynamics::linearize(const VecX& x,
-                                                                const VecX& tauFree,
+StateSpaceDynamics::Linearization StateSpaceDynamics::linearize(const VecX& x, const VecX& tauFree,
                                                                 double loadMass,
                                                                 const PrescribedSample& p) const {
     Linearization L;

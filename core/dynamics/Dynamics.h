@@ -58,14 +58,14 @@ public:
                       const PrescribedSample& p) const;
 
     struct Linearization {
-        VecX f;        ///< qdd_f, n_f
-        MatX dfdx;     ///< n_f x 2 n_f
-        MatX dfdtau;   ///< n_f x n_f
-        VecX dfdm;     ///< n_f
-        VecX tauP;     ///< torques of the prescribed joints, n_p
-        MatX dtauPdx;  ///< n_p x 2 n_f
-        MatX dtauPdtau;///< n_p x n_f
-        VecX dtauPdm;  ///< n_p
+        VecX f;         ///< qdd_f, n_f
+        MatX dfdx;      ///< n_f x 2 n_f
+        MatX dfdtau;    ///< n_f x n_f
+        VecX dfdm;      ///< n_f
+        VecX tauP;      ///< torques of the prescribed joints, n_p
+        MatX dtauPdx;   ///< n_p x 2 n_f
+        MatX dtauPdtau; ///< n_p x n_f
+        VecX dtauPdm;   ///< n_p
     };
     Linearization linearize(const VecX& x, const VecX& tauFree, double loadMass,
                             const PrescribedSample& p) const;

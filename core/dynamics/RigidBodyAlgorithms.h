@@ -25,9 +25,9 @@ using Gradient = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 32, 1>;
 using AD = Eigen::AutoDiffScalar<Gradient>;
 
 template <typename T> struct FrameState {
-    M3<T> R;  ///< orientation of the joint frame (after the joint motion) in the world
-    V3<T> p;  ///< origin of the joint frame, world
-    V3<T> a;  ///< joint axis, world
+    M3<T> R;     ///< orientation of the joint frame (after the joint motion) in the world
+    V3<T> p;     ///< origin of the joint frame, world
+    V3<T> a;     ///< joint axis, world
     V3<T> w, dw; ///< angular velocity and acceleration of the body, world
     V3<T> v, dv; ///< velocity and acceleration of the frame origin p, world
 };
@@ -52,7 +52,9 @@ template <typename T> M3<T> axisRotation(const Vec3& axis, const T& angle) {
     return R;
 }
 
-template <typename T> V3<T> lift(const Vec3& v) { return v.template cast<T>(); }
+template <typename T> V3<T> lift(const Vec3& v) {
+    return v.template cast<T>();
+}
 
 /// Forward pass: poses, velocities and accelerations of every joint frame.
 /// baseAcc is the acceleration given to the world (use -g to include gravity).
@@ -92,8 +94,8 @@ void forwardPass(const RobotModel& model, const VX<T>& q, const VX<T>& qd, const
             const V3<T> r = S.p - pp;
             const V3<T> aqd = S.a * qd(i);
             S.v = vp + wp.cross(r) + aqd;
-            S.dv = dvp + dwp.cross(r) + wp.cross(wp.cross(r)) + T(2.0) * wp.cross(aqd) +
-                   S.a * qdd(i);
+            S.dv =
+                dvp + dwp.cross(r) + wp.cross(wp.cross(r)) + T(2.0) * wp.cross(aqd) + S.a * qdd(i);
         }
     }
 }
@@ -138,8 +140,7 @@ VX<T> inverseDynamics(const RobotModel& model, const VX<T>& q, const VX<T>& qd, 
         if (J.parent >= 0) {
             const auto p = static_cast<size_t>(J.parent);
             f[p] += f[static_cast<size_t>(i)];
-            nm[p] += nm[static_cast<size_t>(i)] +
-                     (S.p - s[p].p).cross(f[static_cast<size_t>(i)]);
+            nm[p] += nm[static_cast<size_t>(i)] + (S.p - s[p].p).cross(f[static_cast<size_t>(i)]);
         }
     }
     return tau;

@@ -12,18 +12,25 @@ namespace maxload {
 
 const char* ilpStatusName(IlpStatus s) {
     switch (s) {
-    case IlpStatus::Converged: return "converged";
-    case IlpStatus::NotConverged: return "not converged";
-    case IlpStatus::Cancelled: return "cancelled";
-    case IlpStatus::Infeasible: return "infeasible";
-    case IlpStatus::Failed: return "failed";
+    case IlpStatus::Converged:
+        return "converged";
+    case IlpStatus::NotConverged:
+        return "not converged";
+    case IlpStatus::Cancelled:
+        return "cancelled";
+    case IlpStatus::Infeasible:
+        return "infeasible";
+    case IlpStatus::Failed:
+        return "failed";
     }
     return "?";
 }
 
 namespace {
 using Clock = std::chrono::steady_clock;
-double since(Clock::time_point t0) { return std::chrono::duration<double>(Clock::now() - t0).count(); }
+double since(Clock::time_point t0) {
+    return std::chrono::duration<double>(Clock::now() - t0).count();
+}
 
 std::string num(double v, int prec = 5) {
     std::ostringstream os;
@@ -34,8 +41,8 @@ std::string num(double v, int prec = 5) {
 
 /// A discrete trajectory in the LP's variables: X = (q_f, qd_f) at nodes, tau_f, m_L.
 struct Iterate {
-    MatX X;   ///< nx x (m+1)
-    MatX u;   ///< nu x m
+    MatX X; ///< nx x (m+1)
+    MatX u; ///< nu x m
     double m = 0.0;
 };
 
@@ -55,9 +62,7 @@ public:
     VecX scale; ///< per-state trust-region scale
     double loadScale = 1.0;
 
-    PrescribedSample sample(int j) const {
-        return {pm.q.col(j), pm.qd.col(j), pm.qdd.col(j)};
-    }
+    PrescribedSample sample(int j) const { return {pm.q.col(j), pm.qd.col(j), pm.qdd.col(j)}; }
 
     Iterate fromTrajectory(const Trajectory& t) const {
         Iterate z;
@@ -101,7 +106,8 @@ public:
             if (j < m) {
                 VecX tau = dyn.jointTorques(z.X.col(j), f, z.m, p);
                 // free joints: the control itself (equal to ID up to rounding)
-                for (int k = 0; k < nf; ++k) tau(sc.model.freeJoints()[static_cast<size_t>(k)]) = z.u(k, j);
+                for (int k = 0; k < nf; ++k)
+                    tau(sc.model.freeJoints()[static_cast<size_t>(k)]) = z.u(k, j);
                 t.tau.col(j) = tau;
             }
         }
@@ -121,12 +127,15 @@ public:
         std::vector<int> windowGroup;
         for (int k = 0; k < nf; ++k)
             windowGroup.push_back(static_cast<int>(p.groups.size())),
-                p.groups.push_back("torque window of " + model.joint(freeJ[static_cast<size_t>(k)]).name + " (eqs. 34-37)");
+                p.groups.push_back("torque window of " +
+                                   model.joint(freeJ[static_cast<size_t>(k)]).name +
+                                   " (eqs. 34-37)");
         std::vector<int> prescGroup;
         if (sc.task.limitPrescribedTorque)
             for (int pj : prescJ)
                 prescGroup.push_back(static_cast<int>(p.groups.size())),
-                    p.groups.push_back("torque window of the prescribed joint " + model.joint(pj).name);
+                    p.groups.push_back("torque window of the prescribed joint " +
+                                       model.joint(pj).name);
 
         for (int j = 0; j < m; ++j) {
             const PrescribedSample ps = sample(j);
@@ -141,11 +150,11 @@ public:
             VecX F(nx);
             F << z.X.col(j).tail(nf), L.f;
             const auto js = static_cast<size_t>(j);
-            p.G[js] = MatX::Identity(nx, nx) + h * A;                          // eq. (15)
-            p.H[js] = h * Bt;                                                  // eq. (16)
-            p.B[js] = h * c;                                                   // eq. (17)
-            p.D[js] = h * (F - A * z.X.col(j) - Bt * z.u.col(j) - c * z.m);    // eqs. (18-19)
-            p.G[js].topRightCorner(nf, nf) = h * MatX::Identity(nf, nf);       // exact zeros kept
+            p.G[js] = MatX::Identity(nx, nx) + h * A;                       // eq. (15)
+            p.H[js] = h * Bt;                                               // eq. (16)
+            p.B[js] = h * c;                                                // eq. (17)
+            p.D[js] = h * (F - A * z.X.col(j) - Bt * z.u.col(j) - c * z.m); // eqs. (18-19)
+            p.G[js].topRightCorner(nf, nf) = h * MatX::Identity(nf, nf);    // exact zeros kept
 
             // torque-speed windows: -K1 <= tau + K2 qd <= K1 (eqs. 36-37), exact
             for (int k = 0; k < nf; ++k) {
@@ -169,7 +178,8 @@ public:
                     row.ax = L.dtauPdx.row(kk).transpose();
                     row.au = L.dtauPdtau.row(kk).transpose();
                     row.am = L.dtauPdm(kk);
-                    const double constant = L.tauP(kk) - row.ax.dot(z.X.col(j)) - row.au.dot(z.u.col(j)) - row.am * z.m;
+                    const double constant =
+                        L.tauP(kk) - row.ax.dot(z.X.col(j)) - row.au.dot(z.u.col(j)) - row.am * z.m;
                     row.lower = mo.lower(ps.qd(kk)) - constant;
                     row.upper = mo.upper(ps.qd(kk)) - constant;
                     row.group = prescGroup[k];
@@ -208,7 +218,8 @@ public:
         if (sc.solver.torqueRateWeight > 0) {
             p.rateWeight.resize(nf);
             for (int k = 0; k < nf; ++k)
-                p.rateWeight(k) = sc.solver.torqueRateWeight / model.joint(freeJ[static_cast<size_t>(k)]).motor.K1;
+                p.rateWeight(k) = sc.solver.torqueRateWeight /
+                                  model.joint(freeJ[static_cast<size_t>(k)]).motor.K1;
         }
         return p;
     }
@@ -285,7 +296,8 @@ IlpResult IlpSolver::solve(const IlpProgress& progress, const std::atomic<bool>*
         res.optimal = best;
         res.optimalSource = source;
         res.loadMass = best.loadMass;
-        res.checks = checkSolution(sc_, best, source == "ilp" ? NodeRates::EulerForward : NodeRates::Exact);
+        res.checks =
+            checkSolution(sc_, best, source == "ilp" ? NodeRates::EulerForward : NodeRates::Exact);
         res.singularities = singularityReport(sc_, best);
         const Iterate zb = ws.fromTrajectory(best);
         res.endError = (zb.X.col(ws.m) - ws.xTarget).cwiseAbs().maxCoeff();
@@ -299,7 +311,8 @@ IlpResult IlpSolver::solve(const IlpProgress& progress, const std::atomic<bool>*
     // An initial trajectory that no load fits (not even m_L = 0) does not make the task
     // infeasible: the ILP starts from it at m_L = 0 and either finds a feasible trajectory or an
     // infeasible LP, whose constraints it names.
-    const std::string initialNote = res.initialCapacity.feasible ? std::string() : res.initialCapacity.message + "; ";
+    const std::string initialNote =
+        res.initialCapacity.feasible ? std::string() : res.initialCapacity.message + "; ";
     ws.scale.resize(ws.nx);
     for (int r = 0; r < ws.nx; ++r)
         ws.scale(r) = std::max(0.1, z.X.row(r).maxCoeff() - z.X.row(r).minCoeff());
@@ -308,7 +321,7 @@ IlpResult IlpSolver::solve(const IlpProgress& progress, const std::atomic<bool>*
     double r = S.initialRadius;
     double zDefect = ws.defect(z);
     bool fell = false, converged = false;
-    Iterate best;            // best dynamically consistent iterate so far
+    Iterate best; // best dynamically consistent iterate so far
     bool haveBest = false;
     constexpr double kConsistent = 1e-6;
     auto cancelled = [&] { return cancel && cancel->load(); };
@@ -330,7 +343,8 @@ IlpResult IlpSolver::solve(const IlpProgress& progress, const std::atomic<bool>*
     };
 
     while (res.lpSolves < S.maxIterations) {
-        if (cancelled()) return finishWith(IlpStatus::Cancelled, bestTrajectory(), bestSource(), "cancelled");
+        if (cancelled())
+            return finishWith(IlpStatus::Cancelled, bestTrajectory(), bestSource(), "cancelled");
         const auto tb = Clock::now();
         const LinearizedProblem p = ws.linearize(z, r, true);
         IterationReport rep;
@@ -348,14 +362,17 @@ IlpResult IlpSolver::solve(const IlpProgress& progress, const std::atomic<bool>*
             if (sol.lp.status == LpStatus::Infeasible) {
                 res.infeasibleGroups = infeasibleGroups(ws.linearize(z, -1.0, true));
                 std::string groups;
-                for (const auto& g : res.infeasibleGroups) groups += (groups.empty() ? "" : "; ") + g;
+                for (const auto& g : res.infeasibleGroups)
+                    groups += (groups.empty() ? "" : "; ") + g;
                 res.iterations.push_back(rep);
                 if (progress) progress(rep);
-                return finishWith(IlpStatus::Infeasible, bestTrajectory(), bestSource(),
-                                  initialNote + "the LP about the " +
-                                      (res.history.empty() ? std::string("initial") : std::string("current")) +
-                                      " trajectory is infeasible, even without a trust region; the "
-                                      "constraints that cannot all hold: " + groups);
+                return finishWith(
+                    IlpStatus::Infeasible, bestTrajectory(), bestSource(),
+                    initialNote + "the LP about the " +
+                        (res.history.empty() ? std::string("initial") : std::string("current")) +
+                        " trajectory is infeasible, even without a trust region; the "
+                        "constraints that cannot all hold: " +
+                        groups);
             }
             // numerical trouble: shrink and retry
             r *= 0.25;
@@ -389,7 +406,8 @@ IlpResult IlpSolver::solve(const IlpProgress& progress, const std::atomic<bool>*
             zDefect = e;
             res.history.push_back(z.m);
             if (e <= kConsistent && (!haveBest || z.m > best.m)) best = z, haveBest = true;
-            if (fell && std::fabs(dm) < S.stopLoadChange * z.m && e < S.stopDefect) converged = true;
+            if (fell && std::fabs(dm) < S.stopLoadChange * z.m && e < S.stopDefect)
+                converged = true;
         }
         rep.acceptedLoad = z.m;
         res.iterations.push_back(rep);
@@ -408,7 +426,9 @@ IlpResult IlpSolver::solve(const IlpProgress& progress, const std::atomic<bool>*
             w.m = start.m * (1.0 - backoff);
             double e = ws.defect(w);
             for (int k = 0; k < 3 && e > S.polishDefect; ++k) {
-                if (cancelled()) return finishWith(IlpStatus::Cancelled, bestTrajectory(), bestSource(), "cancelled");
+                if (cancelled())
+                    return finishWith(IlpStatus::Cancelled, bestTrajectory(), bestSource(),
+                                      "cancelled");
                 const auto tb = Clock::now();
                 LinearizedProblem p = ws.linearize(w, -1.0, true);
                 p.mLower = p.mUpper = w.m;
@@ -417,7 +437,9 @@ IlpResult IlpSolver::solve(const IlpProgress& progress, const std::atomic<bool>*
                 p.uRef = w.u;
                 p.uWeight.resize(ws.nf);
                 for (int i = 0; i < ws.nf; ++i)
-                    p.uWeight(i) = 1.0 / sc_.model.joint(sc_.model.freeJoints()[static_cast<size_t>(i)]).motor.K1;
+                    p.uWeight(i) =
+                        1.0 /
+                        sc_.model.joint(sc_.model.freeJoints()[static_cast<size_t>(i)]).motor.K1;
                 IterationReport rep;
                 rep.radius = 0.0;
                 LinearizedSolution sol = runLp(p, "polish", rep, since(tb));
@@ -441,7 +463,8 @@ IlpResult IlpSolver::solve(const IlpProgress& progress, const std::atomic<bool>*
                 if (!rep.accepted) break;
             }
             if (e <= S.polishDefect || (e <= kConsistent && backoff == 5e-4)) {
-                if (!haveBest || w.m >= best.m * (1 - 1e-3) || e <= S.polishDefect) best = w, haveBest = true;
+                if (!haveBest || w.m >= best.m * (1 - 1e-3) || e <= S.polishDefect)
+                    best = w, haveBest = true;
                 polished = e <= kConsistent;
                 if (e <= S.polishDefect) break;
             }
@@ -455,12 +478,14 @@ IlpResult IlpSolver::solve(const IlpProgress& progress, const std::atomic<bool>*
     if (!res.initialCapacity.feasible && !haveBest)
         return finishWith(IlpStatus::Infeasible, t0, "initial trajectory",
                           initialNote + "and the ILP found no feasible trajectory");
-    std::string why = converged ? "the polish did not reach a consistent trajectory"
-                                : (res.lpSolves >= S.maxIterations
-                                       ? "no convergence within " + std::to_string(S.maxIterations) + " LP solves"
-                                       : "the trust radius collapsed (r = " + num(r) + ")");
+    std::string why =
+        converged ? "the polish did not reach a consistent trajectory"
+                  : (res.lpSolves >= S.maxIterations
+                         ? "no convergence within " + std::to_string(S.maxIterations) + " LP solves"
+                         : "the trust radius collapsed (r = " + num(r) + ")");
     return finishWith(IlpStatus::NotConverged, bestTrajectory(), bestSource(),
-                      why + "; returning the best dynamically consistent trajectory (" + bestSource() + ")");
+                      why + "; returning the best dynamically consistent trajectory (" +
+                          bestSource() + ")");
 }
 
 } // namespace maxload

@@ -25,10 +25,10 @@
 namespace maxload {
 
 struct IterationReport {
-    int index = 0;            ///< LP solve number, 1-based
-    std::string phase;        ///< "ascent" or "polish"
-    double loadMass = 0.0;    ///< m_L of the LP's candidate, kg
-    double acceptedLoad = 0.0;///< m_L of the current accepted trajectory after this LP, kg
+    int index = 0;             ///< LP solve number, 1-based
+    std::string phase;         ///< "ascent" or "polish"
+    double loadMass = 0.0;     ///< m_L of the LP's candidate, kg
+    double acceptedLoad = 0.0; ///< m_L of the current accepted trajectory after this LP, kg
     bool accepted = false;
     double radius = 0.0;      ///< trust radius used by this LP
     double endError = 0.0;    ///< max end error e of the LP (eq. 47)
@@ -38,8 +38,8 @@ struct IterationReport {
     double slack = 0.0;       ///< largest elastic slack the LP used
     int lpRows = 0, lpCols = 0;
     size_t lpNonZeros = 0;
-    double lpSeconds = 0.0;   ///< simplex time
-    double buildSeconds = 0.0;///< linearization and LP assembly time
+    double lpSeconds = 0.0;    ///< simplex time
+    double buildSeconds = 0.0; ///< linearization and LP assembly time
     std::string lpStatus;
 };
 
@@ -49,19 +49,19 @@ const char* ilpStatusName(IlpStatus s);
 struct IlpResult {
     IlpStatus status = IlpStatus::Failed;
     std::string message;
-    Trajectory initial;               ///< the initial trajectory at its fixed-path capacity
+    Trajectory initial; ///< the initial trajectory at its fixed-path capacity
     FixedPathCapacity initialCapacity;
     SingularityReport initialSingularities;
-    Trajectory optimal;               ///< the best dynamically consistent trajectory found
-    std::string optimalSource;        ///< "ilp" or "initial trajectory"
-    double loadMass = 0.0;            ///< m_L of `optimal`
-    std::vector<double> history;      ///< m_L of every accepted iterate (Fig. 3)
+    Trajectory optimal;          ///< the best dynamically consistent trajectory found
+    std::string optimalSource;   ///< "ilp" or "initial trajectory"
+    double loadMass = 0.0;       ///< m_L of `optimal`
+    std::vector<double> history; ///< m_L of every accepted iterate (Fig. 3)
     std::vector<IterationReport> iterations;
     int lpSolves = 0;
     double solveSeconds = 0.0;
-    SolutionChecks checks;            ///< of `optimal`
-    SingularityReport singularities;  ///< of `optimal`
-    double endError = 0.0;            ///< max |X(m) - X_f| of `optimal`
+    SolutionChecks checks;                     ///< of `optimal`
+    SingularityReport singularities;           ///< of `optimal`
+    double endError = 0.0;                     ///< max |X(m) - X_f| of `optimal`
     std::vector<std::string> infeasibleGroups; ///< when infeasible: which constraints
 };
 

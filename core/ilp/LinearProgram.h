@@ -14,10 +14,10 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 
 struct LinearProgram {
     struct Row {
-        std::vector<int> index;    ///< 0-based column indices
+        std::vector<int> index; ///< 0-based column indices
         std::vector<double> value;
         double lower = -kInf, upper = kInf; ///< lower == upper: equality
-        int group = 0;             ///< index into `groups`, for diagnostics
+        int group = 0;                      ///< index into `groups`, for diagnostics
     };
     int addColumn(double lower, double upper, double cost) {
         columnLower.push_back(lower);

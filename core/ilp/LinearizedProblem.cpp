@@ -11,12 +11,12 @@ using Clock = std::chrono::steady_clock;
 // Column layout shared by both forms, except the states that only the sparse form has.
 struct Columns {
     int mL = 0;
-    int x0 = -1;  ///< first state column (sparse only): X(j)_r at x0 + (j-1) nx + r
-    int u0 = 0;   ///< tau(j)_c at u0 + j nu + c
-    int e0 = 0;   ///< e_r at e0 + r
-    int s0 = -1;  ///< slacks: s+(j)_r at s0 + 2 j nx + r, s-(j)_r at s0 + (2j+1) nx + r
-    int a0 = -1;  ///< polish magnitudes |tau - uRef|
-    int v0 = -1;  ///< torque-rate magnitudes |tau(j+1) - tau(j)|, j = 0..m-2
+    int x0 = -1; ///< first state column (sparse only): X(j)_r at x0 + (j-1) nx + r
+    int u0 = 0;  ///< tau(j)_c at u0 + j nu + c
+    int e0 = 0;  ///< e_r at e0 + r
+    int s0 = -1; ///< slacks: s+(j)_r at s0 + 2 j nx + r, s-(j)_r at s0 + (2j+1) nx + r
+    int a0 = -1; ///< polish magnitudes |tau - uRef|
+    int v0 = -1; ///< torque-rate magnitudes |tau(j+1) - tau(j)|, j = 0..m-2
 };
 
 Columns addCommonColumns(LinearProgram& lp, const LinearizedProblem& p, bool withStates) {
@@ -80,7 +80,8 @@ void unpackCommon(const LinearizedProblem& p, const Columns& c, LinearizedSoluti
     for (int r = 0; r < p.nx; ++r) s.e(r) = x[static_cast<size_t>(c.e0 + r)];
     s.slack = 0.0;
     if (c.s0 >= 0)
-        for (int k = 0; k < 2 * p.nx * p.m; ++k) s.slack = std::max(s.slack, x[static_cast<size_t>(c.s0 + k)]);
+        for (int k = 0; k < 2 * p.nx * p.m; ++k)
+            s.slack = std::max(s.slack, x[static_cast<size_t>(c.s0 + k)]);
 }
 
 // X(j+1) = G X(j) + H u(j) + B m + D - s+ + s- from a solution's controls (the condensed form
@@ -89,8 +90,9 @@ void rollOut(const LinearizedProblem& p, const Columns& c, LinearizedSolution& s
     s.X.resize(p.nx, p.m + 1);
     s.X.col(0) = p.x0;
     for (int j = 0; j < p.m; ++j) {
-        VecX next = p.G[static_cast<size_t>(j)] * s.X.col(j) + p.H[static_cast<size_t>(j)] * s.u.col(j) +
-                    p.B[static_cast<size_t>(j)] * s.m + p.D[static_cast<size_t>(j)];
+        VecX next = p.G[static_cast<size_t>(j)] * s.X.col(j) +
+                    p.H[static_cast<size_t>(j)] * s.u.col(j) + p.B[static_cast<size_t>(j)] * s.m +
+                    p.D[static_cast<size_t>(j)];
         if (c.s0 >= 0)
             for (int r = 0; r < p.nx; ++r)
                 next(r) += -s.lp.x[static_cast<size_t>(c.s0 + 2 * j * p.nx + r)] +
@@ -114,7 +116,8 @@ LinearizedSolution finish(LinearProgram& lp, const LinearizedProblem& p, const C
         s.X.resize(p.nx, p.m + 1);
         s.X.col(0) = p.x0;
         for (int j = 1; j <= p.m; ++j)
-            for (int r = 0; r < p.nx; ++r) s.X(r, j) = s.lp.x[static_cast<size_t>(c.x0 + (j - 1) * p.nx + r)];
+            for (int r = 0; r < p.nx; ++r)
+                s.X(r, j) = s.lp.x[static_cast<size_t>(c.x0 + (j - 1) * p.nx + r)];
     } else {
         rollOut(p, c, s);
     }
@@ -145,12 +148,16 @@ LinearizedSolution solveSparseForm(const LinearizedProblem& p, const LpOptions& 
             row.value.push_back(1.0);
             for (int k = 0; k < p.nx; ++k) {
                 if (G(r, k) == 0.0) continue;
-                if (j == 0) rhs += G(r, k) * p.x0(k);
-                else row.index.push_back(xcol(j, k)), row.value.push_back(-G(r, k));
+                if (j == 0)
+                    rhs += G(r, k) * p.x0(k);
+                else
+                    row.index.push_back(xcol(j, k)), row.value.push_back(-G(r, k));
             }
             for (int k = 0; k < p.nu; ++k)
-                if (H(r, k) != 0.0) row.index.push_back(c.u0 + j * p.nu + k), row.value.push_back(-H(r, k));
-            if (p.B[static_cast<size_t>(j)](r) != 0.0) row.index.push_back(c.mL), row.value.push_back(-p.B[static_cast<size_t>(j)](r));
+                if (H(r, k) != 0.0)
+                    row.index.push_back(c.u0 + j * p.nu + k), row.value.push_back(-H(r, k));
+            if (p.B[static_cast<size_t>(j)](r) != 0.0)
+                row.index.push_back(c.mL), row.value.push_back(-p.B[static_cast<size_t>(j)](r));
             if (c.s0 >= 0) {
                 row.index.push_back(c.s0 + 2 * j * p.nx + r), row.value.push_back(1.0);
                 row.index.push_back(c.s0 + (2 * j + 1) * p.nx + r), row.value.push_back(-1.0);
@@ -166,12 +173,15 @@ LinearizedSolution solveSparseForm(const LinearizedProblem& p, const LpOptions& 
         double shift = 0.0;
         for (int k = 0; k < p.nx; ++k) {
             if (nr.ax(k) == 0.0) continue;
-            if (nr.node == 0) shift += nr.ax(k) * p.x0(k);
-            else row.index.push_back(xcol(nr.node, k)), row.value.push_back(nr.ax(k));
+            if (nr.node == 0)
+                shift += nr.ax(k) * p.x0(k);
+            else
+                row.index.push_back(xcol(nr.node, k)), row.value.push_back(nr.ax(k));
         }
         if (nr.au.size() > 0 && nr.node < p.m)
             for (int k = 0; k < p.nu; ++k)
-                if (nr.au(k) != 0.0) row.index.push_back(c.u0 + nr.node * p.nu + k), row.value.push_back(nr.au(k));
+                if (nr.au(k) != 0.0)
+                    row.index.push_back(c.u0 + nr.node * p.nu + k), row.value.push_back(nr.au(k));
         if (nr.am != 0.0) row.index.push_back(c.mL), row.value.push_back(nr.am);
         row.lower = nr.lower - shift;
         row.upper = nr.upper - shift;
@@ -199,7 +209,8 @@ LinearizedSolution solveCondensedForm(const LinearizedProblem& p, const LpOption
 
     // X(j) = Xh(j) + Phi_j z: Xh by eq. (22), the m_L column of Phi is beta_j (eq. 24), the
     // tau(i) columns are alpha_ji (eqs. 25-26); slacks enter like controls with H = -I / +I.
-    std::vector<std::vector<const LinearizedProblem::NodeRow*>> rowsAt(static_cast<size_t>(p.m + 1));
+    std::vector<std::vector<const LinearizedProblem::NodeRow*>> rowsAt(
+        static_cast<size_t>(p.m + 1));
     for (const auto& nr : p.nodeRows) rowsAt[static_cast<size_t>(nr.node)].push_back(&nr);
 
     auto emit = [&](const Eigen::RowVectorXd& coeffs, double lower, double upper, int group,

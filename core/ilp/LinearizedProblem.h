@@ -19,10 +19,10 @@
 namespace maxload {
 
 struct LinearizedProblem {
-    int m = 0;     ///< intervals
-    int nx = 0;    ///< state size 2 n_f
-    int nu = 0;    ///< controls n_f
-    VecX x0;       ///< X(0), fixed
+    int m = 0;              ///< intervals
+    int nx = 0;             ///< state size 2 n_f
+    int nu = 0;             ///< controls n_f
+    VecX x0;                ///< X(0), fixed
     std::vector<MatX> G, H; ///< eq. (15) nx x nx, eq. (16) nx x nu; j = 0..m-1
     std::vector<VecX> B, D; ///< eq. (17), eq. (18); j = 0..m-1
 
@@ -57,10 +57,10 @@ struct LinearizedProblem {
 
 struct LinearizedSolution {
     LpSolution lp;
-    MatX X;        ///< nx x (m+1), X(0) = x0
-    MatX u;        ///< nu x m
+    MatX X; ///< nx x (m+1), X(0) = x0
+    MatX u; ///< nu x m
     double m = 0.0;
-    VecX e;        ///< end errors
+    VecX e;             ///< end errors
     double slack = 0.0; ///< largest elastic slack used
     int rows = 0, cols = 0;
     size_t nonZeros = 0;

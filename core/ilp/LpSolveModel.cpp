@@ -9,16 +9,26 @@ namespace maxload {
 
 const char* lpStatusName(LpStatus s) {
     switch (s) {
-    case LpStatus::Optimal: return "optimal";
-    case LpStatus::Infeasible: return "infeasible";
-    case LpStatus::Unbounded: return "unbounded";
-    case LpStatus::Degenerate: return "degenerate";
-    case LpStatus::NumericalFailure: return "numerical failure";
-    case LpStatus::Suboptimal: return "suboptimal";
-    case LpStatus::Cancelled: return "cancelled";
-    case LpStatus::Timeout: return "time limit";
-    case LpStatus::OutOfMemory: return "out of memory";
-    case LpStatus::Failed: return "failed";
+    case LpStatus::Optimal:
+        return "optimal";
+    case LpStatus::Infeasible:
+        return "infeasible";
+    case LpStatus::Unbounded:
+        return "unbounded";
+    case LpStatus::Degenerate:
+        return "degenerate";
+    case LpStatus::NumericalFailure:
+        return "numerical failure";
+    case LpStatus::Suboptimal:
+        return "suboptimal";
+    case LpStatus::Cancelled:
+        return "cancelled";
+    case LpStatus::Timeout:
+        return "time limit";
+    case LpStatus::OutOfMemory:
+        return "out of memory";
+    case LpStatus::Failed:
+        return "failed";
     }
     return "?";
 }
@@ -40,20 +50,47 @@ int __WINAPI abortCallback(lprec*, void* handle) {
 LpStatus mapStatus(int code, std::string& message) {
     switch (code) {
     case OPTIMAL:
-    case PRESOLVED: return LpStatus::Optimal;
-    case SUBOPTIMAL: message = "lp_solve: SUBOPTIMAL (1), the solve stopped early"; return LpStatus::Suboptimal;
-    case INFEASIBLE: message = "lp_solve: INFEASIBLE (2), no point satisfies every constraint"; return LpStatus::Infeasible;
-    case UNBOUNDED: message = "lp_solve: UNBOUNDED (3), the objective is unbounded"; return LpStatus::Unbounded;
-    case DEGENERATE: message = "lp_solve: DEGENERATE (4)"; return LpStatus::Degenerate;
-    case NUMFAILURE: message = "lp_solve: NUMFAILURE (5), numerical failure"; return LpStatus::NumericalFailure;
-    case USERABORT: message = "lp_solve: USERABORT (6), cancelled"; return LpStatus::Cancelled;
-    case TIMEOUT: message = "lp_solve: TIMEOUT (7), time limit reached"; return LpStatus::Timeout;
-    case NOMEMORY: message = "lp_solve: NOMEMORY (-2), out of memory"; return LpStatus::OutOfMemory;
-    case ACCURACYERROR: message = "lp_solve: ACCURACYERROR (25), the solution is not accurate"; return LpStatus::NumericalFailure;
-    case PROCFAIL: message = "lp_solve: PROCFAIL (10), the B&B routine failed"; return LpStatus::Failed;
-    case PROCBREAK: message = "lp_solve: PROCBREAK (11), break at first / break at value"; return LpStatus::Failed;
-    case NOFEASFOUND: message = "lp_solve: NOFEASFOUND (13)"; return LpStatus::Infeasible;
-    default: message = "lp_solve: unexpected return code " + std::to_string(code); return LpStatus::Failed;
+    case PRESOLVED:
+        return LpStatus::Optimal;
+    case SUBOPTIMAL:
+        message = "lp_solve: SUBOPTIMAL (1), the solve stopped early";
+        return LpStatus::Suboptimal;
+    case INFEASIBLE:
+        message = "lp_solve: INFEASIBLE (2), no point satisfies every constraint";
+        return LpStatus::Infeasible;
+    case UNBOUNDED:
+        message = "lp_solve: UNBOUNDED (3), the objective is unbounded";
+        return LpStatus::Unbounded;
+    case DEGENERATE:
+        message = "lp_solve: DEGENERATE (4)";
+        return LpStatus::Degenerate;
+    case NUMFAILURE:
+        message = "lp_solve: NUMFAILURE (5), numerical failure";
+        return LpStatus::NumericalFailure;
+    case USERABORT:
+        message = "lp_solve: USERABORT (6), cancelled";
+        return LpStatus::Cancelled;
+    case TIMEOUT:
+        message = "lp_solve: TIMEOUT (7), time limit reached";
+        return LpStatus::Timeout;
+    case NOMEMORY:
+        message = "lp_solve: NOMEMORY (-2), out of memory";
+        return LpStatus::OutOfMemory;
+    case ACCURACYERROR:
+        message = "lp_solve: ACCURACYERROR (25), the solution is not accurate";
+        return LpStatus::NumericalFailure;
+    case PROCFAIL:
+        message = "lp_solve: PROCFAIL (10), the B&B routine failed";
+        return LpStatus::Failed;
+    case PROCBREAK:
+        message = "lp_solve: PROCBREAK (11), break at first / break at value";
+        return LpStatus::Failed;
+    case NOFEASFOUND:
+        message = "lp_solve: NOFEASFOUND (13)";
+        return LpStatus::Infeasible;
+    default:
+        message = "lp_solve: unexpected return code " + std::to_string(code);
+        return LpStatus::Failed;
     }
 }
 } // namespace
@@ -80,7 +117,8 @@ LpSolveModel::LpSolveModel(const LinearProgram& prog, const LpOptions& options)
         set_epsb(lp, options.feasibilityTolerance);
         set_epsd(lp, options.optimalityTolerance);
     }
-    if (options.timeLimitSeconds > 0) set_timeout(lp, static_cast<long>(std::ceil(options.timeLimitSeconds)));
+    if (options.timeLimitSeconds > 0)
+        set_timeout(lp, static_cast<long>(std::ceil(options.timeLimitSeconds)));
 
     // Objective first, then rows in row mode (lp_solve's fast path for building).
     std::vector<int> colno;
@@ -91,8 +129,10 @@ LpSolveModel::LpSolveModel(const LinearProgram& prog, const LpOptions& options)
             vals.push_back(prog.objective[static_cast<size_t>(c)]);
         }
     set_obj_fnex(lp, static_cast<int>(colno.size()), vals.data(), colno.data());
-    if (prog.maximize) set_maxim(lp);
-    else set_minim(lp);
+    if (prog.maximize)
+        set_maxim(lp);
+    else
+        set_minim(lp);
 
     set_add_rowmode(lp, TRUE);
     std::vector<std::pair<int, double>> ranges; // (row number, width) for two-sided rows
@@ -108,14 +148,20 @@ LpSolveModel::LpSolveModel(const LinearProgram& prog, const LpOptions& options)
         const bool lo = std::isfinite(r.lower), hi = std::isfinite(r.upper);
         int type = FR;
         double rh = 0.0;
-        if (lo && hi && r.lower == r.upper) type = EQ, rh = r.lower;
-        else if (hi) type = LE, rh = r.upper;
-        else if (lo) type = GE, rh = r.lower;
-        if (!add_constraintex(lp, static_cast<int>(colno.size()), vals.data(), colno.data(), type, rh)) {
-            std::string detail = "lp_solve: add_constraintex failed on row " + std::to_string(rownr + 1) +
-                                 " (" + std::to_string(colno.size()) + " entries, rhs " + std::to_string(rh) + ")";
+        if (lo && hi && r.lower == r.upper)
+            type = EQ, rh = r.lower;
+        else if (hi)
+            type = LE, rh = r.upper;
+        else if (lo)
+            type = GE, rh = r.lower;
+        if (!add_constraintex(lp, static_cast<int>(colno.size()), vals.data(), colno.data(), type,
+                              rh)) {
+            std::string detail = "lp_solve: add_constraintex failed on row " +
+                                 std::to_string(rownr + 1) + " (" + std::to_string(colno.size()) +
+                                 " entries, rhs " + std::to_string(rh) + ")";
             for (size_t k = 0; k < colno.size(); ++k)
-                if (!std::isfinite(vals[k])) detail += ", non-finite coefficient at column " + std::to_string(colno[k]);
+                if (!std::isfinite(vals[k]))
+                    detail += ", non-finite coefficient at column " + std::to_string(colno[k]);
             throw std::runtime_error(detail);
         }
         ++rownr;
@@ -127,8 +173,10 @@ LpSolveModel::LpSolveModel(const LinearProgram& prog, const LpOptions& options)
     for (int c = 0; c < d_->ncols; ++c) {
         const double lo = prog.columnLower[static_cast<size_t>(c)];
         const double hi = prog.columnUpper[static_cast<size_t>(c)];
-        if (std::isinf(lo) && lo < 0 && std::isinf(hi) && hi > 0) set_unbounded(lp, c + 1);
-        else set_bounds(lp, c + 1, toLp(lo), toLp(hi));
+        if (std::isinf(lo) && lo < 0 && std::isinf(hi) && hi > 0)
+            set_unbounded(lp, c + 1);
+        else
+            set_bounds(lp, c + 1, toLp(lo), toLp(hi));
     }
 }
 

@@ -58,7 +58,8 @@ nlohmann::ordered_json resultSummaryJson(const Scenario& sc, const IlpResult& r)
     j["converged"] = r.status == IlpStatus::Converged;
     j["m_load_initial"] = r.initialCapacity.feasible ? J(r.initialCapacity.capacity) : J(nullptr);
     j["limiting_joint_initial"] = name(r.initialCapacity.joint);
-    j["limiting_time_initial"] = r.initialCapacity.node >= 0 ? J(r.initial.time(r.initialCapacity.node)) : J(nullptr);
+    j["limiting_time_initial"] =
+        r.initialCapacity.node >= 0 ? J(r.initial.time(r.initialCapacity.node)) : J(nullptr);
     j["m_load"] = r.loadMass;
     j["result_source"] = r.optimalSource;
     j["iterations"] = r.lpSolves;
@@ -82,13 +83,23 @@ nlohmann::ordered_json resultSummaryJson(const Scenario& sc, const IlpResult& r)
     if (!r.infeasibleGroups.empty()) j["infeasible_constraints"] = r.infeasibleGroups;
     J its = J::array();
     for (const auto& it : r.iterations)
-        its.push_back({{"lp", it.index}, {"phase", it.phase}, {"m_load", it.loadMass},
-                       {"accepted", it.accepted}, {"radius", it.radius}, {"end_error", it.endError},
-                       {"state_change", it.stateChange}, {"defect", finite(it.defect)},
-                       {"lp_rows", it.lpRows}, {"lp_cols", it.lpCols}, {"lp_seconds", it.lpSeconds},
+        its.push_back({{"lp", it.index},
+                       {"phase", it.phase},
+                       {"m_load", it.loadMass},
+                       {"accepted", it.accepted},
+                       {"radius", it.radius},
+                       {"end_error", it.endError},
+                       {"state_change", it.stateChange},
+                       {"defect", finite(it.defect)},
+                       {"lp_rows", it.lpRows},
+                       {"lp_cols", it.lpCols},
+                       {"lp_seconds", it.lpSeconds},
                        {"lp_status", it.lpStatus}});
     j["iteration_log"] = its;
-    j["units"] = {{"mass", "kg"}, {"length", "m"}, {"angle", "rad"}, {"time", "s"},
+    j["units"] = {{"mass", "kg"},
+                  {"length", "m"},
+                  {"angle", "rad"},
+                  {"time", "s"},
                   {"torque", "N·m (revolute) or N (prismatic)"}};
     return j;
 }

@@ -8,8 +8,7 @@
 namespace maxload {
 
 namespace {
-std::vector<rb::FrameState<double>> frames(const RobotModel& model, const VecX& q,
-                                           const VecX& qd) {
+std::vector<rb::FrameState<double>> frames(const RobotModel& model, const VecX& q, const VecX& qd) {
     std::vector<rb::FrameState<double>> s;
     const VecX zero = VecX::Zero(model.dof());
     rb::forwardPass<double>(model, q, qd.size() ? qd : zero, zero, Vec3::Zero(), s);
@@ -31,8 +30,8 @@ MatX toolJacobian(const RobotModel& model, const VecX& q) {
     for (int k = 0; k < model.dof(); ++k) {
         if (!model.supportsTool(k)) continue;
         const auto& S = s[static_cast<size_t>(k)];
-        J.col(k) = model.joint(k).type == JointType::Revolute ? Vec3(S.a.cross(tool - S.p))
-                                                              : Vec3(S.a);
+        J.col(k) =
+            model.joint(k).type == JointType::Revolute ? Vec3(S.a.cross(tool - S.p)) : Vec3(S.a);
     }
     return J;
 }
@@ -117,12 +116,13 @@ IkResult inverseKinematics(const RobotModel& model, const Vec3& target, const Ve
     if (!res.converged && res.message.empty()) {
         const double det = augmentedJacobianDeterminant(model, res.q);
         if (std::fabs(det) < 1e-6)
-            res.message = "the point is at a singularity of J_a (det(J_a) = " + std::to_string(det) +
-                          " where Newton's method stalls, residual " + std::to_string(res.residual) + ")";
+            res.message =
+                "the point is at a singularity of J_a (det(J_a) = " + std::to_string(det) +
+                " where Newton's method stalls, residual " + std::to_string(res.residual) + ")";
         else
             res.message = "no joint values reach the point (IK residual " +
-                      std::to_string(res.residual) + " m after " +
-                      std::to_string(res.iterations) + " Newton steps)";
+                          std::to_string(res.residual) + " m after " +
+                          std::to_string(res.iterations) + " Newton steps)";
     }
     return res;
 }

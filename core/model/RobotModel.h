@@ -30,22 +30,22 @@ struct TorqueSpeedLimits {
 
 struct RigidBody {
     std::string name;
-    double mass = 0.0; ///< kg
-    Vec3 com = Vec3::Zero(); ///< centre of mass in the joint frame (after the joint motion), m
+    double mass = 0.0;           ///< kg
+    Vec3 com = Vec3::Zero();     ///< centre of mass in the joint frame (after the joint motion), m
     Mat3 inertia = Mat3::Zero(); ///< inertia about the COM, joint-frame axes, kg·m^2
 };
 
 struct Joint {
     std::string name;
     JointType type = JointType::Revolute;
-    int parent = -1;             ///< index of the parent joint, -1 for the world
-    Vec3 origin = Vec3::Zero();  ///< joint frame origin in the parent joint frame, m
+    int parent = -1;                  ///< index of the parent joint, -1 for the world
+    Vec3 origin = Vec3::Zero();       ///< joint frame origin in the parent joint frame, m
     Mat3 rotation = Mat3::Identity(); ///< joint frame orientation in the parent frame (q = 0)
-    Vec3 axis = Vec3::UnitZ();   ///< unit axis in the joint frame
+    Vec3 axis = Vec3::UnitZ();        ///< unit axis in the joint frame
     double lower = -std::numeric_limits<double>::infinity(); ///< joint limit (rad or m)
     double upper = std::numeric_limits<double>::infinity();
     TorqueSpeedLimits motor;
-    RigidBody body;              ///< the body this joint moves
+    RigidBody body; ///< the body this joint moves
     bool hasLimits() const { return std::isfinite(lower) || std::isfinite(upper); }
 };
 
@@ -53,10 +53,10 @@ struct Joint {
 /// When `prescribed` is set, X_z follows a time law and the joint it names is removed from the
 /// decision variables (the paper's theta2 through beta = pi + theta2, eq. 50).
 struct RedundancyFunction {
-    std::string name;      ///< e.g. "beta"
+    std::string name; ///< e.g. "beta"
     double offset = 0.0;
-    VecX coefficients;     ///< one per joint
-    int prescribed = -1;   ///< joint index that the function prescribes, or -1
+    VecX coefficients;   ///< one per joint
+    int prescribed = -1; ///< joint index that the function prescribes, or -1
 };
 
 class RobotModel {

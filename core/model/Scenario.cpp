@@ -13,6 +13,8 @@ TimeLawValue evaluateTimeLaw(TimeLaw law, double u) {
     return {0, 0, 0};
 }
 
-const char* timeLawName(TimeLaw law) { return law == TimeLaw::Cubic ? "cubic" : "quintic"; }
+const char* timeLawName(TimeLaw law) {
+    return law == TimeLaw::Cubic ? "cubic" : "quintic";
+}
 
 } // namespace maxload

@@ -25,35 +25,35 @@ struct Task {
     TimeLaw timeLaw = TimeLaw::Cubic;
     std::vector<double> redundancyStart; ///< X_z at t = 0, one per redundancy function
     std::vector<double> redundancyEnd;   ///< X_z at t = T
-    VecX ikSeed;               ///< starting guess for the IK at the start point (the branch)
-    int detSign = 0;           ///< required sign of det(J_a) at the start (0: either)
-    double endTolerancePosition = 0.0; ///< e bound for end positions (eqs. 32-33), m or rad
-    double endToleranceVelocity = 0.0; ///< e bound for end velocities, m/s or rad/s
-    double endErrorWeight = 10.0;      ///< W of eq. (46), per unit of error
+    VecX ikSeed;     ///< starting guess for the IK at the start point (the branch)
+    int detSign = 0; ///< required sign of det(J_a) at the start (0: either)
+    double endTolerancePosition = 0.0;  ///< e bound for end positions (eqs. 32-33), m or rad
+    double endToleranceVelocity = 0.0;  ///< e bound for end velocities, m/s or rad/s
+    double endErrorWeight = 10.0;       ///< W of eq. (46), per unit of error
     bool limitPrescribedTorque = false; ///< also hold prescribed joints to their motor window
-    double maxLoad = 1000.0;   ///< m_max of eq. (45), kg
+    double maxLoad = 1000.0;            ///< m_max of eq. (45), kg
 };
 
 enum class LpForm { Sparse, Condensed };
 
 struct SolverSettings {
     LpForm lp = LpForm::Sparse;
-    int maxIterations = 100;        ///< cap on LP solves of the main loop
-    double initialRadius = 0.2;     ///< trust radius r at the start
-    double minRadius = 1e-6;        ///< below this the loop stops as stalled
-    double acceptDefect = 0.1;      ///< reject a step whose true Euler defect exceeds this
-    double targetDefect = 0.02;     ///< radius growth aims at this defect
-    double stopDefect = 1e-3;       ///< stop test: defect below this ...
-    double stopLoadChange = 2e-4;   ///< ... and |dm_L| below this fraction of m_L
-    double polishDefect = 1e-10;    ///< the returned trajectory's Euler defect target
-    double elasticWeight = 1e4;     ///< weight of the safeguard slacks on the dynamics
+    int maxIterations = 100;      ///< cap on LP solves of the main loop
+    double initialRadius = 0.2;   ///< trust radius r at the start
+    double minRadius = 1e-6;      ///< below this the loop stops as stalled
+    double acceptDefect = 0.1;    ///< reject a step whose true Euler defect exceeds this
+    double targetDefect = 0.02;   ///< radius growth aims at this defect
+    double stopDefect = 1e-3;     ///< stop test: defect below this ...
+    double stopLoadChange = 2e-4; ///< ... and |dm_L| below this fraction of m_L
+    double polishDefect = 1e-10;  ///< the returned trajectory's Euler defect target
+    double elasticWeight = 1e4;   ///< weight of the safeguard slacks on the dynamics
     /// weight of sum |tau_i(j+1) - tau_i(j)| / K1_i in the objective, kg per unit (0: none).
     /// It removes the node-to-node chatter of torques wherever the load does not bind them, but
     /// lp_solve's simplex slows badly on it (measured: 9-60 s per LP at m = 80 against 0.1 s
     /// without), so it is off by default.
     double torqueRateWeight = 0.0;
     double singularityThreshold = 1e-3; ///< |det J_a| below this is flagged near-singular
-    double lpTimeLimit = 60.0;      ///< seconds per LP solve; a timed-out LP shrinks the radius
+    double lpTimeLimit = 60.0;          ///< seconds per LP solve; a timed-out LP shrinks the radius
 };
 
 struct Scenario {

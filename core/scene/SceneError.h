@@ -10,7 +10,9 @@ namespace maxload {
 struct SceneIssue {
     std::string pointer; ///< e.g. "/joints/1/motor/K1"; "" for the whole document
     std::string message; ///< what is wrong, in plain words
-    std::string text() const { return (pointer.empty() ? std::string("scene") : pointer) + ": " + message; }
+    std::string text() const {
+        return (pointer.empty() ? std::string("scene") : pointer) + ": " + message;
+    }
 };
 
 /// Thrown for a scenario that cannot be used; carries every error found, not only the first.

@@ -17,28 +17,40 @@ namespace {
 std::string escapeToken(const std::string& key) {
     std::string out;
     for (char c : key) {
-        if (c == '~') out += "~0";
-        else if (c == '/') out += "~1";
-        else out += c;
+        if (c == '~')
+            out += "~0";
+        else if (c == '/')
+            out += "~1";
+        else
+            out += c;
     }
     return out;
 }
 std::string child(const std::string& ptr, const std::string& key) {
     return ptr + "/" + escapeToken(key);
 }
-std::string child(const std::string& ptr, size_t index) { return ptr + "/" + std::to_string(index); }
+std::string child(const std::string& ptr, size_t index) {
+    return ptr + "/" + std::to_string(index);
+}
 
 const char* typeName(const Json& v) {
     switch (v.type()) {
-    case Json::value_t::null: return "null";
-    case Json::value_t::object: return "an object";
-    case Json::value_t::array: return "an array";
-    case Json::value_t::string: return "a string";
-    case Json::value_t::boolean: return "a boolean";
+    case Json::value_t::null:
+        return "null";
+    case Json::value_t::object:
+        return "an object";
+    case Json::value_t::array:
+        return "an array";
+    case Json::value_t::string:
+        return "a string";
+    case Json::value_t::boolean:
+        return "a boolean";
     case Json::value_t::number_integer:
     case Json::value_t::number_unsigned:
-    case Json::value_t::number_float: return "a number";
-    default: return "an unsupported value";
+    case Json::value_t::number_float:
+        return "a number";
+    default:
+        return "an unsupported value";
     }
 }
 
@@ -62,7 +74,8 @@ public:
         return false;
     }
 
-    void checkKeys(const Json& obj, const std::string& ptr, std::initializer_list<const char*> known) {
+    void checkKeys(const Json& obj, const std::string& ptr,
+                   std::initializer_list<const char*> known) {
         const std::set<std::string> k(known.begin(), known.end());
         for (auto it = obj.begin(); it != obj.end(); ++it)
             if (!k.count(it.key())) warn(child(ptr, it.key()), "unknown key, ignored");
@@ -90,7 +103,9 @@ public:
         if (v.is_string()) {
             std::string why;
             auto d = evaluateExpression(v.get<std::string>(), &why);
-            if (!d) error(ptr, "\"" + v.get<std::string>() + "\" is not a number or expression (" + why + ")");
+            if (!d)
+                error(ptr, "\"" + v.get<std::string>() + "\" is not a number or expression (" +
+                               why + ")");
             return d;
         }
         error(ptr, std::string("must be a number, not ") + typeName(v));
@@ -119,14 +134,16 @@ public:
         }
         if (v->is_number_float()) {
             const double d = v->get<double>();
-            if (std::isfinite(d) && d == std::floor(d) && std::fabs(d) < 1e9) return static_cast<int>(d);
+            if (std::isfinite(d) && d == std::floor(d) && std::fabs(d) < 1e9)
+                return static_cast<int>(d);
         }
         error(p, std::string("must be an integer, not ") + typeName(*v) +
                      (v->is_number() ? " with a fraction" : ""));
         return std::nullopt;
     }
 
-    std::optional<bool> boolean(const Json& obj, const std::string& ptr, const char* key, bool fallback) {
+    std::optional<bool> boolean(const Json& obj, const std::string& ptr, const char* key,
+                                bool fallback) {
         const Json* v = member(obj, ptr, key, false);
         if (!v) return fallback;
         if (!v->is_boolean()) {
@@ -149,16 +166,19 @@ public:
 
     std::optional<Vec3> vec3(const Json& v, const std::string& ptr) {
         if (!v.is_array() || v.size() != 3) {
-            error(ptr, std::string("must be an array of 3 numbers, not ") +
-                           (v.is_array() ? "an array of " + std::to_string(v.size()) : typeName(v)));
+            error(ptr,
+                  std::string("must be an array of 3 numbers, not ") +
+                      (v.is_array() ? "an array of " + std::to_string(v.size()) : typeName(v)));
             return std::nullopt;
         }
         Vec3 out;
         bool ok = true;
         for (size_t i = 0; i < 3; ++i) {
             auto d = number(v[i], child(ptr, i));
-            if (d) out(static_cast<Eigen::Index>(i)) = *d;
-            else ok = false;
+            if (d)
+                out(static_cast<Eigen::Index>(i)) = *d;
+            else
+                ok = false;
         }
         return ok ? std::optional<Vec3>(out) : std::nullopt;
     }
@@ -183,8 +203,10 @@ public:
         bool ok = true;
         for (size_t r = 0; r < 3; ++r) {
             auto row = vec3((*v)[r], child(p, r));
-            if (row) m.row(static_cast<Eigen::Index>(r)) = row->transpose();
-            else ok = false;
+            if (row)
+                m.row(static_cast<Eigen::Index>(r)) = row->transpose();
+            else
+                ok = false;
         }
         return ok ? std::optional<Mat3>(m) : std::nullopt;
     }
@@ -201,7 +223,8 @@ public:
     }
 };
 
-double limitValue(Reader& rd, const Json& lim, const std::string& ptr, const char* key, double inf) {
+double limitValue(Reader& rd, const Json& lim, const std::string& ptr, const char* key,
+                  double inf) {
     const Json* v = rd.member(lim, ptr, key, false);
     if (!v || v->is_null()) return inf;
     auto d = rd.number(*v, child(ptr, key));
@@ -233,7 +256,8 @@ Json parseSceneText(const std::string& text) {
         // e.g. out_of_range 406 for a number like 1e999 that does not fit a double
         std::string what = e.what();
         const auto pos = what.find("] ");
-        throw ScenarioError("", "invalid JSON: " + (pos != std::string::npos ? what.substr(pos + 2) : what));
+        throw ScenarioError("", "invalid JSON: " +
+                                    (pos != std::string::npos ? what.substr(pos + 2) : what));
     }
 }
 
@@ -242,7 +266,8 @@ Json readSceneFile(const std::string& path) {
     if (!in) throw ScenarioError("", "cannot open scene file '" + path + "'");
     std::ostringstream ss;
     ss << in.rdbuf();
-    if (ss.str().size() > 64u * 1024u * 1024u) throw ScenarioError("", "scene file is larger than 64 MiB");
+    if (ss.str().size() > 64u * 1024u * 1024u)
+        throw ScenarioError("", "scene file is larger than 64 MiB");
     return parseSceneText(ss.str());
 }
 
@@ -298,7 +323,8 @@ std::string pointerOfPath(const Json& doc, const std::string& dottedPath) {
     std::string ptr, why;
     Json* node = &copy;
     const auto segs = splitPath(dottedPath);
-    for (size_t k = 0; k < segs.size() && node; ++k) node = step(*node, segs[k], k + 1 == segs.size(), ptr, why);
+    for (size_t k = 0; k < segs.size() && node; ++k)
+        node = step(*node, segs[k], k + 1 == segs.size(), ptr, why);
     return node ? ptr : std::string();
 }
 
@@ -311,8 +337,9 @@ void applyOverride(Json& doc, const std::string& dottedPath, const std::string& 
     for (size_t k = 0; k < segs.size(); ++k) {
         Json* next = step(*node, segs[k], k + 1 == segs.size(), ptr, why);
         if (!next)
-            throw ScenarioError(ptr.empty() ? "/" : ptr,
-                                "--set " + dottedPath + ": " + (ptr.empty() ? "the scene" : ptr) + " " + why);
+            throw ScenarioError(ptr.empty() ? "/" : ptr, "--set " + dottedPath + ": " +
+                                                             (ptr.empty() ? "the scene" : ptr) +
+                                                             " " + why);
         node = next;
     }
     try {
@@ -320,7 +347,8 @@ void applyOverride(Json& doc, const std::string& dottedPath, const std::string& 
     } catch (const Json::parse_error&) {
         *node = value; // bare words and expressions are strings
     } catch (const Json::exception&) {
-        throw ScenarioError(ptr, "--set " + dottedPath + ": '" + value + "' is not a finite number");
+        throw ScenarioError(ptr,
+                            "--set " + dottedPath + ": '" + value + "' is not a finite number");
     }
 }
 
@@ -330,8 +358,9 @@ LoadedScenario scenarioFromJson(const Json& doc) {
     Scenario& sc = out.scenario;
     if (!rd.isObject(doc, "")) throw ScenarioError(rd.errors);
 
-    rd.checkKeys(doc, "", {"format_version", "name", "description", "gravity", "joints", "tool",
-                           "redundancy", "task", "solver"});
+    rd.checkKeys(doc, "",
+                 {"format_version", "name", "description", "gravity", "joints", "tool",
+                  "redundancy", "task", "solver"});
     if (auto v = rd.integer(doc, "", "format_version")) {
         if (*v != kSceneFormatVersion)
             rd.error("/format_version", "version " + std::to_string(*v) +
@@ -346,7 +375,8 @@ LoadedScenario scenarioFromJson(const Json& doc) {
     std::vector<Joint> joints;
     std::vector<std::string> parentNames;
     const Json* jarr = rd.member(doc, "", "joints", true);
-    if (jarr && !jarr->is_array()) rd.error("/joints", std::string("must be an array, not ") + typeName(*jarr));
+    if (jarr && !jarr->is_array())
+        rd.error("/joints", std::string("must be an array, not ") + typeName(*jarr));
     if (jarr && jarr->is_array()) {
         if (jarr->empty()) rd.error("/joints", "must list at least one joint");
         if (jarr->size() > static_cast<size_t>(kMaxJoints))
@@ -358,27 +388,37 @@ LoadedScenario scenarioFromJson(const Json& doc) {
             Joint J;
             std::string parent;
             if (rd.isObject(jj, p)) {
-                rd.checkKeys(jj, p, {"name", "type", "parent", "origin", "rotation", "axis",
-                                     "limits", "motor", "body"});
+                rd.checkKeys(jj, p,
+                             {"name", "type", "parent", "origin", "rotation", "axis", "limits",
+                              "motor", "body"});
                 J.name = rd.string(jj, p, "name").value_or("");
-                if (J.name.empty() && jj.contains("name")) rd.error(child(p, "name"), "must not be empty");
+                if (J.name.empty() && jj.contains("name"))
+                    rd.error(child(p, "name"), "must not be empty");
                 for (const auto& prev : joints)
                     if (!J.name.empty() && prev.name == J.name)
                         rd.error(child(p, "name"), "joint name '" + J.name + "' is used twice");
                 if (auto t = rd.string(jj, p, "type")) {
-                    if (*t == "revolute") J.type = JointType::Revolute;
-                    else if (*t == "prismatic") J.type = JointType::Prismatic;
-                    else rd.error(child(p, "type"), "must be \"revolute\" or \"prismatic\", not \"" + *t + "\"");
+                    if (*t == "revolute")
+                        J.type = JointType::Revolute;
+                    else if (*t == "prismatic")
+                        J.type = JointType::Prismatic;
+                    else
+                        rd.error(child(p, "type"),
+                                 "must be \"revolute\" or \"prismatic\", not \"" + *t + "\"");
                 }
                 if (const Json* pv = rd.member(jj, p, "parent", false); pv && !pv->is_null()) {
-                    if (pv->is_string()) parent = pv->get<std::string>();
-                    else rd.error(child(p, "parent"), "must be a joint name or null (the world)");
+                    if (pv->is_string())
+                        parent = pv->get<std::string>();
+                    else
+                        rd.error(child(p, "parent"), "must be a joint name or null (the world)");
                 }
                 J.origin = rd.vec3(jj, p, "origin", Vec3::Zero()).value_or(Vec3::Zero());
                 J.rotation = rd.rotation(jj, p, "rotation").value_or(Mat3::Identity());
                 if (auto a = rd.vec3(jj, p, "axis")) {
-                    if (a->norm() < 1e-12) rd.error(child(p, "axis"), "must not be the zero vector");
-                    else J.axis = a->normalized();
+                    if (a->norm() < 1e-12)
+                        rd.error(child(p, "axis"), "must not be the zero vector");
+                    else
+                        J.axis = a->normalized();
                 }
                 if (const Json* lim = rd.member(jj, p, "limits", false)) {
                     const std::string lp = child(p, "limits");
@@ -388,7 +428,8 @@ LoadedScenario scenarioFromJson(const Json& doc) {
                         J.lower = limitValue(rd, *lim, lp, "lower", -inf);
                         J.upper = limitValue(rd, *lim, lp, "upper", inf);
                         if (J.lower >= J.upper)
-                            rd.error(lp, "lower limit " + fmt(J.lower) + " must be below upper limit " + fmt(J.upper));
+                            rd.error(lp, "lower limit " + fmt(J.lower) +
+                                             " must be below upper limit " + fmt(J.upper));
                     }
                 }
                 if (const Json* mo = rd.member(jj, p, "motor", true)) {
@@ -397,11 +438,16 @@ LoadedScenario scenarioFromJson(const Json& doc) {
                         rd.checkKeys(*mo, mp, {"K1", "K2"});
                         if (auto k1 = rd.number(*mo, mp, "K1")) {
                             J.motor.K1 = *k1;
-                            if (*k1 <= 0) rd.error(child(mp, "K1"), "stall torque K1 must be > 0 (got " + fmt(*k1) + ")");
+                            if (*k1 <= 0)
+                                rd.error(child(mp, "K1"),
+                                         "stall torque K1 must be > 0 (got " + fmt(*k1) + ")");
                         }
                         if (auto k2 = rd.number(*mo, mp, "K2")) {
                             J.motor.K2 = *k2;
-                            if (*k2 < 0) rd.error(child(mp, "K2"), "torque-speed slope K2 must be >= 0 (got " + fmt(*k2) + ")");
+                            if (*k2 < 0)
+                                rd.error(child(mp, "K2"),
+                                         "torque-speed slope K2 must be >= 0 (got " + fmt(*k2) +
+                                             ")");
                         }
                     }
                 }
@@ -412,7 +458,9 @@ LoadedScenario scenarioFromJson(const Json& doc) {
                         J.body.name = rd.string(*bo, bp, "name", J.name).value_or(J.name);
                         if (auto m = rd.number(*bo, bp, "mass")) {
                             J.body.mass = *m;
-                            if (*m <= 0) rd.error(child(bp, "mass"), "mass must be > 0 kg (got " + fmt(*m) + ")");
+                            if (*m <= 0)
+                                rd.error(child(bp, "mass"),
+                                         "mass must be > 0 kg (got " + fmt(*m) + ")");
                         }
                         Vec3 com = rd.vec3(*bo, bp, "com", Vec3::Zero()).value_or(Vec3::Zero());
                         Mat3 I = rd.mat3(*bo, bp, "inertia", Mat3::Zero()).value_or(Mat3::Zero());
@@ -420,17 +468,23 @@ LoadedScenario scenarioFromJson(const Json& doc) {
                         if ((I - I.transpose()).cwiseAbs().maxCoeff() > 1e-9 * scale) {
                             rd.error(child(bp, "inertia"), "inertia tensor must be symmetric");
                         } else {
-                            const double minEig = Eigen::SelfAdjointEigenSolver<Mat3>(I).eigenvalues().minCoeff();
+                            const double minEig =
+                                Eigen::SelfAdjointEigenSolver<Mat3>(I).eigenvalues().minCoeff();
                             if (minEig < -1e-12 * scale)
-                                rd.error(child(bp, "inertia"), "inertia tensor must be positive semi-definite (smallest eigenvalue " + fmt(minEig) + ")");
+                                rd.error(child(bp, "inertia"),
+                                         "inertia tensor must be positive semi-definite (smallest "
+                                         "eigenvalue " +
+                                             fmt(minEig) + ")");
                         }
                         // Body data may be given in a link frame placed in the joint frame.
                         if (const Json* fr = rd.member(*bo, bp, "frame", false)) {
                             const std::string fp = child(bp, "frame");
                             if (rd.isObject(*fr, fp)) {
                                 rd.checkKeys(*fr, fp, {"origin", "rotation"});
-                                const Vec3 fo = rd.vec3(*fr, fp, "origin", Vec3::Zero()).value_or(Vec3::Zero());
-                                const Mat3 fR = rd.rotation(*fr, fp, "rotation").value_or(Mat3::Identity());
+                                const Vec3 fo =
+                                    rd.vec3(*fr, fp, "origin", Vec3::Zero()).value_or(Vec3::Zero());
+                                const Mat3 fR =
+                                    rd.rotation(*fr, fp, "rotation").value_or(Mat3::Identity());
                                 com = fo + fR * com;
                                 I = fR * I * fR.transpose();
                             }
@@ -455,16 +509,20 @@ LoadedScenario scenarioFromJson(const Json& doc) {
         if (pn.empty()) continue;
         const int pi = indexOf(pn);
         const std::string p = child(child("/joints", static_cast<size_t>(i)), "parent");
-        if (pi < 0) rd.error(p, "no joint named '" + pn + "'");
-        else if (pi == i) rd.error(p, "a joint cannot be its own parent");
-        else joints[static_cast<size_t>(i)].parent = pi;
+        if (pi < 0)
+            rd.error(p, "no joint named '" + pn + "'");
+        else if (pi == i)
+            rd.error(p, "a joint cannot be its own parent");
+        else
+            joints[static_cast<size_t>(i)].parent = pi;
     }
     // Cycle check: every chain of parents must reach the world within n steps.
     for (int i = 0; i < n; ++i) {
         int k = i, steps = 0;
         while (k >= 0 && steps <= n) k = joints[static_cast<size_t>(k)].parent, ++steps;
         if (k >= 0) {
-            rd.error(child(child("/joints", static_cast<size_t>(i)), "parent"), "the parents form a cycle");
+            rd.error(child(child("/joints", static_cast<size_t>(i)), "parent"),
+                     "the parents form a cycle");
             break;
         }
     }
@@ -484,7 +542,8 @@ LoadedScenario scenarioFromJson(const Json& doc) {
     // ---- redundancy (eq. 6) ---------------------------------------------------------------
     std::vector<RedundancyFunction> red;
     if (const Json* ra = rd.member(doc, "", "redundancy", false)) {
-        if (!ra->is_array()) rd.error("/redundancy", "must be an array of redundancy functions");
+        if (!ra->is_array())
+            rd.error("/redundancy", "must be an array of redundancy functions");
         else
             for (size_t k = 0; k < ra->size(); ++k) {
                 const std::string p = child("/redundancy", k);
@@ -495,7 +554,8 @@ LoadedScenario scenarioFromJson(const Json& doc) {
                 g.name = rd.string(rj, p, "name").value_or("");
                 g.offset = rd.number(rj, p, "offset", 0.0).value_or(0.0);
                 g.coefficients = VecX::Zero(n);
-                if (const Json* co = rd.member(rj, p, "coefficients", true); co && rd.isObject(*co, child(p, "coefficients"))) {
+                if (const Json* co = rd.member(rj, p, "coefficients", true);
+                    co && rd.isObject(*co, child(p, "coefficients"))) {
                     for (auto it = co->begin(); it != co->end(); ++it) {
                         const std::string cp = child(child(p, "coefficients"), it.key());
                         const int ji = indexOf(it.key());
@@ -506,7 +566,8 @@ LoadedScenario scenarioFromJson(const Json& doc) {
                         if (auto c = rd.number(it.value(), cp)) g.coefficients(ji) = *c;
                     }
                     if (g.coefficients.cwiseAbs().maxCoeff() == 0.0)
-                        rd.error(child(p, "coefficients"), "at least one coefficient must be non-zero");
+                        rd.error(child(p, "coefficients"),
+                                 "at least one coefficient must be non-zero");
                 }
                 if (auto pr = rd.string(rj, p, "prescribes", std::string())) {
                     if (!pr->empty()) {
@@ -517,9 +578,12 @@ LoadedScenario scenarioFromJson(const Json& doc) {
                             VecX others = g.coefficients;
                             others(g.prescribed) = 0.0;
                             if (g.coefficients(g.prescribed) == 0.0)
-                                rd.error(child(p, "prescribes"), "the function does not depend on joint '" + *pr + "'");
+                                rd.error(child(p, "prescribes"),
+                                         "the function does not depend on joint '" + *pr + "'");
                             else if (others.cwiseAbs().maxCoeff() > 0.0)
-                                rd.error(child(p, "prescribes"), "a prescribing function must depend on the prescribed joint only");
+                                rd.error(child(p, "prescribes"),
+                                         "a prescribing function must depend on the prescribed "
+                                         "joint only");
                         }
                     }
                 }
@@ -527,33 +591,46 @@ LoadedScenario scenarioFromJson(const Json& doc) {
             }
     }
     if (n > 0 && 3 + static_cast<int>(red.size()) != n)
-        rd.error("/redundancy", "the robot has " + std::to_string(n) + " joints but the tool point and " +
-                                    std::to_string(red.size()) + " redundancy function(s) fix " +
-                                    std::to_string(3 + red.size()) + " coordinates: J_a (eq. 5) must be square");
+        rd.error("/redundancy",
+                 "the robot has " + std::to_string(n) + " joints but the tool point and " +
+                     std::to_string(red.size()) + " redundancy function(s) fix " +
+                     std::to_string(3 + red.size()) + " coordinates: J_a (eq. 5) must be square");
 
     // ---- task ------------------------------------------------------------------------------
     Task& T = sc.task;
     if (const Json* tj = rd.member(doc, "", "task", true); tj && rd.isObject(*tj, "/task")) {
         const std::string p = "/task";
-        rd.checkKeys(*tj, p, {"start", "goal", "duration", "points", "time_law", "redundancy",
-                              "branch", "end_tolerance", "limit_prescribed_torque", "max_load"});
+        rd.checkKeys(*tj, p,
+                     {"start", "goal", "duration", "points", "time_law", "redundancy", "branch",
+                      "end_tolerance", "limit_prescribed_torque", "max_load"});
         T.start = rd.vec3(*tj, p, "start").value_or(Vec3::Zero());
         T.goal = rd.vec3(*tj, p, "goal").value_or(Vec3::Zero());
         if (auto d = rd.number(*tj, p, "duration")) {
             T.duration = *d;
-            if (*d <= 0) rd.error("/task/duration", "duration T must be > 0 s (got " + fmt(*d) + ")");
-            else if (*d > 1e4) rd.error("/task/duration", "duration T of " + fmt(*d) + " s is beyond the supported 10000 s");
+            if (*d <= 0)
+                rd.error("/task/duration", "duration T must be > 0 s (got " + fmt(*d) + ")");
+            else if (*d > 1e4)
+                rd.error("/task/duration",
+                         "duration T of " + fmt(*d) + " s is beyond the supported 10000 s");
         }
         if (auto m = rd.integer(*tj, p, "points")) {
             T.points = *m;
-            if (*m < 2) rd.error("/task/points", "needs at least 2 intervals (got " + std::to_string(*m) + ")");
+            if (*m < 2)
+                rd.error("/task/points",
+                         "needs at least 2 intervals (got " + std::to_string(*m) + ")");
             else if (*m > kMaxPoints)
-                rd.error("/task/points", std::to_string(*m) + " intervals is beyond the supported maximum of " + std::to_string(kMaxPoints));
+                rd.error("/task/points", std::to_string(*m) +
+                                             " intervals is beyond the supported maximum of " +
+                                             std::to_string(kMaxPoints));
         }
         if (auto law = rd.string(*tj, p, "time_law", std::string("cubic"))) {
-            if (*law == "cubic") T.timeLaw = TimeLaw::Cubic;
-            else if (*law == "quintic") T.timeLaw = TimeLaw::Quintic;
-            else rd.error("/task/time_law", "must be \"cubic\" or \"quintic\", not \"" + *law + "\"");
+            if (*law == "cubic")
+                T.timeLaw = TimeLaw::Cubic;
+            else if (*law == "quintic")
+                T.timeLaw = TimeLaw::Quintic;
+            else
+                rd.error("/task/time_law",
+                         "must be \"cubic\" or \"quintic\", not \"" + *law + "\"");
         }
         T.redundancyStart.assign(red.size(), 0.0);
         T.redundancyEnd.assign(red.size(), 0.0);
@@ -562,7 +639,9 @@ LoadedScenario scenarioFromJson(const Json& doc) {
             for (auto it = rj->begin(); it != rj->end(); ++it) {
                 bool found = false;
                 for (const auto& g : red) found = found || g.name == it.key();
-                if (!found) rd.warn(child("/task/redundancy", it.key()), "no redundancy function of that name, ignored");
+                if (!found)
+                    rd.warn(child("/task/redundancy", it.key()),
+                            "no redundancy function of that name, ignored");
             }
             for (size_t k = 0; k < red.size(); ++k) {
                 const std::string rp = child("/task/redundancy", red[k].name);
@@ -574,14 +653,18 @@ LoadedScenario scenarioFromJson(const Json& doc) {
             }
         }
         T.ikSeed = VecX::Zero(n);
-        if (const Json* bj = rd.member(*tj, p, "branch", false); bj && rd.isObject(*bj, "/task/branch")) {
+        if (const Json* bj = rd.member(*tj, p, "branch", false);
+            bj && rd.isObject(*bj, "/task/branch")) {
             rd.checkKeys(*bj, "/task/branch", {"seed", "det_sign"});
-            if (const Json* sj = rd.member(*bj, "/task/branch", "seed", false); sj && rd.isObject(*sj, "/task/branch/seed")) {
+            if (const Json* sj = rd.member(*bj, "/task/branch", "seed", false);
+                sj && rd.isObject(*sj, "/task/branch/seed")) {
                 for (auto it = sj->begin(); it != sj->end(); ++it) {
                     const std::string sp = child("/task/branch/seed", it.key());
                     const int ji = indexOf(it.key());
-                    if (ji < 0) rd.error(sp, "no joint named '" + it.key() + "'");
-                    else if (auto v = rd.number(it.value(), sp)) T.ikSeed(ji) = *v;
+                    if (ji < 0)
+                        rd.error(sp, "no joint named '" + it.key() + "'");
+                    else if (auto v = rd.number(it.value(), sp))
+                        T.ikSeed(ji) = *v;
                 }
             }
             if (auto ds = rd.integer(*bj, "/task/branch", "det_sign", 0)) {
@@ -589,7 +672,8 @@ LoadedScenario scenarioFromJson(const Json& doc) {
                 if (*ds < -1 || *ds > 1) rd.error("/task/branch/det_sign", "must be -1, 0 or +1");
             }
         }
-        if (const Json* ej = rd.member(*tj, p, "end_tolerance", false); ej && rd.isObject(*ej, "/task/end_tolerance")) {
+        if (const Json* ej = rd.member(*tj, p, "end_tolerance", false);
+            ej && rd.isObject(*ej, "/task/end_tolerance")) {
             const std::string ep = "/task/end_tolerance";
             rd.checkKeys(*ej, ep, {"position", "velocity", "weight"});
             T.endTolerancePosition = rd.number(*ej, ep, "position", 0.0).value_or(0.0);
@@ -599,7 +683,8 @@ LoadedScenario scenarioFromJson(const Json& doc) {
             if (T.endToleranceVelocity < 0) rd.error(ep + "/velocity", "tolerance must be >= 0");
             if (T.endErrorWeight < 0) rd.error(ep + "/weight", "weight W must be >= 0");
         }
-        T.limitPrescribedTorque = rd.boolean(*tj, p, "limit_prescribed_torque", false).value_or(false);
+        T.limitPrescribedTorque =
+            rd.boolean(*tj, p, "limit_prescribed_torque", false).value_or(false);
         T.maxLoad = rd.number(*tj, p, "max_load", 1000.0).value_or(1000.0);
         if (T.maxLoad <= 0) rd.error("/task/max_load", "upper bound on m_L must be > 0 kg");
     }
@@ -608,23 +693,29 @@ LoadedScenario scenarioFromJson(const Json& doc) {
     SolverSettings& S = sc.solver;
     if (const Json* sj = rd.member(doc, "", "solver", false); sj && rd.isObject(*sj, "/solver")) {
         const std::string p = "/solver";
-        rd.checkKeys(*sj, p, {"lp", "max_iterations", "initial_radius", "accept_defect",
-                              "target_defect", "stop_defect", "stop_load_change",
-                              "polish_defect", "elastic_weight", "singularity_threshold",
-                              "torque_rate_weight", "lp_time_limit"});
+        rd.checkKeys(*sj, p,
+                     {"lp", "max_iterations", "initial_radius", "accept_defect", "target_defect",
+                      "stop_defect", "stop_load_change", "polish_defect", "elastic_weight",
+                      "singularity_threshold", "torque_rate_weight", "lp_time_limit"});
         if (auto lp = rd.string(*sj, p, "lp", std::string("sparse"))) {
-            if (*lp == "sparse") S.lp = LpForm::Sparse;
-            else if (*lp == "condensed") S.lp = LpForm::Condensed;
-            else rd.error("/solver/lp", "must be \"sparse\" or \"condensed\", not \"" + *lp + "\"");
+            if (*lp == "sparse")
+                S.lp = LpForm::Sparse;
+            else if (*lp == "condensed")
+                S.lp = LpForm::Condensed;
+            else
+                rd.error("/solver/lp", "must be \"sparse\" or \"condensed\", not \"" + *lp + "\"");
         }
         if (auto it = rd.integer(*sj, p, "max_iterations", S.maxIterations)) {
             S.maxIterations = *it;
-            if (*it < 1 || *it > 100000) rd.error("/solver/max_iterations", "must be between 1 and 100000");
+            if (*it < 1 || *it > 100000)
+                rd.error("/solver/max_iterations", "must be between 1 and 100000");
         }
         auto positive = [&](const char* key, double& target) {
             if (auto v = rd.number(*sj, p, key, target)) {
-                if (*v <= 0) rd.error(child(p, key), "must be > 0 (got " + fmt(*v) + ")");
-                else target = *v;
+                if (*v <= 0)
+                    rd.error(child(p, key), "must be > 0 (got " + fmt(*v) + ")");
+                else
+                    target = *v;
             }
         };
         positive("initial_radius", S.initialRadius);
@@ -637,8 +728,10 @@ LoadedScenario scenarioFromJson(const Json& doc) {
         positive("singularity_threshold", S.singularityThreshold);
         positive("lp_time_limit", S.lpTimeLimit);
         if (auto v = rd.number(*sj, p, "torque_rate_weight", S.torqueRateWeight)) {
-            if (*v < 0) rd.error("/solver/torque_rate_weight", "must be >= 0 (got " + fmt(*v) + ")");
-            else S.torqueRateWeight = *v;
+            if (*v < 0)
+                rd.error("/solver/torque_rate_weight", "must be >= 0 (got " + fmt(*v) + ")");
+            else
+                S.torqueRateWeight = *v;
         }
     }
 
@@ -648,6 +741,8 @@ LoadedScenario scenarioFromJson(const Json& doc) {
     return out;
 }
 
-LoadedScenario loadScenarioFile(const std::string& path) { return scenarioFromJson(readSceneFile(path)); }
+LoadedScenario loadScenarioFile(const std::string& path) {
+    return scenarioFromJson(readSceneFile(path));
+}
 
 } // namespace maxload

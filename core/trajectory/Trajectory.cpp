@@ -64,7 +64,8 @@ SingularityReport singularityReport(const Scenario& sc, const Trajectory& t) {
 }
 
 namespace {
-void checkLimits(const Scenario& sc, const VecX& q, const std::string& ptr, const std::string& where) {
+void checkLimits(const Scenario& sc, const VecX& q, const std::string& ptr,
+                 const std::string& where) {
     for (int i = 0; i < sc.model.dof(); ++i) {
         const Joint& J = sc.model.joint(i);
         const double tol = 1e-9;
@@ -111,7 +112,9 @@ Trajectory initialTrajectory(const Scenario& sc, double loadMass) {
     VecX seed = task.ikSeed;
     for (size_t k = 0; k < model.redundancy().size(); ++k) { // a prescribed joint's start is known
         const auto& g = model.redundancy()[k];
-        if (g.prescribed >= 0) seed(g.prescribed) = (xz(static_cast<Eigen::Index>(k)) - g.offset) / g.coefficients(g.prescribed);
+        if (g.prescribed >= 0)
+            seed(g.prescribed) =
+                (xz(static_cast<Eigen::Index>(k)) - g.offset) / g.coefficients(g.prescribed);
     }
     IkResult ik = inverseKinematics(model, task.start, xz, seed);
     if (!ik.converged) throw ScenarioError("/task/start", "out of reach: " + ik.message);
@@ -146,7 +149,9 @@ Trajectory initialTrajectory(const Scenario& sc, double loadMass) {
         const Vec3 target = task.start + dx * s.s;
         IkResult ikj = j == 0 ? ik : inverseKinematics(model, target, xz, prev);
         if (!ikj.converged) {
-            if (j == m) throw ScenarioError("/task/goal", "out of reach along the branch of the start: " + ikj.message);
+            if (j == m)
+                throw ScenarioError("/task/goal",
+                                    "out of reach along the branch of the start: " + ikj.message);
             throw ScenarioError("/task", "the straight path leaves the workspace at t = " +
                                              num(t.time(j)) + " s: " + ikj.message);
         }
@@ -155,7 +160,8 @@ Trajectory initialTrajectory(const Scenario& sc, double loadMass) {
             throw ScenarioError(j == m ? "/task/goal" : "/task",
                                 std::string(j == m ? "the goal" : "the initial path") +
                                     " passes through a singularity of J_a (det(J_a) = " + num(det) +
-                                    " at t = " + num(t.time(j)) + " s, " + num(det0) + " at the start)");
+                                    " at t = " + num(t.time(j)) + " s, " + num(det0) +
+                                    " at the start)");
         checkLimits(sc, ikj.q, j == m ? "/task/goal" : "/task",
                     j == m ? "the goal point" : "the initial path at t = " + num(t.time(j)) + " s");
         t.q.col(j) = ikj.q;
@@ -210,12 +216,14 @@ FixedPathCapacity fixedPathCapacity(const Scenario& sc, const Trajectory& t) {
         c.joint = worstJoint;
         c.node = worstNode;
         c.violationAtZero = worst;
-        const std::string unit = sc.model.joint(worstJoint).type == JointType::Revolute ? " N·m" : " N";
+        const std::string unit =
+            sc.model.joint(worstJoint).type == JointType::Revolute ? " N·m" : " N";
         c.message = "the initial trajectory is infeasible even at m_L = 0: " +
                     sc.model.joint(worstJoint).name + " needs " +
                     num(std::fabs(inverseDynamics(sc.model, t.q.col(worstNode), t.qd.col(worstNode),
-                                                  t.qdd.col(worstNode), 0.0)(worstJoint))) + unit +
-                    " at t = " + num(t.time(worstNode)) + " s, beyond its motor's window by " + num(worst) + unit;
+                                                  t.qdd.col(worstNode), 0.0)(worstJoint))) +
+                    unit + " at t = " + num(t.time(worstNode)) +
+                    " s, beyond its motor's window by " + num(worst) + unit;
         return c;
     }
     if (hi < lo) {
@@ -233,8 +241,8 @@ FixedPathCapacity fixedPathCapacity(const Scenario& sc, const Trajectory& t) {
     c.loadCap = hiJoint < 0;
     c.message = c.loadCap ? "bounded by the task's max_load"
                           : sc.model.joint(hiJoint).name + " reaches its " +
-                                (hiUpper ? "upper" : "lower") + " torque limit at t = " +
-                                num(t.time(hiNode)) + " s";
+                                (hiUpper ? "upper" : "lower") +
+                                " torque limit at t = " + num(t.time(hiNode)) + " s";
     return c;
 }
 

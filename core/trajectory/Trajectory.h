@@ -59,8 +59,8 @@ struct FixedPathCapacity {
     double capacity = 0.0; ///< kg (0 if infeasible)
     int joint = -1;        ///< joint that limits it (or that is violated at m_L = 0)
     int node = -1;
-    bool upperBound = true; ///< the limiting side of the window: tau_max or tau_min
-    bool loadCap = false;   ///< the task's max_load bounds it, not a motor
+    bool upperBound = true;       ///< the limiting side of the window: tau_max or tau_min
+    bool loadCap = false;         ///< the task's max_load bounds it, not a motor
     double violationAtZero = 0.0; ///< when infeasible: the worst window violation at m_L = 0
     std::string message;
 };
