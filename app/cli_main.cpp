@@ -219,8 +219,8 @@ int main(int argc, char** argv) {
                     cap.message.c_str());
     else
         std::printf("initial trajectory: %s\n", cap.message.c_str());
-    std::printf("result: %s: %s (%d LP solves, %.3f s)\n", ilpStatusName(r.status),
-                r.message.c_str(), r.lpSolves, r.solveSeconds);
+    std::printf("result: %s (%d LP solves, %.3f s): %s\n", ilpStatusName(r.status), r.lpSolves,
+                r.solveSeconds, r.message.c_str());
     if (r.status == IlpStatus::Converged || r.optimalSource == "ilp") {
         std::printf("  m_L = %.6f kg", r.loadMass);
         if (cap.feasible && cap.capacity > 0)
@@ -238,7 +238,11 @@ int main(int argc, char** argv) {
     std::printf("          %dx finer grid (inverse dynamics of the interpolated motion): %s;\n",
                 ch.refine,
                 ch.maxTorqueViolationFine > 0
-                    ? (fmt("largest window violation %.3g", ch.maxTorqueViolationFine) + " (" +
+                    ? (fmt("largest window violation %.3g", ch.maxTorqueViolationFine) +
+                       (ch.fineJoint >= 0 && sc.model.joint(ch.fineJoint).type == JointType::Prismatic
+                            ? " N"
+                            : " N·m") +
+                       " (" +
                        (ch.fineJoint >= 0 ? sc.model.joint(ch.fineJoint).name : std::string("?")) +
                        fmt(" at t = %.4g s)", ch.fineTime))
                           .c_str()

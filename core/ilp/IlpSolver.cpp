@@ -472,7 +472,7 @@ IlpResult IlpSolver::solve(const IlpProgress& progress, const std::atomic<bool>*
         if (converged && polished) {
             res.history.push_back(best.m);
             return finishWith(IlpStatus::Converged, ws.toTrajectory(best), "ilp",
-                              "converged after " + std::to_string(res.lpSolves) + " LP solves");
+                              "m_L and the trajectory stopped changing; Euler defect polished to " + num(ws.defect(best), 2));
         }
     }
     if (!res.initialCapacity.feasible && !haveBest)
