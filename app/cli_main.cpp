@@ -206,6 +206,9 @@ int main(int argc, char** argv) {
         std::cerr << "maxload-cli: " << args.scene << ": the task cannot be set up\n";
         for (const auto& is : e.issues()) std::cerr << "  error: " << is.text() << "\n";
         return kExitBadInput;
+    } catch (const std::exception& e) { // e.g. out of memory: report, never abort
+        std::cerr << "maxload-cli: the solve failed: " << e.what() << "\n";
+        return kExitNotSolved;
     }
 
     const auto& cap = r.initialCapacity;

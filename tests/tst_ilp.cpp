@@ -27,6 +27,8 @@ private slots:
     void elbowSwitchIsInfeasible();
     void strongerElbowMotorIsFeasible();
     void iterationCapReturnsBestConsistent();
+    void loadCapStops();
+    void cancelDuringPolish();
     void cancelFromProgress();
     void cancelWithinOneLpSolve();
 };
@@ -88,23 +90,26 @@ void TstIlp::fixedPathCapacity() {
     const FixedPathCapacity cap = maxload::fixedPathCapacity(sc, t);
     QVERIFY(cap.feasible);
     QCOMPARE(sc.model.joint(cap.joint).name, std::string("theta1"));
+    // every node, j = 0..m: tau is affine in m_L, so the capacity sits exactly on a bound
+    auto torquesAt = [&](int j, double m) {
+        return inverseDynamics(sc.model, t.q.col(j), t.qd.col(j), t.qdd.col(j), m);
+    };
     auto worst = [&](double m) {
-        const MatX tau = trajectoryTorques(sc, t, m);
         double w = -kInf;
-        for (int j = 0; j < t.points; ++j)
+        for (int j = 0; j <= t.points; ++j) {
+            const VecX tau = torquesAt(j, m);
             for (int i : limitedJoints(sc)) {
                 const auto& mo = sc.model.joint(i).motor;
-                w = std::max(w, std::max(tau(i, j) - mo.upper(t.qd(i, j)),
-                                         mo.lower(t.qd(i, j)) - tau(i, j)));
+                w = std::max(w, std::max(tau(i) - mo.upper(t.qd(i, j)), mo.lower(t.qd(i, j)) - tau(i)));
             }
+        }
         return w;
     };
     QVERIFY(std::fabs(worst(cap.capacity)) < 1e-9); // exactly at a bound
     QVERIFY(worst(cap.capacity * 0.999) < 0);
     QVERIFY(worst(cap.capacity * 1.001) > 0);
-    const MatX tau = trajectoryTorques(sc, t, cap.capacity);
-    QVERIFY(std::fabs(tau(cap.joint, cap.node) -
-                      sc.model.joint(cap.joint).motor.upper(t.qd(cap.joint, cap.node))) < 1e-9);
+    const VecX tau = torquesAt(cap.node, cap.capacity);
+    QVERIFY(std::fabs(tau(cap.joint) - sc.model.joint(cap.joint).motor.upper(t.qd(cap.joint, cap.node))) < 1e-9);
 }
 
 void TstIlp::eulerResimulationReproducesStates() {
@@ -179,6 +184,29 @@ void TstIlp::iterationCapReturnsBestConsistent() {
         QVERIFY(r.checks.eulerDefect <= 1e-6);
     else
         QCOMPARE(r.loadMass, r.initialCapacity.capacity);
+}
+
+void TstIlp::loadCapStops() {
+    // m_L held at max_load never falls: the run must still stop and polish (found in review)
+    Scenario c = sc;
+    c.task.maxLoad = 1.0;
+    IlpSolver solver(c);
+    const IlpResult r = solver.solve();
+    QCOMPARE(r.status, IlpStatus::Converged);
+    QVERIFY(std::fabs(r.loadMass - 1.0) < 1e-3);
+    QVERIFY(r.checks.eulerDefect <= 1e-10);
+    QVERIFY(r.lpSolves < 20);
+}
+
+void TstIlp::cancelDuringPolish() {
+    std::atomic<bool> cancel{false};
+    IlpSolver solver(sc);
+    const IlpResult r = solver.solve(
+        [&](const IterationReport& it) {
+            if (it.phase == "polish") cancel = true;
+        },
+        &cancel);
+    QCOMPARE(r.status, IlpStatus::Cancelled);
 }
 
 void TstIlp::cancelFromProgress() {

@@ -31,6 +31,7 @@ private slots:
     void singularStart();
     void malformedJson();
     void hugeNumbers();
+    void hostileInputs();
     void allErrorsReported();
 };
 
@@ -382,6 +383,43 @@ void TstScene::hugeNumbers() {
     } catch (const ScenarioError& e) {
         QVERIFY2(e.issues().front().pointer == "/task/duration", e.what());
     }
+}
+
+// Inputs that once crashed the loader (found in review): each must be a clear error.
+void TstScene::hostileInputs() {
+    auto rejects = [](const Json& doc, const std::string& pointer) {
+        try {
+            scenarioFromJson(doc);
+        } catch (const ScenarioError& e) {
+            for (const auto& is : e.issues())
+                if (is.pointer == pointer) return true;
+            qWarning("%s", e.what());
+        }
+        return false;
+    };
+    Json doc = paperDocument();
+    doc["joints"] = Json::array(); // no joints, but redundancy functions
+    QVERIFY(rejects(doc, "/joints"));
+    doc["joints"] = 5;
+    QVERIFY(rejects(doc, "/joints"));
+    doc = paperDocument();
+    try {
+        applyOverride(doc, "joints.99999999999999999999999.motor.K1", "1");
+        QFAIL("accepted");
+    } catch (const ScenarioError& e) {
+        QVERIFY2(std::string(e.what()).find("has no element") != std::string::npos, e.what());
+    }
+    doc["task"]["duration"] = std::string(100000, '-') + "2.4"; // a deep unary chain
+    QVERIFY(rejects(doc, "/task/duration"));
+    doc["task"]["duration"] = std::string(100000, '(') + "2.4" + std::string(100000, ')');
+    QVERIFY(rejects(doc, "/task/duration"));
+    doc = paperDocument();
+    doc["task"]["points"] = 1e10;
+    QVERIFY(rejects(doc, "/task/points"));
+    doc = paperDocument();
+    doc["solver"]["lp"] = "condensed";
+    doc["task"]["points"] = 5000; // dense rows: refused, not an out-of-memory crash
+    QVERIFY(rejects(doc, "/solver/lp"));
 }
 
 void TstScene::allErrorsReported() {

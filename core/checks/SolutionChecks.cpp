@@ -35,10 +35,12 @@ Trajectory smoothedNodes(const Trajectory& t) {
         s.qd.col(j) = (t.q.col(j + 1) - t.q.col(j - 1)) / (2 * h);
         s.qdd.col(j) = (t.q.col(j + 1) - 2 * t.q.col(j) + t.q.col(j - 1)) / (h * h);
     }
-    if (m >= 2) {
-        s.qdd.col(0) = (t.q.col(2) - 2 * t.q.col(1) + t.q.col(0)) / (h * h);
-        s.qdd.col(m) = (t.q.col(m) - 2 * t.q.col(m - 1) + t.q.col(m - 2)) / (h * h);
-    }
+    // The ends: ghost nodes at rest beyond them (q(-1) = q(0), q(m+1) = q(m)), so that the same
+    // central differences apply there as inside.
+    s.qd.col(0) = (t.q.col(1) - t.q.col(0)) / (2 * h);
+    s.qdd.col(0) = (t.q.col(1) - t.q.col(0)) / (h * h);
+    s.qd.col(m) = (t.q.col(m) - t.q.col(m - 1)) / (2 * h);
+    s.qdd.col(m) = (t.q.col(m - 1) - t.q.col(m)) / (h * h);
     return s;
 }
 

@@ -83,8 +83,9 @@ public:
             const VecX f = dyn.acceleration(z.X.col(j), z.u.col(j), z.m, sample(j));
             VecX F(nx);
             F << z.X.col(j).tail(nf), f;
-            d = std::max(d, (z.X.col(j + 1) - z.X.col(j) - h * F).cwiseAbs().maxCoeff());
-            if (!std::isfinite(d)) return kInf;
+            const VecX r = z.X.col(j + 1) - z.X.col(j) - h * F;
+            if (!r.allFinite()) return kInf;
+            d = std::max(d, r.cwiseAbs().maxCoeff());
         }
         return d;
     }
@@ -199,7 +200,7 @@ public:
                     lo = std::max(lo, z.X(r2, j) - r * scale(r2));
                     hi = std::min(hi, z.X(r2, j) + r * scale(r2));
                 }
-                if (lo > hi) lo = hi = std::clamp(z.X(r2, j), lo, hi);
+                if (lo > hi) lo = hi = (z.X(r2, j) > hi ? hi : lo); // box outside the limits
                 p.xLower(r2, j) = lo, p.xUpper(r2, j) = hi;
             }
         p.uLower = MatX::Constant(nf, m, -kInf);
@@ -236,7 +237,8 @@ LinearizedSolution solveForm(const Scenario& sc, const LinearizedProblem& p, boo
 
 /// Which constraint groups make an LP infeasible: each group of node rows is dropped in turn,
 /// and the groups whose removal makes the LP feasible are named; failing that, the end state.
-std::vector<std::string> infeasibleGroups(const LinearizedProblem& p) {
+std::vector<std::string> infeasibleGroups(const LinearizedProblem& p, const LpOptions& o,
+                                         const std::atomic<bool>* cancel) {
     LinearizedProblem q = p;
     q.elasticWeight = 0.0;
     std::vector<std::string> out;
@@ -246,12 +248,13 @@ std::vector<std::string> infeasibleGroups(const LinearizedProblem& p) {
         LinearizedProblem r = q;
         for (auto& row : r.nodeRows)
             if (row.group == g) row.lower = -kInf, row.upper = kInf;
-        if (solveSparseForm(r).lp.ok()) out.push_back(p.groups[static_cast<size_t>(g)]);
+        if (cancel && cancel->load()) return out;
+        if (solveSparseForm(r, o, cancel).lp.ok()) out.push_back(p.groups[static_cast<size_t>(g)]);
     }
     if (out.empty()) {
         LinearizedProblem r = q;
         r.eMax = VecX::Constant(p.nx, kInf);
-        if (solveSparseForm(r).lp.ok()) out.push_back("end state (eqs. 32-33)");
+        if (solveSparseForm(r, o, cancel).lp.ok()) out.push_back("end state (eqs. 32-33)");
     }
     if (out.empty()) out.push_back("the torque windows together with the joint limits");
     return out;
@@ -352,15 +355,25 @@ IlpResult IlpSolver::solve(const IlpProgress& progress, const std::atomic<bool>*
         LinearizedSolution sol = runLp(p, "ascent", rep, since(tb));
         if (sol.lp.status == LpStatus::Cancelled || cancelled())
             return finishWith(IlpStatus::Cancelled, bestTrajectory(), bestSource(), "cancelled");
-        if (sol.lp.status == LpStatus::Infeasible) {
+        if (sol.lp.status == LpStatus::Infeasible && res.lpSolves < S.maxIterations) {
             // Infeasible within the trust region; try once without it before concluding.
+            res.iterations.push_back(rep);
+            if (progress) progress(rep);
+            const auto tw = Clock::now();
             const LinearizedProblem wide = ws.linearize(z, -1.0, true);
-            LinearizedSolution solWide = solveForm(sc_, wide, false, cancel);
-            if (solWide.lp.ok()) sol = std::move(solWide);
+            rep = IterationReport{};
+            rep.radius = 0.0; // no trust box
+            sol = runLp(wide, "ascent", rep, since(tw));
+            if (sol.lp.status == LpStatus::Cancelled || cancelled())
+                return finishWith(IlpStatus::Cancelled, bestTrajectory(), bestSource(), "cancelled");
         }
         if (!sol.lp.ok()) {
             if (sol.lp.status == LpStatus::Infeasible) {
-                res.infeasibleGroups = infeasibleGroups(ws.linearize(z, -1.0, true));
+                LpOptions o;
+                o.timeLimitSeconds = S.lpTimeLimit;
+                res.infeasibleGroups = infeasibleGroups(ws.linearize(z, -1.0, true), o, cancel);
+                if (cancelled())
+                    return finishWith(IlpStatus::Cancelled, bestTrajectory(), bestSource(), "cancelled");
                 std::string groups;
                 for (const auto& g : res.infeasibleGroups)
                     groups += (groups.empty() ? "" : "; ") + g;
@@ -406,8 +419,14 @@ IlpResult IlpSolver::solve(const IlpProgress& progress, const std::atomic<bool>*
             zDefect = e;
             res.history.push_back(z.m);
             if (e <= kConsistent && (!haveBest || z.m > best.m)) best = z, haveBest = true;
-            if (fell && std::fabs(dm) < S.stopLoadChange * z.m && e < S.stopDefect)
-                converged = true;
+            // Stop on an accepted, consistent-enough step after at least one fall. When m_L sits
+            // at one of its bounds (max_load, or 0) no fall comes and the LP's objective no
+            // longer steers the states: stop there and let the polish's minimum-norm Newton
+            // steps make the trajectory consistent.
+            const double tol = std::max(S.stopLoadChange * z.m, 1e-9);
+            const bool atBound = z.m >= sc_.task.maxLoad * (1 - 1e-12) || z.m <= 1e-12;
+            if (fell && std::fabs(dm) < tol && e < S.stopDefect) converged = true;
+            if (atBound && std::fabs(dm) < tol) converged = true;
         }
         rep.acceptedLoad = z.m;
         res.iterations.push_back(rep);
@@ -419,13 +438,14 @@ IlpResult IlpSolver::solve(const IlpProgress& progress, const std::atomic<bool>*
     // Polish: minimum-norm Newton steps at m_L fixed a hair below, until the defect is ~1e-10.
     // Also run when the cap was hit, so that the best consistent result is as good as it can be.
     if (zDefect < S.stopDefect || converged) {
+        const int polishSteps = zDefect < S.stopDefect ? 3 : 8;
         const Iterate start = z;
         bool polished = false;
         for (double backoff : {2e-5, 1e-4, 5e-4}) {
             Iterate w = start;
             w.m = start.m * (1.0 - backoff);
             double e = ws.defect(w);
-            for (int k = 0; k < 3 && e > S.polishDefect; ++k) {
+            for (int k = 0; k < polishSteps && e > S.polishDefect; ++k) {
                 if (cancelled())
                     return finishWith(IlpStatus::Cancelled, bestTrajectory(), bestSource(),
                                       "cancelled");
@@ -443,6 +463,9 @@ IlpResult IlpSolver::solve(const IlpProgress& progress, const std::atomic<bool>*
                 IterationReport rep;
                 rep.radius = 0.0;
                 LinearizedSolution sol = runLp(p, "polish", rep, since(tb));
+                if (sol.lp.status == LpStatus::Cancelled || cancelled())
+                    return finishWith(IlpStatus::Cancelled, bestTrajectory(), bestSource(),
+                                      "cancelled");
                 if (!sol.lp.ok()) {
                     res.iterations.push_back(rep);
                     if (progress) progress(rep);
@@ -463,8 +486,8 @@ IlpResult IlpSolver::solve(const IlpProgress& progress, const std::atomic<bool>*
                 if (!rep.accepted) break;
             }
             if (e <= S.polishDefect || (e <= kConsistent && backoff == 5e-4)) {
-                if (!haveBest || w.m >= best.m * (1 - 1e-3) || e <= S.polishDefect)
-                    best = w, haveBest = true;
+                // converged: the polished iterate is the answer; otherwise keep the heavier one
+                if (converged || !haveBest || w.m > best.m) best = w, haveBest = true;
                 polished = e <= kConsistent;
                 if (e <= S.polishDefect) break;
             }

@@ -66,6 +66,8 @@ struct Scenario {
 
 /// The largest m accepted (nodes); sizes beyond it are refused as absurd.
 constexpr int kMaxPoints = 20000;
+/// The largest m for the condensed LP form, whose rows are dense.
+constexpr int kMaxCondensedPoints = 400;
 /// The largest number of joints (the automatic differentiation uses fixed-capacity vectors).
 constexpr int kMaxJoints = 16;
 

@@ -12,6 +12,7 @@ struct Parser {
     const std::string& s;
     size_t i = 0;
     std::string err;
+    int depth = 0; ///< nesting of unary signs and parentheses, bounded to keep the stack safe
 
     void skip() {
         while (i < s.size() && std::isspace(static_cast<unsigned char>(s[i]))) ++i;
@@ -52,6 +53,11 @@ struct Parser {
     bool factor(double& v) {
         skip();
         if (i >= s.size()) return fail("unexpected end");
+        if (++depth > 200) return fail("expression nested too deeply");
+        struct Leave {
+            int& d;
+            ~Leave() { --d; }
+        } leave{depth};
         if (s[i] == '+' || s[i] == '-') {
             const bool neg = s[i++] == '-';
             if (!factor(v)) return false;

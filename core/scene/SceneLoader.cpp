@@ -134,8 +134,11 @@ public:
         }
         if (v->is_number_float()) {
             const double d = v->get<double>();
-            if (std::isfinite(d) && d == std::floor(d) && std::fabs(d) < 1e9)
-                return static_cast<int>(d);
+            if (std::isfinite(d) && d == std::floor(d)) {
+                if (std::fabs(d) < 1e9) return static_cast<int>(d);
+                error(p, "is out of range");
+                return std::nullopt;
+            }
         }
         error(p, std::string("must be an integer, not ") + typeName(*v) +
                      (v->is_number() ? " with a fraction" : ""));
@@ -289,7 +292,7 @@ Json* step(Json& node, const std::string& seg, bool last, std::string& ptr, std:
                 return &node[i];
             }
         if (!seg.empty() && seg.find_first_not_of("0123456789") == std::string::npos) {
-            const size_t i = std::stoul(seg);
+            const size_t i = seg.size() <= 9 ? std::stoul(seg) : node.size(); // absurd index: absent
             if (i < node.size()) {
                 ptr = child(ptr, i);
                 return &node[i];
@@ -565,7 +568,7 @@ LoadedScenario scenarioFromJson(const Json& doc) {
                         }
                         if (auto c = rd.number(it.value(), cp)) g.coefficients(ji) = *c;
                     }
-                    if (g.coefficients.cwiseAbs().maxCoeff() == 0.0)
+                    if (n > 0 && g.coefficients.cwiseAbs().maxCoeff() == 0.0)
                         rd.error(child(p, "coefficients"),
                                  "at least one coefficient must be non-zero");
                 }
@@ -735,6 +738,10 @@ LoadedScenario scenarioFromJson(const Json& doc) {
         }
     }
 
+    if (S.lp == LpForm::Condensed && T.points > kMaxCondensedPoints)
+        rd.error("/solver/lp", "the condensed form's rows are dense (O(m^2) non-zeros): it is limited to m <= " +
+                                   std::to_string(kMaxCondensedPoints) + " intervals (got " +
+                                   std::to_string(T.points) + "); use \"sparse\"");
     if (!rd.errors.empty()) throw ScenarioError(rd.errors);
     sc.model = RobotModel(std::move(joints), toolParent, toolPoint, gravity, std::move(red));
     out.warnings = std::move(rd.warnings);

@@ -141,6 +141,18 @@ Trajectory initialTrajectory(const Scenario& sc, double loadMass) {
             throw ScenarioError("/task/goal", "the goal pose is singular: det(J_a) = " + num(detg));
     }
 
+    {
+        // Every free joint must move some mass or inertia, or M_ff is singular and eq. (11)
+        // has no solution.
+        const MatX M = massMatrix(model, ik.q, 0.0);
+        for (int i : model.freeJoints())
+            if (!(M(i, i) > 1e-12 * std::max(1.0, M.diagonal().maxCoeff())))
+                throw ScenarioError("/joints/" + std::to_string(i) + "/body",
+                                    "joint " + model.joint(i).name +
+                                        " moves no mass or inertia along its axis: the mass "
+                                        "matrix M is singular (eq. 11)");
+    }
+
     const Vec3 dx = task.goal - task.start;
     VecX prev = ik.q;
     for (int j = 0; j <= m; ++j) {
@@ -195,7 +207,9 @@ FixedPathCapacity fixedPathCapacity(const Scenario& sc, const Trajectory& t) {
     double worst = 0.0;
     int worstJoint = -1, worstNode = -1;
     const auto joints = limitedJoints(sc);
-    for (int j = 0; j < t.points; ++j) {
+    bool locked = false; // a window violated at m_L = 0 that the load does not change
+    // every node, the last too (at rest at the goal, still decelerating per eq. 9)
+    for (int j = 0; j <= t.points; ++j) {
         const VecX tau0 = inverseDynamics(sc.model, t.q.col(j), t.qd.col(j), t.qdd.col(j), 0.0);
         const VecX tauL = loadTorque(sc.model, t.q.col(j), t.qd.col(j), t.qdd.col(j));
         for (int i : joints) {
@@ -204,14 +218,17 @@ FixedPathCapacity fixedPathCapacity(const Scenario& sc, const Trajectory& t) {
             const double viol = std::max(tau0(i) - tmax, tmin - tau0(i));
             if (viol > worst) worst = viol, worstJoint = i, worstNode = j;
             // tmin <= tau0 + m tauL <= tmax
-            if (std::fabs(tauL(i)) < 1e-14) continue;
+            if (std::fabs(tauL(i)) < 1e-14) {
+                locked = locked || viol > 0.0;
+                continue;
+            }
             const double a = (tmax - tau0(i)) / tauL(i), b = (tmin - tau0(i)) / tauL(i);
             const double up = tauL(i) > 0 ? a : b, low = tauL(i) > 0 ? b : a;
             if (up < hi) hi = up, hiJoint = i, hiNode = j, hiUpper = tauL(i) > 0;
             lo = std::max(lo, low);
         }
     }
-    if (worst > 0.0 && worstJoint >= 0 && (hi < lo || hi < 0)) {
+    if (worst > 0.0 && worstJoint >= 0 && (hi < lo || hi < 0 || locked)) {
         c.feasible = false;
         c.joint = worstJoint;
         c.node = worstNode;
