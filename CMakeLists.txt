@@ -15,10 +15,12 @@ option(MAXLOAD_BUILD_TESTS "Build the QtTest suites" ON)
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(LpSolve REQUIRED)
+find_package(Qt6 6.4 REQUIRED COMPONENTS Core Widgets Charts Test)
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 
 add_subdirectory(core)
+add_subdirectory(widgets)
 add_subdirectory(app)
 
 if(MAXLOAD_BUILD_TESTS)

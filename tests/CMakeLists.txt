@@ -19,6 +19,9 @@ maxload_test(tst_lp)
 maxload_test(tst_ilp)
 maxload_test(tst_cli)
 add_dependencies(tst_cli maxload-cli)
+maxload_test(tst_gui)
+target_link_libraries(tst_gui PRIVATE maxload_widgets)
+add_dependencies(tst_gui maxload-cli)
 
 # Batch-mode instance tests in the manner of HiGHS's check/: run the CLI on a scene file and
 # match what it prints.

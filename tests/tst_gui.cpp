@@ -1,0 +1,166 @@
+// The desktop side (offscreen): the solver runs on a worker thread and reports through
+// signals, the m_L chart grows per iteration and ends with the CLI's m_L, the event loop stays
+// free while the solver works, cancel returns within one LP solve, and a broken scene file is
+// refused with its error while the current scene stays.
+
+#include "TestSupport.h"
+
+#include "LoadHistoryChart.h"
+#include "MainWindow.h"
+#include "SolverRunner.h"
+
+#include <QElapsedTimer>
+#include <QFile>
+#include <QJsonDocument>
+#include <QJsonObject>
+#include <QProcess>
+#include <QSignalSpy>
+#include <QTemporaryDir>
+#include <QTimer>
+#include <QtTest>
+
+using namespace maxload;
+using namespace maxload::test;
+
+namespace {
+double cliLoad() {
+    QTemporaryDir dir;
+    const QString json = dir.filePath("r.json");
+    QProcess p;
+    p.start(MAXLOAD_CLI, {"solve", QString::fromStdString(scenePath("puma_tracked.json")), "--json",
+                          json, "--quiet"});
+    p.waitForFinished(120000);
+    QFile f(json);
+    if (!f.open(QIODevice::ReadOnly)) return -1;
+    return QJsonDocument::fromJson(f.readAll()).object()["m_load"].toDouble();
+}
+} // namespace
+
+class TstGui : public QObject {
+    Q_OBJECT
+private slots:
+    void runOnWorkerThread();
+    void cancelMidRun();
+    void restartWhileRunning();
+    void brokenSceneKeepsCurrent();
+    void mainWindowRun();
+};
+
+void TstGui::runOnWorkerThread() {
+    SolverRunner runner;
+    LoadHistoryChart chart;
+    connect(&runner, &SolverRunner::iterationFinished, &chart, &LoadHistoryChart::addIteration);
+    QSignalSpy its(&runner, &SolverRunner::iterationFinished);
+    QSignalSpy done(&runner, &SolverRunner::finished);
+    // event-loop probe: a 10 ms timer; the longest gap between its ticks while the solver runs
+    QElapsedTimer tick;
+    qint64 longestGap = 0;
+    QTimer probe;
+    probe.setInterval(10);
+    connect(&probe, &QTimer::timeout, [&] { longestGap = std::max(longestGap, tick.restart()); });
+    QElapsedTimer wall;
+    wall.start();
+    runner.start(paperScenario());
+    tick.start();
+    probe.start();
+    QTRY_COMPARE_WITH_TIMEOUT(done.count(), 1, 120000);
+    probe.stop();
+    const double runSeconds = wall.nsecsElapsed() * 1e-9;
+    chart.flush();
+    const auto r = done.takeFirst().at(0).value<IlpResult>();
+    QCOMPARE(r.status, IlpStatus::Converged);
+    QCOMPARE(its.count(), r.lpSolves);
+    int accepted = 0;
+    for (const auto& args : its) accepted += args.at(0).value<IterationReport>().accepted ? 1 : 0;
+    QCOMPARE(chart.pointCount(), accepted); // one chart point per accepted iteration
+    QCOMPARE(chart.lastLoad(), r.loadMass);
+    const double cli = cliLoad();
+    QVERIFY2(std::fabs(cli - r.loadMass) < 1e-9,
+             qPrintable(QString("GUI %1, CLI %2").arg(r.loadMass).arg(cli)));
+    qInfo("solve %.2f s; longest event-loop gap %lld ms", runSeconds, longestGap);
+    QVERIFY(longestGap < 0.25 * runSeconds * 1000); // the solver is off the GUI thread
+}
+
+void TstGui::cancelMidRun() {
+    SolverRunner runner;
+    QSignalSpy its(&runner, &SolverRunner::iterationFinished);
+    QSignalSpy done(&runner, &SolverRunner::finished);
+    runner.start(paperScenario());
+    QTRY_VERIFY_WITH_TIMEOUT(its.count() >= 3, 60000);
+    double longest = 0;
+    for (const auto& a : its) {
+        const auto it = a.at(0).value<IterationReport>();
+        longest = std::max(longest, it.lpSeconds + it.buildSeconds);
+    }
+    QElapsedTimer t;
+    t.start();
+    runner.cancel();
+    QTRY_COMPARE_WITH_TIMEOUT(done.count(), 1, 60000);
+    const double latency = t.nsecsElapsed() * 1e-9;
+    QCOMPARE(done.takeFirst().at(0).value<IlpResult>().status, IlpStatus::Cancelled);
+    qInfo("cancel returned after %.3f s (longest LP so far %.3f s)", latency, longest);
+    QVERIFY(latency <= longest + 0.5);
+    QTRY_VERIFY(!runner.isRunning());
+}
+
+void TstGui::restartWhileRunning() {
+    // a second start() cancels the first run and runs the new scenario
+    SolverRunner runner;
+    QSignalSpy done(&runner, &SolverRunner::finished);
+    QSignalSpy its(&runner, &SolverRunner::iterationFinished);
+    runner.start(paperScenario());
+    QTRY_VERIFY_WITH_TIMEOUT(its.count() >= 1, 60000);
+    Scenario small = paperScenario();
+    small.task.points = 20;
+    runner.start(small);
+    QTRY_COMPARE_WITH_TIMEOUT(done.count(), 2, 120000);
+    QCOMPARE(done.at(0).at(0).value<IlpResult>().status, IlpStatus::Cancelled);
+    const auto second = done.at(1).at(0).value<IlpResult>();
+    QCOMPARE(second.status, IlpStatus::Converged);
+    QCOMPARE(second.optimal.points, 20);
+}
+
+void TstGui::brokenSceneKeepsCurrent() {
+    MainWindow w;
+    QVERIFY(w.openScene(QString::fromStdString(scenePath("puma_tracked.json"))));
+    const std::string name = w.scenario()->name;
+    QTemporaryDir dir;
+    const QString bad = dir.filePath("broken.json");
+    QFile f(bad);
+    QVERIFY(f.open(QIODevice::WriteOnly));
+    f.write("{ \"format_version\": 1, \"joints\": [ }");
+    f.close();
+    QVERIFY(!w.openScene(bad));
+    QVERIFY2(w.lastError().contains("malformed JSON at line 1"), qPrintable(w.lastError()));
+    QCOMPARE(w.scenario()->name, name); // the current scene stays
+    // a scene that parses but breaks a rule: named by pointer, current scene kept
+    QFile g(bad);
+    QVERIFY(g.open(QIODevice::WriteOnly | QIODevice::Truncate));
+    Json doc = paperDocument();
+    doc["joints"][1]["motor"]["K1"] = -1;
+    g.write(QByteArray::fromStdString(doc.dump()));
+    g.close();
+    QVERIFY(!w.openScene(bad));
+    QVERIFY(w.lastError().contains("/joints/1/motor/K1"));
+    QCOMPARE(w.scenario()->name, name);
+}
+
+void TstGui::mainWindowRun() {
+    MainWindow w;
+    w.show();
+    QVERIFY(w.openScene(QString::fromStdString(scenePath("puma_tracked.json"))));
+    QSignalSpy done(w.runner(), &SolverRunner::finished);
+    w.run();
+    QTRY_COMPARE_WITH_TIMEOUT(done.count(), 1, 120000);
+    const auto r = done.takeFirst().at(0).value<IlpResult>();
+    QCOMPARE(w.loadChart()->lastLoad(), r.loadMass);
+    QVERIFY(w.loadChart()->pointCount() >= 10);
+    if (qEnvironmentVariableIsSet("MAXLOAD_SCREENSHOT")) { // look at what the user sees
+        w.resize(1280, 760);
+        QTest::qWait(100);
+        w.grab().save(qEnvironmentVariable("MAXLOAD_SCREENSHOT"));
+    }
+}
+
+QTEST_MAIN(TstGui)
+#include "tst_gui.moc"

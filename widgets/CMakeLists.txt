@@ -1,0 +1,9 @@
+# Qt views and editors on top of the core; the solver thread adapter.
+set(CMAKE_AUTOMOC ON)
+add_library(maxload_widgets STATIC
+    SolverRunner.cpp
+    LoadHistoryChart.cpp
+    MainWindow.cpp
+)
+target_include_directories(maxload_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(maxload_widgets PUBLIC maxload_core Qt6::Widgets Qt6::Charts)

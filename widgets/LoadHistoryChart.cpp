@@ -1,0 +1,82 @@
+#include "LoadHistoryChart.h"
+
+#include <QLineSeries>
+#include <QScatterSeries>
+#include <QValueAxis>
+
+namespace maxload {
+
+LoadHistoryChart::LoadHistoryChart(QWidget* parent) : QChartView(parent) {
+    auto* chart = new QChart;
+    chart->setTitle(tr("Load m_L per LP solve"));
+    accepted_ = new QLineSeries;
+    accepted_->setName(tr("accepted"));
+    accepted_->setPointsVisible(true);
+    rejected_ = new QScatterSeries;
+    rejected_->setName(tr("rejected"));
+    rejected_->setMarkerSize(7);
+    chart->addSeries(accepted_);
+    chart->addSeries(rejected_);
+    ax_ = new QValueAxis;
+    ax_->setTitleText(tr("LP solve"));
+    ax_->setLabelFormat("%d");
+    ay_ = new QValueAxis;
+    ay_->setTitleText(tr("m_L [kg]"));
+    chart->addAxis(ax_, Qt::AlignBottom);
+    chart->addAxis(ay_, Qt::AlignLeft);
+    for (auto* s : {static_cast<QXYSeries*>(accepted_), static_cast<QXYSeries*>(rejected_)}) {
+        s->attachAxis(ax_);
+        s->attachAxis(ay_);
+    }
+    setChart(chart);
+    setRenderHint(QPainter::Antialiasing);
+    coalesce_.setSingleShot(true);
+    coalesce_.setInterval(50);
+    connect(&coalesce_, &QTimer::timeout, this, &LoadHistoryChart::flush);
+    clear();
+}
+
+int LoadHistoryChart::pointCount() const {
+    return static_cast<int>(accepted_->count());
+}
+
+double LoadHistoryChart::lastLoad() const {
+    return accepted_->count() ? accepted_->at(accepted_->count() - 1).y() : 0.0;
+}
+
+void LoadHistoryChart::clear() {
+    accepted_->clear();
+    rejected_->clear();
+    pendingAccepted_.clear();
+    pendingRejected_.clear();
+    yMin_ = 0, yMax_ = 1, xMax_ = 1;
+    ax_->setRange(0, 1);
+    ay_->setRange(0, 1);
+}
+
+void LoadHistoryChart::setInitialCapacity(double mL) {
+    pendingAccepted_.emplace_back(0, mL);
+    if (!coalesce_.isActive()) coalesce_.start();
+}
+
+void LoadHistoryChart::addIteration(const IterationReport& it) {
+    (it.accepted ? pendingAccepted_ : pendingRejected_).emplace_back(it.index, it.loadMass);
+    if (!coalesce_.isActive()) coalesce_.start();
+}
+
+void LoadHistoryChart::flush() {
+    coalesce_.stop();
+    for (const auto& p : pendingAccepted_) accepted_->append(p);
+    for (const auto& p : pendingRejected_) rejected_->append(p);
+    for (const auto* v : {&pendingAccepted_, &pendingRejected_})
+        for (const auto& p : *v) {
+            yMax_ = std::max(yMax_, p.y() * 1.05);
+            xMax_ = std::max(xMax_, static_cast<int>(p.x()));
+        }
+    pendingAccepted_.clear();
+    pendingRejected_.clear();
+    ax_->setRange(0, xMax_);
+    ay_->setRange(yMin_, yMax_);
+}
+
+} // namespace maxload

@@ -1,0 +1,43 @@
+#pragma once
+// m_L per iteration, live (the paper's Fig. 3). Updates from the solver are coalesced on a short
+// timer, as PlotJuggler's main window does, so a fast solver cannot flood the GUI thread.
+
+#include "ilp/IlpSolver.h"
+
+#include <QChartView>
+#include <QTimer>
+#include <vector>
+
+class QLineSeries;
+class QScatterSeries;
+class QValueAxis;
+
+namespace maxload {
+
+class LoadHistoryChart : public QChartView {
+    Q_OBJECT
+public:
+    explicit LoadHistoryChart(QWidget* parent = nullptr);
+    /// Points currently drawn (accepted iterations).
+    int pointCount() const;
+    double lastLoad() const;
+
+public slots:
+    void clear();
+    void addIteration(const maxload::IterationReport& report);
+    /// Show the initial capacity as iteration 0.
+    void setInitialCapacity(double mL);
+    void flush(); ///< draw what has arrived
+
+private:
+    QLineSeries* accepted_;
+    QScatterSeries* rejected_;
+    QValueAxis* ax_;
+    QValueAxis* ay_;
+    QTimer coalesce_;
+    std::vector<QPointF> pendingAccepted_, pendingRejected_;
+    double yMin_ = 0, yMax_ = 1;
+    int xMax_ = 1;
+};
+
+} // namespace maxload

@@ -1,0 +1,204 @@
+#include "MainWindow.h"
+
+#include "LoadHistoryChart.h"
+#include "scene/SceneLoader.h"
+
+#include <QAction>
+#include <QApplication>
+#include <QCloseEvent>
+#include <QFileDialog>
+#include <QFileInfo>
+#include <QLabel>
+#include <QMenuBar>
+#include <QMessageBox>
+#include <QSettings>
+#include <QSplitter>
+#include <QStatusBar>
+#include <QTextBrowser>
+#include <QToolBar>
+
+namespace maxload {
+
+MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), runner_(new SolverRunner(this)) {
+    chart_ = new LoadHistoryChart;
+    summary_ = new QTextBrowser;
+    summary_->setMinimumWidth(320);
+    auto* split = new QSplitter;
+    split->addWidget(summary_);
+    split->addWidget(chart_);
+    split->setStretchFactor(1, 1);
+    setCentralWidget(split);
+
+    openAct_ = new QAction(tr("&Open scene..."), this);
+    openAct_->setShortcut(QKeySequence::Open);
+    connect(openAct_, &QAction::triggered, this, &MainWindow::openDialog);
+    runAct_ = new QAction(tr("&Run"), this);
+    runAct_->setShortcut(Qt::Key_F5);
+    connect(runAct_, &QAction::triggered, this, &MainWindow::run);
+    cancelAct_ = new QAction(tr("&Cancel"), this);
+    cancelAct_->setShortcut(Qt::Key_Escape);
+    connect(cancelAct_, &QAction::triggered, this, &MainWindow::cancelRun);
+    auto* quit = new QAction(tr("&Quit"), this);
+    quit->setShortcut(QKeySequence::Quit);
+    connect(quit, &QAction::triggered, this, &QWidget::close);
+
+    auto* file = menuBar()->addMenu(tr("&File"));
+    file->addAction(openAct_);
+    file->addSeparator();
+    file->addAction(quit);
+    auto* solve = menuBar()->addMenu(tr("&Solve"));
+    solve->addAction(runAct_);
+    solve->addAction(cancelAct_);
+    auto* tb = addToolBar(tr("Solve"));
+    tb->setObjectName("solveToolBar");
+    tb->addAction(openAct_);
+    tb->addAction(runAct_);
+    tb->addAction(cancelAct_);
+
+    progress_ = new QLabel(tr("Ready"));
+    statusBar()->addWidget(progress_, 1);
+
+    connect(runner_, &SolverRunner::iterationFinished, this, &MainWindow::onIteration);
+    connect(runner_, &SolverRunner::finished, this, &MainWindow::onFinished);
+    connect(runner_, &SolverRunner::failed, this, &MainWindow::onFailed);
+
+    QSettings settings;
+    restoreGeometry(settings.value("mainWindow/geometry").toByteArray());
+    if (!settings.contains("mainWindow/geometry")) resize(1200, 720);
+    updateActions();
+    showSummary(nullptr);
+}
+
+bool MainWindow::openScene(const QString& path) {
+    try {
+        LoadedScenario ls = loadScenarioFile(path.toStdString());
+        if (runner_->isRunning()) runner_->cancel();
+        scenario_ = std::move(ls.scenario);
+        scenePath_ = path;
+        lastError_.clear();
+        chart_->clear();
+        setWindowTitle(tr("%1 - MaxLoad").arg(QFileInfo(path).fileName()));
+        QString warn;
+        for (const auto& w : ls.warnings) warn += QString::fromStdString(w.text()) + "\n";
+        progress_->setText(warn.isEmpty()
+                               ? tr("Loaded %1").arg(QString::fromStdString(scenario_->name))
+                               : tr("Loaded with warnings: %1").arg(warn.trimmed()));
+        showSummary(nullptr);
+        updateActions();
+        return true;
+    } catch (const ScenarioError& e) {
+        lastError_ = QString::fromStdString(e.what());
+        // keep the current scene; say what is wrong, field by field
+        if (!QApplication::platformName().startsWith("offscreen"))
+            QMessageBox::warning(this, tr("Cannot open scene"),
+                                 tr("%1\n\n%2").arg(path, lastError_));
+        progress_->setText(tr("Cannot open %1: %2")
+                               .arg(QFileInfo(path).fileName(), lastError_.section('\n', 0, 0)));
+        return false;
+    }
+}
+
+void MainWindow::openDialog() {
+    const QString path = QFileDialog::getOpenFileName(
+        this, tr("Open scene"), QFileInfo(scenePath_).path(), tr("Scene files (*.json)"));
+    if (!path.isEmpty()) openScene(path);
+}
+
+void MainWindow::run() {
+    if (!scenario_) return;
+    chart_->clear();
+    runClock_.start();
+    runner_->start(*scenario_);
+    progress_->setText(tr("Solving..."));
+    updateActions();
+}
+
+void MainWindow::cancelRun() {
+    runner_->cancel();
+    progress_->setText(tr("Cancelling (returns within one LP solve)..."));
+}
+
+void MainWindow::onIteration(const IterationReport& it) {
+    chart_->addIteration(it);
+    progress_->setText(tr("LP %1 (%2): m_L = %3 kg, %4, trust radius %5, defect %6")
+                           .arg(it.index)
+                           .arg(QString::fromStdString(it.phase))
+                           .arg(it.loadMass, 0, 'f', 4)
+                           .arg(it.accepted ? tr("accepted") : tr("rejected"))
+                           .arg(it.radius, 0, 'g', 3)
+                           .arg(it.defect, 0, 'e', 1));
+    updateActions();
+}
+
+void MainWindow::onFinished(const IlpResult& r) {
+    chart_->flush();
+    progress_->setText(tr("%1: m_L = %2 kg after %3 LP solves (%4 s)")
+                           .arg(QString::fromStdString(ilpStatusName(r.status)))
+                           .arg(r.loadMass, 0, 'f', 4)
+                           .arg(r.lpSolves)
+                           .arg(r.solveSeconds, 0, 'f', 2));
+    showSummary(&r);
+    updateActions();
+}
+
+void MainWindow::onFailed(const QString& message) {
+    progress_->setText(tr("The task cannot be set up: %1").arg(message.section('\n', 0, 0)));
+    summary_->setPlainText(message);
+    updateActions();
+}
+
+void MainWindow::updateActions() {
+    const bool running = runner_->isRunning();
+    runAct_->setEnabled(scenario_.has_value());
+    cancelAct_->setEnabled(running);
+}
+
+void MainWindow::showSummary(const IlpResult* r) {
+    if (!scenario_) {
+        summary_->setHtml(tr("<p>Open a scene file (<b>File &gt; Open</b>) to begin.</p>"));
+        return;
+    }
+    const Scenario& sc = *scenario_;
+    QString h = tr("<h3>%1</h3><p>m = %2 intervals, T = %3 s, LP form: %4</p>")
+                    .arg(QString::fromStdString(sc.name).toHtmlEscaped())
+                    .arg(sc.task.points)
+                    .arg(sc.task.duration)
+                    .arg(sc.solver.lp == LpForm::Sparse ? "sparse" : "condensed");
+    if (r) {
+        const auto& c = r->initialCapacity;
+        h += tr("<p><b>Initial trajectory:</b> %1</p>")
+                 .arg(c.feasible ? tr("capacity %1 kg (%2)")
+                                       .arg(c.capacity, 0, 'f', 4)
+                                       .arg(QString::fromStdString(c.message))
+                                 : QString::fromStdString(c.message));
+        h += tr("<p><b>Result:</b> %1, m_L = <b>%2 kg</b> (%3), %4 LP solves, %5 s</p>")
+                 .arg(QString::fromStdString(ilpStatusName(r->status)))
+                 .arg(r->loadMass, 0, 'f', 4)
+                 .arg(QString::fromStdString(r->optimalSource))
+                 .arg(r->lpSolves)
+                 .arg(r->solveSeconds, 0, 'f', 2);
+        h += tr("<p>%1</p>").arg(QString::fromStdString(r->message).toHtmlEscaped());
+        h += tr("<p><b>Checks</b><br>Euler defect %1<br>torque windows at the nodes: %2<br>"
+                "20x finer grid: %3<br>open-loop RK4 tip drift %4 m (information)</p>")
+                 .arg(r->checks.eulerDefect, 0, 'e', 2)
+                 .arg(r->checks.maxTorqueViolationNodes, 0, 'e', 2)
+                 .arg(r->checks.maxTorqueViolationFine, 0, 'g', 3)
+                 .arg(r->checks.rk4TipError, 0, 'g', 3);
+        if (!r->singularities.nearNodes.empty())
+            h += tr("<p style='color:#b00'>Near a singularity of J_a at %1 node(s); smallest |det "
+                    "J_a| = %2</p>")
+                     .arg(r->singularities.nearNodes.size())
+                     .arg(r->singularities.minAbsDet, 0, 'g', 3);
+    } else {
+        h += tr("<p>Press <b>Run</b> (F5) to find the heaviest load.</p>");
+    }
+    summary_->setHtml(h);
+}
+
+void MainWindow::closeEvent(QCloseEvent* e) {
+    QSettings().setValue("mainWindow/geometry", saveGeometry());
+    runner_->cancel();
+    e->accept();
+}
+
+} // namespace maxload

@@ -1,0 +1,57 @@
+#pragma once
+// The main window: open a scene, run the ILP on a worker thread, watch m_L grow, read the
+// result and its checks. (The editors, result charts and 3D view of issue 3 build on this.)
+
+#include "SolverRunner.h"
+#include "model/Scenario.h"
+
+#include <QElapsedTimer>
+#include <QMainWindow>
+#include <optional>
+
+class QAction;
+class QLabel;
+class QTextBrowser;
+
+namespace maxload {
+
+class LoadHistoryChart;
+
+class MainWindow : public QMainWindow {
+    Q_OBJECT
+public:
+    explicit MainWindow(QWidget* parent = nullptr);
+
+    /// Load a scene; on error show it and keep the current scene. Returns success.
+    bool openScene(const QString& path);
+    const std::optional<Scenario>& scenario() const { return scenario_; }
+    LoadHistoryChart* loadChart() const { return chart_; }
+    SolverRunner* runner() const { return runner_; }
+    QString lastError() const { return lastError_; }
+
+public slots:
+    void run();
+    void cancelRun();
+
+protected:
+    void closeEvent(QCloseEvent* e) override;
+
+private:
+    void openDialog();
+    void onIteration(const IterationReport& it);
+    void onFinished(const IlpResult& r);
+    void onFailed(const QString& message);
+    void updateActions();
+    void showSummary(const IlpResult* r);
+
+    std::optional<Scenario> scenario_;
+    QString scenePath_, lastError_;
+    SolverRunner* runner_;
+    LoadHistoryChart* chart_;
+    QTextBrowser* summary_;
+    QLabel* progress_;
+    QAction *openAct_, *runAct_, *cancelAct_;
+    QElapsedTimer runClock_;
+};
+
+} // namespace maxload
