@@ -7,6 +7,7 @@
 
 #include "LoadHistoryChart.h"
 #include "MainWindow.h"
+#include "ResultCharts.h"
 #include "SolverRunner.h"
 
 #include <QElapsedTimer>
@@ -155,10 +156,17 @@ void TstGui::mainWindowRun() {
     const auto r = done.takeFirst().at(0).value<IlpResult>();
     QCOMPARE(w.loadChart()->lastLoad(), r.loadMass);
     QVERIFY(w.loadChart()->pointCount() >= 10);
+    // Figs. 4-8 and det(J_a): 2 charts per joint, the path and height, one per limited joint, det
+    QTRY_COMPARE(w.resultCharts()->chartCount(), 2 * 4 + 2 + 3 + 1);
+    QVERIFY(w.lastResult().has_value());
     if (qEnvironmentVariableIsSet("MAXLOAD_SCREENSHOT")) { // look at what the user sees
-        w.resize(1280, 760);
-        QTest::qWait(100);
-        w.grab().save(qEnvironmentVariable("MAXLOAD_SCREENSHOT"));
+        w.resize(1400, 820);
+        const QString base = qEnvironmentVariable("MAXLOAD_SCREENSHOT");
+        for (int tab = 0; tab < w.resultCharts()->count(); ++tab) {
+            w.resultCharts()->setCurrentIndex(tab);
+            QTest::qWait(100);
+            w.grab().save(QString(base).replace(".png", QString("-%1.png").arg(tab)));
+        }
     }
 }
 

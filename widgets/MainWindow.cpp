@@ -1,6 +1,8 @@
 #include "MainWindow.h"
 
 #include "LoadHistoryChart.h"
+#include "ResultCharts.h"
+#include "io/Export.h"
 #include "scene/SceneLoader.h"
 
 #include <QAction>
@@ -11,21 +13,27 @@
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QSaveFile>
 #include <QSettings>
 #include <QSplitter>
 #include <QStatusBar>
+#include <QTabWidget>
 #include <QTextBrowser>
 #include <QToolBar>
+#include <sstream>
 
 namespace maxload {
 
 MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), runner_(new SolverRunner(this)) {
     chart_ = new LoadHistoryChart;
+    results_ = new ResultCharts;
+    results_->insertTab(0, chart_, tr("m_L per iteration (Fig. 3)"));
+    results_->setCurrentIndex(0);
     summary_ = new QTextBrowser;
     summary_->setMinimumWidth(320);
     auto* split = new QSplitter;
     split->addWidget(summary_);
-    split->addWidget(chart_);
+    split->addWidget(results_);
     split->setStretchFactor(1, 1);
     setCentralWidget(split);
 
@@ -38,12 +46,19 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), runner_(new Solve
     cancelAct_ = new QAction(tr("&Cancel"), this);
     cancelAct_->setShortcut(Qt::Key_Escape);
     connect(cancelAct_, &QAction::triggered, this, &MainWindow::cancelRun);
+    exportCsvAct_ = new QAction(tr("Export trajectory as &CSV..."), this);
+    connect(exportCsvAct_, &QAction::triggered, this, &MainWindow::exportCsv);
+    exportJsonAct_ = new QAction(tr("Export summary as &JSON..."), this);
+    connect(exportJsonAct_, &QAction::triggered, this, &MainWindow::exportJson);
     auto* quit = new QAction(tr("&Quit"), this);
     quit->setShortcut(QKeySequence::Quit);
     connect(quit, &QAction::triggered, this, &QWidget::close);
 
     auto* file = menuBar()->addMenu(tr("&File"));
     file->addAction(openAct_);
+    file->addSeparator();
+    file->addAction(exportCsvAct_);
+    file->addAction(exportJsonAct_);
     file->addSeparator();
     file->addAction(quit);
     auto* solve = menuBar()->addMenu(tr("&Solve"));
@@ -77,6 +92,8 @@ bool MainWindow::openScene(const QString& path) {
         scenePath_ = path;
         lastError_.clear();
         chart_->clear();
+        results_->clearResult();
+        result_.reset();
         setWindowTitle(tr("%1 - MaxLoad").arg(QFileInfo(path).fileName()));
         QString warn;
         for (const auto& w : ls.warnings) warn += QString::fromStdString(w.text()) + "\n";
@@ -132,6 +149,8 @@ void MainWindow::onIteration(const IterationReport& it) {
 
 void MainWindow::onFinished(const IlpResult& r) {
     chart_->flush();
+    result_ = r;
+    if (scenario_) results_->showResult(*scenario_, r);
     progress_->setText(tr("%1: m_L = %2 kg after %3 LP solves (%4 s)")
                            .arg(QString::fromStdString(ilpStatusName(r.status)))
                            .arg(r.loadMass, 0, 'f', 4)
@@ -151,6 +170,8 @@ void MainWindow::updateActions() {
     const bool running = runner_->isRunning();
     runAct_->setEnabled(scenario_.has_value());
     cancelAct_->setEnabled(running);
+    exportCsvAct_->setEnabled(result_.has_value());
+    exportJsonAct_->setEnabled(result_.has_value());
 }
 
 void MainWindow::showSummary(const IlpResult* r) {
@@ -193,6 +214,36 @@ void MainWindow::showSummary(const IlpResult* r) {
         h += tr("<p>Press <b>Run</b> (F5) to find the heaviest load.</p>");
     }
     summary_->setHtml(h);
+}
+
+bool MainWindow::saveText(const QString& path, const std::string& text) {
+    QSaveFile f(path); // all or nothing: an interrupted write never leaves half a file
+    if (!f.open(QIODevice::WriteOnly) ||
+        f.write(text.data(), static_cast<qint64>(text.size())) < 0 || !f.commit()) {
+        lastError_ = tr("Cannot write %1: %2").arg(path, f.errorString());
+        progress_->setText(lastError_);
+        return false;
+    }
+    progress_->setText(tr("Wrote %1").arg(path));
+    return true;
+}
+
+void MainWindow::exportCsv() {
+    if (!result_ || !scenario_) return;
+    const QString path =
+        QFileDialog::getSaveFileName(this, tr("Export trajectory"), QString(), tr("CSV (*.csv)"));
+    if (path.isEmpty()) return;
+    std::ostringstream os;
+    writeTrajectoryCsv(os, *scenario_, result_->optimal);
+    saveText(path, os.str());
+}
+
+void MainWindow::exportJson() {
+    if (!result_ || !scenario_) return;
+    const QString path =
+        QFileDialog::getSaveFileName(this, tr("Export summary"), QString(), tr("JSON (*.json)"));
+    if (path.isEmpty()) return;
+    saveText(path, resultSummaryJson(*scenario_, *result_).dump(2) + "\n");
 }
 
 void MainWindow::closeEvent(QCloseEvent* e) {

@@ -16,6 +16,7 @@ class QTextBrowser;
 namespace maxload {
 
 class LoadHistoryChart;
+class ResultCharts;
 
 class MainWindow : public QMainWindow {
     Q_OBJECT
@@ -26,6 +27,8 @@ public:
     bool openScene(const QString& path);
     const std::optional<Scenario>& scenario() const { return scenario_; }
     LoadHistoryChart* loadChart() const { return chart_; }
+    ResultCharts* resultCharts() const { return results_; }
+    const std::optional<IlpResult>& lastResult() const { return result_; }
     SolverRunner* runner() const { return runner_; }
     QString lastError() const { return lastError_; }
 
@@ -48,9 +51,14 @@ private:
     QString scenePath_, lastError_;
     SolverRunner* runner_;
     LoadHistoryChart* chart_;
+    ResultCharts* results_;
+    std::optional<IlpResult> result_;
     QTextBrowser* summary_;
     QLabel* progress_;
-    QAction *openAct_, *runAct_, *cancelAct_;
+    QAction *openAct_, *runAct_, *cancelAct_, *exportCsvAct_, *exportJsonAct_;
+    void exportCsv();
+    void exportJson();
+    bool saveText(const QString& path, const std::string& text);
     QElapsedTimer runClock_;
 };
 

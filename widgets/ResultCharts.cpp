@@ -1,0 +1,198 @@
+#include "ResultCharts.h"
+
+#include "kinematics/Kinematics.h"
+
+#include <QChart>
+#include <QChartView>
+#include <QGridLayout>
+#include <QLineSeries>
+#include <QToolTip>
+#include <QValueAxis>
+
+namespace maxload {
+
+namespace {
+QChart* makeChart(const QString& title, const QString& xTitle, const QString& yTitle) {
+    auto* c = new QChart;
+    c->setTitle(title);
+    auto* ax = new QValueAxis;
+    ax->setTitleText(xTitle);
+    auto* ay = new QValueAxis;
+    ay->setTitleText(yTitle);
+    c->addAxis(ax, Qt::AlignBottom);
+    c->addAxis(ay, Qt::AlignLeft);
+    c->legend()->setAlignment(Qt::AlignBottom);
+    c->setMargins(QMargins(4, 4, 4, 4));
+    return c;
+}
+
+QLineSeries* addLine(QChart* c, const QString& name, const QList<QPointF>& pts, QColor color,
+                     Qt::PenStyle style = Qt::SolidLine, qreal width = 2.0) {
+    auto* s = new QLineSeries;
+    s->setName(name);
+    s->append(pts);
+    QPen pen(color);
+    pen.setStyle(style);
+    pen.setWidthF(width);
+    s->setPen(pen);
+    c->addSeries(s);
+    for (auto* a : c->axes()) s->attachAxis(a);
+    QObject::connect(s, &QLineSeries::hovered, s, [s](const QPointF& p, bool on) {
+        if (on)
+            QToolTip::showText(QCursor::pos(), QStringLiteral("%1\nt = %2\n%3")
+                                                   .arg(s->name())
+                                                   .arg(p.x(), 0, 'g', 4)
+                                                   .arg(p.y(), 0, 'g', 5));
+    });
+    return s;
+}
+
+void fitAxes(QChart* c) {
+    double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
+    for (auto* s : c->series())
+        for (const QPointF& p : static_cast<QLineSeries*>(s)->points()) {
+            if (!std::isfinite(p.y())) continue;
+            x0 = std::min(x0, p.x()), x1 = std::max(x1, p.x());
+            y0 = std::min(y0, p.y()), y1 = std::max(y1, p.y());
+        }
+    if (x0 > x1) return;
+    const double pad = std::max(1e-9, 0.05 * (y1 - y0));
+    c->axes(Qt::Horizontal).front()->setRange(x0, x1);
+    c->axes(Qt::Vertical).front()->setRange(y0 - pad, y1 + pad);
+}
+
+const QColor kInitial(130, 130, 130), kOptimal(31, 119, 180), kWindow(214, 39, 40),
+    kBase(44, 160, 44);
+
+QString unitOf(const Joint& J, const char* rev, const char* pri) {
+    return J.type == JointType::Revolute ? rev : pri;
+}
+} // namespace
+
+ResultCharts::ResultCharts(QWidget* parent) : QTabWidget(parent) {
+    auto page = [this](const QString& name, QGridLayout*& grid) {
+        auto* w = new QWidget;
+        grid = new QGridLayout(w);
+        grid->setContentsMargins(2, 2, 2, 2);
+        addTab(w, name);
+        return w;
+    };
+    joints_ = page(tr("Joints (Fig. 4)"), jointsGrid_);
+    path_ = page(tr("Path (Fig. 5)"), pathGrid_);
+    torques_ = page(tr("Torques (Figs. 6-8)"), torquesGrid_);
+    det_ = page(tr("det(J_a)"), detGrid_);
+}
+
+int ResultCharts::chartCount() const {
+    return static_cast<int>(views_.size());
+}
+
+void ResultCharts::clearResult() {
+    for (auto* v : views_) v->deleteLater();
+    views_.clear();
+}
+
+QChartView* ResultCharts::addChart(QGridLayout* grid, int row, int col, QChart* chart) {
+    fitAxes(chart);
+    auto* v = new QChartView(chart);
+    v->setRenderHint(QPainter::Antialiasing);
+    v->setRubberBand(QChartView::RectangleRubberBand);
+    grid->addWidget(v, row, col);
+    views_.append(v);
+    return v;
+}
+
+void ResultCharts::showResult(const Scenario& sc, const IlpResult& r) {
+    clearResult();
+    const RobotModel& model = sc.model;
+    const Trajectory& a = r.initial;
+    const Trajectory& b = r.optimal;
+    auto series = [](const Trajectory& t, const MatX& M, int row, int count) {
+        QList<QPointF> pts;
+        for (int j = 0; j < count; ++j) pts.append(QPointF(t.time(j), M(row, j)));
+        return pts;
+    };
+    // Fig. 4: positions and velocities, initial beside optimal
+    for (int i = 0; i < model.dof(); ++i) {
+        const Joint& J = model.joint(i);
+        const QString name = QString::fromStdString(J.name);
+        auto* cq = makeChart(name, tr("t [s]"), unitOf(J, "q [rad]", "q [m]"));
+        addLine(cq, tr("initial"), series(a, a.q, i, a.points + 1), kInitial, Qt::DashLine);
+        addLine(cq, tr("optimal"), series(b, b.q, i, b.points + 1), kOptimal);
+        addChart(jointsGrid_, 0, i, cq);
+        auto* cv = makeChart(name, tr("t [s]"), unitOf(J, "qd [rad/s]", "qd [m/s]"));
+        addLine(cv, tr("initial"), series(a, a.qd, i, a.points + 1), kInitial, Qt::DashLine);
+        addLine(cv, tr("optimal"), series(b, b.qd, i, b.points + 1), kOptimal);
+        addChart(jointsGrid_, 1, i, cv);
+    }
+    // Fig. 5: the load's path (top view) and the base path
+    {
+        auto* c = makeChart(tr("Tool path, top view"), tr("x [m]"), tr("y [m]"));
+        auto path = [&](const Trajectory& t) {
+            QList<QPointF> pts;
+            for (int j = 0; j <= t.points; ++j) {
+                const Vec3 p = toolPosition(model, t.q.col(j));
+                pts.append(QPointF(p.x(), p.y()));
+            }
+            return pts;
+        };
+        addLine(c, tr("load, initial"), path(a), kInitial, Qt::DashLine);
+        addLine(c, tr("load, optimal"), path(b), kOptimal);
+        // the base: the track joint's position (prismatic joints moving along world x)
+        for (int i = 0; i < model.dof(); ++i)
+            if (model.joint(i).type == JointType::Prismatic && model.joint(i).parent < 0) {
+                QList<QPointF> pts;
+                for (int j = 0; j <= b.points; ++j) pts.append(QPointF(b.q(i, j), 0.0));
+                addLine(c, tr("base, optimal"), pts, kBase);
+            }
+        addChart(pathGrid_, 0, 0, c);
+        auto* cz = makeChart(tr("Tool height"), tr("t [s]"), tr("z [m]"));
+        auto zs = [&](const Trajectory& t) {
+            QList<QPointF> pts;
+            for (int j = 0; j <= t.points; ++j)
+                pts.append(QPointF(t.time(j), toolPosition(model, t.q.col(j)).z()));
+            return pts;
+        };
+        addLine(cz, tr("initial"), zs(a), kInitial, Qt::DashLine);
+        addLine(cz, tr("optimal"), zs(b), kOptimal);
+        addChart(pathGrid_, 0, 1, cz);
+    }
+    // Figs. 6-8: torque against the torque-speed window, controls held over each interval
+    int col = 0;
+    for (int i : limitedJoints(sc)) {
+        const Joint& J = model.joint(i);
+        auto* c = makeChart(QString::fromStdString(J.name), tr("t [s]"),
+                            unitOf(J, "tau [N·m]", "force [N]"));
+        QList<QPointF> tau, lo, hi;
+        for (int j = 0; j < b.points; ++j) {
+            tau.append(QPointF(b.time(j), b.tau(i, j)));
+            tau.append(QPointF(b.time(j + 1), b.tau(i, j)));
+            lo.append(QPointF(b.time(j), J.motor.lower(b.qd(i, j))));
+            hi.append(QPointF(b.time(j), J.motor.upper(b.qd(i, j))));
+        }
+        addLine(c, tr("tau_max"), hi, kWindow, Qt::DashLine, 1.5);
+        addLine(c, tr("tau_min"), lo, kWindow, Qt::DotLine, 1.5);
+        addLine(c, tr("optimal"), tau, kOptimal);
+        addChart(torquesGrid_, col / 2, col % 2, c);
+        ++col;
+    }
+    // det(J_a) with the near-singularity band
+    {
+        auto* c = makeChart(tr("det(J_a) over time"), tr("t [s]"), tr("det(J_a)"));
+        auto dets = [&](const SingularityReport& s, const Trajectory& t) {
+            QList<QPointF> pts;
+            for (int j = 0; j <= t.points; ++j) pts.append(QPointF(t.time(j), s.detJa(j)));
+            return pts;
+        };
+        addLine(c, tr("initial"), dets(r.initialSingularities, a), kInitial, Qt::DashLine);
+        addLine(c, tr("optimal"), dets(r.singularities, b), kOptimal);
+        const double th = sc.solver.singularityThreshold;
+        addLine(c, tr("+threshold"), {QPointF(0, th), QPointF(b.duration, th)}, kWindow,
+                Qt::DotLine, 1);
+        addLine(c, tr("-threshold"), {QPointF(0, -th), QPointF(b.duration, -th)}, kWindow,
+                Qt::DotLine, 1);
+        addChart(detGrid_, 0, 0, c);
+    }
+}
+
+} // namespace maxload

@@ -1,0 +1,37 @@
+#pragma once
+// The result of a run as charts: joint positions and velocities, initial beside optimal (the
+// paper's Fig. 4); the tool's Cartesian path with the base path (Fig. 5); each limited joint's
+// torque against its torque-speed window (Figs. 6-8); det(J_a) over time with the
+// near-singularity band. Rubber-band zoom, hover shows values.
+
+#include "ilp/IlpSolver.h"
+#include "model/Scenario.h"
+
+#include <QTabWidget>
+
+class QChart;
+class QChartView;
+class QGridLayout;
+
+namespace maxload {
+
+class ResultCharts : public QTabWidget {
+    Q_OBJECT
+public:
+    explicit ResultCharts(QWidget* parent = nullptr);
+    void showResult(const Scenario& sc, const IlpResult& r);
+    void clearResult();
+    /// Number of charts currently shown (for tests).
+    int chartCount() const;
+
+private:
+    QChartView* addChart(QGridLayout* grid, int row, int col, QChart* chart);
+    QWidget* joints_;
+    QWidget* torques_;
+    QWidget* path_;
+    QWidget* det_;
+    QGridLayout *jointsGrid_, *torquesGrid_, *pathGrid_, *detGrid_;
+    QList<QChartView*> views_;
+};
+
+} // namespace maxload
