@@ -8,6 +8,7 @@
 #include "LoadHistoryChart.h"
 #include "MainWindow.h"
 #include "ResultCharts.h"
+#include "SceneEditor.h"
 #include "SolverRunner.h"
 
 #include <QElapsedTimer>
@@ -19,6 +20,7 @@
 #include <QTemporaryDir>
 #include <QTimer>
 #include <QtTest>
+#include <numbers>
 
 using namespace maxload;
 using namespace maxload::test;
@@ -45,6 +47,9 @@ private slots:
     void restartWhileRunning();
     void brokenSceneKeepsCurrent();
     void mainWindowRun();
+    void editUndoRedo();
+    void badValueLeavesModelUnchanged();
+    void saveAndReopen();
 };
 
 void TstGui::runOnWorkerThread() {
@@ -168,6 +173,62 @@ void TstGui::mainWindowRun() {
             w.grab().save(QString(base).replace(".png", QString("-%1.png").arg(tab)));
         }
     }
+}
+
+void TstGui::editUndoRedo() {
+    MainWindow w;
+    QVERIFY(w.openScene(QString::fromStdString(scenePath("puma_tracked.json"))));
+    SceneEditor* ed = w.sceneEditor();
+    QCOMPARE(ed->valueFor("joints.theta1.motor.K1"), QString("30.0"));
+    QVERIFY(!w.isWindowModified());
+    QVERIFY(ed->setValue("joints.theta1.motor.K1", "35"));
+    QCOMPARE(w.scenario()->model.joint(1).motor.K1, 35.0);
+    QCOMPARE(ed->valueFor("joints.theta1.motor.K1"), QString("35"));
+    QVERIFY(w.isWindowModified());
+    QVERIFY(ed->setValue("task.redundancy.beta.end", "pi/2")); // expressions as typed
+    QCOMPARE(w.scenario()->task.redundancyEnd[0], std::numbers::pi / 2);
+    QCOMPARE(w.undoStack()->count(), 2);
+    w.undoStack()->undo();
+    w.undoStack()->undo();
+    QCOMPARE(w.scenario()->model.joint(1).motor.K1, 30.0);
+    QCOMPARE(ed->valueFor("joints.theta1.motor.K1"), QString("30.0"));
+    QVERIFY(!w.isWindowModified());
+    w.undoStack()->redo();
+    QCOMPARE(w.scenario()->model.joint(1).motor.K1, 35.0);
+}
+
+void TstGui::badValueLeavesModelUnchanged() {
+    MainWindow w;
+    QVERIFY(w.openScene(QString::fromStdString(scenePath("puma_tracked.json"))));
+    SceneEditor* ed = w.sceneEditor();
+    QVERIFY(!ed->setValue("joints.theta1.motor.K1", "-3"));
+    QVERIFY2(ed->messageFor("joints.theta1.motor.K1")
+                 .contains("/joints/1/motor/K1: stall torque K1 must be > 0"),
+             qPrintable(ed->messageFor("joints.theta1.motor.K1")));
+    QCOMPARE(w.scenario()->model.joint(1).motor.K1, 30.0); // the model is unchanged
+    QCOMPARE(w.undoStack()->count(), 0);
+    QVERIFY(!ed->setValue("task.points", "fifty"));
+    QVERIFY(ed->messageFor("task.points").contains("must be an integer"));
+    QCOMPARE(w.scenario()->task.points, 50);
+    // typing the value back clears nothing it should not: a valid edit still works
+    QVERIFY(ed->setValue("task.points", "40"));
+    QCOMPARE(w.scenario()->task.points, 40);
+}
+
+void TstGui::saveAndReopen() {
+    QTemporaryDir dir;
+    const QString path = dir.filePath("edited.json");
+    {
+        MainWindow w;
+        QVERIFY(w.openScene(QString::fromStdString(scenePath("puma_tracked.json"))));
+        QVERIFY(w.sceneEditor()->setValue("task.duration", "3.0"));
+        QVERIFY(w.saveSceneAs(path));
+        QVERIFY(!w.isWindowModified());
+    }
+    MainWindow w2;
+    QVERIFY(w2.openScene(path));
+    QCOMPARE(w2.scenario()->task.duration, 3.0);
+    QCOMPARE(w2.scenario()->model.joint(1).motor.K1, 30.0);
 }
 
 QTEST_MAIN(TstGui)

@@ -2,12 +2,14 @@
 
 #include "LoadHistoryChart.h"
 #include "ResultCharts.h"
+#include "SceneEditor.h"
 #include "io/Export.h"
 #include "scene/SceneLoader.h"
 
 #include <QAction>
 #include <QApplication>
 #include <QCloseEvent>
+#include <QDockWidget>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QLabel>
@@ -30,12 +32,24 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), runner_(new Solve
     results_->insertTab(0, chart_, tr("m_L per iteration (Fig. 3)"));
     results_->setCurrentIndex(0);
     summary_ = new QTextBrowser;
-    summary_->setMinimumWidth(320);
+    summary_->setMinimumWidth(240);
+    summary_->setMaximumWidth(420);
     auto* split = new QSplitter;
     split->addWidget(summary_);
     split->addWidget(results_);
     split->setStretchFactor(1, 1);
     setCentralWidget(split);
+
+    undo_ = new QUndoStack(this);
+    editor_ = new SceneEditor(undo_);
+    auto* dock = new QDockWidget(tr("Scenario"), this);
+    dock->setObjectName("scenarioDock");
+    dock->setWidget(editor_);
+    editor_->setMinimumWidth(380);
+    addDockWidget(Qt::LeftDockWidgetArea, dock);
+    connect(editor_, &SceneEditor::documentChanged, this, &MainWindow::onDocumentEdited);
+    connect(undo_, &QUndoStack::cleanChanged, this,
+            [this](bool clean) { setWindowModified(!clean); });
 
     openAct_ = new QAction(tr("&Open scene..."), this);
     openAct_->setShortcut(QKeySequence::Open);
@@ -50,17 +64,41 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), runner_(new Solve
     connect(exportCsvAct_, &QAction::triggered, this, &MainWindow::exportCsv);
     exportJsonAct_ = new QAction(tr("Export summary as &JSON..."), this);
     connect(exportJsonAct_, &QAction::triggered, this, &MainWindow::exportJson);
+    auto* saveAs = new QAction(tr("Save scene &as..."), this);
+    saveAs->setShortcut(QKeySequence::SaveAs);
+    connect(saveAs, &QAction::triggered, this, [this] {
+        const QString path = QFileDialog::getSaveFileName(this, tr("Save scene"), scenePath_,
+                                                          tr("Scene files (*.json)"));
+        if (!path.isEmpty()) saveSceneAs(path);
+    });
+    auto* save = new QAction(tr("&Save scene"), this);
+    save->setShortcut(QKeySequence::Save);
+    connect(save, &QAction::triggered, this, [this, saveAs] {
+        if (scenePath_.isEmpty())
+            saveAs->trigger();
+        else
+            saveSceneAs(scenePath_);
+    });
     auto* quit = new QAction(tr("&Quit"), this);
     quit->setShortcut(QKeySequence::Quit);
     connect(quit, &QAction::triggered, this, &QWidget::close);
 
     auto* file = menuBar()->addMenu(tr("&File"));
     file->addAction(openAct_);
+    file->addAction(save);
+    file->addAction(saveAs);
     file->addSeparator();
     file->addAction(exportCsvAct_);
     file->addAction(exportJsonAct_);
     file->addSeparator();
     file->addAction(quit);
+    auto* editMenu = menuBar()->addMenu(tr("&Edit"));
+    auto* undoAct = undo_->createUndoAction(this, tr("&Undo"));
+    undoAct->setShortcut(QKeySequence::Undo);
+    auto* redoAct = undo_->createRedoAction(this, tr("&Redo"));
+    redoAct->setShortcut(QKeySequence::Redo);
+    editMenu->addAction(undoAct);
+    editMenu->addAction(redoAct);
     auto* solve = menuBar()->addMenu(tr("&Solve"));
     solve->addAction(runAct_);
     solve->addAction(cancelAct_);
@@ -85,8 +123,10 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), runner_(new Solve
 }
 
 bool MainWindow::openScene(const QString& path) {
+    if (!maybeDiscard()) return false;
     try {
-        LoadedScenario ls = loadScenarioFile(path.toStdString());
+        const Json doc = readSceneFile(path.toStdString());
+        LoadedScenario ls = scenarioFromJson(doc);
         if (runner_->isRunning()) runner_->cancel();
         scenario_ = std::move(ls.scenario);
         scenePath_ = path;
@@ -94,7 +134,10 @@ bool MainWindow::openScene(const QString& path) {
         chart_->clear();
         results_->clearResult();
         result_.reset();
-        setWindowTitle(tr("%1 - MaxLoad").arg(QFileInfo(path).fileName()));
+        setWindowTitle(tr("%1[*] - MaxLoad").arg(QFileInfo(path).fileName()));
+        editor_->setDocument(doc);
+        undo_->clear();
+        setWindowModified(false);
         QString warn;
         for (const auto& w : ls.warnings) warn += QString::fromStdString(w.text()) + "\n";
         progress_->setText(warn.isEmpty()
@@ -113,6 +156,42 @@ bool MainWindow::openScene(const QString& path) {
                                .arg(QFileInfo(path).fileName(), lastError_.section('\n', 0, 0)));
         return false;
     }
+}
+
+void MainWindow::onDocumentEdited(const Json& doc) {
+    try {
+        scenario_ = scenarioFromJson(doc).scenario; // the editor validated it already
+    } catch (const ScenarioError& e) {
+        progress_->setText(QString::fromStdString(e.what()));
+        return;
+    }
+    showSummary(nullptr);
+    if (runner_->isRunning()) {
+        const bool offscreen = QApplication::platformName().startsWith("offscreen");
+        if (offscreen ||
+            QMessageBox::question(
+                this, tr("Restart the solve?"),
+                tr("The scenario changed while the solver runs. Restart with the new values?")) ==
+                QMessageBox::Yes)
+            run();
+    }
+}
+
+bool MainWindow::saveSceneAs(const QString& path) {
+    if (!saveText(path, editor_->document().dump(2) + "\n")) return false;
+    scenePath_ = path;
+    undo_->setClean();
+    setWindowTitle(tr("%1[*] - MaxLoad").arg(QFileInfo(path).fileName()));
+    return true;
+}
+
+bool MainWindow::maybeDiscard() {
+    if (!isWindowModified() || QApplication::platformName().startsWith("offscreen")) return true;
+    const auto answer = QMessageBox::warning(
+        this, tr("Unsaved changes"), tr("The scenario has unsaved changes. Save them?"),
+        QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel);
+    if (answer == QMessageBox::Save) return scenePath_.isEmpty() ? false : saveSceneAs(scenePath_);
+    return answer == QMessageBox::Discard;
 }
 
 void MainWindow::openDialog() {
@@ -247,6 +326,10 @@ void MainWindow::exportJson() {
 }
 
 void MainWindow::closeEvent(QCloseEvent* e) {
+    if (!maybeDiscard()) {
+        e->ignore();
+        return;
+    }
     QSettings().setValue("mainWindow/geometry", saveGeometry());
     runner_->cancel();
     e->accept();

@@ -5,8 +5,11 @@
 #include "SolverRunner.h"
 #include "model/Scenario.h"
 
+#include "scene/SceneLoader.h"
+
 #include <QElapsedTimer>
 #include <QMainWindow>
+#include <QUndoStack>
 #include <optional>
 
 class QAction;
@@ -16,6 +19,7 @@ class QTextBrowser;
 namespace maxload {
 
 class LoadHistoryChart;
+class SceneEditor;
 class ResultCharts;
 
 class MainWindow : public QMainWindow {
@@ -28,6 +32,10 @@ public:
     const std::optional<Scenario>& scenario() const { return scenario_; }
     LoadHistoryChart* loadChart() const { return chart_; }
     ResultCharts* resultCharts() const { return results_; }
+    SceneEditor* sceneEditor() const { return editor_; }
+    QUndoStack* undoStack() const { return undo_; }
+    /// Write the scene document (QSaveFile). Returns success.
+    bool saveSceneAs(const QString& path);
     const std::optional<IlpResult>& lastResult() const { return result_; }
     SolverRunner* runner() const { return runner_; }
     QString lastError() const { return lastError_; }
@@ -53,6 +61,10 @@ private:
     LoadHistoryChart* chart_;
     ResultCharts* results_;
     std::optional<IlpResult> result_;
+    SceneEditor* editor_;
+    QUndoStack* undo_;
+    void onDocumentEdited(const Json& doc);
+    bool maybeDiscard();
     QTextBrowser* summary_;
     QLabel* progress_;
     QAction *openAct_, *runAct_, *cancelAct_, *exportCsvAct_, *exportJsonAct_;

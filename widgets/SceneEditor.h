@@ -1,0 +1,49 @@
+#pragma once
+// Every value of the scene document as an editable tree: links (mass, COM, inertia), motors
+// (K1, K2), limits, task (start, goal, T, m, beta profile, time law, the prescribed-joint
+// torque switch) and solver settings. An edit is validated by the core as typed: a bad value
+// shows the core's message beside the field and leaves the scenario unchanged; a good one is
+// an undoable command (QUndoStack).
+
+#include "scene/SceneLoader.h"
+
+#include <QTreeWidget>
+#include <QUndoStack>
+#include <functional>
+
+namespace maxload {
+
+class SceneEditor : public QTreeWidget {
+    Q_OBJECT
+public:
+    explicit SceneEditor(QUndoStack* undo, QWidget* parent = nullptr);
+
+    /// Show a document (resets the edits' messages; the undo stack is the owner's).
+    void setDocument(const Json& doc);
+    const Json& document() const { return doc_; }
+
+    /// Edit the value at a dotted path as if typed; returns false (and shows why) if the core
+    /// rejects it. Used by the tree's delegate and by tests.
+    bool setValue(const QString& dottedPath, const QString& text);
+    QString messageFor(const QString& dottedPath) const;
+    QString valueFor(const QString& dottedPath) const;
+
+    /// Applied by the undo commands: replace the document and rebuild the scenario.
+    void applyDocument(const Json& doc);
+
+signals:
+    /// A new valid document (after an edit, undo or redo).
+    void documentChanged(const maxload::Json& doc);
+
+private:
+    void rebuild();
+    void addNode(QTreeWidgetItem* parent, const QString& label, const QString& path, const Json& v);
+    QTreeWidgetItem* itemFor(const QString& dottedPath) const;
+    void onItemChanged(QTreeWidgetItem* item, int column);
+
+    QUndoStack* undo_;
+    Json doc_;
+    bool updating_ = false;
+};
+
+} // namespace maxload
