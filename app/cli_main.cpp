@@ -5,6 +5,7 @@
 
 #include "ilp/IlpSolver.h"
 #include "io/Export.h"
+#include "kinematics/Kinematics.h"
 #include "scene/SceneLoader.h"
 
 #include <atomic>
@@ -238,21 +239,24 @@ int main(int argc, char** argv) {
     std::printf(
         "  checks: Euler defect %.2e; torque windows at the nodes violated by at most %.2e;\n",
         ch.eulerDefect, ch.maxTorqueViolationNodes);
-    std::printf("          %dx finer grid (inverse dynamics of the interpolated motion): %s;\n",
-                ch.refine,
-                ch.maxTorqueViolationFine > 0
-                    ? (fmt("largest window violation %.3g", ch.maxTorqueViolationFine) +
-                       (ch.fineJoint >= 0 && sc.model.joint(ch.fineJoint).type == JointType::Prismatic
-                            ? " N"
-                            : " N·m") +
-                       " (" +
-                       (ch.fineJoint >= 0 ? sc.model.joint(ch.fineJoint).name : std::string("?")) +
-                       fmt(" at t = %.4g s)", ch.fineTime))
-                          .c_str()
-                    : "within every window");
+    std::printf(
+        "          %dx finer grid (inverse dynamics of the interpolated motion): %s;\n", ch.refine,
+        ch.maxTorqueViolationFine > 0
+            ? (fmt("largest window violation %.3g", ch.maxTorqueViolationFine) +
+               (ch.fineJoint >= 0 && sc.model.joint(ch.fineJoint).type == JointType::Prismatic
+                    ? " N"
+                    : " N·m") +
+               " (" + (ch.fineJoint >= 0 ? sc.model.joint(ch.fineJoint).name : std::string("?")) +
+               fmt(" at t = %.4g s)", ch.fineTime))
+                  .c_str()
+            : "within every window");
     std::printf("          end error %.2e; open-loop RK4 of the torques drifts %.3g m from the "
                 "goal (information)\n",
                 r.endError, ch.rk4TipError);
+    if (!r.singularities.nearNodes.empty())
+        std::printf(
+            "  warning: near the singularity, J_a loses rank where %s\n",
+            singularityDirection(sc.model, r.optimal.q.col(r.singularities.minNode)).text.c_str());
     if (!r.singularities.nearNodes.empty())
         std::printf("  warning: %zu node(s) near a singularity of J_a (|det| < %g); smallest "
                     "|det(J_a)| = %.3g at t = %.4g s\n",

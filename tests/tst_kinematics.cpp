@@ -104,12 +104,20 @@ void TstKinematics::augmentedJacobianAndDeterminant() {
         QVERIFY2(std::fabs(d - paperDet(q)) < 1e-13,
                  qPrintable(QString("%1 vs %2").arg(d).arg(paperDet(q))));
     }
-    // the two singular families of the paper
+    // the two singular families of the paper, and what each loses
     VecX q(4);
     q << std::numbers::pi / 2, 0.3, -0.8, 0.5; // base: cos(theta0) = 0
     QVERIFY(std::fabs(augmentedJacobianDeterminant(sc.model, q)) < 1e-15);
+    SingularityDirection d = singularityDirection(sc.model, q);
+    QVERIFY(d.smallestSingularValue < 1e-12);
+    QCOMPARE(d.joints.size(), size_t(2)); // columns of theta0 and x_b are multiples
+    QVERIFY(std::count(d.joints.begin(), d.joints.end(), 3) == 1 &&
+            std::count(d.joints.begin(), d.joints.end(), 0) == 1);
     q << 4.0, 0.4, -0.8, 0.5; // arm: sin(theta1) + sin(theta1 + theta2) = 0
     QVERIFY(std::fabs(augmentedJacobianDeterminant(sc.model, q)) < 1e-15);
+    d = singularityDirection(sc.model, q);
+    QCOMPARE(d.joints, std::vector<int>{0}); // the first column vanishes
+    QCOMPARE(d.text, std::string("the null motion moves theta0"));
 }
 
 void TstKinematics::jacobianDot() {

@@ -4,6 +4,7 @@
 #include "ResultCharts.h"
 #include "SceneEditor.h"
 #include "io/Export.h"
+#include "kinematics/Kinematics.h"
 #include "scene/SceneLoader.h"
 
 #include <QAction>
@@ -285,10 +286,15 @@ void MainWindow::showSummary(const IlpResult* r) {
                  .arg(r->checks.maxTorqueViolationFine, 0, 'g', 3)
                  .arg(r->checks.rk4TipError, 0, 'g', 3);
         if (!r->singularities.nearNodes.empty())
-            h += tr("<p style='color:#b00'>Near a singularity of J_a at %1 node(s); smallest |det "
-                    "J_a| = %2</p>")
+            h += tr("<p style='color:#b00'>Near a singularity of J_a at %1 node(s); smallest "
+                    "|det J_a| = %2 at t = %3 s, where %4.</p>")
                      .arg(r->singularities.nearNodes.size())
-                     .arg(r->singularities.minAbsDet, 0, 'g', 3);
+                     .arg(r->singularities.minAbsDet, 0, 'g', 3)
+                     .arg(r->optimal.time(r->singularities.minNode), 0, 'g', 4)
+                     .arg(QString::fromStdString(
+                         singularityDirection(scenario_->model,
+                                              r->optimal.q.col(r->singularities.minNode))
+                             .text));
     } else {
         h += tr("<p>Press <b>Run</b> (F5) to find the heaviest load.</p>");
     }

@@ -3,6 +3,8 @@
 #include "dynamics/RigidBodyAlgorithms.h"
 
 #include <Eigen/LU>
+#include <Eigen/SVD>
+#include <algorithm>
 #include <cmath>
 
 namespace maxload {
@@ -77,6 +79,24 @@ VecX resolvedAccelerations(const RobotModel& model, const VecX& q, const VecX& q
     VecX rhs(3 + xzDdot.size());
     rhs << xDdot - toolJacobianDotTimesRate(model, q, qd), xzDdot;
     return augmentedJacobian(model, q).partialPivLu().solve(rhs);
+}
+
+SingularityDirection singularityDirection(const RobotModel& model, const VecX& q) {
+    SingularityDirection d;
+    const Eigen::JacobiSVD<MatX> svd(augmentedJacobian(model, q), Eigen::ComputeFullV);
+    const VecX s = svd.singularValues();
+    d.smallestSingularValue = s(s.size() - 1);
+    d.conditionNumber = d.smallestSingularValue > 0 ? s(0) / d.smallestSingularValue : INFINITY;
+    const VecX v = svd.matrixV().col(svd.matrixV().cols() - 1);
+    for (int i = 0; i < v.size(); ++i)
+        if (std::fabs(v(i)) >= 0.05) d.joints.push_back(i);
+    std::sort(d.joints.begin(), d.joints.end(),
+              [&](int a, int b) { return std::fabs(v(a)) > std::fabs(v(b)); });
+    d.text = "the null motion moves ";
+    for (size_t k = 0; k < d.joints.size(); ++k)
+        d.text += (k == 0 ? "" : (k + 1 == d.joints.size() ? " and " : ", ")) +
+                  model.joint(d.joints[k]).name;
+    return d;
 }
 
 IkResult inverseKinematics(const RobotModel& model, const Vec3& target, const VecX& xz,

@@ -26,6 +26,18 @@ VecX resolvedRates(const RobotModel& model, const VecX& q, const Vec3& xDot, con
 VecX resolvedAccelerations(const RobotModel& model, const VecX& q, const VecX& qd,
                            const Vec3& xDdot, const VecX& xzDdot);
 
+/// What a (near-)singular J_a loses: the joint motion in its null direction (the right singular
+/// vector of the smallest singular value), e.g. "theta0 and x_b" for the paper's base
+/// singularity cos(theta0) = 0 (columns 1 and 4 parallel) or "theta0" alone for the arm
+/// singularity sin(theta1) + sin(theta1 + theta2) = 0 (column 1 vanishes).
+struct SingularityDirection {
+    double smallestSingularValue = 0.0;
+    double conditionNumber = 0.0;
+    std::vector<int> joints; ///< joints with |v_i| >= 0.05 in the null direction, largest first
+    std::string text;        ///< "the null motion moves theta0 and x_b"
+};
+SingularityDirection singularityDirection(const RobotModel& model, const VecX& q);
+
 struct IkResult {
     bool converged = false;
     VecX q;
