@@ -5,6 +5,7 @@
 
 #include "TestSupport.h"
 
+#include "ChartExport.h"
 #include "LoadHistoryChart.h"
 #include "MainWindow.h"
 #include "ResultCharts.h"
@@ -17,6 +18,7 @@
 #include <QJsonObject>
 #include <QProcess>
 #include <QSignalSpy>
+#include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QTimer>
 #include <QtTest>
@@ -42,6 +44,9 @@ double cliLoad() {
 class TstGui : public QObject {
     Q_OBJECT
 private slots:
+    void initTestCase() {
+        QStandardPaths::setTestModeEnabled(true);
+    } // settings away from the user's
     void runOnWorkerThread();
     void cancelMidRun();
     void restartWhileRunning();
@@ -164,6 +169,17 @@ void TstGui::mainWindowRun() {
     // Figs. 4-8 and det(J_a): 2 charts per joint, the path and height, one per limited joint, det
     QTRY_COMPARE(w.resultCharts()->chartCount(), 2 * 4 + 2 + 3 + 1);
     QVERIFY(w.lastResult().has_value());
+    // any chart exports as PNG and SVG
+    QTemporaryDir dir;
+    QChartView* view = w.resultCharts()->chartViews().front();
+    QVERIFY(exportChartPng(view, dir.filePath("c.png")));
+    QVERIFY(exportChartSvg(view, dir.filePath("c.svg")));
+    QVERIFY(QImage(dir.filePath("c.png")).width() >= 2 * view->width());
+    QFile svg(dir.filePath("c.svg"));
+    QVERIFY(svg.open(QIODevice::ReadOnly));
+    const QByteArray svgText = svg.readAll();
+    QVERIFY(svgText.contains("<svg") && svgText.contains("theta0"));
+    QVERIFY(w.recentFiles().front().endsWith("puma_tracked.json"));
     if (qEnvironmentVariableIsSet("MAXLOAD_SCREENSHOT")) { // look at what the user sees
         w.resize(1400, 820);
         const QString base = qEnvironmentVariable("MAXLOAD_SCREENSHOT");

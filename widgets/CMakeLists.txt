@@ -6,6 +6,7 @@ add_library(maxload_widgets STATIC
     MainWindow.cpp
     ResultCharts.cpp
     SceneEditor.cpp
+    ChartExport.cpp
 )
 target_include_directories(maxload_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(maxload_widgets PUBLIC maxload_core Qt6::Widgets Qt6::Charts)
+target_link_libraries(maxload_widgets PUBLIC maxload_core Qt6::Widgets Qt6::Charts Qt6::Svg)

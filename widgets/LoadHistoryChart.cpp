@@ -1,5 +1,7 @@
 #include "LoadHistoryChart.h"
 
+#include "ChartExport.h"
+
 #include <QLineSeries>
 #include <QScatterSeries>
 #include <QValueAxis>
@@ -30,6 +32,8 @@ LoadHistoryChart::LoadHistoryChart(QWidget* parent) : QChartView(parent) {
     }
     setChart(chart);
     setRenderHint(QPainter::Antialiasing);
+    setRubberBand(QChartView::RectangleRubberBand);
+    installChartContextMenu(this);
     coalesce_.setSingleShot(true);
     coalesce_.setInterval(50);
     connect(&coalesce_, &QTimer::timeout, this, &LoadHistoryChart::flush);

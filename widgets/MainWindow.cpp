@@ -11,11 +11,14 @@
 #include <QApplication>
 #include <QCloseEvent>
 #include <QDockWidget>
+#include <QDragEnterEvent>
+#include <QDropEvent>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QMimeData>
 #include <QSaveFile>
 #include <QSettings>
 #include <QSplitter>
@@ -86,6 +89,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), runner_(new Solve
 
     auto* file = menuBar()->addMenu(tr("&File"));
     file->addAction(openAct_);
+    recentMenu_ = file->addMenu(tr("Open &recent"));
     file->addAction(save);
     file->addAction(saveAs);
     file->addSeparator();
@@ -116,6 +120,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), runner_(new Solve
     connect(runner_, &SolverRunner::finished, this, &MainWindow::onFinished);
     connect(runner_, &SolverRunner::failed, this, &MainWindow::onFailed);
 
+    setAcceptDrops(true);
+    rebuildRecentMenu();
     QSettings settings;
     restoreGeometry(settings.value("mainWindow/geometry").toByteArray());
     if (!settings.contains("mainWindow/geometry")) resize(1200, 720);
@@ -137,6 +143,7 @@ bool MainWindow::openScene(const QString& path) {
         result_.reset();
         setWindowTitle(tr("%1[*] - MaxLoad").arg(QFileInfo(path).fileName()));
         editor_->setDocument(doc);
+        rememberRecent(path);
         undo_->clear();
         setWindowModified(false);
         QString warn;
@@ -193,6 +200,40 @@ bool MainWindow::maybeDiscard() {
         QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel);
     if (answer == QMessageBox::Save) return scenePath_.isEmpty() ? false : saveSceneAs(scenePath_);
     return answer == QMessageBox::Discard;
+}
+
+QStringList MainWindow::recentFiles() const {
+    return QSettings().value("recentFiles").toStringList();
+}
+
+void MainWindow::rememberRecent(const QString& path) {
+    QStringList files = recentFiles();
+    const QString abs = QFileInfo(path).absoluteFilePath();
+    files.removeAll(abs);
+    files.prepend(abs);
+    while (files.size() > 8) files.removeLast();
+    QSettings().setValue("recentFiles", files);
+    rebuildRecentMenu();
+}
+
+void MainWindow::rebuildRecentMenu() {
+    if (!recentMenu_) return;
+    recentMenu_->clear();
+    for (const QString& f : recentFiles())
+        recentMenu_->addAction(QFileInfo(f).fileName(), this, [this, f] { openScene(f); })
+            ->setToolTip(f);
+    recentMenu_->setEnabled(!recentMenu_->isEmpty());
+}
+
+void MainWindow::dragEnterEvent(QDragEnterEvent* e) {
+    if (e->mimeData()->hasUrls() && e->mimeData()->urls().size() == 1 &&
+        e->mimeData()->urls().front().toLocalFile().endsWith(".json", Qt::CaseInsensitive))
+        e->acceptProposedAction();
+}
+
+void MainWindow::dropEvent(QDropEvent* e) {
+    const QString f = e->mimeData()->urls().front().toLocalFile();
+    if (openScene(f)) e->acceptProposedAction();
 }
 
 void MainWindow::openDialog() {

@@ -44,8 +44,12 @@ public slots:
     void run();
     void cancelRun();
 
+    QStringList recentFiles() const;
+
 protected:
     void closeEvent(QCloseEvent* e) override;
+    void dragEnterEvent(QDragEnterEvent* e) override;
+    void dropEvent(QDropEvent* e) override;
 
 private:
     void openDialog();
@@ -53,6 +57,9 @@ private:
     void onFinished(const IlpResult& r);
     void onFailed(const QString& message);
     void updateActions();
+    void rememberRecent(const QString& path);
+    void rebuildRecentMenu();
+    QMenu* recentMenu_ = nullptr;
     void showSummary(const IlpResult* r);
 
     std::optional<Scenario> scenario_;

@@ -1,5 +1,6 @@
 #include "ResultCharts.h"
 
+#include "ChartExport.h"
 #include "kinematics/Kinematics.h"
 
 #include <QChart>
@@ -97,6 +98,7 @@ QChartView* ResultCharts::addChart(QGridLayout* grid, int row, int col, QChart* 
     auto* v = new QChartView(chart);
     v->setRenderHint(QPainter::Antialiasing);
     v->setRubberBand(QChartView::RectangleRubberBand);
+    installChartContextMenu(v);
     grid->addWidget(v, row, col);
     views_.append(v);
     return v;

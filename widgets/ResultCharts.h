@@ -23,6 +23,7 @@ public:
     void clearResult();
     /// Number of charts currently shown (for tests).
     int chartCount() const;
+    QList<QChartView*> chartViews() const { return views_; }
 
 private:
     QChartView* addChart(QGridLayout* grid, int row, int col, QChart* chart);

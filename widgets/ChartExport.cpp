@@ -1,0 +1,61 @@
+#include "ChartExport.h"
+
+#include <QChartView>
+#include <QFileDialog>
+#include <QMenu>
+#include <QPainter>
+#include <QSvgGenerator>
+
+namespace maxload {
+
+bool exportChartPng(QChartView* view, const QString& path) {
+    const qreal scale = 2.0;
+    QImage img(view->size() * scale, QImage::Format_ARGB32);
+    img.setDevicePixelRatio(scale);
+    img.fill(Qt::white);
+    QPainter p(&img);
+    p.setRenderHint(QPainter::Antialiasing);
+    view->render(&p);
+    p.end();
+    return img.save(path, "PNG");
+}
+
+bool exportChartSvg(QChartView* view, const QString& path) {
+    QSvgGenerator gen;
+    gen.setFileName(path);
+    gen.setSize(view->size());
+    gen.setViewBox(QRect(QPoint(0, 0), view->size()));
+    gen.setTitle(view->chart() ? view->chart()->title() : QString());
+    gen.setDescription(QStringLiteral("MaxLoad chart"));
+    QPainter p;
+    if (!p.begin(&gen)) return false;
+    view->render(&p);
+    return p.end();
+}
+
+void installChartContextMenu(QChartView* view) {
+    view->setContextMenuPolicy(Qt::CustomContextMenu);
+    QObject::connect(view, &QWidget::customContextMenuRequested, view, [view](const QPoint& pos) {
+        QMenu menu(view);
+        auto* png = menu.addAction(QObject::tr("Export as PNG..."));
+        auto* svg = menu.addAction(QObject::tr("Export as SVG..."));
+        menu.addSeparator();
+        auto* reset = menu.addAction(QObject::tr("Reset zoom"));
+        QAction* chosen = menu.exec(view->mapToGlobal(pos));
+        const QString base =
+            view->chart() ? view->chart()->title().simplified().replace(' ', '_') : "chart";
+        if (chosen == png) {
+            const QString f = QFileDialog::getSaveFileName(view, QObject::tr("Export chart"),
+                                                           base + ".png", "PNG (*.png)");
+            if (!f.isEmpty()) exportChartPng(view, f);
+        } else if (chosen == svg) {
+            const QString f = QFileDialog::getSaveFileName(view, QObject::tr("Export chart"),
+                                                           base + ".svg", "SVG (*.svg)");
+            if (!f.isEmpty()) exportChartSvg(view, f);
+        } else if (chosen == reset && view->chart()) {
+            view->chart()->zoomReset();
+        }
+    });
+}
+
+} // namespace maxload
