@@ -3,9 +3,12 @@
 
 #include "MainWindow.h"
 
+#include "ResultCharts.h"
+
 #include <QApplication>
 #include <QDir>
 #include <QFileInfo>
+#include <QTimer>
 
 int main(int argc, char** argv) {
     QApplication app(argc, argv);
@@ -13,7 +16,15 @@ int main(int argc, char** argv) {
     QApplication::setOrganizationName("MaxLoad");
     QApplication::setApplicationVersion(MAXLOAD_VERSION);
     maxload::MainWindow w;
-    QString scene = argc > 1 ? QString::fromLocal8Bit(argv[1]) : QString();
+    // --screenshots DIR: solve the scene, save the window with each result tab, quit (used by
+    // tools/make-screenshots.sh under xvfb-run)
+    QStringList args = QApplication::arguments().mid(1);
+    QString shotDir;
+    if (const auto k = args.indexOf("--screenshots"); k >= 0 && k + 1 < args.size()) {
+        shotDir = args[k + 1];
+        args.remove(k, 2);
+    }
+    QString scene = args.isEmpty() ? QString() : args.front();
     if (scene.isEmpty()) {
         const QDir bin(QCoreApplication::applicationDirPath());
         for (const char* rel : {"../share/maxload/scenes/puma_tracked.json",
@@ -25,5 +36,24 @@ int main(int argc, char** argv) {
     }
     if (!scene.isEmpty()) w.openScene(scene);
     w.show();
+    if (!shotDir.isEmpty()) {
+        QDir().mkpath(shotDir);
+        w.resize(1600, 960);
+        QObject::connect(w.runner(), &maxload::SolverRunner::finished, &w, [&w, shotDir] {
+            QTimer::singleShot(300, &w, [&w, shotDir] {
+                auto* tabs = w.resultCharts();
+                const char* names[] = {"load-per-iteration", "joints", "path", "torques",
+                                       "motor-lines",        "det-Ja"};
+                for (int t = 0; t < tabs->count() && t < 6; ++t) {
+                    tabs->setCurrentIndex(t);
+                    QApplication::processEvents();
+                    w.grab().save(
+                        QDir(shotDir).filePath(QString("main-window-%1.png").arg(names[t])));
+                }
+                QApplication::quit();
+            });
+        });
+        QTimer::singleShot(200, &w, &maxload::MainWindow::run);
+    }
     return app.exec();
 }

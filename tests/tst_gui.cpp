@@ -166,8 +166,9 @@ void TstGui::mainWindowRun() {
     const auto r = done.takeFirst().at(0).value<IlpResult>();
     QCOMPARE(w.loadChart()->lastLoad(), r.loadMass);
     QVERIFY(w.loadChart()->pointCount() >= 10);
-    // Figs. 4-8 and det(J_a): 2 charts per joint, the path and height, one per limited joint, det
-    QTRY_COMPARE(w.resultCharts()->chartCount(), 2 * 4 + 2 + 3 + 1);
+    // Figs. 4-8, the tau-qd motor lines and det(J_a): 2 per joint, path and height, 2 per
+    // limited joint, det
+    QTRY_COMPARE(w.resultCharts()->chartCount(), 2 * 4 + 2 + 3 + 3 + 1);
     QVERIFY(w.lastResult().has_value());
     // any chart exports as PNG and SVG
     QTemporaryDir dir;

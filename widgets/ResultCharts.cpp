@@ -7,6 +7,7 @@
 #include <QChartView>
 #include <QGridLayout>
 #include <QLineSeries>
+#include <QScatterSeries>
 #include <QToolTip>
 #include <QValueAxis>
 
@@ -51,7 +52,7 @@ QLineSeries* addLine(QChart* c, const QString& name, const QList<QPointF>& pts, 
 void fitAxes(QChart* c) {
     double x0 = 1e300, x1 = -1e300, y0 = 1e300, y1 = -1e300;
     for (auto* s : c->series())
-        for (const QPointF& p : static_cast<QLineSeries*>(s)->points()) {
+        for (const QPointF& p : static_cast<QXYSeries*>(s)->points()) {
             if (!std::isfinite(p.y())) continue;
             x0 = std::min(x0, p.x()), x1 = std::max(x1, p.x());
             y0 = std::min(y0, p.y()), y1 = std::max(y1, p.y());
@@ -81,6 +82,7 @@ ResultCharts::ResultCharts(QWidget* parent) : QTabWidget(parent) {
     joints_ = page(tr("Joints (Fig. 4)"), jointsGrid_);
     path_ = page(tr("Path (Fig. 5)"), pathGrid_);
     torques_ = page(tr("Torques (Figs. 6-8)"), torquesGrid_);
+    motors_ = page(tr("Motor lines (tau-qd)"), motorsGrid_);
     det_ = page(tr("det(J_a)"), detGrid_);
 }
 
@@ -176,6 +178,38 @@ void ResultCharts::showResult(const Scenario& sc, const IlpResult& r) {
         addLine(c, tr("tau_min"), lo, kWindow, Qt::DotLine, 1.5);
         addLine(c, tr("optimal"), tau, kOptimal);
         addChart(torquesGrid_, col / 2, col % 2, c);
+        ++col;
+    }
+    // each joint's operating points on the tau-qd plane against its two motor lines (eqs. 36-37)
+    col = 0;
+    for (int i : limitedJoints(sc)) {
+        const Joint& J = model.joint(i);
+        auto* c = makeChart(QString::fromStdString(J.name), unitOf(J, "qd [rad/s]", "qd [m/s]"),
+                            unitOf(J, "tau [N·m]", "force [N]"));
+        double q0 = 0, q1 = 0;
+        for (int j = 0; j < b.points; ++j)
+            q0 = std::min(q0, b.qd(i, j)), q1 = std::max(q1, b.qd(i, j));
+        const double pad = std::max(0.1, 0.1 * (q1 - q0));
+        q0 -= pad, q1 += pad;
+        addLine(c, tr("tau_max = K1 - K2 qd"),
+                {QPointF(q0, J.motor.upper(q0)), QPointF(q1, J.motor.upper(q1))}, kWindow,
+                Qt::DashLine, 1.5);
+        addLine(c, tr("tau_min = -K1 - K2 qd"),
+                {QPointF(q0, J.motor.lower(q0)), QPointF(q1, J.motor.lower(q1))}, kWindow,
+                Qt::DotLine, 1.5);
+        auto addPoints = [&](const Trajectory& t, const QString& name, QColor color) {
+            auto* s = new QScatterSeries;
+            s->setName(name);
+            s->setMarkerSize(6);
+            s->setColor(color);
+            s->setBorderColor(color);
+            for (int j = 0; j < t.points; ++j) s->append(t.qd(i, j), t.tau(i, j));
+            c->addSeries(s);
+            for (auto* a : c->axes()) s->attachAxis(a);
+        };
+        addPoints(a, tr("initial"), kInitial);
+        addPoints(b, tr("optimal"), kOptimal);
+        addChart(motorsGrid_, col / 2, col % 2, c);
         ++col;
     }
     // det(J_a) with the near-singularity band

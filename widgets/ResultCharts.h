@@ -31,7 +31,8 @@ private:
     QWidget* torques_;
     QWidget* path_;
     QWidget* det_;
-    QGridLayout *jointsGrid_, *torquesGrid_, *pathGrid_, *detGrid_;
+    QWidget* motors_;
+    QGridLayout *jointsGrid_, *torquesGrid_, *pathGrid_, *detGrid_, *motorsGrid_;
     QList<QChartView*> views_;
 };
 
