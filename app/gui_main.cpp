@@ -4,10 +4,13 @@
 #include "MainWindow.h"
 
 #include "ResultCharts.h"
+#include "RobotView.h"
 
 #include <QApplication>
 #include <QDir>
 #include <QFileInfo>
+#include <QScreen>
+#include <QThread>
 #include <QTimer>
 
 int main(int argc, char** argv) {
@@ -42,13 +45,26 @@ int main(int argc, char** argv) {
         QObject::connect(w.runner(), &maxload::SolverRunner::finished, &w, [&w, shotDir] {
             QTimer::singleShot(300, &w, [&w, shotDir] {
                 auto* tabs = w.resultCharts();
-                const char* names[] = {"load-per-iteration", "joints", "path", "torques",
-                                       "motor-lines",        "det-Ja"};
-                for (int t = 0; t < tabs->count() && t < 6; ++t) {
+                const char* names[] = {"load-per-iteration", "joints", "path",    "torques",
+                                       "motor-lines",        "det-Ja", "robot-3d"};
+                for (int t = 0; t < tabs->count() && t < 7; ++t) {
                     tabs->setCurrentIndex(t);
+                    const QString file =
+                        QDir(shotDir).filePath(QString("main-window-%1.png").arg(names[t]));
+                    if (tabs->widget(t) ==
+                        w.robotView()) { // OpenGL: grab the screen, mid-animation
+                        w.robotView()->setTime(0.9);
+                        w.robotView()->play();
+                        for (int k = 0; k < 40; ++k)
+                            QApplication::processEvents(), QThread::msleep(25);
+                        w.robotView()->pause();
+                        for (int k = 0; k < 10; ++k)
+                            QApplication::processEvents(), QThread::msleep(20);
+                        w.screen()->grabWindow(w.winId()).save(file);
+                        continue;
+                    }
                     QApplication::processEvents();
-                    w.grab().save(
-                        QDir(shotDir).filePath(QString("main-window-%1.png").arg(names[t])));
+                    w.grab().save(file);
                 }
                 QApplication::quit();
             });

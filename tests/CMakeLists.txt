@@ -21,6 +21,12 @@ maxload_test(tst_cli)
 add_dependencies(tst_cli maxload-cli)
 maxload_test(tst_gui)
 target_link_libraries(tst_gui PRIVATE maxload_widgets)
+# Qt 3D needs OpenGL: under Xvfb with Mesa's software renderer, not the offscreen platform.
+add_executable(tst_robotview tst_robotview.cpp)
+target_link_libraries(tst_robotview PRIVATE maxload_widgets Qt6::Test)
+target_compile_definitions(tst_robotview PRIVATE MAXLOAD_SCENES_DIR="${MAXLOAD_SCENES_DIR}")
+add_test(NAME tst_robotview COMMAND xvfb-run -a -s "-screen 0 1280x800x24" $<TARGET_FILE:tst_robotview>)
+set_tests_properties(tst_robotview PROPERTIES TIMEOUT 300 ENVIRONMENT "LIBGL_ALWAYS_SOFTWARE=1")
 add_dependencies(tst_gui maxload-cli)
 
 # Batch-mode instance tests in the manner of HiGHS's check/: run the CLI on a scene file and

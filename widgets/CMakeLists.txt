@@ -7,6 +7,8 @@ add_library(maxload_widgets STATIC
     ResultCharts.cpp
     SceneEditor.cpp
     ChartExport.cpp
+    RobotView.cpp
 )
 target_include_directories(maxload_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(maxload_widgets PUBLIC maxload_core Qt6::Widgets Qt6::Charts Qt6::Svg)
+target_link_libraries(maxload_widgets PUBLIC maxload_core Qt6::Widgets Qt6::Charts Qt6::Svg
+                                              Qt6::3DCore Qt6::3DRender Qt6::3DExtras)

@@ -2,6 +2,7 @@
 
 #include "LoadHistoryChart.h"
 #include "ResultCharts.h"
+#include "RobotView.h"
 #include "SceneEditor.h"
 #include "io/Export.h"
 #include "kinematics/Kinematics.h"
@@ -35,6 +36,10 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), runner_(new Solve
     results_ = new ResultCharts;
     results_->insertTab(0, chart_, tr("m_L per iteration (Fig. 3)"));
     results_->setCurrentIndex(0);
+    if (!QApplication::platformName().startsWith("offscreen")) {
+        robot_ = new RobotView;
+        results_->addTab(robot_, tr("Robot (3D)"));
+    }
     summary_ = new QTextBrowser;
     summary_->setMinimumWidth(240);
     summary_->setMaximumWidth(420);
@@ -140,6 +145,7 @@ bool MainWindow::openScene(const QString& path) {
         lastError_.clear();
         chart_->clear();
         results_->clearResult();
+        if (robot_) robot_->clearResult();
         result_.reset();
         setWindowTitle(tr("%1[*] - MaxLoad").arg(QFileInfo(path).fileName()));
         editor_->setDocument(doc);
@@ -272,6 +278,7 @@ void MainWindow::onFinished(const IlpResult& r) {
     chart_->flush();
     result_ = r;
     if (scenario_) results_->showResult(*scenario_, r);
+    if (scenario_ && robot_) robot_->setResult(*scenario_, r);
     progress_->setText(tr("%1: m_L = %2 kg after %3 LP solves (%4 s)")
                            .arg(QString::fromStdString(ilpStatusName(r.status)))
                            .arg(r.loadMass, 0, 'f', 4)

@@ -20,6 +20,7 @@ namespace maxload {
 
 class LoadHistoryChart;
 class SceneEditor;
+class RobotView;
 class ResultCharts;
 
 class MainWindow : public QMainWindow {
@@ -33,6 +34,7 @@ public:
     LoadHistoryChart* loadChart() const { return chart_; }
     ResultCharts* resultCharts() const { return results_; }
     SceneEditor* sceneEditor() const { return editor_; }
+    RobotView* robotView() const { return robot_; }
     QUndoStack* undoStack() const { return undo_; }
     /// Write the scene document (QSaveFile). Returns success.
     bool saveSceneAs(const QString& path);
@@ -69,6 +71,7 @@ private:
     ResultCharts* results_;
     std::optional<IlpResult> result_;
     SceneEditor* editor_;
+    RobotView* robot_ = nullptr; ///< only where OpenGL renders (not the offscreen platform)
     QUndoStack* undo_;
     void onDocumentEdited(const Json& doc);
     bool maybeDiscard();

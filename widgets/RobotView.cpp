@@ -1,0 +1,323 @@
+#include "RobotView.h"
+
+#include "dynamics/RigidBodyAlgorithms.h"
+#include "kinematics/Kinematics.h"
+
+#include <QComboBox>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QPushButton>
+#include <QSlider>
+#include <QVBoxLayout>
+#include <Qt3DCore/QEntity>
+#include <Qt3DCore/QTransform>
+#include <Qt3DExtras/QCuboidMesh>
+#include <Qt3DExtras/QCylinderMesh>
+#include <Qt3DExtras/QForwardRenderer>
+#include <Qt3DExtras/QOrbitCameraController>
+#include <Qt3DExtras/QPhongMaterial>
+#include <Qt3DExtras/QSphereMesh>
+#include <Qt3DExtras/Qt3DWindow>
+#include <Qt3DRender/QCamera>
+#include <Qt3DRender/QDirectionalLight>
+#include <cmath>
+
+namespace maxload {
+
+namespace {
+QVector3D qv(const Vec3& v) {
+    return QVector3D(float(v.x()), float(v.y()), float(v.z()));
+}
+
+Qt3DCore::QTransform* addBody(Qt3DCore::QEntity* parent, Qt3DCore::QComponent* mesh, QColor color,
+                              Qt3DExtras::QPhongMaterial** materialOut = nullptr) {
+    auto* e = new Qt3DCore::QEntity(parent);
+    auto* mat = new Qt3DExtras::QPhongMaterial(e);
+    mat->setDiffuse(color);
+    mat->setAmbient(color.darker(250));
+    auto* tr = new Qt3DCore::QTransform(e);
+    e->addComponent(mesh);
+    e->addComponent(mat);
+    e->addComponent(tr);
+    if (materialOut) *materialOut = mat;
+    return tr;
+}
+
+void placeSegment(Qt3DCore::QTransform* tr, const QVector3D& a, const QVector3D& b) {
+    const QVector3D d = b - a;
+    const float len = d.length();
+    tr->setTranslation((a + b) / 2);
+    tr->setRotation(
+        QQuaternion::rotationTo(QVector3D(0, 1, 0), len > 1e-6f ? d / len : QVector3D(0, 1, 0)));
+    tr->setScale3D(QVector3D(1, std::max(len, 1e-4f), 1)); // unit cylinder stretched to the link
+}
+
+const QColor kLink(90, 110, 130), kSingular(255, 140, 0), kAtLimit(214, 39, 40);
+} // namespace
+
+RobotView::RobotView(QWidget* parent) : QWidget(parent), window_(new Qt3DExtras::Qt3DWindow) {
+    window_->defaultFrameGraph()->setClearColor(QColor(235, 240, 245));
+    auto* container = QWidget::createWindowContainer(window_, this);
+    container->setMinimumSize(320, 240);
+    container->setFocusPolicy(Qt::StrongFocus);
+
+    slider_ = new QSlider(Qt::Horizontal);
+    slider_->setRange(0, 1000);
+    playButton_ = new QPushButton(tr("Play"));
+    speed_ = new QComboBox;
+    for (const char* s : {"0.25x", "0.5x", "1x", "2x"}) speed_->addItem(s);
+    speed_->setCurrentIndex(2);
+    which_ = new QComboBox;
+    which_->addItems({tr("optimal"), tr("initial")});
+    info_ = new QLabel;
+    auto* front = new QPushButton(tr("Front"));
+    auto* top = new QPushButton(tr("Top"));
+    auto* iso = new QPushButton(tr("3D"));
+    auto* controls = new QHBoxLayout;
+    controls->addWidget(playButton_);
+    controls->addWidget(slider_, 1);
+    controls->addWidget(speed_);
+    controls->addWidget(which_);
+    controls->addWidget(front);
+    controls->addWidget(top);
+    controls->addWidget(iso);
+    auto* lay = new QVBoxLayout(this);
+    lay->setContentsMargins(0, 0, 0, 0);
+    lay->addWidget(container, 1);
+    lay->addLayout(controls);
+    lay->addWidget(info_);
+
+    connect(playButton_, &QPushButton::clicked, this, [this] { isPlaying() ? pause() : play(); });
+    connect(slider_, &QSlider::valueChanged, this, [this](int v) {
+        if (const Trajectory* t = current()) {
+            time_ = t->duration * v / 1000.0;
+            updatePose();
+        }
+    });
+    connect(which_, &QComboBox::currentIndexChanged, this,
+            [this](int i) { setShowOptimal(i == 0); });
+    connect(front, &QPushButton::clicked, this, &RobotView::viewFront);
+    connect(top, &QPushButton::clicked, this, &RobotView::viewTop);
+    connect(iso, &QPushButton::clicked, this, &RobotView::viewIso);
+    timer_.setInterval(33);
+    connect(&timer_, &QTimer::timeout, this, [this] {
+        const Trajectory* t = current();
+        if (!t) return;
+        const double speeds[] = {0.25, 0.5, 1.0, 2.0};
+        double nt = time_ + 0.033 * speeds[speed_->currentIndex()];
+        if (nt > t->duration) nt = 0.0; // loop
+        setTime(nt);
+    });
+
+    root_ = new Qt3DCore::QEntity;
+    auto* lightEntity = new Qt3DCore::QEntity(root_);
+    auto* light = new Qt3DRender::QDirectionalLight(lightEntity);
+    light->setWorldDirection(QVector3D(-0.4f, 0.6f, -1.0f));
+    light->setIntensity(0.9f);
+    lightEntity->addComponent(light);
+    auto* cam = window_->camera();
+    cam->lens()->setPerspectiveProjection(40.0f, 16.0f / 9.0f, 0.05f, 100.0f);
+    cam->setUpVector(QVector3D(0, 0, 1));
+    auto* orbit = new Qt3DExtras::QOrbitCameraController(root_);
+    orbit->setCamera(cam);
+    orbit->setLinearSpeed(3.0f);
+    orbit->setLookSpeed(120.0f);
+    window_->setRootEntity(root_);
+    viewIso();
+}
+
+void RobotView::viewFront() {
+    window_->camera()->setPosition(QVector3D(1.0f, -3.2f, 0.4f));
+    window_->camera()->setUpVector(QVector3D(0, 0, 1));
+    window_->camera()->setViewCenter(QVector3D(1.0f, 0.2f, 0.0f));
+}
+void RobotView::viewTop() {
+    window_->camera()->setPosition(QVector3D(1.0f, 0.2f, 4.0f));
+    window_->camera()->setUpVector(QVector3D(0, 1, 0));
+    window_->camera()->setViewCenter(QVector3D(1.0f, 0.2f, 0.0f));
+}
+void RobotView::viewIso() {
+    window_->camera()->setPosition(QVector3D(2.9f, -2.3f, 1.7f));
+    window_->camera()->setUpVector(QVector3D(0, 0, 1));
+    window_->camera()->setViewCenter(QVector3D(1.0f, 0.2f, -0.1f));
+}
+
+const Trajectory* RobotView::current() const {
+    if (!r_) return nullptr;
+    return optimal_ ? &r_->optimal : &r_->initial;
+}
+
+void RobotView::clearResult() {
+    pause();
+    r_.reset();
+    delete dynamicRoot_;
+    dynamicRoot_ = nullptr;
+    linkTransforms_.clear();
+    linkMaterials_.clear();
+    segments_.clear();
+    loadTransform_ = baseTransform_ = nullptr;
+    info_->clear();
+}
+
+void RobotView::setResult(const Scenario& sc, const IlpResult& r) {
+    clearResult();
+    sc_ = sc;
+    r_ = r;
+    buildScene();
+    setTime(0.0);
+}
+
+void RobotView::buildScene() {
+    const RobotModel& m = sc_->model;
+    dynamicRoot_ = new Qt3DCore::QEntity(root_);
+    // the track: a root prismatic joint with finite limits, drawn along its axis
+    for (int i = 0; i < m.dof(); ++i) {
+        const Joint& J = m.joint(i);
+        if (J.parent >= 0 || J.type != JointType::Prismatic || !std::isfinite(J.lower) ||
+            !std::isfinite(J.upper))
+            continue;
+        auto* mesh = new Qt3DExtras::QCuboidMesh;
+        const Vec3 a = J.origin + J.rotation * J.axis * J.lower,
+                   b = J.origin + J.rotation * J.axis * J.upper;
+        mesh->setXExtent(float((b - a).norm()) + 0.3f);
+        mesh->setYExtent(0.12f);
+        mesh->setZExtent(0.02f);
+        auto* tr = addBody(dynamicRoot_, mesh, QColor(150, 150, 150));
+        tr->setTranslation(qv((a + b) / 2) + QVector3D(0, 0, -0.62f));
+        tr->setRotation(QQuaternion::rotationTo(QVector3D(1, 0, 0), qv((b - a).normalized())));
+        auto* base = new Qt3DExtras::QCuboidMesh;
+        base->setXExtent(0.3f), base->setYExtent(0.25f), base->setZExtent(0.08f);
+        baseTransform_ = addBody(dynamicRoot_, base, QColor(60, 60, 70));
+    }
+    // links: from each joint frame to each child joint frame, and to the tool point
+    for (int i = 0; i < m.dof(); ++i) {
+        for (int c = 0; c < m.dof(); ++c)
+            if (m.joint(c).parent == i) segments_.emplace_back(i, c);
+        if (i == m.toolParent()) segments_.emplace_back(i, -1);
+    }
+    // the waist column of a base joint has no child offset: draw it down to the track
+    for (auto [i, c] : segments_) {
+        auto* mesh = new Qt3DExtras::QCylinderMesh;
+        mesh->setRadius(0.035f);
+        mesh->setLength(1.0f);
+        Qt3DExtras::QPhongMaterial* mat = nullptr;
+        linkTransforms_.push_back(addBody(dynamicRoot_, mesh, kLink, &mat));
+        linkMaterials_.push_back(mat);
+        (void)i, (void)c;
+    }
+    // load: a sphere whose volume follows m_L (density of aluminium, 2700 kg/m^3)
+    auto* sphere = new Qt3DExtras::QSphereMesh;
+    sphere->setRadius(1.0f);
+    sphere->setRings(24), sphere->setSlices(24);
+    loadTransform_ = addBody(dynamicRoot_, sphere, QColor(214, 39, 40));
+    // start and goal markers, and the tool path of both trajectories
+    for (const auto& [p, col] : {std::pair{sc_->task.start, QColor(44, 160, 44)},
+                                 std::pair{sc_->task.goal, QColor(31, 119, 180)}}) {
+        auto* s = new Qt3DExtras::QSphereMesh;
+        s->setRadius(0.025f);
+        addBody(dynamicRoot_, s, col)->setTranslation(qv(p));
+    }
+    for (const Trajectory* t : {&r_->initial, &r_->optimal}) {
+        const QColor col = t == &r_->optimal ? QColor(31, 119, 180) : QColor(150, 150, 150);
+        for (int j = 0; j <= t->points; j += std::max(1, t->points / 50)) {
+            auto* s = new Qt3DExtras::QSphereMesh;
+            s->setRadius(0.008f);
+            s->setRings(6), s->setSlices(6);
+            addBody(dynamicRoot_, s, col)->setTranslation(qv(toolPosition(m, t->q.col(j))));
+        }
+    }
+}
+
+void RobotView::setShowOptimal(bool optimal) {
+    optimal_ = optimal;
+    which_->blockSignals(true);
+    which_->setCurrentIndex(optimal ? 0 : 1);
+    which_->blockSignals(false);
+    updatePose();
+}
+
+void RobotView::play() {
+    if (!r_) return;
+    timer_.start();
+    playButton_->setText(tr("Pause"));
+}
+
+void RobotView::pause() {
+    timer_.stop();
+    playButton_->setText(tr("Play"));
+}
+
+void RobotView::setTime(double t) {
+    time_ = t;
+    if (const Trajectory* tr = current()) {
+        slider_->blockSignals(true);
+        slider_->setValue(int(std::lround(1000.0 * t / tr->duration)));
+        slider_->blockSignals(false);
+    }
+    updatePose();
+}
+
+QVector3D RobotView::loadPosition() const {
+    return loadTransform_ ? loadTransform_->translation() : QVector3D();
+}
+float RobotView::loadRadius() const {
+    return loadRadius_;
+}
+
+void RobotView::updatePose() {
+    const Trajectory* t = current();
+    if (!t || !sc_) return;
+    const RobotModel& m = sc_->model;
+    // pose between the nodes: linear in q
+    const double s = std::clamp(time_ / t->h(), 0.0, double(t->points));
+    const int j = std::min(int(std::floor(s)), t->points - 1);
+    const double f = s - j;
+    const VecX q = (1 - f) * t->q.col(j) + f * t->q.col(j + 1);
+    std::vector<rb::FrameState<double>> fr;
+    const VecX zero = VecX::Zero(m.dof());
+    rb::forwardPass<double>(m, q, zero, zero, Vec3::Zero(), fr);
+    const int node = std::clamp(int(std::lround(s)), 0, t->points);
+    // highlights at this instant
+    nearSingular_ = std::fabs(augmentedJacobianDeterminant(m, t->q.col(node))) <
+                    sc_->solver.singularityThreshold;
+    atLimit_.clear();
+    if (node < t->points)
+        for (int i : limitedJoints(*sc_)) {
+            const auto& mo = m.joint(i).motor;
+            const double tol = 1e-3 * mo.K1;
+            if (t->tau(i, node) >= mo.upper(t->qd(i, node)) - tol ||
+                t->tau(i, node) <= mo.lower(t->qd(i, node)) + tol)
+                atLimit_.push_back(i);
+        }
+    const Vec3 tool = fr[size_t(m.toolParent())].p + fr[size_t(m.toolParent())].R * m.toolPoint();
+    for (size_t k = 0; k < segments_.size(); ++k) {
+        const auto [i, c] = segments_[k];
+        const Vec3 a = fr[size_t(i)].p;
+        const Vec3 b = c >= 0 ? fr[size_t(c)].p : tool;
+        Vec3 bb = b;
+        if ((b - a).norm() < 1e-9) bb = a + Vec3(0, 0, -0.6); // a joint with no offset: a column
+        placeSegment(linkTransforms_[k], qv(a), qv(bb));
+        const bool limit =
+            std::find(atLimit_.begin(), atLimit_.end(), c >= 0 ? c : i) != atLimit_.end();
+        linkMaterials_[k]->setDiffuse(limit ? kAtLimit : nearSingular_ ? kSingular : kLink);
+    }
+    if (baseTransform_)
+        for (int i = 0; i < m.dof(); ++i)
+            if (m.joint(i).parent < 0)
+                baseTransform_->setTranslation(qv(fr[size_t(i)].p) + QVector3D(0, 0, -0.6f));
+    loadRadius_ = float(std::cbrt(3.0 * std::max(t->loadMass, 1e-6) / (4.0 * M_PI * 2700.0)));
+    loadTransform_->setTranslation(qv(tool));
+    loadTransform_->setScale(loadRadius_);
+    QString limits;
+    for (int i : atLimit_)
+        limits += (limits.isEmpty() ? "" : ", ") + QString::fromStdString(m.joint(i).name);
+    info_->setText(
+        tr("t = %1 s, %2 trajectory, m_L = %3 kg%4%5")
+            .arg(time_, 0, 'f', 3)
+            .arg(optimal_ ? tr("optimal") : tr("initial"))
+            .arg(t->loadMass, 0, 'f', 3)
+            .arg(limits.isEmpty() ? QString() : tr("; at a torque limit: %1").arg(limits))
+            .arg(nearSingular_ ? tr("; near a singularity of J_a") : QString()));
+}
+
+} // namespace maxload
