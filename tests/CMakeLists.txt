@@ -44,3 +44,15 @@ add_test(NAME cli_bad_value_names_field
          COMMAND maxload-cli solve ${MAXLOAD_SCENES_DIR}/puma_tracked.json --set joints.theta1.motor.K1=-3)
 set_tests_properties(cli_bad_value_names_field PROPERTIES
     PASS_REGULAR_EXPRESSION "/joints/1/motor/K1: stall torque K1 must be > 0" TIMEOUT 60)
+
+# Desktop integration files validate (desktop-file-utils, appstream).
+find_program(DESKTOP_FILE_VALIDATE desktop-file-validate)
+find_program(APPSTREAMCLI appstreamcli)
+if(DESKTOP_FILE_VALIDATE)
+    add_test(NAME packaging_desktop_file
+             COMMAND ${DESKTOP_FILE_VALIDATE} ${PROJECT_SOURCE_DIR}/packaging/org.maxload.MaxLoad.desktop)
+endif()
+if(APPSTREAMCLI)
+    add_test(NAME packaging_metainfo
+             COMMAND ${APPSTREAMCLI} validate --no-net ${PROJECT_SOURCE_DIR}/packaging/org.maxload.MaxLoad.metainfo.xml)
+endif()

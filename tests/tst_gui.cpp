@@ -181,6 +181,10 @@ void TstGui::mainWindowRun() {
     const QByteArray svgText = svg.readAll();
     QVERIFY(svgText.contains("<svg") && svgText.contains("theta0"));
     QVERIFY(w.recentFiles().front().endsWith("puma_tracked.json"));
+    w.resetToInitial();
+    QVERIFY(!w.lastResult().has_value());
+    QCOMPARE(w.loadChart()->pointCount(), 0);
+    QCOMPARE(w.resultCharts()->chartCount(), 0);
     if (qEnvironmentVariableIsSet("MAXLOAD_SCREENSHOT")) { // look at what the user sees
         w.resize(1400, 820);
         const QString base = qEnvironmentVariable("MAXLOAD_SCREENSHOT");
@@ -197,6 +201,8 @@ void TstGui::editUndoRedo() {
     QVERIFY(w.openScene(QString::fromStdString(scenePath("puma_tracked.json"))));
     SceneEditor* ed = w.sceneEditor();
     QCOMPARE(ed->valueFor("joints.theta1.motor.K1"), QString("30.0"));
+    QCOMPARE(ed->unitFor("joints.theta1.motor.K1"), QString("N·m"));
+    QCOMPARE(ed->unitFor("joints.x_b.motor.K1"), QString("N")); // the track's motor is linear
     QVERIFY(!w.isWindowModified());
     QVERIFY(ed->setValue("joints.theta1.motor.K1", "35"));
     QCOMPARE(w.scenario()->model.joint(1).motor.K1, 35.0);

@@ -88,6 +88,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), runner_(new Solve
         else
             saveSceneAs(scenePath_);
     });
+    auto* resetAct = new QAction(tr("Re&set to the initial trajectory"), this);
+    connect(resetAct, &QAction::triggered, this, &MainWindow::resetToInitial);
     auto* quit = new QAction(tr("&Quit"), this);
     quit->setShortcut(QKeySequence::Quit);
     connect(quit, &QAction::triggered, this, &QWidget::close);
@@ -112,6 +114,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), runner_(new Solve
     auto* solve = menuBar()->addMenu(tr("&Solve"));
     solve->addAction(runAct_);
     solve->addAction(cancelAct_);
+    solve->addAction(resetAct);
     auto* tb = addToolBar(tr("Solve"));
     tb->setObjectName("solveToolBar");
     tb->addAction(openAct_);
@@ -260,6 +263,17 @@ void MainWindow::run() {
 void MainWindow::cancelRun() {
     runner_->cancel();
     progress_->setText(tr("Cancelling (returns within one LP solve)..."));
+}
+
+void MainWindow::resetToInitial() {
+    runner_->cancel();
+    chart_->clear();
+    results_->clearResult();
+    if (robot_) robot_->clearResult();
+    result_.reset();
+    showSummary(nullptr);
+    progress_->setText(tr("Reset to the initial trajectory"));
+    updateActions();
 }
 
 void MainWindow::onIteration(const IterationReport& it) {

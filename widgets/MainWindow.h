@@ -45,6 +45,8 @@ public:
 public slots:
     void run();
     void cancelRun();
+    /// Back to the initial trajectory: cancel a run and clear its results.
+    void resetToInitial();
 
     QStringList recentFiles() const;
 

@@ -8,6 +8,32 @@ namespace maxload {
 namespace {
 constexpr int kPathRole = Qt::UserRole + 1;
 
+// The unit of a value, from its key and, for motors and limits, the joint type.
+QString unitOfPath(const QString& path, const Json& doc) {
+    const QString key = path.section('.', -1);
+    bool prismatic = false;
+    if (path.startsWith("joints.")) {
+        const QString name = path.section('.', 1, 1);
+        for (const auto& j : doc["joints"])
+            if (j.is_object() && j.value("name", std::string()) == name.toStdString())
+                prismatic = j.value("type", std::string()) == "prismatic";
+    }
+    if (key == "mass" || key == "max_load") return "kg";
+    if (key == "com" || key == "origin" || key == "point" || key == "start" || key == "goal")
+        return "m";
+    if (key == "inertia") return "kg·m²";
+    if (key == "K1") return prismatic ? "N" : "N·m";
+    if (key == "K2") return prismatic ? "N·s/m" : "N·m·s/rad";
+    if (key == "lower" || key == "upper") return prismatic ? "m" : "rad";
+    if (key == "duration" || key == "lp_time_limit") return "s";
+    if (key == "gravity") return "m/s²";
+    if (path.startsWith("task.redundancy.") || path.startsWith("task.branch.seed.")) return "rad";
+    if (path.startsWith("redundancy.") && key == "offset") return "rad";
+    if (path == "task.end_tolerance.position") return "m or rad";
+    if (path == "task.end_tolerance.velocity") return "m/s or rad/s";
+    return {};
+}
+
 QString valueText(const Json& v) {
     if (v.is_string()) return QString::fromStdString(v.get<std::string>());
     return QString::fromStdString(v.dump());
@@ -37,8 +63,8 @@ private:
 } // namespace
 
 SceneEditor::SceneEditor(QUndoStack* undo, QWidget* parent) : QTreeWidget(parent), undo_(undo) {
-    setColumnCount(3);
-    setHeaderLabels({tr("Parameter"), tr("Value"), tr("Message")});
+    setColumnCount(4);
+    setHeaderLabels({tr("Parameter"), tr("Value"), tr("Unit"), tr("Message")});
     header()->setSectionResizeMode(0, QHeaderView::ResizeToContents);
     setAlternatingRowColors(true);
     setEditTriggers(QAbstractItemView::DoubleClicked | QAbstractItemView::EditKeyPressed |
@@ -63,6 +89,7 @@ void SceneEditor::addNode(QTreeWidgetItem* parent, const QString& label, const Q
     item->setText(0, label);
     if (isLeaf(v)) {
         item->setText(1, valueText(v));
+        item->setText(2, unitOfPath(path, doc_));
         item->setData(0, kPathRole, path);
         item->setFlags(item->flags() | Qt::ItemIsEditable);
         return;
@@ -113,6 +140,11 @@ QTreeWidgetItem* SceneEditor::itemFor(const QString& dottedPath) const {
 
 QString SceneEditor::messageFor(const QString& dottedPath) const {
     auto* item = itemFor(dottedPath);
+    return item ? item->text(3) : QString();
+}
+
+QString SceneEditor::unitFor(const QString& dottedPath) const {
+    auto* item = itemFor(dottedPath);
     return item ? item->text(2) : QString();
 }
 
@@ -136,9 +168,9 @@ bool SceneEditor::setValue(const QString& dottedPath, const QString& text) {
         if (item) {
             updating_ = true;
             item->setText(1, text);
-            item->setText(2, error);
-            item->setForeground(2, QColor(176, 0, 0));
-            item->setToolTip(2, error);
+            item->setText(3, error);
+            item->setForeground(3, QColor(176, 0, 0));
+            item->setToolTip(3, error);
             updating_ = false;
         }
         return false;

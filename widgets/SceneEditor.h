@@ -27,6 +27,7 @@ public:
     bool setValue(const QString& dottedPath, const QString& text);
     QString messageFor(const QString& dottedPath) const;
     QString valueFor(const QString& dottedPath) const;
+    QString unitFor(const QString& dottedPath) const;
 
     /// Applied by the undo commands: replace the document and rebuild the scenario.
     void applyDocument(const Json& doc);
