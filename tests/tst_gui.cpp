@@ -6,6 +6,7 @@
 #include "TestSupport.h"
 
 #include "ChartExport.h"
+#include "JointTable.h"
 #include "LoadHistoryChart.h"
 #include "MainWindow.h"
 #include "ResultCharts.h"
@@ -55,6 +56,7 @@ private slots:
     void editUndoRedo();
     void badValueLeavesModelUnchanged();
     void saveAndReopen();
+    void jointTable();
 };
 
 void TstGui::runOnWorkerThread() {
@@ -252,6 +254,22 @@ void TstGui::saveAndReopen() {
     QVERIFY(w2.openScene(path));
     QCOMPARE(w2.scenario()->task.duration, 3.0);
     QCOMPARE(w2.scenario()->model.joint(1).motor.K1, 30.0);
+}
+
+void TstGui::jointTable() {
+    MainWindow w;
+    QVERIFY(w.openScene(QString::fromStdString(scenePath("puma_tracked.json"))));
+    JointTable* t = w.jointTable();
+    QCOMPARE(t->rowCount(), 4);
+    QCOMPARE(t->item(3, JointTable::K1)->text(), QString("40.62"));
+    QVERIFY(t->edit(1, JointTable::Mass, "11"));
+    QCOMPARE(w.scenario()->model.joint(1).body.mass, 11.0);
+    QVERIFY(!t->edit(1, JointTable::K2, "-1")); // refused, and the model keeps its value
+    QCOMPARE(w.scenario()->model.joint(1).motor.K2, 4.68);
+    QCOMPARE(t->item(1, JointTable::K2)->text(), QString("4.68"));
+    QVERIFY(t->item(1, JointTable::K2)->toolTip().contains("K2 must be >= 0"));
+    w.undoStack()->undo(); // the table follows undo
+    QCOMPARE(t->item(1, JointTable::Mass)->text(), QString("10.0"));
 }
 
 QTEST_MAIN(TstGui)

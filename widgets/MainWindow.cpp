@@ -1,5 +1,6 @@
 #include "MainWindow.h"
 
+#include "JointTable.h"
 #include "LoadHistoryChart.h"
 #include "ResultCharts.h"
 #include "RobotView.h"
@@ -53,7 +54,11 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), runner_(new Solve
     editor_ = new SceneEditor(undo_);
     auto* dock = new QDockWidget(tr("Scenario"), this);
     dock->setObjectName("scenarioDock");
-    dock->setWidget(editor_);
+    joints_ = new JointTable(editor_);
+    auto* editTabs = new QTabWidget;
+    editTabs->addTab(editor_, tr("All values"));
+    editTabs->addTab(joints_, tr("Links and motors"));
+    dock->setWidget(editTabs);
     editor_->setMinimumWidth(380);
     addDockWidget(Qt::LeftDockWidgetArea, dock);
     connect(editor_, &SceneEditor::documentChanged, this, &MainWindow::onDocumentEdited);

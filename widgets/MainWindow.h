@@ -21,6 +21,7 @@ namespace maxload {
 class LoadHistoryChart;
 class SceneEditor;
 class RobotView;
+class JointTable;
 class ResultCharts;
 
 class MainWindow : public QMainWindow {
@@ -35,6 +36,7 @@ public:
     ResultCharts* resultCharts() const { return results_; }
     SceneEditor* sceneEditor() const { return editor_; }
     RobotView* robotView() const { return robot_; }
+    JointTable* jointTable() const { return joints_; }
     QUndoStack* undoStack() const { return undo_; }
     /// Write the scene document (QSaveFile). Returns success.
     bool saveSceneAs(const QString& path);
@@ -73,6 +75,7 @@ private:
     ResultCharts* results_;
     std::optional<IlpResult> result_;
     SceneEditor* editor_;
+    JointTable* joints_;
     RobotView* robot_ = nullptr; ///< only where OpenGL renders (not the offscreen platform)
     QUndoStack* undo_;
     void onDocumentEdited(const Json& doc);

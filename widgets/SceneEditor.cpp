@@ -75,11 +75,13 @@ SceneEditor::SceneEditor(QUndoStack* undo, QWidget* parent) : QTreeWidget(parent
 void SceneEditor::setDocument(const Json& doc) {
     doc_ = doc;
     rebuild();
+    emit documentShown();
 }
 
 void SceneEditor::applyDocument(const Json& doc) {
     doc_ = doc;
     rebuild();
+    emit documentShown();
     emit documentChanged(doc_);
 }
 

@@ -35,6 +35,8 @@ public:
 signals:
     /// A new valid document (after an edit, undo or redo).
     void documentChanged(const maxload::Json& doc);
+    /// The shown document changed (loaded, edited, undone): views of it refresh.
+    void documentShown();
 
 private:
     void rebuild();
