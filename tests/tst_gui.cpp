@@ -22,6 +22,8 @@
 #include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QTimer>
+#include <QValueAxis>
+#include <QWheelEvent>
 #include <QtTest>
 #include <numbers>
 
@@ -182,6 +184,18 @@ void TstGui::mainWindowRun() {
     QVERIFY(svg.open(QIODevice::ReadOnly));
     const QByteArray svgText = svg.readAll();
     QVERIFY(svgText.contains("<svg") && svgText.contains("theta0"));
+    // zoom and pan: the wheel zooms, arrows pan, Home resets
+    auto* ax = static_cast<QValueAxis*>(view->chart()->axes(Qt::Horizontal).front());
+    const double span0 = ax->max() - ax->min();
+    QWheelEvent wheel(QPointF(50, 50), view->mapToGlobal(QPointF(50, 50)), QPoint(), QPoint(0, 120),
+                      Qt::NoButton, Qt::NoModifier, Qt::NoScrollPhase, false);
+    QCoreApplication::sendEvent(view, &wheel);
+    QVERIFY(ax->max() - ax->min() < 0.9 * span0);
+    const double min1 = ax->min();
+    QTest::keyClick(view, Qt::Key_Right);
+    QVERIFY(ax->min() > min1);
+    QTest::keyClick(view, Qt::Key_Home);
+    QVERIFY(std::fabs((ax->max() - ax->min()) - span0) < 1e-9 * span0);
     QVERIFY(w.recentFiles().front().endsWith("puma_tracked.json"));
     w.resetToInitial();
     QVERIFY(!w.lastResult().has_value());

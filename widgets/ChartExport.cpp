@@ -2,9 +2,11 @@
 
 #include <QChartView>
 #include <QFileDialog>
+#include <QKeyEvent>
 #include <QMenu>
 #include <QPainter>
 #include <QSvgGenerator>
+#include <QWheelEvent>
 
 namespace maxload {
 
@@ -33,7 +35,52 @@ bool exportChartSvg(QChartView* view, const QString& path) {
     return p.end();
 }
 
+namespace {
+// Wheel zooms about the centre, arrow keys pan, Home resets: QChartView has only the rubber band.
+class ChartNavigation : public QObject {
+public:
+    explicit ChartNavigation(QChartView* v) : QObject(v), view_(v) {}
+    bool eventFilter(QObject*, QEvent* e) override {
+        QChart* c = view_->chart();
+        if (!c) return false;
+        if (e->type() == QEvent::Wheel) {
+            const int d = static_cast<QWheelEvent*>(e)->angleDelta().y();
+            c->zoom(d > 0 ? 1.25 : 0.8);
+            return true;
+        }
+        if (e->type() == QEvent::KeyPress) {
+            const int step = 20;
+            switch (static_cast<QKeyEvent*>(e)->key()) {
+            case Qt::Key_Left:
+                c->scroll(-step, 0);
+                return true;
+            case Qt::Key_Right:
+                c->scroll(step, 0);
+                return true;
+            case Qt::Key_Up:
+                c->scroll(0, step);
+                return true;
+            case Qt::Key_Down:
+                c->scroll(0, -step);
+                return true;
+            case Qt::Key_Home:
+                c->zoomReset();
+                return true;
+            default:
+                break;
+            }
+        }
+        return false;
+    }
+
+private:
+    QChartView* view_;
+};
+} // namespace
+
 void installChartContextMenu(QChartView* view) {
+    view->setFocusPolicy(Qt::StrongFocus);
+    view->installEventFilter(new ChartNavigation(view));
     view->setContextMenuPolicy(Qt::CustomContextMenu);
     QObject::connect(view, &QWidget::customContextMenuRequested, view, [view](const QPoint& pos) {
         QMenu menu(view);

@@ -10,7 +10,7 @@ namespace maxload {
 
 bool exportChartPng(QChartView* view, const QString& path);
 bool exportChartSvg(QChartView* view, const QString& path);
-/// Right-click menu: export as PNG or SVG, reset zoom.
+/// Right-click menu: export as PNG or SVG, reset zoom; wheel zoom, arrow-key pan, Home resets.
 void installChartContextMenu(QChartView* view);
 
 } // namespace maxload
