@@ -255,7 +255,8 @@ int main(int argc, char** argv) {
                 r.endError, ch.rk4TipError);
     if (!r.singularities.nearNodes.empty())
         std::printf(
-            "  warning: near the singularity, J_a loses rank where %s\n",
+            "  warning: near a %s singularity of J_a: %s\n",
+            singularityDirection(sc.model, r.optimal.q.col(r.singularities.minNode)).kind.c_str(),
             singularityDirection(sc.model, r.optimal.q.col(r.singularities.minNode)).text.c_str());
     if (!r.singularities.nearNodes.empty())
         std::printf("  warning: %zu node(s) near a singularity of J_a (|det| < %g); smallest "

@@ -111,12 +111,14 @@ void TstKinematics::augmentedJacobianAndDeterminant() {
     SingularityDirection d = singularityDirection(sc.model, q);
     QVERIFY(d.smallestSingularValue < 1e-12);
     QCOMPARE(d.joints.size(), size_t(2)); // columns of theta0 and x_b are multiples
+    QCOMPARE(d.kind, std::string("base"));
     QVERIFY(std::count(d.joints.begin(), d.joints.end(), 3) == 1 &&
             std::count(d.joints.begin(), d.joints.end(), 0) == 1);
     q << 4.0, 0.4, -0.8, 0.5; // arm: sin(theta1) + sin(theta1 + theta2) = 0
     QVERIFY(std::fabs(augmentedJacobianDeterminant(sc.model, q)) < 1e-15);
     d = singularityDirection(sc.model, q);
     QCOMPARE(d.joints, std::vector<int>{0}); // the first column vanishes
+    QCOMPARE(d.kind, std::string("arm"));
     QCOMPARE(d.text, std::string("the null motion moves theta0"));
 }
 

@@ -352,16 +352,17 @@ void MainWindow::showSummary(const IlpResult* r) {
                  .arg(r->checks.maxTorqueViolationNodes, 0, 'e', 2)
                  .arg(r->checks.maxTorqueViolationFine, 0, 'g', 3)
                  .arg(r->checks.rk4TipError, 0, 'g', 3);
-        if (!r->singularities.nearNodes.empty())
-            h += tr("<p style='color:#b00'>Near a singularity of J_a at %1 node(s); smallest "
+        if (!r->singularities.nearNodes.empty()) {
+            const SingularityDirection d =
+                singularityDirection(scenario_->model, r->optimal.q.col(r->singularities.minNode));
+            h += tr("<p style='color:#b00'>Near a %5 singularity of J_a at %1 node(s); smallest "
                     "|det J_a| = %2 at t = %3 s, where %4.</p>")
                      .arg(r->singularities.nearNodes.size())
                      .arg(r->singularities.minAbsDet, 0, 'g', 3)
                      .arg(r->optimal.time(r->singularities.minNode), 0, 'g', 4)
-                     .arg(QString::fromStdString(
-                         singularityDirection(scenario_->model,
-                                              r->optimal.q.col(r->singularities.minNode))
-                             .text));
+                     .arg(QString::fromStdString(d.text))
+                     .arg(QString::fromStdString(d.kind));
+        }
     } else {
         h += tr("<p>Press <b>Run</b> (F5) to find the heaviest load.</p>");
     }

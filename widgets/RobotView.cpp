@@ -317,7 +317,10 @@ void RobotView::updatePose() {
             .arg(optimal_ ? tr("optimal") : tr("initial"))
             .arg(t->loadMass, 0, 'f', 3)
             .arg(limits.isEmpty() ? QString() : tr("; at a torque limit: %1").arg(limits))
-            .arg(nearSingular_ ? tr("; near a singularity of J_a") : QString()));
+            .arg(nearSingular_ ? tr("; near a %1 singularity of J_a")
+                                     .arg(QString::fromStdString(
+                                         singularityDirection(m, t->q.col(node)).kind))
+                               : QString()));
 }
 
 } // namespace maxload

@@ -92,6 +92,10 @@ SingularityDirection singularityDirection(const RobotModel& model, const VecX& q
         if (std::fabs(v(i)) >= 0.05) d.joints.push_back(i);
     std::sort(d.joints.begin(), d.joints.end(),
               [&](int a, int b) { return std::fabs(v(a)) > std::fabs(v(b)); });
+    d.kind = "arm";
+    for (int i : d.joints)
+        if (model.joint(i).parent < 0 && model.joint(i).type == JointType::Prismatic)
+            d.kind = "base";
     d.text = "the null motion moves ";
     for (size_t k = 0; k < d.joints.size(); ++k)
         d.text += (k == 0 ? "" : (k + 1 == d.joints.size() ? " and " : ", ")) +
