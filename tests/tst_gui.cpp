@@ -276,6 +276,8 @@ void TstGui::jointTable() {
     JointTable* t = w.jointTable();
     QCOMPARE(t->rowCount(), 4);
     QCOMPARE(t->item(3, JointTable::K1)->text(), QString("40.62"));
+    QCOMPARE(t->item(1, JointTable::Length)->text(), QString("0.5")); // upper arm: to the elbow
+    QCOMPARE(t->item(2, JointTable::Length)->text(), QString("0.5")); // forearm: to the tool
     QVERIFY(t->edit(1, JointTable::Mass, "11"));
     QCOMPARE(w.scenario()->model.joint(1).body.mass, 11.0);
     QVERIFY(!t->edit(1, JointTable::K2, "-1")); // refused, and the model keeps its value

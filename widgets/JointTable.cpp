@@ -3,15 +3,16 @@
 #include "SceneEditor.h"
 
 #include <QHeaderView>
+#include <cmath>
 
 namespace maxload {
 
 JointTable::JointTable(SceneEditor* editor, QWidget* parent)
     : QTableWidget(parent), editor_(editor) {
     setColumnCount(ColumnCount);
-    setHorizontalHeaderLabels({tr("Joint"), tr("Mass [kg]"), tr("COM [m]"), tr("Inertia [kg·m²]"),
-                               tr("K1 [N·m | N]"), tr("K2 [N·m·s/rad | N·s/m]"), tr("Lower"),
-                               tr("Upper")});
+    setHorizontalHeaderLabels({tr("Joint"), tr("Length [m]"), tr("Mass [kg]"), tr("COM [m]"),
+                               tr("Inertia [kg·m²]"), tr("K1 [N·m | N]"),
+                               tr("K2 [N·m·s/rad | N·s/m]"), tr("Lower"), tr("Upper")});
     horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
     verticalHeader()->hide();
     connect(editor_, &SceneEditor::documentShown, this, &JointTable::refresh);
@@ -73,6 +74,29 @@ void JointTable::refresh() {
         auto* name = new QTableWidgetItem(text(at({"name"})) + " (" + text(at({"type"})) + ")");
         name->setFlags(name->flags() & ~Qt::ItemIsEditable);
         setItem(r, Name, name);
+        // the link's length: the offset to the next joint (or to the tool point), read-only here
+        // because it is the child's origin (edit it there)
+        double len = 0.0;
+        for (const auto& other : *joints)
+            if (other.is_object() && other.contains("parent") &&
+                other["parent"] == jj.value("name", Json()) && other.contains("origin") &&
+                other["origin"].is_array() && other["origin"].size() == 3) {
+                double s2 = 0;
+                for (const auto& c : other["origin"])
+                    s2 += c.is_number() ? c.get<double>() * c.get<double>() : 0.0;
+                len = std::max(len, std::sqrt(s2));
+            }
+        if (doc.contains("tool") && doc["tool"].is_object() &&
+            doc["tool"].value("joint", Json()) == jj.value("name", Json()) &&
+            doc["tool"].contains("point") && doc["tool"]["point"].is_array()) {
+            double s2 = 0;
+            for (const auto& c : doc["tool"]["point"])
+                s2 += c.is_number() ? c.get<double>() * c.get<double>() : 0.0;
+            len = std::max(len, std::sqrt(s2));
+        }
+        auto* length = new QTableWidgetItem(QString::number(len, 'g', 6));
+        length->setFlags(length->flags() & ~Qt::ItemIsEditable);
+        setItem(r, Length, length);
         setItem(r, Mass, new QTableWidgetItem(text(at({"body", "mass"}))));
         setItem(r, Com, new QTableWidgetItem(text(at({"body", "com"}))));
         setItem(r, Inertia, new QTableWidgetItem(text(at({"body", "inertia"}))));

@@ -18,7 +18,7 @@ public:
     /// Type a value into row (joint index) and column; returns whether the core accepted it.
     bool edit(int row, int column, const QString& text);
 
-    enum Column { Name, Mass, Com, Inertia, K1, K2, Lower, Upper, ColumnCount };
+    enum Column { Name, Length, Mass, Com, Inertia, K1, K2, Lower, Upper, ColumnCount };
 
 private:
     QString pathFor(int row, int column) const;

@@ -1,0 +1,12 @@
+#!/usr/bin/env bash
+# Install the Debian package on a clean Debian 12 (a minbase debootstrap chroot) and solve the
+# bundled scene with the installed maxload-cli. Needs root, debootstrap and Debian's archive.
+# Usage: packaging/test-clean-install.sh build/maxload_0.1.0_amd64.deb
+set -euo pipefail
+deb=$(readlink -f "$1")
+root=$(mktemp -d)
+trap 'rm -rf "$root"' EXIT
+debootstrap --variant=minbase bookworm "$root" http://deb.debian.org/debian > "$root.log" 2>&1
+cp "$deb" "$root/tmp/maxload.deb"
+chroot "$root" bash -c 'apt-get update -q > /dev/null && DEBIAN_FRONTEND=noninteractive apt-get install -y -q /tmp/maxload.deb > /dev/null &&
+  cd /tmp && maxload-cli solve /usr/share/maxload/scenes/puma_tracked.json --quiet'
