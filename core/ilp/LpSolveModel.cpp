@@ -117,6 +117,11 @@ LpSolveModel::LpSolveModel(const LinearProgram& prog, const LpOptions& options)
         set_epsb(lp, options.feasibilityTolerance);
         set_epsd(lp, options.optimalityTolerance);
     }
+    // Scaling: lp_solve's default (geometric + equilibrate, 196) made single LPs of this problem
+    // take tens of seconds from m = 100 on. Mean scaling with equilibrate was measured, CLI runs
+    // on the paper scene: m = 50 0.9 s (default 1.1-1.5 s), m = 150 7.4 s (38.7 s),
+    // m = 200 13.7 s (166 s).
+    set_scaling(lp, SCALE_MEAN + SCALE_EQUILIBRATE);
     if (options.timeLimitSeconds > 0)
         set_timeout(lp, static_cast<long>(std::ceil(options.timeLimitSeconds)));
 
