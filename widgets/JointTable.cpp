@@ -7,6 +7,16 @@
 
 namespace maxload {
 
+namespace {
+/// Euclidean norm of a JSON array of numbers (0 for anything else; the loader validates).
+double vectorNorm(const Json& v) {
+    double s2 = 0.0;
+    if (v.is_array())
+        for (const auto& c : v) s2 += c.is_number() ? c.get<double>() * c.get<double>() : 0.0;
+    return std::sqrt(s2);
+}
+} // namespace
+
 JointTable::JointTable(SceneEditor* editor, QWidget* parent)
     : QTableWidget(parent), editor_(editor) {
     setColumnCount(ColumnCount);
@@ -78,22 +88,11 @@ void JointTable::refresh() {
         // because it is the child's origin (edit it there)
         double len = 0.0;
         for (const auto& other : *joints)
-            if (other.is_object() && other.contains("parent") &&
-                other["parent"] == jj.value("name", Json()) && other.contains("origin") &&
-                other["origin"].is_array() && other["origin"].size() == 3) {
-                double s2 = 0;
-                for (const auto& c : other["origin"])
-                    s2 += c.is_number() ? c.get<double>() * c.get<double>() : 0.0;
-                len = std::max(len, std::sqrt(s2));
-            }
+            if (other.is_object() && other.value("parent", Json()) == jj.value("name", Json()))
+                len = std::max(len, vectorNorm(other.value("origin", Json())));
         if (doc.contains("tool") && doc["tool"].is_object() &&
-            doc["tool"].value("joint", Json()) == jj.value("name", Json()) &&
-            doc["tool"].contains("point") && doc["tool"]["point"].is_array()) {
-            double s2 = 0;
-            for (const auto& c : doc["tool"]["point"])
-                s2 += c.is_number() ? c.get<double>() * c.get<double>() : 0.0;
-            len = std::max(len, std::sqrt(s2));
-        }
+            doc["tool"].value("joint", Json()) == jj.value("name", Json()))
+            len = std::max(len, vectorNorm(doc["tool"].value("point", Json())));
         auto* length = new QTableWidgetItem(QString::number(len, 'g', 6));
         length->setFlags(length->flags() & ~Qt::ItemIsEditable);
         setItem(r, Length, length);
