@@ -253,11 +253,12 @@ int main(int argc, char** argv) {
     std::printf("          end error %.2e; open-loop RK4 of the torques drifts %.3g m from the "
                 "goal (information)\n",
                 r.endError, ch.rk4TipError);
-    if (!r.singularities.nearNodes.empty())
-        std::printf(
-            "  warning: near a %s singularity of J_a: %s\n",
-            singularityDirection(sc.model, r.optimal.q.col(r.singularities.minNode)).kind.c_str(),
-            singularityDirection(sc.model, r.optimal.q.col(r.singularities.minNode)).text.c_str());
+    if (!r.singularities.nearNodes.empty()) {
+        const SingularityDirection d =
+            singularityDirection(sc.model, r.optimal.q.col(r.singularities.minNode));
+        std::printf("  warning: near a %s singularity of J_a: %s\n", d.kind.c_str(),
+                    d.text.c_str());
+    }
     if (!r.singularities.nearNodes.empty())
         std::printf("  warning: %zu node(s) near a singularity of J_a (|det| < %g); smallest "
                     "|det(J_a)| = %.3g at t = %.4g s\n",

@@ -76,6 +76,19 @@ public:
         return z;
     }
 
+    /// The ILP's first iterate from the initial trajectory; fixes X_f (the goal at rest) and the
+    /// trust-region scales (each state's range on the initial trajectory, at least 0.1).
+    Iterate start(const Trajectory& t0) {
+        Iterate z = fromTrajectory(t0);
+        xTarget = z.X.col(m);
+        xTarget.tail(nf).setZero();
+        scale.resize(nx);
+        for (int r = 0; r < nx; ++r)
+            scale(r) = std::max(0.1, z.X.row(r).maxCoeff() - z.X.row(r).minCoeff());
+        loadScale = std::max(1.0, z.m);
+        return z;
+    }
+
     /// max_j |X(j+1) - X(j) - h F(X(j), tau(j), m_L)| (eq. 13).
     double defect(const Iterate& z) const {
         double d = 0.0;
@@ -238,7 +251,7 @@ LinearizedSolution solveForm(const Scenario& sc, const LinearizedProblem& p, boo
 /// Which constraint groups make an LP infeasible: each group of node rows is dropped in turn,
 /// and the groups whose removal makes the LP feasible are named; failing that, the end state.
 std::vector<std::string> infeasibleGroups(const LinearizedProblem& p, const LpOptions& o,
-                                         const std::atomic<bool>* cancel) {
+                                          const std::atomic<bool>* cancel) {
     LinearizedProblem q = p;
     q.elasticWeight = 0.0;
     std::vector<std::string> out;
@@ -263,19 +276,21 @@ std::vector<std::string> infeasibleGroups(const LinearizedProblem& p, const LpOp
 
 IlpSolver::IlpSolver(const Scenario& scenario) : sc_(scenario) {}
 
+namespace {
+/// The initial trajectory carrying its fixed-path capacity (0 when no load fits).
+Trajectory initialAtCapacity(const Scenario& sc, FixedPathCapacity& cap) {
+    Trajectory t0 = initialTrajectory(sc, 0.0);
+    cap = fixedPathCapacity(sc, t0);
+    t0.loadMass = cap.feasible ? cap.capacity : 0.0;
+    t0.tau = trajectoryTorques(sc, t0, t0.loadMass);
+    return t0;
+}
+} // namespace
+
 LinearizedProblem IlpSolver::firstLinearization(double radius, bool elastic) {
     Workspace ws(sc_);
-    Trajectory t0 = initialTrajectory(sc_, 0.0);
-    const auto cap = fixedPathCapacity(sc_, t0);
-    t0.loadMass = cap.feasible ? cap.capacity : 0.0;
-    t0.tau = trajectoryTorques(sc_, t0, t0.loadMass);
-    const Iterate z = ws.fromTrajectory(t0);
-    ws.xTarget = z.X.col(ws.m);
-    ws.xTarget.tail(ws.nf).setZero();
-    ws.scale = VecX::Constant(ws.nx, 0.1);
-    for (int r = 0; r < ws.nx; ++r)
-        ws.scale(r) = std::max(0.1, z.X.row(r).maxCoeff() - z.X.row(r).minCoeff());
-    ws.loadScale = std::max(1.0, z.m);
+    FixedPathCapacity cap;
+    const Iterate z = ws.start(initialAtCapacity(sc_, cap));
     return ws.linearize(z, radius, elastic);
 }
 
@@ -286,10 +301,7 @@ IlpResult IlpSolver::solve(const IlpProgress& progress, const std::atomic<bool>*
     Workspace ws(sc_);
 
     // Initial trajectory and its fixed-path capacity.
-    Trajectory t0 = initialTrajectory(sc_, 0.0);
-    res.initialCapacity = fixedPathCapacity(sc_, t0);
-    t0.loadMass = res.initialCapacity.feasible ? res.initialCapacity.capacity : 0.0;
-    t0.tau = trajectoryTorques(sc_, t0, t0.loadMass);
+    const Trajectory t0 = initialAtCapacity(sc_, res.initialCapacity);
     res.initial = t0;
     res.initialSingularities = singularityReport(sc_, t0);
     auto finishWith = [&](IlpStatus st, const Trajectory& best, const std::string& source,
@@ -308,19 +320,12 @@ IlpResult IlpSolver::solve(const IlpProgress& progress, const std::atomic<bool>*
         return res;
     };
 
-    Iterate z = ws.fromTrajectory(t0);
-    ws.xTarget = z.X.col(ws.m);
-    ws.xTarget.tail(ws.nf).setZero();
+    Iterate z = ws.start(t0);
     // An initial trajectory that no load fits (not even m_L = 0) does not make the task
     // infeasible: the ILP starts from it at m_L = 0 and either finds a feasible trajectory or an
     // infeasible LP, whose constraints it names.
     const std::string initialNote =
         res.initialCapacity.feasible ? std::string() : res.initialCapacity.message + "; ";
-    ws.scale.resize(ws.nx);
-    for (int r = 0; r < ws.nx; ++r)
-        ws.scale(r) = std::max(0.1, z.X.row(r).maxCoeff() - z.X.row(r).minCoeff());
-    ws.loadScale = std::max(1.0, z.m);
-
     double r = S.initialRadius;
     double zDefect = ws.defect(z);
     bool fell = false, converged = false;
@@ -365,7 +370,8 @@ IlpResult IlpSolver::solve(const IlpProgress& progress, const std::atomic<bool>*
             rep.radius = 0.0; // no trust box
             sol = runLp(wide, "ascent", rep, since(tw));
             if (sol.lp.status == LpStatus::Cancelled || cancelled())
-                return finishWith(IlpStatus::Cancelled, bestTrajectory(), bestSource(), "cancelled");
+                return finishWith(IlpStatus::Cancelled, bestTrajectory(), bestSource(),
+                                  "cancelled");
         }
         if (!sol.lp.ok()) {
             if (sol.lp.status == LpStatus::Infeasible) {
@@ -373,7 +379,8 @@ IlpResult IlpSolver::solve(const IlpProgress& progress, const std::atomic<bool>*
                 o.timeLimitSeconds = S.lpTimeLimit;
                 res.infeasibleGroups = infeasibleGroups(ws.linearize(z, -1.0, true), o, cancel);
                 if (cancelled())
-                    return finishWith(IlpStatus::Cancelled, bestTrajectory(), bestSource(), "cancelled");
+                    return finishWith(IlpStatus::Cancelled, bestTrajectory(), bestSource(),
+                                      "cancelled");
                 std::string groups;
                 for (const auto& g : res.infeasibleGroups)
                     groups += (groups.empty() ? "" : "; ") + g;
@@ -495,7 +502,8 @@ IlpResult IlpSolver::solve(const IlpProgress& progress, const std::atomic<bool>*
         if (converged && polished) {
             res.history.push_back(best.m);
             return finishWith(IlpStatus::Converged, ws.toTrajectory(best), "ilp",
-                              "m_L and the trajectory stopped changing; Euler defect polished to " + num(ws.defect(best), 2));
+                              "m_L and the trajectory stopped changing; Euler defect polished to " +
+                                  num(ws.defect(best), 2));
         }
     }
     if (!res.initialCapacity.feasible && !haveBest)
