@@ -157,10 +157,11 @@ std::string fmt(const char* f, double v) {
 
 void printIteration(const IterationReport& it) {
     std::printf(
-        "%5d  %-6s  %10.6f  %-8s  %8.4g  %9.2e  %9.3g  %9.2e  %5d x %-5d  %7.3f\n", it.index,
-        it.phase.c_str(), it.loadMass,
+        "%5d  %-6s  %10.6f  %-8s  %8.4g  %9.2e  %9.3g  %9.2e  %5d x %-5d  %7.3f  %s (%lld)\n",
+        it.index, it.phase.c_str(), it.loadMass,
         it.lpStatus != "optimal" ? it.lpStatus.c_str() : (it.accepted ? "accepted" : "rejected"),
-        it.radius, it.endError, it.stateChange, it.defect, it.lpRows, it.lpCols, it.lpSeconds);
+        it.radius, it.endError, it.stateChange, it.defect, it.lpRows, it.lpCols, it.lpSeconds,
+        it.lpMethod.c_str(), it.lpIterations);
     std::fflush(stdout);
 }
 
@@ -195,9 +196,9 @@ int main(int argc, char** argv) {
             [&](const IterationReport& it) {
                 if (args.quiet) return;
                 if (!headerShown) {
-                    std::printf("%5s  %-6s  %10s  %-8s  %8s  %9s  %9s  %9s  %13s  %7s\n", "LP",
+                    std::printf("%5s  %-6s  %10s  %-8s  %8s  %9s  %9s  %9s  %13s  %7s  %s\n", "LP",
                                 "phase", "m_L [kg]", "step", "radius", "end err", "dX max",
-                                "defect", "rows x cols", "LP [s]");
+                                "defect", "rows x cols", "LP [s]", "solver (iterations)");
                     headerShown = true;
                 }
                 printIteration(it);

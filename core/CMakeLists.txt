@@ -9,6 +9,7 @@ add_library(maxload_core STATIC
     dynamics/Dynamics.cpp
     trajectory/Trajectory.cpp
     ilp/LpSolveModel.cpp
+    ilp/InteriorPoint.cpp
     ilp/LinearizedProblem.cpp
     checks/SolutionChecks.cpp
     ilp/IlpSolver.cpp

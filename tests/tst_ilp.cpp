@@ -31,6 +31,8 @@ private slots:
     void cancelDuringPolish();
     void cancelFromProgress();
     void cancelWithinOneLpSolve();
+    void simplexAndInteriorPointAgree_data();
+    void simplexAndInteriorPointAgree();
 };
 
 void TstIlp::initTestCase() {
@@ -100,7 +102,8 @@ void TstIlp::fixedPathCapacity() {
             const VecX tau = torquesAt(j, m);
             for (int i : limitedJoints(sc)) {
                 const auto& mo = sc.model.joint(i).motor;
-                w = std::max(w, std::max(tau(i) - mo.upper(t.qd(i, j)), mo.lower(t.qd(i, j)) - tau(i)));
+                w = std::max(
+                    w, std::max(tau(i) - mo.upper(t.qd(i, j)), mo.lower(t.qd(i, j)) - tau(i)));
             }
         }
         return w;
@@ -109,7 +112,8 @@ void TstIlp::fixedPathCapacity() {
     QVERIFY(worst(cap.capacity * 0.999) < 0);
     QVERIFY(worst(cap.capacity * 1.001) > 0);
     const VecX tau = torquesAt(cap.node, cap.capacity);
-    QVERIFY(std::fabs(tau(cap.joint) - sc.model.joint(cap.joint).motor.upper(t.qd(cap.joint, cap.node))) < 1e-9);
+    QVERIFY(std::fabs(tau(cap.joint) -
+                      sc.model.joint(cap.joint).motor.upper(t.qd(cap.joint, cap.node))) < 1e-9);
 }
 
 void TstIlp::eulerResimulationReproducesStates() {
@@ -248,6 +252,42 @@ void TstIlp::cancelWithinOneLpSolve() {
     qInfo("returned %.3f s after cancel; longest LP so far %.3f s", latency, longestLp.load());
     QCOMPARE(r.status, IlpStatus::Cancelled);
     QVERIFY(latency <= longestLp.load() + 0.5); // one LP, plus the checks of the returned result
+}
+
+void TstIlp::simplexAndInteriorPointAgree_data() {
+    QTest::addColumn<int>("points");
+    // (At m = 20 the two reach different local optima, 3.5404 and 3.5616 kg: the coarse grid
+    // has several, and which one the ascent ends in depends on the LP's choice of vertex.)
+    QTest::newRow("m = 50") << 50;
+    QTest::newRow("m = 100") << 100;
+}
+
+void TstIlp::simplexAndInteriorPointAgree() {
+    // The whole ILP with the simplex alone and with the interior point (the default): both
+    // converge to a consistent trajectory and the same load. Their LP solutions differ where the
+    // LP optimum is not unique (the simplex returns a vertex, the interior point the middle of
+    // the optimal face), so the iterates take different paths to the same local optimum.
+    QFETCH(int, points);
+    Scenario a = sc, b = sc;
+    a.task.points = b.task.points = points;
+    a.solver.lpMethod = LpAlgorithm::Simplex;
+    b.solver.lpMethod = LpAlgorithm::InteriorPoint;
+    IlpSolver sa(a), sb(b);
+    const IlpResult ra = sa.solve(), rb = sb.solve();
+    QCOMPARE(ra.status, IlpStatus::Converged);
+    QCOMPARE(rb.status, IlpStatus::Converged);
+    QVERIFY(rb.checks.eulerDefect <= 1e-10);
+    QVERIFY(rb.checks.maxTorqueViolationNodes <= 1e-9);
+    const double rel = std::fabs(ra.loadMass - rb.loadMass) / ra.loadMass;
+    QVERIFY2(rel < 1e-3, qPrintable(QString("simplex %1 kg, interior point %2 kg")
+                                        .arg(ra.loadMass, 0, 'g', 9)
+                                        .arg(rb.loadMass, 0, 'g', 9)));
+    int fallbacks = 0;
+    for (const auto& it : rb.iterations) fallbacks += it.lpMethod == "simplex (fallback)";
+    qInfo("m_L simplex %.6f kg (%d LPs, %.3f s), interior point %.6f kg (%d LPs, %d fallbacks, "
+          "%.3f s)",
+          ra.loadMass, ra.lpSolves, ra.solveSeconds, rb.loadMass, rb.lpSolves, fallbacks,
+          rb.solveSeconds);
 }
 
 QTEST_GUILESS_MAIN(TstIlp)

@@ -21,6 +21,12 @@ private slots:
     void cancelFlagAbortsSimplex();
     void condensedEqualsSparse_data();
     void condensedEqualsSparse();
+    void interiorPointSmallLps_data();
+    void interiorPointSmallLps();
+    void interiorPointReportsFailureNotOptimal();
+    void interiorPointEqualsSimplex_data();
+    void interiorPointEqualsSimplex();
+    void interiorPointReferenceShift();
 };
 
 void TstLp::smallLpOptimal() {
@@ -130,6 +136,162 @@ void TstLp::condensedEqualsSparse() {
     QVERIFY(a.nonZeros < b.nonZeros);
     qInfo("m_L = %.9f kg (sparse %d x %d, %zu nz) vs %.9f kg (condensed %d x %d, %zu nz)", a.m,
           a.rows, a.cols, a.nonZeros, b.m, b.rows, b.cols, b.nonZeros);
+}
+
+// ---- the interior-point method (InteriorPoint.cpp) ----------------------------------------
+
+void TstLp::interiorPointSmallLps_data() {
+    // Small LPs with known optima, covering what the ILP's LPs contain: bounds on both sides,
+    // free columns, fixed columns, range and equality rows, maximize and minimize.
+    QTest::addColumn<int>("which");
+    QTest::addColumn<double>("objective");
+    QTest::newRow("two inequalities, max") << 0 << 11.0;
+    QTest::newRow("free column, range row, min") << 1 << -5.0;
+    QTest::newRow("equality row, max") << 2 << -1.0;
+    QTest::newRow("fixed column moves to the rhs") << 3 << 7.0;
+    QTest::newRow("degenerate vertex") << 4 << 2.0;
+}
+
+void TstLp::interiorPointSmallLps() {
+    QFETCH(int, which);
+    QFETCH(double, objective);
+    LinearProgram lp;
+    switch (which) {
+    case 0: { // max 3x + 2y, x + y <= 4, x + 3y <= 6, 0 <= x <= 3, y >= 0
+        const int x = lp.addColumn(0, 3, 3), y = lp.addColumn(0, kInf, 2);
+        lp.rows.push_back({{x, y}, {1, 1}, -kInf, 4});
+        lp.rows.push_back({{x, y}, {1, 3}, -kInf, 6});
+        break;
+    }
+    case 1: { // min x, x free, -5 <= x - y <= -2, y in [0, 1]
+        lp.maximize = false;
+        const int x = lp.addColumn(-kInf, kInf, 1), y = lp.addColumn(0, 1, 0);
+        lp.rows.push_back({{x, y}, {1, -1}, -5, -2});
+        break;
+    }
+    case 2: { // max x, x - y = -2, y in [0, 1]
+        const int x = lp.addColumn(-kInf, kInf, 1), y = lp.addColumn(0, 1, 0);
+        lp.rows.push_back({{x, y}, {1, -1}, -2, -2});
+        break;
+    }
+    case 3: { // max x + 2f, f fixed at 3, x + f <= 4  ->  x = 1, objective 7
+        const int x = lp.addColumn(-10, 10, 1), f = lp.addColumn(3, 3, 2);
+        lp.rows.push_back({{x, f}, {1, 1}, -kInf, 4});
+        break;
+    }
+    case 4: { // max x + y with three constraints through the optimum (1, 1)
+        const int x = lp.addColumn(0, kInf, 1), y = lp.addColumn(0, kInf, 1);
+        lp.rows.push_back({{x}, {1}, -kInf, 1});
+        lp.rows.push_back({{y}, {1}, -kInf, 1});
+        lp.rows.push_back({{x, y}, {1, 1}, -kInf, 2});
+        break;
+    }
+    }
+    LpOptions o;
+    o.method = LpMethod::InteriorPoint;
+    const LpSolution s = solveLinearProgram(lp, o);
+    QVERIFY2(s.ok(), s.message.c_str());
+    QVERIFY2(std::fabs(s.objective - objective) < 1e-7,
+             qPrintable(
+                 QString("objective %1, expected %2").arg(s.objective, 0, 'g', 12).arg(objective)));
+    const LpSolution ref = solveLinearProgram(lp); // the simplex
+    QVERIFY(ref.ok());
+    for (size_t j = 0; j < s.x.size(); ++j) {
+        QVERIFY(s.x[j] >= lp.columnLower[j] && s.x[j] <= lp.columnUpper[j]);
+        if (which != 4) QVERIFY(std::fabs(s.x[j] - ref.x[j]) < 1e-7); // unique optima
+    }
+}
+
+void TstLp::interiorPointReportsFailureNotOptimal() {
+    // An interior point cannot certify infeasibility; it must never return "optimal" for it.
+    LpOptions o;
+    o.method = LpMethod::InteriorPoint;
+    LinearProgram lp;
+    const int x = lp.addColumn(0, 1, 1), y = lp.addColumn(0, 1, 1);
+    lp.rows.push_back({{x, y}, {1, 1}, 3, kInf});
+    LpSolution s = solveLinearProgram(lp, o);
+    QVERIFY(!s.ok());
+    QVERIFY(!s.message.empty());
+    // crossed bounds are named
+    LinearProgram bad;
+    bad.addColumn(2, 1, 1);
+    s = solveLinearProgram(bad, o);
+    QCOMPARE(s.status, LpStatus::Infeasible);
+    QVERIFY(s.message.find("column 1") != std::string::npos);
+    // cancel
+    std::atomic<bool> cancel{true};
+    s = solveLinearProgram(lp, o, &cancel);
+    QCOMPARE(s.status, LpStatus::Cancelled);
+}
+
+void TstLp::interiorPointEqualsSimplex_data() {
+    QTest::addColumn<int>("points");
+    QTest::addColumn<double>("radius");
+    QTest::addColumn<bool>("tolerance");
+    QTest::newRow("m = 50, r = 0.2") << 50 << 0.2 << false;
+    QTest::newRow("m = 50, r = 1") << 50 << 1.0 << false;
+    QTest::newRow("m = 50, no trust box") << 50 << -1.0 << false;
+    QTest::newRow("m = 120, r = 0.5, end tolerances") << 120 << 0.5 << true;
+}
+
+void TstLp::interiorPointEqualsSimplex() {
+    // The same LP of an ILP iteration by both methods: m_L, the objective and the states agree
+    // where the optimum is unique; both satisfy the linearized Euler steps.
+    QFETCH(int, points);
+    QFETCH(double, radius);
+    QFETCH(bool, tolerance);
+    Scenario sc = paperScenario();
+    sc.task.points = points;
+    if (tolerance) sc.task.endTolerancePosition = 1e-3, sc.task.endToleranceVelocity = 1e-3;
+    IlpSolver solver(sc);
+    const LinearizedProblem p = solver.firstLinearization(radius, false);
+    LpOptions simplex, ipm;
+    simplex.tight = true;
+    ipm.method = LpMethod::InteriorPoint;
+    const LinearizedSolution a = solveSparseForm(p, simplex), b = solveSparseForm(p, ipm);
+    QVERIFY2(a.lp.ok(), a.lp.message.c_str());
+    QVERIFY2(b.lp.ok(), b.lp.message.c_str());
+    const double dm = std::fabs(a.m - b.m) / a.m;
+    QVERIFY2(dm < 1e-7, qPrintable(QString("m_L simplex %1, interior point %2")
+                                       .arg(a.m, 0, 'g', 12)
+                                       .arg(b.m, 0, 'g', 12)));
+    QVERIFY(a.m > p.mLower + 0.1); // the LP moved
+    const double residual = linearizedStepResidual(p, b.X, b.u, b.m);
+    QVERIFY2(residual < 1e-10, qPrintable(QString("Euler-step residual %1").arg(residual)));
+    for (int j = 0; j < p.m; ++j)
+        for (int k = 0; k < p.nu; ++k) {
+            QVERIFY(b.u(k, j) >= p.uLower(k, j) - 1e-12);
+            QVERIFY(b.u(k, j) <= p.uUpper(k, j) + 1e-12);
+        }
+    qInfo("m_L = %.10f kg (simplex, %lld pivots, %.4f s) vs %.10f kg (interior point, %lld "
+          "iterations, %.4f s)",
+          a.m, a.lp.iterations, a.lp.seconds, b.m, b.lp.iterations, b.lp.seconds);
+}
+
+void TstLp::interiorPointReferenceShift() {
+    // Solving for the change from a reference point gives the same answer as from scratch,
+    // whatever the reference (here: the optimum itself, and a far-off point).
+    LinearProgram lp;
+    const int x = lp.addColumn(0, 3, 3), y = lp.addColumn(0, kInf, 2),
+              z = lp.addColumn(-kInf, kInf, 0);
+    lp.rows.push_back({{x, y}, {1, 1}, -kInf, 4});
+    lp.rows.push_back({{x, y}, {1, 3}, -kInf, 6});
+    lp.rows.push_back({{x, z}, {1, 1}, 10, 10});
+    LpOptions o;
+    o.method = LpMethod::InteriorPoint;
+    for (const std::vector<double>& ref :
+         {std::vector<double>{3, 1, 7}, std::vector<double>{-50, 80, 1e3}}) {
+        lp.reference = ref;
+        lp.referenceStep = 0.0;
+        LpSolution s = solveLinearProgram(lp, o);
+        QVERIFY2(s.ok(), s.message.c_str());
+        QVERIFY(std::fabs(s.x[0] - 3) < 1e-7 && std::fabs(s.x[1] - 1) < 1e-7 &&
+                std::fabs(s.x[2] - 7) < 1e-7);
+        lp.referenceStep = 1e-3; // the change measured in units of 1e-3
+        s = solveLinearProgram(lp, o);
+        QVERIFY2(s.ok(), s.message.c_str());
+        QVERIFY(std::fabs(s.objective - 11.0) < 1e-7);
+    }
 }
 
 QTEST_GUILESS_MAIN(TstLp)

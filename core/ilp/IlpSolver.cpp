@@ -133,6 +133,7 @@ public:
         LinearizedProblem p;
         p.m = m, p.nx = nx, p.nu = nf;
         p.x0 = z.X.col(0);
+        p.Xlin = z.X, p.ulin = z.u, p.mlin = z.m;
         p.G.resize(static_cast<size_t>(m)), p.H.resize(static_cast<size_t>(m));
         p.B.resize(static_cast<size_t>(m)), p.D.resize(static_cast<size_t>(m));
         const auto& model = sc.model;
@@ -239,13 +240,40 @@ public:
     }
 };
 
+/// One LP of the ILP. The sparse form goes to the interior-point method by default, WITHOUT
+/// the elastic slacks: they are a safeguard for LPs that are infeasible as linearized, and
+/// their 1e4 cost against m_L's 1 costs the interior point its accuracy (measured: m_L off by
+/// 1e-4 relative with them, 2e-9 without). Should it fail (an infeasible LP, which an interior
+/// point cannot certify, or numerical trouble) the simplex solves the LP with the slacks, so the
+/// ILP behaves exactly as with the simplex alone. The condensed form always uses the simplex.
 LinearizedSolution solveForm(const Scenario& sc, const LinearizedProblem& p, bool tight,
-                             const std::atomic<bool>* cancel) {
+                             const std::atomic<bool>* cancel, std::string& method) {
     LpOptions o;
     o.tight = tight;
     o.timeLimitSeconds = sc.solver.lpTimeLimit;
-    return sc.solver.lp == LpForm::Sparse ? solveSparseForm(p, o, cancel)
-                                          : solveCondensedForm(p, o, cancel);
+    if (sc.solver.lp == LpForm::Condensed) {
+        method = "simplex";
+        return solveCondensedForm(p, o, cancel);
+    }
+    if (sc.solver.lpMethod == LpAlgorithm::InteriorPoint) {
+        LinearizedProblem q = p;
+        q.elasticWeight = 0.0;
+        o.method = LpMethod::InteriorPoint;
+        LinearizedSolution s = solveSparseForm(q, o, cancel);
+        if (s.lp.ok() || s.lp.status == LpStatus::Cancelled) {
+            method = "interior point";
+            return s;
+        }
+        o.method = LpMethod::Simplex;
+        LinearizedSolution f = solveSparseForm(p, o, cancel);
+        f.lp.seconds += s.lp.seconds;
+        f.buildSeconds += s.buildSeconds;
+        method = "simplex (fallback)";
+        if (f.lp.message.empty()) f.lp.message = s.lp.message;
+        return f;
+    }
+    method = "simplex";
+    return solveSparseForm(p, o, cancel);
 }
 
 /// Which constraint groups make an LP infeasible: each group of node rows is dropped in turn,
@@ -339,7 +367,9 @@ IlpResult IlpSolver::solve(const IlpProgress& progress, const std::atomic<bool>*
 
     auto runLp = [&](const LinearizedProblem& p, const char* phase, IterationReport& rep,
                      double buildSeconds) {
-        LinearizedSolution sol = solveForm(sc_, p, std::string(phase) == "polish", cancel);
+        LinearizedSolution sol =
+            solveForm(sc_, p, std::string(phase) == "polish", cancel, rep.lpMethod);
+        rep.lpIterations = sol.lp.iterations;
         ++res.lpSolves;
         rep.index = res.lpSolves;
         rep.phase = phase;

@@ -38,8 +38,10 @@ struct IterationReport {
     double slack = 0.0;       ///< largest elastic slack the LP used
     int lpRows = 0, lpCols = 0;
     size_t lpNonZeros = 0;
-    double lpSeconds = 0.0;    ///< simplex time
-    double buildSeconds = 0.0; ///< linearization and LP assembly time
+    double lpSeconds = 0.0;     ///< LP solver time (all attempts)
+    long long lpIterations = 0; ///< interior-point iterations or simplex pivots
+    std::string lpMethod;       ///< "interior point", "simplex", or "simplex (fallback)"
+    double buildSeconds = 0.0;  ///< linearization and LP assembly time
     std::string lpStatus;
 };
 

@@ -41,6 +41,12 @@ struct LinearProgram {
     std::vector<double> columnLower, columnUpper, objective;
     std::vector<Row> rows;
     std::vector<std::string> groups;
+    /// Optional (empty, or one value per column): a point near the expected solution, e.g. the
+    /// linearization point of an ILP step. The interior-point method solves for the change
+    /// from it, so its accuracy is relative to the step, not to the size of the variables.
+    std::vector<double> reference;
+    /// With `reference`: the expected size of the change from it (0: unknown).
+    double referenceStep = 0.0;
 };
 
 enum class LpStatus {
@@ -62,11 +68,17 @@ struct LpSolution {
     std::vector<double> x;
     double objective = 0.0;
     double seconds = 0.0;
-    std::string message; ///< lp_solve's code and meaning when not optimal
+    long long iterations = 0; ///< simplex pivots or interior-point iterations
+    std::string message;      ///< lp_solve's code and meaning when not optimal
     bool ok() const { return status == LpStatus::Optimal; }
 };
 
+/// The algorithm: lp_solve's simplex, or the interior-point method of InteriorPoint.cpp, which
+/// is O(m) per LP on the ILP's time-staged LPs where the simplex is O(m^2).
+enum class LpMethod { Simplex, InteriorPoint };
+
 struct LpOptions {
+    LpMethod method = LpMethod::Simplex;
     bool tight = false;                  ///< tight tolerances below (else lp_solve's defaults)
     double feasibilityTolerance = 1e-11; ///< primal (rhs/bounds) tolerance when tight
     double optimalityTolerance = 1e-11;  ///< dual (reduced cost) tolerance when tight
@@ -92,7 +104,12 @@ private:
     std::unique_ptr<Impl> d_;
 };
 
-/// Convenience: build, solve, destroy.
+/// Mehrotra predictor-corrector on the sparse augmented system (InteriorPoint.cpp). It does
+/// not certify infeasibility or unboundedness: it reports Failed and the caller asks the simplex.
+LpSolution solveInteriorPoint(const LinearProgram& lp, const LpOptions& options = {},
+                              const std::atomic<bool>* cancel = nullptr);
+
+/// Solve by options.method (build, solve, destroy).
 LpSolution solveLinearProgram(const LinearProgram& lp, const LpOptions& options = {},
                               const std::atomic<bool>* cancel = nullptr);
 

@@ -125,6 +125,18 @@ LinearizedSolution finish(LinearProgram& lp, const LinearizedProblem& p, const C
 }
 } // namespace
 
+double linearizedStepResidual(const LinearizedProblem& p, const MatX& X, const MatX& u, double mL) {
+    double d = 0.0;
+    for (int j = 0; j < p.m; ++j) {
+        const auto js = static_cast<size_t>(j);
+        d = std::max(
+            d, (X.col(j + 1) - p.G[js] * X.col(j) - p.H[js] * u.col(j) - p.B[js] * mL - p.D[js])
+                   .cwiseAbs()
+                   .maxCoeff());
+    }
+    return d;
+}
+
 LinearizedSolution solveSparseForm(const LinearizedProblem& p, const LpOptions& o,
                                    const std::atomic<bool>* cancel) {
     const auto t0 = Clock::now();
@@ -193,6 +205,25 @@ LinearizedSolution solveSparseForm(const LinearizedProblem& p, const LpOptions& 
         lp.rows.push_back({{xcol(p.m, r), c.e0 + r}, {1.0, 1.0}, p.xTarget(r), kInf, gEnd});
     }
     addPolishRows(lp, p, c);
+    if (p.Xlin.cols() == p.m + 1 && p.ulin.cols() == p.m) {
+        lp.reference.assign(static_cast<size_t>(lp.columns()), 0.0);
+        auto at = [&](int col) -> double& { return lp.reference[static_cast<size_t>(col)]; };
+        at(c.mL) = p.mlin;
+        // A polish step (minimum |dtau| at fixed m_L) is about as large as the defect it removes.
+        if (p.uWeight.size() > 0) {
+            // the defect of the linearized Euler steps at the reference
+            lp.referenceStep = std::max(linearizedStepResidual(p, p.Xlin, p.ulin, p.mlin), 1e-300);
+        }
+        for (int j = 1; j <= p.m; ++j)
+            for (int r = 0; r < p.nx; ++r) at(xcol(j, r)) = p.Xlin(r, j);
+        for (int j = 0; j < p.m; ++j)
+            for (int k = 0; k < p.nu; ++k) {
+                at(c.u0 + j * p.nu + k) = p.ulin(k, j);
+                if (c.a0 >= 0) at(c.a0 + j * p.nu + k) = std::fabs(p.ulin(k, j) - p.uRef(k, j));
+                if (c.v0 >= 0 && j + 1 < p.m)
+                    at(c.v0 + j * p.nu + k) = std::fabs(p.ulin(k, j + 1) - p.ulin(k, j));
+            }
+    }
     return finish(lp, p, c, o, cancel, t0, true);
 }
 

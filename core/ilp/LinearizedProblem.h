@@ -41,6 +41,11 @@ struct LinearizedProblem {
     std::vector<NodeRow> nodeRows;
     std::vector<std::string> groups; ///< names of NodeRow groups
 
+    /// The linearization point (the current iterate); empty if unknown. Passed to the LP as its
+    /// reference point.
+    MatX Xlin, ulin;
+    double mlin = 0.0;
+
     VecX xTarget; ///< X_f
     VecX eMax;    ///< bound on each end error e (>= 0)
     VecX eWeight; ///< W of eq. (46)
@@ -66,6 +71,10 @@ struct LinearizedSolution {
     size_t nonZeros = 0;
     double buildSeconds = 0.0;
 };
+
+/// max_j |X(j+1) - (G_j X(j) + H_j tau(j) + B_j m_L + D_j)|: how far (X, tau, m_L) is from
+/// satisfying the linearized Euler steps (eq. 14).
+double linearizedStepResidual(const LinearizedProblem& p, const MatX& X, const MatX& u, double mL);
 
 LinearizedSolution solveSparseForm(const LinearizedProblem& p, const LpOptions& o = {},
                                    const std::atomic<bool>* cancel = nullptr);

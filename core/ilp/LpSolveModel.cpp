@@ -4,6 +4,7 @@
 #include <cmath>
 #include <lpsolve/lp_lib.h>
 #include <stdexcept>
+#include <string>
 
 namespace maxload {
 
@@ -201,11 +202,13 @@ LpSolution LpSolveModel::solve(const std::atomic<bool>* cancel) {
         get_variables(d_->lp, s.x.data());
         s.objective = get_objective(d_->lp);
     }
+    s.iterations = static_cast<long long>(get_total_iter(d_->lp));
     return s;
 }
 
 LpSolution solveLinearProgram(const LinearProgram& lp, const LpOptions& options,
                               const std::atomic<bool>* cancel) {
+    if (options.method == LpMethod::InteriorPoint) return solveInteriorPoint(lp, options, cancel);
     try {
         LpSolveModel model(lp, options);
         return model.solve(cancel);

@@ -80,6 +80,9 @@ nlohmann::ordered_json resultSummaryJson(const Scenario& sc, const IlpResult& r)
     j["points"] = sc.task.points;
     j["duration"] = sc.task.duration;
     j["lp_form"] = sc.solver.lp == LpForm::Sparse ? "sparse" : "condensed";
+    j["lp_method"] = sc.solver.lp == LpForm::Condensed            ? "simplex"
+                     : sc.solver.lpMethod == LpAlgorithm::Simplex ? "simplex"
+                                                                  : "interior-point";
     if (!r.infeasibleGroups.empty()) j["infeasible_constraints"] = r.infeasibleGroups;
     J its = J::array();
     for (const auto& it : r.iterations)
@@ -94,7 +97,9 @@ nlohmann::ordered_json resultSummaryJson(const Scenario& sc, const IlpResult& r)
                        {"lp_rows", it.lpRows},
                        {"lp_cols", it.lpCols},
                        {"lp_seconds", it.lpSeconds},
-                       {"lp_status", it.lpStatus}});
+                       {"lp_status", it.lpStatus},
+                       {"lp_method", it.lpMethod},
+                       {"lp_iterations", it.lpIterations}});
     j["iteration_log"] = its;
     j["units"] = {{"mass", "kg"},
                   {"length", "m"},

@@ -1,6 +1,7 @@
 #pragma once
 // A scenario: the robot, the point-to-point task and the solver settings, as one value.
 
+#include "ilp/LinearProgram.h"
 #include "model/RobotModel.h"
 
 #include <string>
@@ -35,12 +36,16 @@ struct Task {
 };
 
 enum class LpForm { Sparse, Condensed };
+/// The LP algorithm (ilp/LinearProgram.h): interior point with the simplex as fallback, or the
+/// simplex alone.
+using LpAlgorithm = LpMethod;
 
 struct SolverSettings {
     LpForm lp = LpForm::Sparse;
-    int maxIterations = 100;      ///< cap on LP solves of the main loop
-    double initialRadius = 0.2;   ///< trust radius r at the start
-    double minRadius = 1e-6;      ///< below this the loop stops as stalled
+    LpAlgorithm lpMethod = LpAlgorithm::InteriorPoint; ///< sparse form only; condensed: simplex
+    int maxIterations = 100;                           ///< cap on LP solves of the main loop
+    double initialRadius = 0.2;                        ///< trust radius r at the start
+    double minRadius = 1e-6;                           ///< below this the loop stops as stalled
     double acceptDefect = 0.1;    ///< reject a step whose true Euler defect exceeds this
     double targetDefect = 0.02;   ///< radius growth aims at this defect
     double stopDefect = 1e-3;     ///< stop test: defect below this ...

@@ -156,6 +156,23 @@ public:
         return v->get<bool>();
     }
 
+    /// A string member that names one of `options` (the first is the default); sets `target`.
+    template <class E>
+    void choice(const Json& obj, const std::string& ptr, const char* key, E& target,
+                std::initializer_list<std::pair<const char*, E>> options) {
+        auto v = string(obj, ptr, key, std::string(options.begin()->first));
+        if (!v) return;
+        std::string names;
+        for (const auto& [name, value] : options) {
+            if (*v == name) {
+                target = value;
+                return;
+            }
+            names += (names.empty() ? "\"" : " or \"") + std::string(name) + "\"";
+        }
+        error(ptr + "/" + key, "must be " + names + ", not \"" + *v + "\"");
+    }
+
     std::optional<std::string> string(const Json& obj, const std::string& ptr, const char* key,
                                       std::optional<std::string> fallback = std::nullopt) {
         const Json* v = member(obj, ptr, key, !fallback.has_value());
@@ -292,7 +309,8 @@ Json* step(Json& node, const std::string& seg, bool last, std::string& ptr, std:
                 return &node[i];
             }
         if (!seg.empty() && seg.find_first_not_of("0123456789") == std::string::npos) {
-            const size_t i = seg.size() <= 9 ? std::stoul(seg) : node.size(); // absurd index: absent
+            const size_t i =
+                seg.size() <= 9 ? std::stoul(seg) : node.size(); // absurd index: absent
             if (i < node.size()) {
                 ptr = child(ptr, i);
                 return &node[i];
@@ -626,15 +644,8 @@ LoadedScenario scenarioFromJson(const Json& doc) {
                                              " intervals is beyond the supported maximum of " +
                                              std::to_string(kMaxPoints));
         }
-        if (auto law = rd.string(*tj, p, "time_law", std::string("cubic"))) {
-            if (*law == "cubic")
-                T.timeLaw = TimeLaw::Cubic;
-            else if (*law == "quintic")
-                T.timeLaw = TimeLaw::Quintic;
-            else
-                rd.error("/task/time_law",
-                         "must be \"cubic\" or \"quintic\", not \"" + *law + "\"");
-        }
+        rd.choice(*tj, p, "time_law", T.timeLaw,
+                  {{"cubic", TimeLaw::Cubic}, {"quintic", TimeLaw::Quintic}});
         T.redundancyStart.assign(red.size(), 0.0);
         T.redundancyEnd.assign(red.size(), 0.0);
         const Json* rj = rd.member(*tj, p, "redundancy", !red.empty());
@@ -697,17 +708,15 @@ LoadedScenario scenarioFromJson(const Json& doc) {
     if (const Json* sj = rd.member(doc, "", "solver", false); sj && rd.isObject(*sj, "/solver")) {
         const std::string p = "/solver";
         rd.checkKeys(*sj, p,
-                     {"lp", "max_iterations", "initial_radius", "accept_defect", "target_defect",
-                      "stop_defect", "stop_load_change", "polish_defect", "elastic_weight",
-                      "singularity_threshold", "torque_rate_weight", "lp_time_limit"});
-        if (auto lp = rd.string(*sj, p, "lp", std::string("sparse"))) {
-            if (*lp == "sparse")
-                S.lp = LpForm::Sparse;
-            else if (*lp == "condensed")
-                S.lp = LpForm::Condensed;
-            else
-                rd.error("/solver/lp", "must be \"sparse\" or \"condensed\", not \"" + *lp + "\"");
-        }
+                     {"lp", "lp_method", "max_iterations", "initial_radius", "accept_defect",
+                      "target_defect", "stop_defect", "stop_load_change", "polish_defect",
+                      "elastic_weight", "singularity_threshold", "torque_rate_weight",
+                      "lp_time_limit"});
+        rd.choice(*sj, p, "lp", S.lp,
+                  {{"sparse", LpForm::Sparse}, {"condensed", LpForm::Condensed}});
+        rd.choice(
+            *sj, p, "lp_method", S.lpMethod,
+            {{"interior-point", LpAlgorithm::InteriorPoint}, {"simplex", LpAlgorithm::Simplex}});
         if (auto it = rd.integer(*sj, p, "max_iterations", S.maxIterations)) {
             S.maxIterations = *it;
             if (*it < 1 || *it > 100000)
@@ -739,9 +748,10 @@ LoadedScenario scenarioFromJson(const Json& doc) {
     }
 
     if (S.lp == LpForm::Condensed && T.points > kMaxCondensedPoints)
-        rd.error("/solver/lp", "the condensed form's rows are dense (O(m^2) non-zeros): it is limited to m <= " +
-                                   std::to_string(kMaxCondensedPoints) + " intervals (got " +
-                                   std::to_string(T.points) + "); use \"sparse\"");
+        rd.error("/solver/lp",
+                 "the condensed form's rows are dense (O(m^2) non-zeros): it is limited to m <= " +
+                     std::to_string(kMaxCondensedPoints) + " intervals (got " +
+                     std::to_string(T.points) + "); use \"sparse\"");
     if (!rd.errors.empty()) throw ScenarioError(rd.errors);
     sc.model = RobotModel(std::move(joints), toolParent, toolPoint, gravity, std::move(red));
     out.warnings = std::move(rd.warnings);

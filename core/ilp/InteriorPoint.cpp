@@ -1,0 +1,457 @@
+// A primal-dual interior-point method (Mehrotra's predictor-corrector) for the LPs of the ILP.
+//
+// Why it exists: the simplex (lp_solve) needs O(m) pivots per LP and each pivot costs O(m) on
+// these time-staged LPs (the basis is a chain of Euler steps, so every FTRAN fills in), which
+// makes one LP O(m^2): measured 0.026 s at m = 50 and 9.7 s at m = 800 on the paper scene. An
+// interior-point method needs a nearly m-independent number of iterations, each one a sparse
+// LDL' factorization of the quasi-definite augmented system
+//
+//     [ -(Theta^-1 + rho I)   A' ] [dx]   [r_d']
+//     [        A           delta ] [dy] = [r_p ]
+//
+// whose fill, under an approximate-minimum-degree ordering, is O(m) for block-banded A: the
+// whole LP is then O(m). The dense m_L column of the Euler rows becomes one dense row/column of
+// this matrix, which the ordering puts last, so it costs O(m) too (the normal equations A D A'
+// would be dense).
+//
+// Formulation. Every row l <= a'x <= u with l < u gets a column w (a'x - w = 0, l <= w <= u), so
+// the problem is  min c'x  s.t.  A x = b,  lo <= x <= up  (either bound may be infinite). With
+// s_l = x - lo, s_u = up - x and their duals z_l, z_u the perturbed KKT conditions are
+//     A x = b,  A'y + z_l - z_u = c,  s_l z_l = mu,  s_u z_u = mu,
+// and Newton's method on them, with z eliminated, gives the system above with
+// Theta^-1 = Z_l / S_l + Z_u / S_u. The regularizations rho and delta (1e-10 on the Ruiz-scaled
+// problem) make the matrix quasi-definite, so LDL' exists for any symmetric ordering, free
+// columns included; iterative refinement against the unregularized matrix removes their bias.
+
+#include "ilp/LinearProgram.h"
+
+#include <Eigen/Sparse>
+#include <Eigen/SparseCholesky>
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
+namespace maxload {
+
+namespace {
+using SpMat = Eigen::SparseMatrix<double, Eigen::ColMajor, int>;
+using Vec = Eigen::VectorXd;
+
+struct StandardForm {
+    int n = 0;         ///< columns of A: the LP's columns, then one w per range row
+    int rows = 0;      ///< rows of A
+    int nOriginal = 0; ///< the LP's own columns
+    std::vector<Eigen::Triplet<double>> entries;
+    Vec b, c, lo, up;
+    double objectiveSign = 1.0; ///< -1: the LP maximizes
+    std::vector<int> fixed;     ///< columns with lower == upper, substituted out of A
+    std::vector<double> fixedValue;
+};
+
+StandardForm toStandardForm(const LinearProgram& lp) {
+    StandardForm f;
+    f.nOriginal = lp.columns();
+    std::vector<double> lo(lp.columnLower), up(lp.columnUpper), c(lp.objective);
+    f.objectiveSign = lp.maximize ? -1.0 : 1.0;
+    for (double& v : c) v *= f.objectiveSign;
+    std::vector<double> b;
+    int n = f.nOriginal;
+    for (const auto& r : lp.rows) {
+        const bool l = std::isfinite(r.lower), u = std::isfinite(r.upper);
+        if (!l && !u) continue; // constrains nothing (lp_solve's wrapper skips it too)
+        const int row = static_cast<int>(b.size());
+        double shift = 0.0; // fixed columns move to the right-hand side
+        for (size_t k = 0; k < r.index.size(); ++k) {
+            if (r.value[k] == 0.0) continue;
+            const auto col = static_cast<size_t>(r.index[k]);
+            if (lo[col] == up[col])
+                shift += r.value[k] * lo[col];
+            else
+                f.entries.emplace_back(row, r.index[k], r.value[k]);
+        }
+        if (l && u && r.lower == r.upper) {
+            b.push_back(r.lower - shift);
+        } else {
+            f.entries.emplace_back(row, n, -1.0);
+            lo.push_back(l ? r.lower - shift : -kInf);
+            up.push_back(u ? r.upper - shift : kInf);
+            c.push_back(0.0);
+            b.push_back(0.0);
+            ++n;
+        }
+    }
+    // A fixed column (lower == upper) is out of A now; give it no bounds and no cost, so its
+    // Newton row is decoupled, and restore its value at the end.
+    for (int j = 0; j < f.nOriginal; ++j)
+        if (lo[static_cast<size_t>(j)] == up[static_cast<size_t>(j)]) {
+            f.fixed.push_back(j);
+            f.fixedValue.push_back(lo[static_cast<size_t>(j)]);
+            lo[static_cast<size_t>(j)] = -kInf, up[static_cast<size_t>(j)] = kInf;
+            c[static_cast<size_t>(j)] = 0.0;
+        }
+    f.n = n;
+    f.rows = static_cast<int>(b.size());
+    f.b = Eigen::Map<Vec>(b.data(), f.rows);
+    f.c = Eigen::Map<Vec>(c.data(), n);
+    f.lo = Eigen::Map<Vec>(lo.data(), n);
+    f.up = Eigen::Map<Vec>(up.data(), n);
+    return f;
+}
+
+std::string sci(double v) {
+    char buf[32];
+    std::snprintf(buf, sizeof buf, "%.2e", v);
+    return buf;
+}
+
+double infNorm(const Vec& v) {
+    return v.size() ? v.lpNorm<Eigen::Infinity>() : 0.0;
+}
+
+/// Largest step in (0, 1] keeping v + a dv >= 0 for the entries in `idx`.
+double maxStep(const std::vector<int>& idx, const Vec& v, const Vec& dv) {
+    double a = 1.0;
+    for (int i : idx)
+        if (dv(i) < 0.0) a = std::min(a, -v(i) / dv(i));
+    return a;
+}
+} // namespace
+
+LpSolution solveInteriorPoint(const LinearProgram& lp, const LpOptions& options,
+                              const std::atomic<bool>* cancel) {
+    const auto t0 = std::chrono::steady_clock::now();
+    LpSolution out;
+    auto finishWith = [&](LpStatus st, std::string msg) {
+        out.status = st;
+        out.message = std::move(msg);
+        out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+        return out;
+    };
+    for (size_t j = 0; j < lp.objective.size(); ++j)
+        if (!std::isfinite(lp.objective[j]) || std::isnan(lp.columnLower[j]) ||
+            std::isnan(lp.columnUpper[j]))
+            return finishWith(LpStatus::Failed, "interior point: column " + std::to_string(j + 1) +
+                                                    " has a non-finite cost or a NaN bound");
+    StandardForm f = toStandardForm(lp);
+    // Shift to the reference point: x = xref + d, with w's reference its row activity.
+    Vec xref = Vec::Zero(f.n);
+    if (lp.reference.size() == lp.objective.size()) {
+        for (int j = 0; j < f.nOriginal; ++j) {
+            const double v = lp.reference[static_cast<size_t>(j)];
+            xref(j) = std::isfinite(v) ? v : 0.0;
+        }
+        for (size_t k = 0; k < f.fixed.size(); ++k) xref(f.fixed[k]) = 0.0; // out of A
+        std::vector<double> act(static_cast<size_t>(f.rows), 0.0);
+        for (const auto& t : f.entries)
+            if (t.col() < f.nOriginal)
+                act[static_cast<size_t>(t.row())] += t.value() * xref(t.col());
+        for (const auto& t : f.entries)
+            if (t.col() >= f.nOriginal) xref(t.col()) = act[static_cast<size_t>(t.row())];
+        for (const auto& t : f.entries) f.b(t.row()) -= t.value() * xref(t.col());
+        f.lo -= xref, f.up -= xref;
+    }
+    // Measure the change in units of its expected size, so that the method's relative accuracy
+    // applies to the step (a polish step of 1e-9 is resolved to 1e-17, not to 1e-9).
+    const double stepUnit =
+        lp.referenceStep > 0 && lp.reference.size() == lp.objective.size() ? lp.referenceStep : 1.0;
+    f.b /= stepUnit, f.lo /= stepUnit, f.up /= stepUnit;
+    const int n = f.n, mr = f.rows;
+    for (int j = 0; j < n; ++j)
+        if (f.lo(j) > f.up(j))
+            return finishWith(LpStatus::Infeasible,
+                              "interior point: lower bound above upper bound on column " +
+                                  std::to_string(j + 1));
+    for (const auto& t : f.entries)
+        if (!std::isfinite(t.value()))
+            return finishWith(LpStatus::Failed, "interior point: non-finite coefficient in row " +
+                                                    std::to_string(t.row() + 1));
+
+    SpMat A(mr, n);
+    A.setFromTriplets(f.entries.begin(), f.entries.end());
+    A.makeCompressed();
+
+    // Ruiz equilibration: rows and columns scaled until every row and column of A has an
+    // infinity norm near 1; x = C xs, rows R. Bounds and costs follow.
+    Vec R = Vec::Ones(mr), C = Vec::Ones(n);
+    for (int pass = 0; pass < 12; ++pass) {
+        Vec rn = Vec::Zero(mr), cn = Vec::Zero(n);
+        for (int k = 0; k < A.outerSize(); ++k)
+            for (SpMat::InnerIterator it(A, k); it; ++it) {
+                const double v = std::abs(it.value());
+                rn(it.row()) = std::max(rn(it.row()), v);
+                cn(it.col()) = std::max(cn(it.col()), v);
+            }
+        double worst = 0.0;
+        for (int i = 0; i < mr; ++i) {
+            const double s = rn(i) > 0 ? 1.0 / std::sqrt(rn(i)) : 1.0;
+            R(i) *= s, rn(i) = s, worst = std::max(worst, std::abs(1.0 - s));
+        }
+        for (int j = 0; j < n; ++j) {
+            const double s = cn(j) > 0 ? 1.0 / std::sqrt(cn(j)) : 1.0;
+            C(j) *= s, cn(j) = s, worst = std::max(worst, std::abs(1.0 - s));
+        }
+        for (int k = 0; k < A.outerSize(); ++k)
+            for (SpMat::InnerIterator it(A, k); it; ++it) it.valueRef() *= rn(it.row()) * cn(k);
+        if (worst < 1e-3) break;
+    }
+    Vec b = R.cwiseProduct(f.b), c = C.cwiseProduct(f.c);
+    Vec lo = f.lo.cwiseQuotient(C), up = f.up.cwiseQuotient(C);
+    const double cScale = std::max(1.0, infNorm(c));
+    c /= cScale;
+    const double bScale = std::max(1.0, infNorm(b));
+
+    std::vector<int> hasLo, hasUp, freeCols;
+    for (int j = 0; j < n; ++j) {
+        if (std::isfinite(lo(j))) hasLo.push_back(j);
+        if (std::isfinite(up(j))) hasUp.push_back(j);
+        if (!std::isfinite(lo(j)) && !std::isfinite(up(j))) freeCols.push_back(j);
+    }
+    const int nComp = static_cast<int>(hasLo.size() + hasUp.size());
+
+    // Augmented matrix: lower triangle of [-(Theta^-1 + rho) A'; A delta], pattern fixed.
+    const int N = n + mr;
+    SpMat K(N, N);
+    {
+        std::vector<Eigen::Triplet<double>> t;
+        t.reserve(static_cast<size_t>(A.nonZeros() + N));
+        for (int j = 0; j < N; ++j) t.emplace_back(j, j, 1.0);
+        for (int k = 0; k < A.outerSize(); ++k)
+            for (SpMat::InnerIterator it(A, k); it; ++it)
+                t.emplace_back(n + it.row(), k, it.value());
+        K.setFromTriplets(t.begin(), t.end());
+        K.makeCompressed();
+    }
+    std::vector<int> diagPos(static_cast<size_t>(N));
+    for (int j = 0; j < N; ++j) {
+        for (int p = K.outerIndexPtr()[j]; p < K.outerIndexPtr()[j + 1]; ++p)
+            if (K.innerIndexPtr()[p] == j) diagPos[static_cast<size_t>(j)] = p;
+    }
+    Eigen::SimplicialLDLT<SpMat, Eigen::Lower, Eigen::AMDOrdering<int>> ldlt;
+    ldlt.analyzePattern(K);
+
+    // Starting point: the reference point (x = 0 here) moved inside the bounds, duals 1.
+    Vec x(n), y = Vec::Zero(mr), zl = Vec::Zero(n), zu = Vec::Zero(n);
+    for (int j = 0; j < n; ++j) {
+        const bool l = std::isfinite(lo(j)), u = std::isfinite(up(j));
+        if (l && u) // the reference (0) pushed at least min(1, half the width) inside
+            x(j) = std::clamp(0.0, lo(j) + std::min(1.0, 0.5 * (up(j) - lo(j))),
+                              up(j) - std::min(1.0, 0.5 * (up(j) - lo(j))));
+        else if (l)
+            x(j) = std::max(lo(j) + 1.0, 0.0);
+        else if (u)
+            x(j) = std::min(up(j) - 1.0, 0.0);
+        else
+            x(j) = 0.0;
+    }
+    for (int j : hasLo) zl(j) = 1.0;
+    for (int j : hasUp) zu(j) = 1.0;
+
+    const double regularization = 1e-10; // rho and delta (measured best of 1e-13..1e-7)
+    const int maxRefine = 3;
+    const double refineTol = 1e-14;
+    // Residual tolerances on the scaled problem, the gap in the LP's own units.
+    const double tol = 1e-9;
+    const double gapTol = options.tight ? 1e-9 : 1e-7;
+    const int maxIter = 200;
+    Vec sl = Vec::Zero(n), su = Vec::Zero(n), theta(n);
+    auto slacks = [&]() {
+        for (int j : hasLo) sl(j) = x(j) - lo(j);
+        for (int j : hasUp) su(j) = up(j) - x(j);
+    };
+
+    // Solve the Newton system for right-hand sides (rd, rp, rl, ru); returns dx, dy, dzl, dzu.
+    Vec dx(n), dy(mr), dzl = Vec::Zero(n), dzu = Vec::Zero(n);
+    Vec rhs(N), sol(N), res(N);
+    auto applyK = [&](const Vec& v, Vec& o) { // the unregularized matrix times v
+        o.head(n) = -theta.cwiseProduct(v.head(n)) + A.transpose() * v.tail(mr);
+        o.tail(mr) = A * v.head(n);
+    };
+    auto newton = [&](const Vec& rd, const Vec& rp, const Vec& rl, const Vec& ru) {
+        rhs.head(n) = rd;
+        for (int j : hasLo) rhs(j) -= rl(j) / sl(j);
+        for (int j : hasUp) rhs(j) += ru(j) / su(j);
+        rhs.tail(mr) = rp;
+        sol = ldlt.solve(rhs);
+        for (int it = 0; it < maxRefine; ++it) { // refinement against the unregularized system
+            applyK(sol, res);
+            res = rhs - res;
+            if (infNorm(res) <= refineTol * (1.0 + infNorm(rhs))) break;
+            sol += ldlt.solve(res);
+        }
+        dx = sol.head(n);
+        dy = sol.tail(mr);
+        for (int j : hasLo) dzl(j) = (rl(j) - zl(j) * dx(j)) / sl(j);
+        for (int j : hasUp) dzu(j) = (ru(j) + zu(j) * dx(j)) / su(j);
+    };
+
+    Vec rp(mr), rd(n), rl = Vec::Zero(n), ru = Vec::Zero(n), ax(mr), aty(n);
+
+    // Primal correction at the end: the smallest weighted change that makes A x = b hold to
+    // rounding, with the columns at a bound (slack below its multiplier) held nearly fixed.
+    // Near mu = 0 the Newton systems are too ill-conditioned to bring A x - b below ~1e-9 on
+    // their own, and the ILP's polish needs its linearized Euler steps exact to ~1e-12.
+    auto correctPrimal = [&]() {
+        double pr = kInf, prevPr = kInf;
+        for (int round = 0; round < 12; ++round, prevPr = pr) {
+            ax = A * x;
+            rp = b - ax;
+            pr = infNorm(rp) / (1.0 + std::max(bScale, infNorm(ax)));
+            if (pr < 1e-2 * tol || pr > 0.9 * prevPr) break; // done, or no longer converging
+            for (int j = 0; j < n; ++j) theta(j) = 1.0;
+            for (int j : hasLo)
+                if (x(j) - lo(j) < zl(j)) theta(j) = 1e12;
+            for (int j : hasUp)
+                if (up(j) - x(j) < zu(j)) theta(j) = 1e12;
+            double* kv = K.valuePtr();
+            for (int j = 0; j < n; ++j) kv[diagPos[static_cast<size_t>(j)]] = -theta(j);
+            for (int i = 0; i < mr; ++i) kv[diagPos[static_cast<size_t>(n + i)]] = 1e-12;
+            ldlt.factorize(K);
+            if (ldlt.info() != Eigen::Success) break;
+            rhs.head(n).setZero();
+            rhs.tail(mr) = rp;
+            sol = ldlt.solve(rhs);
+            for (int it = 0; it < 3; ++it) {
+                applyK(sol, res);
+                res = rhs - res;
+                sol += ldlt.solve(res);
+            }
+            x += sol.head(n);
+        }
+        return pr;
+    };
+    int iter = 0;
+    double pres = 0, dres = 0, gap = 0;
+    double lastPres = kInf, lastDres = kInf, lastGap = kInf, lastComp = kInf;
+    Vec xPrev = x, yPrev = y, zlPrev = zl, zuPrev = zu;
+    for (;; ++iter) {
+        if (cancel && cancel->load(std::memory_order_relaxed))
+            return finishWith(LpStatus::Cancelled, "interior point: cancelled");
+        if (options.timeLimitSeconds > 0 &&
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() >
+                options.timeLimitSeconds)
+            return finishWith(LpStatus::Timeout, "interior point: time limit reached");
+        slacks();
+        rp = b - A * x;
+        rd = c - A.transpose() * y - zl + zu;
+        double comp = 0.0;
+        for (int j : hasLo) comp += sl(j) * zl(j);
+        for (int j : hasUp) comp += su(j) * zu(j);
+        const double mu = nComp > 0 ? comp / nComp : 0.0;
+        double pobj = c.dot(x), dobj = b.dot(y);
+        for (int j : hasLo) dobj += lo(j) * zl(j);
+        for (int j : hasUp) dobj -= up(j) * zu(j);
+        // Relative residuals, against the size of the terms that make them up (rounding in
+        // A'y or A x is the floor the method can reach).
+        ax = A * x, aty = A.transpose() * y;
+        pres = infNorm(rp) / (1.0 + std::max(bScale, infNorm(ax)));
+        dres = infNorm(rd) / (1.0 + std::max({infNorm(c), infNorm(aty), infNorm(zl), infNorm(zu)}));
+        // The gap in the LP's own units: the costs span 1 (m_L) to 1e4 (elastic slacks), so a
+        // gap relative to the scaled costs would leave m_L accurate to 1e-5 only. It is the
+        // complementarity, which equals c'x - (b'y + lo'z_l - up'z_u) up to the residual
+        // terms y'r_p and r_d'x; those are bounded by the residual tolerances, and measured
+        // through c'x - b'y... they would only repeat the rounding floor of r_d (~1e-10 on
+        // columns at a bound, where it merely perturbs their bound multiplier).
+        gap = comp * cScale / (1.0 + std::abs(pobj) * cScale);
+        (void)dobj;
+        const bool finite = std::isfinite(pres) && std::isfinite(dres) && std::isfinite(gap);
+        if (finite && dres < tol && gap < gapTol && pres < 1e-6) {
+            if (pres < tol) break;
+            const Vec keep = x;
+            if (correctPrimal() < tol) break;
+            x = keep; // not yet: iterate on
+        }
+        if (!finite || mu < 1e-300 || (iter > 0 && comp > 1e3 * lastComp)) {
+            // Rounding has stalled the method at the boundary: the last finite iterate is the
+            // answer if it is nearly converged, else the caller falls back to the simplex.
+            x = xPrev, y = yPrev, zl = zlPrev, zu = zuPrev;
+            if (lastPres < 1e-6 && lastDres < 100 * tol && lastGap < 100 * gapTol &&
+                correctPrimal() < tol)
+                break;
+            return finishWith(LpStatus::NumericalFailure,
+                              "interior point: stalled at iteration " + std::to_string(iter) +
+                                  " (primal residual " + sci(lastPres) + ", dual residual " +
+                                  sci(lastDres) + ", gap " + sci(lastGap) + ")");
+        }
+        xPrev = x, yPrev = y, zlPrev = zl, zuPrev = zu;
+        lastPres = pres, lastDres = dres, lastGap = gap, lastComp = comp;
+        if (iter >= maxIter)
+            return finishWith(LpStatus::Failed,
+                              "interior point: no convergence in " + std::to_string(maxIter) +
+                                  " iterations (primal residual " + sci(pres) + ", dual residual " +
+                                  sci(dres) + ", gap " + sci(gap) + ")");
+        // Diverging iterates: the LP is infeasible or unbounded; the simplex tells which.
+        if (infNorm(x) > 1e14 || infNorm(y) > 1e14)
+            return finishWith(LpStatus::Failed,
+                              "interior point: the iterates diverge (the LP is probably "
+                              "infeasible or unbounded)");
+
+        for (int j = 0; j < n; ++j) theta(j) = 0.0;
+        for (int j : hasLo) theta(j) += zl(j) / sl(j);
+        for (int j : hasUp) theta(j) += zu(j) / su(j);
+        // Factorize; on a zero pivot (rounding near the end, where Theta spans 1e-10..1e10)
+        // retry with a stronger regularization, whose bias the refinement removes.
+        bool factored = false;
+        for (int attempt = 0; attempt < 5 && !factored; ++attempt) {
+            const double reg = regularization * std::pow(100.0, attempt);
+            double* kv = K.valuePtr();
+            for (int j = 0; j < n; ++j) kv[diagPos[static_cast<size_t>(j)]] = -(theta(j) + reg);
+            for (int i = 0; i < mr; ++i) kv[diagPos[static_cast<size_t>(n + i)]] = reg;
+            ldlt.factorize(K);
+            factored = ldlt.info() == Eigen::Success;
+        }
+        if (!factored)
+            return finishWith(LpStatus::NumericalFailure,
+                              "interior point: the augmented system cannot be factorized "
+                              "(iteration " +
+                                  std::to_string(iter) + ")");
+
+        // Predictor (affine scaling).
+        for (int j : hasLo) rl(j) = -sl(j) * zl(j);
+        for (int j : hasUp) ru(j) = -su(j) * zu(j);
+        newton(rd, rp, rl, ru);
+        double ap = std::min(maxStep(hasLo, sl, dx), maxStep(hasUp, su, -dx));
+        double ad = std::min(maxStep(hasLo, zl, dzl), maxStep(hasUp, zu, dzu));
+        double muAff = 0.0;
+        for (int j : hasLo) muAff += (sl(j) + ap * dx(j)) * (zl(j) + ad * dzl(j));
+        for (int j : hasUp) muAff += (su(j) - ap * dx(j)) * (zu(j) + ad * dzu(j));
+        muAff = nComp > 0 ? muAff / nComp : 0.0;
+        const double sigma = mu > 0 ? std::pow(std::clamp(muAff / mu, 0.0, 1.0), 3) : 0.0;
+
+        // Corrector: centring plus Mehrotra's second-order term.
+        for (int j : hasLo) rl(j) = sigma * mu - sl(j) * zl(j) - dx(j) * dzl(j);
+        for (int j : hasUp) ru(j) = sigma * mu - su(j) * zu(j) + dx(j) * dzu(j);
+        newton(rd, rp, rl, ru);
+        ap = std::min(maxStep(hasLo, sl, dx), maxStep(hasUp, su, -dx));
+        ad = std::min(maxStep(hasLo, zl, dzl), maxStep(hasUp, zu, dzu));
+        const double eta = 0.995; // fraction of the way to the boundary
+        ap = std::min(1.0, eta * ap);
+        ad = std::min(1.0, eta * ad);
+        x += ap * dx;
+        y += ad * dy;
+        for (int j : hasLo) zl(j) += ad * dzl(j);
+        for (int j : hasUp) zu(j) += ad * dzu(j);
+    }
+
+    // Unscale; clip into the bounds (the iterate is inside them up to rounding).
+    out.x.resize(static_cast<size_t>(f.nOriginal));
+    double obj = 0.0;
+    for (int j = 0; j < f.nOriginal; ++j) {
+        double v = x(j) * C(j);
+        v = std::clamp(v, f.lo(j), f.up(j)) * stepUnit + xref(j);
+        out.x[static_cast<size_t>(j)] = v;
+        obj += lp.objective[static_cast<size_t>(j)] * v;
+    }
+    for (size_t k = 0; k < f.fixed.size(); ++k) {
+        const auto j = static_cast<size_t>(f.fixed[k]);
+        obj += lp.objective[j] * (f.fixedValue[k] - out.x[j]);
+        out.x[j] = f.fixedValue[k];
+    }
+    out.objective = obj;
+    out.iterations = iter;
+    return finishWith(LpStatus::Optimal, "");
+}
+
+} // namespace maxload
