@@ -3,6 +3,7 @@
 // Exit codes: 0 converged; 2 bad scene or arguments; 3 infeasible, cancelled or not converged
 // (the best dynamically consistent result is still written, marked).
 
+#include "cli_batch.h"
 #include "ilp/IlpSolver.h"
 #include "io/Export.h"
 #include "kinematics/Kinematics.h"
@@ -34,6 +35,10 @@ const char* kHelp =
 
 Usage:
   maxload-cli solve SCENE [options]
+  maxload-cli sweep SCENE --param PATH --from A --to B --steps N [--jobs N] [--csv FILE]
+                    [--set KEY=VALUE ...] [--quiet]
+  maxload-cli bench SCENE [--points 50,100,200,400,800] [--condensed 50,100|none]
+                    [--condensed-iterations 3] [--sweep-steps 25] [--jobs 1,2] [--json FILE]
   maxload-cli --help | --version
 
 Runs the Iterative Linear Programming method (maximize m_L under DC-motor torque-speed limits,
@@ -54,9 +59,19 @@ Options:
   --json FILE           write the summary as JSON
   --quiet               print only the summary
 
-Exit status: 0 converged; 2 bad scene or arguments (the message names the field);
-3 infeasible, cancelled (Ctrl-C) or not converged: the best dynamically consistent
-result is still written, marked by "status" in the JSON.
+sweep: one ILP per value of PATH (any numeric scene value: task.duration,
+  task.redundancy.beta.end, base.mass, joints.theta1.motor.K1, ...), from A to B inclusive
+  in N evenly spaced steps, on --jobs worker threads (default: one per hardware thread).
+  Prints each point as it finishes, then the table; --csv writes it (docs/cli.md).
+
+bench: the figures of docs/benchmarks.md. For each m, the whole ILP of the sparse form in a
+  child process: time per iteration (solve time / LP solves), LP and assembly times, LP size,
+  peak resident memory; the condensed form's first LP solves beside it; a 25-point duration
+  sweep with 1 and 2 jobs, its speed-up and whether the results are identical.
+
+Exit status: 0 converged (sweep: every point); 2 bad scene or arguments (the message names
+the field); 3 infeasible, cancelled (Ctrl-C) or not converged: the best dynamically
+consistent result is still written, marked by "status" in the JSON.
 )";
 
 struct Args {
@@ -101,7 +116,7 @@ Args parseArgs(int argc, char** argv) {
         std::cout << "maxload-cli " << MAXLOAD_VERSION << "\n";
         std::exit(kExitOk);
     }
-    if (cmd != "solve") usageError("unknown command '" + cmd + "'");
+    if (cmd != "solve") usageError("unknown command '" + cmd + "' (solve, sweep or bench)");
     for (int i = 2; i < argc; ++i) {
         const std::string opt = argv[i];
         auto value = [&]() -> std::string {
@@ -168,6 +183,17 @@ void printIteration(const IterationReport& it) {
 } // namespace
 
 int main(int argc, char** argv) {
+    if (argc >= 2 && (std::strcmp(argv[1], "sweep") == 0 || std::strcmp(argv[1], "bench") == 0)) {
+        std::signal(SIGINT, onSignal);
+        std::signal(SIGTERM, onSignal);
+        for (int i = 2; i < argc; ++i)
+            if (std::strcmp(argv[i], "--help") == 0 || std::strcmp(argv[i], "-h") == 0) {
+                std::cout << kHelp;
+                return kExitOk;
+            }
+        return std::strcmp(argv[1], "sweep") == 0 ? cli::sweepCommand(argc, argv, g_cancel)
+                                                  : cli::benchCommand(argc, argv, g_cancel);
+    }
     const Args args = parseArgs(argc, argv);
     LoadedScenario loaded;
     try {

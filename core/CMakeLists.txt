@@ -10,12 +10,13 @@ add_library(maxload_core STATIC
     trajectory/Trajectory.cpp
     ilp/LpSolveModel.cpp
     ilp/InteriorPoint.cpp
+    sweep/ParameterSweep.cpp
     ilp/LinearizedProblem.cpp
     checks/SolutionChecks.cpp
     ilp/IlpSolver.cpp
     io/Export.cpp
 )
 target_include_directories(maxload_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(maxload_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
+target_link_libraries(maxload_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json Threads::Threads
                                    PRIVATE LpSolve::LpSolve)
 set_target_properties(maxload_core PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -44,6 +44,21 @@ add_test(NAME cli_bad_value_names_field
          COMMAND maxload-cli solve ${MAXLOAD_SCENES_DIR}/puma_tracked.json --set joints.theta1.motor.K1=-3)
 set_tests_properties(cli_bad_value_names_field PROPERTIES
     PASS_REGULAR_EXPRESSION "/joints/1/motor/K1: stall torque K1 must be > 0" TIMEOUT 60)
+add_test(NAME cli_sweep_duration
+         COMMAND maxload-cli sweep ${MAXLOAD_SCENES_DIR}/puma_tracked.json --param task.duration
+                 --from 2.4 --to 3.0 --steps 3 --jobs 2 --quiet)
+set_tests_properties(cli_sweep_duration PROPERTIES
+    PASS_REGULAR_EXPRESSION "2.4  converged +3.46[0-9]+.*sweep: 3 points in [0-9.]+ s with 2 job\\(s\\); 0 not converged"
+    TIMEOUT 120)
+add_test(NAME cli_sweep_bad_parameter
+         COMMAND maxload-cli sweep ${MAXLOAD_SCENES_DIR}/puma_tracked.json --param task.name
+                 --from 1 --to 2 --steps 3)
+set_tests_properties(cli_sweep_bad_parameter PROPERTIES
+    PASS_REGULAR_EXPRESSION "task.name|/task/name" TIMEOUT 60)
+add_test(NAME cli_six_joint_scene_converges
+         COMMAND maxload-cli solve ${MAXLOAD_SCENES_DIR}/puma_wrist_planar_base.json --quiet)
+set_tests_properties(cli_six_joint_scene_converges PROPERTIES
+    PASS_REGULAR_EXPRESSION "result: converged .*m_L = 3\\.1[0-9]+ kg" TIMEOUT 120)
 
 # Desktop integration files validate (desktop-file-utils, appstream).
 find_program(DESKTOP_FILE_VALIDATE desktop-file-validate)

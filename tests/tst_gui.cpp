@@ -12,13 +12,17 @@
 #include "ResultCharts.h"
 #include "SceneEditor.h"
 #include "SolverRunner.h"
+#include "SweepPanel.h"
 
+#include <QComboBox>
+#include <QDoubleSpinBox>
 #include <QElapsedTimer>
 #include <QFile>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QProcess>
 #include <QSignalSpy>
+#include <QSpinBox>
 #include <QStandardPaths>
 #include <QTemporaryDir>
 #include <QTimer>
@@ -59,6 +63,8 @@ private slots:
     void badValueLeavesModelUnchanged();
     void saveAndReopen();
     void jointTable();
+    void sweepTabRunsAndMatchesCore();
+    void sweepTabCancels();
 };
 
 void TstGui::runOnWorkerThread() {
@@ -286,6 +292,68 @@ void TstGui::jointTable() {
     QVERIFY(t->item(1, JointTable::K2)->toolTip().contains("K2 must be >= 0"));
     w.undoStack()->undo(); // the table follows undo
     QCOMPARE(t->item(1, JointTable::Mass)->text(), QString("10.0"));
+}
+
+void TstGui::sweepTabRunsAndMatchesCore() {
+    // The Sweep tab on the loaded scene: a live point per finished ILP, the GUI thread free,
+    // and the same m_L as the core's sweep with one job.
+    MainWindow w;
+    QVERIFY(w.openScene(QString::fromStdString(scenePath("puma_tracked.json"))));
+    SweepPanel* sp = w.sweepPanel();
+    QVERIFY(sp);
+    sp->parameterBox()->setCurrentIndex(0); // task.duration
+    sp->fromBox()->setValue(2.2);
+    sp->toBox()->setValue(3.4);
+    sp->stepsBox()->setValue(4);
+    sp->jobsBox()->setValue(2);
+    QSignalSpy points(sp, &SweepPanel::pointFinished);
+    QSignalSpy done(sp, &SweepPanel::sweepFinished);
+    QElapsedTimer t;
+    t.start();
+    sp->start();
+    QVERIFY(sp->isRunning());
+    QVERIFY(t.elapsed() < 200); // start() returns at once
+    QTRY_COMPARE_WITH_TIMEOUT(done.count(), 1, 120000);
+    QCOMPARE(points.count(), 4);
+    QTRY_COMPARE_WITH_TIMEOUT(sp->pointsShown(), 4, 2000);
+    const SweepResult& r = sp->lastResult();
+    QCOMPARE(static_cast<int>(r.points.size()), 4);
+    SweepSpec spec;
+    spec.parameter = "task.duration";
+    spec.from = 2.2, spec.to = 3.4, spec.steps = 4, spec.jobs = 1;
+    const SweepResult ref = runSweep(paperDocument(), spec);
+    for (size_t k = 0; k < 4; ++k) {
+        QCOMPARE(r.points[k].status, IlpStatus::Converged);
+        QCOMPARE(r.points[k].loadMass, ref.points[k].loadMass); // independent runs: identical
+    }
+}
+
+void TstGui::sweepTabCancels() {
+    MainWindow w;
+    QVERIFY(w.openScene(QString::fromStdString(scenePath("puma_tracked.json"))));
+    SweepPanel* sp = w.sweepPanel();
+    sp->parameterBox()->setCurrentIndex(0);
+    sp->fromBox()->setValue(2.0);
+    sp->toBox()->setValue(4.0);
+    sp->stepsBox()->setValue(40);
+    sp->jobsBox()->setValue(1);
+    QSignalSpy done(sp, &SweepPanel::sweepFinished);
+    sp->start();
+    QTest::qWait(150);
+    QElapsedTimer t;
+    t.start();
+    sp->cancel();
+    QTRY_COMPARE_WITH_TIMEOUT(done.count(), 1, 10000);
+    const double latency = t.elapsed() / 1000.0;
+    const SweepResult& r = sp->lastResult();
+    QVERIFY(r.cancelled);
+    int notRun = 0;
+    for (const auto& p : r.points) notRun += !p.ran;
+    QVERIFY(notRun > 0); // the rest was skipped
+    QVERIFY(!sp->isRunning());
+    qInfo("sweep cancelled after %.3f s; %d of %zu points not run", latency, notRun,
+          r.points.size());
+    QVERIFY(latency < 2.0);
 }
 
 QTEST_MAIN(TstGui)

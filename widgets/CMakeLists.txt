@@ -2,6 +2,7 @@
 set(CMAKE_AUTOMOC ON)
 add_library(maxload_widgets STATIC
     SolverRunner.cpp
+    SweepPanel.cpp
     LoadHistoryChart.cpp
     MainWindow.cpp
     ResultCharts.cpp

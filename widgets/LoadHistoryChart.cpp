@@ -68,6 +68,13 @@ void LoadHistoryChart::addIteration(const IterationReport& it) {
     if (!coalesce_.isActive()) coalesce_.start();
 }
 
+void LoadHistoryChart::setFinalLoad(int index, double mL) {
+    flush();
+    if (accepted_->count() > 0 && accepted_->at(accepted_->count() - 1).y() == mL) return;
+    pendingAccepted_.emplace_back(index, mL);
+    flush();
+}
+
 void LoadHistoryChart::flush() {
     coalesce_.stop();
     for (const auto& p : pendingAccepted_) accepted_->append(p);

@@ -27,7 +27,10 @@ public slots:
     void addIteration(const maxload::IterationReport& report);
     /// Show the initial capacity as iteration 0.
     void setInitialCapacity(double mL);
-    void flush(); ///< draw what has arrived
+    void flush();
+    /// The run's answer, after the last iteration: the polish may return the best of its
+    /// back-offs, which is not the last accepted iterate, so the final m_L is added if needed.
+    void setFinalLoad(int index, double mL); ///< draw what has arrived
 
 private:
     QLineSeries* accepted_;

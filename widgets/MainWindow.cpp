@@ -1,5 +1,7 @@
 #include "MainWindow.h"
 
+#include "SweepPanel.h"
+
 #include "JointTable.h"
 #include "LoadHistoryChart.h"
 #include "ResultCharts.h"
@@ -41,6 +43,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), runner_(new Solve
         robot_ = new RobotView;
         results_->addTab(robot_, tr("Robot (3D)"));
     }
+    sweep_ = new SweepPanel;
+    results_->addTab(sweep_, tr("Sweep"));
     summary_ = new QTextBrowser;
     summary_->setMinimumWidth(240);
     summary_->setMaximumWidth(420);
@@ -157,6 +161,7 @@ bool MainWindow::openScene(const QString& path) {
         result_.reset();
         setWindowTitle(tr("%1[*] - MaxLoad").arg(QFileInfo(path).fileName()));
         editor_->setDocument(doc);
+        sweep_->setDocument(doc);
         rememberRecent(path);
         undo_->clear();
         setWindowModified(false);
@@ -183,6 +188,7 @@ bool MainWindow::openScene(const QString& path) {
 void MainWindow::onDocumentEdited(const Json& doc) {
     try {
         scenario_ = scenarioFromJson(doc).scenario; // the editor validated it already
+        sweep_->setDocument(doc);
     } catch (const ScenarioError& e) {
         progress_->setText(QString::fromStdString(e.what()));
         return;
@@ -295,6 +301,7 @@ void MainWindow::onIteration(const IterationReport& it) {
 
 void MainWindow::onFinished(const IlpResult& r) {
     chart_->flush();
+    if (r.optimalSource == "ilp") chart_->setFinalLoad(r.lpSolves, r.loadMass);
     result_ = r;
     if (scenario_) results_->showResult(*scenario_, r);
     if (scenario_ && robot_) robot_->setResult(*scenario_, r);

@@ -23,6 +23,7 @@ class SceneEditor;
 class RobotView;
 class JointTable;
 class ResultCharts;
+class SweepPanel;
 
 class MainWindow : public QMainWindow {
     Q_OBJECT
@@ -37,6 +38,7 @@ public:
     SceneEditor* sceneEditor() const { return editor_; }
     RobotView* robotView() const { return robot_; }
     JointTable* jointTable() const { return joints_; }
+    SweepPanel* sweepPanel() const { return sweep_; }
     QUndoStack* undoStack() const { return undo_; }
     /// Write the scene document (QSaveFile). Returns success.
     bool saveSceneAs(const QString& path);
@@ -77,6 +79,7 @@ private:
     SceneEditor* editor_;
     JointTable* joints_;
     RobotView* robot_ = nullptr; ///< only where OpenGL renders (not the offscreen platform)
+    SweepPanel* sweep_ = nullptr;
     QUndoStack* undo_;
     void onDocumentEdited(const Json& doc);
     bool maybeDiscard();

@@ -253,8 +253,14 @@ LpSolution solveInteriorPoint(const LinearProgram& lp, const LpOptions& options,
     const int maxRefine = 3;
     const double refineTol = 1e-14;
     // Residual tolerances on the scaled problem, the gap in the LP's own units.
+    // The primal tolerance is what the ILP's Euler steps need; the dual and gap tolerances only
+    // set how close to optimal m_L is (the ascent stops on 2e-4 relative changes; the final
+    // answer comes from the polish, run with options.tight).
     const double tol = 1e-9;
-    const double gapTol = options.tight ? 1e-9 : 1e-7;
+    // (Measured at m = 800: 1e-8 and 1e-6 against 1e-9 and 1e-7 save 10 % of the iterations
+    // and change the converged m_L by 1e-4 relative, within the stop tolerance.)
+    const double dualTol = options.tight ? 1e-9 : 1e-8;
+    const double gapTol = options.tight ? 1e-9 : 1e-6;
     const int maxIter = 200;
     Vec sl = Vec::Zero(n), su = Vec::Zero(n), theta(n);
     auto slacks = [&]() {
@@ -357,7 +363,7 @@ LpSolution solveInteriorPoint(const LinearProgram& lp, const LpOptions& options,
         gap = comp * cScale / (1.0 + std::abs(pobj) * cScale);
         (void)dobj;
         const bool finite = std::isfinite(pres) && std::isfinite(dres) && std::isfinite(gap);
-        if (finite && dres < tol && gap < gapTol && pres < 1e-6) {
+        if (finite && dres < dualTol && gap < gapTol && pres < 1e-6) {
             if (pres < tol) break;
             const Vec keep = x;
             if (correctPrimal() < tol) break;
@@ -367,7 +373,7 @@ LpSolution solveInteriorPoint(const LinearProgram& lp, const LpOptions& options,
             // Rounding has stalled the method at the boundary: the last finite iterate is the
             // answer if it is nearly converged, else the caller falls back to the simplex.
             x = xPrev, y = yPrev, zl = zlPrev, zu = zuPrev;
-            if (lastPres < 1e-6 && lastDres < 100 * tol && lastGap < 100 * gapTol &&
+            if (lastPres < 1e-6 && lastDres < 100 * dualTol && lastGap < 100 * gapTol &&
                 correctPrimal() < tol)
                 break;
             return finishWith(LpStatus::NumericalFailure,

@@ -97,6 +97,7 @@ nlohmann::ordered_json resultSummaryJson(const Scenario& sc, const IlpResult& r)
                        {"lp_rows", it.lpRows},
                        {"lp_cols", it.lpCols},
                        {"lp_seconds", it.lpSeconds},
+                       {"build_seconds", it.buildSeconds},
                        {"lp_status", it.lpStatus},
                        {"lp_method", it.lpMethod},
                        {"lp_iterations", it.lpIterations}});

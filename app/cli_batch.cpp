@@ -1,0 +1,401 @@
+#include "cli_batch.h"
+
+#include "io/Export.h"
+#include "scene/SceneLoader.h"
+#include "sweep/ParameterSweep.h"
+#include <chrono>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fcntl.h>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <spawn.h>
+#include <sstream>
+#include <string>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <thread>
+#include <unistd.h>
+#include <vector>
+
+extern char** environ;
+
+namespace maxload::cli {
+
+namespace {
+constexpr int kExitOk = 0, kExitBadInput = 2, kExitNotSolved = 3;
+
+[[noreturn]] void usageError(const std::string& msg) {
+    std::cerr << "maxload-cli: " << msg << "\nTry 'maxload-cli --help'.\n";
+    std::exit(kExitBadInput);
+}
+
+double parseNumber(const std::string& flag, const std::string& v) {
+    char* end = nullptr;
+    const double d = std::strtod(v.c_str(), &end);
+    if (v.empty() || *end != '\0' || !std::isfinite(d))
+        usageError(flag + ": '" + v + "' is not a finite number");
+    return d;
+}
+
+int parseCount(const std::string& flag, const std::string& v, int lo, int hi) {
+    const double d = parseNumber(flag, v);
+    if (d != std::floor(d) || d < lo || d > hi)
+        usageError(flag + " must be a whole number from " + std::to_string(lo) + " to " +
+                   std::to_string(hi) + ", not '" + v + "'");
+    return static_cast<int>(d);
+}
+
+std::vector<int> parseList(const std::string& flag, const std::string& v, int lo, int hi) {
+    std::vector<int> out;
+    std::stringstream ss(v);
+    std::string part;
+    while (std::getline(ss, part, ',')) out.push_back(parseCount(flag, part, lo, hi));
+    if (out.empty()) usageError(flag + " needs a comma-separated list");
+    return out;
+}
+
+Json loadDocument(const std::string& scene) {
+    try {
+        Json doc = readSceneFile(scene);
+        scenarioFromJson(doc); // valid as it stands
+        return doc;
+    } catch (const ScenarioError& e) {
+        std::cerr << "maxload-cli: " << scene << ": invalid scene\n";
+        for (const auto& is : e.issues()) std::cerr << "  error: " << is.text() << "\n";
+        std::exit(kExitBadInput);
+    }
+}
+
+/// An argument that is no known option: the scene file, given once.
+void positional(const std::string& opt, std::string& scene) {
+    if (!opt.empty() && opt[0] == '-') usageError("unknown option '" + opt + "'");
+    if (!scene.empty()) usageError("more than one scene file given");
+    scene = opt;
+}
+
+int defaultJobs() {
+    return std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+}
+
+void printSweepPoint(const SweepSpec& spec, const SweepPoint& p, int done, int total) {
+    std::printf("  [%*d/%d] %s = %-10.6g  %-13s  m_L = %9.6f kg  (initial %8.6f kg)  %3d LPs  "
+                "%7.3f s\n",
+                static_cast<int>(std::to_string(total).size()), done, total, spec.parameter.c_str(),
+                p.value, p.ran ? ilpStatusName(p.status) : "not run", p.loadMass, p.initialCapacity,
+                p.lpSolves, p.seconds);
+    if (p.ran && p.status != IlpStatus::Converged && !p.message.empty())
+        std::printf("           %s\n", p.message.c_str());
+    if (!p.ran && !p.message.empty()) std::printf("           %s\n", p.message.c_str());
+    std::fflush(stdout);
+}
+} // namespace
+
+// ---- sweep ------------------------------------------------------------------------------
+
+int sweepCommand(int argc, char** argv, const std::atomic<bool>& cancel) {
+    SweepSpec spec;
+    spec.jobs = defaultJobs();
+    std::string scene, csv;
+    bool quiet = false, haveFrom = false, haveTo = false, haveSteps = false;
+    for (int i = 2; i < argc; ++i) {
+        const std::string opt = argv[i];
+        auto value = [&]() -> std::string {
+            if (i + 1 >= argc) usageError(opt + " needs a value");
+            return argv[++i];
+        };
+        if (opt == "--param")
+            spec.parameter = value();
+        else if (opt == "--from")
+            spec.from = parseNumber(opt, value()), haveFrom = true;
+        else if (opt == "--to")
+            spec.to = parseNumber(opt, value()), haveTo = true;
+        else if (opt == "--steps")
+            spec.steps = parseCount(opt, value(), 1, 100000), haveSteps = true;
+        else if (opt == "--jobs")
+            spec.jobs = parseCount(opt, value(), 1, 256);
+        else if (opt == "--set")
+            spec.overrides.push_back(value());
+        else if (opt == "--csv")
+            csv = value();
+        else if (opt == "--quiet" || opt == "-q")
+            quiet = true;
+        else
+            positional(opt, scene);
+    }
+    if (scene.empty()) usageError("sweep needs a SCENE file");
+    if (spec.parameter.empty()) usageError("sweep needs --param PATH (e.g. task.duration)");
+    if (!haveFrom || !haveTo || !haveSteps) usageError("sweep needs --from, --to and --steps");
+    const Json doc = loadDocument(scene);
+    try {
+        validateSweep(doc, spec);
+    } catch (const ScenarioError& e) {
+        std::cerr << "maxload-cli: sweep of " << spec.parameter << ": invalid\n";
+        for (const auto& is : e.issues()) std::cerr << "  error: " << is.text() << "\n";
+        return kExitBadInput;
+    } catch (const std::exception& e) {
+        std::cerr << "maxload-cli: sweep of " << spec.parameter << ": " << e.what() << "\n";
+        return kExitBadInput;
+    }
+    std::printf("MaxLoad %s: sweep of %s from %g to %g in %d steps, %d job(s)\n", MAXLOAD_VERSION,
+                spec.parameter.c_str(), spec.from, spec.to, spec.steps, spec.jobs);
+    const SweepResult r = runSweep(
+        doc, spec,
+        [&](const SweepPoint& p, int done, int total) {
+            if (!quiet) printSweepPoint(spec, p, done, total);
+        },
+        &cancel);
+    std::printf("\n  %14s  %-13s  %12s  %12s  %5s\n", spec.parameter.c_str(), "status", "m_L [kg]",
+                "initial [kg]", "LPs");
+    int notConverged = 0;
+    for (const auto& p : r.points) {
+        std::printf("  %14.6g  %-13s  %12.6f  %12.6f  %5d\n", p.value,
+                    p.ran ? ilpStatusName(p.status) : "not run", p.loadMass, p.initialCapacity,
+                    p.lpSolves);
+        notConverged += !(p.ran && p.status == IlpStatus::Converged);
+    }
+    std::printf("sweep: %zu points in %.3f s with %d job(s)%s; %d not converged\n", r.points.size(),
+                r.seconds, r.jobs, r.cancelled ? " (cancelled)" : "", notConverged);
+    if (!csv.empty()) {
+        try {
+            writeFileAtomically(csv, sweepCsv(spec, r));
+        } catch (const std::exception& e) {
+            std::cerr << "maxload-cli: " << e.what() << "\n";
+            return kExitBadInput;
+        }
+    }
+    return notConverged == 0 ? kExitOk : kExitNotSolved;
+}
+
+// ---- bench ------------------------------------------------------------------------------
+
+namespace {
+struct ChildRun {
+    int exitCode = -1;
+    double wallSeconds = 0.0;
+    double peakMegabytes = 0.0; ///< the child's maximum resident set size
+};
+
+/// Run this executable with `args` in a child process; its peak memory comes from wait4.
+ChildRun runSelf(const std::vector<std::string>& args) {
+    std::vector<std::string> all{"/proc/self/exe"};
+    all.insert(all.end(), args.begin(), args.end());
+    std::vector<char*> cargv;
+    for (auto& a : all) cargv.push_back(a.data());
+    cargv.push_back(nullptr);
+    posix_spawn_file_actions_t fa;
+    posix_spawn_file_actions_init(&fa);
+    posix_spawn_file_actions_addopen(&fa, STDOUT_FILENO, "/dev/null", O_WRONLY, 0);
+    ChildRun out;
+    const auto t0 = std::chrono::steady_clock::now();
+    pid_t pid = 0;
+    const std::string exe = std::filesystem::read_symlink("/proc/self/exe").string();
+    if (posix_spawn(&pid, exe.c_str(), &fa, nullptr, cargv.data(), environ) != 0) {
+        posix_spawn_file_actions_destroy(&fa);
+        return out;
+    }
+    posix_spawn_file_actions_destroy(&fa);
+    int status = 0;
+    struct rusage ru {};
+    wait4(pid, &status, 0, &ru);
+    out.wallSeconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    out.exitCode = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    out.peakMegabytes = static_cast<double>(ru.ru_maxrss) / 1024.0; // KiB on Linux
+    return out;
+}
+
+struct SolveFigures {
+    int m = 0;
+    std::string form, status;
+    double mL = 0.0;
+    int lps = 0, rows = 0, cols = 0;
+    double solveSeconds = 0.0, meanIteration = 0.0, meanLp = 0.0, meanBuild = 0.0;
+    ChildRun child;
+};
+
+SolveFigures benchSolve(const std::string& scene, int m, bool condensed, int maxIterations,
+                        const std::string& tmpJson) {
+    std::vector<std::string> args{"solve",   scene,    "--points", std::to_string(m),
+                                  "--quiet", "--json", tmpJson};
+    if (condensed) args.insert(args.end(), {"--lp", "condensed"});
+    if (maxIterations > 0)
+        args.insert(args.end(), {"--max-iterations", std::to_string(maxIterations)});
+    SolveFigures f;
+    f.m = m;
+    f.form = condensed ? "condensed" : "sparse";
+    std::filesystem::remove(tmpJson);
+    f.child = runSelf(args);
+    std::ifstream in(tmpJson);
+    if (!in) {
+        f.status = "no result (exit " + std::to_string(f.child.exitCode) + ")";
+        return f;
+    }
+    const Json j = Json::parse(in, nullptr, false);
+    if (j.is_discarded()) {
+        f.status = "unreadable result";
+        return f;
+    }
+    f.status = j.value("status", std::string("?"));
+    f.mL = j.value("m_load", 0.0);
+    f.solveSeconds = j.value("solve_seconds", 0.0);
+    double lp = 0.0, build = 0.0;
+    for (const auto& it : j["iteration_log"]) {
+        ++f.lps;
+        lp += it.value("lp_seconds", 0.0);
+        build += it.value("build_seconds", 0.0);
+        if (it.value("phase", std::string()) == "ascent" && f.rows == 0)
+            f.rows = it.value("lp_rows", 0), f.cols = it.value("lp_cols", 0);
+    }
+    if (f.lps > 0) {
+        f.meanIteration = f.solveSeconds / f.lps;
+        f.meanLp = lp / f.lps;
+        f.meanBuild = build / f.lps;
+    }
+    return f;
+}
+
+void printSolveTable(const std::vector<SolveFigures>& rows) {
+    std::printf("  %5s  %-9s  %-13s  %9s  %4s  %13s  %11s  %9s  %9s  %9s  %9s  %8s  %8s\n", "m",
+                "form", "status", "m_L [kg]", "LPs", "rows x cols", "s/iteration", "LP s",
+                "build s", "solve s", "process s", "peak MB", "x (m0)");
+    const double base = rows.empty() ? 0.0 : rows.front().meanIteration;
+    for (const auto& f : rows)
+        std::printf("  %5d  %-9s  %-13s  %9.6f  %4d  %6d x %-6d  %11.4f  %9.4f  %9.4f  %9.3f  "
+                    "%9.3f  %8.1f  %8.1f\n",
+                    f.m, f.form.c_str(), f.status.c_str(), f.mL, f.lps, f.rows, f.cols,
+                    f.meanIteration, f.meanLp, f.meanBuild, f.solveSeconds, f.child.wallSeconds,
+                    f.child.peakMegabytes, base > 0 ? f.meanIteration / base : 0.0);
+    std::fflush(stdout);
+}
+} // namespace
+
+int benchCommand(int argc, char** argv, const std::atomic<bool>& cancel) {
+    std::string scene, jsonOut;
+    std::vector<int> points{50, 100, 200, 400, 800};
+    std::vector<int> condensed{50, 100}; // m = 200: 33 s per LP (measured)
+    int condensedIterations = 3;
+    int sweepSteps = 25;
+    std::vector<int> jobsList{1, 2};
+    for (int i = 2; i < argc; ++i) {
+        const std::string opt = argv[i];
+        auto value = [&]() -> std::string {
+            if (i + 1 >= argc) usageError(opt + " needs a value");
+            return argv[++i];
+        };
+        if (opt == "--points")
+            points = parseList(opt, value(), 2, kMaxPoints);
+        else if (opt == "--condensed")
+            condensed = value() == "none" ? std::vector<int>{}
+                                          : parseList(opt, argv[i], 2, kMaxCondensedPoints);
+        else if (opt == "--condensed-iterations")
+            condensedIterations = parseCount(opt, value(), 1, 1000);
+        else if (opt == "--sweep-steps")
+            sweepSteps = parseCount(opt, value(), 0, 10000);
+        else if (opt == "--jobs")
+            jobsList = parseList(opt, value(), 1, 256);
+        else if (opt == "--json")
+            jsonOut = value();
+        else
+            positional(opt, scene);
+    }
+    if (scene.empty()) usageError("bench needs a SCENE file");
+    const Json doc = loadDocument(scene);
+    const auto tmp = std::filesystem::temp_directory_path() /
+                     ("maxload-bench-" + std::to_string(getpid()) + ".json");
+    Json report;
+    report["scene"] = scene;
+    report["hardware_threads"] = std::thread::hardware_concurrency();
+
+    std::printf("MaxLoad %s bench: %s (%u hardware threads)\n", MAXLOAD_VERSION, scene.c_str(),
+                std::thread::hardware_concurrency());
+    std::printf("\n1) Sparse LP (interior point), whole ILP per m, one child process each; "
+                "s/iteration = solve time / LP solves, x (m0) = that against the first m\n");
+    std::vector<SolveFigures> sparse;
+    for (int m : points) {
+        if (cancel) break;
+        std::printf("  m = %d ...\n", m);
+        std::fflush(stdout);
+        sparse.push_back(benchSolve(scene, m, false, 0, tmp.string()));
+    }
+    printSolveTable(sparse);
+
+    std::vector<SolveFigures> cond;
+    if (!condensed.empty()) {
+        std::printf(
+            "\n2) Condensed LP (eq. 45, simplex), first %d LP solves per m, for comparison\n",
+            condensedIterations);
+        for (int m : condensed) {
+            if (cancel) break;
+            cond.push_back(benchSolve(scene, m, true, condensedIterations, tmp.string()));
+        }
+        printSolveTable(cond);
+    }
+    std::filesystem::remove(tmp);
+    auto figuresJson = [](const std::vector<SolveFigures>& v) {
+        Json a = Json::array();
+        for (const auto& f : v)
+            a.push_back({{"m", f.m},
+                         {"form", f.form},
+                         {"status", f.status},
+                         {"m_load", f.mL},
+                         {"lp_solves", f.lps},
+                         {"rows", f.rows},
+                         {"cols", f.cols},
+                         {"seconds_per_iteration", f.meanIteration},
+                         {"lp_seconds_mean", f.meanLp},
+                         {"build_seconds_mean", f.meanBuild},
+                         {"solve_seconds", f.solveSeconds},
+                         {"process_seconds", f.child.wallSeconds},
+                         {"peak_rss_mb", f.child.peakMegabytes}});
+        return a;
+    };
+    report["sparse"] = figuresJson(sparse);
+    report["condensed"] = figuresJson(cond);
+
+    if (sweepSteps > 0 && !cancel) {
+        std::printf("\n3) Sweep of task.duration from 1.6 to 4.0 s in %d steps\n", sweepSteps);
+        SweepSpec spec;
+        spec.parameter = "task.duration";
+        spec.from = 1.6, spec.to = 4.0, spec.steps = sweepSteps;
+        std::vector<SweepResult> runs;
+        Json sweeps = Json::array();
+        for (int jobs : jobsList) {
+            spec.jobs = jobs;
+            runs.push_back(runSweep(doc, spec, {}, &cancel));
+            const SweepResult& r = runs.back();
+            double maxDiff = 0.0;
+            for (size_t k = 0; k < r.points.size(); ++k)
+                maxDiff = std::max(
+                    maxDiff, std::fabs(r.points[k].loadMass - runs.front().points[k].loadMass));
+            int converged = 0;
+            for (const auto& p : r.points) converged += p.ran && p.status == IlpStatus::Converged;
+            const double speedup = runs.front().seconds / r.seconds;
+            std::printf("  %d job(s): %8.3f s   speed-up %.2fx against %d job(s)   %d/%zu "
+                        "converged   max |m_L - m_L(%d job)| = %.3g kg\n",
+                        jobs, r.seconds, speedup, jobsList.front(), converged, r.points.size(),
+                        jobsList.front(), maxDiff);
+            sweeps.push_back({{"jobs", jobs},
+                              {"seconds", r.seconds},
+                              {"speedup", speedup},
+                              {"converged", converged},
+                              {"max_load_difference_kg", maxDiff}});
+        }
+        report["sweep"] = sweeps;
+    }
+    if (!jsonOut.empty()) {
+        try {
+            writeFileAtomically(jsonOut, report.dump(2) + "\n");
+        } catch (const std::exception& e) {
+            std::cerr << "maxload-cli: " << e.what() << "\n";
+            return kExitBadInput;
+        }
+    }
+    return cancel ? kExitNotSolved : kExitOk;
+}
+
+} // namespace maxload::cli

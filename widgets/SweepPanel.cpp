@@ -1,0 +1,291 @@
+#include "SweepPanel.h"
+
+#include "io/Export.h"
+
+#include <QChart>
+#include <QChartView>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QFileDialog>
+#include <QFormLayout>
+#include <QHBoxLayout>
+#include <QLabel>
+#include <QLineSeries>
+#include <QMessageBox>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QScatterSeries>
+#include <QSpinBox>
+#include <QThread>
+#include <QTimer>
+#include <QVBoxLayout>
+#include <QValueAxis>
+#include <algorithm>
+#include <cmath>
+#include <thread>
+
+namespace maxload {
+
+namespace {
+/// Suggested parameters: (dotted path, label). Any other numeric path can be typed in.
+const std::pair<const char*, const char*> kSuggested[] = {
+    {"task.duration", "motion time T [s]"},
+    {"task.redundancy.beta.end", "beta at the goal [rad]"},
+    {"joints.x_b.body.mass", "base mass [kg]"},
+    {"joints.theta0.motor.K1", "waist motor K1 [N·m]"},
+    {"joints.theta1.motor.K1", "shoulder motor K1 [N·m]"},
+    {"task.points", "intervals m"},
+};
+
+/// The current value at a dotted path when it is a plain number (an expression such as
+/// "2*pi/5" leaves the range as it was).
+std::optional<double> currentValue(const Json& doc, const std::string& path) {
+    try {
+        const Json& v = doc.at(Json::json_pointer(pointerOfPath(doc, path)));
+        if (v.is_number()) return v.get<double>();
+    } catch (const std::exception&) {
+    }
+    return std::nullopt;
+}
+} // namespace
+
+SweepPanel::SweepPanel(QWidget* parent) : QWidget(parent) {
+    qRegisterMetaType<maxload::SweepPoint>();
+    qRegisterMetaType<maxload::SweepResult>();
+    param_ = new QComboBox;
+    param_->setEditable(true);
+    for (const auto& [path, label] : kSuggested)
+        param_->addItem(QString("%1  (%2)").arg(path, label), QString(path));
+    param_->setToolTip(tr("Any numeric scene value by its dotted path, e.g. "
+                          "joints.theta2.motor.K2; array elements by name or index."));
+    from_ = new QDoubleSpinBox;
+    to_ = new QDoubleSpinBox;
+    for (auto* b : {from_, to_}) {
+        b->setRange(-1e6, 1e6);
+        b->setDecimals(4);
+        b->setKeyboardTracking(false);
+    }
+    steps_ = new QSpinBox;
+    steps_->setRange(2, 1000);
+    steps_->setValue(25);
+    jobs_ = new QSpinBox;
+    jobs_->setRange(1, 256);
+    jobs_->setValue(std::max(1, static_cast<int>(std::thread::hardware_concurrency())));
+    jobs_->setToolTip(tr("Worker threads: one ILP per point, points in parallel"));
+    run_ = new QPushButton(tr("Run sweep"));
+    stop_ = new QPushButton(tr("Cancel"));
+    csv_ = new QPushButton(tr("Export CSV..."));
+    stop_->setEnabled(false);
+    csv_->setEnabled(false);
+    progress_ = new QProgressBar;
+    progress_->setRange(0, 1);
+    progress_->setValue(0);
+    status_ = new QLabel(tr("Choose a parameter and a range, then run."));
+    status_->setWordWrap(true);
+
+    auto* form = new QFormLayout;
+    form->addRow(tr("Parameter"), param_);
+    auto* range = new QHBoxLayout;
+    range->addWidget(new QLabel(tr("from")));
+    range->addWidget(from_);
+    range->addWidget(new QLabel(tr("to")));
+    range->addWidget(to_);
+    range->addWidget(new QLabel(tr("steps")));
+    range->addWidget(steps_);
+    range->addWidget(new QLabel(tr("jobs")));
+    range->addWidget(jobs_);
+    form->addRow(tr("Range"), range);
+    auto* buttons = new QHBoxLayout;
+    buttons->addWidget(run_);
+    buttons->addWidget(stop_);
+    buttons->addWidget(csv_);
+    buttons->addWidget(progress_, 1);
+    form->addRow(buttons);
+
+    chart_ = new QChart;
+    chart_->legend()->setVisible(true);
+    chart_->legend()->setAlignment(Qt::AlignBottom);
+    line_ = new QLineSeries;
+    line_->setName(tr("m_L of the converged trajectory [kg]"));
+    line_->setPointsVisible(true);
+    failed_ = new QScatterSeries;
+    failed_->setName(tr("not converged (best consistent m_L)"));
+    failed_->setColor(QColor(200, 40, 40));
+    failed_->setMarkerSize(9);
+    chart_->addSeries(line_);
+    chart_->addSeries(failed_);
+    ax_ = new QValueAxis;
+    ay_ = new QValueAxis;
+    ay_->setTitleText(tr("m_L [kg]"));
+    chart_->addAxis(ax_, Qt::AlignBottom);
+    chart_->addAxis(ay_, Qt::AlignLeft);
+    for (auto* s : {static_cast<QXYSeries*>(line_), static_cast<QXYSeries*>(failed_)}) {
+        s->attachAxis(ax_);
+        s->attachAxis(ay_);
+    }
+    auto* view = new QChartView(chart_);
+    view->setRenderHint(QPainter::Antialiasing);
+
+    auto* lay = new QVBoxLayout(this);
+    lay->addLayout(form);
+    lay->addWidget(status_);
+    lay->addWidget(view, 1);
+
+    // Points arrive from worker threads at any rate: coalesce chart updates (PlotJuggler).
+    coalesce_ = new QTimer(this);
+    coalesce_->setSingleShot(true);
+    coalesce_->setInterval(50);
+    connect(coalesce_, &QTimer::timeout, this, &SweepPanel::flushChart);
+    connect(this, &SweepPanel::pointFinished, this, &SweepPanel::onPoint, Qt::QueuedConnection);
+    connect(this, &SweepPanel::sweepFinished, this, &SweepPanel::onFinished, Qt::QueuedConnection);
+    connect(run_, &QPushButton::clicked, this, &SweepPanel::start);
+    connect(stop_, &QPushButton::clicked, this, &SweepPanel::cancel);
+    connect(csv_, &QPushButton::clicked, this, &SweepPanel::exportCsv);
+    connect(param_, &QComboBox::currentIndexChanged, this, &SweepPanel::fillRange);
+}
+
+SweepPanel::~SweepPanel() {
+    if (cancel_) cancel_->store(true);
+    if (thread_) thread_->wait();
+}
+
+void SweepPanel::setDocument(const Json& doc) {
+    doc_ = doc;
+    haveDoc_ = true;
+    if (!isRunning() && result_.points.empty()) fillRange();
+}
+
+void SweepPanel::fillRange() {
+    if (!haveDoc_) return;
+    const QString path = param_->currentData().toString();
+    if (path.isEmpty()) return;
+    if (auto v = currentValue(doc_, path.toStdString())) {
+        // a range around the current value: -/+ a third for positive quantities
+        const double a = *v > 0 ? *v * 2.0 / 3.0 : *v - 1.0, b = *v > 0 ? *v * 5.0 / 3.0 : *v + 1.0;
+        from_->setValue(path == "task.duration" ? 1.6 : a);
+        to_->setValue(path == "task.duration" ? 4.0 : b);
+    }
+}
+
+int SweepPanel::pointsShown() const {
+    return line_->count() + failed_->count();
+}
+
+void SweepPanel::start() {
+    if (isRunning() || !haveDoc_) return;
+    QString path = param_->currentData().toString();
+    if (param_->currentText() != param_->itemText(param_->currentIndex()))
+        path = param_->currentText().trimmed(); // typed by the user
+    spec_ = SweepSpec{};
+    spec_.parameter = path.toStdString();
+    spec_.from = from_->value();
+    spec_.to = to_->value();
+    spec_.steps = steps_->value();
+    spec_.jobs = jobs_->value();
+    try {
+        validateSweep(doc_, spec_);
+    } catch (const ScenarioError& e) {
+        QString msg;
+        for (const auto& is : e.issues()) msg += QString::fromStdString(is.text()) + "\n";
+        status_->setText(tr("Cannot sweep: %1").arg(msg.trimmed()));
+        return;
+    } catch (const std::exception& e) {
+        status_->setText(tr("Cannot sweep: %1").arg(QString::fromStdString(e.what())));
+        return;
+    }
+    line_->clear();
+    failed_->clear();
+    pending_.clear();
+    shown_.clear();
+    result_ = SweepResult{};
+    ax_->setTitleText(QString::fromStdString(spec_.parameter));
+    ax_->setRange(std::min(spec_.from, spec_.to), std::max(spec_.from, spec_.to));
+    ay_->setRange(0, 1);
+    progress_->setRange(0, spec_.steps);
+    progress_->setValue(0);
+    status_->setText(tr("Running %1 ILPs on %2 thread(s)...").arg(spec_.steps).arg(spec_.jobs));
+    cancel_ = std::make_shared<std::atomic<bool>>(false);
+    auto flag = cancel_;
+    const Json doc = doc_;
+    const SweepSpec spec = spec_;
+    thread_ = QThread::create([this, doc, spec, flag]() {
+        SweepResult r = runSweep(
+            doc, spec,
+            [this](const SweepPoint& p, int done, int total) {
+                emit pointFinished(p, done, total);
+            },
+            flag.get());
+        emit sweepFinished(r);
+    });
+    connect(thread_, &QThread::finished, thread_, &QObject::deleteLater);
+    run_->setEnabled(false);
+    stop_->setEnabled(true);
+    csv_->setEnabled(false);
+    thread_->start();
+}
+
+void SweepPanel::cancel() {
+    if (cancel_) cancel_->store(true);
+    status_->setText(tr("Cancelling: running points stop within one LP solve..."));
+}
+
+void SweepPanel::onPoint(const SweepPoint& p, int done, int total) {
+    pending_.push_back(p);
+    progress_->setValue(done);
+    status_->setText(tr("%1 of %2 done; last: %3 = %4, %5, m_L = %6 kg")
+                         .arg(done)
+                         .arg(total)
+                         .arg(QString::fromStdString(spec_.parameter))
+                         .arg(p.value, 0, 'g', 6)
+                         .arg(p.ran ? ilpStatusName(p.status) : "not run")
+                         .arg(p.loadMass, 0, 'f', 4));
+    if (!coalesce_->isActive()) coalesce_->start();
+}
+
+void SweepPanel::flushChart() {
+    for (auto& p : pending_) shown_.push_back(p);
+    pending_.clear();
+    std::sort(shown_.begin(), shown_.end(),
+              [](const SweepPoint& a, const SweepPoint& b) { return a.value < b.value; });
+    QList<QPointF> ok, bad;
+    double top = 0.0;
+    for (const auto& p : shown_) {
+        if (!p.ran) continue;
+        (p.status == IlpStatus::Converged ? ok : bad).append(QPointF(p.value, p.loadMass));
+        top = std::max(top, p.loadMass);
+    }
+    line_->replace(ok);
+    failed_->replace(bad);
+    ay_->setRange(0, top > 0 ? top * 1.1 : 1.0);
+}
+
+void SweepPanel::onFinished(const SweepResult& r) {
+    if (thread_) thread_->wait();
+    thread_ = nullptr;
+    result_ = r;
+    flushChart();
+    int converged = 0;
+    for (const auto& p : r.points) converged += p.ran && p.status == IlpStatus::Converged;
+    status_->setText(tr("%1%2 of %3 points converged in %4 s with %5 thread(s).")
+                         .arg(r.cancelled ? tr("Cancelled. ") : QString())
+                         .arg(converged)
+                         .arg(r.points.size())
+                         .arg(r.seconds, 0, 'f', 2)
+                         .arg(r.jobs));
+    run_->setEnabled(true);
+    stop_->setEnabled(false);
+    csv_->setEnabled(!r.points.empty());
+}
+
+void SweepPanel::exportCsv() {
+    const QString path = QFileDialog::getSaveFileName(this, tr("Export sweep"), "sweep.csv",
+                                                      tr("CSV files (*.csv)"));
+    if (path.isEmpty()) return;
+    try {
+        writeFileAtomically(path.toStdString(), sweepCsv(spec_, result_));
+    } catch (const std::exception& e) {
+        QMessageBox::warning(this, tr("Export sweep"), QString::fromStdString(e.what()));
+    }
+}
+
+} // namespace maxload
