@@ -189,8 +189,14 @@ void TstLp::interiorPointSmallLps() {
     }
     LpOptions o;
     o.method = LpMethod::InteriorPoint;
+    o.tight = true; // gap 1e-9 (the ascent's default gap is 1e-6: checked against it below)
     const LpSolution s = solveLinearProgram(lp, o);
     QVERIFY2(s.ok(), s.message.c_str());
+    o.tight = false;
+    const LpSolution loose = solveLinearProgram(lp, o);
+    QVERIFY2(loose.ok() &&
+                 std::fabs(loose.objective - objective) < 1e-5 * (1 + std::fabs(objective)),
+             loose.message.c_str());
     QVERIFY2(std::fabs(s.objective - objective) < 1e-7,
              qPrintable(
                  QString("objective %1, expected %2").arg(s.objective, 0, 'g', 12).arg(objective)));
