@@ -2,14 +2,18 @@
 // scene. Without a display, run it under xvfb-run or with QT_QPA_PLATFORM=offscreen.
 
 #include "MainWindow.h"
+#include "SweepPanel.h"
 
 #include "ResultCharts.h"
 #include "RobotView.h"
 
 #include <QApplication>
+#include <QComboBox>
 #include <QDir>
+#include <QDoubleSpinBox>
 #include <QFileInfo>
 #include <QScreen>
+#include <QSpinBox>
 #include <QThread>
 #include <QTimer>
 
@@ -66,7 +70,20 @@ int main(int argc, char** argv) {
                     QApplication::processEvents();
                     w.grab().save(file);
                 }
-                QApplication::quit();
+                // Last, the Sweep tab: a 25-point duration sweep, grabbed when it is done.
+                auto* sp = w.sweepPanel();
+                tabs->setCurrentWidget(sp);
+                sp->parameterBox()->setCurrentIndex(0);
+                sp->fromBox()->setValue(1.6);
+                sp->toBox()->setValue(4.0);
+                sp->stepsBox()->setValue(25);
+                QObject::connect(sp, &maxload::SweepPanel::sweepFinished, &w, [&w, shotDir] {
+                    QTimer::singleShot(300, &w, [&w, shotDir] {
+                        w.grab().save(QDir(shotDir).filePath("main-window-sweep.png"));
+                        QApplication::quit();
+                    });
+                });
+                sp->start();
             });
         });
         QTimer::singleShot(200, &w, &maxload::MainWindow::run);

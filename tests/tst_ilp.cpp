@@ -256,7 +256,7 @@ void TstIlp::cancelWithinOneLpSolve() {
 
 void TstIlp::simplexAndInteriorPointAgree_data() {
     QTest::addColumn<int>("points");
-    // (At m = 20 the two reach different local optima, 3.5404 and 3.5616 kg: the coarse grid
+    // (At m = 20 the two reach different local optima, 3.5404 and 3.5552 kg: the coarse grid
     // has several, and which one the ascent ends in depends on the LP's choice of vertex.)
     QTest::newRow("m = 50") << 50;
     QTest::newRow("m = 100") << 100;

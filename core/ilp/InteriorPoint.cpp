@@ -250,13 +250,18 @@ LpSolution solveInteriorPoint(const LinearProgram& lp, const LpOptions& options,
     for (int j : hasUp) zu(j) = 1.0;
 
     const double regularization = 1e-10; // rho and delta (measured best of 1e-13..1e-7)
+    // Iterative refinement while it pays: the triangular solves are the largest cost (measured
+    // at m = 800: 45 % of the run against 10 % for the factorizations).
     const int maxRefine = 3;
-    const double refineTol = 1e-14;
+    const double refineTol = 1e-12;
     // Residual tolerances on the scaled problem, the gap in the LP's own units.
     // The primal tolerance is what the ILP's Euler steps need; the dual and gap tolerances only
     // set how close to optimal m_L is (the ascent stops on 2e-4 relative changes; the final
     // answer comes from the polish, run with options.tight).
-    const double tol = 1e-9;
+    // With the change measured in units of the expected step (a polish step of 1e-5), a
+    // relative residual of 1e-9 would ask for 1e-14 absolute; 1e-12 absolute is what the ILP
+    // needs (its defect target is 1e-10), so the tolerance is relaxed to that, at most 1e-6.
+    const double tol = std::min(1e-6, std::max(1e-9, 1e-12 / stepUnit));
     // (Measured at m = 800: 1e-8 and 1e-6 against 1e-9 and 1e-7 save 10 % of the iterations
     // and change the converged m_L by 1e-4 relative, within the stop tolerance.)
     const double dualTol = options.tight ? 1e-9 : 1e-8;
@@ -281,10 +286,13 @@ LpSolution solveInteriorPoint(const LinearProgram& lp, const LpOptions& options,
         for (int j : hasUp) rhs(j) += ru(j) / su(j);
         rhs.tail(mr) = rp;
         sol = ldlt.solve(rhs);
+        double last = kInf;
         for (int it = 0; it < maxRefine; ++it) { // refinement against the unregularized system
             applyK(sol, res);
             res = rhs - res;
-            if (infNorm(res) <= refineTol * (1.0 + infNorm(rhs))) break;
+            const double r = infNorm(res);
+            if (r <= refineTol * (1.0 + infNorm(rhs)) || r > 0.25 * last) break; // done or stalled
+            last = r;
             sol += ldlt.solve(res);
         }
         dx = sol.head(n);
