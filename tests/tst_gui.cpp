@@ -94,12 +94,30 @@ void TstGui::runOnWorkerThread() {
     int accepted = 0;
     for (const auto& args : its) accepted += args.at(0).value<IterationReport>().accepted ? 1 : 0;
     QCOMPARE(chart.pointCount(), accepted); // one chart point per accepted iteration
+    chart.setFinalLoad(r.lpSolves, r.loadMass); // as the main window does
     QCOMPARE(chart.lastLoad(), r.loadMass);
     const double cli = cliLoad();
     QVERIFY2(std::fabs(cli - r.loadMass) < 1e-9,
              qPrintable(QString("GUI %1, CLI %2").arg(r.loadMass).arg(cli)));
     qInfo("solve %.2f s; longest event-loop gap %lld ms", runSeconds, longestGap);
-    QVERIFY(longestGap < 0.25 * runSeconds * 1000); // the solver is off the GUI thread
+
+    // The paper scene now solves in ~0.15 s, too short to tell a scheduler hiccup on a loaded
+    // machine from a blocked GUI thread; m = 400 takes over a second, and a solver on the GUI
+    // thread would show a gap of about that length.
+    Scenario big = paperScenario();
+    big.task.points = 400;
+    QSignalSpy done2(&runner, &SolverRunner::finished);
+    longestGap = 0;
+    wall.restart();
+    runner.start(big);
+    tick.restart();
+    probe.start();
+    QTRY_COMPARE_WITH_TIMEOUT(done2.count(), 1, 120000);
+    probe.stop();
+    const double bigSeconds = wall.nsecsElapsed() * 1e-9;
+    qInfo("m = 400: solve %.2f s; longest event-loop gap %lld ms", bigSeconds, longestGap);
+    QVERIFY(bigSeconds > 0.5);
+    QVERIFY(longestGap < 0.25 * bigSeconds * 1000); // the solver is off the GUI thread
 }
 
 void TstGui::cancelMidRun() {

@@ -172,7 +172,11 @@ int SweepPanel::pointsShown() const {
 }
 
 void SweepPanel::start() {
-    if (isRunning() || !haveDoc_) return;
+    if (isRunning()) return;
+    if (!haveDoc_) {
+        status_->setText(tr("Open a scene first (File > Open scene)."));
+        return;
+    }
     QString path = param_->currentData().toString();
     if (param_->currentText() != param_->itemText(param_->currentIndex()))
         path = param_->currentText().trimmed(); // typed by the user
