@@ -192,6 +192,8 @@ void TstGui::mainWindowRun() {
     w.run();
     QTRY_COMPARE_WITH_TIMEOUT(done.count(), 1, 120000);
     const auto r = done.takeFirst().at(0).value<IlpResult>();
+    // (the spy records in the worker thread; the window's slot runs when the event loop does)
+    QTRY_VERIFY_WITH_TIMEOUT(w.lastResult().has_value(), 5000);
     QCOMPARE(w.loadChart()->lastLoad(), r.loadMass);
     QVERIFY(w.loadChart()->pointCount() >= 10);
     // Figs. 4-8, the tau-qd motor lines and det(J_a): 2 per joint, path and height, 2 per
@@ -332,6 +334,7 @@ void TstGui::sweepTabRunsAndMatchesCore() {
     QVERIFY(sp->isRunning());
     QVERIFY(t.elapsed() < 200); // start() returns at once
     QTRY_COMPARE_WITH_TIMEOUT(done.count(), 1, 120000);
+    QTRY_VERIFY_WITH_TIMEOUT(!sp->isRunning(), 5000); // the panel's queued slot has run
     QCOMPARE(points.count(), 4);
     QTRY_COMPARE_WITH_TIMEOUT(sp->pointsShown(), 4, 2000);
     const SweepResult& r = sp->lastResult();
@@ -363,6 +366,7 @@ void TstGui::sweepTabCancels() {
     sp->cancel();
     QTRY_COMPARE_WITH_TIMEOUT(done.count(), 1, 10000);
     const double latency = t.elapsed() / 1000.0;
+    QTRY_VERIFY_WITH_TIMEOUT(!sp->isRunning(), 5000); // the panel's queued slot has run
     const SweepResult& r = sp->lastResult();
     QVERIFY(r.cancelled);
     int notRun = 0;
