@@ -93,7 +93,7 @@ void TstGui::runOnWorkerThread() {
     QCOMPARE(its.count(), r.lpSolves);
     int accepted = 0;
     for (const auto& args : its) accepted += args.at(0).value<IterationReport>().accepted ? 1 : 0;
-    QCOMPARE(chart.pointCount(), accepted); // one chart point per accepted iteration
+    QCOMPARE(chart.pointCount(), accepted);     // one chart point per accepted iteration
     chart.setFinalLoad(r.lpSolves, r.loadMass); // as the main window does
     QCOMPARE(chart.lastLoad(), r.loadMass);
     const double cli = cliLoad();
