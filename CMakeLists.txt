@@ -16,6 +16,7 @@ find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.10 REQUIRED)
 find_package(LpSolve REQUIRED)
 find_package(Threads REQUIRED)
+find_package(BulletDouble REQUIRED)
 find_package(Qt6 6.4 REQUIRED COMPONENTS Core Widgets Charts Svg Test 3DCore 3DRender 3DExtras)
 
 add_compile_options(-Wall -Wextra -Wpedantic)

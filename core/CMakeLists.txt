@@ -11,6 +11,7 @@ add_library(maxload_core STATIC
     ilp/LpSolveModel.cpp
     ilp/InteriorPoint.cpp
     sweep/ParameterSweep.cpp
+    geometry/CollisionWorld.cpp
     ilp/LinearizedProblem.cpp
     checks/SolutionChecks.cpp
     ilp/IlpSolver.cpp
@@ -18,5 +19,5 @@ add_library(maxload_core STATIC
 )
 target_include_directories(maxload_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(maxload_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json Threads::Threads
-                                   PRIVATE LpSolve::LpSolve)
+                                   PRIVATE LpSolve::LpSolve Bullet::CollisionDouble)
 set_target_properties(maxload_core PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -91,7 +91,7 @@ struct Parser {
 } // namespace
 
 std::optional<double> evaluateExpression(const std::string& text, std::string* error) {
-    Parser p{text};
+    Parser p{text, 0, {}, 0};
     double v = 0.0;
     if (!p.expr(v)) {
         if (error) *error = p.err;

@@ -1,0 +1,150 @@
+#include "geometry/CollisionWorld.h"
+
+#include <BulletCollision/NarrowPhaseCollision/btGjkEpaPenetrationDepthSolver.h>
+#include <BulletCollision/NarrowPhaseCollision/btGjkPairDetector.h>
+#include <BulletCollision/NarrowPhaseCollision/btPointCollector.h>
+#include <BulletCollision/NarrowPhaseCollision/btVoronoiSimplexSolver.h>
+#include <btBulletCollisionCommon.h>
+#include <cmath>
+#include <stdexcept>
+
+namespace maxload {
+
+namespace {
+btTransform toBullet(const Eigen::Isometry3d& T) {
+    const Eigen::Matrix3d R = T.rotation();
+    const Eigen::Vector3d p = T.translation();
+    return btTransform(btMatrix3x3(R(0, 0), R(0, 1), R(0, 2), R(1, 0), R(1, 1), R(1, 2), R(2, 0),
+                                   R(2, 1), R(2, 2)),
+                       btVector3(p.x(), p.y(), p.z()));
+}
+
+Eigen::Isometry3d fromBullet(const btTransform& t) {
+    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+    const btMatrix3x3& b = t.getBasis();
+    for (int r = 0; r < 3; ++r)
+        for (int c = 0; c < 3; ++c) T.linear()(r, c) = b[r][c];
+    T.translation() = Eigen::Vector3d(t.getOrigin().x(), t.getOrigin().y(), t.getOrigin().z());
+    return T;
+}
+
+Eigen::Vector3d toEigen(const btVector3& v) {
+    return {v.x(), v.y(), v.z()};
+}
+
+bool positive(double v) {
+    return std::isfinite(v) && v > 0.0;
+}
+
+std::unique_ptr<btConvexShape> makeShape(const ShapeSpec& s) {
+    switch (s.kind) {
+    case ShapeKind::Sphere:
+        if (!positive(s.radius)) throw std::invalid_argument("sphere radius must be > 0 m");
+        return std::make_unique<btSphereShape>(s.radius);
+    case ShapeKind::Box: {
+        if (!positive(s.halfExtents.x()) || !positive(s.halfExtents.y()) ||
+            !positive(s.halfExtents.z()))
+            throw std::invalid_argument("box half extents must be > 0 m");
+        auto b = std::make_unique<btBoxShape>(
+            btVector3(s.halfExtents.x(), s.halfExtents.y(), s.halfExtents.z()));
+        b->setMargin(0.0); // sharp corners (see the header)
+        return b;
+    }
+    case ShapeKind::Capsule:
+        if (!positive(s.radius) || !(std::isfinite(s.halfLength) && s.halfLength >= 0.0))
+            throw std::invalid_argument("capsule radius must be > 0 m and half length >= 0 m");
+        return std::make_unique<btCapsuleShapeZ>(s.radius, 2.0 * s.halfLength);
+    case ShapeKind::Cylinder: {
+        if (!positive(s.radius) || !positive(s.halfLength))
+            throw std::invalid_argument("cylinder radius and half length must be > 0 m");
+        auto c = std::make_unique<btCylinderShapeZ>(btVector3(s.radius, s.radius, s.halfLength));
+        c->setMargin(0.0);
+        return c;
+    }
+    }
+    throw std::invalid_argument("unknown shape kind");
+}
+} // namespace
+
+struct CollisionWorld::Impl {
+    btDefaultCollisionConfiguration config;
+    btCollisionDispatcher dispatcher{&config};
+    btDbvtBroadphase broadphase;
+    btCollisionWorld world{&dispatcher, &broadphase, &config};
+    struct Body {
+        std::string name;
+        ShapeSpec spec;
+        std::unique_ptr<btConvexShape> shape;
+        std::unique_ptr<btCollisionObject> object;
+    };
+    std::vector<Body> bodies;
+
+    ~Impl() {
+        for (auto& b : bodies) world.removeCollisionObject(b.object.get());
+    }
+    const Body& at(int i) const {
+        if (i < 0 || i >= static_cast<int>(bodies.size()))
+            throw std::out_of_range("collision body " + std::to_string(i) + " does not exist");
+        return bodies[static_cast<size_t>(i)];
+    }
+};
+
+CollisionWorld::CollisionWorld() : d_(std::make_unique<Impl>()) {}
+CollisionWorld::~CollisionWorld() = default;
+
+int CollisionWorld::addBody(const std::string& name, const ShapeSpec& shape,
+                            const Eigen::Isometry3d& pose) {
+    Impl::Body b;
+    b.name = name;
+    b.spec = shape;
+    b.shape = makeShape(shape);
+    b.object = std::make_unique<btCollisionObject>();
+    b.object->setCollisionShape(b.shape.get());
+    b.object->setWorldTransform(toBullet(pose));
+    d_->world.addCollisionObject(b.object.get());
+    d_->bodies.push_back(std::move(b));
+    return static_cast<int>(d_->bodies.size()) - 1;
+}
+
+void CollisionWorld::setPose(int body, const Eigen::Isometry3d& pose) {
+    d_->at(body).object->setWorldTransform(toBullet(pose));
+}
+
+Eigen::Isometry3d CollisionWorld::pose(int body) const {
+    return fromBullet(d_->at(body).object->getWorldTransform());
+}
+
+int CollisionWorld::size() const {
+    return static_cast<int>(d_->bodies.size());
+}
+
+const std::string& CollisionWorld::name(int body) const {
+    return d_->at(body).name;
+}
+
+const ShapeSpec& CollisionWorld::shape(int body) const {
+    return d_->at(body).spec;
+}
+
+ClosestPoints CollisionWorld::closest(int a, int b) const {
+    const Impl::Body& A = d_->at(a);
+    const Impl::Body& B = d_->at(b);
+    btVoronoiSimplexSolver simplex;
+    btGjkEpaPenetrationDepthSolver epa;
+    btGjkPairDetector gjk(A.shape.get(), B.shape.get(), &simplex, &epa);
+    btGjkPairDetector::ClosestPointInput in;
+    in.m_transformA = A.object->getWorldTransform();
+    in.m_transformB = B.object->getWorldTransform();
+    btPointCollector out;
+    gjk.getClosestPoints(in, out, nullptr);
+    ClosestPoints r;
+    r.valid = out.m_hasResult;
+    if (!r.valid) return r;
+    r.distance = out.m_distance;
+    r.normal = toEigen(out.m_normalOnBInWorld);
+    r.onB = toEigen(out.m_pointInWorld);
+    r.onA = r.onB + r.normal * r.distance;
+    return r;
+}
+
+} // namespace maxload

@@ -1,0 +1,183 @@
+// The Bullet wrapper (core/geometry/CollisionWorld): closest distances and witness points
+// against analytic values for sphere-sphere, sphere-box, capsule-capsule and box-box pairs,
+// separated and penetrating, to 1e-6 m; and bad shapes refused.
+
+#include "geometry/CollisionWorld.h"
+
+#include <QtTest>
+#include <algorithm>
+#include <cmath>
+
+Q_DECLARE_METATYPE(Eigen::Vector3d)
+
+using namespace maxload;
+using Eigen::Vector3d;
+
+namespace {
+Eigen::Isometry3d at(const Vector3d& p,
+                     const Eigen::AngleAxisd& r = Eigen::AngleAxisd::Identity()) {
+    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+    T.linear() = r.toRotationMatrix();
+    T.translation() = p;
+    return T;
+}
+
+/// Closest points of segments p0-p1 and q0-q1 (brute force on a fine grid, then refined by
+/// ternary search in both parameters: the squared distance is convex in (s, t)).
+double segmentDistance(const Vector3d& p0, const Vector3d& p1, const Vector3d& q0,
+                       const Vector3d& q1) {
+    auto d2 = [&](double s, double t) {
+        return ((p0 + s * (p1 - p0)) - (q0 + t * (q1 - q0))).squaredNorm();
+    };
+    auto bestT = [&](double s) {
+        double lo = 0, hi = 1;
+        for (int k = 0; k < 200; ++k) {
+            const double a = lo + (hi - lo) / 3, b = hi - (hi - lo) / 3;
+            (d2(s, a) < d2(s, b) ? hi : lo) = (d2(s, a) < d2(s, b) ? b : a);
+        }
+        return 0.5 * (lo + hi);
+    };
+    double lo = 0, hi = 1;
+    for (int k = 0; k < 200; ++k) {
+        const double a = lo + (hi - lo) / 3, b = hi - (hi - lo) / 3;
+        const double fa = d2(a, bestT(a)), fb = d2(b, bestT(b));
+        (fa < fb ? hi : lo) = (fa < fb ? b : a);
+    }
+    const double s = 0.5 * (lo + hi);
+    return std::sqrt(d2(s, bestT(s)));
+}
+/// Bullet's answer against the analytic distance, to 1e-6 m; prints both.
+bool agrees(const ClosestPoints& c, double expected, const char* pair) {
+    const double err = std::fabs(c.distance - expected);
+    qInfo("%s: distance %.9f m, analytic %.9f m, error %.1e m", pair, c.distance, expected, err);
+    return c.valid && err < 1e-6;
+}
+} // namespace
+
+class TstGeometry : public QObject {
+    Q_OBJECT
+private slots:
+    void sphereSphere_data();
+    void sphereSphere();
+    void sphereBox_data();
+    void sphereBox();
+    void capsuleCapsule_data();
+    void capsuleCapsule();
+    void boxBoxRotated();
+    void badShapesRefused();
+};
+
+void TstGeometry::sphereSphere_data() {
+    QTest::addColumn<double>("gap"); // centre distance minus both radii
+    QTest::newRow("apart 0.5 m") << 0.5;
+    QTest::newRow("apart 1 mm") << 1e-3;
+    QTest::newRow("touching") << 0.0;
+    QTest::newRow("overlap 2 cm") << -0.02;
+}
+
+void TstGeometry::sphereSphere() {
+    QFETCH(double, gap);
+    CollisionWorld w;
+    const double ra = 0.1, rb = 0.25;
+    const Vector3d dir = Vector3d(1, 2, -0.5).normalized();
+    const int a = w.addBody("a", ShapeSpec::sphere(ra), at(Vector3d(0.3, -0.2, 0.4)));
+    const int b =
+        w.addBody("b", ShapeSpec::sphere(rb), at(Vector3d(0.3, -0.2, 0.4) + dir * (ra + rb + gap)));
+    const ClosestPoints c = w.closest(a, b);
+    QVERIFY(c.valid);
+    QVERIFY2(std::fabs(c.distance - gap) < 1e-6,
+             qPrintable(QString("distance %1, expected %2").arg(c.distance, 0, 'g', 12).arg(gap)));
+    // witness points on the surfaces, normal from b towards a
+    QVERIFY((c.onA - (Vector3d(0.3, -0.2, 0.4) + dir * ra)).norm() < 1e-6);
+    QVERIFY((c.normal + dir).norm() < 1e-6);
+    QVERIFY(std::fabs((c.onA - c.onB).dot(c.normal) - c.distance) < 1e-9);
+}
+
+void TstGeometry::sphereBox_data() {
+    // sphere centres around a box of half extents (0.2, 0.3, 0.1) at the origin, rotated
+    QTest::addColumn<Vector3d>("centre"); // in the box frame
+    QTest::newRow("off a face") << Vector3d(0.5, 0.05, 0.02);
+    QTest::newRow("off an edge") << Vector3d(0.4, 0.5, 0.0);
+    QTest::newRow("off a corner") << Vector3d(0.35, -0.45, 0.3);
+    QTest::newRow("near a corner, 2 mm") << Vector3d(
+        0.2 + 0.052 / std::sqrt(3.0), 0.3 + 0.052 / std::sqrt(3.0), 0.1 + 0.052 / std::sqrt(3.0));
+    QTest::newRow("penetrating a face by 1 cm") << Vector3d(0.0, 0.34, 0.0);
+}
+
+void TstGeometry::sphereBox() {
+    QFETCH(Vector3d, centre);
+    const Vector3d half(0.2, 0.3, 0.1);
+    const double r = 0.05;
+    const Eigen::Isometry3d boxPose =
+        at(Vector3d(1.0, 0.5, 0.2), Eigen::AngleAxisd(0.7, Vector3d(0.3, 1, 0.2).normalized()));
+    CollisionWorld w;
+    const int s = w.addBody("sphere", ShapeSpec::sphere(r), boxPose * at(centre));
+    const int b = w.addBody("box", ShapeSpec::box(half), boxPose);
+    // analytic: distance from the centre to the box, minus r (inside: minus the depth)
+    const Vector3d clamped = centre.cwiseMax(-half).cwiseMin(half);
+    double expected;
+    if ((clamped - centre).norm() > 0)
+        expected = (centre - clamped).norm() - r;
+    else
+        expected = -(half - centre.cwiseAbs()).minCoeff() - r;
+    const ClosestPoints c = w.closest(s, b);
+    QVERIFY(agrees(c, expected, "sphere-box"));
+    if (expected > 0) // the witness point on the box is the clamped centre
+        QVERIFY2(
+            (c.onB - boxPose * clamped).norm() < 1e-6,
+            qPrintable(QString("witness off by %1 m").arg((c.onB - boxPose * clamped).norm())));
+}
+
+void TstGeometry::capsuleCapsule_data() {
+    QTest::addColumn<Vector3d>("position");
+    QTest::addColumn<Vector3d>("axis");
+    QTest::newRow("parallel, side by side") << Vector3d(0.5, 0, 0) << Vector3d(0, 0, 1);
+    QTest::newRow("crossed, perpendicular") << Vector3d(0.1, 0.4, 0.2) << Vector3d(1, 0, 0);
+    QTest::newRow("skew, ends closest") << Vector3d(0.2, 0.3, 0.9) << Vector3d(1, 1, 1);
+    QTest::newRow("collinear, end to end") << Vector3d(0, 0, 0.75) << Vector3d(0, 0, 1);
+    QTest::newRow("crossing, penetrating") << Vector3d(0.05, 0.0, 0.1) << Vector3d(0, 1, 0);
+}
+
+void TstGeometry::capsuleCapsule() {
+    QFETCH(Vector3d, position);
+    QFETCH(Vector3d, axis);
+    const double ra = 0.06, ha = 0.25, rb = 0.04, hb = 0.2;
+    const Vector3d u = axis.normalized();
+    const Eigen::AngleAxisd rot(Eigen::Quaterniond::FromTwoVectors(Vector3d::UnitZ(), u));
+    CollisionWorld w;
+    const int a = w.addBody("link a", ShapeSpec::capsule(ra, ha));
+    const int b = w.addBody("link b", ShapeSpec::capsule(rb, hb), at(position, rot));
+    const double seg = segmentDistance(Vector3d(0, 0, -ha), Vector3d(0, 0, ha), position - hb * u,
+                                       position + hb * u);
+    const double expected = seg - ra - rb;
+    QVERIFY(agrees(w.closest(a, b), expected, "capsule-capsule"));
+}
+
+void TstGeometry::boxBoxRotated() {
+    // a unit cube turned 45 degrees about z, its edge facing a second cube's face
+    CollisionWorld w;
+    const int a = w.addBody("a", ShapeSpec::box(Vector3d(0.5, 0.5, 0.5)),
+                            at(Vector3d::Zero(), Eigen::AngleAxisd(M_PI / 4, Vector3d::UnitZ())));
+    const double gap = 0.123;
+    const int b = w.addBody("b", ShapeSpec::box(Vector3d(0.5, 0.5, 0.5)),
+                            at(Vector3d(std::sqrt(0.5) + gap + 0.5, 0.0, 0.2)));
+    const ClosestPoints c = w.closest(a, b);
+    QVERIFY(c.valid);
+    QVERIFY2(std::fabs(c.distance - gap) < 1e-6, qPrintable(QString::number(c.distance, 'g', 12)));
+    QVERIFY(std::fabs(c.onA.x() - std::sqrt(0.5)) < 1e-6 && std::fabs(c.onA.y()) < 1e-6);
+}
+
+void TstGeometry::badShapesRefused() {
+    CollisionWorld w;
+    QVERIFY_THROWS_EXCEPTION(std::invalid_argument, w.addBody("s", ShapeSpec::sphere(0.0)));
+    QVERIFY_THROWS_EXCEPTION(std::invalid_argument,
+                             w.addBody("s", ShapeSpec::sphere(std::nan(""))));
+    QVERIFY_THROWS_EXCEPTION(std::invalid_argument,
+                             w.addBody("b", ShapeSpec::box(Vector3d(0.1, -0.1, 0.1))));
+    QVERIFY_THROWS_EXCEPTION(std::invalid_argument, w.addBody("c", ShapeSpec::capsule(-1, 0.2)));
+    QCOMPARE(w.size(), 0);
+    QVERIFY_THROWS_EXCEPTION(std::out_of_range, w.closest(0, 1));
+}
+
+QTEST_GUILESS_MAIN(TstGeometry)
+#include "tst_geometry.moc"
