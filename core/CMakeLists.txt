@@ -12,6 +12,7 @@ add_library(maxload_core STATIC
     ilp/InteriorPoint.cpp
     sweep/ParameterSweep.cpp
     geometry/CollisionWorld.cpp
+    geometry/Clearance.cpp
     ilp/LinearizedProblem.cpp
     checks/SolutionChecks.cpp
     ilp/IlpSolver.cpp

@@ -2,8 +2,13 @@
 // against analytic values for sphere-sphere, sphere-box, capsule-capsule and box-box pairs,
 // separated and penetrating, to 1e-6 m; and bad shapes refused.
 
-#include "geometry/CollisionWorld.h"
+#include "TestSupport.h"
 
+#include "geometry/Clearance.h"
+#include "geometry/CollisionWorld.h"
+#include "trajectory/Trajectory.h"
+
+#include "kinematics/Kinematics.h"
 #include <QtTest>
 #include <algorithm>
 #include <cmath>
@@ -65,7 +70,35 @@ private slots:
     void capsuleCapsule();
     void boxBoxRotated();
     void badShapesRefused();
+    void sceneGeometryErrorsNamed_data();
+    void sceneGeometryErrorsNamed();
+    void initialPathThroughObstacle();
+    void clearPathWithoutObstacles();
 };
+
+namespace {
+/// The paper scene with link capsules, a base capsule, the floor and a load sphere (and,
+/// optionally, a 10 cm cube on the straight tool path half way).
+Json geometryDocument(bool obstacle) {
+    Json doc = maxload::test::paperDocument();
+    doc["geometry"] = Json::parse(R"({
+        "clearance": 0.02,
+        "floor": -0.8,
+        "load": 0.05,
+        "links": [
+            {"joint": "x_b", "radius": 0.15, "from": [-0.2, 0, -0.6], "to": [0.2, 0, -0.6]},
+            {"joint": "theta0", "radius": 0.08, "from": [0, 0, -0.5], "to": [0, 0, 0]},
+            {"joint": "theta1", "radius": 0.06},
+            {"joint": "theta2", "radius": 0.05}
+        ],
+        "obstacles": []
+    })");
+    if (obstacle)
+        doc["geometry"]["obstacles"] = Json::parse(
+            R"([{"name": "crate", "shape": "box", "position": [0.9, 0.3, 0.3], "half_extents": [0.05, 0.05, 0.05]}])");
+    return doc;
+}
+} // namespace
 
 void TstGeometry::sphereSphere_data() {
     QTest::addColumn<double>("gap"); // centre distance minus both radii
@@ -177,6 +210,87 @@ void TstGeometry::badShapesRefused() {
     QVERIFY_THROWS_EXCEPTION(std::invalid_argument, w.addBody("c", ShapeSpec::capsule(-1, 0.2)));
     QCOMPARE(w.size(), 0);
     QVERIFY_THROWS_EXCEPTION(std::out_of_range, w.closest(0, 1));
+}
+
+void TstGeometry::sceneGeometryErrorsNamed_data() {
+    QTest::addColumn<QString>("path");
+    QTest::addColumn<QString>("value");
+    QTest::addColumn<QString>("message");
+    QTest::newRow("unknown joint") << "geometry.links.1.joint"
+                                   << "\"elbow\""
+                                   << "/geometry/links/1/joint: no joint named \"elbow\"";
+    QTest::newRow("negative radius") << "geometry.links.2.radius"
+                                     << "-0.1"
+                                     << "/geometry/links/2/radius: link radius must be > 0 m";
+    QTest::newRow("bad shape") << "geometry.obstacles.0.shape"
+                               << "\"cone\""
+                               << "/geometry/obstacles/0/shape: must be \"box\" or \"sphere\"";
+    QTest::newRow("flat box")
+        << "geometry.obstacles.0.half_extents"
+        << "[0.1, 0, 0.1]"
+        << "/geometry/obstacles/0/half_extents: every half extent must be > 0 m";
+    QTest::newRow("negative clearance") << "geometry.clearance"
+                                        << "-1"
+                                        << "/geometry/clearance: must be >= 0 m";
+}
+
+void TstGeometry::sceneGeometryErrorsNamed() {
+    QFETCH(QString, path);
+    QFETCH(QString, value);
+    QFETCH(QString, message);
+    Json doc = geometryDocument(true);
+    applyOverride(doc, path.toStdString(), value.toStdString());
+    try {
+        scenarioFromJson(doc);
+        QFAIL("accepted");
+    } catch (const ScenarioError& e) {
+        QVERIFY2(QString::fromStdString(e.what()).contains(message), e.what());
+    }
+}
+
+void TstGeometry::initialPathThroughObstacle() {
+    // The initial trajectory moves the tool on the straight line through the crate: the load
+    // sphere collides there, and the reported distance is the analytic sphere-box one.
+    const Scenario sc = scenarioFromJson(geometryDocument(true)).scenario;
+    const Trajectory t = initialTrajectory(sc, 0.0);
+    const ClearanceReport r = clearanceAlong(sc, t);
+    QCOMPARE(static_cast<int>(r.nodes.size()), sc.task.points + 1);
+    QVERIFY(r.collidingNodes > 0);
+    QVERIFY2(QString::fromStdString(r.minPair).endsWith("obstacle crate"), r.minPair.c_str());
+    // the load - crate pair at the deepest node against the analytic sphere-box distance
+    RobotGeometry g(sc);
+    g.closestAt(t.q.col(r.minNode));
+    int loadCrate = -1;
+    for (int k = 0; k < g.pairCount(); ++k)
+        if (g.pairName(k) == "load - obstacle crate") loadCrate = k;
+    QVERIFY(loadCrate >= 0);
+    const Vector3d tool = toolPosition(sc.model, t.q.col(r.minNode));
+    const Vector3d c(0.9, 0.3, 0.3), half(0.05, 0.05, 0.05);
+    const Vector3d rel = tool - c, clamped = rel.cwiseMax(-half).cwiseMin(half);
+    const double analytic = (rel - clamped).norm() > 0 ? (rel - clamped).norm() - 0.05
+                                                       : -(half - rel.cwiseAbs()).minCoeff() - 0.05;
+    const double got = g.pairDistances()[static_cast<size_t>(loadCrate)];
+    QVERIFY2(std::fabs(got - analytic) < 1e-6,
+             qPrintable(QString("load - crate %1, analytic %2").arg(got).arg(analytic)));
+    QVERIFY(got < 0); // the load passes through the crate
+    qInfo("initial path: %d of %zu nodes colliding, deepest %.4f m (%s) at t = %.3f s",
+          r.collidingNodes, r.nodes.size(), r.minimum, r.minPair.c_str(), t.time(r.minNode));
+}
+
+void TstGeometry::clearPathWithoutObstacles() {
+    const Scenario sc = scenarioFromJson(geometryDocument(false)).scenario;
+    const Trajectory t = initialTrajectory(sc, 0.0);
+    const ClearanceReport r = clearanceAlong(sc, t);
+    QCOMPARE(r.collidingNodes, 0);
+    QVERIFY(r.minimum > 0.0);
+    RobotGeometry g(sc);
+    QCOMPARE(g.pairCount(), 4 /* links - floor */ + 1 /* load - floor */ +
+                                3 /* non-adjacent links */ + 3 /* load - links */);
+    qInfo("without obstacles: smallest clearance %.4f m (%s) at node %d", r.minimum,
+          r.minPair.c_str(), r.minNode);
+    // a scene without a geometry section has nothing to check
+    const ClearanceReport none = clearanceAlong(maxload::test::paperScenario(), t);
+    QVERIFY(none.nodes.empty());
 }
 
 QTEST_GUILESS_MAIN(TstGeometry)

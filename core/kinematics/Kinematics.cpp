@@ -18,6 +18,16 @@ std::vector<rb::FrameState<double>> frames(const RobotModel& model, const VecX& 
 }
 } // namespace
 
+std::vector<Eigen::Isometry3d> jointFrames(const RobotModel& model, const VecX& q) {
+    const auto s = frames(model, q, VecX());
+    std::vector<Eigen::Isometry3d> out(s.size(), Eigen::Isometry3d::Identity());
+    for (size_t i = 0; i < s.size(); ++i) {
+        out[i].linear() = s[i].R;
+        out[i].translation() = s[i].p;
+    }
+    return out;
+}
+
 Vec3 toolPosition(const RobotModel& model, const VecX& q) {
     const auto s = frames(model, q, VecX());
     const auto& S = s[static_cast<size_t>(model.toolParent())];

@@ -5,11 +5,15 @@
 
 #include "model/RobotModel.h"
 
+#include <Eigen/Geometry>
 #include <string>
+#include <vector>
 
 namespace maxload {
 
 Vec3 toolPosition(const RobotModel& model, const VecX& q);
+/// World pose of every joint frame (after the joint motion), in joint order.
+std::vector<Eigen::Isometry3d> jointFrames(const RobotModel& model, const VecX& q);
 /// J = d(tool point)/dq, 3 x n, geometric (axis x lever arm; axis for prismatic joints).
 MatX toolJacobian(const RobotModel& model, const VecX& q);
 /// Jdot * qd: the tool acceleration with qdd = 0 and no gravity.

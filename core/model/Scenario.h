@@ -1,6 +1,7 @@
 #pragma once
 // A scenario: the robot, the point-to-point task and the solver settings, as one value.
 
+#include "geometry/CollisionWorld.h"
 #include "ilp/LinearProgram.h"
 #include "model/RobotModel.h"
 
@@ -61,12 +62,40 @@ struct SolverSettings {
     double lpTimeLimit = 60.0;          ///< seconds per LP solve; a timed-out LP shrinks the radius
 };
 
+/// A link's collision capsule: the segment from..to in its joint frame, with a radius (m).
+struct LinkGeometry {
+    int joint = -1;
+    double radius = 0.0;
+    Vec3 from = Vec3::Zero(), to = Vec3::Zero();
+};
+
+/// An obstacle in the world: a shape with a pose.
+struct Obstacle {
+    std::string name;
+    ShapeSpec shape;
+    Vec3 position = Vec3::Zero();
+    Mat3 rotation = Mat3::Identity();
+};
+
+/// The scene's geometry (issue 5): link capsules, the floor, the load sphere and obstacles.
+/// Empty (no links, no obstacles, no floor) when the scene has no "geometry" section.
+struct SceneGeometry {
+    double clearance = 0.0; ///< d_min, m: the required distance of every checked pair
+    bool hasFloor = false;
+    double floorHeight = 0.0; ///< z of the floor's top, m
+    std::vector<LinkGeometry> links;
+    double loadRadius = 0.0; ///< m; 0: the load has no body
+    std::vector<Obstacle> obstacles;
+    bool empty() const { return links.empty() && obstacles.empty() && !hasFloor; }
+};
+
 struct Scenario {
     std::string name;
     std::string description;
     RobotModel model;
     Task task;
     SolverSettings solver;
+    SceneGeometry geometry;
 };
 
 /// The largest m accepted (nodes); sizes beyond it are refused as absurd.

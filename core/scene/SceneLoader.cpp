@@ -373,6 +373,102 @@ void applyOverride(Json& doc, const std::string& dottedPath, const std::string& 
     }
 }
 
+namespace {
+/// The "geometry" section (docs/scene-format.md): read after the robot model, whose joint
+/// names and child origins it uses.
+void readGeometry(Reader& rd, const Json& gj, Scenario& sc) {
+    const std::string p = "/geometry";
+    SceneGeometry& G = sc.geometry;
+    const RobotModel& model = sc.model;
+    rd.checkKeys(gj, p, {"clearance", "floor", "links", "load", "obstacles"});
+    auto nonNegative = [&](const Json& obj, const std::string& ptr, const char* key, double def,
+                           double& target) {
+        if (auto v = rd.number(obj, ptr, key, def)) {
+            if (*v < 0)
+                rd.error(child(ptr, key), "must be >= 0 m (got " + fmt(*v) + ")");
+            else
+                target = *v;
+        }
+    };
+    nonNegative(gj, p, "clearance", 0.0, G.clearance);
+    if (const Json* fl = rd.member(gj, p, "floor", false)) {
+        if (auto z = rd.number(*fl, p + "/floor")) G.hasFloor = true, G.floorHeight = *z;
+    }
+    nonNegative(gj, p, "load", 0.0, G.loadRadius);
+    if (const Json* la = rd.member(gj, p, "links", false)) {
+        if (!la->is_array()) rd.error(p + "/links", "must be an array of {joint, radius}");
+        for (size_t i = 0; la->is_array() && i < la->size(); ++i) {
+            const std::string lp = child(p + "/links", i);
+            const Json& l = (*la)[i];
+            if (!rd.isObject(l, lp)) continue;
+            rd.checkKeys(l, lp, {"joint", "radius", "from", "to"});
+            LinkGeometry g;
+            if (auto name = rd.string(l, lp, "joint")) {
+                g.joint = model.jointIndex(*name);
+                if (g.joint < 0) rd.error(lp + "/joint", "no joint named \"" + *name + "\"");
+            }
+            if (auto r = rd.number(l, lp, "radius")) {
+                if (!(*r > 0))
+                    rd.error(lp + "/radius", "link radius must be > 0 m (got " + fmt(*r) + ")");
+                g.radius = *r;
+            }
+            if (g.joint < 0) continue;
+            // Default segment: the joint frame's origin to its first child's origin (or to the
+            // tool point on the tool's link): the link as the kinematic chain draws it.
+            Vec3 to = Vec3::Zero();
+            if (g.joint == model.toolParent()) to = model.toolPoint();
+            for (int c = 0; c < model.dof(); ++c)
+                if (model.joint(c).parent == g.joint) {
+                    to = model.joint(c).origin;
+                    break;
+                }
+            g.from = rd.vec3(l, lp, "from", Vec3::Zero()).value_or(Vec3::Zero());
+            g.to = rd.vec3(l, lp, "to", to).value_or(to);
+            G.links.push_back(g);
+        }
+    }
+    if (const Json* oa = rd.member(gj, p, "obstacles", false)) {
+        if (!oa->is_array()) rd.error(p + "/obstacles", "must be an array of shapes");
+        for (size_t i = 0; oa->is_array() && i < oa->size(); ++i) {
+            const std::string op = child(p + "/obstacles", i);
+            const Json& o = (*oa)[i];
+            if (!rd.isObject(o, op)) continue;
+            rd.checkKeys(
+                o, op,
+                {"name", "shape", "position", "rotation", "radius", "half_length", "half_extents"});
+            Obstacle ob;
+            ob.name = rd.string(o, op, "name", "obstacle " + std::to_string(i + 1)).value_or("");
+            ob.position = rd.vec3(o, op, "position").value_or(Vec3::Zero());
+            ob.rotation = rd.rotation(o, op, "rotation").value_or(Mat3::Identity());
+            ShapeKind kind = ShapeKind::Box;
+            rd.choice(o, op, "shape", kind,
+                      {{"box", ShapeKind::Box},
+                       {"sphere", ShapeKind::Sphere},
+                       {"cylinder", ShapeKind::Cylinder},
+                       {"capsule", ShapeKind::Capsule}});
+            auto positiveAt = [&](const char* key) {
+                const auto v = rd.number(o, op, key);
+                if (v && !(*v > 0)) rd.error(child(op, key), "must be > 0 m (got " + fmt(*v) + ")");
+                return v.value_or(0.0);
+            };
+            if (kind == ShapeKind::Box) {
+                const Vec3 h = rd.vec3(o, op, "half_extents").value_or(Vec3::Zero());
+                if (o.contains("half_extents") && !(h.minCoeff() > 0))
+                    rd.error(op + "/half_extents", "every half extent must be > 0 m");
+                ob.shape = ShapeSpec::box(h);
+            } else if (kind == ShapeKind::Sphere) {
+                ob.shape = ShapeSpec::sphere(positiveAt("radius"));
+            } else {
+                const double r = positiveAt("radius"), hl = positiveAt("half_length");
+                ob.shape = kind == ShapeKind::Cylinder ? ShapeSpec::cylinder(r, hl)
+                                                       : ShapeSpec::capsule(r, hl);
+            }
+            G.obstacles.push_back(ob);
+        }
+    }
+}
+} // namespace
+
 LoadedScenario scenarioFromJson(const Json& doc) {
     Reader rd;
     LoadedScenario out;
@@ -381,7 +477,7 @@ LoadedScenario scenarioFromJson(const Json& doc) {
 
     rd.checkKeys(doc, "",
                  {"format_version", "name", "description", "gravity", "joints", "tool",
-                  "redundancy", "task", "solver"});
+                  "redundancy", "task", "solver", "geometry"});
     if (auto v = rd.integer(doc, "", "format_version")) {
         if (*v != kSceneFormatVersion)
             rd.error("/format_version", "version " + std::to_string(*v) +
@@ -754,6 +850,9 @@ LoadedScenario scenarioFromJson(const Json& doc) {
                      std::to_string(T.points) + "); use \"sparse\"");
     if (!rd.errors.empty()) throw ScenarioError(rd.errors);
     sc.model = RobotModel(std::move(joints), toolParent, toolPoint, gravity, std::move(red));
+    if (const Json* gj = rd.member(doc, "", "geometry", false); gj && rd.isObject(*gj, "/geometry"))
+        readGeometry(rd, *gj, sc);
+    if (!rd.errors.empty()) throw ScenarioError(rd.errors);
     out.warnings = std::move(rd.warnings);
     return out;
 }

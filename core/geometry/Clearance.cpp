@@ -1,0 +1,105 @@
+#include "geometry/Clearance.h"
+
+#include "kinematics/Kinematics.h"
+
+#include <cmath>
+
+namespace maxload {
+
+namespace {
+/// The frame of a capsule along from..to: centred between them, z along the segment.
+Eigen::Isometry3d segmentFrame(const Vec3& from, const Vec3& to) {
+    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+    T.translation() = 0.5 * (from + to);
+    const Vec3 d = to - from;
+    if (d.norm() > 1e-12)
+        T.linear() = Eigen::Quaterniond::FromTwoVectors(Vec3::UnitZ(), d).toRotationMatrix();
+    return T;
+}
+} // namespace
+
+RobotGeometry::RobotGeometry(const Scenario& sc) : sc_(sc) {
+    const SceneGeometry& G = sc.geometry;
+    const RobotModel& model = sc.model;
+    for (const auto& l : G.links) {
+        const double half = 0.5 * (l.to - l.from).norm();
+        const int b = world_.addBody("link " + model.joint(l.joint).name,
+                                     half > 1e-12 ? ShapeSpec::capsule(l.radius, half)
+                                                  : ShapeSpec::sphere(l.radius));
+        links_.push_back({b, l.joint, segmentFrame(l.from, l.to)});
+    }
+    if (G.loadRadius > 0) load_ = world_.addBody("load", ShapeSpec::sphere(G.loadRadius));
+    std::vector<int> fixed;
+    for (const auto& o : G.obstacles) {
+        Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+        T.linear() = o.rotation;
+        T.translation() = o.position;
+        fixed.push_back(world_.addBody("obstacle " + o.name, o.shape, T));
+    }
+    if (G.hasFloor) { // a slab 1 m thick and 200 m wide whose top is the floor
+        Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+        T.translation() = Vec3(0, 0, G.floorHeight - 0.5);
+        fixed.push_back(world_.addBody("floor", ShapeSpec::box(Vec3(100, 100, 0.5)), T));
+    }
+    for (const auto& l : links_)
+        for (int f : fixed) pairs_.emplace_back(l.body, f);
+    if (load_ >= 0)
+        for (int f : fixed) pairs_.emplace_back(load_, f);
+    for (size_t a = 0; a < links_.size(); ++a)
+        for (size_t b = a + 1; b < links_.size(); ++b) {
+            const int ja = links_[a].joint, jb = links_[b].joint;
+            const bool adjacent =
+                ja == jb || model.joint(ja).parent == jb || model.joint(jb).parent == ja;
+            if (!adjacent) pairs_.emplace_back(links_[a].body, links_[b].body);
+        }
+    if (load_ >= 0)
+        for (const auto& l : links_)
+            if (l.joint != model.toolParent()) pairs_.emplace_back(load_, l.body);
+    last_.assign(pairs_.size(), kInf);
+}
+
+std::string RobotGeometry::pairName(int k) const {
+    const auto& [a, b] = pairs_[static_cast<size_t>(k)];
+    return world_.name(a) + " - " + world_.name(b);
+}
+
+ClearanceSample RobotGeometry::closestAt(const VecX& q) {
+    ClearanceSample s;
+    if (pairs_.empty()) return s;
+    const auto frames = jointFrames(sc_.model, q);
+    for (const auto& l : links_)
+        world_.setPose(l.body, frames[static_cast<size_t>(l.joint)] * l.local);
+    if (load_ >= 0) {
+        Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+        T.translation() = toolPosition(sc_.model, q);
+        world_.setPose(load_, T);
+    }
+    s.any = true;
+    for (size_t k = 0; k < pairs_.size(); ++k) {
+        const ClosestPoints c = world_.closest(pairs_[k].first, pairs_[k].second);
+        last_[k] = c.valid ? c.distance : kInf;
+        if (c.valid && c.distance < s.distance) {
+            s.distance = c.distance;
+            s.pair = pairName(static_cast<int>(k));
+            s.onA = c.onA;
+            s.onB = c.onB;
+        }
+    }
+    return s;
+}
+
+ClearanceReport clearanceAlong(const Scenario& sc, const Trajectory& t) {
+    ClearanceReport r;
+    RobotGeometry g(sc);
+    if (g.empty()) return r;
+    for (int j = 0; j <= t.points; ++j) {
+        const ClearanceSample s = g.closestAt(t.q.col(j));
+        r.nodes.push_back(s);
+        if (s.distance < r.minimum) r.minimum = s.distance, r.minNode = j, r.minPair = s.pair;
+        r.collidingNodes += s.distance < 0;
+        r.closeNodes += s.distance < sc.geometry.clearance;
+    }
+    return r;
+}
+
+} // namespace maxload

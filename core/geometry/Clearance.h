@@ -1,0 +1,62 @@
+#pragma once
+// Clearance of the robot, its load and its surroundings along a trajectory (issue 5): the
+// scene's link capsules, load sphere, floor and obstacles in one CollisionWorld, posed at each
+// node, and the closest distance of every checked pair:
+//   link - obstacle, load - obstacle, link - floor, load - floor, and link - link for links
+//   that are not parent and child (their capsules meet at the joint by construction).
+// The load is not checked against the link that carries it. Units: m.
+
+#include "geometry/CollisionWorld.h"
+#include "model/Scenario.h"
+#include "trajectory/Trajectory.h"
+
+#include <string>
+#include <vector>
+
+namespace maxload {
+
+struct ClearanceSample {
+    bool any = false;       ///< false: no pair to check (the scene has no geometry)
+    double distance = kInf; ///< m, smallest over the checked pairs; negative: penetration
+    std::string pair;       ///< "link theta1 - obstacle crate"
+    Eigen::Vector3d onA = Eigen::Vector3d::Zero(), onB = Eigen::Vector3d::Zero();
+};
+
+class RobotGeometry {
+public:
+    /// Builds the collision world from the scene; throws std::invalid_argument for a bad shape.
+    explicit RobotGeometry(const Scenario& sc);
+    bool empty() const { return pairs_.empty(); }
+    int pairCount() const { return static_cast<int>(pairs_.size()); }
+    /// Pose the links and the load at q (all joints) and return the closest checked pair.
+    ClearanceSample closestAt(const VecX& q);
+    /// Every checked pair's distance at the last closestAt().
+    const std::vector<double>& pairDistances() const { return last_; }
+    std::string pairName(int k) const;
+
+private:
+    const Scenario& sc_;
+    CollisionWorld world_;
+    struct LinkBody {
+        int body, joint;
+        Eigen::Isometry3d local; ///< capsule frame in the joint frame
+    };
+    std::vector<LinkBody> links_;
+    int load_ = -1;
+    std::vector<std::pair<int, int>> pairs_;
+    std::vector<double> last_;
+};
+
+struct ClearanceReport {
+    std::vector<ClearanceSample> nodes; ///< j = 0..m
+    double minimum = kInf;              ///< m, over the nodes
+    int minNode = -1;
+    std::string minPair;
+    int collidingNodes = 0; ///< nodes with a pair at distance < 0
+    int closeNodes = 0;     ///< nodes with a pair closer than the scene's clearance
+};
+
+/// The clearance at every node of a trajectory (the load body follows the tool point).
+ClearanceReport clearanceAlong(const Scenario& sc, const Trajectory& t);
+
+} // namespace maxload
