@@ -74,6 +74,8 @@ private slots:
     void sceneGeometryErrorsNamed();
     void initialPathThroughObstacle();
     void clearPathWithoutObstacles();
+    void distanceGradientMatchesFiniteDifferences_data();
+    void distanceGradientMatchesFiniteDifferences();
 };
 
 namespace {
@@ -291,6 +293,51 @@ void TstGeometry::clearPathWithoutObstacles() {
     // a scene without a geometry section has nothing to check
     const ClearanceReport none = clearanceAlong(maxload::test::paperScenario(), t);
     QVERIFY(none.nodes.empty());
+}
+
+void TstGeometry::distanceGradientMatchesFiniteDifferences_data() {
+    QTest::addColumn<QString>("pair");
+    QTest::addColumn<int>("node");
+    QTest::newRow("load - crate, approaching") << "load - obstacle crate" << 8;
+    QTest::newRow("forearm - crate, approaching") << "link theta2 - obstacle crate" << 8;
+    QTest::newRow("forearm - floor") << "link theta2 - floor" << 20;
+    QTest::newRow("column - forearm (link - link)") << "link theta0 - link theta2" << 30;
+    QTest::newRow("load - upper arm (load - link)") << "load - link theta1" << 40;
+    QTest::newRow("base - crate (prismatic x_b)") << "link x_b - obstacle crate" << 10;
+}
+
+void TstGeometry::distanceGradientMatchesFiniteDifferences() {
+    // n . (J_A p_A - J_B p_B) against central differences of Bullet's distance in every joint.
+    QFETCH(QString, pair);
+    QFETCH(int, node);
+    const Scenario sc = scenarioFromJson(geometryDocument(true)).scenario;
+    const Trajectory t = initialTrajectory(sc, 0.0);
+    RobotGeometry g(sc);
+    int k = -1;
+    for (int i = 0; i < g.pairCount(); ++i)
+        if (QString::fromStdString(g.pairName(i)) == pair) k = i;
+    QVERIFY2(k >= 0, qPrintable(pair));
+    const Eigen::VectorXd q = t.q.col(node);
+    g.closestAt(q);
+    const double d0 = g.pairDistances()[static_cast<size_t>(k)];
+    QVERIFY(d0 > 0); // separated: the distance is smooth
+    const Eigen::VectorXd grad = g.distanceGradient(k);
+    Eigen::VectorXd fd(q.size());
+    const double h = 1e-6;
+    for (int i = 0; i < q.size(); ++i) {
+        Eigen::VectorXd qp = q, qm = q;
+        qp(i) += h, qm(i) -= h;
+        g.closestAt(qp);
+        const double dp = g.pairDistances()[static_cast<size_t>(k)];
+        g.closestAt(qm);
+        const double dm = g.pairDistances()[static_cast<size_t>(k)];
+        fd(i) = (dp - dm) / (2 * h);
+    }
+    const double err = (grad - fd).cwiseAbs().maxCoeff() / std::max(1.0, fd.cwiseAbs().maxCoeff());
+    QVERIFY2(err < 1e-6, qPrintable(QString("gradient error %1").arg(err)));
+    QVERIFY(grad.cwiseAbs().maxCoeff() > 1e-3); // it moves with q
+    qInfo("%s at node %d: d = %.4f m, |grad| = %.4f, relative error %.1e", qPrintable(pair), node,
+          d0, grad.norm(), err);
 }
 
 QTEST_GUILESS_MAIN(TstGeometry)

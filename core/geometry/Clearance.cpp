@@ -27,19 +27,25 @@ RobotGeometry::RobotGeometry(const Scenario& sc) : sc_(sc) {
                                      half > 1e-12 ? ShapeSpec::capsule(l.radius, half)
                                                   : ShapeSpec::sphere(l.radius));
         links_.push_back({b, l.joint, segmentFrame(l.from, l.to)});
+        bodyJoint_.push_back(l.joint);
     }
-    if (G.loadRadius > 0) load_ = world_.addBody("load", ShapeSpec::sphere(G.loadRadius));
+    if (G.loadRadius > 0) {
+        load_ = world_.addBody("load", ShapeSpec::sphere(G.loadRadius));
+        bodyJoint_.push_back(model.toolParent());
+    }
     std::vector<int> fixed;
     for (const auto& o : G.obstacles) {
         Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
         T.linear() = o.rotation;
         T.translation() = o.position;
         fixed.push_back(world_.addBody("obstacle " + o.name, o.shape, T));
+        bodyJoint_.push_back(-1);
     }
     if (G.hasFloor) { // a slab 1 m thick and 200 m wide whose top is the floor
         Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
         T.translation() = Vec3(0, 0, G.floorHeight - 0.5);
         fixed.push_back(world_.addBody("floor", ShapeSpec::box(Vec3(100, 100, 0.5)), T));
+        bodyJoint_.push_back(-1);
     }
     for (const auto& l : links_)
         for (int f : fixed) pairs_.emplace_back(l.body, f);
@@ -56,6 +62,20 @@ RobotGeometry::RobotGeometry(const Scenario& sc) : sc_(sc) {
         for (const auto& l : links_)
             if (l.joint != model.toolParent()) pairs_.emplace_back(load_, l.body);
     last_.assign(pairs_.size(), kInf);
+    lastPoints_.assign(pairs_.size(), ClosestPoints{});
+}
+
+VecX RobotGeometry::distanceGradient(int k) const {
+    VecX g = VecX::Zero(sc_.model.dof());
+    const ClosestPoints& c = lastPoints_.at(static_cast<size_t>(k));
+    if (!c.valid || lastQ_.size() == 0) return g;
+    const auto& [a, b] = pairs_[static_cast<size_t>(k)];
+    const int ja = bodyJoint_[static_cast<size_t>(a)], jb = bodyJoint_[static_cast<size_t>(b)];
+    if (ja >= 0)
+        g += (c.normal.transpose() * pointJacobian(sc_.model, lastQ_, ja, c.onA)).transpose();
+    if (jb >= 0)
+        g -= (c.normal.transpose() * pointJacobian(sc_.model, lastQ_, jb, c.onB)).transpose();
+    return g;
 }
 
 std::string RobotGeometry::pairName(int k) const {
@@ -66,6 +86,7 @@ std::string RobotGeometry::pairName(int k) const {
 ClearanceSample RobotGeometry::closestAt(const VecX& q) {
     ClearanceSample s;
     if (pairs_.empty()) return s;
+    lastQ_ = q;
     const auto frames = jointFrames(sc_.model, q);
     for (const auto& l : links_)
         world_.setPose(l.body, frames[static_cast<size_t>(l.joint)] * l.local);
@@ -78,6 +99,7 @@ ClearanceSample RobotGeometry::closestAt(const VecX& q) {
     for (size_t k = 0; k < pairs_.size(); ++k) {
         const ClosestPoints c = world_.closest(pairs_[k].first, pairs_[k].second);
         last_[k] = c.valid ? c.distance : kInf;
+        lastPoints_[k] = c;
         if (c.valid && c.distance < s.distance) {
             s.distance = c.distance;
             s.pair = pairName(static_cast<int>(k));

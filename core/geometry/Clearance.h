@@ -33,6 +33,10 @@ public:
     /// Every checked pair's distance at the last closestAt().
     const std::vector<double>& pairDistances() const { return last_; }
     std::string pairName(int k) const;
+    /// d(distance of pair k)/dq at the last closestAt(), from the witness points and normal:
+    /// n . (J_A(p_A) - J_B(p_B)), J the Jacobian of the witness point on its body (zero for the
+    /// floor and the obstacles). Exact where the closest points are unique and move smoothly.
+    VecX distanceGradient(int k) const;
 
 private:
     const Scenario& sc_;
@@ -45,6 +49,9 @@ private:
     int load_ = -1;
     std::vector<std::pair<int, int>> pairs_;
     std::vector<double> last_;
+    std::vector<ClosestPoints> lastPoints_;
+    std::vector<int> bodyJoint_; ///< per body: the joint that carries it, -1 for fixed ones
+    VecX lastQ_;
 };
 
 struct ClearanceReport {

@@ -48,6 +48,17 @@ MatX toolJacobian(const RobotModel& model, const VecX& q) {
     return J;
 }
 
+MatX pointJacobian(const RobotModel& model, const VecX& q, int body, const Vec3& point) {
+    const auto s = frames(model, q, VecX());
+    MatX J = MatX::Zero(3, model.dof());
+    for (int k = body; k >= 0; k = model.joint(k).parent) {
+        const auto& S = s[static_cast<size_t>(k)];
+        J.col(k) =
+            model.joint(k).type == JointType::Revolute ? Vec3(S.a.cross(point - S.p)) : Vec3(S.a);
+    }
+    return J;
+}
+
 Vec3 toolJacobianDotTimesRate(const RobotModel& model, const VecX& q, const VecX& qd) {
     const auto s = frames(model, q, qd);
     const auto& S = s[static_cast<size_t>(model.toolParent())];

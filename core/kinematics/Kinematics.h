@@ -16,6 +16,10 @@ Vec3 toolPosition(const RobotModel& model, const VecX& q);
 std::vector<Eigen::Isometry3d> jointFrames(const RobotModel& model, const VecX& q);
 /// J = d(tool point)/dq, 3 x n, geometric (axis x lever arm; axis for prismatic joints).
 MatX toolJacobian(const RobotModel& model, const VecX& q);
+/// d(point)/dq for a point fixed on the body of joint `body`, given in world coordinates at q:
+/// 3 x n, geometric (axis x lever arm for the revolute joints of the body's chain, axis for its
+/// prismatic joints, zero for the joints that do not move the body).
+MatX pointJacobian(const RobotModel& model, const VecX& q, int body, const Vec3& point);
 /// Jdot * qd: the tool acceleration with qdd = 0 and no gravity.
 Vec3 toolJacobianDotTimesRate(const RobotModel& model, const VecX& q, const VecX& qd);
 /// X_z = g(q), one entry per redundancy function (eq. 6).
