@@ -280,6 +280,16 @@ int main(int argc, char** argv) {
     std::printf("          end error %.2e; open-loop RK4 of the torques drifts %.3g m from the "
                 "goal (information)\n",
                 r.endError, ch.rk4TipError);
+    if (!r.clearance.nodes.empty()) {
+        auto line = [&](const char* what, const ClearanceReport& c, const Trajectory& t) {
+            std::printf("  clearance (%s): smallest %.4g m (%s) at t = %.4g s; %d node(s) "
+                        "colliding, %d closer than d_min = %g m\n",
+                        what, c.minimum, c.minPair.c_str(), t.time(c.minNode), c.collidingNodes,
+                        c.closeNodes, sc.geometry.clearance);
+        };
+        line("result", r.clearance, r.optimal);
+        line("initial trajectory", r.initialClearance, r.initial);
+    }
     if (!r.singularities.nearNodes.empty()) {
         const SingularityDirection d =
             singularityDirection(sc.model, r.optimal.q.col(r.singularities.minNode));

@@ -6,6 +6,8 @@
 
 #include "geometry/Clearance.h"
 #include "geometry/CollisionWorld.h"
+#include "ilp/IlpSolver.h"
+#include "io/Export.h"
 #include "trajectory/Trajectory.h"
 
 #include "kinematics/Kinematics.h"
@@ -76,6 +78,7 @@ private slots:
     void clearPathWithoutObstacles();
     void distanceGradientMatchesFiniteDifferences_data();
     void distanceGradientMatchesFiniteDifferences();
+    void resultReportsClearance();
 };
 
 namespace {
@@ -338,6 +341,37 @@ void TstGeometry::distanceGradientMatchesFiniteDifferences() {
     QVERIFY(grad.cwiseAbs().maxCoeff() > 1e-3); // it moves with q
     qInfo("%s at node %d: d = %.4f m, |grad| = %.4f, relative error %.1e", qPrintable(pair), node,
           d0, grad.norm(), err);
+}
+
+void TstGeometry::resultReportsClearance() {
+    // The ILP's result carries the clearance of the initial and the optimal trajectory, and the
+    // JSON summary and CSV show them; a scene without geometry gives nulls and empty cells.
+    const Scenario sc = scenarioFromJson(geometryDocument(true)).scenario;
+    IlpSolver solver(sc);
+    const IlpResult r = solver.solve();
+    QCOMPARE(static_cast<int>(r.initialClearance.nodes.size()), sc.task.points + 1);
+    QCOMPARE(static_cast<int>(r.clearance.nodes.size()), sc.task.points + 1);
+    QVERIFY(r.initialClearance.collidingNodes > 0);
+    const Json j = resultSummaryJson(sc, r);
+    QVERIFY(j["min_clearance_initial"].is_number());
+    QCOMPARE(j["min_clearance_initial"].get<double>(), r.initialClearance.minimum);
+    QCOMPARE(j["colliding_nodes_initial"].get<int>(), r.initialClearance.collidingNodes);
+    QCOMPARE(j["clearance_required"].get<double>(), 0.02);
+    std::ostringstream csv;
+    writeTrajectoryCsv(csv, sc, r.optimal);
+    std::istringstream in(csv.str());
+    std::string header, first;
+    std::getline(in, header);
+    std::getline(in, first);
+    QVERIFY(QString::fromStdString(header).endsWith(",min_clearance"));
+    const double cell = std::stod(first.substr(first.rfind(',') + 1));
+    QVERIFY(std::fabs(cell - r.clearance.nodes.front().distance) < 1e-12);
+
+    const Scenario plain = maxload::test::paperScenario();
+    IlpSolver ps(plain);
+    const IlpResult pr = ps.solve();
+    QVERIFY(pr.clearance.nodes.empty());
+    QVERIFY(resultSummaryJson(plain, pr)["min_clearance"].is_null());
 }
 
 QTEST_GUILESS_MAIN(TstGeometry)

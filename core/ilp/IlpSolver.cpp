@@ -342,6 +342,8 @@ IlpResult IlpSolver::solve(const IlpProgress& progress, const std::atomic<bool>*
         res.checks =
             checkSolution(sc_, best, source == "ilp" ? NodeRates::EulerForward : NodeRates::Exact);
         res.singularities = singularityReport(sc_, best);
+        res.clearance = clearanceAlong(sc_, best);
+        res.initialClearance = clearanceAlong(sc_, res.initial);
         const Iterate zb = ws.fromTrajectory(best);
         res.endError = (zb.X.col(ws.m) - ws.xTarget).cwiseAbs().maxCoeff();
         res.solveSeconds = since(tStart);

@@ -13,6 +13,7 @@
 // The solver is a per-run workspace over an immutable scenario; results are values.
 
 #include "checks/SolutionChecks.h"
+#include "geometry/Clearance.h"
 #include "ilp/LinearizedProblem.h"
 #include "model/Scenario.h"
 #include "trajectory/Trajectory.h"
@@ -65,6 +66,8 @@ struct IlpResult {
     SingularityReport singularities;           ///< of `optimal`
     double endError = 0.0;                     ///< max |X(m) - X_f| of `optimal`
     std::vector<std::string> infeasibleGroups; ///< when infeasible: which constraints
+    ClearanceReport clearance;                 ///< of `optimal` (empty: the scene has no geometry)
+    ClearanceReport initialClearance;          ///< of the initial trajectory
 };
 
 using IlpProgress = std::function<void(const IterationReport&)>;

@@ -1,5 +1,7 @@
 #include "io/Export.h"
 
+#include "geometry/Clearance.h"
+
 #include "kinematics/Kinematics.h"
 
 #include <cstdio>
@@ -29,7 +31,8 @@ void writeTrajectoryCsv(std::ostream& out, const Scenario& sc, const Trajectory&
     for (const auto& J : model.joints())
         out << ",q_" << J.name << ",qd_" << J.name << ",qdd_" << J.name << ",tau_" << J.name
             << ",tau_min_" << J.name << ",tau_max_" << J.name;
-    out << ",x_e,y_e,z_e,det_Ja\n";
+    out << ",x_e,y_e,z_e,det_Ja,min_clearance\n";
+    RobotGeometry geometry(sc); // scenes without a "geometry" section leave min_clearance empty
     for (int j = 0; j <= t.points; ++j) {
         out << g17(t.time(j));
         for (int i = 0; i < n; ++i) {
@@ -43,7 +46,9 @@ void writeTrajectoryCsv(std::ostream& out, const Scenario& sc, const Trajectory&
         }
         const Vec3 x = toolPosition(model, t.q.col(j));
         out << ',' << g17(x.x()) << ',' << g17(x.y()) << ',' << g17(x.z()) << ','
-            << g17(augmentedJacobianDeterminant(model, t.q.col(j))) << '\n';
+            << g17(augmentedJacobianDeterminant(model, t.q.col(j))) << ',';
+        if (!geometry.empty()) out << g17(geometry.closestAt(t.q.col(j)).distance);
+        out << '\n';
     }
 }
 
@@ -72,6 +77,19 @@ nlohmann::ordered_json resultSummaryJson(const Scenario& sc, const IlpResult& r)
     j["euler_defect"] = finite(r.checks.eulerDefect);
     j["end_error"] = finite(r.endError);
     j["rk4_tip_error"] = finite(r.checks.rk4TipError);
+    // clearances (scenes with a "geometry" section; null otherwise)
+    auto clearance = [&](const ClearanceReport& c, const Trajectory& t, const std::string& suffix) {
+        const bool has = !c.nodes.empty();
+        j["min_clearance" + suffix] = has ? finite(c.minimum) : J(nullptr);
+        j["min_clearance_pair" + suffix] = has ? J(c.minPair) : J(nullptr);
+        j["min_clearance_time" + suffix] =
+            has && c.minNode >= 0 ? J(t.time(c.minNode)) : J(nullptr);
+        j["colliding_nodes" + suffix] = has ? J(c.collidingNodes) : J(nullptr);
+        j["nodes_closer_than_clearance" + suffix] = has ? J(c.closeNodes) : J(nullptr);
+    };
+    clearance(r.clearance, r.optimal, "");
+    clearance(r.initialClearance, r.initial, "_initial");
+    j["clearance_required"] = sc.geometry.empty() ? J(nullptr) : J(sc.geometry.clearance);
     j["min_abs_det_Ja_initial"] = finite(r.initialSingularities.minAbsDet);
     j["near_singular_nodes_initial"] = r.initialSingularities.nearNodes;
     j["min_abs_det_Ja"] = finite(r.singularities.minAbsDet);
