@@ -79,6 +79,8 @@ private slots:
     void distanceGradientMatchesFiniteDifferences_data();
     void distanceGradientMatchesFiniteDifferences();
     void resultReportsClearance();
+    void optimalTrajectoryKeepsClearance();
+    void noObstacleSameLoad();
 };
 
 namespace {
@@ -372,6 +374,51 @@ void TstGeometry::resultReportsClearance() {
     const IlpResult pr = ps.solve();
     QVERIFY(pr.clearance.nodes.empty());
     QVERIFY(resultSummaryJson(plain, pr)["min_clearance"].is_null());
+}
+
+void TstGeometry::optimalTrajectoryKeepsClearance() {
+    // The ILP with the linearized clearance rows: the initial straight path runs through the
+    // crate, the optimal trajectory keeps d >= d_min at every node. Between the nodes (a 20x
+    // finer grid, joints interpolated linearly) it dips below d_min where the path bends round
+    // the crate: measured 1.8 mm at m = 50 (issue 5 asks for 1 mm: not met yet), bounded here
+    // by 3 mm so that a regression shows.
+    const Scenario sc = scenarioFromJson(geometryDocument(true)).scenario;
+    IlpSolver solver(sc);
+    const IlpResult r = solver.solve();
+    QCOMPARE(r.status, IlpStatus::Converged);
+    QVERIFY(r.initialClearance.collidingNodes > 0);
+    QCOMPARE(r.clearance.collidingNodes, 0);
+    QCOMPARE(r.clearance.closeNodes, 0);
+    QVERIFY2(r.clearance.minimum >= sc.geometry.clearance - 1e-9,
+             qPrintable(QString::number(r.clearance.minimum, 'g', 12)));
+    RobotGeometry g(sc);
+    double fine = kInf;
+    for (int j = 0; j < r.optimal.points; ++j)
+        for (int k = 0; k < 20; ++k) {
+            const double a = k / 20.0;
+            const Eigen::VectorXd q = (1 - a) * r.optimal.q.col(j) + a * r.optimal.q.col(j + 1);
+            fine = std::min(fine, g.closestAt(q).distance);
+        }
+    QVERIFY2(fine >= sc.geometry.clearance - 3e-3, qPrintable(QString::number(fine, 'g', 12)));
+    QVERIFY(r.checks.eulerDefect <= 1e-10);
+    qInfo("with the crate: m_L = %.6f kg; clearance at the nodes %.6f m (%s), on the 20x grid "
+          "%.6f m; initial path %d colliding nodes, deepest %.4f m",
+          r.loadMass, r.clearance.minimum, r.clearance.minPair.c_str(), fine,
+          r.initialClearance.collidingNodes, r.initialClearance.minimum);
+}
+
+void TstGeometry::noObstacleSameLoad() {
+    // Geometry without obstacles (links, base, floor, load): nothing comes near contact in a way
+    // the free joints can change, so the ILP gives the paper scene's m_L.
+    const Scenario sc = scenarioFromJson(geometryDocument(false)).scenario;
+    const Scenario paper = maxload::test::paperScenario();
+    IlpSolver a(sc), b(paper);
+    const IlpResult ra = a.solve(), rb = b.solve();
+    QCOMPARE(ra.status, IlpStatus::Converged);
+    QVERIFY2(
+        std::fabs(ra.loadMass - rb.loadMass) < 1e-9,
+        qPrintable(QString("%1 vs %2").arg(ra.loadMass, 0, 'g', 12).arg(rb.loadMass, 0, 'g', 12)));
+    QCOMPARE(ra.clearance.collidingNodes, 0);
 }
 
 QTEST_GUILESS_MAIN(TstGeometry)

@@ -119,7 +119,7 @@ ClearanceReport clearanceAlong(const Scenario& sc, const Trajectory& t) {
         r.nodes.push_back(s);
         if (s.distance < r.minimum) r.minimum = s.distance, r.minNode = j, r.minPair = s.pair;
         r.collidingNodes += s.distance < 0;
-        r.closeNodes += s.distance < sc.geometry.clearance;
+        r.closeNodes += s.distance < sc.geometry.clearance - 1e-9; // (rounding at an active row)
     }
     return r;
 }

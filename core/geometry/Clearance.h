@@ -26,6 +26,7 @@ class RobotGeometry {
 public:
     /// Builds the collision world from the scene; throws std::invalid_argument for a bad shape.
     explicit RobotGeometry(const Scenario& sc);
+    RobotGeometry(Scenario&&) = delete; ///< it keeps a reference: the scenario must outlive it
     bool empty() const { return pairs_.empty(); }
     int pairCount() const { return static_cast<int>(pairs_.size()); }
     /// Pose the links and the load at q (all joints) and return the closest checked pair.

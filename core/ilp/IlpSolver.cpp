@@ -6,6 +6,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <memory>
 #include <sstream>
 
 namespace maxload {
@@ -58,6 +59,9 @@ public:
     PrescribedMotion pm;
     int nf, nx, m;
     double h;
+    /// The scene's collision geometry (null without a "geometry" section); posed per node.
+    std::unique_ptr<RobotGeometry> geometry =
+        sc.geometry.empty() ? nullptr : std::make_unique<RobotGeometry>(sc);
     VecX xTarget;
     VecX scale; ///< per-state trust-region scale
     double loadScale = 1.0;
@@ -129,6 +133,35 @@ public:
     }
 
     /// The LP about iterate z with trust radius r (r <= 0: no trust box).
+    /// Clearance d(q_j) >= d_min at nodes 1..m, linearized: d + g_f . (q_f - q_f^k) >= d_min
+    /// with g the distance gradient through the witness points (free joints only: the
+    /// prescribed ones follow their law). Only pairs within d_min + 0.1 m get a row.
+    void addClearanceRows(const Iterate& z, LinearizedProblem& p) const {
+        if (!geometry || geometry->empty()) return;
+        const double dMin = sc.geometry.clearance, activation = dMin + 0.1;
+        const int group = static_cast<int>(p.groups.size());
+        p.groups.push_back("clearance to obstacles, floor and links (geometry.clearance)");
+        const auto& freeJ = sc.model.freeJoints();
+        for (int j = 1; j <= m; ++j) {
+            const PrescribedSample ps = sample(j);
+            geometry->closestAt(dyn.assemble(z.X.col(j).head(nf), ps.q));
+            const auto& d = geometry->pairDistances();
+            for (int k = 0; k < geometry->pairCount(); ++k) {
+                if (!(d[static_cast<size_t>(k)] < activation)) continue;
+                const VecX g = geometry->distanceGradient(k);
+                LinearizedProblem::NodeRow row;
+                row.node = j;
+                row.ax = VecX::Zero(nx);
+                for (int f = 0; f < nf; ++f) row.ax(f) = g(freeJ[static_cast<size_t>(f)]);
+                if (row.ax.norm() < 1e-12) continue; // the free joints cannot change it
+                row.lower = dMin - d[static_cast<size_t>(k)] + row.ax.dot(z.X.col(j));
+                row.group = group;
+                row.elastic = 1e3; // kg per m of violation: 1 mm costs 1 kg of load
+                p.nodeRows.push_back(std::move(row));
+            }
+        }
+    }
+
     LinearizedProblem linearize(const Iterate& z, double r, bool elastic) const {
         LinearizedProblem p;
         p.m = m, p.nx = nx, p.nu = nf;
@@ -201,6 +234,7 @@ public:
                     p.nodeRows.push_back(std::move(row));
                 }
         }
+        addClearanceRows(z, p);
         // bounds: joint limits (eq. 29) at nodes 1..m, intersected with the trust box
         p.xLower.resize(nx, m + 1), p.xUpper.resize(nx, m + 1);
         for (int j = 1; j <= m; ++j)

@@ -75,6 +75,7 @@ using IlpProgress = std::function<void(const IterationReport&)>;
 class IlpSolver {
 public:
     explicit IlpSolver(const Scenario& scenario);
+    IlpSolver(Scenario&&) = delete; ///< it keeps a reference: the scenario must outlive it
     /// Run to convergence, the iteration cap, infeasibility or cancellation. `cancel` is
     /// polled before each LP and inside lp_solve, so a cancel returns within one LP solve.
     /// Throws ScenarioError for a scenario whose initial trajectory cannot be built.

@@ -179,6 +179,7 @@ LinearizedSolution solveSparseForm(const LinearizedProblem& p, const LpOptions& 
         }
     }
     // Constraints at nodes: torque-speed windows and any other linear row.
+    std::vector<int> rowSlacks; // columns of the elastic rows' slacks
     for (const auto& nr : p.nodeRows) {
         LinearProgram::Row row;
         row.group = nr.group;
@@ -195,6 +196,11 @@ LinearizedSolution solveSparseForm(const LinearizedProblem& p, const LpOptions& 
                 if (nr.au(k) != 0.0)
                     row.index.push_back(c.u0 + nr.node * p.nu + k), row.value.push_back(nr.au(k));
         if (nr.am != 0.0) row.index.push_back(c.mL), row.value.push_back(nr.am);
+        if (nr.elastic > 0) {
+            row.index.push_back(lp.addColumn(0.0, kInf, -nr.elastic));
+            row.value.push_back(1.0);
+            rowSlacks.push_back(row.index.back());
+        }
         row.lower = nr.lower - shift;
         row.upper = nr.upper - shift;
         lp.rows.push_back(std::move(row));
@@ -224,7 +230,10 @@ LinearizedSolution solveSparseForm(const LinearizedProblem& p, const LpOptions& 
                     at(c.v0 + j * p.nu + k) = std::fabs(p.ulin(k, j + 1) - p.ulin(k, j));
             }
     }
-    return finish(lp, p, c, o, cancel, t0, true);
+    LinearizedSolution s = finish(lp, p, c, o, cancel, t0, true);
+    if (s.lp.ok())
+        for (int col : rowSlacks) s.slack = std::max(s.slack, s.lp.x[static_cast<size_t>(col)]);
+    return s;
 }
 
 LinearizedSolution solveCondensedForm(const LinearizedProblem& p, const LpOptions& o,

@@ -37,6 +37,9 @@ struct LinearizedProblem {
         double am = 0.0;
         double lower = -kInf, upper = kInf;
         int group = 0;
+        /// > 0 (sparse form): a slack s >= 0 at this cost per unit relaxes the lower bound, so
+        /// a row the current trajectory violates (a clearance) cannot make the LP infeasible.
+        double elastic = 0.0;
     };
     std::vector<NodeRow> nodeRows;
     std::vector<std::string> groups; ///< names of NodeRow groups
