@@ -102,7 +102,8 @@ void TstCli::paperSceneSolves() {
     expect << "x_e"
            << "y_e"
            << "z_e"
-           << "det_Ja" << "min_clearance";
+           << "det_Ja"
+           << "min_clearance";
     QCOMPARE(c.header, expect);
     const size_t m = 50;
     QCOMPARE(c.rows.size(), m + 1);

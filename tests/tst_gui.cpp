@@ -65,6 +65,7 @@ private slots:
     void jointTable();
     void sweepTabRunsAndMatchesCore();
     void sweepTabCancels();
+    void geometrySceneSolves();
 };
 
 void TstGui::runOnWorkerThread() {
@@ -376,6 +377,21 @@ void TstGui::sweepTabCancels() {
     qInfo("sweep cancelled after %.3f s; %d of %zu points not run", latency, notRun,
           r.points.size());
     QVERIFY(latency < 2.0);
+}
+
+void TstGui::geometrySceneSolves() {
+    // A scene with a geometry section (obstacle) opens, edits and solves in the app.
+    MainWindow w;
+    QVERIFY(w.openScene(QString::fromStdString(scenePath("puma_tracked_obstacle.json"))));
+    QCOMPARE(static_cast<int>(w.scenario()->geometry.obstacles.size()), 1);
+    QSignalSpy done(w.runner(), &SolverRunner::finished);
+    w.run();
+    QTRY_COMPARE_WITH_TIMEOUT(done.count(), 1, 120000);
+    QTRY_VERIFY_WITH_TIMEOUT(w.lastResult().has_value(), 5000);
+    const IlpResult& r = *w.lastResult();
+    QCOMPARE(r.status, IlpStatus::Converged);
+    QCOMPARE(r.clearance.collidingNodes, 0);
+    QVERIFY(r.initialClearance.collidingNodes > 0);
 }
 
 QTEST_MAIN(TstGui)
