@@ -27,13 +27,12 @@ extern char** environ;
 
 namespace maxload::cli {
 
-namespace {
-constexpr int kExitOk = 0, kExitBadInput = 2, kExitNotSolved = 3;
-
-[[noreturn]] void usageError(const std::string& msg) {
+void usageError(const std::string& msg) {
     std::cerr << "maxload-cli: " << msg << "\nTry 'maxload-cli --help'.\n";
     std::exit(kExitBadInput);
 }
+
+namespace {
 
 double parseNumber(const std::string& flag, const std::string& v) {
     char* end = nullptr;

@@ -3,8 +3,15 @@
 // bench (timings, LP sizes and peak memory across m, and the sweep's parallel speed-up).
 
 #include <atomic>
+#include <string>
 
 namespace maxload::cli {
+/// Exit status of every command: converged; bad scene or arguments; infeasible, cancelled or
+/// not converged.
+constexpr int kExitOk = 0, kExitBadInput = 2, kExitNotSolved = 3;
+/// Print a usage error (and where to find help) and exit with kExitBadInput.
+[[noreturn]] void usageError(const std::string& msg);
+
 int sweepCommand(int argc, char** argv, const std::atomic<bool>& cancel);
 int benchCommand(int argc, char** argv, const std::atomic<bool>& cancel);
 } // namespace maxload::cli

@@ -23,7 +23,10 @@ using namespace maxload;
 
 namespace {
 
-constexpr int kExitOk = 0, kExitBadInput = 2, kExitNotSolved = 3;
+using cli::kExitBadInput;
+using cli::kExitNotSolved;
+using cli::kExitOk;
+using cli::usageError;
 
 std::atomic<bool> g_cancel{false};
 extern "C" void onSignal(int) {
@@ -80,11 +83,6 @@ struct Args {
     std::string csv, json;
     bool quiet = false;
 };
-
-[[noreturn]] void usageError(const std::string& msg) {
-    std::cerr << "maxload-cli: " << msg << "\nTry 'maxload-cli --help'.\n";
-    std::exit(kExitBadInput);
-}
 
 std::string vectorJson(const std::string& flag, const std::string& v) {
     std::stringstream ss(v);

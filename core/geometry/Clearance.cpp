@@ -68,13 +68,13 @@ RobotGeometry::RobotGeometry(const Scenario& sc) : sc_(sc) {
 VecX RobotGeometry::distanceGradient(int k) const {
     VecX g = VecX::Zero(sc_.model.dof());
     const ClosestPoints& c = lastPoints_.at(static_cast<size_t>(k));
-    if (!c.valid || lastQ_.size() == 0) return g;
+    if (!c.valid || lastFrames_.empty()) return g;
     const auto& [a, b] = pairs_[static_cast<size_t>(k)];
     const int ja = bodyJoint_[static_cast<size_t>(a)], jb = bodyJoint_[static_cast<size_t>(b)];
     if (ja >= 0)
-        g += (c.normal.transpose() * pointJacobian(sc_.model, lastQ_, ja, c.onA)).transpose();
+        g += (c.normal.transpose() * pointJacobian(sc_.model, lastFrames_, ja, c.onA)).transpose();
     if (jb >= 0)
-        g -= (c.normal.transpose() * pointJacobian(sc_.model, lastQ_, jb, c.onB)).transpose();
+        g -= (c.normal.transpose() * pointJacobian(sc_.model, lastFrames_, jb, c.onB)).transpose();
     return g;
 }
 
@@ -86,13 +86,14 @@ std::string RobotGeometry::pairName(int k) const {
 ClearanceSample RobotGeometry::closestAt(const VecX& q) {
     ClearanceSample s;
     if (pairs_.empty()) return s;
-    lastQ_ = q;
-    const auto frames = jointFrames(sc_.model, q);
+    lastFrames_ = jointFrames(sc_.model, q); // one forward pass: poses, load and gradients
+    const auto& frames = lastFrames_;
     for (const auto& l : links_)
         world_.setPose(l.body, frames[static_cast<size_t>(l.joint)] * l.local);
     if (load_ >= 0) {
         Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-        T.translation() = toolPosition(sc_.model, q);
+        T.translation() =
+            frames[static_cast<size_t>(sc_.model.toolParent())] * sc_.model.toolPoint();
         world_.setPose(load_, T);
     }
     s.any = true;

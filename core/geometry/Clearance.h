@@ -52,7 +52,7 @@ private:
     std::vector<double> last_;
     std::vector<ClosestPoints> lastPoints_;
     std::vector<int> bodyJoint_; ///< per body: the joint that carries it, -1 for fixed ones
-    VecX lastQ_;
+    std::vector<Eigen::Isometry3d> lastFrames_; ///< joint frames at the last closestAt()
 };
 
 struct ClearanceReport {

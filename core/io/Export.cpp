@@ -98,9 +98,9 @@ nlohmann::ordered_json resultSummaryJson(const Scenario& sc, const IlpResult& r)
     j["points"] = sc.task.points;
     j["duration"] = sc.task.duration;
     j["lp_form"] = sc.solver.lp == LpForm::Sparse ? "sparse" : "condensed";
-    j["lp_method"] = sc.solver.lp == LpForm::Condensed            ? "simplex"
-                     : sc.solver.lpMethod == LpAlgorithm::Simplex ? "simplex"
-                                                                  : "interior-point";
+    j["lp_method"] = sc.solver.lp == LpForm::Condensed || sc.solver.lpMethod == LpAlgorithm::Simplex
+                         ? "simplex"
+                         : "interior-point";
     if (!r.infeasibleGroups.empty()) j["infeasible_constraints"] = r.infeasibleGroups;
     J its = J::array();
     for (const auto& it : r.iterations)

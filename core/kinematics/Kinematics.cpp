@@ -48,15 +48,20 @@ MatX toolJacobian(const RobotModel& model, const VecX& q) {
     return J;
 }
 
-MatX pointJacobian(const RobotModel& model, const VecX& q, int body, const Vec3& point) {
-    const auto s = frames(model, q, VecX());
+MatX pointJacobian(const RobotModel& model, const std::vector<Eigen::Isometry3d>& frames, int body,
+                   const Vec3& point) {
     MatX J = MatX::Zero(3, model.dof());
     for (int k = body; k >= 0; k = model.joint(k).parent) {
-        const auto& S = s[static_cast<size_t>(k)];
+        const Eigen::Isometry3d& F = frames[static_cast<size_t>(k)];
+        const Vec3 a = F.linear() * model.joint(k).axis;
         J.col(k) =
-            model.joint(k).type == JointType::Revolute ? Vec3(S.a.cross(point - S.p)) : Vec3(S.a);
+            model.joint(k).type == JointType::Revolute ? Vec3(a.cross(point - F.translation())) : a;
     }
     return J;
+}
+
+MatX pointJacobian(const RobotModel& model, const VecX& q, int body, const Vec3& point) {
+    return pointJacobian(model, jointFrames(model, q), body, point);
 }
 
 Vec3 toolJacobianDotTimesRate(const RobotModel& model, const VecX& q, const VecX& qd) {

@@ -20,6 +20,9 @@ MatX toolJacobian(const RobotModel& model, const VecX& q);
 /// 3 x n, geometric (axis x lever arm for the revolute joints of the body's chain, axis for its
 /// prismatic joints, zero for the joints that do not move the body).
 MatX pointJacobian(const RobotModel& model, const VecX& q, int body, const Vec3& point);
+/// The same from the joint frames of jointFrames(model, q), when they are at hand.
+MatX pointJacobian(const RobotModel& model, const std::vector<Eigen::Isometry3d>& frames, int body,
+                   const Vec3& point);
 /// Jdot * qd: the tool acceleration with qdd = 0 and no gravity.
 Vec3 toolJacobianDotTimesRate(const RobotModel& model, const VecX& q, const VecX& qd);
 /// X_z = g(q), one entry per redundancy function (eq. 6).
