@@ -281,9 +281,12 @@ int main(int argc, char** argv) {
     if (!r.clearance.nodes.empty()) {
         auto line = [&](const char* what, const ClearanceReport& c, const Trajectory& t) {
             std::printf("  clearance (%s): smallest %.4g m (%s) at t = %.4g s; %d node(s) "
-                        "colliding, %d closer than d_min = %g m\n",
+                        "colliding, %d closer than d_min = %g m\n"
+                        "          between the nodes (%dx grid): smallest %.4g m (%s) at t = %.4g "
+                        "s\n",
                         what, c.minimum, c.minPair.c_str(), t.time(c.minNode), c.collidingNodes,
-                        c.closeNodes, sc.geometry.clearance);
+                        c.closeNodes, sc.geometry.clearance, kFineGrid, c.fineMinimum,
+                        c.finePair.c_str(), c.fineTime);
         };
         line("result", r.clearance, r.optimal);
         line("initial trajectory", r.initialClearance, r.initial);

@@ -239,6 +239,12 @@ void TstGeometry::sceneGeometryErrorsNamed_data() {
     QTest::newRow("negative clearance") << "geometry.clearance"
                                         << "-1"
                                         << "/geometry/clearance: must be >= 0 m";
+    QTest::newRow("no samples") << "geometry.samples_per_interval"
+                                << "0"
+                                << "/geometry/samples_per_interval: must be 1 (the nodes only)";
+    QTest::newRow("fractional samples") << "geometry.samples_per_interval"
+                                        << "2.5"
+                                        << "/geometry/samples_per_interval: must be an integer";
 }
 
 void TstGeometry::sceneGeometryErrorsNamed() {
@@ -378,10 +384,10 @@ void TstGeometry::resultReportsClearance() {
 
 void TstGeometry::optimalTrajectoryKeepsClearance() {
     // The ILP with the linearized clearance rows: the initial straight path runs through the
-    // crate, the optimal trajectory keeps d >= d_min at every node. Between the nodes (a 20x
-    // finer grid, joints interpolated linearly) it dips below d_min where the path bends round
-    // the crate: measured 1.8 mm at m = 50 (issue 5 asks for 1 mm: not met yet), bounded here
-    // by 3 mm so that a regression shows.
+    // crate, the optimal trajectory keeps d >= d_min at every node, and between the nodes (a 20x
+    // finer grid, joints interpolated linearly) within 1 mm of it (issue 5), because the ILP
+    // also checks 3 points inside every interval (geometry.samples_per_interval = 4). Measured:
+    // 0.07 mm below d_min; with the nodes only (samples_per_interval = 1) 1.8 mm.
     const Scenario sc = scenarioFromJson(geometryDocument(true)).scenario;
     IlpSolver solver(sc);
     const IlpResult r = solver.solve();
@@ -399,7 +405,8 @@ void TstGeometry::optimalTrajectoryKeepsClearance() {
             const Eigen::VectorXd q = (1 - a) * r.optimal.q.col(j) + a * r.optimal.q.col(j + 1);
             fine = std::min(fine, g.closestAt(q).distance);
         }
-    QVERIFY2(fine >= sc.geometry.clearance - 3e-3, qPrintable(QString::number(fine, 'g', 12)));
+    QVERIFY2(fine >= sc.geometry.clearance - 1e-3, qPrintable(QString::number(fine, 'g', 12)));
+    QCOMPARE(r.clearance.fineMinimum, fine); // the report's own fine grid is the same one
     QVERIFY(r.checks.eulerDefect <= 1e-10);
     qInfo("with the crate: m_L = %.6f kg; clearance at the nodes %.6f m (%s), on the 20x grid "
           "%.6f m; initial path %d colliding nodes, deepest %.4f m",

@@ -121,7 +121,16 @@ ClearanceReport clearanceAlong(const Scenario& sc, const Trajectory& t) {
         if (s.distance < r.minimum) r.minimum = s.distance, r.minNode = j, r.minPair = s.pair;
         r.collidingNodes += s.distance < 0;
         r.closeNodes += s.distance < sc.geometry.clearance - 1e-9; // (rounding at an active row)
+        if (s.distance < r.fineMinimum)
+            r.fineMinimum = s.distance, r.fineTime = j * t.h(), r.finePair = s.pair;
     }
+    for (int j = 0; j < t.points; ++j)
+        for (int k = 1; k < kFineGrid; ++k) {
+            const double a = double(k) / kFineGrid;
+            const ClearanceSample s = g.closestAt((1 - a) * t.q.col(j) + a * t.q.col(j + 1));
+            if (s.distance < r.fineMinimum)
+                r.fineMinimum = s.distance, r.fineTime = (j + a) * t.h(), r.finePair = s.pair;
+        }
     return r;
 }
 

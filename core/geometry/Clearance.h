@@ -62,9 +62,19 @@ struct ClearanceReport {
     std::string minPair;
     int collidingNodes = 0; ///< nodes with a pair at distance < 0
     int closeNodes = 0;     ///< nodes with a pair closer than the scene's clearance
+    /// Between the nodes: the smallest distance on a grid kFineGrid times finer than the nodes,
+    /// the joints interpolated linearly (as the explicit Euler step moves them), its time (s)
+    /// and pair.
+    double fineMinimum = kInf;
+    double fineTime = 0.0;
+    std::string finePair;
 };
 
-/// The clearance at every node of a trajectory (the load body follows the tool point).
+/// Subdivisions per interval of ClearanceReport's fine grid.
+inline constexpr int kFineGrid = 20;
+
+/// The clearance at every node of a trajectory (the load body follows the tool point), and on
+/// a grid kFineGrid times finer.
 ClearanceReport clearanceAlong(const Scenario& sc, const Trajectory& t);
 
 } // namespace maxload

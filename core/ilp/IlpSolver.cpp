@@ -133,33 +133,50 @@ public:
     }
 
     /// The LP about iterate z with trust radius r (r <= 0: no trust box).
-    /// Clearance d(q_j) >= d_min at nodes 1..m, linearized: d + g_f . (q_f - q_f^k) >= d_min
-    /// with g the distance gradient through the witness points (free joints only: the
-    /// prescribed ones follow their law). Only pairs within d_min + 0.1 m get a row.
+    /// Clearance d(q) >= d_min at nodes 1..m and at S - 1 points inside every interval
+    /// (S = geometry.samples_per_interval), linearized: d + g . (dq/dX_j) (X_j - X_j^k) >= d_min,
+    /// g the distance gradient through the witness points (free joints only: the prescribed
+    /// ones follow their law). Inside interval j the explicit Euler step makes the joints exactly
+    /// linear in time, q(t_j + s h) = q_j + s h qd_j, so a point inside is still a row on X(j)
+    /// alone: ax = [g_f, s h g_f]. Only pairs within d_min + 0.1 m get a row.
     void addClearanceRows(const Iterate& z, LinearizedProblem& p) const {
         if (!geometry || geometry->empty()) return;
         const double dMin = sc.geometry.clearance, activation = dMin + 0.1;
+        const int S = std::max(1, sc.geometry.samplesPerInterval);
         const int group = static_cast<int>(p.groups.size());
         p.groups.push_back("clearance to obstacles, floor and links (geometry.clearance)");
         const auto& freeJ = sc.model.freeJoints();
-        for (int j = 1; j <= m; ++j) {
-            const PrescribedSample ps = sample(j);
-            geometry->closestAt(dyn.assemble(z.X.col(j).head(nf), ps.q));
-            const auto& d = geometry->pairDistances();
-            for (int k = 0; k < geometry->pairCount(); ++k) {
-                if (!(d[static_cast<size_t>(k)] < activation)) continue;
-                const VecX g = geometry->distanceGradient(k);
-                LinearizedProblem::NodeRow row;
-                row.node = j;
-                row.ax = VecX::Zero(nx);
-                for (int f = 0; f < nf; ++f) row.ax(f) = g(freeJ[static_cast<size_t>(f)]);
-                if (row.ax.norm() < 1e-12) continue; // the free joints cannot change it
-                row.lower = dMin - d[static_cast<size_t>(k)] + row.ax.dot(z.X.col(j));
-                row.group = group;
-                row.elastic = 1e3; // kg per m of violation: 1 mm costs 1 kg of load
-                p.nodeRows.push_back(std::move(row));
+        for (int j = 0; j <= m; ++j)
+            for (int k = 0; k < S && (j < m || k == 0); ++k) {
+                if (j == 0 && k == 0) continue; // X(0) is fixed
+                const double s = double(k) / S;
+                VecX qf = z.X.col(j).head(nf) + s * h * z.X.col(j).tail(nf);
+                VecX qp = sample(j).q;
+                if (k > 0) qp = (1 - s) * qp + s * sample(j + 1).q;
+                geometry->closestAt(dyn.assemble(qf, qp));
+                const auto& d = geometry->pairDistances();
+                for (int pair = 0; pair < geometry->pairCount(); ++pair) {
+                    if (!(d[static_cast<size_t>(pair)] < activation)) continue;
+                    // Inside an interval only pairs that do not overlap: the gradient of a
+                    // penetration (EPA's nearest face) jumps from point to point, and rows from
+                    // neighbouring points then pull the path different ways. The node rows push
+                    // the trajectory out first; once out, these rows keep it out.
+                    if (k > 0 && d[static_cast<size_t>(pair)] < 0) continue;
+                    const VecX g = geometry->distanceGradient(pair);
+                    LinearizedProblem::NodeRow row;
+                    row.node = j;
+                    row.ax = VecX::Zero(nx);
+                    for (int f = 0; f < nf; ++f) {
+                        row.ax(f) = g(freeJ[static_cast<size_t>(f)]);
+                        row.ax(nf + f) = s * h * row.ax(f);
+                    }
+                    if (row.ax.norm() < 1e-12) continue; // the free joints cannot change it
+                    row.lower = dMin - d[static_cast<size_t>(pair)] + row.ax.dot(z.X.col(j));
+                    row.group = group;
+                    row.elastic = 1e3; // kg per m of violation: 1 mm costs 1 kg of load
+                    p.nodeRows.push_back(std::move(row));
+                }
             }
-        }
     }
 
     LinearizedProblem linearize(const Iterate& z, double r, bool elastic) const {

@@ -86,6 +86,9 @@ nlohmann::ordered_json resultSummaryJson(const Scenario& sc, const IlpResult& r)
             has && c.minNode >= 0 ? J(t.time(c.minNode)) : J(nullptr);
         j["colliding_nodes" + suffix] = has ? J(c.collidingNodes) : J(nullptr);
         j["nodes_closer_than_clearance" + suffix] = has ? J(c.closeNodes) : J(nullptr);
+        j["min_clearance_fine" + suffix] = has ? finite(c.fineMinimum) : J(nullptr);
+        j["min_clearance_fine_pair" + suffix] = has ? J(c.finePair) : J(nullptr);
+        j["min_clearance_fine_time" + suffix] = has ? J(c.fineTime) : J(nullptr);
     };
     clearance(r.clearance, r.optimal, "");
     clearance(r.initialClearance, r.initial, "_initial");

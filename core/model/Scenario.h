@@ -81,6 +81,9 @@ struct Obstacle {
 /// Empty (no links, no obstacles, no floor) when the scene has no "geometry" section.
 struct SceneGeometry {
     double clearance = 0.0; ///< d_min, m: the required distance of every checked pair
+    /// The ILP checks the clearance at the nodes and at samplesPerInterval - 1 points evenly
+    /// inside every interval (1: nodes only).
+    int samplesPerInterval = 4;
     bool hasFloor = false;
     double floorHeight = 0.0; ///< z of the floor's top, m
     std::vector<LinkGeometry> links;

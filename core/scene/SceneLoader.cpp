@@ -380,7 +380,8 @@ void readGeometry(Reader& rd, const Json& gj, Scenario& sc) {
     const std::string p = "/geometry";
     SceneGeometry& G = sc.geometry;
     const RobotModel& model = sc.model;
-    rd.checkKeys(gj, p, {"clearance", "floor", "links", "load", "obstacles"});
+    rd.checkKeys(gj, p,
+                 {"clearance", "floor", "links", "load", "obstacles", "samples_per_interval"});
     auto nonNegative = [&](const Json& obj, const std::string& ptr, const char* key, double def,
                            double& target) {
         if (auto v = rd.number(obj, ptr, key, def)) {
@@ -391,6 +392,13 @@ void readGeometry(Reader& rd, const Json& gj, Scenario& sc) {
         }
     };
     nonNegative(gj, p, "clearance", 0.0, G.clearance);
+    if (auto S = rd.integer(gj, p, "samples_per_interval", G.samplesPerInterval)) {
+        if (*S < 1 || *S > 100)
+            rd.error(p + "/samples_per_interval",
+                     "must be 1 (the nodes only) to 100 (got " + std::to_string(*S) + ")");
+        else
+            G.samplesPerInterval = *S;
+    }
     if (const Json* fl = rd.member(gj, p, "floor", false)) {
         if (auto z = rd.number(*fl, p + "/floor")) G.hasFloor = true, G.floorHeight = *z;
     }
