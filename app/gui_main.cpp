@@ -23,12 +23,17 @@ int main(int argc, char** argv) {
     QApplication::setOrganizationName("MaxLoad");
     QApplication::setApplicationVersion(MAXLOAD_VERSION);
     maxload::MainWindow w;
-    // --screenshots DIR: solve the scene, save the window with each result tab, quit (used by
-    // tools/make-screenshots.sh under xvfb-run)
+    // --screenshots DIR [--prefix NAME]: solve the scene, save the window with each result tab
+    // as NAME-TAB.png (NAME: main-window), quit (used by tools/make-screenshots.sh under
+    // xvfb-run)
     QStringList args = QApplication::arguments().mid(1);
-    QString shotDir;
+    QString shotDir, prefix = "main-window";
     if (const auto k = args.indexOf("--screenshots"); k >= 0 && k + 1 < args.size()) {
         shotDir = args[k + 1];
+        args.remove(k, 2);
+    }
+    if (const auto k = args.indexOf("--prefix"); k >= 0 && k + 1 < args.size()) {
+        prefix = args[k + 1];
         args.remove(k, 2);
     }
     QString scene = args.isEmpty() ? QString() : args.front();
@@ -46,29 +51,42 @@ int main(int argc, char** argv) {
     if (!shotDir.isEmpty()) {
         QDir().mkpath(shotDir);
         w.resize(1600, 960);
-        QObject::connect(w.runner(), &maxload::SolverRunner::finished, &w, [&w, shotDir] {
-            QTimer::singleShot(300, &w, [&w, shotDir] {
+        if (w.scenario() && !w.scenario()->geometry.obstacles.empty()) w.showObstacleEditor();
+        QObject::connect(w.runner(), &maxload::SolverRunner::finished, &w, [&w, shotDir, prefix] {
+            QTimer::singleShot(300, &w, [&w, shotDir, prefix] {
                 auto* tabs = w.resultCharts();
-                const char* names[] = {"load-per-iteration", "joints", "path",    "torques",
-                                       "motor-lines",        "det-Ja", "robot-3d"};
-                for (int t = 0; t < tabs->count() && t < 7; ++t) {
+                const char* names[] = {"load-per-iteration", "joints", "path",      "torques",
+                                       "motor-lines",        "det-Ja", "clearance", "robot-3d"};
+                auto file = [shotDir, prefix](const QString& tab) {
+                    return QDir(shotDir).filePath(QString("%1-%2.png").arg(prefix, tab));
+                };
+                auto settle = [](int ms) {
+                    for (int k = 0; k < ms / 25; ++k)
+                        QApplication::processEvents(), QThread::msleep(25);
+                };
+                for (int t = 0; t < tabs->count() && t < 8; ++t) {
                     tabs->setCurrentIndex(t);
-                    const QString file =
-                        QDir(shotDir).filePath(QString("main-window-%1.png").arg(names[t]));
-                    if (tabs->widget(t) ==
-                        w.robotView()) { // OpenGL: grab the screen, mid-animation
-                        w.robotView()->setTime(0.9);
-                        w.robotView()->play();
-                        for (int k = 0; k < 40; ++k)
-                            QApplication::processEvents(), QThread::msleep(25);
-                        w.robotView()->pause();
-                        for (int k = 0; k < 10; ++k)
-                            QApplication::processEvents(), QThread::msleep(20);
-                        w.screen()->grabWindow(w.winId()).save(file);
+                    if (auto* rv = w.robotView(); tabs->widget(t) == rv) {
+                        // OpenGL: grab the screen, mid-animation
+                        rv->setTime(0.8);
+                        rv->play();
+                        settle(300);
+                        rv->pause();
+                        settle(300);
+                        w.screen()->grabWindow(w.winId()).save(file(names[t]));
+                        if (const auto& r = w.lastResult();
+                            r && !r->initialClearance.nodes.empty()) {
+                            // the initial trajectory where it comes closest: red bodies
+                            rv->setShowOptimal(false);
+                            rv->setTime(r->initial.time(r->initialClearance.minNode));
+                            settle(400);
+                            w.screen()->grabWindow(w.winId()).save(file("robot-3d-initial"));
+                            rv->setShowOptimal(true);
+                        }
                         continue;
                     }
                     QApplication::processEvents();
-                    w.grab().save(file);
+                    w.grab().save(file(names[t]));
                 }
                 // Last, the Sweep tab: a 25-point duration sweep, grabbed when it is done.
                 auto* sp = w.sweepPanel();
@@ -77,9 +95,9 @@ int main(int argc, char** argv) {
                 sp->fromBox()->setValue(1.6);
                 sp->toBox()->setValue(4.0);
                 sp->stepsBox()->setValue(25);
-                QObject::connect(sp, &maxload::SweepPanel::sweepFinished, &w, [&w, shotDir] {
-                    QTimer::singleShot(300, &w, [&w, shotDir] {
-                        w.grab().save(QDir(shotDir).filePath("main-window-sweep.png"));
+                QObject::connect(sp, &maxload::SweepPanel::sweepFinished, &w, [&w, file] {
+                    QTimer::singleShot(300, &w, [&w, file] {
+                        w.grab().save(file("sweep"));
                         QApplication::quit();
                     });
                 });

@@ -9,6 +9,7 @@
 #include "JointTable.h"
 #include "LoadHistoryChart.h"
 #include "MainWindow.h"
+#include "ObstacleTable.h"
 #include "ResultCharts.h"
 #include "SceneEditor.h"
 #include "SolverRunner.h"
@@ -25,6 +26,7 @@
 #include <QSpinBox>
 #include <QStandardPaths>
 #include <QTemporaryDir>
+#include <QTextBrowser>
 #include <QTimer>
 #include <QValueAxis>
 #include <QWheelEvent>
@@ -66,6 +68,9 @@ private slots:
     void sweepTabRunsAndMatchesCore();
     void sweepTabCancels();
     void geometrySceneSolves();
+    void obstacleTableEdits_data();
+    void obstacleTableEdits();
+    void obstacleTableAddsGeometry();
 };
 
 void TstGui::runOnWorkerThread() {
@@ -392,6 +397,115 @@ void TstGui::geometrySceneSolves() {
     QCOMPARE(r.status, IlpStatus::Converged);
     QCOMPARE(r.clearance.collidingNodes, 0);
     QVERIFY(r.initialClearance.collidingNodes > 0);
+    // the Clearance tab charts it: initial, optimal (the 20x grid), d_min and contact lines
+    QChart* chart = nullptr;
+    for (QChartView* v : w.resultCharts()->chartViews())
+        if (v->chart()->title().startsWith("Clearance")) chart = v->chart();
+    QVERIFY(chart);
+    QCOMPARE(chart->series().size(), 4);
+    const auto* optimal = static_cast<QXYSeries*>(chart->series()[1]);
+    QCOMPARE(optimal->count(), kFineGrid * r.optimal.points + 1);
+    double lowest = 1e9;
+    for (const QPointF& p : optimal->points()) lowest = std::min(lowest, p.y());
+    QCOMPARE(lowest, r.clearance.fineMinimum);
+    const auto* dMin = static_cast<QXYSeries*>(chart->series()[2]);
+    QCOMPARE(dMin->at(0).y(), w.scenario()->geometry.clearance);
+    // the summary reports it
+    const QString summary = w.findChild<QTextBrowser*>()->toPlainText();
+    QVERIFY2(summary.contains("Clearance (d_min = 0.02 m)"), qPrintable(summary));
+    QVERIFY(summary.contains("13 node(s) colliding"));
+}
+
+void TstGui::obstacleTableEdits_data() {
+    QTest::addColumn<int>("column");
+    QTest::addColumn<QString>("value");
+    QTest::addColumn<bool>("accepted");
+    QTest::addColumn<QString>("message");
+    QTest::newRow("move") << int(ObstacleTable::Position) << "[1.0, 0.2, 0.25]" << true << "";
+    QTest::newRow("resize") << int(ObstacleTable::HalfExtents) << "[0.1, 0.05, 0.02]" << true << "";
+    QTest::newRow("rename") << int(ObstacleTable::Name) << "pallet" << true << "";
+    QTest::newRow("flat box") << int(ObstacleTable::HalfExtents) << "[0.1, 0, 0.1]" << false
+                              << "/geometry/obstacles/0/half_extents: every half extent must be "
+                                 "> 0 m";
+    QTest::newRow("NaN position") << int(ObstacleTable::Position) << "[nan, 0, 0]" << false
+                                  << "/geometry/obstacles/0/position";
+}
+
+void TstGui::obstacleTableEdits() {
+    // Move, resize, rename through the table; refused values leave the scene as it was and say
+    // why; every accepted edit is undoable.
+    QFETCH(int, column);
+    QFETCH(QString, value);
+    QFETCH(bool, accepted);
+    QFETCH(QString, message);
+    MainWindow w;
+    QVERIFY(w.openScene(QString::fromStdString(scenePath("puma_tracked_obstacle.json"))));
+    ObstacleTable* t = w.obstacleTable();
+    QCOMPARE(t->table()->rowCount(), 1);
+    const Json before = w.sceneEditor()->document();
+    const Obstacle was = w.scenario()->geometry.obstacles.at(0);
+    QCOMPARE(t->edit(0, column, value), accepted);
+    const Obstacle& now = w.scenario()->geometry.obstacles.at(0);
+    if (!accepted) {
+        QVERIFY2(t->message().startsWith(message), qPrintable(t->message()));
+        QCOMPARE(w.sceneEditor()->document(), before);
+        QCOMPARE(now.position, was.position);
+        QCOMPARE(w.undoStack()->count(), 0);
+        return;
+    }
+    if (column == ObstacleTable::Position) QCOMPARE(now.position, Vec3(1.0, 0.2, 0.25));
+    if (column == ObstacleTable::HalfExtents)
+        QCOMPARE(now.shape.halfExtents, Vec3(0.1, 0.05, 0.02));
+    if (column == ObstacleTable::Name) QCOMPARE(now.name, std::string("pallet"));
+    QCOMPARE(t->table()->item(0, column)->text().remove(' '), QString(value).remove(' '));
+    w.undoStack()->undo();
+    QCOMPARE(w.sceneEditor()->document(), before);
+    QCOMPARE(w.scenario()->geometry.obstacles.at(0).position, was.position);
+    QCOMPARE(w.scenario()->geometry.obstacles.at(0).shape.halfExtents, was.shape.halfExtents);
+}
+
+void TstGui::obstacleTableAddsGeometry() {
+    // The paper scene has no geometry: adding an obstacle creates one (link capsules, load
+    // sphere, d_min) and puts it half way along the straight path, where the initial trajectory
+    // meets it; shape changes and removal are undoable, down to the scene without geometry.
+    MainWindow w;
+    QVERIFY(w.openScene(QString::fromStdString(scenePath("puma_tracked.json"))));
+    const Json original = w.sceneEditor()->document();
+    ObstacleTable* t = w.obstacleTable();
+    QCOMPARE(t->table()->rowCount(), 0);
+    QVERIFY(!t->setClearance("0.05")); // nothing to set it on yet
+    QVERIFY(t->addObstacle("sphere"));
+    QVERIFY2(t->message().contains("Added a geometry section"), qPrintable(t->message()));
+    const Scenario& sc = *w.scenario();
+    QCOMPARE(sc.geometry.obstacles.size(), size_t(1));
+    QCOMPARE(int(sc.geometry.links.size()), sc.model.dof());
+    QCOMPARE(sc.geometry.loadRadius, 0.05);
+    QCOMPARE(sc.geometry.obstacles[0].shape.kind, ShapeKind::Sphere);
+    QVERIFY((sc.geometry.obstacles[0].position - 0.5 * (sc.task.start + sc.task.goal)).norm() <
+            1e-12);
+    QCOMPARE(t->table()->rowCount(), 1);
+    QVERIFY(t->setShape(0, "cylinder"));
+    QCOMPARE(w.scenario()->geometry.obstacles[0].shape.kind, ShapeKind::Cylinder);
+    QCOMPARE(w.scenario()->geometry.obstacles[0].shape.radius, 0.05);
+    QVERIFY(t->table()->item(0, ObstacleTable::HalfLength)->flags() & Qt::ItemIsEditable);
+    QVERIFY(!(t->table()->item(0, ObstacleTable::HalfExtents)->flags() & Qt::ItemIsEditable));
+    QVERIFY(t->addObstacle("box"));
+    QCOMPARE(w.scenario()->geometry.obstacles[1].name, std::string("obstacle 2"));
+    QVERIFY(t->setClearance("0.03"));
+    QCOMPARE(w.scenario()->geometry.clearance, 0.03);
+    QVERIFY(!t->setClearance("-1"));
+    QVERIFY2(t->message().startsWith("/geometry/clearance: must be >= 0 m"),
+             qPrintable(t->message()));
+    QVERIFY(t->removeObstacle(0));
+    QCOMPARE(w.scenario()->geometry.obstacles.size(), size_t(1));
+    QCOMPARE(w.scenario()->geometry.obstacles[0].name, std::string("obstacle 2"));
+    // undo everything: back to the scene as opened
+    while (w.undoStack()->canUndo()) w.undoStack()->undo();
+    QCOMPARE(w.sceneEditor()->document(), original);
+    QVERIFY(w.scenario()->geometry.empty());
+    QCOMPARE(t->table()->rowCount(), 0);
+    w.undoStack()->redo(); // the first add again
+    QCOMPARE(w.scenario()->geometry.obstacles.size(), size_t(1));
 }
 
 QTEST_MAIN(TstGui)

@@ -26,6 +26,8 @@ private slots:
     }
     void followsTheTrajectory();
     void animates();
+    void obstaclesDrawnAndTooCloseTurnRed();
+    void previewAndEditedScene();
 };
 
 void TstRobotView::followsTheTrajectory() {
@@ -71,6 +73,93 @@ void TstRobotView::animates() {
         QGuiApplication::primaryScreen()->grabWindow(v.winId()).save(
             qEnvironmentVariable("MAXLOAD_SCREENSHOT"));
     }
+}
+
+namespace {
+int bodyNamed(const RobotView& v, const QString& name) {
+    for (int b = 0; b < v.geometryBodyCount(); ++b)
+        if (v.bodyName(b) == name) return b;
+    return -1;
+}
+bool has(const std::vector<int>& v, int x) {
+    return std::find(v.begin(), v.end(), x) != v.end();
+}
+} // namespace
+
+void TstRobotView::obstaclesDrawnAndTooCloseTurnRed() {
+    // The crate scene: its collision bodies are drawn (4 link capsules, the load, the crate,
+    // the floor). On the initial trajectory, where it runs through the crate, the crate, the
+    // forearm and the load are closer than d_min (red); on the optimal one no body is, at any
+    // node.
+    const Scenario obstacle = loadScenarioFile(scenePath("puma_tracked_obstacle.json")).scenario;
+    IlpSolver solver(obstacle);
+    const IlpResult res = solver.solve();
+    QCOMPARE(res.status, IlpStatus::Converged);
+    RobotView v;
+    v.resize(900, 600);
+    v.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&v));
+    v.setResult(obstacle, res);
+    QCOMPARE(v.geometryBodyCount(), 7);
+    const int crate = bodyNamed(v, "obstacle crate"), forearm = bodyNamed(v, "link theta2"),
+              load = bodyNamed(v, "load");
+    QVERIFY(crate >= 0 && forearm >= 0 && load >= 0);
+    QCOMPARE(v.loadRadius(), 0.05f); // the load's collision sphere
+    v.setShowOptimal(false);
+    v.setTime(res.initial.time(res.initialClearance.minNode));
+    QVERIFY(has(v.tooCloseBodies(), crate));
+    QVERIFY(has(v.tooCloseBodies(), forearm));
+    QVERIFY(has(v.tooCloseBodies(), load));
+    QVERIFY2(v.infoText().contains("closer than d_min = 0.02 m"), qPrintable(v.infoText()));
+    v.setShowOptimal(true);
+    for (int j = 0; j <= res.optimal.points; ++j) {
+        v.setTime(res.optimal.time(j));
+        QVERIFY2(v.tooCloseBodies().empty(), qPrintable(v.infoText()));
+    }
+    if (qEnvironmentVariableIsSet("MAXLOAD_SCREENSHOT_OBSTACLE")) {
+        v.setShowOptimal(false);
+        v.setTime(res.initial.time(res.initialClearance.minNode));
+        QTest::qWait(500);
+        QGuiApplication::primaryScreen()->grabWindow(v.winId()).save(
+            qEnvironmentVariable("MAXLOAD_SCREENSHOT_OBSTACLE"));
+    }
+}
+
+void TstRobotView::previewAndEditedScene() {
+    // Without a result the view shows the scene on its initial trajectory; an edited scene
+    // with the same joints keeps the result, so a crate moved onto the optimal path turns red.
+    Scenario obstacle = loadScenarioFile(scenePath("puma_tracked_obstacle.json")).scenario;
+    RobotView v;
+    v.resize(900, 600);
+    v.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&v));
+    v.setScenario(obstacle);
+    QVERIFY(!v.hasResult());
+    QCOMPARE(v.geometryBodyCount(), 7);
+    QVERIFY2(v.infoText().contains("not solved yet"), qPrintable(v.infoText()));
+    const Trajectory t0 = initialTrajectory(obstacle);
+    v.setTime(t0.duration);
+    const Vec3 g = toolPosition(obstacle.model, t0.q.col(t0.points));
+    QVERIFY((v.loadPosition() - QVector3D(float(g.x()), float(g.y()), float(g.z()))).length() <
+            1e-5f);
+
+    IlpSolver solver(obstacle);
+    const IlpResult res = solver.solve();
+    v.setResult(obstacle, res);
+    const int j = res.optimal.points / 2;
+    v.setTime(res.optimal.time(j));
+    QVERIFY(v.tooCloseBodies().empty());
+    Scenario moved = obstacle;
+    moved.geometry.obstacles[0].position = toolPosition(obstacle.model, res.optimal.q.col(j));
+    v.setScenario(moved);
+    QVERIFY(v.hasResult());
+    v.setTime(res.optimal.time(j));
+    QVERIFY(has(v.tooCloseBodies(), bodyNamed(v, "obstacle crate")));
+    // a scene with other joints drops the result and previews its own initial trajectory
+    const Scenario six = loadScenarioFile(scenePath("puma_wrist_planar_base.json")).scenario;
+    v.setScenario(six);
+    QVERIFY(!v.hasResult());
+    QCOMPARE(v.geometryBodyCount(), 0);
 }
 
 QTEST_MAIN(TstRobotView)

@@ -1,9 +1,20 @@
 #!/usr/bin/env bash
 # Screenshots for docs/screenshots/: the app solves the paper scene under Xvfb and saves the
-# main window with each result tab. Needs xvfb (apt-get install xvfb xauth) and a build in
-# ./build. Usage: tools/make-screenshots.sh [OUTPUT_DIR]
+# main window with each result tab (main-window-*.png); then the crate scene, of which the 3D
+# view (optimal, and the initial trajectory inside the crate) and the Clearance tab are kept
+# (obstacle-scene-*.png). Needs xvfb (apt-get install xvfb xauth) and a build in ./build.
+# Usage: tools/make-screenshots.sh [OUTPUT_DIR]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 out=${1:-docs/screenshots}
-xvfb-run -a -s "-screen 0 1600x1000x24" ./build/app/maxload --screenshots "$out" scenes/puma_tracked.json
+mkdir -p "$out"
+run() { xvfb-run -a -s "-screen 0 1600x1000x24" ./build/app/maxload --screenshots "$@"; }
+run "$out" scenes/puma_tracked.json
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+run "$tmp" --prefix obstacle-scene scenes/puma_tracked_obstacle.json
+for tab in robot-3d robot-3d-initial clearance; do
+    cp "$tmp/obstacle-scene-$tab.png" "$out/"
+done
+rm -f "$out/main-window-clearance.png" # the paper scene has no geometry
 ls -1 "$out"

@@ -10,6 +10,7 @@ add_library(maxload_widgets STATIC
     ChartExport.cpp
     RobotView.cpp
     JointTable.cpp
+    ObstacleTable.cpp
 )
 target_include_directories(maxload_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(maxload_widgets PUBLIC maxload_core Qt6::Widgets Qt6::Charts Qt6::Svg

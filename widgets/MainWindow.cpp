@@ -4,6 +4,7 @@
 
 #include "JointTable.h"
 #include "LoadHistoryChart.h"
+#include "ObstacleTable.h"
 #include "ResultCharts.h"
 #include "RobotView.h"
 #include "SceneEditor.h"
@@ -59,10 +60,12 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), runner_(new Solve
     auto* dock = new QDockWidget(tr("Scenario"), this);
     dock->setObjectName("scenarioDock");
     joints_ = new JointTable(editor_);
-    auto* editTabs = new QTabWidget;
-    editTabs->addTab(editor_, tr("All values"));
-    editTabs->addTab(joints_, tr("Links and motors"));
-    dock->setWidget(editTabs);
+    obstacles_ = new ObstacleTable(editor_);
+    editTabs_ = new QTabWidget;
+    editTabs_->addTab(editor_, tr("All values"));
+    editTabs_->addTab(joints_, tr("Links and motors"));
+    editTabs_->addTab(obstacles_, tr("Obstacles"));
+    dock->setWidget(editTabs_);
     editor_->setMinimumWidth(380);
     addDockWidget(Qt::LeftDockWidgetArea, dock);
     connect(editor_, &SceneEditor::documentChanged, this, &MainWindow::onDocumentEdited);
@@ -146,6 +149,10 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), runner_(new Solve
     showSummary(nullptr);
 }
 
+void MainWindow::showObstacleEditor() {
+    editTabs_->setCurrentWidget(obstacles_);
+}
+
 bool MainWindow::openScene(const QString& path) {
     if (!maybeDiscard()) return false;
     try {
@@ -162,6 +169,7 @@ bool MainWindow::openScene(const QString& path) {
         setWindowTitle(tr("%1[*] - MaxLoad").arg(QFileInfo(path).fileName()));
         editor_->setDocument(doc);
         sweep_->setDocument(doc);
+        if (robot_) robot_->setScenario(*scenario_); // the scene and its initial trajectory
         rememberRecent(path);
         undo_->clear();
         setWindowModified(false);
@@ -189,6 +197,7 @@ void MainWindow::onDocumentEdited(const Json& doc) {
     try {
         scenario_ = scenarioFromJson(doc).scenario; // the editor validated it already
         sweep_->setDocument(doc);
+        if (robot_) robot_->setScenario(*scenario_);
     } catch (const ScenarioError& e) {
         progress_->setText(QString::fromStdString(e.what()));
         return;
@@ -281,6 +290,7 @@ void MainWindow::resetToInitial() {
     chart_->clear();
     results_->clearResult();
     if (robot_) robot_->clearResult();
+    if (robot_ && scenario_) robot_->setScenario(*scenario_);
     result_.reset();
     showSummary(nullptr);
     progress_->setText(tr("Reset to the initial trajectory"));
@@ -359,6 +369,27 @@ void MainWindow::showSummary(const IlpResult* r) {
                  .arg(r->checks.maxTorqueViolationNodes, 0, 'e', 2)
                  .arg(r->checks.maxTorqueViolationFine, 0, 'g', 3)
                  .arg(r->checks.rk4TipError, 0, 'g', 3);
+        if (!r->clearance.nodes.empty()) {
+            const ClearanceReport& c = r->clearance;
+            const ClearanceReport& c0 = r->initialClearance;
+            const double dMin = sc.geometry.clearance;
+            const bool ok = c.collidingNodes == 0 && c.closeNodes == 0;
+            h += tr("<p><b>Clearance</b> (d_min = %1 m)<br><span style='color:%2'>result: "
+                    "smallest %3 m (%4) at t = %5 s; %6 node(s) colliding, %7 closer than "
+                    "d_min</span><br>between the nodes (%8x grid): %9 m<br>initial trajectory: "
+                    "smallest %10 m, %11 node(s) colliding</p>")
+                     .arg(dMin)
+                     .arg(ok ? "#000" : "#b00")
+                     .arg(c.minimum, 0, 'f', 4)
+                     .arg(QString::fromStdString(c.minPair).toHtmlEscaped())
+                     .arg(r->optimal.time(c.minNode), 0, 'g', 4)
+                     .arg(c.collidingNodes)
+                     .arg(c.closeNodes)
+                     .arg(kFineGrid)
+                     .arg(c.fineMinimum, 0, 'f', 4)
+                     .arg(c0.minimum, 0, 'f', 4)
+                     .arg(c0.collidingNodes);
+        }
         if (!r->singularities.nearNodes.empty()) {
             const SingularityDirection d =
                 singularityDirection(scenario_->model, r->optimal.q.col(r->singularities.minNode));

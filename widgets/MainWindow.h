@@ -24,6 +24,7 @@ class RobotView;
 class JointTable;
 class ResultCharts;
 class SweepPanel;
+class ObstacleTable;
 
 class MainWindow : public QMainWindow {
     Q_OBJECT
@@ -39,6 +40,9 @@ public:
     RobotView* robotView() const { return robot_; }
     JointTable* jointTable() const { return joints_; }
     SweepPanel* sweepPanel() const { return sweep_; }
+    ObstacleTable* obstacleTable() const { return obstacles_; }
+    /// Bring the Obstacles editor to the front of the Scenario dock.
+    void showObstacleEditor();
     QUndoStack* undoStack() const { return undo_; }
     /// Write the scene document (QSaveFile). Returns success.
     bool saveSceneAs(const QString& path);
@@ -80,6 +84,8 @@ private:
     JointTable* joints_;
     RobotView* robot_ = nullptr; ///< only where OpenGL renders (not the offscreen platform)
     SweepPanel* sweep_ = nullptr;
+    ObstacleTable* obstacles_ = nullptr;
+    class QTabWidget* editTabs_ = nullptr;
     QUndoStack* undo_;
     void onDocumentEdited(const Json& doc);
     bool maybeDiscard();

@@ -6,6 +6,7 @@
 #include <QChart>
 #include <QChartView>
 #include <QGridLayout>
+#include <QLabel>
 #include <QLineSeries>
 #include <QScatterSeries>
 #include <QToolTip>
@@ -84,6 +85,7 @@ ResultCharts::ResultCharts(QWidget* parent) : QTabWidget(parent) {
     torques_ = page(tr("Torques (Figs. 6-8)"), torquesGrid_);
     motors_ = page(tr("Motor lines (tau-qd)"), motorsGrid_);
     det_ = page(tr("det(J_a)"), detGrid_);
+    clearance_ = page(tr("Clearance"), clearanceGrid_);
 }
 
 int ResultCharts::chartCount() const {
@@ -93,6 +95,8 @@ int ResultCharts::chartCount() const {
 void ResultCharts::clearResult() {
     for (auto* v : views_) v->deleteLater();
     views_.clear();
+    delete noGeometry_;
+    noGeometry_ = nullptr;
 }
 
 QChartView* ResultCharts::addChart(QGridLayout* grid, int row, int col, QChart* chart) {
@@ -228,6 +232,34 @@ void ResultCharts::showResult(const Scenario& sc, const IlpResult& r) {
         addLine(c, tr("-threshold"), {QPointF(0, -th), QPointF(b.duration, -th)}, kWindow,
                 Qt::DotLine, 1);
         addChart(detGrid_, 0, 0, c);
+    }
+    // clearance over time (the report's fine grid: 20 points per interval) against d_min
+    if (r.clearance.fine.empty()) {
+        auto* label = new QLabel(tr("The scene has no \"geometry\" section: no collision bodies "
+                                    "to check. Add obstacles in the Obstacles editor."));
+        label->setAlignment(Qt::AlignCenter);
+        noGeometry_ = label;
+        clearanceGrid_->addWidget(noGeometry_, 0, 0);
+    } else {
+        auto* c = makeChart(tr("Clearance: smallest distance of the checked pairs"), tr("t [s]"),
+                            tr("distance [m]"));
+        auto fine = [](const ClearanceReport& rep, const Trajectory& t) {
+            QList<QPointF> pts;
+            for (size_t i = 0; i < rep.fine.size(); ++i)
+                if (std::isfinite(rep.fine[i]))
+                    pts.append(QPointF(t.h() * double(i) / kFineGrid, rep.fine[i]));
+            return pts;
+        };
+        addLine(c, tr("initial"), fine(r.initialClearance, a), kInitial, Qt::DashLine);
+        addLine(c, tr("optimal"), fine(r.clearance, b), kOptimal);
+        const double dMin = sc.geometry.clearance;
+        addLine(c, tr("d_min = %1 m").arg(dMin), {QPointF(0, dMin), QPointF(b.duration, dMin)},
+                kWindow, Qt::DashLine, 1.5);
+        addLine(c, tr("contact"), {QPointF(0, 0), QPointF(b.duration, 0)}, QColor(60, 60, 60),
+                Qt::DotLine, 1);
+        addChart(clearanceGrid_, 0, 0, c);
+        c->axes(Qt::Vertical).front()->setProperty("tickCount", 7);
+        static_cast<QValueAxis*>(c->axes(Qt::Vertical).front())->applyNiceNumbers();
     }
 }
 

@@ -2,7 +2,8 @@
 // The result of a run as charts: joint positions and velocities, initial beside optimal (the
 // paper's Fig. 4); the tool's Cartesian path with the base path (Fig. 5); each limited joint's
 // torque against its torque-speed window (Figs. 6-8); det(J_a) over time with the
-// near-singularity band. Rubber-band zoom, hover shows values.
+// near-singularity band; with a scene geometry, the clearance over time against d_min.
+// Rubber-band zoom, hover shows values.
 
 #include "ilp/IlpSolver.h"
 #include "model/Scenario.h"
@@ -32,7 +33,9 @@ private:
     QWidget* path_;
     QWidget* det_;
     QWidget* motors_;
-    QGridLayout *jointsGrid_, *torquesGrid_, *pathGrid_, *detGrid_, *motorsGrid_;
+    QWidget* clearance_;
+    QGridLayout *jointsGrid_, *torquesGrid_, *pathGrid_, *detGrid_, *motorsGrid_, *clearanceGrid_;
+    QWidget* noGeometry_ = nullptr;
     QList<QChartView*> views_;
 };
 

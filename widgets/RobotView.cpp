@@ -15,7 +15,9 @@
 #include <Qt3DExtras/QCylinderMesh>
 #include <Qt3DExtras/QForwardRenderer>
 #include <Qt3DExtras/QOrbitCameraController>
+#include <Qt3DExtras/QPhongAlphaMaterial>
 #include <Qt3DExtras/QPhongMaterial>
+#include <Qt3DExtras/QPlaneMesh>
 #include <Qt3DExtras/QSphereMesh>
 #include <Qt3DExtras/Qt3DWindow>
 #include <Qt3DRender/QCamera>
@@ -52,7 +54,39 @@ void placeSegment(Qt3DCore::QTransform* tr, const QVector3D& a, const QVector3D&
     tr->setScale3D(QVector3D(1, std::max(len, 1e-4f), 1)); // unit cylinder stretched to the link
 }
 
-const QColor kLink(90, 110, 130), kSingular(255, 140, 0), kAtLimit(214, 39, 40);
+const QColor kLink(90, 110, 130), kSingular(255, 140, 0), kAtLimit(214, 39, 40),
+    kLoad(230, 165, 30), kTooClose(220, 20, 20), kObstacle(160, 110, 60), kCapsule(120, 160, 200),
+    kFloor(205, 205, 200);
+
+QQuaternion qq(const Eigen::Matrix3d& R) {
+    const Eigen::Quaterniond e(R);
+    return QQuaternion(float(e.w()), float(e.x()), float(e.y()), float(e.z()));
+}
+
+/// A part of a collision body's drawing: a mesh at a fixed pose in the body's frame. Opaque
+/// parts get an opaque material: a blended one does not write depth, so whatever is drawn
+/// after it would paint over it.
+QObject* addPart(Qt3DCore::QEntity* body, Qt3DCore::QComponent* mesh, QColor color, float alpha,
+                 const QVector3D& at = {}, const QQuaternion& turn = {}) {
+    auto* e = new Qt3DCore::QEntity(body);
+    Qt3DRender::QMaterial* mat = nullptr;
+    if (alpha < 1.0f) {
+        auto* m = new Qt3DExtras::QPhongAlphaMaterial(e);
+        m->setDiffuse(color), m->setAmbient(color.darker(220)), m->setAlpha(alpha);
+        mat = m;
+    } else {
+        auto* m = new Qt3DExtras::QPhongMaterial(e);
+        m->setDiffuse(color), m->setAmbient(color.darker(220));
+        mat = m;
+    }
+    auto* tr = new Qt3DCore::QTransform(e);
+    tr->setTranslation(at);
+    tr->setRotation(turn);
+    e->addComponent(mesh);
+    e->addComponent(mat);
+    e->addComponent(tr);
+    return mat;
+}
 } // namespace
 
 RobotView::RobotView(QWidget* parent) : QWidget(parent), window_(new Qt3DExtras::Qt3DWindow) {
@@ -143,18 +177,24 @@ void RobotView::viewIso() {
 }
 
 const Trajectory* RobotView::current() const {
-    if (!r_) return nullptr;
-    return optimal_ ? &r_->optimal : &r_->initial;
+    if (r_) return optimal_ ? &r_->optimal : &r_->initial;
+    return preview_ ? &*preview_ : nullptr;
 }
 
 void RobotView::clearResult() {
     pause();
     r_.reset();
+    preview_.reset();
+    geometry_.reset();
     delete dynamicRoot_;
     dynamicRoot_ = nullptr;
     linkTransforms_.clear();
     linkMaterials_.clear();
     segments_.clear();
+    bodyTransforms_.clear();
+    bodyMaterials_.clear();
+    bodyColors_.clear();
+    tooClose_.clear();
     loadTransform_ = baseTransform_ = nullptr;
     info_->clear();
 }
@@ -165,6 +205,108 @@ void RobotView::setResult(const Scenario& sc, const IlpResult& r) {
     r_ = r;
     buildScene();
     setTime(0.0);
+}
+
+void RobotView::setScenario(const Scenario& sc) {
+    // the result's trajectories still mean something for the same joints (an obstacle moved)
+    std::optional<IlpResult> keep;
+    if (r_ && r_->optimal.q.rows() == sc.model.dof()) keep = std::move(r_);
+    const double t = time_;
+    const bool playing = isPlaying();
+    clearResult();
+    sc_ = sc;
+    r_ = std::move(keep);
+    QString why;
+    if (!r_) {
+        try {
+            preview_ = initialTrajectory(*sc_);
+        } catch (const std::exception& e) {
+            why = QString::fromStdString(e.what()).section('\n', 0, 0);
+        }
+    }
+    if (!current()) {
+        info_->setText(tr("No initial trajectory to show: %1").arg(why));
+        return;
+    }
+    buildScene();
+    setTime(std::min(t, current()->duration));
+    if (playing) play();
+}
+
+QString RobotView::bodyName(int body) const {
+    return geometry_ ? QString::fromStdString(geometry_->world().name(body)) : QString();
+}
+
+QString RobotView::infoText() const {
+    return info_->text();
+}
+
+void RobotView::buildGeometry() {
+    if (sc_->geometry.empty()) return;
+    geometry_ = std::make_unique<RobotGeometry>(*sc_);
+    const CollisionWorld& w = geometry_->world();
+    const QQuaternion yToZ = QQuaternion::fromAxisAndAngle(1, 0, 0, 90); // Qt 3D's axes are y
+    for (int b = 0; b < w.size(); ++b) {
+        const auto kind = geometry_->bodyKind(b);
+        auto* e = new Qt3DCore::QEntity(dynamicRoot_);
+        auto* tr = new Qt3DCore::QTransform(e);
+        e->addComponent(tr);
+        std::vector<QObject*> mats;
+        QColor color = kind == RobotGeometry::BodyKind::Link       ? kCapsule
+                       : kind == RobotGeometry::BodyKind::Load     ? kLoad
+                       : kind == RobotGeometry::BodyKind::Obstacle ? kObstacle
+                                                                   : kFloor;
+        const float alpha = kind == RobotGeometry::BodyKind::Link ? 0.4f : 1.0f;
+        const ShapeSpec& sh = w.shape(b);
+        if (kind == RobotGeometry::BodyKind::Floor) {
+            // a 6 m square under the task (the collision slab is 200 m wide)
+            auto* plane = new Qt3DExtras::QPlaneMesh;
+            plane->setWidth(6.0f), plane->setHeight(6.0f);
+            const Vec3 c = 0.5 * (sc_->task.start + sc_->task.goal);
+            tr->setTranslation(
+                QVector3D(float(c.x()), float(c.y()), float(sc_->geometry.floorHeight) - 0.001f));
+            mats.push_back(addPart(e, plane, color, 1.0f, {}, yToZ));
+            bodyTransforms_.push_back(nullptr); // it does not move
+        } else {
+            switch (sh.kind) {
+            case ShapeKind::Box: {
+                auto* m = new Qt3DExtras::QCuboidMesh;
+                m->setXExtent(float(2 * sh.halfExtents.x()));
+                m->setYExtent(float(2 * sh.halfExtents.y()));
+                m->setZExtent(float(2 * sh.halfExtents.z()));
+                mats.push_back(addPart(e, m, color, alpha));
+                break;
+            }
+            case ShapeKind::Sphere: {
+                auto* m = new Qt3DExtras::QSphereMesh;
+                m->setRadius(float(sh.radius));
+                m->setRings(20), m->setSlices(20);
+                mats.push_back(addPart(e, m, color, alpha));
+                break;
+            }
+            case ShapeKind::Cylinder:
+            case ShapeKind::Capsule: {
+                auto* m = new Qt3DExtras::QCylinderMesh;
+                m->setRadius(float(sh.radius));
+                m->setLength(float(2 * sh.halfLength));
+                m->setSlices(24);
+                mats.push_back(addPart(e, m, color, alpha, {}, yToZ));
+                if (sh.kind == ShapeKind::Capsule)
+                    for (float z : {-1.0f, 1.0f}) {
+                        auto* cap = new Qt3DExtras::QSphereMesh;
+                        cap->setRadius(float(sh.radius));
+                        cap->setRings(16), cap->setSlices(24);
+                        mats.push_back(addPart(e, cap, color, alpha,
+                                               QVector3D(0, 0, z * float(sh.halfLength))));
+                    }
+                break;
+            }
+            }
+            bodyTransforms_.push_back(tr);
+        }
+        bodyMaterials_.push_back(std::move(mats));
+        bodyColors_.push_back(color);
+    }
 }
 
 void RobotView::buildScene() {
@@ -209,7 +351,11 @@ void RobotView::buildScene() {
     auto* sphere = new Qt3DExtras::QSphereMesh;
     sphere->setRadius(1.0f);
     sphere->setRings(24), sphere->setSlices(24);
-    loadTransform_ = addBody(dynamicRoot_, sphere, QColor(214, 39, 40));
+    loadTransform_ = addBody(dynamicRoot_, sphere, kLoad);
+    buildGeometry();
+    if (sc_->geometry.loadRadius > 0) // the load's collision sphere is drawn instead
+        if (auto* e = qobject_cast<Qt3DCore::QEntity*>(loadTransform_->parent()))
+            e->setEnabled(false);
     // start and goal markers, and the tool path of both trajectories
     for (const auto& [p, col] : {std::pair{sc_->task.start, QColor(44, 160, 44)},
                                  std::pair{sc_->task.goal, QColor(31, 119, 180)}}) {
@@ -217,8 +363,13 @@ void RobotView::buildScene() {
         s->setRadius(0.025f);
         addBody(dynamicRoot_, s, col)->setTranslation(qv(p));
     }
-    for (const Trajectory* t : {&r_->initial, &r_->optimal}) {
-        const QColor col = t == &r_->optimal ? QColor(31, 119, 180) : QColor(150, 150, 150);
+    std::vector<const Trajectory*> paths;
+    if (r_)
+        paths = {&r_->initial, &r_->optimal};
+    else
+        paths = {&*preview_};
+    for (const Trajectory* t : paths) {
+        const QColor col = r_ && t == &r_->optimal ? QColor(31, 119, 180) : QColor(150, 150, 150);
         for (int j = 0; j <= t->points; j += std::max(1, t->points / 50)) {
             auto* s = new Qt3DExtras::QSphereMesh;
             s->setRadius(0.008f);
@@ -237,7 +388,7 @@ void RobotView::setShowOptimal(bool optimal) {
 }
 
 void RobotView::play() {
-    if (!r_) return;
+    if (!current()) return;
     timer_.start();
     playButton_->setText(tr("Pause"));
 }
@@ -281,7 +432,7 @@ void RobotView::updatePose() {
     nearSingular_ = std::fabs(augmentedJacobianDeterminant(m, t->q.col(node))) <
                     sc_->solver.singularityThreshold;
     atLimit_.clear();
-    if (node < t->points)
+    if (node < t->points && node < t->tau.cols())
         for (int i : limitedJoints(*sc_)) {
             const auto& mo = m.joint(i).motor;
             const double tol = 1e-3 * mo.K1;
@@ -305,17 +456,52 @@ void RobotView::updatePose() {
         for (int i = 0; i < m.dof(); ++i)
             if (m.joint(i).parent < 0)
                 baseTransform_->setTranslation(qv(fr[size_t(i)].p) + QVector3D(0, 0, -0.6f));
-    loadRadius_ = float(std::cbrt(3.0 * std::max(t->loadMass, 1e-6) / (4.0 * M_PI * 2700.0)));
+    loadRadius_ = sc_->geometry.loadRadius > 0
+                      ? float(sc_->geometry.loadRadius)
+                      : float(std::cbrt(3.0 * std::max(t->loadMass, 1e-6) / (4.0 * M_PI * 2700.0)));
     loadTransform_->setTranslation(qv(tool));
     loadTransform_->setScale(loadRadius_);
+    // collision bodies at this pose; closer than d_min turns red
+    QString clearance;
+    tooClose_.clear();
+    if (geometry_ && !geometry_->empty()) {
+        const ClearanceSample c = geometry_->closestAt(q);
+        const std::vector<double> d = geometry_->bodyDistances();
+        const CollisionWorld& w = geometry_->world();
+        const double dMin = sc_->geometry.clearance;
+        QString names;
+        for (int b = 0; b < w.size(); ++b) {
+            if (auto* tr = bodyTransforms_[size_t(b)]) {
+                const Eigen::Isometry3d T = w.pose(b);
+                tr->setTranslation(qv(T.translation()));
+                tr->setRotation(qq(T.rotation()));
+            }
+            const bool close = d[size_t(b)] < dMin - kTooCloseTolerance;
+            if (close) {
+                tooClose_.push_back(b);
+                names += (names.isEmpty() ? "" : ", ") + QString::fromStdString(w.name(b));
+            }
+            if (geometry_->bodyKind(b) != RobotGeometry::BodyKind::Floor)
+                for (QObject* m : bodyMaterials_[size_t(b)])
+                    m->setProperty("diffuse", close ? kTooClose : bodyColors_[size_t(b)]);
+        }
+        clearance = tr("; clearance %1 m (%2)")
+                        .arg(c.distance, 0, 'f', 4)
+                        .arg(QString::fromStdString(c.pair));
+        if (!names.isEmpty())
+            clearance += tr("; closer than d_min = %1 m: %2").arg(dMin).arg(names);
+    }
     QString limits;
     for (int i : atLimit_)
         limits += (limits.isEmpty() ? "" : ", ") + QString::fromStdString(m.joint(i).name);
     info_->setText(
-        tr("t = %1 s, %2 trajectory, m_L = %3 kg%4%5")
+        tr("t = %1 s, %2%3%4%5")
             .arg(time_, 0, 'f', 3)
-            .arg(optimal_ ? tr("optimal") : tr("initial"))
-            .arg(t->loadMass, 0, 'f', 3)
+            .arg(!r_ ? tr("initial trajectory (not solved yet)")
+                     : tr("%1 trajectory, m_L = %2 kg")
+                           .arg(optimal_ ? tr("optimal") : tr("initial"))
+                           .arg(t->loadMass, 0, 'f', 3))
+            .arg(clearance)
             .arg(limits.isEmpty() ? QString() : tr("; at a torque limit: %1").arg(limits))
             .arg(nearSingular_ ? tr("; near a %1 singularity of J_a")
                                      .arg(QString::fromStdString(

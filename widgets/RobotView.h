@@ -3,12 +3,17 @@
 // sphere sized by m_L, start and goal markers and the tool path. Play, pause, scrub, speed,
 // initial or optimal trajectory; orbit and zoom with the mouse, preset views. At each instant
 // the links turn orange near a singularity of J_a and a joint at a torque limit turns red.
+// A scene with a "geometry" section also shows its collision bodies (link capsules, load sphere,
+// obstacles, floor); a body closer than d_min to another at that instant turns red. Before a
+// solve, or after an edit, the view shows the scene's initial trajectory.
 
+#include "geometry/Clearance.h"
 #include "ilp/IlpSolver.h"
 #include "model/Scenario.h"
 
 #include <QTimer>
 #include <QWidget>
+#include <memory>
 #include <optional>
 
 namespace Qt3DCore {
@@ -18,6 +23,7 @@ class QTransform;
 namespace Qt3DExtras {
 class Qt3DWindow;
 class QPhongMaterial;
+class QPhongAlphaMaterial;
 } // namespace Qt3DExtras
 class QSlider;
 class QPushButton;
@@ -32,6 +38,11 @@ public:
     explicit RobotView(QWidget* parent = nullptr);
     void setResult(const Scenario& sc, const IlpResult& r);
     void clearResult();
+    /// A new or edited scene: keeps the result's trajectories when the robot has the same
+    /// joints (so a moved obstacle shows against them), otherwise previews the initial
+    /// trajectory (nothing, and the reason in the info line, if it cannot be built).
+    void setScenario(const Scenario& sc);
+    bool hasResult() const { return r_.has_value(); }
 
     /// Show the instant t (s) of the chosen trajectory.
     void setTime(double t);
@@ -47,6 +58,15 @@ public:
     bool nearSingular() const { return nearSingular_; }
     std::vector<int> jointsAtLimit() const { return atLimit_; }
     Qt3DExtras::Qt3DWindow* window3d() const { return window_; }
+    /// Collision bodies drawn (0 without a geometry section), and which are closer than d_min
+    /// to another body at this instant (indices into RobotGeometry::world()).
+    int geometryBodyCount() const { return int(bodyTransforms_.size()); }
+    std::vector<int> tooCloseBodies() const { return tooClose_; }
+    QString bodyName(int body) const;
+    QString infoText() const;
+    /// Below d_min by more than this (m) counts as too close: the pose between two nodes is
+    /// interpolated, and the ILP keeps d_min at the nodes and 3 points between them.
+    static constexpr double kTooCloseTolerance = 1e-4;
 
 public slots:
     void viewFront();
@@ -55,6 +75,7 @@ public slots:
 
 private:
     void buildScene();
+    void buildGeometry();
     void updatePose();
     const Trajectory* current() const;
 
@@ -68,6 +89,12 @@ private:
     Qt3DCore::QTransform* baseTransform_ = nullptr;
     std::optional<Scenario> sc_;
     std::optional<IlpResult> r_;
+    std::optional<Trajectory> preview_;       ///< the initial trajectory, shown without a result
+    std::unique_ptr<RobotGeometry> geometry_; ///< refers to *sc_: reset before sc_ changes
+    std::vector<Qt3DCore::QTransform*> bodyTransforms_;
+    std::vector<std::vector<QObject*>> bodyMaterials_; ///< Phong materials ("diffuse")
+    std::vector<QColor> bodyColors_;
+    std::vector<int> tooClose_;
     bool optimal_ = true;
     double time_ = 0.0;
     bool nearSingular_ = false;

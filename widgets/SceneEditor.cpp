@@ -49,9 +49,9 @@ bool isLeaf(const Json& v) {
 
 class SetValueCommand : public QUndoCommand {
 public:
-    SetValueCommand(SceneEditor* ed, Json before, Json after, const QString& path)
+    SetValueCommand(SceneEditor* ed, Json before, Json after, const QString& text)
         : ed_(ed), before_(std::move(before)), after_(std::move(after)) {
-        setText(QObject::tr("set %1").arg(path));
+        setText(text);
     }
     void redo() override { ed_->applyDocument(after_); }
     void undo() override { ed_->applyDocument(before_); }
@@ -164,6 +164,7 @@ bool SceneEditor::setValue(const QString& dottedPath, const QString& text) {
     } catch (const ScenarioError& e) {
         error = QString::fromStdString(e.what());
     }
+    lastError_ = error;
     auto* item = itemFor(dottedPath);
     if (!error.isEmpty()) {
         // refuse: the document and the scenario stay as they were; say why beside the field
@@ -177,7 +178,18 @@ bool SceneEditor::setValue(const QString& dottedPath, const QString& text) {
         }
         return false;
     }
-    undo_->push(new SetValueCommand(this, doc_, candidate, dottedPath));
+    undo_->push(new SetValueCommand(this, doc_, candidate, tr("set %1").arg(dottedPath)));
+    return true;
+}
+
+bool SceneEditor::setEditedDocument(const Json& candidate, const QString& what, QString* error) {
+    try {
+        scenarioFromJson(candidate);
+    } catch (const ScenarioError& e) {
+        if (error) *error = QString::fromStdString(e.what());
+        return false;
+    }
+    undo_->push(new SetValueCommand(this, doc_, candidate, what));
     return true;
 }
 

@@ -25,7 +25,13 @@ public:
     /// Edit the value at a dotted path as if typed; returns false (and shows why) if the core
     /// rejects it. Used by the tree's delegate and by tests.
     bool setValue(const QString& dottedPath, const QString& text);
+    /// Replace the document by an edited one (add or remove an element, change a shape) as
+    /// one undoable command named `what`; returns false, with the core's message in *error,
+    /// if the core rejects it (the document stays as it was).
+    bool setEditedDocument(const Json& candidate, const QString& what, QString* error = nullptr);
     QString messageFor(const QString& dottedPath) const;
+    /// The core's message for the last refused setValue() (empty after an accepted one).
+    QString lastError() const { return lastError_; }
     QString valueFor(const QString& dottedPath) const;
     QString unitFor(const QString& dottedPath) const;
 
@@ -47,6 +53,7 @@ private:
     QUndoStack* undo_;
     Json doc_;
     bool updating_ = false;
+    QString lastError_;
 };
 
 } // namespace maxload

@@ -2,6 +2,7 @@
 
 #include "kinematics/Kinematics.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace maxload {
@@ -28,10 +29,14 @@ RobotGeometry::RobotGeometry(const Scenario& sc) : sc_(sc) {
                                                   : ShapeSpec::sphere(l.radius));
         links_.push_back({b, l.joint, segmentFrame(l.from, l.to)});
         bodyJoint_.push_back(l.joint);
+        bodyKind_.push_back(BodyKind::Link);
+        sceneIndex_.push_back(static_cast<int>(links_.size()) - 1);
     }
     if (G.loadRadius > 0) {
         load_ = world_.addBody("load", ShapeSpec::sphere(G.loadRadius));
         bodyJoint_.push_back(model.toolParent());
+        bodyKind_.push_back(BodyKind::Load);
+        sceneIndex_.push_back(-1);
     }
     std::vector<int> fixed;
     for (const auto& o : G.obstacles) {
@@ -40,12 +45,16 @@ RobotGeometry::RobotGeometry(const Scenario& sc) : sc_(sc) {
         T.translation() = o.position;
         fixed.push_back(world_.addBody("obstacle " + o.name, o.shape, T));
         bodyJoint_.push_back(-1);
+        bodyKind_.push_back(BodyKind::Obstacle);
+        sceneIndex_.push_back(static_cast<int>(fixed.size()) - 1);
     }
     if (G.hasFloor) { // a slab 1 m thick and 200 m wide whose top is the floor
         Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
         T.translation() = Vec3(0, 0, G.floorHeight - 0.5);
         fixed.push_back(world_.addBody("floor", ShapeSpec::box(Vec3(100, 100, 0.5)), T));
         bodyJoint_.push_back(-1);
+        bodyKind_.push_back(BodyKind::Floor);
+        sceneIndex_.push_back(-1);
     }
     for (const auto& l : links_)
         for (int f : fixed) pairs_.emplace_back(l.body, f);
@@ -76,6 +85,17 @@ VecX RobotGeometry::distanceGradient(int k) const {
     if (jb >= 0)
         g -= (c.normal.transpose() * pointJacobian(sc_.model, lastFrames_, jb, c.onB)).transpose();
     return g;
+}
+
+std::vector<double> RobotGeometry::bodyDistances() const {
+    std::vector<double> d(static_cast<size_t>(world_.size()), kInf);
+    for (size_t k = 0; k < pairs_.size(); ++k) {
+        auto& a = d[static_cast<size_t>(pairs_[k].first)];
+        auto& b = d[static_cast<size_t>(pairs_[k].second)];
+        a = std::min(a, last_[k]);
+        b = std::min(b, last_[k]);
+    }
+    return d;
 }
 
 std::string RobotGeometry::pairName(int k) const {
@@ -115,21 +135,22 @@ ClearanceReport clearanceAlong(const Scenario& sc, const Trajectory& t) {
     ClearanceReport r;
     RobotGeometry g(sc);
     if (g.empty()) return r;
-    for (int j = 0; j <= t.points; ++j) {
-        const ClearanceSample s = g.closestAt(t.q.col(j));
-        r.nodes.push_back(s);
-        if (s.distance < r.minimum) r.minimum = s.distance, r.minNode = j, r.minPair = s.pair;
-        r.collidingNodes += s.distance < 0;
-        r.closeNodes += s.distance < sc.geometry.clearance - 1e-9; // (rounding at an active row)
-        if (s.distance < r.fineMinimum)
-            r.fineMinimum = s.distance, r.fineTime = j * t.h(), r.finePair = s.pair;
-    }
-    for (int j = 0; j < t.points; ++j)
-        for (int k = 1; k < kFineGrid; ++k) {
+    r.fine.reserve(static_cast<size_t>(t.points) * kFineGrid + 1);
+    for (int j = 0; j <= t.points; ++j)
+        for (int k = 0; k < kFineGrid && (j < t.points || k == 0); ++k) {
             const double a = double(k) / kFineGrid;
-            const ClearanceSample s = g.closestAt((1 - a) * t.q.col(j) + a * t.q.col(j + 1));
+            const ClearanceSample s = k == 0
+                                          ? g.closestAt(t.q.col(j))
+                                          : g.closestAt((1 - a) * t.q.col(j) + a * t.q.col(j + 1));
+            r.fine.push_back(s.distance);
             if (s.distance < r.fineMinimum)
                 r.fineMinimum = s.distance, r.fineTime = (j + a) * t.h(), r.finePair = s.pair;
+            if (k > 0) continue;
+            r.nodes.push_back(s);
+            if (s.distance < r.minimum) r.minimum = s.distance, r.minNode = j, r.minPair = s.pair;
+            r.collidingNodes += s.distance < 0;
+            // (1e-9: rounding at an active row)
+            r.closeNodes += s.distance < sc.geometry.clearance - 1e-9;
         }
     return r;
 }

@@ -34,6 +34,18 @@ public:
     /// Every checked pair's distance at the last closestAt().
     const std::vector<double>& pairDistances() const { return last_; }
     std::string pairName(int k) const;
+    /// The two bodies of pair k (indices into world()).
+    std::pair<int, int> pairBodies(int k) const { return pairs_.at(static_cast<size_t>(k)); }
+    /// Per body of world(): its smallest distance over the checked pairs at the last
+    /// closestAt() (kInf for a body in no pair). The app colours a body by it.
+    std::vector<double> bodyDistances() const;
+
+    enum class BodyKind { Link, Load, Obstacle, Floor };
+    BodyKind bodyKind(int body) const { return bodyKind_.at(static_cast<size_t>(body)); }
+    /// Index of the body in its scene list (geometry.links or geometry.obstacles), else -1.
+    int sceneIndex(int body) const { return sceneIndex_.at(static_cast<size_t>(body)); }
+    /// The bodies with their shapes and, after closestAt(), their poses.
+    const CollisionWorld& world() const { return world_; }
     /// d(distance of pair k)/dq at the last closestAt(), from the witness points and normal:
     /// n . (J_A(p_A) - J_B(p_B)), J the Jacobian of the witness point on its body (zero for the
     /// floor and the obstacles). Exact where the closest points are unique and move smoothly.
@@ -52,6 +64,8 @@ private:
     std::vector<double> last_;
     std::vector<ClosestPoints> lastPoints_;
     std::vector<int> bodyJoint_; ///< per body: the joint that carries it, -1 for fixed ones
+    std::vector<BodyKind> bodyKind_;
+    std::vector<int> sceneIndex_;
     std::vector<Eigen::Isometry3d> lastFrames_; ///< joint frames at the last closestAt()
 };
 
@@ -65,6 +79,7 @@ struct ClearanceReport {
     /// Between the nodes: the smallest distance on a grid kFineGrid times finer than the nodes,
     /// the joints interpolated linearly (as the explicit Euler step moves them), its time (s)
     /// and pair.
+    std::vector<double> fine; ///< m, at t = i h / kFineGrid, i = 0..kFineGrid m
     double fineMinimum = kInf;
     double fineTime = 0.0;
     std::string finePair;

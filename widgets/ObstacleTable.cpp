@@ -1,0 +1,304 @@
+#include "ObstacleTable.h"
+
+#include "SceneEditor.h"
+
+#include <QComboBox>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QLineEdit>
+#include <QMenu>
+#include <QPushButton>
+#include <QTableWidget>
+#include <QToolButton>
+#include <QVBoxLayout>
+#include <algorithm>
+
+namespace maxload {
+
+namespace {
+const QStringList kShapes = {"box", "sphere", "cylinder", "capsule"};
+
+const char* keyOf(int column) {
+    switch (column) {
+    case ObstacleTable::Name:
+        return "name";
+    case ObstacleTable::Position:
+        return "position";
+    case ObstacleTable::HalfExtents:
+        return "half_extents";
+    case ObstacleTable::Radius:
+        return "radius";
+    case ObstacleTable::HalfLength:
+        return "half_length";
+    default:
+        return nullptr;
+    }
+}
+
+bool applies(const QString& shape, int column) {
+    if (column == ObstacleTable::HalfExtents) return shape == "box";
+    if (column == ObstacleTable::Radius) return shape != "box";
+    if (column == ObstacleTable::HalfLength) return shape == "cylinder" || shape == "capsule";
+    return true;
+}
+
+double number(const Json& o, const char* key, double fallback) {
+    return o.contains(key) && o[key].is_number() ? o[key].get<double>() : fallback;
+}
+
+/// A shape's size keys for `shape`, carried over from the old ones where they exist: a box
+/// becomes the sphere, cylinder or capsule around about the same volume of space.
+void convertSize(Json& o, const QString& shape) {
+    double r = number(o, "radius", 0.0), hl = number(o, "half_length", 0.0);
+    double hx = 0.0, hy = 0.0, hz = 0.0;
+    if (o.contains("half_extents") && o["half_extents"].is_array() &&
+        o["half_extents"].size() == 3) {
+        const Json& h = o["half_extents"];
+        hx = h[0].is_number() ? h[0].get<double>() : 0.0;
+        hy = h[1].is_number() ? h[1].get<double>() : 0.0;
+        hz = h[2].is_number() ? h[2].get<double>() : 0.0;
+    }
+    if (!(r > 0)) r = std::max({hx, hy, 0.05});
+    if (!(hl > 0)) hl = hz > 0 ? hz : r;
+    if (!(hx > 0)) hx = hy = r, hz = hl;
+    o.erase("radius"), o.erase("half_length"), o.erase("half_extents");
+    o["shape"] = shape.toStdString();
+    if (shape == "box")
+        o["half_extents"] = Json::array({hx, hy, hz});
+    else if (shape == "sphere")
+        o["radius"] = r;
+    else
+        o["radius"] = r, o["half_length"] = hl;
+}
+
+QString text(const Json& v) {
+    if (v.is_null()) return {};
+    return v.is_string() ? QString::fromStdString(v.get<std::string>())
+                         : QString::fromStdString(v.dump());
+}
+} // namespace
+
+ObstacleTable::ObstacleTable(SceneEditor* editor, QWidget* parent)
+    : QWidget(parent), editor_(editor), table_(new QTableWidget), clearance_(new QLineEdit),
+      add_(new QToolButton), remove_(new QPushButton(tr("Remove"))), message_(new QLabel) {
+    table_->setColumnCount(ColumnCount);
+    table_->setHorizontalHeaderLabels({tr("Name"), tr("Shape"), tr("Position [m]"),
+                                       tr("Half extents [m]"), tr("Radius [m]"),
+                                       tr("Half length [m]")});
+    table_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
+    table_->horizontalHeader()->setStretchLastSection(true);
+    table_->verticalHeader()->hide();
+    table_->setSelectionBehavior(QAbstractItemView::SelectRows);
+    table_->setSelectionMode(QAbstractItemView::SingleSelection);
+
+    add_->setText(tr("Add"));
+    add_->setPopupMode(QToolButton::InstantPopup);
+    auto* menu = new QMenu(add_);
+    for (const QString& s : kShapes)
+        menu->addAction(tr("Add a %1").arg(s), this, [this, s] { addObstacle(s); });
+    add_->setMenu(menu);
+    remove_->setEnabled(false);
+    clearance_->setToolTip(tr("d_min: the distance every checked pair keeps (geometry.clearance)"));
+    message_->setWordWrap(true);
+
+    auto* top = new QHBoxLayout;
+    top->addWidget(new QLabel(tr("Clearance d_min [m]")));
+    top->addWidget(clearance_);
+    top->addStretch(1);
+    top->addWidget(add_);
+    top->addWidget(remove_);
+    auto* lay = new QVBoxLayout(this);
+    lay->setContentsMargins(2, 2, 2, 2);
+    lay->addLayout(top);
+    lay->addWidget(table_, 1);
+    lay->addWidget(message_);
+
+    connect(editor_, &SceneEditor::documentShown, this, &ObstacleTable::refresh);
+    connect(table_, &QTableWidget::itemChanged, this, [this](QTableWidgetItem* item) {
+        if (!updating_) edit(item->row(), item->column(), item->text());
+    });
+    connect(table_, &QTableWidget::itemSelectionChanged, this,
+            [this] { remove_->setEnabled(!table_->selectedItems().isEmpty()); });
+    connect(remove_, &QPushButton::clicked, this, [this] {
+        const auto rows = table_->selectionModel()->selectedRows();
+        if (!rows.isEmpty()) removeObstacle(rows.front().row());
+    });
+    connect(clearance_, &QLineEdit::editingFinished, this, [this] {
+        if (!updating_ && clearance_->isModified()) setClearance(clearance_->text());
+    });
+}
+
+QString ObstacleTable::message() const {
+    return message_->text();
+}
+
+void ObstacleTable::showMessage(const QString& text, bool error) {
+    message_->setText(text);
+    message_->setStyleSheet(error ? "color: #b00000" : "");
+}
+
+QString ObstacleTable::pathFor(int row, int column) const {
+    const char* key = keyOf(column);
+    return key ? QStringLiteral("geometry.obstacles.%1.%2").arg(row).arg(key) : QString();
+}
+
+void ObstacleTable::refresh() {
+    updating_ = true;
+    const Json& doc = editor_->document();
+    const Json* g =
+        doc.contains("geometry") && doc["geometry"].is_object() ? &doc["geometry"] : nullptr;
+    const Json* obs = g && g->contains("obstacles") && (*g)["obstacles"].is_array()
+                          ? &(*g)["obstacles"]
+                          : nullptr;
+    clearance_->setText(g && g->contains("clearance") ? text((*g)["clearance"]) : "0");
+    clearance_->setModified(false);
+    table_->setRowCount(obs ? int(obs->size()) : 0);
+    for (int r = 0; obs && r < int(obs->size()); ++r) {
+        const Json& o = (*obs)[size_t(r)];
+        const QString shape = o.is_object() && o.contains("shape") ? text(o["shape"]) : "box";
+        for (int c = 0; c < ColumnCount; ++c) {
+            if (c == Shape) continue;
+            const char* key = keyOf(c);
+            auto* item =
+                new QTableWidgetItem(o.is_object() && o.contains(key) ? text(o[key]) : QString());
+            if (!applies(shape, c)) {
+                item->setText(QStringLiteral("—"));
+                item->setFlags(item->flags() & ~Qt::ItemIsEditable);
+                item->setForeground(QColor(150, 150, 150));
+            }
+            table_->setItem(r, c, item);
+        }
+        auto* box = new QComboBox;
+        box->addItems(kShapes);
+        box->setCurrentText(shape);
+        connect(box, &QComboBox::currentTextChanged, this, [this, r](const QString& s) {
+            if (!updating_) setShape(r, s);
+        });
+        table_->setCellWidget(r, Shape, box);
+    }
+    remove_->setEnabled(!table_->selectedItems().isEmpty());
+    updating_ = false;
+}
+
+bool ObstacleTable::edit(int row, int column, const QString& value) {
+    const QString path = pathFor(row, column);
+    if (path.isEmpty()) return false;
+    if (editor_->setValue(path, value)) {
+        showMessage(QString(), false);
+        return true;
+    }
+    const QString why = editor_->lastError();
+    refresh(); // refused: the shown value goes back, and the reason is shown
+    if (auto* it = table_->item(row, column)) {
+        updating_ = true;
+        it->setToolTip(why);
+        it->setBackground(QColor(255, 225, 225));
+        updating_ = false;
+    }
+    showMessage(why.isEmpty() ? tr("%1: refused").arg(path) : why, true);
+    return false;
+}
+
+bool ObstacleTable::addObstacle(const QString& shape) {
+    Json doc = editor_->document();
+    QString note;
+    if (!doc.contains("geometry") || !doc["geometry"].is_object()) {
+        // A first obstacle needs bodies to check it against: a capsule per link along the
+        // chain, the load as a sphere, and a clearance, all editable afterwards.
+        Json links = Json::array();
+        if (doc.contains("joints") && doc["joints"].is_array())
+            for (const auto& j : doc["joints"])
+                if (j.is_object() && j.contains("name") && j["name"].is_string())
+                    links.push_back({{"joint", j["name"]}, {"radius", 0.05}});
+        doc["geometry"] = {{"clearance", 0.02}, {"load", 0.05}, {"links", links}};
+        note = tr("Added a geometry section: a capsule of 5 cm radius on every link, a load "
+                  "sphere of 5 cm and d_min = 2 cm (edit them under geometry in All values). ");
+    }
+    Json& g = doc["geometry"];
+    if (!g.contains("obstacles") || !g["obstacles"].is_array()) g["obstacles"] = Json::array();
+    Json& obs = g["obstacles"];
+    // a name not yet used
+    int k = int(obs.size()) + 1;
+    auto taken = [&](const std::string& n) {
+        return std::any_of(obs.begin(), obs.end(), [&](const Json& o) {
+            return o.is_object() && o.value("name", std::string()) == n;
+        });
+    };
+    while (taken("obstacle " + std::to_string(k))) ++k;
+    // half way along the straight path, where the initial trajectory will meet it
+    Json position = Json::array({0.0, 0.0, 0.0});
+    try {
+        const Scenario sc = scenarioFromJson(editor_->document()).scenario;
+        const Vec3 mid = 0.5 * (sc.task.start + sc.task.goal);
+        position = Json::array({mid.x(), mid.y(), mid.z()});
+    } catch (const ScenarioError&) {
+    }
+    Json o = {{"name", "obstacle " + std::to_string(k)}, {"position", position}};
+    o["half_extents"] = Json::array({0.05, 0.05, 0.05});
+    convertSize(o, shape);
+    obs.push_back(o);
+    QString error;
+    if (!editor_->setEditedDocument(doc, tr("add obstacle %1").arg(k), &error)) {
+        showMessage(error, true);
+        return false;
+    }
+    showMessage(note + tr("Added %1 \"obstacle %2\" at the middle of the straight path; edit "
+                          "its position and size in the table.")
+                           .arg(shape)
+                           .arg(k),
+                false);
+    table_->selectRow(table_->rowCount() - 1);
+    return true;
+}
+
+bool ObstacleTable::removeObstacle(int row) {
+    Json doc = editor_->document();
+    if (!doc.contains("geometry") || !doc["geometry"].contains("obstacles")) return false;
+    Json& obs = doc["geometry"]["obstacles"];
+    if (!obs.is_array() || row < 0 || row >= int(obs.size())) return false;
+    const QString name = text(obs[size_t(row)].value("name", Json()));
+    obs.erase(obs.begin() + row);
+    QString error;
+    if (!editor_->setEditedDocument(doc, tr("remove obstacle %1").arg(name), &error)) {
+        showMessage(error, true);
+        return false;
+    }
+    showMessage(tr("Removed \"%1\" (Undo brings it back).").arg(name), false);
+    return true;
+}
+
+bool ObstacleTable::setShape(int row, const QString& shape) {
+    Json doc = editor_->document();
+    if (!doc.contains("geometry") || !doc["geometry"].contains("obstacles")) return false;
+    Json& obs = doc["geometry"]["obstacles"];
+    if (!obs.is_array() || row < 0 || row >= int(obs.size()) || !kShapes.contains(shape))
+        return false;
+    convertSize(obs[size_t(row)], shape);
+    QString error;
+    if (!editor_->setEditedDocument(doc, tr("make obstacle %1 a %2").arg(row + 1).arg(shape),
+                                    &error)) {
+        showMessage(error, true);
+        refresh();
+        return false;
+    }
+    showMessage(QString(), false);
+    return true;
+}
+
+bool ObstacleTable::setClearance(const QString& value) {
+    if (!editor_->document().contains("geometry")) {
+        showMessage(tr("The scene has no geometry section yet: add an obstacle first."), true);
+        refresh();
+        return false;
+    }
+    if (editor_->setValue("geometry.clearance", value)) {
+        showMessage(QString(), false);
+        return true;
+    }
+    showMessage(editor_->lastError(), true);
+    refresh();
+    return false;
+}
+
+} // namespace maxload
