@@ -81,6 +81,8 @@ private slots:
     void resultReportsClearance();
     void optimalTrajectoryKeepsClearance();
     void noObstacleSameLoad();
+    void boxLinkAndTrack();
+    void loadRadiusFromDensity();
 };
 
 namespace {
@@ -239,6 +241,32 @@ void TstGeometry::sceneGeometryErrorsNamed_data() {
     QTest::newRow("negative clearance") << "geometry.clearance"
                                         << "-1"
                                         << "/geometry/clearance: must be >= 0 m";
+    QTest::newRow("box link with a radius")
+        << "geometry.links.0"
+        << R"({"joint": "x_b", "shape": "box", "radius": 0.1, "half_extents": [0.2, 0.1, 0.1]})"
+        << "/geometry/links/0/radius: a box link takes half_extents, center and rotation, not "
+           "radius";
+    QTest::newRow("capsule link with half extents")
+        << "geometry.links.1"
+        << R"({"joint": "theta0", "radius": 0.1, "half_extents": [0.2, 0.1, 0.1]})"
+        << "/geometry/links/1/half_extents: a capsule link takes radius, from and to";
+    QTest::newRow("flat box link")
+        << "geometry.links.0"
+        << R"({"joint": "x_b", "shape": "box", "half_extents": [0.2, -0.1, 0.1]})"
+        << "/geometry/links/0/half_extents: every half extent must be > 0 m";
+    QTest::newRow("load radius and density") << "geometry.load"
+                                             << R"({"radius": 0.05, "density": 2700})"
+                                             << "/geometry/load: give the load's radius or its "
+                                                "density, not both";
+    QTest::newRow("zero density") << "geometry.load"
+                                  << R"({"density": 0})"
+                                  << "/geometry/load/density: must be > 0 kg/m^3";
+    QTest::newRow("flat track") << "geometry.track"
+                                << R"({"position": [1, 0, -0.69], "half_extents": [1, 0, 0.02]})"
+                                << "/geometry/track/half_extents: every half extent must be > 0 m";
+    QTest::newRow("track without position") << "geometry.track"
+                                            << R"({"half_extents": [1, 0.1, 0.02]})"
+                                            << "/geometry/track/position";
     QTest::newRow("no samples") << "geometry.samples_per_interval"
                                 << "0"
                                 << "/geometry/samples_per_interval: must be 1 (the nodes only)";
@@ -387,7 +415,8 @@ void TstGeometry::optimalTrajectoryKeepsClearance() {
     // crate, the optimal trajectory keeps d >= d_min at every node, and between the nodes (a 20x
     // finer grid, joints interpolated linearly) within 1 mm of it (issue 5), because the ILP
     // also checks 3 points inside every interval (geometry.samples_per_interval = 4). Measured:
-    // 0.07 mm below d_min; with the nodes only (samples_per_interval = 1) 1.8 mm.
+    // at d_min to 1e-12 m; with the nodes only (samples_per_interval = 1) 1.9 mm below, with 2
+    // 0.6 mm below.
     const Scenario sc = scenarioFromJson(geometryDocument(true)).scenario;
     IlpSolver solver(sc);
     const IlpResult r = solver.solve();
@@ -426,6 +455,100 @@ void TstGeometry::noObstacleSameLoad() {
         std::fabs(ra.loadMass - rb.loadMass) < 1e-9,
         qPrintable(QString("%1 vs %2").arg(ra.loadMass, 0, 'g', 12).arg(rb.loadMass, 0, 'g', 12)));
     QCOMPARE(ra.clearance.collidingNodes, 0);
+}
+
+namespace {
+int pairNamed(const RobotGeometry& g, const std::string& name) {
+    for (int k = 0; k < g.pairCount(); ++k)
+        if (g.pairName(k) == name) return k;
+    return -1;
+}
+/// Distance from a sphere to an axis-aligned box (centre c, half extents h), analytic.
+double sphereToBox(const Vec3& p, double r, const Vec3& c, const Vec3& h) {
+    const Vec3 q = (p - c).cwiseMax(-h).cwiseMin(h) + c; // the box point nearest p
+    return (p - q).norm() - r;
+}
+} // namespace
+
+void TstGeometry::boxLinkAndTrack() {
+    // The base as a box on x_b and the track as a fixed box under it: the carriage is not
+    // checked against its own track, every other link and the load are; distances are the
+    // analytic ones.
+    Json doc = geometryDocument(false);
+    doc["geometry"]["links"][0] = Json::parse(
+        R"({"joint": "x_b", "shape": "box", "center": [0, 0, -0.6], "half_extents": [0.2, 0.15, 0.06]})");
+    doc["geometry"]["track"] =
+        Json::parse(R"({"position": [1.0, 0, -0.69], "half_extents": [1.2, 0.08, 0.02]})");
+    const Scenario sc = scenarioFromJson(doc).scenario;
+    QVERIFY(sc.geometry.links[0].box);
+    RobotGeometry g(sc);
+    QCOMPARE(pairNamed(g, "link x_b - track"), -1);
+    const int columnTrack = pairNamed(g, "link theta0 - track");
+    const int loadTrack = pairNamed(g, "load - track");
+    const int baseFloor = pairNamed(g, "link x_b - floor");
+    QVERIFY(columnTrack >= 0 && loadTrack >= 0 && baseFloor >= 0);
+    const Trajectory t = initialTrajectory(sc, 0.0);
+    double worst = 0.0;
+    for (int j : {0, 20, 50}) {
+        g.closestAt(t.q.col(j));
+        const auto& d = g.pairDistances();
+        // the base box's bottom is 0.66 m below the track joint, the floor 0.8 m
+        worst = std::max(worst, std::fabs(d[size_t(baseFloor)] - 0.14));
+        const Vec3 tool = toolPosition(sc.model, t.q.col(j));
+        worst = std::max(
+            worst, std::fabs(d[size_t(loadTrack)] -
+                             sphereToBox(tool, 0.05, Vec3(1.0, 0, -0.69), Vec3(1.2, 0.08, 0.02))));
+        // the column capsule's lower end is 0.5 m below theta0, radius 0.08, above the track
+        worst = std::max(worst, std::fabs(d[size_t(columnTrack)] - (0.67 - 0.5 - 0.08)));
+    }
+    QVERIFY2(worst < 1e-9, qPrintable(QString::number(worst)));
+    qInfo("base box, track: largest error against the analytic distances %.1e m", worst);
+}
+
+void TstGeometry::loadRadiusFromDensity() {
+    // "load": {"density": rho}: the load sphere's radius follows m_L, r = (3 m / (4 pi rho))^(1/3);
+    // the distance's derivative in m_L (the clearance rows' m_L coefficient) against central
+    // differences; and the ILP keeps the clearance with the sphere at the optimal m_L.
+    Json doc = geometryDocument(true);
+    doc["geometry"]["load"] = Json::parse(R"({"density": 1000})");
+    const Scenario sc = scenarioFromJson(doc).scenario;
+    QCOMPARE(sc.geometry.loadDensity, 1000.0);
+    RobotGeometry g(sc);
+    const int k = pairNamed(g, "load - obstacle crate");
+    QVERIFY(k >= 0);
+    const Trajectory t = initialTrajectory(sc, 0.0);
+    const Eigen::VectorXd q = t.q.col(8); // approaching the crate
+    const double m = 3.0;
+    g.setLoadMass(m);
+    g.closestAt(q);
+    const double r = std::cbrt(3.0 * m / (4.0 * M_PI * 1000.0));
+    int load = -1;
+    for (int b = 0; b < g.world().size(); ++b)
+        if (g.bodyKind(b) == RobotGeometry::BodyKind::Load) load = b;
+    QCOMPARE(g.world().shape(load).radius, r);
+    const double dm = g.distanceLoadDerivative(k);
+    const double step = 1e-4;
+    g.setLoadMass(m + step);
+    g.closestAt(q);
+    const double dPlus = g.pairDistances()[size_t(k)];
+    g.setLoadMass(m - step);
+    g.closestAt(q);
+    const double dMinus = g.pairDistances()[size_t(k)];
+    const double fd = (dPlus - dMinus) / (2 * step);
+    QVERIFY2(std::fabs(dm - fd) < 1e-6 * std::fabs(fd),
+             qPrintable(QString("%1 against %2").arg(dm).arg(fd)));
+
+    IlpSolver solver(sc);
+    const IlpResult res = solver.solve();
+    QCOMPARE(res.status, IlpStatus::Converged);
+    QCOMPARE(res.clearance.collidingNodes, 0);
+    QCOMPARE(res.clearance.closeNodes, 0);
+    QVERIFY(res.clearance.fineMinimum >= sc.geometry.clearance - 1e-3);
+    qInfo("load of density 1000 kg/m^3: d distance / d m_L %.6g m/kg (central difference %.6g); "
+          "ILP m_L = %.6f kg, load radius %.4f m, clearance %.5f m at the nodes, %.5f m on the "
+          "20x grid",
+          dm, fd, res.loadMass, sc.geometry.loadRadiusAt(res.loadMass), res.clearance.minimum,
+          res.clearance.fineMinimum);
 }
 
 QTEST_GUILESS_MAIN(TstGeometry)

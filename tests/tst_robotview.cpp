@@ -87,10 +87,10 @@ bool has(const std::vector<int>& v, int x) {
 } // namespace
 
 void TstRobotView::obstaclesDrawnAndTooCloseTurnRed() {
-    // The crate scene: its collision bodies are drawn (4 link capsules, the load, the crate,
-    // the floor). On the initial trajectory, where it runs through the crate, the crate, the
-    // forearm and the load are closer than d_min (red); on the optimal one no body is, at any
-    // node.
+    // The crate scene: its collision bodies are drawn (the base box, 3 link capsules, the load,
+    // the crate, the floor, the track). On the initial trajectory, where it runs through the crate,
+    // the crate, the forearm and the load are closer than d_min (red); on the optimal one no body
+    // is, at any node.
     const Scenario obstacle = loadScenarioFile(scenePath("puma_tracked_obstacle.json")).scenario;
     IlpSolver solver(obstacle);
     const IlpResult res = solver.solve();
@@ -100,7 +100,7 @@ void TstRobotView::obstaclesDrawnAndTooCloseTurnRed() {
     v.show();
     QVERIFY(QTest::qWaitForWindowExposed(&v));
     v.setResult(obstacle, res);
-    QCOMPARE(v.geometryBodyCount(), 7);
+    QCOMPARE(v.geometryBodyCount(), 8);
     const int crate = bodyNamed(v, "obstacle crate"), forearm = bodyNamed(v, "link theta2"),
               load = bodyNamed(v, "load");
     QVERIFY(crate >= 0 && forearm >= 0 && load >= 0);
@@ -135,7 +135,7 @@ void TstRobotView::previewAndEditedScene() {
     QVERIFY(QTest::qWaitForWindowExposed(&v));
     v.setScenario(obstacle);
     QVERIFY(!v.hasResult());
-    QCOMPARE(v.geometryBodyCount(), 7);
+    QCOMPARE(v.geometryBodyCount(), 8);
     QVERIFY2(v.infoText().contains("not solved yet"), qPrintable(v.infoText()));
     const Trajectory t0 = initialTrajectory(obstacle);
     v.setTime(t0.duration);

@@ -104,6 +104,7 @@ RobotView::RobotView(QWidget* parent) : QWidget(parent), window_(new Qt3DExtras:
     which_ = new QComboBox;
     which_->addItems({tr("optimal"), tr("initial")});
     info_ = new QLabel;
+    info_->setWordWrap(true); // the clearance and limit notes can be long
     auto* front = new QPushButton(tr("Front"));
     auto* top = new QPushButton(tr("Top"));
     auto* iso = new QPushButton(tr("3D"));
@@ -246,7 +247,18 @@ void RobotView::buildGeometry() {
     geometry_ = std::make_unique<RobotGeometry>(*sc_);
     const CollisionWorld& w = geometry_->world();
     const QQuaternion yToZ = QQuaternion::fromAxisAndAngle(1, 0, 0, 90); // Qt 3D's axes are y
-    for (int b = 0; b < w.size(); ++b) {
+    const auto n = size_t(w.size());
+    bodyTransforms_.assign(n, nullptr);
+    bodyMaterials_.assign(n, {});
+    bodyColors_.assign(n, QColor());
+    // Opaque bodies first, the see-through link bodies last: a blended surface writes no depth,
+    // so anything drawn after it would paint over it.
+    std::vector<int> order;
+    for (int pass = 0; pass < 2; ++pass)
+        for (int b = 0; b < w.size(); ++b)
+            if ((geometry_->bodyKind(b) == RobotGeometry::BodyKind::Link) == (pass == 1))
+                order.push_back(b);
+    for (int b : order) {
         const auto kind = geometry_->bodyKind(b);
         auto* e = new Qt3DCore::QEntity(dynamicRoot_);
         auto* tr = new Qt3DCore::QTransform(e);
@@ -255,6 +267,7 @@ void RobotView::buildGeometry() {
         QColor color = kind == RobotGeometry::BodyKind::Link       ? kCapsule
                        : kind == RobotGeometry::BodyKind::Load     ? kLoad
                        : kind == RobotGeometry::BodyKind::Obstacle ? kObstacle
+                       : kind == RobotGeometry::BodyKind::Track    ? QColor(150, 150, 150)
                                                                    : kFloor;
         const float alpha = kind == RobotGeometry::BodyKind::Link ? 0.4f : 1.0f;
         const ShapeSpec& sh = w.shape(b);
@@ -266,7 +279,7 @@ void RobotView::buildGeometry() {
             tr->setTranslation(
                 QVector3D(float(c.x()), float(c.y()), float(sc_->geometry.floorHeight) - 0.001f));
             mats.push_back(addPart(e, plane, color, 1.0f, {}, yToZ));
-            bodyTransforms_.push_back(nullptr); // it does not move
+            // it does not move: no transform to update
         } else {
             switch (sh.kind) {
             case ShapeKind::Box: {
@@ -279,7 +292,8 @@ void RobotView::buildGeometry() {
             }
             case ShapeKind::Sphere: {
                 auto* m = new Qt3DExtras::QSphereMesh;
-                m->setRadius(float(sh.radius));
+                // the load's radius can follow m_L: a unit sphere, scaled in updatePose()
+                m->setRadius(kind == RobotGeometry::BodyKind::Load ? 1.0f : float(sh.radius));
                 m->setRings(20), m->setSlices(20);
                 mats.push_back(addPart(e, m, color, alpha));
                 break;
@@ -302,18 +316,23 @@ void RobotView::buildGeometry() {
                 break;
             }
             }
-            bodyTransforms_.push_back(tr);
+            bodyTransforms_[size_t(b)] = tr;
         }
-        bodyMaterials_.push_back(std::move(mats));
-        bodyColors_.push_back(color);
+        bodyMaterials_[size_t(b)] = std::move(mats);
+        bodyColors_[size_t(b)] = color;
     }
 }
 
 void RobotView::buildScene() {
     const RobotModel& m = sc_->model;
     dynamicRoot_ = new Qt3DCore::QEntity(root_);
-    // the track: a root prismatic joint with finite limits, drawn along its axis
-    for (int i = 0; i < m.dof(); ++i) {
+    // the track: a root prismatic joint with finite limits, drawn along its axis (unless the
+    // scene's geometry has its own track and carriage bodies)
+    const auto& G = sc_->geometry;
+    const bool ownBase = std::any_of(G.links.begin(), G.links.end(), [&](const LinkGeometry& l) {
+        return m.joint(l.joint).parent < 0;
+    });
+    for (int i = 0; i < m.dof() && !(G.hasTrack && ownBase); ++i) {
         const Joint& J = m.joint(i);
         if (J.parent >= 0 || J.type != JointType::Prismatic || !std::isfinite(J.lower) ||
             !std::isfinite(J.upper))
@@ -352,10 +371,6 @@ void RobotView::buildScene() {
     sphere->setRadius(1.0f);
     sphere->setRings(24), sphere->setSlices(24);
     loadTransform_ = addBody(dynamicRoot_, sphere, kLoad);
-    buildGeometry();
-    if (sc_->geometry.loadRadius > 0) // the load's collision sphere is drawn instead
-        if (auto* e = qobject_cast<Qt3DCore::QEntity*>(loadTransform_->parent()))
-            e->setEnabled(false);
     // start and goal markers, and the tool path of both trajectories
     for (const auto& [p, col] : {std::pair{sc_->task.start, QColor(44, 160, 44)},
                                  std::pair{sc_->task.goal, QColor(31, 119, 180)}}) {
@@ -377,6 +392,10 @@ void RobotView::buildScene() {
             addBody(dynamicRoot_, s, col)->setTranslation(qv(toolPosition(m, t->q.col(j))));
         }
     }
+    buildGeometry(); // last: its see-through bodies must be drawn after everything opaque
+    if (sc_->geometry.hasLoad()) // the load's collision sphere is drawn instead
+        if (auto* e = qobject_cast<Qt3DCore::QEntity*>(loadTransform_->parent()))
+            e->setEnabled(false);
 }
 
 void RobotView::setShowOptimal(bool optimal) {
@@ -456,8 +475,8 @@ void RobotView::updatePose() {
         for (int i = 0; i < m.dof(); ++i)
             if (m.joint(i).parent < 0)
                 baseTransform_->setTranslation(qv(fr[size_t(i)].p) + QVector3D(0, 0, -0.6f));
-    loadRadius_ = sc_->geometry.loadRadius > 0
-                      ? float(sc_->geometry.loadRadius)
+    loadRadius_ = sc_->geometry.hasLoad()
+                      ? float(sc_->geometry.loadRadiusAt(t->loadMass))
                       : float(std::cbrt(3.0 * std::max(t->loadMass, 1e-6) / (4.0 * M_PI * 2700.0)));
     loadTransform_->setTranslation(qv(tool));
     loadTransform_->setScale(loadRadius_);
@@ -465,6 +484,7 @@ void RobotView::updatePose() {
     QString clearance;
     tooClose_.clear();
     if (geometry_ && !geometry_->empty()) {
+        geometry_->setLoadMass(t->loadMass);
         const ClearanceSample c = geometry_->closestAt(q);
         const std::vector<double> d = geometry_->bodyDistances();
         const CollisionWorld& w = geometry_->world();
@@ -475,6 +495,8 @@ void RobotView::updatePose() {
                 const Eigen::Isometry3d T = w.pose(b);
                 tr->setTranslation(qv(T.translation()));
                 tr->setRotation(qq(T.rotation()));
+                if (geometry_->bodyKind(b) == RobotGeometry::BodyKind::Load)
+                    tr->setScale(float(w.shape(b).radius));
             }
             const bool close = d[size_t(b)] < dMin - kTooCloseTolerance;
             if (close) {

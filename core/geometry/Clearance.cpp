@@ -23,17 +23,24 @@ RobotGeometry::RobotGeometry(const Scenario& sc) : sc_(sc) {
     const SceneGeometry& G = sc.geometry;
     const RobotModel& model = sc.model;
     for (const auto& l : G.links) {
-        const double half = 0.5 * (l.to - l.from).norm();
-        const int b = world_.addBody("link " + model.joint(l.joint).name,
-                                     half > 1e-12 ? ShapeSpec::capsule(l.radius, half)
-                                                  : ShapeSpec::sphere(l.radius));
-        links_.push_back({b, l.joint, segmentFrame(l.from, l.to)});
+        const std::string name = "link " + model.joint(l.joint).name;
+        if (l.box) {
+            Eigen::Isometry3d local = Eigen::Isometry3d::Identity();
+            local.linear() = l.rotation;
+            local.translation() = l.center;
+            links_.push_back({world_.addBody(name, ShapeSpec::box(l.halfExtents)), l.joint, local});
+        } else {
+            const double half = 0.5 * (l.to - l.from).norm();
+            const int b = world_.addBody(name, half > 1e-12 ? ShapeSpec::capsule(l.radius, half)
+                                                            : ShapeSpec::sphere(l.radius));
+            links_.push_back({b, l.joint, segmentFrame(l.from, l.to)});
+        }
         bodyJoint_.push_back(l.joint);
         bodyKind_.push_back(BodyKind::Link);
         sceneIndex_.push_back(static_cast<int>(links_.size()) - 1);
     }
-    if (G.loadRadius > 0) {
-        load_ = world_.addBody("load", ShapeSpec::sphere(G.loadRadius));
+    if (G.hasLoad()) {
+        load_ = world_.addBody("load", ShapeSpec::sphere(G.loadRadiusAt(loadMass_)));
         bodyJoint_.push_back(model.toolParent());
         bodyKind_.push_back(BodyKind::Load);
         sceneIndex_.push_back(-1);
@@ -56,10 +63,24 @@ RobotGeometry::RobotGeometry(const Scenario& sc) : sc_(sc) {
         bodyKind_.push_back(BodyKind::Floor);
         sceneIndex_.push_back(-1);
     }
-    for (const auto& l : links_)
+    int track = -1;
+    if (G.hasTrack) {
+        Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+        T.linear() = G.track.rotation;
+        T.translation() = G.track.position;
+        track = world_.addBody("track", G.track.shape, T);
+        bodyJoint_.push_back(-1);
+        bodyKind_.push_back(BodyKind::Track);
+        sceneIndex_.push_back(-1);
+    }
+    for (const auto& l : links_) {
         for (int f : fixed) pairs_.emplace_back(l.body, f);
-    if (load_ >= 0)
+        if (track >= 0 && model.joint(l.joint).parent >= 0) pairs_.emplace_back(l.body, track);
+    }
+    if (load_ >= 0) {
         for (int f : fixed) pairs_.emplace_back(load_, f);
+        if (track >= 0) pairs_.emplace_back(load_, track);
+    }
     for (size_t a = 0; a < links_.size(); ++a)
         for (size_t b = a + 1; b < links_.size(); ++b) {
             const int ja = links_[a].joint, jb = links_[b].joint;
@@ -85,6 +106,20 @@ VecX RobotGeometry::distanceGradient(int k) const {
     if (jb >= 0)
         g -= (c.normal.transpose() * pointJacobian(sc_.model, lastFrames_, jb, c.onB)).transpose();
     return g;
+}
+
+void RobotGeometry::setLoadMass(double loadMass) {
+    if (load_ < 0 || !(sc_.geometry.loadDensity > 0) || loadMass == loadMass_) return;
+    loadMass_ = loadMass;
+    world_.setShape(load_, ShapeSpec::sphere(sc_.geometry.loadRadiusAt(loadMass)));
+}
+
+double RobotGeometry::distanceLoadDerivative(int k) const {
+    const auto& [a, b] = pairs_.at(static_cast<size_t>(k));
+    if ((a != load_ && b != load_) || !(sc_.geometry.loadDensity > 0)) return 0.0;
+    const double r = sc_.geometry.loadRadiusAt(loadMass_);
+    if (r <= 1e-3 || loadMass_ <= 0) return 0.0; // at the 1 mm floor the radius is constant
+    return -r / (3.0 * loadMass_);               // r ~ m^(1/3)
 }
 
 std::vector<double> RobotGeometry::bodyDistances() const {
@@ -135,6 +170,7 @@ ClearanceReport clearanceAlong(const Scenario& sc, const Trajectory& t) {
     ClearanceReport r;
     RobotGeometry g(sc);
     if (g.empty()) return r;
+    g.setLoadMass(t.loadMass);
     r.fine.reserve(static_cast<size_t>(t.points) * kFineGrid + 1);
     for (int j = 0; j <= t.points; ++j)
         for (int k = 0; k < kFineGrid && (j < t.points || k == 0); ++k) {

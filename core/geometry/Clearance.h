@@ -1,9 +1,10 @@
 #pragma once
 // Clearance of the robot, its load and its surroundings along a trajectory (issue 5): the
-// scene's link capsules, load sphere, floor and obstacles in one CollisionWorld, posed at each
-// node, and the closest distance of every checked pair:
-//   link - obstacle, load - obstacle, link - floor, load - floor, and link - link for links
-//   that are not parent and child (their capsules meet at the joint by construction).
+// scene's link capsules and boxes, load sphere, floor, track and obstacles in one
+// CollisionWorld, posed at each node, and the closest distance of every checked pair:
+//   link - obstacle, load - obstacle, link - floor, load - floor, link - track except the links
+//   of the root joints (the carriage rides on it), load - track, and link - link for links that
+//   are not parent and child (their bodies meet at the joint by construction).
 // The load is not checked against the link that carries it. Units: m.
 
 #include "geometry/CollisionWorld.h"
@@ -29,6 +30,10 @@ public:
     RobotGeometry(Scenario&&) = delete; ///< it keeps a reference: the scenario must outlive it
     bool empty() const { return pairs_.empty(); }
     int pairCount() const { return static_cast<int>(pairs_.size()); }
+    /// The load sphere's radius for this m_L (kg), when the scene gives the load's density.
+    void setLoadMass(double loadMass);
+    /// d(distance of pair k)/d m_L: minus the load radius' growth for pairs with the load.
+    double distanceLoadDerivative(int k) const;
     /// Pose the links and the load at q (all joints) and return the closest checked pair.
     ClearanceSample closestAt(const VecX& q);
     /// Every checked pair's distance at the last closestAt().
@@ -40,7 +45,7 @@ public:
     /// closestAt() (kInf for a body in no pair). The app colours a body by it.
     std::vector<double> bodyDistances() const;
 
-    enum class BodyKind { Link, Load, Obstacle, Floor };
+    enum class BodyKind { Link, Load, Obstacle, Floor, Track };
     BodyKind bodyKind(int body) const { return bodyKind_.at(static_cast<size_t>(body)); }
     /// Index of the body in its scene list (geometry.links or geometry.obstacles), else -1.
     int sceneIndex(int body) const { return sceneIndex_.at(static_cast<size_t>(body)); }
@@ -60,6 +65,7 @@ private:
     };
     std::vector<LinkBody> links_;
     int load_ = -1;
+    double loadMass_ = 0.0;
     std::vector<std::pair<int, int>> pairs_;
     std::vector<double> last_;
     std::vector<ClosestPoints> lastPoints_;

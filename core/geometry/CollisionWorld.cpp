@@ -106,6 +106,15 @@ int CollisionWorld::addBody(const std::string& name, const ShapeSpec& shape,
     return static_cast<int>(d_->bodies.size()) - 1;
 }
 
+void CollisionWorld::setShape(int body, const ShapeSpec& shape) {
+    d_->at(body); // range check
+    Impl::Body& b = d_->bodies[static_cast<size_t>(body)];
+    auto made = makeShape(shape); // may throw: nothing changed yet
+    b.object->setCollisionShape(made.get());
+    b.shape = std::move(made);
+    b.spec = shape;
+}
+
 void CollisionWorld::setPose(int body, const Eigen::Isometry3d& pose) {
     d_->at(body).object->setWorldTransform(toBullet(pose));
 }

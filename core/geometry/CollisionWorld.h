@@ -59,6 +59,9 @@ public:
     int addBody(const std::string& name, const ShapeSpec& shape,
                 const Eigen::Isometry3d& pose = Eigen::Isometry3d::Identity());
     void setPose(int body, const Eigen::Isometry3d& pose);
+    /// Replace a body's shape (a load sphere whose radius follows m_L); throws like addBody and
+    /// then leaves the body as it was.
+    void setShape(int body, const ShapeSpec& shape);
     Eigen::Isometry3d pose(int body) const;
     int size() const;
     const std::string& name(int body) const;

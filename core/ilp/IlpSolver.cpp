@@ -132,51 +132,79 @@ public:
         return t;
     }
 
+    /// The clearance points: nodes 1..m and S - 1 points inside every interval (see
+    /// addClearanceRows); fn(node j, fraction s, q) with the geometry posed at q.
+    template <class Fn> void forEachClearancePoint(const Iterate& z, Fn&& fn) const {
+        const int S = std::max(1, sc.geometry.samplesPerInterval);
+        geometry->setLoadMass(z.m); // a load given by its density grows with m_L
+        for (int j = 0; j <= m; ++j)
+            for (int k = 0; k < S && (j < m || k == 0); ++k) {
+                if (j == 0 && k == 0) continue; // X(0) is fixed
+                const double s = double(k) / S;
+                const VecX qf = z.X.col(j).head(nf) + s * h * z.X.col(j).tail(nf);
+                VecX qp = sample(j).q;
+                if (k > 0) qp = (1 - s) * qp + s * sample(j + 1).q;
+                geometry->closestAt(dyn.assemble(qf, qp));
+                fn(j, s);
+            }
+    }
+
+    /// Elastic cost of a clearance violation, kg of load per m (the rows' slack cost).
+    static constexpr double kClearancePenalty = 1e3;
+
+    /// The ascent's merit: m_L less the clearance violation at its elastic cost, the same
+    /// trade the LP's objective makes. Without geometry it is m_L.
+    double merit(const Iterate& z) const {
+        if (!geometry || geometry->empty()) return z.m;
+        const double dMin = sc.geometry.clearance;
+        double violation = 0.0;
+        forEachClearancePoint(z, [&](int, double) {
+            for (double d : geometry->pairDistances())
+                if (d < dMin) violation += dMin - d;
+        });
+        return z.m - kClearancePenalty * violation;
+    }
+
     /// The LP about iterate z with trust radius r (r <= 0: no trust box).
     /// Clearance d(q) >= d_min at nodes 1..m and at S - 1 points inside every interval
     /// (S = geometry.samples_per_interval), linearized: d + g . (dq/dX_j) (X_j - X_j^k) >= d_min,
     /// g the distance gradient through the witness points (free joints only: the prescribed
     /// ones follow their law). Inside interval j the explicit Euler step makes the joints exactly
     /// linear in time, q(t_j + s h) = q_j + s h qd_j, so a point inside is still a row on X(j)
-    /// alone: ax = [g_f, s h g_f]. Only pairs within d_min + 0.1 m get a row.
+    /// alone: ax = [g_f, s h g_f]. A load sphere sized by its density adds the m_L term
+    /// (dd/dm_L) (m_L - m_L^k). Only pairs within d_min + 0.1 m get a row.
     void addClearanceRows(const Iterate& z, LinearizedProblem& p) const {
         if (!geometry || geometry->empty()) return;
         const double dMin = sc.geometry.clearance, activation = dMin + 0.1;
-        const int S = std::max(1, sc.geometry.samplesPerInterval);
         const int group = static_cast<int>(p.groups.size());
         p.groups.push_back("clearance to obstacles, floor and links (geometry.clearance)");
         const auto& freeJ = sc.model.freeJoints();
-        for (int j = 0; j <= m; ++j)
-            for (int k = 0; k < S && (j < m || k == 0); ++k) {
-                if (j == 0 && k == 0) continue; // X(0) is fixed
-                const double s = double(k) / S;
-                VecX qf = z.X.col(j).head(nf) + s * h * z.X.col(j).tail(nf);
-                VecX qp = sample(j).q;
-                if (k > 0) qp = (1 - s) * qp + s * sample(j + 1).q;
-                geometry->closestAt(dyn.assemble(qf, qp));
-                const auto& d = geometry->pairDistances();
-                for (int pair = 0; pair < geometry->pairCount(); ++pair) {
-                    if (!(d[static_cast<size_t>(pair)] < activation)) continue;
-                    // Inside an interval only pairs that do not overlap: the gradient of a
-                    // penetration (EPA's nearest face) jumps from point to point, and rows from
-                    // neighbouring points then pull the path different ways. The node rows push
-                    // the trajectory out first; once out, these rows keep it out.
-                    if (k > 0 && d[static_cast<size_t>(pair)] < 0) continue;
-                    const VecX g = geometry->distanceGradient(pair);
-                    LinearizedProblem::NodeRow row;
-                    row.node = j;
-                    row.ax = VecX::Zero(nx);
-                    for (int f = 0; f < nf; ++f) {
-                        row.ax(f) = g(freeJ[static_cast<size_t>(f)]);
-                        row.ax(nf + f) = s * h * row.ax(f);
-                    }
-                    if (row.ax.norm() < 1e-12) continue; // the free joints cannot change it
-                    row.lower = dMin - d[static_cast<size_t>(pair)] + row.ax.dot(z.X.col(j));
-                    row.group = group;
-                    row.elastic = 1e3; // kg per m of violation: 1 mm costs 1 kg of load
-                    p.nodeRows.push_back(std::move(row));
+        forEachClearancePoint(z, [&](int j, double s) {
+            const auto& d = geometry->pairDistances();
+            for (int pair = 0; pair < geometry->pairCount(); ++pair) {
+                if (!(d[static_cast<size_t>(pair)] < activation)) continue;
+                // Inside an interval only pairs that do not overlap: the gradient of a
+                // penetration (EPA's nearest face) jumps from point to point, and rows from
+                // neighbouring points then pull the path different ways. The node rows push
+                // the trajectory out first; once out, these rows keep it out.
+                if (s > 0 && d[static_cast<size_t>(pair)] < 0) continue;
+                const VecX g = geometry->distanceGradient(pair);
+                LinearizedProblem::NodeRow row;
+                row.node = j;
+                row.ax = VecX::Zero(nx);
+                for (int f = 0; f < nf; ++f) {
+                    row.ax(f) = g(freeJ[static_cast<size_t>(f)]);
+                    row.ax(nf + f) = s * h * row.ax(f);
                 }
+                row.am = geometry->distanceLoadDerivative(pair);
+                if (row.ax.norm() < 1e-12 && row.am == 0) continue; // nothing changes it
+                row.lower =
+                    dMin - d[static_cast<size_t>(pair)] + row.ax.dot(z.X.col(j)) + row.am * z.m;
+                row.group = group;
+                row.elastic = kClearancePenalty; // 1 mm of violation costs 1 kg of load
+                p.nodeRows.push_back(std::move(row));
             }
+        });
     }
 
     LinearizedProblem linearize(const Iterate& z, double r, bool elastic) const {
@@ -410,12 +438,14 @@ IlpResult IlpSolver::solve(const IlpProgress& progress, const std::atomic<bool>*
     double r = S.initialRadius;
     double zDefect = ws.defect(z);
     bool fell = false, converged = false;
-    Iterate best; // best dynamically consistent iterate so far
+    Iterate best; // best dynamically consistent iterate so far (by the merit)
+    double bestMerit = -kInf;
     bool haveBest = false;
     constexpr double kConsistent = 1e-6;
     auto cancelled = [&] { return cancel && cancel->load(); };
     auto bestTrajectory = [&]() { return haveBest ? ws.toTrajectory(best) : t0; };
     if (!res.initialCapacity.feasible) z.m = 0.0;
+    double zMerit = ws.merit(z);
     auto bestSource = [&]() { return std::string(haveBest ? "ilp" : "initial trajectory"); };
 
     auto runLp = [&](const LinearizedProblem& p, const char* phase, IterationReport& rep,
@@ -499,7 +529,12 @@ IlpResult IlpSolver::solve(const IlpProgress& progress, const std::atomic<bool>*
         } else {
             rep.accepted = true;
             const double dm = cand.m - z.m;
-            if (dm < 0) {
+            // A fall of the merit shrinks the radius. Without geometry the merit is m_L; with
+            // it, a step that gives up load to get out of an obstacle is progress.
+            const double candMerit = ws.merit(cand);
+            const double dMerit = candMerit - zMerit;
+            zMerit = candMerit;
+            if (dMerit < 0) {
                 fell = true;
                 r *= 0.5;
             } else {
@@ -508,14 +543,16 @@ IlpResult IlpSolver::solve(const IlpProgress& progress, const std::atomic<bool>*
             z = cand;
             zDefect = e;
             res.history.push_back(z.m);
-            if (e <= kConsistent && (!haveBest || z.m > best.m)) best = z, haveBest = true;
+            if (e <= kConsistent && (!haveBest || zMerit > bestMerit))
+                best = z, bestMerit = zMerit, haveBest = true;
             // Stop on an accepted, consistent-enough step after at least one fall. When m_L sits
             // at one of its bounds (max_load, or 0) no fall comes and the LP's objective no
             // longer steers the states: stop there and let the polish's minimum-norm Newton
             // steps make the trajectory consistent.
             const double tol = std::max(S.stopLoadChange * z.m, 1e-9);
             const bool atBound = z.m >= sc_.task.maxLoad * (1 - 1e-12) || z.m <= 1e-12;
-            if (fell && std::fabs(dm) < tol && e < S.stopDefect) converged = true;
+            if (fell && std::fabs(dm) < tol && std::fabs(dMerit) < tol && e < S.stopDefect)
+                converged = true;
             if (atBound && std::fabs(dm) < tol) converged = true;
         }
         rep.acceptedLoad = z.m;

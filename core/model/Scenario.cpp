@@ -1,5 +1,9 @@
 #include "model/Scenario.h"
 
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
 namespace maxload {
 
 TimeLawValue evaluateTimeLaw(TimeLaw law, double u) {
@@ -15,6 +19,13 @@ TimeLawValue evaluateTimeLaw(TimeLaw law, double u) {
 
 const char* timeLawName(TimeLaw law) {
     return law == TimeLaw::Cubic ? "cubic" : "quintic";
+}
+
+double SceneGeometry::loadRadiusAt(double loadMass) const {
+    if (!(loadDensity > 0)) return loadRadius;
+    // at least 1 mm: a load of (almost) nothing is still a sphere for Bullet
+    return std::max(
+        1e-3, std::cbrt(3.0 * std::max(loadMass, 0.0) / (4.0 * std::numbers::pi * loadDensity)));
 }
 
 } // namespace maxload

@@ -62,11 +62,15 @@ struct SolverSettings {
     double lpTimeLimit = 60.0;          ///< seconds per LP solve; a timed-out LP shrinks the radius
 };
 
-/// A link's collision capsule: the segment from..to in its joint frame, with a radius (m).
+/// A link's collision body, in its joint frame: a capsule (the segment from..to with a radius,
+/// m), or a box (half extents about a centre, with a rotation).
 struct LinkGeometry {
     int joint = -1;
     double radius = 0.0;
     Vec3 from = Vec3::Zero(), to = Vec3::Zero();
+    bool box = false;
+    Vec3 halfExtents = Vec3::Zero(), center = Vec3::Zero();
+    Mat3 rotation = Mat3::Identity();
 };
 
 /// An obstacle in the world: a shape with a pose.
@@ -87,9 +91,18 @@ struct SceneGeometry {
     bool hasFloor = false;
     double floorHeight = 0.0; ///< z of the floor's top, m
     std::vector<LinkGeometry> links;
-    double loadRadius = 0.0; ///< m; 0: the load has no body
+    double loadRadius = 0.0; ///< m; 0: the load has no body (unless loadDensity > 0)
+    /// kg/m^3; > 0: the load sphere's radius follows m_L, r = (3 m_L / (4 pi rho))^(1/3)
+    double loadDensity = 0.0;
     std::vector<Obstacle> obstacles;
-    bool empty() const { return links.empty() && obstacles.empty() && !hasFloor; }
+    /// The track the base rides on: a fixed box, not checked against the links of the root
+    /// joints (the carriage that slides on it).
+    bool hasTrack = false;
+    Obstacle track;
+    bool empty() const { return links.empty() && obstacles.empty() && !hasFloor && !hasTrack; }
+    bool hasLoad() const { return loadRadius > 0 || loadDensity > 0; }
+    /// The load sphere's radius at m_L (kg), m.
+    double loadRadiusAt(double loadMass) const;
 };
 
 struct Scenario {

@@ -380,8 +380,9 @@ void readGeometry(Reader& rd, const Json& gj, Scenario& sc) {
     const std::string p = "/geometry";
     SceneGeometry& G = sc.geometry;
     const RobotModel& model = sc.model;
-    rd.checkKeys(gj, p,
-                 {"clearance", "floor", "links", "load", "obstacles", "samples_per_interval"});
+    rd.checkKeys(
+        gj, p,
+        {"clearance", "floor", "links", "load", "obstacles", "samples_per_interval", "track"});
     auto nonNegative = [&](const Json& obj, const std::string& ptr, const char* key, double def,
                            double& target) {
         if (auto v = rd.number(obj, ptr, key, def)) {
@@ -402,23 +403,77 @@ void readGeometry(Reader& rd, const Json& gj, Scenario& sc) {
     if (const Json* fl = rd.member(gj, p, "floor", false)) {
         if (auto z = rd.number(*fl, p + "/floor")) G.hasFloor = true, G.floorHeight = *z;
     }
-    nonNegative(gj, p, "load", 0.0, G.loadRadius);
+    // the load: a radius (m), or {"radius": r} or {"density": rho} (the radius follows m_L)
+    if (const Json* lj = rd.member(gj, p, "load", false)) {
+        if (lj->is_object()) {
+            const std::string lp = p + "/load";
+            rd.checkKeys(*lj, lp, {"radius", "density"});
+            if (lj->contains("radius") && lj->contains("density"))
+                rd.error(lp, "give the load's radius or its density, not both");
+            nonNegative(*lj, lp, "radius", 0.0, G.loadRadius);
+            if (auto rho = rd.number(*lj, lp, "density", 0.0)) {
+                if (!(*rho >= 0))
+                    rd.error(lp + "/density", "must be > 0 kg/m^3 (got " + fmt(*rho) + ")");
+                else if (lj->contains("density") && *rho == 0)
+                    rd.error(lp + "/density", "must be > 0 kg/m^3 (got 0)");
+                else
+                    G.loadDensity = *rho;
+            }
+        } else {
+            nonNegative(gj, p, "load", 0.0, G.loadRadius);
+        }
+    }
+    if (const Json* tj = rd.member(gj, p, "track", false)) {
+        const std::string tp = p + "/track";
+        if (rd.isObject(*tj, tp)) {
+            rd.checkKeys(*tj, tp, {"position", "half_extents", "rotation"});
+            G.hasTrack = true;
+            G.track.name = "track";
+            G.track.position = rd.vec3(*tj, tp, "position").value_or(Vec3::Zero());
+            G.track.rotation = rd.rotation(*tj, tp, "rotation").value_or(Mat3::Identity());
+            const Vec3 h = rd.vec3(*tj, tp, "half_extents").value_or(Vec3::Zero());
+            if (tj->contains("half_extents") && !(h.minCoeff() > 0))
+                rd.error(tp + "/half_extents", "every half extent must be > 0 m");
+            G.track.shape = ShapeSpec::box(h);
+        }
+    }
     if (const Json* la = rd.member(gj, p, "links", false)) {
         if (!la->is_array()) rd.error(p + "/links", "must be an array of {joint, radius}");
         for (size_t i = 0; la->is_array() && i < la->size(); ++i) {
             const std::string lp = child(p + "/links", i);
             const Json& l = (*la)[i];
             if (!rd.isObject(l, lp)) continue;
-            rd.checkKeys(l, lp, {"joint", "radius", "from", "to"});
+            rd.checkKeys(
+                l, lp,
+                {"joint", "shape", "radius", "from", "to", "half_extents", "center", "rotation"});
             LinkGeometry g;
             if (auto name = rd.string(l, lp, "joint")) {
                 g.joint = model.jointIndex(*name);
                 if (g.joint < 0) rd.error(lp + "/joint", "no joint named \"" + *name + "\"");
             }
-            if (auto r = rd.number(l, lp, "radius")) {
-                if (!(*r > 0))
-                    rd.error(lp + "/radius", "link radius must be > 0 m (got " + fmt(*r) + ")");
-                g.radius = *r;
+            rd.choice(l, lp, "shape", g.box, {{"capsule", false}, {"box", true}});
+            if (g.box) {
+                for (const char* k : {"radius", "from", "to"})
+                    if (l.contains(k))
+                        rd.error(child(lp, k), std::string("a box link takes half_extents, "
+                                                           "center and rotation, not ") +
+                                                   k);
+                const Vec3 h = rd.vec3(l, lp, "half_extents").value_or(Vec3::Zero());
+                if (l.contains("half_extents") && !(h.minCoeff() > 0))
+                    rd.error(lp + "/half_extents", "every half extent must be > 0 m");
+                g.halfExtents = h;
+                g.rotation = rd.rotation(l, lp, "rotation").value_or(Mat3::Identity());
+            } else {
+                for (const char* k : {"half_extents", "center", "rotation"})
+                    if (l.contains(k))
+                        rd.error(child(lp, k),
+                                 std::string("a capsule link takes radius, from and to, not ") + k +
+                                     " (or set \"shape\": \"box\")");
+                if (auto r = rd.number(l, lp, "radius")) {
+                    if (!(*r > 0))
+                        rd.error(lp + "/radius", "link radius must be > 0 m (got " + fmt(*r) + ")");
+                    g.radius = *r;
+                }
             }
             if (g.joint < 0) continue;
             // Default segment: the joint frame's origin to its first child's origin (or to the
@@ -432,6 +487,10 @@ void readGeometry(Reader& rd, const Json& gj, Scenario& sc) {
                 }
             g.from = rd.vec3(l, lp, "from", Vec3::Zero()).value_or(Vec3::Zero());
             g.to = rd.vec3(l, lp, "to", to).value_or(to);
+            if (g.box) {
+                const Vec3 mid = 0.5 * to; // the default segment's middle
+                g.center = rd.vec3(l, lp, "center", mid).value_or(mid);
+            }
             G.links.push_back(g);
         }
     }
