@@ -59,7 +59,7 @@ set_tests_properties(cli_sweep_bad_parameter PROPERTIES
 add_test(NAME cli_obstacle_scene_keeps_clearance
          COMMAND maxload-cli solve ${MAXLOAD_SCENES_DIR}/puma_tracked_obstacle.json --quiet)
 set_tests_properties(cli_obstacle_scene_keeps_clearance PROPERTIES
-    PASS_REGULAR_EXPRESSION "result: converged .*clearance \\(result\\): smallest 0\\.02 m \\([^)]*crate\\) at t = [0-9.]+ s; 0 node\\(s\\) colliding, 0 closer than d_min = 0\\.02 m.*clearance \\(initial trajectory\\): smallest -0\\.1 m"
+    PASS_REGULAR_EXPRESSION "result: converged .*clearance \\(result\\): smallest 0\\.02 m \\([^)]*crate\\) at t = [0-9.]+ s; 0 node\\(s\\) colliding, 0 closer than d_min = 0\\.02 m\n +between the nodes \\(20x grid\\): smallest 0\\.(019[0-9]*|02[0-9]*) m.*clearance \\(initial trajectory\\): smallest -0\\.1 m"
     TIMEOUT 120)
 add_test(NAME cli_six_joint_scene_converges
          COMMAND maxload-cli solve ${MAXLOAD_SCENES_DIR}/puma_wrist_planar_base.json --quiet)

@@ -83,6 +83,7 @@ private slots:
     void noObstacleSameLoad();
     void boxLinkAndTrack();
     void loadRadiusFromDensity();
+    void endPoseInsideObstacleIsInfeasible();
 };
 
 namespace {
@@ -549,6 +550,23 @@ void TstGeometry::loadRadiusFromDensity() {
           "20x grid",
           dm, fd, res.loadMass, sc.geometry.loadRadiusAt(res.loadMass), res.clearance.minimum,
           res.clearance.fineMinimum);
+}
+
+void TstGeometry::endPoseInsideObstacleIsInfeasible() {
+    // The crate moved onto the goal point: the goal pose is fixed by the task, so no trajectory
+    // can keep d_min there. The solver says so before any LP, naming the pose and the pair.
+    Json doc = geometryDocument(true);
+    doc["geometry"]["obstacles"][0]["position"] = Json::array({1.3, 0.4, 0.3});
+    const Scenario sc = scenarioFromJson(doc).scenario;
+    IlpSolver solver(sc);
+    const IlpResult r = solver.solve();
+    QCOMPARE(r.status, IlpStatus::Infeasible);
+    QCOMPARE(r.lpSolves, 0);
+    QVERIFY2(QString::fromStdString(r.message).startsWith("at the goal pose (t = 2.4 s) "),
+             r.message.c_str());
+    QVERIFY2(QString::fromStdString(r.message).contains("obstacle crate"), r.message.c_str());
+    QCOMPARE(r.infeasibleGroups.size(), size_t(1));
+    QVERIFY(QString::fromStdString(r.infeasibleGroups[0]).startsWith("clearance at the goal pose"));
 }
 
 QTEST_GUILESS_MAIN(TstGeometry)

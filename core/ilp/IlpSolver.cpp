@@ -430,6 +430,25 @@ IlpResult IlpSolver::solve(const IlpProgress& progress, const std::atomic<bool>*
     };
 
     Iterate z = ws.start(t0);
+    // The start and goal poses are fixed by the task: a pair closer than d_min there cannot be
+    // mended by any trajectory (a load sized by its density is checked at its smallest).
+    if (ws.geometry && !ws.geometry->empty()) {
+        const double dMin = sc_.geometry.clearance;
+        ws.geometry->setLoadMass(0.0);
+        for (int j : {0, ws.m}) {
+            const ClearanceSample c = ws.geometry->closestAt(t0.q.col(j));
+            if (c.distance >= dMin - 1e-6) continue;
+            const std::string pose = j == 0 ? "start" : "goal";
+            res.infeasibleGroups = {"clearance at the " + pose + " pose: " + c.pair};
+            return finishWith(IlpStatus::Infeasible, t0, "initial trajectory",
+                              "at the " + pose + " pose (t = " + num(t0.time(j)) + " s) " + c.pair +
+                                  " is " + num(c.distance) +
+                                  " m apart, closer than d_min = " + num(dMin) +
+                                  " m: no trajectory between these end points keeps the "
+                                  "clearance (move the obstacle or task." +
+                                  pose + ", or lower geometry.clearance)");
+        }
+    }
     // An initial trajectory that no load fits (not even m_L = 0) does not make the task
     // infeasible: the ILP starts from it at m_L = 0 and either finds a feasible trajectory or an
     // infeasible LP, whose constraints it names.
