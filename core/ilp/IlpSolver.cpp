@@ -442,8 +442,9 @@ IlpResult IlpSolver::solve(const IlpProgress& progress, const std::atomic<bool>*
             res.infeasibleGroups = {"clearance at the " + pose + " pose: " + c.pair};
             return finishWith(IlpStatus::Infeasible, t0, "initial trajectory",
                               "at the " + pose + " pose (t = " + num(t0.time(j)) + " s) " + c.pair +
-                                  " is " + num(c.distance) +
-                                  " m apart, closer than d_min = " + num(dMin) +
+                                  (c.distance < 0 ? " overlap by " + num(-c.distance) + " m"
+                                                  : " are " + num(c.distance) + " m apart") +
+                                  ", closer than d_min = " + num(dMin) +
                                   " m: no trajectory between these end points keeps the "
                                   "clearance (move the obstacle or task." +
                                   pose + ", or lower geometry.clearance)");
