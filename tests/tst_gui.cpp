@@ -478,7 +478,11 @@ void TstGui::obstacleTableAddsGeometry() {
     QVERIFY2(t->message().contains("Added a geometry section"), qPrintable(t->message()));
     const Scenario& sc = *w.scenario();
     QCOMPARE(sc.geometry.obstacles.size(), size_t(1));
-    QCOMPARE(int(sc.geometry.links.size()), sc.model.dof());
+    // capsules on the links with a length: the upper arm and the forearm (the track and waist
+    // frames sit at the shoulder)
+    QCOMPARE(int(sc.geometry.links.size()), 2);
+    QCOMPARE(sc.model.joint(sc.geometry.links[0].joint).name, std::string("theta1"));
+    QCOMPARE(sc.model.joint(sc.geometry.links[1].joint).name, std::string("theta2"));
     QCOMPARE(sc.geometry.loadRadius, 0.05);
     QCOMPARE(sc.geometry.obstacles[0].shape.kind, ShapeKind::Sphere);
     QVERIFY((sc.geometry.obstacles[0].position - 0.5 * (sc.task.start + sc.task.goal)).norm() <

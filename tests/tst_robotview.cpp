@@ -3,6 +3,9 @@
 
 #include "TestSupport.h"
 
+#include "MainWindow.h"
+#include "ObstacleTable.h"
+#include "ResultCharts.h"
 #include "RobotView.h"
 #include "kinematics/Kinematics.h"
 
@@ -28,6 +31,7 @@ private slots:
     void animates();
     void obstaclesDrawnAndTooCloseTurnRed();
     void previewAndEditedScene();
+    void mainWindowViewFollowsObstacleEdits();
 };
 
 void TstRobotView::followsTheTrajectory() {
@@ -160,6 +164,41 @@ void TstRobotView::previewAndEditedScene() {
     v.setScenario(six);
     QVERIFY(!v.hasResult());
     QCOMPARE(v.geometryBodyCount(), 0);
+}
+
+void TstRobotView::mainWindowViewFollowsObstacleEdits() {
+    // In the app: the paper scene opens with its initial trajectory in 3D (no geometry); an
+    // obstacle added in the Obstacles editor appears at once, red where the straight path runs
+    // through it; undo takes it away again.
+    MainWindow w;
+    w.resize(1400, 900);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QVERIFY(w.openScene(QString::fromStdString(scenePath("puma_tracked.json"))));
+    RobotView* v = w.robotView();
+    QVERIFY(v);
+    QVERIFY(!v->hasResult());
+    QCOMPARE(v->geometryBodyCount(), 0);
+    QVERIFY(w.obstacleTable()->addObstacle("box"));
+    QVERIFY(v->geometryBodyCount() > 0);
+    const int box = [&] {
+        for (int b = 0; b < v->geometryBodyCount(); ++b)
+            if (v->bodyName(b) == "obstacle obstacle 1") return b;
+        return -1;
+    }();
+    QVERIFY(box >= 0);
+    v->setTime(0.5 * w.scenario()->task.duration); // the tool at the middle of the line
+    QVERIFY2(std::find(v->tooCloseBodies().begin(), v->tooCloseBodies().end(), box) !=
+                 v->tooCloseBodies().end(),
+             qPrintable(v->infoText()));
+    if (qEnvironmentVariableIsSet("MAXLOAD_SCREENSHOT_EDITOR")) {
+        w.showObstacleEditor();
+        w.resultCharts()->setCurrentWidget(v);
+        QTest::qWait(800);
+        w.screen()->grabWindow(w.winId()).save(qEnvironmentVariable("MAXLOAD_SCREENSHOT_EDITOR"));
+    }
+    w.undoStack()->undo();
+    QCOMPARE(v->geometryBodyCount(), 0);
 }
 
 QTEST_MAIN(TstRobotView)

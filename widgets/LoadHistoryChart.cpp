@@ -22,6 +22,8 @@ LoadHistoryChart::LoadHistoryChart(QWidget* parent) : QChartView(parent) {
     ax_ = new QValueAxis;
     ax_->setTitleText(tr("LP solve"));
     ax_->setLabelFormat("%d");
+    ax_->setTickType(QValueAxis::TicksDynamic); // whole LP numbers: ticks every 1, 2, 5, 10, ...
+    ax_->setTickAnchor(0);
     ay_ = new QValueAxis;
     ay_->setTitleText(tr("m_L [kg]"));
     chart->addAxis(ax_, Qt::AlignBottom);
@@ -53,9 +55,22 @@ void LoadHistoryChart::clear() {
     rejected_->clear();
     pendingAccepted_.clear();
     pendingRejected_.clear();
-    yMin_ = 0, yMax_ = 1, xMax_ = 1;
-    ax_->setRange(0, 1);
+    yMin_ = 0, yMax_ = 1, xMax_ = 5;
+    setLpRange();
     ay_->setRange(0, 1);
+}
+
+void LoadHistoryChart::setLpRange() {
+    // the smallest of 1, 2, 5, 10, 20, 50, ... that leaves at most 8 intervals
+    int step = 1;
+    for (int decade = 1; step == 1 && decade < 1000000; decade *= 10)
+        for (int f : {1, 2, 5})
+            if (xMax_ <= 8 * f * decade) {
+                step = f * decade;
+                break;
+            }
+    ax_->setTickInterval(step);
+    ax_->setRange(0, xMax_);
 }
 
 void LoadHistoryChart::setInitialCapacity(double mL) {
@@ -86,7 +101,7 @@ void LoadHistoryChart::flush() {
         }
     pendingAccepted_.clear();
     pendingRejected_.clear();
-    ax_->setRange(0, xMax_);
+    setLpRange();
     ay_->setRange(yMin_, yMax_);
 }
 

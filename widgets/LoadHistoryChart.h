@@ -33,6 +33,7 @@ public slots:
     void setFinalLoad(int index, double mL); ///< draw what has arrived
 
 private:
+    void setLpRange();
     QLineSeries* accepted_;
     QScatterSeries* rejected_;
     QValueAxis* ax_;

@@ -13,6 +13,7 @@
 #include <QToolButton>
 #include <QVBoxLayout>
 #include <algorithm>
+#include <cmath>
 
 namespace maxload {
 
@@ -206,14 +207,24 @@ bool ObstacleTable::addObstacle(const QString& shape) {
     if (!doc.contains("geometry") || !doc["geometry"].is_object()) {
         // A first obstacle needs bodies to check it against: a capsule per link along the
         // chain, the load as a sphere, and a clearance, all editable afterwards.
+        // (links of zero length, such as a waist or a track frame at the shoulder, get none:
+        // a sphere there would touch the next links for good)
         Json links = Json::array();
-        if (doc.contains("joints") && doc["joints"].is_array())
-            for (const auto& j : doc["joints"])
-                if (j.is_object() && j.contains("name") && j["name"].is_string())
-                    links.push_back({{"joint", j["name"]}, {"radius", 0.05}});
+        try {
+            const RobotModel& model = scenarioFromJson(doc).scenario.model;
+            for (int i = 0; i < model.dof(); ++i) {
+                Vec3 to = i == model.toolParent() ? model.toolPoint() : Vec3::Zero();
+                for (int c = 0; c < model.dof() && to.norm() == 0; ++c)
+                    if (model.joint(c).parent == i) to = model.joint(c).origin;
+                if (to.norm() > 1e-9)
+                    links.push_back({{"joint", model.joint(i).name}, {"radius", 0.05}});
+            }
+        } catch (const ScenarioError&) {
+        }
         doc["geometry"] = {{"clearance", 0.02}, {"load", 0.05}, {"links", links}};
-        note = tr("Added a geometry section: a capsule of 5 cm radius on every link, a load "
-                  "sphere of 5 cm and d_min = 2 cm (edit them under geometry in All values). ");
+        note = tr("Added a geometry section: a capsule of 5 cm radius on every link with a "
+                  "length, a load sphere of 5 cm and d_min = 2 cm (edit them under geometry in "
+                  "All values). ");
     }
     Json& g = doc["geometry"];
     if (!g.contains("obstacles") || !g["obstacles"].is_array()) g["obstacles"] = Json::array();
@@ -231,7 +242,8 @@ bool ObstacleTable::addObstacle(const QString& shape) {
     try {
         const Scenario sc = scenarioFromJson(editor_->document()).scenario;
         const Vec3 mid = 0.5 * (sc.task.start + sc.task.goal);
-        position = Json::array({mid.x(), mid.y(), mid.z()});
+        auto um = [](double v) { return std::round(v * 1e6) / 1e6; }; // no 0.30000000000000004
+        position = Json::array({um(mid.x()), um(mid.y()), um(mid.z())});
     } catch (const ScenarioError&) {
     }
     Json o = {{"name", "obstacle " + std::to_string(k)}, {"position", position}};

@@ -324,6 +324,10 @@ void RobotView::buildGeometry() {
 }
 
 void RobotView::buildScene() {
+    which_->setEnabled(r_.has_value()); // the preview has only the initial trajectory
+    which_->blockSignals(true);
+    which_->setCurrentIndex(r_ && optimal_ ? 0 : 1);
+    which_->blockSignals(false);
     const RobotModel& m = sc_->model;
     dynamicRoot_ = new Qt3DCore::QEntity(root_);
     // the track: a root prismatic joint with finite limits, drawn along its axis (unless the
