@@ -258,10 +258,16 @@ void TstGeometry::sceneGeometryErrorsNamed_data() {
     QTest::newRow("load radius and density") << "geometry.load"
                                              << R"({"radius": 0.05, "density": 2700})"
                                              << "/geometry/load: give the load's radius or its "
-                                                "density, not both";
+                                                "density (one of them)";
+    QTest::newRow("empty load") << "geometry.load"
+                                << "{}"
+                                << "/geometry/load: give the load's radius or its density";
     QTest::newRow("zero density") << "geometry.load"
                                   << R"({"density": 0})"
-                                  << "/geometry/load/density: must be > 0 kg/m^3";
+                                  << "/geometry/load/density: must be 1 to 100000 kg/m^3 (got 0)";
+    QTest::newRow("vanishing density") << "geometry.load"
+                                       << R"({"density": 1e-310})"
+                                       << "/geometry/load/density: must be 1 to 100000 kg/m^3";
     QTest::newRow("flat track") << "geometry.track"
                                 << R"({"position": [1, 0, -0.69], "half_extents": [1, 0, 0.02]})"
                                 << "/geometry/track/half_extents: every half extent must be > 0 m";

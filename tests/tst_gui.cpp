@@ -71,6 +71,8 @@ private slots:
     void obstacleTableEdits_data();
     void obstacleTableEdits();
     void obstacleTableAddsGeometry();
+    void obstacleTableByRowNotName();
+    void resultOfAnotherSceneDropped();
 };
 
 void TstGui::runOnWorkerThread() {
@@ -510,6 +512,46 @@ void TstGui::obstacleTableAddsGeometry() {
     QCOMPARE(t->table()->rowCount(), 0);
     w.undoStack()->redo(); // the first add again
     QCOMPARE(w.scenario()->geometry.obstacles.size(), size_t(1));
+}
+
+void TstGui::obstacleTableByRowNotName() {
+    // A cell edits its row's obstacle even when another obstacle is named like a row number,
+    // and typing into the table (the itemChanged path, deferred) goes the same way.
+    MainWindow w;
+    QVERIFY(w.openScene(QString::fromStdString(scenePath("puma_tracked_obstacle.json"))));
+    ObstacleTable* t = w.obstacleTable();
+    QVERIFY(t->addObstacle("sphere"));
+    QVERIFY(t->edit(1, ObstacleTable::Name, "0"));
+    QVERIFY(t->edit(0, ObstacleTable::Position, "[0.8, 0.3, 0.3]"));
+    QCOMPARE(w.scenario()->geometry.obstacles[0].name, std::string("crate"));
+    QCOMPARE(w.scenario()->geometry.obstacles[0].position, Vec3(0.8, 0.3, 0.3));
+    QCOMPARE(w.scenario()->geometry.obstacles[1].name, std::string("0"));
+    t->table()->item(1, ObstacleTable::Radius)->setText("0.08");
+    QTRY_COMPARE(w.scenario()->geometry.obstacles[1].shape.radius, 0.08);
+    t->table()->item(1, ObstacleTable::Radius)->setText("-1");
+    QTRY_VERIFY(t->message().startsWith("/geometry/obstacles/1/radius: must be > 0 m"));
+    QCOMPARE(w.scenario()->geometry.obstacles[1].shape.radius, 0.08);
+    QCOMPARE(t->table()->item(1, ObstacleTable::Radius)->text(), QString("0.08"));
+}
+
+void TstGui::resultOfAnotherSceneDropped() {
+    // Opening another scene while a solve runs cancels it; its result, which still arrives,
+    // belongs to the old scene and is not shown against the new one.
+    MainWindow w;
+    QVERIFY(w.openScene(QString::fromStdString(scenePath("puma_tracked_obstacle.json"))));
+    QSignalSpy done(w.runner(), &SolverRunner::finished);
+    w.run();
+    QVERIFY(w.runner()->isRunning());
+    QVERIFY(w.openScene(QString::fromStdString(scenePath("puma_wrist_planar_base.json"))));
+    QTRY_COMPARE_WITH_TIMEOUT(done.count(), 1, 60000);
+    QTest::qWait(50); // the queued finished() reaches the window
+    QVERIFY(!w.lastResult().has_value());
+    QCOMPARE(w.resultCharts()->chartCount(), 0);
+    // and the next run of the new scene shows
+    w.run();
+    QTRY_COMPARE_WITH_TIMEOUT(done.count(), 2, 60000);
+    QTRY_VERIFY_WITH_TIMEOUT(w.lastResult().has_value(), 5000);
+    QCOMPARE(int(w.lastResult()->optimal.q.rows()), 6);
 }
 
 QTEST_MAIN(TstGui)

@@ -158,7 +158,7 @@ bool MainWindow::openScene(const QString& path) {
     try {
         const Json doc = readSceneFile(path.toStdString());
         LoadedScenario ls = scenarioFromJson(doc);
-        if (runner_->isRunning()) runner_->cancel();
+        dropCurrentRun();
         scenario_ = std::move(ls.scenario);
         scenePath_ = path;
         lastError_.clear();
@@ -285,8 +285,14 @@ void MainWindow::cancelRun() {
     progress_->setText(tr("Cancelling (returns within one LP solve)..."));
 }
 
+void MainWindow::dropCurrentRun() {
+    if (!runner_->isRunning()) return;
+    runner_->cancel(); // also drops a queued restart: exactly one run still reports
+    ++staleRuns_;
+}
+
 void MainWindow::resetToInitial() {
-    runner_->cancel();
+    dropCurrentRun();
     chart_->clear();
     results_->clearResult();
     if (robot_) robot_->clearResult();
@@ -310,6 +316,11 @@ void MainWindow::onIteration(const IterationReport& it) {
 }
 
 void MainWindow::onFinished(const IlpResult& r) {
+    if (staleRuns_ > 0) { // a run of a scene no longer shown
+        --staleRuns_;
+        updateActions();
+        return;
+    }
     chart_->flush();
     if (r.optimalSource == "ilp") chart_->setFinalLoad(r.lpSolves, r.loadMass);
     result_ = r;
@@ -325,6 +336,11 @@ void MainWindow::onFinished(const IlpResult& r) {
 }
 
 void MainWindow::onFailed(const QString& message) {
+    if (staleRuns_ > 0) {
+        --staleRuns_;
+        updateActions();
+        return;
+    }
     progress_->setText(tr("The task cannot be set up: %1").arg(message.section('\n', 0, 0)));
     summary_->setPlainText(message);
     updateActions();

@@ -96,6 +96,10 @@ private:
     void exportJson();
     bool saveText(const QString& path, const std::string& text);
     QElapsedTimer runClock_;
+    /// Runs cancelled by opening another scene or a reset: their result (or failure) still
+    /// arrives and is dropped, as it belongs to what is no longer shown.
+    int staleRuns_ = 0;
+    void dropCurrentRun();
 };
 
 } // namespace maxload

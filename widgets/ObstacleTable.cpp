@@ -10,6 +10,7 @@
 #include <QMenu>
 #include <QPushButton>
 #include <QTableWidget>
+#include <QTimer>
 #include <QToolButton>
 #include <QVBoxLayout>
 #include <algorithm>
@@ -116,8 +117,13 @@ ObstacleTable::ObstacleTable(SceneEditor* editor, QWidget* parent)
     lay->addWidget(message_);
 
     connect(editor_, &SceneEditor::documentShown, this, &ObstacleTable::refresh);
+    // Edits run after the signal returns: an edit rebuilds the table, deleting the item (or
+    // the shape combo box) whose signal is being delivered.
     connect(table_, &QTableWidget::itemChanged, this, [this](QTableWidgetItem* item) {
-        if (!updating_) edit(item->row(), item->column(), item->text());
+        if (updating_) return;
+        const int row = item->row(), column = item->column();
+        const QString text = item->text();
+        QTimer::singleShot(0, this, [this, row, column, text] { edit(row, column, text); });
     });
     connect(table_, &QTableWidget::itemSelectionChanged, this,
             [this] { remove_->setEnabled(!table_->selectedItems().isEmpty()); });
@@ -174,7 +180,7 @@ void ObstacleTable::refresh() {
         box->addItems(kShapes);
         box->setCurrentText(shape);
         connect(box, &QComboBox::currentTextChanged, this, [this, r](const QString& s) {
-            if (!updating_) setShape(r, s);
+            if (!updating_) QTimer::singleShot(0, this, [this, r, s] { setShape(r, s); });
         });
         table_->setCellWidget(r, Shape, box);
     }
@@ -183,13 +189,28 @@ void ObstacleTable::refresh() {
 }
 
 bool ObstacleTable::edit(int row, int column, const QString& value) {
-    const QString path = pathFor(row, column);
-    if (path.isEmpty()) return false;
-    if (editor_->setValue(path, value)) {
+    const char* key = keyOf(column);
+    Json doc = editor_->document();
+    if (!key || !doc.contains("geometry") || !doc["geometry"].contains("obstacles") ||
+        !doc["geometry"]["obstacles"].is_array() || row < 0 ||
+        row >= int(doc["geometry"]["obstacles"].size()))
+        return false;
+    // The element by its index, not by a path: a path would find an obstacle named "1" first.
+    Json& target = doc["geometry"]["obstacles"][size_t(row)][key];
+    if (column == Name) {
+        target = value.toStdString();
+    } else {
+        try {
+            target = Json::parse(value.toStdString());
+        } catch (const Json::exception&) {
+            target = value.toStdString(); // an expression, as the scene file allows
+        }
+    }
+    QString why;
+    if (editor_->setEditedDocument(doc, tr("set %1").arg(pathFor(row, column)), &why)) {
         showMessage(QString(), false);
         return true;
     }
-    const QString why = editor_->lastError();
     refresh(); // refused: the shown value goes back, and the reason is shown
     if (auto* it = table_->item(row, column)) {
         updating_ = true;
@@ -197,7 +218,7 @@ bool ObstacleTable::edit(int row, int column, const QString& value) {
         it->setBackground(QColor(255, 225, 225));
         updating_ = false;
     }
-    showMessage(why.isEmpty() ? tr("%1: refused").arg(path) : why, true);
+    showMessage(why, true);
     return false;
 }
 

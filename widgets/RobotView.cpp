@@ -201,6 +201,10 @@ void RobotView::clearResult() {
 }
 
 void RobotView::setResult(const Scenario& sc, const IlpResult& r) {
+    if (r.optimal.q.rows() != sc.model.dof() || r.initial.q.rows() != sc.model.dof()) {
+        setScenario(sc); // a result of another robot: show this scene instead
+        return;
+    }
     clearResult();
     sc_ = sc;
     r_ = r;
@@ -512,24 +516,22 @@ void RobotView::updatePose() {
                     m->setProperty("diffuse", close ? kTooClose : bodyColors_[size_t(b)]);
         }
         clearance = tr("; clearance %1 m (%2)")
-                        .arg(c.distance, 0, 'f', 4)
-                        .arg(QString::fromStdString(c.pair));
-        if (!names.isEmpty())
-            clearance += tr("; closer than d_min = %1 m: %2").arg(dMin).arg(names);
+                        .arg(QString::number(c.distance, 'f', 4), QString::fromStdString(c.pair));
+        if (!names.isEmpty()) clearance += tr("; closer than d_min = %1 m: ").arg(dMin) + names;
     }
     QString limits;
     for (int i : atLimit_)
         limits += (limits.isEmpty() ? "" : ", ") + QString::fromStdString(m.joint(i).name);
     info_->setText(
+        // one multi-argument arg(): a body name with "%1" in it is not substituted again
         tr("t = %1 s, %2%3%4%5")
-            .arg(time_, 0, 'f', 3)
-            .arg(!r_ ? tr("initial trajectory (not solved yet)")
+            .arg(QString::number(time_, 'f', 3),
+                 !r_ ? tr("initial trajectory (not solved yet)")
                      : tr("%1 trajectory, m_L = %2 kg")
                            .arg(optimal_ ? tr("optimal") : tr("initial"))
-                           .arg(t->loadMass, 0, 'f', 3))
-            .arg(clearance)
-            .arg(limits.isEmpty() ? QString() : tr("; at a torque limit: %1").arg(limits))
-            .arg(nearSingular_ ? tr("; near a %1 singularity of J_a")
+                           .arg(t->loadMass, 0, 'f', 3),
+                 clearance, limits.isEmpty() ? QString() : tr("; at a torque limit: ") + limits,
+                 nearSingular_ ? tr("; near a %1 singularity of J_a")
                                      .arg(QString::fromStdString(
                                          singularityDirection(m, t->q.col(node)).kind))
                                : QString()));

@@ -569,11 +569,14 @@ IlpResult IlpSolver::solve(const IlpProgress& progress, const std::atomic<bool>*
             // at one of its bounds (max_load, or 0) no fall comes and the LP's objective no
             // longer steers the states: stop there and let the polish's minimum-norm Newton
             // steps make the trajectory consistent.
+            // The merit must settle too (a path still leaving an obstacle is not done): to the
+            // load's tolerance, or 1e-4 kg, which is 0.1 µm of summed violation at 1e3 kg/m.
             const double tol = std::max(S.stopLoadChange * z.m, 1e-9);
+            const double meritTol = std::max(tol, 1e-4);
+            const bool settled = std::fabs(dm) < tol && std::fabs(dMerit) < meritTol;
             const bool atBound = z.m >= sc_.task.maxLoad * (1 - 1e-12) || z.m <= 1e-12;
-            if (fell && std::fabs(dm) < tol && std::fabs(dMerit) < tol && e < S.stopDefect)
-                converged = true;
-            if (atBound && std::fabs(dm) < tol) converged = true;
+            if (fell && settled && e < S.stopDefect) converged = true;
+            if (atBound && settled) converged = true;
         }
         rep.acceptedLoad = z.m;
         res.iterations.push_back(rep);
@@ -633,8 +636,11 @@ IlpResult IlpSolver::solve(const IlpProgress& progress, const std::atomic<bool>*
                 if (!rep.accepted) break;
             }
             if (e <= S.polishDefect || (e <= kConsistent && backoff == 5e-4)) {
-                // converged: the polished iterate is the answer; otherwise keep the heavier one
-                if (converged || !haveBest || w.m > best.m) best = w, haveBest = true;
+                // converged: the polished iterate is the answer; otherwise keep the better one
+                // (by the merit: heavier, unless it is closer to an obstacle)
+                const double wMerit = ws.merit(w);
+                if (converged || !haveBest || wMerit > bestMerit)
+                    best = w, bestMerit = wMerit, haveBest = true;
                 polished = e <= kConsistent;
                 if (e <= S.polishDefect) break;
             }

@@ -408,17 +408,19 @@ void readGeometry(Reader& rd, const Json& gj, Scenario& sc) {
         if (lj->is_object()) {
             const std::string lp = p + "/load";
             rd.checkKeys(*lj, lp, {"radius", "density"});
-            if (lj->contains("radius") && lj->contains("density"))
-                rd.error(lp, "give the load's radius or its density, not both");
+            if (lj->contains("radius") == lj->contains("density"))
+                rd.error(lp, "give the load's radius or its density (one of them)");
             nonNegative(*lj, lp, "radius", 0.0, G.loadRadius);
-            if (auto rho = rd.number(*lj, lp, "density", 0.0)) {
-                if (!(*rho >= 0))
-                    rd.error(lp + "/density", "must be > 0 kg/m^3 (got " + fmt(*rho) + ")");
-                else if (lj->contains("density") && *rho == 0)
-                    rd.error(lp + "/density", "must be > 0 kg/m^3 (got 0)");
-                else
-                    G.loadDensity = *rho;
-            }
+            if (lj->contains("density"))
+                if (auto rho = rd.number(*lj, lp, "density")) {
+                    // from a foam to the densest metals, with room: outside it the radius is
+                    // not a sensible body
+                    if (!(*rho >= 1 && *rho <= 1e5))
+                        rd.error(lp + "/density",
+                                 "must be 1 to 100000 kg/m^3 (got " + fmt(*rho) + ")");
+                    else
+                        G.loadDensity = *rho;
+                }
         } else {
             nonNegative(gj, p, "load", 0.0, G.loadRadius);
         }
