@@ -248,7 +248,12 @@ QString RobotView::infoText() const {
 
 void RobotView::buildGeometry() {
     if (sc_->geometry.empty()) return;
-    geometry_ = std::make_unique<RobotGeometry>(*sc_);
+    try {
+        geometry_ = std::make_unique<RobotGeometry>(*sc_);
+    } catch (const std::exception& e) { // the loader checks every size; this is a last guard
+        info_->setText(tr("The collision bodies cannot be built: %1").arg(e.what()));
+        return;
+    }
     const CollisionWorld& w = geometry_->world();
     const QQuaternion yToZ = QQuaternion::fromAxisAndAngle(1, 0, 0, 90); // Qt 3D's axes are y
     const auto n = size_t(w.size());

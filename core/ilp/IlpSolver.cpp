@@ -595,7 +595,12 @@ IlpResult IlpSolver::solve(const IlpProgress& progress, const std::atomic<bool>*
             Iterate w = start;
             w.m = start.m * (1.0 - backoff);
             double e = ws.defect(w);
-            for (int k = 0; k < polishSteps && e > S.polishDefect; ++k) {
+            // Past polishSteps, go on (to 8) while each step cuts the defect tenfold: Newton is
+            // converging, and stopping one step short would cost a larger back-off.
+            double ePrev = kInf;
+            for (int k = 0; (k < polishSteps || (k < 8 && e < 0.1 * ePrev)) && e > S.polishDefect;
+                 ++k) {
+                ePrev = e;
                 if (cancelled())
                     return finishWith(IlpStatus::Cancelled, bestTrajectory(), bestSource(),
                                       "cancelled");

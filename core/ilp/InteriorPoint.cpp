@@ -391,6 +391,11 @@ LpSolution solveInteriorPoint(const LinearProgram& lp, const LpOptions& options,
         }
         xPrev = x, yPrev = y, zlPrev = zl, zuPrev = zu;
         lastPres = pres, lastDres = dres, lastGap = gap, lastComp = comp;
+        // At the iteration cap, as when stalled: a nearly converged iterate is the answer
+        // (its gap within 100x the tolerance), else the caller falls back to the simplex.
+        if (iter >= maxIter && pres < 1e-6 && dres < 100 * dualTol && gap < 100 * gapTol &&
+            correctPrimal() < tol)
+            break;
         if (iter >= maxIter)
             return finishWith(LpStatus::Failed,
                               "interior point: no convergence in " + std::to_string(maxIter) +
