@@ -422,8 +422,7 @@ void TstGeometry::optimalTrajectoryKeepsClearance() {
     // crate, the optimal trajectory keeps d >= d_min at every node, and between the nodes (a 20x
     // finer grid, joints interpolated linearly) within 1 mm of it (issue 5), because the ILP
     // also checks 3 points inside every interval (geometry.samples_per_interval = 4). Measured:
-    // at d_min to 1e-12 m; with the nodes only (samples_per_interval = 1) 1.9 mm below, with 2
-    // 0.6 mm below.
+    // 0.09 mm below d_min; with the nodes only (samples_per_interval = 1) 5.2 mm, with 2 1.1 mm.
     const Scenario sc = scenarioFromJson(geometryDocument(true)).scenario;
     IlpSolver solver(sc);
     const IlpResult r = solver.solve();

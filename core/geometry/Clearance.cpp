@@ -168,6 +168,7 @@ ClearanceSample RobotGeometry::closestAt(const VecX& q) {
 
 ClearanceReport clearanceAlong(const Scenario& sc, const Trajectory& t) {
     ClearanceReport r;
+    if (sc.geometry.empty()) return r; // no Bullet world for nothing
     RobotGeometry g(sc);
     if (g.empty()) return r;
     g.setLoadMass(t.loadMass);

@@ -66,8 +66,17 @@ std::unique_ptr<btConvexShape> makeShape(const ShapeSpec& s) {
 }
 } // namespace
 
+/// Small pools: the closest points come from GJK/EPA directly, never from the dispatcher's
+/// contact manifolds, whose default pools (4096 each) take 7 MB per world.
+btDefaultCollisionConstructionInfo smallPools() {
+    btDefaultCollisionConstructionInfo info;
+    info.m_defaultMaxPersistentManifoldPoolSize = 16;
+    info.m_defaultMaxCollisionAlgorithmPoolSize = 16;
+    return info;
+}
+
 struct CollisionWorld::Impl {
-    btDefaultCollisionConfiguration config;
+    btDefaultCollisionConfiguration config{smallPools()};
     btCollisionDispatcher dispatcher{&config};
     btDbvtBroadphase broadphase;
     btCollisionWorld world{&dispatcher, &broadphase, &config};

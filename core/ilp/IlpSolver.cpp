@@ -149,6 +149,8 @@ public:
             }
     }
 
+    bool hasClearanceRows() const { return geometry && !geometry->empty(); }
+
     /// Elastic cost of a clearance violation, kg of load per m (the rows' slack cost).
     static constexpr double kClearancePenalty = 1e3;
 
@@ -558,7 +560,10 @@ IlpResult IlpSolver::solve(const IlpProgress& progress, const std::atomic<bool>*
                 fell = true;
                 r *= 0.5;
             } else {
-                r *= std::min(2.0, std::sqrt(S.targetDefect / std::max(e, 1e-300)));
+                // After a fall, grow by at most 1.5: a fall halves r, so a zig-zag between two
+                // linearizations (the faces and edges of a box obstacle take turns) still
+                // shrinks r.
+                r *= std::min(fell ? 1.5 : 2.0, std::sqrt(S.targetDefect / std::max(e, 1e-300)));
             }
             z = cand;
             zDefect = e;
@@ -605,7 +610,10 @@ IlpResult IlpSolver::solve(const IlpProgress& progress, const std::atomic<bool>*
                     return finishWith(IlpStatus::Cancelled, bestTrajectory(), bestSource(),
                                       "cancelled");
                 const auto tb = Clock::now();
-                LinearizedProblem p = ws.linearize(w, -1.0, true);
+                // With clearance rows the polish LP has flat directions (along an obstacle)
+                // where an interior-point solution can carry the states far: a box keeps the
+                // Newton steps, which correct a defect of 1e-3 or less, local.
+                LinearizedProblem p = ws.linearize(w, ws.hasClearanceRows() ? 0.05 : -1.0, true);
                 p.mLower = p.mUpper = w.m;
                 p.loadWeight = 0.0;
                 p.rateWeight.resize(0);

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <fstream>
 #include <iomanip>
+#include <optional>
 #include <sstream>
 #include <stdexcept>
 
@@ -32,7 +33,9 @@ void writeTrajectoryCsv(std::ostream& out, const Scenario& sc, const Trajectory&
         out << ",q_" << J.name << ",qd_" << J.name << ",qdd_" << J.name << ",tau_" << J.name
             << ",tau_min_" << J.name << ",tau_max_" << J.name;
     out << ",x_e,y_e,z_e,det_Ja,min_clearance\n";
-    RobotGeometry geometry(sc); // scenes without a "geometry" section leave min_clearance empty
+    // scenes without a "geometry" section leave min_clearance empty (and build no Bullet world)
+    std::optional<RobotGeometry> geometry;
+    if (!sc.geometry.empty()) geometry.emplace(sc), geometry->setLoadMass(t.loadMass);
     for (int j = 0; j <= t.points; ++j) {
         out << g17(t.time(j));
         for (int i = 0; i < n; ++i) {
@@ -47,7 +50,7 @@ void writeTrajectoryCsv(std::ostream& out, const Scenario& sc, const Trajectory&
         const Vec3 x = toolPosition(model, t.q.col(j));
         out << ',' << g17(x.x()) << ',' << g17(x.y()) << ',' << g17(x.z()) << ','
             << g17(augmentedJacobianDeterminant(model, t.q.col(j))) << ',';
-        if (!geometry.empty()) out << g17(geometry.closestAt(t.q.col(j)).distance);
+        if (geometry && !geometry->empty()) out << g17(geometry->closestAt(t.q.col(j)).distance);
         out << '\n';
     }
 }
