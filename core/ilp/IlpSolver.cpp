@@ -596,7 +596,12 @@ IlpResult IlpSolver::solve(const IlpProgress& progress, const std::atomic<bool>*
         const int polishSteps = zDefect < S.stopDefect ? 3 : 8;
         const Iterate start = z;
         bool polished = false;
-        for (double backoff : {2e-5, 1e-4, 5e-4}) {
+        // With clearance rows two larger back-offs follow: at the ascent's m_L a consistent
+        // trajectory may need the path to cut into d_min, and a little less load frees the
+        // torque to go round.
+        std::vector<double> backoffs = {2e-5, 1e-4, 5e-4};
+        if (ws.hasClearanceRows()) backoffs.insert(backoffs.end(), {2e-3, 1e-2});
+        for (double backoff : backoffs) {
             Iterate w = start;
             w.m = start.m * (1.0 - backoff);
             double e = ws.defect(w);
@@ -641,14 +646,17 @@ IlpResult IlpSolver::solve(const IlpProgress& progress, const std::atomic<bool>*
                 rep.slack = sol.slack;
                 rep.endError = sol.e.size() ? sol.e.maxCoeff() : 0.0;
                 rep.stateChange = (cand.X - w.X).cwiseAbs().maxCoeff();
-                rep.accepted = ec < e;
+                // A Newton step halves the defect at least; one that does not (the LP could only
+                // trade the defect for a clearance violation: its slacks took it) ends this
+                // back-off.
+                rep.accepted = ec < 0.5 * e;
                 if (rep.accepted) w = cand, e = ec;
                 rep.acceptedLoad = w.m;
                 res.iterations.push_back(rep);
                 if (progress) progress(rep);
                 if (!rep.accepted) break;
             }
-            if (e <= S.polishDefect || (e <= kConsistent && backoff == 5e-4)) {
+            if (e <= S.polishDefect || (e <= kConsistent && backoff == backoffs.back())) {
                 // converged: the polished iterate is the answer; otherwise keep the better one
                 // (by the merit: heavier, unless it is closer to an obstacle)
                 const double wMerit = ws.merit(w);
