@@ -132,14 +132,15 @@ public:
         return t;
     }
 
-    /// The clearance points: nodes 1..m and S - 1 points inside every interval (see
+    /// The clearance points: nodes 1..m and S - 1 points inside intervals 1..m-1 (see
     /// addClearanceRows); fn(node j, fraction s, q) with the geometry posed at q.
     template <class Fn> void forEachClearancePoint(const Iterate& z, Fn&& fn) const {
         const int S = std::max(1, sc.geometry.samplesPerInterval);
         geometry->setLoadMass(z.m); // a load given by its density grows with m_L
-        for (int j = 0; j <= m; ++j)
+        // Interval 0 is left out: its points depend on X(0) alone, which is fixed (and at rest,
+        // so they are the start pose, which solve() checks before any LP).
+        for (int j = 1; j <= m; ++j)
             for (int k = 0; k < S && (j < m || k == 0); ++k) {
-                if (j == 0 && k == 0) continue; // X(0) is fixed
                 const double s = double(k) / S;
                 const VecX qf = z.X.col(j).head(nf) + s * h * z.X.col(j).tail(nf);
                 VecX qp = sample(j).q;
@@ -168,9 +169,9 @@ public:
     }
 
     /// The LP about iterate z with trust radius r (r <= 0: no trust box).
-    /// Clearance d(q) >= d_min at nodes 1..m and at S - 1 points inside every interval
-    /// (S = geometry.samples_per_interval), linearized: d + g . (dq/dX_j) (X_j - X_j^k) >= d_min,
-    /// g the distance gradient through the witness points (free joints only: the prescribed
+    /// Clearance d(q) >= d_min at nodes 1..m and at S - 1 points inside each interval after the
+    /// first (S = geometry.samples_per_interval), linearized: d + g . (dq/dX_j) (X_j - X_j^k) >=
+    /// d_min, g the distance gradient through the witness points (free joints only: the prescribed
     /// ones follow their law). Inside interval j the explicit Euler step makes the joints exactly
     /// linear in time, q(t_j + s h) = q_j + s h qd_j, so a point inside is still a row on X(j)
     /// alone: ax = [g_f, s h g_f]. A load sphere sized by its density adds the m_L term
