@@ -72,6 +72,7 @@ private slots:
     void obstacleTableEdits();
     void obstacleTableAddsGeometry();
     void obstacleTableByRowNotName();
+    void obstacleTableYaw();
     void resultOfAnotherSceneDropped();
 };
 
@@ -552,6 +553,33 @@ void TstGui::resultOfAnotherSceneDropped() {
     QTRY_COMPARE_WITH_TIMEOUT(done.count(), 2, 60000);
     QTRY_VERIFY_WITH_TIMEOUT(w.lastResult().has_value(), 5000);
     QCOMPARE(int(w.lastResult()->optimal.q.rows()), 6);
+}
+
+void TstGui::obstacleTableYaw() {
+    // The Yaw column turns an obstacle about z (the core then sees R = Rz(yaw)); a rotation
+    // that is not one about z shows "custom", read-only; a bad number is refused; undo restores.
+    MainWindow w;
+    QVERIFY(w.openScene(QString::fromStdString(scenePath("puma_tracked_obstacle.json"))));
+    ObstacleTable* t = w.obstacleTable();
+    QCOMPARE(t->table()->item(0, ObstacleTable::Yaw)->text(), QString("0"));
+    QVERIFY(t->edit(0, ObstacleTable::Yaw, "30"));
+    const double c = std::cos(M_PI / 6), s = std::sin(M_PI / 6);
+    Mat3 expect;
+    expect << c, -s, 0, s, c, 0, 0, 0, 1;
+    QVERIFY((w.scenario()->geometry.obstacles[0].rotation - expect).norm() < 1e-15);
+    QCOMPARE(t->table()->item(0, ObstacleTable::Yaw)->text().toDouble(), 30.0);
+    QVERIFY(!t->edit(0, ObstacleTable::Yaw, "north"));
+    QVERIFY2(t->message().startsWith("/geometry/obstacles/0/rotation: the yaw must be a number"),
+             qPrintable(t->message()));
+    QVERIFY((w.scenario()->geometry.obstacles[0].rotation - expect).norm() < 1e-15);
+    w.undoStack()->undo();
+    QVERIFY(w.scenario()->geometry.obstacles[0].rotation.isIdentity());
+    // a tilt about x is not a yaw
+    Json doc = w.sceneEditor()->document();
+    doc["geometry"]["obstacles"][0]["rotation"] = Json::parse("[[1,0,0],[0,0,-1],[0,1,0]]");
+    QVERIFY(w.sceneEditor()->setEditedDocument(doc, "tilt"));
+    QCOMPARE(t->table()->item(0, ObstacleTable::Yaw)->text(), QString("custom"));
+    QVERIFY(!(t->table()->item(0, ObstacleTable::Yaw)->flags() & Qt::ItemIsEditable));
 }
 
 QTEST_MAIN(TstGui)

@@ -15,6 +15,7 @@
 #include <QVBoxLayout>
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 namespace maxload {
 
@@ -27,6 +28,8 @@ const char* keyOf(int column) {
         return "name";
     case ObstacleTable::Position:
         return "position";
+    case ObstacleTable::Yaw:
+        return "rotation";
     case ObstacleTable::HalfExtents:
         return "half_extents";
     case ObstacleTable::Radius:
@@ -74,6 +77,27 @@ void convertSize(Json& o, const QString& shape) {
         o["radius"] = r, o["half_length"] = hl;
 }
 
+/// The yaw in degrees of a rotation about z, or nothing for any other rotation (or one given by
+/// expressions).
+std::optional<double> yawOf(const Json& o) {
+    if (!o.is_object() || !o.contains("rotation")) return 0.0;
+    const Json& R = o["rotation"];
+    if (!R.is_array() || R.size() != 3) return std::nullopt;
+    double m[3][3];
+    for (size_t i = 0; i < 3; ++i) {
+        if (!R[i].is_array() || R[i].size() != 3) return std::nullopt;
+        for (size_t j = 0; j < 3; ++j) {
+            if (!R[i][j].is_number()) return std::nullopt;
+            m[i][j] = R[i][j].get<double>();
+        }
+    }
+    const double tol = 1e-9;
+    if (std::fabs(m[2][2] - 1) > tol || std::fabs(m[0][2]) > tol || std::fabs(m[1][2]) > tol ||
+        std::fabs(m[2][0]) > tol || std::fabs(m[2][1]) > tol)
+        return std::nullopt;
+    return std::atan2(m[1][0], m[0][0]) * 180.0 / M_PI;
+}
+
 QString text(const Json& v) {
     if (v.is_null()) return {};
     return v.is_string() ? QString::fromStdString(v.get<std::string>())
@@ -85,7 +109,7 @@ ObstacleTable::ObstacleTable(SceneEditor* editor, QWidget* parent)
     : QWidget(parent), editor_(editor), table_(new QTableWidget), clearance_(new QLineEdit),
       add_(new QToolButton), remove_(new QPushButton(tr("Remove"))), message_(new QLabel) {
     table_->setColumnCount(ColumnCount);
-    table_->setHorizontalHeaderLabels({tr("Name"), tr("Shape"), tr("Position [m]"),
+    table_->setHorizontalHeaderLabels({tr("Name"), tr("Shape"), tr("Position [m]"), tr("Yaw [°]"),
                                        tr("Half extents [m]"), tr("Radius [m]"),
                                        tr("Half length [m]")});
     table_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
@@ -169,7 +193,15 @@ void ObstacleTable::refresh() {
             const char* key = keyOf(c);
             auto* item =
                 new QTableWidgetItem(o.is_object() && o.contains(key) ? text(o[key]) : QString());
-            if (!applies(shape, c)) {
+            if (c == Yaw) {
+                const auto yaw = yawOf(o);
+                item->setText(yaw ? QString::number(*yaw, 'g', 10) : tr("custom"));
+                if (!yaw) {
+                    item->setFlags(item->flags() & ~Qt::ItemIsEditable);
+                    item->setToolTip(tr("not a rotation about z: edit it under geometry in All "
+                                        "values"));
+                }
+            } else if (!applies(shape, c)) {
                 item->setText(QStringLiteral("—"));
                 item->setFlags(item->flags() & ~Qt::ItemIsEditable);
                 item->setForeground(QColor(150, 150, 150));
@@ -196,7 +228,35 @@ bool ObstacleTable::edit(int row, int column, const QString& value) {
         row >= int(doc["geometry"]["obstacles"].size()))
         return false;
     // The element by its index, not by a path: a path would find an obstacle named "1" first.
-    Json& target = doc["geometry"]["obstacles"][size_t(row)][key];
+    Json& obstacle = doc["geometry"]["obstacles"][size_t(row)];
+    if (column == Yaw) {
+        bool ok = false;
+        const double deg = value.trimmed().toDouble(&ok);
+        if (!ok || !std::isfinite(deg)) {
+            refresh();
+            showMessage(tr("/geometry/obstacles/%1/rotation: the yaw must be a number of degrees, "
+                           "not \"%2\"")
+                            .arg(QString::number(row), value),
+                        true);
+            return false;
+        }
+        if (deg == 0) {
+            obstacle.erase("rotation");
+        } else {
+            const double c = std::cos(deg * M_PI / 180.0), s = std::sin(deg * M_PI / 180.0);
+            obstacle["rotation"] = Json::array({Json::array({c, -s, 0.0}), Json::array({s, c, 0.0}),
+                                                Json::array({0.0, 0.0, 1.0})});
+        }
+        QString why;
+        if (editor_->setEditedDocument(doc, tr("turn obstacle %1").arg(row + 1), &why)) {
+            showMessage(QString(), false);
+            return true;
+        }
+        refresh();
+        showMessage(why, true);
+        return false;
+    }
+    Json& target = obstacle[key];
     if (column == Name) {
         target = value.toStdString();
     } else {

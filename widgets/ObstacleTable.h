@@ -1,5 +1,5 @@
 #pragma once
-// The scene's obstacles as a table (issue 5): name, shape, position and size, one row each,
+// The scene's obstacles as a table (issue 5): name, shape, position, yaw and size, one row each,
 // with units; add, remove, move (edit the position) and resize (edit the size), and the
 // required clearance d_min above it. Every edit goes through the scene editor, so the core
 // validates it and it is undoable like any other. Adding the first obstacle to a scene without
@@ -22,7 +22,9 @@ class ObstacleTable : public QWidget {
 public:
     explicit ObstacleTable(SceneEditor* editor, QWidget* parent = nullptr);
 
-    enum Column { Name, Shape, Position, HalfExtents, Radius, HalfLength, ColumnCount };
+    /// Yaw: the rotation about the world z axis, in degrees (a rotation that is not one about z
+    /// shows "custom" and is edited in the All values tree).
+    enum Column { Name, Shape, Position, Yaw, HalfExtents, Radius, HalfLength, ColumnCount };
 
     void refresh();
     /// Type a value into a cell; returns whether the core accepted it.
