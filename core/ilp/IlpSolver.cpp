@@ -346,6 +346,22 @@ LinearizedSolution solveForm(const Scenario& sc, const LinearizedProblem& p, boo
             method = "interior point";
             return s;
         }
+        // A large polish LP with clearance rows that fails is, as a rule, infeasible at that
+        // m_L: with the slacks the interior point solves it in a fraction of the simplex's
+        // time, which grows as m^2 (3-5 s at m = 400). (At small m the simplex's vertex is the
+        // better Newton step, and cheap.)
+        const bool clearanceRows = std::any_of(p.nodeRows.begin(), p.nodeRows.end(),
+                                               [](const auto& r) { return r.elastic > 0; });
+        if (tight && clearanceRows && p.elasticWeight > 0 && p.m >= 200) {
+            LinearizedSolution e = solveSparseForm(p, o, cancel);
+            e.lp.seconds += s.lp.seconds;
+            e.buildSeconds += s.buildSeconds;
+            if (e.lp.ok() || e.lp.status == LpStatus::Cancelled) {
+                method = "interior point (slacks)";
+                return e;
+            }
+            s = std::move(e);
+        }
         o.method = LpMethod::Simplex;
         LinearizedSolution f = solveSparseForm(p, o, cancel);
         f.lp.seconds += s.lp.seconds;
