@@ -98,6 +98,20 @@ std::optional<double> yawOf(const Json& o) {
     return std::atan2(m[1][0], m[0][0]) * 180.0 / M_PI;
 }
 
+/// The obstacles array of a document (Json or const Json), or null when it has none.
+template <class J> J* obstaclesOf(J& doc) {
+    if (!doc.is_object() || !doc.contains("geometry") || !doc["geometry"].is_object())
+        return nullptr;
+    J& g = doc["geometry"];
+    return g.contains("obstacles") && g["obstacles"].is_array() ? &g["obstacles"] : nullptr;
+}
+
+/// Obstacle `row` of a document, or null when there is none.
+Json* obstacleAt(Json& doc, int row) {
+    Json* obs = obstaclesOf(doc);
+    return obs && row >= 0 && row < int(obs->size()) ? &(*obs)[size_t(row)] : nullptr;
+}
+
 QString text(const Json& v) {
     if (v.is_null()) return {};
     return v.is_string() ? QString::fromStdString(v.get<std::string>())
@@ -179,9 +193,7 @@ void ObstacleTable::refresh() {
     const Json& doc = editor_->document();
     const Json* g =
         doc.contains("geometry") && doc["geometry"].is_object() ? &doc["geometry"] : nullptr;
-    const Json* obs = g && g->contains("obstacles") && (*g)["obstacles"].is_array()
-                          ? &(*g)["obstacles"]
-                          : nullptr;
+    const Json* obs = obstaclesOf(doc);
     clearance_->setText(g && g->contains("clearance") ? text((*g)["clearance"]) : "0");
     clearance_->setModified(false);
     table_->setRowCount(obs ? int(obs->size()) : 0);
@@ -220,15 +232,24 @@ void ObstacleTable::refresh() {
     updating_ = false;
 }
 
+bool ObstacleTable::commit(const Json& doc, const QString& what, const QString& done) {
+    QString why;
+    if (editor_->setEditedDocument(doc, what, &why)) {
+        showMessage(done, false);
+        return true;
+    }
+    refresh(); // refused: the shown values go back, and the reason is shown
+    showMessage(why, true);
+    return false;
+}
+
 bool ObstacleTable::edit(int row, int column, const QString& value) {
     const char* key = keyOf(column);
     Json doc = editor_->document();
-    if (!key || !doc.contains("geometry") || !doc["geometry"].contains("obstacles") ||
-        !doc["geometry"]["obstacles"].is_array() || row < 0 ||
-        row >= int(doc["geometry"]["obstacles"].size()))
-        return false;
     // The element by its index, not by a path: a path would find an obstacle named "1" first.
-    Json& obstacle = doc["geometry"]["obstacles"][size_t(row)];
+    Json* at = obstacleAt(doc, row);
+    if (!key || !at) return false;
+    Json& obstacle = *at;
     if (column == Yaw) {
         bool ok = false;
         const double deg = value.trimmed().toDouble(&ok);
@@ -247,14 +268,7 @@ bool ObstacleTable::edit(int row, int column, const QString& value) {
             obstacle["rotation"] = Json::array({Json::array({c, -s, 0.0}), Json::array({s, c, 0.0}),
                                                 Json::array({0.0, 0.0, 1.0})});
         }
-        QString why;
-        if (editor_->setEditedDocument(doc, tr("turn obstacle %1").arg(row + 1), &why)) {
-            showMessage(QString(), false);
-            return true;
-        }
-        refresh();
-        showMessage(why, true);
-        return false;
+        return commit(doc, tr("turn obstacle %1").arg(row + 1));
     }
     Json& target = obstacle[key];
     if (column == Name) {
@@ -266,24 +280,23 @@ bool ObstacleTable::edit(int row, int column, const QString& value) {
             target = value.toStdString(); // an expression, as the scene file allows
         }
     }
-    QString why;
-    if (editor_->setEditedDocument(doc, tr("set %1").arg(pathFor(row, column)), &why)) {
-        showMessage(QString(), false);
-        return true;
-    }
-    refresh(); // refused: the shown value goes back, and the reason is shown
-    if (auto* it = table_->item(row, column)) {
+    if (commit(doc, tr("set %1").arg(pathFor(row, column)))) return true;
+    if (auto* it = table_->item(row, column)) { // mark the refused cell
         updating_ = true;
-        it->setToolTip(why);
+        it->setToolTip(message());
         it->setBackground(QColor(255, 225, 225));
         updating_ = false;
     }
-    showMessage(why, true);
     return false;
 }
 
 bool ObstacleTable::addObstacle(const QString& shape) {
     Json doc = editor_->document();
+    std::optional<Scenario> sc; // the editor's document is valid; the guard is for an empty one
+    try {
+        sc = scenarioFromJson(doc).scenario;
+    } catch (const ScenarioError&) {
+    }
     QString note;
     if (!doc.contains("geometry") || !doc["geometry"].is_object()) {
         // A first obstacle needs bodies to check it against: a capsule per link along the
@@ -291,17 +304,9 @@ bool ObstacleTable::addObstacle(const QString& shape) {
         // (links of zero length, such as a waist or a track frame at the shoulder, get none:
         // a sphere there would touch the next links for good)
         Json links = Json::array();
-        try {
-            const RobotModel& model = scenarioFromJson(doc).scenario.model;
-            for (int i = 0; i < model.dof(); ++i) {
-                Vec3 to = i == model.toolParent() ? model.toolPoint() : Vec3::Zero();
-                for (int c = 0; c < model.dof() && to.norm() == 0; ++c)
-                    if (model.joint(c).parent == i) to = model.joint(c).origin;
-                if (to.norm() > 1e-9)
-                    links.push_back({{"joint", model.joint(i).name}, {"radius", 0.05}});
-            }
-        } catch (const ScenarioError&) {
-        }
+        for (int i = 0; sc && i < sc->model.dof(); ++i)
+            if (sc->model.linkEnd(i).norm() > 1e-9)
+                links.push_back({{"joint", sc->model.joint(i).name}, {"radius", 0.05}});
         doc["geometry"] = {{"clearance", 0.02}, {"load", 0.05}, {"links", links}};
         note = tr("Added a geometry section: a capsule of 5 cm radius on every link with a "
                   "length, a load sphere of 5 cm and d_min = 2 cm (edit them under geometry in "
@@ -320,63 +325,41 @@ bool ObstacleTable::addObstacle(const QString& shape) {
     while (taken("obstacle " + std::to_string(k))) ++k;
     // half way along the straight path, where the initial trajectory will meet it
     Json position = Json::array({0.0, 0.0, 0.0});
-    try {
-        const Scenario sc = scenarioFromJson(editor_->document()).scenario;
-        const Vec3 mid = 0.5 * (sc.task.start + sc.task.goal);
+    if (sc) {
+        const Vec3 mid = 0.5 * (sc->task.start + sc->task.goal);
         auto um = [](double v) { return std::round(v * 1e6) / 1e6; }; // no 0.30000000000000004
         position = Json::array({um(mid.x()), um(mid.y()), um(mid.z())});
-    } catch (const ScenarioError&) {
     }
     Json o = {{"name", "obstacle " + std::to_string(k)}, {"position", position}};
     o["half_extents"] = Json::array({0.05, 0.05, 0.05});
     convertSize(o, shape);
     obs.push_back(o);
-    QString error;
-    if (!editor_->setEditedDocument(doc, tr("add obstacle %1").arg(k), &error)) {
-        showMessage(error, true);
-        return false;
-    }
-    showMessage(note + tr("Added %1 \"obstacle %2\" at the middle of the straight path; edit "
+    if (!commit(doc, tr("add obstacle %1").arg(k),
+                note + tr("Added %1 \"obstacle %2\" at the middle of the straight path; edit "
                           "its position and size in the table.")
                            .arg(shape)
-                           .arg(k),
-                false);
+                           .arg(k)))
+        return false;
     table_->selectRow(table_->rowCount() - 1);
     return true;
 }
 
 bool ObstacleTable::removeObstacle(int row) {
     Json doc = editor_->document();
-    if (!doc.contains("geometry") || !doc["geometry"].contains("obstacles")) return false;
-    Json& obs = doc["geometry"]["obstacles"];
-    if (!obs.is_array() || row < 0 || row >= int(obs.size())) return false;
-    const QString name = text(obs[size_t(row)].value("name", Json()));
-    obs.erase(obs.begin() + row);
-    QString error;
-    if (!editor_->setEditedDocument(doc, tr("remove obstacle %1").arg(name), &error)) {
-        showMessage(error, true);
-        return false;
-    }
-    showMessage(tr("Removed \"%1\" (Undo brings it back).").arg(name), false);
-    return true;
+    const Json* at = obstacleAt(doc, row);
+    if (!at) return false;
+    const QString name = text(at->value("name", Json()));
+    obstaclesOf(doc)->erase(size_t(row));
+    return commit(doc, tr("remove obstacle %1").arg(name),
+                  tr("Removed \"%1\" (Undo brings it back).").arg(name));
 }
 
 bool ObstacleTable::setShape(int row, const QString& shape) {
     Json doc = editor_->document();
-    if (!doc.contains("geometry") || !doc["geometry"].contains("obstacles")) return false;
-    Json& obs = doc["geometry"]["obstacles"];
-    if (!obs.is_array() || row < 0 || row >= int(obs.size()) || !kShapes.contains(shape))
-        return false;
-    convertSize(obs[size_t(row)], shape);
-    QString error;
-    if (!editor_->setEditedDocument(doc, tr("make obstacle %1 a %2").arg(row + 1).arg(shape),
-                                    &error)) {
-        showMessage(error, true);
-        refresh();
-        return false;
-    }
-    showMessage(QString(), false);
-    return true;
+    Json* at = obstacleAt(doc, row);
+    if (!at || !kShapes.contains(shape)) return false;
+    convertSize(*at, shape);
+    return commit(doc, tr("make obstacle %1 a %2").arg(row + 1).arg(shape));
 }
 
 bool ObstacleTable::setClearance(const QString& value) {

@@ -5,6 +5,8 @@
 // validates it and it is undoable like any other. Adding the first obstacle to a scene without
 // a "geometry" section creates one (link capsules, load sphere, d_min) and says so.
 
+#include "scene/SceneLoader.h"
+
 #include <QWidget>
 
 class QTableWidget;
@@ -44,6 +46,9 @@ public:
 private:
     QString pathFor(int row, int column) const;
     void showMessage(const QString& text, bool error);
+    /// Push an edited document as one undoable command; on success show `done`, else put
+    /// the table back and show the core's reason.
+    bool commit(const Json& doc, const QString& what, const QString& done = QString());
     SceneEditor* editor_;
     QTableWidget* table_;
     QLineEdit* clearance_;

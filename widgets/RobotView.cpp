@@ -68,23 +68,24 @@ QQuaternion qq(const Eigen::Matrix3d& R) {
 /// after it would paint over it.
 QObject* addPart(Qt3DCore::QEntity* body, Qt3DCore::QComponent* mesh, QColor color, float alpha,
                  const QVector3D& at = {}, const QQuaternion& turn = {}) {
-    auto* e = new Qt3DCore::QEntity(body);
-    Qt3DRender::QMaterial* mat = nullptr;
+    Qt3DCore::QTransform* tr = nullptr;
+    QObject* mat = nullptr;
     if (alpha < 1.0f) {
+        auto* e = new Qt3DCore::QEntity(body);
         auto* m = new Qt3DExtras::QPhongAlphaMaterial(e);
-        m->setDiffuse(color), m->setAmbient(color.darker(220)), m->setAlpha(alpha);
+        m->setDiffuse(color), m->setAmbient(color.darker(250)), m->setAlpha(alpha);
+        tr = new Qt3DCore::QTransform(e);
+        e->addComponent(mesh);
+        e->addComponent(m);
+        e->addComponent(tr);
         mat = m;
     } else {
-        auto* m = new Qt3DExtras::QPhongMaterial(e);
-        m->setDiffuse(color), m->setAmbient(color.darker(220));
+        Qt3DExtras::QPhongMaterial* m = nullptr;
+        tr = addBody(body, mesh, color, &m);
         mat = m;
     }
-    auto* tr = new Qt3DCore::QTransform(e);
     tr->setTranslation(at);
     tr->setRotation(turn);
-    e->addComponent(mesh);
-    e->addComponent(mat);
-    e->addComponent(tr);
     return mat;
 }
 } // namespace

@@ -17,62 +17,45 @@ Eigen::Isometry3d segmentFrame(const Vec3& from, const Vec3& to) {
         T.linear() = Eigen::Quaterniond::FromTwoVectors(Vec3::UnitZ(), d).toRotationMatrix();
     return T;
 }
+Eigen::Isometry3d pose(const Mat3& R, const Vec3& p) {
+    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+    T.linear() = R;
+    T.translation() = p;
+    return T;
+}
 } // namespace
+
+int RobotGeometry::addBody(const std::string& name, const ShapeSpec& shape, BodyKind kind,
+                           int joint, const Eigen::Isometry3d& at) {
+    bodies_.push_back({kind, joint});
+    return world_.addBody(name, shape, at);
+}
 
 RobotGeometry::RobotGeometry(const Scenario& sc) : sc_(sc) {
     const SceneGeometry& G = sc.geometry;
     const RobotModel& model = sc.model;
     for (const auto& l : G.links) {
         const std::string name = "link " + model.joint(l.joint).name;
-        if (l.box) {
-            Eigen::Isometry3d local = Eigen::Isometry3d::Identity();
-            local.linear() = l.rotation;
-            local.translation() = l.center;
-            links_.push_back({world_.addBody(name, ShapeSpec::box(l.halfExtents)), l.joint, local});
-        } else {
-            const double half = 0.5 * (l.to - l.from).norm();
-            const int b = world_.addBody(name, half > 1e-12 ? ShapeSpec::capsule(l.radius, half)
-                                                            : ShapeSpec::sphere(l.radius));
-            links_.push_back({b, l.joint, segmentFrame(l.from, l.to)});
-        }
-        bodyJoint_.push_back(l.joint);
-        bodyKind_.push_back(BodyKind::Link);
-        sceneIndex_.push_back(static_cast<int>(links_.size()) - 1);
+        const double half = 0.5 * (l.to - l.from).norm();
+        const ShapeSpec shape = l.box          ? ShapeSpec::box(l.halfExtents)
+                                : half > 1e-12 ? ShapeSpec::capsule(l.radius, half)
+                                               : ShapeSpec::sphere(l.radius);
+        links_.push_back({addBody(name, shape, BodyKind::Link, l.joint), l.joint,
+                          l.box ? pose(l.rotation, l.center) : segmentFrame(l.from, l.to)});
     }
-    if (G.hasLoad()) {
-        load_ = world_.addBody("load", ShapeSpec::sphere(G.loadRadiusAt(loadMass_)));
-        bodyJoint_.push_back(model.toolParent());
-        bodyKind_.push_back(BodyKind::Load);
-        sceneIndex_.push_back(-1);
-    }
+    if (G.hasLoad())
+        load_ = addBody("load", ShapeSpec::sphere(G.loadRadiusAt(loadMass_)), BodyKind::Load,
+                        model.toolParent());
     std::vector<int> fixed;
-    for (const auto& o : G.obstacles) {
-        Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-        T.linear() = o.rotation;
-        T.translation() = o.position;
-        fixed.push_back(world_.addBody("obstacle " + o.name, o.shape, T));
-        bodyJoint_.push_back(-1);
-        bodyKind_.push_back(BodyKind::Obstacle);
-        sceneIndex_.push_back(static_cast<int>(fixed.size()) - 1);
-    }
-    if (G.hasFloor) { // a slab 1 m thick and 200 m wide whose top is the floor
-        Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-        T.translation() = Vec3(0, 0, G.floorHeight - 0.5);
-        fixed.push_back(world_.addBody("floor", ShapeSpec::box(Vec3(100, 100, 0.5)), T));
-        bodyJoint_.push_back(-1);
-        bodyKind_.push_back(BodyKind::Floor);
-        sceneIndex_.push_back(-1);
-    }
-    int track = -1;
-    if (G.hasTrack) {
-        Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-        T.linear() = G.track.rotation;
-        T.translation() = G.track.position;
-        track = world_.addBody("track", G.track.shape, T);
-        bodyJoint_.push_back(-1);
-        bodyKind_.push_back(BodyKind::Track);
-        sceneIndex_.push_back(-1);
-    }
+    for (const auto& o : G.obstacles)
+        fixed.push_back(addBody("obstacle " + o.name, o.shape, BodyKind::Obstacle, -1,
+                                pose(o.rotation, o.position)));
+    if (G.hasFloor) // a slab 1 m thick and 200 m wide whose top is the floor
+        fixed.push_back(addBody("floor", ShapeSpec::box(Vec3(100, 100, 0.5)), BodyKind::Floor, -1,
+                                pose(Mat3::Identity(), Vec3(0, 0, G.floorHeight - 0.5))));
+    const int track = G.hasTrack ? addBody("track", G.track.shape, BodyKind::Track, -1,
+                                           pose(G.track.rotation, G.track.position))
+                                 : -1;
     for (const auto& l : links_) {
         for (int f : fixed) pairs_.emplace_back(l.body, f);
         if (track >= 0 && model.joint(l.joint).parent >= 0) pairs_.emplace_back(l.body, track);
@@ -100,7 +83,8 @@ VecX RobotGeometry::distanceGradient(int k) const {
     const ClosestPoints& c = lastPoints_.at(static_cast<size_t>(k));
     if (!c.valid || lastFrames_.empty()) return g;
     const auto& [a, b] = pairs_[static_cast<size_t>(k)];
-    const int ja = bodyJoint_[static_cast<size_t>(a)], jb = bodyJoint_[static_cast<size_t>(b)];
+    const int ja = bodies_[static_cast<size_t>(a)].joint,
+              jb = bodies_[static_cast<size_t>(b)].joint;
     if (ja >= 0)
         g += (c.normal.transpose() * pointJacobian(sc_.model, lastFrames_, ja, c.onA)).transpose();
     if (jb >= 0)

@@ -39,16 +39,12 @@ public:
     /// Every checked pair's distance at the last closestAt().
     const std::vector<double>& pairDistances() const { return last_; }
     std::string pairName(int k) const;
-    /// The two bodies of pair k (indices into world()).
-    std::pair<int, int> pairBodies(int k) const { return pairs_.at(static_cast<size_t>(k)); }
     /// Per body of world(): its smallest distance over the checked pairs at the last
     /// closestAt() (kInf for a body in no pair). The app colours a body by it.
     std::vector<double> bodyDistances() const;
 
     enum class BodyKind { Link, Load, Obstacle, Floor, Track };
-    BodyKind bodyKind(int body) const { return bodyKind_.at(static_cast<size_t>(body)); }
-    /// Index of the body in its scene list (geometry.links or geometry.obstacles), else -1.
-    int sceneIndex(int body) const { return sceneIndex_.at(static_cast<size_t>(body)); }
+    BodyKind bodyKind(int body) const { return bodies_.at(static_cast<size_t>(body)).kind; }
     /// The bodies with their shapes and, after closestAt(), their poses.
     const CollisionWorld& world() const { return world_; }
     /// d(distance of pair k)/dq at the last closestAt(), from the witness points and normal:
@@ -69,9 +65,13 @@ private:
     std::vector<std::pair<int, int>> pairs_;
     std::vector<double> last_;
     std::vector<ClosestPoints> lastPoints_;
-    std::vector<int> bodyJoint_; ///< per body: the joint that carries it, -1 for fixed ones
-    std::vector<BodyKind> bodyKind_;
-    std::vector<int> sceneIndex_;
+    struct BodyInfo {
+        BodyKind kind;
+        int joint; ///< the joint that carries it, -1 for fixed ones
+    };
+    std::vector<BodyInfo> bodies_; ///< per body of world_
+    int addBody(const std::string& name, const ShapeSpec& shape, BodyKind kind, int joint,
+                const Eigen::Isometry3d& at = Eigen::Isometry3d::Identity());
     std::vector<Eigen::Isometry3d> lastFrames_; ///< joint frames at the last closestAt()
 };
 

@@ -132,6 +132,9 @@ public:
         return t;
     }
 
+    /// The scene has geometry with at least one checked pair: the LPs get clearance rows.
+    bool hasClearanceRows() const { return geometry && !geometry->empty(); }
+
     /// The clearance points: nodes 1..m and S - 1 points inside intervals 1..m-1 (see
     /// addClearanceRows); fn(node j, fraction s, q) with the geometry posed at q.
     template <class Fn> void forEachClearancePoint(const Iterate& z, Fn&& fn) const {
@@ -150,15 +153,13 @@ public:
             }
     }
 
-    bool hasClearanceRows() const { return geometry && !geometry->empty(); }
-
     /// Elastic cost of a clearance violation, kg of load per m (the rows' slack cost).
     static constexpr double kClearancePenalty = 1e3;
 
     /// The ascent's merit: m_L less the clearance violation at its elastic cost, the same
     /// trade the LP's objective makes. Without geometry it is m_L.
     double merit(const Iterate& z) const {
-        if (!geometry || geometry->empty()) return z.m;
+        if (!hasClearanceRows()) return z.m;
         const double dMin = sc.geometry.clearance;
         double violation = 0.0;
         forEachClearancePoint(z, [&](int, double) {
@@ -177,7 +178,7 @@ public:
     /// alone: ax = [g_f, s h g_f]. A load sphere sized by its density adds the m_L term
     /// (dd/dm_L) (m_L - m_L^k). Only pairs within d_min + 0.1 m get a row.
     void addClearanceRows(const Iterate& z, LinearizedProblem& p) const {
-        if (!geometry || geometry->empty()) return;
+        if (!hasClearanceRows()) return;
         const double dMin = sc.geometry.clearance, activation = dMin + 0.1;
         const int group = static_cast<int>(p.groups.size());
         p.groups.push_back("clearance to obstacles, floor and links (geometry.clearance)");
@@ -451,7 +452,7 @@ IlpResult IlpSolver::solve(const IlpProgress& progress, const std::atomic<bool>*
     Iterate z = ws.start(t0);
     // The start and goal poses are fixed by the task: a pair closer than d_min there cannot be
     // mended by any trajectory (a load sized by its density is checked at its smallest).
-    if (ws.geometry && !ws.geometry->empty()) {
+    if (ws.hasClearanceRows()) {
         const double dMin = sc_.geometry.clearance;
         ws.geometry->setLoadMass(0.0);
         for (int j : {0, ws.m}) {

@@ -33,6 +33,12 @@ int RobotModel::jointIndex(const std::string& name) const {
     return -1;
 }
 
+Vec3 RobotModel::linkEnd(int i) const {
+    for (const Joint& c : joints_)
+        if (c.parent == i) return c.origin;
+    return i == toolParent_ ? toolPoint_ : Vec3::Zero();
+}
+
 bool RobotModel::isPrescribed(int i) const {
     return std::any_of(redundancy_.begin(), redundancy_.end(),
                        [i](const RedundancyFunction& r) { return r.prescribed == i; });

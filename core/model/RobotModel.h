@@ -69,6 +69,10 @@ public:
     const std::vector<Joint>& joints() const { return joints_; }
     const Joint& joint(int i) const { return joints_[static_cast<size_t>(i)]; }
     int jointIndex(const std::string& name) const; ///< -1 if absent
+    /// The far end of joint i's link in its frame, as the kinematic chain draws it: its first
+    /// child's origin, or the tool point on the tool's link, or the origin (a link of no
+    /// length, such as a waist or a track frame at the shoulder). m.
+    Vec3 linkEnd(int i) const;
     /// Joint indices ordered so that every parent precedes its children.
     const std::vector<int>& topologicalOrder() const { return order_; }
     int toolParent() const { return toolParent_; }

@@ -392,6 +392,13 @@ void readGeometry(Reader& rd, const Json& gj, Scenario& sc) {
                 target = *v;
         }
     };
+    // a box's half extents, each > 0 m
+    auto halfExtents = [&](const Json& obj, const std::string& ptr) {
+        const Vec3 h = rd.vec3(obj, ptr, "half_extents").value_or(Vec3::Zero());
+        if (obj.contains("half_extents") && !(h.minCoeff() > 0))
+            rd.error(ptr + "/half_extents", "every half extent must be > 0 m");
+        return h;
+    };
     nonNegative(gj, p, "clearance", 0.0, G.clearance);
     if (auto S = rd.integer(gj, p, "samples_per_interval", G.samplesPerInterval)) {
         if (*S < 1 || *S > 100)
@@ -433,9 +440,7 @@ void readGeometry(Reader& rd, const Json& gj, Scenario& sc) {
             G.track.name = "track";
             G.track.position = rd.vec3(*tj, tp, "position").value_or(Vec3::Zero());
             G.track.rotation = rd.rotation(*tj, tp, "rotation").value_or(Mat3::Identity());
-            const Vec3 h = rd.vec3(*tj, tp, "half_extents").value_or(Vec3::Zero());
-            if (tj->contains("half_extents") && !(h.minCoeff() > 0))
-                rd.error(tp + "/half_extents", "every half extent must be > 0 m");
+            const Vec3 h = halfExtents(*tj, tp);
             G.track.shape = ShapeSpec::box(h);
         }
     }
@@ -460,9 +465,7 @@ void readGeometry(Reader& rd, const Json& gj, Scenario& sc) {
                         rd.error(child(lp, k), std::string("a box link takes half_extents, "
                                                            "center and rotation, not ") +
                                                    k);
-                const Vec3 h = rd.vec3(l, lp, "half_extents").value_or(Vec3::Zero());
-                if (l.contains("half_extents") && !(h.minCoeff() > 0))
-                    rd.error(lp + "/half_extents", "every half extent must be > 0 m");
+                const Vec3 h = halfExtents(l, lp);
                 g.halfExtents = h;
                 g.rotation = rd.rotation(l, lp, "rotation").value_or(Mat3::Identity());
             } else {
@@ -478,15 +481,8 @@ void readGeometry(Reader& rd, const Json& gj, Scenario& sc) {
                 }
             }
             if (g.joint < 0) continue;
-            // Default segment: the joint frame's origin to its first child's origin (or to the
-            // tool point on the tool's link): the link as the kinematic chain draws it.
-            Vec3 to = Vec3::Zero();
-            if (g.joint == model.toolParent()) to = model.toolPoint();
-            for (int c = 0; c < model.dof(); ++c)
-                if (model.joint(c).parent == g.joint) {
-                    to = model.joint(c).origin;
-                    break;
-                }
+            // Default segment: the joint frame's origin to the link's far end
+            const Vec3 to = model.linkEnd(g.joint);
             g.from = rd.vec3(l, lp, "from", Vec3::Zero()).value_or(Vec3::Zero());
             g.to = rd.vec3(l, lp, "to", to).value_or(to);
             if (g.box) {
@@ -521,9 +517,7 @@ void readGeometry(Reader& rd, const Json& gj, Scenario& sc) {
                 return v.value_or(0.0);
             };
             if (kind == ShapeKind::Box) {
-                const Vec3 h = rd.vec3(o, op, "half_extents").value_or(Vec3::Zero());
-                if (o.contains("half_extents") && !(h.minCoeff() > 0))
-                    rd.error(op + "/half_extents", "every half extent must be > 0 m");
+                const Vec3 h = halfExtents(o, op);
                 ob.shape = ShapeSpec::box(h);
             } else if (kind == ShapeKind::Sphere) {
                 ob.shape = ShapeSpec::sphere(positiveAt("radius"));
