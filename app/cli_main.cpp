@@ -178,6 +178,22 @@ void printIteration(const IterationReport& it) {
     std::fflush(stdout);
 }
 
+/// The closed-loop verdict: what a controller makes of the plan (checks/Tracking.h).
+void printTracking(const Scenario& sc, const TrackingReport& t) {
+    if (!t.ran) return;
+    std::string clipped = "no torque clipped";
+    if (t.saturatedJoint >= 0 && t.saturatedFraction > 0)
+        clipped = fmt("%.1f %% of the time", 100 * t.saturatedFraction) + " clipped (" +
+                  sc.model.joint(t.saturatedJoint).name + ")";
+    std::printf("  closed loop (computed-torque PD, %g rad/s, zeta %g, motors' full windows): %s\n"
+                "          tool within %.3g mm of the plan (largest at t = %.4g s), %.3g mm from "
+                "the goal at T; %s\n",
+                t.naturalFrequency, t.damping,
+                t.executable ? "executable"
+                             : fmt("NOT executable (tolerance %g mm)", 1e3 * t.tolerance).c_str(),
+                1e3 * t.maxDeviation, t.maxDeviationTime, 1e3 * t.finalError, clipped.c_str());
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
@@ -210,7 +226,10 @@ int main(int argc, char** argv) {
     std::signal(SIGTERM, onSignal);
 
     std::printf("MaxLoad %s: %s\n", MAXLOAD_VERSION, sc.name.c_str());
-    std::printf("  m = %d intervals, T = %g s, LP form: %s\n", sc.task.points, sc.task.duration,
+    std::printf("  m = %d intervals, T = %g s, transcription: %s, torque reserve %g %%, LP form: "
+                "%s\n",
+                sc.task.points, sc.task.duration, transcriptionName(sc.solver.transcription),
+                100 * sc.task.torqueReserve,
                 sc.solver.lp == LpForm::Sparse ? "sparse" : "condensed (eq. 45)");
     IlpResult r;
     try {
@@ -261,9 +280,13 @@ int main(int argc, char** argv) {
                     r.loadMass);
     }
     const auto& ch = r.checks;
-    std::printf(
-        "  checks: Euler defect %.2e; torque windows at the nodes violated by at most %.2e;\n",
-        ch.eulerDefect, ch.maxTorqueViolationNodes);
+    std::printf("  checks: %s defect %.2e; torque windows (less the %g %% reserve) at the nodes "
+                "violated by at most %.2e;\n"
+                "          torque reversals: %d (%s);\n",
+                transcriptionName(ch.transcription), ch.defect, 100 * ch.torqueReserve,
+                ch.maxTorqueViolationNodes, ch.torqueReversals,
+                ch.torqueReversalsJoint >= 0 ? sc.model.joint(ch.torqueReversalsJoint).name.c_str()
+                                             : "no limited joint");
     std::printf(
         "          %dx finer grid (inverse dynamics of the interpolated motion): %s;\n", ch.refine,
         ch.maxTorqueViolationFine > 0
@@ -278,6 +301,7 @@ int main(int argc, char** argv) {
     std::printf("          end error %.2e; open-loop RK4 of the torques drifts %.3g m from the "
                 "goal (information)\n",
                 r.endError, ch.rk4TipError);
+    printTracking(sc, r.tracking);
     if (!r.clearance.nodes.empty()) {
         auto line = [&](const char* what, const ClearanceReport& c, const Trajectory& t) {
             std::printf("  clearance (%s): smallest %.4g m (%s) at t = %.4g s; %d node(s) "

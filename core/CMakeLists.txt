@@ -14,7 +14,9 @@ add_library(maxload_core STATIC
     geometry/CollisionWorld.cpp
     geometry/Clearance.cpp
     ilp/LinearizedProblem.cpp
+    transcription/Transcription.cpp
     checks/SolutionChecks.cpp
+    checks/Tracking.cpp
     ilp/IlpSolver.cpp
     io/Export.cpp
 )

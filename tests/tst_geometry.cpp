@@ -442,7 +442,7 @@ void TstGeometry::optimalTrajectoryKeepsClearance() {
         }
     QVERIFY2(fine >= sc.geometry.clearance - 1e-3, qPrintable(QString::number(fine, 'g', 12)));
     QCOMPARE(r.clearance.fineMinimum, fine); // the report's own fine grid is the same one
-    QVERIFY(r.checks.eulerDefect <= 1e-10);
+    QVERIFY(r.checks.defect <= 1e-10);
     qInfo("with the crate: m_L = %.6f kg; clearance at the nodes %.6f m (%s), on the 20x grid "
           "%.6f m; initial path %d colliding nodes, deepest %.4f m",
           r.loadMass, r.clearance.minimum, r.clearance.minPair.c_str(), fine,

@@ -64,7 +64,7 @@ void TstIlp::paperSceneConverges() {
 
 void TstIlp::resultSatisfiesTheDiscreteProblem() {
     const auto& c = paper.checks;
-    QVERIFY2(c.eulerDefect <= 1e-10, qPrintable(QString("Euler defect %1").arg(c.eulerDefect)));
+    QVERIFY2(c.defect <= 1e-10, qPrintable(QString("Euler defect %1").arg(c.defect)));
     QVERIFY2(c.maxTorqueViolationNodes <= 1e-9,
              qPrintable(QString("window %1").arg(c.maxTorqueViolationNodes)));
     QVERIFY(paper.endError <= 1e-9);
@@ -185,7 +185,7 @@ void TstIlp::iterationCapReturnsBestConsistent() {
     QVERIFY(r.message.find("no convergence within 3 LP solves") != std::string::npos);
     // whatever it returns is dynamically consistent or the initial trajectory itself
     if (r.optimalSource == "ilp")
-        QVERIFY(r.checks.eulerDefect <= 1e-6);
+        QVERIFY(r.checks.defect <= 1e-6);
     else
         QCOMPARE(r.loadMass, r.initialCapacity.capacity);
 }
@@ -198,7 +198,7 @@ void TstIlp::loadCapStops() {
     const IlpResult r = solver.solve();
     QCOMPARE(r.status, IlpStatus::Converged);
     QVERIFY(std::fabs(r.loadMass - 1.0) < 1e-3);
-    QVERIFY(r.checks.eulerDefect <= 1e-10);
+    QVERIFY(r.checks.defect <= 1e-10);
     QVERIFY(r.lpSolves < 20);
 }
 
@@ -276,7 +276,7 @@ void TstIlp::simplexAndInteriorPointAgree() {
     const IlpResult ra = sa.solve(), rb = sb.solve();
     QCOMPARE(ra.status, IlpStatus::Converged);
     QCOMPARE(rb.status, IlpStatus::Converged);
-    QVERIFY(rb.checks.eulerDefect <= 1e-10);
+    QVERIFY(rb.checks.defect <= 1e-10);
     QVERIFY(rb.checks.maxTorqueViolationNodes <= 1e-9);
     const double rel = std::fabs(ra.loadMass - rb.loadMass) / ra.loadMass;
     QVERIFY2(rel < 1e-3, qPrintable(QString("simplex %1 kg, interior point %2 kg")

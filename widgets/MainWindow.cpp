@@ -381,7 +381,7 @@ void MainWindow::showSummary(const IlpResult* r) {
         h += tr("<p>%1</p>").arg(QString::fromStdString(r->message).toHtmlEscaped());
         h += tr("<p><b>Checks</b><br>Euler defect %1<br>torque windows at the nodes: %2<br>"
                 "20x finer grid: %3<br>open-loop RK4 tip drift %4 m (information)</p>")
-                 .arg(r->checks.eulerDefect, 0, 'e', 2)
+                 .arg(r->checks.defect, 0, 'e', 2)
                  .arg(r->checks.maxTorqueViolationNodes, 0, 'e', 2)
                  .arg(r->checks.maxTorqueViolationFine, 0, 'g', 3)
                  .arg(r->checks.rk4TipError, 0, 'g', 3);

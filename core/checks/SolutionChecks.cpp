@@ -2,6 +2,7 @@
 
 #include "dynamics/Dynamics.h"
 #include "kinematics/Kinematics.h"
+#include "transcription/Transcription.h"
 
 #include <cmath>
 
@@ -44,14 +45,29 @@ Trajectory smoothedNodes(const Trajectory& t) {
     return s;
 }
 
-double trajectoryEulerDefect(const Trajectory& t) {
+double trajectoryDefect(const Trajectory& t) {
     const double h = t.h();
+    const bool euler = t.transcription == Transcription::Euler;
+    auto step = [&](const MatX& y, const MatX& yd, int j) {
+        return euler ? VecX(y.col(j + 1) - y.col(j) - h * yd.col(j))
+                     : VecX(y.col(j + 1) - y.col(j) - 0.5 * h * (yd.col(j) + yd.col(j + 1)));
+    };
     double d = 0.0;
     for (int j = 0; j < t.points; ++j) {
-        d = std::max(d, (t.q.col(j + 1) - t.q.col(j) - h * t.qd.col(j)).cwiseAbs().maxCoeff());
-        d = std::max(d, (t.qd.col(j + 1) - t.qd.col(j) - h * t.qdd.col(j)).cwiseAbs().maxCoeff());
+        d = std::max(d, step(t.q, t.qd, j).cwiseAbs().maxCoeff());
+        d = std::max(d, step(t.qd, t.qdd, j).cwiseAbs().maxCoeff());
     }
     return d;
+}
+
+int torqueReversals(const Eigen::Ref<const VecX>& series, double threshold) {
+    int count = 0;
+    for (Eigen::Index k = 1; k + 1 < series.size(); ++k) {
+        const double before = series(k) - series(k - 1), after = series(k + 1) - series(k);
+        if (before * after < 0 && std::fabs(before) > threshold && std::fabs(after) > threshold)
+            ++count;
+    }
+    return count;
 }
 
 SolutionChecks checkSolution(const Scenario& sc, const Trajectory& t, NodeRates rates, int refine,
@@ -59,17 +75,26 @@ SolutionChecks checkSolution(const Scenario& sc, const Trajectory& t, NodeRates 
     SolutionChecks c;
     c.refine = refine;
     c.rk4Substeps = rk4Substeps;
+    c.transcription = t.transcription;
     const RobotModel& model = sc.model;
     const auto limited = limitedJoints(sc);
-    c.eulerDefect = trajectoryEulerDefect(t);
+    const double r = c.torqueReserve = sc.task.torqueReserve;
+    c.defect = trajectoryDefect(t);
 
-    for (int j = 0; j < t.points; ++j)
+    for (int j = 0; j < t.tau.cols(); ++j)
         for (int i : limited) {
             const auto& mo = model.joint(i).motor;
-            const double v =
-                std::max(t.tau(i, j) - mo.upper(t.qd(i, j)), mo.lower(t.qd(i, j)) - t.tau(i, j));
+            const double v = std::max(t.tau(i, j) - mo.upper(t.qd(i, j), r),
+                                      mo.lower(t.qd(i, j), r) - t.tau(i, j));
             c.maxTorqueViolationNodes = std::max(c.maxTorqueViolationNodes, v);
         }
+    c.torqueReversalsPerJoint.assign(static_cast<size_t>(model.dof()), 0);
+    for (int i : limited) {
+        const int n = torqueReversals(t.tau.row(i).transpose(), 0.05 * model.joint(i).motor.K1);
+        c.torqueReversalsPerJoint[static_cast<size_t>(i)] = n;
+        if (n > c.torqueReversals || c.torqueReversalsJoint < 0)
+            c.torqueReversals = n, c.torqueReversalsJoint = i;
+    }
 
     VecX q, qd, qdd;
     const Trajectory smooth = rates == NodeRates::EulerForward ? smoothedNodes(t) : t;
@@ -80,7 +105,7 @@ SolutionChecks checkSolution(const Scenario& sc, const Trajectory& t, NodeRates 
         const VecX tau = inverseDynamics(model, q, qd, qdd, t.loadMass);
         for (int i : limited) {
             const auto& mo = model.joint(i).motor;
-            const double v = std::max(tau(i) - mo.upper(qd(i)), mo.lower(qd(i)) - tau(i));
+            const double v = std::max(tau(i) - mo.upper(qd(i), r), mo.lower(qd(i), r) - tau(i));
             if (v > c.maxTorqueViolationFine) {
                 c.maxTorqueViolationFine = v;
                 c.fineJoint = i;
@@ -95,25 +120,28 @@ SolutionChecks checkSolution(const Scenario& sc, const Trajectory& t, NodeRates 
     c.endToolError = (toolPosition(model, t.q.col(t.points)) - sc.task.goal).norm();
     c.endRate = t.qd.col(t.points).cwiseAbs().maxCoeff();
 
-    // RK4 with zero-order-hold torques; prescribed joints follow their interpolant.
+    // RK4 with the torques as the transcription interpolates them (held, or linear); prescribed
+    // joints follow their interpolant.
     VecX x(2 * nf);
     x << dyn.freePart(t.q.col(0)), dyn.freePart(t.qd.col(0));
-    auto rhs = [&](double time, const VecX& xs, const VecX& tauF) {
+    auto rhs = [&](double time, const VecX& xs) {
         interpolateTrajectory(smooth, time, q, qd, qdd);
         PrescribedSample p{dyn.prescribedPart(q), dyn.prescribedPart(qd), dyn.prescribedPart(qdd)};
+        // inside interval j (no jump of a held torque at the interval's own end)
+        const VecX tauF = dyn.freePart(sampleTrajectory(t, time).tau);
         VecX dx(2 * nf);
         dx << xs.tail(nf), dyn.acceleration(xs, tauF, t.loadMass, p);
         return dx;
     };
     const double H = t.h() / rk4Substeps;
     for (int j = 0; j < t.points; ++j) {
-        const VecX tauF = dyn.freePart(t.tau.col(j));
         for (int s = 0; s < rk4Substeps; ++s) {
-            const double t0 = t.time(j) + s * H;
-            const VecX k1 = rhs(t0, x, tauF);
-            const VecX k2 = rhs(t0 + H / 2, x + H / 2 * k1, tauF);
-            const VecX k3 = rhs(t0 + H / 2, x + H / 2 * k2, tauF);
-            const VecX k4 = rhs(t0 + H, x + H * k3, tauF);
+            // stage times kept a hair inside the interval, so a held torque is tau(j)
+            const double t0 = t.time(j) + s * H, eps = 1e-9 * H;
+            const VecX k1 = rhs(t0 + eps, x);
+            const VecX k2 = rhs(t0 + H / 2, x + H / 2 * k1);
+            const VecX k3 = rhs(t0 + H / 2, x + H / 2 * k2);
+            const VecX k4 = rhs(t0 + H - eps, x + H * k3);
             x += H / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
             if (!x.allFinite()) break;
         }

@@ -1,6 +1,8 @@
 #pragma once
 // The checks of MODEL.md ("Checks of a solution"), run on every result:
-//  - dynamic consistency: the Euler defect of the returned nodes (eq. 13);
+//  - dynamic consistency: the transcription's defect of the returned nodes (eq. 13 for euler);
+//  - the torque windows (less the task's reserve) at every control node, and the torques'
+//    reversals (chatter);
 //  - continuous-time feasibility: q(t) interpolated by quintic Hermite through the nodes, torques
 //    by inverse dynamics on a grid `refine` times finer, largest window violation. The Hermite
 //    data at each node are q(j) and the central differences of the node positions,
@@ -9,9 +11,11 @@
 //    forward difference of q and its qdd(j) the forward difference of qd: fed to a Hermite
 //    interpolant as they are, the O(h^2) mismatch q(j+1) - q(j) - h qd(j) - h^2/2 qdd(j) is
 //    absorbed by a wiggle whose acceleration is ~30 times the true one (a 180 N·m "violation"
-//    on the paper scene that is an artefact of the interpolant, not of the trajectory);
-//  - an open-loop RK4 re-simulation of the torques held over each interval (information: the
-//    arm is open-loop unstable, so the tip drifts).
+//    on the paper scene that is an artefact of the interpolant, not of the trajectory). The
+//    trapezoidal rule's node values are the motion's own to O(h^2) and are used as they are;
+//  - an open-loop RK4 re-simulation of the torques as the transcription interpolates them
+//    (information: the arm is open-loop unstable, so the tip drifts). The closed-loop check
+//    that says whether a controller can execute the plan is checks/Tracking.h.
 
 #include "model/Scenario.h"
 #include "trajectory/Trajectory.h"
@@ -25,8 +29,15 @@ Trajectory smoothedNodes(const Trajectory& t);
 void interpolateTrajectory(const Trajectory& t, double time, VecX& q, VecX& qd, VecX& qdd);
 
 struct SolutionChecks {
-    double eulerDefect = 0.0; ///< max |X(j+1) - X(j) - h F| over all joints (rad, m, /s)
-    double maxTorqueViolationNodes = 0.0; ///< window violation at the nodes, N·m or N
+    Transcription transcription = Transcription::Euler;
+    double defect = 0.0; ///< the transcription's defect over all joints (rad, m, /s)
+    /// violation of the plan's windows (the motor's less the reserve) at the control nodes
+    double maxTorqueViolationNodes = 0.0; ///< N·m or N
+    double torqueReserve = 0.0;           ///< r of those windows
+    /// torque reversals (torqueReversals) of each joint held to a window, and the largest
+    std::vector<int> torqueReversalsPerJoint; ///< per joint of the model (0: not limited)
+    int torqueReversals = 0;
+    int torqueReversalsJoint = -1;
     double maxTorqueViolationFine = 0.0;  ///< on the fine grid
     int fineJoint = -1;                   ///< where the fine-grid violation is largest
     double fineTime = 0.0;
@@ -38,13 +49,18 @@ struct SolutionChecks {
     int rk4Substeps = 20;
 };
 
-/// Euler defect per node of a trajectory, all joints: max over rows of
-/// |q(j+1) - q(j) - h qd(j)| and |qd(j+1) - qd(j) - h qdd(j)|.
-double trajectoryEulerDefect(const Trajectory& t);
+/// The transcription's defect of a trajectory, all joints: max over intervals and rows of
+/// |q(j+1) - q(j) - h qd(j)| and |qd(j+1) - qd(j) - h qdd(j)| (euler), or the same with the
+/// trapezoid's h/2 (y'(j) + y'(j+1)).
+double trajectoryDefect(const Trajectory& t);
 
-/// How the nodes' qd and qdd relate to q: samples of a smooth motion (the initial trajectory),
-/// or explicit Euler's forward differences (an ILP result), which are interpolated through the
-/// node positions with central differences instead.
+/// Reversals of a torque series: nodes k where the change tau(k+1) - tau(k) has the opposite
+/// sign of tau(k) - tau(k-1) and both changes exceed `threshold` (5 % of K1 in the checks).
+int torqueReversals(const Eigen::Ref<const VecX>& series, double threshold);
+
+/// How the nodes' qd and qdd relate to q: samples of a smooth motion (the initial trajectory or
+/// a trapezoidal result), or explicit Euler's forward differences (an euler ILP result), which
+/// are interpolated through the node positions with central differences instead.
 enum class NodeRates { Exact, EulerForward };
 
 SolutionChecks checkSolution(const Scenario& sc, const Trajectory& t, NodeRates rates,

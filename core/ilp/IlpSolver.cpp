@@ -43,21 +43,22 @@ std::string num(double v, int prec = 5) {
 /// A discrete trajectory in the LP's variables: X = (q_f, qd_f) at nodes, tau_f, m_L.
 struct Iterate {
     MatX X; ///< nx x (m+1)
-    MatX u; ///< nu x m
+    MatX u; ///< nu x controls (m or m + 1, by the transcription)
     double m = 0.0;
 };
 
-/// Per-run workspace: the state-space dynamics, the prescribed motion and the fixed data.
+/// Per-run workspace: the state-space dynamics, their transcription and the fixed data.
 class Workspace {
 public:
     explicit Workspace(const Scenario& sc)
-        : sc(sc), dyn(sc.model), pm(prescribedMotion(sc)), nf(dyn.freeCount()), nx(2 * nf),
-          m(sc.task.points), h(sc.task.duration / sc.task.points) {}
+        : sc(sc), dyn(sc.model), tr(sc, dyn), nf(dyn.freeCount()), nx(2 * nf), m(sc.task.points),
+          nc(tr.controls()), h(sc.task.duration / sc.task.points) {}
 
     const Scenario& sc;
     StateSpaceDynamics dyn;
-    PrescribedMotion pm;
+    TranscribedDynamics tr;
     int nf, nx, m;
+    int nc; ///< torque nodes
     double h;
     /// The scene's collision geometry (null without a "geometry" section); posed per node.
     std::unique_ptr<RobotGeometry> geometry =
@@ -66,15 +67,15 @@ public:
     VecX scale; ///< per-state trust-region scale
     double loadScale = 1.0;
 
-    PrescribedSample sample(int j) const { return {pm.q.col(j), pm.qd.col(j), pm.qdd.col(j)}; }
+    PrescribedSample sample(int j) const { return tr.sample(j); }
 
     Iterate fromTrajectory(const Trajectory& t) const {
         Iterate z;
         z.X.resize(nx, m + 1);
-        z.u.resize(nf, m);
+        z.u.resize(nf, nc);
         for (int j = 0; j <= m; ++j) {
             z.X.col(j) << dyn.freePart(t.q.col(j)), dyn.freePart(t.qd.col(j));
-            if (j < m) z.u.col(j) = dyn.freePart(t.tau.col(j));
+            if (j < nc) z.u.col(j) = dyn.freePart(t.tau.col(j));
         }
         z.m = t.loadMass;
         return z;
@@ -93,35 +94,25 @@ public:
         return z;
     }
 
-    /// max_j |X(j+1) - X(j) - h F(X(j), tau(j), m_L)| (eq. 13).
-    double defect(const Iterate& z) const {
-        double d = 0.0;
-        for (int j = 0; j < m; ++j) {
-            const VecX f = dyn.acceleration(z.X.col(j), z.u.col(j), z.m, sample(j));
-            VecX F(nx);
-            F << z.X.col(j).tail(nf), f;
-            const VecX r = z.X.col(j + 1) - z.X.col(j) - h * F;
-            if (!r.allFinite()) return kInf;
-            d = std::max(d, r.cwiseAbs().maxCoeff());
-        }
-        return d;
-    }
+    /// The transcription's defect (eq. 13 for euler).
+    double defect(const Iterate& z) const { return tr.defect(z.X, z.u, z.m); }
 
     Trajectory toTrajectory(const Iterate& z) const {
         Trajectory t;
         t.duration = sc.task.duration;
         t.points = m;
         t.loadMass = z.m;
+        t.transcription = tr.kind();
         const int n = sc.model.dof();
-        t.q.resize(n, m + 1), t.qd.resize(n, m + 1), t.qdd.resize(n, m + 1), t.tau.resize(n, m);
+        t.q.resize(n, m + 1), t.qd.resize(n, m + 1), t.qdd.resize(n, m + 1), t.tau.resize(n, nc);
         for (int j = 0; j <= m; ++j) {
             const PrescribedSample p = sample(j);
-            const VecX uj = z.u.col(std::min(j, m - 1)); // ZOH: tau(m-1) still acts at t_m
+            const VecX uj = z.u.col(TranscribedDynamics::controlAt(tr.kind(), j, m));
             const VecX f = dyn.acceleration(z.X.col(j), uj, z.m, p);
             t.q.col(j) = dyn.assemble(z.X.col(j).head(nf), p.q);
             t.qd.col(j) = dyn.assemble(z.X.col(j).tail(nf), p.qd);
             t.qdd.col(j) = dyn.assemble(f, p.qdd);
-            if (j < m) {
+            if (j < nc) {
                 VecX tau = dyn.jointTorques(z.X.col(j), f, z.m, p);
                 // free joints: the control itself (equal to ID up to rounding)
                 for (int k = 0; k < nf; ++k)
@@ -136,20 +127,26 @@ public:
     bool hasClearanceRows() const { return geometry && !geometry->empty(); }
 
     /// The clearance points: nodes 1..m and S - 1 points inside intervals 1..m-1 (see
-    /// addClearanceRows); fn(node j, fraction s, q) with the geometry posed at q.
+    /// addClearanceRows); fn(node j, interpolation weights w) with the geometry posed at the
+    /// transcription's interpolant q_j + w.a0 qd_j + w.a1 qd_j+1.
     template <class Fn> void forEachClearancePoint(const Iterate& z, Fn&& fn) const {
         const int S = std::max(1, sc.geometry.samplesPerInterval);
         geometry->setLoadMass(z.m); // a load given by its density grows with m_L
-        // Interval 0 is left out: its points depend on X(0) alone, which is fixed (and at rest,
-        // so they are the start pose, which solve() checks before any LP).
+        const PrescribedMotion& pm = tr.prescribed();
+        // Interval 0 is left out: with euler its points depend on X(0) alone, which is fixed
+        // (and at rest, so they are the start pose, which solve() checks before any LP); with
+        // trapezoidal they move with qd(1) by at most h/2 |qd(1)|, and interval 1's rows hold.
         for (int j = 1; j <= m; ++j)
             for (int k = 0; k < S && (j < m || k == 0); ++k) {
-                const double s = double(k) / S;
-                const VecX qf = z.X.col(j).head(nf) + s * h * z.X.col(j).tail(nf);
-                VecX qp = sample(j).q;
-                if (k > 0) qp = (1 - s) * qp + s * sample(j + 1).q;
+                const IntervalWeights w = intervalWeights(tr.kind(), double(k) / S, h);
+                VecX qf = z.X.col(j).head(nf) + w.a0 * z.X.col(j).tail(nf);
+                VecX qp = pm.q.col(j) + w.a0 * pm.qd.col(j);
+                if (w.a1 != 0.0) {
+                    qf += w.a1 * z.X.col(j + 1).tail(nf);
+                    qp += w.a1 * pm.qd.col(j + 1);
+                }
                 geometry->closestAt(dyn.assemble(qf, qp));
-                fn(j, s);
+                fn(j, w);
             }
     }
 
@@ -162,7 +159,7 @@ public:
         if (!hasClearanceRows()) return z.m;
         const double dMin = sc.geometry.clearance;
         double violation = 0.0;
-        forEachClearancePoint(z, [&](int, double) {
+        forEachClearancePoint(z, [&](int, const IntervalWeights&) {
             for (double d : geometry->pairDistances())
                 if (d < dMin) violation += dMin - d;
         });
@@ -171,19 +168,21 @@ public:
 
     /// The LP about iterate z with trust radius r (r <= 0: no trust box).
     /// Clearance d(q) >= d_min at nodes 1..m and at S - 1 points inside each interval after the
-    /// first (S = geometry.samples_per_interval), linearized: d + g . (dq/dX_j) (X_j - X_j^k) >=
-    /// d_min, g the distance gradient through the witness points (free joints only: the prescribed
-    /// ones follow their law). Inside interval j the explicit Euler step makes the joints exactly
-    /// linear in time, q(t_j + s h) = q_j + s h qd_j, so a point inside is still a row on X(j)
-    /// alone: ax = [g_f, s h g_f]. A load sphere sized by its density adds the m_L term
-    /// (dd/dm_L) (m_L - m_L^k). Only pairs within d_min + 0.1 m get a row.
+    /// first (S = geometry.samples_per_interval), linearized: d + g . dq >= d_min, g the distance
+    /// gradient through the witness points (free joints only: the prescribed ones follow their
+    /// law). Inside interval j the transcription's interpolant is linear in the node states,
+    /// q(t_j + s h) = q_j + a0 qd_j + a1 qd_j+1 (euler: a0 = s h, a1 = 0), so a point inside is a
+    /// row on X(j) and X(j+1): ax = [g_f, a0 g_f], axNext = [0, a1 g_f]. A load sphere sized by
+    /// its density adds the m_L term (dd/dm_L) (m_L - m_L^k). Only pairs within d_min + 0.1 m
+    /// get a row.
     void addClearanceRows(const Iterate& z, LinearizedProblem& p) const {
         if (!hasClearanceRows()) return;
         const double dMin = sc.geometry.clearance, activation = dMin + 0.1;
         const int group = static_cast<int>(p.groups.size());
         p.groups.push_back("clearance to obstacles, floor and links (geometry.clearance)");
         const auto& freeJ = sc.model.freeJoints();
-        forEachClearancePoint(z, [&](int j, double s) {
+        forEachClearancePoint(z, [&](int j, const IntervalWeights& w) {
+            const bool inside = w.a0 != 0.0;
             const auto& d = geometry->pairDistances();
             for (int pair = 0; pair < geometry->pairCount(); ++pair) {
                 if (!(d[static_cast<size_t>(pair)] < activation)) continue;
@@ -191,19 +190,24 @@ public:
                 // penetration (EPA's nearest face) jumps from point to point, and rows from
                 // neighbouring points then pull the path different ways. The node rows push
                 // the trajectory out first; once out, these rows keep it out.
-                if (s > 0 && d[static_cast<size_t>(pair)] < 0) continue;
+                if (inside && d[static_cast<size_t>(pair)] < 0) continue;
                 const VecX g = geometry->distanceGradient(pair);
                 LinearizedProblem::NodeRow row;
                 row.node = j;
                 row.ax = VecX::Zero(nx);
                 for (int f = 0; f < nf; ++f) {
                     row.ax(f) = g(freeJ[static_cast<size_t>(f)]);
-                    row.ax(nf + f) = s * h * row.ax(f);
+                    row.ax(nf + f) = w.a0 * row.ax(f);
+                }
+                if (w.a1 != 0.0) {
+                    row.axNext = VecX::Zero(nx);
+                    row.axNext.tail(nf) = w.a1 * row.ax.head(nf);
                 }
                 row.am = geometry->distanceLoadDerivative(pair);
                 if (row.ax.norm() < 1e-12 && row.am == 0) continue; // nothing changes it
                 row.lower =
                     dMin - d[static_cast<size_t>(pair)] + row.ax.dot(z.X.col(j)) + row.am * z.m;
+                if (row.axNext.size() > 0) row.lower += row.axNext.dot(z.X.col(j + 1));
                 row.group = group;
                 row.elastic = kClearancePenalty; // 1 mm of violation costs 1 kg of load
                 p.nodeRows.push_back(std::move(row));
@@ -213,11 +217,9 @@ public:
 
     LinearizedProblem linearize(const Iterate& z, double r, bool elastic) const {
         LinearizedProblem p;
-        p.m = m, p.nx = nx, p.nu = nf;
+        p.m = m, p.nx = nx, p.nu = nf, p.controlNodes = nc;
         p.x0 = z.X.col(0);
         p.Xlin = z.X, p.ulin = z.u, p.mlin = z.m;
-        p.G.resize(static_cast<size_t>(m)), p.H.resize(static_cast<size_t>(m));
-        p.B.resize(static_cast<size_t>(m)), p.D.resize(static_cast<size_t>(m));
         const auto& model = sc.model;
         const auto& freeJ = model.freeJoints();
         const auto& prescJ = model.prescribedJoints();
@@ -234,26 +236,13 @@ public:
                     p.groups.push_back("torque window of the prescribed joint " +
                                        model.joint(pj).name);
 
-        for (int j = 0; j < m; ++j) {
+        const auto lin = tr.linearize(z.X, z.u, z.m, p);
+        const double reserve = sc.task.torqueReserve;
+        for (int j = 0; j < nc; ++j) {
             const PrescribedSample ps = sample(j);
-            const auto L = dyn.linearize(z.X.col(j), z.u.col(j), z.m, ps);
-            MatX A = MatX::Zero(nx, nx);
-            A.topRightCorner(nf, nf).setIdentity();
-            A.bottomRows(nf) = L.dfdx;
-            MatX Bt = MatX::Zero(nx, nf);
-            Bt.bottomRows(nf) = L.dfdtau;
-            VecX c = VecX::Zero(nx);
-            c.tail(nf) = L.dfdm;
-            VecX F(nx);
-            F << z.X.col(j).tail(nf), L.f;
-            const auto js = static_cast<size_t>(j);
-            p.G[js] = MatX::Identity(nx, nx) + h * A;                       // eq. (15)
-            p.H[js] = h * Bt;                                               // eq. (16)
-            p.B[js] = h * c;                                                // eq. (17)
-            p.D[js] = h * (F - A * z.X.col(j) - Bt * z.u.col(j) - c * z.m); // eqs. (18-19)
-            p.G[js].topRightCorner(nf, nf) = h * MatX::Identity(nf, nf);    // exact zeros kept
-
-            // torque-speed windows: -K1 <= tau + K2 qd <= K1 (eqs. 36-37), exact
+            const auto& L = lin[static_cast<size_t>(j)];
+            // torque-speed windows less the reserve: -(1 - r) K1 <= tau + K2 qd <= (1 - r) K1
+            // (eqs. 36-37), exact
             for (int k = 0; k < nf; ++k) {
                 const auto& mo = model.joint(freeJ[static_cast<size_t>(k)]).motor;
                 LinearizedProblem::NodeRow row;
@@ -261,7 +250,7 @@ public:
                 row.ax = VecX::Zero(nx);
                 row.ax(nf + k) = mo.K2;
                 row.au = VecX::Unit(nf, k);
-                row.lower = -mo.K1, row.upper = mo.K1;
+                row.lower = -(1 - reserve) * mo.K1, row.upper = (1 - reserve) * mo.K1;
                 row.group = windowGroup[static_cast<size_t>(k)];
                 p.nodeRows.push_back(std::move(row));
             }
@@ -277,8 +266,8 @@ public:
                     row.am = L.dtauPdm(kk);
                     const double constant =
                         L.tauP(kk) - row.ax.dot(z.X.col(j)) - row.au.dot(z.u.col(j)) - row.am * z.m;
-                    row.lower = mo.lower(ps.qd(kk)) - constant;
-                    row.upper = mo.upper(ps.qd(kk)) - constant;
+                    row.lower = mo.lower(ps.qd(kk), reserve) - constant;
+                    row.upper = mo.upper(ps.qd(kk), reserve) - constant;
                     row.group = prescGroup[k];
                     p.nodeRows.push_back(std::move(row));
                 }
@@ -300,8 +289,8 @@ public:
                 if (lo > hi) lo = hi = (z.X(r2, j) > hi ? hi : lo); // box outside the limits
                 p.xLower(r2, j) = lo, p.xUpper(r2, j) = hi;
             }
-        p.uLower = MatX::Constant(nf, m, -kInf);
-        p.uUpper = MatX::Constant(nf, m, kInf);
+        p.uLower = MatX::Constant(nf, nc, -kInf);
+        p.uUpper = MatX::Constant(nf, nc, kInf);
         p.mLower = 0.0, p.mUpper = sc.task.maxLoad;
         if (r > 0) {
             p.mLower = std::max(0.0, z.m - r * loadScale);
@@ -438,8 +427,10 @@ IlpResult IlpSolver::solve(const IlpProgress& progress, const std::atomic<bool>*
         res.optimal = best;
         res.optimalSource = source;
         res.loadMass = best.loadMass;
+        const bool eulerNodes = source == "ilp" && best.transcription == Transcription::Euler;
         res.checks =
-            checkSolution(sc_, best, source == "ilp" ? NodeRates::EulerForward : NodeRates::Exact);
+            checkSolution(sc_, best, eulerNodes ? NodeRates::EulerForward : NodeRates::Exact);
+        res.tracking = checkTracking(sc_, best);
         res.singularities = singularityReport(sc_, best);
         res.clearance = clearanceAlong(sc_, best);
         res.initialClearance = clearanceAlong(sc_, res.initial);
@@ -687,7 +678,8 @@ IlpResult IlpSolver::solve(const IlpProgress& progress, const std::atomic<bool>*
         if (converged && polished) {
             res.history.push_back(best.m);
             return finishWith(IlpStatus::Converged, ws.toTrajectory(best), "ilp",
-                              "m_L and the trajectory stopped changing; Euler defect polished to " +
+                              std::string("m_L and the trajectory stopped changing; ") +
+                                  transcriptionName(ws.tr.kind()) + " defect polished to " +
                                   num(ws.defect(best), 2));
         }
     }

@@ -13,6 +13,7 @@
 // The solver is a per-run workspace over an immutable scenario; results are values.
 
 #include "checks/SolutionChecks.h"
+#include "checks/Tracking.h"
 #include "geometry/Clearance.h"
 #include "ilp/LinearizedProblem.h"
 #include "model/Scenario.h"
@@ -68,6 +69,7 @@ struct IlpResult {
     std::vector<std::string> infeasibleGroups; ///< when infeasible: which constraints
     ClearanceReport clearance;                 ///< of `optimal` (empty: the scene has no geometry)
     ClearanceReport initialClearance;          ///< of the initial trajectory
+    TrackingReport tracking;                   ///< closed-loop execution of `optimal`
 };
 
 using IlpProgress = std::function<void(const IterationReport&)>;

@@ -1,7 +1,9 @@
 #include "ilp/LinearizedProblem.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <stdexcept>
 
 namespace maxload {
 
@@ -28,7 +30,7 @@ Columns addCommonColumns(LinearProgram& lp, const LinearizedProblem& p, bool wit
             for (int r = 0; r < p.nx; ++r) lp.addColumn(p.xLower(r, j), p.xUpper(r, j), 0.0);
     }
     c.u0 = lp.columns();
-    for (int j = 0; j < p.m; ++j)
+    for (int j = 0; j < p.controlNodes; ++j)
         for (int k = 0; k < p.nu; ++k) lp.addColumn(p.uLower(k, j), p.uUpper(k, j), 0.0);
     c.e0 = lp.columns();
     for (int r = 0; r < p.nx; ++r) lp.addColumn(0.0, p.eMax(r), -p.eWeight(r));
@@ -39,12 +41,12 @@ Columns addCommonColumns(LinearProgram& lp, const LinearizedProblem& p, bool wit
     }
     if (p.uWeight.size() > 0) {
         c.a0 = lp.columns();
-        for (int j = 0; j < p.m; ++j)
+        for (int j = 0; j < p.controlNodes; ++j)
             for (int k = 0; k < p.nu; ++k) lp.addColumn(0.0, kInf, -p.uWeight(k));
     }
     if (p.rateWeight.size() > 0) {
         c.v0 = lp.columns();
-        for (int j = 0; j + 1 < p.m; ++j)
+        for (int j = 0; j + 1 < p.controlNodes; ++j)
             for (int k = 0; k < p.nu; ++k) lp.addColumn(0.0, kInf, -p.rateWeight(k));
     }
     return c;
@@ -53,7 +55,7 @@ Columns addCommonColumns(LinearProgram& lp, const LinearizedProblem& p, bool wit
 void addPolishRows(LinearProgram& lp, const LinearizedProblem& p, const Columns& c) {
     if (c.v0 >= 0) {
         const int g = lp.addGroup("torque-rate regularization");
-        for (int j = 0; j + 1 < p.m; ++j)
+        for (int j = 0; j + 1 < p.controlNodes; ++j)
             for (int k = 0; k < p.nu; ++k) {
                 const int v = c.v0 + j * p.nu + k, u0 = c.u0 + j * p.nu + k, u1 = u0 + p.nu;
                 lp.rows.push_back({{v, u1, u0}, {1.0, -1.0, 1.0}, 0.0, kInf, g});
@@ -62,7 +64,7 @@ void addPolishRows(LinearProgram& lp, const LinearizedProblem& p, const Columns&
     }
     if (c.a0 < 0) return;
     const int g = lp.addGroup("polish |dtau|");
-    for (int j = 0; j < p.m; ++j)
+    for (int j = 0; j < p.controlNodes; ++j)
         for (int k = 0; k < p.nu; ++k) {
             const int a = c.a0 + j * p.nu + k, u = c.u0 + j * p.nu + k;
             lp.rows.push_back({{a, u}, {1.0, -1.0}, -p.uRef(k, j), kInf, g});
@@ -73,8 +75,8 @@ void addPolishRows(LinearProgram& lp, const LinearizedProblem& p, const Columns&
 void unpackCommon(const LinearizedProblem& p, const Columns& c, LinearizedSolution& s) {
     const auto& x = s.lp.x;
     s.m = x[static_cast<size_t>(c.mL)];
-    s.u.resize(p.nu, p.m);
-    for (int j = 0; j < p.m; ++j)
+    s.u.resize(p.nu, p.controlNodes);
+    for (int j = 0; j < p.controlNodes; ++j)
         for (int k = 0; k < p.nu; ++k) s.u(k, j) = x[static_cast<size_t>(c.u0 + j * p.nu + k)];
     s.e.resize(p.nx);
     for (int r = 0; r < p.nx; ++r) s.e(r) = x[static_cast<size_t>(c.e0 + r)];
@@ -129,10 +131,10 @@ double linearizedStepResidual(const LinearizedProblem& p, const MatX& X, const M
     double d = 0.0;
     for (int j = 0; j < p.m; ++j) {
         const auto js = static_cast<size_t>(j);
-        d = std::max(
-            d, (X.col(j + 1) - p.G[js] * X.col(j) - p.H[js] * u.col(j) - p.B[js] * mL - p.D[js])
-                   .cwiseAbs()
-                   .maxCoeff());
+        VecX r = -(p.G[js] * X.col(j) + p.H[js] * u.col(j) + p.B[js] * mL + p.D[js]);
+        r += p.E.empty() ? VecX(X.col(j + 1)) : VecX(p.E[js] * X.col(j + 1));
+        if (!p.Hn.empty()) r -= p.Hn[js] * u.col(j + 1);
+        d = std::max(d, r.cwiseAbs().maxCoeff());
     }
     return d;
 }
@@ -145,19 +147,35 @@ LinearizedSolution solveSparseForm(const LinearizedProblem& p, const LpOptions& 
     lp.groups = p.groups;
     const Columns c = addCommonColumns(lp, p, true);
     auto xcol = [&](int j, int r) { return c.x0 + (j - 1) * p.nx + r; };
-    const int gEuler = lp.addGroup("linearized Euler steps (eq. 14)");
+    const int gSteps = lp.addGroup(p.E.empty() ? "linearized Euler steps (eq. 14)"
+                                               : "linearized trapezoidal steps");
     const int gEnd = lp.addGroup("end state (eqs. 32-33)");
 
-    // Linearized dynamics as equalities: X(j+1) - G X(j) - H tau(j) - B m + s+ - s- = D.
+    // Linearized dynamics as equalities: E X(j+1) - G X(j) - H tau(j) - Hn tau(j+1) - B m
+    // + s+ - s- = D.
     for (int j = 0; j < p.m; ++j) {
         const MatX& G = p.G[static_cast<size_t>(j)];
         const MatX& H = p.H[static_cast<size_t>(j)];
         for (int r = 0; r < p.nx; ++r) {
             LinearProgram::Row row;
-            row.group = gEuler;
+            row.group = gSteps;
             double rhs = p.D[static_cast<size_t>(j)](r);
-            row.index.push_back(xcol(j + 1, r));
-            row.value.push_back(1.0);
+            if (p.E.empty()) {
+                row.index.push_back(xcol(j + 1, r));
+                row.value.push_back(1.0);
+            } else {
+                const MatX& E = p.E[static_cast<size_t>(j)];
+                for (int k = 0; k < p.nx; ++k)
+                    if (E(r, k) != 0.0)
+                        row.index.push_back(xcol(j + 1, k)), row.value.push_back(E(r, k));
+            }
+            if (!p.Hn.empty()) {
+                const MatX& Hn = p.Hn[static_cast<size_t>(j)];
+                for (int k = 0; k < p.nu; ++k)
+                    if (Hn(r, k) != 0.0)
+                        row.index.push_back(c.u0 + (j + 1) * p.nu + k),
+                            row.value.push_back(-Hn(r, k));
+            }
             for (int k = 0; k < p.nx; ++k) {
                 if (G(r, k) == 0.0) continue;
                 if (j == 0)
@@ -191,7 +209,11 @@ LinearizedSolution solveSparseForm(const LinearizedProblem& p, const LpOptions& 
             else
                 row.index.push_back(xcol(nr.node, k)), row.value.push_back(nr.ax(k));
         }
-        if (nr.au.size() > 0 && nr.node < p.m)
+        if (nr.axNext.size() > 0)
+            for (int k = 0; k < p.nx; ++k)
+                if (nr.axNext(k) != 0.0)
+                    row.index.push_back(xcol(nr.node + 1, k)), row.value.push_back(nr.axNext(k));
+        if (nr.au.size() > 0 && nr.node < p.controlNodes)
             for (int k = 0; k < p.nu; ++k)
                 if (nr.au(k) != 0.0)
                     row.index.push_back(c.u0 + nr.node * p.nu + k), row.value.push_back(nr.au(k));
@@ -211,7 +233,7 @@ LinearizedSolution solveSparseForm(const LinearizedProblem& p, const LpOptions& 
         lp.rows.push_back({{xcol(p.m, r), c.e0 + r}, {1.0, 1.0}, p.xTarget(r), kInf, gEnd});
     }
     addPolishRows(lp, p, c);
-    if (p.Xlin.cols() == p.m + 1 && p.ulin.cols() == p.m) {
+    if (p.Xlin.cols() == p.m + 1 && p.ulin.cols() == p.controlNodes) {
         lp.reference.assign(static_cast<size_t>(lp.columns()), 0.0);
         auto at = [&](int col) -> double& { return lp.reference[static_cast<size_t>(col)]; };
         at(c.mL) = p.mlin;
@@ -222,11 +244,11 @@ LinearizedSolution solveSparseForm(const LinearizedProblem& p, const LpOptions& 
         }
         for (int j = 1; j <= p.m; ++j)
             for (int r = 0; r < p.nx; ++r) at(xcol(j, r)) = p.Xlin(r, j);
-        for (int j = 0; j < p.m; ++j)
+        for (int j = 0; j < p.controlNodes; ++j)
             for (int k = 0; k < p.nu; ++k) {
                 at(c.u0 + j * p.nu + k) = p.ulin(k, j);
                 if (c.a0 >= 0) at(c.a0 + j * p.nu + k) = std::fabs(p.ulin(k, j) - p.uRef(k, j));
-                if (c.v0 >= 0 && j + 1 < p.m)
+                if (c.v0 >= 0 && j + 1 < p.controlNodes)
                     at(c.v0 + j * p.nu + k) = std::fabs(p.ulin(k, j + 1) - p.ulin(k, j));
             }
     }
@@ -238,6 +260,11 @@ LinearizedSolution solveSparseForm(const LinearizedProblem& p, const LpOptions& 
 
 LinearizedSolution solveCondensedForm(const LinearizedProblem& p, const LpOptions& o,
                                       const std::atomic<bool>* cancel) {
+    if (!p.E.empty() || !p.Hn.empty() || p.controlNodes != p.m ||
+        std::any_of(p.nodeRows.begin(), p.nodeRows.end(),
+                    [](const auto& r) { return r.axNext.size() > 0; }))
+        throw std::invalid_argument("the condensed LP form (eq. 45) is written for the euler "
+                                    "transcription only");
     const auto t0 = Clock::now();
     LinearProgram lp;
     lp.maximize = true;

@@ -3,9 +3,10 @@
 // (eqs. 14-19), in two equivalent forms:
 //  - condensed (the paper's eq. 45): the states are eliminated by the recursions of eqs. 20-26,
 //    X(j) = X_h(j) + beta_j m_L + sum_i alpha_ji tau(i), leaving m_L, tau and e as variables;
-//  - sparse (the default): the states stay LP variables and the linearized Euler steps
-//    X(j+1) = G_j X(j) + H_j tau(j) + B_j m_L + D_j are equality rows. Same LP, far fewer
-//    non-zeros: O(m) instead of O(m^2).
+//  - sparse (the default): the states stay LP variables and the linearized steps of the
+//    transcription, E_j X(j+1) = G_j X(j) + H_j tau(j) + Hn_j tau(j+1) + B_j m_L + D_j, are
+//    equality rows (euler: E = I, Hn = 0). Same LP, far fewer non-zeros: O(m) instead of O(m^2).
+//    The condensed form is the paper's, written for euler; it refuses E and Hn.
 // Constraints on states (joint limits, trust-region box, torque-speed windows eqs. 34-37,
 // end-state tolerances eqs. 32-33) are written once, on X(j), and each form places them.
 
@@ -22,18 +23,22 @@ struct LinearizedProblem {
     int m = 0;              ///< intervals
     int nx = 0;             ///< state size 2 n_f
     int nu = 0;             ///< controls n_f
+    int controlNodes = 0;   ///< torque nodes: m (euler) or m + 1 (trapezoidal)
     VecX x0;                ///< X(0), fixed
     std::vector<MatX> G, H; ///< eq. (15) nx x nx, eq. (16) nx x nu; j = 0..m-1
     std::vector<VecX> B, D; ///< eq. (17), eq. (18); j = 0..m-1
+    std::vector<MatX> E;    ///< nx x nx on X(j+1) (empty: the identity)
+    std::vector<MatX> Hn;   ///< nx x nu on tau(j+1) (empty: none)
 
     MatX xLower, xUpper; ///< nx x (m+1): bounds on X(j), j = 1..m (column 0 unused)
-    MatX uLower, uUpper; ///< nu x m: bounds on tau(j)
+    MatX uLower, uUpper; ///< nu x controlNodes: bounds on tau(j)
     double mLower = 0.0, mUpper = kInf;
 
-    /// lower <= ax . X(node) + au . tau(node) + am m_L <= upper (au empty or node = m: none)
+    /// lower <= ax . X(node) + axNext . X(node+1) + au . tau(node) + am m_L <= upper
+    /// (au empty or node >= controlNodes: none; axNext empty: none, sparse form only)
     struct NodeRow {
         int node = 0;
-        VecX ax, au;
+        VecX ax, au, axNext;
         double am = 0.0;
         double lower = -kInf, upper = kInf;
         int group = 0;
@@ -66,7 +71,7 @@ struct LinearizedProblem {
 struct LinearizedSolution {
     LpSolution lp;
     MatX X; ///< nx x (m+1), X(0) = x0
-    MatX u; ///< nu x m
+    MatX u; ///< nu x controlNodes
     double m = 0.0;
     VecX e;             ///< end errors
     double slack = 0.0; ///< largest elastic slack used
@@ -75,8 +80,8 @@ struct LinearizedSolution {
     double buildSeconds = 0.0;
 };
 
-/// max_j |X(j+1) - (G_j X(j) + H_j tau(j) + B_j m_L + D_j)|: how far (X, tau, m_L) is from
-/// satisfying the linearized Euler steps (eq. 14).
+/// max_j |E_j X(j+1) - (G_j X(j) + H_j tau(j) + Hn_j tau(j+1) + B_j m_L + D_j)|: how far
+/// (X, tau, m_L) is from satisfying the linearized steps (eq. 14).
 double linearizedStepResidual(const LinearizedProblem& p, const MatX& X, const MatX& u, double mL);
 
 LinearizedSolution solveSparseForm(const LinearizedProblem& p, const LpOptions& o = {},

@@ -3,6 +3,7 @@
 #include "geometry/Clearance.h"
 
 #include "kinematics/Kinematics.h"
+#include "transcription/Transcription.h"
 
 #include <cstdio>
 #include <fstream>
@@ -40,7 +41,7 @@ void writeTrajectoryCsv(std::ostream& out, const Scenario& sc, const Trajectory&
         out << g17(t.time(j));
         for (int i = 0; i < n; ++i) {
             const auto& mo = model.joint(i).motor;
-            const bool ctrl = j < t.points;
+            const bool ctrl = j < t.tau.cols(); // euler: row m has no control
             const bool lim = limited[static_cast<size_t>(i)];
             out << ',' << g17(t.q(i, j)) << ',' << g17(t.qd(i, j)) << ','
                 << (ctrl ? g17(t.qdd(i, j)) : "") << ',' << (ctrl ? g17(t.tau(i, j)) : "") << ','
@@ -77,9 +78,33 @@ nlohmann::ordered_json resultSummaryJson(const Scenario& sc, const IlpResult& r)
     j["max_torque_violation_fine_joint"] = name(r.checks.fineJoint);
     j["max_torque_violation_fine_time"] = r.checks.fineTime;
     j["max_torque_violation_nodes"] = finite(r.checks.maxTorqueViolationNodes);
-    j["euler_defect"] = finite(r.checks.eulerDefect);
+    j["transcription"] = transcriptionName(sc.solver.transcription);
+    j["torque_reserve"] = sc.task.torqueReserve;
+    j["torque_rate_weight"] = sc.solver.torqueRateWeight;
+    j["defect"] = finite(r.checks.defect);
+    j["torque_reversals"] = r.checks.torqueReversals;
+    j["torque_reversals_joint"] = name(r.checks.torqueReversalsJoint);
     j["end_error"] = finite(r.endError);
     j["rk4_tip_error"] = finite(r.checks.rk4TipError);
+    if (r.tracking.ran) {
+        const TrackingReport& tr = r.tracking;
+        J perJoint = J::object();
+        for (int i : limitedJoints(sc))
+            perJoint[sc.model.joint(i).name] = tr.saturatedFractionPerJoint[static_cast<size_t>(i)];
+        j["tracking"] = {{"executable", tr.executable},
+                         {"max_deviation", finite(tr.maxDeviation)},
+                         {"max_deviation_time", tr.maxDeviationTime},
+                         {"final_error", finite(tr.finalError)},
+                         {"saturated_fraction", tr.saturatedFraction},
+                         {"saturated_joint", name(tr.saturatedJoint)},
+                         {"saturated_fraction_per_joint", perJoint},
+                         {"tolerance", tr.tolerance},
+                         {"natural_frequency", tr.naturalFrequency},
+                         {"damping", tr.damping},
+                         {"rk4_substeps", tr.substeps}};
+    } else {
+        j["tracking"] = nullptr;
+    }
     // clearances (scenes with a "geometry" section; null otherwise)
     auto clearance = [&](const ClearanceReport& c, const Trajectory& t, const std::string& suffix) {
         const bool has = !c.nodes.empty();

@@ -2,9 +2,12 @@
 // CSV and JSON export of an ILP result. Units: kg, m, rad, s, N, N·m.
 //
 // CSV: one row per node j = 0..m; header `t`, then for each joint NAME in scene order
-// q_NAME,qd_NAME,qdd_NAME,tau_NAME,tau_min_NAME,tau_max_NAME, then x_e,y_e,z_e,det_Ja. Row m has
-// no control: its qdd and tau fields are empty. tau of a prescribed joint is the torque it
-// needs; a joint whose torque is not limited has the window -inf, inf.
+// q_NAME,qd_NAME,qdd_NAME,tau_NAME,tau_min_NAME,tau_max_NAME, then x_e,y_e,z_e,det_Ja,
+// min_clearance. With euler row m has no control (its qdd and tau fields are empty); with
+// trapezoidal it has both (torques at every node, linear in between). tau of a prescribed
+// joint is the torque it needs; tau_min/tau_max are the motor's full window at that speed (the
+// plan keeps task.torque_reserve of K1 inside it); a joint whose torque is not limited has the
+// window -inf, inf.
 
 #include "ilp/IlpSolver.h"
 

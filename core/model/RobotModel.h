@@ -24,8 +24,9 @@ enum class JointType { Revolute, Prismatic };
 struct TorqueSpeedLimits {
     double K1 = 0.0; ///< stall torque [N·m] or force [N]
     double K2 = 0.0; ///< slope [N·m·s/rad] or [N·s/m]
-    double lower(double qd) const { return -K1 - K2 * qd; }
-    double upper(double qd) const { return K1 - K2 * qd; }
+    /// The window at speed qd, less a reserve r of K1 (the plan's window; r = 0: the motor's).
+    double lower(double qd, double reserve = 0.0) const { return -(1 - reserve) * K1 - K2 * qd; }
+    double upper(double qd, double reserve = 0.0) const { return (1 - reserve) * K1 - K2 * qd; }
 };
 
 struct RigidBody {

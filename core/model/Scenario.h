@@ -33,16 +33,25 @@ struct Task {
     double endToleranceVelocity = 0.0;  ///< e bound for end velocities, m/s or rad/s
     double endErrorWeight = 10.0;       ///< W of eq. (46), per unit of error
     bool limitPrescribedTorque = false; ///< also hold prescribed joints to their motor window
+    /// r, 0 <= r < 0.5: the plan keeps each actuated joint within (1 - r) of its motor's window,
+    /// -(1 - r) K1 <= tau + K2 qd <= (1 - r) K1, leaving r K1 for a controller's feedback.
+    double torqueReserve = 0.05;
     double maxLoad = 1000.0;            ///< m_max of eq. (45), kg
 };
 
 enum class LpForm { Sparse, Condensed };
+/// How continuous time becomes nodes (transcription/Transcription.h).
+enum class Transcription { Euler, Trapezoidal };
 /// The LP algorithm (ilp/LinearProgram.h): interior point with the simplex as fallback, or the
 /// simplex alone.
 using LpAlgorithm = LpMethod;
 
+/// The default torque-rate weight of the interior point's LPs (the simplex's is 0).
+constexpr double kDefaultTorqueRateWeight = 1e-3;
+
 struct SolverSettings {
     LpForm lp = LpForm::Sparse;
+    Transcription transcription = Transcription::Trapezoidal; ///< condensed form: euler only
     LpAlgorithm lpMethod = LpAlgorithm::InteriorPoint; ///< sparse form only; condensed: simplex
     int maxIterations = 100;                           ///< cap on LP solves of the main loop
     double initialRadius = 0.2;                        ///< trust radius r at the start
@@ -54,10 +63,10 @@ struct SolverSettings {
     double polishDefect = 1e-10;  ///< the returned trajectory's Euler defect target
     double elasticWeight = 1e4;   ///< weight of the safeguard slacks on the dynamics
     /// weight of sum |tau_i(j+1) - tau_i(j)| / K1_i in the objective, kg per unit (0: none).
-    /// It removes the node-to-node chatter of torques wherever the load does not bind them, but
-    /// lp_solve's simplex slows badly on it (measured: 9-60 s per LP at m = 80 against 0.1 s
-    /// without), so it is off by default.
-    double torqueRateWeight = 0.0;
+    /// It removes the node-to-node chatter of torques wherever the load does not bind them (the
+    /// LP optimum is not unique there and a vertex jumps between the limits). lp_solve's simplex
+    /// slows badly on it, so a scene that sends its LPs to the simplex defaults to 0.
+    double torqueRateWeight = kDefaultTorqueRateWeight;
     double singularityThreshold = 1e-3; ///< |det J_a| below this is flagged near-singular
     double lpTimeLimit = 60.0;          ///< seconds per LP solve; a timed-out LP shrinks the radius
 };
@@ -105,6 +114,14 @@ struct SceneGeometry {
     double loadRadiusAt(double loadMass) const;
 };
 
+/// The closed-loop execution check (checks/Tracking.h): computed-torque PD feedback on the plan.
+struct TrackingSettings {
+    double naturalFrequency = 20.0; ///< omega_n of the error dynamics, rad/s
+    double damping = 1.0;           ///< zeta
+    double tolerance = 5e-3;        ///< executable: the tool stays within this of the plan, m
+    int substeps = 20;              ///< RK4 steps per interval (h/20 or finer)
+};
+
 struct Scenario {
     std::string name;
     std::string description;
@@ -112,6 +129,7 @@ struct Scenario {
     Task task;
     SolverSettings solver;
     SceneGeometry geometry;
+    TrackingSettings tracking;
 };
 
 /// The largest m accepted (nodes); sizes beyond it are refused as absurd.

@@ -374,6 +374,36 @@ void applyOverride(Json& doc, const std::string& dottedPath, const std::string& 
 }
 
 namespace {
+/// The "checks" section: settings of the closed-loop execution check (checks/Tracking.h).
+void readChecks(Reader& rd, const Json& doc, TrackingSettings& t) {
+    const Json* cj = rd.member(doc, "", "checks", false);
+    if (!cj || !rd.isObject(*cj, "/checks")) return;
+    rd.checkKeys(*cj, "/checks", {"tracking"});
+    const Json* tj = rd.member(*cj, "/checks", "tracking", false);
+    if (!tj || !rd.isObject(*tj, "/checks/tracking")) return;
+    const std::string p = "/checks/tracking";
+    rd.checkKeys(*tj, p, {"natural_frequency", "damping", "tolerance", "substeps"});
+    auto bounded = [&](const char* key, double& target, double lo, double hi, const char* unit) {
+        if (auto v = rd.number(*tj, p, key, target)) {
+            if (!(*v > lo && *v <= hi))
+                rd.error(child(p, key), "must be > " + fmt(lo) + " and <= " + fmt(hi) + unit +
+                                            " (got " + fmt(*v) + ")");
+            else
+                target = *v;
+        }
+    };
+    bounded("natural_frequency", t.naturalFrequency, 0.0, 1e4, " rad/s");
+    bounded("damping", t.damping, 0.0, 100.0, "");
+    bounded("tolerance", t.tolerance, 0.0, 100.0, " m");
+    if (auto v = rd.integer(*tj, p, "substeps", t.substeps)) {
+        if (*v < 20 || *v > 1000)
+            rd.error(child(p, "substeps"), "RK4 steps per interval must be 20 to 1000 (h/20 or "
+                                           "finer; got " + std::to_string(*v) + ")");
+        else
+            t.substeps = *v;
+    }
+}
+
 /// The "geometry" section (docs/scene-format.md): read after the robot model, whose joint
 /// names and child origins it uses.
 void readGeometry(Reader& rd, const Json& gj, Scenario& sc) {
@@ -540,7 +570,7 @@ LoadedScenario scenarioFromJson(const Json& doc) {
 
     rd.checkKeys(doc, "",
                  {"format_version", "name", "description", "gravity", "joints", "tool",
-                  "redundancy", "task", "solver", "geometry"});
+                  "redundancy", "task", "solver", "checks", "geometry"});
     if (auto v = rd.integer(doc, "", "format_version")) {
         if (*v != kSceneFormatVersion)
             rd.error("/format_version", "version " + std::to_string(*v) +
@@ -782,7 +812,7 @@ LoadedScenario scenarioFromJson(const Json& doc) {
         const std::string p = "/task";
         rd.checkKeys(*tj, p,
                      {"start", "goal", "duration", "points", "time_law", "redundancy", "branch",
-                      "end_tolerance", "limit_prescribed_torque", "max_load"});
+                      "end_tolerance", "limit_prescribed_torque", "max_load", "torque_reserve"});
         T.start = rd.vec3(*tj, p, "start").value_or(Vec3::Zero());
         T.goal = rd.vec3(*tj, p, "goal").value_or(Vec3::Zero());
         if (auto d = rd.number(*tj, p, "duration")) {
@@ -860,6 +890,14 @@ LoadedScenario scenarioFromJson(const Json& doc) {
             rd.boolean(*tj, p, "limit_prescribed_torque", false).value_or(false);
         T.maxLoad = rd.number(*tj, p, "max_load", 1000.0).value_or(1000.0);
         if (T.maxLoad <= 0) rd.error("/task/max_load", "upper bound on m_L must be > 0 kg");
+        if (auto r = rd.number(*tj, p, "torque_reserve", T.torqueReserve)) {
+            if (!(*r >= 0 && *r < 0.5))
+                rd.error("/task/torque_reserve",
+                         "the share of K1 held back for feedback must be in [0, 0.5) (got " +
+                             fmt(*r) + ")");
+            else
+                T.torqueReserve = *r;
+        }
     }
 
     // ---- solver ----------------------------------------------------------------------------
@@ -870,12 +908,26 @@ LoadedScenario scenarioFromJson(const Json& doc) {
                      {"lp", "lp_method", "max_iterations", "initial_radius", "accept_defect",
                       "target_defect", "stop_defect", "stop_load_change", "polish_defect",
                       "elastic_weight", "singularity_threshold", "torque_rate_weight",
-                      "lp_time_limit"});
+                      "lp_time_limit", "transcription"});
         rd.choice(*sj, p, "lp", S.lp,
                   {{"sparse", LpForm::Sparse}, {"condensed", LpForm::Condensed}});
         rd.choice(
             *sj, p, "lp_method", S.lpMethod,
             {{"interior-point", LpAlgorithm::InteriorPoint}, {"simplex", LpAlgorithm::Simplex}});
+        // Defaults that follow the LP: the paper's condensed form is written for euler, and the
+        // simplex slows badly on the torque-rate term.
+        const bool simplexLps = S.lp == LpForm::Condensed || S.lpMethod == LpAlgorithm::Simplex;
+        if (S.lp == LpForm::Condensed) S.transcription = Transcription::Euler;
+        if (simplexLps) S.torqueRateWeight = 0.0;
+        if (sj->contains("transcription")) {
+            rd.choice(*sj, p, "transcription", S.transcription,
+                      {{"trapezoidal", Transcription::Trapezoidal},
+                       {"euler", Transcription::Euler}});
+            if (S.lp == LpForm::Condensed && S.transcription != Transcription::Euler)
+                rd.error("/solver/transcription",
+                         "the condensed LP form (the paper's eq. 45) is written for \"euler\"; "
+                         "use \"euler\" or the \"sparse\" form");
+        }
         if (auto it = rd.integer(*sj, p, "max_iterations", S.maxIterations)) {
             S.maxIterations = *it;
             if (*it < 1 || *it > 100000)
@@ -906,6 +958,7 @@ LoadedScenario scenarioFromJson(const Json& doc) {
         }
     }
 
+    readChecks(rd, doc, sc.tracking);
     if (S.lp == LpForm::Condensed && T.points > kMaxCondensedPoints)
         rd.error("/solver/lp",
                  "the condensed form's rows are dense (O(m^2) non-zeros): it is limited to m <= " +

@@ -105,7 +105,9 @@ SweepResult runSweep(const Json& doc, const SweepSpec& spec, const SweepProgress
                 pt.initialCapacity = r.initialCapacity.capacity;
                 pt.loadMass = r.loadMass;
                 pt.lpSolves = r.lpSolves;
-                pt.eulerDefect = r.checks.eulerDefect;
+                pt.defect = r.checks.defect;
+                pt.trackingDeviation = r.tracking.maxDeviation;
+                pt.executable = r.tracking.executable;
             } catch (const std::exception& e) { // an invalid scene at this value: report it
                 pt.status = IlpStatus::Failed;
                 pt.message = e.what();
@@ -128,14 +130,19 @@ SweepResult runSweep(const Json& doc, const SweepSpec& spec, const SweepProgress
 std::string sweepCsv(const SweepSpec& spec, const SweepResult& r) {
     std::ostringstream os;
     os << std::setprecision(10);
-    os << spec.parameter << ",status,m_load_kg,m_load_initial_kg,lp_solves,seconds,euler_defect\n";
+    os << spec.parameter
+       << ",status,m_load_kg,m_load_initial_kg,lp_solves,seconds,defect,tracking_deviation_m,"
+          "executable\n";
     for (const auto& p : r.points) {
         os << p.value << ',' << (p.ran ? ilpStatusName(p.status) : "not run") << ',';
-        if (p.ran)
+        if (p.ran) {
             os << p.loadMass << ',' << p.initialCapacity << ',' << p.lpSolves << ',' << p.seconds
-               << ',' << p.eulerDefect;
-        else
-            os << ",,,,";
+               << ',' << p.defect << ',';
+            if (std::isfinite(p.trackingDeviation)) os << p.trackingDeviation; // diverged: empty
+            os << ',' << (p.executable ? "true" : "false");
+        } else {
+            os << ",,,,,,";
+        }
         os << '\n';
     }
     return os.str();

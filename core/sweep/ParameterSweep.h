@@ -35,7 +35,10 @@ struct SweepPoint {
     double loadMass = 0.0;        ///< kg, m_L of the best consistent trajectory
     int lpSolves = 0;
     double seconds = 0.0; ///< wall time of this point's ILP
-    double eulerDefect = 0.0;
+    double defect = 0.0; ///< the transcription's defect of the result
+    /// closed-loop execution (checks/Tracking.h): the tool's largest deviation from the plan, m
+    double trackingDeviation = 0.0;
+    bool executable = false;
 };
 
 struct SweepResult {
@@ -58,7 +61,8 @@ void validateSweep(const Json& doc, const SweepSpec& spec);
 SweepResult runSweep(const Json& doc, const SweepSpec& spec, const SweepProgress& progress = {},
                      const std::atomic<bool>* cancel = nullptr);
 
-/// The sweep as CSV: value, status, m_L, initial capacity, LP solves, seconds, Euler defect.
+/// The sweep as CSV: value, status, m_L, initial capacity, LP solves, seconds, defect, the
+/// closed-loop deviation and verdict.
 std::string sweepCsv(const SweepSpec& spec, const SweepResult& r);
 
 } // namespace maxload

@@ -3,6 +3,7 @@
 #include "dynamics/Dynamics.h"
 #include "kinematics/Kinematics.h"
 #include "scene/SceneError.h"
+#include "transcription/Transcription.h"
 
 #include <cmath>
 #include <sstream>
@@ -17,36 +18,6 @@ std::string num(double v, int prec = 4) {
     return os.str();
 }
 } // namespace
-
-PrescribedMotion prescribedMotion(const Scenario& sc) {
-    const RobotModel& model = sc.model;
-    const int m = sc.task.points;
-    const double T = sc.task.duration, h = T / m;
-    const auto& presc = model.prescribedJoints();
-    const int np = static_cast<int>(presc.size());
-    PrescribedMotion pm{MatX::Zero(np, m + 1), MatX::Zero(np, m + 1), MatX::Zero(np, m + 1)};
-    for (int k = 0; k < np; ++k) {
-        // the redundancy function that prescribes this joint: X_z = offset + c q_p
-        size_t fi = 0;
-        while (model.redundancy()[fi].prescribed != presc[static_cast<size_t>(k)]) ++fi;
-        const auto& g = model.redundancy()[fi];
-        const double c = g.coefficients(g.prescribed);
-        const double q0 = (sc.task.redundancyStart[fi] - g.offset) / c;
-        const double q1 = (sc.task.redundancyEnd[fi] - g.offset) / c;
-        VecX v(m + 1);
-        for (int j = 0; j <= m; ++j)
-            v(j) = (q1 - q0) * evaluateTimeLaw(sc.task.timeLaw, double(j) / m).ds / T;
-        const double travelled = h * v.head(m).sum();
-        if (travelled != 0.0) v *= (q1 - q0) / travelled;
-        pm.q(k, 0) = q0;
-        for (int j = 0; j < m; ++j) pm.q(k, j + 1) = pm.q(k, j) + h * v(j);
-        pm.q(k, m) = q1; // exact up to rounding; make it exact
-        pm.qd.row(k) = v.transpose();
-        for (int j = 0; j < m; ++j) pm.qdd(k, j) = (v(j + 1) - v(j)) / h;
-        pm.qdd(k, m) = pm.qdd(k, m - 1);
-    }
-    return pm;
-}
 
 SingularityReport singularityReport(const Scenario& sc, const Trajectory& t) {
     SingularityReport r;
@@ -85,7 +56,7 @@ Trajectory initialTrajectory(const Scenario& sc, double loadMass) {
     const int r = static_cast<int>(model.redundancy().size());
 
     // X_z at each node, on the same rest-to-rest law as the tool point. (The ILP's discrete
-    // model uses the Euler-consistent form of the prescribed joints' law, prescribedMotion();
+    // model uses the transcription's form of the prescribed joints' law, prescribedMotion();
     // the initial trajectory is the designed continuous motion, sampled.)
     auto redundancyAt = [&](int j, VecX& xz, VecX& xzd, VecX& xzdd) {
         const TimeLawValue s = evaluateTimeLaw(task.timeLaw, double(j) / m);
@@ -103,6 +74,7 @@ Trajectory initialTrajectory(const Scenario& sc, double loadMass) {
     t.duration = T;
     t.points = m;
     t.loadMass = loadMass;
+    t.transcription = sc.solver.transcription;
     t.q.resize(n, m + 1);
     t.qd.resize(n, m + 1);
     t.qdd.resize(n, m + 1);
@@ -186,8 +158,8 @@ Trajectory initialTrajectory(const Scenario& sc, double loadMass) {
 }
 
 MatX trajectoryTorques(const Scenario& sc, const Trajectory& t, double loadMass) {
-    MatX tau(sc.model.dof(), t.points);
-    for (int j = 0; j < t.points; ++j)
+    MatX tau(sc.model.dof(), controlCount(t.transcription, t.points));
+    for (int j = 0; j < tau.cols(); ++j)
         tau.col(j) = inverseDynamics(sc.model, t.q.col(j), t.qd.col(j), t.qdd.col(j), loadMass);
     return tau;
 }
@@ -214,7 +186,8 @@ FixedPathCapacity fixedPathCapacity(const Scenario& sc, const Trajectory& t) {
         const VecX tauL = loadTorque(sc.model, t.q.col(j), t.qd.col(j), t.qdd.col(j));
         for (int i : joints) {
             const auto& mot = sc.model.joint(i).motor;
-            const double tmin = mot.lower(t.qd(i, j)), tmax = mot.upper(t.qd(i, j));
+            const double r = sc.task.torqueReserve;
+            const double tmin = mot.lower(t.qd(i, j), r), tmax = mot.upper(t.qd(i, j), r);
             const double viol = std::max(tau0(i) - tmax, tmin - tau0(i));
             if (viol > worst) worst = viol, worstJoint = i, worstNode = j;
             // tmin <= tau0 + m tauL <= tmax

@@ -3,6 +3,7 @@
 // the construction of the initial trajectory and its fixed-path load capacity (MODEL.md).
 
 #include "model/Scenario.h"
+#include "transcription/Transcription.h"
 
 #include <string>
 #include <vector>
@@ -13,22 +14,16 @@ struct Trajectory {
     double duration = 0.0; ///< T, s
     int points = 0;        ///< m
     double loadMass = 0.0; ///< m_L carried, kg
-    MatX q, qd, qdd;       ///< n x (m+1), all joints; qdd column m is the ZOH end acceleration
-    MatX tau;              ///< n x m: controls tau(j) held on [t_j, t_j+1]; prescribed joints:
-                           ///< the torque they need
+    /// What the nodes stand for between them (transcription/Transcription.h).
+    Transcription transcription = Transcription::Euler;
+    MatX q, qd, qdd; ///< n x (m+1), all joints; euler: qdd column m is the held end acceleration
+    /// n x controlCount(transcription, m): euler tau(j) held on [t_j, t_j+1), j < m;
+    /// trapezoidal tau(j) at every node, linear in between. Prescribed joints: the torque they
+    /// need.
+    MatX tau;
     double h() const { return duration / points; }
     double time(int j) const { return duration * j / points; }
 };
-
-/// The prescribed joints' motion at the nodes: the time law in the Euler-consistent discrete
-/// form. Velocities are the law's velocities at the nodes, scaled so that the explicit Euler
-/// positions q(j+1) = q(j) + h qd(j) end exactly at the end value; qdd(j) = (qd(j+1)-qd(j))/h.
-/// So the prescribed joints satisfy the same Euler step (eq. 13) as the free ones, start and
-/// end at rest, and reach their end values exactly.
-struct PrescribedMotion {
-    MatX q, qd, qdd; ///< n_p x (m+1)
-};
-PrescribedMotion prescribedMotion(const Scenario& sc);
 
 /// |det(J_a)| below this at a start, goal or path node is a singular pose: an error. (Nodes
 /// below SolverSettings::singularityThreshold are only flagged as near-singular.)
@@ -49,7 +44,7 @@ SingularityReport singularityReport(const Scenario& sc, const Trajectory& t);
 /// Throws ScenarioError naming the field for unreachable or singular points and joint limits.
 Trajectory initialTrajectory(const Scenario& sc, double loadMass = 0.0);
 
-/// Torques of every joint along q, qd, qdd at load m (nodes 0..m-1).
+/// Torques of every joint along q, qd, qdd at load m, at the transcription's control nodes.
 MatX trajectoryTorques(const Scenario& sc, const Trajectory& t, double loadMass);
 
 /// The largest m_L a fixed trajectory can carry: tau is affine in m_L, so each torque bound at
