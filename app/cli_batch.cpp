@@ -82,6 +82,16 @@ int defaultJobs() {
     return std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
 }
 
+/// A closed-loop deviation in mm with its verdict: "1.31 ok", "25.6 NOT" or "diverged NOT".
+std::string fmtDeviation(double metres, bool executable) {
+    char buf[40];
+    if (std::isfinite(metres))
+        std::snprintf(buf, sizeof buf, "%.3g %s", 1e3 * metres, executable ? "ok" : "NOT");
+    else
+        std::snprintf(buf, sizeof buf, "diverged NOT");
+    return buf;
+}
+
 void printSweepPoint(const SweepSpec& spec, const SweepPoint& p, int done, int total) {
     std::printf("  [%*d/%d] %s = %-10.6g  %-13s  m_L = %9.6f kg  (initial %8.6f kg)  %3d LPs  "
                 "%7.3f s\n",
@@ -149,13 +159,14 @@ int sweepCommand(int argc, char** argv, const std::atomic<bool>& cancel) {
             if (!quiet) printSweepPoint(spec, p, done, total);
         },
         &cancel);
-    std::printf("\n  %14s  %-13s  %12s  %12s  %5s\n", spec.parameter.c_str(), "status", "m_L [kg]",
-                "initial [kg]", "LPs");
+    std::printf("\n  %14s  %-13s  %12s  %12s  %5s  %16s\n", spec.parameter.c_str(), "status",
+                "m_L [kg]", "initial [kg]", "LPs", "closed loop [mm]");
     int notConverged = 0;
     for (const auto& p : r.points) {
-        std::printf("  %14.6g  %-13s  %12.6f  %12.6f  %5d\n", p.value,
+        const std::string loop = !p.ran ? "" : fmtDeviation(p.trackingDeviation, p.executable);
+        std::printf("  %14.6g  %-13s  %12.6f  %12.6f  %5d  %16s\n", p.value,
                     p.ran ? ilpStatusName(p.status) : "not run", p.loadMass, p.initialCapacity,
-                    p.lpSolves);
+                    p.lpSolves, loop.c_str());
         notConverged += !(p.ran && p.status == IlpStatus::Converged);
     }
     std::printf("sweep: %zu points in %.3f s with %d job(s)%s; %d not converged\n", r.points.size(),

@@ -282,11 +282,13 @@ int main(int argc, char** argv) {
     const auto& ch = r.checks;
     std::printf("  checks: %s defect %.2e; torque windows (less the %g %% reserve) at the nodes "
                 "violated by at most %.2e;\n"
-                "          torque reversals: %d (%s);\n",
+                "          torque reversals (changes of more than 5 %% of K1 that change sign): "
+                "%d%s;\n",
                 transcriptionName(ch.transcription), ch.defect, 100 * ch.torqueReserve,
                 ch.maxTorqueViolationNodes, ch.torqueReversals,
-                ch.torqueReversalsJoint >= 0 ? sc.model.joint(ch.torqueReversalsJoint).name.c_str()
-                                             : "no limited joint");
+                ch.torqueReversals > 0
+                    ? (" (" + sc.model.joint(ch.torqueReversalsJoint).name + ")").c_str()
+                    : "");
     std::printf(
         "          %dx finer grid (inverse dynamics of the interpolated motion): %s;\n", ch.refine,
         ch.maxTorqueViolationFine > 0

@@ -16,6 +16,8 @@
 #include <QSpinBox>
 #include <QThread>
 #include <QTimer>
+#include <iterator>
+#include <memory>
 
 int main(int argc, char** argv) {
     QApplication app(argc, argv);
@@ -36,6 +38,7 @@ int main(int argc, char** argv) {
         prefix = args[k + 1];
         args.remove(k, 2);
     }
+    const bool reserveSweep = args.removeAll("--reserve-sweep") > 0;
     QString scene = args.isEmpty() ? QString() : args.front();
     if (scene.isEmpty()) {
         const QDir bin(QCoreApplication::applicationDirPath());
@@ -52,58 +55,78 @@ int main(int argc, char** argv) {
         QDir().mkpath(shotDir);
         w.resize(1600, 960);
         if (w.scenario() && !w.scenario()->geometry.obstacles.empty()) w.showObstacleEditor();
-        QObject::connect(w.runner(), &maxload::SolverRunner::finished, &w, [&w, shotDir, prefix] {
-            QTimer::singleShot(300, &w, [&w, shotDir, prefix] {
-                auto* tabs = w.resultCharts();
-                const char* names[] = {"load-per-iteration", "joints", "path",      "torques",
-                                       "motor-lines",        "det-Ja", "clearance", "robot-3d"};
-                auto file = [shotDir, prefix](const QString& tab) {
-                    return QDir(shotDir).filePath(QString("%1-%2.png").arg(prefix, tab));
-                };
-                auto settle = [](int ms) {
-                    for (int k = 0; k < ms / 25; ++k)
-                        QApplication::processEvents(), QThread::msleep(25);
-                };
-                for (int t = 0; t < tabs->count() && t < 8; ++t) {
-                    tabs->setCurrentIndex(t);
-                    if (auto* rv = w.robotView(); tabs->widget(t) == rv) {
-                        // OpenGL: grab the screen, mid-animation
-                        rv->setTime(0.8);
-                        rv->play();
-                        settle(300);
-                        rv->pause();
-                        settle(300);
-                        w.screen()->grabWindow(w.winId()).save(file(names[t]));
-                        if (const auto& r = w.lastResult();
-                            r && !r->initialClearance.nodes.empty()) {
-                            // the initial trajectory where it comes closest: red bodies
-                            rv->setShowOptimal(false);
-                            rv->setTime(r->initial.time(r->initialClearance.minNode));
-                            settle(400);
-                            w.screen()->grabWindow(w.winId()).save(file("robot-3d-initial"));
-                            rv->setShowOptimal(true);
+        QObject::connect(
+            w.runner(), &maxload::SolverRunner::finished, &w, [&w, shotDir, prefix, reserveSweep] {
+                QTimer::singleShot(300, &w, [&w, shotDir, prefix, reserveSweep] {
+                    auto* tabs = w.resultCharts();
+                    const char* names[] = {"load-per-iteration",
+                                           "joints",
+                                           "path",
+                                           "torques",
+                                           "motor-lines",
+                                           "det-Ja",
+                                           "clearance",
+                                           "closed-loop",
+                                           "robot-3d"};
+                    const int shots = static_cast<int>(std::size(names));
+                    auto file = [shotDir, prefix](const QString& tab) {
+                        return QDir(shotDir).filePath(QString("%1-%2.png").arg(prefix, tab));
+                    };
+                    auto settle = [](int ms) {
+                        for (int k = 0; k < ms / 25; ++k)
+                            QApplication::processEvents(), QThread::msleep(25);
+                    };
+                    for (int t = 0; t < tabs->count() && t < shots; ++t) {
+                        tabs->setCurrentIndex(t);
+                        if (auto* rv = w.robotView(); tabs->widget(t) == rv) {
+                            // OpenGL: grab the screen, mid-animation
+                            rv->setTime(0.8);
+                            rv->play();
+                            settle(300);
+                            rv->pause();
+                            settle(300);
+                            w.screen()->grabWindow(w.winId()).save(file(names[t]));
+                            if (const auto& r = w.lastResult();
+                                r && !r->initialClearance.nodes.empty()) {
+                                // the initial trajectory where it comes closest: red bodies
+                                rv->setShowOptimal(false);
+                                rv->setTime(r->initial.time(r->initialClearance.minNode));
+                                settle(400);
+                                w.screen()->grabWindow(w.winId()).save(file("robot-3d-initial"));
+                                rv->setShowOptimal(true);
+                            }
+                            continue;
                         }
-                        continue;
+                        QApplication::processEvents();
+                        w.grab().save(file(names[t]));
                     }
-                    QApplication::processEvents();
-                    w.grab().save(file(names[t]));
-                }
-                // Last, the Sweep tab: a 25-point duration sweep, grabbed when it is done.
-                auto* sp = w.sweepPanel();
-                tabs->setCurrentWidget(sp);
-                sp->parameterBox()->setCurrentIndex(0);
-                sp->fromBox()->setValue(1.6);
-                sp->toBox()->setValue(4.0);
-                sp->stepsBox()->setValue(25);
-                QObject::connect(sp, &maxload::SweepPanel::sweepFinished, &w, [&w, file] {
-                    QTimer::singleShot(300, &w, [&w, file] {
-                        w.grab().save(file("sweep"));
-                        QApplication::quit();
-                    });
+                    // Last, the Sweep tab: a 25-point duration sweep, then a 21-point sweep of the
+                    // torque reserve from 0 to 0.2 (--reserve-sweep), each grabbed when it is done.
+                    auto* sp = w.sweepPanel();
+                    tabs->setCurrentWidget(sp);
+                    auto sweep = [sp](const QString& path, double from, double to, int steps) {
+                        sp->parameterBox()->setCurrentIndex(sp->parameterBox()->findData(path));
+                        sp->fromBox()->setValue(from);
+                        sp->toBox()->setValue(to);
+                        sp->stepsBox()->setValue(steps);
+                        sp->start();
+                    };
+                    auto round = std::make_shared<int>(0);
+                    QObject::connect(
+                        sp, &maxload::SweepPanel::sweepFinished, &w,
+                        [&w, file, sweep, round, reserveSweep] {
+                            QTimer::singleShot(300, &w, [&w, file, sweep, round, reserveSweep] {
+                                w.grab().save(file(*round == 0 ? "sweep" : "sweep-torque-reserve"));
+                                if ((*round)++ == 0 && reserveSweep) {
+                                    sweep("task.torque_reserve", 0.0, 0.2, 21);
+                                    return;
+                                }
+                                QApplication::quit();
+                            });
+                        });
+                    sweep("task.duration", 1.6, 4.0, 25);
                 });
-                sp->start();
             });
-        });
         QTimer::singleShot(200, &w, &maxload::MainWindow::run);
     }
     return app.exec();

@@ -17,6 +17,7 @@ maxload_test(tst_kinematics)
 maxload_test(tst_dynamics)
 maxload_test(tst_lp)
 maxload_test(tst_ilp)
+maxload_test(tst_execution)
 maxload_test(tst_geometry)
 maxload_test(tst_cli)
 add_dependencies(tst_cli maxload-cli)
@@ -32,10 +33,18 @@ add_dependencies(tst_gui maxload-cli)
 
 # Batch-mode instance tests in the manner of HiGHS's check/: run the CLI on a scene file and
 # match what it prints.
-add_test(NAME cli_paper_scene_converges
+# The bundled scene with the engineering defaults: a plan a controller can execute.
+add_test(NAME cli_default_scene_executable
          COMMAND maxload-cli solve ${MAXLOAD_SCENES_DIR}/puma_tracked.json --quiet)
-set_tests_properties(cli_paper_scene_converges PROPERTIES
-    PASS_REGULAR_EXPRESSION "result: converged.*m_L = 3\\.4[0-9]+ kg" TIMEOUT 120)
+set_tests_properties(cli_default_scene_executable PROPERTIES
+    PASS_REGULAR_EXPRESSION "transcription: trapezoidal, torque reserve 5 %.*result: converged.*m_L = 3\\.08[0-9]+ kg.*trapezoidal defect [0-9.]+e-1[0-9].*torque reversals: [0-4][ ;].*closed loop [^\n]*: executable\n +tool within [0-4]\\.[0-9]+ mm of the plan[^\n]*, [0-1]\\.[0-9]+ mm from the goal"
+    TIMEOUT 120)
+# The paper's method exactly: today's 3.4651 kg, which a controller cannot execute.
+add_test(NAME cli_paper_method_not_executable
+         COMMAND maxload-cli solve ${MAXLOAD_SCENES_DIR}/puma_tracked_paper.json --quiet)
+set_tests_properties(cli_paper_method_not_executable PROPERTIES
+    PASS_REGULAR_EXPRESSION "transcription: euler, torque reserve 0 %.*result: converged.*m_L = 3\\.465[0-9]+ kg.*closed loop [^\n]*: NOT executable"
+    TIMEOUT 120)
 add_test(NAME cli_elbow_switch_is_infeasible
          COMMAND maxload-cli solve ${MAXLOAD_SCENES_DIR}/puma_tracked.json --quiet
                  --set task.limit_prescribed_torque=true)
@@ -46,7 +55,7 @@ add_test(NAME cli_bad_value_names_field
 set_tests_properties(cli_bad_value_names_field PROPERTIES
     PASS_REGULAR_EXPRESSION "/joints/1/motor/K1: stall torque K1 must be > 0" TIMEOUT 60)
 add_test(NAME cli_sweep_duration
-         COMMAND maxload-cli sweep ${MAXLOAD_SCENES_DIR}/puma_tracked.json --param task.duration
+         COMMAND maxload-cli sweep ${MAXLOAD_SCENES_DIR}/puma_tracked_paper.json --param task.duration
                  --from 2.4 --to 3.0 --steps 3 --jobs 2 --quiet)
 set_tests_properties(cli_sweep_duration PROPERTIES
     PASS_REGULAR_EXPRESSION "2.4  converged +3.46[0-9]+.*sweep: 3 points in [0-9.]+ s with 2 job\\(s\\); 0 not converged"
@@ -64,7 +73,7 @@ set_tests_properties(cli_obstacle_scene_keeps_clearance PROPERTIES
 add_test(NAME cli_six_joint_scene_converges
          COMMAND maxload-cli solve ${MAXLOAD_SCENES_DIR}/puma_wrist_planar_base.json --quiet)
 set_tests_properties(cli_six_joint_scene_converges PROPERTIES
-    PASS_REGULAR_EXPRESSION "result: converged .*m_L = 3\\.1[0-9]+ kg" TIMEOUT 120)
+    PASS_REGULAR_EXPRESSION "result: converged .*m_L = 2\\.7[0-9]+ kg.*closed loop [^\n]*: executable" TIMEOUT 120)
 
 # Desktop integration files validate (desktop-file-utils, appstream).
 find_program(DESKTOP_FILE_VALIDATE desktop-file-validate)

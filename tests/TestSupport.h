@@ -13,11 +13,23 @@ inline std::string scenePath(const char* file) {
     return std::string(MAXLOAD_SCENES_DIR) + "/" + file;
 }
 
+/// The paper's example solved by the paper's method (euler, no reserve, no smoothing):
+/// scenes/puma_tracked_paper.json, whose figures the paper comparison quotes.
 inline Scenario paperScenario() {
-    return loadScenarioFile(scenePath("puma_tracked.json")).scenario;
+    return loadScenarioFile(scenePath("puma_tracked_paper.json")).scenario;
 }
 
 inline Json paperDocument() {
+    return readSceneFile(scenePath("puma_tracked_paper.json"));
+}
+
+/// The paper's robot and task with the engineering defaults (trapezoidal, 5 % torque reserve,
+/// smoothed torques): scenes/puma_tracked.json.
+inline Scenario defaultScenario() {
+    return loadScenarioFile(scenePath("puma_tracked.json")).scenario;
+}
+
+inline Json defaultDocument() {
     return readSceneFile(scenePath("puma_tracked.json"));
 }
 

@@ -53,7 +53,8 @@ class TstCli : public QObject {
     Q_OBJECT
 private slots:
     void help();
-    void paperSceneSolves();
+    void sceneSolves_data();
+    void sceneSolves();
     void badInputExitsTwo_data();
     void badInputExitsTwo();
     void elbowSwitchExitsThree();
@@ -67,10 +68,27 @@ void TstCli::help() {
     QVERIFY(r.out.contains("--lp condensed|sparse"));
 }
 
-void TstCli::paperSceneSolves() {
+// Both bundled scenes of the paper's task: the engineering defaults (trapezoidal, 5 % reserve,
+// smoothed torques) and the paper's method (euler, no reserve, no smoothing).
+void TstCli::sceneSolves_data() {
+    QTest::addColumn<QString>("file");
+    QTest::addColumn<bool>("trapezoidal");
+    QTest::addColumn<double>("reserve");
+    QTest::addColumn<bool>("executable");
+    QTest::newRow("defaults (puma_tracked.json)") << "puma_tracked.json" << true << 0.05 << true;
+    QTest::newRow("paper's method (puma_tracked_paper.json)")
+        << "puma_tracked_paper.json" << false << 0.0 << false;
+}
+
+void TstCli::sceneSolves() {
+    QFETCH(QString, file);
+    QFETCH(bool, trapezoidal);
+    QFETCH(double, reserve);
+    QFETCH(bool, executable);
     QTemporaryDir dir;
     const QString csv = dir.filePath("out.csv"), json = dir.filePath("out.json");
-    const Run r = runCli({"solve", paperScene(), "--json", json, "--csv", csv});
+    const Run r = runCli({"solve", QString::fromStdString(scenePath(file.toUtf8().constData())),
+                          "--json", json, "--csv", csv});
     QVERIFY2(r.exitCode == 0, qPrintable(r.out + r.err));
     QVERIFY(r.out.contains("result: converged"));
     QVERIFY(QRegularExpression("m_L = 3\\.\\d+ kg").match(r.out).hasMatch());
@@ -79,18 +97,35 @@ void TstCli::paperSceneSolves() {
     QFile jf(json);
     QVERIFY(jf.open(QIODevice::ReadOnly));
     const QJsonObject j = QJsonDocument::fromJson(jf.readAll()).object();
-    for (const char* key : {"m_load_initial", "m_load", "converged", "iterations", "history",
-                            "limiting_joint_initial", "max_torque_violation_fine", "euler_defect",
-                            "rk4_tip_error", "solve_seconds"})
+    for (const char* key :
+         {"m_load_initial", "m_load", "converged", "iterations", "history",
+          "limiting_joint_initial", "max_torque_violation_fine", "defect", "transcription",
+          "torque_reserve", "torque_reversals", "tracking", "rk4_tip_error", "solve_seconds"})
         QVERIFY2(j.contains(key), key);
     QVERIFY(j["converged"].toBool());
+    QCOMPARE(j["transcription"].toString(), QString(trapezoidal ? "trapezoidal" : "euler"));
+    QCOMPARE(j["torque_reserve"].toDouble(), reserve);
     QCOMPARE(j["limiting_joint_initial"].toString(), QString("theta1"));
     const double mL = j["m_load"].toDouble();
     QVERIFY(mL > 1.4 * j["m_load_initial"].toDouble());
     QVERIFY(j["history"].toArray().size() >= 2);
     QCOMPARE(j["history"].toArray().last().toDouble(), mL);
-    QVERIFY(j["euler_defect"].toDouble() <= 1e-10);
+    QVERIFY(j["defect"].toDouble() <= 1e-10);
     QVERIFY(r.out.contains(QString::number(mL, 'f', 6)));
+    const QJsonObject tr = j["tracking"].toObject();
+    for (const char* key : {"executable", "max_deviation", "final_error", "saturated_fraction",
+                            "saturated_fraction_per_joint"})
+        QVERIFY2(tr.contains(key), key);
+    QCOMPARE(tr["executable"].toBool(), executable);
+    if (executable) {
+        QVERIFY(tr["max_deviation"].toDouble() <= 5e-3);
+        QVERIFY(tr["final_error"].toDouble() <= 2e-3);
+        QVERIFY(j["torque_reversals"].toInt() <= 4);
+    } else {
+        QVERIFY(tr["max_deviation"].toDouble() > 5e-2);
+    }
+    const QJsonObject perJoint = tr["saturated_fraction_per_joint"].toObject();
+    QCOMPARE(perJoint.keys(), (QStringList{"theta0", "theta1", "x_b"}));
 
     // CSV, column by column
     const Csv c = readCsv(csv);
@@ -113,23 +148,28 @@ void TstCli::paperSceneSolves() {
         QCOMPARE(c.rows[j].size(), expect.size());
         QVERIFY(std::fabs(c.at(j, "t") - h * j) < 1e-12);
         for (const auto& n : joints) {
-            if (j == m) {
+            if (j == m && !trapezoidal) {
                 QVERIFY(c.rows[j][c.col("qdd_" + n)].isEmpty()); // no control at the last node
                 QVERIFY(c.rows[j][c.col("tau_" + n)].isEmpty());
                 continue;
             }
+            // the CSV's window is the motor's; the plan keeps the reserve r K1 inside it
             const double tau = c.at(j, "tau_" + n), lo = c.at(j, "tau_min_" + n),
                          hi = c.at(j, "tau_max_" + n);
-            window = std::max(window, std::max(tau - hi, lo - tau));
-            // the Euler step of MODEL.md, every joint
-            defect = std::max(defect, std::fabs(c.at(j + 1, "q_" + n) - c.at(j, "q_" + n) -
-                                                h * c.at(j, "qd_" + n)));
-            defect = std::max(defect, std::fabs(c.at(j + 1, "qd_" + n) - c.at(j, "qd_" + n) -
-                                                h * c.at(j, "qdd_" + n)));
+            const double margin = std::isfinite(hi - lo) ? reserve * (hi - lo) / 2 : 0.0;
+            window = std::max(window, std::max(tau - (hi - margin), (lo + margin) - tau));
+            if (j == m) continue;
+            // the transcription's step, every joint
+            auto step = [&](const QString& y, const QString& yd) {
+                const double slope =
+                    trapezoidal ? 0.5 * (c.at(j, yd + n) + c.at(j + 1, yd + n)) : c.at(j, yd + n);
+                return std::fabs(c.at(j + 1, y + n) - c.at(j, y + n) - h * slope);
+            };
+            defect = std::max({defect, step("q_", "qd_"), step("qd_", "qdd_")});
         }
     }
     QVERIFY2(window <= 1e-9, qPrintable(QString("torque outside its window by %1").arg(window)));
-    QVERIFY2(defect <= 1e-6, qPrintable(QString("Euler defect %1").arg(defect)));
+    QVERIFY2(defect <= 1e-6, qPrintable(QString("defect %1").arg(defect)));
     // theta2 has no window (the paper leaves its torque unlimited): -inf, inf
     QVERIFY(std::isinf(c.at(0, "tau_max_theta2")));
     // end state: the goal at rest (scene tolerances are 0), start at rest at the start point

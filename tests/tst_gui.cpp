@@ -90,7 +90,7 @@ void TstGui::runOnWorkerThread() {
     connect(&probe, &QTimer::timeout, [&] { longestGap = std::max(longestGap, tick.restart()); });
     QElapsedTimer wall;
     wall.start();
-    runner.start(paperScenario());
+    runner.start(defaultScenario()); // what cliLoad() solves
     tick.start();
     probe.start();
     QTRY_COMPARE_WITH_TIMEOUT(done.count(), 1, 120000);
@@ -351,7 +351,7 @@ void TstGui::sweepTabRunsAndMatchesCore() {
     SweepSpec spec;
     spec.parameter = "task.duration";
     spec.from = 2.2, spec.to = 3.4, spec.steps = 4, spec.jobs = 1;
-    const SweepResult ref = runSweep(paperDocument(), spec);
+    const SweepResult ref = runSweep(defaultDocument(), spec);
     for (size_t k = 0; k < 4; ++k) {
         QCOMPARE(r.points[k].status, IlpStatus::Converged);
         QCOMPARE(r.points[k].loadMass, ref.points[k].loadMass); // independent runs: identical

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Screenshots for docs/screenshots/: the app solves the paper scene under Xvfb and saves the
-# main window with each result tab (main-window-*.png); then the crate scene, of which the 3D
+# main window with each result tab (main-window-*.png), a duration sweep and a sweep of the
+# torque reserve; then the crate scene, of which the 3D
 # view (optimal, and the initial trajectory inside the crate) and the Clearance tab are kept
 # (obstacle-scene-*.png), and the Obstacles editor on the paper scene before a solve
 # (obstacle-editor-preview.png). Needs xvfb (apt-get install xvfb xauth) and a build in ./build.
@@ -10,7 +11,7 @@ cd "$(dirname "$0")/.."
 out=${1:-docs/screenshots}
 mkdir -p "$out"
 run() { xvfb-run -a -s "-screen 0 1600x1000x24" ./build/app/maxload --screenshots "$@"; }
-run "$out" scenes/puma_tracked.json
+run "$out" --reserve-sweep scenes/puma_tracked.json
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 run "$tmp" --prefix obstacle-scene scenes/puma_tracked_obstacle.json

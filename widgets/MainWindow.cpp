@@ -354,16 +354,40 @@ void MainWindow::updateActions() {
     exportJsonAct_->setEnabled(result_.has_value());
 }
 
+namespace {
+/// The closed-loop verdict, green or red (checks/Tracking.h).
+QString trackingParagraph(const Scenario& sc, const TrackingReport& t) {
+    if (!t.ran) return {};
+    QString clipped = MainWindow::tr("no torque clipped");
+    if (t.saturatedJoint >= 0 && t.saturatedFraction > 0)
+        clipped = MainWindow::tr("%1 clipped %2 % of the time")
+                      .arg(QString::fromStdString(sc.model.joint(t.saturatedJoint).name))
+                      .arg(100 * t.saturatedFraction, 0, 'f', 1);
+    return MainWindow::tr("<p><b>Closed loop</b> (computed-torque PD, %1 rad/s, motors' full "
+                          "windows)<br><span style='color:%2'><b>%3</b>: the tool within %4 mm "
+                          "of the plan, %5 mm from the goal at T</span><br>%6</p>")
+        .arg(t.naturalFrequency)
+        .arg(t.executable ? "#1a7f37" : "#c62828")
+        .arg(t.executable ? MainWindow::tr("executable") : MainWindow::tr("NOT executable"))
+        .arg(1e3 * t.maxDeviation, 0, 'g', 3)
+        .arg(1e3 * t.finalError, 0, 'g', 3)
+        .arg(clipped);
+}
+} // namespace
+
 void MainWindow::showSummary(const IlpResult* r) {
     if (!scenario_) {
         summary_->setHtml(tr("<p>Open a scene file (<b>File &gt; Open</b>) to begin.</p>"));
         return;
     }
     const Scenario& sc = *scenario_;
-    QString h = tr("<h3>%1</h3><p>m = %2 intervals, T = %3 s, LP form: %4</p>")
+    QString h = tr("<h3>%1</h3><p>m = %2 intervals, T = %3 s, transcription: %4, torque "
+                   "reserve %5 %, LP form: %6</p>")
                     .arg(QString::fromStdString(sc.name).toHtmlEscaped())
                     .arg(sc.task.points)
                     .arg(sc.task.duration)
+                    .arg(transcriptionName(sc.solver.transcription))
+                    .arg(100 * sc.task.torqueReserve)
                     .arg(sc.solver.lp == LpForm::Sparse ? "sparse" : "condensed");
     if (r) {
         const auto& c = r->initialCapacity;
@@ -379,10 +403,14 @@ void MainWindow::showSummary(const IlpResult* r) {
                  .arg(r->lpSolves)
                  .arg(r->solveSeconds, 0, 'f', 2);
         h += tr("<p>%1</p>").arg(QString::fromStdString(r->message).toHtmlEscaped());
-        h += tr("<p><b>Checks</b><br>Euler defect %1<br>torque windows at the nodes: %2<br>"
-                "20x finer grid: %3<br>open-loop RK4 tip drift %4 m (information)</p>")
+        h += trackingParagraph(sc, r->tracking);
+        h += tr("<p><b>Checks</b><br>%1 defect %2<br>torque windows (less the reserve) at the "
+                "nodes: %3<br>torque reversals: %4<br>20x finer grid: %5<br>open-loop RK4 tip "
+                "drift %6 m (information)</p>")
+                 .arg(transcriptionName(r->checks.transcription))
                  .arg(r->checks.defect, 0, 'e', 2)
                  .arg(r->checks.maxTorqueViolationNodes, 0, 'e', 2)
+                 .arg(r->checks.torqueReversals)
                  .arg(r->checks.maxTorqueViolationFine, 0, 'g', 3)
                  .arg(r->checks.rk4TipError, 0, 'g', 3);
         if (!r->clearance.nodes.empty()) {

@@ -3,10 +3,12 @@
 #include "ChartExport.h"
 #include "kinematics/Kinematics.h"
 
+#include <QCategoryAxis>
 #include <QChart>
 #include <QChartView>
 #include <QGridLayout>
 #include <QLabel>
+#include <QLegendMarker>
 #include <QLineSeries>
 #include <QScatterSeries>
 #include <QToolTip>
@@ -65,7 +67,14 @@ void fitAxes(QChart* c) {
 }
 
 const QColor kInitial(130, 130, 130), kOptimal(31, 119, 180), kWindow(214, 39, 40),
-    kBase(44, 160, 44);
+    kBase(44, 160, 44), kReserve(255, 127, 14);
+
+/// Series added without a name (the second line of a pair) stay out of the legend.
+void hideUnnamedLegendEntries(QChart* c) {
+    for (auto* s : c->series())
+        if (s->name().isEmpty())
+            for (auto* m : c->legend()->markers(s)) m->setVisible(false);
+}
 
 QString unitOf(const Joint& J, const char* rev, const char* pri) {
     return J.type == JointType::Revolute ? rev : pri;
@@ -86,6 +95,7 @@ ResultCharts::ResultCharts(QWidget* parent) : QTabWidget(parent) {
     motors_ = page(tr("Motor lines (tau-qd)"), motorsGrid_);
     det_ = page(tr("det(J_a)"), detGrid_);
     clearance_ = page(tr("Clearance"), clearanceGrid_);
+    tracking_ = page(tr("Closed loop"), trackingGrid_);
 }
 
 int ResultCharts::chartCount() const {
@@ -97,6 +107,8 @@ void ResultCharts::clearResult() {
     views_.clear();
     delete noGeometry_;
     noGeometry_ = nullptr;
+    delete trackingLabel_;
+    trackingLabel_ = nullptr;
 }
 
 QChartView* ResultCharts::addChart(QGridLayout* grid, int row, int col, QChart* chart) {
@@ -165,57 +177,9 @@ void ResultCharts::showResult(const Scenario& sc, const IlpResult& r) {
         addLine(cz, tr("optimal"), zs(b), kOptimal);
         addChart(pathGrid_, 0, 1, cz);
     }
-    // Figs. 6-8: torque against the torque-speed window, controls held over each interval
-    int col = 0;
-    for (int i : limitedJoints(sc)) {
-        const Joint& J = model.joint(i);
-        auto* c = makeChart(QString::fromStdString(J.name), tr("t [s]"),
-                            unitOf(J, "tau [N·m]", "force [N]"));
-        QList<QPointF> tau, lo, hi;
-        for (int j = 0; j < b.points; ++j) {
-            tau.append(QPointF(b.time(j), b.tau(i, j)));
-            tau.append(QPointF(b.time(j + 1), b.tau(i, j)));
-            lo.append(QPointF(b.time(j), J.motor.lower(b.qd(i, j))));
-            hi.append(QPointF(b.time(j), J.motor.upper(b.qd(i, j))));
-        }
-        addLine(c, tr("tau_max"), hi, kWindow, Qt::DashLine, 1.5);
-        addLine(c, tr("tau_min"), lo, kWindow, Qt::DotLine, 1.5);
-        addLine(c, tr("optimal"), tau, kOptimal);
-        addChart(torquesGrid_, col / 2, col % 2, c);
-        ++col;
-    }
-    // each joint's operating points on the tau-qd plane against its two motor lines (eqs. 36-37)
-    col = 0;
-    for (int i : limitedJoints(sc)) {
-        const Joint& J = model.joint(i);
-        auto* c = makeChart(QString::fromStdString(J.name), unitOf(J, "qd [rad/s]", "qd [m/s]"),
-                            unitOf(J, "tau [N·m]", "force [N]"));
-        double q0 = 0, q1 = 0;
-        for (int j = 0; j < b.points; ++j)
-            q0 = std::min(q0, b.qd(i, j)), q1 = std::max(q1, b.qd(i, j));
-        const double pad = std::max(0.1, 0.1 * (q1 - q0));
-        q0 -= pad, q1 += pad;
-        addLine(c, tr("tau_max = K1 - K2 qd"),
-                {QPointF(q0, J.motor.upper(q0)), QPointF(q1, J.motor.upper(q1))}, kWindow,
-                Qt::DashLine, 1.5);
-        addLine(c, tr("tau_min = -K1 - K2 qd"),
-                {QPointF(q0, J.motor.lower(q0)), QPointF(q1, J.motor.lower(q1))}, kWindow,
-                Qt::DotLine, 1.5);
-        auto addPoints = [&](const Trajectory& t, const QString& name, QColor color) {
-            auto* s = new QScatterSeries;
-            s->setName(name);
-            s->setMarkerSize(6);
-            s->setColor(color);
-            s->setBorderColor(color);
-            for (int j = 0; j < t.points; ++j) s->append(t.qd(i, j), t.tau(i, j));
-            c->addSeries(s);
-            for (auto* a : c->axes()) s->attachAxis(a);
-        };
-        addPoints(a, tr("initial"), kInitial);
-        addPoints(b, tr("optimal"), kOptimal);
-        addChart(motorsGrid_, col / 2, col % 2, c);
-        ++col;
-    }
+    showTorques(sc, r);
+    showMotorLines(sc, r);
+    showTracking(sc, r);
     // det(J_a) with the near-singularity band
     {
         auto* c = makeChart(tr("det(J_a) over time"), tr("t [s]"), tr("det(J_a)"));
@@ -261,6 +225,171 @@ void ResultCharts::showResult(const Scenario& sc, const IlpResult& r) {
         c->axes(Qt::Vertical).front()->setProperty("tickCount", 7);
         static_cast<QValueAxis*>(c->axes(Qt::Vertical).front())->applyNiceNumbers();
     }
+}
+
+void ResultCharts::showTorques(const Scenario& sc, const IlpResult& r) {
+    // Figs. 6-8: torque against the torque-speed window (the motor's, and the plan's less the
+    // reserve), the controls drawn as the transcription interpolates them
+    const Trajectory& b = r.optimal;
+    const double reserve = sc.task.torqueReserve;
+    int col = 0;
+    for (int i : limitedJoints(sc)) {
+        const Joint& J = sc.model.joint(i);
+        auto* c = makeChart(QString::fromStdString(J.name), tr("t [s]"),
+                            unitOf(J, "tau [N·m]", "force [N]"));
+        QList<QPointF> tau, lo, hi, loPlan, hiPlan;
+        for (int j = 0; j < b.tau.cols(); ++j) {
+            tau.append(QPointF(b.time(j), b.tau(i, j)));
+            if (b.transcription == Transcription::Euler) // held over the interval
+                tau.append(QPointF(b.time(j + 1), b.tau(i, j)));
+        }
+        for (int j = 0; j <= b.points; ++j) {
+            lo.append(QPointF(b.time(j), J.motor.lower(b.qd(i, j))));
+            hi.append(QPointF(b.time(j), J.motor.upper(b.qd(i, j))));
+            loPlan.append(QPointF(b.time(j), J.motor.lower(b.qd(i, j), reserve)));
+            hiPlan.append(QPointF(b.time(j), J.motor.upper(b.qd(i, j), reserve)));
+        }
+        addLine(c, tr("tau_max"), hi, kWindow, Qt::DashLine, 1.5);
+        addLine(c, tr("tau_min"), lo, kWindow, Qt::DotLine, 1.5);
+        if (reserve > 0) {
+            const QString pct = QString::number(100 * reserve, 'g', 3);
+            addLine(c, tr("plan's window (%1 % reserve)").arg(pct), hiPlan, kReserve, Qt::DashLine,
+                    1.0);
+            addLine(c, QString(), loPlan, kReserve, Qt::DashLine, 1.0);
+        }
+        addLine(c, tr("optimal"), tau, kOptimal);
+        hideUnnamedLegendEntries(c);
+        addChart(torquesGrid_, col / 2, col % 2, c);
+        ++col;
+    }
+}
+
+void ResultCharts::showMotorLines(const Scenario& sc, const IlpResult& r) {
+    // each joint's operating points on the tau-qd plane against its two motor lines (eqs. 36-37)
+    const Trajectory& a = r.initial;
+    const Trajectory& b = r.optimal;
+    const double reserve = sc.task.torqueReserve;
+    int col = 0;
+    for (int i : limitedJoints(sc)) {
+        const Joint& J = sc.model.joint(i);
+        auto* c = makeChart(QString::fromStdString(J.name), unitOf(J, "qd [rad/s]", "qd [m/s]"),
+                            unitOf(J, "tau [N·m]", "force [N]"));
+        double q0 = 0, q1 = 0;
+        for (int j = 0; j <= b.points; ++j)
+            q0 = std::min(q0, b.qd(i, j)), q1 = std::max(q1, b.qd(i, j));
+        const double pad = std::max(0.1, 0.1 * (q1 - q0));
+        q0 -= pad, q1 += pad;
+        addLine(c, tr("tau_max = K1 - K2 qd"),
+                {QPointF(q0, J.motor.upper(q0)), QPointF(q1, J.motor.upper(q1))}, kWindow,
+                Qt::DashLine, 1.5);
+        addLine(c, tr("tau_min = -K1 - K2 qd"),
+                {QPointF(q0, J.motor.lower(q0)), QPointF(q1, J.motor.lower(q1))}, kWindow,
+                Qt::DotLine, 1.5);
+        if (reserve > 0) {
+            addLine(
+                c, tr("less the reserve"),
+                {QPointF(q0, J.motor.upper(q0, reserve)), QPointF(q1, J.motor.upper(q1, reserve))},
+                kReserve, Qt::DashLine, 1.0);
+            addLine(
+                c, QString(),
+                {QPointF(q0, J.motor.lower(q0, reserve)), QPointF(q1, J.motor.lower(q1, reserve))},
+                kReserve, Qt::DashLine, 1.0);
+        }
+        auto addPoints = [&](const Trajectory& t, const QString& name, QColor color) {
+            auto* s = new QScatterSeries;
+            s->setName(name);
+            s->setMarkerSize(6);
+            s->setColor(color);
+            s->setBorderColor(color);
+            for (int j = 0; j < t.tau.cols(); ++j) s->append(t.qd(i, j), t.tau(i, j));
+            c->addSeries(s);
+            for (auto* ax : c->axes()) s->attachAxis(ax);
+        };
+        addPoints(a, tr("initial"), kInitial);
+        addPoints(b, tr("optimal"), kOptimal);
+        hideUnnamedLegendEntries(c);
+        addChart(motorsGrid_, col / 2, col % 2, c);
+        ++col;
+    }
+}
+
+void ResultCharts::showTracking(const Scenario& sc, const IlpResult& r) {
+    // the closed-loop execution check: deviation from the plan, the two tool paths, and where
+    // each motor's torque was clipped
+    const TrackingReport& t = r.tracking;
+    if (!t.ran || t.time.empty()) return;
+    const QString verdict =
+        t.executable
+            ? tr("Executable: a computed-torque PD controller (%1 rad/s, zeta %2) keeps the tool "
+                 "within %3 mm of the plan (tolerance %4 mm) with the motors' full windows.")
+            : tr("NOT executable: under a computed-torque PD controller (%1 rad/s, zeta %2) the "
+                 "tool strays %3 mm from the plan (tolerance %4 mm).");
+    auto* label = new QLabel(verdict.arg(t.naturalFrequency)
+                                 .arg(t.damping)
+                                 .arg(1e3 * t.maxDeviation, 0, 'g', 3)
+                                 .arg(1e3 * t.tolerance, 0, 'g', 3));
+    label->setWordWrap(true);
+    label->setStyleSheet(t.executable ? "color: #1a7f37; font-weight: bold;"
+                                      : "color: #c62828; font-weight: bold;");
+    trackingGrid_->addWidget(label, 0, 0, 1, 2);
+    trackingLabel_ = label; // deleted by clearResult, like the charts
+
+    QList<QPointF> dev, planned, executed;
+    const size_t n = t.time.size();
+    for (size_t k = 0; k < n; ++k) {
+        const double d = (t.executedTool[k] - t.plannedTool[k]).norm();
+        if (std::isfinite(d)) dev.append(QPointF(t.time[k], 1e3 * d));
+        planned.append(QPointF(t.plannedTool[k].x(), t.plannedTool[k].y()));
+        if (t.executedTool[k].allFinite())
+            executed.append(QPointF(t.executedTool[k].x(), t.executedTool[k].y()));
+    }
+    auto* cd = makeChart(tr("Tool deviation from the plan"), tr("t [s]"), tr("deviation [mm]"));
+    addLine(cd, tr("executed - planned"), dev, kOptimal);
+    addLine(cd, tr("tolerance %1 mm").arg(1e3 * t.tolerance, 0, 'g', 3),
+            {QPointF(0, 1e3 * t.tolerance), QPointF(r.optimal.duration, 1e3 * t.tolerance)},
+            kWindow, Qt::DashLine, 1.5);
+    addChart(trackingGrid_, 1, 0, cd);
+    cd->axes(Qt::Vertical).front()->setMin(0.0); // a distance
+
+    auto* cp = makeChart(tr("Tool path, top view: planned and executed"), tr("x [m]"), tr("y [m]"));
+    addLine(cp, tr("executed"), executed, kOptimal, Qt::SolidLine, 3.0);
+    addLine(cp, tr("planned"), planned, QColor(20, 20, 20), Qt::DashLine, 1.2); // on top
+    addChart(trackingGrid_, 1, 1, cp);
+
+    // clipped stretches: one row per limited joint, a mark at every clipped RK4 step
+    auto* cc = makeChart(tr("Clipped torque (motor at its full window)"), tr("t [s]"), tr("joint"));
+    const auto joints = limitedJoints(sc);
+    for (size_t row = 0; row < joints.size(); ++row) {
+        const int i = joints[row];
+        auto* s = new QScatterSeries;
+        const double share = t.saturatedFractionPerJoint[static_cast<size_t>(i)];
+        s->setName(QString("%1 (%2 %)")
+                       .arg(QString::fromStdString(sc.model.joint(i).name))
+                       .arg(100 * share, 0, 'f', 1));
+        s->setMarkerShape(QScatterSeries::MarkerShapeRectangle);
+        s->setMarkerSize(5);
+        s->setColor(share > 0 ? kWindow : kInitial);
+        s->setBorderColor(Qt::transparent);
+        const auto& clipped = t.clipped[static_cast<size_t>(i)];
+        for (size_t k = 0; k < clipped.size() && k < n; ++k)
+            if (clipped[k]) s->append(t.time[k], double(row));
+        cc->addSeries(s);
+        for (auto* ax : cc->axes()) s->attachAxis(ax);
+    }
+    // the joints by name on the vertical axis
+    auto* names = new QCategoryAxis;
+    names->setLabelsPosition(QCategoryAxis::AxisLabelsPositionOnValue);
+    for (size_t row = 0; row < joints.size(); ++row)
+        names->append(QString::fromStdString(sc.model.joint(joints[row]).name), double(row));
+    names->setRange(-0.5, double(joints.size()) - 0.5);
+    QAbstractAxis* old = cc->axes(Qt::Vertical).front();
+    cc->removeAxis(old);
+    delete old;
+    cc->addAxis(names, Qt::AlignLeft);
+    for (auto* s : cc->series()) s->attachAxis(names);
+    addChart(trackingGrid_, 2, 0, cc);
+    cc->axes(Qt::Horizontal).front()->setRange(0, r.optimal.duration);
+    names->setRange(-0.5, double(joints.size()) - 0.5);
 }
 
 } // namespace maxload

@@ -2,7 +2,9 @@
 // The result of a run as charts: joint positions and velocities, initial beside optimal (the
 // paper's Fig. 4); the tool's Cartesian path with the base path (Fig. 5); each limited joint's
 // torque against its torque-speed window (Figs. 6-8); det(J_a) over time with the
-// near-singularity band; with a scene geometry, the clearance over time against d_min.
+// near-singularity band; with a scene geometry, the clearance over time against d_min; the
+// closed-loop execution check (the tool's deviation from the plan, planned and executed paths,
+// where each motor was clipped) with its verdict.
 // Rubber-band zoom, hover shows values.
 
 #include "ilp/IlpSolver.h"
@@ -28,14 +30,20 @@ public:
 
 private:
     QChartView* addChart(QGridLayout* grid, int row, int col, QChart* chart);
+    void showTorques(const Scenario& sc, const IlpResult& r);
+    void showMotorLines(const Scenario& sc, const IlpResult& r);
+    void showTracking(const Scenario& sc, const IlpResult& r);
     QWidget* joints_;
     QWidget* torques_;
     QWidget* path_;
     QWidget* det_;
     QWidget* motors_;
     QWidget* clearance_;
-    QGridLayout *jointsGrid_, *torquesGrid_, *pathGrid_, *detGrid_, *motorsGrid_, *clearanceGrid_;
+    QWidget* tracking_;
+    QGridLayout *jointsGrid_, *torquesGrid_, *pathGrid_, *detGrid_, *motorsGrid_, *clearanceGrid_,
+        *trackingGrid_;
     QWidget* noGeometry_ = nullptr;
+    QWidget* trackingLabel_ = nullptr;
     QList<QChartView*> views_;
 };
 

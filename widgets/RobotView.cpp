@@ -465,12 +465,14 @@ void RobotView::updatePose() {
     nearSingular_ = std::fabs(augmentedJacobianDeterminant(m, t->q.col(node))) <
                     sc_->solver.singularityThreshold;
     atLimit_.clear();
-    if (node < t->points && node < t->tau.cols())
+    if (node < t->tau.cols())
         for (int i : limitedJoints(*sc_)) {
             const auto& mo = m.joint(i).motor;
             const double tol = 1e-3 * mo.K1;
-            if (t->tau(i, node) >= mo.upper(t->qd(i, node)) - tol ||
-                t->tau(i, node) <= mo.lower(t->qd(i, node)) + tol)
+            // the plan's window: the motor's less the task's reserve
+            const double r = sc_->task.torqueReserve;
+            if (t->tau(i, node) >= mo.upper(t->qd(i, node), r) - tol ||
+                t->tau(i, node) <= mo.lower(t->qd(i, node), r) + tol)
                 atLimit_.push_back(i);
         }
     const Vec3 tool = fr[size_t(m.toolParent())].p + fr[size_t(m.toolParent())].R * m.toolPoint();

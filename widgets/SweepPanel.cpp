@@ -11,6 +11,7 @@
 #include <QHBoxLayout>
 #include <QLabel>
 #include <QLineSeries>
+#include <QLogValueAxis>
 #include <QMessageBox>
 #include <QProgressBar>
 #include <QPushButton>
@@ -35,6 +36,7 @@ const std::pair<const char*, const char*> kSuggested[] = {
     {"joints.theta0.motor.K1", "waist motor K1 [N·m]"},
     {"joints.theta1.motor.K1", "shoulder motor K1 [N·m]"},
     {"task.points", "intervals m"},
+    {"task.torque_reserve", "share of K1 held back for feedback"},
 };
 
 /// The current value at a dotted path when it is a plain number (an expression such as
@@ -106,22 +108,44 @@ SweepPanel::SweepPanel(QWidget* parent) : QWidget(parent) {
     chart_->legend()->setVisible(true);
     chart_->legend()->setAlignment(Qt::AlignBottom);
     line_ = new QLineSeries;
-    line_->setName(tr("m_L of the converged trajectory [kg]"));
+    line_->setName(tr("m_L [kg]"));
     line_->setPointsVisible(true);
     failed_ = new QScatterSeries;
-    failed_->setName(tr("not converged (best consistent m_L)"));
+    failed_->setName(tr("not converged"));
     failed_->setColor(QColor(200, 40, 40));
     failed_->setMarkerSize(9);
+    // the closed-loop check of each point (checks/Tracking.h), on a log axis of its own: the
+    // deviations span from micrometres (executable) to metres (not)
+    deviation_ = new QLineSeries;
+    deviation_->setName(tr("closed-loop deviation [mm]"));
+    deviation_->setPointsVisible(true);
+    deviation_->setColor(QColor(255, 127, 14));
+    tolerance_ = new QLineSeries;
+    tolerance_->setName(tr("tolerance [mm]"));
+    QPen tolPen(QColor(255, 127, 14));
+    tolPen.setStyle(Qt::DashLine);
+    tolerance_->setPen(tolPen);
     chart_->addSeries(line_);
     chart_->addSeries(failed_);
+    chart_->addSeries(deviation_);
+    chart_->addSeries(tolerance_);
     ax_ = new QValueAxis;
     ay_ = new QValueAxis;
     ay_->setTitleText(tr("m_L [kg]"));
+    ayDev_ = new QLogValueAxis;
+    ayDev_->setTitleText(tr("closed-loop deviation [mm]"));
+    ayDev_->setLabelFormat("%g");
+    ayDev_->setBase(10);
     chart_->addAxis(ax_, Qt::AlignBottom);
     chart_->addAxis(ay_, Qt::AlignLeft);
+    chart_->addAxis(ayDev_, Qt::AlignRight);
     for (auto* s : {static_cast<QXYSeries*>(line_), static_cast<QXYSeries*>(failed_)}) {
         s->attachAxis(ax_);
         s->attachAxis(ay_);
+    }
+    for (auto* s : {deviation_, tolerance_}) {
+        s->attachAxis(ax_);
+        s->attachAxis(ayDev_);
     }
     auto* view = new QChartView(chart_);
     view->setRenderHint(QPainter::Antialiasing);
@@ -199,6 +223,8 @@ void SweepPanel::start() {
     }
     line_->clear();
     failed_->clear();
+    deviation_->clear();
+    tolerance_->clear();
     pending_.clear();
     shown_.clear();
     result_ = SweepResult{};
@@ -261,6 +287,21 @@ void SweepPanel::flushChart() {
     line_->replace(ok);
     failed_->replace(bad);
     ay_->setRange(0, top > 0 ? top * 1.1 : 1.0);
+    QList<QPointF> dev;
+    double lo = kInf, hi = 0.0, tol = 0.0;
+    for (const auto& p : shown_) {
+        if (!p.ran || !(p.trackingDeviation > 0) || !std::isfinite(p.trackingDeviation)) continue;
+        const double mm = 1e3 * p.trackingDeviation;
+        dev.append(QPointF(p.value, mm));
+        lo = std::min(lo, mm), hi = std::max(hi, mm);
+        tol = 1e3 * p.trackingTolerance;
+    }
+    deviation_->replace(dev);
+    if (dev.isEmpty()) return;
+    tolerance_->replace({QPointF(ax_->min(), tol), QPointF(ax_->max(), tol)});
+    lo = std::min(lo, tol), hi = std::max(hi, tol);
+    ayDev_->setRange(std::pow(10.0, std::floor(std::log10(lo))),
+                     std::pow(10.0, std::ceil(std::log10(hi))));
 }
 
 void SweepPanel::onFinished(const SweepResult& r) {

@@ -1,13 +1,15 @@
 #pragma once
 // The "Sweep" tab: m_L against one scene parameter (duration, beta end, base mass, any K1...),
-// one ILP per value on worker threads (core/sweep), a live chart and cancel. The scene is the
-// editor's current document, so a sweep explores exactly what the user sees.
+// one ILP per value on worker threads (core/sweep), a live chart of m_L and of each point's
+// closed-loop deviation, and cancel. The scene is the editor's current document, so a sweep
+// explores exactly what the user sees.
 
 #include "scene/SceneLoader.h"
 #include "sweep/ParameterSweep.h"
 
 #include <QChart>
 #include <QLineSeries>
+#include <QLogValueAxis>
 #include <QScatterSeries>
 #include <QValueAxis>
 #include <QWidget>
@@ -71,7 +73,9 @@ private:
     QChart* chart_;
     QLineSeries* line_;
     QScatterSeries* failed_;
+    QLineSeries *deviation_, *tolerance_;
     QValueAxis *ax_, *ay_;
+    QLogValueAxis* ayDev_;
     QTimer* coalesce_;
     std::vector<SweepPoint> pending_, shown_;
     QThread* thread_ = nullptr;

@@ -18,22 +18,16 @@ public:
         : sc_(sc), plan_(plan), dyn_(dyn), kp_(s.naturalFrequency * s.naturalFrequency),
           kd_(2 * s.damping * s.naturalFrequency) {}
 
-    /// The free joints' torques at `time` in state x = (q_f, qd_f) with the prescribed joints
-    /// at p; `clipped` (per free joint) says which hit their window.
-    VecX torque(double time, const VecX& x, const PrescribedSample& p,
-                std::vector<bool>& clipped) const {
+    /// The free joints' torques at fraction s of interval j in state x = (q_f, qd_f) with the
+    /// prescribed joints at p; `clipped` (per free joint) says which hit their window.
+    /// M: the mass matrix at the current q.
+    VecX torque(int j, double s, const VecX& x, const MatX& M, std::vector<bool>& clipped) const {
         const int nf = dyn_.freeCount();
-        const TrajectorySample ref = sampleTrajectory(plan_, time);
-        const VecX q = dyn_.assemble(x.head(nf), p.q);
+        const TrajectorySample ref = sampleTrajectory(plan_, j, s);
         const VecX e = dyn_.freePart(ref.q) - x.head(nf);
         const VecX ed = dyn_.freePart(ref.qd) - x.tail(nf);
         const auto& freeJ = sc_.model.freeJoints();
-        MatX Mff(nf, nf);
-        const MatX M = massMatrix(sc_.model, q, plan_.loadMass);
-        for (int a = 0; a < nf; ++a)
-            for (int b = 0; b < nf; ++b)
-                Mff(a, b) = M(freeJ[static_cast<size_t>(a)], freeJ[static_cast<size_t>(b)]);
-        VecX tau = dyn_.freePart(ref.tau) + Mff * (kp_ * e + kd_ * ed);
+        VecX tau = dyn_.freePart(ref.tau) + dyn_.freeBlock(M) * (kp_ * e + kd_ * ed);
         clipped.assign(static_cast<size_t>(nf), false);
         for (int k = 0; k < nf; ++k) {
             const auto& mo = sc_.model.joint(freeJ[static_cast<size_t>(k)]).motor;
@@ -46,12 +40,14 @@ public:
         return tau;
     }
 
-    /// dx/dt of the closed loop.
-    VecX rate(double time, const VecX& x, std::vector<bool>& clipped) const {
+    /// dx/dt of the closed loop at fraction s of interval j.
+    VecX rate(int j, double s, const VecX& x, std::vector<bool>& clipped) const {
         const int nf = dyn_.freeCount();
-        const PrescribedSample p = prescribedLaw(sc_, time);
+        const PrescribedSample p = prescribedLaw(sc_, (j + s) * plan_.h());
+        const MatX M = massMatrix(sc_.model, dyn_.assemble(x.head(nf), p.q), plan_.loadMass);
         VecX dx(2 * nf);
-        dx << x.tail(nf), dyn_.acceleration(x, torque(time, x, p, clipped), plan_.loadMass, p);
+        dx << x.tail(nf),
+            dyn_.acceleration(x, torque(j, s, x, M, clipped), plan_.loadMass, p, M);
         return dx;
     }
 
@@ -62,16 +58,16 @@ private:
     double kp_, kd_;
 };
 
-/// One classical RK4 step of length H from `time`; `clipped` from its first stage.
-VecX rk4Step(const Controller& c, double time, const VecX& x, double H,
+/// One classical RK4 step inside interval j, from fraction s0 to s0 + ds (H = ds h seconds);
+/// `clipped` from its first stage. The stages name their interval, so a held euler torque is
+/// the interval's own at its end too.
+VecX rk4Step(const Controller& c, int j, double s0, double ds, double H, const VecX& x,
              std::vector<bool>& clipped) {
     std::vector<bool> ignored;
-    // stage times a hair inside the step, so that a held torque is the one of this interval
-    const double eps = 1e-9 * H;
-    const VecX k1 = c.rate(time + eps, x, clipped);
-    const VecX k2 = c.rate(time + H / 2, x + H / 2 * k1, ignored);
-    const VecX k3 = c.rate(time + H / 2, x + H / 2 * k2, ignored);
-    const VecX k4 = c.rate(time + H - eps, x + H * k3, ignored);
+    const VecX k1 = c.rate(j, s0, x, clipped);
+    const VecX k2 = c.rate(j, s0 + ds / 2, x + H / 2 * k1, ignored);
+    const VecX k3 = c.rate(j, s0 + ds / 2, x + H / 2 * k2, ignored);
+    const VecX k4 = c.rate(j, s0 + ds, x + H * k3, ignored);
     return x + H / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
 }
 
@@ -116,7 +112,9 @@ TrackingReport checkTracking(const Scenario& sc, const Trajectory& plan,
         const double time = plan.duration * k / steps;
         const double dev = record(sc, plan, dyn, time, x, r);
         if (dev > r.maxDeviation) r.maxDeviation = dev, r.maxDeviationTime = time;
-        x = rk4Step(controller, time, x, H, clipped);
+        const int j = k / r.substeps;
+        const double ds = 1.0 / r.substeps;
+        x = rk4Step(controller, j, (k % r.substeps) * ds, ds, H, x, clipped);
         for (int f = 0; f < nf; ++f)
             if (clipped[static_cast<size_t>(f)]) {
                 ++clippedSteps[static_cast<size_t>(f)];

@@ -92,11 +92,20 @@ VecX subv(const VecX& v, const std::vector<int>& idx) {
 
 VecX StateSpaceDynamics::acceleration(const VecX& x, const VecX& tauFree, double loadMass,
                                       const PrescribedSample& p) const {
+    return acceleration(x, tauFree, loadMass, p,
+                        massMatrix(model_, assemble(x.head(nf_), p.q), loadMass));
+}
+
+VecX StateSpaceDynamics::acceleration(const VecX& x, const VecX& tauFree, double loadMass,
+                                      const PrescribedSample& p, const MatX& M) const {
     const VecX q = assemble(x.head(nf_), p.q);
     const VecX qd = assemble(x.tail(nf_), p.qd);
-    const MatX M = massMatrix(model_, q, loadMass);
     const VecX b = inverseDynamics(model_, q, qd, assemble(VecX::Zero(nf_), p.qdd), loadMass);
     return sub(M, free_, free_).llt().solve(tauFree - subv(b, free_));
+}
+
+MatX StateSpaceDynamics::freeBlock(const MatX& M) const {
+    return sub(M, free_, free_);
 }
 
 VecX StateSpaceDynamics::jointTorques(const VecX& x, const VecX& qddFree, double loadMass,

@@ -56,6 +56,11 @@ public:
     /// f(X, tau_f, m_L) of eq. (11): accelerations of the free joints.
     VecX acceleration(const VecX& x, const VecX& tauFree, double loadMass,
                       const PrescribedSample& p) const;
+    /// The same with M(q, m_L) of the full q already computed (massMatrix).
+    VecX acceleration(const VecX& x, const VecX& tauFree, double loadMass, const PrescribedSample& p,
+                      const MatX& M) const;
+    /// M_ff: the free joints' block of a full mass matrix.
+    MatX freeBlock(const MatX& M) const;
 
     struct Linearization {
         VecX f;         ///< qdd_f, n_f

@@ -1,5 +1,7 @@
 #include "geometry/Clearance.h"
 
+#include "transcription/Transcription.h"
+
 #include "kinematics/Kinematics.h"
 
 #include <algorithm>
@@ -160,9 +162,8 @@ ClearanceReport clearanceAlong(const Scenario& sc, const Trajectory& t) {
     for (int j = 0; j <= t.points; ++j)
         for (int k = 0; k < kFineGrid && (j < t.points || k == 0); ++k) {
             const double a = double(k) / kFineGrid;
-            const ClearanceSample s = k == 0
-                                          ? g.closestAt(t.q.col(j))
-                                          : g.closestAt((1 - a) * t.q.col(j) + a * t.q.col(j + 1));
+            // between the nodes, the motion the transcription stands for
+            const ClearanceSample s = g.closestAt(positionAt(t, j, a));
             r.fine.push_back(s.distance);
             if (s.distance < r.fineMinimum)
                 r.fineMinimum = s.distance, r.fineTime = (j + a) * t.h(), r.finePair = s.pair;

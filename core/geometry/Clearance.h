@@ -83,8 +83,8 @@ struct ClearanceReport {
     int collidingNodes = 0; ///< nodes with a pair at distance < 0
     int closeNodes = 0;     ///< nodes with a pair closer than the scene's clearance
     /// Between the nodes: the smallest distance on a grid kFineGrid times finer than the nodes,
-    /// the joints interpolated linearly (as the explicit Euler step moves them), its time (s)
-    /// and pair.
+    /// the joints moving as the trajectory's transcription interpolates them (positionAt), its
+    /// time (s) and pair.
     std::vector<double> fine; ///< m, at t = i h / kFineGrid, i = 0..kFineGrid m
     double fineMinimum = kInf;
     double fineTime = 0.0;

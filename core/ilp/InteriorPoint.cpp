@@ -51,6 +51,49 @@ struct StandardForm {
     std::vector<double> fixedValue;
 };
 
+/// LDL' of the augmented matrix under an approximate-minimum-degree ordering computed once:
+/// the permuted matrix's pattern and where each of its values comes from are fixed, so a
+/// factorization copies the values into it and factorizes it as it stands (Eigen's own
+/// ordering would build and permute a new matrix at every factorization).
+class PermutedLdlt {
+public:
+    explicit PermutedLdlt(const SpMat& lower) {
+        const SpMat full = lower.selfadjointView<Eigen::Lower>();
+        Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> pinv;
+        Eigen::AMDOrdering<int>()(full, pinv);
+        perm_ = pinv.inverse();
+        // the same twist applied to the positions of the values tells where each comes from
+        SpMat positions = lower;
+        for (int k = 0; k < positions.nonZeros(); ++k) positions.valuePtr()[k] = k;
+        permuted_.resize(lower.rows(), lower.cols());
+        permuted_.selfadjointView<Eigen::Upper>() =
+            positions.selfadjointView<Eigen::Lower>().twistedBy(perm_);
+        permuted_.makeCompressed();
+        source_.resize(static_cast<size_t>(permuted_.nonZeros()));
+        for (int k = 0; k < permuted_.nonZeros(); ++k)
+            source_[static_cast<size_t>(k)] = static_cast<int>(permuted_.valuePtr()[k]);
+        ldlt_.analyzePattern(permuted_);
+    }
+    /// Factorizes `lower` (the pattern given to the constructor); false on a zero pivot.
+    bool factorize(const SpMat& lower) {
+        const double* from = lower.valuePtr();
+        double* to = permuted_.valuePtr();
+        for (size_t k = 0; k < source_.size(); ++k) to[k] = from[source_[k]];
+        ldlt_.factorize(permuted_);
+        return ldlt_.info() == Eigen::Success;
+    }
+    Vec solve(const Vec& b) const {
+        const Vec pb = perm_ * b;
+        return perm_.transpose() * Vec(ldlt_.solve(pb));
+    }
+
+private:
+    Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> perm_;
+    SpMat permuted_;
+    std::vector<int> source_;
+    Eigen::SimplicialLDLT<SpMat, Eigen::Upper, Eigen::NaturalOrdering<int>> ldlt_;
+};
+
 StandardForm toStandardForm(const LinearProgram& lp) {
     StandardForm f;
     f.nOriginal = lp.columns();
@@ -229,8 +272,7 @@ LpSolution solveInteriorPoint(const LinearProgram& lp, const LpOptions& options,
         for (int p = K.outerIndexPtr()[j]; p < K.outerIndexPtr()[j + 1]; ++p)
             if (K.innerIndexPtr()[p] == j) diagPos[static_cast<size_t>(j)] = p;
     }
-    Eigen::SimplicialLDLT<SpMat, Eigen::Lower, Eigen::AMDOrdering<int>> ldlt;
-    ldlt.analyzePattern(K);
+    PermutedLdlt ldlt(K);
 
     // Starting point: the reference point (x = 0 here) moved inside the bounds, duals 1.
     Vec x(n), y = Vec::Zero(mr), zl = Vec::Zero(n), zu = Vec::Zero(n);
@@ -250,9 +292,12 @@ LpSolution solveInteriorPoint(const LinearProgram& lp, const LpOptions& options,
     for (int j : hasUp) zu(j) = 1.0;
 
     const double regularization = 1e-10; // rho and delta (measured best of 1e-13..1e-7)
-    // Iterative refinement while it pays: the triangular solves are the largest cost (measured
-    // at m = 800: 45 % of the run against 10 % for the factorizations).
+    // Iterative refinement while it pays: the triangular solves are the largest cost of a run,
+    // about twice the factorizations (docs/benchmarks.md).
     const int maxRefine = 3;
+    // The predictor only sets the centring parameter and the corrector's second-order term, so
+    // its direction needs no refinement: the corrector's, which moves the iterate, is refined.
+    const int kPredictorRefine = 0;
     const double refineTol = 1e-12;
     // Residual tolerances on the scaled problem, the gap in the LP's own units.
     // The primal tolerance is what the ILP's Euler steps need; the dual and gap tolerances only
@@ -280,14 +325,15 @@ LpSolution solveInteriorPoint(const LinearProgram& lp, const LpOptions& options,
         o.head(n) = -theta.cwiseProduct(v.head(n)) + A.transpose() * v.tail(mr);
         o.tail(mr) = A * v.head(n);
     };
-    auto newton = [&](const Vec& rd, const Vec& rp, const Vec& rl, const Vec& ru) {
+    auto newton = [&](const Vec& rd, const Vec& rp, const Vec& rl, const Vec& ru,
+                      int refinements) {
         rhs.head(n) = rd;
         for (int j : hasLo) rhs(j) -= rl(j) / sl(j);
         for (int j : hasUp) rhs(j) += ru(j) / su(j);
         rhs.tail(mr) = rp;
         sol = ldlt.solve(rhs);
         double last = kInf;
-        for (int it = 0; it < maxRefine; ++it) { // refinement against the unregularized system
+        for (int it = 0; it < refinements; ++it) { // refinement against the unregularized system
             applyK(sol, res);
             res = rhs - res;
             const double r = infNorm(res);
@@ -322,8 +368,7 @@ LpSolution solveInteriorPoint(const LinearProgram& lp, const LpOptions& options,
             double* kv = K.valuePtr();
             for (int j = 0; j < n; ++j) kv[diagPos[static_cast<size_t>(j)]] = -theta(j);
             for (int i = 0; i < mr; ++i) kv[diagPos[static_cast<size_t>(n + i)]] = 1e-12;
-            ldlt.factorize(K);
-            if (ldlt.info() != Eigen::Success) break;
+            if (!ldlt.factorize(K)) break;
             rhs.head(n).setZero();
             rhs.tail(mr) = rp;
             sol = ldlt.solve(rhs);
@@ -418,8 +463,7 @@ LpSolution solveInteriorPoint(const LinearProgram& lp, const LpOptions& options,
             double* kv = K.valuePtr();
             for (int j = 0; j < n; ++j) kv[diagPos[static_cast<size_t>(j)]] = -(theta(j) + reg);
             for (int i = 0; i < mr; ++i) kv[diagPos[static_cast<size_t>(n + i)]] = reg;
-            ldlt.factorize(K);
-            factored = ldlt.info() == Eigen::Success;
+            factored = ldlt.factorize(K);
         }
         if (!factored)
             return finishWith(LpStatus::NumericalFailure,
@@ -430,7 +474,7 @@ LpSolution solveInteriorPoint(const LinearProgram& lp, const LpOptions& options,
         // Predictor (affine scaling).
         for (int j : hasLo) rl(j) = -sl(j) * zl(j);
         for (int j : hasUp) ru(j) = -su(j) * zu(j);
-        newton(rd, rp, rl, ru);
+        newton(rd, rp, rl, ru, kPredictorRefine);
         double ap = std::min(maxStep(hasLo, sl, dx), maxStep(hasUp, su, -dx));
         double ad = std::min(maxStep(hasLo, zl, dzl), maxStep(hasUp, zu, dzu));
         double muAff = 0.0;
@@ -442,7 +486,7 @@ LpSolution solveInteriorPoint(const LinearProgram& lp, const LpOptions& options,
         // Corrector: centring plus Mehrotra's second-order term.
         for (int j : hasLo) rl(j) = sigma * mu - sl(j) * zl(j) - dx(j) * dzl(j);
         for (int j : hasUp) ru(j) = sigma * mu - su(j) * zu(j) + dx(j) * dzu(j);
-        newton(rd, rp, rl, ru);
+        newton(rd, rp, rl, ru, maxRefine);
         ap = std::min(maxStep(hasLo, sl, dx), maxStep(hasUp, su, -dx));
         ad = std::min(maxStep(hasLo, zl, dzl), maxStep(hasUp, zu, dzu));
         const double eta = 0.995; // fraction of the way to the boundary

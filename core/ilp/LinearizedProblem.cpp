@@ -17,8 +17,10 @@ struct Columns {
     int u0 = 0;  ///< tau(j)_c at u0 + j nu + c
     int e0 = 0;  ///< e_r at e0 + r
     int s0 = -1; ///< slacks: s+(j)_r at s0 + 2 j nx + r, s-(j)_r at s0 + (2j+1) nx + r
-    int a0 = -1; ///< polish magnitudes |tau - uRef|
-    int v0 = -1; ///< torque-rate magnitudes |tau(j+1) - tau(j)|, j = 0..m-2
+    /// polish: tau - uRef = a+ - a-, a+ at a0 + 2 (j nu + k), a- after it
+    int a0 = -1;
+    /// torque rates: tau(j+1) - tau(j) = v+ - v-, j = 0..controlNodes-2, laid out as a0's
+    int v0 = -1;
 };
 
 Columns addCommonColumns(LinearProgram& lp, const LinearizedProblem& p, bool withStates) {
@@ -39,15 +41,17 @@ Columns addCommonColumns(LinearProgram& lp, const LinearizedProblem& p, bool wit
         for (int j = 0; j < p.m; ++j)
             for (int r = 0; r < 2 * p.nx; ++r) lp.addColumn(0.0, kInf, -p.elasticWeight);
     }
+    // |y| in the objective as y = y+ - y-, y+, y- >= 0, each at the weight: one equality row per
+    // term (two inequality rows with one magnitude column cost the interior point more)
     if (p.uWeight.size() > 0) {
         c.a0 = lp.columns();
         for (int j = 0; j < p.controlNodes; ++j)
-            for (int k = 0; k < p.nu; ++k) lp.addColumn(0.0, kInf, -p.uWeight(k));
+            for (int k = 0; k < 2 * p.nu; ++k) lp.addColumn(0.0, kInf, -p.uWeight(k / 2));
     }
     if (p.rateWeight.size() > 0) {
         c.v0 = lp.columns();
         for (int j = 0; j + 1 < p.controlNodes; ++j)
-            for (int k = 0; k < p.nu; ++k) lp.addColumn(0.0, kInf, -p.rateWeight(k));
+            for (int k = 0; k < 2 * p.nu; ++k) lp.addColumn(0.0, kInf, -p.rateWeight(k / 2));
     }
     return c;
 }
@@ -57,18 +61,16 @@ void addPolishRows(LinearProgram& lp, const LinearizedProblem& p, const Columns&
         const int g = lp.addGroup("torque-rate regularization");
         for (int j = 0; j + 1 < p.controlNodes; ++j)
             for (int k = 0; k < p.nu; ++k) {
-                const int v = c.v0 + j * p.nu + k, u0 = c.u0 + j * p.nu + k, u1 = u0 + p.nu;
-                lp.rows.push_back({{v, u1, u0}, {1.0, -1.0, 1.0}, 0.0, kInf, g});
-                lp.rows.push_back({{v, u1, u0}, {1.0, 1.0, -1.0}, 0.0, kInf, g});
+                const int v = c.v0 + 2 * (j * p.nu + k), u0 = c.u0 + j * p.nu + k, u1 = u0 + p.nu;
+                lp.rows.push_back({{u1, u0, v, v + 1}, {1.0, -1.0, -1.0, 1.0}, 0.0, 0.0, g});
             }
     }
     if (c.a0 < 0) return;
     const int g = lp.addGroup("polish |dtau|");
     for (int j = 0; j < p.controlNodes; ++j)
         for (int k = 0; k < p.nu; ++k) {
-            const int a = c.a0 + j * p.nu + k, u = c.u0 + j * p.nu + k;
-            lp.rows.push_back({{a, u}, {1.0, -1.0}, -p.uRef(k, j), kInf, g});
-            lp.rows.push_back({{a, u}, {1.0, 1.0}, p.uRef(k, j), kInf, g});
+            const int a = c.a0 + 2 * (j * p.nu + k), u = c.u0 + j * p.nu + k;
+            lp.rows.push_back({{u, a, a + 1}, {1.0, -1.0, 1.0}, p.uRef(k, j), p.uRef(k, j), g});
         }
 }
 
@@ -247,9 +249,12 @@ LinearizedSolution solveSparseForm(const LinearizedProblem& p, const LpOptions& 
         for (int j = 0; j < p.controlNodes; ++j)
             for (int k = 0; k < p.nu; ++k) {
                 at(c.u0 + j * p.nu + k) = p.ulin(k, j);
-                if (c.a0 >= 0) at(c.a0 + j * p.nu + k) = std::fabs(p.ulin(k, j) - p.uRef(k, j));
+                auto split = [&](int col, double y) {
+                    at(col) = std::max(y, 0.0), at(col + 1) = std::max(-y, 0.0);
+                };
+                if (c.a0 >= 0) split(c.a0 + 2 * (j * p.nu + k), p.ulin(k, j) - p.uRef(k, j));
                 if (c.v0 >= 0 && j + 1 < p.controlNodes)
-                    at(c.v0 + j * p.nu + k) = std::fabs(p.ulin(k, j + 1) - p.ulin(k, j));
+                    split(c.v0 + 2 * (j * p.nu + k), p.ulin(k, j + 1) - p.ulin(k, j));
             }
     }
     LinearizedSolution s = finish(lp, p, c, o, cancel, t0, true);

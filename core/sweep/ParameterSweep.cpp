@@ -108,6 +108,7 @@ SweepResult runSweep(const Json& doc, const SweepSpec& spec, const SweepProgress
                 pt.defect = r.checks.defect;
                 pt.trackingDeviation = r.tracking.maxDeviation;
                 pt.executable = r.tracking.executable;
+                pt.trackingTolerance = r.tracking.tolerance;
             } catch (const std::exception& e) { // an invalid scene at this value: report it
                 pt.status = IlpStatus::Failed;
                 pt.message = e.what();

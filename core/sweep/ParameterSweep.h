@@ -35,9 +35,10 @@ struct SweepPoint {
     double loadMass = 0.0;        ///< kg, m_L of the best consistent trajectory
     int lpSolves = 0;
     double seconds = 0.0; ///< wall time of this point's ILP
-    double defect = 0.0; ///< the transcription's defect of the result
+    double defect = 0.0;  ///< the transcription's defect of the result
     /// closed-loop execution (checks/Tracking.h): the tool's largest deviation from the plan, m
     double trackingDeviation = 0.0;
+    double trackingTolerance = 0.0; ///< m, the verdict's bound
     bool executable = false;
 };
 

@@ -44,6 +44,10 @@ VecX positionAt(const Trajectory& t, int j, double s) {
 
 TrajectorySample sampleTrajectory(const Trajectory& t, double time) {
     const auto [j, s] = intervalOf(t, time);
+    return sampleTrajectory(t, j, s);
+}
+
+TrajectorySample sampleTrajectory(const Trajectory& t, int j, double s) {
     const IntervalWeights w = intervalWeights(t.transcription, s, t.h());
     TrajectorySample out;
     out.q = t.q.col(j) + w.a0 * t.qd.col(j) + w.a1 * t.qd.col(j + 1);
@@ -63,7 +67,8 @@ std::pair<double, double> prescribedEnds(const Scenario& sc, int k) {
     while (model.redundancy()[fi].prescribed != joint) ++fi;
     const auto& g = model.redundancy()[fi];
     const double c = g.coefficients(g.prescribed);
-    return {(sc.task.redundancyStart[fi] - g.offset) / c, (sc.task.redundancyEnd[fi] - g.offset) / c};
+    return {(sc.task.redundancyStart[fi] - g.offset) / c,
+            (sc.task.redundancyEnd[fi] - g.offset) / c};
 }
 } // namespace
 
@@ -104,8 +109,8 @@ PrescribedMotion prescribedMotion(const Scenario& sc) {
         a *= scale;
         pm.q(k, 0) = q0;
         for (int j = 0; j < m; ++j)
-            pm.q(k, j + 1) = pm.q(k, j) + (tr == Transcription::Euler ? h * v(j)
-                                                                       : 0.5 * h * (v(j) + v(j + 1)));
+            pm.q(k, j + 1) =
+                pm.q(k, j) + (tr == Transcription::Euler ? h * v(j) : 0.5 * h * (v(j) + v(j + 1)));
         pm.q(k, m) = q1; // exact up to rounding; make it exact
         pm.qd.row(k) = v.transpose();
         if (tr == Transcription::Euler) {
@@ -178,11 +183,11 @@ TranscribedDynamics::linearize(const MatX& X, const MatX& u, double loadMass,
     const MatX I = MatX::Identity(nx, nx), If = MatX::Identity(nf_, nf_);
     if (kind_ == Transcription::Euler) {
         for (size_t j = 0; j < ms; ++j) {
-            p.G[j] = I + h_ * A[j];                      // eq. (15)
-            p.G[j].topRightCorner(nf_, nf_) = h_ * If;   // exact zeros kept
-            p.H[j] = h_ * Bt[j];                         // eq. (16)
-            p.B[j] = h_ * c[j];                          // eq. (17)
-            p.D[j] = h_ * d[j];                          // eqs. (18-19)
+            p.G[j] = I + h_ * A[j];                    // eq. (15)
+            p.G[j].topRightCorner(nf_, nf_) = h_ * If; // exact zeros kept
+            p.H[j] = h_ * Bt[j];                       // eq. (16)
+            p.B[j] = h_ * c[j];                        // eq. (17)
+            p.D[j] = h_ * d[j];                        // eqs. (18-19)
         }
         return L;
     }

@@ -44,6 +44,9 @@ struct TrajectorySample {
     VecX q, qd, tau;
 };
 TrajectorySample sampleTrajectory(const Trajectory& t, double time);
+/// The same inside interval j at fraction s (0..1): s = 1 is the end of interval j, where an
+/// euler torque is still tau(j).
+TrajectorySample sampleTrajectory(const Trajectory& t, int j, double s);
 /// q of all joints at t_j + s h by the transcription's interpolant.
 VecX positionAt(const Trajectory& t, int j, double s);
 
@@ -70,9 +73,7 @@ public:
     int controls() const { return controlCount(kind_, m_); }
     double h() const { return h_; }
     const PrescribedMotion& prescribed() const { return pm_; }
-    PrescribedSample sample(int j) const {
-        return {pm_.q.col(j), pm_.qd.col(j), pm_.qdd.col(j)};
-    }
+    PrescribedSample sample(int j) const { return {pm_.q.col(j), pm_.qd.col(j), pm_.qdd.col(j)}; }
 
     /// F(X, tau_f, m_L) = (qd_f, f) at node j (eq. 12).
     VecX derivative(int j, const VecX& x, const VecX& tauFree, double loadMass) const;
@@ -90,9 +91,8 @@ public:
     /// euler, where E = I and Hn = 0). Fills p.G, p.H, p.B, p.D and, for trapezoidal, p.E and
     /// p.Hn; returns the dynamics' linearization at each control node (for rows on the
     /// prescribed joints' torques).
-    std::vector<StateSpaceDynamics::Linearization> linearize(const MatX& X, const MatX& u,
-                                                              double loadMass,
-                                                              LinearizedProblem& p) const;
+    std::vector<StateSpaceDynamics::Linearization>
+    linearize(const MatX& X, const MatX& u, double loadMass, LinearizedProblem& p) const;
 
 private:
     const StateSpaceDynamics& dyn_;
