@@ -56,7 +56,8 @@ Options:
   --set KEY=VALUE       override any scene value by its dotted path, e.g.
                         --set joints.theta1.motor.K1=35 --set task.redundancy.beta.end=2*pi/5
                         (array elements by name or index; VALUE is JSON or a bare word)
-  --lp condensed|sparse LP form: the paper's condensed eq. (45) or the sparse form (default)
+  --lp condensed|sparse LP form: the paper's condensed eq. (45) (with the euler transcription and
+                        no torque smoothing, which it needs) or the sparse form (default)
   --max-iterations N    cap on LP solves                      (solver.max_iterations)
   --csv FILE            write the trajectory, one row per node (see docs/cli.md)
   --json FILE           write the summary as JSON
@@ -139,6 +140,10 @@ Args parseArgs(int argc, char** argv) {
             if (v != "sparse" && v != "condensed")
                 usageError("--lp must be 'sparse' or 'condensed', not '" + v + "'");
             a.sets.emplace_back("solver.lp", "\"" + v + "\"");
+            if (v == "condensed") { // the paper's eq. (45): euler, and no smoothing (simplex)
+                a.sets.emplace_back("solver.transcription", "\"euler\"");
+                a.sets.emplace_back("solver.torque_rate_weight", "0");
+            }
         } else if (opt == "--set") {
             const std::string kv = value();
             const auto eq = kv.find('=');

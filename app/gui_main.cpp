@@ -16,6 +16,7 @@
 #include <QSpinBox>
 #include <QThread>
 #include <QTimer>
+#include <cstdio>
 #include <iterator>
 #include <memory>
 
@@ -110,6 +111,13 @@ int main(int argc, char** argv) {
                         sp->toBox()->setValue(to);
                         sp->stepsBox()->setValue(steps);
                         sp->start();
+                        if (!sp->isRunning()) { // refused (the panel says why): do not wait
+                            std::fprintf(stderr,
+                                         "maxload --screenshots: the sweep of %s did not "
+                                         "start\n",
+                                         qPrintable(path));
+                            QApplication::exit(1);
+                        }
                     };
                     auto round = std::make_shared<int>(0);
                     QObject::connect(

@@ -37,7 +37,7 @@ add_dependencies(tst_gui maxload-cli)
 add_test(NAME cli_default_scene_executable
          COMMAND maxload-cli solve ${MAXLOAD_SCENES_DIR}/puma_tracked.json --quiet)
 set_tests_properties(cli_default_scene_executable PROPERTIES
-    PASS_REGULAR_EXPRESSION "transcription: trapezoidal, torque reserve 5 %.*result: converged.*m_L = 3\\.08[0-9]+ kg.*trapezoidal defect [0-9.]+e-1[0-9].*torque reversals: [0-4][ ;].*closed loop [^\n]*: executable\n +tool within [0-4]\\.[0-9]+ mm of the plan[^\n]*, [0-1]\\.[0-9]+ mm from the goal"
+    PASS_REGULAR_EXPRESSION "transcription: trapezoidal, torque reserve 5 %.*result: converged.*m_L = 3\\.08[0-9]+ kg.*trapezoidal defect [0-9.]+e-1[0-9].*torque reversals [^:]*: [0-4][ ;].*closed loop [^\n]*: executable\n +tool within [0-4]\\.[0-9]+ mm of the plan[^\n]*, [0-1]\\.[0-9]+ mm from the goal"
     TIMEOUT 120)
 # The paper's method exactly: today's 3.4651 kg, which a controller cannot execute.
 add_test(NAME cli_paper_method_not_executable
@@ -60,6 +60,19 @@ add_test(NAME cli_sweep_duration
 set_tests_properties(cli_sweep_duration PROPERTIES
     PASS_REGULAR_EXPRESSION "2.4  converged +3.46[0-9]+.*sweep: 3 points in [0-9.]+ s with 2 job\\(s\\); 0 not converged"
     TIMEOUT 120)
+# The reserve sweep of docs/method.md: the table shows the closed-loop verdict of each point.
+add_test(NAME cli_sweep_torque_reserve
+         COMMAND maxload-cli sweep ${MAXLOAD_SCENES_DIR}/puma_tracked.json --param task.torque_reserve
+                 --from 0 --to 0.1 --steps 3 --jobs 2 --quiet)
+set_tests_properties(cli_sweep_torque_reserve PROPERTIES
+    PASS_REGULAR_EXPRESSION "  0  converged +3\\.42[0-9]+ .*[0-9.]+ NOT\n +0\\.05  converged +3\\.08[0-9]+ .*[0-9.]+ ok\n.*sweep: 3 points"
+    TIMEOUT 120)
+# A key the scene leaves at its default can be swept (the sweep writes it).
+add_test(NAME cli_sweep_defaulted_key_six_joints
+         COMMAND maxload-cli sweep ${MAXLOAD_SCENES_DIR}/puma_wrist_planar_base.json --param task.torque_reserve
+                 --from 0 --to 0.1 --steps 2 --jobs 2 --quiet)
+set_tests_properties(cli_sweep_defaulted_key_six_joints PROPERTIES
+    PASS_REGULAR_EXPRESSION "sweep: 2 points in [0-9.]+ s with 2 job\\(s\\); 0 not converged" TIMEOUT 120)
 add_test(NAME cli_sweep_bad_parameter
          COMMAND maxload-cli sweep ${MAXLOAD_SCENES_DIR}/puma_tracked.json --param task.name
                  --from 1 --to 2 --steps 3)

@@ -21,6 +21,7 @@
 #include <QFile>
 #include <QJsonDocument>
 #include <QJsonObject>
+#include <QLabel>
 #include <QProcess>
 #include <QSignalSpy>
 #include <QSpinBox>
@@ -61,6 +62,8 @@ private slots:
     void restartWhileRunning();
     void brokenSceneKeepsCurrent();
     void mainWindowRun();
+    void closedLoopVerdictShown_data();
+    void closedLoopVerdictShown();
     void editUndoRedo();
     void badValueLeavesModelUnchanged();
     void saveAndReopen();
@@ -193,6 +196,46 @@ void TstGui::brokenSceneKeepsCurrent() {
     QCOMPARE(w.scenario()->name, name);
 }
 
+// The closed-loop verdict in the summary (green executable / red NOT executable) and the
+// Closed loop tab's label, for the defaults and the paper's method.
+void TstGui::closedLoopVerdictShown_data() {
+    QTest::addColumn<QString>("file");
+    QTest::addColumn<bool>("executable");
+    QTest::newRow("defaults") << "puma_tracked.json" << true;
+    QTest::newRow("paper's method") << "puma_tracked_paper.json" << false;
+}
+
+void TstGui::closedLoopVerdictShown() {
+    QFETCH(QString, file);
+    QFETCH(bool, executable);
+    MainWindow w;
+    w.show();
+    QVERIFY(w.openScene(QString::fromStdString(scenePath(file.toUtf8().constData()))));
+    QSignalSpy done(w.runner(), &SolverRunner::finished);
+    w.run();
+    QTRY_COMPARE_WITH_TIMEOUT(done.count(), 1, 120000);
+    QTRY_VERIFY_WITH_TIMEOUT(w.lastResult().has_value(), 5000);
+    QCOMPARE(w.lastResult()->tracking.executable, executable);
+    const auto* browser = w.findChild<QTextBrowser*>();
+    const QString text = browser->toPlainText(), html = browser->toHtml();
+    QVERIFY2(text.contains("Closed loop"), qPrintable(text));
+    QVERIFY2(text.contains(executable ? "executable: the tool within" : "NOT executable"),
+             qPrintable(text));
+    // red when not executable (#c62828), green otherwise (#1a7f37)
+    QVERIFY2(html.contains(executable ? "#1a7f37" : "#c62828", Qt::CaseInsensitive),
+             qPrintable(html));
+    // the Closed loop tab: its verdict label and three charts
+    ResultCharts* charts = w.resultCharts();
+    int tab = -1;
+    for (int k = 0; k < charts->count(); ++k)
+        if (charts->tabText(k) == "Closed loop") tab = k;
+    QVERIFY(tab >= 0);
+    const auto labels = charts->widget(tab)->findChildren<QLabel*>();
+    QCOMPARE(labels.size(), 1);
+    QVERIFY(labels.front()->text().startsWith(executable ? "Executable" : "NOT executable"));
+    QCOMPARE(charts->widget(tab)->findChildren<QChartView*>().size(), 3);
+}
+
 void TstGui::mainWindowRun() {
     MainWindow w;
     w.show();
@@ -205,9 +248,9 @@ void TstGui::mainWindowRun() {
     QTRY_VERIFY_WITH_TIMEOUT(w.lastResult().has_value(), 5000);
     QCOMPARE(w.loadChart()->lastLoad(), r.loadMass);
     QVERIFY(w.loadChart()->pointCount() >= 10);
-    // Figs. 4-8, the tau-qd motor lines and det(J_a): 2 per joint, path and height, 2 per
-    // limited joint, det
-    QTRY_COMPARE(w.resultCharts()->chartCount(), 2 * 4 + 2 + 3 + 3 + 1);
+    // Figs. 4-8, the tau-qd motor lines, det(J_a) and the closed loop: 2 per joint, path and
+    // height, 2 per limited joint, det, and deviation, tool paths and clipped torques
+    QTRY_COMPARE(w.resultCharts()->chartCount(), 2 * 4 + 2 + 3 + 3 + 1 + 3);
     QVERIFY(w.lastResult().has_value());
     // any chart exports as PNG and SVG
     QTemporaryDir dir;

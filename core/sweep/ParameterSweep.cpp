@@ -57,13 +57,28 @@ void validateSweep(const Json& doc, const SweepSpec& spec) {
     // object would only fail at every point.
     const std::string ptr = pointerOfPath(doc, spec.parameter);
     const Json::json_pointer jp(ptr);
-    if (ptr.empty() || !doc.contains(jp))
-        throw ScenarioError({{ptr, "the scene has no value \"" + spec.parameter +
-                                       "\" to sweep (see docs/scene-format.md)"}});
-    const Json& at = doc.at(jp);
-    if (!at.is_number() && !at.is_string())
-        throw ScenarioError(
-            {{ptr, "the swept parameter must be a number, not " + std::string(at.type_name())}});
+    const auto noValue = [&] {
+        return ScenarioError({{ptr, "the scene has no value \"" + spec.parameter +
+                                        "\" to sweep (see docs/scene-format.md)"}});
+    };
+    if (ptr.empty()) throw noValue();
+    if (doc.contains(jp)) {
+        const Json& at = doc.at(jp);
+        if (!at.is_number() && !at.is_string())
+            throw ScenarioError({{ptr, "the swept parameter must be a number, not " +
+                                           std::string(at.type_name())}});
+    } else {
+        // A key the file leaves at its default (task.torque_reserve, say) can be swept: the
+        // sweep writes it. A key the loader does not know would only be ignored.
+        Json probe = doc;
+        try {
+            applyOverride(probe, spec.parameter, numberText(spec.from));
+        } catch (const ScenarioError&) {
+            throw noValue();
+        }
+        for (const auto& w : scenarioFromJson(probe).warnings)
+            if (w.pointer == ptr) throw noValue();
+    }
     // Both ends must give valid scenes (the values in between are checked as they run).
     scenarioFromJson(documentFor(doc, spec, spec.from));
     scenarioFromJson(documentFor(doc, spec, spec.to));
