@@ -10,6 +10,7 @@
 #include "scene/SceneLoader.h"
 
 #include <atomic>
+#include <cmath>
 #include <csignal>
 #include <cstdio>
 #include <cstring>
@@ -190,13 +191,19 @@ void printTracking(const Scenario& sc, const TrackingReport& t) {
     if (t.saturatedJoint >= 0 && t.saturatedFraction > 0)
         clipped = fmt("%.1f %% of the time", 100 * t.saturatedFraction) + " clipped (" +
                   sc.model.joint(t.saturatedJoint).name + ")";
-    std::printf("  closed loop (computed-torque PD, %g rad/s, zeta %g, motors' full windows): %s\n"
-                "          tool within %.3g mm of the plan (largest at t = %.4g s), %.3g mm from "
-                "the goal at T; %s\n",
+    std::printf("  closed loop (computed-torque PD, %g rad/s, zeta %g, motors' full windows): %s\n",
                 t.naturalFrequency, t.damping,
                 t.executable ? "executable"
-                             : fmt("NOT executable (tolerance %g mm)", 1e3 * t.tolerance).c_str(),
-                1e3 * t.maxDeviation, t.maxDeviationTime, 1e3 * t.finalError, clipped.c_str());
+                             : fmt("NOT executable (tolerance %g mm)", 1e3 * t.tolerance).c_str());
+    if (!std::isfinite(t.maxDeviation)) {
+        std::printf("          the simulation diverged; %s\n", clipped.c_str());
+        return;
+    }
+    std::printf("          tool %s %.3g mm %s the plan (largest at t = %.4g s), %.3g mm from the "
+                "goal at T; %s\n",
+                t.executable ? "within" : "strays up to", 1e3 * t.maxDeviation,
+                t.executable ? "of" : "from", t.maxDeviationTime, 1e3 * t.finalError,
+                clipped.c_str());
 }
 
 } // namespace

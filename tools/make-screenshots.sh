@@ -3,7 +3,8 @@
 # main window with each result tab (main-window-*.png), a duration sweep and a sweep of the
 # torque reserve; then the crate scene, of which the 3D
 # view (optimal, and the initial trajectory inside the crate) and the Clearance tab are kept
-# (obstacle-scene-*.png), and the Obstacles editor on the paper scene before a solve
+# (obstacle-scene-*.png), the paper's method's Closed loop tab (paper-method-closed-loop.png),
+# and the Obstacles editor on the paper scene before a solve
 # (obstacle-editor-preview.png). Needs xvfb (apt-get install xvfb xauth) and a build in ./build.
 # Usage: tools/make-screenshots.sh [OUTPUT_DIR]
 set -euo pipefail
@@ -19,6 +20,9 @@ for tab in robot-3d robot-3d-initial clearance; do
     cp "$tmp/obstacle-scene-$tab.png" "$out/"
 done
 rm -f "$out/main-window-clearance.png" # the paper scene has no geometry
+# the paper's method: its Closed loop tab, not executable
+run "$tmp" --prefix paper-method scenes/puma_tracked_paper.json
+cp "$tmp/paper-method-closed-loop.png" "$out/"
 # the Obstacles editor: a box added to the paper scene, in 3D before any solve (a view test)
 MAXLOAD_SCREENSHOT_EDITOR="$out/obstacle-editor-preview.png" LIBGL_ALWAYS_SOFTWARE=1 \
     xvfb-run -a -s "-screen 0 1600x1000x24" ./build/tests/tst_robotview \

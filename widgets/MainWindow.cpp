@@ -31,6 +31,7 @@
 #include <QTabWidget>
 #include <QTextBrowser>
 #include <QToolBar>
+#include <cmath>
 #include <sstream>
 
 namespace maxload {
@@ -363,14 +364,19 @@ QString trackingParagraph(const Scenario& sc, const TrackingReport& t) {
         clipped = MainWindow::tr("%1 clipped %2 % of the time")
                       .arg(QString::fromStdString(sc.model.joint(t.saturatedJoint).name))
                       .arg(100 * t.saturatedFraction, 0, 'f', 1);
+    const QString how =
+        !std::isfinite(t.maxDeviation)
+            ? MainWindow::tr("the simulation diverged")
+            : (t.executable ? MainWindow::tr("the tool within %1 mm of the plan")
+                            : MainWindow::tr("the tool strays up to %1 mm from the plan"))
+                      .arg(1e3 * t.maxDeviation, 0, 'g', 3) +
+                  MainWindow::tr(", %1 mm from the goal at T").arg(1e3 * t.finalError, 0, 'g', 3);
     return MainWindow::tr("<p><b>Closed loop</b> (computed-torque PD, %1 rad/s, motors' full "
-                          "windows)<br><span style='color:%2'><b>%3</b>: the tool within %4 mm "
-                          "of the plan, %5 mm from the goal at T</span><br>%6</p>")
+                          "windows)<br><span style='color:%2'><b>%3</b>: %4</span><br>%5</p>")
         .arg(t.naturalFrequency)
         .arg(t.executable ? "#1a7f37" : "#c62828")
         .arg(t.executable ? MainWindow::tr("executable") : MainWindow::tr("NOT executable"))
-        .arg(1e3 * t.maxDeviation, 0, 'g', 3)
-        .arg(1e3 * t.finalError, 0, 'g', 3)
+        .arg(how)
         .arg(clipped);
 }
 } // namespace

@@ -323,7 +323,7 @@ void ResultCharts::showTracking(const Scenario& sc, const IlpResult& r) {
             ? tr("Executable: a computed-torque PD controller (%1 rad/s, zeta %2) keeps the tool "
                  "within %3 mm of the plan (tolerance %4 mm) with the motors' full windows.")
             : tr("NOT executable: under a computed-torque PD controller (%1 rad/s, zeta %2) the "
-                 "tool strays %3 mm from the plan (tolerance %4 mm).");
+                 "tool strays up to %3 mm from the plan (tolerance %4 mm).");
     auto* label = new QLabel(verdict.arg(t.naturalFrequency)
                                  .arg(t.damping)
                                  .arg(1e3 * t.maxDeviation, 0, 'g', 3)
