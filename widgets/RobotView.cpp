@@ -1,5 +1,7 @@
 #include "RobotView.h"
 
+#include "transcription/Transcription.h"
+
 #include "dynamics/RigidBodyAlgorithms.h"
 #include "kinematics/Kinematics.h"
 
@@ -452,11 +454,12 @@ void RobotView::updatePose() {
     const Trajectory* t = current();
     if (!t || !sc_) return;
     const RobotModel& m = sc_->model;
-    // pose between the nodes: linear in q
+    // pose between the nodes: as the trajectory's transcription interpolates them (the motion
+    // the clearance report and the closed-loop check follow)
     const double s = std::clamp(time_ / t->h(), 0.0, double(t->points));
     const int j = std::min(int(std::floor(s)), t->points - 1);
     const double f = s - j;
-    const VecX q = (1 - f) * t->q.col(j) + f * t->q.col(j + 1);
+    const VecX q = positionAt(*t, j, f);
     std::vector<rb::FrameState<double>> fr;
     const VecX zero = VecX::Zero(m.dof());
     rb::forwardPass<double>(m, q, zero, zero, Vec3::Zero(), fr);

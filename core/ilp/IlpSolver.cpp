@@ -52,14 +52,13 @@ class Workspace {
 public:
     explicit Workspace(const Scenario& sc)
         : sc(sc), dyn(sc.model), tr(sc, dyn), nf(dyn.freeCount()), nx(2 * nf), m(sc.task.points),
-          nc(tr.controls()), h(sc.task.duration / sc.task.points) {}
+          nc(tr.controls()) {}
 
     const Scenario& sc;
     StateSpaceDynamics dyn;
     TranscribedDynamics tr;
     int nf, nx, m;
     int nc; ///< torque nodes
-    double h;
     /// The scene's collision geometry (null without a "geometry" section); posed per node.
     std::unique_ptr<RobotGeometry> geometry =
         sc.geometry.empty() ? nullptr : std::make_unique<RobotGeometry>(sc);
@@ -138,7 +137,7 @@ public:
         // trapezoidal they move with qd(1) by at most h/2 |qd(1)|, and interval 1's rows hold.
         for (int j = 1; j <= m; ++j)
             for (int k = 0; k < S && (j < m || k == 0); ++k) {
-                const IntervalWeights w = intervalWeights(tr.kind(), double(k) / S, h);
+                const IntervalWeights w = intervalWeights(tr.kind(), double(k) / S, tr.h());
                 VecX qf = z.X.col(j).head(nf) + w.a0 * z.X.col(j).tail(nf);
                 VecX qp = pm.q.col(j) + w.a0 * pm.qd.col(j);
                 if (w.a1 != 0.0) {

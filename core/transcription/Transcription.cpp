@@ -38,6 +38,7 @@ std::pair<int, double> intervalOf(const Trajectory& t, double time) {
 
 VecX positionAt(const Trajectory& t, int j, double s) {
     if (s == 0.0) return t.q.col(j);
+    if (s == 1.0) return t.q.col(j + 1); // a node exactly (a sampled initial trajectory too)
     const IntervalWeights w = intervalWeights(t.transcription, s, t.h());
     return t.q.col(j) + w.a0 * t.qd.col(j) + w.a1 * t.qd.col(j + 1);
 }
