@@ -25,6 +25,9 @@ private slots:
     void unknownKeysWarn();
     void badInput_data();
     void badInput();
+    void executionSettings_data();
+    void executionSettings();
+    void executionDefaultsFollowTheLp();
     void badTask_data();
     void badTask();
     void singularGoal();
@@ -263,6 +266,87 @@ void TstScene::badInput() {
                               is.message.find(message.toStdString()) != std::string::npos);
         QVERIFY2(found, e.what());
     }
+}
+
+// The settings of issue 10 (transcription, torque reserve, closed-loop check) on the defaults
+// scene: each bad value is named by its pointer.
+void TstScene::executionSettings_data() {
+    QTest::addColumn<QString>("path");
+    QTest::addColumn<QString>("value");
+    QTest::addColumn<QString>("pointer");
+    QTest::addColumn<QString>("message");
+    QTest::newRow("reserve 0.5") << "task.torque_reserve"
+                                 << "0.5"
+                                 << "/task/torque_reserve"
+                                 << "must be in [0, 0.5)";
+    QTest::newRow("negative reserve") << "task.torque_reserve"
+                                      << "-0.01"
+                                      << "/task/torque_reserve"
+                                      << "must be in [0, 0.5)";
+    QTest::newRow("unknown transcription") << "solver.transcription"
+                                           << "\"rk4\""
+                                           << "/solver/transcription"
+                                           << "must be \"trapezoidal\" or \"euler\"";
+    QTest::newRow("condensed with trapezoidal") << "solver.lp"
+                                                << "\"condensed\""
+                                                << "/solver/transcription"
+                                                << "written for \"euler\"";
+    QTest::newRow("too few RK4 steps") << "checks.tracking.substeps"
+                                       << "5"
+                                       << "/checks/tracking/substeps"
+                                       << "20 to 1000";
+    QTest::newRow("zero frequency") << "checks.tracking.natural_frequency"
+                                    << "0"
+                                    << "/checks/tracking/natural_frequency"
+                                    << "must be > 0";
+    QTest::newRow("negative tolerance") << "checks.tracking.tolerance"
+                                        << "-1"
+                                        << "/checks/tracking/tolerance"
+                                        << "must be > 0";
+}
+
+void TstScene::executionSettings() {
+    QFETCH(QString, path);
+    QFETCH(QString, value);
+    QFETCH(QString, pointer);
+    QFETCH(QString, message);
+    Json doc = defaultDocument();
+    applyOverride(doc, path.toStdString(), value.toStdString());
+    try {
+        scenarioFromJson(doc);
+        QFAIL("the scene was accepted");
+    } catch (const ScenarioError& e) {
+        bool found = false;
+        for (const auto& is : e.issues())
+            found = found || (is.pointer == pointer.toStdString() &&
+                              is.message.find(message.toStdString()) != std::string::npos);
+        QVERIFY2(found, e.what());
+    }
+}
+
+// A scene that names none of them gets trapezoidal, r = 0.05 and w = 1e-3; LPs that go to the
+// simplex (condensed, or lp_method simplex) default to euler (condensed) and w = 0.
+void TstScene::executionDefaultsFollowTheLp() {
+    Json doc = defaultDocument();
+    doc["solver"].erase("transcription");
+    doc["solver"].erase("torque_rate_weight");
+    doc["task"].erase("torque_reserve");
+    doc.erase("checks");
+    const Scenario a = scenarioFromJson(doc).scenario;
+    QCOMPARE(a.solver.transcription, Transcription::Trapezoidal);
+    QCOMPARE(a.solver.torqueRateWeight, 1e-3);
+    QCOMPARE(a.task.torqueReserve, 0.05);
+    QCOMPARE(a.tracking.naturalFrequency, 20.0);
+    QCOMPARE(a.tracking.tolerance, 5e-3);
+    doc["solver"]["lp"] = "condensed";
+    const Scenario b = scenarioFromJson(doc).scenario;
+    QCOMPARE(b.solver.transcription, Transcription::Euler);
+    QCOMPARE(b.solver.torqueRateWeight, 0.0);
+    doc["solver"]["lp"] = "sparse";
+    doc["solver"]["lp_method"] = "simplex";
+    const Scenario c = scenarioFromJson(doc).scenario;
+    QCOMPARE(c.solver.transcription, Transcription::Trapezoidal);
+    QCOMPARE(c.solver.torqueRateWeight, 0.0);
 }
 
 // Tasks that load but cannot be set up: the initial trajectory names the field.
