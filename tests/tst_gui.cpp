@@ -194,6 +194,29 @@ void TstGui::brokenSceneKeepsCurrent() {
     QVERIFY(!w.openScene(bad));
     QVERIFY(w.lastError().contains("/joints/1/motor/K1"));
     QCOMPARE(w.scenario()->name, name);
+    // hostile files (issue 11): nested 100,000 deep, a device that never ends; each refused at
+    // once with the current scene kept and the app usable (it still solves)
+    QFile h(bad);
+    QVERIFY(h.open(QIODevice::WriteOnly | QIODevice::Truncate));
+    h.write("{\"format_version\": 1, \"joints\": [{\"origin\": ");
+    h.write(QByteArray(100000, '['));
+    h.write(QByteArray(100000, ']'));
+    h.write("}]}");
+    h.close();
+    QElapsedTimer t;
+    t.start();
+    QVERIFY(!w.openScene(bad));
+    QVERIFY2(w.lastError().contains("/joints/0/origin/0/0") &&
+                 w.lastError().contains("nested deeper than 64 levels"),
+             qPrintable(w.lastError()));
+    QVERIFY(!w.openScene("/dev/zero"));
+    QVERIFY2(w.lastError().contains("not a regular file"), qPrintable(w.lastError()));
+    QVERIFY(t.elapsed() < 5000);
+    QCOMPARE(w.scenario()->name, name);
+    QSignalSpy done(w.runner(), &SolverRunner::finished);
+    w.run();
+    QTRY_COMPARE_WITH_TIMEOUT(done.count(), 1, 120000);
+    QCOMPARE(done.takeFirst().at(0).value<IlpResult>().status, IlpStatus::Converged);
 }
 
 // The closed-loop verdict in the summary (green executable / red NOT executable) and the

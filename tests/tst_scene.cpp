@@ -7,8 +7,11 @@
 #include "kinematics/Kinematics.h"
 #include "scene/Expression.h"
 
+#include <QElapsedTimer>
 #include <QtTest>
+#include <fstream>
 #include <numbers>
+#include <sys/stat.h>
 
 using namespace maxload;
 using namespace maxload::test;
@@ -34,6 +37,8 @@ private slots:
     void singularStart();
     void malformedJson();
     void hugeNumbers();
+    void hostileFiles_data();
+    void hostileFiles();
     void hostileInputs();
     void allErrorsReported();
 };
@@ -450,6 +455,77 @@ void TstScene::malformedJson() {
     } catch (const ScenarioError& e) {
         QVERIFY(std::string(e.what()).find("cannot open") != std::string::npos);
     }
+}
+
+// Files that a stranger could send (issue 11): each a clear error at once, never a crash, a
+// hang or an unbounded read.
+void TstScene::hostileFiles_data() {
+    QTest::addColumn<QString>("kind");
+    QTest::addColumn<QString>("pointer");
+    QTest::addColumn<QString>("message");
+    QTest::newRow("arrays 100,000 deep") << "deep arrays"
+                                         << "/joints/0/origin/0/0/0"
+                                         << "nested deeper than 64 levels";
+    QTest::newRow("objects 100,000 deep") << "deep objects"
+                                          << "/task/x/x/x"
+                                          << "nested deeper than 64 levels";
+    QTest::newRow("/dev/zero") << "/dev/zero"
+                               << ""
+                               << "not a regular file";
+    QTest::newRow("/dev/urandom") << "/dev/urandom"
+                                  << ""
+                                  << "not a regular file";
+    QTest::newRow("a FIFO") << "fifo"
+                            << ""
+                            << "not a regular file";
+    QTest::newRow("a directory") << "directory"
+                                 << ""
+                                 << "is a directory";
+    QTest::newRow("17 MiB") << "large"
+                            << ""
+                            << "larger than 16 MiB";
+}
+
+void TstScene::hostileFiles() {
+    QFETCH(QString, kind);
+    QFETCH(QString, pointer);
+    QFETCH(QString, message);
+    QTemporaryDir dir;
+    std::string path = kind.toStdString();
+    auto write = [&](const std::string& text) {
+        path = dir.filePath("scene.json").toStdString();
+        std::ofstream(path, std::ios::binary) << text;
+    };
+    const size_t deep = 100000;
+    if (kind == "deep arrays")
+        write("{\"format_version\": 1, \"joints\": [{\"origin\": " + std::string(deep, '[') +
+              std::string(deep, ']') + "}]}");
+    else if (kind == "deep objects") {
+        std::string t = "{\"format_version\": 1, \"task\": ";
+        for (size_t k = 0; k < deep; ++k) t += "{\"x\": ";
+        write(t + "1" + std::string(deep + 1, '}') + "}");
+    } else if (kind == "fifo") {
+        path = dir.filePath("fifo.json").toStdString();
+        QVERIFY(::mkfifo(path.c_str(), 0600) == 0);
+    } else if (kind == "directory") {
+        path = dir.path().toStdString();
+    } else if (kind == "large") {
+        write("{\"format_version\": 1, \"name\": \"" + std::string(17u << 20, 'x') + "\"}");
+    }
+    QElapsedTimer t;
+    t.start();
+    try {
+        readSceneFile(path);
+        QFAIL("accepted");
+    } catch (const ScenarioError& e) {
+        bool found = false;
+        for (const auto& is : e.issues())
+            found =
+                found || ((pointer.isEmpty() || is.pointer.rfind(pointer.toStdString(), 0) == 0) &&
+                          is.message.find(message.toStdString()) != std::string::npos);
+        QVERIFY2(found, e.what());
+    }
+    QVERIFY2(t.elapsed() < 2000, qPrintable(QString("%1 ms").arg(t.elapsed())));
 }
 
 void TstScene::hugeNumbers() {

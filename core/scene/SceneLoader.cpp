@@ -4,7 +4,9 @@
 
 #include <Eigen/Eigenvalues>
 #include <cmath>
+#include <filesystem>
 #include <fstream>
+#include <functional>
 #include <initializer_list>
 #include <optional>
 #include <set>
@@ -253,9 +255,60 @@ double limitValue(Reader& rd, const Json& lim, const std::string& ptr, const cha
 
 } // namespace
 
+namespace {
+/// Tracks where the parser is (as a JSON pointer) and refuses values nested deeper than
+/// kMaxSceneDepth: a scene needs about six levels, and a document nested tens of thousands deep
+/// would overflow the stack of any recursive walk over it (the loader's, the app's, a dump).
+class DepthGuard {
+public:
+    bool operator()(int depth, Json::parse_event_t event, Json& parsed) {
+        using E = Json::parse_event_t;
+        switch (event) {
+        case E::object_start:
+        case E::array_start:
+            if (depth >= kMaxSceneDepth)
+                throw ScenarioError(pointer(), "nested deeper than " +
+                                                   std::to_string(kMaxSceneDepth) +
+                                                   " levels (a scene needs about 6)");
+            frames_.push_back({event == E::array_start, 0, {}});
+            break;
+        case E::key:
+            frames_.back().key = parsed.get<std::string>();
+            break;
+        case E::object_end:
+        case E::array_end:
+            frames_.pop_back();
+            next();
+            break;
+        case E::value:
+            next();
+            break;
+        }
+        return true;
+    }
+
+private:
+    struct Frame {
+        bool array;
+        size_t index;
+        std::string key;
+    };
+    void next() {
+        if (!frames_.empty() && frames_.back().array) ++frames_.back().index;
+    }
+    std::string pointer() const {
+        std::string p;
+        for (const auto& f : frames_) p = f.array ? child(p, f.index) : child(p, f.key);
+        return p;
+    }
+    std::vector<Frame> frames_;
+};
+} // namespace
+
 Json parseSceneText(const std::string& text) {
     try {
-        return Json::parse(text);
+        DepthGuard guard;
+        return Json::parse(text, std::ref(guard));
     } catch (const Json::parse_error& e) {
         size_t line = 1, col = 1;
         const size_t upto = std::min<size_t>(e.byte > 0 ? e.byte - 1 : 0, text.size());
@@ -282,13 +335,28 @@ Json parseSceneText(const std::string& text) {
 }
 
 Json readSceneFile(const std::string& path) {
+    // Regular files only, asked before opening: opening a FIFO blocks until a writer comes,
+    // and a device (/dev/zero, /dev/urandom) never ends.
+    std::error_code ec;
+    const auto st = std::filesystem::status(path, ec);
+    if (ec || !std::filesystem::exists(st))
+        throw ScenarioError("", "cannot open scene file '" + path + "': no such file");
+    if (std::filesystem::is_directory(st))
+        throw ScenarioError("", "'" + path + "' is a directory, not a scene file");
+    if (!std::filesystem::is_regular_file(st))
+        throw ScenarioError("", "'" + path +
+                                    "' is not a regular file (a FIFO, a socket or a device): "
+                                    "a scene must be a JSON file");
     std::ifstream in(path, std::ios::binary);
     if (!in) throw ScenarioError("", "cannot open scene file '" + path + "'");
-    std::ostringstream ss;
-    ss << in.rdbuf();
-    if (ss.str().size() > 64u * 1024u * 1024u)
-        throw ScenarioError("", "scene file is larger than 64 MiB");
-    return parseSceneText(ss.str());
+    // read at most the limit and one byte more, whatever size the file claims
+    std::string text(kMaxSceneBytes + 1, '\0');
+    in.read(text.data(), static_cast<std::streamsize>(text.size()));
+    text.resize(static_cast<size_t>(in.gcount()));
+    if (text.size() > kMaxSceneBytes)
+        throw ScenarioError("", "scene file '" + path + "' is larger than " +
+                                    std::to_string(kMaxSceneBytes >> 20) + " MiB");
+    return parseSceneText(text);
 }
 
 namespace {

@@ -21,9 +21,15 @@ struct LoadedScenario {
     std::vector<SceneIssue> warnings;
 };
 
-/// Parse JSON text; a syntax error becomes a ScenarioError naming line and column.
+/// Containers nested deeper than this are refused (the pointer names the first such value).
+constexpr int kMaxSceneDepth = 64;
+/// Scene files larger than this are refused without reading further.
+constexpr size_t kMaxSceneBytes = size_t(16) << 20;
+/// Parse JSON text; a syntax error becomes a ScenarioError naming line and column, a value
+/// nested deeper than kMaxSceneDepth one naming its pointer.
 Json parseSceneText(const std::string& text);
-/// Read and parse a file; a missing or unreadable file is a ScenarioError too.
+/// Read and parse a regular file of at most kMaxSceneBytes; a missing, unreadable, too large
+/// or not regular file (a directory, a FIFO, a device) is a ScenarioError too.
 Json readSceneFile(const std::string& path);
 
 /// Set the value at a dotted path ("joints.theta1.motor.K1"); array elements are addressed by
