@@ -32,6 +32,24 @@ void usageError(const std::string& msg) {
     std::exit(kExitBadInput);
 }
 
+void checkOutputPath(const std::string& option, const std::string& path) {
+    if (path.empty()) return;
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    if (fs::is_directory(fs::status(path, ec)))
+        usageError(option + " " + path + ": is a directory, not a file");
+    const fs::path parent = fs::path(path).parent_path();
+    if (!parent.empty() && !fs::is_directory(fs::status(parent, ec)))
+        usageError(option + " " + path + ": the folder '" + parent.string() + "' does not exist");
+    // the same temporary file the atomic write uses, created and removed again
+    const std::string probe = path + ".tmp-maxload";
+    {
+        std::ofstream f(probe, std::ios::binary | std::ios::trunc);
+        if (!f) usageError(option + " " + path + ": cannot write a file there");
+    }
+    std::remove(probe.c_str());
+}
+
 namespace {
 
 double parseNumber(const std::string& flag, const std::string& v) {
@@ -140,6 +158,7 @@ int sweepCommand(int argc, char** argv, const std::atomic<bool>& cancel) {
     if (scene.empty()) usageError("sweep needs a SCENE file");
     if (spec.parameter.empty()) usageError("sweep needs --param PATH (e.g. task.duration)");
     if (!haveFrom || !haveTo || !haveSteps) usageError("sweep needs --from, --to and --steps");
+    checkOutputPath("--csv", csv);
     const Json doc = loadDocument(scene);
     try {
         validateSweep(doc, spec);

@@ -165,6 +165,8 @@ Args parseArgs(int argc, char** argv) {
             usageError("more than one scene file given ('" + a.scene + "', '" + opt + "')");
     }
     if (a.scene.empty()) usageError("solve needs a SCENE file");
+    cli::checkOutputPath("--csv", a.csv);
+    cli::checkOutputPath("--json", a.json);
     return a;
 }
 

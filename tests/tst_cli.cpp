@@ -4,6 +4,8 @@
 
 #include "TestSupport.h"
 
+#include <QDir>
+#include <QElapsedTimer>
 #include <QFile>
 #include <QJsonArray>
 #include <QJsonDocument>
@@ -197,14 +199,24 @@ void TstCli::badInputExitsTwo_data() {
                                   << "no element named 'elbow'";
     QTest::newRow("bad lp") << QStringList{"--lp", "dense"} << "--lp must be";
     QTest::newRow("unknown option") << QStringList{"--fast"} << "unknown option '--fast'";
+    // output paths are checked before the solve: a bad one loses no computed result
+    QTest::newRow("--csv a directory") << QStringList{"--points", "400", "--csv", QDir::tempPath()}
+                                       << "is a directory, not a file";
+    QTest::newRow("--json in a missing folder")
+        << QStringList{"--json", QDir::tempPath() + "/no-such-folder-maxload/r.json"}
+        << "does not exist";
 }
 
 void TstCli::badInputExitsTwo() {
     QFETCH(QStringList, args);
     QFETCH(QString, message);
+    QElapsedTimer t;
+    t.start();
     const Run r = runCli(QStringList{"solve", paperScene()} + args);
     QCOMPARE(r.exitCode, 2);
     QVERIFY2(r.err.contains(message), qPrintable(r.err));
+    QVERIFY(!r.out.contains("LP  phase")); // refused before any LP
+    QVERIFY(t.elapsed() < 5000);
 }
 
 void TstCli::elbowSwitchExitsThree() {
