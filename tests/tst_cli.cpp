@@ -193,6 +193,8 @@ void TstCli::badInputExitsTwo_data() {
                                  << "/joints/1/motor/K1";
     QTest::newRow("T = 0") << QStringList{"--duration", "0"} << "/task/duration";
     QTest::newRow("m = 1") << QStringList{"--points", "1"} << "/task/points";
+    QTest::newRow("m = 2^64 - 1") << QStringList{"--points", "18446744073709551615"}
+                                  << "/task/points: is out of range (got 18446744073709551615)";
     QTest::newRow("unreachable start") << QStringList{"--start", "0.5,0.2,3"} << "/task/start";
     QTest::newRow("bad vector") << QStringList{"--goal", "1,2"} << "--goal needs X,Y,Z";
     QTest::newRow("unknown path") << QStringList{"--set", "joints.elbow.motor.K1=3"}

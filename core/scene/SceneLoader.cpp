@@ -127,9 +127,12 @@ public:
         if (!v) return fallback;
         const std::string p = child(ptr, key);
         if (v->is_number_integer() || v->is_number_unsigned()) {
-            const auto i = v->get<long long>();
-            if (i < -1000000000LL || i > 1000000000LL) {
-                error(p, "is out of range");
+            // unsigned first: 2^64 - 1 read as a signed number would wrap to -1
+            const bool tooLarge =
+                v->is_number_unsigned() && v->get<unsigned long long>() > 1000000000ULL;
+            const long long i = tooLarge ? 0 : v->get<long long>();
+            if (tooLarge || i < -1000000000LL || i > 1000000000LL) {
+                error(p, "is out of range (got " + v->dump() + ")");
                 return std::nullopt;
             }
             return static_cast<int>(i);
@@ -466,7 +469,8 @@ void readChecks(Reader& rd, const Json& doc, TrackingSettings& t) {
     if (auto v = rd.integer(*tj, p, "substeps", t.substeps)) {
         if (*v < 20 || *v > 1000)
             rd.error(child(p, "substeps"), "RK4 steps per interval must be 20 to 1000 (h/20 or "
-                                           "finer; got " + std::to_string(*v) + ")");
+                                           "finer; got " +
+                                               std::to_string(*v) + ")");
         else
             t.substeps = *v;
     }
@@ -988,9 +992,9 @@ LoadedScenario scenarioFromJson(const Json& doc) {
         if (S.lp == LpForm::Condensed) S.transcription = Transcription::Euler;
         if (simplexLps) S.torqueRateWeight = 0.0;
         if (sj->contains("transcription")) {
-            rd.choice(*sj, p, "transcription", S.transcription,
-                      {{"trapezoidal", Transcription::Trapezoidal},
-                       {"euler", Transcription::Euler}});
+            rd.choice(
+                *sj, p, "transcription", S.transcription,
+                {{"trapezoidal", Transcription::Trapezoidal}, {"euler", Transcription::Euler}});
             if (S.lp == LpForm::Condensed && S.transcription != Transcription::Euler)
                 rd.error("/solver/transcription",
                          "the condensed LP form (the paper's eq. 45) is written for \"euler\"; "
