@@ -418,7 +418,7 @@ int benchCommand(int argc, char** argv, const std::atomic<bool>& cancel) {
     }
     if (!jsonOut.empty()) {
         try {
-            writeFileAtomically(jsonOut, report.dump(2) + "\n");
+            writeFileAtomically(jsonOut, jsonFileText(report));
         } catch (const std::exception& e) {
             std::cerr << "maxload-cli: " << e.what() << "\n";
             return kExitBadInput;

@@ -354,7 +354,7 @@ int main(int argc, char** argv) {
             writeFileAtomically(args.csv, os.str());
         }
         if (!args.json.empty())
-            writeFileAtomically(args.json, resultSummaryJson(sc, r).dump(2) + "\n");
+            writeFileAtomically(args.json, jsonFileText(resultSummaryJson(sc, r)));
     } catch (const std::exception& e) {
         std::cerr << "maxload-cli: " << e.what() << "\n";
         return kExitBadInput;

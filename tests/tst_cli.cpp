@@ -60,6 +60,7 @@ private slots:
     void badInputExitsTwo_data();
     void badInputExitsTwo();
     void elbowSwitchExitsThree();
+    void brokenUtf8NameStillWritesJson();
     void iterationCapExitsThree();
 };
 
@@ -219,6 +220,26 @@ void TstCli::badInputExitsTwo() {
     QVERIFY2(r.err.contains(message), qPrintable(r.err));
     QVERIFY(!r.out.contains("LP  phase")); // refused before any LP
     QVERIFY(t.elapsed() < 5000);
+}
+
+// A name typed with a broken UTF-8 byte (issue 11): the solve's JSON is still written, the
+// byte replaced by U+FFFD.
+void TstCli::brokenUtf8NameStillWritesJson() {
+    QTemporaryDir dir;
+    const QString json = dir.filePath("u.json");
+    // QProcess would re-encode the argument as valid UTF-8: the shell's printf passes the byte
+    QProcess p;
+    p.start("/bin/sh", {"-c",
+                        "exec \"$0\" solve \"$1\" --json \"$2\" --quiet --set \"$(printf "
+                        "'name=caf\\303')\"",
+                        QString(MAXLOAD_CLI), paperScene(), json});
+    QVERIFY(p.waitForFinished(120000));
+    QCOMPARE(p.exitCode(), 0);
+    QFile f(json);
+    QVERIFY(f.open(QIODevice::ReadOnly));
+    const QByteArray text = f.readAll();
+    QVERIFY(text.contains("\"scene\": \"caf\xef\xbf\xbd\"")); // U+FFFD
+    QVERIFY(QJsonDocument::fromJson(text).object()["converged"].toBool());
 }
 
 void TstCli::elbowSwitchExitsThree() {

@@ -216,7 +216,7 @@ void MainWindow::onDocumentEdited(const Json& doc) {
 }
 
 bool MainWindow::saveSceneAs(const QString& path) {
-    if (!saveText(path, editor_->document().dump(2) + "\n")) return false;
+    if (!saveText(path, jsonFileText(editor_->document()))) return false;
     scenePath_ = path;
     undo_->setClean();
     setWindowTitle(tr("%1[*] - MaxLoad").arg(QFileInfo(path).fileName()));
@@ -484,7 +484,7 @@ void MainWindow::exportJson() {
     const QString path =
         QFileDialog::getSaveFileName(this, tr("Export summary"), QString(), tr("JSON (*.json)"));
     if (path.isEmpty()) return;
-    saveText(path, resultSummaryJson(*scenario_, *result_).dump(2) + "\n");
+    saveText(path, jsonFileText(resultSummaryJson(*scenario_, *result_)));
 }
 
 void MainWindow::closeEvent(QCloseEvent* e) {

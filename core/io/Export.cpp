@@ -159,6 +159,10 @@ nlohmann::ordered_json resultSummaryJson(const Scenario& sc, const IlpResult& r)
     return j;
 }
 
+std::string jsonFileText(const nlohmann::ordered_json& j) {
+    return j.dump(2, ' ', false, nlohmann::ordered_json::error_handler_t::replace) + "\n";
+}
+
 void writeFileAtomically(const std::string& path, const std::string& text) {
     const std::string tmp = path + ".tmp-maxload";
     {

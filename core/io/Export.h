@@ -20,6 +20,11 @@ namespace maxload {
 void writeTrajectoryCsv(std::ostream& out, const Scenario& sc, const Trajectory& t);
 nlohmann::ordered_json resultSummaryJson(const Scenario& sc, const IlpResult& r);
 
+/// A JSON document as the text the files hold: indented by 2, a final newline, and any invalid
+/// UTF-8 in its strings (a scene name typed with a broken byte) replaced by U+FFFD instead of
+/// failing the write.
+std::string jsonFileText(const nlohmann::ordered_json& j);
+
 /// Write text to a file atomically (temporary file, then rename); throws std::runtime_error.
 void writeFileAtomically(const std::string& path, const std::string& text);
 
