@@ -193,6 +193,8 @@ void TstCli::badInputExitsTwo_data() {
     QTest::newRow("negative K1") << QStringList{"--set", "joints.theta1.motor.K1=-3"}
                                  << "/joints/1/motor/K1";
     QTest::newRow("T = 0") << QStringList{"--duration", "0"} << "/task/duration";
+    QTest::newRow("T = 1e-300") << QStringList{"--duration", "1e-300"}
+                                << "/task/duration: duration T of 1e-300 s is below the supported";
     QTest::newRow("m = 1") << QStringList{"--points", "1"} << "/task/points";
     QTest::newRow("m = 2^64 - 1") << QStringList{"--points", "18446744073709551615"}
                                   << "/task/points: is out of range (got 18446744073709551615)";

@@ -891,6 +891,9 @@ LoadedScenario scenarioFromJson(const Json& doc) {
             T.duration = *d;
             if (*d <= 0)
                 rd.error("/task/duration", "duration T must be > 0 s (got " + fmt(*d) + ")");
+            else if (*d < 1e-2) // h = T/m would reach the rounding of the states (1e-300: nan)
+                rd.error("/task/duration",
+                         "duration T of " + fmt(*d) + " s is below the supported 0.01 s");
             else if (*d > 1e4)
                 rd.error("/task/duration",
                          "duration T of " + fmt(*d) + " s is beyond the supported 10000 s");
