@@ -99,7 +99,11 @@ std::string vectorJson(const std::string& flag, const std::string& v) {
         const double d = std::strtod(parts[i].c_str(), &end);
         if (end == parts[i].c_str() || *end != '\0' || !std::isfinite(d))
             usageError(flag + ": '" + parts[i] + "' is not a finite number");
-        out += (i ? "," : "") + parts[i];
+        // the number as read ("5." and "+5" are numbers here, not JSON), exactly
+        char buf[32];
+        std::snprintf(buf, sizeof buf, "%.17g", d);
+        if (i > 0) out += ',';
+        out += buf;
     }
     return out + "]";
 }

@@ -61,6 +61,7 @@ private slots:
     void badInputExitsTwo();
     void elbowSwitchExitsThree();
     void brokenUtf8NameStillWritesJson();
+    void vectorArgumentsAsTyped();
     void iterationCapExitsThree();
 };
 
@@ -242,6 +243,16 @@ void TstCli::brokenUtf8NameStillWritesJson() {
     const QByteArray text = f.readAll();
     QVERIFY(text.contains("\"scene\": \"caf\xef\xbf\xbd\"")); // U+FFFD
     QVERIFY(QJsonDocument::fromJson(text).object()["converged"].toBool());
+}
+
+// "5." and "+0.2" are numbers as a user types them (issue 11): not refused as "a string".
+void TstCli::vectorArgumentsAsTyped() {
+    const Run r = runCli({"solve", paperScene(), "--start", "0.5,+0.2,.30", "--goal", "1.3,0.4,0.3",
+                          "--points", "20", "--quiet"});
+    QVERIFY2(r.exitCode == 0, qPrintable(r.out + r.err));
+    const Run bad = runCli({"solve", paperScene(), "--start", "0.5,0.2x,0.3"});
+    QCOMPARE(bad.exitCode, 2);
+    QVERIFY2(bad.err.contains("--start: '0.2x' is not a finite number"), qPrintable(bad.err));
 }
 
 void TstCli::elbowSwitchExitsThree() {
