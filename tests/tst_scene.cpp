@@ -16,6 +16,20 @@
 using namespace maxload;
 using namespace maxload::test;
 
+namespace {
+/// The error has an issue at `pointer` (or below it, with `prefix`; an empty pointer then
+/// matches any) whose message contains `message`.
+bool namesIssue(const ScenarioError& e, const QString& pointer, const QString& message,
+                bool prefix = false) {
+    const std::string p = pointer.toStdString(), msg = message.toStdString();
+    for (const auto& is : e.issues()) {
+        const bool at = prefix ? (p.empty() || is.pointer.rfind(p, 0) == 0) : is.pointer == p;
+        if (at && is.message.find(msg) != std::string::npos) return true;
+    }
+    return false;
+}
+} // namespace
+
 class TstScene : public QObject {
     Q_OBJECT
 private slots:
@@ -265,11 +279,7 @@ void TstScene::badInput() {
         scenarioFromJson(doc);
         QFAIL("the scene was accepted");
     } catch (const ScenarioError& e) {
-        bool found = false;
-        for (const auto& is : e.issues())
-            found = found || (is.pointer == pointer.toStdString() &&
-                              is.message.find(message.toStdString()) != std::string::npos);
-        QVERIFY2(found, e.what());
+        QVERIFY2(namesIssue(e, pointer, message), e.what());
     }
 }
 
@@ -321,11 +331,7 @@ void TstScene::executionSettings() {
         scenarioFromJson(doc);
         QFAIL("the scene was accepted");
     } catch (const ScenarioError& e) {
-        bool found = false;
-        for (const auto& is : e.issues())
-            found = found || (is.pointer == pointer.toStdString() &&
-                              is.message.find(message.toStdString()) != std::string::npos);
-        QVERIFY2(found, e.what());
+        QVERIFY2(namesIssue(e, pointer, message), e.what());
     }
 }
 
@@ -518,12 +524,7 @@ void TstScene::hostileFiles() {
         readSceneFile(path);
         QFAIL("accepted");
     } catch (const ScenarioError& e) {
-        bool found = false;
-        for (const auto& is : e.issues())
-            found =
-                found || ((pointer.isEmpty() || is.pointer.rfind(pointer.toStdString(), 0) == 0) &&
-                          is.message.find(message.toStdString()) != std::string::npos);
-        QVERIFY2(found, e.what());
+        QVERIFY2(namesIssue(e, pointer, message, true), e.what());
     }
     QVERIFY2(t.elapsed() < 2000, qPrintable(QString("%1 ms").arg(t.elapsed())));
 }

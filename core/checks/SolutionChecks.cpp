@@ -124,29 +124,26 @@ SolutionChecks checkSolution(const Scenario& sc, const Trajectory& t, NodeRates 
     // joints follow their interpolant.
     VecX x(2 * nf);
     x << dyn.freePart(t.q.col(0)), dyn.freePart(t.qd.col(0));
-    auto rhs = [&](double time, const VecX& xs) {
-        interpolateTrajectory(smooth, time, q, qd, qdd);
+    // (stages name their interval, as in checks/Tracking.cpp: a held torque is tau(j) at the
+    // interval's own end too)
+    auto rhs = [&](int j, double s, const VecX& xs) {
+        interpolateTrajectory(smooth, (j + s) * t.h(), q, qd, qdd);
         PrescribedSample p{dyn.prescribedPart(q), dyn.prescribedPart(qd), dyn.prescribedPart(qdd)};
-        // inside interval j (no jump of a held torque at the interval's own end)
-        const VecX tauF = dyn.freePart(sampleTrajectory(t, time).tau);
+        const VecX tauF = dyn.freePart(sampleTrajectory(t, j, s).tau);
         VecX dx(2 * nf);
         dx << xs.tail(nf), dyn.acceleration(xs, tauF, t.loadMass, p);
         return dx;
     };
-    const double H = t.h() / rk4Substeps;
-    for (int j = 0; j < t.points; ++j) {
-        for (int s = 0; s < rk4Substeps; ++s) {
-            // stage times kept a hair inside the interval, so a held torque is tau(j)
-            const double t0 = t.time(j) + s * H, eps = 1e-9 * H;
-            const VecX k1 = rhs(t0 + eps, x);
-            const VecX k2 = rhs(t0 + H / 2, x + H / 2 * k1);
-            const VecX k3 = rhs(t0 + H / 2, x + H / 2 * k2);
-            const VecX k4 = rhs(t0 + H - eps, x + H * k3);
+    const double H = t.h() / rk4Substeps, ds = 1.0 / rk4Substeps;
+    for (int j = 0; j < t.points && x.allFinite(); ++j)
+        for (int k = 0; k < rk4Substeps && x.allFinite(); ++k) {
+            const double s0 = k * ds;
+            const VecX k1 = rhs(j, s0, x);
+            const VecX k2 = rhs(j, s0 + ds / 2, x + H / 2 * k1);
+            const VecX k3 = rhs(j, s0 + ds / 2, x + H / 2 * k2);
+            const VecX k4 = rhs(j, s0 + ds, x + H * k3);
             x += H / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
-            if (!x.allFinite()) break;
         }
-        if (!x.allFinite()) break;
-    }
     const VecX qEnd = dyn.assemble(x.head(nf), dyn.prescribedPart(qGoal));
     c.rk4Tip = x.allFinite() ? toolPosition(model, qEnd) : Vec3::Constant(std::nan(""));
     c.rk4TipError =
