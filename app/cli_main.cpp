@@ -212,6 +212,17 @@ void printTracking(const Scenario& sc, const TrackingReport& t) {
                 clipped.c_str());
 }
 
+/// Exit 3 without a result: the JSON (if asked for) says so; there is no trajectory for a CSV.
+int writeFailure(const Args& args, const Scenario& sc, const std::string& message) {
+    try {
+        if (!args.json.empty())
+            writeFileAtomically(args.json, jsonFileText(failureSummaryJson(sc, message)));
+    } catch (const std::exception& e) {
+        std::cerr << "maxload-cli: " << e.what() << "\n";
+    }
+    return kExitNotSolved;
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
@@ -271,7 +282,7 @@ int main(int argc, char** argv) {
         return kExitBadInput;
     } catch (const std::exception& e) { // e.g. out of memory: report, never abort
         std::cerr << "maxload-cli: the solve failed: " << e.what() << "\n";
-        return kExitNotSolved;
+        return writeFailure(args, sc, std::string("the solve failed: ") + e.what());
     }
 
     const auto& cap = r.initialCapacity;
@@ -307,20 +318,33 @@ int main(int argc, char** argv) {
                 ch.torqueReversals > 0
                     ? (" (" + sc.model.joint(ch.torqueReversalsJoint).name + ")").c_str()
                     : "");
-    std::printf(
-        "          %dx finer grid (inverse dynamics of the interpolated motion): %s;\n", ch.refine,
-        ch.maxTorqueViolationFine > 0
-            ? (fmt("largest window violation %.3g", ch.maxTorqueViolationFine) +
-               (ch.fineJoint >= 0 && sc.model.joint(ch.fineJoint).type == JointType::Prismatic
-                    ? " N"
-                    : " N·m") +
-               " (" + (ch.fineJoint >= 0 ? sc.model.joint(ch.fineJoint).name : std::string("?")) +
-               fmt(" at t = %.4g s)", ch.fineTime))
-                  .c_str()
-            : "within every window");
-    std::printf("          end error %.2e; open-loop RK4 of the torques drifts %.3g m from the "
-                "goal (information)\n",
-                r.endError, ch.rk4TipError);
+    if (!ch.simulated)
+        std::printf("          the finer grid, the RK4 and the closed-loop check: not run (the "
+                    "solve was cancelled)\n");
+    else
+        std::printf(
+            "          %dx finer grid (inverse dynamics of the interpolated motion): %s;\n",
+            ch.refine,
+            ch.maxTorqueViolationFine > 0
+                ? (fmt("largest window violation %.3g", ch.maxTorqueViolationFine) +
+                   (ch.fineJoint >= 0 && sc.model.joint(ch.fineJoint).type == JointType::Prismatic
+                        ? " N"
+                        : " N·m") +
+                   " (" +
+                   (ch.fineJoint >= 0 ? sc.model.joint(ch.fineJoint).name : std::string("?")) +
+                   fmt(" at t = %.4g s)", ch.fineTime))
+                      .c_str()
+                : "within every window");
+    if (ch.simulated && !std::isfinite(ch.rk4TipError))
+        std::printf("          end error %.2e; the open-loop RK4 of the torques diverges "
+                    "(information)\n",
+                    r.endError);
+    else if (ch.simulated)
+        std::printf("          end error %.2e; open-loop RK4 of the torques drifts %.3g m from "
+                    "the goal (information)\n",
+                    r.endError, ch.rk4TipError);
+    else
+        std::printf("          end error %.2e\n", r.endError);
     printTracking(sc, r.tracking);
     if (!r.clearance.nodes.empty()) {
         auto line = [&](const char* what, const ClearanceReport& c, const Trajectory& t) {

@@ -12,6 +12,23 @@
 using namespace maxload;
 using namespace maxload::test;
 
+namespace {
+/// A dense random n x n LP (max c'x, Ax <= b, x >= 0) big enough for many simplex pivots.
+LinearProgram denseRandomLp(int n) {
+    std::mt19937 rng(3);
+    std::uniform_real_distribution<double> u(0.0, 1.0);
+    LinearProgram lp;
+    for (int c = 0; c < n; ++c) lp.addColumn(0, kInf, u(rng));
+    for (int r = 0; r < n; ++r) {
+        LinearProgram::Row row;
+        for (int c = 0; c < n; ++c) row.index.push_back(c), row.value.push_back(u(rng));
+        row.upper = 1.0 + u(rng);
+        lp.rows.push_back(row);
+    }
+    return lp;
+}
+} // namespace
+
 class TstLp : public QObject {
     Q_OBJECT
 private slots:
@@ -19,6 +36,8 @@ private slots:
     void freeColumnsAndRanges();
     void infeasibleAndUnbounded();
     void cancelFlagAbortsSimplex();
+    void pivotBudgetEndsSimplex();
+    void badlyScaledLpEndsWithinBudget();
     void condensedEqualsSparse_data();
     void condensedEqualsSparse();
     void interiorPointSmallLps_data();
@@ -75,22 +94,59 @@ void TstLp::infeasibleAndUnbounded() {
 
 void TstLp::cancelFlagAbortsSimplex() {
     // A dense random LP big enough for many simplex iterations; a set flag aborts it.
-    std::mt19937 rng(3);
-    std::uniform_real_distribution<double> u(0.0, 1.0);
-    LinearProgram lp;
     const int n = 400;
-    for (int c = 0; c < n; ++c) lp.addColumn(0, kInf, u(rng));
-    for (int r = 0; r < n; ++r) {
-        LinearProgram::Row row;
-        for (int c = 0; c < n; ++c) row.index.push_back(c), row.value.push_back(u(rng));
-        row.upper = 1.0 + u(rng);
-        lp.rows.push_back(row);
-    }
+    const LinearProgram lp = denseRandomLp(n);
     std::atomic<bool> cancel{true};
     const LpSolution s = solveLinearProgram(lp, {}, &cancel);
     QCOMPARE(s.status, LpStatus::Cancelled);
     cancel = false;
     QVERIFY(solveLinearProgram(lp, {}, &cancel).ok());
+}
+
+/// The dense 400 x 400 LP above: with a budget of half the pivots it needs, the simplex ends
+/// as "iteration limit" after exactly that many pivots (plus the one that crossed it).
+void TstLp::pivotBudgetEndsSimplex() {
+    const int n = 400;
+    const LinearProgram lp = denseRandomLp(n);
+    const LpSolution full = solveLinearProgram(lp);
+    QVERIFY(full.ok());
+    QVERIFY2(full.iterations > 20, qPrintable(QString::number(full.iterations)));
+    LpOptions o;
+    o.pivotsPerRowAndColumn = 0.5 * static_cast<double>(full.iterations) / (2 * n);
+    o.pivotsPerNonZero = 0; // (this dense LP has 160,000)
+    const long long budget = static_cast<long long>(std::ceil(o.pivotsPerRowAndColumn * 2 * n));
+    const LpSolution cut = solveLinearProgram(lp, o);
+    QCOMPARE(cut.status, LpStatus::IterationLimit);
+    QVERIFY2(cut.iterations > budget && cut.iterations <= budget + 2,
+             qPrintable(QString("%1 pivots, budget %2").arg(cut.iterations).arg(budget)));
+    QVERIFY(QString::fromStdString(cut.message).contains("pivot budget"));
+    QCOMPARE(lpStatusName(cut.status), "iteration limit");
+    qInfo("%lld pivots to the optimum; with a budget of %lld: %s", full.iterations, budget,
+          cut.message.c_str());
+}
+
+/// K1 = 1e-9 N·m (now refused by the loader) made every LP of the paper scene fall back to the
+/// simplex, which pivoted for the whole 60 s time limit (80,000 pivots in 2 s on 462 rows).
+/// With the budget the same LP ends within 20 pivots per row and column, whatever the clock.
+void TstLp::badlyScaledLpEndsWithinBudget() {
+    Scenario sc = paperScenario();
+    std::vector<Joint> joints = sc.model.joints();
+    joints[1].motor.K1 = 1e-9;
+    sc.model = RobotModel(joints, sc.model.toolParent(), sc.model.toolPoint(), sc.model.gravity(),
+                          sc.model.redundancy());
+    IlpSolver solver(sc);
+    const LinearizedProblem p = solver.firstLinearization(0.2, true);
+    LpOptions o;
+    o.timeLimitSeconds = 60;
+    const LinearizedSolution s = solveSparseForm(p, o);
+    QVERIFY2(s.lp.status != LpStatus::Timeout, s.lp.message.c_str());
+    const long long budget = static_cast<long long>(std::ceil(std::max(
+        o.pivotsPerRowAndColumn * (static_cast<double>(s.rows) + static_cast<double>(s.cols)),
+        o.pivotsPerNonZero * static_cast<double>(s.nonZeros))));
+    QVERIFY2(s.lp.iterations <= budget + 2,
+             qPrintable(QString("%1 pivots, budget %2").arg(s.lp.iterations).arg(budget)));
+    qInfo("K1 = 1e-9: %s after %lld pivots (budget %lld), %.3f s", lpStatusName(s.lp.status),
+          s.lp.iterations, budget, s.lp.seconds);
 }
 
 void TstLp::condensedEqualsSparse_data() {

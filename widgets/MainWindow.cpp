@@ -410,15 +410,21 @@ void MainWindow::showSummary(const IlpResult* r) {
                  .arg(r->solveSeconds, 0, 'f', 2);
         h += tr("<p>%1</p>").arg(QString::fromStdString(r->message).toHtmlEscaped());
         h += trackingParagraph(sc, r->tracking);
+        const QString simulations =
+            r->checks.simulated
+                ? tr("20x finer grid: %1<br>open-loop RK4 %2 (information)")
+                      .arg(r->checks.maxTorqueViolationFine, 0, 'g', 3)
+                      .arg(std::isfinite(r->checks.rk4TipError)
+                               ? tr("tip drift %1 m").arg(r->checks.rk4TipError, 0, 'g', 3)
+                               : tr("diverges"))
+                : tr("finer grid, RK4 and closed loop: not run (cancelled)");
         h += tr("<p><b>Checks</b><br>%1 defect %2<br>torque windows (less the reserve) at the "
-                "nodes: %3<br>torque reversals: %4<br>20x finer grid: %5<br>open-loop RK4 tip "
-                "drift %6 m (information)</p>")
+                "nodes: %3<br>torque reversals: %4<br>%5</p>")
                  .arg(transcriptionName(r->checks.transcription))
                  .arg(r->checks.defect, 0, 'e', 2)
                  .arg(r->checks.maxTorqueViolationNodes, 0, 'e', 2)
                  .arg(r->checks.torqueReversals)
-                 .arg(r->checks.maxTorqueViolationFine, 0, 'g', 3)
-                 .arg(r->checks.rk4TipError, 0, 'g', 3);
+                 .arg(simulations);
         if (!r->clearance.nodes.empty()) {
             const ClearanceReport& c = r->clearance;
             const ClearanceReport& c0 = r->initialClearance;

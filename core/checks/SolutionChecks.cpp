@@ -71,7 +71,7 @@ int torqueReversals(const Eigen::Ref<const VecX>& series, double threshold) {
 }
 
 SolutionChecks checkSolution(const Scenario& sc, const Trajectory& t, NodeRates rates, int refine,
-                             int rk4Substeps) {
+                             int rk4Substeps, bool simulate) {
     SolutionChecks c;
     c.refine = refine;
     c.rk4Substeps = rk4Substeps;
@@ -96,6 +96,15 @@ SolutionChecks checkSolution(const Scenario& sc, const Trajectory& t, NodeRates 
             c.torqueReversals = n, c.torqueReversalsJoint = i;
     }
 
+    c.endToolError = (toolPosition(model, t.q.col(t.points)) - sc.task.goal).norm();
+    c.endRate = t.qd.col(t.points).cwiseAbs().maxCoeff();
+    if (!simulate) {
+        c.simulated = false;
+        c.maxTorqueViolationFine = c.rk4TipError = std::nan("");
+        c.rk4Tip = Vec3::Constant(std::nan(""));
+        return c;
+    }
+
     VecX q, qd, qdd;
     const Trajectory smooth = rates == NodeRates::EulerForward ? smoothedNodes(t) : t;
     const int N = t.points * refine;
@@ -117,8 +126,6 @@ SolutionChecks checkSolution(const Scenario& sc, const Trajectory& t, NodeRates 
     const StateSpaceDynamics dyn(model);
     const int nf = dyn.freeCount();
     const VecX qGoal = t.q.col(t.points);
-    c.endToolError = (toolPosition(model, t.q.col(t.points)) - sc.task.goal).norm();
-    c.endRate = t.qd.col(t.points).cwiseAbs().maxCoeff();
 
     // RK4 with the torques as the transcription interpolates them (held, or linear); prescribed
     // joints follow their interpolant.

@@ -47,6 +47,9 @@ struct SolutionChecks {
     double rk4TipError = 0.0;  ///< |tool(q_rk4(T)) - goal|, m
     Vec3 rk4Tip = Vec3::Zero();
     int rk4Substeps = 20;
+    /// false: the fine grid and the RK4 were not run (a cancelled solve skips them, so a cancel
+    /// ends within one LP at any m); their fields are then NaN
+    bool simulated = true;
 };
 
 /// The transcription's defect of a trajectory, all joints: max over intervals and rows of
@@ -63,7 +66,9 @@ int torqueReversals(const Eigen::Ref<const VecX>& series, double threshold);
 /// are interpolated through the node positions with central differences instead.
 enum class NodeRates { Exact, EulerForward };
 
+/// The checks of a result. `simulate` false skips the two O(m x refine) simulations (the fine
+/// grid and the RK4), leaving the node checks.
 SolutionChecks checkSolution(const Scenario& sc, const Trajectory& t, NodeRates rates,
-                             int refine = 20, int rk4Substeps = 20);
+                             int refine = 20, int rk4Substeps = 20, bool simulate = true);
 
 } // namespace maxload

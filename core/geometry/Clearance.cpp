@@ -1,8 +1,8 @@
 #include "geometry/Clearance.h"
 
-#include "transcription/Transcription.h"
-
 #include "kinematics/Kinematics.h"
+#include "scene/SceneError.h"
+#include "transcription/Transcription.h"
 
 #include <algorithm>
 #include <cmath>
@@ -33,31 +33,50 @@ int RobotGeometry::addBody(const std::string& name, const ShapeSpec& shape, Body
     return world_.addBody(name, shape, at);
 }
 
+/// The body a scene field describes: a shape Bullet refuses (the loader's ranges make this a
+/// last guard) is reported at that field's JSON pointer.
+int RobotGeometry::addSceneBody(const std::string& pointer, const std::string& name,
+                                const ShapeSpec& shape, BodyKind kind, int joint,
+                                const Eigen::Isometry3d& at) {
+    try {
+        return addBody(name, shape, kind, joint, at);
+    } catch (const std::invalid_argument& e) {
+        throw ScenarioError(pointer, e.what());
+    }
+}
+
 RobotGeometry::RobotGeometry(const Scenario& sc) : sc_(sc) {
     const SceneGeometry& G = sc.geometry;
     const RobotModel& model = sc.model;
-    for (const auto& l : G.links) {
+    for (size_t i = 0; i < G.links.size(); ++i) {
+        const LinkGeometry& l = G.links[i];
         const std::string name = "link " + model.joint(l.joint).name;
         const double half = 0.5 * (l.to - l.from).norm();
         const ShapeSpec shape = l.box          ? ShapeSpec::box(l.halfExtents)
                                 : half > 1e-12 ? ShapeSpec::capsule(l.radius, half)
                                                : ShapeSpec::sphere(l.radius);
-        links_.push_back({addBody(name, shape, BodyKind::Link, l.joint), l.joint,
+        links_.push_back({addSceneBody("/geometry/links/" + std::to_string(i), name, shape,
+                                       BodyKind::Link, l.joint),
+                          l.joint,
                           l.box ? pose(l.rotation, l.center) : segmentFrame(l.from, l.to)});
     }
     if (G.hasLoad())
-        load_ = addBody("load", ShapeSpec::sphere(G.loadRadiusAt(loadMass_)), BodyKind::Load,
-                        model.toolParent());
+        load_ = addSceneBody("/geometry/load", "load", ShapeSpec::sphere(G.loadRadiusAt(loadMass_)),
+                             BodyKind::Load, model.toolParent());
     std::vector<int> fixed;
-    for (const auto& o : G.obstacles)
-        fixed.push_back(addBody("obstacle " + o.name, o.shape, BodyKind::Obstacle, -1,
-                                pose(o.rotation, o.position)));
+    for (size_t i = 0; i < G.obstacles.size(); ++i) {
+        const Obstacle& o = G.obstacles[i];
+        fixed.push_back(addSceneBody("/geometry/obstacles/" + std::to_string(i),
+                                     "obstacle " + o.name, o.shape, BodyKind::Obstacle, -1,
+                                     pose(o.rotation, o.position)));
+    }
     if (G.hasFloor) // a slab 1 m thick and 200 m wide whose top is the floor
         fixed.push_back(addBody("floor", ShapeSpec::box(Vec3(100, 100, 0.5)), BodyKind::Floor, -1,
                                 pose(Mat3::Identity(), Vec3(0, 0, G.floorHeight - 0.5))));
-    const int track = G.hasTrack ? addBody("track", G.track.shape, BodyKind::Track, -1,
-                                           pose(G.track.rotation, G.track.position))
-                                 : -1;
+    const int track = G.hasTrack
+                          ? addSceneBody("/geometry/track", "track", G.track.shape, BodyKind::Track,
+                                         -1, pose(G.track.rotation, G.track.position))
+                          : -1;
     for (const auto& l : links_) {
         for (int f : fixed) pairs_.emplace_back(l.body, f);
         if (track >= 0 && model.joint(l.joint).parent >= 0) pairs_.emplace_back(l.body, track);

@@ -72,6 +72,9 @@ private:
     std::vector<BodyInfo> bodies_; ///< per body of world_
     int addBody(const std::string& name, const ShapeSpec& shape, BodyKind kind, int joint,
                 const Eigen::Isometry3d& at = Eigen::Isometry3d::Identity());
+    int addSceneBody(const std::string& pointer, const std::string& name, const ShapeSpec& shape,
+                     BodyKind kind, int joint,
+                     const Eigen::Isometry3d& at = Eigen::Isometry3d::Identity());
     std::vector<Eigen::Isometry3d> lastFrames_; ///< joint frames at the last closestAt()
 };
 

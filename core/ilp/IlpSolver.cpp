@@ -427,9 +427,11 @@ IlpResult IlpSolver::solve(const IlpProgress& progress, const std::atomic<bool>*
         res.optimalSource = source;
         res.loadMass = best.loadMass;
         const bool eulerNodes = source == "ilp" && best.transcription == Transcription::Euler;
-        res.checks =
-            checkSolution(sc_, best, eulerNodes ? NodeRates::EulerForward : NodeRates::Exact);
-        res.tracking = checkTracking(sc_, best);
+        // A cancel asks for the result now: the simulations (seconds at large m) are skipped.
+        const bool simulate = !(cancel && cancel->load());
+        res.checks = checkSolution(
+            sc_, best, eulerNodes ? NodeRates::EulerForward : NodeRates::Exact, 20, 20, simulate);
+        if (simulate) res.tracking = checkTracking(sc_, best);
         res.singularities = singularityReport(sc_, best);
         res.clearance = clearanceAlong(sc_, best);
         res.initialClearance = clearanceAlong(sc_, res.initial);

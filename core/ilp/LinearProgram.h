@@ -58,6 +58,7 @@ enum class LpStatus {
     Suboptimal,
     Cancelled,
     Timeout,
+    IterationLimit, ///< the simplex's pivot budget (LpOptions::pivotsPerRowAndColumn)
     OutOfMemory,
     Failed,
 };
@@ -83,6 +84,14 @@ struct LpOptions {
     double feasibilityTolerance = 1e-11; ///< primal (rhs/bounds) tolerance when tight
     double optimalityTolerance = 1e-11;  ///< dual (reduced cost) tolerance when tight
     double timeLimitSeconds = 0.0;       ///< 0: none
+    /// The simplex's budget: this many pivots per row and column of the LP, or one per non-zero
+    /// if that is more (0: none). The sparse form's LPs take 0.7 to 1.8 pivots per row and
+    /// column (paper scene, m = 50 to 200), the dense condensed form's up to 5.6 at m = 100,
+    /// growing with m as its non-zeros do; a badly scaled LP can pivot without end (80,000 in
+    /// 2 s on 462 rows with K1 = 1e-9 N·m) and then ends as "iteration limit", its cost bounded
+    /// by the LP's size and not by the clock.
+    double pivotsPerRowAndColumn = 20.0;
+    double pivotsPerNonZero = 1.0; ///< the budget's other term (0: rows and columns only)
 };
 
 /// RAII owner of one lp_solve model (lprec). Columns are 1-based in lp_solve and 0-based here;
@@ -96,7 +105,8 @@ public:
     LpSolveModel(const LpSolveModel&) = delete;
     LpSolveModel& operator=(const LpSolveModel&) = delete;
 
-    /// Solve; `cancel` (may be null) aborts the simplex from lp_solve's abort callback.
+    /// Solve; `cancel` (may be null) aborts the simplex from lp_solve's abort callback, which
+    /// also enforces the pivot budget.
     LpSolution solve(const std::atomic<bool>* cancel = nullptr);
 
 private:

@@ -1,5 +1,6 @@
 #include "ilp/LinearProgram.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <lpsolve/lp_lib.h>
@@ -26,6 +27,8 @@ const char* lpStatusName(LpStatus s) {
         return "cancelled";
     case LpStatus::Timeout:
         return "time limit";
+    case LpStatus::IterationLimit:
+        return "iteration limit";
     case LpStatus::OutOfMemory:
         return "out of memory";
     case LpStatus::Failed:
@@ -43,9 +46,21 @@ double toLp(double v) {
     return v;
 }
 
-int __WINAPI abortCallback(lprec*, void* handle) {
-    const auto* flag = static_cast<const std::atomic<bool>*>(handle);
-    return (flag && flag->load(std::memory_order_relaxed)) ? TRUE : FALSE;
+/// What lp_solve's abort callback watches: the user's cancel and the pivot budget.
+struct AbortWatch {
+    const std::atomic<bool>* cancel = nullptr;
+    long long pivotBudget = 0; ///< 0: none
+    bool budgetSpent = false;
+};
+
+int __WINAPI abortCallback(lprec* lp, void* handle) {
+    auto* w = static_cast<AbortWatch*>(handle);
+    if (w->cancel && w->cancel->load(std::memory_order_relaxed)) return TRUE;
+    if (w->pivotBudget > 0 && static_cast<long long>(get_total_iter(lp)) > w->pivotBudget) {
+        w->budgetSpent = true;
+        return TRUE;
+    }
+    return FALSE;
 }
 
 LpStatus mapStatus(int code, std::string& message) {
@@ -99,6 +114,7 @@ LpStatus mapStatus(int code, std::string& message) {
 struct LpSolveModel::Impl {
     lprec* lp = nullptr;
     int ncols = 0;
+    long long pivotBudget = 0;
 };
 
 LpSolveModel::LpSolveModel(const LinearProgram& prog, const LpOptions& options)
@@ -125,6 +141,10 @@ LpSolveModel::LpSolveModel(const LinearProgram& prog, const LpOptions& options)
     set_scaling(lp, SCALE_MEAN + SCALE_EQUILIBRATE);
     if (options.timeLimitSeconds > 0)
         set_timeout(lp, static_cast<long>(std::ceil(options.timeLimitSeconds)));
+    if (options.pivotsPerRowAndColumn > 0 || options.pivotsPerNonZero > 0)
+        d_->pivotBudget = static_cast<long long>(std::ceil(std::max(
+            options.pivotsPerRowAndColumn * (static_cast<double>(prog.rows.size()) + d_->ncols),
+            options.pivotsPerNonZero * static_cast<double>(prog.nonZeros()))));
 
     // Objective first, then rows in row mode (lp_solve's fast path for building).
     std::vector<int> colno;
@@ -192,11 +212,23 @@ LpSolveModel::~LpSolveModel() {
 
 LpSolution LpSolveModel::solve(const std::atomic<bool>* cancel) {
     LpSolution s;
-    put_abortfunc(d_->lp, abortCallback, const_cast<std::atomic<bool>*>(cancel));
+    AbortWatch watch{cancel, d_->pivotBudget};
+    put_abortfunc(d_->lp, abortCallback, &watch);
     const auto t0 = std::chrono::steady_clock::now();
     const int code = ::solve(d_->lp);
+    put_abortfunc(d_->lp, nullptr, nullptr);
     s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     s.status = mapStatus(code, s.message);
+    // an abort after the first feasible basis comes back as SUBOPTIMAL, before it as USERABORT
+    const bool aborted = code == USERABORT || code == SUBOPTIMAL;
+    if (aborted && cancel && cancel->load()) {
+        s.status = LpStatus::Cancelled;
+        s.message = "lp_solve: cancelled";
+    } else if (aborted && watch.budgetSpent) {
+        s.status = LpStatus::IterationLimit;
+        s.message = "lp_solve: the pivot budget of " + std::to_string(watch.pivotBudget) +
+                    ", set by the LP's size, is spent";
+    }
     if (s.status == LpStatus::Optimal) {
         s.x.resize(static_cast<size_t>(d_->ncols));
         get_variables(d_->lp, s.x.data());

@@ -56,6 +56,16 @@ void writeTrajectoryCsv(std::ostream& out, const Scenario& sc, const Trajectory&
     }
 }
 
+nlohmann::ordered_json failureSummaryJson(const Scenario& sc, const std::string& message) {
+    nlohmann::ordered_json j;
+    j["scene"] = sc.name;
+    j["status"] = ilpStatusName(IlpStatus::Failed);
+    j["message"] = message;
+    j["converged"] = false;
+    j["m_load"] = nullptr;
+    return j;
+}
+
 nlohmann::ordered_json resultSummaryJson(const Scenario& sc, const IlpResult& r) {
     using J = nlohmann::ordered_json;
     J j;
@@ -86,6 +96,7 @@ nlohmann::ordered_json resultSummaryJson(const Scenario& sc, const IlpResult& r)
     j["torque_reversals_joint"] = name(r.checks.torqueReversalsJoint);
     j["end_error"] = finite(r.endError);
     j["rk4_tip_error"] = finite(r.checks.rk4TipError);
+    j["checks_simulated"] = r.checks.simulated; // false: cancelled, fine grid/RK4/tracking null
     if (r.tracking.ran) {
         const TrackingReport& tr = r.tracking;
         J perJoint = J::object();

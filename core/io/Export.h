@@ -19,6 +19,9 @@ namespace maxload {
 
 void writeTrajectoryCsv(std::ostream& out, const Scenario& sc, const Trajectory& t);
 nlohmann::ordered_json resultSummaryJson(const Scenario& sc, const IlpResult& r);
+/// The summary of a solve that ended in an error before it had a result (status "failed"):
+/// a batch script reading the JSON learns what happened instead of finding no file.
+nlohmann::ordered_json failureSummaryJson(const Scenario& sc, const std::string& message);
 
 /// A JSON document as the text the files hold: indented by 2, a final newline, and any invalid
 /// UTF-8 in its strings (a scene name typed with a broken byte) replaced by U+FFFD instead of

@@ -63,9 +63,53 @@ std::string fmt(double v) {
     return os.str();
 }
 
+/// A physically meaningful range of a scene number: the loader refuses a value outside it with
+/// the range in the message, so nothing absurd (1e-9 N·m motors, 1e300 m tool points) reaches
+/// the kinematics, the LP or the files.
+struct Range {
+    double lo, hi;
+    const char* unit; ///< with its leading space, or ""
+};
+
+/// Every range in one table (docs/scene-format.md lists them). The bounds leave room around
+/// any real mobile manipulator; they are what the engine's scaling and tolerances are made for.
+namespace ranges {
+constexpr Range kCoordinate{-1e3, 1e3, " m"};  ///< points, offsets, positions
+constexpr Range kSize{0, 1e3, " m"};           ///< radii, half lengths, half extents
+constexpr Range kGravity{-100, 100, " m/s^2"}; ///< each component
+constexpr Range kAxis{-1e6, 1e6, ""};          ///< each component, before normalization
+constexpr Range kStallTorque{1e-3, 1e6, " N·m (N for a prismatic joint)"}; ///< K1
+constexpr Range kSlope{0, 1e6, " N·m·s/rad (N·s/m)"};                      ///< K2
+constexpr Range kMass{1e-6, 1e6, " kg"};
+constexpr Range kInertia{-1e6, 1e6, " kg·m^2"};
+constexpr Range kJointValue{-1e4, 1e4, " rad (m)"}; ///< limits, IK seeds
+constexpr Range kRedundancyValue{-1e4, 1e4, ""};    ///< offset, start, end
+constexpr Range kCoefficient{-1e3, 1e3, ""};
+constexpr Range kEndTolerance{0, 1e3, " (m or rad, /s)"};
+constexpr Range kEndWeight{0, 1e6, ""};
+constexpr Range kMaxLoad{0, 1e6, " kg"};
+constexpr Range kClearance{0, 10, " m"};
+constexpr Range kFloor{-1e3, 1e3, " m"};
+constexpr Range kTrustRadius{1e-9, 1e3, ""};
+constexpr Range kDefect{1e-15, 1e3, ""};
+constexpr Range kLoadChange{1e-12, 1, ""};
+constexpr Range kElasticWeight{1e-6, 1e12, ""};
+constexpr Range kSingularity{1e-15, 1e6, ""};
+constexpr Range kLpTimeLimit{1e-2, 86400, " s"};
+constexpr Range kRateWeight{0, 1e3, ""};
+} // namespace ranges
+
 class Reader {
 public:
     std::vector<SceneIssue> errors, warnings;
+
+    /// Whether `v` lies in `r`; if not, an error at `ptr` with the range.
+    bool within(const std::string& ptr, double v, const Range& r) {
+        if (v >= r.lo && v <= r.hi) return true;
+        error(ptr, "must be within " + fmt(r.lo) + " to " + fmt(r.hi) + r.unit + " (got " + fmt(v) +
+                       ")");
+        return false;
+    }
 
     void error(const std::string& ptr, const std::string& msg) { errors.push_back({ptr, msg}); }
     void warn(const std::string& ptr, const std::string& msg) { warnings.push_back({ptr, msg}); }
@@ -189,7 +233,8 @@ public:
         return v->get<std::string>();
     }
 
-    std::optional<Vec3> vec3(const Json& v, const std::string& ptr) {
+    std::optional<Vec3> vec3(const Json& v, const std::string& ptr,
+                             const Range& r = ranges::kCoordinate) {
         if (!v.is_array() || v.size() != 3) {
             error(ptr,
                   std::string("must be an array of 3 numbers, not ") +
@@ -200,7 +245,7 @@ public:
         bool ok = true;
         for (size_t i = 0; i < 3; ++i) {
             auto d = number(v[i], child(ptr, i));
-            if (d)
+            if (d && within(child(ptr, i), *d, r))
                 out(static_cast<Eigen::Index>(i)) = *d;
             else
                 ok = false;
@@ -209,14 +254,15 @@ public:
     }
 
     std::optional<Vec3> vec3(const Json& obj, const std::string& ptr, const char* key,
-                             std::optional<Vec3> fallback = std::nullopt) {
+                             std::optional<Vec3> fallback = std::nullopt,
+                             const Range& r = ranges::kCoordinate) {
         const Json* v = member(obj, ptr, key, !fallback.has_value());
         if (!v) return fallback;
-        return vec3(*v, child(ptr, key));
+        return vec3(*v, child(ptr, key), r);
     }
 
     std::optional<Mat3> mat3(const Json& obj, const std::string& ptr, const char* key,
-                             std::optional<Mat3> fallback = std::nullopt) {
+                             std::optional<Mat3> fallback, const Range& r) {
         const Json* v = member(obj, ptr, key, !fallback.has_value());
         if (!v) return fallback;
         const std::string p = child(ptr, key);
@@ -226,10 +272,10 @@ public:
         }
         Mat3 m;
         bool ok = true;
-        for (size_t r = 0; r < 3; ++r) {
-            auto row = vec3((*v)[r], child(p, r));
+        for (size_t k = 0; k < 3; ++k) {
+            auto row = vec3((*v)[k], child(p, k), r);
             if (row)
-                m.row(static_cast<Eigen::Index>(r)) = row->transpose();
+                m.row(static_cast<Eigen::Index>(k)) = row->transpose();
             else
                 ok = false;
         }
@@ -237,7 +283,7 @@ public:
     }
 
     std::optional<Mat3> rotation(const Json& obj, const std::string& ptr, const char* key) {
-        auto R = mat3(obj, ptr, key, Mat3::Identity());
+        auto R = mat3(obj, ptr, key, Mat3::Identity(), Range{-2, 2, ""});
         if (!R) return R;
         const double orth = (R->transpose() * *R - Mat3::Identity()).cwiseAbs().maxCoeff();
         if (orth > 1e-6 || R->determinant() < 0) {
@@ -253,7 +299,8 @@ double limitValue(Reader& rd, const Json& lim, const std::string& ptr, const cha
     const Json* v = rd.member(lim, ptr, key, false);
     if (!v || v->is_null()) return inf;
     auto d = rd.number(*v, child(ptr, key));
-    return d ? *d : inf;
+    // a joint without a limit says null; 1e300 is not a limit
+    return d && rd.within(child(ptr, key), *d, ranges::kJointValue) ? *d : inf;
 }
 
 } // namespace
@@ -486,22 +533,23 @@ void readGeometry(Reader& rd, const Json& gj, Scenario& sc) {
         gj, p,
         {"clearance", "floor", "links", "load", "obstacles", "samples_per_interval", "track"});
     auto nonNegative = [&](const Json& obj, const std::string& ptr, const char* key, double def,
-                           double& target) {
+                           double& target, const Range& range) {
         if (auto v = rd.number(obj, ptr, key, def)) {
             if (*v < 0)
                 rd.error(child(ptr, key), "must be >= 0 m (got " + fmt(*v) + ")");
-            else
+            else if (rd.within(child(ptr, key), *v, range))
                 target = *v;
         }
     };
     // a box's half extents, each > 0 m
     auto halfExtents = [&](const Json& obj, const std::string& ptr) {
-        const Vec3 h = rd.vec3(obj, ptr, "half_extents").value_or(Vec3::Zero());
+        const Vec3 h =
+            rd.vec3(obj, ptr, "half_extents", std::nullopt, ranges::kSize).value_or(Vec3::Zero());
         if (obj.contains("half_extents") && !(h.minCoeff() > 0))
             rd.error(ptr + "/half_extents", "every half extent must be > 0 m");
         return h;
     };
-    nonNegative(gj, p, "clearance", 0.0, G.clearance);
+    nonNegative(gj, p, "clearance", 0.0, G.clearance, ranges::kClearance);
     if (auto S = rd.integer(gj, p, "samples_per_interval", G.samplesPerInterval)) {
         if (*S < 1 || *S > 100)
             rd.error(p + "/samples_per_interval",
@@ -510,7 +558,8 @@ void readGeometry(Reader& rd, const Json& gj, Scenario& sc) {
             G.samplesPerInterval = *S;
     }
     if (const Json* fl = rd.member(gj, p, "floor", false)) {
-        if (auto z = rd.number(*fl, p + "/floor")) G.hasFloor = true, G.floorHeight = *z;
+        if (auto z = rd.number(*fl, p + "/floor"); z && rd.within(p + "/floor", *z, ranges::kFloor))
+            G.hasFloor = true, G.floorHeight = *z;
     }
     // the load: a radius (m), or {"radius": r} or {"density": rho} (the radius follows m_L)
     if (const Json* lj = rd.member(gj, p, "load", false)) {
@@ -519,7 +568,7 @@ void readGeometry(Reader& rd, const Json& gj, Scenario& sc) {
             rd.checkKeys(*lj, lp, {"radius", "density"});
             if (lj->contains("radius") == lj->contains("density"))
                 rd.error(lp, "give the load's radius or its density (one of them)");
-            nonNegative(*lj, lp, "radius", 0.0, G.loadRadius);
+            nonNegative(*lj, lp, "radius", 0.0, G.loadRadius, ranges::kClearance);
             if (lj->contains("density"))
                 if (auto rho = rd.number(*lj, lp, "density")) {
                     // from a foam to the densest metals, with room: outside it the radius is
@@ -531,7 +580,7 @@ void readGeometry(Reader& rd, const Json& gj, Scenario& sc) {
                         G.loadDensity = *rho;
                 }
         } else {
-            nonNegative(gj, p, "load", 0.0, G.loadRadius);
+            nonNegative(gj, p, "load", 0.0, G.loadRadius, ranges::kClearance);
         }
     }
     if (const Json* tj = rd.member(gj, p, "track", false)) {
@@ -579,7 +628,8 @@ void readGeometry(Reader& rd, const Json& gj, Scenario& sc) {
                 if (auto r = rd.number(l, lp, "radius")) {
                     if (!(*r > 0))
                         rd.error(lp + "/radius", "link radius must be > 0 m (got " + fmt(*r) + ")");
-                    g.radius = *r;
+                    else if (rd.within(lp + "/radius", *r, ranges::kSize))
+                        g.radius = *r;
                 }
             }
             if (g.joint < 0) continue;
@@ -615,7 +665,10 @@ void readGeometry(Reader& rd, const Json& gj, Scenario& sc) {
                        {"capsule", ShapeKind::Capsule}});
             auto positiveAt = [&](const char* key) {
                 const auto v = rd.number(o, op, key);
-                if (v && !(*v > 0)) rd.error(child(op, key), "must be > 0 m (got " + fmt(*v) + ")");
+                if (v && !(*v > 0))
+                    rd.error(child(op, key), "must be > 0 m (got " + fmt(*v) + ")");
+                else if (v && !rd.within(child(op, key), *v, ranges::kSize))
+                    return 0.0;
                 return v.value_or(0.0);
             };
             if (kind == ShapeKind::Box) {
@@ -651,7 +704,8 @@ LoadedScenario scenarioFromJson(const Json& doc) {
     }
     sc.name = rd.string(doc, "", "name", std::string("unnamed scene")).value_or("");
     sc.description = rd.string(doc, "", "description", std::string()).value_or("");
-    const Vec3 gravity = rd.vec3(doc, "", "gravity", Vec3(0, 0, -9.81)).value_or(Vec3(0, 0, -9.81));
+    const Vec3 gravity = rd.vec3(doc, "", "gravity", Vec3(0, 0, -9.81), ranges::kGravity)
+                             .value_or(Vec3(0, 0, -9.81));
 
     // ---- joints --------------------------------------------------------------------------
     std::vector<Joint> joints;
@@ -696,7 +750,7 @@ LoadedScenario scenarioFromJson(const Json& doc) {
                 }
                 J.origin = rd.vec3(jj, p, "origin", Vec3::Zero()).value_or(Vec3::Zero());
                 J.rotation = rd.rotation(jj, p, "rotation").value_or(Mat3::Identity());
-                if (auto a = rd.vec3(jj, p, "axis")) {
+                if (auto a = rd.vec3(jj, p, "axis", std::nullopt, ranges::kAxis)) {
                     if (a->norm() < 1e-12)
                         rd.error(child(p, "axis"), "must not be the zero vector");
                     else
@@ -723,6 +777,8 @@ LoadedScenario scenarioFromJson(const Json& doc) {
                             if (*k1 <= 0)
                                 rd.error(child(mp, "K1"),
                                          "stall torque K1 must be > 0 (got " + fmt(*k1) + ")");
+                            else
+                                rd.within(child(mp, "K1"), *k1, ranges::kStallTorque);
                         }
                         if (auto k2 = rd.number(*mo, mp, "K2")) {
                             J.motor.K2 = *k2;
@@ -730,6 +786,8 @@ LoadedScenario scenarioFromJson(const Json& doc) {
                                 rd.error(child(mp, "K2"),
                                          "torque-speed slope K2 must be >= 0 (got " + fmt(*k2) +
                                              ")");
+                            else
+                                rd.within(child(mp, "K2"), *k2, ranges::kSlope);
                         }
                     }
                 }
@@ -743,9 +801,12 @@ LoadedScenario scenarioFromJson(const Json& doc) {
                             if (*m <= 0)
                                 rd.error(child(bp, "mass"),
                                          "mass must be > 0 kg (got " + fmt(*m) + ")");
+                            else
+                                rd.within(child(bp, "mass"), *m, ranges::kMass);
                         }
                         Vec3 com = rd.vec3(*bo, bp, "com", Vec3::Zero()).value_or(Vec3::Zero());
-                        Mat3 I = rd.mat3(*bo, bp, "inertia", Mat3::Zero()).value_or(Mat3::Zero());
+                        Mat3 I = rd.mat3(*bo, bp, "inertia", Mat3::Zero(), ranges::kInertia)
+                                     .value_or(Mat3::Zero());
                         const double scale = std::max(1.0, I.cwiseAbs().maxCoeff());
                         if ((I - I.transpose()).cwiseAbs().maxCoeff() > 1e-9 * scale) {
                             rd.error(child(bp, "inertia"), "inertia tensor must be symmetric");
@@ -835,6 +896,7 @@ LoadedScenario scenarioFromJson(const Json& doc) {
                 RedundancyFunction g;
                 g.name = rd.string(rj, p, "name").value_or("");
                 g.offset = rd.number(rj, p, "offset", 0.0).value_or(0.0);
+                rd.within(child(p, "offset"), g.offset, ranges::kRedundancyValue);
                 g.coefficients = VecX::Zero(n);
                 if (const Json* co = rd.member(rj, p, "coefficients", true);
                     co && rd.isObject(*co, child(p, "coefficients"))) {
@@ -845,7 +907,9 @@ LoadedScenario scenarioFromJson(const Json& doc) {
                             rd.error(cp, "no joint named '" + it.key() + "'");
                             continue;
                         }
-                        if (auto c = rd.number(it.value(), cp)) g.coefficients(ji) = *c;
+                        if (auto c = rd.number(it.value(), cp);
+                            c && rd.within(cp, *c, ranges::kCoefficient))
+                            g.coefficients(ji) = *c;
                     }
                     if (n > 0 && g.coefficients.cwiseAbs().maxCoeff() == 0.0)
                         rd.error(child(p, "coefficients"),
@@ -928,6 +992,8 @@ LoadedScenario scenarioFromJson(const Json& doc) {
                 rd.checkKeys(*e, rp, {"start", "end"});
                 T.redundancyStart[k] = rd.number(*e, rp, "start").value_or(0.0);
                 T.redundancyEnd[k] = rd.number(*e, rp, "end").value_or(0.0);
+                rd.within(child(rp, "start"), T.redundancyStart[k], ranges::kRedundancyValue);
+                rd.within(child(rp, "end"), T.redundancyEnd[k], ranges::kRedundancyValue);
             }
         }
         T.ikSeed = VecX::Zero(n);
@@ -941,7 +1007,8 @@ LoadedScenario scenarioFromJson(const Json& doc) {
                     const int ji = indexOf(it.key());
                     if (ji < 0)
                         rd.error(sp, "no joint named '" + it.key() + "'");
-                    else if (auto v = rd.number(it.value(), sp))
+                    else if (auto v = rd.number(it.value(), sp);
+                             v && rd.within(sp, *v, ranges::kJointValue))
                         T.ikSeed(ji) = *v;
                 }
             }
@@ -957,14 +1024,26 @@ LoadedScenario scenarioFromJson(const Json& doc) {
             T.endTolerancePosition = rd.number(*ej, ep, "position", 0.0).value_or(0.0);
             T.endToleranceVelocity = rd.number(*ej, ep, "velocity", 0.0).value_or(0.0);
             T.endErrorWeight = rd.number(*ej, ep, "weight", 10.0).value_or(10.0);
-            if (T.endTolerancePosition < 0) rd.error(ep + "/position", "tolerance must be >= 0");
-            if (T.endToleranceVelocity < 0) rd.error(ep + "/velocity", "tolerance must be >= 0");
-            if (T.endErrorWeight < 0) rd.error(ep + "/weight", "weight W must be >= 0");
+            if (T.endTolerancePosition < 0)
+                rd.error(ep + "/position", "tolerance must be >= 0");
+            else
+                rd.within(ep + "/position", T.endTolerancePosition, ranges::kEndTolerance);
+            if (T.endToleranceVelocity < 0)
+                rd.error(ep + "/velocity", "tolerance must be >= 0");
+            else
+                rd.within(ep + "/velocity", T.endToleranceVelocity, ranges::kEndTolerance);
+            if (T.endErrorWeight < 0)
+                rd.error(ep + "/weight", "weight W must be >= 0");
+            else
+                rd.within(ep + "/weight", T.endErrorWeight, ranges::kEndWeight);
         }
         T.limitPrescribedTorque =
             rd.boolean(*tj, p, "limit_prescribed_torque", false).value_or(false);
         T.maxLoad = rd.number(*tj, p, "max_load", 1000.0).value_or(1000.0);
-        if (T.maxLoad <= 0) rd.error("/task/max_load", "upper bound on m_L must be > 0 kg");
+        if (T.maxLoad <= 0)
+            rd.error("/task/max_load", "upper bound on m_L must be > 0 kg");
+        else
+            rd.within("/task/max_load", T.maxLoad, ranges::kMaxLoad);
         if (auto r = rd.number(*tj, p, "torque_reserve", T.torqueReserve)) {
             if (!(*r >= 0 && *r < 0.5))
                 rd.error("/task/torque_reserve",
@@ -1008,27 +1087,27 @@ LoadedScenario scenarioFromJson(const Json& doc) {
             if (*it < 1 || *it > 100000)
                 rd.error("/solver/max_iterations", "must be between 1 and 100000");
         }
-        auto positive = [&](const char* key, double& target) {
+        auto positive = [&](const char* key, double& target, const Range& range) {
             if (auto v = rd.number(*sj, p, key, target)) {
                 if (*v <= 0)
                     rd.error(child(p, key), "must be > 0 (got " + fmt(*v) + ")");
-                else
+                else if (rd.within(child(p, key), *v, range))
                     target = *v;
             }
         };
-        positive("initial_radius", S.initialRadius);
-        positive("accept_defect", S.acceptDefect);
-        positive("target_defect", S.targetDefect);
-        positive("stop_defect", S.stopDefect);
-        positive("stop_load_change", S.stopLoadChange);
-        positive("polish_defect", S.polishDefect);
-        positive("elastic_weight", S.elasticWeight);
-        positive("singularity_threshold", S.singularityThreshold);
-        positive("lp_time_limit", S.lpTimeLimit);
+        positive("initial_radius", S.initialRadius, ranges::kTrustRadius);
+        positive("accept_defect", S.acceptDefect, ranges::kDefect);
+        positive("target_defect", S.targetDefect, ranges::kDefect);
+        positive("stop_defect", S.stopDefect, ranges::kDefect);
+        positive("stop_load_change", S.stopLoadChange, ranges::kLoadChange);
+        positive("polish_defect", S.polishDefect, ranges::kDefect);
+        positive("elastic_weight", S.elasticWeight, ranges::kElasticWeight);
+        positive("singularity_threshold", S.singularityThreshold, ranges::kSingularity);
+        positive("lp_time_limit", S.lpTimeLimit, ranges::kLpTimeLimit);
         if (auto v = rd.number(*sj, p, "torque_rate_weight", S.torqueRateWeight)) {
             if (*v < 0)
                 rd.error("/solver/torque_rate_weight", "must be >= 0 (got " + fmt(*v) + ")");
-            else
+            else if (rd.within("/solver/torque_rate_weight", *v, ranges::kRateWeight))
                 S.torqueRateWeight = *v;
         }
     }

@@ -121,7 +121,8 @@ SweepResult runSweep(const Json& doc, const SweepSpec& spec, const SweepProgress
                 pt.loadMass = r.loadMass;
                 pt.lpSolves = r.lpSolves;
                 pt.defect = r.checks.defect;
-                pt.trackingDeviation = r.tracking.maxDeviation;
+                // a cancelled point skips the check: no deviation, empty in the CSV
+                pt.trackingDeviation = r.tracking.ran ? r.tracking.maxDeviation : std::nan("");
                 pt.executable = r.tracking.executable;
                 pt.trackingTolerance = r.tracking.tolerance;
             } catch (const std::exception& e) { // an invalid scene at this value: report it
