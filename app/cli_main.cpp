@@ -260,6 +260,7 @@ int main(int argc, char** argv) {
                 sc.task.points, sc.task.duration, transcriptionName(sc.solver.transcription),
                 100 * sc.task.torqueReserve,
                 sc.solver.lp == LpForm::Sparse ? "sparse" : "condensed (eq. 45)");
+    std::fflush(stdout); // the set-up takes seconds at large m: show the header now
     IlpResult r;
     try {
         IlpSolver solver(sc);

@@ -77,7 +77,13 @@ add_test(NAME cli_sweep_bad_parameter
          COMMAND maxload-cli sweep ${MAXLOAD_SCENES_DIR}/puma_tracked.json --param task.name
                  --from 1 --to 2 --steps 3)
 set_tests_properties(cli_sweep_bad_parameter PROPERTIES
-    PASS_REGULAR_EXPRESSION "task.name|/task/name" TIMEOUT 60)
+    PASS_REGULAR_EXPRESSION "/task/name: the scene has no value \"task.name\" to sweep" TIMEOUT 60)
+add_test(NAME cli_sweep_unknown_element
+         COMMAND maxload-cli sweep ${MAXLOAD_SCENES_DIR}/puma_tracked.json
+                 --param joints.elbow.motor.K1 --from 1 --to 2 --steps 3)
+set_tests_properties(cli_sweep_unknown_element PROPERTIES
+    PASS_REGULAR_EXPRESSION "/joints: --param joints.elbow.motor.K1: has no element named 'elbow'"
+    TIMEOUT 60)
 add_test(NAME cli_obstacle_scene_keeps_clearance
          COMMAND maxload-cli solve ${MAXLOAD_SCENES_DIR}/puma_tracked_obstacle.json --quiet)
 set_tests_properties(cli_obstacle_scene_keeps_clearance PROPERTIES

@@ -13,7 +13,10 @@
 #include <QProcess>
 #include <QTemporaryDir>
 #include <QtTest>
+#include <csignal>
+#include <fstream>
 #include <numbers>
+#include <sys/stat.h>
 
 using namespace maxload::test;
 
@@ -63,6 +66,10 @@ private slots:
     void brokenUtf8NameStillWritesJson();
     void vectorArgumentsAsTyped();
     void iterationCapExitsThree();
+    void hostileInputClearAndFast_data();
+    void hostileInputClearAndFast();
+    void absurdTaskOutputsFinite();
+    void sigtermEndsWithinOneLp();
 };
 
 void TstCli::help() {
@@ -282,6 +289,118 @@ void TstCli::iterationCapExitsThree() {
     const QJsonObject j = QJsonDocument::fromJson(jf.readAll()).object();
     QCOMPARE(j["status"].toString(), QString("not converged"));
     QVERIFY(j.contains("result_source"));
+}
+
+// Hostile input as a stranger's file or arguments bring it (issue 11): exit 2 with the field's
+// pointer within seconds, never a signal, a hang or an output file.
+void TstCli::hostileInputClearAndFast_data() {
+    QTest::addColumn<QString>("scene");
+    QTest::addColumn<QStringList>("args");
+    QTest::addColumn<QString>("message");
+    const QString d = paperScene(),
+                  o = QString::fromStdString(scenePath("puma_tracked_obstacle.json"));
+    QTest::newRow("K1 = 1e-9") << d << QStringList{"--set", "joints.theta1.motor.K1=1e-9"}
+                               << "/joints/1/motor/K1: must be within 0.001 to 1000000";
+    QTest::newRow("K2 = 1e18") << d << QStringList{"--set", "joints.theta1.motor.K2=1e18"}
+                               << "/joints/1/motor/K2: must be within 0 to 1000000";
+    QTest::newRow("tool point at 1e+300") << d << QStringList{"--set", "tool.point=[0,0,1e+300]"}
+                                          << "/tool/point/2: must be within -1000 to 1000 m";
+    QTest::newRow("capsule end at 1e300")
+        << o << QStringList{"--set", "geometry.links.1.to=[0,0,1e300]"}
+        << "/geometry/links/1/to/2: must be within";
+    QTest::newRow("solver setting 1e+300")
+        << d << QStringList{"--set", "solver.elastic_weight=1e+300"}
+        << "/solver/elastic_weight: must be within";
+    QTest::newRow("a directory as SCENE") << "<dir>" << QStringList{} << "is a directory";
+    QTest::newRow("/dev/zero") << "/dev/zero" << QStringList{} << "not a regular file";
+    QTest::newRow("/dev/urandom") << "/dev/urandom" << QStringList{} << "not a regular file";
+    QTest::newRow("a FIFO") << "<fifo>" << QStringList{} << "not a regular file";
+    QTest::newRow("100,000 deep") << "<deep>" << QStringList{} << "nested deeper than 64 levels";
+}
+
+void TstCli::hostileInputClearAndFast() {
+    QFETCH(QString, scene);
+    QFETCH(QStringList, args);
+    QFETCH(QString, message);
+    QTemporaryDir dir;
+    if (scene == "<dir>") {
+        scene = dir.path();
+    } else if (scene == "<fifo>") {
+        scene = dir.filePath("fifo.json");
+        QVERIFY(::mkfifo(scene.toLocal8Bit().constData(), 0600) == 0);
+    } else if (scene == "<deep>") {
+        scene = dir.filePath("deep.json");
+        std::ofstream(scene.toStdString())
+            << "{\"format_version\": 1, \"joints\": [{\"body\": {\"inertia\": "
+            << std::string(100000, '[') << std::string(100000, ']') << "}}]}";
+    }
+    const QString json = dir.filePath("r.json"), csv = dir.filePath("r.csv");
+    QElapsedTimer t;
+    t.start();
+    const Run r = runCli(QStringList{"solve", scene, "--json", json, "--csv", csv} + args);
+    QVERIFY2(r.exitCode == 2, qPrintable(QString("exit %1: %2").arg(r.exitCode).arg(r.err)));
+    QVERIFY2(r.err.contains(message), qPrintable(r.err));
+    QVERIFY2(t.elapsed() < 5000, qPrintable(QString("%1 ms").arg(t.elapsed())));
+    QVERIFY(!QFile::exists(json) && !QFile::exists(csv)); // no half-written result
+}
+
+// Values in range but absurd for the task (T = 5000 s: 100 s per interval) give a result
+// within seconds with nothing infinite or NaN in the summary, the JSON or the CSV; the
+// open-loop RK4, which diverges, says so in words.
+void TstCli::absurdTaskOutputsFinite() {
+    QTemporaryDir dir;
+    const QString json = dir.filePath("a.json"), csv = dir.filePath("a.csv");
+    QElapsedTimer t;
+    t.start();
+    const Run r =
+        runCli({"solve", paperScene(), "--duration", "5000", "--json", json, "--csv", csv});
+    QVERIFY2(r.exitCode == 0 || r.exitCode == 3, qPrintable(r.err));
+    QVERIFY2(t.elapsed() < 20000, qPrintable(QString("%1 ms").arg(t.elapsed())));
+    const QRegularExpression nonFinite("\\b(-?inf|nan)\\b",
+                                       QRegularExpression::CaseInsensitiveOption);
+    QVERIFY2(!nonFinite.match(r.out).hasMatch(), qPrintable(r.out));
+    QFile jf(json);
+    QVERIFY(jf.open(QIODevice::ReadOnly));
+    QVERIFY(!QString::fromUtf8(jf.readAll()).contains(QRegularExpression("\\b(Infinity|NaN)\\b")));
+    const Csv c = readCsv(csv);
+    QCOMPARE(c.rows.size(), size_t(51));
+    for (const auto& row : c.rows)
+        for (int k = 0; k < c.header.size(); ++k) {
+            if (c.header[k].startsWith("tau_m")) continue; // an unlimited joint's window is +-inf
+            const QString v = row.value(k);
+            QVERIFY2(v.isEmpty() || std::isfinite(v.toDouble()),
+                     qPrintable(c.header[k] + " = " + v));
+        }
+}
+
+// SIGTERM at m = 20000 (issue 11: ignored for more than 5 s): the process ends within one LP,
+// skipping the simulation checks, and writes the best consistent result.
+void TstCli::sigtermEndsWithinOneLp() {
+    QTemporaryDir dir;
+    const QString json = dir.filePath("t.json");
+    QProcess p;
+    p.start(QString(MAXLOAD_CLI), {"solve", paperScene(), "--points", "20000", "--json", json});
+    QVERIFY(p.waitForStarted());
+    QByteArray out;
+    QTRY_VERIFY_WITH_TIMEOUT((out += p.readAllStandardOutput()).contains("m = 20000 intervals"),
+                             20000);
+    QTest::qWait(3000); // into the first LP
+    QElapsedTimer t;
+    t.start();
+    p.terminate(); // SIGTERM
+    QVERIFY(p.waitForFinished(30000));
+    const qint64 ms = t.elapsed();
+    QCOMPARE(p.exitStatus(), QProcess::NormalExit);
+    QCOMPARE(p.exitCode(), 3);
+    QVERIFY2(ms < 5000, qPrintable(QString("%1 ms after SIGTERM").arg(ms)));
+    qInfo("m = 20000: exit 3 %lld ms after SIGTERM", static_cast<long long>(ms));
+    QFile jf(json);
+    QVERIFY(jf.open(QIODevice::ReadOnly));
+    const QJsonObject j = QJsonDocument::fromJson(jf.readAll()).object();
+    QCOMPARE(j["status"].toString(), QString("cancelled"));
+    QVERIFY(j["m_load"].toDouble() > 1.0); // the initial trajectory's capacity, at least
+    QCOMPARE(j["checks_simulated"].toBool(), false);
+    QVERIFY(j["tracking"].isNull());
 }
 
 QTEST_GUILESS_MAIN(TstCli)

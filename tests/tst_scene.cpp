@@ -54,6 +54,9 @@ private slots:
     void hostileFiles_data();
     void hostileFiles();
     void hostileInputs();
+    void absurdNumbersRefused_data();
+    void absurdNumbersRefused();
+    void repeatedNamesOnce();
     void allErrorsReported();
 };
 
@@ -543,6 +546,124 @@ void TstScene::hugeNumbers() {
         QFAIL("accepted");
     } catch (const ScenarioError& e) {
         QVERIFY2(e.issues().front().pointer == "/task/duration", e.what());
+    }
+}
+
+// Numbers that once reached the engine (issue 11): each in its physically meaningful range,
+// refused at its own pointer with the range in the message.
+void TstScene::absurdNumbersRefused_data() {
+    QTest::addColumn<QString>("scene");
+    QTest::addColumn<QString>("path");
+    QTest::addColumn<QString>("value");
+    QTest::addColumn<QString>("pointer");
+    QTest::addColumn<QString>("message");
+    const QString d = "puma_tracked.json", o = "puma_tracked_obstacle.json";
+    QTest::newRow("K1 = 1e-9") << d << "joints.theta1.motor.K1"
+                               << "1e-9"
+                               << "/joints/1/motor/K1"
+                               << "must be within 0.001 to 1000000 N·m (N for a prismatic joint) "
+                                  "(got 1e-09)";
+    QTest::newRow("K2 = 1e18") << d << "joints.theta1.motor.K2"
+                               << "1e18"
+                               << "/joints/1/motor/K2"
+                               << "must be within 0 to 1000000 N·m·s/rad (N·s/m) (got 1e+18)";
+    QTest::newRow("tool point at 1e300") << d << "tool.point"
+                                         << "[0, 0, 1e300]"
+                                         << "/tool/point/2"
+                                         << "must be within -1000 to 1000 m (got 1e+300)";
+    QTest::newRow("capsule end at 1e300") << o << "geometry.links.1.to"
+                                          << "[0, 0, 1e300]"
+                                          << "/geometry/links/1/to/2"
+                                          << "must be within -1000 to 1000 m";
+    QTest::newRow("mass 1e9 kg") << d << "joints.theta1.body.mass"
+                                 << "1e9"
+                                 << "/joints/1/body/mass"
+                                 << "must be within 1e-06 to 1000000 kg";
+    QTest::newRow("inertia 1e300") << d << "joints.theta1.body.inertia"
+                                   << "[[1e300,0,0],[0,1,0],[0,0,1]]"
+                                   << "/joints/1/body/inertia/0/0"
+                                   << "kg·m^2 (got 1e+300)";
+    QTest::newRow("gravity 1e300") << d << "gravity"
+                                   << "[0, 0, -1e300]"
+                                   << "/gravity/2"
+                                   << "m/s^2";
+    QTest::newRow("joint limit 1e300") << d << "joints.theta1.limits.upper"
+                                       << "1e300"
+                                       << "/joints/1/limits/upper"
+                                       << "rad (m) (got 1e+300)";
+    QTest::newRow("initial_radius 1e300") << d << "solver.initial_radius"
+                                          << "1e300"
+                                          << "/solver/initial_radius"
+                                          << "must be within 1e-09 to 1000";
+    QTest::newRow("lp_time_limit 1e300") << d << "solver.lp_time_limit"
+                                         << "1e300"
+                                         << "/solver/lp_time_limit"
+                                         << "to 86400 s";
+    QTest::newRow("stop_defect 1e-300") << d << "solver.stop_defect"
+                                        << "1e-300"
+                                        << "/solver/stop_defect"
+                                        << "must be within 1e-15 to 1000";
+    QTest::newRow("max_load 1e300") << d << "task.max_load"
+                                    << "1e300"
+                                    << "/task/max_load"
+                                    << "to 1000000 kg";
+    QTest::newRow("box half extent 1e300") << o << "geometry.obstacles.0.half_extents"
+                                           << "[1e300, 1, 1]"
+                                           << "/geometry/obstacles/0/half_extents/0"
+                                           << "must be within -1000 to 1000 m";
+    QTest::newRow("clearance 1e3") << o << "geometry.clearance"
+                                   << "1000"
+                                   << "/geometry/clearance"
+                                   << "must be within 0 to 10 m";
+    QTest::newRow("seed 1e300") << d << "task.branch.seed.theta1"
+                                << "1e300"
+                                << "/task/branch/seed/theta1"
+                                << "rad (m)";
+}
+
+void TstScene::absurdNumbersRefused() {
+    QFETCH(QString, scene);
+    QFETCH(QString, path);
+    QFETCH(QString, value);
+    QFETCH(QString, pointer);
+    QFETCH(QString, message);
+    Json doc = readSceneFile(scenePath(scene.toUtf8().constData()));
+    applyOverride(doc, path.toStdString(), value.toStdString());
+    try {
+        scenarioFromJson(doc);
+        QFAIL("accepted");
+    } catch (const ScenarioError& e) {
+        QVERIFY2(namesIssue(e, pointer, message), e.what());
+        QCOMPARE(e.issues().size(), size_t(1)); // that number alone
+    }
+}
+
+// A repeated joint name is reported once per joint with the first holder; 3,004 joints are
+// one error, not a dozen "used twice" and a joint count the file does not have.
+void TstScene::repeatedNamesOnce() {
+    Json doc = defaultDocument();
+    doc["joints"][2]["name"] = "theta0";
+    doc["joints"][3]["name"] = "theta0";
+    try {
+        scenarioFromJson(doc);
+        QFAIL("accepted");
+    } catch (const ScenarioError& e) {
+        QVERIFY2(namesIssue(e, "/joints/2/name", "is used twice (also by /joints/0)"), e.what());
+        QVERIFY2(namesIssue(e, "/joints/3/name", "is used twice (also by /joints/0)"), e.what());
+        int twice = 0;
+        for (const auto& is : e.issues())
+            twice += is.message.find("used twice") != std::string::npos;
+        QCOMPARE(twice, 2);
+    }
+    Json many = defaultDocument();
+    const Json joints = many["joints"];
+    for (int k = 0; many["joints"].size() < 3004; ++k) many["joints"].push_back(joints[k % 4]);
+    try {
+        scenarioFromJson(many);
+        QFAIL("accepted");
+    } catch (const ScenarioError& e) {
+        QCOMPARE(e.issues().size(), size_t(1));
+        QVERIFY2(namesIssue(e, "/joints", "has 3004 joints; at most 16 are supported"), e.what());
     }
 }
 

@@ -457,6 +457,21 @@ std::vector<std::string> splitPath(const std::string& path) {
 }
 } // namespace
 
+std::string pathProblem(const Json& doc, const std::string& dottedPath, std::string& deepest) {
+    Json copy = doc;
+    std::string why;
+    deepest.clear();
+    Json* node = &copy;
+    const auto segs = splitPath(dottedPath);
+    for (size_t k = 0; k < segs.size() && node; ++k) {
+        if (segs[k].empty()) return "has an empty path segment";
+        node = step(*node, segs[k], k + 1 == segs.size(), deepest, why);
+    }
+    if (node) return "";
+    if (deepest.empty()) deepest = "/";
+    return why;
+}
+
 std::string pointerOfPath(const Json& doc, const std::string& dottedPath) {
     Json copy = doc;
     std::string ptr, why;
@@ -543,11 +558,11 @@ void readGeometry(Reader& rd, const Json& gj, Scenario& sc) {
     };
     // a box's half extents, each > 0 m
     auto halfExtents = [&](const Json& obj, const std::string& ptr) {
-        const Vec3 h =
-            rd.vec3(obj, ptr, "half_extents", std::nullopt, ranges::kSize).value_or(Vec3::Zero());
-        if (obj.contains("half_extents") && !(h.minCoeff() > 0))
+        // (each element's magnitude first; the sign is the vector's rule)
+        const auto h = rd.vec3(obj, ptr, "half_extents", std::nullopt, ranges::kCoordinate);
+        if (h && !(h->minCoeff() > 0))
             rd.error(ptr + "/half_extents", "every half extent must be > 0 m");
-        return h;
+        return h.value_or(Vec3::Zero());
     };
     nonNegative(gj, p, "clearance", 0.0, G.clearance, ranges::kClearance);
     if (auto S = rd.integer(gj, p, "samples_per_interval", G.samplesPerInterval)) {
@@ -715,10 +730,14 @@ LoadedScenario scenarioFromJson(const Json& doc) {
         rd.error("/joints", std::string("must be an array, not ") + typeName(*jarr));
     if (jarr && jarr->is_array()) {
         if (jarr->empty()) rd.error("/joints", "must list at least one joint");
-        if (jarr->size() > static_cast<size_t>(kMaxJoints))
+        // Too many joints: that one error (every joint-count and joint-name check after it would
+        // only repeat it).
+        if (jarr->size() > static_cast<size_t>(kMaxJoints)) {
             rd.error("/joints", "has " + std::to_string(jarr->size()) + " joints; at most " +
                                     std::to_string(kMaxJoints) + " are supported");
-        for (size_t i = 0; i < jarr->size() && i <= static_cast<size_t>(kMaxJoints); ++i) {
+            throw ScenarioError(rd.errors);
+        }
+        for (size_t i = 0; i < jarr->size(); ++i) {
             const Json& jj = (*jarr)[i];
             const std::string p = child("/joints", i);
             Joint J;
@@ -730,9 +749,13 @@ LoadedScenario scenarioFromJson(const Json& doc) {
                 J.name = rd.string(jj, p, "name").value_or("");
                 if (J.name.empty() && jj.contains("name"))
                     rd.error(child(p, "name"), "must not be empty");
-                for (const auto& prev : joints)
-                    if (!J.name.empty() && prev.name == J.name)
-                        rd.error(child(p, "name"), "joint name '" + J.name + "' is used twice");
+                for (size_t k = 0; k < joints.size() && !J.name.empty(); ++k)
+                    if (joints[k].name == J.name) { // once, naming the first holder
+                        rd.error(child(p, "name"), "joint name '" + J.name +
+                                                       "' is used twice (also by " +
+                                                       child("/joints", k) + ")");
+                        break;
+                    }
                 if (auto t = rd.string(jj, p, "type")) {
                     if (*t == "revolute")
                         J.type = JointType::Revolute;

@@ -43,5 +43,9 @@ LoadedScenario loadScenarioFile(const std::string& path);
 
 /// JSON pointer of a dotted path in this document ("task.duration" -> "/task/duration").
 std::string pointerOfPath(const Json& doc, const std::string& dottedPath);
+/// Why a dotted path names nothing in this document: `deepest` is set to the pointer of the
+/// last element it reaches ("/" for the document) and the text says what that element lacks
+/// ("has no element named 'elbow'"); empty when the path exists.
+std::string pathProblem(const Json& doc, const std::string& dottedPath, std::string& deepest);
 
 } // namespace maxload

@@ -61,7 +61,11 @@ void validateSweep(const Json& doc, const SweepSpec& spec) {
         return ScenarioError({{ptr, "the scene has no value \"" + spec.parameter +
                                         "\" to sweep (see docs/scene-format.md)"}});
     };
-    if (ptr.empty()) throw noValue();
+    if (ptr.empty()) { // as --set says it: where the path stops and what is missing there
+        std::string deepest;
+        const std::string why = pathProblem(doc, spec.parameter, deepest);
+        throw ScenarioError({{deepest, "--param " + spec.parameter + ": " + why}});
+    }
     if (doc.contains(jp)) {
         const Json& at = doc.at(jp);
         if (!at.is_number() && !at.is_string())
