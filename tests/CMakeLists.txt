@@ -101,6 +101,11 @@ if(DESKTOP_FILE_VALIDATE)
     add_test(NAME packaging_desktop_file
              COMMAND ${DESKTOP_FILE_VALIDATE} ${PROJECT_SOURCE_DIR}/packaging/org.maxload.MaxLoad.desktop)
 endif()
+# The fuzz smoke run: the libFuzzer targets of fuzz/ (clang, ASan + UBSan), 60 s each after the
+# regressions in fuzz/regressions/; skipped (77) where clang or libFuzzer is not installed.
+add_test(NAME fuzz_smoke
+         COMMAND ${PROJECT_SOURCE_DIR}/tools/fuzz.sh --time 60 --build-dir ${CMAKE_BINARY_DIR}/fuzz)
+set_tests_properties(fuzz_smoke PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900)
 if(APPSTREAMCLI)
     add_test(NAME packaging_metainfo
              COMMAND ${APPSTREAMCLI} validate --no-net ${PROJECT_SOURCE_DIR}/packaging/org.maxload.MaxLoad.metainfo.xml)

@@ -15,6 +15,7 @@
 #include "SolverRunner.h"
 #include "SweepPanel.h"
 
+#include <QAbstractButton>
 #include <QComboBox>
 #include <QDoubleSpinBox>
 #include <QElapsedTimer>
@@ -22,6 +23,7 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QLabel>
+#include <QMessageBox>
 #include <QProcess>
 #include <QSignalSpy>
 #include <QSpinBox>
@@ -171,6 +173,18 @@ void TstGui::restartWhileRunning() {
     QCOMPARE(second.optimal.points, 20);
 }
 
+namespace {
+/// The open error's dialog is up (window-modal, not blocking), says `text`; close it.
+void closeErrorBox(MainWindow& w, const QString& text) {
+    QMessageBox* box = nullptr;
+    QTRY_VERIFY((box = w.findChild<QMessageBox*>("openSceneError")) && box->isVisible());
+    QVERIFY2(box->text().contains(text), qPrintable(box->text()));
+    QVERIFY(box->text().contains("the current scene is kept"));
+    box->button(QMessageBox::Ok)->click();
+    QTRY_VERIFY(!w.findChild<QMessageBox*>("openSceneError"));
+}
+} // namespace
+
 void TstGui::brokenSceneKeepsCurrent() {
     MainWindow w;
     QVERIFY(w.openScene(QString::fromStdString(scenePath("puma_tracked.json"))));
@@ -183,6 +197,7 @@ void TstGui::brokenSceneKeepsCurrent() {
     f.close();
     QVERIFY(!w.openScene(bad));
     QVERIFY2(w.lastError().contains("malformed JSON at line 1"), qPrintable(w.lastError()));
+    closeErrorBox(w, "malformed JSON at line 1");
     QCOMPARE(w.scenario()->name, name); // the current scene stays
     // a scene that parses but breaks a rule: named by pointer, current scene kept
     QFile g(bad);
@@ -193,6 +208,7 @@ void TstGui::brokenSceneKeepsCurrent() {
     g.close();
     QVERIFY(!w.openScene(bad));
     QVERIFY(w.lastError().contains("/joints/1/motor/K1"));
+    closeErrorBox(w, "/joints/1/motor/K1");
     QCOMPARE(w.scenario()->name, name);
     // hostile files (issue 11): nested 100,000 deep, a device that never ends; each refused at
     // once with the current scene kept and the app usable (it still solves)
@@ -209,8 +225,10 @@ void TstGui::brokenSceneKeepsCurrent() {
     QVERIFY2(w.lastError().contains("/joints/0/origin/0/0") &&
                  w.lastError().contains("nested deeper than 64 levels"),
              qPrintable(w.lastError()));
+    closeErrorBox(w, "nested deeper than 64 levels");
     QVERIFY(!w.openScene("/dev/zero"));
     QVERIFY2(w.lastError().contains("not a regular file"), qPrintable(w.lastError()));
+    closeErrorBox(w, "not a regular file");
     QVERIFY(t.elapsed() < 5000);
     QCOMPARE(w.scenario()->name, name);
     QSignalSpy done(w.runner(), &SolverRunner::finished);

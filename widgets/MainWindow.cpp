@@ -184,14 +184,28 @@ bool MainWindow::openScene(const QString& path) {
         return true;
     } catch (const ScenarioError& e) {
         lastError_ = QString::fromStdString(e.what());
-        // keep the current scene; say what is wrong, field by field
-        if (!QApplication::platformName().startsWith("offscreen"))
-            QMessageBox::warning(this, tr("Cannot open scene"),
-                                 tr("%1\n\n%2").arg(path, lastError_));
+        // keep the current scene; say what is wrong, field by field, in a window-modal box that
+        // does not block (the app stays usable; a test can read and close it)
+        showOpenError(path, lastError_);
         progress_->setText(tr("Cannot open %1: %2")
                                .arg(QFileInfo(path).fileName(), lastError_.section('\n', 0, 0)));
         return false;
     }
+}
+
+void MainWindow::showOpenError(const QString& path, const QString& error) {
+    constexpr int kShownLines = 12; // the rest in "Show Details..."
+    const QStringList lines = error.split('\n');
+    QString text = tr("%1 cannot be opened; the current scene is kept.\n\n%2")
+                       .arg(QFileInfo(path).fileName(), lines.mid(0, kShownLines).join('\n'));
+    if (lines.size() > kShownLines)
+        text += tr("\n... and %1 more (Show Details...)").arg(lines.size() - kShownLines);
+    auto* box =
+        new QMessageBox(QMessageBox::Warning, tr("Cannot open scene"), text, QMessageBox::Ok, this);
+    box->setObjectName("openSceneError");
+    box->setAttribute(Qt::WA_DeleteOnClose);
+    if (lines.size() > kShownLines) box->setDetailedText(error);
+    box->open();
 }
 
 void MainWindow::onDocumentEdited(const Json& doc) {

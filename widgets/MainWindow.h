@@ -64,6 +64,7 @@ protected:
     void dropEvent(QDropEvent* e) override;
 
 private:
+    void showOpenError(const QString& path, const QString& error);
     void openDialog();
     void onIteration(const IterationReport& it);
     void onFinished(const IlpResult& r);
