@@ -57,6 +57,7 @@ private slots:
     void absurdNumbersRefused_data();
     void absurdNumbersRefused();
     void repeatedNamesOnce();
+    void deepOverrideRefused();
     void allErrorsReported();
 };
 
@@ -665,6 +666,21 @@ void TstScene::repeatedNamesOnce() {
         QCOMPARE(e.issues().size(), size_t(1));
         QVERIFY2(namesIssue(e, "/joints", "has 3004 joints; at most 16 are supported"), e.what());
     }
+}
+
+// A --set value (or a table cell) nested 100,000 deep is refused as a file would be, at the
+// field it was meant for.
+void TstScene::deepOverrideRefused() {
+    Json doc = defaultDocument();
+    const std::string deep = std::string(100000, '[') + std::string(100000, ']');
+    try {
+        applyOverride(doc, "task.x", deep);
+        QFAIL("accepted");
+    } catch (const ScenarioError& e) {
+        QVERIFY2(namesIssue(e, "/task/x/0/0", "nested deeper than 64 levels", true), e.what());
+    }
+    QVERIFY(!doc["task"].contains("x") || doc["task"]["x"].is_null()); // nothing half-set
+    QCOMPARE(parseSceneValue("[1, 2, 3]", "/task/start"), Json::parse("[1, 2, 3]"));
 }
 
 // Inputs that once crashed the loader (found in review): each must be a clear error.

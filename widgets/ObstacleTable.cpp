@@ -275,8 +275,8 @@ bool ObstacleTable::edit(int row, int column, const QString& value) {
         target = value.toStdString();
     } else {
         try {
-            target = Json::parse(value.toStdString());
-        } catch (const Json::exception&) {
+            target = parseSceneValue(value.toStdString(), "");
+        } catch (const std::exception&) { // not JSON, or absurdly nested: the loader judges it
             target = value.toStdString(); // an expression, as the scene file allows
         }
     }

@@ -38,8 +38,8 @@ struct SolutionChecks {
     std::vector<int> torqueReversalsPerJoint; ///< per joint of the model (0: not limited)
     int torqueReversals = 0;
     int torqueReversalsJoint = -1;
-    double maxTorqueViolationFine = 0.0;  ///< on the fine grid
-    int fineJoint = -1;                   ///< where the fine-grid violation is largest
+    double maxTorqueViolationFine = 0.0; ///< on the fine grid
+    int fineJoint = -1;                  ///< where the fine-grid violation is largest
     double fineTime = 0.0;
     int refine = 20;
     double endRate = 0.0;      ///< max |qd(m)|, rad/s or m/s (rest at the goal)

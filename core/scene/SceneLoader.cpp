@@ -311,6 +311,7 @@ namespace {
 /// would overflow the stack of any recursive walk over it (the loader's, the app's, a dump).
 class DepthGuard {
 public:
+    explicit DepthGuard(std::string base = "") : base_(std::move(base)) {}
     bool operator()(int depth, Json::parse_event_t event, Json& parsed) {
         using E = Json::parse_event_t;
         switch (event) {
@@ -347,13 +348,19 @@ private:
         if (!frames_.empty() && frames_.back().array) ++frames_.back().index;
     }
     std::string pointer() const {
-        std::string p;
+        std::string p = base_;
         for (const auto& f : frames_) p = f.array ? child(p, f.index) : child(p, f.key);
         return p;
     }
+    std::string base_; ///< where the parsed text goes in the scene (a --set value's field)
     std::vector<Frame> frames_;
 };
 } // namespace
+
+Json parseSceneValue(const std::string& text, const std::string& pointer) {
+    DepthGuard guard(pointer); // a value nested 100,000 deep is as hostile as such a file
+    return Json::parse(text, std::ref(guard));
+}
 
 Json parseSceneText(const std::string& text) {
     try {
@@ -497,7 +504,7 @@ void applyOverride(Json& doc, const std::string& dottedPath, const std::string& 
         node = next;
     }
     try {
-        *node = Json::parse(value);
+        *node = parseSceneValue(value, ptr);
     } catch (const Json::parse_error&) {
         *node = value; // bare words and expressions are strings
     } catch (const Json::exception&) {

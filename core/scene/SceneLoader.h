@@ -41,6 +41,10 @@ void applyOverride(Json& doc, const std::string& dottedPath, const std::string& 
 LoadedScenario scenarioFromJson(const Json& doc);
 LoadedScenario loadScenarioFile(const std::string& path);
 
+/// A JSON value a user typed (a --set value, a table cell) parsed with the scene's nesting
+/// limit: Json::parse_error if it is not JSON, ScenarioError at `pointer` if nested too deep.
+Json parseSceneValue(const std::string& text, const std::string& pointer);
+
 /// JSON pointer of a dotted path in this document ("task.duration" -> "/task/duration").
 std::string pointerOfPath(const Json& doc, const std::string& dottedPath);
 /// Why a dotted path names nothing in this document: `deepest` is set to the pointer of the
