@@ -10,6 +10,7 @@ add_library(maxload_core STATIC
     trajectory/Trajectory.cpp
     ilp/LpSolveModel.cpp
     ilp/InteriorPoint.cpp
+    ilp/ClpModel.cpp
     sweep/ParameterSweep.cpp
     geometry/CollisionWorld.cpp
     geometry/Clearance.cpp
@@ -22,5 +23,5 @@ add_library(maxload_core STATIC
 )
 target_include_directories(maxload_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(maxload_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json Threads::Threads
-                                   PRIVATE LpSolve::LpSolve Bullet::CollisionDouble)
+                                   PRIVATE LpSolve::LpSolve Clp::Clp Bullet::CollisionDouble)
 set_target_properties(maxload_core PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -84,6 +84,12 @@ add_test(NAME cli_sweep_unknown_element
 set_tests_properties(cli_sweep_unknown_element PROPERTIES
     PASS_REGULAR_EXPRESSION "/joints: --param joints.elbow.motor.K1: has no element named 'elbow'"
     TIMEOUT 60)
+# Clp's dual simplex as the only LP solver (issue 12) converges on the default scene.
+add_test(NAME cli_clp_backend_converges
+         COMMAND maxload-cli solve ${MAXLOAD_SCENES_DIR}/puma_tracked.json --quiet
+                 --set solver.lp_method=clp)
+set_tests_properties(cli_clp_backend_converges PROPERTIES
+    PASS_REGULAR_EXPRESSION "result: converged .*m_L = 3\\.08" TIMEOUT 120)
 add_test(NAME cli_obstacle_scene_keeps_clearance
          COMMAND maxload-cli solve ${MAXLOAD_SCENES_DIR}/puma_tracked_obstacle.json --quiet)
 set_tests_properties(cli_obstacle_scene_keeps_clearance PROPERTIES

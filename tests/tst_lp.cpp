@@ -27,6 +27,14 @@ LinearProgram denseRandomLp(int n) {
     }
     return lp;
 }
+/// The LP solved by lp_solve (tight tolerances) and by `method`.
+std::pair<LinearizedSolution, LinearizedSolution> simplexAnd(const LinearizedProblem& p,
+                                                             LpMethod method) {
+    LpOptions simplex, other;
+    simplex.tight = true;
+    other.method = method;
+    return {solveSparseForm(p, simplex), solveSparseForm(p, other)};
+}
 } // namespace
 
 class TstLp : public QObject {
@@ -46,6 +54,10 @@ private slots:
     void interiorPointEqualsSimplex_data();
     void interiorPointEqualsSimplex();
     void interiorPointReferenceShift();
+    void clpSmallLps();
+    void clpCancelAndBudget();
+    void clpEqualsSimplex_data();
+    void clpEqualsSimplex();
 };
 
 void TstLp::smallLpOptimal() {
@@ -307,10 +319,7 @@ void TstLp::interiorPointEqualsSimplex() {
     if (tolerance) sc.task.endTolerancePosition = 1e-3, sc.task.endToleranceVelocity = 1e-3;
     IlpSolver solver(sc);
     const LinearizedProblem p = solver.firstLinearization(radius, false);
-    LpOptions simplex, ipm;
-    simplex.tight = true;
-    ipm.method = LpMethod::InteriorPoint;
-    const LinearizedSolution a = solveSparseForm(p, simplex), b = solveSparseForm(p, ipm);
+    const auto [a, b] = simplexAnd(p, LpMethod::InteriorPoint);
     QVERIFY2(a.lp.ok(), a.lp.message.c_str());
     QVERIFY2(b.lp.ok(), b.lp.message.c_str());
     const double dm = std::fabs(a.m - b.m) / a.m;
@@ -354,6 +363,98 @@ void TstLp::interiorPointReferenceShift() {
         QVERIFY2(s.ok(), s.message.c_str());
         QVERIFY(std::fabs(s.objective - 11.0) < 1e-7);
     }
+}
+
+// Clp (issue 12): the small LPs' optima, their duals in the LP's own sense, infeasible and
+// unbounded LPs told apart.
+void TstLp::clpSmallLps() {
+    LpOptions clp;
+    clp.method = LpMethod::Clp;
+    // max x + y  s.t.  x + 2y <= 4, 3x + y <= 6, x, y >= 0: x = 1.6, y = 1.2, z = 2.8, and the
+    // duals solve A'y = c: y = (0.4, 0.2)
+    LinearProgram lp;
+    const int x = lp.addColumn(0, kInf, 1), y = lp.addColumn(0, kInf, 1);
+    lp.rows.push_back({{x, y}, {1, 2}, -kInf, 4});
+    lp.rows.push_back({{x, y}, {3, 1}, -kInf, 6});
+    LpSolution s = solveLinearProgram(lp, clp);
+    QVERIFY2(s.ok(), s.message.c_str());
+    QVERIFY(std::fabs(s.x[0] - 1.6) < 1e-12 && std::fabs(s.x[1] - 1.2) < 1e-12);
+    QVERIFY(std::fabs(s.objective - 2.8) < 1e-12);
+    QCOMPARE(s.rowDuals.size(), size_t(2));
+    QVERIFY2(std::fabs(s.rowDuals[0] - 0.4) < 1e-12 && std::fabs(s.rowDuals[1] - 0.2) < 1e-12,
+             qPrintable(QString("duals %1 %2").arg(s.rowDuals[0]).arg(s.rowDuals[1])));
+    // the same with a reference point far away: the shift is undone exactly
+    lp.reference = {1e3, -2e3};
+    s = solveLinearProgram(lp, clp);
+    QVERIFY(s.ok() && std::fabs(s.objective - 2.8) < 1e-9 && std::fabs(s.x[0] - 1.6) < 1e-9);
+    // free column, two-sided row, minimize: x = -5
+    LinearProgram fr;
+    fr.maximize = false;
+    const int a = fr.addColumn(-kInf, kInf, 1), b = fr.addColumn(0, 1, 0);
+    fr.rows.push_back({{a, b}, {1, -1}, -5, -2});
+    s = solveLinearProgram(fr, clp);
+    QVERIFY(s.ok() && std::fabs(s.x[0] + 5.0) < 1e-12);
+    LinearProgram inf;
+    const int c = inf.addColumn(0, 1, 1);
+    inf.rows.push_back({{c}, {1}, 2, kInf});
+    QCOMPARE(solveLinearProgram(inf, clp).status, LpStatus::Infeasible);
+    LinearProgram ub;
+    const int u = ub.addColumn(0, kInf, 1), v = ub.addColumn(0, kInf, 1);
+    ub.rows.push_back({{u, v}, {1, -1}, -kInf, 1});
+    QCOMPARE(solveLinearProgram(ub, clp).status, LpStatus::Unbounded);
+}
+
+// A set cancel flag stops Clp at its first iteration; a budget of half its pivots ends it as
+// "iteration limit".
+void TstLp::clpCancelAndBudget() {
+    const LinearProgram lp = denseRandomLp(400);
+    LpOptions clp;
+    clp.method = LpMethod::Clp;
+    const LpSolution full = solveLinearProgram(lp, clp);
+    QVERIFY2(full.ok(), full.message.c_str());
+    const LpSolution ref = solveLinearProgram(lp);
+    QVERIFY(std::fabs(full.objective - ref.objective) < 1e-9 * std::fabs(ref.objective));
+    std::atomic<bool> cancel{true};
+    QCOMPARE(solveLinearProgram(lp, clp, &cancel).status, LpStatus::Cancelled);
+    clp.pivotsPerRowAndColumn = 0.5 * static_cast<double>(full.iterations) / 800;
+    clp.pivotsPerNonZero = 0;
+    const LpSolution cut = solveLinearProgram(lp, clp);
+    QCOMPARE(cut.status, LpStatus::IterationLimit);
+    qInfo("Clp: %lld iterations to the optimum (lp_solve %lld pivots), %.4f s against %.4f s",
+          full.iterations, ref.iterations, full.seconds, ref.seconds);
+}
+
+// The ILP's own LPs (the sparse form about the initial trajectory, with the elastic slacks):
+// Clp's optimum is lp_solve's (tight) to 1e-9 relative, its m_L too.
+void TstLp::clpEqualsSimplex_data() {
+    QTest::addColumn<QString>("scene");
+    QTest::addColumn<int>("points");
+    QTest::addColumn<double>("radius");
+    QTest::newRow("paper, m = 50, r = 0.2") << "puma_tracked_paper.json" << 50 << 0.2;
+    QTest::newRow("defaults, m = 50, r = 1") << "puma_tracked.json" << 50 << 1.0;
+    QTest::newRow("defaults, m = 120, r = 0.5") << "puma_tracked.json" << 120 << 0.5;
+}
+
+void TstLp::clpEqualsSimplex() {
+    QFETCH(QString, scene);
+    QFETCH(int, points);
+    QFETCH(double, radius);
+    Scenario sc = loadScenarioFile(scenePath(scene.toUtf8().constData())).scenario;
+    sc.task.points = points;
+    IlpSolver solver(sc);
+    const LinearizedProblem p = solver.firstLinearization(radius, true);
+    const auto [a, b] = simplexAnd(p, LpMethod::Clp);
+    QVERIFY2(a.lp.ok(), a.lp.message.c_str());
+    QVERIFY2(b.lp.ok(), b.lp.message.c_str());
+    const double scale = std::max(1.0, std::fabs(a.lp.objective));
+    QVERIFY2(std::fabs(a.lp.objective - b.lp.objective) < 1e-9 * scale,
+             qPrintable(QString("objective lp_solve %1, Clp %2")
+                            .arg(a.lp.objective, 0, 'g', 15)
+                            .arg(b.lp.objective, 0, 'g', 15)));
+    QVERIFY(std::fabs(a.m - b.m) < 1e-7 * a.m);
+    QVERIFY(a.m > p.mLower + 0.1);
+    qInfo("m_L = %.10f kg (lp_solve, %lld pivots, %.4f s) vs %.10f kg (Clp, %lld, %.4f s)", a.m,
+          a.lp.iterations, a.lp.seconds, b.m, b.lp.iterations, b.lp.seconds);
 }
 
 QTEST_GUILESS_MAIN(TstLp)

@@ -359,6 +359,11 @@ LinearizedSolution solveForm(const Scenario& sc, const LinearizedProblem& p, boo
         if (f.lp.message.empty()) f.lp.message = s.lp.message;
         return f;
     }
+    if (sc.solver.lpMethod == LpAlgorithm::Clp) { // Clp's dual simplex, with the slacks
+        o.method = LpMethod::Clp;
+        method = "clp";
+        return solveSparseForm(p, o, cancel);
+    }
     method = "simplex";
     return solveSparseForm(p, o, cancel);
 }

@@ -70,13 +70,17 @@ struct LpSolution {
     double objective = 0.0;
     double seconds = 0.0;
     long long iterations = 0; ///< simplex pivots or interior-point iterations
-    std::string message;      ///< lp_solve's code and meaning when not optimal
+    std::string message;      ///< the solver's code and meaning when not optimal
+    /// Duals where the solver gives them (Clp): one per row of the LinearProgram and the
+    /// reduced cost of each column, in the LP's own sense (maximize: d objective / d rhs).
+    std::vector<double> rowDuals, reducedCosts;
     bool ok() const { return status == LpStatus::Optimal; }
 };
 
-/// The algorithm: lp_solve's simplex, or the interior-point method of InteriorPoint.cpp, which
-/// is O(m) per LP on the ILP's time-staged LPs where the simplex is O(m^2).
-enum class LpMethod { Simplex, InteriorPoint };
+/// The algorithm: lp_solve's simplex, the interior-point method of InteriorPoint.cpp, which
+/// is O(m) per LP on the ILP's time-staged LPs where the simplex is O(m^2), or COIN-OR Clp's
+/// dual simplex (ClpModel.cpp).
+enum class LpMethod { Simplex, InteriorPoint, Clp };
 
 struct LpOptions {
     LpMethod method = LpMethod::Simplex;
@@ -92,6 +96,7 @@ struct LpOptions {
     /// by the LP's size and not by the clock.
     double pivotsPerRowAndColumn = 20.0;
     double pivotsPerNonZero = 1.0; ///< the budget's other term (0: rows and columns only)
+    double clpTolerance = 1e-9;    ///< Clp's primal and dual feasibility tolerances
 };
 
 /// RAII owner of one lp_solve model (lprec). Columns are 1-based in lp_solve and 0-based here;
@@ -118,6 +123,12 @@ private:
 /// not certify infeasibility or unboundedness: it reports Failed and the caller asks the simplex.
 LpSolution solveInteriorPoint(const LinearProgram& lp, const LpOptions& options = {},
                               const std::atomic<bool>* cancel = nullptr);
+
+/// COIN-OR Clp's dual simplex with presolve (ClpModel.cpp): the LP shifted to its reference
+/// point, primal and dual tolerances LpOptions::clpTolerance, Clp's secondary status and the
+/// unscaled solution checked, so that "optimal" means feasible and optimal as given.
+LpSolution solveClp(const LinearProgram& lp, const LpOptions& options = {},
+                    const std::atomic<bool>* cancel = nullptr);
 
 /// Solve by options.method (build, solve, destroy).
 LpSolution solveLinearProgram(const LinearProgram& lp, const LpOptions& options = {},

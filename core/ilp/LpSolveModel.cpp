@@ -241,6 +241,7 @@ LpSolution LpSolveModel::solve(const std::atomic<bool>* cancel) {
 LpSolution solveLinearProgram(const LinearProgram& lp, const LpOptions& options,
                               const std::atomic<bool>* cancel) {
     if (options.method == LpMethod::InteriorPoint) return solveInteriorPoint(lp, options, cancel);
+    if (options.method == LpMethod::Clp) return solveClp(lp, options, cancel);
     try {
         LpSolveModel model(lp, options);
         return model.solve(cancel);

@@ -1095,9 +1095,10 @@ LoadedScenario scenarioFromJson(const Json& doc) {
                       "lp_time_limit", "transcription"});
         rd.choice(*sj, p, "lp", S.lp,
                   {{"sparse", LpForm::Sparse}, {"condensed", LpForm::Condensed}});
-        rd.choice(
-            *sj, p, "lp_method", S.lpMethod,
-            {{"interior-point", LpAlgorithm::InteriorPoint}, {"simplex", LpAlgorithm::Simplex}});
+        rd.choice(*sj, p, "lp_method", S.lpMethod,
+                  {{"interior-point", LpAlgorithm::InteriorPoint},
+                   {"simplex", LpAlgorithm::Simplex},
+                   {"clp", LpAlgorithm::Clp}});
         // Defaults that follow the LP: the paper's condensed form is written for euler, and the
         // simplex slows badly on the torque-rate term.
         const bool simplexLps = S.lp == LpForm::Condensed || S.lpMethod == LpAlgorithm::Simplex;

@@ -1,0 +1,222 @@
+// The COIN-OR Clp backend: one ClpSimplex per solve, built from a LinearProgram, solved by the
+// dual simplex after presolve, every status mapped.
+
+#include "ilp/LinearProgram.h"
+
+#include <ClpEventHandler.hpp>
+#include <ClpSimplex.hpp>
+#include <ClpSolve.hpp>
+#include <CoinFinite.hpp>
+#include <CoinPackedMatrix.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <string>
+
+namespace maxload {
+
+namespace {
+
+double toClp(double v) {
+    if (v == kInf) return COIN_DBL_MAX;
+    if (v == -kInf) return -COIN_DBL_MAX;
+    return v;
+}
+
+/// Stops Clp at the end of an iteration once the cancel flag is set.
+class CancelHandler : public ClpEventHandler {
+public:
+    explicit CancelHandler(const std::atomic<bool>* cancel) : cancel_(cancel) {}
+    int event(Event e) override {
+        if (e == endOfIteration && cancel_ && cancel_->load(std::memory_order_relaxed)) {
+            cancelled_ = true;
+            return 5; // stop: Clp's status 5, "stopped by event handler"
+        }
+        return -1; // carry on
+    }
+    ClpEventHandler* clone() const override { return new CancelHandler(*this); }
+    bool cancelled() const { return cancelled_ || (cancel_ && cancel_->load()); }
+
+private:
+    const std::atomic<bool>* cancel_;
+    bool cancelled_ = false;
+};
+
+/// The LP in the variables d = x - x_ref (x_ref: LinearProgram::reference, or 0): the ILP's
+/// LPs are steps about a linearization point, and the simplex's tolerances then act on the
+/// step, not on the size of the states.
+struct ShiftedLp {
+    std::vector<double> xref;
+    std::vector<double> colLower, colUpper, rowLower, rowUpper;
+    double objectiveShift = 0.0; ///< c'x_ref
+};
+
+ShiftedLp shifted(const LinearProgram& lp) {
+    ShiftedLp s;
+    const size_t n = lp.objective.size();
+    s.xref = lp.reference.size() == n ? lp.reference : std::vector<double>(n, 0.0);
+    s.colLower.resize(n), s.colUpper.resize(n);
+    for (size_t j = 0; j < n; ++j) {
+        s.colLower[j] = toClp(lp.columnLower[j] - s.xref[j]);
+        s.colUpper[j] = toClp(lp.columnUpper[j] - s.xref[j]);
+        s.objectiveShift += lp.objective[j] * s.xref[j];
+    }
+    for (const auto& r : lp.rows) {
+        double a = 0.0; // the row's activity at x_ref
+        for (size_t k = 0; k < r.index.size(); ++k)
+            a += r.value[k] * s.xref[static_cast<size_t>(r.index[k])];
+        s.rowLower.push_back(toClp(r.lower - a));
+        s.rowUpper.push_back(toClp(r.upper - a));
+    }
+    return s;
+}
+
+/// Clp's status and secondary status as an LpStatus; an "optimal" whose unscaled solution
+/// breaks a bound or a dual sign (secondary 2-4) is a numerical failure, not an optimum.
+LpStatus mapStatus(const ClpSimplex& m, bool cancelled, std::string& message) {
+    const int st = m.status(), sec = m.secondaryStatus();
+    auto say = [&](const std::string& what) {
+        message = "Clp: status " + std::to_string(st) + ", secondary " + std::to_string(sec) +
+                  ": " + what;
+    };
+    switch (st) {
+    case 0:
+        if (sec == 0) return LpStatus::Optimal;
+        if (sec >= 2 && sec <= 4) {
+            say(sec == 2   ? "the scaled LP is optimal, the unscaled one primal infeasible"
+                : sec == 3 ? "the scaled LP is optimal, the unscaled one dual infeasible"
+                           : "the scaled LP is optimal, the unscaled one primal and dual "
+                             "infeasible");
+            return LpStatus::NumericalFailure;
+        }
+        say("optimal with an unexpected secondary status");
+        return LpStatus::NumericalFailure;
+    case 1:
+        say("primal infeasible");
+        return LpStatus::Infeasible;
+    case 2:
+        say("dual infeasible (the LP is unbounded)");
+        return LpStatus::Unbounded;
+    case 3:
+        say(sec == 9 ? "the time limit was reached" : "the iteration limit was reached");
+        return sec == 9 ? LpStatus::Timeout : LpStatus::IterationLimit;
+    case 4:
+        say("stopped on numerical errors");
+        return LpStatus::NumericalFailure;
+    case 5:
+        say(cancelled ? "cancelled" : "stopped by the event handler");
+        return cancelled ? LpStatus::Cancelled : LpStatus::Failed;
+    default:
+        say("unknown status");
+        return LpStatus::Failed;
+    }
+}
+
+/// Largest violation of a row or column bound by x, relative to 1 + |bound|.
+double primalViolation(const LinearProgram& lp, const std::vector<double>& x) {
+    double worst = 0.0;
+    auto over = [&](double v, double lo, double hi) {
+        if (v < lo) worst = std::max(worst, (lo - v) / (1.0 + std::fabs(lo)));
+        if (v > hi) worst = std::max(worst, (v - hi) / (1.0 + std::fabs(hi)));
+    };
+    for (size_t j = 0; j < x.size(); ++j) over(x[j], lp.columnLower[j], lp.columnUpper[j]);
+    for (const auto& r : lp.rows) {
+        double a = 0.0;
+        for (size_t k = 0; k < r.index.size(); ++k)
+            a += r.value[k] * x[static_cast<size_t>(r.index[k])];
+        over(a, r.lower, r.upper);
+    }
+    return worst;
+}
+
+void load(ClpSimplex& m, const LinearProgram& lp, const ShiftedLp& s) {
+    std::vector<int> rowIdx, colIdx;
+    std::vector<double> vals;
+    rowIdx.reserve(lp.nonZeros()), colIdx.reserve(lp.nonZeros()), vals.reserve(lp.nonZeros());
+    for (size_t i = 0; i < lp.rows.size(); ++i) {
+        const auto& r = lp.rows[i];
+        for (size_t k = 0; k < r.index.size(); ++k) {
+            rowIdx.push_back(static_cast<int>(i));
+            colIdx.push_back(r.index[k]);
+            vals.push_back(r.value[k]);
+        }
+    }
+    const CoinPackedMatrix A(true, rowIdx.data(), colIdx.data(), vals.data(),
+                             static_cast<CoinBigIndex>(vals.size()));
+    CoinPackedMatrix full(A);
+    full.setDimensions(static_cast<int>(lp.rows.size()), lp.columns());
+    m.loadProblem(full, s.colLower.data(), s.colUpper.data(), lp.objective.data(),
+                  s.rowLower.data(), s.rowUpper.data());
+    m.setOptimizationDirection(lp.maximize ? -1.0 : 1.0);
+}
+} // namespace
+
+LpSolution solveClp(const LinearProgram& lp, const LpOptions& options,
+                    const std::atomic<bool>* cancel) {
+    LpSolution s;
+    const auto t0 = std::chrono::steady_clock::now();
+    try {
+        const ShiftedLp sh = shifted(lp);
+        ClpSimplex m;
+        m.setLogLevel(0);
+        load(m, lp, sh);
+        // the polish LPs (tight) need their equalities to the last digits
+        const double tol = options.tight
+                               ? std::min(options.clpTolerance, options.feasibilityTolerance)
+                               : options.clpTolerance;
+        m.setPrimalTolerance(tol);
+        m.setDualTolerance(tol);
+        if (options.timeLimitSeconds > 0) m.setMaximumSeconds(options.timeLimitSeconds);
+        const double budget = std::max(
+            options.pivotsPerRowAndColumn * (static_cast<double>(lp.rows.size()) + lp.columns()),
+            options.pivotsPerNonZero * static_cast<double>(lp.nonZeros()));
+        if (budget > 0) m.setMaximumIterations(static_cast<int>(std::min(budget, 2e9)));
+        CancelHandler handler(cancel);
+        m.passInEventHandler(&handler);
+        ClpSolve how;
+        how.setSolveType(ClpSolve::useDual);
+        how.setPresolveType(ClpSolve::presolveOn);
+        m.initialSolve(how);
+        long long iterations = m.numberIterations();
+        // Optimal when scaled, infeasible unscaled (secondary 2-4): clean up unscaled from the
+        // basis found, with the primal simplex (Clp's own remedy)
+        if (m.status() == 0 && m.secondaryStatus() >= 2 && m.secondaryStatus() <= 4 &&
+            !handler.cancelled()) {
+            m.scaling(0);
+            m.primal(1);
+            iterations += m.numberIterations();
+        }
+        s.iterations = iterations;
+        s.status = mapStatus(m, handler.cancelled(), s.message);
+        if (s.status == LpStatus::Optimal) {
+            const double* d = m.primalColumnSolution();
+            s.x.resize(static_cast<size_t>(lp.columns()));
+            for (size_t j = 0; j < s.x.size(); ++j) s.x[j] = sh.xref[j] + d[j];
+            s.objective = m.objectiveValue() + sh.objectiveShift;
+            // (Clp gives them in the LP's own sense, d objective / d bound; tst_lp checks it)
+            s.rowDuals.assign(m.dualRowSolution(), m.dualRowSolution() + lp.rows.size());
+            s.reducedCosts.assign(m.dualColumnSolution(), m.dualColumnSolution() + lp.columns());
+            const double v = primalViolation(lp, s.x);
+            if (v > 1e3 * options.clpTolerance) { // the unscaled, unshifted answer is checked
+                s.status = LpStatus::NumericalFailure;
+                s.message = "Clp: \"optimal\" but a bound is violated by " + std::to_string(v) +
+                            " (relative)";
+                s.x.clear();
+            }
+        }
+    } catch (const std::bad_alloc&) {
+        s.status = LpStatus::OutOfMemory;
+        s.message = "Clp: out of memory";
+    } catch (const std::exception& e) {
+        s.status = LpStatus::Failed;
+        s.message = std::string("Clp: ") + e.what();
+    } catch (...) { // CoinError is not a std::exception
+        s.status = LpStatus::Failed;
+        s.message = "Clp: the solver threw an error";
+    }
+    s.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return s;
+}
+
+} // namespace maxload
