@@ -114,6 +114,7 @@ void TstCli::sceneSolves() {
           "torque_reserve", "torque_reversals", "tracking", "rk4_tip_error", "solve_seconds"})
         QVERIFY2(j.contains(key), key);
     QVERIFY(j["converged"].toBool());
+    QCOMPARE(j["lp_fallbacks"].toInt(-1), 0); // every LP answered by the interior point
     QCOMPARE(j["transcription"].toString(), QString(trapezoidal ? "trapezoidal" : "euler"));
     QCOMPARE(j["torque_reserve"].toDouble(), reserve);
     QCOMPARE(j["limiting_joint_initial"].toString(), QString("theta1"));

@@ -491,6 +491,8 @@ IlpResult IlpSolver::solve(const IlpProgress& progress, const std::atomic<bool>*
             solveForm(sc_, p, std::string(phase) == "polish", cancel, rep.lpMethod);
         rep.lpIterations = sol.lp.iterations;
         ++res.lpSolves;
+        if (rep.lpMethod.find('(') != std::string::npos)
+            ++res.lpFallbacks; // "(fallback)", "(slacks)"
         rep.index = res.lpSolves;
         rep.phase = phase;
         rep.lpRows = sol.rows, rep.lpCols = sol.cols, rep.lpNonZeros = sol.nonZeros;

@@ -62,6 +62,9 @@ struct IlpResult {
     std::vector<double> history; ///< m_L of every accepted iterate (Fig. 3)
     std::vector<IterationReport> iterations;
     int lpSolves = 0;
+    /// LPs the interior point did not answer itself: solved again with the slacks or by the
+    /// simplex fallback (0 with lp_method simplex or clp)
+    int lpFallbacks = 0;
     double solveSeconds = 0.0;
     SolutionChecks checks;                     ///< of `optimal`
     SingularityReport singularities;           ///< of `optimal`

@@ -83,6 +83,7 @@ nlohmann::ordered_json resultSummaryJson(const Scenario& sc, const IlpResult& r)
     j["result_source"] = r.optimalSource;
     j["iterations"] = r.lpSolves;
     j["accepted_iterations"] = r.history.size();
+    j["lp_fallbacks"] = r.lpFallbacks;
     j["history"] = r.history;
     j["max_torque_violation_fine"] = finite(r.checks.maxTorqueViolationFine);
     j["max_torque_violation_fine_joint"] = name(r.checks.fineJoint);
