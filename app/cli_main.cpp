@@ -63,6 +63,8 @@ Options:
   --csv FILE            write the trajectory, one row per node (see docs/cli.md)
   --json FILE           write the summary as JSON
   --quiet               print only the summary
+  --check-lps           solve every LP again with COIN-OR Clp and print the largest difference
+                        of the objectives (an oracle for the LP solvers; the run is unchanged)
 
 sweep: one ILP per value of PATH (any numeric scene value: task.duration,
   task.redundancy.beta.end, base.mass, joints.theta1.motor.K1, ...), from A to B inclusive
@@ -84,6 +86,7 @@ struct Args {
     std::vector<std::pair<std::string, std::string>> sets; // dotted path, value
     std::string csv, json;
     bool quiet = false;
+    bool checkLps = false;
 };
 
 std::string vectorJson(const std::string& flag, const std::string& v) {
@@ -161,6 +164,8 @@ Args parseArgs(int argc, char** argv) {
             a.json = value();
         else if (opt == "--quiet" || opt == "-q")
             a.quiet = true;
+        else if (opt == "--check-lps")
+            a.checkLps = true;
         else if (!opt.empty() && opt[0] == '-')
             usageError("unknown option '" + opt + "'");
         else if (a.scene.empty())
@@ -249,6 +254,7 @@ int main(int argc, char** argv) {
         return kExitBadInput;
     }
     for (const auto& w : loaded.warnings) std::cerr << "  warning: " << w.text() << "\n";
+    loaded.scenario.solver.checkLps = args.checkLps;
     const Scenario& sc = loaded.scenario;
 
     std::signal(SIGINT, onSignal);
@@ -371,6 +377,14 @@ int main(int argc, char** argv) {
                     "|det(J_a)| = %.3g at t = %.4g s\n",
                     r.singularities.nearNodes.size(), sc.solver.singularityThreshold,
                     r.singularities.minAbsDet, r.optimal.time(r.singularities.minNode));
+    if (const LpCheckSummary c = lpCheckSummary(r); c.checked > 0) {
+        std::printf("  LP check (each LP solved again by Clp): %d LPs, ", c.checked);
+        if (c.worstLp > 0)
+            std::printf("largest objective difference %.3g (relative to max(1, |Clp|)) at LP %d "
+                        "(%s)",
+                        c.worstDifference, c.worstLp, c.worstPhase.c_str());
+        std::printf("; %d with different status\n", c.statusMismatches);
+    }
     if (!r.infeasibleGroups.empty()) {
         std::printf("  constraints that cannot all hold:\n");
         for (const auto& g : r.infeasibleGroups) std::printf("    - %s\n", g.c_str());

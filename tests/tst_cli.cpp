@@ -70,6 +70,7 @@ private slots:
     void hostileInputClearAndFast();
     void absurdTaskOutputsFinite();
     void sigtermEndsWithinOneLp();
+    void checkLpsAgreesOnPaperScene();
 };
 
 void TstCli::help() {
@@ -402,6 +403,28 @@ void TstCli::sigtermEndsWithinOneLp() {
     QVERIFY(j["m_load"].toDouble() > 1.0); // the initial trajectory's capacity, at least
     QCOMPARE(j["checks_simulated"].toBool(), false);
     QVERIFY(j["tracking"].isNull());
+}
+
+// --check-lps (issue 12's oracle): every LP of the paper scene's run solved again by Clp; the
+// interior point's optima agree to 1e-6 (relative to max(1, |objective|)) and no status differs.
+// (The crate scene's polish LPs do not: 0.34 at m = 50, the open part of issue 12.)
+void TstCli::checkLpsAgreesOnPaperScene() {
+    QTemporaryDir dir;
+    const QString json = dir.filePath("k.json");
+    const Run r = runCli({"solve", QString::fromStdString(scenePath("puma_tracked_paper.json")),
+                          "--check-lps", "--quiet", "--json", json});
+    QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+    QVERIFY2(r.out.contains("LP check (each LP solved again by Clp)"), qPrintable(r.out));
+    QFile jf(json);
+    QVERIFY(jf.open(QIODevice::ReadOnly));
+    const QJsonObject j = QJsonDocument::fromJson(jf.readAll()).object();
+    const QJsonObject c = j["lp_check"].toObject();
+    QCOMPARE(c["lps"].toInt(), j["iterations"].toInt());
+    QCOMPARE(c["status_mismatches"].toInt(-1), 0);
+    const double worst = c["worst_relative_difference"].toDouble(1.0);
+    QVERIFY2(worst < 1e-6, qPrintable(QString::number(worst)));
+    QCOMPARE(j["m_load"].toDouble(), 3.4651065549462277); // the oracle does not change the run
+    qInfo("paper scene: %d LPs, worst difference %.3g", c["lps"].toInt(), worst);
 }
 
 QTEST_GUILESS_MAIN(TstCli)

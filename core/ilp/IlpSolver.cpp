@@ -368,6 +368,28 @@ LinearizedSolution solveForm(const Scenario& sc, const LinearizedProblem& p, boo
     return solveSparseForm(p, o, cancel);
 }
 
+/// The oracle (SolverSettings::checkLps): the very LP the answer came from (the interior point
+/// solves it without the slacks) solved again by Clp, its status and objective in `rep`.
+void checkWithClp(const Scenario& sc, const LinearizedProblem& p, bool tight,
+                  const LinearizedSolution& sol, const std::atomic<bool>* cancel,
+                  IterationReport& rep) {
+    LpOptions o;
+    o.method = LpMethod::Clp;
+    o.tight = tight;
+    o.timeLimitSeconds = sc.solver.lpTimeLimit;
+    LinearizedSolution c;
+    if (sc.solver.lp == LpForm::Condensed) {
+        c = solveCondensedForm(p, o, cancel);
+    } else {
+        LinearizedProblem q = p;
+        if (rep.lpMethod == "interior point") q.elasticWeight = 0.0;
+        c = solveSparseForm(q, o, cancel);
+    }
+    rep.lpObjective = sol.lp.objective;
+    rep.oracleStatus = lpStatusName(c.lp.status);
+    rep.oracleObjective = c.lp.objective;
+}
+
 /// Which constraint groups make an LP infeasible: each group of node rows is dropped in turn,
 /// and the groups whose removal makes the LP feasible are named; failing that, the end state.
 std::vector<std::string> infeasibleGroups(const LinearizedProblem& p, const LpOptions& o,
@@ -490,6 +512,8 @@ IlpResult IlpSolver::solve(const IlpProgress& progress, const std::atomic<bool>*
         LinearizedSolution sol =
             solveForm(sc_, p, std::string(phase) == "polish", cancel, rep.lpMethod);
         rep.lpIterations = sol.lp.iterations;
+        rep.lpObjective = sol.lp.objective;
+        if (S.checkLps) checkWithClp(sc_, p, std::string(phase) == "polish", sol, cancel, rep);
         ++res.lpSolves;
         if (rep.lpMethod.find('(') != std::string::npos)
             ++res.lpFallbacks; // "(fallback)", "(slacks)"

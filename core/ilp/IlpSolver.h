@@ -45,6 +45,10 @@ struct IterationReport {
     std::string lpMethod;       ///< "interior point", "simplex", or "simplex (fallback)"
     double buildSeconds = 0.0;  ///< linearization and LP assembly time
     std::string lpStatus;
+    double lpObjective = 0.0; ///< the LP's optimal objective (when optimal)
+    /// SolverSettings::checkLps: the same LP solved again by Clp (status empty: not checked)
+    std::string oracleStatus;
+    double oracleObjective = 0.0;
 };
 
 enum class IlpStatus { Converged, NotConverged, Cancelled, Infeasible, Failed };

@@ -56,6 +56,25 @@ void writeTrajectoryCsv(std::ostream& out, const Scenario& sc, const Trajectory&
     }
 }
 
+LpCheckSummary lpCheckSummary(const IlpResult& r) {
+    LpCheckSummary c;
+    for (const auto& it : r.iterations) {
+        if (it.oracleStatus.empty()) continue;
+        ++c.checked;
+        const bool a = it.lpStatus == "optimal", b = it.oracleStatus == "optimal";
+        if (a != b) {
+            ++c.statusMismatches;
+            continue;
+        }
+        if (!a) continue;
+        const double d = std::fabs(it.lpObjective - it.oracleObjective) /
+                         std::max(1.0, std::fabs(it.oracleObjective));
+        if (d > c.worstDifference || c.worstLp < 0)
+            c.worstDifference = d, c.worstLp = it.index, c.worstPhase = it.phase;
+    }
+    return c;
+}
+
 nlohmann::ordered_json failureSummaryJson(const Scenario& sc, const std::string& message) {
     nlohmann::ordered_json j;
     j["scene"] = sc.name;
@@ -84,6 +103,12 @@ nlohmann::ordered_json resultSummaryJson(const Scenario& sc, const IlpResult& r)
     j["iterations"] = r.lpSolves;
     j["accepted_iterations"] = r.history.size();
     j["lp_fallbacks"] = r.lpFallbacks;
+    if (const LpCheckSummary c = lpCheckSummary(r); c.checked > 0)
+        j["lp_check"] = {{"lps", c.checked},
+                         {"status_mismatches", c.statusMismatches},
+                         {"worst_relative_difference", c.worstDifference},
+                         {"worst_lp", c.worstLp},
+                         {"worst_phase", c.worstPhase}};
     j["history"] = r.history;
     j["max_torque_violation_fine"] = finite(r.checks.maxTorqueViolationFine);
     j["max_torque_violation_fine_joint"] = name(r.checks.fineJoint);

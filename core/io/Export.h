@@ -21,6 +21,17 @@ void writeTrajectoryCsv(std::ostream& out, const Scenario& sc, const Trajectory&
 nlohmann::ordered_json resultSummaryJson(const Scenario& sc, const IlpResult& r);
 /// The summary of a solve that ended in an error before it had a result (status "failed"):
 /// a batch script reading the JSON learns what happened instead of finding no file.
+/// The oracle's verdict (SolverSettings::checkLps): each LP's objective against Clp's, the
+/// difference relative to max(1, |Clp's objective|), and the LPs whose statuses differ.
+struct LpCheckSummary {
+    int checked = 0;          ///< LPs re-solved
+    int statusMismatches = 0; ///< one optimal, the other not (both infeasible agree)
+    double worstDifference = 0.0;
+    int worstLp = -1; ///< its index (1-based), -1: none
+    std::string worstPhase;
+};
+LpCheckSummary lpCheckSummary(const IlpResult& r);
+
 nlohmann::ordered_json failureSummaryJson(const Scenario& sc, const std::string& message);
 
 /// A JSON document as the text the files hold: indented by 2, a final newline, and any invalid

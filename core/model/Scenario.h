@@ -36,7 +36,7 @@ struct Task {
     /// r, 0 <= r < 0.5: the plan keeps each actuated joint within (1 - r) of its motor's window,
     /// -(1 - r) K1 <= tau + K2 qd <= (1 - r) K1, leaving r K1 for a controller's feedback.
     double torqueReserve = 0.05;
-    double maxLoad = 1000.0;            ///< m_max of eq. (45), kg
+    double maxLoad = 1000.0; ///< m_max of eq. (45), kg
 };
 
 enum class LpForm { Sparse, Condensed };
@@ -69,6 +69,9 @@ struct SolverSettings {
     double torqueRateWeight = kDefaultTorqueRateWeight;
     double singularityThreshold = 1e-3; ///< |det J_a| below this is flagged near-singular
     double lpTimeLimit = 60.0;          ///< seconds per LP solve; a timed-out LP shrinks the radius
+    /// Re-solve every LP with Clp and report the disagreement (maxload-cli solve --check-lps;
+    /// not a scene key): the oracle of issue 12. It does not change the run.
+    bool checkLps = false;
 };
 
 /// A link's collision body, in its joint frame: a capsule (the segment from..to with a radius,
