@@ -11,6 +11,7 @@
 #include <QtTest>
 #include <fstream>
 #include <numbers>
+#include <optional>
 #include <sys/stat.h>
 
 using namespace maxload;
@@ -19,6 +20,16 @@ using namespace maxload::test;
 namespace {
 /// The error has an issue at `pointer` (or below it, with `prefix`; an empty pointer then
 /// matches any) whose message contains `message`.
+/// The loader's error for this document, or nothing if it accepts it.
+std::optional<ScenarioError> refusal(const Json& doc) {
+    try {
+        scenarioFromJson(doc);
+    } catch (const ScenarioError& e) {
+        return e;
+    }
+    return std::nullopt;
+}
+
 bool namesIssue(const ScenarioError& e, const QString& pointer, const QString& message,
                 bool prefix = false) {
     const std::string p = pointer.toStdString(), msg = message.toStdString();
@@ -279,12 +290,9 @@ void TstScene::badInput() {
     } else {
         applyOverride(doc, path.toStdString(), value.toStdString());
     }
-    try {
-        scenarioFromJson(doc);
-        QFAIL("the scene was accepted");
-    } catch (const ScenarioError& e) {
-        QVERIFY2(namesIssue(e, pointer, message), e.what());
-    }
+    const auto e = refusal(doc);
+    QVERIFY2(e, "the scene was accepted");
+    QVERIFY2(namesIssue(*e, pointer, message), e->what());
 }
 
 // The settings of issue 10 (transcription, torque reserve, closed-loop check) on the defaults
@@ -331,12 +339,9 @@ void TstScene::executionSettings() {
     QFETCH(QString, message);
     Json doc = defaultDocument();
     applyOverride(doc, path.toStdString(), value.toStdString());
-    try {
-        scenarioFromJson(doc);
-        QFAIL("the scene was accepted");
-    } catch (const ScenarioError& e) {
-        QVERIFY2(namesIssue(e, pointer, message), e.what());
-    }
+    const auto e = refusal(doc);
+    QVERIFY2(e, "the scene was accepted");
+    QVERIFY2(namesIssue(*e, pointer, message), e->what());
 }
 
 // A scene that names none of them gets trapezoidal, r = 0.05 and w = 1e-3; LPs that go to the
@@ -630,13 +635,10 @@ void TstScene::absurdNumbersRefused() {
     QFETCH(QString, message);
     Json doc = readSceneFile(scenePath(scene.toUtf8().constData()));
     applyOverride(doc, path.toStdString(), value.toStdString());
-    try {
-        scenarioFromJson(doc);
-        QFAIL("accepted");
-    } catch (const ScenarioError& e) {
-        QVERIFY2(namesIssue(e, pointer, message), e.what());
-        QCOMPARE(e.issues().size(), size_t(1)); // that number alone
-    }
+    const auto e = refusal(doc);
+    QVERIFY2(e, "the scene was accepted");
+    QVERIFY2(namesIssue(*e, pointer, message), e->what());
+    QCOMPARE(e->issues().size(), size_t(1)); // that number alone
 }
 
 // A repeated joint name is reported once per joint with the first holder; 3,004 joints are
@@ -645,27 +647,21 @@ void TstScene::repeatedNamesOnce() {
     Json doc = defaultDocument();
     doc["joints"][2]["name"] = "theta0";
     doc["joints"][3]["name"] = "theta0";
-    try {
-        scenarioFromJson(doc);
-        QFAIL("accepted");
-    } catch (const ScenarioError& e) {
-        QVERIFY2(namesIssue(e, "/joints/2/name", "is used twice (also by /joints/0)"), e.what());
-        QVERIFY2(namesIssue(e, "/joints/3/name", "is used twice (also by /joints/0)"), e.what());
-        int twice = 0;
-        for (const auto& is : e.issues())
-            twice += is.message.find("used twice") != std::string::npos;
-        QCOMPARE(twice, 2);
-    }
+    const auto e = refusal(doc);
+    QVERIFY2(e, "the scene was accepted");
+    QVERIFY2(namesIssue(*e, "/joints/2/name", "is used twice (also by /joints/0)"), e->what());
+    QVERIFY2(namesIssue(*e, "/joints/3/name", "is used twice (also by /joints/0)"), e->what());
+    int twice = 0;
+    for (const auto& is : e->issues()) twice += is.message.find("used twice") != std::string::npos;
+    QCOMPARE(twice, 2);
     Json many = defaultDocument();
     const Json joints = many["joints"];
     for (int k = 0; many["joints"].size() < 3004; ++k) many["joints"].push_back(joints[k % 4]);
-    try {
-        scenarioFromJson(many);
-        QFAIL("accepted");
-    } catch (const ScenarioError& e) {
-        QCOMPARE(e.issues().size(), size_t(1));
-        QVERIFY2(namesIssue(e, "/joints", "has 3004 joints; at most 16 are supported"), e.what());
-    }
+    const auto tooMany = refusal(many);
+    QVERIFY2(tooMany, "the scene was accepted");
+    QCOMPARE(tooMany->issues().size(), size_t(1));
+    QVERIFY2(namesIssue(*tooMany, "/joints", "has 3004 joints; at most 16 are supported"),
+             tooMany->what());
 }
 
 // A --set value (or a table cell) nested 100,000 deep is refused as a file would be, at the
@@ -725,12 +721,9 @@ void TstScene::allErrorsReported() {
     applyOverride(doc, "joints.theta0.motor.K1", "-1");
     applyOverride(doc, "task.duration", "-1");
     applyOverride(doc, "joints.x_b.body.mass", "0");
-    try {
-        scenarioFromJson(doc);
-        QFAIL("accepted");
-    } catch (const ScenarioError& e) {
-        QCOMPARE(e.issues().size(), size_t(3));
-    }
+    const auto e = refusal(doc);
+    QVERIFY2(e, "the scene was accepted");
+    QCOMPARE(e->issues().size(), size_t(3));
 }
 
 QTEST_GUILESS_MAIN(TstScene)

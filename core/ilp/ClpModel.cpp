@@ -142,12 +142,11 @@ void load(ClpSimplex& m, const LinearProgram& lp, const ShiftedLp& s) {
             vals.push_back(r.value[k]);
         }
     }
-    const CoinPackedMatrix A(true, rowIdx.data(), colIdx.data(), vals.data(),
-                             static_cast<CoinBigIndex>(vals.size()));
-    CoinPackedMatrix full(A);
-    full.setDimensions(static_cast<int>(lp.rows.size()), lp.columns());
-    m.loadProblem(full, s.colLower.data(), s.colUpper.data(), lp.objective.data(),
-                  s.rowLower.data(), s.rowUpper.data());
+    CoinPackedMatrix A(true, rowIdx.data(), colIdx.data(), vals.data(),
+                       static_cast<CoinBigIndex>(vals.size()));
+    A.setDimensions(lp.rowCount(), lp.columns()); // empty trailing rows and columns count too
+    m.loadProblem(A, s.colLower.data(), s.colUpper.data(), lp.objective.data(), s.rowLower.data(),
+                  s.rowUpper.data());
     m.setOptimizationDirection(lp.maximize ? -1.0 : 1.0);
 }
 } // namespace
@@ -168,10 +167,8 @@ LpSolution solveClp(const LinearProgram& lp, const LpOptions& options,
         m.setPrimalTolerance(tol);
         m.setDualTolerance(tol);
         if (options.timeLimitSeconds > 0) m.setMaximumSeconds(options.timeLimitSeconds);
-        const double budget = std::max(
-            options.pivotsPerRowAndColumn * (static_cast<double>(lp.rows.size()) + lp.columns()),
-            options.pivotsPerNonZero * static_cast<double>(lp.nonZeros()));
-        if (budget > 0) m.setMaximumIterations(static_cast<int>(std::min(budget, 2e9)));
+        if (const long long budget = pivotBudget(lp, options); budget > 0)
+            m.setMaximumIterations(static_cast<int>(std::min<long long>(budget, 2000000000)));
         CancelHandler handler(cancel);
         m.passInEventHandler(&handler);
         ClpSolve how;

@@ -371,8 +371,7 @@ LinearizedSolution solveForm(const Scenario& sc, const LinearizedProblem& p, boo
 /// The oracle (SolverSettings::checkLps): the very LP the answer came from (the interior point
 /// solves it without the slacks) solved again by Clp, its status and objective in `rep`.
 void checkWithClp(const Scenario& sc, const LinearizedProblem& p, bool tight,
-                  const LinearizedSolution& sol, const std::atomic<bool>* cancel,
-                  IterationReport& rep) {
+                  const std::atomic<bool>* cancel, IterationReport& rep) {
     LpOptions o;
     o.method = LpMethod::Clp;
     o.tight = tight;
@@ -385,7 +384,6 @@ void checkWithClp(const Scenario& sc, const LinearizedProblem& p, bool tight,
         if (rep.lpMethod == "interior point") q.elasticWeight = 0.0;
         c = solveSparseForm(q, o, cancel);
     }
-    rep.lpObjective = sol.lp.objective;
     rep.oracleStatus = lpStatusName(c.lp.status);
     rep.oracleObjective = c.lp.objective;
 }
@@ -513,10 +511,10 @@ IlpResult IlpSolver::solve(const IlpProgress& progress, const std::atomic<bool>*
             solveForm(sc_, p, std::string(phase) == "polish", cancel, rep.lpMethod);
         rep.lpIterations = sol.lp.iterations;
         rep.lpObjective = sol.lp.objective;
-        if (S.checkLps) checkWithClp(sc_, p, std::string(phase) == "polish", sol, cancel, rep);
+        if (S.checkLps) checkWithClp(sc_, p, std::string(phase) == "polish", cancel, rep);
         ++res.lpSolves;
-        if (rep.lpMethod.find('(') != std::string::npos)
-            ++res.lpFallbacks; // "(fallback)", "(slacks)"
+        if (rep.lpMethod == "simplex (fallback)" || rep.lpMethod == "interior point (slacks)")
+            ++res.lpFallbacks;
         rep.index = res.lpSolves;
         rep.phase = phase;
         rep.lpRows = sol.rows, rep.lpCols = sol.cols, rep.lpNonZeros = sol.nonZeros;

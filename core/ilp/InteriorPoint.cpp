@@ -325,8 +325,7 @@ LpSolution solveInteriorPoint(const LinearProgram& lp, const LpOptions& options,
         o.head(n) = -theta.cwiseProduct(v.head(n)) + A.transpose() * v.tail(mr);
         o.tail(mr) = A * v.head(n);
     };
-    auto newton = [&](const Vec& rd, const Vec& rp, const Vec& rl, const Vec& ru,
-                      int refinements) {
+    auto newton = [&](const Vec& rd, const Vec& rp, const Vec& rl, const Vec& ru, int refinements) {
         rhs.head(n) = rd;
         for (int j : hasLo) rhs(j) -= rl(j) / sl(j);
         for (int j : hasUp) rhs(j) += ru(j) / su(j);

@@ -124,6 +124,10 @@ private:
 LpSolution solveInteriorPoint(const LinearProgram& lp, const LpOptions& options = {},
                               const std::atomic<bool>* cancel = nullptr);
 
+/// The simplex's pivot budget for this LP (LpOptions::pivotsPerRowAndColumn and
+/// pivotsPerNonZero; 0: none), the same for lp_solve and Clp.
+long long pivotBudget(const LinearProgram& lp, const LpOptions& options);
+
 /// COIN-OR Clp's dual simplex with presolve (ClpModel.cpp): the LP shifted to its reference
 /// point, primal and dual tolerances LpOptions::clpTolerance, Clp's secondary status and the
 /// unscaled solution checked, so that "optimal" means feasible and optimal as given.

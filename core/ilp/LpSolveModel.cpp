@@ -141,10 +141,7 @@ LpSolveModel::LpSolveModel(const LinearProgram& prog, const LpOptions& options)
     set_scaling(lp, SCALE_MEAN + SCALE_EQUILIBRATE);
     if (options.timeLimitSeconds > 0)
         set_timeout(lp, static_cast<long>(std::ceil(options.timeLimitSeconds)));
-    if (options.pivotsPerRowAndColumn > 0 || options.pivotsPerNonZero > 0)
-        d_->pivotBudget = static_cast<long long>(std::ceil(std::max(
-            options.pivotsPerRowAndColumn * (static_cast<double>(prog.rows.size()) + d_->ncols),
-            options.pivotsPerNonZero * static_cast<double>(prog.nonZeros()))));
+    d_->pivotBudget = pivotBudget(prog, options);
 
     // Objective first, then rows in row mode (lp_solve's fast path for building).
     std::vector<int> colno;
@@ -236,6 +233,13 @@ LpSolution LpSolveModel::solve(const std::atomic<bool>* cancel) {
     }
     s.iterations = static_cast<long long>(get_total_iter(d_->lp));
     return s;
+}
+
+long long pivotBudget(const LinearProgram& lp, const LpOptions& options) {
+    const double perSize =
+        options.pivotsPerRowAndColumn * (static_cast<double>(lp.rowCount()) + lp.columns());
+    const double perNonZero = options.pivotsPerNonZero * static_cast<double>(lp.nonZeros());
+    return static_cast<long long>(std::ceil(std::max({0.0, perSize, perNonZero})));
 }
 
 LpSolution solveLinearProgram(const LinearProgram& lp, const LpOptions& options,
