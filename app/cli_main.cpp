@@ -63,6 +63,8 @@ Options:
   --csv FILE            write the trajectory, one row per node (see docs/cli.md)
   --json FILE           write the summary as JSON
   --quiet               print only the summary
+  --verbose             under each LP, its certificate (primal and dual residuals, duality gap,
+                        each against the LP's own scale) and the backends it went through
   --check-lps           solve every LP again with COIN-OR Clp and print the largest difference
                         of the objectives (an oracle for the LP solvers; the run is unchanged)
 
@@ -86,6 +88,7 @@ struct Args {
     std::vector<std::pair<std::string, std::string>> sets; // dotted path, value
     std::string csv, json;
     bool quiet = false;
+    bool verbose = false;
     bool checkLps = false;
 };
 
@@ -166,6 +169,8 @@ Args parseArgs(int argc, char** argv) {
             a.quiet = true;
         else if (opt == "--check-lps")
             a.checkLps = true;
+        else if (opt == "--verbose" || opt == "-v")
+            a.verbose = true;
         else if (!opt.empty() && opt[0] == '-')
             usageError("unknown option '" + opt + "'");
         else if (a.scene.empty())
@@ -193,6 +198,22 @@ void printIteration(const IterationReport& it) {
         it.radius, it.endError, it.stateChange, it.defect, it.lpRows, it.lpCols, it.lpSeconds,
         it.lpMethod.c_str(), it.lpIterations);
     std::fflush(stdout);
+}
+
+/// --verbose: the LP's certificate and fallbacks under its line.
+void printCertificate(const IterationReport& it) {
+    for (size_t k = 0; k + 1 < it.lpAttempts.size(); ++k) {
+        const LpAttempt& a = it.lpAttempts[k];
+        std::printf("%5s  %s%s: %s", "", lpMethodName(a.method), a.slacks ? " (slacks)" : "",
+                    lpStatusName(a.status));
+        if (a.certificate.computed) std::printf(", %s", a.certificate.describe().c_str());
+        std::printf("; then\n");
+    }
+    std::printf("%5s  certificate: %s", "", it.lpCertificate.describe().c_str());
+    if (!it.oracleStatus.empty())
+        std::printf("; Clp: %s %.9g (LP %.9g)", it.oracleStatus.c_str(), it.oracleObjective,
+                    it.lpObjective);
+    std::printf("\n");
 }
 
 /// The closed-loop verdict: what a controller makes of the plan (checks/Tracking.h).
@@ -281,6 +302,7 @@ int main(int argc, char** argv) {
                     headerShown = true;
                 }
                 printIteration(it);
+                if (args.verbose) printCertificate(it);
             },
             &g_cancel);
     } catch (const ScenarioError& e) {
@@ -377,6 +399,10 @@ int main(int argc, char** argv) {
                     "|det(J_a)| = %.3g at t = %.4g s\n",
                     r.singularities.nearNodes.size(), sc.solver.singularityThreshold,
                     r.singularities.minAbsDet, r.optimal.time(r.singularities.minNode));
+    if (r.lpFallbacks > 0)
+        std::printf("  LP fallbacks: %d of %d LPs answered by a second backend (%d interior-point "
+                    "answers failed their certificate; --verbose shows each)\n",
+                    r.lpFallbacks, r.lpSolves, r.lpCertificateFailures);
     if (const LpCheckSummary c = lpCheckSummary(r); c.checked > 0) {
         std::printf("  LP check (each LP solved again by Clp): %d LPs, ", c.checked);
         if (c.worstLp > 0)

@@ -11,6 +11,8 @@ add_library(maxload_core STATIC
     ilp/LpSolveModel.cpp
     ilp/InteriorPoint.cpp
     ilp/ClpModel.cpp
+    ilp/LpCertificate.cpp
+    ilp/LpPolicy.cpp
     sweep/ParameterSweep.cpp
     geometry/CollisionWorld.cpp
     geometry/Clearance.cpp

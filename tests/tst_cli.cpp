@@ -25,13 +25,18 @@ struct Run {
     int exitCode = -1;
     QString out, err;
 };
-Run runCli(const QStringList& args) {
+Run runCli(const QStringList& args, int timeoutMs = 300000) {
     QProcess p;
     p.start(QString(MAXLOAD_CLI), args);
-    p.waitForFinished(300000);
+    p.waitForFinished(timeoutMs);
     return {p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1,
             QString::fromUtf8(p.readAllStandardOutput()),
             QString::fromUtf8(p.readAllStandardError())};
+}
+QJsonObject readJson(const QString& path) {
+    QFile f(path);
+    return f.open(QIODevice::ReadOnly) ? QJsonDocument::fromJson(f.readAll()).object()
+                                       : QJsonObject();
 }
 QString paperScene() {
     return QString::fromStdString(scenePath("puma_tracked.json"));
@@ -70,7 +75,8 @@ private slots:
     void hostileInputClearAndFast();
     void absurdTaskOutputsFinite();
     void sigtermEndsWithinOneLp();
-    void checkLpsAgreesOnPaperScene();
+    void checkLpsAgreesWithClp_data();
+    void checkLpsAgreesWithClp();
 };
 
 void TstCli::help() {
@@ -408,23 +414,54 @@ void TstCli::sigtermEndsWithinOneLp() {
 // --check-lps (issue 12's oracle): every LP of the paper scene's run solved again by Clp; the
 // interior point's optima agree to 1e-6 (relative to max(1, |objective|)) and no status differs.
 // (The crate scene's polish LPs do not: 0.34 at m = 50, the open part of issue 12.)
-void TstCli::checkLpsAgreesOnPaperScene() {
+// The oracle of issue 12: every LP the ILP solved (by the interior point, certified, or by a
+// fallback) solved again by Clp, on the paper's scene and the crate scene at m = 50 and 200;
+// the objectives agree to 1e-6 relative (to max(1, |Clp|)) or both say the same status. At
+// m = 50 the run with the oracle is also the run without it (the oracle changes nothing).
+void TstCli::checkLpsAgreesWithClp_data() {
+    QTest::addColumn<QString>("file");
+    QTest::addColumn<int>("points");
+    for (const char* f : {"puma_tracked_paper.json", "puma_tracked_obstacle.json"})
+        for (int m : {50, 200})
+            QTest::newRow(qPrintable(QString("%1, m = %2").arg(f).arg(m))) << f << m;
+}
+
+void TstCli::checkLpsAgreesWithClp() {
+    QFETCH(QString, file);
+    QFETCH(int, points);
     QTemporaryDir dir;
-    const QString json = dir.filePath("k.json");
-    const Run r = runCli({"solve", QString::fromStdString(scenePath("puma_tracked_paper.json")),
-                          "--check-lps", "--quiet", "--json", json});
-    QVERIFY2(r.exitCode == 0, qPrintable(r.err));
+    const QString json = dir.filePath("k.json"), plain = dir.filePath("p.json");
+    const QString scene = QString::fromStdString(scenePath(file.toUtf8().constData()));
+    const QString m = QString::number(points);
+    const Run r =
+        runCli({"solve", scene, "--points", m, "--check-lps", "--quiet", "--json", json}, 600000);
+    QVERIFY2(r.exitCode == 0, qPrintable(r.out + r.err));
     QVERIFY2(r.out.contains("LP check (each LP solved again by Clp)"), qPrintable(r.out));
-    QFile jf(json);
-    QVERIFY(jf.open(QIODevice::ReadOnly));
-    const QJsonObject j = QJsonDocument::fromJson(jf.readAll()).object();
+    const QJsonObject j = readJson(json);
     const QJsonObject c = j["lp_check"].toObject();
     QCOMPARE(c["lps"].toInt(), j["iterations"].toInt());
     QCOMPARE(c["status_mismatches"].toInt(-1), 0);
     const double worst = c["worst_relative_difference"].toDouble(1.0);
-    QVERIFY2(worst < 1e-6, qPrintable(QString::number(worst)));
-    QCOMPARE(j["m_load"].toDouble(), 3.4651065549462277); // the oracle does not change the run
-    qInfo("paper scene: %d LPs, worst difference %.3g", c["lps"].toInt(), worst);
+    QVERIFY2(worst <= 1e-6, qPrintable(QString("LP %1 (%2): %3")
+                                           .arg(c["worst_lp"].toInt())
+                                           .arg(c["worst_phase"].toString())
+                                           .arg(worst)));
+    // no LP was answered by a failed certificate: each such answer went to the fallback
+    for (const auto& v : j["iteration_log"].toArray()) {
+        const QJsonObject it = v.toObject();
+        const QJsonObject cert = it["lp_certificate"].toObject();
+        if (it["lp_status"].toString() == "optimal" && !cert.isEmpty())
+            QVERIFY2(cert["passed"].toBool(), qPrintable(QString::number(it["lp"].toInt())));
+    }
+    if (points == 50) {
+        const Run p = runCli({"solve", scene, "--quiet", "--json", plain});
+        QCOMPARE(p.exitCode, 0);
+        QCOMPARE(readJson(plain)["m_load"].toDouble(), j["m_load"].toDouble());
+    }
+    qInfo("%s m = %d: %d LPs, worst difference %.3g (LP %d), %d fallbacks, %d certificate "
+          "failures",
+          qPrintable(file), points, c["lps"].toInt(), worst, c["worst_lp"].toInt(),
+          j["lp_fallbacks"].toInt(), j["lp_certificate_failures"].toInt());
 }
 
 QTEST_GUILESS_MAIN(TstCli)

@@ -283,7 +283,7 @@ void TstIlp::simplexAndInteriorPointAgree() {
                                         .arg(ra.loadMass, 0, 'g', 9)
                                         .arg(rb.loadMass, 0, 'g', 9)));
     int fallbacks = 0;
-    for (const auto& it : rb.iterations) fallbacks += it.lpMethod == "simplex (fallback)";
+    for (const auto& it : rb.iterations) fallbacks += it.lpAttempts.size() > 1;
     qInfo("m_L simplex %.6f kg (%d LPs, %.3f s), interior point %.6f kg (%d LPs, %d fallbacks, "
           "%.3f s)",
           ra.loadMass, ra.lpSolves, ra.solveSeconds, rb.loadMass, rb.lpSolves, fallbacks,

@@ -58,6 +58,9 @@ private slots:
     void clpCancelAndBudget();
     void clpEqualsSimplex_data();
     void clpEqualsSimplex();
+    void certificateOfKnownOptimum();
+    void interiorPointDualsCertified_data();
+    void interiorPointDualsCertified();
 };
 
 void TstLp::smallLpOptimal() {
@@ -455,6 +458,100 @@ void TstLp::clpEqualsSimplex() {
     QVERIFY(a.m > p.mLower + 0.1);
     qInfo("m_L = %.10f kg (lp_solve, %lld pivots, %.4f s) vs %.10f kg (Clp, %lld, %.4f s)", a.m,
           a.lp.iterations, a.lp.seconds, b.m, b.lp.iterations, b.lp.seconds);
+}
+
+// The certificate (issue 12) on an LP whose optimum and duals are known: max x + y,
+// x + 2y <= 4, 3x + y <= 6, x, y >= 0 at x = (1.6, 1.2), y = (0.4, 0.2). The exact pair passes
+// with residuals and gap at rounding; each kind of defect shows in its own figure.
+void TstLp::certificateOfKnownOptimum() {
+    LinearProgram lp;
+    const int x = lp.addColumn(0, kInf, 1), y = lp.addColumn(0, kInf, 1);
+    lp.rows.push_back({{x, y}, {1, 2}, -kInf, 4});
+    lp.rows.push_back({{x, y}, {3, 1}, -kInf, 6});
+    LpCertificate c = certifyOptimum(lp, {1.6, 1.2}, {0.4, 0.2});
+    QVERIFY(c.computed && c.passed);
+    QVERIFY(c.primalResidual < 1e-15 && c.dualResidual == 0.0 && std::fabs(c.gap) < 1e-15);
+    // a suboptimal vertex (0, 2) with its basis's duals (0.5, 0): x's reduced cost 0.5 has the
+    // sign of an improving direction with no bound to stop it, dual infeasible by 0.5 / 2
+    c = certifyOptimum(lp, {0.0, 2.0}, {0.5, 0.0});
+    QVERIFY(!c.passed);
+    QVERIFY2(std::fabs(c.dualResidual - 0.25) < 1e-12, qPrintable(QString::number(c.dualResidual)));
+    // a feasible suboptimal point (1, 1) with the optimal duals: the gap is the objective's
+    // shortfall 2.8 - 2, relative to |c'x| = 2
+    c = certifyOptimum(lp, {1.0, 1.0}, {0.4, 0.2});
+    QVERIFY(!c.passed && c.primalResidual == 0.0 && c.dualResidual == 0.0);
+    QVERIFY2(std::fabs(c.gap - 0.4) < 1e-12, qPrintable(QString::number(c.gap)));
+    // an infeasible point: row 1 over by 0.1 of 1 + 6
+    c = certifyOptimum(lp, {1.6 + 0.1 / 3.0, 1.2}, {0.4, 0.2});
+    QVERIFY(!c.passed);
+    QVERIFY(std::fabs(c.primalResidual - 0.1 / 7.0) < 1e-12);
+    // a dual of the wrong sign for a <= row (maximize: must be >= 0) is dropped, not trusted:
+    // with y = (0, 0.2) the reduced costs (0.4, 0.8) point where no bound stops x and y
+    c = certifyOptimum(lp, {1.6, 1.2}, {-0.4, 0.2});
+    QVERIFY(!c.passed);
+    QVERIFY(std::fabs(c.dualResidual - 0.8 / 2.0) < 1e-12);
+    // x free: duals (0.36, 0.28) leave x a reduced cost of -0.2 (a free column must have 0) and y
+    // one of 0 (at its lower bound it may only be <= 0): dual infeasible by 0.2 / (1 + max |c|)
+    LinearProgram fr = lp;
+    fr.columnLower[0] = -kInf;
+    c = certifyOptimum(fr, {1.6, 1.2}, {0.36, 0.28});
+    QVERIFY(!c.passed);
+    QVERIFY2(std::fabs(c.dualResidual - 0.2 / 2.0) < 1e-12,
+             qPrintable(QString::number(c.dualResidual)));
+    // no duals: no certificate
+    QVERIFY(!certifyOptimum(lp, {1.6, 1.2}, {}).computed);
+}
+
+// The interior point's duals mapped back through its shift, step unit, Ruiz scaling, fixed
+// columns and range rows: its answer carries a passed certificate and duals equal to Clp's
+// where the optimum is non-degenerate; on the ILP's first LP at m = 50 (paper scene) both
+// certificates pass and the objectives agree to 1e-8.
+void TstLp::interiorPointDualsCertified_data() {
+    QTest::addColumn<int>("which");
+    QTest::newRow("two inequalities, maximize") << 0;
+    QTest::newRow("reference point far away, step unit 1e-3") << 1;
+    QTest::newRow("the ILP's first LP") << 2;
+}
+
+void TstLp::interiorPointDualsCertified() {
+    QFETCH(int, which);
+    LinearProgram lp;
+    if (which < 2) {
+        const int x = lp.addColumn(0, kInf, 1), y = lp.addColumn(0, kInf, 1);
+        const int f = lp.addColumn(2, 2, 5); // fixed: out of A, back in the answer
+        lp.rows.push_back({{x, y, f}, {1, 2, 1}, -kInf, 6});
+        lp.rows.push_back({{x, y}, {3, 1}, -1, 6}); // a range row
+        if (which == 1) lp.reference = {1e3, -2e3, 2}, lp.referenceStep = 1e-3;
+    } else {
+        Scenario sc = paperScenario();
+        IlpSolver solver(sc);
+        LinearizedProblem p = solver.firstLinearization(0.2, false);
+        LinearizedSolution s = solveSparseForm(p, {}); // builds the LP; lp_solve gives no duals
+        QVERIFY(s.lp.ok());
+        QVERIFY(!s.lp.certificate.computed);
+        LpOptions ipm, clp;
+        ipm.method = LpMethod::InteriorPoint, clp.method = LpMethod::Clp;
+        const LinearizedSolution a = solveSparseForm(p, ipm), b = solveSparseForm(p, clp);
+        QVERIFY2(a.lp.ok() && b.lp.ok(), (a.lp.message + b.lp.message).c_str());
+        QVERIFY(a.lp.certificate.passed && b.lp.certificate.passed);
+        QVERIFY(std::fabs(a.lp.objective - b.lp.objective) <= 1e-8 * std::fabs(b.lp.objective));
+        qInfo("first LP: interior point %s; Clp %s", a.lp.certificate.describe().c_str(),
+              b.lp.certificate.describe().c_str());
+        return;
+    }
+    LpOptions ipm, clp;
+    ipm.method = LpMethod::InteriorPoint, clp.method = LpMethod::Clp;
+    const LpSolution a = solveLinearProgram(lp, ipm), b = solveLinearProgram(lp, clp);
+    QVERIFY2(a.ok() && b.ok(), (a.message + b.message).c_str());
+    QVERIFY(a.certificate.passed && b.certificate.passed);
+    QCOMPARE(a.rowDuals.size(), b.rowDuals.size());
+    for (size_t i = 0; i < a.rowDuals.size(); ++i)
+        QVERIFY2(
+            std::fabs(a.rowDuals[i] - b.rowDuals[i]) < 1e-6,
+            qPrintable(
+                QString("row %1: %2 against %3").arg(i).arg(a.rowDuals[i]).arg(b.rowDuals[i])));
+    for (size_t j = 0; j < a.reducedCosts.size(); ++j)
+        QVERIFY(std::fabs(a.reducedCosts[j] - b.reducedCosts[j]) < 1e-6);
 }
 
 QTEST_GUILESS_MAIN(TstLp)

@@ -201,6 +201,11 @@ LpSolution solveClp(const LinearProgram& lp, const LpOptions& options,
                             " (relative)";
                 s.x.clear();
             }
+            s.certificate = certifyOptimum(lp, s.x, s.rowDuals, options);
+            if (s.status == LpStatus::Optimal && !s.certificate.passed) {
+                s.status = LpStatus::Uncertified;
+                s.message = "Clp: optimal by its own measures, but " + s.certificate.describe();
+            }
         }
     } catch (const std::bad_alloc&) {
         s.status = LpStatus::OutOfMemory;

@@ -1,6 +1,7 @@
 #include "ilp/IlpSolver.h"
 
 #include "dynamics/Dynamics.h"
+#include "ilp/LpPolicy.h"
 #include "kinematics/Kinematics.h"
 #include "scene/SceneError.h"
 
@@ -311,77 +312,17 @@ public:
     }
 };
 
-/// One LP of the ILP. The sparse form goes to the interior-point method by default, WITHOUT
-/// the elastic slacks: they are a safeguard for LPs that are infeasible as linearized, and
-/// their 1e4 cost against m_L's 1 costs the interior point its accuracy (measured: m_L off by
-/// 1e-4 relative with them, 2e-9 without). Should it fail (an infeasible LP, which an interior
-/// point cannot certify, or numerical trouble) the simplex solves the LP with the slacks, so the
-/// ILP behaves exactly as with the simplex alone. The condensed form always uses the simplex.
-LinearizedSolution solveForm(const Scenario& sc, const LinearizedProblem& p, bool tight,
-                             const std::atomic<bool>* cancel, std::string& method) {
-    LpOptions o;
-    o.tight = tight;
-    o.timeLimitSeconds = sc.solver.lpTimeLimit;
-    if (sc.solver.lp == LpForm::Condensed) {
-        method = "simplex";
-        return solveCondensedForm(p, o, cancel);
-    }
-    if (sc.solver.lpMethod == LpAlgorithm::InteriorPoint) {
-        LinearizedProblem q = p;
-        q.elasticWeight = 0.0;
-        o.method = LpMethod::InteriorPoint;
-        LinearizedSolution s = solveSparseForm(q, o, cancel);
-        if (s.lp.ok() || s.lp.status == LpStatus::Cancelled) {
-            method = "interior point";
-            return s;
-        }
-        // A large polish LP with clearance rows that fails is, as a rule, infeasible at that
-        // m_L: with the slacks the interior point solves it in a fraction of the simplex's
-        // time, which grows as m^2 (3-5 s at m = 400). (At small m the simplex's vertex is the
-        // better Newton step, and cheap.)
-        const bool clearanceRows = std::any_of(p.nodeRows.begin(), p.nodeRows.end(),
-                                               [](const auto& r) { return r.elastic > 0; });
-        if (tight && clearanceRows && p.elasticWeight > 0 && p.m >= 200) {
-            LinearizedSolution e = solveSparseForm(p, o, cancel);
-            e.lp.seconds += s.lp.seconds;
-            e.buildSeconds += s.buildSeconds;
-            if (e.lp.ok() || e.lp.status == LpStatus::Cancelled) {
-                method = "interior point (slacks)";
-                return e;
-            }
-            s = std::move(e);
-        }
-        o.method = LpMethod::Simplex;
-        LinearizedSolution f = solveSparseForm(p, o, cancel);
-        f.lp.seconds += s.lp.seconds;
-        f.buildSeconds += s.buildSeconds;
-        method = "simplex (fallback)";
-        if (f.lp.message.empty()) f.lp.message = s.lp.message;
-        return f;
-    }
-    if (sc.solver.lpMethod == LpAlgorithm::Clp) { // Clp's dual simplex, with the slacks
-        o.method = LpMethod::Clp;
-        method = "clp";
-        return solveSparseForm(p, o, cancel);
-    }
-    method = "simplex";
-    return solveSparseForm(p, o, cancel);
-}
-
-/// The oracle (SolverSettings::checkLps): the very LP the answer came from (the interior point
-/// solves it without the slacks) solved again by Clp, its status and objective in `rep`.
+/// The oracle (SolverSettings::checkLps): the very LP the answer came from (with or without the
+/// slacks, as its last backend had it) solved again by Clp, its status and objective in `rep`.
 void checkWithClp(const Scenario& sc, const LinearizedProblem& p, bool tight,
                   const std::atomic<bool>* cancel, IterationReport& rep) {
-    LpOptions o;
-    o.method = LpMethod::Clp;
-    o.tight = tight;
-    o.timeLimitSeconds = sc.solver.lpTimeLimit;
+    const LpOptions o = ilpLpOptions(sc.solver, LpMethod::Clp, tight);
     LinearizedSolution c;
     if (sc.solver.lp == LpForm::Condensed) {
         c = solveCondensedForm(p, o, cancel);
     } else {
         LinearizedProblem q = p;
-        if (rep.lpMethod == "interior point") q.elasticWeight = 0.0;
+        if (!rep.lpAttempts.empty() && !rep.lpAttempts.back().slacks) q.elasticWeight = 0.0;
         c = solveSparseForm(q, o, cancel);
     }
     rep.oracleStatus = lpStatusName(c.lp.status);
@@ -507,14 +448,18 @@ IlpResult IlpSolver::solve(const IlpProgress& progress, const std::atomic<bool>*
 
     auto runLp = [&](const LinearizedProblem& p, const char* phase, IterationReport& rep,
                      double buildSeconds) {
-        LinearizedSolution sol =
-            solveForm(sc_, p, std::string(phase) == "polish", cancel, rep.lpMethod);
+        LpOutcome out = solveIlpLp(S, p, std::string(phase) == "polish", cancel);
+        LinearizedSolution sol = std::move(out.solution);
+        rep.lpMethod = out.method;
         rep.lpIterations = sol.lp.iterations;
         rep.lpObjective = sol.lp.objective;
+        rep.lpCertificate = sol.lp.certificate;
+        rep.lpCertificateFailures = out.certificateFailures();
+        rep.lpAttempts = out.attempts;
         if (S.checkLps) checkWithClp(sc_, p, std::string(phase) == "polish", cancel, rep);
         ++res.lpSolves;
-        if (rep.lpMethod == "simplex (fallback)" || rep.lpMethod == "interior point (slacks)")
-            ++res.lpFallbacks;
+        res.lpFallbacks += out.fellBack();
+        res.lpCertificateFailures += rep.lpCertificateFailures;
         rep.index = res.lpSolves;
         rep.phase = phase;
         rep.lpRows = sol.rows, rep.lpCols = sol.cols, rep.lpNonZeros = sol.nonZeros;
@@ -549,8 +494,8 @@ IlpResult IlpSolver::solve(const IlpProgress& progress, const std::atomic<bool>*
         }
         if (!sol.lp.ok()) {
             if (sol.lp.status == LpStatus::Infeasible) {
-                LpOptions o;
-                o.timeLimitSeconds = S.lpTimeLimit;
+                // Clp certifies infeasibility, which the interior point cannot
+                const LpOptions o = ilpLpOptions(S, LpMethod::Clp, false);
                 res.infeasibleGroups = infeasibleGroups(ws.linearize(z, -1.0, true), o, cancel);
                 if (cancelled())
                     return finishWith(IlpStatus::Cancelled, bestTrajectory(), bestSource(),

@@ -16,6 +16,7 @@
 #include "checks/Tracking.h"
 #include "geometry/Clearance.h"
 #include "ilp/LinearizedProblem.h"
+#include "ilp/LpPolicy.h"
 #include "model/Scenario.h"
 #include "trajectory/Trajectory.h"
 
@@ -40,10 +41,13 @@ struct IterationReport {
     double slack = 0.0;       ///< largest elastic slack the LP used
     int lpRows = 0, lpCols = 0;
     size_t lpNonZeros = 0;
-    double lpSeconds = 0.0;     ///< LP solver time (all attempts)
-    long long lpIterations = 0; ///< interior-point iterations or simplex pivots
-    std::string lpMethod;       ///< "interior point", "simplex", or "simplex (fallback)"
-    double buildSeconds = 0.0;  ///< linearization and LP assembly time
+    double lpSeconds = 0.0;            ///< LP solver time (all attempts)
+    long long lpIterations = 0;        ///< interior-point iterations or simplex pivots
+    std::string lpMethod;              ///< the backend that answered (LpOutcome::method)
+    std::vector<LpAttempt> lpAttempts; ///< the backends asked, in order (LpPolicy.h)
+    int lpCertificateFailures = 0;     ///< "optimal" answers whose certificate failed
+    LpCertificate lpCertificate;       ///< of the answer used (computed: false for lp_solve)
+    double buildSeconds = 0.0;         ///< linearization and LP assembly time
     std::string lpStatus;
     double lpObjective = 0.0; ///< the LP's optimal objective (when optimal)
     /// SolverSettings::checkLps: the same LP solved again by Clp (status empty: not checked)
@@ -66,9 +70,12 @@ struct IlpResult {
     std::vector<double> history; ///< m_L of every accepted iterate (Fig. 3)
     std::vector<IterationReport> iterations;
     int lpSolves = 0;
-    /// LPs the interior point did not answer itself: solved again with the slacks or by the
-    /// simplex fallback (0 with lp_method simplex or clp)
+    /// LPs the first backend did not answer: solved again with the slacks or by the fallback
+    /// (0 with lp_method simplex or clp)
     int lpFallbacks = 0;
+    /// Interior-point (or Clp) "optimal" answers whose certificate failed, each then solved by
+    /// the fallback (LpPolicy.h)
+    int lpCertificateFailures = 0;
     double solveSeconds = 0.0;
     SolutionChecks checks;                     ///< of `optimal`
     SingularityReport singularities;           ///< of `optimal`

@@ -25,6 +25,7 @@
 
 #include "ilp/LinearProgram.h"
 
+#include <Eigen/QR>
 #include <Eigen/Sparse>
 #include <Eigen/SparseCholesky>
 #include <algorithm>
@@ -49,6 +50,7 @@ struct StandardForm {
     double objectiveSign = 1.0; ///< -1: the LP maximizes
     std::vector<int> fixed;     ///< columns with lower == upper, substituted out of A
     std::vector<double> fixedValue;
+    std::vector<int> rowOf; ///< per LP row its row of A (-1: a row with no finite bound)
 };
 
 /// LDL' of the augmented matrix under an approximate-minimum-degree ordering computed once:
@@ -104,6 +106,7 @@ StandardForm toStandardForm(const LinearProgram& lp) {
     int n = f.nOriginal;
     for (const auto& r : lp.rows) {
         const bool l = std::isfinite(r.lower), u = std::isfinite(r.upper);
+        f.rowOf.push_back(l || u ? static_cast<int>(b.size()) : -1);
         if (!l && !u) continue; // constrains nothing (lp_solve's wrapper skips it too)
         const int row = static_cast<int>(b.size());
         double shift = 0.0; // fixed columns move to the right-hand side
@@ -152,6 +155,42 @@ std::string sci(double v) {
 
 double infNorm(const Vec& v) {
     return v.size() ? v.lpNorm<Eigen::Infinity>() : 0.0;
+}
+
+/// Right-preconditioned GMRES on K sol = rhs from the given sol, the regularized factorization
+/// as preconditioner, at most `maxSteps` Krylov steps, until |rhs - K sol|_2 <= tol. It is the
+/// iterative refinement that does not stall: where K is nearly singular (free columns, whose
+/// pivot is only the regularization) plain refinement with the regularized factors stops
+/// improving at ~1e-9, which leaves the dual residual at 1e-6 absolute and the duality gap
+/// uncertifiable; the Krylov space removes the few directions the preconditioner gets wrong.
+template <class ApplyK, class Preconditioner>
+void refineByGmres(const ApplyK& applyK, const Preconditioner& precondition, const Vec& rhs,
+                   Vec& sol, int maxSteps, double tol) {
+    Vec r(rhs.size());
+    applyK(sol, r);
+    r = rhs - r;
+    const double beta = r.norm();
+    if (beta <= tol || maxSteps <= 0) return;
+    std::vector<Vec> V{r / beta}, Z;
+    Eigen::MatrixXd H = Eigen::MatrixXd::Zero(maxSteps + 1, maxSteps);
+    Eigen::VectorXd coef;
+    for (int k = 0; k < maxSteps; ++k) {
+        Z.push_back(precondition(V[static_cast<size_t>(k)]));
+        Vec w(rhs.size());
+        applyK(Z.back(), w);
+        for (int i = 0; i <= k; ++i) { // modified Gram-Schmidt
+            H(i, k) = w.dot(V[static_cast<size_t>(i)]);
+            w -= H(i, k) * V[static_cast<size_t>(i)];
+        }
+        H(k + 1, k) = w.norm();
+        Eigen::VectorXd g = Eigen::VectorXd::Zero(k + 2);
+        g(0) = beta;
+        const auto Hk = H.topLeftCorner(k + 2, k + 1);
+        coef = Hk.colPivHouseholderQr().solve(g);
+        if ((g - Hk * coef).norm() <= tol || H(k + 1, k) <= 1e-14 * beta) break;
+        V.push_back(w / H(k + 1, k));
+    }
+    for (int i = 0; i < coef.size(); ++i) sol += coef(i) * Z[static_cast<size_t>(i)];
 }
 
 /// Largest step in (0, 1] keeping v + a dv >= 0 for the entries in `idx`.
@@ -294,7 +333,7 @@ LpSolution solveInteriorPoint(const LinearProgram& lp, const LpOptions& options,
     const double regularization = 1e-10; // rho and delta (measured best of 1e-13..1e-7)
     // Iterative refinement while it pays: the triangular solves are the largest cost of a run,
     // about twice the factorizations (docs/benchmarks.md).
-    const int maxRefine = 3;
+    const int maxRefine = 8;
     // The predictor only sets the centring parameter and the corrector's second-order term, so
     // its direction needs no refinement: the corrector's, which moves the iterate, is refined.
     const int kPredictorRefine = 0;
@@ -331,15 +370,9 @@ LpSolution solveInteriorPoint(const LinearProgram& lp, const LpOptions& options,
         for (int j : hasUp) rhs(j) += ru(j) / su(j);
         rhs.tail(mr) = rp;
         sol = ldlt.solve(rhs);
-        double last = kInf;
-        for (int it = 0; it < refinements; ++it) { // refinement against the unregularized system
-            applyK(sol, res);
-            res = rhs - res;
-            const double r = infNorm(res);
-            if (r <= refineTol * (1.0 + infNorm(rhs)) || r > 0.25 * last) break; // done or stalled
-            last = r;
-            sol += ldlt.solve(res);
-        }
+        refineByGmres(
+            applyK, [&](const Vec& v) { return ldlt.solve(v); }, rhs, sol, refinements,
+            refineTol * (1.0 + rhs.norm()));
         dx = sol.head(n);
         dy = sol.tail(mr);
         for (int j : hasLo) dzl(j) = (rl(j) - zl(j) * dx(j)) / sl(j);
@@ -380,6 +413,82 @@ LpSolution solveInteriorPoint(const LinearProgram& lp, const LpOptions& options,
         }
         return pr;
     };
+    // K with Theta and the regularization rho = delta factorized; on a zero pivot (rounding near
+    // the end, where Theta spans 1e-10..1e10) retried with a 100x stronger one, up to 1e-2.
+    // Returns the regularization used, 0 if none worked.
+    auto factorizeRegularized = [&]() {
+        for (int attempt = 0; attempt < 5; ++attempt) {
+            const double reg = regularization * std::pow(100.0, attempt);
+            double* kv = K.valuePtr();
+            for (int j = 0; j < n; ++j) kv[diagPos[static_cast<size_t>(j)]] = -(theta(j) + reg);
+            for (int i = 0; i < mr; ++i) kv[diagPos[static_cast<size_t>(n + i)]] = reg;
+            if (ldlt.factorize(K)) return reg;
+        }
+        return 0.0;
+    };
+    // Dual correction at the end, the counterpart of the primal one: the row duals moved by one
+    // Newton step on the dual residual alone (r_p = 0, no centring), taken in full. Near
+    // mu = 0 the dual steps are cut short by the bounds on z, and the residual of the columns
+    // between their bounds (whose multiplier must vanish) stalls at ~1e-8 absolute; times a
+    // distance of 10-40 to the bound that is a duality gap of 1e-6 that the certificate sees.
+    // The full step removes it; only y is kept (the certificate rebuilds the reduced costs).
+    auto correctDual = [&]() {
+        slacks();
+        rd = c - A.transpose() * y - zl + zu;
+        for (int j = 0; j < n; ++j) theta(j) = 0.0;
+        for (int j : hasLo) theta(j) += zl(j) / sl(j);
+        for (int j : hasUp) theta(j) += zu(j) / su(j);
+        // The regularized system is the right one here, not a stand-in for the exact one: with
+        // dx eliminated it is the weighted least-squares problem
+        //     min |D^(1/2) (A'dy - r_d)|^2 + delta |dy|^2,   D = 1 / (Theta + rho),
+        // which removes r_d on the columns between their bounds (Theta << rho, weight 1/rho)
+        // and leaves it, as reduced cost, on the columns at a bound (Theta >> rho).
+        const double reg = factorizeRegularized();
+        if (reg == 0.0) return;
+        auto applyRegularized = [&](const Vec& v, Vec& o) {
+            o.head(n) = -(theta.array() + reg).matrix().cwiseProduct(v.head(n)) +
+                        A.transpose() * v.tail(mr);
+            o.tail(mr) = A * v.head(n) + reg * v.tail(mr);
+        };
+        rhs.head(n) = rd;
+        rhs.tail(mr).setZero();
+        sol = ldlt.solve(rhs);
+        refineByGmres(
+            applyRegularized, [&](const Vec& v) { return ldlt.solve(v); }, rhs, sol, 3,
+            refineTol * (1.0 + rhs.norm()));
+        y += sol.tail(mr);
+    };
+    // The answer in the LP's own terms: x unscaled, unshifted and clipped into its bounds (the
+    // iterate is inside them up to rounding), the fixed columns restored; the row duals
+    // y = cScale R y_s (the step unit scales x, not y) in the LP's own sense; and the
+    // certificate, which trusts none of the scaled measures of the loop.
+    auto extractAnswer = [&]() {
+        out.x.resize(static_cast<size_t>(f.nOriginal));
+        double obj = 0.0;
+        for (int j = 0; j < f.nOriginal; ++j) {
+            double v = x(j) * C(j);
+            v = std::clamp(v, f.lo(j), f.up(j)) * stepUnit + xref(j);
+            out.x[static_cast<size_t>(j)] = v;
+            obj += lp.objective[static_cast<size_t>(j)] * v;
+        }
+        for (size_t k = 0; k < f.fixed.size(); ++k) {
+            const auto j = static_cast<size_t>(f.fixed[k]);
+            obj += lp.objective[j] * (f.fixedValue[k] - out.x[j]);
+            out.x[j] = f.fixedValue[k];
+        }
+        out.objective = obj;
+        out.rowDuals.assign(lp.rows.size(), 0.0);
+        for (size_t i = 0; i < lp.rows.size(); ++i)
+            if (const int row = f.rowOf[i]; row >= 0)
+                out.rowDuals[i] = f.objectiveSign * cScale * R(row) * y(row);
+        out.certificate = certifyOptimum(lp, out.x, out.rowDuals, options);
+        return out.certificate.passed;
+    };
+    // Where the loop's own measures pass and the certificate does not (a dual residual that is
+    // small against |A'y| but not against |c|), a few more iterations usually pass it; past
+    // these the answer goes to the caller as uncertified.
+    const int kCertificateIterations = 10;
+    int certificateTries = 0;
     int iter = 0;
     double pres = 0, dres = 0, gap = 0;
     double lastPres = kInf, lastDres = kInf, lastGap = kInf, lastComp = kInf;
@@ -416,9 +525,14 @@ LpSolution solveInteriorPoint(const LinearProgram& lp, const LpOptions& options,
         (void)dobj;
         const bool finite = std::isfinite(pres) && std::isfinite(dres) && std::isfinite(gap);
         if (finite && dres < dualTol && gap < gapTol && pres < 1e-6) {
-            if (pres < tol) break;
             const Vec keep = x;
-            if (correctPrimal() < tol) break;
+            if (pres < tol || correctPrimal() < tol) {
+                if (extractAnswer()) break;
+                const Vec keepY = y;
+                correctDual();
+                if (extractAnswer() || ++certificateTries > kCertificateIterations) break;
+                y = keepY;
+            }
             x = keep; // not yet: iterate on
         }
         if (!finite || mu < 1e-300 || (iter > 0 && comp > 1e3 * lastComp)) {
@@ -454,17 +568,8 @@ LpSolution solveInteriorPoint(const LinearProgram& lp, const LpOptions& options,
         for (int j = 0; j < n; ++j) theta(j) = 0.0;
         for (int j : hasLo) theta(j) += zl(j) / sl(j);
         for (int j : hasUp) theta(j) += zu(j) / su(j);
-        // Factorize; on a zero pivot (rounding near the end, where Theta spans 1e-10..1e10)
-        // retry with a stronger regularization, whose bias the refinement removes.
-        bool factored = false;
-        for (int attempt = 0; attempt < 5 && !factored; ++attempt) {
-            const double reg = regularization * std::pow(100.0, attempt);
-            double* kv = K.valuePtr();
-            for (int j = 0; j < n; ++j) kv[diagPos[static_cast<size_t>(j)]] = -(theta(j) + reg);
-            for (int i = 0; i < mr; ++i) kv[diagPos[static_cast<size_t>(n + i)]] = reg;
-            factored = ldlt.factorize(K);
-        }
-        if (!factored)
+        // (a stronger regularization's bias the refinement removes)
+        if (factorizeRegularized() == 0.0)
             return finishWith(LpStatus::NumericalFailure,
                               "interior point: the augmented system cannot be factorized "
                               "(iteration " +
@@ -497,22 +602,14 @@ LpSolution solveInteriorPoint(const LinearProgram& lp, const LpOptions& options,
         for (int j : hasUp) zu(j) += ad * dzu(j);
     }
 
-    // Unscale; clip into the bounds (the iterate is inside them up to rounding).
-    out.x.resize(static_cast<size_t>(f.nOriginal));
-    double obj = 0.0;
-    for (int j = 0; j < f.nOriginal; ++j) {
-        double v = x(j) * C(j);
-        v = std::clamp(v, f.lo(j), f.up(j)) * stepUnit + xref(j);
-        out.x[static_cast<size_t>(j)] = v;
-        obj += lp.objective[static_cast<size_t>(j)] * v;
-    }
-    for (size_t k = 0; k < f.fixed.size(); ++k) {
-        const auto j = static_cast<size_t>(f.fixed[k]);
-        obj += lp.objective[j] * (f.fixedValue[k] - out.x[j]);
-        out.x[j] = f.fixedValue[k];
-    }
-    out.objective = obj;
     out.iterations = iter;
+    // (an iterate accepted at a stall or at the iteration cap gets the dual correction here)
+    for (int round = 0; round < 3 && !extractAnswer(); ++round) correctDual();
+    out.reducedCosts = reducedCostsOf(lp, out.rowDuals);
+    if (!out.certificate.passed)
+        return finishWith(LpStatus::Uncertified,
+                          "interior point: converged by its own measures, but " +
+                              out.certificate.describe());
     return finishWith(LpStatus::Optimal, "");
 }
 

@@ -60,9 +60,24 @@ enum class LpStatus {
     Timeout,
     IterationLimit, ///< the simplex's pivot budget (LpOptions::pivotsPerRowAndColumn)
     OutOfMemory,
+    /// The solver's own test said optimal but the certificate (certifyOptimum) did not: its
+    /// residuals or gap, measured against the LP's own data, exceed LpOptions' tolerances.
+    Uncertified,
     Failed,
 };
 const char* lpStatusName(LpStatus s);
+
+/// How far a primal point and row duals are from an optimum of the LP, measured against the
+/// LP's own data (LpCertificate.cpp): the largest bound or row violation relative to 1 + the
+/// largest finite bound of the step from the reference point; the dual infeasibility (reduced
+/// costs of a sign no bound supports) relative to 1 + max |c|; the duality gap, summed as the
+/// complementarity of the projected duals, relative to max(1, |c'x|).
+struct LpCertificate {
+    bool computed = false; ///< false: the solver gave no duals (lp_solve)
+    double primalResidual = 0.0, dualResidual = 0.0, gap = 0.0;
+    bool passed = false;
+    std::string describe() const;
+};
 
 struct LpSolution {
     LpStatus status = LpStatus::Failed;
@@ -74,6 +89,7 @@ struct LpSolution {
     /// Duals where the solver gives them (Clp): one per row of the LinearProgram and the
     /// reduced cost of each column, in the LP's own sense (maximize: d objective / d rhs).
     std::vector<double> rowDuals, reducedCosts;
+    LpCertificate certificate; ///< of an optimum with duals (interior point, Clp)
     bool ok() const { return status == LpStatus::Optimal; }
 };
 
@@ -97,7 +113,21 @@ struct LpOptions {
     double pivotsPerRowAndColumn = 20.0;
     double pivotsPerNonZero = 1.0; ///< the budget's other term (0: rows and columns only)
     double clpTolerance = 1e-9;    ///< Clp's primal and dual feasibility tolerances
+    /// The certificate of an "optimal" (LpCertificate). The gap bounds the objective's error
+    /// from above (weak duality), so 1e-6 relative guarantees what the oracle test asks of
+    /// every LP; the residuals at 1e-9 are three orders above the rounding of the LPs' data.
+    double certificatePrimalTolerance = 1e-9;
+    double certificateDualTolerance = 1e-9;
+    double certificateGapTolerance = 1e-6;
 };
+
+/// d = c - A'y for row duals y in the LP's own sense (LinearProgram::maximize kept).
+std::vector<double> reducedCostsOf(const LinearProgram& lp, const std::vector<double>& rowDuals);
+
+/// The certificate of (x, y) as an optimum of `lp` (LpCertificate), against the tolerances of
+/// `options`; `rowDuals` in the LP's own sense (maximize: d objective / d bound).
+LpCertificate certifyOptimum(const LinearProgram& lp, const std::vector<double>& x,
+                             const std::vector<double>& rowDuals, const LpOptions& options = {});
 
 /// RAII owner of one lp_solve model (lprec). Columns are 1-based in lp_solve and 0-based here;
 /// infinite bounds map to lp_solve's 1e30; free columns are set unbounded; the objective is set

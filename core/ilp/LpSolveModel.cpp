@@ -31,6 +31,8 @@ const char* lpStatusName(LpStatus s) {
         return "iteration limit";
     case LpStatus::OutOfMemory:
         return "out of memory";
+    case LpStatus::Uncertified:
+        return "uncertified";
     case LpStatus::Failed:
         return "failed";
     }

@@ -22,6 +22,30 @@ std::string g17(double v) {
     std::snprintf(buf, sizeof buf, "%.17g", v);
     return buf;
 }
+
+/// An LP's certificate (LpCertificate), null where the solver gave no duals.
+nlohmann::ordered_json certificateJson(const LpCertificate& c) {
+    if (!c.computed) return nullptr;
+    auto finite = [](double v) {
+        return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr);
+    };
+    return {{"primal_residual", finite(c.primalResidual)},
+            {"dual_residual", finite(c.dualResidual)},
+            {"gap", finite(c.gap)},
+            {"passed", c.passed}};
+}
+
+/// The backends one LP went through (LpPolicy.h), each with its status and certificate.
+nlohmann::ordered_json attemptsJson(const std::vector<LpAttempt>& attempts) {
+    nlohmann::ordered_json a = nlohmann::ordered_json::array();
+    for (const auto& t : attempts)
+        a.push_back({{"method", lpMethodName(t.method)},
+                     {"slacks", t.slacks},
+                     {"status", lpStatusName(t.status)},
+                     {"seconds", t.seconds},
+                     {"certificate", certificateJson(t.certificate)}});
+    return a;
+}
 } // namespace
 
 void writeTrajectoryCsv(std::ostream& out, const Scenario& sc, const Trajectory& t) {
@@ -103,6 +127,7 @@ nlohmann::ordered_json resultSummaryJson(const Scenario& sc, const IlpResult& r)
     j["iterations"] = r.lpSolves;
     j["accepted_iterations"] = r.history.size();
     j["lp_fallbacks"] = r.lpFallbacks;
+    j["lp_certificate_failures"] = r.lpCertificateFailures;
     if (const LpCheckSummary c = lpCheckSummary(r); c.checked > 0)
         j["lp_check"] = {{"lps", c.checked},
                          {"status_mismatches", c.statusMismatches},
@@ -166,9 +191,10 @@ nlohmann::ordered_json resultSummaryJson(const Scenario& sc, const IlpResult& r)
     j["points"] = sc.task.points;
     j["duration"] = sc.task.duration;
     j["lp_form"] = sc.solver.lp == LpForm::Sparse ? "sparse" : "condensed";
-    j["lp_method"] = sc.solver.lp == LpForm::Condensed || sc.solver.lpMethod == LpAlgorithm::Simplex
-                         ? "simplex"
-                         : "interior-point";
+    j["lp_method"] = sc.solver.lp == LpForm::Condensed            ? "simplex"
+                     : sc.solver.lpMethod == LpAlgorithm::Simplex ? "simplex"
+                     : sc.solver.lpMethod == LpAlgorithm::Clp     ? "clp"
+                                                                  : "interior-point";
     if (!r.infeasibleGroups.empty()) j["infeasible_constraints"] = r.infeasibleGroups;
     J its = J::array();
     for (const auto& it : r.iterations)
@@ -186,7 +212,11 @@ nlohmann::ordered_json resultSummaryJson(const Scenario& sc, const IlpResult& r)
                        {"build_seconds", it.buildSeconds},
                        {"lp_status", it.lpStatus},
                        {"lp_method", it.lpMethod},
-                       {"lp_iterations", it.lpIterations}});
+                       {"lp_iterations", it.lpIterations},
+                       {"lp_objective", finite(it.lpObjective)},
+                       {"lp_attempts", attemptsJson(it.lpAttempts)},
+                       {"lp_certificate_failures", it.lpCertificateFailures},
+                       {"lp_certificate", certificateJson(it.lpCertificate)}});
     j["iteration_log"] = its;
     j["units"] = {{"mass", "kg"},
                   {"length", "m"},

@@ -1,0 +1,123 @@
+#include "ilp/LpPolicy.h"
+
+#include <algorithm>
+
+namespace maxload {
+
+const char* lpMethodName(LpMethod m) {
+    switch (m) {
+    case LpMethod::InteriorPoint:
+        return "interior point";
+    case LpMethod::Clp:
+        return "clp";
+    case LpMethod::Simplex:
+        return "simplex";
+    }
+    return "?";
+}
+
+int LpOutcome::certificateFailures() const {
+    return static_cast<int>(std::count_if(attempts.begin(), attempts.end(), [](const auto& a) {
+        return a.status == LpStatus::Uncertified;
+    }));
+}
+
+LpOptions ilpLpOptions(const SolverSettings& settings, LpMethod method, bool tight) {
+    LpOptions o;
+    o.method = method;
+    o.tight = tight;
+    o.timeLimitSeconds = settings.lpTimeLimit;
+    return o;
+}
+
+namespace {
+
+/// The answer is final: optimal and certified, or cancelled.
+bool settled(const LinearizedSolution& s) {
+    return s.lp.ok() || s.lp.status == LpStatus::Cancelled;
+}
+
+/// An answer a simplex fallback cannot improve: Clp proved the LP infeasible or unbounded.
+bool proved(const LinearizedSolution& s) {
+    return s.lp.status == LpStatus::Infeasible || s.lp.status == LpStatus::Unbounded;
+}
+
+class Chain {
+public:
+    Chain(const SolverSettings& settings, bool tight, const std::atomic<bool>* cancel)
+        : settings_(settings), tight_(tight), cancel_(cancel) {}
+
+    /// Solve `p` by `method`; the LP carries the elastic slacks iff p.elasticWeight > 0.
+    const LinearizedSolution& attempt(const LinearizedProblem& p, LpMethod method,
+                                      const char* name) {
+        const LpOptions o = ilpLpOptions(settings_, method, tight_);
+        LinearizedSolution s = settings_.lp == LpForm::Condensed ? solveCondensedForm(p, o, cancel_)
+                                                                 : solveSparseForm(p, o, cancel_);
+        out_.attempts.push_back(
+            {method, p.elasticWeight > 0, s.lp.status, s.lp.seconds, s.lp.certificate});
+        seconds_ += s.lp.seconds;
+        build_ += s.buildSeconds;
+        if (!out_.solution.lp.message.empty() && s.lp.message.empty() && !s.lp.ok())
+            s.lp.message = out_.solution.lp.message; // keep the first failure's reason
+        out_.solution = std::move(s);
+        out_.method = name;
+        return out_.solution;
+    }
+    LpOutcome finish() {
+        out_.solution.lp.seconds = seconds_;
+        out_.solution.buildSeconds = build_;
+        return std::move(out_);
+    }
+
+private:
+    const SolverSettings& settings_;
+    bool tight_;
+    const std::atomic<bool>* cancel_;
+    LpOutcome out_;
+    double seconds_ = 0.0, build_ = 0.0;
+};
+
+/// The sparse form's default: the interior point WITHOUT the elastic slacks (they are a
+/// safeguard for LPs infeasible as linearized, and their 1e4 cost against m_L's 1 costs the
+/// interior point its accuracy: m_L off by 1e-4 relative with them, 2e-9 without). Should it
+/// fail or its certificate not pass, Clp solves the LP with the slacks, so the ILP behaves as
+/// with a simplex alone; lp_solve is the last resort if Clp fails numerically.
+void interiorPointFirst(Chain& chain, const LinearizedProblem& p, bool tight) {
+    LinearizedProblem q = p;
+    q.elasticWeight = 0.0;
+    const LinearizedSolution& s = chain.attempt(q, LpMethod::InteriorPoint, "interior point");
+    if (settled(s)) return;
+    // An uncertified answer is primal feasible (its residual passed): the LP needs no slacks,
+    // and Clp solves it as the interior point did, with fewer columns.
+    if (s.lp.status == LpStatus::Uncertified &&
+        s.lp.certificate.primalResidual <= LpOptions{}.certificatePrimalTolerance) {
+        const LinearizedSolution& c = chain.attempt(q, LpMethod::Clp, "clp (fallback)");
+        if (settled(c)) return;
+    }
+    // A large polish LP with clearance rows that fails is, as a rule, infeasible at that m_L:
+    // with the slacks the interior point solves it in a fraction of a simplex's time, which
+    // grows as m^2. (At small m the simplex's vertex is the better Newton step, and cheap.)
+    const bool clearanceRows = std::any_of(p.nodeRows.begin(), p.nodeRows.end(),
+                                           [](const auto& r) { return r.elastic > 0; });
+    if (tight && clearanceRows && p.elasticWeight > 0 && p.m >= 200 &&
+        settled(chain.attempt(p, LpMethod::InteriorPoint, "interior point (slacks)")))
+        return;
+    const LinearizedSolution& c = chain.attempt(p, LpMethod::Clp, "clp (fallback)");
+    if (settled(c) || proved(c)) return;
+    chain.attempt(p, LpMethod::Simplex, "simplex (fallback)");
+}
+} // namespace
+
+LpOutcome solveIlpLp(const SolverSettings& settings, const LinearizedProblem& p, bool tight,
+                     const std::atomic<bool>* cancel) {
+    Chain chain(settings, tight, cancel);
+    if (settings.lp == LpForm::Condensed) // the paper's form: lp_solve's simplex only
+        chain.attempt(p, LpMethod::Simplex, "simplex");
+    else if (settings.lpMethod == LpMethod::InteriorPoint)
+        interiorPointFirst(chain, p, tight);
+    else
+        chain.attempt(p, settings.lpMethod, lpMethodName(settings.lpMethod));
+    return chain.finish();
+}
+
+} // namespace maxload

@@ -1,0 +1,51 @@
+#pragma once
+// The fallback policy: which LP solvers answer one LP of the ILP, in which order, and what
+// counts as an answer. It is the one place that knows the three backends' roles:
+//  - the interior point (InteriorPoint.cpp), the main solver of the sparse form: O(m) per LP;
+//    its "optimal" counts only with a passed certificate (LpCertificate);
+//  - Clp's dual simplex (ClpModel.cpp), the fallback and the infeasibility certifier, and the
+//    whole ILP's solver with solver.lp_method = "clp";
+//  - lp_solve's simplex (LpSolveModel.cpp): the paper's condensed form, solver.lp_method =
+//    "simplex", and the last resort should Clp fail numerically.
+
+#include "ilp/LinearizedProblem.h"
+#include "model/Scenario.h"
+
+#include <atomic>
+#include <string>
+#include <vector>
+
+namespace maxload {
+
+/// One solve of one LP by one backend.
+struct LpAttempt {
+    LpMethod method = LpMethod::InteriorPoint;
+    bool slacks = false; ///< the elastic slacks on the linearized steps were in the LP
+    LpStatus status = LpStatus::Failed;
+    double seconds = 0.0;
+    LpCertificate certificate;
+};
+
+struct LpOutcome {
+    LinearizedSolution solution; ///< the answer used (seconds: all attempts)
+    std::vector<LpAttempt> attempts;
+    /// "interior point", "interior point (slacks)", "clp", "clp (fallback)", "simplex",
+    /// "simplex (fallback)"
+    std::string method;
+    bool fellBack() const { return attempts.size() > 1; }
+    /// Attempts whose solver said optimal and whose certificate failed
+    int certificateFailures() const;
+};
+
+/// The backend's name as the reports print it ("interior point", "clp", "simplex").
+const char* lpMethodName(LpMethod m);
+
+/// Solve one LP of the ILP by the scenario's LP form and method, falling back as above.
+/// `tight`: a polish LP (tight tolerances).
+LpOutcome solveIlpLp(const SolverSettings& settings, const LinearizedProblem& p, bool tight,
+                     const std::atomic<bool>* cancel);
+
+/// The LP options of one ILP LP for a backend (tolerances, time limit, method).
+LpOptions ilpLpOptions(const SolverSettings& settings, LpMethod method, bool tight);
+
+} // namespace maxload
