@@ -454,12 +454,11 @@ IlpResult IlpSolver::solve(const IlpProgress& progress, const std::atomic<bool>*
         rep.lpIterations = sol.lp.iterations;
         rep.lpObjective = sol.lp.objective;
         rep.lpCertificate = sol.lp.certificate;
-        rep.lpCertificateFailures = out.certificateFailures();
-        rep.lpAttempts = out.attempts;
+        res.lpFallbacks += out.fellBack();
+        rep.lpAttempts = std::move(out.attempts);
         if (S.checkLps) checkWithClp(sc_, p, std::string(phase) == "polish", cancel, rep);
         ++res.lpSolves;
-        res.lpFallbacks += out.fellBack();
-        res.lpCertificateFailures += rep.lpCertificateFailures;
+        res.lpCertificateFailures += certificateFailures(rep.lpAttempts);
         rep.index = res.lpSolves;
         rep.phase = phase;
         rep.lpRows = sol.rows, rep.lpCols = sol.cols, rep.lpNonZeros = sol.nonZeros;

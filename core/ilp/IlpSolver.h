@@ -45,7 +45,6 @@ struct IterationReport {
     long long lpIterations = 0;        ///< interior-point iterations or simplex pivots
     std::string lpMethod;              ///< the backend that answered (LpOutcome::method)
     std::vector<LpAttempt> lpAttempts; ///< the backends asked, in order (LpPolicy.h)
-    int lpCertificateFailures = 0;     ///< "optimal" answers whose certificate failed
     LpCertificate lpCertificate;       ///< of the answer used (computed: false for lp_solve)
     double buildSeconds = 0.0;         ///< linearization and LP assembly time
     std::string lpStatus;

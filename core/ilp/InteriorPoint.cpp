@@ -331,8 +331,9 @@ LpSolution solveInteriorPoint(const LinearProgram& lp, const LpOptions& options,
     for (int j : hasUp) zu(j) = 1.0;
 
     const double regularization = 1e-10; // rho and delta (measured best of 1e-13..1e-7)
-    // Iterative refinement while it pays: the triangular solves are the largest cost of a run,
-    // about twice the factorizations (docs/benchmarks.md).
+    // Refinement (GMRES, refineByGmres) while it pays: at most this many Krylov steps, each a
+    // pair of triangular solves, the largest cost of a run (docs/benchmarks.md). 3 left a
+    // fallback on the default scene at m = 400; 30 certified no more LPs than 8 (crate scene).
     const int maxRefine = 8;
     // The predictor only sets the centring parameter and the corrector's second-order term, so
     // its direction needs no refinement: the corrector's, which moves the iterate, is refined.
@@ -489,6 +490,7 @@ LpSolution solveInteriorPoint(const LinearProgram& lp, const LpOptions& options,
     // these the answer goes to the caller as uncertified.
     const int kCertificateIterations = 10;
     int certificateTries = 0;
+    bool extracted = false; ///< out holds the answer of the current iterate
     int iter = 0;
     double pres = 0, dres = 0, gap = 0;
     double lastPres = kInf, lastDres = kInf, lastGap = kInf, lastComp = kInf;
@@ -527,12 +529,14 @@ LpSolution solveInteriorPoint(const LinearProgram& lp, const LpOptions& options,
         if (finite && dres < dualTol && gap < gapTol && pres < 1e-6) {
             const Vec keep = x;
             if (pres < tol || correctPrimal() < tol) {
+                extracted = true;
                 if (extractAnswer()) break;
                 const Vec keepY = y;
                 correctDual();
                 if (extractAnswer() || ++certificateTries > kCertificateIterations) break;
                 y = keepY;
             }
+            extracted = false;
             x = keep; // not yet: iterate on
         }
         if (!finite || mu < 1e-300 || (iter > 0 && comp > 1e3 * lastComp)) {
@@ -603,10 +607,15 @@ LpSolution solveInteriorPoint(const LinearProgram& lp, const LpOptions& options,
     }
 
     out.iterations = iter;
-    // (an iterate accepted at a stall or at the iteration cap gets the dual correction here)
-    for (int round = 0; round < 3 && !extractAnswer(); ++round) correctDual();
+    // An iterate accepted at a stall or at the iteration cap, or one the loop could not certify,
+    // gets the dual correction here.
+    bool certified = extracted ? out.certificate.passed : extractAnswer();
+    for (int round = 0; !certified && round < 3; ++round) {
+        correctDual();
+        certified = extractAnswer();
+    }
     out.reducedCosts = reducedCostsOf(lp, out.rowDuals);
-    if (!out.certificate.passed)
+    if (!certified)
         return finishWith(LpStatus::Uncertified,
                           "interior point: converged by its own measures, but " +
                               out.certificate.describe());

@@ -16,7 +16,7 @@ const char* lpMethodName(LpMethod m) {
     return "?";
 }
 
-int LpOutcome::certificateFailures() const {
+int certificateFailures(const std::vector<LpAttempt>& attempts) {
     return static_cast<int>(std::count_if(attempts.begin(), attempts.end(), [](const auto& a) {
         return a.status == LpStatus::Uncertified;
     }));
@@ -50,7 +50,7 @@ public:
     /// Solve `p` by `method`; the LP carries the elastic slacks iff p.elasticWeight > 0.
     const LinearizedSolution& attempt(const LinearizedProblem& p, LpMethod method,
                                       const char* name) {
-        const LpOptions o = ilpLpOptions(settings_, method, tight_);
+        const LpOptions o = options(method);
         LinearizedSolution s = settings_.lp == LpForm::Condensed ? solveCondensedForm(p, o, cancel_)
                                                                  : solveSparseForm(p, o, cancel_);
         out_.attempts.push_back(
@@ -63,6 +63,7 @@ public:
         out_.method = name;
         return out_.solution;
     }
+    LpOptions options(LpMethod method) const { return ilpLpOptions(settings_, method, tight_); }
     LpOutcome finish() {
         out_.solution.lp.seconds = seconds_;
         out_.solution.buildSeconds = build_;
@@ -90,7 +91,8 @@ void interiorPointFirst(Chain& chain, const LinearizedProblem& p, bool tight) {
     // An uncertified answer is primal feasible (its residual passed): the LP needs no slacks,
     // and Clp solves it as the interior point did, with fewer columns.
     if (s.lp.status == LpStatus::Uncertified &&
-        s.lp.certificate.primalResidual <= LpOptions{}.certificatePrimalTolerance) {
+        s.lp.certificate.primalResidual <=
+            chain.options(LpMethod::Clp).certificatePrimalTolerance) {
         const LinearizedSolution& c = chain.attempt(q, LpMethod::Clp, "clp (fallback)");
         if (settled(c)) return;
     }

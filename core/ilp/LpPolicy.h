@@ -33,9 +33,10 @@ struct LpOutcome {
     /// "simplex (fallback)"
     std::string method;
     bool fellBack() const { return attempts.size() > 1; }
-    /// Attempts whose solver said optimal and whose certificate failed
-    int certificateFailures() const;
 };
+
+/// Attempts whose solver said optimal and whose certificate failed (status Uncertified).
+int certificateFailures(const std::vector<LpAttempt>& attempts);
 
 /// The backend's name as the reports print it ("interior point", "clp", "simplex").
 const char* lpMethodName(LpMethod m);

@@ -215,7 +215,7 @@ nlohmann::ordered_json resultSummaryJson(const Scenario& sc, const IlpResult& r)
                        {"lp_iterations", it.lpIterations},
                        {"lp_objective", finite(it.lpObjective)},
                        {"lp_attempts", attemptsJson(it.lpAttempts)},
-                       {"lp_certificate_failures", it.lpCertificateFailures},
+                       {"lp_certificate_failures", certificateFailures(it.lpAttempts)},
                        {"lp_certificate", certificateJson(it.lpCertificate)}});
     j["iteration_log"] = its;
     j["units"] = {{"mass", "kg"},
