@@ -471,11 +471,12 @@ void TstLp::certificateOfKnownOptimum() {
     LpCertificate c = certifyOptimum(lp, {1.6, 1.2}, {0.4, 0.2});
     QVERIFY(c.computed && c.passed);
     QVERIFY(c.primalResidual < 1e-15 && c.dualResidual == 0.0 && std::fabs(c.gap) < 1e-15);
-    // a suboptimal vertex (0, 2) with its basis's duals (0.5, 0): x's reduced cost 0.5 has the
-    // sign of an improving direction with no bound to stop it, dual infeasible by 0.5 / 2
+    // a suboptimal vertex (0, 2) with its basis's duals (0.5, 0): x's reduced cost 0.5 points
+    // where x has no bound of its own, but 3x + y <= 6 implies x <= 2: a gap of 0.5 (2 - 0)
+    // relative to 2, which bounds the true shortfall 0.8
     c = certifyOptimum(lp, {0.0, 2.0}, {0.5, 0.0});
-    QVERIFY(!c.passed);
-    QVERIFY2(std::fabs(c.dualResidual - 0.25) < 1e-12, qPrintable(QString::number(c.dualResidual)));
+    QVERIFY(!c.passed && c.dualResidual == 0.0);
+    QVERIFY2(std::fabs(c.gap - 0.5) < 1e-12, qPrintable(QString::number(c.gap)));
     // a feasible suboptimal point (1, 1) with the optimal duals: the gap is the objective's
     // shortfall 2.8 - 2, relative to |c'x| = 2
     c = certifyOptimum(lp, {1.0, 1.0}, {0.4, 0.2});
@@ -486,12 +487,13 @@ void TstLp::certificateOfKnownOptimum() {
     QVERIFY(!c.passed);
     QVERIFY(std::fabs(c.primalResidual - 0.1 / 7.0) < 1e-12);
     // a dual of the wrong sign for a <= row (maximize: must be >= 0) is dropped, not trusted:
-    // with y = (0, 0.2) the reduced costs (0.4, 0.8) point where no bound stops x and y
+    // with y = (0, 0.2) the reduced costs (0.4, 0.8) meet the implied x <= 2, y <= 2: gap
+    // 0.4 (2 - 1.6) + 0.8 (2 - 1.2) = 0.8, relative to 2.8
     c = certifyOptimum(lp, {1.6, 1.2}, {-0.4, 0.2});
-    QVERIFY(!c.passed);
-    QVERIFY(std::fabs(c.dualResidual - 0.8 / 2.0) < 1e-12);
-    // x free: duals (0.36, 0.28) leave x a reduced cost of -0.2 (a free column must have 0) and y
-    // one of 0 (at its lower bound it may only be <= 0): dual infeasible by 0.2 / (1 + max |c|)
+    QVERIFY(!c.passed && c.dualResidual == 0.0);
+    QVERIFY2(std::fabs(c.gap - 0.8 / 2.8) < 1e-12, qPrintable(QString::number(c.gap)));
+    // x free: duals (0.36, 0.28) leave x a reduced cost of -0.2, pointing down, where neither
+    // x nor its rows (both <= rows) give a bound: dual infeasible by 0.2 / (1 + max |c|)
     LinearProgram fr = lp;
     fr.columnLower[0] = -kInf;
     c = certifyOptimum(fr, {1.6, 1.2}, {0.36, 0.28});

@@ -149,6 +149,25 @@ void load(ClpSimplex& m, const LinearProgram& lp, const ShiftedLp& s) {
                   s.rowUpper.data());
     m.setOptimizationDirection(lp.maximize ? -1.0 : 1.0);
 }
+/// The primal point `x` as Clp's starting solution (shifted), each column at a bound it sits
+/// on (within the primal tolerance) nonbasic there, the rest superbasic, rows basic.
+void startFrom(ClpSimplex& m, const LinearProgram& lp, const ShiftedLp& sh,
+               const std::vector<double>& x) {
+    double* col = m.primalColumnSolution();
+    const double tol = m.primalTolerance();
+    for (size_t j = 0; j < x.size(); ++j) {
+        const double d = x[j] - sh.xref[j];
+        col[j] = d;
+        const int js = static_cast<int>(j);
+        if (sh.colLower[j] > -COIN_DBL_MAX && std::fabs(d - sh.colLower[j]) <= tol)
+            m.setColumnStatus(js, ClpSimplex::atLowerBound);
+        else if (sh.colUpper[j] < COIN_DBL_MAX && std::fabs(d - sh.colUpper[j]) <= tol)
+            m.setColumnStatus(js, ClpSimplex::atUpperBound);
+        else
+            m.setColumnStatus(js, ClpSimplex::superBasic);
+    }
+    for (int i = 0; i < lp.rowCount(); ++i) m.setRowStatus(i, ClpSimplex::basic);
+}
 } // namespace
 
 LpSolution solveClp(const LinearProgram& lp, const LpOptions& options,
@@ -171,11 +190,19 @@ LpSolution solveClp(const LinearProgram& lp, const LpOptions& options,
             m.setMaximumIterations(static_cast<int>(std::min<long long>(budget, 2000000000)));
         CancelHandler handler(cancel);
         m.passInEventHandler(&handler);
-        ClpSolve how;
-        how.setSolveType(ClpSolve::useDual);
-        how.setPresolveType(ClpSolve::presolveOn);
-        m.initialSolve(how);
-        long long iterations = m.numberIterations();
+        long long iterations = 0;
+        if (options.startPoint && options.startPoint->size() == lp.objective.size()) {
+            startFrom(m, lp, sh, *options.startPoint);
+            m.primal(1); // a values pass from the point: Clp's crossover
+            iterations += m.numberIterations();
+        }
+        if (m.status() != 0 || m.secondaryStatus() != 0 || !options.startPoint) {
+            ClpSolve how;
+            how.setSolveType(ClpSolve::useDual);
+            how.setPresolveType(ClpSolve::presolveOn);
+            m.initialSolve(how);
+            iterations += m.numberIterations();
+        }
         // Optimal when scaled, infeasible unscaled (secondary 2-4): clean up unscaled from the
         // basis found, with the primal simplex (Clp's own remedy)
         if (m.status() == 0 && m.secondaryStatus() >= 2 && m.secondaryStatus() <= 4 &&

@@ -331,10 +331,15 @@ LpSolution solveInteriorPoint(const LinearProgram& lp, const LpOptions& options,
     for (int j : hasUp) zu(j) = 1.0;
 
     const double regularization = 1e-10; // rho and delta (measured best of 1e-13..1e-7)
-    // Refinement (GMRES, refineByGmres) while it pays: at most this many Krylov steps, each a
-    // pair of triangular solves, the largest cost of a run (docs/benchmarks.md). 3 left a
-    // fallback on the default scene at m = 400; 30 certified no more LPs than 8 (crate scene).
-    const int maxRefine = 8;
+    // Iterative refinement while it pays: the triangular solves are the largest cost of a run,
+    // about twice the factorizations (docs/benchmarks.md).
+    const int maxRefine = 3;
+    // Once the loop's own measures pass and the certificate does not, the directions are
+    // refined by GMRES instead (refineByGmres), at most this many Krylov steps: plain
+    // refinement stalls at ~1e-9 there. 30 certified no more LPs than 8 (crate scene); GMRES
+    // from the start cost 1.8x the LP time on the default scene at m = 400.
+    const int maxKrylov = 8;
+    bool krylov = false;
     // The predictor only sets the centring parameter and the corrector's second-order term, so
     // its direction needs no refinement: the corrector's, which moves the iterate, is refined.
     const int kPredictorRefine = 0;
@@ -365,15 +370,31 @@ LpSolution solveInteriorPoint(const LinearProgram& lp, const LpOptions& options,
         o.head(n) = -theta.cwiseProduct(v.head(n)) + A.transpose() * v.tail(mr);
         o.tail(mr) = A * v.head(n);
     };
+    // Plain iterative refinement against the unregularized system, while it pays (it stops
+    // once converged or stalled).
+    auto refineByIteration = [&](const Vec& target, int refinements) {
+        double last = kInf;
+        for (int it = 0; it < refinements; ++it) {
+            applyK(sol, res);
+            res = target - res;
+            const double r = infNorm(res);
+            if (r <= refineTol * (1.0 + infNorm(target)) || r > 0.25 * last) break; // or stalled
+            last = r;
+            sol += ldlt.solve(res);
+        }
+    };
     auto newton = [&](const Vec& rd, const Vec& rp, const Vec& rl, const Vec& ru, int refinements) {
         rhs.head(n) = rd;
         for (int j : hasLo) rhs(j) -= rl(j) / sl(j);
         for (int j : hasUp) rhs(j) += ru(j) / su(j);
         rhs.tail(mr) = rp;
         sol = ldlt.solve(rhs);
-        refineByGmres(
-            applyK, [&](const Vec& v) { return ldlt.solve(v); }, rhs, sol, refinements,
-            refineTol * (1.0 + rhs.norm()));
+        if (krylov)
+            refineByGmres(
+                applyK, [&](const Vec& v) { return ldlt.solve(v); }, rhs, sol, maxKrylov,
+                refineTol * (1.0 + rhs.norm()));
+        else
+            refineByIteration(rhs, refinements);
         dx = sol.head(n);
         dy = sol.tail(mr);
         for (int j : hasLo) dzl(j) = (rl(j) - zl(j) * dx(j)) / sl(j);
@@ -531,6 +552,7 @@ LpSolution solveInteriorPoint(const LinearProgram& lp, const LpOptions& options,
             if (pres < tol || correctPrimal() < tol) {
                 extracted = true;
                 if (extractAnswer()) break;
+                krylov = true;
                 const Vec keepY = y;
                 correctDual();
                 if (extractAnswer() || ++certificateTries > kCertificateIterations) break;

@@ -113,9 +113,16 @@ struct LpOptions {
     double pivotsPerRowAndColumn = 20.0;
     double pivotsPerNonZero = 1.0; ///< the budget's other term (0: rows and columns only)
     double clpTolerance = 1e-9;    ///< Clp's primal and dual feasibility tolerances
-    /// The certificate of an "optimal" (LpCertificate). The gap bounds the objective's error
-    /// from above (weak duality), so 1e-6 relative guarantees what the oracle test asks of
-    /// every LP; the residuals at 1e-9 are three orders above the rounding of the LPs' data.
+    /// Clp: a primal point to start from (one value per column; null: none), e.g. an interior
+    /// point's answer that failed its certificate; Clp's primal simplex crosses over from it in
+    /// a values pass, and solves from scratch should that not end optimal.
+    const std::vector<double>* startPoint = nullptr;
+    /// The certificate of an "optimal" (LpCertificate). Its gap bounds the objective's error
+    /// from above (weak duality, with the bounds the rows imply where a column has none), so
+    /// 1e-6 relative guarantees what the oracle test asks of every LP. (Before the implied
+    /// bounds, a free column's reduced cost within the dual tolerance went uncounted, and a
+    /// crate-scene LP passed with gap 1e-6 that missed Clp's optimum by 1.14e-6.) The
+    /// residuals at 1e-9 are three orders above the rounding of the LPs' data.
     double certificatePrimalTolerance = 1e-9;
     double certificateDualTolerance = 1e-9;
     double certificateGapTolerance = 1e-6;

@@ -48,9 +48,10 @@ public:
         : settings_(settings), tight_(tight), cancel_(cancel) {}
 
     /// Solve `p` by `method`; the LP carries the elastic slacks iff p.elasticWeight > 0.
-    const LinearizedSolution& attempt(const LinearizedProblem& p, LpMethod method,
-                                      const char* name) {
-        const LpOptions o = options(method);
+    const LinearizedSolution& attempt(const LinearizedProblem& p, LpMethod method, const char* name,
+                                      const std::vector<double>* start = nullptr) {
+        LpOptions o = options(method);
+        o.startPoint = start;
         LinearizedSolution s = settings_.lp == LpForm::Condensed ? solveCondensedForm(p, o, cancel_)
                                                                  : solveSparseForm(p, o, cancel_);
         out_.attempts.push_back(
@@ -93,7 +94,13 @@ void interiorPointFirst(Chain& chain, const LinearizedProblem& p, bool tight) {
     if (s.lp.status == LpStatus::Uncertified &&
         s.lp.certificate.primalResidual <=
             chain.options(LpMethod::Clp).certificatePrimalTolerance) {
-        const LinearizedSolution& c = chain.attempt(q, LpMethod::Clp, "clp (fallback)");
+        // A polish step is small, so its optimum is a few pivots from the interior point's
+        // answer: the crossover took 2.3 s where the dual simplex from scratch took 13 s
+        // (default scene, m = 800). An ascent LP's is not: 4-5 s against 1.3-4.8 s (crate
+        // scene, m = 400), so it starts from scratch.
+        const std::vector<double> start = tight ? s.lp.x : std::vector<double>();
+        const LinearizedSolution& c =
+            chain.attempt(q, LpMethod::Clp, "clp (fallback)", tight ? &start : nullptr);
         if (settled(c)) return;
     }
     // A large polish LP with clearance rows that fails is, as a rule, infeasible at that m_L:
