@@ -69,9 +69,10 @@ const char* lpStatusName(LpStatus s);
 
 /// How far a primal point and row duals are from an optimum of the LP, measured against the
 /// LP's own data (LpCertificate.cpp): the largest bound or row violation relative to 1 + the
-/// largest finite bound of the step from the reference point; the dual infeasibility (reduced
-/// costs of a sign no bound supports) relative to 1 + max |c|; the duality gap, summed as the
-/// complementarity of the projected duals, relative to max(1, |c'x|).
+/// largest finite bound of the step from the reference point; the duality gap, summed as the
+/// complementarity of the projected duals and the reduced costs (against the bounds the rows
+/// imply where a column has none), relative to max(1, |c'x|); the dual infeasibility (reduced
+/// costs that no bound, given or implied, supports) relative to 1 + max |c|.
 struct LpCertificate {
     bool computed = false; ///< false: the solver gave no duals (lp_solve)
     double primalResidual = 0.0, dualResidual = 0.0, gap = 0.0;
