@@ -61,6 +61,7 @@ private slots:
     void certificateOfKnownOptimum();
     void interiorPointDualsCertified_data();
     void interiorPointDualsCertified();
+    void clpCrossoverFromInteriorPoint();
 };
 
 void TstLp::smallLpOptimal() {
@@ -554,6 +555,34 @@ void TstLp::interiorPointDualsCertified() {
                 QString("row %1: %2 against %3").arg(i).arg(a.rowDuals[i]).arg(b.rowDuals[i])));
     for (size_t j = 0; j < a.reducedCosts.size(); ++j)
         QVERIFY(std::fabs(a.reducedCosts[j] - b.reducedCosts[j]) < 1e-6);
+}
+
+// The fallback's crossover: Clp started from the interior point's answer (LpOptions::
+// startPoint) ends at the optimum Clp finds from scratch, certified, in fewer pivots, on the
+// ILP's first LP (paper scene, m = 50) and on its tight-tolerance (polish) variant.
+void TstLp::clpCrossoverFromInteriorPoint() {
+    Scenario sc = paperScenario();
+    IlpSolver solver(sc);
+    const LinearizedProblem p = solver.firstLinearization(0.2, false);
+    for (bool tight : {false, true}) {
+        LpOptions ipm, clp;
+        ipm.method = LpMethod::InteriorPoint, clp.method = LpMethod::Clp;
+        ipm.tight = clp.tight = tight;
+        const LinearizedSolution a = solveSparseForm(p, ipm), cold = solveSparseForm(p, clp);
+        QVERIFY2(a.lp.ok() && cold.lp.ok(), (a.lp.message + cold.lp.message).c_str());
+        clp.startPoint = &a.lp.x;
+        const LinearizedSolution warm = solveSparseForm(p, clp);
+        QVERIFY2(warm.lp.ok(), warm.lp.message.c_str());
+        QVERIFY(warm.lp.certificate.passed);
+        QVERIFY(std::fabs(warm.lp.objective - cold.lp.objective) <=
+                1e-9 * std::max(1.0, std::fabs(cold.lp.objective)));
+        QVERIFY2(warm.lp.iterations < cold.lp.iterations,
+                 qPrintable(QString("%1 pivots from the interior point, %2 from scratch")
+                                .arg(warm.lp.iterations)
+                                .arg(cold.lp.iterations)));
+        qInfo("tight %d: crossover %lld pivots, from scratch %lld", tight, warm.lp.iterations,
+              cold.lp.iterations);
+    }
 }
 
 QTEST_GUILESS_MAIN(TstLp)

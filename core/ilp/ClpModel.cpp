@@ -191,12 +191,14 @@ LpSolution solveClp(const LinearProgram& lp, const LpOptions& options,
         CancelHandler handler(cancel);
         m.passInEventHandler(&handler);
         long long iterations = 0;
-        if (options.startPoint && options.startPoint->size() == lp.objective.size()) {
+        const bool crossover =
+            options.startPoint && options.startPoint->size() == lp.objective.size();
+        if (crossover) {
             startFrom(m, lp, sh, *options.startPoint);
             m.primal(1); // a values pass from the point: Clp's crossover
             iterations += m.numberIterations();
         }
-        if (m.status() != 0 || m.secondaryStatus() != 0 || !options.startPoint) {
+        if (!crossover || m.status() != 0 || m.secondaryStatus() != 0) {
             ClpSolve how;
             how.setSolveType(ClpSolve::useDual);
             how.setPresolveType(ClpSolve::presolveOn);

@@ -58,8 +58,8 @@ StepBounds stepBounds(const LinearProgram& lp, const std::vector<double>& ref,
         auto terms = [&](size_t k, double& lo, double& hi) {
             const auto j = static_cast<size_t>(r.index[k]);
             const double a = r.value[k];
-            lo = a > 0 ? a * ownLower[j] : a * ownUpper[j];
-            hi = a > 0 ? a * ownUpper[j] : a * ownLower[j];
+            lo = a > 0 ? a * ownLower[j] : a < 0 ? a * ownUpper[j] : 0.0; // (0 * inf: none)
+            hi = a > 0 ? a * ownUpper[j] : a < 0 ? a * ownLower[j] : 0.0;
         };
         for (size_t k = 0; k < r.index.size(); ++k) {
             double lo, hi;
@@ -81,10 +81,12 @@ StepBounds stepBounds(const LinearProgram& lp, const std::vector<double>& ref,
             double lo, hi;
             terms(k, lo, hi);
             // the other columns' activity range
+            const int otherMinInf = minInf - (std::isfinite(lo) ? 0 : 1);
+            const int otherMaxInf = maxInf - (std::isfinite(hi) ? 0 : 1);
             const double othersMin =
-                minInf - !std::isfinite(lo) == 0 ? minSum - (std::isfinite(lo) ? lo : 0.0) : -kInf;
+                otherMinInf == 0 ? minSum - (std::isfinite(lo) ? lo : 0.0) : -kInf;
             const double othersMax =
-                maxInf - !std::isfinite(hi) == 0 ? maxSum - (std::isfinite(hi) ? hi : 0.0) : kInf;
+                otherMaxInf == 0 ? maxSum - (std::isfinite(hi) ? hi : 0.0) : kInf;
             const double axUpper = ru - othersMin, axLower = rl - othersMax; // bounds on a d_j
             const double up = a > 0 ? axUpper / a : axLower / a;
             const double low = a > 0 ? axLower / a : axUpper / a;
