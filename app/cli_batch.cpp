@@ -243,15 +243,18 @@ struct SolveFigures {
     std::string form, status;
     double mL = 0.0;
     int lps = 0, rows = 0, cols = 0;
+    int fallbacks = 0;   ///< LPs answered by a second backend (lp_fallbacks)
+    std::string backend; ///< solver.lp_method of the run
     double solveSeconds = 0.0, meanIteration = 0.0, meanLp = 0.0, meanBuild = 0.0;
     ChildRun child;
 };
 
 SolveFigures benchSolve(const std::string& scene, int m, bool condensed, int maxIterations,
-                        const std::string& tmpJson) {
+                        const std::string& tmpJson, const std::vector<std::string>& extra = {}) {
     std::vector<std::string> args{"solve",   scene,    "--points", std::to_string(m),
                                   "--quiet", "--json", tmpJson};
     if (condensed) args.insert(args.end(), {"--lp", "condensed"});
+    args.insert(args.end(), extra.begin(), extra.end());
     if (maxIterations > 0)
         args.insert(args.end(), {"--max-iterations", std::to_string(maxIterations)});
     SolveFigures f;
@@ -271,6 +274,7 @@ SolveFigures benchSolve(const std::string& scene, int m, bool condensed, int max
     }
     f.status = j.value("status", std::string("?"));
     f.mL = j.value("m_load", 0.0);
+    f.fallbacks = j.value("lp_fallbacks", 0);
     f.solveSeconds = j.value("solve_seconds", 0.0);
     double lp = 0.0, build = 0.0;
     for (const auto& it : j["iteration_log"]) {
@@ -301,6 +305,37 @@ void printSolveTable(const std::vector<SolveFigures>& rows) {
                     f.child.peakMegabytes, base > 0 ? f.meanIteration / base : 0.0);
     std::fflush(stdout);
 }
+/// The backends side by side at each m: per LP and per run, and against the interior point's
+/// run of the same m (section 1).
+void printBackendTable(const std::vector<SolveFigures>& rows,
+                       const std::vector<SolveFigures>& interior) {
+    std::printf("  %5s  %-14s  %-13s  %9s  %4s  %9s  %9s  %9s  %9s  %9s\n", "m", "backend",
+                "status", "m_L [kg]", "LPs", "fallbacks", "LP s", "solve s", "LP x (ip)",
+                "run x (ip)");
+    for (const auto& f : rows) {
+        const auto ip = std::find_if(interior.begin(), interior.end(),
+                                     [&](const SolveFigures& g) { return g.m == f.m; });
+        const bool base = ip != interior.end() && ip->meanLp > 0 && ip->solveSeconds > 0;
+        std::printf("  %5d  %-14s  %-13s  %9.6f  %4d  %9d  %9.4f  %9.3f  %9.2f  %9.2f\n", f.m,
+                    f.backend.c_str(), f.status.c_str(), f.mL, f.lps, f.fallbacks, f.meanLp,
+                    f.solveSeconds, base ? f.meanLp / ip->meanLp : 0.0,
+                    base ? f.solveSeconds / ip->solveSeconds : 0.0);
+    }
+    std::fflush(stdout);
+}
+
+std::vector<std::string> parseBackends(const std::string& flag, const std::string& v) {
+    if (v == "none") return {};
+    std::vector<std::string> out;
+    std::stringstream ss(v);
+    std::string b;
+    while (std::getline(ss, b, ','))
+        if (b == "interior-point" || b == "clp" || b == "simplex")
+            out.push_back(b);
+        else
+            usageError(flag + ": '" + b + "' is not a backend (interior-point, clp, simplex)");
+    return out;
+}
 } // namespace
 
 int benchCommand(int argc, char** argv, const std::atomic<bool>& cancel) {
@@ -310,6 +345,7 @@ int benchCommand(int argc, char** argv, const std::atomic<bool>& cancel) {
     int condensedIterations = 3;
     int sweepSteps = 25;
     std::vector<int> jobsList{1, 2};
+    std::vector<std::string> backends; // --lp-backends: none by default (lp_solve is O(m^2))
     for (int i = 2; i < argc; ++i) {
         const std::string opt = argv[i];
         auto value = [&]() -> std::string {
@@ -329,6 +365,8 @@ int benchCommand(int argc, char** argv, const std::atomic<bool>& cancel) {
             jobsList = parseList(opt, value(), 1, 256);
         else if (opt == "--json")
             jsonOut = value();
+        else if (opt == "--lp-backends")
+            backends = parseBackends(opt, value());
         else
             positional(opt, scene);
     }
@@ -350,6 +388,7 @@ int benchCommand(int argc, char** argv, const std::atomic<bool>& cancel) {
         std::printf("  m = %d ...\n", m);
         std::fflush(stdout);
         sparse.push_back(benchSolve(scene, m, false, 0, tmp.string()));
+        sparse.back().backend = "default";
     }
     printSolveTable(sparse);
 
@@ -363,6 +402,28 @@ int benchCommand(int argc, char** argv, const std::atomic<bool>& cancel) {
             cond.push_back(benchSolve(scene, m, true, condensedIterations, tmp.string()));
         }
         printSolveTable(cond);
+    }
+    std::vector<SolveFigures> byBackend;
+    if (!backends.empty() && !cancel) {
+        // The same problem on each backend: lp_method "simplex" would drop the default torque
+        // smoothing, so the interior point's weight is passed on as it is.
+        const double rateWeight = scenarioFromJson(doc).scenario.solver.torqueRateWeight;
+        std::printf("\n4) LP backends alone (solver.lp_method), whole ILP per m, the same "
+                    "torque_rate_weight %g; x (ip) = against section 1\n",
+                    rateWeight);
+        char weight[64];
+        std::snprintf(weight, sizeof weight, "solver.torque_rate_weight=%.17g", rateWeight);
+        for (int m : points)
+            for (const auto& b : backends) {
+                if (cancel) break;
+                std::printf("  m = %d, %s ...\n", m, b.c_str());
+                std::fflush(stdout);
+                byBackend.push_back(
+                    benchSolve(scene, m, false, 0, tmp.string(),
+                               {"--set", "solver.lp_method=" + b, "--set", weight}));
+                byBackend.back().backend = b;
+            }
+        printBackendTable(byBackend, sparse);
     }
     std::filesystem::remove(tmp);
     auto figuresJson = [](const std::vector<SolveFigures>& v) {
@@ -380,11 +441,14 @@ int benchCommand(int argc, char** argv, const std::atomic<bool>& cancel) {
                          {"build_seconds_mean", f.meanBuild},
                          {"solve_seconds", f.solveSeconds},
                          {"process_seconds", f.child.wallSeconds},
-                         {"peak_rss_mb", f.child.peakMegabytes}});
+                         {"peak_rss_mb", f.child.peakMegabytes},
+                         {"lp_fallbacks", f.fallbacks},
+                         {"backend", f.backend.empty() ? "default" : f.backend}});
         return a;
     };
     report["sparse"] = figuresJson(sparse);
     report["condensed"] = figuresJson(cond);
+    report["lp_backends"] = figuresJson(byBackend);
 
     if (sweepSteps > 0 && !cancel) {
         std::printf("\n3) Sweep of task.duration from 1.6 to 4.0 s in %d steps\n", sweepSteps);

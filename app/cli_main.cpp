@@ -43,6 +43,7 @@ Usage:
                     [--set KEY=VALUE ...] [--quiet]
   maxload-cli bench SCENE [--points 50,100,200,400,800] [--condensed 50,100|none]
                     [--condensed-iterations 3] [--sweep-steps 25] [--jobs 1,2] [--json FILE]
+                    [--lp-backends interior-point,clp,simplex|none]
   maxload-cli --help | --version
 
 Runs the Iterative Linear Programming method (maximize m_L under DC-motor torque-speed limits,
@@ -77,6 +78,9 @@ bench: the figures of docs/benchmarks.md. For each m, the whole ILP of the spars
   child process: time per iteration (solve time / LP solves), LP and assembly times, LP size,
   peak resident memory; the condensed form's first LP solves beside it; a 25-point duration
   sweep with 1 and 2 jobs, its speed-up and whether the results are identical.
+  --lp-backends (default none) also runs the whole ILP on each named LP backend alone
+  (solver.lp_method) at each m, with the default path's torque smoothing, per LP and per run
+  beside the default path.
 
 Exit status: 0 converged (sweep: every point); 2 bad scene or arguments (the message names
 the field); 3 infeasible, cancelled (Ctrl-C) or not converged: the best dynamically

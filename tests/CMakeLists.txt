@@ -84,6 +84,13 @@ add_test(NAME cli_sweep_unknown_element
 set_tests_properties(cli_sweep_unknown_element PROPERTIES
     PASS_REGULAR_EXPRESSION "/joints: --param joints.elbow.motor.K1: has no element named 'elbow'"
     TIMEOUT 60)
+# bench --lp-backends (issue 12): the whole ILP on Clp alone beside the default path.
+add_test(NAME cli_bench_lp_backends
+         COMMAND maxload-cli bench ${MAXLOAD_SCENES_DIR}/puma_tracked.json --points 50
+                 --condensed none --sweep-steps 0 --lp-backends clp)
+set_tests_properties(cli_bench_lp_backends PROPERTIES
+    PASS_REGULAR_EXPRESSION "4\\) LP backends alone.*\n +50 +clp +converged +3\\.08[0-9]+ +[0-9]+ +0 +[0-9.]+ +[0-9.]+ +[0-9.]+ +[0-9.]+\n"
+    TIMEOUT 120)
 # Clp's dual simplex as the only LP solver (issue 12) converges on the default scene.
 add_test(NAME cli_clp_backend_converges
          COMMAND maxload-cli solve ${MAXLOAD_SCENES_DIR}/puma_tracked.json --quiet

@@ -97,7 +97,7 @@ void interiorPointFirst(Chain& chain, const LinearizedProblem& p, bool tight) {
         // A polish step is small, so its optimum is a few pivots from the interior point's
         // answer: the crossover took 2.3 s where the dual simplex from scratch took 13 s
         // (default scene, m = 800). An ascent LP's is not: 4-5 s against 1.3-4.8 s (crate
-        // scene, m = 400), so it starts from scratch.
+        // scene, m = 400), 29 s against 10 s (default scene, m = 800), so it starts from scratch.
         const std::vector<double> start = tight ? s.lp.x : std::vector<double>();
         const LinearizedSolution& c =
             chain.attempt(q, LpMethod::Clp, "clp (fallback)", tight ? &start : nullptr);
