@@ -411,9 +411,6 @@ void TstCli::sigtermEndsWithinOneLp() {
     QVERIFY(j["tracking"].isNull());
 }
 
-// --check-lps (issue 12's oracle): every LP of the paper scene's run solved again by Clp; the
-// interior point's optima agree to 1e-6 (relative to max(1, |objective|)) and no status differs.
-// (The crate scene's polish LPs do not: 0.34 at m = 50, the open part of issue 12.)
 // The oracle of issue 12: every LP the ILP solved (by the interior point, certified, or by a
 // fallback) solved again by Clp, on the paper's scene and the crate scene at m = 50 and 200;
 // the objectives agree to 1e-6 relative (to max(1, |Clp|)) or both say the same status. At

@@ -193,6 +193,30 @@ void refineByGmres(const ApplyK& applyK, const Preconditioner& precondition, con
     for (int i = 0; i < coef.size(); ++i) sol += coef(i) * Z[static_cast<size_t>(i)];
 }
 
+/// The cost side of the equilibration, downward only: a column whose cost exceeds its largest
+/// constraint coefficient (1 after Ruiz) is scaled down until it does not, by at most
+/// kMaxCostScaleDown. Why: the costs are divided by their largest, so a penalty column (the
+/// clearance rows' elastic slacks cost 1e3 per metre, the end errors' 10, against m_L's 1
+/// and the torque rates' 1e-4) would leave every other cost, and the duals, 1e3 times smaller
+/// against the linear solves' relative accuracy; the torque-rate columns' reduced costs then
+/// carry errors that the certificate counts as gap. A scaled column keeps its bounds (0 and
+/// infinity) and the problem stays the same. The limit: a slack that is positive at the
+/// optimum (the elastic LPs) takes values 1/scale times its size, and past 100 the primal
+/// residual of those LPs no longer converges.
+constexpr double kMaxCostScaleDown = 100.0;
+void capCosts(SpMat& A, const Vec& cost, Vec& C) {
+    for (int j = 0; j < A.outerSize(); ++j) {
+        double coefficient = 0.0;
+        for (SpMat::InnerIterator it(A, j); it; ++it)
+            coefficient = std::max(coefficient, std::abs(it.value()));
+        const double scaledCost = std::abs(cost(j) * C(j));
+        if (coefficient == 0.0 || scaledCost <= coefficient) continue;
+        const double s = std::max(1.0 / kMaxCostScaleDown, coefficient / scaledCost);
+        C(j) *= s;
+        for (SpMat::InnerIterator it(A, j); it; ++it) it.valueRef() *= s;
+    }
+}
+
 /// Largest step in (0, 1] keeping v + a dv >= 0 for the entries in `idx`.
 double maxStep(const std::vector<int>& idx, const Vec& v, const Vec& dv) {
     double a = 1.0;
@@ -279,6 +303,7 @@ LpSolution solveInteriorPoint(const LinearProgram& lp, const LpOptions& options,
             for (SpMat::InnerIterator it(A, k); it; ++it) it.valueRef() *= rn(it.row()) * cn(k);
         if (worst < 1e-3) break;
     }
+    capCosts(A, f.c, C);
     Vec b = R.cwiseProduct(f.b), c = C.cwiseProduct(f.c);
     Vec lo = f.lo.cwiseQuotient(C), up = f.up.cwiseQuotient(C);
     const double cScale = std::max(1.0, infNorm(c));
