@@ -62,6 +62,7 @@ private slots:
     void interiorPointDualsCertified_data();
     void interiorPointDualsCertified();
     void clpCrossoverFromInteriorPoint();
+    void clpWarmStartFromPreviousBasis();
 };
 
 void TstLp::smallLpOptimal() {
@@ -583,6 +584,41 @@ void TstLp::clpCrossoverFromInteriorPoint() {
         qInfo("tight %d: crossover %lld pivots, from scratch %lld", tight, warm.lp.iterations,
               cold.lp.iterations);
     }
+}
+
+// The ILP's next LP from the previous one's basis (LpOptions::startBasis): the same LP from its
+// own optimal basis takes no pivot; an LP of the same shape with other bounds (another trust
+// radius) reaches the optimum of a cold solve, certified, in fewer pivots.
+void TstLp::clpWarmStartFromPreviousBasis() {
+    Scenario sc = paperScenario();
+    IlpSolver solver(sc);
+    const LinearizedProblem first = solver.firstLinearization(0.2, false);
+    const LinearizedProblem next = solver.firstLinearization(0.3, false);
+    LpOptions clp;
+    clp.method = LpMethod::Clp;
+    const LinearizedSolution a = solveSparseForm(first, clp);
+    QVERIFY2(a.lp.ok(), a.lp.message.c_str());
+    QCOMPARE(a.lp.basis.size(), static_cast<size_t>(a.cols + a.rows));
+    const LinearizedSolution cold = solveSparseForm(next, clp);
+    QVERIFY2(cold.lp.ok(), cold.lp.message.c_str());
+    clp.startBasis = &a.lp.basis;
+    const LinearizedSolution again = solveSparseForm(first, clp), warm = solveSparseForm(next, clp);
+    QVERIFY2(again.lp.ok() && warm.lp.ok(), (again.lp.message + warm.lp.message).c_str());
+    QCOMPARE(again.lp.iterations, 0LL);
+    QVERIFY(warm.lp.certificate.passed);
+    QVERIFY(std::fabs(warm.lp.objective - cold.lp.objective) <=
+            1e-9 * std::max(1.0, std::fabs(cold.lp.objective)));
+    QVERIFY2(
+        warm.lp.iterations < cold.lp.iterations,
+        qPrintable(
+            QString("%1 pivots warm, %2 cold").arg(warm.lp.iterations).arg(cold.lp.iterations)));
+    qInfo("next LP: %lld pivots from the previous basis, %lld from scratch", warm.lp.iterations,
+          cold.lp.iterations);
+    // a basis of another shape is not used: the solve is the cold one
+    std::vector<unsigned char> wrong(a.lp.basis.begin(), a.lp.basis.end() - 1);
+    clp.startBasis = &wrong;
+    const LinearizedSolution other = solveSparseForm(next, clp);
+    QCOMPARE(other.lp.iterations, cold.lp.iterations);
 }
 
 QTEST_GUILESS_MAIN(TstLp)

@@ -193,12 +193,22 @@ LpSolution solveClp(const LinearProgram& lp, const LpOptions& options,
         long long iterations = 0;
         const bool crossover =
             options.startPoint && options.startPoint->size() == lp.objective.size();
+        const bool warm = !crossover && options.startBasis &&
+                          options.startBasis->size() == lp.objective.size() + lp.rows.size();
         if (crossover) {
             startFrom(m, lp, sh, *options.startPoint);
             m.primal(1); // a values pass from the point: Clp's crossover
             iterations += m.numberIterations();
+        } else if (warm) {
+            // The ILP's next LP is the previous one linearized about a nearby trajectory: its
+            // optimal basis is a few pivots from the previous LP's (presolve would discard it).
+            m.copyinStatus(options.startBasis->data());
+            m.dual(0);
+            iterations += m.numberIterations();
         }
-        if (!crossover || m.status() != 0 || m.secondaryStatus() != 0) {
+        if ((!crossover && !warm) ||
+            ((m.status() != 0 || m.secondaryStatus() != 0) && !handler.cancelled())) {
+            if (warm) m.allSlackBasis(true); // start over, as without a basis
             ClpSolve how;
             how.setSolveType(ClpSolve::useDual);
             how.setPresolveType(ClpSolve::presolveOn);
@@ -223,6 +233,7 @@ LpSolution solveClp(const LinearProgram& lp, const LpOptions& options,
             // (Clp gives them in the LP's own sense, d objective / d bound; tst_lp checks it)
             s.rowDuals.assign(m.dualRowSolution(), m.dualRowSolution() + lp.rows.size());
             s.reducedCosts.assign(m.dualColumnSolution(), m.dualColumnSolution() + lp.columns());
+            s.basis.assign(m.statusArray(), m.statusArray() + lp.columns() + lp.rowCount());
             const double v = primalViolation(lp, s.x);
             if (v > 1e3 * options.clpTolerance) { // the unscaled, unshifted answer is checked
                 s.status = LpStatus::NumericalFailure;

@@ -446,9 +446,10 @@ IlpResult IlpSolver::solve(const IlpProgress& progress, const std::atomic<bool>*
     double zMerit = ws.merit(z);
     auto bestSource = [&]() { return std::string(haveBest ? "ilp" : "initial trajectory"); };
 
+    LpWarmStarts warm;
     auto runLp = [&](const LinearizedProblem& p, const char* phase, IterationReport& rep,
                      double buildSeconds) {
-        LpOutcome out = solveIlpLp(S, p, std::string(phase) == "polish", cancel);
+        LpOutcome out = solveIlpLp(S, p, std::string(phase) == "polish", cancel, &warm);
         LinearizedSolution sol = std::move(out.solution);
         rep.lpMethod = out.method;
         rep.lpIterations = sol.lp.iterations;

@@ -217,6 +217,15 @@ void capCosts(SpMat& A, const Vec& cost, Vec& C) {
     }
 }
 
+/// How far a certificate is from passing: its worst figure against its tolerance (<= 1: passed;
+/// infinite where a figure is not finite).
+double certificateShortfall(const LpCertificate& c, const LpOptions& o) {
+    const double worst =
+        std::max({c.primalResidual / o.certificatePrimalTolerance,
+                  c.dualResidual / o.certificateDualTolerance, c.gap / o.certificateGapTolerance});
+    return std::isfinite(worst) ? worst : kInf;
+}
+
 /// Largest step in (0, 1] keeping v + a dv >= 0 for the entries in `idx`.
 double maxStep(const std::vector<int>& idx, const Vec& v, const Vec& dv) {
     double a = 1.0;
@@ -482,9 +491,12 @@ LpSolution solveInteriorPoint(const LinearProgram& lp, const LpOptions& options,
     auto correctDual = [&]() {
         slacks();
         rd = c - A.transpose() * y - zl + zu;
+        // (the primal correction may have put a column on its bound, or a hair past it: it
+        // counts as at the bound, with the weight of one)
+        const double atBound = 1e20;
         for (int j = 0; j < n; ++j) theta(j) = 0.0;
-        for (int j : hasLo) theta(j) += zl(j) / sl(j);
-        for (int j : hasUp) theta(j) += zu(j) / su(j);
+        for (int j : hasLo) theta(j) += sl(j) > 0 ? std::min(zl(j) / sl(j), atBound) : atBound;
+        for (int j : hasUp) theta(j) += su(j) > 0 ? std::min(zu(j) / su(j), atBound) : atBound;
         // The regularized system is the right one here, not a stand-in for the exact one: with
         // dx eliminated it is the weighted least-squares problem
         //     min |D^(1/2) (A'dy - r_d)|^2 + delta |dy|^2,   D = 1 / (Theta + rho),
@@ -503,7 +515,7 @@ LpSolution solveInteriorPoint(const LinearProgram& lp, const LpOptions& options,
         refineByGmres(
             applyRegularized, [&](const Vec& v) { return ldlt.solve(v); }, rhs, sol, 3,
             refineTol * (1.0 + rhs.norm()));
-        y += sol.tail(mr);
+        if (sol.tail(mr).allFinite()) y += sol.tail(mr); // (a pivot can overflow at mu = 0)
     };
     // The answer in the LP's own terms: x unscaled, unshifted and clipped into its bounds (the
     // iterate is inside them up to rounding), the fixed columns restored; the row duals
@@ -655,11 +667,18 @@ LpSolution solveInteriorPoint(const LinearProgram& lp, const LpOptions& options,
 
     out.iterations = iter;
     // An iterate accepted at a stall or at the iteration cap, or one the loop could not certify,
-    // gets the dual correction here.
+    // gets the dual correction here, kept only while it brings the certificate nearer passing.
     bool certified = extracted ? out.certificate.passed : extractAnswer();
     for (int round = 0; !certified && round < 3; ++round) {
+        const Vec keepY = y;
+        const LpSolution before = out;
         correctDual();
         certified = extractAnswer();
+        if (!certified && certificateShortfall(out.certificate, options) >=
+                              certificateShortfall(before.certificate, options)) {
+            y = keepY, out = before;
+            break;
+        }
     }
     out.reducedCosts = reducedCostsOf(lp, out.rowDuals);
     if (!certified)

@@ -91,6 +91,8 @@ struct LpSolution {
     /// reduced cost of each column, in the LP's own sense (maximize: d objective / d rhs).
     std::vector<double> rowDuals, reducedCosts;
     LpCertificate certificate; ///< of an optimum with duals (interior point, Clp)
+    /// Clp's optimal basis (its status array: columns, then rows), for LpOptions::startBasis
+    std::vector<unsigned char> basis;
     bool ok() const { return status == LpStatus::Optimal; }
 };
 
@@ -118,6 +120,10 @@ struct LpOptions {
     /// point's answer that failed its certificate; Clp's primal simplex crosses over from it in
     /// a values pass, and solves from scratch should that not end optimal.
     const std::vector<double>* startPoint = nullptr;
+    /// Clp: a basis to start the dual simplex from (LpSolution::basis of an LP of the same
+    /// shape, e.g. the ILP's previous LP; null or another size: none). Presolve is off then,
+    /// and should the warm start not end optimal, Clp solves from scratch.
+    const std::vector<unsigned char>* startBasis = nullptr;
     /// The certificate of an "optimal" (LpCertificate). Its gap bounds the objective's error
     /// from above (weak duality, with the bounds the rows imply where a column has none), so
     /// 1e-6 relative guarantees what the oracle test asks of every LP. (Before the implied

@@ -44,18 +44,21 @@ bool proved(const LinearizedSolution& s) {
 
 class Chain {
 public:
-    Chain(const SolverSettings& settings, bool tight, const std::atomic<bool>* cancel)
-        : settings_(settings), tight_(tight), cancel_(cancel) {}
+    Chain(const SolverSettings& settings, bool tight, const std::atomic<bool>* cancel,
+          LpWarmStarts* warm)
+        : settings_(settings), tight_(tight), cancel_(cancel), warm_(warm) {}
 
     /// Solve `p` by `method`; the LP carries the elastic slacks iff p.elasticWeight > 0.
     const LinearizedSolution& attempt(const LinearizedProblem& p, LpMethod method, const char* name,
                                       const std::vector<double>* start = nullptr) {
         LpOptions o = options(method);
         o.startPoint = start;
+        const bool slacks = p.elasticWeight > 0;
+        if (warm_ && method == LpMethod::Clp) o.startBasis = warm_->basis(tight_, slacks);
         LinearizedSolution s = settings_.lp == LpForm::Condensed ? solveCondensedForm(p, o, cancel_)
                                                                  : solveSparseForm(p, o, cancel_);
-        out_.attempts.push_back(
-            {method, p.elasticWeight > 0, s.lp.status, s.lp.seconds, s.lp.certificate});
+        if (warm_ && !s.lp.basis.empty()) warm_->keep(tight_, slacks, std::move(s.lp.basis));
+        out_.attempts.push_back({method, slacks, s.lp.status, s.lp.seconds, s.lp.certificate});
         seconds_ += s.lp.seconds;
         build_ += s.buildSeconds;
         if (!out_.solution.lp.message.empty() && s.lp.message.empty() && !s.lp.ok())
@@ -75,6 +78,7 @@ private:
     const SolverSettings& settings_;
     bool tight_;
     const std::atomic<bool>* cancel_;
+    LpWarmStarts* warm_;
     LpOutcome out_;
     double seconds_ = 0.0, build_ = 0.0;
 };
@@ -98,17 +102,19 @@ void interiorPointFirst(Chain& chain, const LinearizedProblem& p, bool tight) {
         // answer: the crossover took 2.3 s where the dual simplex from scratch took 13 s
         // (default scene, m = 800). An ascent LP's is not: 4-5 s against 1.3-4.8 s (crate
         // scene, m = 400), 29 s against 10 s (default scene, m = 800), so it starts from scratch.
+        // (Clp's warm start from the previous polish LP's basis is no substitute: 42 to 28,800
+        // pivots, 0.2 to 17 s, against the crossover's 8,000 to 8,500 at m = 800.) An ascent
+        // LP starts from the basis of the last ascent LP Clp solved, if any (LpWarmStarts).
         const std::vector<double> start = tight ? s.lp.x : std::vector<double>();
         const LinearizedSolution& c =
             chain.attempt(q, LpMethod::Clp, "clp (fallback)", tight ? &start : nullptr);
         if (settled(c)) return;
     }
-    // A large polish LP with clearance rows that fails is, as a rule, infeasible at that m_L:
-    // with the slacks the interior point solves it in a fraction of a simplex's time, which
-    // grows as m^2. (At small m the simplex's vertex is the better Newton step, and cheap.)
-    const bool clearanceRows = std::any_of(p.nodeRows.begin(), p.nodeRows.end(),
-                                           [](const auto& r) { return r.elastic > 0; });
-    if (tight && clearanceRows && p.elasticWeight > 0 && p.m >= 200 &&
+    // A large polish LP that fails is, as a rule, infeasible at that m_L (with clearance rows),
+    // or too close to it for the interior point without the slacks: with them it solves it in
+    // a fraction of a simplex's time, which grows as m^2. (At small m the simplex's vertex is
+    // the better Newton step, and cheap.)
+    if (tight && p.elasticWeight > 0 && p.m >= 200 &&
         settled(chain.attempt(p, LpMethod::InteriorPoint, "interior point (slacks)")))
         return;
     const LinearizedSolution& c = chain.attempt(p, LpMethod::Clp, "clp (fallback)");
@@ -118,8 +124,8 @@ void interiorPointFirst(Chain& chain, const LinearizedProblem& p, bool tight) {
 } // namespace
 
 LpOutcome solveIlpLp(const SolverSettings& settings, const LinearizedProblem& p, bool tight,
-                     const std::atomic<bool>* cancel) {
-    Chain chain(settings, tight, cancel);
+                     const std::atomic<bool>* cancel, LpWarmStarts* warm) {
+    Chain chain(settings, tight, cancel, warm);
     if (settings.lp == LpForm::Condensed) // the paper's form: lp_solve's simplex only
         chain.attempt(p, LpMethod::Simplex, "simplex");
     else if (settings.lpMethod == LpMethod::InteriorPoint)

@@ -35,6 +35,25 @@ struct LpOutcome {
     bool fellBack() const { return attempts.size() > 1; }
 };
 
+/// Clp's optimal bases of a run's previous LPs, one per kind (ascent or polish, with or without
+/// the elastic slacks), so that Clp starts the next LP of that kind from one: the ILP's LPs
+/// differ from one iteration to the next in their data, rarely in their shape (a basis of
+/// another shape is not used). One per run, like the ILP's workspace.
+class LpWarmStarts {
+public:
+    const std::vector<unsigned char>* basis(bool tight, bool slacks) const {
+        const auto& b = bases_[index(tight, slacks)];
+        return b.empty() ? nullptr : &b;
+    }
+    void keep(bool tight, bool slacks, std::vector<unsigned char> basis) {
+        bases_[index(tight, slacks)] = std::move(basis);
+    }
+
+private:
+    static int index(bool tight, bool slacks) { return (tight ? 2 : 0) + (slacks ? 1 : 0); }
+    std::vector<unsigned char> bases_[4];
+};
+
 /// Attempts whose solver said optimal and whose certificate failed (status Uncertified).
 int certificateFailures(const std::vector<LpAttempt>& attempts);
 
@@ -42,9 +61,10 @@ int certificateFailures(const std::vector<LpAttempt>& attempts);
 const char* lpMethodName(LpMethod m);
 
 /// Solve one LP of the ILP by the scenario's LP form and method, falling back as above.
-/// `tight`: a polish LP (tight tolerances).
+/// `tight`: a polish LP (tight tolerances). `warm` (may be null): Clp starts from the basis of
+/// the previous LP of the kind and keeps its own there.
 LpOutcome solveIlpLp(const SolverSettings& settings, const LinearizedProblem& p, bool tight,
-                     const std::atomic<bool>* cancel);
+                     const std::atomic<bool>* cancel, LpWarmStarts* warm = nullptr);
 
 /// The LP options of one ILP LP for a backend (tolerances, time limit, method).
 LpOptions ilpLpOptions(const SolverSettings& settings, LpMethod method, bool tight);
