@@ -492,7 +492,7 @@ LpSolution solveInteriorPoint(const LinearProgram& lp, const LpOptions& options,
         slacks();
         rd = c - A.transpose() * y - zl + zu;
         // (the primal correction may have put a column on its bound, or a hair past it: it
-        // counts as at the bound, with the weight of one)
+        // counts as at the bound, Theta 1e20, no weight in the least squares below)
         const double atBound = 1e20;
         for (int j = 0; j < n; ++j) theta(j) = 0.0;
         for (int j : hasLo) theta(j) += sl(j) > 0 ? std::min(zl(j) / sl(j), atBound) : atBound;

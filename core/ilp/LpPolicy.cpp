@@ -99,12 +99,10 @@ void interiorPointFirst(Chain& chain, const LinearizedProblem& p, bool tight) {
         s.lp.certificate.primalResidual <=
             chain.options(LpMethod::Clp).certificatePrimalTolerance) {
         // A polish step is small, so its optimum is a few pivots from the interior point's
-        // answer: the crossover took 2.3 s where the dual simplex from scratch took 13 s
-        // (default scene, m = 800). An ascent LP's is not: 4-5 s against 1.3-4.8 s (crate
-        // scene, m = 400), 29 s against 10 s (default scene, m = 800), so it starts from scratch.
-        // (Clp's warm start from the previous polish LP's basis is no substitute: 42 to 28,800
-        // pivots, 0.2 to 17 s, against the crossover's 8,000 to 8,500 at m = 800.) An ascent
-        // LP starts from the basis of the last ascent LP Clp solved, if any (LpWarmStarts).
+        // answer: Clp crosses over from it (the previous polish LP's basis can be far from it:
+        // its pivots varied 700-fold). An ascent step is not small, and the crossover was
+        // slower there than the dual simplex, which starts from the basis of the last ascent LP
+        // Clp solved, if any (LpWarmStarts). Measured in docs/method.md and benchmarks.md.
         const std::vector<double> start = tight ? s.lp.x : std::vector<double>();
         const LinearizedSolution& c =
             chain.attempt(q, LpMethod::Clp, "clp (fallback)", tight ? &start : nullptr);
