@@ -449,7 +449,8 @@ IlpResult IlpSolver::solve(const IlpProgress& progress, const std::atomic<bool>*
     LpWarmStarts warm;
     auto runLp = [&](const LinearizedProblem& p, const char* phase, IterationReport& rep,
                      double buildSeconds) {
-        LpOutcome out = solveIlpLp(S, p, std::string(phase) == "polish", cancel, &warm);
+        const bool polish = std::string(phase) == "polish"; // tight tolerances
+        LpOutcome out = solveIlpLp(S, p, polish, cancel, &warm);
         LinearizedSolution sol = std::move(out.solution);
         rep.lpMethod = out.method;
         rep.lpIterations = sol.lp.iterations;
@@ -457,7 +458,7 @@ IlpResult IlpSolver::solve(const IlpProgress& progress, const std::atomic<bool>*
         rep.lpCertificate = sol.lp.certificate;
         res.lpFallbacks += out.fellBack();
         rep.lpAttempts = std::move(out.attempts);
-        if (S.checkLps) checkWithClp(sc_, p, std::string(phase) == "polish", cancel, rep);
+        if (S.checkLps) checkWithClp(sc_, p, polish, cancel, rep);
         ++res.lpSolves;
         res.lpCertificateFailures += certificateFailures(rep.lpAttempts);
         rep.index = res.lpSolves;

@@ -23,12 +23,14 @@ std::string g17(double v) {
     return buf;
 }
 
+/// A number as JSON, null where it is not finite (JSON has no inf or nan).
+nlohmann::ordered_json finite(double v) {
+    return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr);
+}
+
 /// An LP's certificate (LpCertificate), null where the solver gave no duals.
 nlohmann::ordered_json certificateJson(const LpCertificate& c) {
     if (!c.computed) return nullptr;
-    auto finite = [](double v) {
-        return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr);
-    };
     return {{"primal_residual", finite(c.primalResidual)},
             {"dual_residual", finite(c.dualResidual)},
             {"gap", finite(c.gap)},
@@ -113,7 +115,6 @@ nlohmann::ordered_json resultSummaryJson(const Scenario& sc, const IlpResult& r)
     using J = nlohmann::ordered_json;
     J j;
     auto name = [&](int i) { return i >= 0 ? J(sc.model.joint(i).name) : J(nullptr); };
-    auto finite = [](double v) { return std::isfinite(v) ? J(v) : J(nullptr); };
     j["scene"] = sc.name;
     j["status"] = ilpStatusName(r.status);
     j["message"] = r.message;
