@@ -558,20 +558,21 @@ void TstLp::interiorPointDualsCertified() {
         QVERIFY(std::fabs(a.reducedCosts[j] - b.reducedCosts[j]) < 1e-6);
 }
 
-// The fallback's crossover: Clp started from the interior point's answer (LpOptions::
-// startPoint) ends at the optimum Clp finds from scratch, certified, in fewer pivots, on the
-// ILP's first LP (paper scene, m = 50) and on its tight-tolerance (polish) variant.
+// The fallback's crossover: Clp started from the basis the interior point's answer identifies
+// (LpOptions::crossoverFrom) ends at the optimum Clp finds from scratch, certified, in fewer
+// pivots, on the ILP's first LP (paper scene, m = 50) and on its tight-tolerance (polish) variant;
+// from a poor answer it still ends there.
 void TstLp::clpCrossoverFromInteriorPoint() {
     Scenario sc = paperScenario();
     IlpSolver solver(sc);
     const LinearizedProblem p = solver.firstLinearization(0.2, false);
-    for (bool tight : {false, true}) {
+    for (bool tight : {true, false}) {
         LpOptions ipm, clp;
         ipm.method = LpMethod::InteriorPoint, clp.method = LpMethod::Clp;
         ipm.tight = clp.tight = tight;
         const LinearizedSolution a = solveSparseForm(p, ipm), cold = solveSparseForm(p, clp);
         QVERIFY2(a.lp.ok() && cold.lp.ok(), (a.lp.message + cold.lp.message).c_str());
-        clp.startPoint = &a.lp.x;
+        clp.crossoverFrom = &a.lp;
         const LinearizedSolution warm = solveSparseForm(p, clp);
         QVERIFY2(warm.lp.ok(), warm.lp.message.c_str());
         QVERIFY(warm.lp.certificate.passed);
@@ -582,6 +583,25 @@ void TstLp::clpCrossoverFromInteriorPoint() {
                                 .arg(warm.lp.iterations)
                                 .arg(cold.lp.iterations)));
         qInfo("tight %d: crossover %lld pivots, from scratch %lld", tight, warm.lp.iterations,
+              cold.lp.iterations);
+    }
+    // From a poor answer (another LP's: the trust radius 0.2 against 1.5, or its duals lost)
+    // the crossover still ends at the optimum, by the values pass or from scratch.
+    const LinearizedProblem wide = solver.firstLinearization(1.5, false);
+    LpOptions ipm, clp;
+    ipm.method = LpMethod::InteriorPoint, clp.method = LpMethod::Clp;
+    const LinearizedSolution other = solveSparseForm(p, ipm), cold = solveSparseForm(wide, clp);
+    QVERIFY2(other.lp.ok() && cold.lp.ok(), (other.lp.message + cold.lp.message).c_str());
+    LpSolution noDuals = other.lp;
+    std::fill(noDuals.rowDuals.begin(), noDuals.rowDuals.end(), 0.0);
+    const LpSolution* poor[] = {&other.lp, &noDuals};
+    for (const LpSolution* from : poor) {
+        clp.crossoverFrom = from;
+        const LinearizedSolution c = solveSparseForm(wide, clp);
+        QVERIFY2(c.lp.ok() && c.lp.certificate.passed, c.lp.message.c_str());
+        QVERIFY(std::fabs(c.lp.objective - cold.lp.objective) <=
+                1e-9 * std::max(1.0, std::fabs(cold.lp.objective)));
+        qInfo("from a poor answer: %lld pivots, from scratch %lld", c.lp.iterations,
               cold.lp.iterations);
     }
 }

@@ -149,10 +149,57 @@ void load(ClpSimplex& m, const LinearProgram& lp, const ShiftedLp& s) {
                   s.rowUpper.data());
     m.setOptimizationDirection(lp.maximize ? -1.0 : 1.0);
 }
+/// A basis guessed from an interior point's answer (x and row duals), Clp's status array
+/// (columns, then rows): a column or row sits at a bound where its distance to it is within
+/// rounding or below the size of its reduced cost or dual of that bound's sign (the interior
+/// point's own indicator: s_j < z_j at the end means the bound is active), and is basic
+/// otherwise. The count of basic ones need not match the rows: Clp's factorization makes up
+/// the difference with slacks or nonbasic columns.
+std::vector<unsigned char> basisFrom(const LinearProgram& lp, const LpSolution& from) {
+    const size_t n = lp.objective.size(), m = lp.rows.size();
+    const double sign = lp.maximize ? -1.0 : 1.0; // reduced costs and duals of  min (sign c)'x
+    const std::vector<double> d = reducedCostsOf(lp, from.rowDuals);
+    auto status = [](double v, double lo, double up, double z) {
+        const double rounding = 1e-13 * (1.0 + std::fabs(v));
+        if (lo == up) return ClpSimplex::atLowerBound;
+        if (std::isfinite(lo) && (v - lo <= rounding || (z > 0 && v - lo < z)))
+            return ClpSimplex::atLowerBound;
+        if (std::isfinite(up) && (up - v <= rounding || (z < 0 && up - v < -z)))
+            return ClpSimplex::atUpperBound;
+        return ClpSimplex::basic;
+    };
+    std::vector<unsigned char> basis(n + m);
+    for (size_t j = 0; j < n; ++j)
+        basis[j] = static_cast<unsigned char>(
+            status(from.x[j], lp.columnLower[j], lp.columnUpper[j], sign * d[j]));
+    for (size_t i = 0; i < m; ++i) {
+        const auto& r = lp.rows[i];
+        double a = 0.0;
+        for (size_t k = 0; k < r.index.size(); ++k)
+            a += r.value[k] * from.x[static_cast<size_t>(r.index[k])];
+        basis[n + i] =
+            static_cast<unsigned char>(status(a, r.lower, r.upper, sign * from.rowDuals[i]));
+    }
+    return basis;
+}
+bool cleanOptimum(const ClpSimplex& m) {
+    return m.status() == 0 && m.secondaryStatus() == 0;
+}
+
+/// Optimal when scaled, infeasible unscaled (secondary status 2-4): clean up unscaled from the
+/// basis found, with the primal simplex (Clp's own remedy). Returns its pivots.
+int cleanUpUnscaled(ClpSimplex& m, const CancelHandler& handler) {
+    if (m.status() != 0 || m.secondaryStatus() < 2 || m.secondaryStatus() > 4 ||
+        handler.cancelled())
+        return 0;
+    m.scaling(0);
+    m.primal(1);
+    return m.numberIterations();
+}
+
 /// The primal point `x` as Clp's starting solution (shifted), each column at a bound it sits
 /// on (within the primal tolerance) nonbasic there, the rest superbasic, rows basic.
-void startFrom(ClpSimplex& m, const LinearProgram& lp, const ShiftedLp& sh,
-               const std::vector<double>& x) {
+void startFromPoint(ClpSimplex& m, const ShiftedLp& sh, const std::vector<double>& x) {
     double* col = m.primalColumnSolution();
     const double tol = m.primalTolerance();
     for (size_t j = 0; j < x.size(); ++j) {
@@ -166,7 +213,50 @@ void startFrom(ClpSimplex& m, const LinearProgram& lp, const ShiftedLp& sh,
         else
             m.setColumnStatus(js, ClpSimplex::superBasic);
     }
-    for (int i = 0; i < lp.rowCount(); ++i) m.setRowStatus(i, ClpSimplex::basic);
+    for (int i = 0; i < m.numberRows(); ++i) m.setRowStatus(i, ClpSimplex::basic);
+}
+
+/// Crossover from an interior point's answer. First the primal simplex from the basis the
+/// answer identifies (basisFrom): primal feasible but for the answer's small errors, it ends
+/// in a few pivots per thousand rows where the answer is near the optimum (1-138 on the
+/// polish LPs of docs/method.md, where the dual simplex from it needed as many or more).
+/// From an answer further off it can wander (24,000 pivots on a crate polish LP with a gap of
+/// 2.5e-4): past a tenth of the rows' pivots it gives way to a values pass from the point,
+/// which costs about one pivot per superbasic column (8,400 there). Returns the pivots.
+long long crossOver(ClpSimplex& m, const LinearProgram& lp, const ShiftedLp& sh,
+                    const LpSolution& from, const CancelHandler& handler) {
+    const std::vector<unsigned char> identified = basisFrom(lp, from);
+    const int budget = m.maximumIterations(), scaling = m.scalingFlag();
+    m.copyinStatus(identified.data());
+    m.setMaximumIterations(std::min(budget, std::max(100, lp.rowCount() / 10)));
+    m.primal(0);
+    long long pivots = m.numberIterations();
+    m.setMaximumIterations(budget);
+    pivots += cleanUpUnscaled(m, handler);
+    if (cleanOptimum(m) || handler.cancelled()) return pivots;
+    m.scaling(scaling);
+    startFromPoint(m, sh, from.x);
+    m.primal(1); // a values pass from the point
+    return pivots + m.numberIterations() + cleanUpUnscaled(m, handler);
+}
+
+/// The dual simplex from the previous LP's optimal basis: the ILP's next LP is the previous one
+/// linearized about a nearby trajectory, so only bounds and coefficients move and the basis
+/// stays dual feasible as a rule. Returns the pivots.
+long long warmStart(ClpSimplex& m, const std::vector<unsigned char>& basis,
+                    const CancelHandler& handler) {
+    m.copyinStatus(basis.data());
+    m.dual(0);
+    return m.numberIterations() + cleanUpUnscaled(m, handler);
+}
+
+/// The dual simplex after presolve, from Clp's own crash basis. Returns the pivots.
+long long coldSolve(ClpSimplex& m, const CancelHandler& handler) {
+    ClpSolve how;
+    how.setSolveType(ClpSolve::useDual);
+    how.setPresolveType(ClpSolve::presolveOn);
+    m.initialSolve(how);
+    return m.numberIterations() + cleanUpUnscaled(m, handler);
 }
 } // namespace
 
@@ -190,39 +280,24 @@ LpSolution solveClp(const LinearProgram& lp, const LpOptions& options,
             m.setMaximumIterations(static_cast<int>(std::min<long long>(budget, 2000000000)));
         CancelHandler handler(cancel);
         m.passInEventHandler(&handler);
+        // A start, with presolve off, which would discard it: the interior point's answer to
+        // cross over from, else the previous LP's basis; from scratch if neither ends optimal.
+        const size_t statuses = lp.objective.size() + lp.rows.size();
+        const int scaling = m.scalingFlag();
+        const LpSolution* from = options.crossoverFrom;
+        const bool crossover = from && from->x.size() == lp.objective.size() &&
+                               from->rowDuals.size() == lp.rows.size();
+        const bool warm =
+            !crossover && options.startBasis && options.startBasis->size() == statuses;
         long long iterations = 0;
-        const bool crossover =
-            options.startPoint && options.startPoint->size() == lp.objective.size();
-        const bool warm = !crossover && options.startBasis &&
-                          options.startBasis->size() == lp.objective.size() + lp.rows.size();
-        if (crossover) {
-            startFrom(m, lp, sh, *options.startPoint);
-            m.primal(1); // a values pass from the point: Clp's crossover
-            iterations += m.numberIterations();
-        } else if (warm) {
-            // The ILP's next LP is the previous one linearized about a nearby trajectory: its
-            // optimal basis is a few pivots from the previous LP's (presolve would discard it).
-            m.copyinStatus(options.startBasis->data());
-            m.dual(0);
-            iterations += m.numberIterations();
+        if (crossover) iterations += crossOver(m, lp, sh, *from, handler);
+        if (warm) iterations += warmStart(m, *options.startBasis, handler);
+        if ((crossover || warm) && !cleanOptimum(m) && !handler.cancelled()) {
+            m.allSlackBasis(true); // start over, as without a start
+            m.scaling(scaling);
         }
-        if ((!crossover && !warm) ||
-            ((m.status() != 0 || m.secondaryStatus() != 0) && !handler.cancelled())) {
-            if (warm) m.allSlackBasis(true); // start over, as without a basis
-            ClpSolve how;
-            how.setSolveType(ClpSolve::useDual);
-            how.setPresolveType(ClpSolve::presolveOn);
-            m.initialSolve(how);
-            iterations += m.numberIterations();
-        }
-        // Optimal when scaled, infeasible unscaled (secondary 2-4): clean up unscaled from the
-        // basis found, with the primal simplex (Clp's own remedy)
-        if (m.status() == 0 && m.secondaryStatus() >= 2 && m.secondaryStatus() <= 4 &&
-            !handler.cancelled()) {
-            m.scaling(0);
-            m.primal(1);
-            iterations += m.numberIterations();
-        }
+        if ((!crossover && !warm) || (!cleanOptimum(m) && !handler.cancelled()))
+            iterations += coldSolve(m, handler);
         s.iterations = iterations;
         s.status = mapStatus(m, handler.cancelled(), s.message);
         if (s.status == LpStatus::Optimal) {

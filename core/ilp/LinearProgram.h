@@ -116,10 +116,11 @@ struct LpOptions {
     double pivotsPerRowAndColumn = 20.0;
     double pivotsPerNonZero = 1.0; ///< the budget's other term (0: rows and columns only)
     double clpTolerance = 1e-9;    ///< Clp's primal and dual feasibility tolerances
-    /// Clp: a primal point to start from (one value per column; null: none), e.g. an interior
-    /// point's answer that failed its certificate; Clp's primal simplex crosses over from it in
-    /// a values pass, and solves from scratch should that not end optimal.
-    const std::vector<double>* startPoint = nullptr;
+    /// Clp: an interior point's answer (x and row duals; null: none) to cross over from, e.g.
+    /// one that failed its certificate: the dual simplex starts from the basis it identifies
+    /// (ClpModel.cpp basisFrom; presolve off), and solves from scratch should that not end
+    /// optimal. Takes precedence over startBasis.
+    const LpSolution* crossoverFrom = nullptr;
     /// Clp: a basis to start the dual simplex from (LpSolution::basis of an LP of the same
     /// shape, e.g. the ILP's previous LP; null or another size: none). Presolve is off then,
     /// and should the warm start not end optimal, Clp solves from scratch.

@@ -50,9 +50,9 @@ public:
 
     /// Solve `p` by `method`; the LP carries the elastic slacks iff p.elasticWeight > 0.
     const LinearizedSolution& attempt(const LinearizedProblem& p, LpMethod method, const char* name,
-                                      const std::vector<double>* start = nullptr) {
+                                      const LpSolution* crossoverFrom = nullptr) {
         LpOptions o = options(method);
-        o.startPoint = start;
+        o.crossoverFrom = crossoverFrom;
         const bool slacks = p.elasticWeight > 0;
         if (warm_ && method == LpMethod::Clp) o.startBasis = warm_->basis(tight_, slacks);
         LinearizedSolution s = settings_.lp == LpForm::Condensed ? solveCondensedForm(p, o, cancel_)
@@ -98,14 +98,14 @@ void interiorPointFirst(Chain& chain, const LinearizedProblem& p, bool tight) {
     if (s.lp.status == LpStatus::Uncertified &&
         s.lp.certificate.primalResidual <=
             chain.options(LpMethod::Clp).certificatePrimalTolerance) {
-        // A polish step is small, so its optimum is a few pivots from the interior point's
-        // answer: Clp crosses over from it (the previous polish LP's basis can be far from it:
-        // its pivots varied 700-fold). An ascent step is not small, and the crossover was
-        // slower there than the dual simplex, which starts from the basis of the last ascent LP
-        // Clp solved, if any (LpWarmStarts). Measured in docs/method.md and benchmarks.md.
-        const std::vector<double> start = tight ? s.lp.x : std::vector<double>();
+        // A polish step is small, so the interior point's answer lies near the optimum and
+        // identifies most of its basis: Clp crosses over from it (ClpModel.cpp crossOver; the
+        // previous polish LP's basis was a start anywhere from 42 to 28,800 pivots). An ascent
+        // answer that fails its certificate is further off (its gap), and the basis it
+        // identifies was no better a start than the last ascent LP's (LpWarmStarts) or none.
+        const LpSolution answer = s.lp;
         const LinearizedSolution& c =
-            chain.attempt(q, LpMethod::Clp, "clp (fallback)", tight ? &start : nullptr);
+            chain.attempt(q, LpMethod::Clp, "clp (fallback)", tight ? &answer : nullptr);
         if (settled(c)) return;
     }
     // A large polish LP that fails is, as a rule, infeasible at that m_L (with clearance rows),
