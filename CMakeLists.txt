@@ -25,6 +25,7 @@ add_compile_options(-Wall -Wextra -Wpedantic)
 add_subdirectory(core)
 add_subdirectory(widgets)
 add_subdirectory(app)
+add_subdirectory(tools)
 add_subdirectory(packaging)
 
 if(MAXLOAD_BUILD_TESTS)

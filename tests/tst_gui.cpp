@@ -25,6 +25,7 @@
 #include <QLabel>
 #include <QMessageBox>
 #include <QProcess>
+#include <QSettings>
 #include <QSignalSpy>
 #include <QSpinBox>
 #include <QStandardPaths>
@@ -40,6 +41,10 @@ using namespace maxload;
 using namespace maxload::test;
 
 namespace {
+/// The window as these tests need it: no 3D view (the offscreen platform has no OpenGL; the 3D
+/// view is tst_robotview's, under Xvfb) and no question before unsaved edits are dropped.
+const MainWindowOptions kTestWindow{.robotView = false, .confirmDiscard = false};
+
 double cliLoad() {
     QTemporaryDir dir;
     const QString json = dir.filePath("r.json");
@@ -57,8 +62,10 @@ class TstGui : public QObject {
     Q_OBJECT
 private slots:
     void initTestCase() {
-        QStandardPaths::setTestModeEnabled(true);
-    } // settings away from the user's
+        QStandardPaths::setTestModeEnabled(true); // settings away from the user's
+        // an edit during a run restarts it, as the tests expect, without the question
+        QSettings().setValue("solver/restartOnEdit", "always");
+    }
     void runOnWorkerThread();
     void cancelMidRun();
     void restartWhileRunning();
@@ -186,7 +193,7 @@ void closeErrorBox(MainWindow& w, const QString& text) {
 } // namespace
 
 void TstGui::brokenSceneKeepsCurrent() {
-    MainWindow w;
+    MainWindow w(kTestWindow);
     QVERIFY(w.openScene(QString::fromStdString(scenePath("puma_tracked.json"))));
     const std::string name = w.scenario()->name;
     QTemporaryDir dir;
@@ -249,7 +256,7 @@ void TstGui::closedLoopVerdictShown_data() {
 void TstGui::closedLoopVerdictShown() {
     QFETCH(QString, file);
     QFETCH(bool, executable);
-    MainWindow w;
+    MainWindow w(kTestWindow);
     w.show();
     QVERIFY(w.openScene(QString::fromStdString(scenePath(file.toUtf8().constData()))));
     QSignalSpy done(w.runner(), &SolverRunner::finished);
@@ -278,7 +285,7 @@ void TstGui::closedLoopVerdictShown() {
 }
 
 void TstGui::mainWindowRun() {
-    MainWindow w;
+    MainWindow w(kTestWindow);
     w.show();
     QVERIFY(w.openScene(QString::fromStdString(scenePath("puma_tracked.json"))));
     QSignalSpy done(w.runner(), &SolverRunner::finished);
@@ -332,7 +339,7 @@ void TstGui::mainWindowRun() {
 }
 
 void TstGui::editUndoRedo() {
-    MainWindow w;
+    MainWindow w(kTestWindow);
     QVERIFY(w.openScene(QString::fromStdString(scenePath("puma_tracked.json"))));
     SceneEditor* ed = w.sceneEditor();
     QCOMPARE(ed->valueFor("joints.theta1.motor.K1"), QString("30.0"));
@@ -356,7 +363,7 @@ void TstGui::editUndoRedo() {
 }
 
 void TstGui::badValueLeavesModelUnchanged() {
-    MainWindow w;
+    MainWindow w(kTestWindow);
     QVERIFY(w.openScene(QString::fromStdString(scenePath("puma_tracked.json"))));
     SceneEditor* ed = w.sceneEditor();
     QVERIFY(!ed->setValue("joints.theta1.motor.K1", "-3"));
@@ -377,20 +384,20 @@ void TstGui::saveAndReopen() {
     QTemporaryDir dir;
     const QString path = dir.filePath("edited.json");
     {
-        MainWindow w;
+        MainWindow w(kTestWindow);
         QVERIFY(w.openScene(QString::fromStdString(scenePath("puma_tracked.json"))));
         QVERIFY(w.sceneEditor()->setValue("task.duration", "3.0"));
         QVERIFY(w.saveSceneAs(path));
         QVERIFY(!w.isWindowModified());
     }
-    MainWindow w2;
+    MainWindow w2(kTestWindow);
     QVERIFY(w2.openScene(path));
     QCOMPARE(w2.scenario()->task.duration, 3.0);
     QCOMPARE(w2.scenario()->model.joint(1).motor.K1, 30.0);
 }
 
 void TstGui::jointTable() {
-    MainWindow w;
+    MainWindow w(kTestWindow);
     QVERIFY(w.openScene(QString::fromStdString(scenePath("puma_tracked.json"))));
     JointTable* t = w.jointTable();
     QCOMPARE(t->rowCount(), 4);
@@ -410,7 +417,7 @@ void TstGui::jointTable() {
 void TstGui::sweepTabRunsAndMatchesCore() {
     // The Sweep tab on the loaded scene: a live point per finished ILP, the GUI thread free,
     // and the same m_L as the core's sweep with one job.
-    MainWindow w;
+    MainWindow w(kTestWindow);
     QVERIFY(w.openScene(QString::fromStdString(scenePath("puma_tracked.json"))));
     SweepPanel* sp = w.sweepPanel();
     QVERIFY(sp);
@@ -443,7 +450,7 @@ void TstGui::sweepTabRunsAndMatchesCore() {
 }
 
 void TstGui::sweepTabCancels() {
-    MainWindow w;
+    MainWindow w(kTestWindow);
     QVERIFY(w.openScene(QString::fromStdString(scenePath("puma_tracked.json"))));
     SweepPanel* sp = w.sweepPanel();
     sp->parameterBox()->setCurrentIndex(0);
@@ -473,7 +480,7 @@ void TstGui::sweepTabCancels() {
 
 void TstGui::geometrySceneSolves() {
     // A scene with a geometry section (obstacle) opens, edits and solves in the app.
-    MainWindow w;
+    MainWindow w(kTestWindow);
     QVERIFY(w.openScene(QString::fromStdString(scenePath("puma_tracked_obstacle.json"))));
     QCOMPARE(static_cast<int>(w.scenario()->geometry.obstacles.size()), 1);
     QSignalSpy done(w.runner(), &SolverRunner::finished);
@@ -525,7 +532,7 @@ void TstGui::obstacleTableEdits() {
     QFETCH(QString, value);
     QFETCH(bool, accepted);
     QFETCH(QString, message);
-    MainWindow w;
+    MainWindow w(kTestWindow);
     QVERIFY(w.openScene(QString::fromStdString(scenePath("puma_tracked_obstacle.json"))));
     ObstacleTable* t = w.obstacleTable();
     QCOMPARE(t->table()->rowCount(), 1);
@@ -555,7 +562,7 @@ void TstGui::obstacleTableAddsGeometry() {
     // The paper scene has no geometry: adding an obstacle creates one (link capsules, load
     // sphere, d_min) and puts it half way along the straight path, where the initial trajectory
     // meets it; shape changes and removal are undoable, down to the scene without geometry.
-    MainWindow w;
+    MainWindow w(kTestWindow);
     QVERIFY(w.openScene(QString::fromStdString(scenePath("puma_tracked.json"))));
     const Json original = w.sceneEditor()->document();
     ObstacleTable* t = w.obstacleTable();
@@ -602,7 +609,7 @@ void TstGui::obstacleTableAddsGeometry() {
 void TstGui::obstacleTableByRowNotName() {
     // A cell edits its row's obstacle even when another obstacle is named like a row number,
     // and typing into the table (the itemChanged path, deferred) goes the same way.
-    MainWindow w;
+    MainWindow w(kTestWindow);
     QVERIFY(w.openScene(QString::fromStdString(scenePath("puma_tracked_obstacle.json"))));
     ObstacleTable* t = w.obstacleTable();
     QVERIFY(t->addObstacle("sphere"));
@@ -622,7 +629,7 @@ void TstGui::obstacleTableByRowNotName() {
 void TstGui::resultOfAnotherSceneDropped() {
     // Opening another scene while a solve runs cancels it; its result, which still arrives,
     // belongs to the old scene and is not shown against the new one.
-    MainWindow w;
+    MainWindow w(kTestWindow);
     QVERIFY(w.openScene(QString::fromStdString(scenePath("puma_tracked_obstacle.json"))));
     QSignalSpy done(w.runner(), &SolverRunner::finished);
     w.run();
@@ -642,7 +649,7 @@ void TstGui::resultOfAnotherSceneDropped() {
 void TstGui::obstacleTableYaw() {
     // The Yaw column turns an obstacle about z (the core then sees R = Rz(yaw)); a rotation
     // that is not one about z shows "custom", read-only; a bad number is refused; undo restores.
-    MainWindow w;
+    MainWindow w(kTestWindow);
     QVERIFY(w.openScene(QString::fromStdString(scenePath("puma_tracked_obstacle.json"))));
     ObstacleTable* t = w.obstacleTable();
     QCOMPARE(t->table()->item(0, ObstacleTable::Yaw)->text(), QString("0"));

@@ -5,13 +5,14 @@
 # view (optimal, and the initial trajectory inside the crate) and the Clearance tab are kept
 # (obstacle-scene-*.png), the paper's method's Closed loop tab (paper-method-closed-loop.png),
 # and the Obstacles editor on the paper scene before a solve
-# (obstacle-editor-preview.png). Needs xvfb (apt-get install xvfb xauth) and a build in ./build.
+# (obstacle-editor-preview.png). Needs xvfb (apt-get install xvfb xauth) and a build in ./build
+# (its tools/maxload-screenshots and tests/tst_robotview).
 # Usage: tools/make-screenshots.sh [OUTPUT_DIR]
 set -euo pipefail
 cd "$(dirname "$0")/.."
 out=${1:-docs/screenshots}
 mkdir -p "$out"
-run() { xvfb-run -a -s "-screen 0 1600x1000x24" ./build/app/maxload --screenshots "$@"; }
+run() { xvfb-run -a -s "-screen 0 1600x1000x24" ./build/tools/maxload-screenshots "$@"; }
 run "$out" --reserve-sweep scenes/puma_tracked.json
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT

@@ -14,6 +14,7 @@
 
 #include <QAction>
 #include <QApplication>
+#include <QCheckBox>
 #include <QCloseEvent>
 #include <QDockWidget>
 #include <QDragEnterEvent>
@@ -36,12 +37,13 @@
 
 namespace maxload {
 
-MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent), runner_(new SolverRunner(this)) {
+MainWindow::MainWindow(const MainWindowOptions& options, QWidget* parent)
+    : QMainWindow(parent), options_(options), runner_(new SolverRunner(this)) {
     chart_ = new LoadHistoryChart;
     results_ = new ResultCharts;
     results_->insertTab(0, chart_, tr("m_L per iteration (Fig. 3)"));
     results_->setCurrentIndex(0);
-    if (!QApplication::platformName().startsWith("offscreen")) {
+    if (options_.robotView) {
         robot_ = new RobotView;
         results_->addTab(robot_, tr("Robot (3D)"));
     }
@@ -218,15 +220,24 @@ void MainWindow::onDocumentEdited(const Json& doc) {
         return;
     }
     showSummary(nullptr);
-    if (runner_->isRunning()) {
-        const bool offscreen = QApplication::platformName().startsWith("offscreen");
-        if (offscreen ||
-            QMessageBox::question(
-                this, tr("Restart the solve?"),
-                tr("The scenario changed while the solver runs. Restart with the new values?")) ==
-                QMessageBox::Yes)
-            run();
-    }
+    if (runner_->isRunning() && askToRestart()) run();
+}
+
+/// Whether an edit restarts the running solve: the user's standing answer (QSettings
+/// solver/restartOnEdit: always, never), else a question with "Do not ask again".
+bool MainWindow::askToRestart() {
+    QSettings settings;
+    const QString standing = settings.value("solver/restartOnEdit", "ask").toString();
+    if (standing == "always") return true;
+    if (standing == "never") return false;
+    QMessageBox box(QMessageBox::Question, tr("Restart the solve?"),
+                    tr("The scenario changed while the solver runs. Restart with the new values?"),
+                    QMessageBox::Yes | QMessageBox::No, this);
+    auto* remember = new QCheckBox(tr("Do not ask again"), &box);
+    box.setCheckBox(remember);
+    const bool yes = box.exec() == QMessageBox::Yes;
+    if (remember->isChecked()) settings.setValue("solver/restartOnEdit", yes ? "always" : "never");
+    return yes;
 }
 
 bool MainWindow::saveSceneAs(const QString& path) {
@@ -238,7 +249,7 @@ bool MainWindow::saveSceneAs(const QString& path) {
 }
 
 bool MainWindow::maybeDiscard() {
-    if (!isWindowModified() || QApplication::platformName().startsWith("offscreen")) return true;
+    if (!isWindowModified() || !options_.confirmDiscard) return true;
     const auto answer = QMessageBox::warning(
         this, tr("Unsaved changes"), tr("The scenario has unsaved changes. Save them?"),
         QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel);

@@ -26,10 +26,22 @@ class ResultCharts;
 class SweepPanel;
 class ObstacleTable;
 
+/// What the window shows and asks, set by whoever builds it: the app from its command line,
+/// a test through the API. (Asking whether to restart a running solve after an edit is the
+/// user's own choice, the QSettings key solver/restartOnEdit: ask, always or never.)
+struct MainWindowOptions {
+    /// The Qt 3D robot view. It needs OpenGL (a display, or Xvfb with Mesa): the app's
+    /// --no-3d turns it off, e.g. over a remote X connection without GLX.
+    bool robotView = true;
+    /// Ask before unsaved changes are discarded (opening a scene, closing the window).
+    bool confirmDiscard = true;
+};
+
 class MainWindow : public QMainWindow {
     Q_OBJECT
 public:
-    explicit MainWindow(QWidget* parent = nullptr);
+    explicit MainWindow(QWidget* parent = nullptr) : MainWindow(MainWindowOptions{}, parent) {}
+    explicit MainWindow(const MainWindowOptions& options, QWidget* parent = nullptr);
 
     /// Load a scene; on error show it and keep the current scene. Returns success.
     bool openScene(const QString& path);
@@ -75,6 +87,9 @@ private:
     QMenu* recentMenu_ = nullptr;
     void showSummary(const IlpResult* r);
 
+    bool askToRestart();
+
+    MainWindowOptions options_;
     std::optional<Scenario> scenario_;
     QString scenePath_, lastError_;
     SolverRunner* runner_;

@@ -1,0 +1,134 @@
+// maxload-screenshots: the app's windows as docs/screenshots shows them (used by
+// tools/make-screenshots.sh under xvfb-run). Solves SCENE in the main window, saves the window
+// with each result tab as NAME-TAB.png (NAME: main-window), runs a 25-point duration sweep (and
+// with --reserve-sweep a 21-point sweep of the torque reserve) and saves the Sweep tab after
+// each; then quits. Not installed: a tool of the source tree, not of the app.
+//
+// Usage: maxload-screenshots DIR [--prefix NAME] [--reserve-sweep] SCENE
+
+#include "MainWindow.h"
+#include "ResultCharts.h"
+#include "RobotView.h"
+#include "SweepPanel.h"
+
+#include <QApplication>
+#include <QComboBox>
+#include <QDir>
+#include <QDoubleSpinBox>
+#include <QScreen>
+#include <QSpinBox>
+#include <QThread>
+#include <QTimer>
+#include <cstdio>
+#include <iterator>
+#include <memory>
+
+int main(int argc, char** argv) {
+    QApplication app(argc, argv);
+    QApplication::setApplicationName("MaxLoad");
+    QApplication::setOrganizationName("MaxLoad");
+    QStringList args = QApplication::arguments().mid(1);
+    QString prefix = "main-window";
+    if (const auto k = args.indexOf("--prefix"); k >= 0 && k + 1 < args.size()) {
+        prefix = args[k + 1];
+        args.remove(k, 2);
+    }
+    const bool reserveSweep = args.removeAll("--reserve-sweep") > 0;
+    if (args.size() != 2) {
+        std::fprintf(stderr,
+                     "usage: maxload-screenshots DIR [--prefix NAME] [--reserve-sweep] SCENE\n");
+        return 2;
+    }
+    const QString shotDir = args[0], scene = args[1];
+    maxload::MainWindow w;
+    if (!w.openScene(scene)) {
+        std::fprintf(stderr, "maxload-screenshots: cannot open %s: %s\n", qPrintable(scene),
+                     qPrintable(w.lastError()));
+        return 2;
+    }
+    w.show();
+    QDir().mkpath(shotDir);
+    w.resize(1600, 960);
+    if (w.scenario() && !w.scenario()->geometry.obstacles.empty()) w.showObstacleEditor();
+    QObject::connect(
+        w.runner(), &maxload::SolverRunner::finished, &w, [&w, shotDir, prefix, reserveSweep] {
+            QTimer::singleShot(300, &w, [&w, shotDir, prefix, reserveSweep] {
+                auto* tabs = w.resultCharts();
+                const char* names[] = {"load-per-iteration",
+                                       "joints",
+                                       "path",
+                                       "torques",
+                                       "motor-lines",
+                                       "det-Ja",
+                                       "clearance",
+                                       "closed-loop",
+                                       "robot-3d"};
+                const int shots = static_cast<int>(std::size(names));
+                auto file = [shotDir, prefix](const QString& tab) {
+                    return QDir(shotDir).filePath(QString("%1-%2.png").arg(prefix, tab));
+                };
+                auto settle = [](int ms) {
+                    for (int k = 0; k < ms / 25; ++k)
+                        QApplication::processEvents(), QThread::msleep(25);
+                };
+                for (int t = 0; t < tabs->count() && t < shots; ++t) {
+                    tabs->setCurrentIndex(t);
+                    if (auto* rv = w.robotView(); tabs->widget(t) == rv) {
+                        // OpenGL: grab the screen, mid-animation
+                        rv->setTime(0.8);
+                        rv->play();
+                        settle(300);
+                        rv->pause();
+                        settle(300);
+                        w.screen()->grabWindow(w.winId()).save(file(names[t]));
+                        if (const auto& r = w.lastResult();
+                            r && !r->initialClearance.nodes.empty()) {
+                            // the initial trajectory where it comes closest: red bodies
+                            rv->setShowOptimal(false);
+                            rv->setTime(r->initial.time(r->initialClearance.minNode));
+                            settle(400);
+                            w.screen()->grabWindow(w.winId()).save(file("robot-3d-initial"));
+                            rv->setShowOptimal(true);
+                        }
+                        continue;
+                    }
+                    QApplication::processEvents();
+                    w.grab().save(file(names[t]));
+                }
+                // Last, the Sweep tab: a 25-point duration sweep, then a 21-point sweep of the
+                // torque reserve from 0 to 0.2 (--reserve-sweep), each grabbed when it is done.
+                auto* sp = w.sweepPanel();
+                tabs->setCurrentWidget(sp);
+                auto sweep = [sp](const QString& path, double from, double to, int steps) {
+                    sp->parameterBox()->setCurrentIndex(sp->parameterBox()->findData(path));
+                    sp->fromBox()->setValue(from);
+                    sp->toBox()->setValue(to);
+                    sp->stepsBox()->setValue(steps);
+                    sp->start();
+                    if (!sp->isRunning()) { // refused (the panel says why): do not wait
+                        std::fprintf(stderr,
+                                     "maxload-screenshots: the sweep of %s did not "
+                                     "start\n",
+                                     qPrintable(path));
+                        QApplication::exit(1);
+                    }
+                };
+                auto round = std::make_shared<int>(0);
+                QObject::connect(
+                    sp, &maxload::SweepPanel::sweepFinished, &w,
+                    [&w, file, sweep, round, reserveSweep] {
+                        QTimer::singleShot(300, &w, [&w, file, sweep, round, reserveSweep] {
+                            w.grab().save(file(*round == 0 ? "sweep" : "sweep-torque-reserve"));
+                            if ((*round)++ == 0 && reserveSweep) {
+                                sweep("task.torque_reserve", 0.0, 0.2, 21);
+                                return;
+                            }
+                            QApplication::quit();
+                        });
+                    });
+                sweep("task.duration", 1.6, 4.0, 25);
+            });
+        });
+    QTimer::singleShot(200, &w, &maxload::MainWindow::run);
+    return app.exec();
+}
