@@ -10,7 +10,10 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 
-option(MAXLOAD_BUILD_TESTS "Build the QtTest suites" ON)
+option(MAXLOAD_BUILD_TESTS "Build the tests" ON)
+# OFF: the engine (core), maxload-cli and the tests that need no Qt, for a server or a cluster
+# node with only Eigen, lp_solve, Clp, Bullet and nlohmann-json installed.
+option(MAXLOAD_GUI "Build the desktop app, its widgets and the Qt test suites (Qt 6.4)" ON)
 
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
 find_package(nlohmann_json 3.10 REQUIRED)
@@ -18,15 +21,20 @@ find_package(LpSolve REQUIRED)
 find_package(Clp 1.17 REQUIRED)
 find_package(Threads REQUIRED)
 find_package(BulletDouble REQUIRED)
-find_package(Qt6 6.4 REQUIRED COMPONENTS Core Widgets Charts Svg Test 3DCore 3DRender 3DExtras)
+if(MAXLOAD_GUI)
+    find_package(Qt6 6.4 REQUIRED COMPONENTS Core Widgets Charts Svg Test 3DCore 3DRender 3DExtras)
+endif()
 
 add_compile_options(-Wall -Wextra -Wpedantic)
 
 add_subdirectory(core)
-add_subdirectory(widgets)
 add_subdirectory(app)
-add_subdirectory(tools)
+if(MAXLOAD_GUI)
+    add_subdirectory(widgets)
+    add_subdirectory(tools)
+endif()
 add_subdirectory(packaging)
+message(STATUS "MaxLoad: desktop app and Qt test suites ${MAXLOAD_GUI} (MAXLOAD_GUI)")
 
 if(MAXLOAD_BUILD_TESTS)
     enable_testing()

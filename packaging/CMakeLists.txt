@@ -1,8 +1,11 @@
 # Desktop integration and the Debian package (cpack -G DEB).
 include(GNUInstallDirs)
-install(FILES org.maxload.MaxLoad.desktop DESTINATION ${CMAKE_INSTALL_DATADIR}/applications)
-install(FILES org.maxload.MaxLoad.metainfo.xml DESTINATION ${CMAKE_INSTALL_DATADIR}/metainfo)
-install(FILES org.maxload.MaxLoad.svg DESTINATION ${CMAKE_INSTALL_DATADIR}/icons/hicolor/scalable/apps)
+if(MAXLOAD_GUI) # the desktop app's integration
+    install(FILES org.maxload.MaxLoad.desktop DESTINATION ${CMAKE_INSTALL_DATADIR}/applications)
+    install(FILES org.maxload.MaxLoad.metainfo.xml DESTINATION ${CMAKE_INSTALL_DATADIR}/metainfo)
+    install(FILES org.maxload.MaxLoad.svg
+            DESTINATION ${CMAKE_INSTALL_DATADIR}/icons/hicolor/scalable/apps)
+endif()
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/scenes/ DESTINATION ${CMAKE_INSTALL_DATADIR}/maxload/scenes
         FILES_MATCHING PATTERN "*.json")
 

@@ -1,35 +1,37 @@
-find_package(Qt6 6.4 REQUIRED COMPONENTS Core Test)
-set(CMAKE_AUTOMOC ON)
-
 set(MAXLOAD_SCENES_DIR "${PROJECT_SOURCE_DIR}/scenes")
 
-function(maxload_test name)
-    add_executable(${name} ${name}.cpp)
-    target_link_libraries(${name} PRIVATE maxload_core Qt6::Core Qt6::Test)
-    target_compile_definitions(${name} PRIVATE MAXLOAD_SCENES_DIR="${MAXLOAD_SCENES_DIR}"
-                                               MAXLOAD_CLI="$<TARGET_FILE:maxload-cli>")
-    add_test(NAME ${name} COMMAND ${name})
-    set_tests_properties(${name} PROPERTIES TIMEOUT 300 ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
-endfunction()
+# The QtTest suites. (Issue 13 moves the engine's own suites off Qt, so that the headless build
+# runs them too; until then they come with MAXLOAD_GUI.)
+if(MAXLOAD_GUI)
+    set(CMAKE_AUTOMOC ON)
+    function(maxload_test name)
+        add_executable(${name} ${name}.cpp)
+        target_link_libraries(${name} PRIVATE maxload_core Qt6::Core Qt6::Test)
+        target_compile_definitions(${name} PRIVATE MAXLOAD_SCENES_DIR="${MAXLOAD_SCENES_DIR}"
+                                                   MAXLOAD_CLI="$<TARGET_FILE:maxload-cli>")
+        add_test(NAME ${name} COMMAND ${name})
+        set_tests_properties(${name} PROPERTIES TIMEOUT 300 ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
+    endfunction()
 
-maxload_test(tst_scene)
-maxload_test(tst_kinematics)
-maxload_test(tst_dynamics)
-maxload_test(tst_lp)
-maxload_test(tst_ilp)
-maxload_test(tst_execution)
-maxload_test(tst_geometry)
-maxload_test(tst_cli)
-add_dependencies(tst_cli maxload-cli)
-maxload_test(tst_gui)
-target_link_libraries(tst_gui PRIVATE maxload_widgets)
-# Qt 3D needs OpenGL: under Xvfb with Mesa's software renderer, not the offscreen platform.
-add_executable(tst_robotview tst_robotview.cpp)
-target_link_libraries(tst_robotview PRIVATE maxload_widgets Qt6::Test)
-target_compile_definitions(tst_robotview PRIVATE MAXLOAD_SCENES_DIR="${MAXLOAD_SCENES_DIR}")
-add_test(NAME tst_robotview COMMAND xvfb-run -a -s "-screen 0 1280x800x24" $<TARGET_FILE:tst_robotview>)
-set_tests_properties(tst_robotview PROPERTIES TIMEOUT 300 ENVIRONMENT "LIBGL_ALWAYS_SOFTWARE=1")
-add_dependencies(tst_gui maxload-cli)
+    maxload_test(tst_scene)
+    maxload_test(tst_kinematics)
+    maxload_test(tst_dynamics)
+    maxload_test(tst_lp)
+    maxload_test(tst_ilp)
+    maxload_test(tst_execution)
+    maxload_test(tst_geometry)
+    maxload_test(tst_cli)
+    add_dependencies(tst_cli maxload-cli)
+    maxload_test(tst_gui)
+    target_link_libraries(tst_gui PRIVATE maxload_widgets)
+    # Qt 3D needs OpenGL: under Xvfb with Mesa's software renderer, not the offscreen platform.
+    add_executable(tst_robotview tst_robotview.cpp)
+    target_link_libraries(tst_robotview PRIVATE maxload_widgets Qt6::Test)
+    target_compile_definitions(tst_robotview PRIVATE MAXLOAD_SCENES_DIR="${MAXLOAD_SCENES_DIR}")
+    add_test(NAME tst_robotview COMMAND xvfb-run -a -s "-screen 0 1280x800x24" $<TARGET_FILE:tst_robotview>)
+    set_tests_properties(tst_robotview PROPERTIES TIMEOUT 300 ENVIRONMENT "LIBGL_ALWAYS_SOFTWARE=1")
+    add_dependencies(tst_gui maxload-cli)
+endif()
 
 # Batch-mode instance tests in the manner of HiGHS's check/: run the CLI on a scene file and
 # match what it prints.
@@ -110,7 +112,7 @@ set_tests_properties(cli_six_joint_scene_converges PROPERTIES
 # Desktop integration files validate (desktop-file-utils, appstream).
 find_program(DESKTOP_FILE_VALIDATE desktop-file-validate)
 find_program(APPSTREAMCLI appstreamcli)
-if(DESKTOP_FILE_VALIDATE)
+if(DESKTOP_FILE_VALIDATE AND MAXLOAD_GUI)
     add_test(NAME packaging_desktop_file
              COMMAND ${DESKTOP_FILE_VALIDATE} ${PROJECT_SOURCE_DIR}/packaging/org.maxload.MaxLoad.desktop)
 endif()
@@ -119,7 +121,7 @@ endif()
 add_test(NAME fuzz_smoke
          COMMAND ${PROJECT_SOURCE_DIR}/tools/fuzz.sh --time 60 --build-dir ${CMAKE_BINARY_DIR}/fuzz)
 set_tests_properties(fuzz_smoke PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900)
-if(APPSTREAMCLI)
+if(APPSTREAMCLI AND MAXLOAD_GUI)
     add_test(NAME packaging_metainfo
              COMMAND ${APPSTREAMCLI} validate --no-net ${PROJECT_SOURCE_DIR}/packaging/org.maxload.MaxLoad.metainfo.xml)
 endif()
