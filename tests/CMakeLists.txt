@@ -1,7 +1,19 @@
 set(MAXLOAD_SCENES_DIR "${PROJECT_SOURCE_DIR}/scenes")
 
-# The QtTest suites. (Issue 13 moves the engine's own suites off Qt, so that the headless build
-# runs them too; until then they come with MAXLOAD_GUI.)
+# The engine's suites on CoreTest.h, with no Qt: built in the headless build too.
+function(maxload_core_test name)
+    add_executable(${name} ${name}.cpp)
+    target_link_libraries(${name} PRIVATE maxload_core)
+    target_compile_definitions(${name} PRIVATE MAXLOAD_SCENES_DIR="${MAXLOAD_SCENES_DIR}")
+    add_test(NAME ${name} COMMAND ${name})
+    set_tests_properties(${name} PROPERTIES TIMEOUT 300)
+endfunction()
+
+maxload_core_test(tst_coretest)
+maxload_core_test(tst_kinematics)
+
+# The QtTest suites. (Issue 13 moves the engine's own suites onto CoreTest.h, so that the
+# headless build runs them too; those not yet moved come with MAXLOAD_GUI.)
 if(MAXLOAD_GUI)
     set(CMAKE_AUTOMOC ON)
     function(maxload_test name)
@@ -14,7 +26,6 @@ if(MAXLOAD_GUI)
     endfunction()
 
     maxload_test(tst_scene)
-    maxload_test(tst_kinematics)
     maxload_test(tst_dynamics)
     maxload_test(tst_lp)
     maxload_test(tst_ilp)

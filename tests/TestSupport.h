@@ -1,9 +1,8 @@
 #pragma once
-// Shared helpers for the QtTest suites: the bundled scenes and small numerical tools.
+// Shared helpers for the test suites: the bundled scenes and small numerical tools (no Qt).
 
 #include "scene/SceneLoader.h"
 
-#include <QString>
 #include <random>
 #include <string>
 

@@ -1,12 +1,12 @@
 // Kinematics: forward kinematics against eq. (51) of the paper, J and J_a against finite
 // differences, det(J_a) against eq. (52), IK against resolved-rate integration (eq. 8).
 
+#include "CoreTest.h"
 #include "TestSupport.h"
 
 #include "kinematics/Kinematics.h"
 #include "trajectory/Trajectory.h"
 
-#include <QtTest>
 #include <cmath>
 #include <numbers>
 
@@ -26,48 +26,37 @@ double paperDet(const VecX& q) {
 }
 } // namespace
 
-class TstKinematics : public QObject {
-    Q_OBJECT
-    Scenario sc = paperScenario();
+namespace {
+const Scenario& paper() {
+    static const Scenario sc = paperScenario();
+    return sc;
+}
+} // namespace
 
-private slots:
-    void modelPoses();
-    void randomStates_data();
-    void forwardKinematics();
-    void jacobianAgainstFiniteDifferences();
-    void augmentedJacobianAndDeterminant();
-    void jacobianDot();
-    void inverseKinematicsBranches();
-    void ikAgainstResolvedRateIntegration();
-    void initialTrajectoryOnTheLine();
-};
-
-void TstKinematics::modelPoses() {
+MAXLOAD_TEST(modelPoses) {
+    const Scenario& sc = paper();
     // MODEL.md's start and goal poses on the cos(theta0) < 0 branch
     const Trajectory t = initialTrajectory(sc);
     VecX qs(4), qg(4);
     qs << 4.14221, 0.50828, -2.35619, 0.37176;
     qg << 4.05462, -0.09268, -1.88496, 0.99098;
-    QVERIFY2((t.q.col(0) - qs).cwiseAbs().maxCoeff() < 1e-5, "start pose");
-    QVERIFY2((t.q.col(t.points) - qg).cwiseAbs().maxCoeff() < 1e-5, "goal pose");
-    QVERIFY(std::cos(t.q(0, 0)) < 0);
-    QVERIFY(augmentedJacobianDeterminant(sc.model, t.q.col(0)) < 0);
+    VERIFY2((t.q.col(0) - qs).cwiseAbs().maxCoeff() < 1e-5, "start pose");
+    VERIFY2((t.q.col(t.points) - qg).cwiseAbs().maxCoeff() < 1e-5, "goal pose");
+    VERIFY(std::cos(t.q(0, 0)) < 0);
+    VERIFY(augmentedJacobianDeterminant(sc.model, t.q.col(0)) < 0);
 }
 
-void TstKinematics::randomStates_data() {
-    QTest::addColumn<unsigned>("seed");
-    for (unsigned s = 1; s <= 8; ++s) QTest::newRow(qPrintable(QString("state %1").arg(s))) << s;
-}
-
-void TstKinematics::forwardKinematics() {
+MAXLOAD_TEST(forwardKinematics) {
+    const Scenario& sc = paper();
     RandomStates rs(7);
     for (int k = 0; k < 50; ++k) {
         const VecX q = rs.q(4) * 3.0;
-        QVERIFY((toolPosition(sc.model, q) - paperTool(q)).norm() < 1e-14);
+        VERIFY((toolPosition(sc.model, q) - paperTool(q)).norm() < 1e-14);
     }
 }
 
-void TstKinematics::jacobianAgainstFiniteDifferences() {
+MAXLOAD_TEST(jacobianAgainstFiniteDifferences) {
+    const Scenario& sc = paper();
     RandomStates rs(11);
     for (int k = 0; k < 20; ++k) {
         const VecX q = rs.q(4) * 3.0;
@@ -79,17 +68,18 @@ void TstKinematics::jacobianAgainstFiniteDifferences() {
             qp(i) += h, qm(i) -= h;
             Jfd.col(i) = (toolPosition(sc.model, qp) - toolPosition(sc.model, qm)) / (2 * h);
         }
-        QVERIFY2(relErr(J, Jfd) < 1e-9, qPrintable(QString::number(relErr(J, Jfd))));
+        VERIFY2(relErr(J, Jfd) < 1e-9, str(relErr(J, Jfd)));
     }
 }
 
-void TstKinematics::augmentedJacobianAndDeterminant() {
+MAXLOAD_TEST(augmentedJacobianAndDeterminant) {
+    const Scenario& sc = paper();
     RandomStates rs(13);
     for (int k = 0; k < 50; ++k) {
         const VecX q = rs.q(4) * 3.0;
         const MatX Ja = augmentedJacobian(sc.model, q);
         // the beta row: d(pi + theta2)/dq
-        QVERIFY((Ja.row(3) - Eigen::RowVector4d(0, 0, 1, 0)).norm() == 0.0);
+        VERIFY((Ja.row(3) - Eigen::RowVector4d(0, 0, 1, 0)).norm() == 0.0);
         MatX Jfd(4, 4);
         const double h = 1e-6;
         for (int i = 0; i < 4; ++i) {
@@ -99,30 +89,30 @@ void TstKinematics::augmentedJacobianAndDeterminant() {
             Jfd(3, i) =
                 (redundancyValues(sc.model, qp)(0) - redundancyValues(sc.model, qm)(0)) / (2 * h);
         }
-        QVERIFY2(relErr(Ja, Jfd) < 1e-9, "J_a against finite differences of eq. (51)");
+        VERIFY2(relErr(Ja, Jfd) < 1e-9, "J_a against finite differences of eq. (51)");
         const double d = augmentedJacobianDeterminant(sc.model, q);
-        QVERIFY2(std::fabs(d - paperDet(q)) < 1e-13,
-                 qPrintable(QString("%1 vs %2").arg(d).arg(paperDet(q))));
+        VERIFY2(std::fabs(d - paperDet(q)) < 1e-13, str(d, " vs ", paperDet(q)));
     }
     // the two singular families of the paper, and what each loses
     VecX q(4);
     q << std::numbers::pi / 2, 0.3, -0.8, 0.5; // base: cos(theta0) = 0
-    QVERIFY(std::fabs(augmentedJacobianDeterminant(sc.model, q)) < 1e-15);
+    VERIFY(std::fabs(augmentedJacobianDeterminant(sc.model, q)) < 1e-15);
     SingularityDirection d = singularityDirection(sc.model, q);
-    QVERIFY(d.smallestSingularValue < 1e-12);
-    QCOMPARE(d.joints.size(), size_t(2)); // columns of theta0 and x_b are multiples
-    QCOMPARE(d.kind, std::string("base"));
-    QVERIFY(std::count(d.joints.begin(), d.joints.end(), 3) == 1 &&
-            std::count(d.joints.begin(), d.joints.end(), 0) == 1);
+    VERIFY(d.smallestSingularValue < 1e-12);
+    COMPARE(d.joints.size(), size_t(2)); // columns of theta0 and x_b are multiples
+    COMPARE(d.kind, std::string("base"));
+    VERIFY(std::count(d.joints.begin(), d.joints.end(), 3) == 1 &&
+           std::count(d.joints.begin(), d.joints.end(), 0) == 1);
     q << 4.0, 0.4, -0.8, 0.5; // arm: sin(theta1) + sin(theta1 + theta2) = 0
-    QVERIFY(std::fabs(augmentedJacobianDeterminant(sc.model, q)) < 1e-15);
+    VERIFY(std::fabs(augmentedJacobianDeterminant(sc.model, q)) < 1e-15);
     d = singularityDirection(sc.model, q);
-    QCOMPARE(d.joints, std::vector<int>{0}); // the first column vanishes
-    QCOMPARE(d.kind, std::string("arm"));
-    QCOMPARE(d.text, std::string("the null motion moves theta0"));
+    COMPARE(d.joints, std::vector<int>{0}); // the first column vanishes
+    COMPARE(d.kind, std::string("arm"));
+    COMPARE(d.text, std::string("the null motion moves theta0"));
 }
 
-void TstKinematics::jacobianDot() {
+MAXLOAD_TEST(jacobianDot) {
+    const Scenario& sc = paper();
     // Jdot qd against the finite difference of J(q + qd dt) qd
     RandomStates rs(17);
     for (int k = 0; k < 20; ++k) {
@@ -131,11 +121,12 @@ void TstKinematics::jacobianDot() {
         const Vec3 fd =
             (toolJacobian(sc.model, q + h * qd) * qd - toolJacobian(sc.model, q - h * qd) * qd) /
             (2 * h);
-        QVERIFY((toolJacobianDotTimesRate(sc.model, q, qd) - fd).norm() < 1e-8);
+        VERIFY((toolJacobianDotTimesRate(sc.model, q, qd) - fd).norm() < 1e-8);
     }
 }
 
-void TstKinematics::inverseKinematicsBranches() {
+MAXLOAD_TEST(inverseKinematicsBranches) {
+    const Scenario& sc = paper();
     VecX xz(1);
     xz << sc.task.redundancyStart[0];
     VecX seedA(4), seedB(4);
@@ -143,19 +134,20 @@ void TstKinematics::inverseKinematicsBranches() {
     seedB << 1.0, 0.5, -2.356, 0.9;  // the other branch, theta0 + pi
     const IkResult a = inverseKinematics(sc.model, sc.task.start, xz, seedA);
     const IkResult b = inverseKinematics(sc.model, sc.task.start, xz, seedB);
-    QVERIFY(a.converged && b.converged);
-    QVERIFY((toolPosition(sc.model, a.q) - sc.task.start).norm() < 1e-12);
-    QVERIFY((toolPosition(sc.model, b.q) - sc.task.start).norm() < 1e-12);
-    QVERIFY(std::cos(a.q(0)) < 0);
-    QVERIFY(std::cos(b.q(0)) > 0);
+    VERIFY(a.converged && b.converged);
+    VERIFY((toolPosition(sc.model, a.q) - sc.task.start).norm() < 1e-12);
+    VERIFY((toolPosition(sc.model, b.q) - sc.task.start).norm() < 1e-12);
+    VERIFY(std::cos(a.q(0)) < 0);
+    VERIFY(std::cos(b.q(0)) > 0);
     // same reach r, so the same sin(theta0) = y / r and opposite cos(theta0): mirrored about
     // the track's normal, with the base elsewhere
-    QVERIFY(std::fabs(std::sin(a.q(0)) - std::sin(b.q(0))) < 1e-9);
-    QVERIFY(std::fabs(std::cos(a.q(0)) + std::cos(b.q(0))) < 1e-9);
-    QVERIFY(std::fabs(a.q(3) - b.q(3)) > 0.1); // different base positions
+    VERIFY(std::fabs(std::sin(a.q(0)) - std::sin(b.q(0))) < 1e-9);
+    VERIFY(std::fabs(std::cos(a.q(0)) + std::cos(b.q(0))) < 1e-9);
+    VERIFY(std::fabs(a.q(3) - b.q(3)) > 0.1); // different base positions
 }
 
-void TstKinematics::ikAgainstResolvedRateIntegration() {
+MAXLOAD_TEST(ikAgainstResolvedRateIntegration) {
+    const Scenario& sc = paper();
     // Integrate eq. (8) along the straight line with the cubic law (RK4, 4000 steps) from the
     // start pose; it must arrive at the IK solution of the goal on the same branch.
     const Trajectory t = initialTrajectory(sc);
@@ -182,27 +174,26 @@ void TstKinematics::ikAgainstResolvedRateIntegration() {
             worstNode = std::max(worstNode, (q - t.q.col(j)).cwiseAbs().maxCoeff());
         }
     }
-    QVERIFY2(worstNode < 1e-9,
-             qPrintable(QString("max |q_integrated - q_IK| at the nodes: %1").arg(worstNode)));
-    QVERIFY((toolPosition(sc.model, q) - sc.task.goal).norm() < 1e-9);
+    VERIFY2(worstNode < 1e-9, str("max |q_integrated - q_IK| at the nodes: ", worstNode));
+    VERIFY((toolPosition(sc.model, q) - sc.task.goal).norm() < 1e-9);
 }
 
-void TstKinematics::initialTrajectoryOnTheLine() {
+MAXLOAD_TEST(initialTrajectoryOnTheLine) {
+    const Scenario& sc = paper();
     const Trajectory t = initialTrajectory(sc);
     for (int j = 0; j <= t.points; ++j) {
         const double s = evaluateTimeLaw(TimeLaw::Cubic, double(j) / t.points).s;
         const Vec3 expect = sc.task.start + s * (sc.task.goal - sc.task.start);
-        QVERIFY((toolPosition(sc.model, t.q.col(j)) - expect).norm() < 1e-12);
-        QVERIFY(std::fabs(redundancyValues(sc.model, t.q.col(j))(0) -
-                          (sc.task.redundancyStart[0] +
-                           s * (sc.task.redundancyEnd[0] - sc.task.redundancyStart[0]))) < 1e-12);
+        VERIFY((toolPosition(sc.model, t.q.col(j)) - expect).norm() < 1e-12);
+        VERIFY(std::fabs(redundancyValues(sc.model, t.q.col(j))(0) -
+                         (sc.task.redundancyStart[0] +
+                          s * (sc.task.redundancyEnd[0] - sc.task.redundancyStart[0]))) < 1e-12);
     }
-    QCOMPARE(t.qd.col(0).norm(), 0.0);
-    QVERIFY(t.qd.col(t.points).norm() < 1e-14);
+    COMPARE(t.qd.col(0).norm(), 0.0);
+    VERIFY(t.qd.col(t.points).norm() < 1e-14);
     const SingularityReport sr = singularityReport(sc, t);
-    QVERIFY(sr.nearNodes.empty());
-    QVERIFY(sr.detJa.maxCoeff() < 0); // one branch throughout
+    VERIFY(sr.nearNodes.empty());
+    VERIFY(sr.detJa.maxCoeff() < 0); // one branch throughout
 }
 
-QTEST_GUILESS_MAIN(TstKinematics)
-#include "tst_kinematics.moc"
+MAXLOAD_TEST_MAIN("TstKinematics")

@@ -1,0 +1,195 @@
+#pragma once
+// The engine's test runner, with no Qt: a suite built on it compiles and runs in the headless
+// build (-DMAXLOAD_GUI=OFF) as in the full one. It follows QtTest's habits:
+// - a suite is its test functions, run in the order they are written;
+// - a data-driven test runs once per named row;
+// - a failed check ends its test (the rest of the suite goes on) and says where and why:
+//   the file and line, the check as written and, for COMPARE, both values;
+// - the exit status is the number of failed tests (0: all passed), for CTest.
+//
+//     MAXLOAD_TEST(forwardKinematics) { VERIFY(error < 1e-14); }
+//     MAXLOAD_DATA_TEST(poses, Pose, posesToCheck()) { COMPARE(solve(row).status, Ok); }
+//     MAXLOAD_TEST_MAIN()
+//
+// `posesToCheck()` returns std::vector<maxload::test::Named<Pose>>; the test sees its row as
+// `row`. Command line: test names to run only those (a data test's rows as name:row), or
+// -functions to list them.
+
+#include <cstdio>
+#include <exception>
+#include <functional>
+#include <iomanip>
+#include <limits>
+#include <sstream>
+#include <string>
+#include <type_traits>
+#include <utility>
+#include <vector>
+
+namespace maxload::test {
+
+/// A row of a data-driven test: its name (as the report shows it) and its values.
+template <class Row> struct Named {
+    std::string name;
+    Row row;
+};
+
+/// Thrown by a failed check: it ends the test.
+struct CheckFailed {
+    std::string message;
+};
+/// Thrown by SKIP: the test ends, neither passed nor failed.
+struct Skipped {
+    std::string reason;
+};
+
+/// Everything streamed into one string, numbers to 17 significant digits.
+template <class... Args> std::string str(const Args&... args) {
+    std::ostringstream o;
+    o << std::setprecision(std::numeric_limits<double>::max_digits10);
+    (o << ... << args);
+    return o.str();
+}
+
+/// A value as a failed COMPARE shows it: streamed where it can be, an enum as its number.
+template <class T> std::string show(const T& v) {
+    if constexpr (std::is_enum_v<T>)
+        return str(static_cast<long long>(v));
+    else if constexpr (requires(std::ostream & o) { o << v; })
+        return str(v);
+    else if constexpr (requires {
+                           v.size();
+                           v.begin();
+                       }) {
+        std::string s = "{";
+        for (const auto& e : v) s += (s.size() > 1 ? ", " : "") + show(e);
+        return s + "}";
+    } else
+        return "(a value that cannot be printed)";
+}
+
+[[noreturn]] inline void fail(const char* file, int line, const std::string& what) {
+    throw CheckFailed{what + "\n   Loc: [" + file + "(" + std::to_string(line) + ")]"};
+}
+
+struct Registry {
+    struct Case {
+        std::string name;
+        std::function<void()> run;
+    };
+    std::vector<Case> cases;
+    std::string current; ///< the running test's name, for INFO
+    static Registry& instance() {
+        static Registry r;
+        return r;
+    }
+};
+
+inline bool registerTest(const char* name, void (*fn)()) {
+    Registry::instance().cases.push_back({name, fn});
+    return true;
+}
+
+template <class Row, class Rows>
+bool registerDataTest(const char* name, void (*fn)(const Row&), Rows rows) {
+    for (auto& r : rows())
+        Registry::instance().cases.push_back(
+            {std::string(name) + ":" + r.name, [fn, row = std::move(r.row)] { fn(row); }});
+    return true;
+}
+
+/// A line of information in the report under the running test, like qInfo.
+template <class... Args> void info(const Args&... args) {
+    std::printf("INFO   : %s: %s\n", Registry::instance().current.c_str(), str(args...).c_str());
+}
+
+/// Runs the registered tests (or those named on the command line); prints one line each and
+/// the totals; returns the number that failed.
+inline int runAll(int argc, char** argv, const char* suite) {
+    auto& reg = Registry::instance();
+    std::vector<std::string> only(argv + 1, argv + argc);
+    if (only.size() == 1 && only[0] == "-functions") {
+        for (const auto& c : reg.cases) std::printf("%s\n", c.name.c_str());
+        return 0;
+    }
+    auto selected = [&](const std::string& name) {
+        if (only.empty()) return true;
+        for (const auto& o : only)
+            if (name == o || name.rfind(o + ":", 0) == 0) return true;
+        return false;
+    };
+    int passed = 0, failed = 0, skipped = 0;
+    std::printf("********* Start testing of %s *********\n", suite);
+    for (const auto& c : reg.cases) {
+        if (!selected(c.name)) continue;
+        reg.current = c.name;
+        try {
+            c.run();
+            ++passed;
+            std::printf("PASS   : %s::%s\n", suite, c.name.c_str());
+        } catch (const CheckFailed& f) {
+            ++failed;
+            std::printf("FAIL!  : %s::%s %s\n", suite, c.name.c_str(), f.message.c_str());
+        } catch (const Skipped& s) {
+            ++skipped;
+            std::printf("SKIP   : %s::%s %s\n", suite, c.name.c_str(), s.reason.c_str());
+        } catch (const std::exception& e) {
+            ++failed;
+            std::printf("FAIL!  : %s::%s threw: %s\n", suite, c.name.c_str(), e.what());
+        }
+        std::fflush(stdout);
+    }
+    std::printf("Totals: %d passed, %d failed, %d skipped\n", passed, failed, skipped);
+    std::printf("********* Finished testing of %s *********\n", suite);
+    return failed > 125 ? 125 : failed;
+}
+
+} // namespace maxload::test
+
+#define MAXLOAD_TEST(name)                                                                         \
+    static void name();                                                                            \
+    [[maybe_unused]] static const bool name##Registered =                                          \
+        ::maxload::test::registerTest(#name, &name);                                               \
+    static void name()
+
+#define MAXLOAD_DATA_TEST(name, Row, rows)                                                         \
+    static void name(const Row& row);                                                              \
+    [[maybe_unused]] static const bool name##Registered =                                          \
+        ::maxload::test::registerDataTest<Row>(#name, &name, [] { return rows; });                 \
+    static void name(const Row& row)
+
+#define MAXLOAD_TEST_MAIN(suite)                                                                   \
+    int main(int argc, char** argv) {                                                              \
+        return ::maxload::test::runAll(argc, argv, suite);                                         \
+    }
+
+#define VERIFY(cond)                                                                               \
+    do {                                                                                           \
+        if (!(cond)) ::maxload::test::fail(__FILE__, __LINE__, "'" #cond "' returned FALSE.");     \
+    } while (0)
+
+#define VERIFY2(cond, message)                                                                     \
+    do {                                                                                           \
+        if (!(cond))                                                                               \
+            ::maxload::test::fail(__FILE__, __LINE__,                                              \
+                                  "'" #cond "' returned FALSE. (" + std::string(message) + ")");   \
+    } while (0)
+
+#define COMPARE(actual, expected)                                                                  \
+    do {                                                                                           \
+        const auto& actualValue = (actual);                                                        \
+        const auto& expectedValue = (expected);                                                    \
+        if (!(actualValue == expectedValue))                                                       \
+            ::maxload::test::fail(                                                                 \
+                __FILE__, __LINE__,                                                                \
+                "Compared values are not the same\n   Actual   (" #actual "): " +                  \
+                    ::maxload::test::show(actualValue) +                                           \
+                    "\n   Expected (" #expected "): " + ::maxload::test::show(expectedValue));     \
+    } while (0)
+
+#define FAIL(message) ::maxload::test::fail(__FILE__, __LINE__, std::string(message))
+#define SKIP(reason)                                                                               \
+    throw ::maxload::test::Skipped {                                                               \
+        std::string(reason)                                                                        \
+    }
+#define INFO(...) ::maxload::test::info(__VA_ARGS__)
