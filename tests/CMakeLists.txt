@@ -11,6 +11,7 @@ endfunction()
 
 maxload_core_test(tst_coretest)
 maxload_core_test(tst_kinematics)
+maxload_core_test(tst_ilp)
 
 # The QtTest suites. (Issue 13 moves the engine's own suites onto CoreTest.h, so that the
 # headless build runs them too; those not yet moved come with MAXLOAD_GUI.)
@@ -28,7 +29,6 @@ if(MAXLOAD_GUI)
     maxload_test(tst_scene)
     maxload_test(tst_dynamics)
     maxload_test(tst_lp)
-    maxload_test(tst_ilp)
     maxload_test(tst_execution)
     maxload_test(tst_geometry)
     maxload_test(tst_cli)

@@ -68,6 +68,22 @@ template <class T> std::string show(const T& v) {
         return "(a value that cannot be printed)";
 }
 
+/// QString::arg's way: "%1" ... "%9" in `format` replaced by the arguments, streamed.
+template <class... Args> std::string argf(std::string format, const Args&... args) {
+    const std::vector<std::string> values{str(args)...};
+    std::string out;
+    for (size_t i = 0; i < format.size(); ++i) {
+        const char c = format[i];
+        if (c == '%' && i + 1 < format.size() && format[i + 1] >= '1' && format[i + 1] <= '9' &&
+            static_cast<size_t>(format[i + 1] - '1') < values.size()) {
+            out += values[static_cast<size_t>(format[i + 1] - '1')];
+            ++i;
+        } else
+            out += c;
+    }
+    return out;
+}
+
 [[noreturn]] inline void fail(const char* file, int line, const std::string& what) {
     throw CheckFailed{what + "\n   Loc: [" + file + "(" + std::to_string(line) + ")]"};
 }
@@ -101,6 +117,16 @@ bool registerDataTest(const char* name, void (*fn)(const Row&), Rows rows) {
 /// A line of information in the report under the running test, like qInfo.
 template <class... Args> void info(const Args&... args) {
     std::printf("INFO   : %s: %s\n", Registry::instance().current.c_str(), str(args...).c_str());
+}
+
+/// A line of information in printf's format.
+template <class... Args> void infof(const char* format, const Args&... args) {
+    char buf[1024];
+    if constexpr (sizeof...(Args) == 0)
+        std::snprintf(buf, sizeof buf, "%s", format);
+    else
+        std::snprintf(buf, sizeof buf, format, args...);
+    info(buf);
 }
 
 /// Runs the registered tests (or those named on the command line); prints one line each and
@@ -187,9 +213,23 @@ inline int runAll(int argc, char** argv, const char* suite) {
                     "\n   Expected (" #expected "): " + ::maxload::test::show(expectedValue));     \
     } while (0)
 
+#define VERIFY_THROWS(Exception, expression)                                                       \
+    do {                                                                                           \
+        bool thrown = false;                                                                       \
+        try {                                                                                      \
+            (void)(expression);                                                                    \
+        } catch (const Exception&) {                                                               \
+            thrown = true;                                                                         \
+        }                                                                                          \
+        if (!thrown)                                                                               \
+            ::maxload::test::fail(__FILE__, __LINE__,                                              \
+                                  "'" #expression "' did not throw " #Exception ".");              \
+    } while (0)
+
 #define FAIL(message) ::maxload::test::fail(__FILE__, __LINE__, std::string(message))
 #define SKIP(reason)                                                                               \
     throw ::maxload::test::Skipped {                                                               \
         std::string(reason)                                                                        \
     }
 #define INFO(...) ::maxload::test::info(__VA_ARGS__)
+#define INFOF(...) ::maxload::test::infof(__VA_ARGS__)

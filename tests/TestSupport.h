@@ -3,6 +3,7 @@
 
 #include "scene/SceneLoader.h"
 
+#include <chrono>
 #include <random>
 #include <string>
 
@@ -36,6 +37,19 @@ inline Json defaultDocument() {
 inline double relErr(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b, double floor = 1.0) {
     return (a - b).cwiseAbs().maxCoeff() / std::max(floor, b.cwiseAbs().maxCoeff());
 }
+
+/// Seconds since start(), on the steady clock: for a latency a test asserts (a bound with a wide
+/// margin, never a speed figure: those are maxload-cli bench's).
+class Stopwatch {
+public:
+    void start() { t0_ = std::chrono::steady_clock::now(); }
+    double seconds() const {
+        return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
+    }
+
+private:
+    std::chrono::steady_clock::time_point t0_ = std::chrono::steady_clock::now();
+};
 
 /// A reproducible random state of the paper robot inside its limits.
 struct RandomStates {

@@ -1,97 +1,77 @@
 // The ILP on the paper scene: convergence, the checks of MODEL.md on the result, the fixed-path
 // capacity, infeasibility named clearly, the iteration cap, and cancellation within one LP.
 
+#include "CoreTest.h"
 #include "TestSupport.h"
 
 #include "dynamics/Dynamics.h"
 #include "ilp/IlpSolver.h"
 
-#include <QElapsedTimer>
-#include <QtTest>
 #include <thread>
 
 using namespace maxload;
 using namespace maxload::test;
 
-class TstIlp : public QObject {
-    Q_OBJECT
-    Scenario sc = paperScenario();
-    IlpResult paper; // solved once in initTestCase
+namespace {
+Scenario sc = paperScenario();
+IlpResult paper; // solved once in initTestCase
+} // namespace
 
-private slots:
-    void initTestCase();
-    void paperSceneConverges();
-    void resultSatisfiesTheDiscreteProblem();
-    void fixedPathCapacity();
-    void eulerResimulationReproducesStates();
-    void elbowSwitchIsInfeasible();
-    void strongerElbowMotorIsFeasible();
-    void iterationCapReturnsBestConsistent();
-    void loadCapStops();
-    void cancelDuringPolish();
-    void cancelFromProgress();
-    void cancelWithinOneLpSolve();
-    void simplexAndInteriorPointAgree_data();
-    void simplexAndInteriorPointAgree();
-};
-
-void TstIlp::initTestCase() {
+MAXLOAD_TEST(initTestCase) {
     IlpSolver solver(sc);
     paper = solver.solve();
 }
 
-void TstIlp::paperSceneConverges() {
-    QCOMPARE(paper.status, IlpStatus::Converged);
-    QCOMPARE(paper.optimalSource, std::string("ilp"));
+MAXLOAD_TEST(paperSceneConverges) {
+    COMPARE(paper.status, IlpStatus::Converged);
+    COMPARE(paper.optimalSource, std::string("ilp"));
     // MODEL.md: a capacity of a few kg on the initial trajectory, raised by roughly half again.
-    QVERIFY2(paper.initialCapacity.capacity > 2.0 && paper.initialCapacity.capacity < 2.5,
-             qPrintable(QString::number(paper.initialCapacity.capacity)));
-    QVERIFY2(paper.loadMass > 1.4 * paper.initialCapacity.capacity,
-             qPrintable(QString::number(paper.loadMass)));
-    QVERIFY(paper.loadMass > 3.40 && paper.loadMass < 3.55);
-    QVERIFY(paper.lpSolves <= 40);
-    QVERIFY(!paper.history.empty());
-    QVERIFY(std::fabs(paper.history.back() - paper.loadMass) < 1e-12);
-    QCOMPARE(static_cast<int>(paper.iterations.size()), paper.lpSolves);
+    VERIFY2(paper.initialCapacity.capacity > 2.0 && paper.initialCapacity.capacity < 2.5,
+            str(paper.initialCapacity.capacity));
+    VERIFY2(paper.loadMass > 1.4 * paper.initialCapacity.capacity, str(paper.loadMass));
+    VERIFY(paper.loadMass > 3.40 && paper.loadMass < 3.55);
+    VERIFY(paper.lpSolves <= 40);
+    VERIFY(!paper.history.empty());
+    VERIFY(std::fabs(paper.history.back() - paper.loadMass) < 1e-12);
+    COMPARE(static_cast<int>(paper.iterations.size()), paper.lpSolves);
     for (const auto& it : paper.iterations) {
-        QVERIFY(it.lpRows > 0 && it.lpCols > 0);
-        QVERIFY(it.phase == "ascent" || it.phase == "polish");
+        VERIFY(it.lpRows > 0 && it.lpCols > 0);
+        VERIFY(it.phase == "ascent" || it.phase == "polish");
     }
-    qInfo("capacity %.6f kg (%s) -> m_L %.6f kg in %d LP solves, %.2f s",
+    INFOF("capacity %.6f kg (%s) -> m_L %.6f kg in %d LP solves, %.2f s",
           paper.initialCapacity.capacity, paper.initialCapacity.message.c_str(), paper.loadMass,
           paper.lpSolves, paper.solveSeconds);
 }
 
-void TstIlp::resultSatisfiesTheDiscreteProblem() {
+MAXLOAD_TEST(resultSatisfiesTheDiscreteProblem) {
     const auto& c = paper.checks;
-    QVERIFY2(c.defect <= 1e-10, qPrintable(QString("Euler defect %1").arg(c.defect)));
-    QVERIFY2(c.maxTorqueViolationNodes <= 1e-9,
-             qPrintable(QString("window %1").arg(c.maxTorqueViolationNodes)));
-    QVERIFY(paper.endError <= 1e-9);
-    QVERIFY(c.endToolError <= 1e-9);
+    VERIFY2(c.defect <= 1e-10, argf("Euler defect %1", c.defect));
+    VERIFY2(c.maxTorqueViolationNodes <= 1e-9, argf("window %1", c.maxTorqueViolationNodes));
+    VERIFY(paper.endError <= 1e-9);
+    VERIFY(c.endToolError <= 1e-9);
     const Trajectory& t = paper.optimal;
     // joint limits at every node
     for (int j = 0; j <= t.points; ++j)
         for (int i = 0; i < sc.model.dof(); ++i) {
-            QVERIFY(t.q(i, j) >= sc.model.joint(i).lower - 1e-9);
-            QVERIFY(t.q(i, j) <= sc.model.joint(i).upper + 1e-9);
+            VERIFY(t.q(i, j) >= sc.model.joint(i).lower - 1e-9);
+            VERIFY(t.q(i, j) <= sc.model.joint(i).upper + 1e-9);
         }
     // the controls are the torques the motion needs (inverse dynamics, eq. 10)
     for (int j = 0; j < t.points; ++j) {
         const VecX tau =
             inverseDynamics(sc.model, t.q.col(j), t.qd.col(j), t.qdd.col(j), t.loadMass);
-        QVERIFY(relErr(tau, t.tau.col(j), 1.0) < 1e-9);
+        VERIFY(relErr(tau, t.tau.col(j), 1.0) < 1e-9);
     }
     // the optimum uses the motors to their limits somewhere (the paper's observation)
-    QVERIFY(c.maxTorqueViolationFine >= 0.0);
-    QVERIFY(std::isfinite(c.rk4TipError));
+    VERIFY(c.maxTorqueViolationFine >= 0.0);
+    VERIFY(std::isfinite(c.rk4TipError));
 }
 
-void TstIlp::fixedPathCapacity() {
+MAXLOAD_TEST(fixedPathCapacity) {
     const Trajectory t = initialTrajectory(sc);
     const FixedPathCapacity cap = maxload::fixedPathCapacity(sc, t);
-    QVERIFY(cap.feasible);
-    QCOMPARE(sc.model.joint(cap.joint).name, std::string("theta1"));
+    VERIFY(cap.feasible);
+    COMPARE(sc.model.joint(cap.joint).name, std::string("theta1"));
     // every node, j = 0..m: tau is affine in m_L, so the capacity sits exactly on a bound
     auto torquesAt = [&](int j, double m) {
         return inverseDynamics(sc.model, t.q.col(j), t.qd.col(j), t.qdd.col(j), m);
@@ -108,15 +88,15 @@ void TstIlp::fixedPathCapacity() {
         }
         return w;
     };
-    QVERIFY(std::fabs(worst(cap.capacity)) < 1e-9); // exactly at a bound
-    QVERIFY(worst(cap.capacity * 0.999) < 0);
-    QVERIFY(worst(cap.capacity * 1.001) > 0);
+    VERIFY(std::fabs(worst(cap.capacity)) < 1e-9); // exactly at a bound
+    VERIFY(worst(cap.capacity * 0.999) < 0);
+    VERIFY(worst(cap.capacity * 1.001) > 0);
     const VecX tau = torquesAt(cap.node, cap.capacity);
-    QVERIFY(std::fabs(tau(cap.joint) -
-                      sc.model.joint(cap.joint).motor.upper(t.qd(cap.joint, cap.node))) < 1e-9);
+    VERIFY(std::fabs(tau(cap.joint) -
+                     sc.model.joint(cap.joint).motor.upper(t.qd(cap.joint, cap.node))) < 1e-9);
 }
 
-void TstIlp::eulerResimulationReproducesStates() {
+MAXLOAD_TEST(eulerResimulationReproducesStates) {
     // Re-simulate the optimal torques through the discrete dynamics (eq. 13) from X(0): the
     // states must come back (the result is dynamically consistent, not just LP-feasible).
     const Trajectory& t = paper.optimal;
@@ -136,27 +116,27 @@ void TstIlp::eulerResimulationReproducesStates() {
         worst = std::max(worst, (x - ref).cwiseAbs().maxCoeff());
     }
     // explicit Euler amplifies the 1e-12 node defects along the way, but stays tiny
-    QVERIFY2(worst < 1e-8, qPrintable(QString("re-simulated state error %1").arg(worst)));
+    VERIFY2(worst < 1e-8, argf("re-simulated state error %1", worst));
 }
 
-void TstIlp::elbowSwitchIsInfeasible() {
+MAXLOAD_TEST(elbowSwitchIsInfeasible) {
     // MODEL.md: with the prescribed joint's torque limited too, gravity alone needs about
     // 11.8 N·m at the elbow against 6.67: infeasible even at zero load, said clearly.
     Scenario c = sc;
     c.task.limitPrescribedTorque = true;
     IlpSolver solver(c);
     const IlpResult r = solver.solve();
-    QCOMPARE(r.status, IlpStatus::Infeasible);
-    QVERIFY2(r.message.find("theta2") != std::string::npos, r.message.c_str());
-    QVERIFY2(r.message.find("m_L = 0") != std::string::npos, r.message.c_str());
+    COMPARE(r.status, IlpStatus::Infeasible);
+    VERIFY2(r.message.find("theta2") != std::string::npos, r.message.c_str());
+    VERIFY2(r.message.find("m_L = 0") != std::string::npos, r.message.c_str());
     // the ILP still tries from m_L = 0; its LP is infeasible and names the elbow's window
-    QCOMPARE(r.infeasibleGroups.size(), size_t(1));
-    QVERIFY2(r.infeasibleGroups[0].find("prescribed joint theta2") != std::string::npos,
-             r.infeasibleGroups[0].c_str());
-    QVERIFY(r.lpSolves <= 2);
+    COMPARE(r.infeasibleGroups.size(), size_t(1));
+    VERIFY2(r.infeasibleGroups[0].find("prescribed joint theta2") != std::string::npos,
+            r.infeasibleGroups[0].c_str());
+    VERIFY(r.lpSolves <= 2);
 }
 
-void TstIlp::strongerElbowMotorIsFeasible() {
+MAXLOAD_TEST(strongerElbowMotorIsFeasible) {
     // With the switch on and an elbow motor that can hold the arm, the ILP carries a load and
     // the elbow's needed torque stays within its window at every node.
     Scenario c = sc;
@@ -170,39 +150,38 @@ void TstIlp::strongerElbowMotorIsFeasible() {
         sc.model.toolParent(), sc.model.toolPoint(), sc.model.gravity(), sc.model.redundancy());
     IlpSolver solver(c);
     const IlpResult r = solver.solve();
-    QCOMPARE(r.status, IlpStatus::Converged);
-    QVERIFY(r.loadMass > r.initialCapacity.capacity);
-    QVERIFY2(r.checks.maxTorqueViolationNodes <= 1e-9,
-             qPrintable(QString::number(r.checks.maxTorqueViolationNodes)));
+    COMPARE(r.status, IlpStatus::Converged);
+    VERIFY(r.loadMass > r.initialCapacity.capacity);
+    VERIFY2(r.checks.maxTorqueViolationNodes <= 1e-9, str(r.checks.maxTorqueViolationNodes));
 }
 
-void TstIlp::iterationCapReturnsBestConsistent() {
+MAXLOAD_TEST(iterationCapReturnsBestConsistent) {
     Scenario c = sc;
     c.solver.maxIterations = 3;
     IlpSolver solver(c);
     const IlpResult r = solver.solve();
-    QCOMPARE(r.status, IlpStatus::NotConverged);
-    QVERIFY(r.message.find("no convergence within 3 LP solves") != std::string::npos);
+    COMPARE(r.status, IlpStatus::NotConverged);
+    VERIFY(r.message.find("no convergence within 3 LP solves") != std::string::npos);
     // whatever it returns is dynamically consistent or the initial trajectory itself
     if (r.optimalSource == "ilp")
-        QVERIFY(r.checks.defect <= 1e-6);
+        VERIFY(r.checks.defect <= 1e-6);
     else
-        QCOMPARE(r.loadMass, r.initialCapacity.capacity);
+        COMPARE(r.loadMass, r.initialCapacity.capacity);
 }
 
-void TstIlp::loadCapStops() {
+MAXLOAD_TEST(loadCapStops) {
     // m_L held at max_load never falls: the run must still stop and polish (found in review)
     Scenario c = sc;
     c.task.maxLoad = 1.0;
     IlpSolver solver(c);
     const IlpResult r = solver.solve();
-    QCOMPARE(r.status, IlpStatus::Converged);
-    QVERIFY(std::fabs(r.loadMass - 1.0) < 1e-3);
-    QVERIFY(r.checks.defect <= 1e-10);
-    QVERIFY(r.lpSolves < 20);
+    COMPARE(r.status, IlpStatus::Converged);
+    VERIFY(std::fabs(r.loadMass - 1.0) < 1e-3);
+    VERIFY(r.checks.defect <= 1e-10);
+    VERIFY(r.lpSolves < 20);
 }
 
-void TstIlp::cancelDuringPolish() {
+MAXLOAD_TEST(cancelDuringPolish) {
     std::atomic<bool> cancel{false};
     IlpSolver solver(sc);
     const IlpResult r = solver.solve(
@@ -210,10 +189,10 @@ void TstIlp::cancelDuringPolish() {
             if (it.phase == "polish") cancel = true;
         },
         &cancel);
-    QCOMPARE(r.status, IlpStatus::Cancelled);
+    COMPARE(r.status, IlpStatus::Cancelled);
 }
 
-void TstIlp::cancelFromProgress() {
+MAXLOAD_TEST(cancelFromProgress) {
     std::atomic<bool> cancel{false};
     IlpSolver solver(sc);
     const IlpResult r = solver.solve(
@@ -221,19 +200,19 @@ void TstIlp::cancelFromProgress() {
             if (it.index == 2) cancel = true;
         },
         &cancel);
-    QCOMPARE(r.status, IlpStatus::Cancelled);
-    QCOMPARE(r.lpSolves, 2); // no LP started after the flag was set
-    QVERIFY(r.optimalSource == "ilp" || r.loadMass == r.initialCapacity.capacity);
+    COMPARE(r.status, IlpStatus::Cancelled);
+    COMPARE(r.lpSolves, 2); // no LP started after the flag was set
+    VERIFY(r.optimalSource == "ilp" || r.loadMass == r.initialCapacity.capacity);
 }
 
-void TstIlp::cancelWithinOneLpSolve() {
+MAXLOAD_TEST(cancelWithinOneLpSolve) {
     // Cancel from another thread at an arbitrary moment: the run must return within one LP
     // solve (the flag is polled before each LP and by lp_solve's abort callback inside it).
     std::atomic<bool> cancel{false};
     std::atomic<int> done{0};
     std::atomic<double> longestLp{0.0};
     IlpResult r;
-    QElapsedTimer sinceCancel;
+    Stopwatch sinceCancel;
     std::thread worker([&] {
         IlpSolver solver(sc);
         r = solver.solve(
@@ -248,47 +227,51 @@ void TstIlp::cancelWithinOneLpSolve() {
     cancel = true;
     sinceCancel.start();
     worker.join();
-    const double latency = sinceCancel.nsecsElapsed() * 1e-9;
-    qInfo("returned %.3f s after cancel; longest LP so far %.3f s", latency, longestLp.load());
-    QCOMPARE(r.status, IlpStatus::Cancelled);
-    QVERIFY(latency <= longestLp.load() + 0.5); // one LP, plus the checks of the returned result
+    const double latency = sinceCancel.seconds();
+    INFOF("returned %.3f s after cancel; longest LP so far %.3f s", latency, longestLp.load());
+    COMPARE(r.status, IlpStatus::Cancelled);
+    VERIFY(latency <= longestLp.load() + 0.5); // one LP, plus the checks of the returned result
 }
 
-void TstIlp::simplexAndInteriorPointAgree_data() {
-    QTest::addColumn<int>("points");
+namespace {
+struct Row_simplexAndInteriorPointAgree {
+    int points;
+};
+std::vector<Named<Row_simplexAndInteriorPointAgree>> simplexAndInteriorPointAgree_rows() {
+    std::vector<Named<Row_simplexAndInteriorPointAgree>> rows;
     // (At m = 20 the two reach different local optima, 3.5404 and 3.5552 kg: the coarse grid
     // has several, and which one the ascent ends in depends on the LP's choice of vertex.)
-    QTest::newRow("m = 50") << 50;
-    QTest::newRow("m = 100") << 100;
+    rows.push_back({"m = 50", {50}});
+    rows.push_back({"m = 100", {100}});
+    return rows;
 }
+} // namespace
 
-void TstIlp::simplexAndInteriorPointAgree() {
+MAXLOAD_DATA_TEST(simplexAndInteriorPointAgree, Row_simplexAndInteriorPointAgree,
+                  simplexAndInteriorPointAgree_rows()) {
     // The whole ILP with the simplex alone and with the interior point (the default): both
     // converge to a consistent trajectory and the same load. Their LP solutions differ where the
     // LP optimum is not unique (the simplex returns a vertex, the interior point the middle of
     // the optimal face), so the iterates take different paths to the same local optimum.
-    QFETCH(int, points);
+    const int& points = row.points;
     Scenario a = sc, b = sc;
     a.task.points = b.task.points = points;
     a.solver.lpMethod = LpAlgorithm::Simplex;
     b.solver.lpMethod = LpAlgorithm::InteriorPoint;
     IlpSolver sa(a), sb(b);
     const IlpResult ra = sa.solve(), rb = sb.solve();
-    QCOMPARE(ra.status, IlpStatus::Converged);
-    QCOMPARE(rb.status, IlpStatus::Converged);
-    QVERIFY(rb.checks.defect <= 1e-10);
-    QVERIFY(rb.checks.maxTorqueViolationNodes <= 1e-9);
+    COMPARE(ra.status, IlpStatus::Converged);
+    COMPARE(rb.status, IlpStatus::Converged);
+    VERIFY(rb.checks.defect <= 1e-10);
+    VERIFY(rb.checks.maxTorqueViolationNodes <= 1e-9);
     const double rel = std::fabs(ra.loadMass - rb.loadMass) / ra.loadMass;
-    QVERIFY2(rel < 1e-3, qPrintable(QString("simplex %1 kg, interior point %2 kg")
-                                        .arg(ra.loadMass, 0, 'g', 9)
-                                        .arg(rb.loadMass, 0, 'g', 9)));
+    VERIFY2(rel < 1e-3, str("simplex ", ra.loadMass, " kg, interior point ", rb.loadMass, " kg"));
     int fallbacks = 0;
     for (const auto& it : rb.iterations) fallbacks += it.lpAttempts.size() > 1;
-    qInfo("m_L simplex %.6f kg (%d LPs, %.3f s), interior point %.6f kg (%d LPs, %d fallbacks, "
+    INFOF("m_L simplex %.6f kg (%d LPs, %.3f s), interior point %.6f kg (%d LPs, %d fallbacks, "
           "%.3f s)",
           ra.loadMass, ra.lpSolves, ra.solveSeconds, rb.loadMass, rb.lpSolves, fallbacks,
           rb.solveSeconds);
 }
 
-QTEST_GUILESS_MAIN(TstIlp)
-#include "tst_ilp.moc"
+MAXLOAD_TEST_MAIN("TstIlp")
