@@ -8,13 +8,15 @@
 // - the exit status is the number of failed tests (0: all passed), for CTest.
 //
 //     MAXLOAD_TEST(forwardKinematics) { VERIFY(error < 1e-14); }
-//     MAXLOAD_DATA_TEST(poses, Pose, posesToCheck()) { COMPARE(solve(row).status, Ok); }
-//     MAXLOAD_TEST_MAIN()
+//     MAXLOAD_DATA_TEST(poses, Pose, {{"start", {q0}}, {"goal", {q1}}}) { VERIFY(ok(row.q)); }
+//     MAXLOAD_DATA_TEST(grid, Pose, (posesOnAGrid())) { ... }
+//     MAXLOAD_TEST_MAIN("TstSuite")
 //
-// `posesToCheck()` returns std::vector<maxload::test::Named<Pose>>; the test sees its row as
-// `row`. Command line: test names to run only those (a data test's rows as name:row), or
-// -functions to list them.
+// The rows: a braced list of {name, row}, or in parentheses an expression that gives a
+// std::vector<maxload::test::Named<Pose>>; the test sees its row as `row`. Command line: test names
+// to run only those (a data test's rows as name:row), or -functions to list them.
 
+#include <cstdarg>
 #include <cstdio>
 #include <exception>
 #include <functional>
@@ -84,6 +86,21 @@ template <class... Args> std::string argf(std::string format, const Args&... arg
     return out;
 }
 
+/// COMPARE's equality: ==, except for two floating-point values, which QtTest's QCOMPARE
+/// compares to 12 significant digits (qFuzzyCompare: |a - b| * 1e12 <= min(|a|, |b|), and 0 only
+/// to 0); a tolerance of its own a test states with VERIFY.
+template <class A, class B> bool same(const A& a, const B& b) {
+    if constexpr (std::is_floating_point_v<A> && std::is_floating_point_v<B>) {
+        const double x = static_cast<double>(a), y = static_cast<double>(b);
+        if (x == y) return true;
+        if (x == 0.0 || y == 0.0) return false;
+        const double ax = x < 0 ? -x : x, ay = y < 0 ? -y : y;
+        const double d = x - y < 0 ? y - x : x - y;
+        return d * 1e12 <= (ax < ay ? ax : ay);
+    } else
+        return a == b;
+}
+
 [[noreturn]] inline void fail(const char* file, int line, const std::string& what) {
     throw CheckFailed{what + "\n   Loc: [" + file + "(" + std::to_string(line) + ")]"};
 }
@@ -119,13 +136,13 @@ template <class... Args> void info(const Args&... args) {
     std::printf("INFO   : %s: %s\n", Registry::instance().current.c_str(), str(args...).c_str());
 }
 
-/// A line of information in printf's format.
-template <class... Args> void infof(const char* format, const Args&... args) {
+/// A line of information in printf's format, checked by the compiler as printf's is.
+__attribute__((format(printf, 1, 2))) inline void infof(const char* format, ...) {
     char buf[1024];
-    if constexpr (sizeof...(Args) == 0)
-        std::snprintf(buf, sizeof buf, "%s", format);
-    else
-        std::snprintf(buf, sizeof buf, format, args...);
+    va_list args;
+    va_start(args, format);
+    std::vsnprintf(buf, sizeof buf, format, args);
+    va_end(args);
     info(buf);
 }
 
@@ -178,10 +195,10 @@ inline int runAll(int argc, char** argv, const char* suite) {
         ::maxload::test::registerTest(#name, &name);                                               \
     static void name()
 
-#define MAXLOAD_DATA_TEST(name, Row, rows)                                                         \
+#define MAXLOAD_DATA_TEST(name, Row, ...)                                                          \
     static void name(const Row& row);                                                              \
-    [[maybe_unused]] static const bool name##Registered =                                          \
-        ::maxload::test::registerDataTest<Row>(#name, &name, [] { return rows; });                 \
+    [[maybe_unused]] static const bool name##Registered = ::maxload::test::registerDataTest<Row>(  \
+        #name, &name, [] { return std::vector<::maxload::test::Named<Row>> __VA_ARGS__; });        \
     static void name(const Row& row)
 
 #define MAXLOAD_TEST_MAIN(suite)                                                                   \
@@ -205,7 +222,7 @@ inline int runAll(int argc, char** argv, const char* suite) {
     do {                                                                                           \
         const auto& actualValue = (actual);                                                        \
         const auto& expectedValue = (expected);                                                    \
-        if (!(actualValue == expectedValue))                                                       \
+        if (!::maxload::test::same(actualValue, expectedValue))                                    \
             ::maxload::test::fail(                                                                 \
                 __FILE__, __LINE__,                                                                \
                 "Compared values are not the same\n   Actual   (" #actual "): " +                  \

@@ -4,14 +4,44 @@
 #include "scene/SceneLoader.h"
 
 #include <chrono>
+#include <cstdlib>
+#include <filesystem>
 #include <random>
+#include <stdexcept>
 #include <string>
 
 namespace maxload::test {
 
-inline std::string scenePath(const char* file) {
+/// Whether `text` contains `part` (std::string has contains only from C++23).
+inline bool contains(const std::string& text, const std::string& part) {
+    return text.find(part) != std::string::npos;
+}
+
+inline std::string scenePath(const std::string& file) {
     return std::string(MAXLOAD_SCENES_DIR) + "/" + file;
 }
+
+/// A fresh directory under the system's temporary one (mkdtemp), removed with its contents
+/// when the object goes.
+class TemporaryDir {
+public:
+    TemporaryDir() {
+        std::string pattern = (std::filesystem::temp_directory_path() / "maxload-test-XXXXXX");
+        if (!::mkdtemp(pattern.data())) throw std::runtime_error("mkdtemp failed");
+        path_ = pattern;
+    }
+    ~TemporaryDir() {
+        std::error_code ec;
+        std::filesystem::remove_all(path_, ec);
+    }
+    TemporaryDir(const TemporaryDir&) = delete;
+    TemporaryDir& operator=(const TemporaryDir&) = delete;
+    const std::string& path() const { return path_; }
+    std::string filePath(const std::string& name) const { return path_ + "/" + name; }
+
+private:
+    std::string path_;
+};
 
 /// The paper's example solved by the paper's method (euler, no reserve, no smoothing):
 /// scenes/puma_tracked_paper.json, whose figures the paper comparison quotes.

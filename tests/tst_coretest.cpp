@@ -50,15 +50,23 @@ MAXLOAD_TEST(failedVerifySaysWhatAndWhere) {
 }
 
 MAXLOAD_TEST(failedCompareShowsBothValues) {
-    const std::string m = failureOf([] { COMPARE(0.1 + 0.2, 0.3); });
+    const std::string m = failureOf([] { COMPARE(0.1 + 0.2, 0.31); });
     VERIFY2(contains(m, "Actual   (0.1 + 0.2): 0.30000000000000004"), m);
-    VERIFY2(contains(m, "Expected (0.3): 0.29999999999999999"), m);
+    VERIFY2(contains(m, "Expected (0.31): 0.31"), m);
     const std::string v = failureOf([] {
         COMPARE((std::vector<int>{1, 2}), (std::vector<int>{1}));
     });
     VERIFY2(contains(v, "{1, 2}") && contains(v, "{1}"), v);
     const std::string e = failureOf([] { COMPARE(Colour::Red, Colour{3}); });
     VERIFY2(contains(e, "Actual   (Colour::Red): 2") && contains(e, "Expected (Colour{3}): 3"), e);
+}
+
+MAXLOAD_TEST(floatingPointCompareToTwelveDigits) {
+    // as QtTest's QCOMPARE: equal to 12 significant digits passes, 0 equals only 0
+    COMPARE(failureOf([] { COMPARE(0.1 + 0.2, 0.3 * (1 + 1e-13)); }), std::string());
+    VERIFY(!failureOf([] { COMPARE(1.0, 1.0 + 1e-11); }).empty());
+    VERIFY(!failureOf([] { COMPARE(0.0, 1e-300); }).empty());
+    COMPARE(failureOf([] { COMPARE(0.0, -0.0); }), std::string());
 }
 
 MAXLOAD_TEST(failEndsTheTest) {
@@ -71,7 +79,7 @@ MAXLOAD_TEST(failEndsTheTest) {
     VERIFY(!after);
 }
 
-MAXLOAD_DATA_TEST(dataTestRunsPerRow, Square, squares()) {
+MAXLOAD_DATA_TEST(dataTestRunsPerRow, Square, (squares())) {
     COMPARE(row.n * row.n, row.square);
     ++rowsRun;
 }

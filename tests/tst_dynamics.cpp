@@ -3,6 +3,7 @@
 // state-space dynamics (eq. 11) against central finite differences; energy conservation.
 // Run on the paper robot and on a random tree with prismatic and revolute joints.
 
+#include "CoreTest.h"
 #include "TestSupport.h"
 
 #include "dynamics/Dynamics.h"
@@ -11,7 +12,6 @@
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
-#include <QtTest>
 #include <unsupported/Eigen/AutoDiff>
 
 using namespace maxload;
@@ -178,84 +178,68 @@ Sample randomSample(int n, unsigned seed) {
 
 } // namespace
 
-class TstDynamics : public QObject {
-    Q_OBJECT
-    Scenario sc = paperScenario();
-    RobotModel tree = randomTree(42);
-    const RobotModel& robot(int which) const { return which == 0 ? sc.model : tree; }
-
-private slots:
-    void states_data();
-    void massMatrixSymmetricPositiveDefinite_data() { states_data(); }
-    void massMatrixSymmetricPositiveDefinite();
-    void newtonEulerAgainstLagrange_data() { states_data(); }
-    void newtonEulerAgainstLagrange();
-    void loadIsAffine_data() { states_data(); }
-    void loadIsAffine();
-    void derivativesAgainstFiniteDifferences_data() { states_data(); }
-    void derivativesAgainstFiniteDifferences();
-    void energyConserved_data();
-    void energyConserved();
-    void staticGravityTorques();
-};
-
-void TstDynamics::states_data() {
-    QTest::addColumn<int>("which");
-    QTest::addColumn<unsigned>("seed");
-    for (unsigned s = 1; s <= 6; ++s) {
-        QTest::newRow(qPrintable(QString("paper robot, state %1").arg(s))) << 0 << s;
-        QTest::newRow(qPrintable(QString("random tree, state %1").arg(s))) << 1 << s;
-    }
+namespace {
+Scenario sc = paperScenario();
+RobotModel tree = randomTree(42);
+const RobotModel& robot(int which) {
+    return which == 0 ? sc.model : tree;
 }
+} // namespace
 
-void TstDynamics::massMatrixSymmetricPositiveDefinite() {
-    QFETCH(int, which);
-    QFETCH(unsigned, seed);
-    const RobotModel& m = robot(which);
-    const Sample s = randomSample(m.dof(), seed);
+namespace {
+struct StatesRow {
+    int which;
+    unsigned seed;
+};
+std::vector<Named<StatesRow>> statesRows() {
+    std::vector<Named<StatesRow>> rows;
+    for (unsigned s = 1; s <= 6; ++s) {
+        rows.push_back({argf("paper robot, state %1", s), {0, s}});
+        rows.push_back({argf("random tree, state %1", s), {1, s}});
+    }
+    return rows;
+}
+} // namespace
+
+MAXLOAD_DATA_TEST(massMatrixSymmetricPositiveDefinite, StatesRow, (statesRows())) {
+    const RobotModel& m = robot(row.which);
+    const Sample s = randomSample(m.dof(), row.seed);
     // columns straight from Newton-Euler, before any symmetrization
     MatX raw(m.dof(), m.dof());
     for (int k = 0; k < m.dof(); ++k)
         raw.col(k) = inverseDynamics(m, s.q, VecX::Zero(m.dof()), VecX::Unit(m.dof(), k), s.mL) -
                      inverseDynamics(m, s.q, VecX::Zero(m.dof()), VecX::Zero(m.dof()), s.mL);
-    QVERIFY2(relErr(raw, raw.transpose()) < 1e-12, "M is symmetric");
+    VERIFY2(relErr(raw, raw.transpose()) < 1e-12, "M is symmetric");
     const VecX ev = Eigen::SelfAdjointEigenSolver<MatX>(massMatrix(m, s.q, s.mL)).eigenvalues();
-    QVERIFY2(ev.minCoeff() > 1e-6,
-             qPrintable(QString("smallest eigenvalue %1").arg(ev.minCoeff())));
+    VERIFY2(ev.minCoeff() > 1e-6, argf("smallest eigenvalue %1", ev.minCoeff()));
 }
 
-void TstDynamics::newtonEulerAgainstLagrange() {
-    QFETCH(int, which);
-    QFETCH(unsigned, seed);
-    const RobotModel& m = robot(which);
-    const Sample s = randomSample(m.dof(), seed);
+MAXLOAD_DATA_TEST(newtonEulerAgainstLagrange, StatesRow, (statesRows())) {
+    const RobotModel& m = robot(row.which);
+    const Sample s = randomSample(m.dof(), row.seed);
     const Lagrange L{m, s.mL};
     const VecX ne = inverseDynamics(m, s.q, s.qd, s.qdd, s.mL);
     const VecX la = L.tau(s.q, s.qd, s.qdd);
     const double e = relErr(ne, la);
-    QVERIFY2(e < 1e-8, qPrintable(QString("relative difference %1").arg(e)));
-    QVERIFY2(relErr(massMatrix(m, s.q, s.mL), L.M(s.q)) < 1e-12, "M against sum of Jacobian terms");
+    VERIFY2(e < 1e-8, argf("relative difference %1", e));
+    VERIFY2(relErr(massMatrix(m, s.q, s.mL), L.M(s.q)) < 1e-12, "M against sum of Jacobian terms");
 }
 
-void TstDynamics::loadIsAffine() {
-    QFETCH(int, which);
-    QFETCH(unsigned, seed);
-    const RobotModel& m = robot(which);
-    const Sample s = randomSample(m.dof(), seed);
+MAXLOAD_DATA_TEST(loadIsAffine, StatesRow, (statesRows())) {
+    const RobotModel& m = robot(row.which);
+    const Sample s = randomSample(m.dof(), row.seed);
     const VecX t0 = inverseDynamics(m, s.q, s.qd, s.qdd, 0.0);
     const VecX t1 = inverseDynamics(m, s.q, s.qd, s.qdd, s.mL);
-    QVERIFY(relErr(t1, t0 + s.mL * loadTorque(m, s.q, s.qd, s.qdd)) < 1e-13);
+    VERIFY(relErr(t1, t0 + s.mL * loadTorque(m, s.q, s.qd, s.qdd)) < 1e-13);
 }
 
-void TstDynamics::derivativesAgainstFiniteDifferences() {
-    QFETCH(int, which);
-    QFETCH(unsigned, seed);
-    const RobotModel& m = robot(which);
+MAXLOAD_DATA_TEST(derivativesAgainstFiniteDifferences, StatesRow, (statesRows())) {
+    const RobotModel& m = robot(row.which);
     const StateSpaceDynamics dyn(m);
     const int nf = dyn.freeCount(), np = dyn.prescribedCount();
-    QCOMPARE(np, 1);
-    RandomStates rs(seed + 100);
-    const Sample s = randomSample(m.dof(), seed);
+    COMPARE(np, 1);
+    RandomStates rs(row.seed + 100);
+    const Sample s = randomSample(m.dof(), row.seed);
     VecX x(2 * nf);
     x << dyn.freePart(s.q), dyn.freePart(s.qd);
     const VecX tau = rs.q(nf) * 10.0;
@@ -269,8 +253,8 @@ void TstDynamics::derivativesAgainstFiniteDifferences() {
     auto tauP = [&](const VecX& xx, const VecX& tt, double mm) {
         return dyn.prescribedPart(dyn.jointTorques(xx, f(xx, tt, mm), mm, p));
     };
-    QVERIFY(relErr(L.f, f(x, tau, s.mL)) < 1e-14);
-    QVERIFY(relErr(L.tauP, tauP(x, tau, s.mL)) < 1e-12);
+    VERIFY(relErr(L.f, f(x, tau, s.mL)) < 1e-14);
+    VERIFY(relErr(L.tauP, tauP(x, tau, s.mL)) < 1e-12);
 
     const double h = 1e-6;
     MatX fx(nf, 2 * nf), px(np, 2 * nf);
@@ -290,26 +274,24 @@ void TstDynamics::derivativesAgainstFiniteDifferences() {
     const VecX fm = (f(x, tau, s.mL + h) - f(x, tau, s.mL - h)) / (2 * h);
     const VecX pm = (tauP(x, tau, s.mL + h) - tauP(x, tau, s.mL - h)) / (2 * h);
     const double tol = 1e-6;
-    QVERIFY2(relErr(L.dfdx, fx) < tol, qPrintable(QString("df/dX %1").arg(relErr(L.dfdx, fx))));
-    QVERIFY2(relErr(L.dfdtau, fu) < tol,
-             qPrintable(QString("df/dtau %1").arg(relErr(L.dfdtau, fu))));
-    QVERIFY2(relErr(L.dfdm, fm) < tol, qPrintable(QString("df/dm_L %1").arg(relErr(L.dfdm, fm))));
-    QVERIFY2(relErr(L.dtauPdx, px) < tol,
-             qPrintable(QString("dtau_p/dX %1").arg(relErr(L.dtauPdx, px))));
-    QVERIFY2(relErr(L.dtauPdtau, pu) < tol, "dtau_p/dtau");
-    QVERIFY2(relErr(L.dtauPdm, pm) < tol, "dtau_p/dm_L");
+    VERIFY2(relErr(L.dfdx, fx) < tol, argf("df/dX %1", relErr(L.dfdx, fx)));
+    VERIFY2(relErr(L.dfdtau, fu) < tol, argf("df/dtau %1", relErr(L.dfdtau, fu)));
+    VERIFY2(relErr(L.dfdm, fm) < tol, argf("df/dm_L %1", relErr(L.dfdm, fm)));
+    VERIFY2(relErr(L.dtauPdx, px) < tol, argf("dtau_p/dX %1", relErr(L.dtauPdx, px)));
+    VERIFY2(relErr(L.dtauPdtau, pu) < tol, "dtau_p/dtau");
+    VERIFY2(relErr(L.dtauPdm, pm) < tol, "dtau_p/dm_L");
 }
 
-void TstDynamics::energyConserved_data() {
-    QTest::addColumn<int>("which");
-    QTest::newRow("paper robot") << 0;
-    QTest::newRow("random tree") << 1;
-}
+namespace {
+struct EnergyConservedRow {
+    int which;
+};
+} // namespace
 
-void TstDynamics::energyConserved() {
+MAXLOAD_DATA_TEST(energyConserved, EnergyConservedRow,
+                  {{"paper robot", {0}}, {"random tree", {1}}}) {
     // Torque-free and gravity-free, all joints free: T = 1/2 qd^T M qd must stay constant.
-    QFETCH(int, which);
-    const RobotModel& src = robot(which);
+    const RobotModel& src = robot(row.which);
     const RobotModel m(src.joints(), src.toolParent(), src.toolPoint(), Vec3::Zero(), {});
     const int n = m.dof();
     const Sample s = randomSample(n, 5);
@@ -329,7 +311,7 @@ void TstDynamics::energyConserved() {
         qd += dt / 6 * (a1 + 2 * a2 + 2 * a3 + a4);
     }
     const double drift = std::fabs(kineticEnergy(m, q, qd, mL) - E0) / E0;
-    QVERIFY2(drift < 1e-8, qPrintable(QString("relative energy drift %1 over 1 s").arg(drift)));
+    VERIFY2(drift < 1e-8, argf("relative energy drift %1 over 1 s", drift));
     // with gravity back: T + V conserved too
     const RobotModel mg(src.joints(), src.toolParent(), src.toolPoint(), Vec3(0, 0, -9.81), {});
     q = s.q, qd = s.qd;
@@ -346,19 +328,18 @@ void TstDynamics::energyConserved() {
         qd += dt / 6 * (a1 + 2 * a2 + 2 * a3 + a4);
     }
     const double H1 = kineticEnergy(mg, q, qd, mL) + potentialEnergy(mg, q, mL);
-    QVERIFY2(std::fabs(H1 - H0) / std::max(1.0, std::fabs(H0)) < 1e-8,
-             "T + V conserved with gravity");
+    VERIFY2(std::fabs(H1 - H0) / std::max(1.0, std::fabs(H0)) < 1e-8,
+            "T + V conserved with gravity");
 }
 
-void TstDynamics::staticGravityTorques() {
+MAXLOAD_TEST(staticGravityTorques) {
     // MODEL.md: at the start pose, gravity alone needs about 11.8 N·m at the elbow.
     const Trajectory t = initialTrajectory(sc);
     const VecX zero = VecX::Zero(4);
     const VecX g = inverseDynamics(sc.model, t.q.col(0), zero, zero, 0.0);
-    QVERIFY2(std::fabs(g(2) - 11.8) < 0.05, qPrintable(QString("elbow %1 N·m").arg(g(2))));
-    QCOMPARE(g(0), 0.0); // waist axis is vertical
-    QCOMPARE(g(3), 0.0); // track is horizontal
+    VERIFY2(std::fabs(g(2) - 11.8) < 0.05, argf("elbow %1 N·m", g(2)));
+    COMPARE(g(0), 0.0); // waist axis is vertical
+    COMPARE(g(3), 0.0); // track is horizontal
 }
 
-QTEST_GUILESS_MAIN(TstDynamics)
-#include "tst_dynamics.moc"
+MAXLOAD_TEST_MAIN("TstDynamics")

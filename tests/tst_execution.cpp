@@ -2,6 +2,7 @@
 // answer, the transcriptions' linearizations against finite differences, torque reversals on
 // made-up series, and the bundled scenes' verdicts.
 
+#include "CoreTest.h"
 #include "TestSupport.h"
 
 #include "checks/SolutionChecks.h"
@@ -10,13 +11,8 @@
 #include "ilp/LinearizedProblem.h"
 #include "transcription/Transcription.h"
 
-#include <QtTest>
-
 using namespace maxload;
 using namespace maxload::test;
-
-Q_DECLARE_METATYPE(maxload::Vec3)
-Q_DECLARE_METATYPE(std::vector<double>)
 
 namespace {
 /// A Cartesian robot (x carries y carries z, all prismatic, no rotation): M is constant and
@@ -69,107 +65,98 @@ Trajectory quadraticPlan(const Scenario& sc, const Vec3& v0, const Vec3& a) {
 }
 } // namespace
 
-class TstExecution : public QObject {
-    Q_OBJECT
-private slots:
-    void realizablePlanTracksExactly_data();
-    void realizablePlanTracksExactly();
-    void tooLittleTorqueIsClipped();
-    void linearizationMatchesFiniteDifferences_data();
-    void linearizationMatchesFiniteDifferences();
-    void reversalsCounted_data();
-    void reversalsCounted();
-    void bundledScenesVerdicts();
-    void reserveKeepsHeadroomAtEveryNode();
-};
-
 // A plan that the transcription represents exactly (trapezoidal: constant acceleration, whose
 // velocity is linear and position quadratic; euler: constant velocity) with torques well inside
 // the windows tracks to the integrator's accuracy: the feedback has nothing to correct, and
 // open loop RK4 would even be exact; closed, its stages off the solution leave O((H w)^4).
-void TstExecution::realizablePlanTracksExactly_data() {
-    QTest::addColumn<QString>("transcription");
-    QTest::addColumn<Vec3>("v0");
-    QTest::addColumn<Vec3>("a");
-    QTest::newRow("trapezoidal, constant acceleration")
-        << "trapezoidal" << Vec3(0.2, 0.3, -0.1) << Vec3(2.0, -1.0, 1.0);
-    QTest::newRow("euler, constant velocity") << "euler" << Vec3(1.2, -0.2, 0.4) << Vec3(0, 0, 0);
-}
+namespace {
+struct RealizablePlanTracksExactlyRow {
+    std::string transcription;
+    Vec3 v0;
+    Vec3 a;
+};
+} // namespace
 
-void TstExecution::realizablePlanTracksExactly() {
-    QFETCH(QString, transcription);
-    QFETCH(Vec3, v0);
-    QFETCH(Vec3, a);
+MAXLOAD_DATA_TEST(realizablePlanTracksExactly, RealizablePlanTracksExactlyRow,
+                  {{"trapezoidal, constant acceleration",
+                    {"trapezoidal", Vec3(0.2, 0.3, -0.1), Vec3(2.0, -1.0, 1.0)}},
+                   {"euler, constant velocity", {"euler", Vec3(1.2, -0.2, 0.4), Vec3(0, 0, 0)}}}) {
     Json doc = cartesianDocument();
-    doc["solver"]["transcription"] = transcription.toStdString();
+    doc["solver"]["transcription"] = row.transcription;
     const Scenario sc = scenarioFromJson(doc).scenario;
-    const Trajectory plan = quadraticPlan(sc, v0, a);
+    const Trajectory plan = quadraticPlan(sc, row.v0, row.a);
     const Vec3 end = plan.q.col(plan.points);
     Scenario task = sc;
     task.task.goal = end;
     const TrackingReport r = checkTracking(task, plan);
-    QVERIFY(r.ran);
-    // RK4's own error on the closed loop, O((H omega_n)^4): below a nanometre at h/20, and 16
+    VERIFY(r.ran);
+    // RK4's own error on the closed loop, O((H omega_n)^4): below row.a nanometre at h/20, and 16
     // times smaller at h/40 (fourth order)
-    QVERIFY2(r.maxDeviation < 1e-9, qPrintable(QString("deviation %1 m").arg(r.maxDeviation)));
-    QVERIFY2(r.finalError < 1e-9, qPrintable(QString("final error %1 m").arg(r.finalError)));
+    VERIFY2(r.maxDeviation < 1e-9, argf("deviation %1 m", r.maxDeviation));
+    VERIFY2(r.finalError < 1e-9, argf("final error %1 m", r.finalError));
     TrackingSettings finer = task.tracking;
     finer.substeps = 40;
     const TrackingReport r2 = checkTracking(task, plan, finer);
-    qInfo("deviation %.3g m at h/20, %.3g m at h/40", r.maxDeviation, r2.maxDeviation);
-    QVERIFY2(
-        r2.maxDeviation <= r.maxDeviation / 10 + 1e-13, // (or rounding: a = 0)
-        qPrintable(QString("h/20: %1 m, h/40: %2 m").arg(r.maxDeviation).arg(r2.maxDeviation)));
-    QCOMPARE(r.saturatedFraction, 0.0);
-    QVERIFY(r.executable);
-    QCOMPARE(static_cast<int>(r.time.size()), plan.points * r.substeps + 1);
-    QCOMPARE(r.time.back(), plan.duration);
+    INFOF("deviation %.3g m at h/20, %.3g m at h/40", r.maxDeviation, r2.maxDeviation);
+    VERIFY2(r2.maxDeviation <= r.maxDeviation / 10 + 1e-13, // (or rounding: row.a = 0)
+            argf("h/20: %1 m, h/40: %2 m", r.maxDeviation, r2.maxDeviation));
+    COMPARE(r.saturatedFraction, 0.0);
+    VERIFY(r.executable);
+    COMPARE(static_cast<int>(r.time.size()), plan.points * r.substeps + 1);
+    COMPARE(r.time.back(), plan.duration);
 }
 
 // The same plan with the x motor too weak for it (K1 = 10 N where 20 N are needed): the check
 // says clipped nearly all the time on x alone, and not executable.
-void TstExecution::tooLittleTorqueIsClipped() {
+MAXLOAD_TEST(tooLittleTorqueIsClipped) {
     Json doc = cartesianDocument();
     doc["joints"][0]["motor"]["K1"] = 10.0;
     Scenario sc = scenarioFromJson(doc).scenario;
     const Trajectory plan = quadraticPlan(sc, Vec3(0.2, 0.3, -0.1), Vec3(2.0, -1.0, 1.0));
-    QCOMPARE(plan.tau(0, 0), 20.0); // (9 + 1) kg x 2 m/s^2
+    COMPARE(plan.tau(0, 0), 20.0); // (9 + 1) kg x 2 m/s^2
     sc.task.goal = plan.q.col(plan.points);
     const TrackingReport r = checkTracking(sc, plan);
-    QCOMPARE(r.saturatedJoint, 0);
-    QVERIFY2(r.saturatedFraction > 0.95, qPrintable(QString::number(r.saturatedFraction)));
-    QCOMPARE(r.saturatedFractionPerJoint[1], 0.0);
-    QCOMPARE(r.saturatedFractionPerJoint[2], 0.0);
+    COMPARE(r.saturatedJoint, 0);
+    VERIFY2(r.saturatedFraction > 0.95, str(r.saturatedFraction));
+    COMPARE(r.saturatedFractionPerJoint[1], 0.0);
+    COMPARE(r.saturatedFractionPerJoint[2], 0.0);
     // at most 10 N - K2 qd against 20 N: about half the acceleration, so about a quarter of the
     // 2 m/s^2 t^2/2 travel (1 m at T = 1 s) is missing at the end
-    QVERIFY2(r.finalError > 0.4, qPrintable(QString::number(r.finalError)));
-    QVERIFY(!r.executable);
-    qInfo("x clipped %.1f %% of the time; the tool %.3f m from the goal", 100 * r.saturatedFraction,
+    VERIFY2(r.finalError > 0.4, str(r.finalError));
+    VERIFY(!r.executable);
+    INFOF("x clipped %.1f %% of the time; the tool %.3f m from the goal", 100 * r.saturatedFraction,
           r.finalError);
     const auto& clippedX = r.clipped[0];
-    QVERIFY(std::count(clippedX.begin(), clippedX.end(), true) > 0.95 * clippedX.size());
+    VERIFY(std::count(clippedX.begin(), clippedX.end(), true) > 0.95 * clippedX.size());
 }
 
 // The transcription's linearized rule E X(j+1) - G X(j) - H tau(j) - Hn tau(j+1) - B m_L - D
 // equals the true residual at the linearization point, and its change along a random direction
 // is the central finite difference of the true residual (the paper scene, about its initial
 // trajectory at half its capacity).
-void TstExecution::linearizationMatchesFiniteDifferences_data() {
-    QTest::addColumn<QString>("transcription");
-    QTest::newRow("euler") << "euler";
-    QTest::newRow("trapezoidal") << "trapezoidal";
+namespace {
+struct LinearizationMatchesFiniteDifferencesRow {
+    std::string transcription;
+};
+std::vector<Named<LinearizationMatchesFiniteDifferencesRow>>
+linearizationMatchesFiniteDifferencesRows() {
+    std::vector<Named<LinearizationMatchesFiniteDifferencesRow>> rows;
+    rows.push_back({"euler", {"euler"}});
+    rows.push_back({"trapezoidal", {"trapezoidal"}});
+    return rows;
 }
+} // namespace
 
-void TstExecution::linearizationMatchesFiniteDifferences() {
-    QFETCH(QString, transcription);
+MAXLOAD_DATA_TEST(linearizationMatchesFiniteDifferences, LinearizationMatchesFiniteDifferencesRow,
+                  (linearizationMatchesFiniteDifferencesRows())) {
     Json doc = defaultDocument();
-    doc["solver"]["transcription"] = transcription.toStdString();
+    doc["solver"]["transcription"] = row.transcription;
     doc["task"]["points"] = 12;
     const Scenario sc = scenarioFromJson(doc).scenario;
     const StateSpaceDynamics dyn(sc.model);
     const TranscribedDynamics tr(sc, dyn);
     const int nf = dyn.freeCount(), nx = 2 * nf, m = tr.intervals(), nc = tr.controls();
-    QCOMPARE(nc, transcription == "euler" ? m : m + 1);
+    COMPARE(nc, row.transcription == "euler" ? m : m + 1);
     const Trajectory t0 = initialTrajectory(sc, 1.0);
     MatX X(nx, m + 1), u(nf, nc);
     for (int j = 0; j <= m; ++j) {
@@ -180,7 +167,7 @@ void TstExecution::linearizationMatchesFiniteDifferences() {
     LinearizedProblem p;
     p.m = m, p.nx = nx, p.nu = nf, p.controlNodes = nc;
     tr.linearize(X, u, mL, p);
-    QCOMPARE(p.E.empty(), transcription == "euler");
+    COMPARE(p.E.empty(), row.transcription == "euler");
     // the true residual of interval j
     auto residual = [&](const MatX& Xs, const MatX& us, double ms, int j) -> VecX {
         const VecX F0 = tr.derivative(j, Xs.col(j),
@@ -211,67 +198,66 @@ void TstExecution::linearizationMatchesFiniteDifferences() {
         slope = std::max(slope, (fd - lin).cwiseAbs().maxCoeff());
         scale = std::max(scale, lin.cwiseAbs().maxCoeff());
     }
-    QVERIFY2(atPoint < 1e-12, qPrintable(QString("at the point: %1").arg(atPoint)));
-    QVERIFY2(
-        slope < 1e-7 * std::max(1.0, scale),
-        qPrintable(QString("directional derivative off by %1 (scale %2)").arg(slope).arg(scale)));
-    // and the transcription's own defect is the largest of those residuals
+    VERIFY2(atPoint < 1e-12, argf("at the point: %1", atPoint));
+    VERIFY2(slope < 1e-7 * std::max(1.0, scale),
+            argf("directional derivative off by %1 (scale %2)", slope, scale));
+    // and the row.transcription's own defect is the largest of those residuals
     double largest = 0.0;
     for (int j = 0; j < m; ++j)
         largest = std::max(largest, residual(X, u, mL, j).cwiseAbs().maxCoeff());
-    QCOMPARE(tr.defect(X, u, mL), largest);
+    COMPARE(tr.defect(X, u, mL), largest);
 }
 
 // A reversal: the change tau(k+1) - tau(k) has the other sign than tau(k) - tau(k-1), and both
 // exceed the threshold.
-void TstExecution::reversalsCounted_data() {
-    QTest::addColumn<std::vector<double>>("series");
-    QTest::addColumn<int>("expected");
-    QTest::newRow("monotone") << std::vector<double>{0, 1, 2, 3, 5, 8} << 0;
-    QTest::newRow("one peak") << std::vector<double>{0, 2, 4, 2, 0} << 1;
-    QTest::newRow("a rounded peak: changes of 1 at the top")
-        << std::vector<double>{0, 2, 3, 2, 0} << 0;
-    QTest::newRow("bang-bang chatter") << std::vector<double>{10, -10, 10, -10, 10, -10} << 4;
-    QTest::newRow("small wiggle below the threshold")
-        << std::vector<double>{0, 0.5, 0, 0.5, 0, 0.5} << 0;
-    QTest::newRow("one change too small") << std::vector<double>{0, 5, 4.5, 9} << 0;
-    QTest::newRow("flat stretch between") << std::vector<double>{0, 5, 5, 0} << 0;
-    QTest::newRow("short") << std::vector<double>{1, -1} << 0;
-}
+namespace {
+struct ReversalsCountedRow {
+    std::vector<double> series;
+    int expected;
+};
+} // namespace
 
-void TstExecution::reversalsCounted() {
-    QFETCH(std::vector<double>, series);
-    QFETCH(int, expected);
-    const VecX v = Eigen::Map<const VecX>(series.data(), static_cast<Eigen::Index>(series.size()));
-    QCOMPARE(torqueReversals(v, 1.0), expected);
+MAXLOAD_DATA_TEST(
+    reversalsCounted, ReversalsCountedRow,
+    {{"monotone", {std::vector<double>{0, 1, 2, 3, 5, 8}, 0}},
+     {"one peak", {std::vector<double>{0, 2, 4, 2, 0}, 1}},
+     {"a rounded peak: changes of 1 at the top", {std::vector<double>{0, 2, 3, 2, 0}, 0}},
+     {"bang-bang chatter", {std::vector<double>{10, -10, 10, -10, 10, -10}, 4}},
+     {"small wiggle below the threshold", {std::vector<double>{0, 0.5, 0, 0.5, 0, 0.5}, 0}},
+     {"one change too small", {std::vector<double>{0, 5, 4.5, 9}, 0}},
+     {"flat stretch between", {std::vector<double>{0, 5, 5, 0}, 0}},
+     {"short", {std::vector<double>{1, -1}, 0}}}) {
+    const VecX v =
+        Eigen::Map<const VecX>(row.series.data(), static_cast<Eigen::Index>(row.series.size()));
+    COMPARE(torqueReversals(v, 1.0), row.expected);
 }
 
 // The two bundled scenes of the paper's task: the defaults give an executable, smooth plan;
 // the paper's method gives today's 3.4651 kg, which chatters and cannot be executed.
-void TstExecution::bundledScenesVerdicts() {
+MAXLOAD_TEST(bundledScenesVerdicts) {
     const Scenario def = defaultScenario();
-    QCOMPARE(def.solver.transcription, Transcription::Trapezoidal);
-    QCOMPARE(def.task.torqueReserve, 0.05);
+    COMPARE(def.solver.transcription, Transcription::Trapezoidal);
+    COMPARE(def.task.torqueReserve, 0.05);
     const IlpResult a = IlpSolver(def).solve();
-    QCOMPARE(a.status, IlpStatus::Converged);
-    QVERIFY(a.checks.defect <= 1e-9);
-    QVERIFY(a.checks.maxTorqueViolationNodes <= 1e-9);
-    QVERIFY2(a.checks.torqueReversals <= 4, qPrintable(QString::number(a.checks.torqueReversals)));
-    QVERIFY(a.tracking.executable);
-    QVERIFY(a.tracking.maxDeviation <= 5e-3);
-    QVERIFY(a.tracking.finalError <= 2e-3);
-    QCOMPARE(a.optimal.tau.cols(), a.optimal.points + 1);
+    COMPARE(a.status, IlpStatus::Converged);
+    VERIFY(a.checks.defect <= 1e-9);
+    VERIFY(a.checks.maxTorqueViolationNodes <= 1e-9);
+    VERIFY2(a.checks.torqueReversals <= 4, str(a.checks.torqueReversals));
+    VERIFY(a.tracking.executable);
+    VERIFY(a.tracking.maxDeviation <= 5e-3);
+    VERIFY(a.tracking.finalError <= 2e-3);
+    COMPARE(a.optimal.tau.cols(), a.optimal.points + 1);
 
     const Scenario paper = paperScenario();
-    QCOMPARE(paper.solver.transcription, Transcription::Euler);
+    COMPARE(paper.solver.transcription, Transcription::Euler);
     const IlpResult b = IlpSolver(paper).solve();
-    QCOMPARE(b.status, IlpStatus::Converged);
-    QVERIFY2(std::fabs(b.loadMass / 3.4651 - 1) < 1e-3, qPrintable(QString::number(b.loadMass)));
-    QVERIFY(!b.tracking.executable);
-    QVERIFY(b.tracking.maxDeviation > 5e-2);
-    QVERIFY(b.checks.torqueReversals > 10); // the chatter the defaults remove
-    QVERIFY(a.loadMass < b.loadMass);       // headroom costs load
-    qInfo("defaults: %.6f kg, deviation %.3g mm, %d reversals; paper's method: %.6f kg, "
+    COMPARE(b.status, IlpStatus::Converged);
+    VERIFY2(std::fabs(b.loadMass / 3.4651 - 1) < 1e-3, str(b.loadMass));
+    VERIFY(!b.tracking.executable);
+    VERIFY(b.tracking.maxDeviation > 5e-2);
+    VERIFY(b.checks.torqueReversals > 10); // the chatter the defaults remove
+    VERIFY(a.loadMass < b.loadMass);       // headroom costs load
+    INFOF("defaults: %.6f kg, deviation %.3g mm, %d reversals; paper's method: %.6f kg, "
           "deviation %.3g mm, %d reversals",
           a.loadMass, 1e3 * a.tracking.maxDeviation, a.checks.torqueReversals, b.loadMass,
           1e3 * b.tracking.maxDeviation, b.checks.torqueReversals);
@@ -280,12 +266,12 @@ void TstExecution::bundledScenesVerdicts() {
 // The reserve enters every torque window of the LP: at every node of the result each actuated
 // torque keeps r K1 from both motor lines (up to the LP's tolerance), and the initial
 // trajectory's capacity uses the same windows.
-void TstExecution::reserveKeepsHeadroomAtEveryNode() {
+MAXLOAD_TEST(reserveKeepsHeadroomAtEveryNode) {
     Json doc = defaultDocument();
     doc["task"]["torque_reserve"] = 0.2;
     const Scenario sc = scenarioFromJson(doc).scenario;
     const IlpResult r = IlpSolver(sc).solve();
-    QCOMPARE(r.status, IlpStatus::Converged);
+    COMPARE(r.status, IlpStatus::Converged);
     double closest = kInf;
     for (int i : limitedJoints(sc)) {
         const auto& mo = sc.model.joint(i).motor;
@@ -294,14 +280,13 @@ void TstExecution::reserveKeepsHeadroomAtEveryNode() {
             closest = std::min(closest, std::min(mo.upper(qd) - tau, tau - mo.lower(qd)) / mo.K1);
         }
     }
-    QVERIFY2(closest >= 0.2 - 1e-9, qPrintable(QString::number(closest)));
-    QVERIFY2(closest <= 0.2 + 1e-6, qPrintable(QString::number(closest))); // and it binds
+    VERIFY2(closest >= 0.2 - 1e-9, str(closest));
+    VERIFY2(closest <= 0.2 + 1e-6, str(closest)); // and it binds
     // the initial capacity at r = 0.2 is below the one at r = 0.05
     const Scenario defaults = defaultScenario();
     const IlpResult d = IlpSolver(defaults).solve();
-    QVERIFY(r.initialCapacity.capacity < d.initialCapacity.capacity);
-    QVERIFY(r.loadMass < d.loadMass);
+    VERIFY(r.initialCapacity.capacity < d.initialCapacity.capacity);
+    VERIFY(r.loadMass < d.loadMass);
 }
 
-QTEST_GUILESS_MAIN(TstExecution)
-#include "tst_execution.moc"
+MAXLOAD_TEST_MAIN("TstExecution")

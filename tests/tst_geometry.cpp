@@ -2,6 +2,7 @@
 // against analytic values for sphere-sphere, sphere-box, capsule-capsule and box-box pairs,
 // separated and penetrating, to 1e-6 m; and bad shapes refused.
 
+#include "CoreTest.h"
 #include "TestSupport.h"
 
 #include "geometry/Clearance.h"
@@ -11,13 +12,11 @@
 #include "trajectory/Trajectory.h"
 
 #include "kinematics/Kinematics.h"
-#include <QtTest>
 #include <algorithm>
 #include <cmath>
 
-Q_DECLARE_METATYPE(Eigen::Vector3d)
-
 using namespace maxload;
+using namespace maxload::test;
 using Eigen::Vector3d;
 
 namespace {
@@ -56,35 +55,10 @@ double segmentDistance(const Vector3d& p0, const Vector3d& p1, const Vector3d& q
 /// Bullet's answer against the analytic distance, to 1e-6 m; prints both.
 bool agrees(const ClosestPoints& c, double expected, const char* pair) {
     const double err = std::fabs(c.distance - expected);
-    qInfo("%s: distance %.9f m, analytic %.9f m, error %.1e m", pair, c.distance, expected, err);
+    INFOF("%s: distance %.9f m, analytic %.9f m, error %.1e m", pair, c.distance, expected, err);
     return c.valid && err < 1e-6;
 }
 } // namespace
-
-class TstGeometry : public QObject {
-    Q_OBJECT
-private slots:
-    void sphereSphere_data();
-    void sphereSphere();
-    void sphereBox_data();
-    void sphereBox();
-    void capsuleCapsule_data();
-    void capsuleCapsule();
-    void boxBoxRotated();
-    void badShapesRefused();
-    void sceneGeometryErrorsNamed_data();
-    void sceneGeometryErrorsNamed();
-    void initialPathThroughObstacle();
-    void clearPathWithoutObstacles();
-    void distanceGradientMatchesFiniteDifferences_data();
-    void distanceGradientMatchesFiniteDifferences();
-    void resultReportsClearance();
-    void optimalTrajectoryKeepsClearance();
-    void noObstacleSameLoad();
-    void boxLinkAndTrack();
-    void loadRadiusFromDensity();
-    void endPoseInsideObstacleIsInfeasible();
-};
 
 namespace {
 /// The paper scene with link capsules, a base capsule, the floor and a load sphere (and,
@@ -110,93 +84,96 @@ Json geometryDocument(bool obstacle) {
 }
 } // namespace
 
-void TstGeometry::sphereSphere_data() {
-    QTest::addColumn<double>("gap"); // centre distance minus both radii
-    QTest::newRow("apart 0.5 m") << 0.5;
-    QTest::newRow("apart 1 mm") << 1e-3;
-    QTest::newRow("touching") << 0.0;
-    QTest::newRow("overlap 2 cm") << -0.02;
-}
+namespace {
+struct SphereSphereRow {
+    double gap; ///< centre distance minus both radii
+};
+} // namespace
 
-void TstGeometry::sphereSphere() {
-    QFETCH(double, gap);
+MAXLOAD_DATA_TEST(sphereSphere, SphereSphereRow,
+                  {{"apart 0.5 m", {0.5}},
+                   {"apart 1 mm", {1e-3}},
+                   {"touching", {0.0}},
+                   {"overlap 2 cm", {-0.02}}}) {
     CollisionWorld w;
     const double ra = 0.1, rb = 0.25;
     const Vector3d dir = Vector3d(1, 2, -0.5).normalized();
     const int a = w.addBody("a", ShapeSpec::sphere(ra), at(Vector3d(0.3, -0.2, 0.4)));
-    const int b =
-        w.addBody("b", ShapeSpec::sphere(rb), at(Vector3d(0.3, -0.2, 0.4) + dir * (ra + rb + gap)));
+    const int b = w.addBody("b", ShapeSpec::sphere(rb),
+                            at(Vector3d(0.3, -0.2, 0.4) + dir * (ra + rb + row.gap)));
     const ClosestPoints c = w.closest(a, b);
-    QVERIFY(c.valid);
-    QVERIFY2(std::fabs(c.distance - gap) < 1e-6,
-             qPrintable(QString("distance %1, expected %2").arg(c.distance, 0, 'g', 12).arg(gap)));
+    VERIFY(c.valid);
+    VERIFY2(std::fabs(c.distance - row.gap) < 1e-6,
+            argf("distance %1, expected %2", c.distance, row.gap));
     // witness points on the surfaces, normal from b towards a
-    QVERIFY((c.onA - (Vector3d(0.3, -0.2, 0.4) + dir * ra)).norm() < 1e-6);
-    QVERIFY((c.normal + dir).norm() < 1e-6);
-    QVERIFY(std::fabs((c.onA - c.onB).dot(c.normal) - c.distance) < 1e-9);
+    VERIFY((c.onA - (Vector3d(0.3, -0.2, 0.4) + dir * ra)).norm() < 1e-6);
+    VERIFY((c.normal + dir).norm() < 1e-6);
+    VERIFY(std::fabs((c.onA - c.onB).dot(c.normal) - c.distance) < 1e-9);
 }
 
-void TstGeometry::sphereBox_data() {
-    // sphere centres around a box of half extents (0.2, 0.3, 0.1) at the origin, rotated
-    QTest::addColumn<Vector3d>("centre"); // in the box frame
-    QTest::newRow("off a face") << Vector3d(0.5, 0.05, 0.02);
-    QTest::newRow("off an edge") << Vector3d(0.4, 0.5, 0.0);
-    QTest::newRow("off a corner") << Vector3d(0.35, -0.45, 0.3);
-    QTest::newRow("near a corner, 2 mm") << Vector3d(
-        0.2 + 0.052 / std::sqrt(3.0), 0.3 + 0.052 / std::sqrt(3.0), 0.1 + 0.052 / std::sqrt(3.0));
-    QTest::newRow("penetrating a face by 1 cm") << Vector3d(0.0, 0.34, 0.0);
-}
+namespace {
+struct SphereBoxRow {
+    Vector3d centre;
+};
+} // namespace
 
-void TstGeometry::sphereBox() {
-    QFETCH(Vector3d, centre);
+// sphere centres around a box of half extents (0.2, 0.3, 0.1) at the origin, rotated
+// (centre: in the box frame)
+MAXLOAD_DATA_TEST(sphereBox, SphereBoxRow,
+                  {{"off a face", {Vector3d(0.5, 0.05, 0.02)}},
+                   {"off an edge", {Vector3d(0.4, 0.5, 0.0)}},
+                   {"off a corner", {Vector3d(0.35, -0.45, 0.3)}},
+                   {"near a corner, 2 mm",
+                    {Vector3d(0.2 + 0.052 / std::sqrt(3.0), 0.3 + 0.052 / std::sqrt(3.0),
+                              0.1 + 0.052 / std::sqrt(3.0))}},
+                   {"penetrating a face by 1 cm", {Vector3d(0.0, 0.34, 0.0)}}}) {
     const Vector3d half(0.2, 0.3, 0.1);
     const double r = 0.05;
     const Eigen::Isometry3d boxPose =
         at(Vector3d(1.0, 0.5, 0.2), Eigen::AngleAxisd(0.7, Vector3d(0.3, 1, 0.2).normalized()));
     CollisionWorld w;
-    const int s = w.addBody("sphere", ShapeSpec::sphere(r), boxPose * at(centre));
+    const int s = w.addBody("sphere", ShapeSpec::sphere(r), boxPose * at(row.centre));
     const int b = w.addBody("box", ShapeSpec::box(half), boxPose);
-    // analytic: distance from the centre to the box, minus r (inside: minus the depth)
-    const Vector3d clamped = centre.cwiseMax(-half).cwiseMin(half);
+    // analytic: distance from the row.centre to the box, minus r (inside: minus the depth)
+    const Vector3d clamped = row.centre.cwiseMax(-half).cwiseMin(half);
     double expected;
-    if ((clamped - centre).norm() > 0)
-        expected = (centre - clamped).norm() - r;
+    if ((clamped - row.centre).norm() > 0)
+        expected = (row.centre - clamped).norm() - r;
     else
-        expected = -(half - centre.cwiseAbs()).minCoeff() - r;
+        expected = -(half - row.centre.cwiseAbs()).minCoeff() - r;
     const ClosestPoints c = w.closest(s, b);
-    QVERIFY(agrees(c, expected, "sphere-box"));
-    if (expected > 0) // the witness point on the box is the clamped centre
-        QVERIFY2(
-            (c.onB - boxPose * clamped).norm() < 1e-6,
-            qPrintable(QString("witness off by %1 m").arg((c.onB - boxPose * clamped).norm())));
+    VERIFY(agrees(c, expected, "sphere-box"));
+    if (expected > 0) // the witness point on the box is the clamped row.centre
+        VERIFY2((c.onB - boxPose * clamped).norm() < 1e-6,
+                argf("witness off by %1 m", (c.onB - boxPose * clamped).norm()));
 }
 
-void TstGeometry::capsuleCapsule_data() {
-    QTest::addColumn<Vector3d>("position");
-    QTest::addColumn<Vector3d>("axis");
-    QTest::newRow("parallel, side by side") << Vector3d(0.5, 0, 0) << Vector3d(0, 0, 1);
-    QTest::newRow("crossed, perpendicular") << Vector3d(0.1, 0.4, 0.2) << Vector3d(1, 0, 0);
-    QTest::newRow("skew, ends closest") << Vector3d(0.2, 0.3, 0.9) << Vector3d(1, 1, 1);
-    QTest::newRow("collinear, end to end") << Vector3d(0, 0, 0.75) << Vector3d(0, 0, 1);
-    QTest::newRow("crossing, penetrating") << Vector3d(0.05, 0.0, 0.1) << Vector3d(0, 1, 0);
-}
+namespace {
+struct CapsuleCapsuleRow {
+    Vector3d position;
+    Vector3d axis;
+};
+} // namespace
 
-void TstGeometry::capsuleCapsule() {
-    QFETCH(Vector3d, position);
-    QFETCH(Vector3d, axis);
+MAXLOAD_DATA_TEST(capsuleCapsule, CapsuleCapsuleRow,
+                  {{"parallel, side by side", {Vector3d(0.5, 0, 0), Vector3d(0, 0, 1)}},
+                   {"crossed, perpendicular", {Vector3d(0.1, 0.4, 0.2), Vector3d(1, 0, 0)}},
+                   {"skew, ends closest", {Vector3d(0.2, 0.3, 0.9), Vector3d(1, 1, 1)}},
+                   {"collinear, end to end", {Vector3d(0, 0, 0.75), Vector3d(0, 0, 1)}},
+                   {"crossing, penetrating", {Vector3d(0.05, 0.0, 0.1), Vector3d(0, 1, 0)}}}) {
     const double ra = 0.06, ha = 0.25, rb = 0.04, hb = 0.2;
-    const Vector3d u = axis.normalized();
+    const Vector3d u = row.axis.normalized();
     const Eigen::AngleAxisd rot(Eigen::Quaterniond::FromTwoVectors(Vector3d::UnitZ(), u));
     CollisionWorld w;
     const int a = w.addBody("link a", ShapeSpec::capsule(ra, ha));
-    const int b = w.addBody("link b", ShapeSpec::capsule(rb, hb), at(position, rot));
-    const double seg = segmentDistance(Vector3d(0, 0, -ha), Vector3d(0, 0, ha), position - hb * u,
-                                       position + hb * u);
+    const int b = w.addBody("link b", ShapeSpec::capsule(rb, hb), at(row.position, rot));
+    const double seg = segmentDistance(Vector3d(0, 0, -ha), Vector3d(0, 0, ha),
+                                       row.position - hb * u, row.position + hb * u);
     const double expected = seg - ra - rb;
-    QVERIFY(agrees(w.closest(a, b), expected, "capsule-capsule"));
+    VERIFY(agrees(w.closest(a, b), expected, "capsule-capsule"));
 }
 
-void TstGeometry::boxBoxRotated() {
+MAXLOAD_TEST(boxBoxRotated) {
     // a unit cube turned 45 degrees about z, its edge facing a second cube's face
     CollisionWorld w;
     const int a = w.addBody("a", ShapeSpec::box(Vector3d(0.5, 0.5, 0.5)),
@@ -205,168 +182,163 @@ void TstGeometry::boxBoxRotated() {
     const int b = w.addBody("b", ShapeSpec::box(Vector3d(0.5, 0.5, 0.5)),
                             at(Vector3d(std::sqrt(0.5) + gap + 0.5, 0.0, 0.2)));
     const ClosestPoints c = w.closest(a, b);
-    QVERIFY(c.valid);
-    QVERIFY2(std::fabs(c.distance - gap) < 1e-6, qPrintable(QString::number(c.distance, 'g', 12)));
-    QVERIFY(std::fabs(c.onA.x() - std::sqrt(0.5)) < 1e-6 && std::fabs(c.onA.y()) < 1e-6);
+    VERIFY(c.valid);
+    VERIFY2(std::fabs(c.distance - gap) < 1e-6, str(c.distance, 'g', 12));
+    VERIFY(std::fabs(c.onA.x() - std::sqrt(0.5)) < 1e-6 && std::fabs(c.onA.y()) < 1e-6);
 }
 
-void TstGeometry::badShapesRefused() {
+MAXLOAD_TEST(badShapesRefused) {
     CollisionWorld w;
-    QVERIFY_THROWS_EXCEPTION(std::invalid_argument, w.addBody("s", ShapeSpec::sphere(0.0)));
-    QVERIFY_THROWS_EXCEPTION(std::invalid_argument,
-                             w.addBody("s", ShapeSpec::sphere(std::nan(""))));
-    QVERIFY_THROWS_EXCEPTION(std::invalid_argument,
-                             w.addBody("b", ShapeSpec::box(Vector3d(0.1, -0.1, 0.1))));
-    QVERIFY_THROWS_EXCEPTION(std::invalid_argument, w.addBody("c", ShapeSpec::capsule(-1, 0.2)));
-    QCOMPARE(w.size(), 0);
-    QVERIFY_THROWS_EXCEPTION(std::out_of_range, w.closest(0, 1));
+    VERIFY_THROWS(std::invalid_argument, w.addBody("s", ShapeSpec::sphere(0.0)));
+    VERIFY_THROWS(std::invalid_argument, w.addBody("s", ShapeSpec::sphere(std::nan(""))));
+    VERIFY_THROWS(std::invalid_argument, w.addBody("b", ShapeSpec::box(Vector3d(0.1, -0.1, 0.1))));
+    VERIFY_THROWS(std::invalid_argument, w.addBody("c", ShapeSpec::capsule(-1, 0.2)));
+    COMPARE(w.size(), 0);
+    VERIFY_THROWS(std::out_of_range, w.closest(0, 1));
 }
 
-void TstGeometry::sceneGeometryErrorsNamed_data() {
-    QTest::addColumn<QString>("path");
-    QTest::addColumn<QString>("value");
-    QTest::addColumn<QString>("message");
-    QTest::newRow("unknown joint") << "geometry.links.1.joint"
-                                   << "\"elbow\""
-                                   << "/geometry/links/1/joint: no joint named \"elbow\"";
-    QTest::newRow("negative radius") << "geometry.links.2.radius"
-                                     << "-0.1"
-                                     << "/geometry/links/2/radius: link radius must be > 0 m";
-    QTest::newRow("bad shape") << "geometry.obstacles.0.shape"
-                               << "\"cone\""
-                               << "/geometry/obstacles/0/shape: must be \"box\" or \"sphere\"";
-    QTest::newRow("flat box")
-        << "geometry.obstacles.0.half_extents"
-        << "[0.1, 0, 0.1]"
-        << "/geometry/obstacles/0/half_extents: every half extent must be > 0 m";
-    QTest::newRow("negative clearance") << "geometry.clearance"
-                                        << "-1"
-                                        << "/geometry/clearance: must be >= 0 m";
-    QTest::newRow("box link with a radius")
-        << "geometry.links.0"
-        << R"({"joint": "x_b", "shape": "box", "radius": 0.1, "half_extents": [0.2, 0.1, 0.1]})"
-        << "/geometry/links/0/radius: a box link takes half_extents, center and rotation, not "
-           "radius";
-    QTest::newRow("capsule link with half extents")
-        << "geometry.links.1"
-        << R"({"joint": "theta0", "radius": 0.1, "half_extents": [0.2, 0.1, 0.1]})"
-        << "/geometry/links/1/half_extents: a capsule link takes radius, from and to";
-    QTest::newRow("flat box link")
-        << "geometry.links.0"
-        << R"({"joint": "x_b", "shape": "box", "half_extents": [0.2, -0.1, 0.1]})"
-        << "/geometry/links/0/half_extents: every half extent must be > 0 m";
-    QTest::newRow("load radius and density") << "geometry.load"
-                                             << R"({"radius": 0.05, "density": 2700})"
-                                             << "/geometry/load: give the load's radius or its "
-                                                "density (one of them)";
-    QTest::newRow("empty load") << "geometry.load"
-                                << "{}"
-                                << "/geometry/load: give the load's radius or its density";
-    QTest::newRow("zero density") << "geometry.load"
-                                  << R"({"density": 0})"
-                                  << "/geometry/load/density: must be 1 to 100000 kg/m^3 (got 0)";
-    QTest::newRow("vanishing density") << "geometry.load"
-                                       << R"({"density": 1e-310})"
-                                       << "/geometry/load/density: must be 1 to 100000 kg/m^3";
-    QTest::newRow("flat track") << "geometry.track"
-                                << R"({"position": [1, 0, -0.69], "half_extents": [1, 0, 0.02]})"
-                                << "/geometry/track/half_extents: every half extent must be > 0 m";
-    QTest::newRow("track without position") << "geometry.track"
-                                            << R"({"half_extents": [1, 0.1, 0.02]})"
-                                            << "/geometry/track/position";
-    QTest::newRow("no samples") << "geometry.samples_per_interval"
-                                << "0"
-                                << "/geometry/samples_per_interval: must be 1 (the nodes only)";
-    QTest::newRow("fractional samples") << "geometry.samples_per_interval"
-                                        << "2.5"
-                                        << "/geometry/samples_per_interval: must be an integer";
-}
+namespace {
+struct SceneGeometryErrorsNamedRow {
+    std::string path;
+    std::string value;
+    std::string message;
+};
+} // namespace
 
-void TstGeometry::sceneGeometryErrorsNamed() {
-    QFETCH(QString, path);
-    QFETCH(QString, value);
-    QFETCH(QString, message);
+MAXLOAD_DATA_TEST(
+    sceneGeometryErrorsNamed, SceneGeometryErrorsNamedRow,
+    {{"unknown joint",
+      {"geometry.links.1.joint", "\"elbow\"", "/geometry/links/1/joint: no joint named \"elbow\""}},
+     {"negative radius",
+      {"geometry.links.2.radius", "-0.1", "/geometry/links/2/radius: link radius must be > 0 m"}},
+     {"bad shape",
+      {"geometry.obstacles.0.shape", "\"cone\"",
+       "/geometry/obstacles/0/shape: must be \"box\" or \"sphere\""}},
+     {"flat box",
+      {"geometry.obstacles.0.half_extents", "[0.1, 0, 0.1]",
+       "/geometry/obstacles/0/half_extents: every half extent must be > 0 m"}},
+     {"negative clearance", {"geometry.clearance", "-1", "/geometry/clearance: must be >= 0 m"}},
+     {"box link with a radius",
+      {"geometry.links.0",
+       R"({"joint": "x_b", "shape": "box", "radius": 0.1, "half_extents": [0.2, 0.1, 0.1]})",
+       "/geometry/links/0/radius: a box link takes half_extents, center and rotation, not "
+       "radius"}},
+     {"capsule link with half extents",
+      {"geometry.links.1", R"({"joint": "theta0", "radius": 0.1, "half_extents": [0.2, 0.1, 0.1]})",
+       "/geometry/links/1/half_extents: a capsule link takes radius, from and to"}},
+     {"flat box link",
+      {"geometry.links.0", R"({"joint": "x_b", "shape": "box", "half_extents": [0.2, -0.1, 0.1]})",
+       "/geometry/links/0/half_extents: every half extent must be > 0 m"}},
+     {"load radius and density",
+      {"geometry.load", R"({"radius": 0.05, "density": 2700})",
+       "/geometry/load: give the load's radius or its "
+       "density (one of them)"}},
+     {"empty load",
+      {"geometry.load", "{}", "/geometry/load: give the load's radius or its density"}},
+     {"zero density",
+      {"geometry.load", R"({"density": 0})",
+       "/geometry/load/density: must be 1 to 100000 kg/m^3 (got 0)"}},
+     {"vanishing density",
+      {"geometry.load", R"({"density": 1e-310})",
+       "/geometry/load/density: must be 1 to 100000 kg/m^3"}},
+     {"flat track",
+      {"geometry.track", R"({"position": [1, 0, -0.69], "half_extents": [1, 0, 0.02]})",
+       "/geometry/track/half_extents: every half extent must be > 0 m"}},
+     {"track without position",
+      {"geometry.track", R"({"half_extents": [1, 0.1, 0.02]})", "/geometry/track/position"}},
+     {"no samples",
+      {"geometry.samples_per_interval", "0",
+       "/geometry/samples_per_interval: must be 1 (the nodes only)"}},
+     {"fractional samples",
+      {"geometry.samples_per_interval", "2.5",
+       "/geometry/samples_per_interval: must be an integer"}}}) {
     Json doc = geometryDocument(true);
-    applyOverride(doc, path.toStdString(), value.toStdString());
+    applyOverride(doc, row.path, row.value);
     try {
         scenarioFromJson(doc);
-        QFAIL("accepted");
+        FAIL("accepted");
     } catch (const ScenarioError& e) {
-        QVERIFY2(QString::fromStdString(e.what()).contains(message), e.what());
+        VERIFY2(contains(e.what(), row.message), e.what());
     }
 }
 
-void TstGeometry::initialPathThroughObstacle() {
+MAXLOAD_TEST(initialPathThroughObstacle) {
     // The initial trajectory moves the tool on the straight line through the crate: the load
     // sphere collides there, and the reported distance is the analytic sphere-box one.
     const Scenario sc = scenarioFromJson(geometryDocument(true)).scenario;
     const Trajectory t = initialTrajectory(sc, 0.0);
     const ClearanceReport r = clearanceAlong(sc, t);
-    QCOMPARE(static_cast<int>(r.nodes.size()), sc.task.points + 1);
-    QVERIFY(r.collidingNodes > 0);
-    QVERIFY2(QString::fromStdString(r.minPair).endsWith("obstacle crate"), r.minPair.c_str());
+    COMPARE(static_cast<int>(r.nodes.size()), sc.task.points + 1);
+    VERIFY(r.collidingNodes > 0);
+    VERIFY2(r.minPair.ends_with("obstacle crate"), r.minPair.c_str());
     // the load - crate pair at the deepest node against the analytic sphere-box distance
     RobotGeometry g(sc);
     g.closestAt(t.q.col(r.minNode));
     int loadCrate = -1;
     for (int k = 0; k < g.pairCount(); ++k)
         if (g.pairName(k) == "load - obstacle crate") loadCrate = k;
-    QVERIFY(loadCrate >= 0);
+    VERIFY(loadCrate >= 0);
     const Vector3d tool = toolPosition(sc.model, t.q.col(r.minNode));
     const Vector3d c(0.9, 0.3, 0.3), half(0.05, 0.05, 0.05);
     const Vector3d rel = tool - c, clamped = rel.cwiseMax(-half).cwiseMin(half);
     const double analytic = (rel - clamped).norm() > 0 ? (rel - clamped).norm() - 0.05
                                                        : -(half - rel.cwiseAbs()).minCoeff() - 0.05;
     const double got = g.pairDistances()[static_cast<size_t>(loadCrate)];
-    QVERIFY2(std::fabs(got - analytic) < 1e-6,
-             qPrintable(QString("load - crate %1, analytic %2").arg(got).arg(analytic)));
-    QVERIFY(got < 0); // the load passes through the crate
-    qInfo("initial path: %d of %zu nodes colliding, deepest %.4f m (%s) at t = %.3f s",
+    VERIFY2(std::fabs(got - analytic) < 1e-6, argf("load - crate %1, analytic %2", got, analytic));
+    VERIFY(got < 0); // the load passes through the crate
+    INFOF("initial path: %d of %zu nodes colliding, deepest %.4f m (%s) at t = %.3f s",
           r.collidingNodes, r.nodes.size(), r.minimum, r.minPair.c_str(), t.time(r.minNode));
 }
 
-void TstGeometry::clearPathWithoutObstacles() {
+MAXLOAD_TEST(clearPathWithoutObstacles) {
     const Scenario sc = scenarioFromJson(geometryDocument(false)).scenario;
     const Trajectory t = initialTrajectory(sc, 0.0);
     const ClearanceReport r = clearanceAlong(sc, t);
-    QCOMPARE(r.collidingNodes, 0);
-    QVERIFY(r.minimum > 0.0);
+    COMPARE(r.collidingNodes, 0);
+    VERIFY(r.minimum > 0.0);
     RobotGeometry g(sc);
-    QCOMPARE(g.pairCount(), 4 /* links - floor */ + 1 /* load - floor */ +
-                                3 /* non-adjacent links */ + 3 /* load - links */);
-    qInfo("without obstacles: smallest clearance %.4f m (%s) at node %d", r.minimum,
+    COMPARE(g.pairCount(), 4 /* links - floor */ + 1 /* load - floor */ +
+                               3 /* non-adjacent links */ + 3 /* load - links */);
+    INFOF("without obstacles: smallest clearance %.4f m (%s) at node %d", r.minimum,
           r.minPair.c_str(), r.minNode);
     // a scene without a geometry section has nothing to check
     const ClearanceReport none = clearanceAlong(maxload::test::paperScenario(), t);
-    QVERIFY(none.nodes.empty());
+    VERIFY(none.nodes.empty());
 }
 
-void TstGeometry::distanceGradientMatchesFiniteDifferences_data() {
-    QTest::addColumn<QString>("pair");
-    QTest::addColumn<int>("node");
-    QTest::newRow("load - crate, approaching") << "load - obstacle crate" << 8;
-    QTest::newRow("forearm - crate, approaching") << "link theta2 - obstacle crate" << 8;
-    QTest::newRow("forearm - floor") << "link theta2 - floor" << 20;
-    QTest::newRow("column - forearm (link - link)") << "link theta0 - link theta2" << 30;
-    QTest::newRow("load - upper arm (load - link)") << "load - link theta1" << 40;
-    QTest::newRow("base - crate (prismatic x_b)") << "link x_b - obstacle crate" << 10;
+namespace {
+struct DistanceGradientMatchesFiniteDifferencesRow {
+    std::string pair;
+    int node;
+};
+std::vector<Named<DistanceGradientMatchesFiniteDifferencesRow>>
+distanceGradientMatchesFiniteDifferencesRows() {
+    std::vector<Named<DistanceGradientMatchesFiniteDifferencesRow>> rows;
+    rows.push_back({"load - crate, approaching", {"load - obstacle crate", 8}});
+    rows.push_back({"forearm - crate, approaching", {"link theta2 - obstacle crate", 8}});
+    rows.push_back({"forearm - floor", {"link theta2 - floor", 20}});
+    rows.push_back({"column - forearm (link - link)", {"link theta0 - link theta2", 30}});
+    rows.push_back({"load - upper arm (load - link)", {"load - link theta1", 40}});
+    rows.push_back({"base - crate (prismatic x_b)", {"link x_b - obstacle crate", 10}});
+    return rows;
 }
+} // namespace
 
-void TstGeometry::distanceGradientMatchesFiniteDifferences() {
+MAXLOAD_DATA_TEST(distanceGradientMatchesFiniteDifferences,
+                  DistanceGradientMatchesFiniteDifferencesRow,
+                  (distanceGradientMatchesFiniteDifferencesRows())) {
     // n . (J_A p_A - J_B p_B) against central differences of Bullet's distance in every joint.
-    QFETCH(QString, pair);
-    QFETCH(int, node);
     const Scenario sc = scenarioFromJson(geometryDocument(true)).scenario;
     const Trajectory t = initialTrajectory(sc, 0.0);
     RobotGeometry g(sc);
     int k = -1;
     for (int i = 0; i < g.pairCount(); ++i)
-        if (QString::fromStdString(g.pairName(i)) == pair) k = i;
-    QVERIFY2(k >= 0, qPrintable(pair));
-    const Eigen::VectorXd q = t.q.col(node);
+        if (g.pairName(i) == row.pair) k = i;
+    VERIFY2(k >= 0, row.pair);
+    const Eigen::VectorXd q = t.q.col(row.node);
     g.closestAt(q);
     const double d0 = g.pairDistances()[static_cast<size_t>(k)];
-    QVERIFY(d0 > 0); // separated: the distance is smooth
+    VERIFY(d0 > 0); // separated: the distance is smooth
     const Eigen::VectorXd grad = g.distanceGradient(k);
     Eigen::VectorXd fd(q.size());
     const double h = 1e-6;
@@ -380,44 +352,44 @@ void TstGeometry::distanceGradientMatchesFiniteDifferences() {
         fd(i) = (dp - dm) / (2 * h);
     }
     const double err = (grad - fd).cwiseAbs().maxCoeff() / std::max(1.0, fd.cwiseAbs().maxCoeff());
-    QVERIFY2(err < 1e-6, qPrintable(QString("gradient error %1").arg(err)));
-    QVERIFY(grad.cwiseAbs().maxCoeff() > 1e-3); // it moves with q
-    qInfo("%s at node %d: d = %.4f m, |grad| = %.4f, relative error %.1e", qPrintable(pair), node,
-          d0, grad.norm(), err);
+    VERIFY2(err < 1e-6, argf("gradient error %1", err));
+    VERIFY(grad.cwiseAbs().maxCoeff() > 1e-3); // it moves with q
+    INFOF("%s at node %d: d = %.4f m, |grad| = %.4f, relative error %.1e", row.pair.c_str(),
+          row.node, d0, grad.norm(), err);
 }
 
-void TstGeometry::resultReportsClearance() {
+MAXLOAD_TEST(resultReportsClearance) {
     // The ILP's result carries the clearance of the initial and the optimal trajectory, and the
     // JSON summary and CSV show them; a scene without geometry gives nulls and empty cells.
     const Scenario sc = scenarioFromJson(geometryDocument(true)).scenario;
     IlpSolver solver(sc);
     const IlpResult r = solver.solve();
-    QCOMPARE(static_cast<int>(r.initialClearance.nodes.size()), sc.task.points + 1);
-    QCOMPARE(static_cast<int>(r.clearance.nodes.size()), sc.task.points + 1);
-    QVERIFY(r.initialClearance.collidingNodes > 0);
+    COMPARE(static_cast<int>(r.initialClearance.nodes.size()), sc.task.points + 1);
+    COMPARE(static_cast<int>(r.clearance.nodes.size()), sc.task.points + 1);
+    VERIFY(r.initialClearance.collidingNodes > 0);
     const Json j = resultSummaryJson(sc, r);
-    QVERIFY(j["min_clearance_initial"].is_number());
-    QCOMPARE(j["min_clearance_initial"].get<double>(), r.initialClearance.minimum);
-    QCOMPARE(j["colliding_nodes_initial"].get<int>(), r.initialClearance.collidingNodes);
-    QCOMPARE(j["clearance_required"].get<double>(), 0.02);
+    VERIFY(j["min_clearance_initial"].is_number());
+    COMPARE(j["min_clearance_initial"].get<double>(), r.initialClearance.minimum);
+    COMPARE(j["colliding_nodes_initial"].get<int>(), r.initialClearance.collidingNodes);
+    COMPARE(j["clearance_required"].get<double>(), 0.02);
     std::ostringstream csv;
     writeTrajectoryCsv(csv, sc, r.optimal);
     std::istringstream in(csv.str());
     std::string header, first;
     std::getline(in, header);
     std::getline(in, first);
-    QVERIFY(QString::fromStdString(header).endsWith(",min_clearance"));
+    VERIFY(header.ends_with(",min_clearance"));
     const double cell = std::stod(first.substr(first.rfind(',') + 1));
-    QVERIFY(std::fabs(cell - r.clearance.nodes.front().distance) < 1e-12);
+    VERIFY(std::fabs(cell - r.clearance.nodes.front().distance) < 1e-12);
 
     const Scenario plain = maxload::test::paperScenario();
     IlpSolver ps(plain);
     const IlpResult pr = ps.solve();
-    QVERIFY(pr.clearance.nodes.empty());
-    QVERIFY(resultSummaryJson(plain, pr)["min_clearance"].is_null());
+    VERIFY(pr.clearance.nodes.empty());
+    VERIFY(resultSummaryJson(plain, pr)["min_clearance"].is_null());
 }
 
-void TstGeometry::optimalTrajectoryKeepsClearance() {
+MAXLOAD_TEST(optimalTrajectoryKeepsClearance) {
     // The ILP with the linearized clearance rows: the initial straight path runs through the
     // crate, the optimal trajectory keeps d >= d_min at every node, and between the nodes (a 20x
     // finer grid, joints interpolated linearly) within 1 mm of it (issue 5), because the ILP
@@ -426,12 +398,11 @@ void TstGeometry::optimalTrajectoryKeepsClearance() {
     const Scenario sc = scenarioFromJson(geometryDocument(true)).scenario;
     IlpSolver solver(sc);
     const IlpResult r = solver.solve();
-    QCOMPARE(r.status, IlpStatus::Converged);
-    QVERIFY(r.initialClearance.collidingNodes > 0);
-    QCOMPARE(r.clearance.collidingNodes, 0);
-    QCOMPARE(r.clearance.closeNodes, 0);
-    QVERIFY2(r.clearance.minimum >= sc.geometry.clearance - 1e-9,
-             qPrintable(QString::number(r.clearance.minimum, 'g', 12)));
+    COMPARE(r.status, IlpStatus::Converged);
+    VERIFY(r.initialClearance.collidingNodes > 0);
+    COMPARE(r.clearance.collidingNodes, 0);
+    COMPARE(r.clearance.closeNodes, 0);
+    VERIFY2(r.clearance.minimum >= sc.geometry.clearance - 1e-9, str(r.clearance.minimum, 'g', 12));
     RobotGeometry g(sc);
     double fine = kInf;
     for (int j = 0; j < r.optimal.points; ++j)
@@ -440,27 +411,26 @@ void TstGeometry::optimalTrajectoryKeepsClearance() {
             const Eigen::VectorXd q = (1 - a) * r.optimal.q.col(j) + a * r.optimal.q.col(j + 1);
             fine = std::min(fine, g.closestAt(q).distance);
         }
-    QVERIFY2(fine >= sc.geometry.clearance - 1e-3, qPrintable(QString::number(fine, 'g', 12)));
-    QCOMPARE(r.clearance.fineMinimum, fine); // the report's own fine grid is the same one
-    QVERIFY(r.checks.defect <= 1e-10);
-    qInfo("with the crate: m_L = %.6f kg; clearance at the nodes %.6f m (%s), on the 20x grid "
+    VERIFY2(fine >= sc.geometry.clearance - 1e-3, str(fine, 'g', 12));
+    COMPARE(r.clearance.fineMinimum, fine); // the report's own fine grid is the same one
+    VERIFY(r.checks.defect <= 1e-10);
+    INFOF("with the crate: m_L = %.6f kg; clearance at the nodes %.6f m (%s), on the 20x grid "
           "%.6f m; initial path %d colliding nodes, deepest %.4f m",
           r.loadMass, r.clearance.minimum, r.clearance.minPair.c_str(), fine,
           r.initialClearance.collidingNodes, r.initialClearance.minimum);
 }
 
-void TstGeometry::noObstacleSameLoad() {
+MAXLOAD_TEST(noObstacleSameLoad) {
     // Geometry without obstacles (links, base, floor, load): nothing comes near contact in a way
     // the free joints can change, so the ILP gives the paper scene's m_L.
     const Scenario sc = scenarioFromJson(geometryDocument(false)).scenario;
     const Scenario paper = maxload::test::paperScenario();
     IlpSolver a(sc), b(paper);
     const IlpResult ra = a.solve(), rb = b.solve();
-    QCOMPARE(ra.status, IlpStatus::Converged);
-    QVERIFY2(
-        std::fabs(ra.loadMass - rb.loadMass) < 1e-9,
-        qPrintable(QString("%1 vs %2").arg(ra.loadMass, 0, 'g', 12).arg(rb.loadMass, 0, 'g', 12)));
-    QCOMPARE(ra.clearance.collidingNodes, 0);
+    COMPARE(ra.status, IlpStatus::Converged);
+    VERIFY2(std::fabs(ra.loadMass - rb.loadMass) < 1e-9,
+            argf("%1 vs %2", ra.loadMass, rb.loadMass));
+    COMPARE(ra.clearance.collidingNodes, 0);
 }
 
 namespace {
@@ -476,7 +446,7 @@ double sphereToBox(const Vec3& p, double r, const Vec3& c, const Vec3& h) {
 }
 } // namespace
 
-void TstGeometry::boxLinkAndTrack() {
+MAXLOAD_TEST(boxLinkAndTrack) {
     // The base as a box on x_b and the track as a fixed box under it: the carriage is not
     // checked against its own track, every other link and the load are; distances are the
     // analytic ones.
@@ -486,13 +456,13 @@ void TstGeometry::boxLinkAndTrack() {
     doc["geometry"]["track"] =
         Json::parse(R"({"position": [1.0, 0, -0.69], "half_extents": [1.2, 0.08, 0.02]})");
     const Scenario sc = scenarioFromJson(doc).scenario;
-    QVERIFY(sc.geometry.links[0].box);
+    VERIFY(sc.geometry.links[0].box);
     RobotGeometry g(sc);
-    QCOMPARE(pairNamed(g, "link x_b - track"), -1);
+    COMPARE(pairNamed(g, "link x_b - track"), -1);
     const int columnTrack = pairNamed(g, "link theta0 - track");
     const int loadTrack = pairNamed(g, "load - track");
     const int baseFloor = pairNamed(g, "link x_b - floor");
-    QVERIFY(columnTrack >= 0 && loadTrack >= 0 && baseFloor >= 0);
+    VERIFY(columnTrack >= 0 && loadTrack >= 0 && baseFloor >= 0);
     const Trajectory t = initialTrajectory(sc, 0.0);
     double worst = 0.0;
     for (int j : {0, 20, 50}) {
@@ -507,21 +477,21 @@ void TstGeometry::boxLinkAndTrack() {
         // the column capsule's lower end is 0.5 m below theta0, radius 0.08, above the track
         worst = std::max(worst, std::fabs(d[size_t(columnTrack)] - (0.67 - 0.5 - 0.08)));
     }
-    QVERIFY2(worst < 1e-9, qPrintable(QString::number(worst)));
-    qInfo("base box, track: largest error against the analytic distances %.1e m", worst);
+    VERIFY2(worst < 1e-9, str(worst));
+    INFOF("base box, track: largest error against the analytic distances %.1e m", worst);
 }
 
-void TstGeometry::loadRadiusFromDensity() {
+MAXLOAD_TEST(loadRadiusFromDensity) {
     // "load": {"density": rho}: the load sphere's radius follows m_L, r = (3 m / (4 pi rho))^(1/3);
     // the distance's derivative in m_L (the clearance rows' m_L coefficient) against central
     // differences; and the ILP keeps the clearance with the sphere at the optimal m_L.
     Json doc = geometryDocument(true);
     doc["geometry"]["load"] = Json::parse(R"({"density": 1000})");
     const Scenario sc = scenarioFromJson(doc).scenario;
-    QCOMPARE(sc.geometry.loadDensity, 1000.0);
+    COMPARE(sc.geometry.loadDensity, 1000.0);
     RobotGeometry g(sc);
     const int k = pairNamed(g, "load - obstacle crate");
-    QVERIFY(k >= 0);
+    VERIFY(k >= 0);
     const Trajectory t = initialTrajectory(sc, 0.0);
     const Eigen::VectorXd q = t.q.col(8); // approaching the crate
     const double m = 3.0;
@@ -531,7 +501,7 @@ void TstGeometry::loadRadiusFromDensity() {
     int load = -1;
     for (int b = 0; b < g.world().size(); ++b)
         if (g.bodyKind(b) == RobotGeometry::BodyKind::Load) load = b;
-    QCOMPARE(g.world().shape(load).radius, r);
+    COMPARE(g.world().shape(load).radius, r);
     const double dm = g.distanceLoadDerivative(k);
     const double step = 1e-4;
     g.setLoadMass(m + step);
@@ -541,23 +511,22 @@ void TstGeometry::loadRadiusFromDensity() {
     g.closestAt(q);
     const double dMinus = g.pairDistances()[size_t(k)];
     const double fd = (dPlus - dMinus) / (2 * step);
-    QVERIFY2(std::fabs(dm - fd) < 1e-6 * std::fabs(fd),
-             qPrintable(QString("%1 against %2").arg(dm).arg(fd)));
+    VERIFY2(std::fabs(dm - fd) < 1e-6 * std::fabs(fd), argf("%1 against %2", dm, fd));
 
     IlpSolver solver(sc);
     const IlpResult res = solver.solve();
-    QCOMPARE(res.status, IlpStatus::Converged);
-    QCOMPARE(res.clearance.collidingNodes, 0);
-    QCOMPARE(res.clearance.closeNodes, 0);
-    QVERIFY(res.clearance.fineMinimum >= sc.geometry.clearance - 1e-3);
-    qInfo("load of density 1000 kg/m^3: d distance / d m_L %.6g m/kg (central difference %.6g); "
+    COMPARE(res.status, IlpStatus::Converged);
+    COMPARE(res.clearance.collidingNodes, 0);
+    COMPARE(res.clearance.closeNodes, 0);
+    VERIFY(res.clearance.fineMinimum >= sc.geometry.clearance - 1e-3);
+    INFOF("load of density 1000 kg/m^3: d distance / d m_L %.6g m/kg (central difference %.6g); "
           "ILP m_L = %.6f kg, load radius %.4f m, clearance %.5f m at the nodes, %.5f m on the "
           "20x grid",
           dm, fd, res.loadMass, sc.geometry.loadRadiusAt(res.loadMass), res.clearance.minimum,
           res.clearance.fineMinimum);
 }
 
-void TstGeometry::endPoseInsideObstacleIsInfeasible() {
+MAXLOAD_TEST(endPoseInsideObstacleIsInfeasible) {
     // The crate moved onto the goal point: the goal pose is fixed by the task, so no trajectory
     // can keep d_min there. The solver says so before any LP, naming the pose and the pair.
     Json doc = geometryDocument(true);
@@ -565,14 +534,12 @@ void TstGeometry::endPoseInsideObstacleIsInfeasible() {
     const Scenario sc = scenarioFromJson(doc).scenario;
     IlpSolver solver(sc);
     const IlpResult r = solver.solve();
-    QCOMPARE(r.status, IlpStatus::Infeasible);
-    QCOMPARE(r.lpSolves, 0);
-    QVERIFY2(QString::fromStdString(r.message).startsWith("at the goal pose (t = 2.4 s) "),
-             r.message.c_str());
-    QVERIFY2(QString::fromStdString(r.message).contains("obstacle crate"), r.message.c_str());
-    QCOMPARE(r.infeasibleGroups.size(), size_t(1));
-    QVERIFY(QString::fromStdString(r.infeasibleGroups[0]).startsWith("clearance at the goal pose"));
+    COMPARE(r.status, IlpStatus::Infeasible);
+    COMPARE(r.lpSolves, 0);
+    VERIFY2(r.message.starts_with("at the goal pose (t = 2.4 s) "), r.message.c_str());
+    VERIFY2(contains(r.message, "obstacle crate"), r.message);
+    COMPARE(r.infeasibleGroups.size(), size_t(1));
+    VERIFY(r.infeasibleGroups[0].starts_with("clearance at the goal pose"));
 }
 
-QTEST_GUILESS_MAIN(TstGeometry)
-#include "tst_geometry.moc"
+MAXLOAD_TEST_MAIN("TstGeometry")

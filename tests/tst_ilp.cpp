@@ -14,42 +14,41 @@ using namespace maxload::test;
 
 namespace {
 Scenario sc = paperScenario();
-IlpResult paper; // solved once in initTestCase
+/// The paper scene solved once, by the first test that asks.
+const IlpResult& paper() {
+    static const IlpResult r = IlpSolver(sc).solve();
+    return r;
+}
 } // namespace
 
-MAXLOAD_TEST(initTestCase) {
-    IlpSolver solver(sc);
-    paper = solver.solve();
-}
-
 MAXLOAD_TEST(paperSceneConverges) {
-    COMPARE(paper.status, IlpStatus::Converged);
-    COMPARE(paper.optimalSource, std::string("ilp"));
+    COMPARE(paper().status, IlpStatus::Converged);
+    COMPARE(paper().optimalSource, std::string("ilp"));
     // MODEL.md: a capacity of a few kg on the initial trajectory, raised by roughly half again.
-    VERIFY2(paper.initialCapacity.capacity > 2.0 && paper.initialCapacity.capacity < 2.5,
-            str(paper.initialCapacity.capacity));
-    VERIFY2(paper.loadMass > 1.4 * paper.initialCapacity.capacity, str(paper.loadMass));
-    VERIFY(paper.loadMass > 3.40 && paper.loadMass < 3.55);
-    VERIFY(paper.lpSolves <= 40);
-    VERIFY(!paper.history.empty());
-    VERIFY(std::fabs(paper.history.back() - paper.loadMass) < 1e-12);
-    COMPARE(static_cast<int>(paper.iterations.size()), paper.lpSolves);
-    for (const auto& it : paper.iterations) {
+    VERIFY2(paper().initialCapacity.capacity > 2.0 && paper().initialCapacity.capacity < 2.5,
+            str(paper().initialCapacity.capacity));
+    VERIFY2(paper().loadMass > 1.4 * paper().initialCapacity.capacity, str(paper().loadMass));
+    VERIFY(paper().loadMass > 3.40 && paper().loadMass < 3.55);
+    VERIFY(paper().lpSolves <= 40);
+    VERIFY(!paper().history.empty());
+    VERIFY(std::fabs(paper().history.back() - paper().loadMass) < 1e-12);
+    COMPARE(static_cast<int>(paper().iterations.size()), paper().lpSolves);
+    for (const auto& it : paper().iterations) {
         VERIFY(it.lpRows > 0 && it.lpCols > 0);
         VERIFY(it.phase == "ascent" || it.phase == "polish");
     }
     INFOF("capacity %.6f kg (%s) -> m_L %.6f kg in %d LP solves, %.2f s",
-          paper.initialCapacity.capacity, paper.initialCapacity.message.c_str(), paper.loadMass,
-          paper.lpSolves, paper.solveSeconds);
+          paper().initialCapacity.capacity, paper().initialCapacity.message.c_str(),
+          paper().loadMass, paper().lpSolves, paper().solveSeconds);
 }
 
 MAXLOAD_TEST(resultSatisfiesTheDiscreteProblem) {
-    const auto& c = paper.checks;
+    const auto& c = paper().checks;
     VERIFY2(c.defect <= 1e-10, argf("Euler defect %1", c.defect));
     VERIFY2(c.maxTorqueViolationNodes <= 1e-9, argf("window %1", c.maxTorqueViolationNodes));
-    VERIFY(paper.endError <= 1e-9);
+    VERIFY(paper().endError <= 1e-9);
     VERIFY(c.endToolError <= 1e-9);
-    const Trajectory& t = paper.optimal;
+    const Trajectory& t = paper().optimal;
     // joint limits at every node
     for (int j = 0; j <= t.points; ++j)
         for (int i = 0; i < sc.model.dof(); ++i) {
@@ -99,7 +98,7 @@ MAXLOAD_TEST(fixedPathCapacity) {
 MAXLOAD_TEST(eulerResimulationReproducesStates) {
     // Re-simulate the optimal torques through the discrete dynamics (eq. 13) from X(0): the
     // states must come back (the result is dynamically consistent, not just LP-feasible).
-    const Trajectory& t = paper.optimal;
+    const Trajectory& t = paper().optimal;
     const StateSpaceDynamics dyn(sc.model);
     const PrescribedMotion pm = prescribedMotion(sc);
     const int nf = dyn.freeCount();
@@ -234,28 +233,21 @@ MAXLOAD_TEST(cancelWithinOneLpSolve) {
 }
 
 namespace {
-struct Row_simplexAndInteriorPointAgree {
+struct SimplexAndInteriorPointAgreeRow {
     int points;
 };
-std::vector<Named<Row_simplexAndInteriorPointAgree>> simplexAndInteriorPointAgree_rows() {
-    std::vector<Named<Row_simplexAndInteriorPointAgree>> rows;
-    // (At m = 20 the two reach different local optima, 3.5404 and 3.5552 kg: the coarse grid
-    // has several, and which one the ascent ends in depends on the LP's choice of vertex.)
-    rows.push_back({"m = 50", {50}});
-    rows.push_back({"m = 100", {100}});
-    return rows;
-}
 } // namespace
 
-MAXLOAD_DATA_TEST(simplexAndInteriorPointAgree, Row_simplexAndInteriorPointAgree,
-                  simplexAndInteriorPointAgree_rows()) {
+// (At m = 20 the two reach different local optima, 3.5404 and 3.5552 kg: the coarse grid
+// has several, and which one the ascent ends in depends on the LP's choice of vertex.)
+MAXLOAD_DATA_TEST(simplexAndInteriorPointAgree, SimplexAndInteriorPointAgreeRow,
+                  {{"m = 50", {50}}, {"m = 100", {100}}}) {
     // The whole ILP with the simplex alone and with the interior point (the default): both
     // converge to a consistent trajectory and the same load. Their LP solutions differ where the
     // LP optimum is not unique (the simplex returns a vertex, the interior point the middle of
     // the optimal face), so the iterates take different paths to the same local optimum.
-    const int& points = row.points;
     Scenario a = sc, b = sc;
-    a.task.points = b.task.points = points;
+    a.task.points = b.task.points = row.points;
     a.solver.lpMethod = LpAlgorithm::Simplex;
     b.solver.lpMethod = LpAlgorithm::InteriorPoint;
     IlpSolver sa(a), sb(b);

@@ -1,14 +1,13 @@
 // Scene files: the paper scene loads as MODEL.md fixes it; every bad input of MODEL.md's list
 // gives a clear error naming its field by JSON pointer.
 
+#include "CoreTest.h"
 #include "TestSupport.h"
 
 #include "ilp/IlpSolver.h"
 #include "kinematics/Kinematics.h"
 #include "scene/Expression.h"
 
-#include <QElapsedTimer>
-#include <QtTest>
 #include <fstream>
 #include <numbers>
 #include <optional>
@@ -30,9 +29,9 @@ std::optional<ScenarioError> refusal(const Json& doc) {
     return std::nullopt;
 }
 
-bool namesIssue(const ScenarioError& e, const QString& pointer, const QString& message,
+bool namesIssue(const ScenarioError& e, const std::string& pointer, const std::string& message,
                 bool prefix = false) {
-    const std::string p = pointer.toStdString(), msg = message.toStdString();
+    const std::string p = pointer, msg = message;
     for (const auto& is : e.issues()) {
         const bool at = prefix ? (p.empty() || is.pointer.rfind(p, 0) == 0) : is.pointer == p;
         if (at && is.message.find(msg) != std::string::npos) return true;
@@ -41,690 +40,513 @@ bool namesIssue(const ScenarioError& e, const QString& pointer, const QString& m
 }
 } // namespace
 
-class TstScene : public QObject {
-    Q_OBJECT
-private slots:
-    void paperSceneLoads();
-    void expressions_data();
-    void expressions();
-    void badExpressions();
-    void overrides();
-    void overrideErrors();
-    void unknownKeysWarn();
-    void badInput_data();
-    void badInput();
-    void executionSettings_data();
-    void executionSettings();
-    void executionDefaultsFollowTheLp();
-    void badTask_data();
-    void badTask();
-    void singularGoal();
-    void singularStart();
-    void malformedJson();
-    void hugeNumbers();
-    void hostileFiles_data();
-    void hostileFiles();
-    void hostileInputs();
-    void absurdNumbersRefused_data();
-    void absurdNumbersRefused();
-    void repeatedNamesOnce();
-    void deepOverrideRefused();
-    void allErrorsReported();
-};
-
-void TstScene::paperSceneLoads() {
+MAXLOAD_TEST(paperSceneLoads) {
     const auto ls = loadScenarioFile(scenePath("puma_tracked.json"));
-    QVERIFY(ls.warnings.empty());
+    VERIFY(ls.warnings.empty());
     const Scenario& sc = ls.scenario;
     const RobotModel& m = sc.model;
-    QCOMPARE(m.dof(), 4);
-    QCOMPARE(m.joint(0).name, std::string("theta0"));
-    QCOMPARE(m.joint(3).name, std::string("x_b"));
-    QCOMPARE(m.joint(3).type, JointType::Prismatic);
+    COMPARE(m.dof(), 4);
+    COMPARE(m.joint(0).name, std::string("theta0"));
+    COMPARE(m.joint(3).name, std::string("x_b"));
+    COMPARE(m.joint(3).type, JointType::Prismatic);
     // Motors in the order (x_b, theta0, theta1, theta2) of MODEL.md.
-    QCOMPARE(m.joint(3).motor.K1, 40.62);
-    QCOMPARE(m.joint(0).motor.K2, 1.75);
-    QCOMPARE(m.joint(1).motor.K1, 30.0);
-    QCOMPARE(m.joint(2).motor.K1, 6.67);
-    QCOMPARE(m.joint(1).lower, -std::numbers::pi / 3);
+    COMPARE(m.joint(3).motor.K1, 40.62);
+    COMPARE(m.joint(0).motor.K2, 1.75);
+    COMPARE(m.joint(1).motor.K1, 30.0);
+    COMPARE(m.joint(2).motor.K1, 6.67);
+    COMPARE(m.joint(1).lower, -std::numbers::pi / 3);
     // Link 2's COM (-0.25, 0, 0.1) from the elbow in its link frame is (0, 0.1, 0.25) in the
     // shoulder joint frame; its inertia diag(0, 0.2, 0.2) becomes diag(0.2, 0.2, 0).
-    QVERIFY((m.joint(1).body.com - Vec3(0, 0.1, 0.25)).norm() < 1e-15);
-    QVERIFY((m.joint(1).body.inertia - Vec3(0.2, 0.2, 0).asDiagonal().toDenseMatrix()).norm() <
-            1e-15);
-    QVERIFY((m.joint(2).body.com - Vec3(0, 0, 0.25)).norm() < 1e-15);
-    QCOMPARE(m.prescribedJoints(), std::vector<int>{2});
-    QCOMPARE(m.freeJoints(), (std::vector<int>{0, 1, 3}));
-    QCOMPARE(sc.task.points, 50);
-    QCOMPARE(sc.task.redundancyEnd[0], 2 * std::numbers::pi / 5);
+    VERIFY((m.joint(1).body.com - Vec3(0, 0.1, 0.25)).norm() < 1e-15);
+    VERIFY((m.joint(1).body.inertia - Vec3(0.2, 0.2, 0).asDiagonal().toDenseMatrix()).norm() <
+           1e-15);
+    VERIFY((m.joint(2).body.com - Vec3(0, 0, 0.25)).norm() < 1e-15);
+    COMPARE(m.prescribedJoints(), std::vector<int>{2});
+    COMPARE(m.freeJoints(), (std::vector<int>{0, 1, 3}));
+    COMPARE(sc.task.points, 50);
+    COMPARE(sc.task.redundancyEnd[0], 2 * std::numbers::pi / 5);
 }
 
-void TstScene::expressions_data() {
-    QTest::addColumn<QString>("text");
-    QTest::addColumn<double>("value");
-    QTest::newRow("number") << "2.5" << 2.5;
-    QTest::newRow("pi/4") << "pi/4" << std::numbers::pi / 4;
-    QTest::newRow("2*pi/5") << "2*pi/5" << 2 * std::numbers::pi / 5;
-    QTest::newRow("-3*pi/4") << "-3*pi/4" << -3 * std::numbers::pi / 4;
-    QTest::newRow("parens") << "(1 + 2) * 3 - 4 / 8" << 8.5;
-    QTest::newRow("exponent") << "1e-3" << 1e-3;
+namespace {
+struct ExpressionsRow {
+    std::string text;
+    double value;
+};
+} // namespace
+
+MAXLOAD_DATA_TEST(expressions, ExpressionsRow,
+                  {{"number", {"2.5", 2.5}},
+                   {"pi/4", {"pi/4", std::numbers::pi / 4}},
+                   {"2*pi/5", {"2*pi/5", 2 * std::numbers::pi / 5}},
+                   {"-3*pi/4", {"-3*pi/4", -3 * std::numbers::pi / 4}},
+                   {"parens", {"(1 + 2) * 3 - 4 / 8", 8.5}},
+                   {"exponent", {"1e-3", 1e-3}}}) {
+    const auto v = evaluateExpression(row.text);
+    VERIFY(v.has_value());
+    COMPARE(*v, row.value);
 }
 
-void TstScene::expressions() {
-    QFETCH(QString, text);
-    QFETCH(double, value);
-    const auto v = evaluateExpression(text.toStdString());
-    QVERIFY(v.has_value());
-    QCOMPARE(*v, value);
-}
-
-void TstScene::badExpressions() {
+MAXLOAD_TEST(badExpressions) {
     std::string why;
-    QVERIFY(!evaluateExpression("pi/", &why));
-    QVERIFY(why.find("unexpected end") != std::string::npos);
-    QVERIFY(!evaluateExpression("1/0", &why));
-    QVERIFY(why.find("division by zero") != std::string::npos);
-    QVERIFY(!evaluateExpression("nan", &why));
-    QVERIFY(!evaluateExpression("2 pi", &why));
+    VERIFY(!evaluateExpression("pi/", &why));
+    VERIFY(why.find("unexpected end") != std::string::npos);
+    VERIFY(!evaluateExpression("1/0", &why));
+    VERIFY(why.find("division by zero") != std::string::npos);
+    VERIFY(!evaluateExpression("nan", &why));
+    VERIFY(!evaluateExpression("2 pi", &why));
 }
 
-void TstScene::overrides() {
+MAXLOAD_TEST(overrides) {
     Json doc = paperDocument();
     applyOverride(doc, "joints.theta1.motor.K1", "35");
     applyOverride(doc, "task.redundancy.beta.end", "pi/2");
     applyOverride(doc, "solver.lp", "condensed");
     applyOverride(doc, "joints.3.body.mass", "30");
     const Scenario sc = scenarioFromJson(doc).scenario;
-    QCOMPARE(sc.model.joint(1).motor.K1, 35.0);
-    QCOMPARE(sc.task.redundancyEnd[0], std::numbers::pi / 2);
-    QCOMPARE(sc.solver.lp, LpForm::Condensed);
-    QCOMPARE(sc.model.joint(3).body.mass, 30.0);
-    QCOMPARE(pointerOfPath(doc, "joints.theta1.motor.K1"), std::string("/joints/1/motor/K1"));
+    COMPARE(sc.model.joint(1).motor.K1, 35.0);
+    COMPARE(sc.task.redundancyEnd[0], std::numbers::pi / 2);
+    COMPARE(sc.solver.lp, LpForm::Condensed);
+    COMPARE(sc.model.joint(3).body.mass, 30.0);
+    COMPARE(pointerOfPath(doc, "joints.theta1.motor.K1"), std::string("/joints/1/motor/K1"));
 }
 
-void TstScene::overrideErrors() {
+MAXLOAD_TEST(overrideErrors) {
     Json doc = paperDocument();
     try {
         applyOverride(doc, "joints.theta9.motor.K1", "1");
-        QFAIL("expected an error");
+        FAIL("expected an error");
     } catch (const ScenarioError& e) {
-        QVERIFY2(std::string(e.what()).find("no element named 'theta9'") != std::string::npos,
-                 e.what());
+        VERIFY2(std::string(e.what()).find("no element named 'theta9'") != std::string::npos,
+                e.what());
     }
     try {
         applyOverride(doc, "task.nothing.here", "1");
-        QFAIL("expected an error");
+        FAIL("expected an error");
     } catch (const ScenarioError& e) {
-        QVERIFY2(std::string(e.what()).find("has no key 'nothing'") != std::string::npos, e.what());
+        VERIFY2(std::string(e.what()).find("has no key 'nothing'") != std::string::npos, e.what());
     }
 }
 
-void TstScene::unknownKeysWarn() {
+MAXLOAD_TEST(unknownKeysWarn) {
     Json doc = paperDocument();
     doc["task"]["durration"] = 3.0;
     const auto ls = scenarioFromJson(doc);
-    QCOMPARE(ls.warnings.size(), size_t(1));
-    QCOMPARE(ls.warnings[0].pointer, std::string("/task/durration"));
-    QVERIFY(ls.warnings[0].message.find("unknown key") != std::string::npos);
+    COMPARE(ls.warnings.size(), size_t(1));
+    COMPARE(ls.warnings[0].pointer, std::string("/task/durration"));
+    VERIFY(ls.warnings[0].message.find("unknown key") != std::string::npos);
 }
 
 // Each row edits the paper scene at a dotted path (empty value: remove the key) and expects an
 // error at `pointer` whose message contains `message`.
-void TstScene::badInput_data() {
-    QTest::addColumn<QString>("path");
-    QTest::addColumn<QString>("value");
-    QTest::addColumn<QString>("pointer");
-    QTest::addColumn<QString>("message");
-    QTest::newRow("missing field") << "task.duration"
-                                   << ""
-                                   << "/task/duration"
-                                   << "is missing";
-    QTest::newRow("wrong type") << "task.points"
-                                << "\"fifty\""
-                                << "/task/points"
-                                << "must be an integer";
-    QTest::newRow("fractional m") << "task.points"
-                                  << "50.5"
-                                  << "/task/points"
-                                  << "must be an integer";
-    QTest::newRow("wrong type vector") << "task.start"
-                                       << "[0.5, 0.2]"
-                                       << "/task/start"
-                                       << "array of 3 numbers";
-    QTest::newRow("NaN") << "task.duration"
-                         << "\"nan\""
-                         << "/task/duration"
-                         << "not a number";
-    QTest::newRow("infinite") << "task.duration"
-                              << "\"1e999\""
-                              << "/task/duration"
-                              << "not finite";
-    QTest::newRow("expression inf") << "joints.theta0.motor.K1"
-                                    << "\"1/0\""
-                                    << "/joints/0/motor/K1"
-                                    << "division by zero";
-    QTest::newRow("zero mass") << "joints.theta1.body.mass"
-                               << "0"
-                               << "/joints/1/body/mass"
-                               << "mass must be > 0";
-    QTest::newRow("negative mass") << "joints.x_b.body.mass"
-                                   << "-21"
-                                   << "/joints/3/body/mass"
-                                   << "mass must be > 0";
-    QTest::newRow("asymmetric inertia") << "joints.theta0.body.inertia"
-                                        << "[[0.2,0.1,0],[0,0.2,0],[0,0,0]]"
-                                        << "/joints/0/body/inertia"
-                                        << "symmetric";
-    QTest::newRow("indefinite inertia") << "joints.theta0.body.inertia"
-                                        << "[[0.2,0,0],[0,-0.2,0],[0,0,0]]"
-                                        << "/joints/0/body/inertia"
-                                        << "positive semi-definite";
-    QTest::newRow("K1 zero") << "joints.theta1.motor.K1"
-                             << "0"
-                             << "/joints/1/motor/K1"
-                             << "K1 must be > 0";
-    QTest::newRow("K2 negative") << "joints.theta1.motor.K2"
-                                 << "-1"
-                                 << "/joints/1/motor/K2"
-                                 << "K2 must be >= 0";
-    QTest::newRow("T zero") << "task.duration"
-                            << "0"
-                            << "/task/duration"
-                            << "must be > 0";
-    QTest::newRow("T negative") << "task.duration"
-                                << "-2.4"
-                                << "/task/duration"
-                                << "must be > 0";
-    QTest::newRow("m too small") << "task.points"
-                                 << "1"
-                                 << "/task/points"
-                                 << "at least 2";
-    QTest::newRow("m absurd") << "task.points"
-                              << "100000000"
-                              << "/task/points"
-                              << "beyond the supported maximum";
-    QTest::newRow("bad joint type") << "joints.theta0.type"
-                                    << "\"spherical\""
-                                    << "/joints/0/type"
-                                    << "revolute";
-    QTest::newRow("unknown parent") << "joints.theta0.parent"
-                                    << "\"base\""
-                                    << "/joints/0/parent"
-                                    << "no joint named 'base'";
-    QTest::newRow("zero axis") << "joints.theta0.axis"
-                               << "[0,0,0]"
-                               << "/joints/0/axis"
-                               << "zero vector";
-    QTest::newRow("limits crossed") << "joints.theta1.limits.lower"
-                                    << "2"
-                                    << "/joints/1/limits"
-                                    << "must be below";
-    QTest::newRow("bad lp form") << "solver.lp"
-                                 << "\"dense\""
-                                 << "/solver/lp"
-                                 << "sparse";
-    QTest::newRow("bad version") << "format_version"
-                                 << "7"
-                                 << "/format_version"
-                                 << "not supported";
-    QTest::newRow("tool joint") << "tool.joint"
-                                << "\"wrist\""
-                                << "/tool/joint"
-                                << "no joint named 'wrist'";
-    QTest::newRow("negative tolerance") << "task.end_tolerance.position"
-                                        << "-1"
-                                        << "/task/end_tolerance/position"
-                                        << ">= 0";
-}
+namespace {
+/// A row that edits a scene at a dotted path (empty value: remove the key) and expects an error
+/// at `pointer` whose message contains `message`.
+struct EditRow {
+    std::string path;
+    std::string value;
+    std::string pointer;
+    std::string message;
+};
+} // namespace
 
-void TstScene::badInput() {
-    QFETCH(QString, path);
-    QFETCH(QString, value);
-    QFETCH(QString, pointer);
-    QFETCH(QString, message);
+MAXLOAD_DATA_TEST(
+    badInput, EditRow,
+    {{"missing field", {"task.duration", "", "/task/duration", "is missing"}},
+     {"wrong type", {"task.points", "\"fifty\"", "/task/points", "must be an integer"}},
+     {"fractional m", {"task.points", "50.5", "/task/points", "must be an integer"}},
+     {"wrong type vector", {"task.start", "[0.5, 0.2]", "/task/start", "array of 3 numbers"}},
+     {"NaN", {"task.duration", "\"nan\"", "/task/duration", "not a number"}},
+     {"infinite", {"task.duration", "\"1e999\"", "/task/duration", "not finite"}},
+     {"expression inf",
+      {"joints.theta0.motor.K1", "\"1/0\"", "/joints/0/motor/K1", "division by zero"}},
+     {"zero mass", {"joints.theta1.body.mass", "0", "/joints/1/body/mass", "mass must be > 0"}},
+     {"negative mass", {"joints.x_b.body.mass", "-21", "/joints/3/body/mass", "mass must be > 0"}},
+     {"asymmetric inertia",
+      {"joints.theta0.body.inertia", "[[0.2,0.1,0],[0,0.2,0],[0,0,0]]", "/joints/0/body/inertia",
+       "symmetric"}},
+     {"indefinite inertia",
+      {"joints.theta0.body.inertia", "[[0.2,0,0],[0,-0.2,0],[0,0,0]]", "/joints/0/body/inertia",
+       "positive semi-definite"}},
+     {"K1 zero", {"joints.theta1.motor.K1", "0", "/joints/1/motor/K1", "K1 must be > 0"}},
+     {"K2 negative", {"joints.theta1.motor.K2", "-1", "/joints/1/motor/K2", "K2 must be >= 0"}},
+     {"T zero", {"task.duration", "0", "/task/duration", "must be > 0"}},
+     {"T negative", {"task.duration", "-2.4", "/task/duration", "must be > 0"}},
+     {"m too small", {"task.points", "1", "/task/points", "at least 2"}},
+     {"m absurd", {"task.points", "100000000", "/task/points", "beyond the supported maximum"}},
+     {"bad joint type", {"joints.theta0.type", "\"spherical\"", "/joints/0/type", "revolute"}},
+     {"unknown parent",
+      {"joints.theta0.parent", "\"base\"", "/joints/0/parent", "no joint named 'base'"}},
+     {"zero axis", {"joints.theta0.axis", "[0,0,0]", "/joints/0/axis", "zero vector"}},
+     {"limits crossed", {"joints.theta1.limits.lower", "2", "/joints/1/limits", "must be below"}},
+     {"bad lp form", {"solver.lp", "\"dense\"", "/solver/lp", "sparse"}},
+     {"bad version", {"format_version", "7", "/format_version", "not supported"}},
+     {"tool joint", {"tool.joint", "\"wrist\"", "/tool/joint", "no joint named 'wrist'"}},
+     {"negative tolerance",
+      {"task.end_tolerance.position", "-1", "/task/end_tolerance/position", ">= 0"}}}) {
     Json doc = paperDocument();
-    if (value.isEmpty()) {
-        const std::string ptr = pointerOfPath(doc, path.toStdString());
+    if (row.value.empty()) {
+        const std::string ptr = pointerOfPath(doc, row.path);
         const auto slash = ptr.rfind('/');
         doc[Json::json_pointer(ptr.substr(0, slash))].erase(ptr.substr(slash + 1));
     } else {
-        applyOverride(doc, path.toStdString(), value.toStdString());
+        applyOverride(doc, row.path, row.value);
     }
     const auto e = refusal(doc);
-    QVERIFY2(e, "the scene was accepted");
-    QVERIFY2(namesIssue(*e, pointer, message), e->what());
+    VERIFY2(e, "the scene was accepted");
+    VERIFY2(namesIssue(*e, row.pointer, row.message), e->what());
 }
 
 // The settings of issue 10 (transcription, torque reserve, closed-loop check) on the defaults
 // scene: each bad value is named by its pointer.
-void TstScene::executionSettings_data() {
-    QTest::addColumn<QString>("path");
-    QTest::addColumn<QString>("value");
-    QTest::addColumn<QString>("pointer");
-    QTest::addColumn<QString>("message");
-    QTest::newRow("reserve 0.5") << "task.torque_reserve"
-                                 << "0.5"
-                                 << "/task/torque_reserve"
-                                 << "must be in [0, 0.5)";
-    QTest::newRow("negative reserve") << "task.torque_reserve"
-                                      << "-0.01"
-                                      << "/task/torque_reserve"
-                                      << "must be in [0, 0.5)";
-    QTest::newRow("unknown transcription") << "solver.transcription"
-                                           << "\"rk4\""
-                                           << "/solver/transcription"
-                                           << "must be \"trapezoidal\" or \"euler\"";
-    QTest::newRow("condensed with trapezoidal") << "solver.lp"
-                                                << "\"condensed\""
-                                                << "/solver/transcription"
-                                                << "written for \"euler\"";
-    QTest::newRow("too few RK4 steps") << "checks.tracking.substeps"
-                                       << "5"
-                                       << "/checks/tracking/substeps"
-                                       << "20 to 1000";
-    QTest::newRow("zero frequency") << "checks.tracking.natural_frequency"
-                                    << "0"
-                                    << "/checks/tracking/natural_frequency"
-                                    << "must be > 0";
-    QTest::newRow("negative tolerance") << "checks.tracking.tolerance"
-                                        << "-1"
-                                        << "/checks/tracking/tolerance"
-                                        << "must be > 0";
-}
-
-void TstScene::executionSettings() {
-    QFETCH(QString, path);
-    QFETCH(QString, value);
-    QFETCH(QString, pointer);
-    QFETCH(QString, message);
+MAXLOAD_DATA_TEST(
+    executionSettings, EditRow,
+    {{"reserve 0.5", {"task.torque_reserve", "0.5", "/task/torque_reserve", "must be in [0, 0.5)"}},
+     {"negative reserve",
+      {"task.torque_reserve", "-0.01", "/task/torque_reserve", "must be in [0, 0.5)"}},
+     {"unknown transcription",
+      {"solver.transcription", "\"rk4\"", "/solver/transcription",
+       "must be \"trapezoidal\" or \"euler\""}},
+     {"condensed with trapezoidal",
+      {"solver.lp", "\"condensed\"", "/solver/transcription", "written for \"euler\""}},
+     {"too few RK4 steps",
+      {"checks.tracking.substeps", "5", "/checks/tracking/substeps", "20 to 1000"}},
+     {"zero frequency",
+      {"checks.tracking.natural_frequency", "0", "/checks/tracking/natural_frequency",
+       "must be > 0"}},
+     {"negative tolerance",
+      {"checks.tracking.tolerance", "-1", "/checks/tracking/tolerance", "must be > 0"}}}) {
     Json doc = defaultDocument();
-    applyOverride(doc, path.toStdString(), value.toStdString());
+    applyOverride(doc, row.path, row.value);
     const auto e = refusal(doc);
-    QVERIFY2(e, "the scene was accepted");
-    QVERIFY2(namesIssue(*e, pointer, message), e->what());
+    VERIFY2(e, "the scene was accepted");
+    VERIFY2(namesIssue(*e, row.pointer, row.message), e->what());
 }
 
 // A scene that names none of them gets trapezoidal, r = 0.05 and w = 1e-3; LPs that go to the
 // simplex (condensed, or lp_method simplex) default to euler (condensed) and w = 0.
-void TstScene::executionDefaultsFollowTheLp() {
+MAXLOAD_TEST(executionDefaultsFollowTheLp) {
     Json doc = defaultDocument();
     doc["solver"].erase("transcription");
     doc["solver"].erase("torque_rate_weight");
     doc["task"].erase("torque_reserve");
     doc.erase("checks");
     const Scenario a = scenarioFromJson(doc).scenario;
-    QCOMPARE(a.solver.transcription, Transcription::Trapezoidal);
-    QCOMPARE(a.solver.torqueRateWeight, 1e-3);
-    QCOMPARE(a.task.torqueReserve, 0.05);
-    QCOMPARE(a.tracking.naturalFrequency, 20.0);
-    QCOMPARE(a.tracking.tolerance, 5e-3);
+    COMPARE(a.solver.transcription, Transcription::Trapezoidal);
+    COMPARE(a.solver.torqueRateWeight, 1e-3);
+    COMPARE(a.task.torqueReserve, 0.05);
+    COMPARE(a.tracking.naturalFrequency, 20.0);
+    COMPARE(a.tracking.tolerance, 5e-3);
     doc["solver"]["lp"] = "condensed";
     const Scenario b = scenarioFromJson(doc).scenario;
-    QCOMPARE(b.solver.transcription, Transcription::Euler);
-    QCOMPARE(b.solver.torqueRateWeight, 0.0);
+    COMPARE(b.solver.transcription, Transcription::Euler);
+    COMPARE(b.solver.torqueRateWeight, 0.0);
     doc["solver"]["lp"] = "sparse";
     doc["solver"]["lp_method"] = "simplex";
     const Scenario c = scenarioFromJson(doc).scenario;
-    QCOMPARE(c.solver.transcription, Transcription::Trapezoidal);
-    QCOMPARE(c.solver.torqueRateWeight, 0.0);
+    COMPARE(c.solver.transcription, Transcription::Trapezoidal);
+    COMPARE(c.solver.torqueRateWeight, 0.0);
 }
 
 // Tasks that load but cannot be set up: the initial trajectory names the field.
-void TstScene::badTask_data() {
-    QTest::addColumn<QString>("path");
-    QTest::addColumn<QString>("value");
-    QTest::addColumn<QString>("pointer");
-    QTest::addColumn<QString>("message");
-    QTest::newRow("start out of reach") << "task.start"
-                                        << "[0.5, 0.2, 2.0]"
-                                        << "/task/start"
-                                        << "out of reach";
-    QTest::newRow("goal out of reach") << "task.goal"
-                                       << "[1.3, 0.4, 1.5]"
-                                       << "/task/goal"
-                                       << "out of reach";
-    QTest::newRow("start beyond the track") << "task.start"
-                                            << "[-0.5, 0.2, 0.3]"
-                                            << "/task/start"
-                                            << "outside its limits";
-    QTest::newRow("goal beyond the track") << "task.goal"
-                                           << "[2.5, 0.4, 0.3]"
-                                           << "/task/goal"
-                                           << "outside its limits";
-    QTest::newRow("wrong branch") << "task.branch.det_sign"
-                                  << "1"
-                                  << "/task/branch/det_sign"
-                                  << "other branch";
-}
-
-void TstScene::badTask() {
-    QFETCH(QString, path);
-    QFETCH(QString, value);
-    QFETCH(QString, pointer);
-    QFETCH(QString, message);
+MAXLOAD_DATA_TEST(
+    badTask, EditRow,
+    {{"start out of reach", {"task.start", "[0.5, 0.2, 2.0]", "/task/start", "out of reach"}},
+     {"goal out of reach", {"task.goal", "[1.3, 0.4, 1.5]", "/task/goal", "out of reach"}},
+     {"start beyond the track",
+      {"task.start", "[-0.5, 0.2, 0.3]", "/task/start", "outside its limits"}},
+     {"goal beyond the track",
+      {"task.goal", "[2.5, 0.4, 0.3]", "/task/goal", "outside its limits"}},
+     {"wrong branch", {"task.branch.det_sign", "1", "/task/branch/det_sign", "other branch"}}}) {
     Json doc = paperDocument();
-    applyOverride(doc, path.toStdString(), value.toStdString());
+    applyOverride(doc, row.path, row.value);
     const Scenario sc = scenarioFromJson(doc).scenario;
     try {
         initialTrajectory(sc);
-        QFAIL("the task was accepted");
+        FAIL("the task was accepted");
     } catch (const ScenarioError& e) {
         const auto& is = e.issues().front();
-        QVERIFY2(is.pointer.rfind(pointer.toStdString(), 0) == 0, e.what());
-        QVERIFY2(is.message.find(message.toStdString()) != std::string::npos, e.what());
+        VERIFY2(is.pointer.rfind(row.pointer, 0) == 0, e.what());
+        VERIFY2(is.message.find(row.message) != std::string::npos, e.what());
     }
 }
 
 // A goal with the tool straight beside the base (theta0 = 3 pi / 2, cos(theta0) = 0): det(J_a)
 // vanishes there (eq. 52), and the straight path runs into the base singularity.
-void TstScene::singularGoal() {
+MAXLOAD_TEST(singularGoal) {
     Json doc = paperDocument();
     Scenario sc = scenarioFromJson(doc).scenario;
     const Trajectory t = initialTrajectory(sc);
     VecX q = t.q.col(t.points);
     q(0) = 1.5 * std::numbers::pi;
     const Vec3 goal = toolPosition(sc.model, q);
-    QVERIFY(std::fabs(augmentedJacobianDeterminant(sc.model, q)) < 1e-12);
+    VERIFY(std::fabs(augmentedJacobianDeterminant(sc.model, q)) < 1e-12);
     sc.task.goal = goal;
     try {
         initialTrajectory(sc);
-        QFAIL("the task was accepted");
+        FAIL("the task was accepted");
     } catch (const ScenarioError& e) {
         const auto& is = e.issues().front();
-        QVERIFY2(is.pointer.rfind("/task", 0) == 0, e.what());
-        QVERIFY2(is.message.find("singular") != std::string::npos, e.what());
+        VERIFY2(is.pointer.rfind("/task", 0) == 0, e.what());
+        VERIFY2(is.message.find("singular") != std::string::npos, e.what());
     }
 }
 
-void TstScene::singularStart() {
+MAXLOAD_TEST(singularStart) {
     // the start on the arm singularity sin(theta1) + sin(theta1 + theta2) = 0: zero reach
     Scenario sc = paperScenario();
     VecX q(4);
     q << 4.1, std::numbers::pi / 4, -std::numbers::pi / 2, 0.4; // theta1 = -(theta1 + theta2)
     sc.task.redundancyStart[0] = std::numbers::pi / 2;          // beta = pi + theta2
-    QVERIFY(std::fabs(augmentedJacobianDeterminant(sc.model, q)) < 1e-15);
+    VERIFY(std::fabs(augmentedJacobianDeterminant(sc.model, q)) < 1e-15);
     sc.task.start = toolPosition(sc.model, q);
     sc.task.ikSeed = q;
     sc.task.ikSeed(1) += 0.05;
     try {
         initialTrajectory(sc);
-        QFAIL("the task was accepted");
+        FAIL("the task was accepted");
     } catch (const ScenarioError& e) {
         const auto& is = e.issues().front();
-        QVERIFY2(is.pointer == "/task/start", e.what());
-        QVERIFY2(is.message.find("singular") != std::string::npos, e.what());
+        VERIFY2(is.pointer == "/task/start", e.what());
+        VERIFY2(is.message.find("singular") != std::string::npos, e.what());
     }
 }
 
-void TstScene::malformedJson() {
+MAXLOAD_TEST(malformedJson) {
     try {
         parseSceneText("{\n  \"format_version\": 1,\n  \"name\": \"x\"\n  \"joints\": []\n}");
-        QFAIL("accepted");
+        FAIL("accepted");
     } catch (const ScenarioError& e) {
-        QVERIFY2(std::string(e.what()).find("malformed JSON at line 4") != std::string::npos,
-                 e.what());
+        VERIFY2(std::string(e.what()).find("malformed JSON at line 4") != std::string::npos,
+                e.what());
     }
     try {
         readSceneFile(scenePath("does-not-exist.json"));
-        QFAIL("accepted");
+        FAIL("accepted");
     } catch (const ScenarioError& e) {
-        QVERIFY(std::string(e.what()).find("cannot open") != std::string::npos);
+        VERIFY(std::string(e.what()).find("cannot open") != std::string::npos);
     }
 }
 
 // Files that a stranger could send (issue 11): each a clear error at once, never a crash, a
 // hang or an unbounded read.
-void TstScene::hostileFiles_data() {
-    QTest::addColumn<QString>("kind");
-    QTest::addColumn<QString>("pointer");
-    QTest::addColumn<QString>("message");
-    QTest::newRow("arrays 100,000 deep") << "deep arrays"
-                                         << "/joints/0/origin/0/0/0"
-                                         << "nested deeper than 64 levels";
-    QTest::newRow("objects 100,000 deep") << "deep objects"
-                                          << "/task/x/x/x"
-                                          << "nested deeper than 64 levels";
-    QTest::newRow("/dev/zero") << "/dev/zero"
-                               << ""
-                               << "not a regular file";
-    QTest::newRow("/dev/urandom") << "/dev/urandom"
-                                  << ""
-                                  << "not a regular file";
-    QTest::newRow("a FIFO") << "fifo"
-                            << ""
-                            << "not a regular file";
-    QTest::newRow("a directory") << "directory"
-                                 << ""
-                                 << "is a directory";
-    QTest::newRow("17 MiB") << "large"
-                            << ""
-                            << "larger than 16 MiB";
-}
+namespace {
+struct HostileFilesRow {
+    std::string kind;
+    std::string pointer;
+    std::string message;
+};
+} // namespace
 
-void TstScene::hostileFiles() {
-    QFETCH(QString, kind);
-    QFETCH(QString, pointer);
-    QFETCH(QString, message);
-    QTemporaryDir dir;
-    std::string path = kind.toStdString();
+MAXLOAD_DATA_TEST(hostileFiles, HostileFilesRow,
+                  {{"arrays 100,000 deep",
+                    {"deep arrays", "/joints/0/origin/0/0/0", "nested deeper than 64 levels"}},
+                   {"objects 100,000 deep",
+                    {"deep objects", "/task/x/x/x", "nested deeper than 64 levels"}},
+                   {"/dev/zero", {"/dev/zero", "", "not a regular file"}},
+                   {"/dev/urandom", {"/dev/urandom", "", "not a regular file"}},
+                   {"a FIFO", {"fifo", "", "not a regular file"}},
+                   {"a directory", {"directory", "", "is a directory"}},
+                   {"17 MiB", {"large", "", "larger than 16 MiB"}}}) {
+    TemporaryDir dir;
+    std::string path = row.kind;
     auto write = [&](const std::string& text) {
-        path = dir.filePath("scene.json").toStdString();
+        path = dir.filePath("scene.json");
         std::ofstream(path, std::ios::binary) << text;
     };
     const size_t deep = 100000;
-    if (kind == "deep arrays")
+    if (row.kind == "deep arrays")
         write("{\"format_version\": 1, \"joints\": [{\"origin\": " + std::string(deep, '[') +
               std::string(deep, ']') + "}]}");
-    else if (kind == "deep objects") {
+    else if (row.kind == "deep objects") {
         std::string t = "{\"format_version\": 1, \"task\": ";
         for (size_t k = 0; k < deep; ++k) t += "{\"x\": ";
         write(t + "1" + std::string(deep + 1, '}') + "}");
-    } else if (kind == "fifo") {
-        path = dir.filePath("fifo.json").toStdString();
-        QVERIFY(::mkfifo(path.c_str(), 0600) == 0);
-    } else if (kind == "directory") {
-        path = dir.path().toStdString();
-    } else if (kind == "large") {
+    } else if (row.kind == "fifo") {
+        path = dir.filePath("fifo.json");
+        VERIFY(::mkfifo(path.c_str(), 0600) == 0);
+    } else if (row.kind == "directory") {
+        path = dir.path();
+    } else if (row.kind == "large") {
         write("{\"format_version\": 1, \"name\": \"" + std::string(17u << 20, 'x') + "\"}");
     }
-    QElapsedTimer t;
-    t.start();
+    Stopwatch t;
     try {
         readSceneFile(path);
-        QFAIL("accepted");
+        FAIL("accepted");
     } catch (const ScenarioError& e) {
-        QVERIFY2(namesIssue(e, pointer, message, true), e.what());
+        VERIFY2(namesIssue(e, row.pointer, row.message, true), e.what());
     }
-    QVERIFY2(t.elapsed() < 2000, qPrintable(QString("%1 ms").arg(t.elapsed())));
+    VERIFY2(t.seconds() < 2.0, str(t.seconds(), " s"));
 }
 
-void TstScene::hugeNumbers() {
+MAXLOAD_TEST(hugeNumbers) {
     // nlohmann-json refuses numbers beyond a double with out_of_range, not parse_error.
     try {
         parseSceneText("{\"format_version\": 1, \"x\": 1e999}");
-        QFAIL("accepted");
+        FAIL("accepted");
     } catch (const ScenarioError& e) {
-        QVERIFY2(std::string(e.what()).find("invalid JSON") != std::string::npos, e.what());
+        VERIFY2(std::string(e.what()).find("invalid JSON") != std::string::npos, e.what());
     }
     Json doc = paperDocument();
     try {
         applyOverride(doc, "task.duration", "1e999");
-        QFAIL("accepted");
+        FAIL("accepted");
     } catch (const ScenarioError& e) {
-        QVERIFY2(e.issues().front().pointer == "/task/duration", e.what());
+        VERIFY2(e.issues().front().pointer == "/task/duration", e.what());
     }
 }
 
 // Numbers that once reached the engine (issue 11): each in its physically meaningful range,
 // refused at its own pointer with the range in the message.
-void TstScene::absurdNumbersRefused_data() {
-    QTest::addColumn<QString>("scene");
-    QTest::addColumn<QString>("path");
-    QTest::addColumn<QString>("value");
-    QTest::addColumn<QString>("pointer");
-    QTest::addColumn<QString>("message");
-    const QString d = "puma_tracked.json", o = "puma_tracked_obstacle.json";
-    QTest::newRow("K1 = 1e-9") << d << "joints.theta1.motor.K1"
-                               << "1e-9"
-                               << "/joints/1/motor/K1"
-                               << "must be within 0.001 to 1000000 N·m (N for a prismatic joint) "
-                                  "(got 1e-09)";
-    QTest::newRow("K2 = 1e18") << d << "joints.theta1.motor.K2"
-                               << "1e18"
-                               << "/joints/1/motor/K2"
-                               << "must be within 0 to 1000000 N·m·s/rad (N·s/m) (got 1e+18)";
-    QTest::newRow("tool point at 1e300") << d << "tool.point"
-                                         << "[0, 0, 1e300]"
-                                         << "/tool/point/2"
-                                         << "must be within -1000 to 1000 m (got 1e+300)";
-    QTest::newRow("capsule end at 1e300") << o << "geometry.links.1.to"
-                                          << "[0, 0, 1e300]"
-                                          << "/geometry/links/1/to/2"
-                                          << "must be within -1000 to 1000 m";
-    QTest::newRow("mass 1e9 kg") << d << "joints.theta1.body.mass"
-                                 << "1e9"
-                                 << "/joints/1/body/mass"
-                                 << "must be within 1e-06 to 1000000 kg";
-    QTest::newRow("inertia 1e300") << d << "joints.theta1.body.inertia"
-                                   << "[[1e300,0,0],[0,1,0],[0,0,1]]"
-                                   << "/joints/1/body/inertia/0/0"
-                                   << "kg·m^2 (got 1e+300)";
-    QTest::newRow("gravity 1e300") << d << "gravity"
-                                   << "[0, 0, -1e300]"
-                                   << "/gravity/2"
-                                   << "m/s^2";
-    QTest::newRow("joint limit 1e300") << d << "joints.theta1.limits.upper"
-                                       << "1e300"
-                                       << "/joints/1/limits/upper"
-                                       << "rad (m) (got 1e+300)";
-    QTest::newRow("initial_radius 1e300") << d << "solver.initial_radius"
-                                          << "1e300"
-                                          << "/solver/initial_radius"
-                                          << "must be within 1e-09 to 1000";
-    QTest::newRow("lp_time_limit 1e300") << d << "solver.lp_time_limit"
-                                         << "1e300"
-                                         << "/solver/lp_time_limit"
-                                         << "to 86400 s";
-    QTest::newRow("stop_defect 1e-300") << d << "solver.stop_defect"
-                                        << "1e-300"
-                                        << "/solver/stop_defect"
-                                        << "must be within 1e-15 to 1000";
-    QTest::newRow("max_load 1e300") << d << "task.max_load"
-                                    << "1e300"
-                                    << "/task/max_load"
-                                    << "to 1000000 kg";
-    QTest::newRow("box half extent 1e300") << o << "geometry.obstacles.0.half_extents"
-                                           << "[1e300, 1, 1]"
-                                           << "/geometry/obstacles/0/half_extents/0"
-                                           << "must be within -1000 to 1000 m";
-    QTest::newRow("clearance 1e3") << o << "geometry.clearance"
-                                   << "1000"
-                                   << "/geometry/clearance"
-                                   << "must be within 0 to 10 m";
-    QTest::newRow("seed 1e300") << d << "task.branch.seed.theta1"
-                                << "1e300"
-                                << "/task/branch/seed/theta1"
-                                << "rad (m)";
+namespace {
+struct AbsurdNumbersRefusedRow {
+    std::string scene;
+    std::string path;
+    std::string value;
+    std::string pointer;
+    std::string message;
+};
+std::vector<Named<AbsurdNumbersRefusedRow>> absurdNumbersRefusedRows() {
+    std::vector<Named<AbsurdNumbersRefusedRow>> rows;
+    const std::string d = "puma_tracked.json", o = "puma_tracked_obstacle.json";
+    rows.push_back({"K1 = 1e-9",
+                    {d, "joints.theta1.motor.K1", "1e-9", "/joints/1/motor/K1",
+                     "must be within 0.001 to 1000000 N·m (N for a prismatic joint) "
+                     "(got 1e-09)"}});
+    rows.push_back({"K2 = 1e18",
+                    {d, "joints.theta1.motor.K2", "1e18", "/joints/1/motor/K2",
+                     "must be within 0 to 1000000 N·m·s/rad (N·s/m) (got 1e+18)"}});
+    rows.push_back({"tool point at 1e300",
+                    {d, "tool.point", "[0, 0, 1e300]", "/tool/point/2",
+                     "must be within -1000 to 1000 m (got 1e+300)"}});
+    rows.push_back({"capsule end at 1e300",
+                    {o, "geometry.links.1.to", "[0, 0, 1e300]", "/geometry/links/1/to/2",
+                     "must be within -1000 to 1000 m"}});
+    rows.push_back({"mass 1e9 kg",
+                    {d, "joints.theta1.body.mass", "1e9", "/joints/1/body/mass",
+                     "must be within 1e-06 to 1000000 kg"}});
+    rows.push_back({"inertia 1e300",
+                    {d, "joints.theta1.body.inertia", "[[1e300,0,0],[0,1,0],[0,0,1]]",
+                     "/joints/1/body/inertia/0/0", "kg·m^2 (got 1e+300)"}});
+    rows.push_back({"gravity 1e300", {d, "gravity", "[0, 0, -1e300]", "/gravity/2", "m/s^2"}});
+    rows.push_back({"joint limit 1e300",
+                    {d, "joints.theta1.limits.upper", "1e300", "/joints/1/limits/upper",
+                     "rad (m) (got 1e+300)"}});
+    rows.push_back({"initial_radius 1e300",
+                    {d, "solver.initial_radius", "1e300", "/solver/initial_radius",
+                     "must be within 1e-09 to 1000"}});
+    rows.push_back({"lp_time_limit 1e300",
+                    {d, "solver.lp_time_limit", "1e300", "/solver/lp_time_limit", "to 86400 s"}});
+    rows.push_back({"stop_defect 1e-300",
+                    {d, "solver.stop_defect", "1e-300", "/solver/stop_defect",
+                     "must be within 1e-15 to 1000"}});
+    rows.push_back(
+        {"max_load 1e300", {d, "task.max_load", "1e300", "/task/max_load", "to 1000000 kg"}});
+    rows.push_back({"box half extent 1e300",
+                    {o, "geometry.obstacles.0.half_extents", "[1e300, 1, 1]",
+                     "/geometry/obstacles/0/half_extents/0", "must be within -1000 to 1000 m"}});
+    rows.push_back(
+        {"clearance 1e3",
+         {o, "geometry.clearance", "1000", "/geometry/clearance", "must be within 0 to 10 m"}});
+    rows.push_back(
+        {"seed 1e300",
+         {d, "task.branch.seed.theta1", "1e300", "/task/branch/seed/theta1", "rad (m)"}});
+    return rows;
 }
+} // namespace
 
-void TstScene::absurdNumbersRefused() {
-    QFETCH(QString, scene);
-    QFETCH(QString, path);
-    QFETCH(QString, value);
-    QFETCH(QString, pointer);
-    QFETCH(QString, message);
-    Json doc = readSceneFile(scenePath(scene.toUtf8().constData()));
-    applyOverride(doc, path.toStdString(), value.toStdString());
+MAXLOAD_DATA_TEST(absurdNumbersRefused, AbsurdNumbersRefusedRow, (absurdNumbersRefusedRows())) {
+    Json doc = readSceneFile(scenePath(row.scene));
+    applyOverride(doc, row.path, row.value);
     const auto e = refusal(doc);
-    QVERIFY2(e, "the scene was accepted");
-    QVERIFY2(namesIssue(*e, pointer, message), e->what());
-    QCOMPARE(e->issues().size(), size_t(1)); // that number alone
+    VERIFY2(e, "the scene was accepted");
+    VERIFY2(namesIssue(*e, row.pointer, row.message), e->what());
+    COMPARE(e->issues().size(), size_t(1)); // that number alone
 }
 
 // A repeated joint name is reported once per joint with the first holder; 3,004 joints are
 // one error, not a dozen "used twice" and a joint count the file does not have.
-void TstScene::repeatedNamesOnce() {
+MAXLOAD_TEST(repeatedNamesOnce) {
     Json doc = defaultDocument();
     doc["joints"][2]["name"] = "theta0";
     doc["joints"][3]["name"] = "theta0";
     const auto e = refusal(doc);
-    QVERIFY2(e, "the scene was accepted");
-    QVERIFY2(namesIssue(*e, "/joints/2/name", "is used twice (also by /joints/0)"), e->what());
-    QVERIFY2(namesIssue(*e, "/joints/3/name", "is used twice (also by /joints/0)"), e->what());
+    VERIFY2(e, "the scene was accepted");
+    VERIFY2(namesIssue(*e, "/joints/2/name", "is used twice (also by /joints/0)"), e->what());
+    VERIFY2(namesIssue(*e, "/joints/3/name", "is used twice (also by /joints/0)"), e->what());
     int twice = 0;
     for (const auto& is : e->issues()) twice += is.message.find("used twice") != std::string::npos;
-    QCOMPARE(twice, 2);
+    COMPARE(twice, 2);
     Json many = defaultDocument();
     const Json joints = many["joints"];
     for (int k = 0; many["joints"].size() < 3004; ++k) many["joints"].push_back(joints[k % 4]);
     const auto tooMany = refusal(many);
-    QVERIFY2(tooMany, "the scene was accepted");
-    QCOMPARE(tooMany->issues().size(), size_t(1));
-    QVERIFY2(namesIssue(*tooMany, "/joints", "has 3004 joints; at most 16 are supported"),
-             tooMany->what());
+    VERIFY2(tooMany, "the scene was accepted");
+    COMPARE(tooMany->issues().size(), size_t(1));
+    VERIFY2(namesIssue(*tooMany, "/joints", "has 3004 joints; at most 16 are supported"),
+            tooMany->what());
 }
 
 // A --set value (or a table cell) nested 100,000 deep is refused as a file would be, at the
 // field it was meant for.
-void TstScene::deepOverrideRefused() {
+MAXLOAD_TEST(deepOverrideRefused) {
     Json doc = defaultDocument();
     const std::string deep = std::string(100000, '[') + std::string(100000, ']');
     try {
         applyOverride(doc, "task.x", deep);
-        QFAIL("accepted");
+        FAIL("accepted");
     } catch (const ScenarioError& e) {
-        QVERIFY2(namesIssue(e, "/task/x/0/0", "nested deeper than 64 levels", true), e.what());
+        VERIFY2(namesIssue(e, "/task/x/0/0", "nested deeper than 64 levels", true), e.what());
     }
-    QVERIFY(!doc["task"].contains("x") || doc["task"]["x"].is_null()); // nothing half-set
-    QCOMPARE(parseSceneValue("[1, 2, 3]", "/task/start"), Json::parse("[1, 2, 3]"));
+    VERIFY(!doc["task"].contains("x") || doc["task"]["x"].is_null()); // nothing half-set
+    COMPARE(parseSceneValue("[1, 2, 3]", "/task/start"), Json::parse("[1, 2, 3]"));
 }
 
 // Inputs that once crashed the loader (found in review): each must be a clear error.
-void TstScene::hostileInputs() {
+MAXLOAD_TEST(hostileInputs) {
     auto rejects = [](const Json& doc, const std::string& pointer) {
         try {
             scenarioFromJson(doc);
         } catch (const ScenarioError& e) {
             for (const auto& is : e.issues())
                 if (is.pointer == pointer) return true;
-            qWarning("%s", e.what());
+            INFOF("%s", e.what());
         }
         return false;
     };
     Json doc = paperDocument();
     doc["joints"] = Json::array(); // no joints, but redundancy functions
-    QVERIFY(rejects(doc, "/joints"));
+    VERIFY(rejects(doc, "/joints"));
     doc["joints"] = 5;
-    QVERIFY(rejects(doc, "/joints"));
+    VERIFY(rejects(doc, "/joints"));
     doc = paperDocument();
     try {
         applyOverride(doc, "joints.99999999999999999999999.motor.K1", "1");
-        QFAIL("accepted");
+        FAIL("accepted");
     } catch (const ScenarioError& e) {
-        QVERIFY2(std::string(e.what()).find("has no element") != std::string::npos, e.what());
+        VERIFY2(std::string(e.what()).find("has no element") != std::string::npos, e.what());
     }
     doc["task"]["duration"] = std::string(100000, '-') + "2.4"; // a deep unary chain
-    QVERIFY(rejects(doc, "/task/duration"));
+    VERIFY(rejects(doc, "/task/duration"));
     doc["task"]["duration"] = std::string(100000, '(') + "2.4" + std::string(100000, ')');
-    QVERIFY(rejects(doc, "/task/duration"));
+    VERIFY(rejects(doc, "/task/duration"));
     doc = paperDocument();
     doc["task"]["points"] = 1e10;
-    QVERIFY(rejects(doc, "/task/points"));
+    VERIFY(rejects(doc, "/task/points"));
     doc = paperDocument();
     doc["solver"]["lp"] = "condensed";
     doc["task"]["points"] = 5000; // dense rows: refused, not an out-of-memory crash
-    QVERIFY(rejects(doc, "/solver/lp"));
+    VERIFY(rejects(doc, "/solver/lp"));
 }
 
-void TstScene::allErrorsReported() {
+MAXLOAD_TEST(allErrorsReported) {
     Json doc = paperDocument();
     applyOverride(doc, "joints.theta0.motor.K1", "-1");
     applyOverride(doc, "task.duration", "-1");
     applyOverride(doc, "joints.x_b.body.mass", "0");
     const auto e = refusal(doc);
-    QVERIFY2(e, "the scene was accepted");
-    QCOMPARE(e->issues().size(), size_t(3));
+    VERIFY2(e, "the scene was accepted");
+    COMPARE(e->issues().size(), size_t(3));
 }
 
-QTEST_GUILESS_MAIN(TstScene)
-#include "tst_scene.moc"
+MAXLOAD_TEST_MAIN("TstScene")
