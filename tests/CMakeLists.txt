@@ -1,6 +1,6 @@
 set(MAXLOAD_SCENES_DIR "${PROJECT_SOURCE_DIR}/scenes")
 
-# The engine's suites on CoreTest.h, with no Qt: built in the headless build too.
+# The engine's and the CLI's suites on CoreTest.h, with no Qt: built in the headless build too.
 function(maxload_core_test name)
     add_executable(${name} ${name}.cpp)
     target_link_libraries(${name} PRIVATE maxload_core)
@@ -17,9 +17,11 @@ maxload_core_test(tst_execution)
 maxload_core_test(tst_geometry)
 maxload_core_test(tst_lp)
 maxload_core_test(tst_scene)
+maxload_core_test(tst_cli)
+target_compile_definitions(tst_cli PRIVATE MAXLOAD_CLI="$<TARGET_FILE:maxload-cli>")
+add_dependencies(tst_cli maxload-cli)
 
-# The QtTest suites. (Issue 13 moves the engine's own suites onto CoreTest.h, so that the
-# headless build runs them too; those not yet moved come with MAXLOAD_GUI.)
+# The desktop's QtTest suites (widgets offscreen, Qt 3D under Xvfb), with MAXLOAD_GUI.
 if(MAXLOAD_GUI)
     set(CMAKE_AUTOMOC ON)
     function(maxload_test name)
@@ -31,8 +33,6 @@ if(MAXLOAD_GUI)
         set_tests_properties(${name} PROPERTIES TIMEOUT 300 ENVIRONMENT "QT_QPA_PLATFORM=offscreen")
     endfunction()
 
-    maxload_test(tst_cli)
-    add_dependencies(tst_cli maxload-cli)
     maxload_test(tst_gui)
     target_link_libraries(tst_gui PRIVATE maxload_widgets)
     # Qt 3D needs OpenGL: under Xvfb with Mesa's software renderer, not the offscreen platform.

@@ -2,464 +2,467 @@
 // column against the problem it claims to solve (torque windows, end state, Euler steps);
 // bad input exits 2 naming the field; infeasible or capped runs exit 3 and still write results.
 
+#include "CoreTest.h"
+#include "Process.h"
 #include "TestSupport.h"
 
-#include <QDir>
-#include <QElapsedTimer>
-#include <QFile>
-#include <QJsonArray>
-#include <QJsonDocument>
-#include <QJsonObject>
-#include <QProcess>
-#include <QTemporaryDir>
-#include <QtTest>
+#include <nlohmann/json.hpp>
+
 #include <csignal>
+#include <filesystem>
 #include <fstream>
 #include <numbers>
+#include <regex>
+#include <sstream>
 #include <sys/stat.h>
 
 using namespace maxload::test;
+using JsonObject = nlohmann::json; // keys sorted, as a reader compares them
 
 namespace {
+using Args = std::vector<std::string>;
 struct Run {
-    int exitCode = -1;
-    QString out, err;
+    int exitCode = -1; ///< -1: a signal or the timeout ended it
+    std::string out, err;
 };
-Run runCli(const QStringList& args, int timeoutMs = 300000) {
-    QProcess p;
-    p.start(QString(MAXLOAD_CLI), args);
-    p.waitForFinished(timeoutMs);
-    return {p.exitStatus() == QProcess::NormalExit ? p.exitCode() : -1,
-            QString::fromUtf8(p.readAllStandardOutput()),
-            QString::fromUtf8(p.readAllStandardError())};
+Run runCli(const Args& args, double timeoutSeconds = 300) {
+    Args argv{MAXLOAD_CLI};
+    argv.insert(argv.end(), args.begin(), args.end());
+    ChildProcess p(argv);
+    const bool ended = p.wait(timeoutSeconds);
+    return {ended && p.normalExit() ? p.exitCode() : -1, p.out(), p.err()};
 }
-QJsonObject readJson(const QString& path) {
-    QFile f(path);
-    return f.open(QIODevice::ReadOnly) ? QJsonDocument::fromJson(f.readAll()).object()
-                                       : QJsonObject();
+Args operator+(Args a, const Args& b) {
+    a.insert(a.end(), b.begin(), b.end());
+    return a;
 }
-QString paperScene() {
-    return QString::fromStdString(scenePath("puma_tracked.json"));
+std::string readText(const std::string& path) {
+    std::ifstream f(path, std::ios::binary);
+    std::ostringstream s;
+    s << f.rdbuf();
+    return s.str();
+}
+bool exists(const std::string& path) {
+    return std::filesystem::exists(path);
+}
+/// The JSON file, or null if it is missing or unreadable.
+JsonObject readJson(const std::string& path) {
+    return JsonObject::parse(readText(path), nullptr, false, false);
+}
+std::string paperScene() {
+    return scenePath("puma_tracked.json");
+}
+
+std::vector<std::string> split(const std::string& text, char sep, bool skipEmpty) {
+    std::vector<std::string> parts;
+    std::string cur;
+    std::istringstream in(text);
+    while (std::getline(in, cur, sep))
+        if (!(skipEmpty && cur.empty())) parts.push_back(cur);
+    if (!text.empty() && text.back() == sep && !skipEmpty) parts.push_back("");
+    return parts;
 }
 
 struct Csv {
-    QStringList header;
-    std::vector<QStringList> rows;
-    int col(const QString& name) const { return static_cast<int>(header.indexOf(name)); }
-    double at(size_t row, const QString& name) const { return rows[row][col(name)].toDouble(); }
+    std::vector<std::string> header;
+    std::vector<std::vector<std::string>> rows;
+    int col(const std::string& name) const {
+        const auto it = std::find(header.begin(), header.end(), name);
+        return it == header.end() ? -1 : static_cast<int>(it - header.begin());
+    }
+    double at(size_t row, const std::string& name) const {
+        return std::strtod(rows[row][static_cast<size_t>(col(name))].c_str(), nullptr);
+    }
 };
-Csv readCsv(const QString& path) {
-    QFile f(path);
+Csv readCsv(const std::string& path) {
     Csv c;
-    if (!f.open(QIODevice::ReadOnly)) return c;
-    const QStringList lines = QString::fromUtf8(f.readAll()).split('\n', Qt::SkipEmptyParts);
-    c.header = lines.front().split(',');
-    for (int i = 1; i < lines.size(); ++i) c.rows.push_back(lines[i].split(','));
+    const std::vector<std::string> lines = split(readText(path), '\n', true);
+    if (lines.empty()) return c;
+    c.header = split(lines.front(), ',', false);
+    for (size_t i = 1; i < lines.size(); ++i) c.rows.push_back(split(lines[i], ',', false));
     return c;
 }
 } // namespace
 
-class TstCli : public QObject {
-    Q_OBJECT
-private slots:
-    void help();
-    void sceneSolves_data();
-    void sceneSolves();
-    void badInputExitsTwo_data();
-    void badInputExitsTwo();
-    void elbowSwitchExitsThree();
-    void brokenUtf8NameStillWritesJson();
-    void vectorArgumentsAsTyped();
-    void iterationCapExitsThree();
-    void hostileInputClearAndFast_data();
-    void hostileInputClearAndFast();
-    void absurdTaskOutputsFinite();
-    void sigtermEndsWithinOneLp();
-    void checkLpsAgreesWithClp_data();
-    void checkLpsAgreesWithClp();
-};
-
-void TstCli::help() {
+MAXLOAD_TEST(help) {
     const Run r = runCli({"--help"});
-    QCOMPARE(r.exitCode, 0);
-    QVERIFY(r.out.contains("--set KEY=VALUE"));
-    QVERIFY(r.out.contains("--lp condensed|sparse"));
+    COMPARE(r.exitCode, 0);
+    VERIFY(contains(r.out, "--set KEY=VALUE"));
+    VERIFY(contains(r.out, "--lp condensed|sparse"));
 }
 
 // Both bundled scenes of the paper's task: the engineering defaults (trapezoidal, 5 % reserve,
 // smoothed torques) and the paper's method (euler, no reserve, no smoothing).
-void TstCli::sceneSolves_data() {
-    QTest::addColumn<QString>("file");
-    QTest::addColumn<bool>("trapezoidal");
-    QTest::addColumn<double>("reserve");
-    QTest::addColumn<bool>("executable");
-    QTest::newRow("defaults (puma_tracked.json)") << "puma_tracked.json" << true << 0.05 << true;
-    QTest::newRow("paper's method (puma_tracked_paper.json)")
-        << "puma_tracked_paper.json" << false << 0.0 << false;
+namespace {
+struct SceneSolvesRow {
+    std::string file;
+    bool trapezoidal;
+    double reserve;
+    bool executable;
+};
+std::vector<Named<SceneSolvesRow>> sceneSolvesRows() {
+    std::vector<Named<SceneSolvesRow>> rows;
+    rows.push_back({"defaults (puma_tracked.json)", {"puma_tracked.json", true, 0.05, true}});
+    rows.push_back({"paper's method (puma_tracked_paper.json)",
+                    {"puma_tracked_paper.json", false, 0.0, false}});
+    return rows;
 }
+} // namespace
 
-void TstCli::sceneSolves() {
-    QFETCH(QString, file);
-    QFETCH(bool, trapezoidal);
-    QFETCH(double, reserve);
-    QFETCH(bool, executable);
-    QTemporaryDir dir;
-    const QString csv = dir.filePath("out.csv"), json = dir.filePath("out.json");
-    const Run r = runCli({"solve", QString::fromStdString(scenePath(file.toUtf8().constData())),
-                          "--json", json, "--csv", csv});
-    QVERIFY2(r.exitCode == 0, qPrintable(r.out + r.err));
-    QVERIFY(r.out.contains("result: converged"));
-    QVERIFY(QRegularExpression("m_L = 3\\.\\d+ kg").match(r.out).hasMatch());
+MAXLOAD_DATA_TEST(sceneSolves, SceneSolvesRow, (sceneSolvesRows())) {
+    TemporaryDir dir;
+    const std::string csv = dir.filePath("out.csv"), json = dir.filePath("out.json");
+    const Run r = runCli({"solve", scenePath(row.file), "--json", json, "--csv", csv});
+    VERIFY2(r.exitCode == 0, r.out + r.err);
+    VERIFY(contains(r.out, "result: converged"));
+    VERIFY(std::regex_search(r.out, std::regex("m_L = 3\\.\\d+ kg")));
 
     // JSON summary
-    QFile jf(json);
-    QVERIFY(jf.open(QIODevice::ReadOnly));
-    const QJsonObject j = QJsonDocument::fromJson(jf.readAll()).object();
+    const JsonObject j = readJson(json);
+    VERIFY(j.is_object());
     for (const char* key :
          {"m_load_initial", "m_load", "converged", "iterations", "history",
           "limiting_joint_initial", "max_torque_violation_fine", "defect", "transcription",
           "torque_reserve", "torque_reversals", "tracking", "rk4_tip_error", "solve_seconds"})
-        QVERIFY2(j.contains(key), key);
-    QVERIFY(j["converged"].toBool());
-    QCOMPARE(j["lp_fallbacks"].toInt(-1), 0); // every LP answered by the interior point
-    QCOMPARE(j["transcription"].toString(), QString(trapezoidal ? "trapezoidal" : "euler"));
-    QCOMPARE(j["torque_reserve"].toDouble(), reserve);
-    QCOMPARE(j["limiting_joint_initial"].toString(), QString("theta1"));
-    const double mL = j["m_load"].toDouble();
-    QVERIFY(mL > 1.4 * j["m_load_initial"].toDouble());
-    QVERIFY(j["history"].toArray().size() >= 2);
-    QCOMPARE(j["history"].toArray().last().toDouble(), mL);
-    QVERIFY(j["defect"].toDouble() <= 1e-10);
-    QVERIFY(r.out.contains(QString::number(mL, 'f', 6)));
-    const QJsonObject tr = j["tracking"].toObject();
+        VERIFY2(j.contains(key), key);
+    VERIFY(j["converged"].get<bool>());
+    COMPARE(j.value("lp_fallbacks", -1), 0); // every LP answered by the interior point
+    COMPARE(j["transcription"].get<std::string>(),
+            std::string(row.trapezoidal ? "trapezoidal" : "euler"));
+    COMPARE(j["torque_reserve"].get<double>(), row.reserve);
+    COMPARE(j["limiting_joint_initial"].get<std::string>(), std::string("theta1"));
+    const double mL = j["m_load"].get<double>();
+    VERIFY(mL > 1.4 * j["m_load_initial"].get<double>());
+    VERIFY(j["history"].size() >= 2);
+    COMPARE(j["history"].back().get<double>(), mL);
+    VERIFY(j["defect"].get<double>() <= 1e-10);
+    VERIFY(contains(r.out, std::to_string(mL)));
+    const JsonObject tr = j["tracking"];
     for (const char* key : {"executable", "max_deviation", "final_error", "saturated_fraction",
                             "saturated_fraction_per_joint"})
-        QVERIFY2(tr.contains(key), key);
-    QCOMPARE(tr["executable"].toBool(), executable);
-    if (executable) {
-        QVERIFY(tr["max_deviation"].toDouble() <= 5e-3);
-        QVERIFY(tr["final_error"].toDouble() <= 2e-3);
-        QVERIFY(j["torque_reversals"].toInt() <= 4);
+        VERIFY2(tr.contains(key), key);
+    COMPARE(tr["executable"].get<bool>(), row.executable);
+    if (row.executable) {
+        VERIFY(tr["max_deviation"].get<double>() <= 5e-3);
+        VERIFY(tr["final_error"].get<double>() <= 2e-3);
+        VERIFY(j["torque_reversals"].get<int>() <= 4);
     } else {
-        QVERIFY(tr["max_deviation"].toDouble() > 5e-2);
+        VERIFY(tr["max_deviation"].get<double>() > 5e-2);
     }
-    const QJsonObject perJoint = tr["saturated_fraction_per_joint"].toObject();
-    QCOMPARE(perJoint.keys(), (QStringList{"theta0", "theta1", "x_b"}));
+    const JsonObject perJoint = tr["saturated_fraction_per_joint"];
+    Args keys;
+    for (const auto& [k, v] : perJoint.items()) keys.push_back(k);
+    COMPARE(keys, (Args{"theta0", "theta1", "x_b"}));
 
     // CSV, column by column
     const Csv c = readCsv(csv);
-    const QStringList joints{"theta0", "theta1", "theta2", "x_b"};
-    QStringList expect{"t"};
+    const Args joints{"theta0", "theta1", "theta2", "x_b"};
+    Args expect{"t"};
     for (const auto& n : joints)
-        expect << "q_" + n << "qd_" + n << "qdd_" + n << "tau_" + n << "tau_min_" + n
-               << "tau_max_" + n;
-    expect << "x_e"
-           << "y_e"
-           << "z_e"
-           << "det_Ja"
-           << "min_clearance";
-    QCOMPARE(c.header, expect);
+        for (const char* column : {"q_", "qd_", "qdd_", "tau_", "tau_min_", "tau_max_"})
+            expect.push_back(column + n);
+    for (const char* column : {"x_e", "y_e", "z_e", "det_Ja", "min_clearance"})
+        expect.push_back(column);
+    COMPARE(c.header, expect);
     const size_t m = 50;
-    QCOMPARE(c.rows.size(), m + 1);
+    COMPARE(c.rows.size(), m + 1);
     const double h = 2.4 / 50;
     double defect = 0.0, window = 0.0;
     for (size_t j = 0; j <= m; ++j) {
-        QCOMPARE(c.rows[j].size(), expect.size());
-        QVERIFY(std::fabs(c.at(j, "t") - h * j) < 1e-12);
+        COMPARE(c.rows[j].size(), expect.size());
+        VERIFY(std::fabs(c.at(j, "t") - h * j) < 1e-12);
         for (const auto& n : joints) {
-            if (j == m && !trapezoidal) {
-                QVERIFY(c.rows[j][c.col("qdd_" + n)].isEmpty()); // no control at the last node
-                QVERIFY(c.rows[j][c.col("tau_" + n)].isEmpty());
+            if (j == m && !row.trapezoidal) {
+                VERIFY(c.rows[j][c.col("qdd_" + n)].empty()); // no control at the last node
+                VERIFY(c.rows[j][c.col("tau_" + n)].empty());
                 continue;
             }
-            // the CSV's window is the motor's; the plan keeps the reserve r K1 inside it
+            // the CSV's window is the motor's; the plan keeps the row.reserve r K1 inside it
             const double tau = c.at(j, "tau_" + n), lo = c.at(j, "tau_min_" + n),
                          hi = c.at(j, "tau_max_" + n);
-            const double margin = std::isfinite(hi - lo) ? reserve * (hi - lo) / 2 : 0.0;
+            const double margin = std::isfinite(hi - lo) ? row.reserve * (hi - lo) / 2 : 0.0;
             window = std::max(window, std::max(tau - (hi - margin), (lo + margin) - tau));
             if (j == m) continue;
             // the transcription's step, every joint
-            auto step = [&](const QString& y, const QString& yd) {
-                const double slope =
-                    trapezoidal ? 0.5 * (c.at(j, yd + n) + c.at(j + 1, yd + n)) : c.at(j, yd + n);
+            auto step = [&](const std::string& y, const std::string& yd) {
+                const double slope = row.trapezoidal ? 0.5 * (c.at(j, yd + n) + c.at(j + 1, yd + n))
+                                                     : c.at(j, yd + n);
                 return std::fabs(c.at(j + 1, y + n) - c.at(j, y + n) - h * slope);
             };
             defect = std::max({defect, step("q_", "qd_"), step("qd_", "qdd_")});
         }
     }
-    QVERIFY2(window <= 1e-9, qPrintable(QString("torque outside its window by %1").arg(window)));
-    QVERIFY2(defect <= 1e-6, qPrintable(QString("defect %1").arg(defect)));
+    VERIFY2(window <= 1e-9, argf("torque outside its window by %1", window));
+    VERIFY2(defect <= 1e-6, argf("defect %1", defect));
     // theta2 has no window (the paper leaves its torque unlimited): -inf, inf
-    QVERIFY(std::isinf(c.at(0, "tau_max_theta2")));
+    VERIFY(std::isinf(c.at(0, "tau_max_theta2")));
     // end state: the goal at rest (scene tolerances are 0), start at rest at the start point
-    QVERIFY(std::fabs(c.at(m, "x_e") - 1.30) < 1e-9 && std::fabs(c.at(m, "y_e") - 0.40) < 1e-9 &&
-            std::fabs(c.at(m, "z_e") - 0.30) < 1e-9);
-    QVERIFY(std::fabs(c.at(0, "x_e") - 0.50) < 1e-12 && std::fabs(c.at(0, "y_e") - 0.20) < 1e-12);
+    VERIFY(std::fabs(c.at(m, "x_e") - 1.30) < 1e-9 && std::fabs(c.at(m, "y_e") - 0.40) < 1e-9 &&
+           std::fabs(c.at(m, "z_e") - 0.30) < 1e-9);
+    VERIFY(std::fabs(c.at(0, "x_e") - 0.50) < 1e-12 && std::fabs(c.at(0, "y_e") - 0.20) < 1e-12);
     for (const auto& n : joints) {
-        QVERIFY(std::fabs(c.at(m, "qd_" + n)) <= 1e-9);
-        QCOMPARE(c.at(0, "qd_" + n), 0.0);
+        VERIFY(std::fabs(c.at(m, "qd_" + n)) <= 1e-9);
+        COMPARE(c.at(0, "qd_" + n), 0.0);
     }
-    QVERIFY(std::fabs(c.at(m, "q_theta2") - (2 * std::numbers::pi / 5 - std::numbers::pi)) < 1e-12);
-    QVERIFY(std::fabs(c.at(m, "q_x_b") - 0.99098) < 1e-5);
+    VERIFY(std::fabs(c.at(m, "q_theta2") - (2 * std::numbers::pi / 5 - std::numbers::pi)) < 1e-12);
+    VERIFY(std::fabs(c.at(m, "q_x_b") - 0.99098) < 1e-5);
 }
 
-void TstCli::badInputExitsTwo_data() {
-    QTest::addColumn<QStringList>("args");
-    QTest::addColumn<QString>("message");
-    QTest::newRow("negative K1") << QStringList{"--set", "joints.theta1.motor.K1=-3"}
-                                 << "/joints/1/motor/K1";
-    QTest::newRow("T = 0") << QStringList{"--duration", "0"} << "/task/duration";
-    QTest::newRow("T = 1e-300") << QStringList{"--duration", "1e-300"}
-                                << "/task/duration: duration T of 1e-300 s is below the supported";
-    QTest::newRow("m = 1") << QStringList{"--points", "1"} << "/task/points";
-    QTest::newRow("m = 2^64 - 1") << QStringList{"--points", "18446744073709551615"}
-                                  << "/task/points: is out of range (got 18446744073709551615)";
-    QTest::newRow("unreachable start") << QStringList{"--start", "0.5,0.2,3"} << "/task/start";
-    QTest::newRow("bad vector") << QStringList{"--goal", "1,2"} << "--goal needs X,Y,Z";
-    QTest::newRow("unknown path") << QStringList{"--set", "joints.elbow.motor.K1=3"}
-                                  << "no element named 'elbow'";
-    QTest::newRow("bad lp") << QStringList{"--lp", "dense"} << "--lp must be";
-    QTest::newRow("unknown option") << QStringList{"--fast"} << "unknown option '--fast'";
+namespace {
+struct BadInputExitsTwoRow {
+    Args args;
+    std::string message;
+};
+std::vector<Named<BadInputExitsTwoRow>> badInputExitsTwoRows() {
+    std::vector<Named<BadInputExitsTwoRow>> rows;
+    rows.push_back(
+        {"negative K1", {Args{"--set", "joints.theta1.motor.K1=-3"}, "/joints/1/motor/K1"}});
+    rows.push_back({"T = 0", {Args{"--duration", "0"}, "/task/duration"}});
+    rows.push_back({"T = 1e-300",
+                    {Args{"--duration", "1e-300"},
+                     "/task/duration: duration T of 1e-300 s is below the supported"}});
+    rows.push_back({"m = 1", {Args{"--points", "1"}, "/task/points"}});
+    rows.push_back({"m = 2^64 - 1",
+                    {Args{"--points", "18446744073709551615"},
+                     "/task/points: is out of range (got 18446744073709551615)"}});
+    rows.push_back({"unreachable start", {Args{"--start", "0.5,0.2,3"}, "/task/start"}});
+    rows.push_back({"bad vector", {Args{"--goal", "1,2"}, "--goal needs X,Y,Z"}});
+    rows.push_back(
+        {"unknown path", {Args{"--set", "joints.elbow.motor.K1=3"}, "no element named 'elbow'"}});
+    rows.push_back({"bad lp", {Args{"--lp", "dense"}, "--lp must be"}});
+    rows.push_back({"unknown option", {Args{"--fast"}, "unknown option '--fast'"}});
     // output paths are checked before the solve: a bad one loses no computed result
-    QTest::newRow("--csv a directory") << QStringList{"--points", "400", "--csv", QDir::tempPath()}
-                                       << "is a directory, not a file";
-    QTest::newRow("--json in a missing folder")
-        << QStringList{"--json", QDir::tempPath() + "/no-such-folder-maxload/r.json"}
-        << "does not exist";
+    rows.push_back(
+        {"--csv a directory",
+         {Args{"--points", "400", "--csv", std::filesystem::temp_directory_path().string()},
+          "is a directory, not a file"}});
+    rows.push_back({"--json in a missing folder",
+                    {Args{"--json", std::filesystem::temp_directory_path().string() +
+                                        "/no-such-folder-maxload/r.json"},
+                     "does not exist"}});
+    return rows;
 }
+} // namespace
 
-void TstCli::badInputExitsTwo() {
-    QFETCH(QStringList, args);
-    QFETCH(QString, message);
-    QElapsedTimer t;
-    t.start();
-    const Run r = runCli(QStringList{"solve", paperScene()} + args);
-    QCOMPARE(r.exitCode, 2);
-    QVERIFY2(r.err.contains(message), qPrintable(r.err));
-    QVERIFY(!r.out.contains("LP  phase")); // refused before any LP
-    QVERIFY(t.elapsed() < 5000);
+MAXLOAD_DATA_TEST(badInputExitsTwo, BadInputExitsTwoRow, (badInputExitsTwoRows())) {
+    Stopwatch t;
+    const Run r = runCli(Args{"solve", paperScene()} + row.args);
+    COMPARE(r.exitCode, 2);
+    VERIFY2(contains(r.err, row.message), r.err);
+    VERIFY(!contains(r.out, "LP  phase")); // refused before any LP
+    VERIFY(t.seconds() < 5.0);
 }
 
 // A name typed with a broken UTF-8 byte (issue 11): the solve's JSON is still written, the
 // byte replaced by U+FFFD.
-void TstCli::brokenUtf8NameStillWritesJson() {
-    QTemporaryDir dir;
-    const QString json = dir.filePath("u.json");
-    // QProcess would re-encode the argument as valid UTF-8: the shell's printf passes the byte
-    QProcess p;
-    p.start("/bin/sh", {"-c",
-                        "exec \"$0\" solve \"$1\" --json \"$2\" --quiet --set \"$(printf "
-                        "'name=caf\\303')\"",
-                        QString(MAXLOAD_CLI), paperScene(), json});
-    QVERIFY(p.waitForFinished(120000));
-    QCOMPARE(p.exitCode(), 0);
-    QFile f(json);
-    QVERIFY(f.open(QIODevice::ReadOnly));
-    const QByteArray text = f.readAll();
-    QVERIFY(text.contains("\"scene\": \"caf\xef\xbf\xbd\"")); // U+FFFD
-    QVERIFY(QJsonDocument::fromJson(text).object()["converged"].toBool());
+MAXLOAD_TEST(brokenUtf8NameStillWritesJson) {
+    TemporaryDir dir;
+    const std::string json = dir.filePath("u.json");
+    // the shell's printf passes the byte as it is
+    ChildProcess p({"/bin/sh", "-c",
+                    "exec \"$0\" solve \"$1\" --json \"$2\" --quiet --set \"$(printf "
+                    "'name=caf\\303')\"",
+                    MAXLOAD_CLI, paperScene(), json});
+    VERIFY(p.wait(120));
+    COMPARE(p.exitCode(), 0);
+    const std::string text = readText(json);
+    VERIFY(contains(text, "\"scene\": \"caf\xef\xbf\xbd\"")); // U+FFFD
+    VERIFY(JsonObject::parse(text)["converged"].get<bool>());
 }
 
 // "5." and "+0.2" are numbers as a user types them (issue 11): not refused as "a string".
-void TstCli::vectorArgumentsAsTyped() {
+MAXLOAD_TEST(vectorArgumentsAsTyped) {
     const Run r = runCli({"solve", paperScene(), "--start", "0.5,+0.2,.30", "--goal", "1.3,0.4,0.3",
                           "--points", "20", "--quiet"});
-    QVERIFY2(r.exitCode == 0, qPrintable(r.out + r.err));
+    VERIFY2(r.exitCode == 0, r.out + r.err);
     const Run bad = runCli({"solve", paperScene(), "--start", "0.5,0.2x,0.3"});
-    QCOMPARE(bad.exitCode, 2);
-    QVERIFY2(bad.err.contains("--start: '0.2x' is not a finite number"), qPrintable(bad.err));
+    COMPARE(bad.exitCode, 2);
+    VERIFY2(contains(bad.err, "--start: '0.2x' is not a finite number"), bad.err);
 }
 
-void TstCli::elbowSwitchExitsThree() {
-    QTemporaryDir dir;
-    const QString json = dir.filePath("s.json"), csv = dir.filePath("s.csv");
+MAXLOAD_TEST(elbowSwitchExitsThree) {
+    TemporaryDir dir;
+    const std::string json = dir.filePath("s.json"), csv = dir.filePath("s.csv");
     const Run r = runCli({"solve", paperScene(), "--set", "task.limit_prescribed_torque=true",
                           "--json", json, "--csv", csv});
-    QCOMPARE(r.exitCode, 3);
-    QVERIFY(r.out.contains("infeasible even at m_L = 0: theta2 needs"));
-    QFile jf(json);
-    QVERIFY(jf.open(QIODevice::ReadOnly));
-    const QJsonObject j = QJsonDocument::fromJson(jf.readAll()).object();
-    QCOMPARE(j["status"].toString(), QString("infeasible"));
-    QVERIFY(!j["converged"].toBool());
-    QVERIFY(QFile::exists(csv));
+    COMPARE(r.exitCode, 3);
+    VERIFY(contains(r.out, "infeasible even at m_L = 0: theta2 needs"));
+    const JsonObject j = readJson(json);
+    VERIFY(j.is_object());
+    COMPARE(j["status"].get<std::string>(), std::string("infeasible"));
+    VERIFY(!j["converged"].get<bool>());
+    VERIFY(exists(csv));
 }
 
-void TstCli::iterationCapExitsThree() {
-    QTemporaryDir dir;
-    const QString json = dir.filePath("c.json");
+MAXLOAD_TEST(iterationCapExitsThree) {
+    TemporaryDir dir;
+    const std::string json = dir.filePath("c.json");
     const Run r =
         runCli({"solve", paperScene(), "--max-iterations", "2", "--json", json, "--quiet"});
-    QCOMPARE(r.exitCode, 3);
-    QVERIFY(r.out.contains("not converged"));
-    QFile jf(json);
-    QVERIFY(jf.open(QIODevice::ReadOnly));
-    const QJsonObject j = QJsonDocument::fromJson(jf.readAll()).object();
-    QCOMPARE(j["status"].toString(), QString("not converged"));
-    QVERIFY(j.contains("result_source"));
+    COMPARE(r.exitCode, 3);
+    VERIFY(contains(r.out, "not converged"));
+    const JsonObject j = readJson(json);
+    VERIFY(j.is_object());
+    COMPARE(j["status"].get<std::string>(), std::string("not converged"));
+    VERIFY(j.contains("result_source"));
 }
 
 // Hostile input as a stranger's file or arguments bring it (issue 11): exit 2 with the field's
 // pointer within seconds, never a signal, a hang or an output file.
-void TstCli::hostileInputClearAndFast_data() {
-    QTest::addColumn<QString>("scene");
-    QTest::addColumn<QStringList>("args");
-    QTest::addColumn<QString>("message");
-    const QString d = paperScene(),
-                  o = QString::fromStdString(scenePath("puma_tracked_obstacle.json"));
-    QTest::newRow("K1 = 1e-9") << d << QStringList{"--set", "joints.theta1.motor.K1=1e-9"}
-                               << "/joints/1/motor/K1: must be within 0.001 to 1000000";
-    QTest::newRow("K2 = 1e18") << d << QStringList{"--set", "joints.theta1.motor.K2=1e18"}
-                               << "/joints/1/motor/K2: must be within 0 to 1000000";
-    QTest::newRow("tool point at 1e+300") << d << QStringList{"--set", "tool.point=[0,0,1e+300]"}
-                                          << "/tool/point/2: must be within -1000 to 1000 m";
-    QTest::newRow("capsule end at 1e300")
-        << o << QStringList{"--set", "geometry.links.1.to=[0,0,1e300]"}
-        << "/geometry/links/1/to/2: must be within";
-    QTest::newRow("solver setting 1e+300")
-        << d << QStringList{"--set", "solver.elastic_weight=1e+300"}
-        << "/solver/elastic_weight: must be within";
-    QTest::newRow("a directory as SCENE") << "<dir>" << QStringList{} << "is a directory";
-    QTest::newRow("/dev/zero") << "/dev/zero" << QStringList{} << "not a regular file";
-    QTest::newRow("/dev/urandom") << "/dev/urandom" << QStringList{} << "not a regular file";
-    QTest::newRow("a FIFO") << "<fifo>" << QStringList{} << "not a regular file";
-    QTest::newRow("100,000 deep") << "<deep>" << QStringList{} << "nested deeper than 64 levels";
+namespace {
+struct HostileInputClearAndFastRow {
+    std::string scene;
+    Args args;
+    std::string message;
+};
+std::vector<Named<HostileInputClearAndFastRow>> hostileInputClearAndFastRows() {
+    std::vector<Named<HostileInputClearAndFastRow>> rows;
+    const std::string d = paperScene(), o = scenePath("puma_tracked_obstacle.json");
+    rows.push_back({"K1 = 1e-9",
+                    {d, Args{"--set", "joints.theta1.motor.K1=1e-9"},
+                     "/joints/1/motor/K1: must be within 0.001 to 1000000"}});
+    rows.push_back({"K2 = 1e18",
+                    {d, Args{"--set", "joints.theta1.motor.K2=1e18"},
+                     "/joints/1/motor/K2: must be within 0 to 1000000"}});
+    rows.push_back({"tool point at 1e+300",
+                    {d, Args{"--set", "tool.point=[0,0,1e+300]"},
+                     "/tool/point/2: must be within -1000 to 1000 m"}});
+    rows.push_back({"capsule end at 1e300",
+                    {o, Args{"--set", "geometry.links.1.to=[0,0,1e300]"},
+                     "/geometry/links/1/to/2: must be within"}});
+    rows.push_back({"solver setting 1e+300",
+                    {d, Args{"--set", "solver.elastic_weight=1e+300"},
+                     "/solver/elastic_weight: must be within"}});
+    rows.push_back({"a directory as SCENE", {"<dir>", Args{}, "is a directory"}});
+    rows.push_back({"/dev/zero", {"/dev/zero", Args{}, "not a regular file"}});
+    rows.push_back({"/dev/urandom", {"/dev/urandom", Args{}, "not a regular file"}});
+    rows.push_back({"a FIFO", {"<fifo>", Args{}, "not a regular file"}});
+    rows.push_back({"100,000 deep", {"<deep>", Args{}, "nested deeper than 64 levels"}});
+    return rows;
 }
+} // namespace
 
-void TstCli::hostileInputClearAndFast() {
-    QFETCH(QString, scene);
-    QFETCH(QStringList, args);
-    QFETCH(QString, message);
-    QTemporaryDir dir;
+MAXLOAD_DATA_TEST(hostileInputClearAndFast, HostileInputClearAndFastRow,
+                  (hostileInputClearAndFastRows())) {
+    std::string scene = row.scene;
+    TemporaryDir dir;
     if (scene == "<dir>") {
         scene = dir.path();
     } else if (scene == "<fifo>") {
         scene = dir.filePath("fifo.json");
-        QVERIFY(::mkfifo(scene.toLocal8Bit().constData(), 0600) == 0);
+        VERIFY(::mkfifo(scene.c_str(), 0600) == 0);
     } else if (scene == "<deep>") {
         scene = dir.filePath("deep.json");
-        std::ofstream(scene.toStdString())
-            << "{\"format_version\": 1, \"joints\": [{\"body\": {\"inertia\": "
-            << std::string(100000, '[') << std::string(100000, ']') << "}}]}";
+        std::ofstream(scene) << "{\"format_version\": 1, \"joints\": [{\"body\": {\"inertia\": "
+                             << std::string(100000, '[') << std::string(100000, ']') << "}}]}";
     }
-    const QString json = dir.filePath("r.json"), csv = dir.filePath("r.csv");
-    QElapsedTimer t;
-    t.start();
-    const Run r = runCli(QStringList{"solve", scene, "--json", json, "--csv", csv} + args);
-    QVERIFY2(r.exitCode == 2, qPrintable(QString("exit %1: %2").arg(r.exitCode).arg(r.err)));
-    QVERIFY2(r.err.contains(message), qPrintable(r.err));
-    QVERIFY2(t.elapsed() < 5000, qPrintable(QString("%1 ms").arg(t.elapsed())));
-    QVERIFY(!QFile::exists(json) && !QFile::exists(csv)); // no half-written result
+    const std::string json = dir.filePath("r.json"), csv = dir.filePath("r.csv");
+    Stopwatch t;
+    const Run r = runCli(Args{"solve", scene, "--json", json, "--csv", csv} + row.args);
+    VERIFY2(r.exitCode == 2, argf("exit %1: %2", r.exitCode, r.err));
+    VERIFY2(contains(r.err, row.message), r.err);
+    VERIFY2(t.seconds() < 5.0, str(t.seconds(), " s"));
+    VERIFY(!exists(json) && !exists(csv)); // no half-written result
 }
 
 // Values in range but absurd for the task (T = 5000 s: 100 s per interval) give a result
 // within seconds with nothing infinite or NaN in the summary, the JSON or the CSV; the
 // open-loop RK4, which diverges, says so in words.
-void TstCli::absurdTaskOutputsFinite() {
-    QTemporaryDir dir;
-    const QString json = dir.filePath("a.json"), csv = dir.filePath("a.csv");
-    QElapsedTimer t;
-    t.start();
+MAXLOAD_TEST(absurdTaskOutputsFinite) {
+    TemporaryDir dir;
+    const std::string json = dir.filePath("a.json"), csv = dir.filePath("a.csv");
+    Stopwatch t;
     const Run r =
         runCli({"solve", paperScene(), "--duration", "5000", "--json", json, "--csv", csv});
-    QVERIFY2(r.exitCode == 0 || r.exitCode == 3, qPrintable(r.err));
-    QVERIFY2(t.elapsed() < 20000, qPrintable(QString("%1 ms").arg(t.elapsed())));
-    const QRegularExpression nonFinite("\\b(-?inf|nan)\\b",
-                                       QRegularExpression::CaseInsensitiveOption);
-    QVERIFY2(!nonFinite.match(r.out).hasMatch(), qPrintable(r.out));
-    QFile jf(json);
-    QVERIFY(jf.open(QIODevice::ReadOnly));
-    QVERIFY(!QString::fromUtf8(jf.readAll()).contains(QRegularExpression("\\b(Infinity|NaN)\\b")));
+    VERIFY2(r.exitCode == 0 || r.exitCode == 3, r.err);
+    VERIFY2(t.seconds() < 20.0, str(t.seconds(), " s"));
+    const std::regex nonFinite("\\b(-?inf|nan)\\b", std::regex::icase);
+    VERIFY2(!std::regex_search(r.out, nonFinite), r.out);
+    VERIFY(!std::regex_search(readText(json), std::regex("\\b(Infinity|NaN)\\b")));
     const Csv c = readCsv(csv);
-    QCOMPARE(c.rows.size(), size_t(51));
+    COMPARE(c.rows.size(), size_t(51));
     for (const auto& row : c.rows)
-        for (int k = 0; k < c.header.size(); ++k) {
-            if (c.header[k].startsWith("tau_m")) continue; // an unlimited joint's window is +-inf
-            const QString v = row.value(k);
-            QVERIFY2(v.isEmpty() || std::isfinite(v.toDouble()),
-                     qPrintable(c.header[k] + " = " + v));
+        for (size_t k = 0; k < c.header.size(); ++k) {
+            if (c.header[k].starts_with("tau_m")) continue; // an unlimited joint's window is +-inf
+            const std::string v = k < row.size() ? row[k] : std::string();
+            VERIFY2(v.empty() || std::isfinite(std::strtod(v.c_str(), nullptr)),
+                    c.header[k] + " = " + v);
         }
 }
 
 // SIGTERM at m = 20000 (issue 11: ignored for more than 5 s): the process ends within one LP,
 // skipping the simulation checks, and writes the best consistent result.
-void TstCli::sigtermEndsWithinOneLp() {
-    QTemporaryDir dir;
-    const QString json = dir.filePath("t.json");
-    QProcess p;
-    p.start(QString(MAXLOAD_CLI), {"solve", paperScene(), "--points", "20000", "--json", json});
-    QVERIFY(p.waitForStarted());
-    QByteArray out;
-    QTRY_VERIFY_WITH_TIMEOUT((out += p.readAllStandardOutput()).contains("m = 20000 intervals"),
-                             20000);
-    QTest::qWait(3000); // into the first LP
-    QElapsedTimer t;
-    t.start();
-    p.terminate(); // SIGTERM
-    QVERIFY(p.waitForFinished(30000));
-    const qint64 ms = t.elapsed();
-    QCOMPARE(p.exitStatus(), QProcess::NormalExit);
-    QCOMPARE(p.exitCode(), 3);
-    QVERIFY2(ms < 5000, qPrintable(QString("%1 ms after SIGTERM").arg(ms)));
-    qInfo("m = 20000: exit 3 %lld ms after SIGTERM", static_cast<long long>(ms));
-    QFile jf(json);
-    QVERIFY(jf.open(QIODevice::ReadOnly));
-    const QJsonObject j = QJsonDocument::fromJson(jf.readAll()).object();
-    QCOMPARE(j["status"].toString(), QString("cancelled"));
-    QVERIFY(j["m_load"].toDouble() > 1.0); // the initial trajectory's capacity, at least
-    QCOMPARE(j["checks_simulated"].toBool(), false);
-    QVERIFY(j["tracking"].isNull());
+MAXLOAD_TEST(sigtermEndsWithinOneLp) {
+    TemporaryDir dir;
+    const std::string json = dir.filePath("t.json");
+    ChildProcess p({MAXLOAD_CLI, "solve", paperScene(), "--points", "20000", "--json", json});
+    VERIFY(p.readUntil(20, [&] { return contains(p.out(), "m = 20000 intervals"); }));
+    p.readUntil(3, [] { return false; }); // into the first LP
+    Stopwatch t;
+    p.signal(SIGTERM);
+    VERIFY(p.wait(30));
+    const long long ms = static_cast<long long>(t.seconds() * 1000);
+    VERIFY(p.normalExit());
+    COMPARE(p.exitCode(), 3);
+    VERIFY2(ms < 5000, str(ms, " ms after SIGTERM"));
+    INFOF("m = 20000: exit 3 %lld ms after SIGTERM", ms);
+    const JsonObject j = readJson(json);
+    VERIFY(j.is_object());
+    COMPARE(j["status"].get<std::string>(), std::string("cancelled"));
+    VERIFY(j["m_load"].get<double>() > 1.0); // the initial trajectory's capacity, at least
+    COMPARE(j["checks_simulated"].get<bool>(), false);
+    VERIFY(j["tracking"].is_null());
 }
 
 // The oracle of issue 12: every LP the ILP solved (by the interior point, certified, or by a
 // fallback) solved again by Clp, on the paper's scene and the crate scene at m = 50 and 200;
 // the objectives agree to 1e-6 relative (to max(1, |Clp|)) or both say the same status. At
 // m = 50 the run with the oracle is also the run without it (the oracle changes nothing).
-void TstCli::checkLpsAgreesWithClp_data() {
-    QTest::addColumn<QString>("file");
-    QTest::addColumn<int>("points");
+namespace {
+struct CheckLpsAgreesWithClpRow {
+    std::string file;
+    int points;
+};
+std::vector<Named<CheckLpsAgreesWithClpRow>> checkLpsAgreesWithClpRows() {
+    std::vector<Named<CheckLpsAgreesWithClpRow>> rows;
     for (const char* f : {"puma_tracked_paper.json", "puma_tracked_obstacle.json"})
-        for (int m : {50, 200})
-            QTest::newRow(qPrintable(QString("%1, m = %2").arg(f).arg(m))) << f << m;
+        for (int m : {50, 200}) rows.push_back({argf("%1, m = %2", f, m), {f, m}});
+    return rows;
 }
+} // namespace
 
-void TstCli::checkLpsAgreesWithClp() {
-    QFETCH(QString, file);
-    QFETCH(int, points);
-    QTemporaryDir dir;
-    const QString json = dir.filePath("k.json"), plain = dir.filePath("p.json");
-    const QString scene = QString::fromStdString(scenePath(file.toUtf8().constData()));
-    const QString m = QString::number(points);
+MAXLOAD_DATA_TEST(checkLpsAgreesWithClp, CheckLpsAgreesWithClpRow, (checkLpsAgreesWithClpRows())) {
+    TemporaryDir dir;
+    const std::string json = dir.filePath("k.json"), plain = dir.filePath("p.json");
+    const std::string scene = scenePath(row.file);
+    const std::string m = str(row.points);
     const Run r =
         runCli({"solve", scene, "--points", m, "--check-lps", "--quiet", "--json", json}, 600000);
-    QVERIFY2(r.exitCode == 0, qPrintable(r.out + r.err));
-    QVERIFY2(r.out.contains("LP check (each LP solved again by Clp)"), qPrintable(r.out));
-    const QJsonObject j = readJson(json);
-    const QJsonObject c = j["lp_check"].toObject();
-    QCOMPARE(c["lps"].toInt(), j["iterations"].toInt());
-    QCOMPARE(c["status_mismatches"].toInt(-1), 0);
-    const double worst = c["worst_relative_difference"].toDouble(1.0);
-    QVERIFY2(worst <= 1e-6, qPrintable(QString("LP %1 (%2): %3")
-                                           .arg(c["worst_lp"].toInt())
-                                           .arg(c["worst_phase"].toString())
-                                           .arg(worst)));
+    VERIFY2(r.exitCode == 0, r.out + r.err);
+    VERIFY2(contains(r.out, "LP check (each LP solved again by Clp)"), r.out);
+    const JsonObject j = readJson(json);
+    const JsonObject c = j["lp_check"];
+    COMPARE(c["lps"].get<int>(), j["iterations"].get<int>());
+    COMPARE(c.value("status_mismatches", -1), 0);
+    const double worst = c.value("worst_relative_difference", 1.0);
+    VERIFY2(worst <= 1e-6, argf("LP %1 (%2): %3", c["worst_lp"].get<int>(),
+                                c["worst_phase"].get<std::string>(), worst));
     // no LP was answered by a failed certificate: each such answer went to the fallback
-    for (const auto& v : j["iteration_log"].toArray()) {
-        const QJsonObject it = v.toObject();
-        const QJsonObject cert = it["lp_certificate"].toObject();
-        if (it["lp_status"].toString() == "optimal" && !cert.isEmpty())
-            QVERIFY2(cert["passed"].toBool(), qPrintable(QString::number(it["lp"].toInt())));
+    for (const auto& v : j["iteration_log"]) {
+        const JsonObject it = v;
+        const JsonObject cert = it["lp_certificate"];
+        if (it["lp_status"].get<std::string>() == "optimal" && !cert.empty())
+            VERIFY2(cert["passed"].get<bool>(), str(it["lp"].get<int>()));
     }
-    if (points == 50) {
+    if (row.points == 50) {
         const Run p = runCli({"solve", scene, "--quiet", "--json", plain});
-        QCOMPARE(p.exitCode, 0);
-        QCOMPARE(readJson(plain)["m_load"].toDouble(), j["m_load"].toDouble());
+        COMPARE(p.exitCode, 0);
+        COMPARE(readJson(plain)["m_load"].get<double>(), j["m_load"].get<double>());
     }
-    qInfo("%s m = %d: %d LPs, worst difference %.3g (LP %d), %d fallbacks, %d certificate "
+    INFOF("%s m = %d: %d LPs, worst difference %.3g (LP %d), %d fallbacks, %d certificate "
           "failures",
-          qPrintable(file), points, c["lps"].toInt(), worst, c["worst_lp"].toInt(),
-          j["lp_fallbacks"].toInt(), j["lp_certificate_failures"].toInt());
+          row.file.c_str(), row.points, c["lps"].get<int>(), worst, c["worst_lp"].get<int>(),
+          j["lp_fallbacks"].get<int>(), j["lp_certificate_failures"].get<int>());
 }
 
-QTEST_GUILESS_MAIN(TstCli)
-#include "tst_cli.moc"
+MAXLOAD_TEST_MAIN("TstCli")
