@@ -707,180 +707,144 @@ void readGeometry(Reader& rd, const Json& gj, Scenario& sc) {
         }
     }
 }
-} // namespace
 
-LoadedScenario scenarioFromJson(const Json& doc) {
-    Reader rd;
-    LoadedScenario out;
-    Scenario& sc = out.scenario;
-    if (!rd.isObject(doc, "")) throw ScenarioError(rd.errors);
+int jointIndex(const std::vector<Joint>& joints, const std::string& name) {
+    for (size_t i = 0; i < joints.size(); ++i)
+        if (joints[i].name == name) return static_cast<int>(i);
+    return -1;
+}
 
-    rd.checkKeys(doc, "",
-                 {"format_version", "name", "description", "gravity", "joints", "tool",
-                  "redundancy", "task", "solver", "checks", "geometry"});
-    if (auto v = rd.integer(doc, "", "format_version")) {
-        if (*v != kSceneFormatVersion)
-            rd.error("/format_version", "version " + std::to_string(*v) +
-                                            " is not supported (this MaxLoad reads version " +
-                                            std::to_string(kSceneFormatVersion) + ")");
+/// An inertia tensor must be symmetric and positive semi-definite (to its rounding).
+void checkInertia(Reader& rd, const Mat3& I, const std::string& ptr) {
+    const double scale = std::max(1.0, I.cwiseAbs().maxCoeff());
+    if ((I - I.transpose()).cwiseAbs().maxCoeff() > 1e-9 * scale) {
+        rd.error(ptr, "inertia tensor must be symmetric");
+    } else {
+        const double minEig = Eigen::SelfAdjointEigenSolver<Mat3>(I).eigenvalues().minCoeff();
+        if (minEig < -1e-12 * scale)
+            rd.error(ptr, "inertia tensor must be positive semi-definite (smallest "
+                          "eigenvalue " +
+                              fmt(minEig) + ")");
     }
-    sc.name = rd.string(doc, "", "name", std::string("unnamed scene")).value_or("");
-    sc.description = rd.string(doc, "", "description", std::string()).value_or("");
-    const Vec3 gravity = rd.vec3(doc, "", "gravity", Vec3(0, 0, -9.81), ranges::kGravity)
-                             .value_or(Vec3(0, 0, -9.81));
+}
 
-    // ---- joints --------------------------------------------------------------------------
-    std::vector<Joint> joints;
-    std::vector<std::string> parentNames;
-    const Json* jarr = rd.member(doc, "", "joints", true);
-    if (jarr && !jarr->is_array())
-        rd.error("/joints", std::string("must be an array, not ") + typeName(*jarr));
-    if (jarr && jarr->is_array()) {
-        if (jarr->empty()) rd.error("/joints", "must list at least one joint");
-        // Too many joints: that one error (every joint-count and joint-name check after it would
-        // only repeat it).
-        if (jarr->size() > static_cast<size_t>(kMaxJoints)) {
-            rd.error("/joints", "has " + std::to_string(jarr->size()) + " joints; at most " +
-                                    std::to_string(kMaxJoints) + " are supported");
-            throw ScenarioError(rd.errors);
-        }
-        for (size_t i = 0; i < jarr->size(); ++i) {
-            const Json& jj = (*jarr)[i];
-            const std::string p = child("/joints", i);
-            Joint J;
-            std::string parent;
-            if (rd.isObject(jj, p)) {
-                rd.checkKeys(jj, p,
-                             {"name", "type", "parent", "origin", "rotation", "axis", "limits",
-                              "motor", "body"});
-                J.name = rd.string(jj, p, "name").value_or("");
-                if (J.name.empty() && jj.contains("name"))
-                    rd.error(child(p, "name"), "must not be empty");
-                for (size_t k = 0; k < joints.size() && !J.name.empty(); ++k)
-                    if (joints[k].name == J.name) { // once, naming the first holder
-                        rd.error(child(p, "name"), "joint name '" + J.name +
-                                                       "' is used twice (also by " +
-                                                       child("/joints", k) + ")");
-                        break;
-                    }
-                if (auto t = rd.string(jj, p, "type")) {
-                    if (*t == "revolute")
-                        J.type = JointType::Revolute;
-                    else if (*t == "prismatic")
-                        J.type = JointType::Prismatic;
-                    else
-                        rd.error(child(p, "type"),
-                                 "must be \"revolute\" or \"prismatic\", not \"" + *t + "\"");
-                }
-                if (const Json* pv = rd.member(jj, p, "parent", false); pv && !pv->is_null()) {
-                    if (pv->is_string())
-                        parent = pv->get<std::string>();
-                    else
-                        rd.error(child(p, "parent"), "must be a joint name or null (the world)");
-                }
-                J.origin = rd.vec3(jj, p, "origin", Vec3::Zero()).value_or(Vec3::Zero());
-                J.rotation = rd.rotation(jj, p, "rotation").value_or(Mat3::Identity());
-                if (auto a = rd.vec3(jj, p, "axis", std::nullopt, ranges::kAxis)) {
-                    if (a->norm() < 1e-12)
-                        rd.error(child(p, "axis"), "must not be the zero vector");
-                    else
-                        J.axis = a->normalized();
-                }
-                if (const Json* lim = rd.member(jj, p, "limits", false)) {
-                    const std::string lp = child(p, "limits");
-                    if (rd.isObject(*lim, lp)) {
-                        rd.checkKeys(*lim, lp, {"lower", "upper"});
-                        const double inf = std::numeric_limits<double>::infinity();
-                        J.lower = limitValue(rd, *lim, lp, "lower", -inf);
-                        J.upper = limitValue(rd, *lim, lp, "upper", inf);
-                        if (J.lower >= J.upper)
-                            rd.error(lp, "lower limit " + fmt(J.lower) +
-                                             " must be below upper limit " + fmt(J.upper));
-                    }
-                }
-                if (const Json* mo = rd.member(jj, p, "motor", true)) {
-                    const std::string mp = child(p, "motor");
-                    if (rd.isObject(*mo, mp)) {
-                        rd.checkKeys(*mo, mp, {"K1", "K2"});
-                        if (auto k1 = rd.number(*mo, mp, "K1")) {
-                            J.motor.K1 = *k1;
-                            if (*k1 <= 0)
-                                rd.error(child(mp, "K1"),
-                                         "stall torque K1 must be > 0 (got " + fmt(*k1) + ")");
-                            else
-                                rd.within(child(mp, "K1"), *k1, ranges::kStallTorque);
-                        }
-                        if (auto k2 = rd.number(*mo, mp, "K2")) {
-                            J.motor.K2 = *k2;
-                            if (*k2 < 0)
-                                rd.error(child(mp, "K2"),
-                                         "torque-speed slope K2 must be >= 0 (got " + fmt(*k2) +
-                                             ")");
-                            else
-                                rd.within(child(mp, "K2"), *k2, ranges::kSlope);
-                        }
-                    }
-                }
-                if (const Json* bo = rd.member(jj, p, "body", true)) {
-                    const std::string bp = child(p, "body");
-                    if (rd.isObject(*bo, bp)) {
-                        rd.checkKeys(*bo, bp, {"name", "mass", "com", "inertia", "frame"});
-                        J.body.name = rd.string(*bo, bp, "name", J.name).value_or(J.name);
-                        if (auto m = rd.number(*bo, bp, "mass")) {
-                            J.body.mass = *m;
-                            if (*m <= 0)
-                                rd.error(child(bp, "mass"),
-                                         "mass must be > 0 kg (got " + fmt(*m) + ")");
-                            else
-                                rd.within(child(bp, "mass"), *m, ranges::kMass);
-                        }
-                        Vec3 com = rd.vec3(*bo, bp, "com", Vec3::Zero()).value_or(Vec3::Zero());
-                        Mat3 I = rd.mat3(*bo, bp, "inertia", Mat3::Zero(), ranges::kInertia)
-                                     .value_or(Mat3::Zero());
-                        const double scale = std::max(1.0, I.cwiseAbs().maxCoeff());
-                        if ((I - I.transpose()).cwiseAbs().maxCoeff() > 1e-9 * scale) {
-                            rd.error(child(bp, "inertia"), "inertia tensor must be symmetric");
-                        } else {
-                            const double minEig =
-                                Eigen::SelfAdjointEigenSolver<Mat3>(I).eigenvalues().minCoeff();
-                            if (minEig < -1e-12 * scale)
-                                rd.error(child(bp, "inertia"),
-                                         "inertia tensor must be positive semi-definite (smallest "
-                                         "eigenvalue " +
-                                             fmt(minEig) + ")");
-                        }
-                        // Body data may be given in a link frame placed in the joint frame.
-                        if (const Json* fr = rd.member(*bo, bp, "frame", false)) {
-                            const std::string fp = child(bp, "frame");
-                            if (rd.isObject(*fr, fp)) {
-                                rd.checkKeys(*fr, fp, {"origin", "rotation"});
-                                const Vec3 fo =
-                                    rd.vec3(*fr, fp, "origin", Vec3::Zero()).value_or(Vec3::Zero());
-                                const Mat3 fR =
-                                    rd.rotation(*fr, fp, "rotation").value_or(Mat3::Identity());
-                                com = fo + fR * com;
-                                I = fR * I * fR.transpose();
-                            }
-                        }
-                        J.body.com = com;
-                        J.body.inertia = 0.5 * (I + I.transpose());
-                    }
-                }
-            }
-            joints.push_back(J);
-            parentNames.push_back(parent);
+void readLimits(Reader& rd, const Json& lim, const std::string& lp, Joint& J) {
+    if (!rd.isObject(lim, lp)) return;
+
+    rd.checkKeys(lim, lp, {"lower", "upper"});
+    const double inf = std::numeric_limits<double>::infinity();
+    J.lower = limitValue(rd, lim, lp, "lower", -inf);
+    J.upper = limitValue(rd, lim, lp, "upper", inf);
+    if (J.lower >= J.upper)
+        rd.error(lp, "lower limit " + fmt(J.lower) + " must be below upper limit " + fmt(J.upper));
+}
+
+void readMotor(Reader& rd, const Json& mo, const std::string& mp, TorqueSpeedLimits& motor) {
+    if (!rd.isObject(mo, mp)) return;
+
+    rd.checkKeys(mo, mp, {"K1", "K2"});
+    if (auto k1 = rd.number(mo, mp, "K1")) {
+        motor.K1 = *k1;
+        if (*k1 <= 0)
+            rd.error(child(mp, "K1"), "stall torque K1 must be > 0 (got " + fmt(*k1) + ")");
+        else
+            rd.within(child(mp, "K1"), *k1, ranges::kStallTorque);
+    }
+    if (auto k2 = rd.number(mo, mp, "K2")) {
+        motor.K2 = *k2;
+        if (*k2 < 0)
+            rd.error(child(mp, "K2"), "torque-speed slope K2 must be >= 0 (got " + fmt(*k2) + ")");
+        else
+            rd.within(child(mp, "K2"), *k2, ranges::kSlope);
+    }
+}
+
+/// The link body: mass, centre of mass and inertia, in the joint frame (or in a link frame
+/// placed in it).
+void readBody(Reader& rd, const Json& bo, const std::string& bp, Joint& J) {
+    if (!rd.isObject(bo, bp)) return;
+
+    rd.checkKeys(bo, bp, {"name", "mass", "com", "inertia", "frame"});
+    J.body.name = rd.string(bo, bp, "name", J.name).value_or(J.name);
+    if (auto m = rd.number(bo, bp, "mass")) {
+        J.body.mass = *m;
+        if (*m <= 0)
+            rd.error(child(bp, "mass"), "mass must be > 0 kg (got " + fmt(*m) + ")");
+        else
+            rd.within(child(bp, "mass"), *m, ranges::kMass);
+    }
+    Vec3 com = rd.vec3(bo, bp, "com", Vec3::Zero()).value_or(Vec3::Zero());
+    Mat3 I = rd.mat3(bo, bp, "inertia", Mat3::Zero(), ranges::kInertia).value_or(Mat3::Zero());
+    checkInertia(rd, I, child(bp, "inertia"));
+    // Body data may be given in a link frame placed in the joint frame.
+    if (const Json* fr = rd.member(bo, bp, "frame", false)) {
+        const std::string fp = child(bp, "frame");
+        if (rd.isObject(*fr, fp)) {
+            rd.checkKeys(*fr, fp, {"origin", "rotation"});
+            const Vec3 fo = rd.vec3(*fr, fp, "origin", Vec3::Zero()).value_or(Vec3::Zero());
+            const Mat3 fR = rd.rotation(*fr, fp, "rotation").value_or(Mat3::Identity());
+            com = fo + fR * com;
+            I = fR * I * fR.transpose();
         }
     }
+    J.body.com = com;
+    J.body.inertia = 0.5 * (I + I.transpose());
+}
+
+/// One joint of /joints; its parent's name goes to `parent` (resolved once all are read).
+Joint readJoint(Reader& rd, const Json& jj, const std::string& p, const std::vector<Joint>& before,
+                std::string& parent) {
+    Joint J;
+    if (!rd.isObject(jj, p)) return J;
+    rd.checkKeys(
+        jj, p, {"name", "type", "parent", "origin", "rotation", "axis", "limits", "motor", "body"});
+    J.name = rd.string(jj, p, "name").value_or("");
+    if (J.name.empty() && jj.contains("name")) rd.error(child(p, "name"), "must not be empty");
+    for (size_t k = 0; k < before.size() && !J.name.empty(); ++k)
+        if (before[k].name == J.name) { // once, naming the first holder
+            rd.error(child(p, "name"), "joint name '" + J.name + "' is used twice (also by " +
+                                           child("/joints", k) + ")");
+            break;
+        }
+    if (auto t = rd.string(jj, p, "type")) {
+        if (*t == "revolute")
+            J.type = JointType::Revolute;
+        else if (*t == "prismatic")
+            J.type = JointType::Prismatic;
+        else
+            rd.error(child(p, "type"), "must be \"revolute\" or \"prismatic\", not \"" + *t + "\"");
+    }
+    if (const Json* pv = rd.member(jj, p, "parent", false); pv && !pv->is_null()) {
+        if (pv->is_string())
+            parent = pv->get<std::string>();
+        else
+            rd.error(child(p, "parent"), "must be a joint name or null (the world)");
+    }
+    J.origin = rd.vec3(jj, p, "origin", Vec3::Zero()).value_or(Vec3::Zero());
+    J.rotation = rd.rotation(jj, p, "rotation").value_or(Mat3::Identity());
+    if (auto a = rd.vec3(jj, p, "axis", std::nullopt, ranges::kAxis)) {
+        if (a->norm() < 1e-12)
+            rd.error(child(p, "axis"), "must not be the zero vector");
+        else
+            J.axis = a->normalized();
+    }
+    if (const Json* lim = rd.member(jj, p, "limits", false))
+        readLimits(rd, *lim, child(p, "limits"), J);
+    if (const Json* mo = rd.member(jj, p, "motor", true))
+        readMotor(rd, *mo, child(p, "motor"), J.motor);
+    if (const Json* bo = rd.member(jj, p, "body", true)) readBody(rd, *bo, child(p, "body"), J);
+    return J;
+}
+
+/// Each joint's parent by name (empty: the world): no unknown name, no joint its own parent, no
+/// cycle.
+void resolveParents(Reader& rd, std::vector<Joint>& joints,
+                    const std::vector<std::string>& parentNames) {
     const int n = static_cast<int>(joints.size());
-    auto indexOf = [&](const std::string& name) {
-        for (int i = 0; i < n; ++i)
-            if (joints[static_cast<size_t>(i)].name == name) return i;
-        return -1;
-    };
     for (int i = 0; i < n; ++i) {
         const std::string& pn = parentNames[static_cast<size_t>(i)];
         if (pn.empty()) continue;
-        const int pi = indexOf(pn);
+        const int pi = jointIndex(joints, pn);
         const std::string p = child(child("/joints", static_cast<size_t>(i)), "parent");
         if (pi < 0)
             rd.error(p, "no joint named '" + pn + "'");
@@ -899,20 +863,98 @@ LoadedScenario scenarioFromJson(const Json& doc) {
             break;
         }
     }
+}
 
-    // ---- tool ----------------------------------------------------------------------------
-    int toolParent = -1;
-    Vec3 toolPoint = Vec3::Zero();
+std::vector<Joint> readJoints(Reader& rd, const Json& doc) {
+    std::vector<Joint> joints;
+    std::vector<std::string> parentNames;
+    const Json* jarr = rd.member(doc, "", "joints", true);
+    if (jarr && !jarr->is_array())
+        rd.error("/joints", std::string("must be an array, not ") + typeName(*jarr));
+    if (jarr && jarr->is_array()) {
+        if (jarr->empty()) rd.error("/joints", "must list at least one joint");
+        // Too many joints: that one error (every joint-count and joint-name check after it would
+        // only repeat it).
+        if (jarr->size() > static_cast<size_t>(kMaxJoints)) {
+            rd.error("/joints", "has " + std::to_string(jarr->size()) + " joints; at most " +
+                                    std::to_string(kMaxJoints) + " are supported");
+            throw ScenarioError(rd.errors);
+        }
+        for (size_t i = 0; i < jarr->size(); ++i) {
+            std::string parent;
+            joints.push_back(readJoint(rd, (*jarr)[i], child("/joints", i), joints, parent));
+            parentNames.push_back(parent);
+        }
+    }
+    resolveParents(rd, joints, parentNames);
+    return joints;
+}
+
+/// The tool point and the joint it rides on (/tool).
+struct ToolSpec {
+    int parent = -1;
+    Vec3 point = Vec3::Zero();
+};
+ToolSpec readTool(Reader& rd, const Json& doc, const std::vector<Joint>& joints) {
+    ToolSpec tool;
     if (const Json* to = rd.member(doc, "", "tool", true); to && rd.isObject(*to, "/tool")) {
         rd.checkKeys(*to, "/tool", {"joint", "point"});
         if (auto jn = rd.string(*to, "/tool", "joint")) {
-            toolParent = indexOf(*jn);
-            if (toolParent < 0) rd.error("/tool/joint", "no joint named '" + *jn + "'");
+            tool.parent = jointIndex(joints, *jn);
+            if (tool.parent < 0) rd.error("/tool/joint", "no joint named '" + *jn + "'");
         }
-        toolPoint = rd.vec3(*to, "/tool", "point").value_or(Vec3::Zero());
+        tool.point = rd.vec3(*to, "/tool", "point").value_or(Vec3::Zero());
     }
+    return tool;
+}
 
-    // ---- redundancy (eq. 6) ---------------------------------------------------------------
+/// One function of /redundancy (eq. 6): g = offset + sum c_i q_i, and the joint it prescribes.
+RedundancyFunction readRedundancyFunction(Reader& rd, const Json& rj, const std::string& p,
+                                          const std::vector<Joint>& joints) {
+    rd.checkKeys(rj, p, {"name", "offset", "coefficients", "prescribes"});
+    RedundancyFunction g;
+    g.name = rd.string(rj, p, "name").value_or("");
+    g.offset = rd.number(rj, p, "offset", 0.0).value_or(0.0);
+    rd.within(child(p, "offset"), g.offset, ranges::kRedundancyValue);
+    g.coefficients = VecX::Zero(static_cast<int>(joints.size()));
+    if (const Json* co = rd.member(rj, p, "coefficients", true);
+        co && rd.isObject(*co, child(p, "coefficients"))) {
+        for (auto it = co->begin(); it != co->end(); ++it) {
+            const std::string cp = child(child(p, "coefficients"), it.key());
+            const int ji = jointIndex(joints, it.key());
+            if (ji < 0) {
+                rd.error(cp, "no joint named '" + it.key() + "'");
+                continue;
+            }
+            if (auto c = rd.number(it.value(), cp); c && rd.within(cp, *c, ranges::kCoefficient))
+                g.coefficients(ji) = *c;
+        }
+        if (!joints.empty() && g.coefficients.cwiseAbs().maxCoeff() == 0.0)
+            rd.error(child(p, "coefficients"), "at least one coefficient must be non-zero");
+    }
+    if (auto pr = rd.string(rj, p, "prescribes", std::string())) {
+        if (!pr->empty()) {
+            g.prescribed = jointIndex(joints, *pr);
+            if (g.prescribed < 0) {
+                rd.error(child(p, "prescribes"), "no joint named '" + *pr + "'");
+            } else {
+                VecX others = g.coefficients;
+                others(g.prescribed) = 0.0;
+                if (g.coefficients(g.prescribed) == 0.0)
+                    rd.error(child(p, "prescribes"),
+                             "the function does not depend on joint '" + *pr + "'");
+                else if (others.cwiseAbs().maxCoeff() > 0.0)
+                    rd.error(child(p, "prescribes"),
+                             "a prescribing function must depend on the prescribed "
+                             "joint only");
+            }
+        }
+    }
+    return g;
+}
+
+std::vector<RedundancyFunction> readRedundancy(Reader& rd, const Json& doc,
+                                               const std::vector<Joint>& joints) {
     std::vector<RedundancyFunction> red;
     if (const Json* ra = rd.member(doc, "", "redundancy", false)) {
         if (!ra->is_array())
@@ -920,237 +962,259 @@ LoadedScenario scenarioFromJson(const Json& doc) {
         else
             for (size_t k = 0; k < ra->size(); ++k) {
                 const std::string p = child("/redundancy", k);
-                const Json& rj = (*ra)[k];
-                if (!rd.isObject(rj, p)) continue;
-                rd.checkKeys(rj, p, {"name", "offset", "coefficients", "prescribes"});
-                RedundancyFunction g;
-                g.name = rd.string(rj, p, "name").value_or("");
-                g.offset = rd.number(rj, p, "offset", 0.0).value_or(0.0);
-                rd.within(child(p, "offset"), g.offset, ranges::kRedundancyValue);
-                g.coefficients = VecX::Zero(n);
-                if (const Json* co = rd.member(rj, p, "coefficients", true);
-                    co && rd.isObject(*co, child(p, "coefficients"))) {
-                    for (auto it = co->begin(); it != co->end(); ++it) {
-                        const std::string cp = child(child(p, "coefficients"), it.key());
-                        const int ji = indexOf(it.key());
-                        if (ji < 0) {
-                            rd.error(cp, "no joint named '" + it.key() + "'");
-                            continue;
-                        }
-                        if (auto c = rd.number(it.value(), cp);
-                            c && rd.within(cp, *c, ranges::kCoefficient))
-                            g.coefficients(ji) = *c;
-                    }
-                    if (n > 0 && g.coefficients.cwiseAbs().maxCoeff() == 0.0)
-                        rd.error(child(p, "coefficients"),
-                                 "at least one coefficient must be non-zero");
-                }
-                if (auto pr = rd.string(rj, p, "prescribes", std::string())) {
-                    if (!pr->empty()) {
-                        g.prescribed = indexOf(*pr);
-                        if (g.prescribed < 0) {
-                            rd.error(child(p, "prescribes"), "no joint named '" + *pr + "'");
-                        } else {
-                            VecX others = g.coefficients;
-                            others(g.prescribed) = 0.0;
-                            if (g.coefficients(g.prescribed) == 0.0)
-                                rd.error(child(p, "prescribes"),
-                                         "the function does not depend on joint '" + *pr + "'");
-                            else if (others.cwiseAbs().maxCoeff() > 0.0)
-                                rd.error(child(p, "prescribes"),
-                                         "a prescribing function must depend on the prescribed "
-                                         "joint only");
-                        }
-                    }
-                }
-                red.push_back(g);
+                if (rd.isObject((*ra)[k], p))
+                    red.push_back(readRedundancyFunction(rd, (*ra)[k], p, joints));
             }
     }
-    if (n > 0 && 3 + static_cast<int>(red.size()) != n)
+    const size_t n = joints.size();
+    if (n > 0 && 3 + red.size() != n)
         rd.error("/redundancy",
                  "the robot has " + std::to_string(n) + " joints but the tool point and " +
                      std::to_string(red.size()) + " redundancy function(s) fix " +
                      std::to_string(3 + red.size()) + " coordinates: J_a (eq. 5) must be square");
 
-    // ---- task ------------------------------------------------------------------------------
-    Task& T = sc.task;
-    if (const Json* tj = rd.member(doc, "", "task", true); tj && rd.isObject(*tj, "/task")) {
-        const std::string p = "/task";
-        rd.checkKeys(*tj, p,
-                     {"start", "goal", "duration", "points", "time_law", "redundancy", "branch",
-                      "end_tolerance", "limit_prescribed_torque", "max_load", "torque_reserve"});
-        T.start = rd.vec3(*tj, p, "start").value_or(Vec3::Zero());
-        T.goal = rd.vec3(*tj, p, "goal").value_or(Vec3::Zero());
-        if (auto d = rd.number(*tj, p, "duration")) {
-            T.duration = *d;
-            if (*d <= 0)
-                rd.error("/task/duration", "duration T must be > 0 s (got " + fmt(*d) + ")");
-            else if (*d < 1e-2) // h = T/m would reach the rounding of the states (1e-300: nan)
-                rd.error("/task/duration",
-                         "duration T of " + fmt(*d) + " s is below the supported 0.01 s");
-            else if (*d > 1e4)
-                rd.error("/task/duration",
-                         "duration T of " + fmt(*d) + " s is beyond the supported 10000 s");
+    return red;
+}
+
+/// /task's duration T and interval count m, and the time law.
+void readTiming(Reader& rd, const Json& tj, const std::string& p, Task& T) {
+    if (auto d = rd.number(tj, p, "duration")) {
+        T.duration = *d;
+        if (*d <= 0)
+            rd.error("/task/duration", "duration T must be > 0 s (got " + fmt(*d) + ")");
+        else if (*d < 1e-2) // h = T/m would reach the rounding of the states (1e-300: nan)
+            rd.error("/task/duration",
+                     "duration T of " + fmt(*d) + " s is below the supported 0.01 s");
+        else if (*d > 1e4)
+            rd.error("/task/duration",
+                     "duration T of " + fmt(*d) + " s is beyond the supported 10000 s");
+    }
+    if (auto m = rd.integer(tj, p, "points")) {
+        T.points = *m;
+        if (*m < 2)
+            rd.error("/task/points", "needs at least 2 intervals (got " + std::to_string(*m) + ")");
+        else if (*m > kMaxPoints)
+            rd.error("/task/points", std::to_string(*m) +
+                                         " intervals is beyond the supported maximum of " +
+                                         std::to_string(kMaxPoints));
+    }
+    rd.choice(tj, p, "time_law", T.timeLaw,
+              {{"cubic", TimeLaw::Cubic}, {"quintic", TimeLaw::Quintic}});
+}
+
+/// The start and end value of each redundancy function (/task/redundancy).
+void readTaskRedundancy(Reader& rd, const Json& tj, const std::string& p,
+                        const std::vector<RedundancyFunction>& red, Task& T) {
+    T.redundancyStart.assign(red.size(), 0.0);
+    T.redundancyEnd.assign(red.size(), 0.0);
+    const Json* rj = rd.member(tj, p, "redundancy", !red.empty());
+    if (rj && rd.isObject(*rj, "/task/redundancy")) {
+        for (auto it = rj->begin(); it != rj->end(); ++it) {
+            bool found = false;
+            for (const auto& g : red) found = found || g.name == it.key();
+            if (!found)
+                rd.warn(child("/task/redundancy", it.key()),
+                        "no redundancy function of that name, ignored");
         }
-        if (auto m = rd.integer(*tj, p, "points")) {
-            T.points = *m;
-            if (*m < 2)
-                rd.error("/task/points",
-                         "needs at least 2 intervals (got " + std::to_string(*m) + ")");
-            else if (*m > kMaxPoints)
-                rd.error("/task/points", std::to_string(*m) +
-                                             " intervals is beyond the supported maximum of " +
-                                             std::to_string(kMaxPoints));
+        for (size_t k = 0; k < red.size(); ++k) {
+            const std::string rp = child("/task/redundancy", red[k].name);
+            const Json* e = rd.member(*rj, "/task/redundancy", red[k].name.c_str(), true);
+            if (!e || !rd.isObject(*e, rp)) continue;
+            rd.checkKeys(*e, rp, {"start", "end"});
+            T.redundancyStart[k] = rd.number(*e, rp, "start").value_or(0.0);
+            T.redundancyEnd[k] = rd.number(*e, rp, "end").value_or(0.0);
+            rd.within(child(rp, "start"), T.redundancyStart[k], ranges::kRedundancyValue);
+            rd.within(child(rp, "end"), T.redundancyEnd[k], ranges::kRedundancyValue);
         }
-        rd.choice(*tj, p, "time_law", T.timeLaw,
-                  {{"cubic", TimeLaw::Cubic}, {"quintic", TimeLaw::Quintic}});
-        T.redundancyStart.assign(red.size(), 0.0);
-        T.redundancyEnd.assign(red.size(), 0.0);
-        const Json* rj = rd.member(*tj, p, "redundancy", !red.empty());
-        if (rj && rd.isObject(*rj, "/task/redundancy")) {
-            for (auto it = rj->begin(); it != rj->end(); ++it) {
-                bool found = false;
-                for (const auto& g : red) found = found || g.name == it.key();
-                if (!found)
-                    rd.warn(child("/task/redundancy", it.key()),
-                            "no redundancy function of that name, ignored");
-            }
-            for (size_t k = 0; k < red.size(); ++k) {
-                const std::string rp = child("/task/redundancy", red[k].name);
-                const Json* e = rd.member(*rj, "/task/redundancy", red[k].name.c_str(), true);
-                if (!e || !rd.isObject(*e, rp)) continue;
-                rd.checkKeys(*e, rp, {"start", "end"});
-                T.redundancyStart[k] = rd.number(*e, rp, "start").value_or(0.0);
-                T.redundancyEnd[k] = rd.number(*e, rp, "end").value_or(0.0);
-                rd.within(child(rp, "start"), T.redundancyStart[k], ranges::kRedundancyValue);
-                rd.within(child(rp, "end"), T.redundancyEnd[k], ranges::kRedundancyValue);
-            }
+    }
+}
+
+/// The IK branch (/task/branch): a seed per joint and the sign of det(J_a).
+void readBranch(Reader& rd, const Json& bj, const std::vector<Joint>& joints, Task& T) {
+    const std::string p = "/task/branch";
+    if (!rd.isObject(bj, p)) return;
+    rd.checkKeys(bj, p, {"seed", "det_sign"});
+    if (const Json* sj = rd.member(bj, p, "seed", false); sj && rd.isObject(*sj, p + "/seed")) {
+        for (auto it = sj->begin(); it != sj->end(); ++it) {
+            const std::string sp = child(p + "/seed", it.key());
+            const int ji = jointIndex(joints, it.key());
+            if (ji < 0)
+                rd.error(sp, "no joint named '" + it.key() + "'");
+            else if (auto v = rd.number(it.value(), sp);
+                     v && rd.within(sp, *v, ranges::kJointValue))
+                T.ikSeed(ji) = *v;
         }
-        T.ikSeed = VecX::Zero(n);
-        if (const Json* bj = rd.member(*tj, p, "branch", false);
-            bj && rd.isObject(*bj, "/task/branch")) {
-            rd.checkKeys(*bj, "/task/branch", {"seed", "det_sign"});
-            if (const Json* sj = rd.member(*bj, "/task/branch", "seed", false);
-                sj && rd.isObject(*sj, "/task/branch/seed")) {
-                for (auto it = sj->begin(); it != sj->end(); ++it) {
-                    const std::string sp = child("/task/branch/seed", it.key());
-                    const int ji = indexOf(it.key());
-                    if (ji < 0)
-                        rd.error(sp, "no joint named '" + it.key() + "'");
-                    else if (auto v = rd.number(it.value(), sp);
-                             v && rd.within(sp, *v, ranges::kJointValue))
-                        T.ikSeed(ji) = *v;
-                }
-            }
-            if (auto ds = rd.integer(*bj, "/task/branch", "det_sign", 0)) {
-                T.detSign = *ds;
-                if (*ds < -1 || *ds > 1) rd.error("/task/branch/det_sign", "must be -1, 0 or +1");
-            }
-        }
-        if (const Json* ej = rd.member(*tj, p, "end_tolerance", false);
-            ej && rd.isObject(*ej, "/task/end_tolerance")) {
-            const std::string ep = "/task/end_tolerance";
-            rd.checkKeys(*ej, ep, {"position", "velocity", "weight"});
-            T.endTolerancePosition = rd.number(*ej, ep, "position", 0.0).value_or(0.0);
-            T.endToleranceVelocity = rd.number(*ej, ep, "velocity", 0.0).value_or(0.0);
-            T.endErrorWeight = rd.number(*ej, ep, "weight", 10.0).value_or(10.0);
-            if (T.endTolerancePosition < 0)
-                rd.error(ep + "/position", "tolerance must be >= 0");
-            else
-                rd.within(ep + "/position", T.endTolerancePosition, ranges::kEndTolerance);
-            if (T.endToleranceVelocity < 0)
-                rd.error(ep + "/velocity", "tolerance must be >= 0");
-            else
-                rd.within(ep + "/velocity", T.endToleranceVelocity, ranges::kEndTolerance);
-            if (T.endErrorWeight < 0)
-                rd.error(ep + "/weight", "weight W must be >= 0");
-            else
-                rd.within(ep + "/weight", T.endErrorWeight, ranges::kEndWeight);
-        }
-        T.limitPrescribedTorque =
-            rd.boolean(*tj, p, "limit_prescribed_torque", false).value_or(false);
-        T.maxLoad = rd.number(*tj, p, "max_load", 1000.0).value_or(1000.0);
-        if (T.maxLoad <= 0)
-            rd.error("/task/max_load", "upper bound on m_L must be > 0 kg");
+    }
+    if (auto ds = rd.integer(bj, p, "det_sign", 0)) {
+        T.detSign = *ds;
+        if (*ds < -1 || *ds > 1) rd.error(p + "/det_sign", "must be -1, 0 or +1");
+    }
+}
+
+/// A tolerance or weight of /task/end_tolerance: >= 0 and in its range.
+double endToleranceValue(Reader& rd, const Json& ej, const char* key, double fallback,
+                         const char* what, const Range& range) {
+    const std::string ep = "/task/end_tolerance";
+    const double v = rd.number(ej, ep, key, fallback).value_or(fallback);
+    if (v < 0)
+        rd.error(child(ep, key), std::string(what) + " must be >= 0");
+    else
+        rd.within(child(ep, key), v, range);
+    return v;
+}
+
+/// The end-state tolerances (eqs. 32-33) and the end error's weight W.
+void readEndTolerance(Reader& rd, const Json& ej, Task& T) {
+    if (!rd.isObject(ej, "/task/end_tolerance")) return;
+    rd.checkKeys(ej, "/task/end_tolerance", {"position", "velocity", "weight"});
+    T.endTolerancePosition =
+        endToleranceValue(rd, ej, "position", 0.0, "tolerance", ranges::kEndTolerance);
+    T.endToleranceVelocity =
+        endToleranceValue(rd, ej, "velocity", 0.0, "tolerance", ranges::kEndTolerance);
+    T.endErrorWeight = endToleranceValue(rd, ej, "weight", 10.0, "weight W", ranges::kEndWeight);
+}
+
+/// The bound on m_L and the torque reserve (the share of K1 held back for feedback).
+void readLoadBounds(Reader& rd, const Json& tj, const std::string& p, Task& T) {
+    T.limitPrescribedTorque = rd.boolean(tj, p, "limit_prescribed_torque", false).value_or(false);
+    T.maxLoad = rd.number(tj, p, "max_load", 1000.0).value_or(1000.0);
+    if (T.maxLoad <= 0)
+        rd.error("/task/max_load", "upper bound on m_L must be > 0 kg");
+    else
+        rd.within("/task/max_load", T.maxLoad, ranges::kMaxLoad);
+    if (auto r = rd.number(tj, p, "torque_reserve", T.torqueReserve)) {
+        if (!(*r >= 0 && *r < 0.5))
+            rd.error("/task/torque_reserve",
+                     "the share of K1 held back for feedback must be in [0, 0.5) (got " + fmt(*r) +
+                         ")");
         else
-            rd.within("/task/max_load", T.maxLoad, ranges::kMaxLoad);
-        if (auto r = rd.number(*tj, p, "torque_reserve", T.torqueReserve)) {
-            if (!(*r >= 0 && *r < 0.5))
-                rd.error("/task/torque_reserve",
-                         "the share of K1 held back for feedback must be in [0, 0.5) (got " +
-                             fmt(*r) + ")");
-            else
-                T.torqueReserve = *r;
-        }
+            T.torqueReserve = *r;
     }
+}
 
-    // ---- solver ----------------------------------------------------------------------------
-    SolverSettings& S = sc.solver;
-    if (const Json* sj = rd.member(doc, "", "solver", false); sj && rd.isObject(*sj, "/solver")) {
-        const std::string p = "/solver";
-        rd.checkKeys(*sj, p,
-                     {"lp", "lp_method", "max_iterations", "initial_radius", "accept_defect",
-                      "target_defect", "stop_defect", "stop_load_change", "polish_defect",
-                      "elastic_weight", "singularity_threshold", "torque_rate_weight",
-                      "lp_time_limit", "transcription"});
-        rd.choice(*sj, p, "lp", S.lp,
-                  {{"sparse", LpForm::Sparse}, {"condensed", LpForm::Condensed}});
-        rd.choice(*sj, p, "lp_method", S.lpMethod,
-                  {{"interior-point", LpAlgorithm::InteriorPoint},
-                   {"simplex", LpAlgorithm::Simplex},
-                   {"clp", LpAlgorithm::Clp}});
-        // Defaults that follow the LP: the paper's condensed form is written for euler, and the
-        // simplex slows badly on the torque-rate term.
-        const bool simplexLps = S.lp == LpForm::Condensed || S.lpMethod == LpAlgorithm::Simplex;
-        if (S.lp == LpForm::Condensed) S.transcription = Transcription::Euler;
-        if (simplexLps) S.torqueRateWeight = 0.0;
-        if (sj->contains("transcription")) {
-            rd.choice(
-                *sj, p, "transcription", S.transcription,
-                {{"trapezoidal", Transcription::Trapezoidal}, {"euler", Transcription::Euler}});
-            if (S.lp == LpForm::Condensed && S.transcription != Transcription::Euler)
-                rd.error("/solver/transcription",
-                         "the condensed LP form (the paper's eq. 45) is written for \"euler\"; "
-                         "use \"euler\" or the \"sparse\" form");
-        }
-        if (auto it = rd.integer(*sj, p, "max_iterations", S.maxIterations)) {
-            S.maxIterations = *it;
-            if (*it < 1 || *it > 100000)
-                rd.error("/solver/max_iterations", "must be between 1 and 100000");
-        }
-        auto positive = [&](const char* key, double& target, const Range& range) {
-            if (auto v = rd.number(*sj, p, key, target)) {
-                if (*v <= 0)
-                    rd.error(child(p, key), "must be > 0 (got " + fmt(*v) + ")");
-                else if (rd.within(child(p, key), *v, range))
-                    target = *v;
-            }
-        };
-        positive("initial_radius", S.initialRadius, ranges::kTrustRadius);
-        positive("accept_defect", S.acceptDefect, ranges::kDefect);
-        positive("target_defect", S.targetDefect, ranges::kDefect);
-        positive("stop_defect", S.stopDefect, ranges::kDefect);
-        positive("stop_load_change", S.stopLoadChange, ranges::kLoadChange);
-        positive("polish_defect", S.polishDefect, ranges::kDefect);
-        positive("elastic_weight", S.elasticWeight, ranges::kElasticWeight);
-        positive("singularity_threshold", S.singularityThreshold, ranges::kSingularity);
-        positive("lp_time_limit", S.lpTimeLimit, ranges::kLpTimeLimit);
-        if (auto v = rd.number(*sj, p, "torque_rate_weight", S.torqueRateWeight)) {
-            if (*v < 0)
-                rd.error("/solver/torque_rate_weight", "must be >= 0 (got " + fmt(*v) + ")");
-            else if (rd.within("/solver/torque_rate_weight", *v, ranges::kRateWeight))
-                S.torqueRateWeight = *v;
-        }
+/// /task: the straight line from start to goal in T with m intervals, the redundancy profile,
+/// the IK branch, the end tolerances and the load's bounds.
+void readTask(Reader& rd, const Json& doc, const std::vector<Joint>& joints,
+              const std::vector<RedundancyFunction>& red, Task& T) {
+    const Json* tj = rd.member(doc, "", "task", true);
+    const std::string p = "/task";
+    if (!tj || !rd.isObject(*tj, p)) return;
+    rd.checkKeys(*tj, p,
+                 {"start", "goal", "duration", "points", "time_law", "redundancy", "branch",
+                  "end_tolerance", "limit_prescribed_torque", "max_load", "torque_reserve"});
+    T.start = rd.vec3(*tj, p, "start").value_or(Vec3::Zero());
+    T.goal = rd.vec3(*tj, p, "goal").value_or(Vec3::Zero());
+    readTiming(rd, *tj, p, T);
+    readTaskRedundancy(rd, *tj, p, red, T);
+    T.ikSeed = VecX::Zero(static_cast<int>(joints.size()));
+    if (const Json* bj = rd.member(*tj, p, "branch", false)) readBranch(rd, *bj, joints, T);
+    if (const Json* ej = rd.member(*tj, p, "end_tolerance", false)) readEndTolerance(rd, *ej, T);
+    readLoadBounds(rd, *tj, p, T);
+}
+
+/// /solver's choices: the LP form and method, and the transcription that goes with them.
+void readSolverChoices(Reader& rd, const Json& sj, const std::string& p, SolverSettings& S) {
+    rd.choice(sj, p, "lp", S.lp, {{"sparse", LpForm::Sparse}, {"condensed", LpForm::Condensed}});
+    rd.choice(sj, p, "lp_method", S.lpMethod,
+              {{"interior-point", LpAlgorithm::InteriorPoint},
+               {"simplex", LpAlgorithm::Simplex},
+               {"clp", LpAlgorithm::Clp}});
+    // Defaults that follow the LP: the paper's condensed form is written for euler, and the
+    // simplex slows badly on the torque-rate term.
+    const bool simplexLps = S.lp == LpForm::Condensed || S.lpMethod == LpAlgorithm::Simplex;
+    if (S.lp == LpForm::Condensed) S.transcription = Transcription::Euler;
+    if (simplexLps) S.torqueRateWeight = 0.0;
+    if (sj.contains("transcription")) {
+        rd.choice(sj, p, "transcription", S.transcription,
+                  {{"trapezoidal", Transcription::Trapezoidal}, {"euler", Transcription::Euler}});
+        if (S.lp == LpForm::Condensed && S.transcription != Transcription::Euler)
+            rd.error("/solver/transcription",
+                     "the condensed LP form (the paper's eq. 45) is written for \"euler\"; "
+                     "use \"euler\" or the \"sparse\" form");
     }
+}
 
+/// /solver: the method's tunables (docs/scene-format.md), each in its range.
+void readSolver(Reader& rd, const Json& doc, SolverSettings& S) {
+    const Json* sj = rd.member(doc, "", "solver", false);
+    const std::string p = "/solver";
+    if (!sj || !rd.isObject(*sj, p)) return;
+    rd.checkKeys(*sj, p,
+                 {"lp", "lp_method", "max_iterations", "initial_radius", "accept_defect",
+                  "target_defect", "stop_defect", "stop_load_change", "polish_defect",
+                  "elastic_weight", "singularity_threshold", "torque_rate_weight", "lp_time_limit",
+                  "transcription"});
+    readSolverChoices(rd, *sj, p, S);
+    if (auto it = rd.integer(*sj, p, "max_iterations", S.maxIterations)) {
+        S.maxIterations = *it;
+        if (*it < 1 || *it > 100000)
+            rd.error("/solver/max_iterations", "must be between 1 and 100000");
+    }
+    auto positive = [&](const char* key, double& target, const Range& range) {
+        if (auto v = rd.number(*sj, p, key, target)) {
+            if (*v <= 0)
+                rd.error(child(p, key), "must be > 0 (got " + fmt(*v) + ")");
+            else if (rd.within(child(p, key), *v, range))
+                target = *v;
+        }
+    };
+    positive("initial_radius", S.initialRadius, ranges::kTrustRadius);
+    positive("accept_defect", S.acceptDefect, ranges::kDefect);
+    positive("target_defect", S.targetDefect, ranges::kDefect);
+    positive("stop_defect", S.stopDefect, ranges::kDefect);
+    positive("stop_load_change", S.stopLoadChange, ranges::kLoadChange);
+    positive("polish_defect", S.polishDefect, ranges::kDefect);
+    positive("elastic_weight", S.elasticWeight, ranges::kElasticWeight);
+    positive("singularity_threshold", S.singularityThreshold, ranges::kSingularity);
+    positive("lp_time_limit", S.lpTimeLimit, ranges::kLpTimeLimit);
+    if (auto v = rd.number(*sj, p, "torque_rate_weight", S.torqueRateWeight)) {
+        if (*v < 0)
+            rd.error("/solver/torque_rate_weight", "must be >= 0 (got " + fmt(*v) + ")");
+        else if (rd.within("/solver/torque_rate_weight", *v, ranges::kRateWeight))
+            S.torqueRateWeight = *v;
+    }
+}
+
+/// The top level: the format version, the name and description, gravity.
+void readHeader(Reader& rd, const Json& doc, Scenario& sc, Vec3& gravity) {
+    rd.checkKeys(doc, "",
+                 {"format_version", "name", "description", "gravity", "joints", "tool",
+                  "redundancy", "task", "solver", "checks", "geometry"});
+    if (auto v = rd.integer(doc, "", "format_version")) {
+        if (*v != kSceneFormatVersion)
+            rd.error("/format_version", "version " + std::to_string(*v) +
+                                            " is not supported (this MaxLoad reads version " +
+                                            std::to_string(kSceneFormatVersion) + ")");
+    }
+    sc.name = rd.string(doc, "", "name", std::string("unnamed scene")).value_or("");
+    sc.description = rd.string(doc, "", "description", std::string()).value_or("");
+    gravity = rd.vec3(doc, "", "gravity", Vec3(0, 0, -9.81), ranges::kGravity)
+                  .value_or(Vec3(0, 0, -9.81));
+}
+} // namespace
+
+// Every section is read before the first error is thrown, so that a file with several
+// mistakes lists them all (ScenarioError).
+LoadedScenario scenarioFromJson(const Json& doc) {
+    Reader rd;
+    LoadedScenario out;
+    Scenario& sc = out.scenario;
+    if (!rd.isObject(doc, "")) throw ScenarioError(rd.errors);
+    Vec3 gravity;
+    readHeader(rd, doc, sc, gravity);
+    std::vector<Joint> joints = readJoints(rd, doc);
+    const ToolSpec tool = readTool(rd, doc, joints);
+    std::vector<RedundancyFunction> red = readRedundancy(rd, doc, joints);
+    readTask(rd, doc, joints, red, sc.task);
+    readSolver(rd, doc, sc.solver);
     readChecks(rd, doc, sc.tracking);
-    if (S.lp == LpForm::Condensed && T.points > kMaxCondensedPoints)
+    if (sc.solver.lp == LpForm::Condensed && sc.task.points > kMaxCondensedPoints)
         rd.error("/solver/lp",
                  "the condensed form's rows are dense (O(m^2) non-zeros): it is limited to m <= " +
                      std::to_string(kMaxCondensedPoints) + " intervals (got " +
-                     std::to_string(T.points) + "); use \"sparse\"");
+                     std::to_string(sc.task.points) + "); use \"sparse\"");
     if (!rd.errors.empty()) throw ScenarioError(rd.errors);
-    sc.model = RobotModel(std::move(joints), toolParent, toolPoint, gravity, std::move(red));
+    sc.model = RobotModel(std::move(joints), tool.parent, tool.point, gravity, std::move(red));
     if (const Json* gj = rd.member(doc, "", "geometry", false); gj && rd.isObject(*gj, "/geometry"))
         readGeometry(rd, *gj, sc);
     if (!rd.errors.empty()) throw ScenarioError(rd.errors);
