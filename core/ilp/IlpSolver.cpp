@@ -375,26 +375,64 @@ LinearizedProblem IlpSolver::firstLinearization(double radius, bool elastic) {
     return ws.linearize(z, radius, elastic);
 }
 
-IlpResult IlpSolver::solve(const IlpProgress& progress, const std::atomic<bool>* cancel) {
-    const auto tStart = Clock::now();
-    const SolverSettings& S = sc_.solver;
-    IlpResult res;
-    Workspace ws(sc_);
+namespace {
+/// How a phase of the run ended: go on, or the run is over (its result set), or cancelled.
+enum class Phase { Continue, Done, Cancelled };
 
-    // Initial trajectory and its fixed-path capacity.
-    const Trajectory t0 = initialAtCapacity(sc_, res.initialCapacity);
-    res.initial = t0;
-    res.initialSingularities = singularityReport(sc_, t0);
-    auto finishWith = [&](IlpStatus st, const Trajectory& best, const std::string& source,
-                          const std::string& msg) {
+/// One run of the ILP (IlpSolver::solve): the iterate, the trust radius and the best consistent
+/// iterate so far, and the phases that move them: the ascent (eqs. 42-45 within a trust region),
+/// the diagnosis of an infeasible LP, and the polish (minimum-norm Newton steps at fixed m_L).
+class IlpRun {
+public:
+    IlpRun(const Scenario& sc, const IlpProgress& progress, const std::atomic<bool>* cancel)
+        : sc_(sc), S(sc.solver), progress_(progress), cancel_(cancel), ws(sc) {}
+
+    IlpResult run() {
+        t0 = initialAtCapacity(sc_, res.initialCapacity);
+        res.initial = t0;
+        res.initialSingularities = singularityReport(sc_, t0);
+        z = ws.start(t0);
+        if (endPosesTooClose()) return std::move(res);
+        // An initial trajectory that no load fits (not even m_L = 0) does not make the task
+        // infeasible: the ILP starts from it at m_L = 0 and either finds a feasible trajectory
+        // or an infeasible LP, whose constraints it names.
+        initialNote =
+            res.initialCapacity.feasible ? std::string() : res.initialCapacity.message + "; ";
+        r = S.initialRadius;
+        zDefect = ws.defect(z);
+        if (!res.initialCapacity.feasible) z.m = 0.0;
+        zMerit = ws.merit(z);
+        Phase phase = ascend();
+        if (phase == Phase::Continue) phase = polish();
+        if (phase == Phase::Cancelled)
+            finishWith(IlpStatus::Cancelled, bestTrajectory(), bestSource(), "cancelled");
+        else if (phase == Phase::Continue)
+            finishUnconverged();
+        return std::move(res);
+    }
+
+private:
+    static constexpr double kConsistent = 1e-6;
+
+    bool cancelled() const { return cancel_ && cancel_->load(); }
+    Trajectory bestTrajectory() const { return haveBest ? ws.toTrajectory(best) : t0; }
+    std::string bestSource() const { return haveBest ? "ilp" : "initial trajectory"; }
+    void report(const IterationReport& rep) {
+        res.iterations.push_back(rep);
+        if (progress_) progress_(rep);
+    }
+
+    /// The result: the trajectory and its checks (a cancel skips the simulations, seconds at
+    /// large m: it asks for the result now).
+    void finishWith(IlpStatus st, const Trajectory& best, const std::string& source,
+                    const std::string& msg) {
         res.status = st;
         res.message = msg;
         res.optimal = best;
         res.optimalSource = source;
         res.loadMass = best.loadMass;
         const bool eulerNodes = source == "ilp" && best.transcription == Transcription::Euler;
-        // A cancel asks for the result now: the simulations (seconds at large m) are skipped.
-        const bool simulate = !(cancel && cancel->load());
+        const bool simulate = !cancelled();
         res.checks = checkSolution(
             sc_, best, eulerNodes ? NodeRates::EulerForward : NodeRates::Exact, 20, 20, simulate);
         if (simulate) res.tracking = checkTracking(sc_, best);
@@ -404,13 +442,12 @@ IlpResult IlpSolver::solve(const IlpProgress& progress, const std::atomic<bool>*
         const Iterate zb = ws.fromTrajectory(best);
         res.endError = (zb.X.col(ws.m) - ws.xTarget).cwiseAbs().maxCoeff();
         res.solveSeconds = since(tStart);
-        return res;
-    };
+    }
 
-    Iterate z = ws.start(t0);
-    // The start and goal poses are fixed by the task: a pair closer than d_min there cannot be
-    // mended by any trajectory (a load sized by its density is checked at its smallest).
-    if (ws.hasClearanceRows()) {
+    /// The start and goal poses are fixed by the task: a pair closer than d_min there cannot be
+    /// mended by any trajectory (a load sized by its density is checked at its smallest).
+    bool endPosesTooClose() {
+        if (!ws.hasClearanceRows()) return false;
         const double dMin = sc_.geometry.clearance;
         ws.geometry->setLoadMass(0.0);
         for (int j : {0, ws.m}) {
@@ -418,39 +455,23 @@ IlpResult IlpSolver::solve(const IlpProgress& progress, const std::atomic<bool>*
             if (c.distance >= dMin - 1e-6) continue;
             const std::string pose = j == 0 ? "start" : "goal";
             res.infeasibleGroups = {"clearance at the " + pose + " pose: " + c.pair};
-            return finishWith(IlpStatus::Infeasible, t0, "initial trajectory",
-                              "at the " + pose + " pose (t = " + num(t0.time(j)) + " s) " + c.pair +
-                                  (c.distance < 0 ? " overlap by " + num(-c.distance) + " m"
-                                                  : " are " + num(c.distance) + " m apart") +
-                                  ", closer than d_min = " + num(dMin) +
-                                  " m: no trajectory between these end points keeps the "
-                                  "clearance (move the obstacle or task." +
-                                  pose + ", or lower geometry.clearance)");
+            finishWith(IlpStatus::Infeasible, t0, "initial trajectory",
+                       "at the " + pose + " pose (t = " + num(t0.time(j)) + " s) " + c.pair +
+                           (c.distance < 0 ? " overlap by " + num(-c.distance) + " m"
+                                           : " are " + num(c.distance) + " m apart") +
+                           ", closer than d_min = " + num(dMin) +
+                           " m: no trajectory between these end points keeps the "
+                           "clearance (move the obstacle or task." +
+                           pose + ", or lower geometry.clearance)");
+            return true;
         }
+        return false;
     }
-    // An initial trajectory that no load fits (not even m_L = 0) does not make the task
-    // infeasible: the ILP starts from it at m_L = 0 and either finds a feasible trajectory or an
-    // infeasible LP, whose constraints it names.
-    const std::string initialNote =
-        res.initialCapacity.feasible ? std::string() : res.initialCapacity.message + "; ";
-    double r = S.initialRadius;
-    double zDefect = ws.defect(z);
-    bool fell = false, converged = false;
-    Iterate best; // best dynamically consistent iterate so far (by the merit)
-    double bestMerit = -kInf;
-    bool haveBest = false;
-    constexpr double kConsistent = 1e-6;
-    auto cancelled = [&] { return cancel && cancel->load(); };
-    auto bestTrajectory = [&]() { return haveBest ? ws.toTrajectory(best) : t0; };
-    if (!res.initialCapacity.feasible) z.m = 0.0;
-    double zMerit = ws.merit(z);
-    auto bestSource = [&]() { return std::string(haveBest ? "ilp" : "initial trajectory"); };
 
-    LpWarmStarts warm;
-    auto runLp = [&](const LinearizedProblem& p, const char* phase, IterationReport& rep,
-                     double buildSeconds) {
+    LinearizedSolution runLp(const LinearizedProblem& p, const char* phase, IterationReport& rep,
+                             double buildSeconds) {
         const bool polish = std::string(phase) == "polish"; // tight tolerances
-        LpOutcome out = solveIlpLp(S, p, polish, cancel, &warm);
+        LpOutcome out = solveIlpLp(S, p, polish, cancel_, &warm);
         LinearizedSolution sol = std::move(out.solution);
         rep.lpMethod = out.method;
         rep.lpIterations = sol.lp.iterations;
@@ -458,7 +479,7 @@ IlpResult IlpSolver::solve(const IlpProgress& progress, const std::atomic<bool>*
         rep.lpCertificate = sol.lp.certificate;
         res.lpFallbacks += out.fellBack();
         rep.lpAttempts = std::move(out.attempts);
-        if (S.checkLps) checkWithClp(sc_, p, polish, cancel, rep);
+        if (S.checkLps) checkWithClp(sc_, p, polish, cancel_, rep);
         ++res.lpSolves;
         res.lpCertificateFailures += certificateFailures(rep.lpAttempts);
         rep.index = res.lpSolves;
@@ -468,60 +489,74 @@ IlpResult IlpSolver::solve(const IlpProgress& progress, const std::atomic<bool>*
         rep.buildSeconds = buildSeconds + sol.buildSeconds;
         rep.lpStatus = lpStatusName(sol.lp.status);
         return sol;
-    };
+    }
 
-    while (res.lpSolves < S.maxIterations) {
-        if (cancelled())
-            return finishWith(IlpStatus::Cancelled, bestTrajectory(), bestSource(), "cancelled");
+    /// The ascent: an LP per step about the current iterate within the trust radius, until
+    /// m_L and the trajectory stop changing, the radius collapses or the LP cap is reached.
+    Phase ascend() {
+        while (res.lpSolves < S.maxIterations) {
+            if (cancelled()) return Phase::Cancelled;
+            const Phase step = ascentStep();
+            if (step != Phase::Continue) return step;
+            if (converged || r < S.minRadius) break;
+        }
+        return Phase::Continue;
+    }
+
+    /// The ascent's LP about z within radius r, without the trust region once if that is
+    /// infeasible; NOT optimal: numerical trouble shrinks r, infeasibility ends the run
+    /// (diagnose).
+    Phase ascentStep() {
         const auto tb = Clock::now();
         const LinearizedProblem p = ws.linearize(z, r, true);
         IterationReport rep;
         rep.radius = r;
         LinearizedSolution sol = runLp(p, "ascent", rep, since(tb));
-        if (sol.lp.status == LpStatus::Cancelled || cancelled())
-            return finishWith(IlpStatus::Cancelled, bestTrajectory(), bestSource(), "cancelled");
+        if (sol.lp.status == LpStatus::Cancelled || cancelled()) return Phase::Cancelled;
         if (sol.lp.status == LpStatus::Infeasible && res.lpSolves < S.maxIterations) {
             // Infeasible within the trust region; try once without it before concluding.
-            res.iterations.push_back(rep);
-            if (progress) progress(rep);
+            report(rep);
             const auto tw = Clock::now();
             const LinearizedProblem wide = ws.linearize(z, -1.0, true);
             rep = IterationReport{};
             rep.radius = 0.0; // no trust box
             sol = runLp(wide, "ascent", rep, since(tw));
-            if (sol.lp.status == LpStatus::Cancelled || cancelled())
-                return finishWith(IlpStatus::Cancelled, bestTrajectory(), bestSource(),
-                                  "cancelled");
+            if (sol.lp.status == LpStatus::Cancelled || cancelled()) return Phase::Cancelled;
         }
         if (!sol.lp.ok()) {
-            if (sol.lp.status == LpStatus::Infeasible) {
-                // Clp certifies infeasibility, which the interior point cannot
-                const LpOptions o = ilpLpOptions(S, LpMethod::Clp, false);
-                res.infeasibleGroups = infeasibleGroups(ws.linearize(z, -1.0, true), o, cancel);
-                if (cancelled())
-                    return finishWith(IlpStatus::Cancelled, bestTrajectory(), bestSource(),
-                                      "cancelled");
-                std::string groups;
-                for (const auto& g : res.infeasibleGroups)
-                    groups += (groups.empty() ? "" : "; ") + g;
-                res.iterations.push_back(rep);
-                if (progress) progress(rep);
-                return finishWith(
-                    IlpStatus::Infeasible, bestTrajectory(), bestSource(),
-                    initialNote + "the LP about the " +
-                        (res.history.empty() ? std::string("initial") : std::string("current")) +
-                        " trajectory is infeasible, even without a trust region; the "
-                        "constraints that cannot all hold: " +
-                        groups);
-            }
+            if (sol.lp.status == LpStatus::Infeasible) return diagnose(rep);
             // numerical trouble: shrink and retry
             r *= 0.25;
             rep.acceptedLoad = z.m;
-            res.iterations.push_back(rep);
-            if (progress) progress(rep);
-            if (r < S.minRadius) break;
-            continue;
+            report(rep);
+            return Phase::Continue;
         }
+        takeStep(sol, rep);
+        report(rep);
+        return Phase::Continue;
+    }
+
+    /// An LP infeasible even without the trust region: Clp, which certifies infeasibility as
+    /// the interior point cannot, names the constraint groups that cannot all hold.
+    Phase diagnose(IterationReport& rep) {
+        const LpOptions o = ilpLpOptions(S, LpMethod::Clp, false);
+        res.infeasibleGroups = infeasibleGroups(ws.linearize(z, -1.0, true), o, cancel_);
+        if (cancelled()) return Phase::Cancelled;
+        std::string groups;
+        for (const auto& g : res.infeasibleGroups) groups += (groups.empty() ? "" : "; ") + g;
+        report(rep);
+        finishWith(IlpStatus::Infeasible, bestTrajectory(), bestSource(),
+                   initialNote + "the LP about the " +
+                       (res.history.empty() ? std::string("initial") : std::string("current")) +
+                       " trajectory is infeasible, even without a trust region; the "
+                       "constraints that cannot all hold: " +
+                       groups);
+        return Phase::Done;
+    }
+
+    /// The ascent's candidate: accepted if its defect is small enough (the radius then grows,
+    /// or halves where the merit fell), else rejected with a smaller radius; sets `converged`.
+    void takeStep(const LinearizedSolution& sol, IterationReport& rep) {
         Iterate cand{sol.X, sol.u, sol.m};
         const double e = ws.defect(cand);
         rep.loadMass = cand.m;
@@ -569,15 +604,69 @@ IlpResult IlpSolver::solve(const IlpProgress& progress, const std::atomic<bool>*
             if (atBound && settled) converged = true;
         }
         rep.acceptedLoad = z.m;
-        res.iterations.push_back(rep);
-        if (progress) progress(rep);
-        if (converged) break;
-        if (r < S.minRadius) break;
     }
 
-    // Polish: minimum-norm Newton steps at m_L fixed a hair below, until the defect is ~1e-10.
-    // Also run when the cap was hit, so that the best consistent result is as good as it can be.
-    if (zDefect < S.stopDefect || converged) {
+    /// The polish LP about w: minimum sum |tau - tau(w)| / K1 at m_L = w.m, no torque-rate term.
+    LinearizedProblem polishLp(const Iterate& w) {
+        // With clearance rows the polish LP has flat directions (along an obstacle) where an
+        // interior-point solution can carry the states far: a box keeps the Newton steps, which
+        // correct a defect of 1e-3 or less, local.
+        LinearizedProblem p = ws.linearize(w, ws.hasClearanceRows() ? 0.05 : -1.0, true);
+        p.mLower = p.mUpper = w.m;
+        p.loadWeight = 0.0;
+        p.rateWeight.resize(0);
+        p.uRef = w.u;
+        p.uWeight.resize(ws.nf);
+        for (int i = 0; i < ws.nf; ++i)
+            p.uWeight(i) =
+                1.0 / sc_.model.joint(sc_.model.freeJoints()[static_cast<size_t>(i)]).motor.K1;
+        return p;
+    }
+
+    /// Newton steps from w at its m_L until the defect reaches polish_defect, a step fails to
+    /// halve it, or the step count runs out (polishSteps, and on to 8 while each step cuts the
+    /// defect tenfold: Newton is converging, and stopping one step short would cost a larger
+    /// back-off). Returns the defect reached.
+    Phase newtonSteps(Iterate& w, double& e, int polishSteps) {
+        double ePrev = kInf;
+        for (int k = 0; (k < polishSteps || (k < 8 && e < 0.1 * ePrev)) && e > S.polishDefect;
+             ++k) {
+            ePrev = e;
+            if (cancelled()) return Phase::Cancelled;
+            const auto tb = Clock::now();
+            const LinearizedProblem p = polishLp(w);
+            IterationReport rep;
+            rep.radius = 0.0;
+            LinearizedSolution sol = runLp(p, "polish", rep, since(tb));
+            if (sol.lp.status == LpStatus::Cancelled || cancelled()) return Phase::Cancelled;
+            if (!sol.lp.ok()) {
+                report(rep);
+                break;
+            }
+            Iterate cand{sol.X, sol.u, w.m};
+            const double ec = ws.defect(cand);
+            rep.loadMass = cand.m;
+            rep.defect = ec;
+            rep.slack = sol.slack;
+            rep.endError = sol.e.size() ? sol.e.maxCoeff() : 0.0;
+            rep.stateChange = (cand.X - w.X).cwiseAbs().maxCoeff();
+            // A Newton step halves the defect at least; one that does not (the LP could only
+            // trade the defect for a clearance violation: its slacks took it) ends this
+            // back-off.
+            rep.accepted = ec < 0.5 * e;
+            if (rep.accepted) w = cand, e = ec;
+            rep.acceptedLoad = w.m;
+            report(rep);
+            if (!rep.accepted) break;
+        }
+        return Phase::Continue;
+    }
+
+    /// The polish: minimum-norm Newton steps at m_L fixed a hair below, until the defect is
+    /// ~1e-10. Also run when the cap was hit, so that the best consistent result is as good as
+    /// it can be.
+    Phase polish() {
+        if (!(zDefect < S.stopDefect || converged)) return Phase::Continue;
         const int polishSteps = zDefect < S.stopDefect ? 3 : 8;
         const Iterate start = z;
         bool polished = false;
@@ -590,57 +679,7 @@ IlpResult IlpSolver::solve(const IlpProgress& progress, const std::atomic<bool>*
             Iterate w = start;
             w.m = start.m * (1.0 - backoff);
             double e = ws.defect(w);
-            // Past polishSteps, go on (to 8) while each step cuts the defect tenfold: Newton is
-            // converging, and stopping one step short would cost a larger back-off.
-            double ePrev = kInf;
-            for (int k = 0; (k < polishSteps || (k < 8 && e < 0.1 * ePrev)) && e > S.polishDefect;
-                 ++k) {
-                ePrev = e;
-                if (cancelled())
-                    return finishWith(IlpStatus::Cancelled, bestTrajectory(), bestSource(),
-                                      "cancelled");
-                const auto tb = Clock::now();
-                // With clearance rows the polish LP has flat directions (along an obstacle)
-                // where an interior-point solution can carry the states far: a box keeps the
-                // Newton steps, which correct a defect of 1e-3 or less, local.
-                LinearizedProblem p = ws.linearize(w, ws.hasClearanceRows() ? 0.05 : -1.0, true);
-                p.mLower = p.mUpper = w.m;
-                p.loadWeight = 0.0;
-                p.rateWeight.resize(0);
-                p.uRef = w.u;
-                p.uWeight.resize(ws.nf);
-                for (int i = 0; i < ws.nf; ++i)
-                    p.uWeight(i) =
-                        1.0 /
-                        sc_.model.joint(sc_.model.freeJoints()[static_cast<size_t>(i)]).motor.K1;
-                IterationReport rep;
-                rep.radius = 0.0;
-                LinearizedSolution sol = runLp(p, "polish", rep, since(tb));
-                if (sol.lp.status == LpStatus::Cancelled || cancelled())
-                    return finishWith(IlpStatus::Cancelled, bestTrajectory(), bestSource(),
-                                      "cancelled");
-                if (!sol.lp.ok()) {
-                    res.iterations.push_back(rep);
-                    if (progress) progress(rep);
-                    break;
-                }
-                Iterate cand{sol.X, sol.u, w.m};
-                const double ec = ws.defect(cand);
-                rep.loadMass = cand.m;
-                rep.defect = ec;
-                rep.slack = sol.slack;
-                rep.endError = sol.e.size() ? sol.e.maxCoeff() : 0.0;
-                rep.stateChange = (cand.X - w.X).cwiseAbs().maxCoeff();
-                // A Newton step halves the defect at least; one that does not (the LP could only
-                // trade the defect for a clearance violation: its slacks took it) ends this
-                // back-off.
-                rep.accepted = ec < 0.5 * e;
-                if (rep.accepted) w = cand, e = ec;
-                rep.acceptedLoad = w.m;
-                res.iterations.push_back(rep);
-                if (progress) progress(rep);
-                if (!rep.accepted) break;
-            }
+            if (newtonSteps(w, e, polishSteps) == Phase::Cancelled) return Phase::Cancelled;
             if (e <= S.polishDefect || (e <= kConsistent && backoff == backoffs.back())) {
                 // converged: the polished iterate is the answer; otherwise keep the better one
                 // (by the merit: heavier, unless it is closer to an obstacle)
@@ -651,25 +690,55 @@ IlpResult IlpSolver::solve(const IlpProgress& progress, const std::atomic<bool>*
                 if (e <= S.polishDefect) break;
             }
         }
-        if (converged && polished) {
-            res.history.push_back(best.m);
-            return finishWith(IlpStatus::Converged, ws.toTrajectory(best), "ilp",
-                              std::string("m_L and the trajectory stopped changing; ") +
-                                  transcriptionName(ws.tr.kind()) + " defect polished to " +
-                                  num(ws.defect(best), 2));
-        }
+        if (!(converged && polished)) return Phase::Continue;
+        res.history.push_back(best.m);
+        finishWith(IlpStatus::Converged, ws.toTrajectory(best), "ilp",
+                   std::string("m_L and the trajectory stopped changing; ") +
+                       transcriptionName(ws.tr.kind()) + " defect polished to " +
+                       num(ws.defect(best), 2));
+        return Phase::Done;
     }
-    if (!res.initialCapacity.feasible && !haveBest)
-        return finishWith(IlpStatus::Infeasible, t0, "initial trajectory",
-                          initialNote + "and the ILP found no feasible trajectory");
-    std::string why =
-        converged ? "the polish did not reach a consistent trajectory"
-                  : (res.lpSolves >= S.maxIterations
-                         ? "no convergence within " + std::to_string(S.maxIterations) + " LP solves"
-                         : "the trust radius collapsed (r = " + num(r) + ")");
-    return finishWith(IlpStatus::NotConverged, bestTrajectory(), bestSource(),
-                      why + "; returning the best dynamically consistent trajectory (" +
-                          bestSource() + ")");
+
+    /// No convergence: the best consistent trajectory, and why.
+    void finishUnconverged() {
+        if (!res.initialCapacity.feasible && !haveBest) {
+            finishWith(IlpStatus::Infeasible, t0, "initial trajectory",
+                       initialNote + "and the ILP found no feasible trajectory");
+            return;
+        }
+        std::string why =
+            converged
+                ? "the polish did not reach a consistent trajectory"
+                : (res.lpSolves >= S.maxIterations
+                       ? "no convergence within " + std::to_string(S.maxIterations) + " LP solves"
+                       : "the trust radius collapsed (r = " + num(r) + ")");
+        finishWith(IlpStatus::NotConverged, bestTrajectory(), bestSource(),
+                   why + "; returning the best dynamically consistent trajectory (" + bestSource() +
+                       ")");
+    }
+
+    const Scenario& sc_;
+    const SolverSettings& S;
+    const IlpProgress& progress_;
+    const std::atomic<bool>* cancel_;
+    const Clock::time_point tStart = Clock::now();
+    IlpResult res;
+    Workspace ws;
+    LpWarmStarts warm;
+    Trajectory t0;
+    std::string initialNote;
+    Iterate z;      ///< the current iterate
+    double r = 0.0; ///< the trust radius
+    double zDefect = 0.0, zMerit = 0.0;
+    bool fell = false, converged = false;
+    Iterate best; ///< best dynamically consistent iterate so far (by the merit)
+    double bestMerit = -kInf;
+    bool haveBest = false;
+};
+} // namespace
+
+IlpResult IlpSolver::solve(const IlpProgress& progress, const std::atomic<bool>* cancel) {
+    return IlpRun(sc_, progress, cancel).run();
 }
 
 } // namespace maxload
