@@ -141,20 +141,16 @@ double linearizedStepResidual(const LinearizedProblem& p, const MatX& X, const M
     return d;
 }
 
-LinearizedSolution solveSparseForm(const LinearizedProblem& p, const LpOptions& o,
-                                   const std::atomic<bool>* cancel) {
-    const auto t0 = Clock::now();
-    LinearProgram lp;
-    lp.maximize = true;
-    lp.groups = p.groups;
-    const Columns c = addCommonColumns(lp, p, true);
-    auto xcol = [&](int j, int r) { return c.x0 + (j - 1) * p.nx + r; };
-    const int gSteps = lp.addGroup(p.E.empty() ? "linearized Euler steps (eq. 14)"
-                                               : "linearized trapezoidal steps");
-    const int gEnd = lp.addGroup("end state (eqs. 32-33)");
+namespace {
+/// The column of state r at node j (j >= 1; node 0 is fixed) in the sparse form.
+int stateColumn(const Columns& c, const LinearizedProblem& p, int j, int r) {
+    return c.x0 + (j - 1) * p.nx + r;
+}
 
-    // Linearized dynamics as equalities: E X(j+1) - G X(j) - H tau(j) - Hn tau(j+1) - B m
-    // + s+ - s- = D.
+/// Linearized dynamics as equalities: E X(j+1) - G X(j) - H tau(j) - Hn tau(j+1) - B m
+/// + s+ - s- = D (eq. 14 for Euler; E and Hn for the trapezoidal steps).
+void addStepRows(LinearProgram& lp, const LinearizedProblem& p, const Columns& c, int gSteps) {
+    auto xcol = [&](int j, int r) { return stateColumn(c, p, j, r); };
     for (int j = 0; j < p.m; ++j) {
         const MatX& G = p.G[static_cast<size_t>(j)];
         const MatX& H = p.H[static_cast<size_t>(j)];
@@ -198,8 +194,13 @@ LinearizedSolution solveSparseForm(const LinearizedProblem& p, const LpOptions& 
             lp.rows.push_back(std::move(row));
         }
     }
-    // Constraints at nodes: torque-speed windows and any other linear row.
-    std::vector<int> rowSlacks; // columns of the elastic rows' slacks
+}
+
+/// Constraints at nodes: torque-speed windows and any other linear row. Returns the columns of
+/// the elastic rows' slacks.
+std::vector<int> addNodeRows(LinearProgram& lp, const LinearizedProblem& p, const Columns& c) {
+    auto xcol = [&](int j, int r) { return stateColumn(c, p, j, r); };
+    std::vector<int> rowSlacks;
     for (const auto& nr : p.nodeRows) {
         LinearProgram::Row row;
         row.group = nr.group;
@@ -229,34 +230,56 @@ LinearizedSolution solveSparseForm(const LinearizedProblem& p, const LpOptions& 
         row.upper = nr.upper - shift;
         lp.rows.push_back(std::move(row));
     }
+    return rowSlacks;
+}
+
+/// The reference point of the step (LinearProgram::reference): the linearization's states,
+/// torques and m_L, with the |.| splits at their values.
+void setReference(LinearProgram& lp, const LinearizedProblem& p, const Columns& c) {
+    auto xcol = [&](int j, int r) { return stateColumn(c, p, j, r); };
+    lp.reference.assign(static_cast<size_t>(lp.columns()), 0.0);
+    auto at = [&](int col) -> double& { return lp.reference[static_cast<size_t>(col)]; };
+    at(c.mL) = p.mlin;
+    // A polish step (minimum |dtau| at fixed m_L) is about as large as the defect it removes.
+    if (p.uWeight.size() > 0) {
+        // the defect of the linearized Euler steps at the reference
+        lp.referenceStep = std::max(linearizedStepResidual(p, p.Xlin, p.ulin, p.mlin), 1e-300);
+    }
+    for (int j = 1; j <= p.m; ++j)
+        for (int r = 0; r < p.nx; ++r) at(xcol(j, r)) = p.Xlin(r, j);
+    for (int j = 0; j < p.controlNodes; ++j)
+        for (int k = 0; k < p.nu; ++k) {
+            at(c.u0 + j * p.nu + k) = p.ulin(k, j);
+            auto split = [&](int col, double y) {
+                at(col) = std::max(y, 0.0), at(col + 1) = std::max(-y, 0.0);
+            };
+            if (c.a0 >= 0) split(c.a0 + 2 * (j * p.nu + k), p.ulin(k, j) - p.uRef(k, j));
+            if (c.v0 >= 0 && j + 1 < p.controlNodes)
+                split(c.v0 + 2 * (j * p.nu + k), p.ulin(k, j + 1) - p.ulin(k, j));
+        }
+}
+} // namespace
+
+LinearizedSolution solveSparseForm(const LinearizedProblem& p, const LpOptions& o,
+                                   const std::atomic<bool>* cancel) {
+    const auto t0 = Clock::now();
+    LinearProgram lp;
+    lp.maximize = true;
+    lp.groups = p.groups;
+    const Columns c = addCommonColumns(lp, p, true);
+    const int gSteps = lp.addGroup(p.E.empty() ? "linearized Euler steps (eq. 14)"
+                                               : "linearized trapezoidal steps");
+    const int gEnd = lp.addGroup("end state (eqs. 32-33)");
+    addStepRows(lp, p, c, gSteps);
+    const std::vector<int> rowSlacks = addNodeRows(lp, p, c);
     // End state: -e <= X(m) - X_f <= e.
     for (int r = 0; r < p.nx; ++r) {
-        lp.rows.push_back({{xcol(p.m, r), c.e0 + r}, {1.0, -1.0}, -kInf, p.xTarget(r), gEnd});
-        lp.rows.push_back({{xcol(p.m, r), c.e0 + r}, {1.0, 1.0}, p.xTarget(r), kInf, gEnd});
+        const int x = stateColumn(c, p, p.m, r);
+        lp.rows.push_back({{x, c.e0 + r}, {1.0, -1.0}, -kInf, p.xTarget(r), gEnd});
+        lp.rows.push_back({{x, c.e0 + r}, {1.0, 1.0}, p.xTarget(r), kInf, gEnd});
     }
     addPolishRows(lp, p, c);
-    if (p.Xlin.cols() == p.m + 1 && p.ulin.cols() == p.controlNodes) {
-        lp.reference.assign(static_cast<size_t>(lp.columns()), 0.0);
-        auto at = [&](int col) -> double& { return lp.reference[static_cast<size_t>(col)]; };
-        at(c.mL) = p.mlin;
-        // A polish step (minimum |dtau| at fixed m_L) is about as large as the defect it removes.
-        if (p.uWeight.size() > 0) {
-            // the defect of the linearized Euler steps at the reference
-            lp.referenceStep = std::max(linearizedStepResidual(p, p.Xlin, p.ulin, p.mlin), 1e-300);
-        }
-        for (int j = 1; j <= p.m; ++j)
-            for (int r = 0; r < p.nx; ++r) at(xcol(j, r)) = p.Xlin(r, j);
-        for (int j = 0; j < p.controlNodes; ++j)
-            for (int k = 0; k < p.nu; ++k) {
-                at(c.u0 + j * p.nu + k) = p.ulin(k, j);
-                auto split = [&](int col, double y) {
-                    at(col) = std::max(y, 0.0), at(col + 1) = std::max(-y, 0.0);
-                };
-                if (c.a0 >= 0) split(c.a0 + 2 * (j * p.nu + k), p.ulin(k, j) - p.uRef(k, j));
-                if (c.v0 >= 0 && j + 1 < p.controlNodes)
-                    split(c.v0 + 2 * (j * p.nu + k), p.ulin(k, j + 1) - p.ulin(k, j));
-            }
-    }
+    if (p.Xlin.cols() == p.m + 1 && p.ulin.cols() == p.controlNodes) setReference(lp, p, c);
     LinearizedSolution s = finish(lp, p, c, o, cancel, t0, true);
     if (s.lp.ok())
         for (int col : rowSlacks) s.slack = std::max(s.slack, s.lp.x[static_cast<size_t>(col)]);
