@@ -111,10 +111,75 @@ nlohmann::ordered_json failureSummaryJson(const Scenario& sc, const std::string&
     return j;
 }
 
+namespace {
+using J = nlohmann::ordered_json;
+
+J jointName(const Scenario& sc, int i) {
+    return i >= 0 ? J(sc.model.joint(i).name) : J(nullptr);
+}
+
+/// The closed-loop check (checks/Tracking.h), or null where it did not run.
+J trackingJson(const Scenario& sc, const IlpResult& r) {
+    if (!r.tracking.ran) return nullptr;
+    auto name = [&](int i) { return jointName(sc, i); };
+    const TrackingReport& tr = r.tracking;
+    J perJoint = J::object();
+    for (int i : limitedJoints(sc))
+        perJoint[sc.model.joint(i).name] = tr.saturatedFractionPerJoint[static_cast<size_t>(i)];
+    return J{{"executable", tr.executable},
+             {"max_deviation", finite(tr.maxDeviation)},
+             {"max_deviation_time", tr.maxDeviationTime},
+             {"final_error", finite(tr.finalError)},
+             {"saturated_fraction", tr.saturatedFraction},
+             {"saturated_joint", name(tr.saturatedJoint)},
+             {"saturated_fraction_per_joint", perJoint},
+             {"tolerance", tr.tolerance},
+             {"natural_frequency", tr.naturalFrequency},
+             {"damping", tr.damping},
+             {"rk4_substeps", tr.substeps}};
+}
+
+/// The clearance figures of a trajectory under keys ending in `suffix` (scenes with a
+/// "geometry" section; null otherwise).
+void addClearance(J& j, const ClearanceReport& c, const Trajectory& t, const std::string& suffix) {
+    const bool has = !c.nodes.empty();
+    j["min_clearance" + suffix] = has ? finite(c.minimum) : J(nullptr);
+    j["min_clearance_pair" + suffix] = has ? J(c.minPair) : J(nullptr);
+    j["min_clearance_time" + suffix] = has && c.minNode >= 0 ? J(t.time(c.minNode)) : J(nullptr);
+    j["colliding_nodes" + suffix] = has ? J(c.collidingNodes) : J(nullptr);
+    j["nodes_closer_than_clearance" + suffix] = has ? J(c.closeNodes) : J(nullptr);
+    j["min_clearance_fine" + suffix] = has ? finite(c.fineMinimum) : J(nullptr);
+    j["min_clearance_fine_pair" + suffix] = has ? J(c.finePair) : J(nullptr);
+    j["min_clearance_fine_time" + suffix] = has ? J(c.fineTime) : J(nullptr);
+}
+
+/// One LP solve of the run, as iteration_log lists it.
+J iterationJson(const IterationReport& it) {
+    return {{"lp", it.index},
+            {"phase", it.phase},
+            {"m_load", it.loadMass},
+            {"accepted", it.accepted},
+            {"radius", it.radius},
+            {"end_error", it.endError},
+            {"state_change", it.stateChange},
+            {"defect", finite(it.defect)},
+            {"lp_rows", it.lpRows},
+            {"lp_cols", it.lpCols},
+            {"lp_seconds", it.lpSeconds},
+            {"build_seconds", it.buildSeconds},
+            {"lp_status", it.lpStatus},
+            {"lp_method", it.lpMethod},
+            {"lp_iterations", it.lpIterations},
+            {"lp_objective", finite(it.lpObjective)},
+            {"lp_attempts", attemptsJson(it.lpAttempts)},
+            {"lp_certificate_failures", certificateFailures(it.lpAttempts)},
+            {"lp_certificate", certificateJson(it.lpCertificate)}};
+}
+} // namespace
+
 nlohmann::ordered_json resultSummaryJson(const Scenario& sc, const IlpResult& r) {
-    using J = nlohmann::ordered_json;
     J j;
-    auto name = [&](int i) { return i >= 0 ? J(sc.model.joint(i).name) : J(nullptr); };
+    auto name = [&](int i) { return jointName(sc, i); };
     j["scene"] = sc.name;
     j["status"] = ilpStatusName(r.status);
     j["message"] = r.message;
@@ -149,40 +214,9 @@ nlohmann::ordered_json resultSummaryJson(const Scenario& sc, const IlpResult& r)
     j["end_error"] = finite(r.endError);
     j["rk4_tip_error"] = finite(r.checks.rk4TipError);
     j["checks_simulated"] = r.checks.simulated; // false: cancelled, fine grid/RK4/tracking null
-    if (r.tracking.ran) {
-        const TrackingReport& tr = r.tracking;
-        J perJoint = J::object();
-        for (int i : limitedJoints(sc))
-            perJoint[sc.model.joint(i).name] = tr.saturatedFractionPerJoint[static_cast<size_t>(i)];
-        j["tracking"] = {{"executable", tr.executable},
-                         {"max_deviation", finite(tr.maxDeviation)},
-                         {"max_deviation_time", tr.maxDeviationTime},
-                         {"final_error", finite(tr.finalError)},
-                         {"saturated_fraction", tr.saturatedFraction},
-                         {"saturated_joint", name(tr.saturatedJoint)},
-                         {"saturated_fraction_per_joint", perJoint},
-                         {"tolerance", tr.tolerance},
-                         {"natural_frequency", tr.naturalFrequency},
-                         {"damping", tr.damping},
-                         {"rk4_substeps", tr.substeps}};
-    } else {
-        j["tracking"] = nullptr;
-    }
-    // clearances (scenes with a "geometry" section; null otherwise)
-    auto clearance = [&](const ClearanceReport& c, const Trajectory& t, const std::string& suffix) {
-        const bool has = !c.nodes.empty();
-        j["min_clearance" + suffix] = has ? finite(c.minimum) : J(nullptr);
-        j["min_clearance_pair" + suffix] = has ? J(c.minPair) : J(nullptr);
-        j["min_clearance_time" + suffix] =
-            has && c.minNode >= 0 ? J(t.time(c.minNode)) : J(nullptr);
-        j["colliding_nodes" + suffix] = has ? J(c.collidingNodes) : J(nullptr);
-        j["nodes_closer_than_clearance" + suffix] = has ? J(c.closeNodes) : J(nullptr);
-        j["min_clearance_fine" + suffix] = has ? finite(c.fineMinimum) : J(nullptr);
-        j["min_clearance_fine_pair" + suffix] = has ? J(c.finePair) : J(nullptr);
-        j["min_clearance_fine_time" + suffix] = has ? J(c.fineTime) : J(nullptr);
-    };
-    clearance(r.clearance, r.optimal, "");
-    clearance(r.initialClearance, r.initial, "_initial");
+    j["tracking"] = trackingJson(sc, r);
+    addClearance(j, r.clearance, r.optimal, "");
+    addClearance(j, r.initialClearance, r.initial, "_initial");
     j["clearance_required"] = sc.geometry.empty() ? J(nullptr) : J(sc.geometry.clearance);
     j["min_abs_det_Ja_initial"] = finite(r.initialSingularities.minAbsDet);
     j["near_singular_nodes_initial"] = r.initialSingularities.nearNodes;
@@ -198,26 +232,7 @@ nlohmann::ordered_json resultSummaryJson(const Scenario& sc, const IlpResult& r)
                                                                   : "interior-point";
     if (!r.infeasibleGroups.empty()) j["infeasible_constraints"] = r.infeasibleGroups;
     J its = J::array();
-    for (const auto& it : r.iterations)
-        its.push_back({{"lp", it.index},
-                       {"phase", it.phase},
-                       {"m_load", it.loadMass},
-                       {"accepted", it.accepted},
-                       {"radius", it.radius},
-                       {"end_error", it.endError},
-                       {"state_change", it.stateChange},
-                       {"defect", finite(it.defect)},
-                       {"lp_rows", it.lpRows},
-                       {"lp_cols", it.lpCols},
-                       {"lp_seconds", it.lpSeconds},
-                       {"build_seconds", it.buildSeconds},
-                       {"lp_status", it.lpStatus},
-                       {"lp_method", it.lpMethod},
-                       {"lp_iterations", it.lpIterations},
-                       {"lp_objective", finite(it.lpObjective)},
-                       {"lp_attempts", attemptsJson(it.lpAttempts)},
-                       {"lp_certificate_failures", certificateFailures(it.lpAttempts)},
-                       {"lp_certificate", certificateJson(it.lpCertificate)}});
+    for (const auto& it : r.iterations) its.push_back(iterationJson(it));
     j["iteration_log"] = its;
     j["units"] = {{"mass", "kg"},
                   {"length", "m"},
