@@ -48,41 +48,31 @@ void checkLimits(const Scenario& sc, const VecX& q, const std::string& ptr,
 }
 } // namespace
 
-Trajectory initialTrajectory(const Scenario& sc, double loadMass) {
+namespace {
+/// X_z at node j of m, on the same rest-to-rest law as the tool point. (The ILP's discrete
+/// model uses the transcription's form of the prescribed joints' law, prescribedMotion(); the
+/// initial trajectory is the designed continuous motion, sampled.)
+void redundancyAt(const Task& task, int r, int j, VecX& xz, VecX& xzd, VecX& xzdd) {
+    const int m = task.points;
+    const double T = task.duration;
+    const TimeLawValue s = evaluateTimeLaw(task.timeLaw, double(j) / m);
+    xz.resize(r), xzd.resize(r), xzdd.resize(r);
+    for (int k = 0; k < r; ++k) {
+        const auto ks = static_cast<size_t>(k);
+        const double d = task.redundancyEnd[ks] - task.redundancyStart[ks];
+        xz(k) = task.redundancyStart[ks] + d * s.s;
+        xzd(k) = d * s.ds / T;
+        xzdd(k) = d * s.dds / (T * T);
+    }
+}
+
+/// The start pose: IK from the task's seed (a prescribed joint's start is known), inside the
+/// joint limits, away from a singularity and on the branch the task asks for.
+IkResult startPose(const Scenario& sc, const VecX& xz) {
     const RobotModel& model = sc.model;
     const Task& task = sc.task;
-    const int n = model.dof(), m = task.points;
-    const double T = task.duration;
-    const int r = static_cast<int>(model.redundancy().size());
-
-    // X_z at each node, on the same rest-to-rest law as the tool point. (The ILP's discrete
-    // model uses the transcription's form of the prescribed joints' law, prescribedMotion();
-    // the initial trajectory is the designed continuous motion, sampled.)
-    auto redundancyAt = [&](int j, VecX& xz, VecX& xzd, VecX& xzdd) {
-        const TimeLawValue s = evaluateTimeLaw(task.timeLaw, double(j) / m);
-        xz.resize(r), xzd.resize(r), xzdd.resize(r);
-        for (int k = 0; k < r; ++k) {
-            const auto ks = static_cast<size_t>(k);
-            const double d = task.redundancyEnd[ks] - task.redundancyStart[ks];
-            xz(k) = task.redundancyStart[ks] + d * s.s;
-            xzd(k) = d * s.ds / T;
-            xzdd(k) = d * s.dds / (T * T);
-        }
-    };
-
-    Trajectory t;
-    t.duration = T;
-    t.points = m;
-    t.loadMass = loadMass;
-    t.transcription = sc.solver.transcription;
-    t.q.resize(n, m + 1);
-    t.qd.resize(n, m + 1);
-    t.qdd.resize(n, m + 1);
-
-    VecX xz, xzd, xzdd;
-    redundancyAt(0, xz, xzd, xzdd);
     VecX seed = task.ikSeed;
-    for (size_t k = 0; k < model.redundancy().size(); ++k) { // a prescribed joint's start is known
+    for (size_t k = 0; k < model.redundancy().size(); ++k) {
         const auto& g = model.redundancy()[k];
         if (g.prescribed >= 0)
             seed(g.prescribed) =
@@ -99,37 +89,66 @@ Trajectory initialTrajectory(const Scenario& sc, double loadMass) {
                             "the IK solution from the seed has det(J_a) = " + num(det0) +
                                 ", not of sign " + std::to_string(task.detSign) +
                                 ": choose a seed on the other branch");
+    return ik;
+}
 
-    // The goal first, from the start's branch: an unreachable goal is named as such, not as a
-    // path that leaves the workspace somewhere on the way.
-    {
-        VecX xzg, xzdg, xzddg;
-        redundancyAt(m, xzg, xzdg, xzddg);
-        const IkResult g = inverseKinematics(model, task.goal, xzg, ik.q);
-        if (!g.converged) throw ScenarioError("/task/goal", "out of reach: " + g.message);
-        checkLimits(sc, g.q, "/task/goal", "the goal point");
-        const double detg = augmentedJacobianDeterminant(model, g.q);
-        if (std::fabs(detg) < kSingularDet)
-            throw ScenarioError("/task/goal", "the goal pose is singular: det(J_a) = " + num(detg));
-    }
+/// The goal first, from the start's branch: an unreachable goal is named as such, not as a path
+/// that leaves the workspace somewhere on the way.
+void checkGoalPose(const Scenario& sc, const VecX& qStart) {
+    const RobotModel& model = sc.model;
+    VecX xzg, xzdg, xzddg;
+    redundancyAt(sc.task, static_cast<int>(model.redundancy().size()), sc.task.points, xzg, xzdg,
+                 xzddg);
+    const IkResult g = inverseKinematics(model, sc.task.goal, xzg, qStart);
+    if (!g.converged) throw ScenarioError("/task/goal", "out of reach: " + g.message);
+    checkLimits(sc, g.q, "/task/goal", "the goal point");
+    const double detg = augmentedJacobianDeterminant(model, g.q);
+    if (std::fabs(detg) < kSingularDet)
+        throw ScenarioError("/task/goal", "the goal pose is singular: det(J_a) = " + num(detg));
+}
 
-    {
-        // Every free joint must move some mass or inertia, or M_ff is singular and eq. (11)
-        // has no solution.
-        const MatX M = massMatrix(model, ik.q, 0.0);
-        for (int i : model.freeJoints())
-            if (!(M(i, i) > 1e-12 * std::max(1.0, M.diagonal().maxCoeff())))
-                throw ScenarioError("/joints/" + std::to_string(i) + "/body",
-                                    "joint " + model.joint(i).name +
-                                        " moves no mass or inertia along its axis: the mass "
-                                        "matrix M is singular (eq. 11)");
-    }
+/// Every free joint must move some mass or inertia, or M_ff is singular and eq. (11) has no
+/// solution.
+void checkFreeJointsMoveMass(const RobotModel& model, const VecX& q) {
+    const MatX M = massMatrix(model, q, 0.0);
+    for (int i : model.freeJoints())
+        if (!(M(i, i) > 1e-12 * std::max(1.0, M.diagonal().maxCoeff())))
+            throw ScenarioError("/joints/" + std::to_string(i) + "/body",
+                                "joint " + model.joint(i).name +
+                                    " moves no mass or inertia along its axis: the mass "
+                                    "matrix M is singular (eq. 11)");
+}
+} // namespace
 
+Trajectory initialTrajectory(const Scenario& sc, double loadMass) {
+    const RobotModel& model = sc.model;
+    const Task& task = sc.task;
+    const int n = model.dof(), m = task.points;
+    const double T = task.duration;
+    const int r = static_cast<int>(model.redundancy().size());
+
+    Trajectory t;
+    t.duration = T;
+    t.points = m;
+    t.loadMass = loadMass;
+    t.transcription = sc.solver.transcription;
+    t.q.resize(n, m + 1);
+    t.qd.resize(n, m + 1);
+    t.qdd.resize(n, m + 1);
+
+    VecX xz, xzd, xzdd;
+    redundancyAt(task, r, 0, xz, xzd, xzdd);
+    const IkResult ik = startPose(sc, xz);
+    const double det0 = augmentedJacobianDeterminant(model, ik.q);
+    checkGoalPose(sc, ik.q);
+    checkFreeJointsMoveMass(model, ik.q);
+
+    // The straight line on the time law, each node's IK from the previous node's pose.
     const Vec3 dx = task.goal - task.start;
     VecX prev = ik.q;
     for (int j = 0; j <= m; ++j) {
         const TimeLawValue s = evaluateTimeLaw(task.timeLaw, double(j) / m);
-        redundancyAt(j, xz, xzd, xzdd);
+        redundancyAt(task, r, j, xz, xzd, xzdd);
         const Vec3 target = task.start + dx * s.s;
         IkResult ikj = j == 0 ? ik : inverseKinematics(model, target, xz, prev);
         if (!ikj.converged) {
