@@ -215,28 +215,36 @@ public:
         });
     }
 
-    LinearizedProblem linearize(const Iterate& z, double r, bool elastic) const {
-        LinearizedProblem p;
-        p.m = m, p.nx = nx, p.nu = nf, p.controlNodes = nc;
-        p.x0 = z.X.col(0);
-        p.Xlin = z.X, p.ulin = z.u, p.mlin = z.m;
+    /// The constraint groups of the torque windows (for the infeasibility diagnosis): one per
+    /// free joint, then with task.limit_prescribed_torque one per prescribed joint.
+    struct WindowGroups {
+        std::vector<int> free, prescribed;
+    };
+    WindowGroups addWindowGroups(LinearizedProblem& p) const {
+        WindowGroups g;
+        const auto& model = sc.model;
+        for (int k = 0; k < nf; ++k)
+            g.free.push_back(static_cast<int>(p.groups.size())),
+                p.groups.push_back("torque window of " +
+                                   model.joint(model.freeJoints()[static_cast<size_t>(k)]).name +
+                                   " (eqs. 34-37)");
+        if (sc.task.limitPrescribedTorque)
+            for (int pj : model.prescribedJoints())
+                g.prescribed.push_back(static_cast<int>(p.groups.size())),
+                    p.groups.push_back("torque window of the prescribed joint " +
+                                       model.joint(pj).name);
+        return g;
+    }
+
+    /// The torque windows at every control node (eqs. 34-37, less the reserve): the free
+    /// joints' exact rows on tau + K2 qd, and with task.limit_prescribed_torque the prescribed
+    /// joints' needed torque, linearized.
+    void addTorqueWindowRows(const Iterate& z,
+                             const std::vector<StateSpaceDynamics::Linearization>& lin,
+                             const WindowGroups& groups, LinearizedProblem& p) const {
         const auto& model = sc.model;
         const auto& freeJ = model.freeJoints();
         const auto& prescJ = model.prescribedJoints();
-        std::vector<int> windowGroup;
-        for (int k = 0; k < nf; ++k)
-            windowGroup.push_back(static_cast<int>(p.groups.size())),
-                p.groups.push_back("torque window of " +
-                                   model.joint(freeJ[static_cast<size_t>(k)]).name +
-                                   " (eqs. 34-37)");
-        std::vector<int> prescGroup;
-        if (sc.task.limitPrescribedTorque)
-            for (int pj : prescJ)
-                prescGroup.push_back(static_cast<int>(p.groups.size())),
-                    p.groups.push_back("torque window of the prescribed joint " +
-                                       model.joint(pj).name);
-
-        const auto lin = tr.linearize(z.X, z.u, z.m, p);
         const double reserve = sc.task.torqueReserve;
         for (int j = 0; j < nc; ++j) {
             const PrescribedSample ps = sample(j);
@@ -251,7 +259,7 @@ public:
                 row.ax(nf + k) = mo.K2;
                 row.au = VecX::Unit(nf, k);
                 row.lower = -(1 - reserve) * mo.K1, row.upper = (1 - reserve) * mo.K1;
-                row.group = windowGroup[static_cast<size_t>(k)];
+                row.group = groups.free[static_cast<size_t>(k)];
                 p.nodeRows.push_back(std::move(row));
             }
             // prescribed joints' needed torque, linearized, within their window (switch)
@@ -268,18 +276,22 @@ public:
                         L.tauP(kk) - row.ax.dot(z.X.col(j)) - row.au.dot(z.u.col(j)) - row.am * z.m;
                     row.lower = mo.lower(ps.qd(kk), reserve) - constant;
                     row.upper = mo.upper(ps.qd(kk), reserve) - constant;
-                    row.group = prescGroup[k];
+                    row.group = groups.prescribed[k];
                     p.nodeRows.push_back(std::move(row));
                 }
         }
-        addClearanceRows(z, p);
-        // bounds: joint limits (eq. 29) at nodes 1..m, intersected with the trust box
+    }
+
+    /// Bounds on the states at nodes 1..m: the joint limits (eq. 29), intersected with the
+    /// trust box of radius r about z (r <= 0: none); and on m_L, [0, max_load] likewise.
+    void setBounds(const Iterate& z, double r, LinearizedProblem& p) const {
+        const auto& freeJ = sc.model.freeJoints();
         p.xLower.resize(nx, m + 1), p.xUpper.resize(nx, m + 1);
         for (int j = 1; j <= m; ++j)
             for (int r2 = 0; r2 < nx; ++r2) {
                 double lo = -kInf, hi = kInf;
                 if (r2 < nf) {
-                    const Joint& J = model.joint(freeJ[static_cast<size_t>(r2)]);
+                    const Joint& J = sc.model.joint(freeJ[static_cast<size_t>(r2)]);
                     lo = J.lower, hi = J.upper;
                 }
                 if (r > 0) {
@@ -296,6 +308,11 @@ public:
             p.mLower = std::max(0.0, z.m - r * loadScale);
             p.mUpper = std::min(sc.task.maxLoad, z.m + r * loadScale);
         }
+    }
+
+    /// The objective's weights: m_L, the end errors' W within their tolerances (eqs. 32-33),
+    /// the elastic slacks and the torque-rate smoothing (per joint, relative to its K1).
+    void setObjective(bool elastic, LinearizedProblem& p) const {
         p.xTarget = xTarget;
         p.eMax.resize(nx);
         p.eMax.head(nf).setConstant(sc.task.endTolerancePosition);
@@ -305,9 +322,24 @@ public:
         if (sc.solver.torqueRateWeight > 0) {
             p.rateWeight.resize(nf);
             for (int k = 0; k < nf; ++k)
-                p.rateWeight(k) = sc.solver.torqueRateWeight /
-                                  model.joint(freeJ[static_cast<size_t>(k)]).motor.K1;
+                p.rateWeight(k) =
+                    sc.solver.torqueRateWeight /
+                    sc.model.joint(sc.model.freeJoints()[static_cast<size_t>(k)]).motor.K1;
         }
+    }
+
+    /// The LP of one ILP step about z (eqs. 42-45 in the sparse form's terms), trust radius r.
+    LinearizedProblem linearize(const Iterate& z, double r, bool elastic) const {
+        LinearizedProblem p;
+        p.m = m, p.nx = nx, p.nu = nf, p.controlNodes = nc;
+        p.x0 = z.X.col(0);
+        p.Xlin = z.X, p.ulin = z.u, p.mlin = z.m;
+        const WindowGroups groups = addWindowGroups(p);
+        const auto lin = tr.linearize(z.X, z.u, z.m, p);
+        addTorqueWindowRows(z, lin, groups, p);
+        addClearanceRows(z, p);
+        setBounds(z, r, p);
+        setObjective(elastic, p);
         return p;
     }
 };
