@@ -70,6 +70,70 @@ int torqueReversals(const Eigen::Ref<const VecX>& series, double threshold) {
     return count;
 }
 
+namespace {
+/// The torque windows (less the reserve) on a grid `refine` times finer than the nodes: the
+/// inverse dynamics of the interpolated motion, against each limited joint's window.
+void checkFineGrid(const Scenario& sc, const Trajectory& t, const Trajectory& smooth, int refine,
+                   SolutionChecks& c) {
+    const RobotModel& model = sc.model;
+    const auto limited = limitedJoints(sc);
+    const double r = sc.task.torqueReserve;
+    VecX q, qd, qdd;
+    const int N = t.points * refine;
+    for (int k = 0; k <= N; ++k) {
+        const double time = t.duration * k / N;
+        interpolateTrajectory(smooth, time, q, qd, qdd);
+        const VecX tau = inverseDynamics(model, q, qd, qdd, t.loadMass);
+        for (int i : limited) {
+            const auto& mo = model.joint(i).motor;
+            const double v = std::max(tau(i) - mo.upper(qd(i), r), mo.lower(qd(i), r) - tau(i));
+            if (v > c.maxTorqueViolationFine) {
+                c.maxTorqueViolationFine = v;
+                c.fineJoint = i;
+                c.fineTime = time;
+            }
+        }
+    }
+}
+
+/// The open-loop RK4 of the torques as the transcription interpolates them (held, or linear),
+/// the prescribed joints on their interpolant: where the tool ends.
+void simulateOpenLoop(const Scenario& sc, const Trajectory& t, const Trajectory& smooth,
+                      int rk4Substeps, SolutionChecks& c) {
+    const RobotModel& model = sc.model;
+    const StateSpaceDynamics dyn(model);
+    const int nf = dyn.freeCount();
+    const VecX qGoal = t.q.col(t.points);
+    VecX q, qd, qdd;
+    VecX x(2 * nf);
+    x << dyn.freePart(t.q.col(0)), dyn.freePart(t.qd.col(0));
+    // (stages name their interval, as in checks/Tracking.cpp: a held torque is tau(j) at the
+    // interval's own end too)
+    auto rhs = [&](int j, double s, const VecX& xs) {
+        interpolateTrajectory(smooth, (j + s) * t.h(), q, qd, qdd);
+        PrescribedSample p{dyn.prescribedPart(q), dyn.prescribedPart(qd), dyn.prescribedPart(qdd)};
+        const VecX tauF = dyn.freePart(sampleTrajectory(t, j, s).tau);
+        VecX dx(2 * nf);
+        dx << xs.tail(nf), dyn.acceleration(xs, tauF, t.loadMass, p);
+        return dx;
+    };
+    const double H = t.h() / rk4Substeps, ds = 1.0 / rk4Substeps;
+    for (int j = 0; j < t.points && x.allFinite(); ++j)
+        for (int k = 0; k < rk4Substeps && x.allFinite(); ++k) {
+            const double s0 = k * ds;
+            const VecX k1 = rhs(j, s0, x);
+            const VecX k2 = rhs(j, s0 + ds / 2, x + H / 2 * k1);
+            const VecX k3 = rhs(j, s0 + ds / 2, x + H / 2 * k2);
+            const VecX k4 = rhs(j, s0 + ds, x + H * k3);
+            x += H / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
+        }
+    const VecX qEnd = dyn.assemble(x.head(nf), dyn.prescribedPart(qGoal));
+    c.rk4Tip = x.allFinite() ? toolPosition(model, qEnd) : Vec3::Constant(std::nan(""));
+    c.rk4TipError =
+        x.allFinite() ? (c.rk4Tip - sc.task.goal).norm() : std::numeric_limits<double>::infinity();
+}
+} // namespace
+
 SolutionChecks checkSolution(const Scenario& sc, const Trajectory& t, NodeRates rates, int refine,
                              int rk4Substeps, bool simulate) {
     SolutionChecks c;
@@ -104,57 +168,9 @@ SolutionChecks checkSolution(const Scenario& sc, const Trajectory& t, NodeRates 
         c.rk4Tip = Vec3::Constant(std::nan(""));
         return c;
     }
-
-    VecX q, qd, qdd;
     const Trajectory smooth = rates == NodeRates::EulerForward ? smoothedNodes(t) : t;
-    const int N = t.points * refine;
-    for (int k = 0; k <= N; ++k) {
-        const double time = t.duration * k / N;
-        interpolateTrajectory(smooth, time, q, qd, qdd);
-        const VecX tau = inverseDynamics(model, q, qd, qdd, t.loadMass);
-        for (int i : limited) {
-            const auto& mo = model.joint(i).motor;
-            const double v = std::max(tau(i) - mo.upper(qd(i), r), mo.lower(qd(i), r) - tau(i));
-            if (v > c.maxTorqueViolationFine) {
-                c.maxTorqueViolationFine = v;
-                c.fineJoint = i;
-                c.fineTime = time;
-            }
-        }
-    }
-
-    const StateSpaceDynamics dyn(model);
-    const int nf = dyn.freeCount();
-    const VecX qGoal = t.q.col(t.points);
-
-    // RK4 with the torques as the transcription interpolates them (held, or linear); prescribed
-    // joints follow their interpolant.
-    VecX x(2 * nf);
-    x << dyn.freePart(t.q.col(0)), dyn.freePart(t.qd.col(0));
-    // (stages name their interval, as in checks/Tracking.cpp: a held torque is tau(j) at the
-    // interval's own end too)
-    auto rhs = [&](int j, double s, const VecX& xs) {
-        interpolateTrajectory(smooth, (j + s) * t.h(), q, qd, qdd);
-        PrescribedSample p{dyn.prescribedPart(q), dyn.prescribedPart(qd), dyn.prescribedPart(qdd)};
-        const VecX tauF = dyn.freePart(sampleTrajectory(t, j, s).tau);
-        VecX dx(2 * nf);
-        dx << xs.tail(nf), dyn.acceleration(xs, tauF, t.loadMass, p);
-        return dx;
-    };
-    const double H = t.h() / rk4Substeps, ds = 1.0 / rk4Substeps;
-    for (int j = 0; j < t.points && x.allFinite(); ++j)
-        for (int k = 0; k < rk4Substeps && x.allFinite(); ++k) {
-            const double s0 = k * ds;
-            const VecX k1 = rhs(j, s0, x);
-            const VecX k2 = rhs(j, s0 + ds / 2, x + H / 2 * k1);
-            const VecX k3 = rhs(j, s0 + ds / 2, x + H / 2 * k2);
-            const VecX k4 = rhs(j, s0 + ds, x + H * k3);
-            x += H / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
-        }
-    const VecX qEnd = dyn.assemble(x.head(nf), dyn.prescribedPart(qGoal));
-    c.rk4Tip = x.allFinite() ? toolPosition(model, qEnd) : Vec3::Constant(std::nan(""));
-    c.rk4TipError =
-        x.allFinite() ? (c.rk4Tip - sc.task.goal).norm() : std::numeric_limits<double>::infinity();
+    checkFineGrid(sc, t, smooth, refine, c);
+    simulateOpenLoop(sc, t, smooth, rk4Substeps, c);
     return c;
 }
 
