@@ -119,12 +119,9 @@ struct LpSolveModel::Impl {
     long long pivotBudget = 0;
 };
 
-LpSolveModel::LpSolveModel(const LinearProgram& prog, const LpOptions& options)
-    : d_(std::make_unique<Impl>()) {
-    d_->ncols = prog.columns();
-    d_->lp = make_lp(0, d_->ncols);
-    if (!d_->lp) throw std::runtime_error("lp_solve: make_lp failed (out of memory?)");
-    lprec* lp = d_->lp;
+namespace {
+/// Tolerances, scaling and the time limit of one lp_solve model.
+void configure(lprec* lp, const LpOptions& options) {
     set_verbose(lp, CRITICAL);
     set_infinite(lp, kLpInfinity);
     // lp_solve's default tolerances leave the torque windows violated by ~1e-8 N·m; the tight
@@ -143,12 +140,13 @@ LpSolveModel::LpSolveModel(const LinearProgram& prog, const LpOptions& options)
     set_scaling(lp, SCALE_MEAN + SCALE_EQUILIBRATE);
     if (options.timeLimitSeconds > 0)
         set_timeout(lp, static_cast<long>(std::ceil(options.timeLimitSeconds)));
-    d_->pivotBudget = pivotBudget(prog, options);
+}
 
-    // Objective first, then rows in row mode (lp_solve's fast path for building).
+/// The objective (set before the rows: lp_solve's fast path for building in row mode).
+void setObjective(lprec* lp, const LinearProgram& prog) {
     std::vector<int> colno;
     std::vector<REAL> vals;
-    for (int c = 0; c < d_->ncols; ++c)
+    for (int c = 0; c < prog.columns(); ++c)
         if (prog.objective[static_cast<size_t>(c)] != 0.0) {
             colno.push_back(c + 1);
             vals.push_back(prog.objective[static_cast<size_t>(c)]);
@@ -158,7 +156,13 @@ LpSolveModel::LpSolveModel(const LinearProgram& prog, const LpOptions& options)
         set_maxim(lp);
     else
         set_minim(lp);
+}
 
+/// The rows in row mode, a two-sided row as LE with its range; a row with no finite bound is
+/// left out (it constrains nothing).
+void addRows(lprec* lp, const LinearProgram& prog) {
+    std::vector<int> colno;
+    std::vector<REAL> vals;
     set_add_rowmode(lp, TRUE);
     std::vector<std::pair<int, double>> ranges; // (row number, width) for two-sided rows
     int rownr = 0;
@@ -194,8 +198,11 @@ LpSolveModel::LpSolveModel(const LinearProgram& prog, const LpOptions& options)
     }
     set_add_rowmode(lp, FALSE);
     for (auto [row, width] : ranges) set_rh_range(lp, row, width); // LE row: [upper - width, upper]
+}
 
-    for (int c = 0; c < d_->ncols; ++c) {
+/// The column bounds: infinite ones as lp_solve's 1e30, free columns set unbounded.
+void setColumnBounds(lprec* lp, const LinearProgram& prog) {
+    for (int c = 0; c < prog.columns(); ++c) {
         const double lo = prog.columnLower[static_cast<size_t>(c)];
         const double hi = prog.columnUpper[static_cast<size_t>(c)];
         if (std::isinf(lo) && lo < 0 && std::isinf(hi) && hi > 0)
@@ -203,6 +210,19 @@ LpSolveModel::LpSolveModel(const LinearProgram& prog, const LpOptions& options)
         else
             set_bounds(lp, c + 1, toLp(lo), toLp(hi));
     }
+}
+} // namespace
+
+LpSolveModel::LpSolveModel(const LinearProgram& prog, const LpOptions& options)
+    : d_(std::make_unique<Impl>()) {
+    d_->ncols = prog.columns();
+    d_->lp = make_lp(0, d_->ncols);
+    if (!d_->lp) throw std::runtime_error("lp_solve: make_lp failed (out of memory?)");
+    configure(d_->lp, options);
+    d_->pivotBudget = pivotBudget(prog, options);
+    setObjective(d_->lp, prog);
+    addRows(d_->lp, prog);
+    setColumnBounds(d_->lp, prog);
 }
 
 LpSolveModel::~LpSolveModel() {
