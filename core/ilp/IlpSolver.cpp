@@ -417,7 +417,8 @@ enum class Phase { Continue, Done, Cancelled };
 class IlpRun {
 public:
     IlpRun(const Scenario& sc, const IlpProgress& progress, const std::atomic<bool>* cancel)
-        : sc_(sc), S(sc.solver), progress_(progress), cancel_(cancel), ws(sc) {}
+        : sc_(sc), S(sc.solver), T(sc.solver.tunables), progress_(progress), cancel_(cancel),
+          ws(sc) {}
 
     IlpResult run() {
         t0 = initialAtCapacity(sc_, res.initialCapacity);
@@ -444,8 +445,6 @@ public:
     }
 
 private:
-    static constexpr double kConsistent = 1e-6;
-
     bool cancelled() const { return cancel_ && cancel_->load(); }
     Trajectory bestTrajectory() const { return haveBest ? ws.toTrajectory(best) : t0; }
     std::string bestSource() const { return haveBest ? "ilp" : "initial trajectory"; }
@@ -558,7 +557,7 @@ private:
         if (!sol.lp.ok()) {
             if (sol.lp.status == LpStatus::Infeasible) return diagnose(rep);
             // numerical trouble: shrink and retry
-            r *= 0.25;
+            r *= T.failureShrink;
             rep.acceptedLoad = z.m;
             report(rep);
             return Phase::Continue;
@@ -599,7 +598,7 @@ private:
         rep.loadChange = std::fabs(cand.m - z.m);
         if (!(e <= S.acceptDefect)) {
             rep.accepted = false;
-            r *= 0.5 * std::min(1.0, std::sqrt(S.acceptDefect / e));
+            r *= T.rejectShrink * std::min(1.0, std::sqrt(S.acceptDefect / e));
         } else {
             rep.accepted = true;
             const double dm = cand.m - z.m;
@@ -610,17 +609,18 @@ private:
             zMerit = candMerit;
             if (dMerit < 0) {
                 fell = true;
-                r *= 0.5;
+                r *= T.fallShrink;
             } else {
                 // After a fall, grow by at most 1.5: a fall halves r, so a zig-zag between two
                 // linearizations (the faces and edges of a box obstacle take turns) still
                 // shrinks r.
-                r *= std::min(fell ? 1.5 : 2.0, std::sqrt(S.targetDefect / std::max(e, 1e-300)));
+                r *= std::min(fell ? T.growthAfterFall : T.growth,
+                              std::sqrt(S.targetDefect / std::max(e, 1e-300)));
             }
             z = cand;
             zDefect = e;
             res.history.push_back(z.m);
-            if (e <= kConsistent && (!haveBest || zMerit > bestMerit))
+            if (e <= T.consistentDefect && (!haveBest || zMerit > bestMerit))
                 best = z, bestMerit = zMerit, haveBest = true;
             // Stop on an accepted, consistent-enough step after at least one fall. When m_L sits
             // at one of its bounds (max_load, or 0) no fall comes and the LP's objective no
@@ -643,7 +643,8 @@ private:
         // With clearance rows the polish LP has flat directions (along an obstacle) where an
         // interior-point solution can carry the states far: a box keeps the Newton steps, which
         // correct a defect of 1e-3 or less, local.
-        LinearizedProblem p = ws.linearize(w, ws.hasClearanceRows() ? 0.05 : -1.0, true);
+        LinearizedProblem p =
+            ws.linearize(w, ws.hasClearanceRows() ? T.polishBoxWithClearance : -1.0, true);
         p.mLower = p.mUpper = w.m;
         p.loadWeight = 0.0;
         p.rateWeight.resize(0);
@@ -661,7 +662,9 @@ private:
     /// back-off). Returns the defect reached.
     Phase newtonSteps(Iterate& w, double& e, int polishSteps) {
         double ePrev = kInf;
-        for (int k = 0; (k < polishSteps || (k < 8 && e < 0.1 * ePrev)) && e > S.polishDefect;
+        for (int k = 0;
+             (k < polishSteps || (k < T.polishMostSteps && e < T.newtonConverging * ePrev)) &&
+             e > S.polishDefect;
              ++k) {
             ePrev = e;
             if (cancelled()) return Phase::Cancelled;
@@ -685,7 +688,7 @@ private:
             // A Newton step halves the defect at least; one that does not (the LP could only
             // trade the defect for a clearance violation: its slacks took it) ends this
             // back-off.
-            rep.accepted = ec < 0.5 * e;
+            rep.accepted = ec < T.newtonKeep * e;
             if (rep.accepted) w = cand, e = ec;
             rep.acceptedLoad = w.m;
             report(rep);
@@ -699,26 +702,27 @@ private:
     /// it can be.
     Phase polish() {
         if (!(zDefect < S.stopDefect || converged)) return Phase::Continue;
-        const int polishSteps = zDefect < S.stopDefect ? 3 : 8;
+        const int polishSteps = zDefect < S.stopDefect ? T.polishSteps : T.polishStepsAfterCap;
         const Iterate start = z;
         bool polished = false;
         // With clearance rows two larger back-offs follow: at the ascent's m_L a consistent
         // trajectory may need the path to cut into d_min, and a little less load frees the
         // torque to go round.
-        std::vector<double> backoffs = {2e-5, 1e-4, 5e-4};
-        if (ws.hasClearanceRows()) backoffs.insert(backoffs.end(), {2e-3, 1e-2});
+        std::vector<double> backoffs = T.polishBackoffs;
+        if (ws.hasClearanceRows())
+            backoffs.insert(backoffs.end(), T.clearanceBackoffs.begin(), T.clearanceBackoffs.end());
         for (double backoff : backoffs) {
             Iterate w = start;
             w.m = start.m * (1.0 - backoff);
             double e = ws.defect(w);
             if (newtonSteps(w, e, polishSteps) == Phase::Cancelled) return Phase::Cancelled;
-            if (e <= S.polishDefect || (e <= kConsistent && backoff == backoffs.back())) {
+            if (e <= S.polishDefect || (e <= T.consistentDefect && backoff == backoffs.back())) {
                 // converged: the polished iterate is the answer; otherwise keep the better one
                 // (by the merit: heavier, unless it is closer to an obstacle)
                 const double wMerit = ws.merit(w);
                 if (converged || !haveBest || wMerit > bestMerit)
                     best = w, bestMerit = wMerit, haveBest = true;
-                polished = e <= kConsistent;
+                polished = e <= T.consistentDefect;
                 if (e <= S.polishDefect) break;
             }
         }
@@ -751,6 +755,7 @@ private:
 
     const Scenario& sc_;
     const SolverSettings& S;
+    const IlpTunables& T;
     const IlpProgress& progress_;
     const std::atomic<bool>* cancel_;
     const Clock::time_point tStart = Clock::now();

@@ -49,7 +49,42 @@ using LpAlgorithm = LpMethod;
 /// The default torque-rate weight of the interior point's LPs (the simplex's is 0).
 constexpr double kDefaultTorqueRateWeight = 1e-3;
 
+/// The ILP's inner constants: not scene keys (their values follow from the method, and each
+/// says why), but named in one place with their meaning, as an options table is. The values
+/// are the ones every figure of docs/benchmarks.md was measured with.
+struct IlpTunables {
+    /// An iterate whose Euler defect is at most this may be returned as the best one.
+    double consistentDefect = 1e-6;
+    /// The trust radius after an LP that failed numerically (not infeasible): a quarter.
+    double failureShrink = 0.25;
+    /// After a rejected step: half, and less by sqrt(accept_defect / defect) past it.
+    double rejectShrink = 0.5;
+    /// After an accepted step whose merit fell: half (the linearization was too optimistic).
+    double fallShrink = 0.5;
+    /// The radius's largest growth per accepted step, before and after the first fall (after
+    /// a fall at most 1.5, so that a zig-zag between two linearizations still shrinks it).
+    double growth = 2.0, growthAfterFall = 1.5;
+    /// The polish's back-offs of m_L below the ascent's, tried in turn.
+    std::vector<double> polishBackoffs{2e-5, 1e-4, 5e-4};
+    /// Two more with clearance rows: at the ascent's m_L a consistent trajectory may need the
+    /// path to cut into d_min, and a little less load frees the torque to go round.
+    std::vector<double> clearanceBackoffs{2e-3, 1e-2};
+    /// Newton steps per back-off: after a converged ascent, and when the LP cap ended it; on to
+    /// the most while each step cuts the defect tenfold.
+    int polishSteps = 3, polishStepsAfterCap = 8, polishMostSteps = 8;
+    /// A polish step is kept if it brings the defect below this share of it (a Newton step
+    /// halves it at least; one that does not traded the defect for a clearance violation),
+    /// and counts as converging below the second share.
+    double newtonKeep = 0.5, newtonConverging = 0.1;
+    /// The polish LP's trust box with clearance rows: it has flat directions along an obstacle,
+    /// where an interior-point answer can carry the states far; Newton steps that remove a
+    /// defect of 1e-3 or less stay well inside it.
+    double polishBoxWithClearance = 0.05;
+};
+
 struct SolverSettings {
+    /// The ILP's inner constants (not scene keys).
+    IlpTunables tunables;
     LpForm lp = LpForm::Sparse;
     Transcription transcription = Transcription::Trapezoidal; ///< condensed form: euler only
     LpAlgorithm lpMethod = LpAlgorithm::InteriorPoint; ///< sparse form only; condensed: simplex
