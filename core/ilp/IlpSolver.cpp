@@ -657,9 +657,9 @@ private:
     }
 
     /// Newton steps from w at its m_L until the defect reaches polish_defect, a step fails to
-    /// halve it, or the step count runs out (polishSteps, and on to 8 while each step cuts the
-    /// defect tenfold: Newton is converging, and stopping one step short would cost a larger
-    /// back-off). Returns the defect reached.
+    /// cut it enough (IlpTunables::newtonKeep), or the step count runs out (polishSteps, and on
+    /// to polishMostSteps while Newton is converging: stopping one step short would cost a
+    /// larger back-off). The defect reached is left in e.
     Phase newtonSteps(Iterate& w, double& e, int polishSteps) {
         double ePrev = kInf;
         for (int k = 0;
@@ -705,9 +705,7 @@ private:
         const int polishSteps = zDefect < S.stopDefect ? T.polishSteps : T.polishStepsAfterCap;
         const Iterate start = z;
         bool polished = false;
-        // With clearance rows two larger back-offs follow: at the ascent's m_L a consistent
-        // trajectory may need the path to cut into d_min, and a little less load frees the
-        // torque to go round.
+        // (with clearance rows, larger back-offs follow: IlpTunables::clearanceBackoffs)
         std::vector<double> backoffs = T.polishBackoffs;
         if (ws.hasClearanceRows())
             backoffs.insert(backoffs.end(), T.clearanceBackoffs.begin(), T.clearanceBackoffs.end());
