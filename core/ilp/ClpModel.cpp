@@ -217,12 +217,11 @@ void startFromPoint(ClpSimplex& m, const ShiftedLp& sh, const std::vector<double
 }
 
 /// Crossover from an interior point's answer. First the primal simplex from the basis the
-/// answer identifies (basisFrom): primal feasible but for the answer's small errors, it ends
-/// in a few pivots per thousand rows where the answer is near the optimum (1-138 on the
-/// polish LPs of docs/method.md, where the dual simplex from it needed as many or more).
-/// From an answer further off it can wander (24,000 pivots on a crate polish LP with a gap of
-/// 2.5e-4): past a tenth of the rows' pivots it gives way to a values pass from the point,
-/// which costs about one pivot per superbasic column (8,400 there). Returns the pivots.
+/// answer identifies (basisFrom): primal feasible but for the answer's small errors, it needs
+/// few pivots where the answer is near the optimum. From an answer further off it can wander,
+/// so past a tenth of the rows' pivots it gives way to a values pass from the point, which
+/// costs about one pivot per superbasic column (measured in docs/method.md). Returns the
+/// pivots.
 long long crossOver(ClpSimplex& m, const LinearProgram& lp, const ShiftedLp& sh,
                     const LpSolution& from, const CancelHandler& handler) {
     const std::vector<unsigned char> identified = basisFrom(lp, from);

@@ -117,9 +117,9 @@ struct LpOptions {
     double pivotsPerNonZero = 1.0; ///< the budget's other term (0: rows and columns only)
     double clpTolerance = 1e-9;    ///< Clp's primal and dual feasibility tolerances
     /// Clp: an interior point's answer (x and row duals; null: none) to cross over from, e.g.
-    /// one that failed its certificate: the dual simplex starts from the basis it identifies
-    /// (ClpModel.cpp basisFrom; presolve off), and solves from scratch should that not end
-    /// optimal. Takes precedence over startBasis.
+    /// one that failed its certificate: the primal simplex starts from the basis it identifies
+    /// (ClpModel.cpp crossOver; presolve off), then from the point in a values pass, and Clp
+    /// solves from scratch should neither end optimal. Takes precedence over startBasis.
     const LpSolution* crossoverFrom = nullptr;
     /// Clp: a basis to start the dual simplex from (LpSolution::basis of an LP of the same
     /// shape, e.g. the ILP's previous LP; null or another size: none). Presolve is off then,

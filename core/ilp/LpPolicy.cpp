@@ -103,7 +103,7 @@ void interiorPointFirst(Chain& chain, const LinearizedProblem& p, bool tight) {
         // previous polish LP's basis was a start anywhere from 42 to 28,800 pivots). An ascent
         // answer that fails its certificate is further off (its gap), and the basis it
         // identifies was no better a start than the last ascent LP's (LpWarmStarts) or none.
-        const LpSolution answer = s.lp;
+        const LpSolution answer = tight ? s.lp : LpSolution{}; // (attempt() replaces s)
         const LinearizedSolution& c =
             chain.attempt(q, LpMethod::Clp, "clp (fallback)", tight ? &answer : nullptr);
         if (settled(c)) return;

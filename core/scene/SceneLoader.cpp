@@ -747,7 +747,6 @@ void checkInertia(Reader& rd, const Mat3& I, const std::string& ptr) {
 
 void readLimits(Reader& rd, const Json& lim, const std::string& lp, Joint& J) {
     if (!rd.isObject(lim, lp)) return;
-
     rd.checkKeys(lim, lp, {"lower", "upper"});
     const double inf = std::numeric_limits<double>::infinity();
     J.lower = limitValue(rd, lim, lp, "lower", -inf);
@@ -758,7 +757,6 @@ void readLimits(Reader& rd, const Json& lim, const std::string& lp, Joint& J) {
 
 void readMotor(Reader& rd, const Json& mo, const std::string& mp, TorqueSpeedLimits& motor) {
     if (!rd.isObject(mo, mp)) return;
-
     rd.checkKeys(mo, mp, {"K1", "K2"});
     if (auto k1 = rd.number(mo, mp, "K1")) {
         motor.K1 = *k1;
@@ -780,7 +778,6 @@ void readMotor(Reader& rd, const Json& mo, const std::string& mp, TorqueSpeedLim
 /// placed in it).
 void readBody(Reader& rd, const Json& bo, const std::string& bp, Joint& J) {
     if (!rd.isObject(bo, bp)) return;
-
     rd.checkKeys(bo, bp, {"name", "mass", "com", "inertia", "frame"});
     J.body.name = rd.string(bo, bp, "name", J.name).value_or(J.name);
     if (auto m = rd.number(bo, bp, "mass")) {

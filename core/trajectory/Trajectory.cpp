@@ -67,8 +67,9 @@ void redundancyAt(const Task& task, int r, int j, VecX& xz, VecX& xzd, VecX& xzd
 }
 
 /// The start pose: IK from the task's seed (a prescribed joint's start is known), inside the
-/// joint limits, away from a singularity and on the branch the task asks for.
-IkResult startPose(const Scenario& sc, const VecX& xz) {
+/// joint limits, away from a singularity and on the branch the task asks for; det0 is its
+/// det(J_a).
+IkResult startPose(const Scenario& sc, const VecX& xz, double& det0) {
     const RobotModel& model = sc.model;
     const Task& task = sc.task;
     VecX seed = task.ikSeed;
@@ -81,7 +82,7 @@ IkResult startPose(const Scenario& sc, const VecX& xz) {
     IkResult ik = inverseKinematics(model, task.start, xz, seed);
     if (!ik.converged) throw ScenarioError("/task/start", "out of reach: " + ik.message);
     checkLimits(sc, ik.q, "/task/start", "the start point");
-    const double det0 = augmentedJacobianDeterminant(model, ik.q);
+    det0 = augmentedJacobianDeterminant(model, ik.q);
     if (std::fabs(det0) < kSingularDet)
         throw ScenarioError("/task/start", "the start pose is singular: det(J_a) = " + num(det0));
     if (task.detSign != 0 && (det0 > 0 ? 1 : -1) != task.detSign)
@@ -138,8 +139,8 @@ Trajectory initialTrajectory(const Scenario& sc, double loadMass) {
 
     VecX xz, xzd, xzdd;
     redundancyAt(task, r, 0, xz, xzd, xzdd);
-    const IkResult ik = startPose(sc, xz);
-    const double det0 = augmentedJacobianDeterminant(model, ik.q);
+    double det0 = 0.0;
+    const IkResult ik = startPose(sc, xz, det0);
     checkGoalPose(sc, ik.q);
     checkFreeJointsMoveMass(model, ik.q);
 
