@@ -33,6 +33,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <optional>
 #include <string>
 
 namespace maxload {
@@ -195,23 +196,21 @@ void refineByGmres(const ApplyK& applyK, const Preconditioner& precondition, con
 
 /// The cost side of the equilibration, downward only: a column whose cost exceeds its largest
 /// constraint coefficient (1 after Ruiz) is scaled down until it does not, by at most
-/// kMaxCostScaleDown. Why: the costs are divided by their largest, so a penalty column (the
+/// `maxScaleDown`. Why: the costs are divided by their largest, so a penalty column (the
 /// clearance rows' elastic slacks cost 1e3 per metre, the end errors' 10, against m_L's 1
 /// and the torque rates' 1e-4) would leave every other cost, and the duals, 1e3 times smaller
 /// against the linear solves' relative accuracy; the torque-rate columns' reduced costs then
 /// carry errors that the certificate counts as gap. A scaled column keeps its bounds (0 and
 /// infinity) and the problem stays the same. The limit: a slack that is positive at the
-/// optimum (the elastic LPs) takes values 1/scale times its size, and past 100 the primal
-/// residual of those LPs no longer converges.
-constexpr double kMaxCostScaleDown = 100.0;
-void capCosts(SpMat& A, const Vec& cost, Vec& C) {
+/// optimum (the elastic LPs) takes values 1/scale times its size.
+void capCosts(SpMat& A, const Vec& cost, Vec& C, double maxScaleDown) {
     for (int j = 0; j < A.outerSize(); ++j) {
         double coefficient = 0.0;
         for (SpMat::InnerIterator it(A, j); it; ++it)
             coefficient = std::max(coefficient, std::abs(it.value()));
         const double scaledCost = std::abs(cost(j) * C(j));
         if (coefficient == 0.0 || scaledCost <= coefficient) continue;
-        const double s = std::max(1.0 / kMaxCostScaleDown, coefficient / scaledCost);
+        const double s = std::max(1.0 / maxScaleDown, coefficient / scaledCost);
         C(j) *= s;
         for (SpMat::InnerIterator it(A, j); it; ++it) it.valueRef() *= s;
     }
@@ -233,270 +232,454 @@ double maxStep(const std::vector<int>& idx, const Vec& v, const Vec& dv) {
         if (dv(i) < 0.0) a = std::min(a, -v(i) / dv(i));
     return a;
 }
-} // namespace
 
-LpSolution solveInteriorPoint(const LinearProgram& lp, const LpOptions& options,
-                              const std::atomic<bool>* cancel) {
-    const auto t0 = std::chrono::steady_clock::now();
-    LpSolution out;
-    auto finishWith = [&](LpStatus st, std::string msg) {
-        out.status = st;
-        out.message = std::move(msg);
-        out.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-        return out;
-    };
-    for (size_t j = 0; j < lp.objective.size(); ++j)
-        if (!std::isfinite(lp.objective[j]) || std::isnan(lp.columnLower[j]) ||
-            std::isnan(lp.columnUpper[j]))
-            return finishWith(LpStatus::Failed, "interior point: column " + std::to_string(j + 1) +
-                                                    " has a non-finite cost or a NaN bound");
-    StandardForm f = toStandardForm(lp);
-    // Shift to the reference point: x = xref + d, with w's reference its row activity.
-    Vec xref = Vec::Zero(f.n);
-    if (lp.reference.size() == lp.objective.size()) {
+/// The loop's measures of an iterate, on the scaled problem.
+struct Measures {
+    double pres = 0, dres = 0, gap = 0; ///< primal and dual residual, gap (see measure())
+    double comp = 0, mu = 0;            ///< complementarity s'z and its mean
+    bool finite() const { return std::isfinite(pres) && std::isfinite(dres) && std::isfinite(gap); }
+};
+
+/// Why the loop ended without an answer.
+struct Failure {
+    LpStatus status;
+    std::string message;
+};
+
+/// One solve: the problem in standard form, shifted, scaled and assembled once, then the
+/// predictor-corrector iterations, the end corrections and the answer in the LP's own terms.
+/// The members are the run's workspace; each step is one method.
+class InteriorPointRun {
+public:
+    InteriorPointRun(const LinearProgram& lp, const LpOptions& options,
+                     const std::atomic<bool>* cancel)
+        : lp_(lp), options_(options), t_(options.interiorPoint), cancel_(cancel),
+          t0_(std::chrono::steady_clock::now()) {}
+
+    LpSolution solve() {
+        if (auto bad = checkColumns()) return finishWith(std::move(*bad));
+        form_ = toStandardForm(lp_);
+        shiftToReference();
+        measureInStepUnits();
+        if (auto bad = checkStandardForm()) return finishWith(std::move(*bad));
+        scale();
+        assembleAugmented();
+        startingPoint();
+        if (auto failed = iterate()) return finishWith(std::move(*failed));
+        out_.iterations = iter_;
+        const bool certified = certifyAnswer();
+        out_.reducedCosts = reducedCostsOf(lp_, out_.rowDuals);
+        if (!certified)
+            return finishWith(
+                {LpStatus::Uncertified, "interior point: converged by its own measures, but " +
+                                            out_.certificate.describe()});
+        return finishWith({LpStatus::Optimal, ""});
+    }
+
+private:
+    LpSolution finishWith(Failure end) {
+        out_.status = end.status;
+        out_.message = std::move(end.message);
+        out_.seconds = elapsed();
+        return out_;
+    }
+    double elapsed() const {
+        return std::chrono::duration<double>(std::chrono::steady_clock::now() - t0_).count();
+    }
+
+    std::optional<Failure> checkColumns() const {
+        for (size_t j = 0; j < lp_.objective.size(); ++j)
+            if (!std::isfinite(lp_.objective[j]) || std::isnan(lp_.columnLower[j]) ||
+                std::isnan(lp_.columnUpper[j]))
+                return Failure{LpStatus::Failed, "interior point: column " + std::to_string(j + 1) +
+                                                     " has a non-finite cost or a NaN bound"};
+        return std::nullopt;
+    }
+    std::optional<Failure> checkStandardForm() const {
+        for (int j = 0; j < form_.n; ++j)
+            if (form_.lo(j) > form_.up(j))
+                return Failure{LpStatus::Infeasible,
+                               "interior point: lower bound above upper bound on column " +
+                                   std::to_string(j + 1)};
+        for (const auto& t : form_.entries)
+            if (!std::isfinite(t.value()))
+                return Failure{LpStatus::Failed, "interior point: non-finite coefficient in row " +
+                                                     std::to_string(t.row() + 1)};
+        return std::nullopt;
+    }
+
+    /// x = xref + d, with a range row's w referenced at its row activity: the method's
+    /// accuracy is then relative to the change, not to the size of the variables.
+    void shiftToReference() {
+        StandardForm& f = form_;
+        xref_ = Vec::Zero(f.n);
+        if (lp_.reference.size() != lp_.objective.size()) return;
         for (int j = 0; j < f.nOriginal; ++j) {
-            const double v = lp.reference[static_cast<size_t>(j)];
-            xref(j) = std::isfinite(v) ? v : 0.0;
+            const double v = lp_.reference[static_cast<size_t>(j)];
+            xref_(j) = std::isfinite(v) ? v : 0.0;
         }
-        for (size_t k = 0; k < f.fixed.size(); ++k) xref(f.fixed[k]) = 0.0; // out of A
+        for (size_t k = 0; k < f.fixed.size(); ++k) xref_(f.fixed[k]) = 0.0; // out of A
         std::vector<double> act(static_cast<size_t>(f.rows), 0.0);
         for (const auto& t : f.entries)
             if (t.col() < f.nOriginal)
-                act[static_cast<size_t>(t.row())] += t.value() * xref(t.col());
+                act[static_cast<size_t>(t.row())] += t.value() * xref_(t.col());
         for (const auto& t : f.entries)
-            if (t.col() >= f.nOriginal) xref(t.col()) = act[static_cast<size_t>(t.row())];
-        for (const auto& t : f.entries) f.b(t.row()) -= t.value() * xref(t.col());
-        f.lo -= xref, f.up -= xref;
+            if (t.col() >= f.nOriginal) xref_(t.col()) = act[static_cast<size_t>(t.row())];
+        for (const auto& t : f.entries) f.b(t.row()) -= t.value() * xref_(t.col());
+        f.lo -= xref_, f.up -= xref_;
     }
-    // Measure the change in units of its expected size, so that the method's relative accuracy
-    // applies to the step (a polish step of 1e-9 is resolved to 1e-17, not to 1e-9).
-    const double stepUnit =
-        lp.referenceStep > 0 && lp.reference.size() == lp.objective.size() ? lp.referenceStep : 1.0;
-    f.b /= stepUnit, f.lo /= stepUnit, f.up /= stepUnit;
-    const int n = f.n, mr = f.rows;
-    for (int j = 0; j < n; ++j)
-        if (f.lo(j) > f.up(j))
-            return finishWith(LpStatus::Infeasible,
-                              "interior point: lower bound above upper bound on column " +
-                                  std::to_string(j + 1));
-    for (const auto& t : f.entries)
-        if (!std::isfinite(t.value()))
-            return finishWith(LpStatus::Failed, "interior point: non-finite coefficient in row " +
-                                                    std::to_string(t.row() + 1));
+    /// The change measured in units of its expected size, so that the method's relative
+    /// accuracy applies to the step (a polish step of 1e-9 is resolved to 1e-17, not to 1e-9);
+    /// the primal tolerance follows (InteriorPointTunables::primalTarget).
+    void measureInStepUnits() {
+        const bool referenced = lp_.reference.size() == lp_.objective.size();
+        stepUnit_ = lp_.referenceStep > 0 && referenced ? lp_.referenceStep : 1.0;
+        form_.b /= stepUnit_, form_.lo /= stepUnit_, form_.up /= stepUnit_;
+        tol_ = std::min(1e-6, std::max(1e-9, t_.primalTarget / stepUnit_));
+        dualTol_ = options_.tight ? t_.tightDualTolerance : t_.dualTolerance;
+        gapTol_ = options_.tight ? t_.tightGapTolerance : t_.gapTolerance;
+    }
 
-    SpMat A(mr, n);
-    A.setFromTriplets(f.entries.begin(), f.entries.end());
-    A.makeCompressed();
-
-    // Ruiz equilibration: rows and columns scaled until every row and column of A has an
-    // infinity norm near 1; x = C xs, rows R. Bounds and costs follow.
-    Vec R = Vec::Ones(mr), C = Vec::Ones(n);
-    for (int pass = 0; pass < 12; ++pass) {
-        Vec rn = Vec::Zero(mr), cn = Vec::Zero(n);
-        for (int k = 0; k < A.outerSize(); ++k)
-            for (SpMat::InnerIterator it(A, k); it; ++it) {
+    /// Ruiz equilibration (x = C xs, rows R) until every row and column of A has an infinity
+    /// norm near 1, then the costs capped (capCosts); bounds and costs follow, the costs
+    /// divided by their largest.
+    void scale() {
+        const StandardForm& f = form_;
+        mr_ = f.rows, n_ = f.n;
+        A_.resize(mr_, n_);
+        A_.setFromTriplets(f.entries.begin(), f.entries.end());
+        A_.makeCompressed();
+        R_ = Vec::Ones(mr_), C_ = Vec::Ones(n_);
+        for (int pass = 0; pass < t_.ruizPasses; ++pass)
+            if (ruizPass() < t_.ruizTolerance) break;
+        capCosts(A_, f.c, C_, t_.maxCostScaleDown);
+        b_ = R_.cwiseProduct(f.b), c_ = C_.cwiseProduct(f.c);
+        lo_ = f.lo.cwiseQuotient(C_), up_ = f.up.cwiseQuotient(C_);
+        cScale_ = std::max(1.0, infNorm(c_));
+        c_ /= cScale_;
+        bScale_ = std::max(1.0, infNorm(b_));
+        for (int j = 0; j < n_; ++j) {
+            if (std::isfinite(lo_(j))) hasLo_.push_back(j);
+            if (std::isfinite(up_(j))) hasUp_.push_back(j);
+        }
+        nComp_ = static_cast<int>(hasLo_.size() + hasUp_.size());
+    }
+    /// One pass of Ruiz's scaling; returns the largest change of a factor.
+    double ruizPass() {
+        Vec rn = Vec::Zero(mr_), cn = Vec::Zero(n_);
+        for (int k = 0; k < A_.outerSize(); ++k)
+            for (SpMat::InnerIterator it(A_, k); it; ++it) {
                 const double v = std::abs(it.value());
                 rn(it.row()) = std::max(rn(it.row()), v);
                 cn(it.col()) = std::max(cn(it.col()), v);
             }
         double worst = 0.0;
-        for (int i = 0; i < mr; ++i) {
+        for (int i = 0; i < mr_; ++i) {
             const double s = rn(i) > 0 ? 1.0 / std::sqrt(rn(i)) : 1.0;
-            R(i) *= s, rn(i) = s, worst = std::max(worst, std::abs(1.0 - s));
+            R_(i) *= s, rn(i) = s, worst = std::max(worst, std::abs(1.0 - s));
         }
-        for (int j = 0; j < n; ++j) {
+        for (int j = 0; j < n_; ++j) {
             const double s = cn(j) > 0 ? 1.0 / std::sqrt(cn(j)) : 1.0;
-            C(j) *= s, cn(j) = s, worst = std::max(worst, std::abs(1.0 - s));
+            C_(j) *= s, cn(j) = s, worst = std::max(worst, std::abs(1.0 - s));
         }
-        for (int k = 0; k < A.outerSize(); ++k)
-            for (SpMat::InnerIterator it(A, k); it; ++it) it.valueRef() *= rn(it.row()) * cn(k);
-        if (worst < 1e-3) break;
+        for (int k = 0; k < A_.outerSize(); ++k)
+            for (SpMat::InnerIterator it(A_, k); it; ++it) it.valueRef() *= rn(it.row()) * cn(k);
+        return worst;
     }
-    capCosts(A, f.c, C);
-    Vec b = R.cwiseProduct(f.b), c = C.cwiseProduct(f.c);
-    Vec lo = f.lo.cwiseQuotient(C), up = f.up.cwiseQuotient(C);
-    const double cScale = std::max(1.0, infNorm(c));
-    c /= cScale;
-    const double bScale = std::max(1.0, infNorm(b));
 
-    std::vector<int> hasLo, hasUp, freeCols;
-    for (int j = 0; j < n; ++j) {
-        if (std::isfinite(lo(j))) hasLo.push_back(j);
-        if (std::isfinite(up(j))) hasUp.push_back(j);
-        if (!std::isfinite(lo(j)) && !std::isfinite(up(j))) freeCols.push_back(j);
-    }
-    const int nComp = static_cast<int>(hasLo.size() + hasUp.size());
-
-    // Augmented matrix: lower triangle of [-(Theta^-1 + rho) A'; A delta], pattern fixed.
-    const int N = n + mr;
-    SpMat K(N, N);
-    {
+    /// The lower triangle of [-(Theta^-1 + rho) A'; A delta], its pattern fixed, the positions
+    /// of its diagonal, and its ordering and symbolic factorization, computed once.
+    void assembleAugmented() {
+        const int N = n_ + mr_;
         std::vector<Eigen::Triplet<double>> t;
-        t.reserve(static_cast<size_t>(A.nonZeros() + N));
+        t.reserve(static_cast<size_t>(A_.nonZeros() + N));
         for (int j = 0; j < N; ++j) t.emplace_back(j, j, 1.0);
-        for (int k = 0; k < A.outerSize(); ++k)
-            for (SpMat::InnerIterator it(A, k); it; ++it)
-                t.emplace_back(n + it.row(), k, it.value());
-        K.setFromTriplets(t.begin(), t.end());
-        K.makeCompressed();
+        for (int k = 0; k < A_.outerSize(); ++k)
+            for (SpMat::InnerIterator it(A_, k); it; ++it)
+                t.emplace_back(n_ + it.row(), k, it.value());
+        K_.resize(N, N);
+        K_.setFromTriplets(t.begin(), t.end());
+        K_.makeCompressed();
+        diagPos_.resize(static_cast<size_t>(N));
+        for (int j = 0; j < N; ++j)
+            for (int p = K_.outerIndexPtr()[j]; p < K_.outerIndexPtr()[j + 1]; ++p)
+                if (K_.innerIndexPtr()[p] == j) diagPos_[static_cast<size_t>(j)] = p;
+        ldlt_.emplace(K_);
+        rhs_.resize(N), sol_.resize(N), res_.resize(N);
     }
-    std::vector<int> diagPos(static_cast<size_t>(N));
-    for (int j = 0; j < N; ++j) {
-        for (int p = K.outerIndexPtr()[j]; p < K.outerIndexPtr()[j + 1]; ++p)
-            if (K.innerIndexPtr()[p] == j) diagPos[static_cast<size_t>(j)] = p;
+    /// Sets the diagonal of K: -(theta + primalReg) on the columns, dualReg on the rows.
+    void setDiagonal(const Vec& columnTerm, double dualReg) {
+        double* kv = K_.valuePtr();
+        for (int j = 0; j < n_; ++j) kv[diagPos_[static_cast<size_t>(j)]] = -columnTerm(j);
+        for (int i = 0; i < mr_; ++i) kv[diagPos_[static_cast<size_t>(n_ + i)]] = dualReg;
     }
-    PermutedLdlt ldlt(K);
 
-    // Starting point: the reference point (x = 0 here) moved inside the bounds, duals 1.
-    Vec x(n), y = Vec::Zero(mr), zl = Vec::Zero(n), zu = Vec::Zero(n);
-    for (int j = 0; j < n; ++j) {
-        const bool l = std::isfinite(lo(j)), u = std::isfinite(up(j));
-        if (l && u) // the reference (0) pushed at least min(1, half the width) inside
-            x(j) = std::clamp(0.0, lo(j) + std::min(1.0, 0.5 * (up(j) - lo(j))),
-                              up(j) - std::min(1.0, 0.5 * (up(j) - lo(j))));
-        else if (l)
-            x(j) = std::max(lo(j) + 1.0, 0.0);
-        else if (u)
-            x(j) = std::min(up(j) - 1.0, 0.0);
-        else
-            x(j) = 0.0;
-    }
-    for (int j : hasLo) zl(j) = 1.0;
-    for (int j : hasUp) zu(j) = 1.0;
-
-    const double regularization = 1e-10; // rho and delta (measured best of 1e-13..1e-7)
-    // Iterative refinement while it pays: the triangular solves are the largest cost of a run,
-    // about twice the factorizations (docs/benchmarks.md).
-    const int maxRefine = 3;
-    // Once the loop's own measures pass and the certificate does not, the directions are
-    // refined by GMRES instead (refineByGmres), at most this many Krylov steps: plain
-    // refinement stalls at ~1e-9 there. 30 certified no more LPs than 8 (crate scene); GMRES
-    // from the start cost 1.8x the LP time on the default scene at m = 400.
-    const int maxKrylov = 8;
-    bool krylov = false;
-    // The predictor only sets the centring parameter and the corrector's second-order term, so
-    // its direction needs no refinement: the corrector's, which moves the iterate, is refined.
-    const int kPredictorRefine = 0;
-    const double refineTol = 1e-12;
-    // Residual tolerances on the scaled problem, the gap in the LP's own units.
-    // The primal tolerance is what the ILP's Euler steps need; the dual and gap tolerances only
-    // set how close to optimal m_L is (the ascent stops on 2e-4 relative changes; the final
-    // answer comes from the polish, run with options.tight).
-    // With the change measured in units of the expected step (a polish step of 1e-5), a
-    // relative residual of 1e-9 would ask for 1e-14 absolute; 1e-12 absolute is what the ILP
-    // needs (its defect target is 1e-10), so the tolerance is relaxed to that, at most 1e-6.
-    const double tol = std::min(1e-6, std::max(1e-9, 1e-12 / stepUnit));
-    // (Measured at m = 800: 1e-8 and 1e-6 against 1e-9 and 1e-7 save 10 % of the iterations
-    // and change the converged m_L by 1e-4 relative, within the stop tolerance.)
-    const double dualTol = options.tight ? 1e-9 : 1e-8;
-    const double gapTol = options.tight ? 1e-9 : 1e-6;
-    const int maxIter = 200;
-    Vec sl = Vec::Zero(n), su = Vec::Zero(n), theta(n);
-    auto slacks = [&]() {
-        for (int j : hasLo) sl(j) = x(j) - lo(j);
-        for (int j : hasUp) su(j) = up(j) - x(j);
-    };
-
-    // Solve the Newton system for right-hand sides (rd, rp, rl, ru); returns dx, dy, dzl, dzu.
-    Vec dx(n), dy(mr), dzl = Vec::Zero(n), dzu = Vec::Zero(n);
-    Vec rhs(N), sol(N), res(N);
-    auto applyK = [&](const Vec& v, Vec& o) { // the unregularized matrix times v
-        o.head(n) = -theta.cwiseProduct(v.head(n)) + A.transpose() * v.tail(mr);
-        o.tail(mr) = A * v.head(n);
-    };
-    // Plain iterative refinement against the unregularized system, while it pays (it stops
-    // once converged or stalled).
-    auto refineByIteration = [&](const Vec& target, int refinements) {
-        double last = kInf;
-        for (int it = 0; it < refinements; ++it) {
-            applyK(sol, res);
-            res = target - res;
-            const double r = infNorm(res);
-            if (r <= refineTol * (1.0 + infNorm(target)) || r > 0.25 * last) break; // or stalled
-            last = r;
-            sol += ldlt.solve(res);
+    /// The reference point (x = 0 here) moved inside the bounds, at least min(1, half the
+    /// width) where both are finite; bound duals 1, row duals 0.
+    void startingPoint() {
+        x_.resize(n_), y_ = Vec::Zero(mr_), zl_ = Vec::Zero(n_), zu_ = Vec::Zero(n_);
+        for (int j = 0; j < n_; ++j) {
+            const bool l = std::isfinite(lo_(j)), u = std::isfinite(up_(j));
+            if (l && u)
+                x_(j) = std::clamp(0.0, lo_(j) + std::min(1.0, 0.5 * (up_(j) - lo_(j))),
+                                   up_(j) - std::min(1.0, 0.5 * (up_(j) - lo_(j))));
+            else if (l)
+                x_(j) = std::max(lo_(j) + 1.0, 0.0);
+            else if (u)
+                x_(j) = std::min(up_(j) - 1.0, 0.0);
+            else
+                x_(j) = 0.0;
         }
-    };
-    auto newton = [&](const Vec& rd, const Vec& rp, const Vec& rl, const Vec& ru, int refinements) {
-        rhs.head(n) = rd;
-        for (int j : hasLo) rhs(j) -= rl(j) / sl(j);
-        for (int j : hasUp) rhs(j) += ru(j) / su(j);
-        rhs.tail(mr) = rp;
-        sol = ldlt.solve(rhs);
-        if (krylov)
-            refineByGmres(
-                applyK, [&](const Vec& v) { return ldlt.solve(v); }, rhs, sol, maxKrylov,
-                refineTol * (1.0 + rhs.norm()));
-        else
-            refineByIteration(rhs, refinements);
-        dx = sol.head(n);
-        dy = sol.tail(mr);
-        for (int j : hasLo) dzl(j) = (rl(j) - zl(j) * dx(j)) / sl(j);
-        for (int j : hasUp) dzu(j) = (ru(j) + zu(j) * dx(j)) / su(j);
-    };
+        for (int j : hasLo_) zl_(j) = 1.0;
+        for (int j : hasUp_) zu_(j) = 1.0;
+        sl_ = Vec::Zero(n_), su_ = Vec::Zero(n_), theta_.resize(n_);
+        dx_.resize(n_), dy_.resize(mr_), dzl_ = Vec::Zero(n_), dzu_ = Vec::Zero(n_);
+        rp_.resize(mr_), rd_.resize(n_), rl_ = Vec::Zero(n_), ru_ = Vec::Zero(n_);
+        ax_.resize(mr_), aty_.resize(n_);
+        xPrev_ = x_, yPrev_ = y_, zlPrev_ = zl_, zuPrev_ = zu_;
+    }
 
-    Vec rp(mr), rd(n), rl = Vec::Zero(n), ru = Vec::Zero(n), ax(mr), aty(n);
-
-    // Primal correction at the end: the smallest weighted change that makes A x = b hold to
-    // rounding, with the columns at a bound (slack below its multiplier) held nearly fixed.
-    // Near mu = 0 the Newton systems are too ill-conditioned to bring A x - b below ~1e-9 on
-    // their own, and the ILP's polish needs its linearized Euler steps exact to ~1e-12.
-    auto correctPrimal = [&]() {
-        double pr = kInf, prevPr = kInf;
-        for (int round = 0; round < 12; ++round, prevPr = pr) {
-            ax = A * x;
-            rp = b - ax;
-            pr = infNorm(rp) / (1.0 + std::max(bScale, infNorm(ax)));
-            if (pr < 1e-2 * tol || pr > 0.9 * prevPr) break; // done, or no longer converging
-            for (int j = 0; j < n; ++j) theta(j) = 1.0;
-            for (int j : hasLo)
-                if (x(j) - lo(j) < zl(j)) theta(j) = 1e12;
-            for (int j : hasUp)
-                if (up(j) - x(j) < zu(j)) theta(j) = 1e12;
-            double* kv = K.valuePtr();
-            for (int j = 0; j < n; ++j) kv[diagPos[static_cast<size_t>(j)]] = -theta(j);
-            for (int i = 0; i < mr; ++i) kv[diagPos[static_cast<size_t>(n + i)]] = 1e-12;
-            if (!ldlt.factorize(K)) break;
-            rhs.head(n).setZero();
-            rhs.tail(mr) = rp;
-            sol = ldlt.solve(rhs);
-            for (int it = 0; it < 3; ++it) {
-                applyK(sol, res);
-                res = rhs - res;
-                sol += ldlt.solve(res);
+    /// Mehrotra's predictor-corrector until the loop's measures and the certificate pass (or
+    /// an iterate is accepted at a stall or at the cap); nullopt: out_ or the iterate holds the
+    /// answer.
+    std::optional<Failure> iterate() {
+        Measures last{kInf, kInf, kInf, kInf, 0.0};
+        for (;; ++iter_) {
+            if (auto stop = interrupted()) return stop;
+            const Measures now = measure();
+            if (now.finite() && now.dres < dualTol_ && now.gap < gapTol_ &&
+                now.pres < t_.correctablePrimal && finishesHere(now))
+                return std::nullopt;
+            if (!now.finite() || now.mu < 1e-300 || (iter_ > 0 && now.comp > 1e3 * last.comp)) {
+                // Rounding has stalled the method at the boundary: the last finite iterate is
+                // the answer if it is nearly converged, else the caller falls back to a simplex.
+                x_ = xPrev_, y_ = yPrev_, zl_ = zlPrev_, zu_ = zuPrev_;
+                if (nearlyConverged(last) && correctPrimal() < tol_) return std::nullopt;
+                return Failure{LpStatus::NumericalFailure, "interior point: stalled at iteration " +
+                                                               std::to_string(iter_) + " (" +
+                                                               describe(last) + ")"};
             }
-            x += sol.head(n);
+            xPrev_ = x_, yPrev_ = y_, zlPrev_ = zl_, zuPrev_ = zu_;
+            last = now;
+            if (iter_ >= t_.maxIterations) {
+                if (nearlyConverged(now) && correctPrimal() < tol_) return std::nullopt;
+                return Failure{LpStatus::Failed, "interior point: no convergence in " +
+                                                     std::to_string(t_.maxIterations) +
+                                                     " iterations (" + describe(now) + ")"};
+            }
+            if (infNorm(x_) > t_.divergence || infNorm(y_) > t_.divergence)
+                return Failure{LpStatus::Failed, "interior point: the iterates diverge (the LP is "
+                                                 "probably infeasible or unbounded)"};
+            if (!factorizeNewtonMatrix())
+                return Failure{LpStatus::NumericalFailure,
+                               "interior point: the augmented system cannot be factorized "
+                               "(iteration " +
+                                   std::to_string(iter_) + ")"};
+            const double sigma = predict(now.mu);
+            correct(sigma, now.mu);
         }
-        return pr;
-    };
-    // K with Theta and the regularization rho = delta factorized; on a zero pivot (rounding near
-    // the end, where Theta spans 1e-10..1e10) retried with a 100x stronger one, up to 1e-2.
-    // Returns the regularization used, 0 if none worked.
-    auto factorizeRegularized = [&]() {
-        for (int attempt = 0; attempt < 5; ++attempt) {
-            const double reg = regularization * std::pow(100.0, attempt);
-            double* kv = K.valuePtr();
-            for (int j = 0; j < n; ++j) kv[diagPos[static_cast<size_t>(j)]] = -(theta(j) + reg);
-            for (int i = 0; i < mr; ++i) kv[diagPos[static_cast<size_t>(n + i)]] = reg;
-            if (ldlt.factorize(K)) return reg;
+    }
+    std::optional<Failure> interrupted() const {
+        if (cancel_ && cancel_->load(std::memory_order_relaxed))
+            return Failure{LpStatus::Cancelled, "interior point: cancelled"};
+        if (options_.timeLimitSeconds > 0 && elapsed() > options_.timeLimitSeconds)
+            return Failure{LpStatus::Timeout, "interior point: time limit reached"};
+        return std::nullopt;
+    }
+    bool nearlyConverged(const Measures& m) const {
+        return m.pres < t_.correctablePrimal && m.dres < t_.nearlyConverged * dualTol_ &&
+               m.gap < t_.nearlyConverged * gapTol_;
+    }
+    static std::string describe(const Measures& m) {
+        return "primal residual " + sci(m.pres) + ", dual residual " + sci(m.dres) + ", gap " +
+               sci(m.gap);
+    }
+
+    /// The residuals r_p = b - A x and r_d = c - A'y - z_l + z_u, relative to the size of the
+    /// terms that make them up (rounding in A'y or A x is the floor the method can reach), and
+    /// the gap in the LP's own units: the costs span 1 (m_L) to 1e4 (elastic slacks), so a gap
+    /// relative to the scaled costs would leave m_L accurate to 1e-5 only. It is the
+    /// complementarity, which equals c'x - (b'y + lo'z_l - up'z_u) up to the residual terms
+    /// y'r_p and r_d'x that the residual tolerances bound.
+    Measures measure() {
+        Measures m;
+        slacks();
+        rp_ = b_ - A_ * x_;
+        rd_ = c_ - A_.transpose() * y_ - zl_ + zu_;
+        for (int j : hasLo_) m.comp += sl_(j) * zl_(j);
+        for (int j : hasUp_) m.comp += su_(j) * zu_(j);
+        m.mu = nComp_ > 0 ? m.comp / nComp_ : 0.0;
+        const double pobj = c_.dot(x_);
+        ax_ = A_ * x_, aty_ = A_.transpose() * y_;
+        m.pres = infNorm(rp_) / (1.0 + std::max(bScale_, infNorm(ax_)));
+        m.dres = infNorm(rd_) /
+                 (1.0 + std::max({infNorm(c_), infNorm(aty_), infNorm(zl_), infNorm(zu_)}));
+        m.gap = m.comp * cScale_ / (1.0 + std::abs(pobj) * cScale_);
+        return m;
+    }
+    void slacks() {
+        for (int j : hasLo_) sl_(j) = x_(j) - lo_(j);
+        for (int j : hasUp_) su_(j) = up_(j) - x_(j);
+    }
+
+    /// The loop's measures pass: the primal correction, then the certificate; where it fails,
+    /// the dual correction with GMRES-refined directions from now on, for at most
+    /// InteriorPointTunables::certificateIterations tries. False: not yet, iterate on (from
+    /// the iterate as it was).
+    bool finishesHere(const Measures& now) {
+        const Vec keep = x_;
+        if (now.pres < tol_ || correctPrimal() < tol_) {
+            extracted_ = true;
+            if (extractAnswer()) return true;
+            krylov_ = true;
+            const Vec keepY = y_;
+            correctDual();
+            if (extractAnswer() || ++certificateTries_ > t_.certificateIterations) return true;
+            y_ = keepY;
+        }
+        extracted_ = false;
+        x_ = keep;
+        return false;
+    }
+
+    /// Theta = Z_l / S_l + Z_u / S_u into K, factorized with the regularization.
+    bool factorizeNewtonMatrix() {
+        for (int j = 0; j < n_; ++j) theta_(j) = 0.0;
+        for (int j : hasLo_) theta_(j) += zl_(j) / sl_(j);
+        for (int j : hasUp_) theta_(j) += zu_(j) / su_(j);
+        // (a stronger regularization's bias the refinement removes)
+        return factorizeRegularized() != 0.0;
+    }
+    /// K with Theta and the regularization rho = delta factorized; on a zero pivot (rounding
+    /// near the end, where Theta spans 1e-10..1e10) retried with a 100x stronger one. Returns
+    /// the regularization used, 0 if none worked.
+    double factorizeRegularized() {
+        for (int attempt = 0; attempt <= t_.regularizationRetries; ++attempt) {
+            const double reg = t_.regularization * std::pow(100.0, attempt);
+            setDiagonal((theta_.array() + reg).matrix(), reg);
+            if (ldlt_->factorize(K_)) return reg;
         }
         return 0.0;
-    };
-    // Dual correction at the end, the counterpart of the primal one: the row duals moved by one
-    // Newton step on the dual residual alone (r_p = 0, no centring), taken in full. Near
-    // mu = 0 the dual steps are cut short by the bounds on z, and the residual of the columns
-    // between their bounds (whose multiplier must vanish) stalls at ~1e-8 absolute; times a
-    // distance of 10-40 to the bound that is a duality gap of 1e-6 that the certificate sees.
-    // The full step removes it; only y is kept (the certificate rebuilds the reduced costs).
-    auto correctDual = [&]() {
+    }
+
+    /// The affine-scaling direction; returns the centring parameter sigma = (mu_aff / mu)^3.
+    double predict(double mu) {
+        for (int j : hasLo_) rl_(j) = -sl_(j) * zl_(j);
+        for (int j : hasUp_) ru_(j) = -su_(j) * zu_(j);
+        newton(0);
+        const double ap = primalStep(), ad = dualStep();
+        double muAff = 0.0;
+        for (int j : hasLo_) muAff += (sl_(j) + ap * dx_(j)) * (zl_(j) + ad * dzl_(j));
+        for (int j : hasUp_) muAff += (su_(j) - ap * dx_(j)) * (zu_(j) + ad * dzu_(j));
+        muAff = nComp_ > 0 ? muAff / nComp_ : 0.0;
+        return mu > 0 ? std::pow(std::clamp(muAff / mu, 0.0, 1.0), 3) : 0.0;
+    }
+    /// The corrector, centring plus Mehrotra's second-order term, and the step along it,
+    /// `stepFraction` of the way to the boundary.
+    void correct(double sigma, double mu) {
+        for (int j : hasLo_) rl_(j) = sigma * mu - sl_(j) * zl_(j) - dx_(j) * dzl_(j);
+        for (int j : hasUp_) ru_(j) = sigma * mu - su_(j) * zu_(j) + dx_(j) * dzu_(j);
+        newton(t_.refinements);
+        const double ap = std::min(1.0, t_.stepFraction * primalStep());
+        const double ad = std::min(1.0, t_.stepFraction * dualStep());
+        x_ += ap * dx_;
+        y_ += ad * dy_;
+        for (int j : hasLo_) zl_(j) += ad * dzl_(j);
+        for (int j : hasUp_) zu_(j) += ad * dzu_(j);
+    }
+    double primalStep() const {
+        return std::min(maxStep(hasLo_, sl_, dx_), maxStep(hasUp_, su_, -dx_));
+    }
+    double dualStep() const {
+        return std::min(maxStep(hasLo_, zl_, dzl_), maxStep(hasUp_, zu_, dzu_));
+    }
+
+    /// The Newton system for the right-hand sides (r_d, r_p, r_l, r_u) solved and refined;
+    /// dx, dy, dz_l, dz_u from it.
+    void newton(int refinements) {
+        const int n = n_, mr = mr_;
+        rhs_.head(n) = rd_;
+        for (int j : hasLo_) rhs_(j) -= rl_(j) / sl_(j);
+        for (int j : hasUp_) rhs_(j) += ru_(j) / su_(j);
+        rhs_.tail(mr) = rp_;
+        sol_ = ldlt_->solve(rhs_);
+        if (krylov_)
+            refineByGmres([&](const Vec& v, Vec& o) { applyK(v, o); },
+                          [&](const Vec& v) { return ldlt_->solve(v); }, rhs_, sol_, t_.krylovSteps,
+                          t_.refineTolerance * (1.0 + rhs_.norm()));
+        else
+            refineByIteration(rhs_, refinements);
+        dx_ = sol_.head(n);
+        dy_ = sol_.tail(mr);
+        for (int j : hasLo_) dzl_(j) = (rl_(j) - zl_(j) * dx_(j)) / sl_(j);
+        for (int j : hasUp_) dzu_(j) = (ru_(j) + zu_(j) * dx_(j)) / su_(j);
+    }
+    /// The unregularized matrix times v.
+    void applyK(const Vec& v, Vec& o) const {
+        o.head(n_) = -theta_.cwiseProduct(v.head(n_)) + A_.transpose() * v.tail(mr_);
+        o.tail(mr_) = A_ * v.head(n_);
+    }
+    /// Plain iterative refinement against the unregularized system, while it pays: it stops
+    /// once converged or stalled.
+    void refineByIteration(const Vec& target, int refinements) {
+        double last = kInf;
+        for (int it = 0; it < refinements; ++it) {
+            applyK(sol_, res_);
+            res_ = target - res_;
+            const double r = infNorm(res_);
+            if (r <= t_.refineTolerance * (1.0 + infNorm(target)) || r > 0.25 * last) break;
+            last = r;
+            sol_ += ldlt_->solve(res_);
+        }
+    }
+
+    /// Primal correction at the end: the smallest weighted change that makes A x = b hold to
+    /// rounding, with the columns at a bound (slack below its multiplier) held nearly fixed.
+    /// Near mu = 0 the Newton systems are too ill-conditioned to bring A x - b below ~1e-9 on
+    /// their own, and the ILP's polish needs its linearized Euler steps exact to ~1e-12.
+    /// Returns the primal residual reached.
+    double correctPrimal() {
+        const double heldFixed = 1e12; // Theta of a column at a bound
+        double pr = kInf, prevPr = kInf;
+        for (int round = 0; round < 12; ++round, prevPr = pr) {
+            ax_ = A_ * x_;
+            rp_ = b_ - ax_;
+            pr = infNorm(rp_) / (1.0 + std::max(bScale_, infNorm(ax_)));
+            if (pr < 1e-2 * tol_ || pr > 0.9 * prevPr) break; // done, or no longer converging
+            for (int j = 0; j < n_; ++j) theta_(j) = 1.0;
+            for (int j : hasLo_)
+                if (x_(j) - lo_(j) < zl_(j)) theta_(j) = heldFixed;
+            for (int j : hasUp_)
+                if (up_(j) - x_(j) < zu_(j)) theta_(j) = heldFixed;
+            setDiagonal(theta_, 1e-12);
+            if (!ldlt_->factorize(K_)) break;
+            rhs_.head(n_).setZero();
+            rhs_.tail(mr_) = rp_;
+            sol_ = ldlt_->solve(rhs_);
+            for (int it = 0; it < 3; ++it) {
+                applyK(sol_, res_);
+                res_ = rhs_ - res_;
+                sol_ += ldlt_->solve(res_);
+            }
+            x_ += sol_.head(n_);
+        }
+        return pr;
+    }
+    /// Dual correction at the end, the counterpart of the primal one: the row duals moved by
+    /// one Newton step on the dual residual alone (r_p = 0, no centring), taken in full. Near
+    /// mu = 0 the dual steps are cut short by the bounds on z, and the residual of the columns
+    /// between their bounds (whose multiplier must vanish) stalls at ~1e-8 absolute; times a
+    /// distance of 10-40 to the bound that is a duality gap of 1e-6 that the certificate sees.
+    /// The full step removes it; only y is kept (the certificate rebuilds the reduced costs).
+    void correctDual() {
         slacks();
-        rd = c - A.transpose() * y - zl + zu;
+        rd_ = c_ - A_.transpose() * y_ - zl_ + zu_;
         // (the primal correction may have put a column on its bound, or a hair past it: it
         // counts as at the bound, Theta 1e20, no weight in the least squares below)
         const double atBound = 1e20;
-        for (int j = 0; j < n; ++j) theta(j) = 0.0;
-        for (int j : hasLo) theta(j) += sl(j) > 0 ? std::min(zl(j) / sl(j), atBound) : atBound;
-        for (int j : hasUp) theta(j) += su(j) > 0 ? std::min(zu(j) / su(j), atBound) : atBound;
+        for (int j = 0; j < n_; ++j) theta_(j) = 0.0;
+        for (int j : hasLo_) theta_(j) += sl_(j) > 0 ? std::min(zl_(j) / sl_(j), atBound) : atBound;
+        for (int j : hasUp_) theta_(j) += su_(j) > 0 ? std::min(zu_(j) / su_(j), atBound) : atBound;
         // The regularized system is the right one here, not a stand-in for the exact one: with
         // dx eliminated it is the weighted least-squares problem
         //     min |D^(1/2) (A'dy - r_d)|^2 + delta |dy|^2,   D = 1 / (Theta + rho),
@@ -505,187 +688,102 @@ LpSolution solveInteriorPoint(const LinearProgram& lp, const LpOptions& options,
         const double reg = factorizeRegularized();
         if (reg == 0.0) return;
         auto applyRegularized = [&](const Vec& v, Vec& o) {
-            o.head(n) = -(theta.array() + reg).matrix().cwiseProduct(v.head(n)) +
-                        A.transpose() * v.tail(mr);
-            o.tail(mr) = A * v.head(n) + reg * v.tail(mr);
+            o.head(n_) = -(theta_.array() + reg).matrix().cwiseProduct(v.head(n_)) +
+                         A_.transpose() * v.tail(mr_);
+            o.tail(mr_) = A_ * v.head(n_) + reg * v.tail(mr_);
         };
-        rhs.head(n) = rd;
-        rhs.tail(mr).setZero();
-        sol = ldlt.solve(rhs);
+        rhs_.head(n_) = rd_;
+        rhs_.tail(mr_).setZero();
+        sol_ = ldlt_->solve(rhs_);
         refineByGmres(
-            applyRegularized, [&](const Vec& v) { return ldlt.solve(v); }, rhs, sol, 3,
-            refineTol * (1.0 + rhs.norm()));
-        if (sol.tail(mr).allFinite()) y += sol.tail(mr); // (a pivot can overflow at mu = 0)
-    };
-    // The answer in the LP's own terms: x unscaled, unshifted and clipped into its bounds (the
-    // iterate is inside them up to rounding), the fixed columns restored; the row duals
-    // y = cScale R y_s (the step unit scales x, not y) in the LP's own sense; and the
-    // certificate, which trusts none of the scaled measures of the loop.
-    auto extractAnswer = [&]() {
-        out.x.resize(static_cast<size_t>(f.nOriginal));
+            applyRegularized, [&](const Vec& v) { return ldlt_->solve(v); }, rhs_, sol_, 3,
+            t_.refineTolerance * (1.0 + rhs_.norm()));
+        if (sol_.tail(mr_).allFinite()) y_ += sol_.tail(mr_); // (a pivot can overflow at mu = 0)
+    }
+
+    /// The answer in the LP's own terms: x unscaled, unshifted and clipped into its bounds (the
+    /// iterate is inside them up to rounding), the fixed columns restored; the row duals
+    /// y = cScale R y_s (the step unit scales x, not y) in the LP's own sense; and the
+    /// certificate, which trusts none of the scaled measures of the loop. Returns whether it
+    /// passed.
+    bool extractAnswer() {
+        const StandardForm& f = form_;
+        out_.x.resize(static_cast<size_t>(f.nOriginal));
         double obj = 0.0;
         for (int j = 0; j < f.nOriginal; ++j) {
-            double v = x(j) * C(j);
-            v = std::clamp(v, f.lo(j), f.up(j)) * stepUnit + xref(j);
-            out.x[static_cast<size_t>(j)] = v;
-            obj += lp.objective[static_cast<size_t>(j)] * v;
+            double v = x_(j) * C_(j);
+            v = std::clamp(v, f.lo(j), f.up(j)) * stepUnit_ + xref_(j);
+            out_.x[static_cast<size_t>(j)] = v;
+            obj += lp_.objective[static_cast<size_t>(j)] * v;
         }
         for (size_t k = 0; k < f.fixed.size(); ++k) {
             const auto j = static_cast<size_t>(f.fixed[k]);
-            obj += lp.objective[j] * (f.fixedValue[k] - out.x[j]);
-            out.x[j] = f.fixedValue[k];
+            obj += lp_.objective[j] * (f.fixedValue[k] - out_.x[j]);
+            out_.x[j] = f.fixedValue[k];
         }
-        out.objective = obj;
-        out.rowDuals.assign(lp.rows.size(), 0.0);
-        for (size_t i = 0; i < lp.rows.size(); ++i)
+        out_.objective = obj;
+        out_.rowDuals.assign(lp_.rows.size(), 0.0);
+        for (size_t i = 0; i < lp_.rows.size(); ++i)
             if (const int row = f.rowOf[i]; row >= 0)
-                out.rowDuals[i] = f.objectiveSign * cScale * R(row) * y(row);
-        out.certificate = certifyOptimum(lp, out.x, out.rowDuals, options);
-        return out.certificate.passed;
-    };
-    // Where the loop's own measures pass and the certificate does not (a dual residual that is
-    // small against |A'y| but not against |c|), a few more iterations usually pass it; past
-    // these the answer goes to the caller as uncertified.
-    const int kCertificateIterations = 10;
-    int certificateTries = 0;
-    bool extracted = false; ///< out holds the answer of the current iterate
-    int iter = 0;
-    double pres = 0, dres = 0, gap = 0;
-    double lastPres = kInf, lastDres = kInf, lastGap = kInf, lastComp = kInf;
-    Vec xPrev = x, yPrev = y, zlPrev = zl, zuPrev = zu;
-    for (;; ++iter) {
-        if (cancel && cancel->load(std::memory_order_relaxed))
-            return finishWith(LpStatus::Cancelled, "interior point: cancelled");
-        if (options.timeLimitSeconds > 0 &&
-            std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count() >
-                options.timeLimitSeconds)
-            return finishWith(LpStatus::Timeout, "interior point: time limit reached");
-        slacks();
-        rp = b - A * x;
-        rd = c - A.transpose() * y - zl + zu;
-        double comp = 0.0;
-        for (int j : hasLo) comp += sl(j) * zl(j);
-        for (int j : hasUp) comp += su(j) * zu(j);
-        const double mu = nComp > 0 ? comp / nComp : 0.0;
-        double pobj = c.dot(x), dobj = b.dot(y);
-        for (int j : hasLo) dobj += lo(j) * zl(j);
-        for (int j : hasUp) dobj -= up(j) * zu(j);
-        // Relative residuals, against the size of the terms that make them up (rounding in
-        // A'y or A x is the floor the method can reach).
-        ax = A * x, aty = A.transpose() * y;
-        pres = infNorm(rp) / (1.0 + std::max(bScale, infNorm(ax)));
-        dres = infNorm(rd) / (1.0 + std::max({infNorm(c), infNorm(aty), infNorm(zl), infNorm(zu)}));
-        // The gap in the LP's own units: the costs span 1 (m_L) to 1e4 (elastic slacks), so a
-        // gap relative to the scaled costs would leave m_L accurate to 1e-5 only. It is the
-        // complementarity, which equals c'x - (b'y + lo'z_l - up'z_u) up to the residual
-        // terms y'r_p and r_d'x; those are bounded by the residual tolerances, and measured
-        // through c'x - b'y... they would only repeat the rounding floor of r_d (~1e-10 on
-        // columns at a bound, where it merely perturbs their bound multiplier).
-        gap = comp * cScale / (1.0 + std::abs(pobj) * cScale);
-        (void)dobj;
-        const bool finite = std::isfinite(pres) && std::isfinite(dres) && std::isfinite(gap);
-        if (finite && dres < dualTol && gap < gapTol && pres < 1e-6) {
-            const Vec keep = x;
-            if (pres < tol || correctPrimal() < tol) {
-                extracted = true;
-                if (extractAnswer()) break;
-                krylov = true;
-                const Vec keepY = y;
-                correctDual();
-                if (extractAnswer() || ++certificateTries > kCertificateIterations) break;
-                y = keepY;
-            }
-            extracted = false;
-            x = keep; // not yet: iterate on
-        }
-        if (!finite || mu < 1e-300 || (iter > 0 && comp > 1e3 * lastComp)) {
-            // Rounding has stalled the method at the boundary: the last finite iterate is the
-            // answer if it is nearly converged, else the caller falls back to the simplex.
-            x = xPrev, y = yPrev, zl = zlPrev, zu = zuPrev;
-            if (lastPres < 1e-6 && lastDres < 100 * dualTol && lastGap < 100 * gapTol &&
-                correctPrimal() < tol)
+                out_.rowDuals[i] = f.objectiveSign * cScale_ * R_(row) * y_(row);
+        out_.certificate = certifyOptimum(lp_, out_.x, out_.rowDuals, options_);
+        return out_.certificate.passed;
+    }
+    /// An iterate accepted at a stall or at the iteration cap, or one the loop could not
+    /// certify, gets the dual correction, kept only while it brings the certificate nearer
+    /// passing. Returns whether the answer in out_ is certified.
+    bool certifyAnswer() {
+        bool certified = extracted_ ? out_.certificate.passed : extractAnswer();
+        for (int round = 0; !certified && round < t_.dualCorrectionRounds; ++round) {
+            const Vec keepY = y_;
+            const LpSolution before = out_;
+            correctDual();
+            certified = extractAnswer();
+            if (!certified && certificateShortfall(out_.certificate, options_) >=
+                                  certificateShortfall(before.certificate, options_)) {
+                y_ = keepY, out_ = before;
                 break;
-            return finishWith(LpStatus::NumericalFailure,
-                              "interior point: stalled at iteration " + std::to_string(iter) +
-                                  " (primal residual " + sci(lastPres) + ", dual residual " +
-                                  sci(lastDres) + ", gap " + sci(lastGap) + ")");
+            }
         }
-        xPrev = x, yPrev = y, zlPrev = zl, zuPrev = zu;
-        lastPres = pres, lastDres = dres, lastGap = gap, lastComp = comp;
-        // At the iteration cap, as when stalled: a nearly converged iterate is the answer
-        // (its gap within 100x the tolerance), else the caller falls back to the simplex.
-        if (iter >= maxIter && pres < 1e-6 && dres < 100 * dualTol && gap < 100 * gapTol &&
-            correctPrimal() < tol)
-            break;
-        if (iter >= maxIter)
-            return finishWith(LpStatus::Failed,
-                              "interior point: no convergence in " + std::to_string(maxIter) +
-                                  " iterations (primal residual " + sci(pres) + ", dual residual " +
-                                  sci(dres) + ", gap " + sci(gap) + ")");
-        // Diverging iterates: the LP is infeasible or unbounded; the simplex tells which.
-        if (infNorm(x) > 1e14 || infNorm(y) > 1e14)
-            return finishWith(LpStatus::Failed,
-                              "interior point: the iterates diverge (the LP is probably "
-                              "infeasible or unbounded)");
-
-        for (int j = 0; j < n; ++j) theta(j) = 0.0;
-        for (int j : hasLo) theta(j) += zl(j) / sl(j);
-        for (int j : hasUp) theta(j) += zu(j) / su(j);
-        // (a stronger regularization's bias the refinement removes)
-        if (factorizeRegularized() == 0.0)
-            return finishWith(LpStatus::NumericalFailure,
-                              "interior point: the augmented system cannot be factorized "
-                              "(iteration " +
-                                  std::to_string(iter) + ")");
-
-        // Predictor (affine scaling).
-        for (int j : hasLo) rl(j) = -sl(j) * zl(j);
-        for (int j : hasUp) ru(j) = -su(j) * zu(j);
-        newton(rd, rp, rl, ru, kPredictorRefine);
-        double ap = std::min(maxStep(hasLo, sl, dx), maxStep(hasUp, su, -dx));
-        double ad = std::min(maxStep(hasLo, zl, dzl), maxStep(hasUp, zu, dzu));
-        double muAff = 0.0;
-        for (int j : hasLo) muAff += (sl(j) + ap * dx(j)) * (zl(j) + ad * dzl(j));
-        for (int j : hasUp) muAff += (su(j) - ap * dx(j)) * (zu(j) + ad * dzu(j));
-        muAff = nComp > 0 ? muAff / nComp : 0.0;
-        const double sigma = mu > 0 ? std::pow(std::clamp(muAff / mu, 0.0, 1.0), 3) : 0.0;
-
-        // Corrector: centring plus Mehrotra's second-order term.
-        for (int j : hasLo) rl(j) = sigma * mu - sl(j) * zl(j) - dx(j) * dzl(j);
-        for (int j : hasUp) ru(j) = sigma * mu - su(j) * zu(j) + dx(j) * dzu(j);
-        newton(rd, rp, rl, ru, maxRefine);
-        ap = std::min(maxStep(hasLo, sl, dx), maxStep(hasUp, su, -dx));
-        ad = std::min(maxStep(hasLo, zl, dzl), maxStep(hasUp, zu, dzu));
-        const double eta = 0.995; // fraction of the way to the boundary
-        ap = std::min(1.0, eta * ap);
-        ad = std::min(1.0, eta * ad);
-        x += ap * dx;
-        y += ad * dy;
-        for (int j : hasLo) zl(j) += ad * dzl(j);
-        for (int j : hasUp) zu(j) += ad * dzu(j);
+        return certified;
     }
 
-    out.iterations = iter;
-    // An iterate accepted at a stall or at the iteration cap, or one the loop could not certify,
-    // gets the dual correction here, kept only while it brings the certificate nearer passing.
-    bool certified = extracted ? out.certificate.passed : extractAnswer();
-    for (int round = 0; !certified && round < 3; ++round) {
-        const Vec keepY = y;
-        const LpSolution before = out;
-        correctDual();
-        certified = extractAnswer();
-        if (!certified && certificateShortfall(out.certificate, options) >=
-                              certificateShortfall(before.certificate, options)) {
-            y = keepY, out = before;
-            break;
-        }
-    }
-    out.reducedCosts = reducedCostsOf(lp, out.rowDuals);
-    if (!certified)
-        return finishWith(LpStatus::Uncertified,
-                          "interior point: converged by its own measures, but " +
-                              out.certificate.describe());
-    return finishWith(LpStatus::Optimal, "");
+    const LinearProgram& lp_;
+    const LpOptions& options_;
+    const InteriorPointTunables& t_;
+    const std::atomic<bool>* cancel_;
+    const std::chrono::steady_clock::time_point t0_;
+    LpSolution out_;
+
+    StandardForm form_;
+    Vec xref_;            ///< the reference point (x = xref + stepUnit d)
+    double stepUnit_ = 1; ///< the expected size of the change
+    double tol_ = 0, dualTol_ = 0, gapTol_ = 0;
+    int n_ = 0, mr_ = 0; ///< columns and rows of the standard form
+    SpMat A_;            ///< scaled: R A C
+    Vec R_, C_, b_, c_, lo_, up_;
+    double cScale_ = 1, bScale_ = 1;
+    std::vector<int> hasLo_, hasUp_; ///< columns with a finite lower, upper bound
+    int nComp_ = 0;                  ///< complementarity pairs
+    SpMat K_;                        ///< the augmented matrix's lower triangle
+    std::vector<int> diagPos_;
+    std::optional<PermutedLdlt> ldlt_;
+
+    Vec x_, y_, zl_, zu_, sl_, su_, theta_; ///< the iterate, its slacks, Z/S
+    Vec dx_, dy_, dzl_, dzu_;               ///< the Newton direction
+    Vec rp_, rd_, rl_, ru_, ax_, aty_;      ///< residuals and right-hand sides
+    Vec rhs_, sol_, res_;                   ///< the augmented system's vectors
+    Vec xPrev_, yPrev_, zlPrev_, zuPrev_;   ///< the last iterate before this one
+    bool krylov_ = false;                   ///< refine by GMRES (once the certificate has failed)
+    bool extracted_ = false;                ///< out_ holds the answer of the current iterate
+    int certificateTries_ = 0;
+    int iter_ = 0;
+};
+} // namespace
+
+LpSolution solveInteriorPoint(const LinearProgram& lp, const LpOptions& options,
+                              const std::atomic<bool>* cancel) {
+    return InteriorPointRun(lp, options, cancel).solve();
 }
 
 } // namespace maxload

@@ -101,8 +101,60 @@ struct LpSolution {
 /// dual simplex (ClpModel.cpp).
 enum class LpMethod { Simplex, InteriorPoint, Clp };
 
+/// The interior point's constants (InteriorPoint.cpp), each with why it has its value; the
+/// measurements behind them are in docs/benchmarks.md. Not scene keys: they are the method's
+/// numerics, not a model a user describes, and every figure of the ILP was measured with them.
+struct InteriorPointTunables {
+    /// Ruiz equilibration: passes until every row and column of A has an infinity norm within
+    /// `ruizTolerance` of 1, at most `ruizPasses`.
+    int ruizPasses = 12;
+    double ruizTolerance = 1e-3;
+    /// A column whose cost exceeds its largest coefficient is scaled down by at most this
+    /// (capCosts): past 100 the primal residual of the LPs with active elastic slacks no longer
+    /// converges.
+    double maxCostScaleDown = 100.0;
+    /// rho and delta, on the scaled problem: the best of 1e-13..1e-7 measured. A zero pivot
+    /// retries with 100x more, `regularizationRetries` times (up to 1e-2).
+    double regularization = 1e-10;
+    int regularizationRetries = 4;
+    /// Iterative refinement of the corrector's direction, at most these steps: the triangular
+    /// solves are the largest cost of a run, about twice the factorizations. The predictor's
+    /// direction only sets the centring, so it is not refined.
+    int refinements = 3;
+    /// Once the loop's measures pass and the certificate does not, GMRES instead, at most these
+    /// Krylov steps (plain refinement stalls at ~1e-9 there): 30 certified no more LPs than 8
+    /// on the crate scene, and GMRES from the start cost 1.8x the LP time at m = 400.
+    int krylovSteps = 8;
+    double refineTolerance = 1e-12; ///< refinement stops at this relative residual
+    /// The primal residual the ILP's Euler steps need, absolute (its defect target is 1e-10):
+    /// on the problem measured in units of the expected step, a relative tolerance of
+    /// primalTarget / step, kept within [1e-9, 1e-6].
+    double primalTarget = 1e-12;
+    /// The loop's dual residual and gap tolerances, which only set how close to optimal m_L
+    /// is (the ascent stops on 2e-4 relative changes); the polish's LPs ask for the tight ones.
+    double dualTolerance = 1e-8, gapTolerance = 1e-6;
+    double tightDualTolerance = 1e-9, tightGapTolerance = 1e-9; ///< LpOptions::tight
+    /// An iterate whose dual residual and gap pass goes to the primal correction once its
+    /// primal residual is below this.
+    double correctablePrimal = 1e-6;
+    /// An iterate accepted at a stall or at the iteration cap: dual residual and gap within
+    /// this multiple of their tolerances.
+    double nearlyConverged = 100.0;
+    int maxIterations = 200;
+    double stepFraction = 0.995; ///< of the way to the boundary
+    /// Iterations past the loop's own test, to pass the certificate (a dual residual small
+    /// against |A'y| but not against |c| usually passes in a few); then the answer is
+    /// returned as uncertified.
+    int certificateIterations = 10;
+    double divergence = 1e14; ///< |x| or |y| past this: probably infeasible or unbounded
+    /// Rounds of the dual correction after the loop, each kept only if it brings the
+    /// certificate nearer passing.
+    int dualCorrectionRounds = 3;
+};
+
 struct LpOptions {
     LpMethod method = LpMethod::Simplex;
+    InteriorPointTunables interiorPoint; ///< LpMethod::InteriorPoint's constants
     bool tight = false;                  ///< tight tolerances below (else lp_solve's defaults)
     double feasibilityTolerance = 1e-11; ///< primal (rhs/bounds) tolerance when tight
     double optimalityTolerance = 1e-11;  ///< dual (reduced cost) tolerance when tight
