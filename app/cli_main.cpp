@@ -197,8 +197,9 @@ std::string fmt(const char* f, double v) {
 void printIteration(const IterationReport& it) {
     std::printf(
         "%5d  %-6s  %10.6f  %-8s  %8.4g  %9.2e  %9.3g  %9.2e  %5d x %-5d  %7.3f  %s (%lld)\n",
-        it.index, it.phase.c_str(), it.loadMass,
-        it.lpStatus != "optimal" ? it.lpStatus.c_str() : (it.accepted ? "accepted" : "rejected"),
+        it.index, ilpPhaseName(it.phase), it.loadMass,
+        it.lpStatus != LpStatus::Optimal ? lpStatusName(it.lpStatus)
+                                         : (it.accepted ? "accepted" : "rejected"),
         it.radius, it.endError, it.stateChange, it.defect, it.lpRows, it.lpCols, it.lpSeconds,
         it.lpMethod.c_str(), it.lpIterations);
     std::fflush(stdout);
@@ -214,8 +215,8 @@ void printCertificate(const IterationReport& it) {
         std::printf("; then\n");
     }
     std::printf("%5s  certificate: %s", "", it.lpCertificate.describe().c_str());
-    if (!it.oracleStatus.empty())
-        std::printf("; Clp: %s %.9g (LP %.9g)", it.oracleStatus.c_str(), it.oracleObjective,
+    if (it.oracleStatus)
+        std::printf("; Clp: %s %.9g (LP %.9g)", lpStatusName(*it.oracleStatus), it.oracleObjective,
                     it.lpObjective);
     std::printf("\n");
 }
@@ -331,15 +332,15 @@ int main(int argc, char** argv) {
         std::printf("initial trajectory: %s\n", cap.message.c_str());
     std::printf("result: %s (%d LP solves, %.3f s): %s\n", ilpStatusName(r.status), r.lpSolves,
                 r.solveSeconds, r.message.c_str());
-    if (r.status == IlpStatus::Converged || r.optimalSource == "ilp") {
+    if (r.status == IlpStatus::Converged || r.optimalSource == ResultSource::Ilp) {
         std::printf("  m_L = %.6f kg", r.loadMass);
         if (cap.feasible && cap.capacity > 0)
             std::printf(" (initial trajectory %.6f kg, %+.1f %%)", cap.capacity,
                         100.0 * (r.loadMass / cap.capacity - 1.0));
         std::printf("\n");
     } else {
-        std::printf("  best consistent result: %s, m_L = %.6f kg\n", r.optimalSource.c_str(),
-                    r.loadMass);
+        std::printf("  best consistent result: %s, m_L = %.6f kg\n",
+                    resultSourceName(r.optimalSource), r.loadMass);
     }
     const auto& ch = r.checks;
     std::printf("  checks: %s defect %.2e; torque windows (less the %g %% reserve) at the nodes "
@@ -412,7 +413,7 @@ int main(int argc, char** argv) {
         if (c.worstLp > 0)
             std::printf("largest objective difference %.3g (relative to max(1, |Clp|)) at LP %d "
                         "(%s)",
-                        c.worstDifference, c.worstLp, c.worstPhase.c_str());
+                        c.worstDifference, c.worstLp, ilpPhaseName(c.worstPhase));
         std::printf("; %d with different status\n", c.statusMismatches);
     }
     if (!r.infeasibleGroups.empty()) {

@@ -23,7 +23,7 @@ const IlpResult& paper() {
 
 MAXLOAD_TEST(paperSceneConverges) {
     COMPARE(paper().status, IlpStatus::Converged);
-    COMPARE(paper().optimalSource, std::string("ilp"));
+    COMPARE(paper().optimalSource, ResultSource::Ilp);
     // MODEL.md: a capacity of a few kg on the initial trajectory, raised by roughly half again.
     VERIFY2(paper().initialCapacity.capacity > 2.0 && paper().initialCapacity.capacity < 2.5,
             str(paper().initialCapacity.capacity));
@@ -35,7 +35,7 @@ MAXLOAD_TEST(paperSceneConverges) {
     COMPARE(static_cast<int>(paper().iterations.size()), paper().lpSolves);
     for (const auto& it : paper().iterations) {
         VERIFY(it.lpRows > 0 && it.lpCols > 0);
-        VERIFY(it.phase == "ascent" || it.phase == "polish");
+        VERIFY(it.phase == IlpPhase::Ascent || it.phase == IlpPhase::Polish);
     }
     INFOF("capacity %.6f kg (%s) -> m_L %.6f kg in %d LP solves, %.2f s",
           paper().initialCapacity.capacity, paper().initialCapacity.message.c_str(),
@@ -162,7 +162,7 @@ MAXLOAD_TEST(iterationCapReturnsBestConsistent) {
     COMPARE(r.status, IlpStatus::NotConverged);
     VERIFY(r.message.find("no convergence within 3 LP solves") != std::string::npos);
     // whatever it returns is dynamically consistent or the initial trajectory itself
-    if (r.optimalSource == "ilp")
+    if (r.optimalSource == ResultSource::Ilp)
         VERIFY(r.checks.defect <= 1e-6);
     else
         COMPARE(r.loadMass, r.initialCapacity.capacity);
@@ -185,7 +185,7 @@ MAXLOAD_TEST(cancelDuringPolish) {
     IlpSolver solver(sc);
     const IlpResult r = solver.solve(
         [&](const IterationReport& it) {
-            if (it.phase == "polish") cancel = true;
+            if (it.phase == IlpPhase::Polish) cancel = true;
         },
         &cancel);
     COMPARE(r.status, IlpStatus::Cancelled);
@@ -201,7 +201,7 @@ MAXLOAD_TEST(cancelFromProgress) {
         &cancel);
     COMPARE(r.status, IlpStatus::Cancelled);
     COMPARE(r.lpSolves, 2); // no LP started after the flag was set
-    VERIFY(r.optimalSource == "ilp" || r.loadMass == r.initialCapacity.capacity);
+    VERIFY(r.optimalSource == ResultSource::Ilp || r.loadMass == r.initialCapacity.capacity);
 }
 
 MAXLOAD_TEST(cancelWithinOneLpSolve) {

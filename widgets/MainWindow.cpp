@@ -333,7 +333,7 @@ void MainWindow::onIteration(const IterationReport& it) {
     chart_->addIteration(it);
     progress_->setText(tr("LP %1 (%2): m_L = %3 kg, %4, trust radius %5, defect %6")
                            .arg(it.index)
-                           .arg(QString::fromStdString(it.phase))
+                           .arg(ilpPhaseName(it.phase))
                            .arg(it.loadMass, 0, 'f', 4)
                            .arg(it.accepted ? tr("accepted") : tr("rejected"))
                            .arg(it.radius, 0, 'g', 3)
@@ -348,7 +348,7 @@ void MainWindow::onFinished(const IlpResult& r) {
         return;
     }
     chart_->flush();
-    if (r.optimalSource == "ilp") chart_->setFinalLoad(r.lpSolves, r.loadMass);
+    if (r.optimalSource == ResultSource::Ilp) chart_->setFinalLoad(r.lpSolves, r.loadMass);
     result_ = r;
     if (scenario_) results_->showResult(*scenario_, r);
     if (scenario_ && robot_) robot_->setResult(*scenario_, r);
@@ -430,7 +430,7 @@ void MainWindow::showSummary(const IlpResult* r) {
         h += tr("<p><b>Result:</b> %1, m_L = <b>%2 kg</b> (%3), %4 LP solves, %5 s</p>")
                  .arg(QString::fromStdString(ilpStatusName(r->status)))
                  .arg(r->loadMass, 0, 'f', 4)
-                 .arg(QString::fromStdString(r->optimalSource))
+                 .arg(resultSourceName(r->optimalSource))
                  .arg(r->lpSolves)
                  .arg(r->solveSeconds, 0, 'f', 2);
         h += tr("<p>%1</p>").arg(QString::fromStdString(r->message).toHtmlEscaped());

@@ -28,6 +28,14 @@ const char* ilpStatusName(IlpStatus s) {
     return "?";
 }
 
+const char* ilpPhaseName(IlpPhase p) {
+    return p == IlpPhase::Polish ? "polish" : "ascent";
+}
+
+const char* resultSourceName(ResultSource s) {
+    return s == ResultSource::Ilp ? "ilp" : "initial trajectory";
+}
+
 namespace {
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t0) {
@@ -357,7 +365,7 @@ void checkWithClp(const Scenario& sc, const LinearizedProblem& p, bool tight,
         if (!rep.lpAttempts.empty() && !rep.lpAttempts.back().slacks) q.elasticWeight = 0.0;
         c = solveSparseForm(q, o, cancel);
     }
-    rep.oracleStatus = lpStatusName(c.lp.status);
+    rep.oracleStatus = c.lp.status;
     rep.oracleObjective = c.lp.objective;
 }
 
@@ -447,7 +455,9 @@ public:
 private:
     bool cancelled() const { return cancel_ && cancel_->load(); }
     Trajectory bestTrajectory() const { return haveBest ? ws.toTrajectory(best) : t0; }
-    std::string bestSource() const { return haveBest ? "ilp" : "initial trajectory"; }
+    ResultSource bestSource() const {
+        return haveBest ? ResultSource::Ilp : ResultSource::InitialTrajectory;
+    }
     void report(const IterationReport& rep) {
         res.iterations.push_back(rep);
         if (progress_) progress_(rep);
@@ -455,14 +465,15 @@ private:
 
     /// The result: the trajectory and its checks (a cancel skips the simulations, seconds at
     /// large m: it asks for the result now).
-    void finishWith(IlpStatus st, const Trajectory& best, const std::string& source,
+    void finishWith(IlpStatus st, const Trajectory& best, ResultSource source,
                     const std::string& msg) {
         res.status = st;
         res.message = msg;
         res.optimal = best;
         res.optimalSource = source;
         res.loadMass = best.loadMass;
-        const bool eulerNodes = source == "ilp" && best.transcription == Transcription::Euler;
+        const bool eulerNodes =
+            source == ResultSource::Ilp && best.transcription == Transcription::Euler;
         const bool simulate = !cancelled();
         res.checks = checkSolution(
             sc_, best, eulerNodes ? NodeRates::EulerForward : NodeRates::Exact, 20, 20, simulate);
@@ -486,7 +497,7 @@ private:
             if (c.distance >= dMin - 1e-6) continue;
             const std::string pose = j == 0 ? "start" : "goal";
             res.infeasibleGroups = {"clearance at the " + pose + " pose: " + c.pair};
-            finishWith(IlpStatus::Infeasible, t0, "initial trajectory",
+            finishWith(IlpStatus::Infeasible, t0, ResultSource::InitialTrajectory,
                        "at the " + pose + " pose (t = " + num(t0.time(j)) + " s) " + c.pair +
                            (c.distance < 0 ? " overlap by " + num(-c.distance) + " m"
                                            : " are " + num(c.distance) + " m apart") +
@@ -499,9 +510,9 @@ private:
         return false;
     }
 
-    LinearizedSolution runLp(const LinearizedProblem& p, const char* phase, IterationReport& rep,
+    LinearizedSolution runLp(const LinearizedProblem& p, IlpPhase phase, IterationReport& rep,
                              double buildSeconds) {
-        const bool polish = std::string(phase) == "polish"; // tight tolerances
+        const bool polish = phase == IlpPhase::Polish; // tight tolerances
         LpOutcome out = solveIlpLp(S, p, polish, cancel_, &warm);
         LinearizedSolution sol = std::move(out.solution);
         rep.lpMethod = out.method;
@@ -518,7 +529,7 @@ private:
         rep.lpRows = sol.rows, rep.lpCols = sol.cols, rep.lpNonZeros = sol.nonZeros;
         rep.lpSeconds = sol.lp.seconds;
         rep.buildSeconds = buildSeconds + sol.buildSeconds;
-        rep.lpStatus = lpStatusName(sol.lp.status);
+        rep.lpStatus = sol.lp.status;
         return sol;
     }
 
@@ -542,7 +553,7 @@ private:
         const LinearizedProblem p = ws.linearize(z, r, true);
         IterationReport rep;
         rep.radius = r;
-        LinearizedSolution sol = runLp(p, "ascent", rep, since(tb));
+        LinearizedSolution sol = runLp(p, IlpPhase::Ascent, rep, since(tb));
         if (sol.lp.status == LpStatus::Cancelled || cancelled()) return Phase::Cancelled;
         if (sol.lp.status == LpStatus::Infeasible && res.lpSolves < S.maxIterations) {
             // Infeasible within the trust region; try once without it before concluding.
@@ -551,7 +562,7 @@ private:
             const LinearizedProblem wide = ws.linearize(z, -1.0, true);
             rep = IterationReport{};
             rep.radius = 0.0; // no trust box
-            sol = runLp(wide, "ascent", rep, since(tw));
+            sol = runLp(wide, IlpPhase::Ascent, rep, since(tw));
             if (sol.lp.status == LpStatus::Cancelled || cancelled()) return Phase::Cancelled;
         }
         if (!sol.lp.ok()) {
@@ -672,7 +683,7 @@ private:
             const LinearizedProblem p = polishLp(w);
             IterationReport rep;
             rep.radius = 0.0;
-            LinearizedSolution sol = runLp(p, "polish", rep, since(tb));
+            LinearizedSolution sol = runLp(p, IlpPhase::Polish, rep, since(tb));
             if (sol.lp.status == LpStatus::Cancelled || cancelled()) return Phase::Cancelled;
             if (!sol.lp.ok()) {
                 report(rep);
@@ -726,7 +737,7 @@ private:
         }
         if (!(converged && polished)) return Phase::Continue;
         res.history.push_back(best.m);
-        finishWith(IlpStatus::Converged, ws.toTrajectory(best), "ilp",
+        finishWith(IlpStatus::Converged, ws.toTrajectory(best), ResultSource::Ilp,
                    std::string("m_L and the trajectory stopped changing; ") +
                        transcriptionName(ws.tr.kind()) + " defect polished to " +
                        num(ws.defect(best), 2));
@@ -736,7 +747,7 @@ private:
     /// No convergence: the best consistent trajectory, and why.
     void finishUnconverged() {
         if (!res.initialCapacity.feasible && !haveBest) {
-            finishWith(IlpStatus::Infeasible, t0, "initial trajectory",
+            finishWith(IlpStatus::Infeasible, t0, ResultSource::InitialTrajectory,
                        initialNote + "and the ILP found no feasible trajectory");
             return;
         }
@@ -747,8 +758,8 @@ private:
                        ? "no convergence within " + std::to_string(S.maxIterations) + " LP solves"
                        : "the trust radius collapsed (r = " + num(r) + ")");
         finishWith(IlpStatus::NotConverged, bestTrajectory(), bestSource(),
-                   why + "; returning the best dynamically consistent trajectory (" + bestSource() +
-                       ")");
+                   why + "; returning the best dynamically consistent trajectory (" +
+                       resultSourceName(bestSource()) + ")");
     }
 
     const Scenario& sc_;

@@ -22,14 +22,20 @@
 
 #include <atomic>
 #include <functional>
+#include <optional>
 #include <string>
 #include <vector>
 
 namespace maxload {
 
+/// The ILP's two phases: the ascent maximizes m_L within the trust radius; the polish fixes
+/// m_L a hair below and drives the Euler defect to ~1e-10 with minimum-norm Newton steps.
+enum class IlpPhase { Ascent, Polish };
+const char* ilpPhaseName(IlpPhase p); ///< "ascent", "polish"
+
 struct IterationReport {
-    int index = 0;             ///< LP solve number, 1-based
-    std::string phase;         ///< "ascent" or "polish"
+    int index = 0; ///< LP solve number, 1-based
+    IlpPhase phase = IlpPhase::Ascent;
     double loadMass = 0.0;     ///< m_L of the LP's candidate, kg
     double acceptedLoad = 0.0; ///< m_L of the current accepted trajectory after this LP, kg
     bool accepted = false;
@@ -47,15 +53,20 @@ struct IterationReport {
     std::vector<LpAttempt> lpAttempts; ///< the backends asked, in order (LpPolicy.h)
     LpCertificate lpCertificate;       ///< of the answer used (computed: false for lp_solve)
     double buildSeconds = 0.0;         ///< linearization and LP assembly time
-    std::string lpStatus;
+    LpStatus lpStatus = LpStatus::Failed;
     double lpObjective = 0.0; ///< the LP's optimal objective (when optimal)
-    /// SolverSettings::checkLps: the same LP solved again by Clp (status empty: not checked)
-    std::string oracleStatus;
+    /// SolverSettings::checkLps: the same LP solved again by Clp (none: not checked)
+    std::optional<LpStatus> oracleStatus;
     double oracleObjective = 0.0;
 };
 
 enum class IlpStatus { Converged, NotConverged, Cancelled, Infeasible, Failed };
 const char* ilpStatusName(IlpStatus s);
+
+/// Where the returned trajectory comes from: an ILP iterate, or the initial trajectory at its
+/// fixed-path capacity (no consistent iterate was found).
+enum class ResultSource { Ilp, InitialTrajectory };
+const char* resultSourceName(ResultSource s); ///< "ilp", "initial trajectory"
 
 struct IlpResult {
     IlpStatus status = IlpStatus::Failed;
@@ -63,8 +74,8 @@ struct IlpResult {
     Trajectory initial; ///< the initial trajectory at its fixed-path capacity
     FixedPathCapacity initialCapacity;
     SingularityReport initialSingularities;
-    Trajectory optimal;          ///< the best dynamically consistent trajectory found
-    std::string optimalSource;   ///< "ilp" or "initial trajectory"
+    Trajectory optimal; ///< the best dynamically consistent trajectory found
+    ResultSource optimalSource = ResultSource::InitialTrajectory;
     double loadMass = 0.0;       ///< m_L of `optimal`
     std::vector<double> history; ///< m_L of every accepted iterate (Fig. 3)
     std::vector<IterationReport> iterations;

@@ -85,9 +85,9 @@ void writeTrajectoryCsv(std::ostream& out, const Scenario& sc, const Trajectory&
 LpCheckSummary lpCheckSummary(const IlpResult& r) {
     LpCheckSummary c;
     for (const auto& it : r.iterations) {
-        if (it.oracleStatus.empty()) continue;
+        if (!it.oracleStatus) continue;
         ++c.checked;
-        const bool a = it.lpStatus == "optimal", b = it.oracleStatus == "optimal";
+        const bool a = it.lpStatus == LpStatus::Optimal, b = *it.oracleStatus == LpStatus::Optimal;
         if (a != b) {
             ++c.statusMismatches;
             continue;
@@ -156,7 +156,7 @@ void addClearance(J& j, const ClearanceReport& c, const Trajectory& t, const std
 /// One LP solve of the run, as iteration_log lists it.
 J iterationJson(const IterationReport& it) {
     return {{"lp", it.index},
-            {"phase", it.phase},
+            {"phase", ilpPhaseName(it.phase)},
             {"m_load", it.loadMass},
             {"accepted", it.accepted},
             {"radius", it.radius},
@@ -167,7 +167,7 @@ J iterationJson(const IterationReport& it) {
             {"lp_cols", it.lpCols},
             {"lp_seconds", it.lpSeconds},
             {"build_seconds", it.buildSeconds},
-            {"lp_status", it.lpStatus},
+            {"lp_status", lpStatusName(it.lpStatus)},
             {"lp_method", it.lpMethod},
             {"lp_iterations", it.lpIterations},
             {"lp_objective", finite(it.lpObjective)},
@@ -189,7 +189,7 @@ nlohmann::ordered_json resultSummaryJson(const Scenario& sc, const IlpResult& r)
     j["limiting_time_initial"] =
         r.initialCapacity.node >= 0 ? J(r.initial.time(r.initialCapacity.node)) : J(nullptr);
     j["m_load"] = r.loadMass;
-    j["result_source"] = r.optimalSource;
+    j["result_source"] = resultSourceName(r.optimalSource);
     j["iterations"] = r.lpSolves;
     j["accepted_iterations"] = r.history.size();
     j["lp_fallbacks"] = r.lpFallbacks;
@@ -199,7 +199,7 @@ nlohmann::ordered_json resultSummaryJson(const Scenario& sc, const IlpResult& r)
                          {"status_mismatches", c.statusMismatches},
                          {"worst_relative_difference", c.worstDifference},
                          {"worst_lp", c.worstLp},
-                         {"worst_phase", c.worstPhase}};
+                         {"worst_phase", ilpPhaseName(c.worstPhase)}};
     j["history"] = r.history;
     j["max_torque_violation_fine"] = finite(r.checks.maxTorqueViolationFine);
     j["max_torque_violation_fine_joint"] = name(r.checks.fineJoint);

@@ -28,7 +28,7 @@ struct LpCheckSummary {
     int statusMismatches = 0; ///< one optimal, the other not (both infeasible agree)
     double worstDifference = 0.0;
     int worstLp = -1; ///< its index (1-based), -1: none
-    std::string worstPhase;
+    IlpPhase worstPhase = IlpPhase::Ascent;
 };
 LpCheckSummary lpCheckSummary(const IlpResult& r);
 
