@@ -6,6 +6,7 @@
 #include "cli_batch.h"
 #include "ilp/IlpSolver.h"
 #include "io/Export.h"
+#include "io/ResultReport.h"
 #include "kinematics/Kinematics.h"
 #include "scene/SceneLoader.h"
 
@@ -188,12 +189,6 @@ Args parseArgs(int argc, char** argv) {
     return a;
 }
 
-std::string fmt(const char* f, double v) {
-    char buf[64];
-    std::snprintf(buf, sizeof buf, f, v);
-    return buf;
-}
-
 void printIteration(const IterationReport& it) {
     std::printf(
         "%5d  %-6s  %10.6f  %-8s  %8.4g  %9.2e  %9.3g  %9.2e  %5d x %-5d  %7.3f  %s (%lld)\n",
@@ -219,28 +214,6 @@ void printCertificate(const IterationReport& it) {
         std::printf("; Clp: %s %.9g (LP %.9g)", lpStatusName(*it.oracleStatus), it.oracleObjective,
                     it.lpObjective);
     std::printf("\n");
-}
-
-/// The closed-loop verdict: what a controller makes of the plan (checks/Tracking.h).
-void printTracking(const Scenario& sc, const TrackingReport& t) {
-    if (!t.ran) return;
-    std::string clipped = "no torque clipped";
-    if (t.saturatedJoint >= 0 && t.saturatedFraction > 0)
-        clipped = fmt("%.1f %% of the time", 100 * t.saturatedFraction) + " clipped (" +
-                  sc.model.joint(t.saturatedJoint).name + ")";
-    std::printf("  closed loop (computed-torque PD, %g rad/s, zeta %g, motors' full windows): %s\n",
-                t.naturalFrequency, t.damping,
-                t.executable ? "executable"
-                             : fmt("NOT executable (tolerance %g mm)", 1e3 * t.tolerance).c_str());
-    if (!std::isfinite(t.maxDeviation)) {
-        std::printf("          the simulation diverged; %s\n", clipped.c_str());
-        return;
-    }
-    std::printf("          tool %s %.3g mm %s the plan (largest at t = %.4g s), %.3g mm from the "
-                "goal at T; %s\n",
-                t.executable ? "within" : "strays up to", 1e3 * t.maxDeviation,
-                t.executable ? "of" : "from", t.maxDeviationTime, 1e3 * t.finalError,
-                clipped.c_str());
 }
 
 /// Exit 3 without a result: the JSON (if asked for) says so; there is no trajectory for a CSV.
@@ -287,11 +260,7 @@ int main(int argc, char** argv) {
     std::signal(SIGTERM, onSignal);
 
     std::printf("MaxLoad %s: %s\n", MAXLOAD_VERSION, sc.name.c_str());
-    std::printf("  m = %d intervals, T = %g s, transcription: %s, torque reserve %g %%, LP form: "
-                "%s\n",
-                sc.task.points, sc.task.duration, transcriptionName(sc.solver.transcription),
-                100 * sc.task.torqueReserve,
-                sc.solver.lp == LpForm::Sparse ? "sparse" : "condensed (eq. 45)");
+    std::printf("  %s\n", scenarioSetup(sc).c_str());
     std::fflush(stdout); // the set-up takes seconds at large m: show the header now
     IlpResult r;
     try {
@@ -319,107 +288,8 @@ int main(int argc, char** argv) {
         return writeFailure(args, sc, std::string("the solve failed: ") + e.what());
     }
 
-    const auto& cap = r.initialCapacity;
-    if (!r.initialSingularities.nearNodes.empty())
-        std::printf("  warning: the initial trajectory passes near a singularity of J_a at %zu "
-                    "node(s); smallest |det(J_a)| = %.3g at t = %.4g s\n",
-                    r.initialSingularities.nearNodes.size(), r.initialSingularities.minAbsDet,
-                    r.initial.time(r.initialSingularities.minNode));
-    if (cap.feasible)
-        std::printf("initial trajectory: fixed-path capacity m_L = %.6f kg (%s)\n", cap.capacity,
-                    cap.message.c_str());
-    else
-        std::printf("initial trajectory: %s\n", cap.message.c_str());
-    std::printf("result: %s (%d LP solves, %.3f s): %s\n", ilpStatusName(r.status), r.lpSolves,
-                r.solveSeconds, r.message.c_str());
-    if (r.status == IlpStatus::Converged || r.optimalSource == ResultSource::Ilp) {
-        std::printf("  m_L = %.6f kg", r.loadMass);
-        if (cap.feasible && cap.capacity > 0)
-            std::printf(" (initial trajectory %.6f kg, %+.1f %%)", cap.capacity,
-                        100.0 * (r.loadMass / cap.capacity - 1.0));
-        std::printf("\n");
-    } else {
-        std::printf("  best consistent result: %s, m_L = %.6f kg\n",
-                    resultSourceName(r.optimalSource), r.loadMass);
-    }
-    const auto& ch = r.checks;
-    std::printf("  checks: %s defect %.2e; torque windows (less the %g %% reserve) at the nodes "
-                "violated by at most %.2e;\n"
-                "          torque reversals (changes of more than 5 %% of K1 that change sign): "
-                "%d%s;\n",
-                transcriptionName(ch.transcription), ch.defect, 100 * ch.torqueReserve,
-                ch.maxTorqueViolationNodes, ch.torqueReversals,
-                ch.torqueReversals > 0
-                    ? (" (" + sc.model.joint(ch.torqueReversalsJoint).name + ")").c_str()
-                    : "");
-    if (!ch.simulated)
-        std::printf("          the finer grid, the RK4 and the closed-loop check: not run (the "
-                    "solve was cancelled)\n");
-    else
-        std::printf(
-            "          %dx finer grid (inverse dynamics of the interpolated motion): %s;\n",
-            ch.refine,
-            ch.maxTorqueViolationFine > 0
-                ? (fmt("largest window violation %.3g", ch.maxTorqueViolationFine) +
-                   (ch.fineJoint >= 0 && sc.model.joint(ch.fineJoint).type == JointType::Prismatic
-                        ? " N"
-                        : " N·m") +
-                   " (" +
-                   (ch.fineJoint >= 0 ? sc.model.joint(ch.fineJoint).name : std::string("?")) +
-                   fmt(" at t = %.4g s)", ch.fineTime))
-                      .c_str()
-                : "within every window");
-    if (ch.simulated && !std::isfinite(ch.rk4TipError))
-        std::printf("          end error %.2e; the open-loop RK4 of the torques diverges "
-                    "(information)\n",
-                    r.endError);
-    else if (ch.simulated)
-        std::printf("          end error %.2e; open-loop RK4 of the torques drifts %.3g m from "
-                    "the goal (information)\n",
-                    r.endError, ch.rk4TipError);
-    else
-        std::printf("          end error %.2e\n", r.endError);
-    printTracking(sc, r.tracking);
-    if (!r.clearance.nodes.empty()) {
-        auto line = [&](const char* what, const ClearanceReport& c, const Trajectory& t) {
-            std::printf("  clearance (%s): smallest %.4g m (%s) at t = %.4g s; %d node(s) "
-                        "colliding, %d closer than d_min = %g m\n"
-                        "          between the nodes (%dx grid): smallest %.4g m (%s) at t = %.4g "
-                        "s\n",
-                        what, c.minimum, c.minPair.c_str(), t.time(c.minNode), c.collidingNodes,
-                        c.closeNodes, sc.geometry.clearance, kFineGrid, c.fineMinimum,
-                        c.finePair.c_str(), c.fineTime);
-        };
-        line("result", r.clearance, r.optimal);
-        line("initial trajectory", r.initialClearance, r.initial);
-    }
-    if (!r.singularities.nearNodes.empty()) {
-        const SingularityDirection d =
-            singularityDirection(sc.model, r.optimal.q.col(r.singularities.minNode));
-        std::printf("  warning: near a %s singularity of J_a: %s\n", d.kind.c_str(),
-                    d.text.c_str());
-    }
-    if (!r.singularities.nearNodes.empty())
-        std::printf("  warning: %zu node(s) near a singularity of J_a (|det| < %g); smallest "
-                    "|det(J_a)| = %.3g at t = %.4g s\n",
-                    r.singularities.nearNodes.size(), sc.solver.singularityThreshold,
-                    r.singularities.minAbsDet, r.optimal.time(r.singularities.minNode));
-    if (r.lpFallbacks > 0)
-        std::printf("  LP fallbacks: %d of %d LPs answered by a second backend (%d interior-point "
-                    "answers failed their certificate; --verbose shows each)\n",
-                    r.lpFallbacks, r.lpSolves, r.lpCertificateFailures);
-    if (const LpCheckSummary c = lpCheckSummary(r); c.checked > 0) {
-        std::printf("  LP check (each LP solved again by Clp): %d LPs, ", c.checked);
-        if (c.worstLp > 0)
-            std::printf("largest objective difference %.3g (relative to max(1, |Clp|)) at LP %d "
-                        "(%s)",
-                        c.worstDifference, c.worstLp, ilpPhaseName(c.worstPhase));
-        std::printf("; %d with different status\n", c.statusMismatches);
-    }
-    if (!r.infeasibleGroups.empty()) {
-        std::printf("  constraints that cannot all hold:\n");
-        for (const auto& g : r.infeasibleGroups) std::printf("    - %s\n", g.c_str());
-    }
+    const ResultReport report = makeResultReport(sc, r);
+    std::fputs(reportText(report).c_str(), stdout);
 
     try {
         if (!args.csv.empty()) {
@@ -427,8 +297,7 @@ int main(int argc, char** argv) {
             writeTrajectoryCsv(os, sc, r.optimal);
             writeFileAtomically(args.csv, os.str());
         }
-        if (!args.json.empty())
-            writeFileAtomically(args.json, jsonFileText(resultSummaryJson(sc, r)));
+        if (!args.json.empty()) writeFileAtomically(args.json, jsonFileText(report.json));
     } catch (const std::exception& e) {
         std::cerr << "maxload-cli: " << e.what() << "\n";
         return kExitBadInput;

@@ -22,6 +22,8 @@ add_library(maxload_core STATIC
     checks/Tracking.cpp
     ilp/IlpSolver.cpp
     io/Export.cpp
+    io/ResultReport.cpp
+    io/Format.cpp
 )
 target_include_directories(maxload_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(maxload_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json Threads::Threads

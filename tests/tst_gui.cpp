@@ -267,7 +267,9 @@ void TstGui::closedLoopVerdictShown() {
     const auto* browser = w.findChild<QTextBrowser*>();
     const QString text = browser->toPlainText(), html = browser->toHtml();
     QVERIFY2(text.contains("Closed loop"), qPrintable(text));
-    QVERIFY2(text.contains(executable ? "executable: the tool within" : "NOT executable"),
+    // the statement the CLI prints (io/ResultReport.h), verdict first
+    QVERIFY2(text.contains(executable ? "motors' full windows): executable\ntool within"
+                                      : "motors' full windows): NOT executable"),
              qPrintable(text));
     // red when not executable (#c62828), green otherwise (#1a7f37)
     QVERIFY2(html.contains(executable ? "#1a7f37" : "#c62828", Qt::CaseInsensitive),
@@ -506,7 +508,8 @@ void TstGui::geometrySceneSolves() {
     QCOMPARE(dMin->at(0).y(), w.scenario()->geometry.clearance);
     // the summary reports it
     const QString summary = w.findChild<QTextBrowser*>()->toPlainText();
-    QVERIFY2(summary.contains("Clearance (d_min = 0.02 m)"), qPrintable(summary));
+    QVERIFY2(summary.contains("Clearance (result): smallest"), qPrintable(summary));
+    QVERIFY(summary.contains("closer than d_min = 0.02 m"));
     QVERIFY(summary.contains("13 node(s) colliding"));
 }
 

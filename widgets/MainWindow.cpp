@@ -169,6 +169,7 @@ bool MainWindow::openScene(const QString& path) {
         results_->clearResult();
         if (robot_) robot_->clearResult();
         result_.reset();
+        report_.reset();
         setWindowTitle(tr("%1[*] - MaxLoad").arg(QFileInfo(path).fileName()));
         editor_->setDocument(doc);
         sweep_->setDocument(doc);
@@ -324,6 +325,7 @@ void MainWindow::resetToInitial() {
     if (robot_) robot_->clearResult();
     if (robot_ && scenario_) robot_->setScenario(*scenario_);
     result_.reset();
+    report_.reset();
     showSummary(nullptr);
     progress_->setText(tr("Reset to the initial trajectory"));
     updateActions();
@@ -350,6 +352,7 @@ void MainWindow::onFinished(const IlpResult& r) {
     chart_->flush();
     if (r.optimalSource == ResultSource::Ilp) chart_->setFinalLoad(r.lpSolves, r.loadMass);
     result_ = r;
+    if (scenario_) report_ = makeResultReport(*scenario_, r);
     if (scenario_) results_->showResult(*scenario_, r);
     if (scenario_ && robot_) robot_->setResult(*scenario_, r);
     progress_->setText(tr("%1: m_L = %2 kg after %3 LP solves (%4 s)")
@@ -357,7 +360,7 @@ void MainWindow::onFinished(const IlpResult& r) {
                            .arg(r.loadMass, 0, 'f', 4)
                            .arg(r.lpSolves)
                            .arg(r.solveSeconds, 0, 'f', 2));
-    showSummary(&r);
+    showSummary(report_ ? &*report_ : nullptr);
     updateActions();
 }
 
@@ -381,110 +384,44 @@ void MainWindow::updateActions() {
 }
 
 namespace {
-/// The closed-loop verdict, green or red (checks/Tracking.h).
-QString trackingParagraph(const Scenario& sc, const TrackingReport& t) {
-    if (!t.ran) return {};
-    QString clipped = MainWindow::tr("no torque clipped");
-    if (t.saturatedJoint >= 0 && t.saturatedFraction > 0)
-        clipped = MainWindow::tr("%1 clipped %2 % of the time")
-                      .arg(QString::fromStdString(sc.model.joint(t.saturatedJoint).name))
-                      .arg(100 * t.saturatedFraction, 0, 'f', 1);
-    const QString how =
-        !std::isfinite(t.maxDeviation)
-            ? MainWindow::tr("the simulation diverged")
-            : (t.executable ? MainWindow::tr("the tool within %1 mm of the plan")
-                            : MainWindow::tr("the tool strays up to %1 mm from the plan"))
-                      .arg(1e3 * t.maxDeviation, 0, 'g', 3) +
-                  MainWindow::tr(", %1 mm from the goal at T").arg(1e3 * t.finalError, 0, 'g', 3);
-    return MainWindow::tr("<p><b>Closed loop</b> (computed-torque PD, %1 rad/s, motors' full "
-                          "windows)<br><span style='color:%2'><b>%3</b>: %4</span><br>%5</p>")
-        .arg(t.naturalFrequency)
-        .arg(t.executable ? "#1a7f37" : "#c62828")
-        .arg(t.executable ? MainWindow::tr("executable") : MainWindow::tr("NOT executable"))
-        .arg(how)
-        .arg(clipped);
+QString toneColour(ReportTone tone) {
+    if (tone == ReportTone::Good) return "#1a7f37";
+    if (tone == ReportTone::Bad) return "#c62828";
+    return tone == ReportTone::Warning ? "#a15c00" : QString();
+}
+
+QString lineHtml(const ReportLine& l) {
+    const QString text = QString::fromStdString(l.text).toHtmlEscaped();
+    const QString colour = toneColour(l.tone);
+    return colour.isEmpty() ? text : QString("<span style='color:%1'>%2</span>").arg(colour, text);
+}
+
+/// A section of the report (io/ResultReport.h) as a paragraph: its title in bold, capitalized as
+/// a heading, its statements one per line; the untitled headline larger.
+QString sectionHtml(const ReportSection& s) {
+    QStringList lines;
+    for (const ReportLine& l : s.lines) lines << lineHtml(l);
+    if (s.title.empty()) return "<p style='font-size:large'><b>" + lines.join("<br>") + "</b></p>";
+    QString title = QString::fromStdString(s.title).toHtmlEscaped();
+    title[0] = title[0].toUpper();
+    if (s.list)
+        return "<p><b>" + title + "</b>:</p><ul><li>" + lines.join("</li><li>") + "</li></ul>";
+    return "<p><b>" + title + "</b>: " + lines.join("<br>") + "</p>";
 }
 } // namespace
 
-void MainWindow::showSummary(const IlpResult* r) {
+void MainWindow::showSummary(const ResultReport* report) {
     if (!scenario_) {
         summary_->setHtml(tr("<p>Open a scene file (<b>File &gt; Open</b>) to begin.</p>"));
         return;
     }
-    const Scenario& sc = *scenario_;
-    QString h = tr("<h3>%1</h3><p>m = %2 intervals, T = %3 s, transcription: %4, torque "
-                   "reserve %5 %, LP form: %6</p>")
-                    .arg(QString::fromStdString(sc.name).toHtmlEscaped())
-                    .arg(sc.task.points)
-                    .arg(sc.task.duration)
-                    .arg(transcriptionName(sc.solver.transcription))
-                    .arg(100 * sc.task.torqueReserve)
-                    .arg(sc.solver.lp == LpForm::Sparse ? "sparse" : "condensed");
-    if (r) {
-        const auto& c = r->initialCapacity;
-        h += tr("<p><b>Initial trajectory:</b> %1</p>")
-                 .arg(c.feasible ? tr("capacity %1 kg (%2)")
-                                       .arg(c.capacity, 0, 'f', 4)
-                                       .arg(QString::fromStdString(c.message))
-                                 : QString::fromStdString(c.message));
-        h += tr("<p><b>Result:</b> %1, m_L = <b>%2 kg</b> (%3), %4 LP solves, %5 s</p>")
-                 .arg(QString::fromStdString(ilpStatusName(r->status)))
-                 .arg(r->loadMass, 0, 'f', 4)
-                 .arg(resultSourceName(r->optimalSource))
-                 .arg(r->lpSolves)
-                 .arg(r->solveSeconds, 0, 'f', 2);
-        h += tr("<p>%1</p>").arg(QString::fromStdString(r->message).toHtmlEscaped());
-        h += trackingParagraph(sc, r->tracking);
-        const QString simulations =
-            r->checks.simulated
-                ? tr("20x finer grid: %1<br>open-loop RK4 %2 (information)")
-                      .arg(r->checks.maxTorqueViolationFine, 0, 'g', 3)
-                      .arg(std::isfinite(r->checks.rk4TipError)
-                               ? tr("tip drift %1 m").arg(r->checks.rk4TipError, 0, 'g', 3)
-                               : tr("diverges"))
-                : tr("finer grid, RK4 and closed loop: not run (cancelled)");
-        h += tr("<p><b>Checks</b><br>%1 defect %2<br>torque windows (less the reserve) at the "
-                "nodes: %3<br>torque reversals: %4<br>%5</p>")
-                 .arg(transcriptionName(r->checks.transcription))
-                 .arg(r->checks.defect, 0, 'e', 2)
-                 .arg(r->checks.maxTorqueViolationNodes, 0, 'e', 2)
-                 .arg(r->checks.torqueReversals)
-                 .arg(simulations);
-        if (!r->clearance.nodes.empty()) {
-            const ClearanceReport& c = r->clearance;
-            const ClearanceReport& c0 = r->initialClearance;
-            const double dMin = sc.geometry.clearance;
-            const bool ok = c.collidingNodes == 0 && c.closeNodes == 0;
-            h += tr("<p><b>Clearance</b> (d_min = %1 m)<br><span style='color:%2'>result: "
-                    "smallest %3 m (%4) at t = %5 s; %6 node(s) colliding, %7 closer than "
-                    "d_min</span><br>between the nodes (%8x grid): %9 m<br>initial trajectory: "
-                    "smallest %10 m, %11 node(s) colliding</p>")
-                     .arg(dMin)
-                     .arg(ok ? "#000" : "#b00")
-                     .arg(c.minimum, 0, 'f', 4)
-                     .arg(QString::fromStdString(c.minPair).toHtmlEscaped())
-                     .arg(r->optimal.time(c.minNode), 0, 'g', 4)
-                     .arg(c.collidingNodes)
-                     .arg(c.closeNodes)
-                     .arg(kFineGrid)
-                     .arg(c.fineMinimum, 0, 'f', 4)
-                     .arg(c0.minimum, 0, 'f', 4)
-                     .arg(c0.collidingNodes);
-        }
-        if (!r->singularities.nearNodes.empty()) {
-            const SingularityDirection d =
-                singularityDirection(scenario_->model, r->optimal.q.col(r->singularities.minNode));
-            h += tr("<p style='color:#b00'>Near a %5 singularity of J_a at %1 node(s); smallest "
-                    "|det J_a| = %2 at t = %3 s, where %4.</p>")
-                     .arg(r->singularities.nearNodes.size())
-                     .arg(r->singularities.minAbsDet, 0, 'g', 3)
-                     .arg(r->optimal.time(r->singularities.minNode), 0, 'g', 4)
-                     .arg(QString::fromStdString(d.text))
-                     .arg(QString::fromStdString(d.kind));
-        }
-    } else {
+    QString h = QString("<h3>%1</h3><p>%2</p>")
+                    .arg(QString::fromStdString(scenario_->name).toHtmlEscaped(),
+                         QString::fromStdString(scenarioSetup(*scenario_)).toHtmlEscaped());
+    if (report)
+        for (const ReportSection& s : report->sections) h += sectionHtml(s);
+    else
         h += tr("<p>Press <b>Run</b> (F5) to find the heaviest load.</p>");
-    }
     summary_->setHtml(h);
 }
 
@@ -511,11 +448,11 @@ void MainWindow::exportCsv() {
 }
 
 void MainWindow::exportJson() {
-    if (!result_ || !scenario_) return;
+    if (!result_ || !report_ || !scenario_) return;
     const QString path =
         QFileDialog::getSaveFileName(this, tr("Export summary"), QString(), tr("JSON (*.json)"));
     if (path.isEmpty()) return;
-    saveText(path, jsonFileText(resultSummaryJson(*scenario_, *result_)));
+    saveText(path, jsonFileText(report_->json));
 }
 
 void MainWindow::closeEvent(QCloseEvent* e) {

@@ -3,6 +3,7 @@
 // result and its checks. (The editors, result charts and 3D view of issue 3 build on this.)
 
 #include "SolverRunner.h"
+#include "io/ResultReport.h"
 #include "model/Scenario.h"
 
 #include "scene/SceneLoader.h"
@@ -85,7 +86,7 @@ private:
     void rememberRecent(const QString& path);
     void rebuildRecentMenu();
     QMenu* recentMenu_ = nullptr;
-    void showSummary(const IlpResult* r);
+    void showSummary(const ResultReport* report);
 
     bool askToRestart();
 
@@ -96,6 +97,7 @@ private:
     LoadHistoryChart* chart_;
     ResultCharts* results_;
     std::optional<IlpResult> result_;
+    std::optional<ResultReport> report_; ///< of result_ (io/ResultReport.h)
     SceneEditor* editor_;
     JointTable* joints_;
     RobotView* robot_ = nullptr; ///< only where OpenGL renders (not the offscreen platform)

@@ -2,6 +2,7 @@
 
 #include "dynamics/Dynamics.h"
 #include "ilp/LpPolicy.h"
+#include "io/Format.h"
 #include "kinematics/Kinematics.h"
 #include "scene/SceneError.h"
 
@@ -40,13 +41,6 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t0) {
     return std::chrono::duration<double>(Clock::now() - t0).count();
-}
-
-std::string num(double v, int prec = 5) {
-    std::ostringstream os;
-    os.precision(prec);
-    os << v;
-    return os.str();
 }
 
 /// A discrete trajectory in the LP's variables: X = (q_f, qd_f) at nodes, tau_f, m_L.
@@ -498,10 +492,11 @@ private:
             const std::string pose = j == 0 ? "start" : "goal";
             res.infeasibleGroups = {"clearance at the " + pose + " pose: " + c.pair};
             finishWith(IlpStatus::Infeasible, t0, ResultSource::InitialTrajectory,
-                       "at the " + pose + " pose (t = " + num(t0.time(j)) + " s) " + c.pair +
-                           (c.distance < 0 ? " overlap by " + num(-c.distance) + " m"
-                                           : " are " + num(c.distance) + " m apart") +
-                           ", closer than d_min = " + num(dMin) +
+                       "at the " + pose + " pose (t = " + numberText(t0.time(j), 5) + " s) " +
+                           c.pair +
+                           (c.distance < 0 ? " overlap by " + numberText(-c.distance, 5) + " m"
+                                           : " are " + numberText(c.distance, 5) + " m apart") +
+                           ", closer than d_min = " + numberText(dMin, 5) +
                            " m: no trajectory between these end points keeps the "
                            "clearance (move the obstacle or task." +
                            pose + ", or lower geometry.clearance)");
@@ -740,7 +735,7 @@ private:
         finishWith(IlpStatus::Converged, ws.toTrajectory(best), ResultSource::Ilp,
                    std::string("m_L and the trajectory stopped changing; ") +
                        transcriptionName(ws.tr.kind()) + " defect polished to " +
-                       num(ws.defect(best), 2));
+                       numberText(ws.defect(best), 2));
         return Phase::Done;
     }
 
@@ -756,7 +751,7 @@ private:
                 ? "the polish did not reach a consistent trajectory"
                 : (res.lpSolves >= S.maxIterations
                        ? "no convergence within " + std::to_string(S.maxIterations) + " LP solves"
-                       : "the trust radius collapsed (r = " + num(r) + ")");
+                       : "the trust radius collapsed (r = " + numberText(r, 5) + ")");
         finishWith(IlpStatus::NotConverged, bestTrajectory(), bestSource(),
                    why + "; returning the best dynamically consistent trajectory (" +
                        resultSourceName(bestSource()) + ")");

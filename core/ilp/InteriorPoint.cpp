@@ -25,6 +25,8 @@
 
 #include "ilp/LinearProgram.h"
 
+#include "io/Format.h"
+
 #include <Eigen/QR>
 #include <Eigen/Sparse>
 #include <Eigen/SparseCholesky>
@@ -146,12 +148,6 @@ StandardForm toStandardForm(const LinearProgram& lp) {
     f.lo = Eigen::Map<Vec>(lo.data(), n);
     f.up = Eigen::Map<Vec>(up.data(), n);
     return f;
-}
-
-std::string sci(double v) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.2e", v);
-    return buf;
 }
 
 double infNorm(const Vec& v) {
@@ -491,8 +487,8 @@ private:
                m.gap < t_.nearlyConverged * gapTol_;
     }
     static std::string describe(const Measures& m) {
-        return "primal residual " + sci(m.pres) + ", dual residual " + sci(m.dres) + ", gap " +
-               sci(m.gap);
+        return "primal residual " + formatted("%.2e", m.pres) + ", dual residual " +
+               formatted("%.2e", m.dres) + ", gap " + formatted("%.2e", m.gap);
     }
 
     /// The residuals r_p = b - A x and r_d = c - A'y - z_l + z_u, relative to the size of the

@@ -1,4 +1,5 @@
 #include "io/Export.h"
+#include "io/Format.h"
 
 #include "geometry/Clearance.h"
 
@@ -16,11 +17,7 @@ namespace maxload {
 
 namespace {
 std::string g17(double v) {
-    if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
-    if (std::isnan(v)) return "nan";
-    char buf[40];
-    std::snprintf(buf, sizeof buf, "%.17g", v);
-    return buf;
+    return numberText(v, 17);
 }
 
 /// A number as JSON, null where it is not finite (JSON has no inf or nan).

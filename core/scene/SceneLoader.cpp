@@ -1,5 +1,6 @@
 #include "scene/SceneLoader.h"
 
+#include "io/Format.h"
 #include "scene/Expression.h"
 
 #include <Eigen/Eigenvalues>
@@ -56,13 +57,6 @@ const char* typeName(const Json& v) {
     }
 }
 
-std::string fmt(double v) {
-    std::ostringstream os;
-    os.precision(10);
-    os << v;
-    return os.str();
-}
-
 /// A physically meaningful range of a scene number: the loader refuses a value outside it with
 /// the range in the message, so nothing absurd (1e-9 N·m motors, 1e300 m tool points) reaches
 /// the kinematics, the LP or the files.
@@ -106,8 +100,8 @@ public:
     /// Whether `v` lies in `r`; if not, an error at `ptr` with the range.
     bool within(const std::string& ptr, double v, const Range& r) {
         if (v >= r.lo && v <= r.hi) return true;
-        error(ptr, "must be within " + fmt(r.lo) + " to " + fmt(r.hi) + r.unit + " (got " + fmt(v) +
-                       ")");
+        error(ptr, "must be within " + numberText(r.lo, 10) + " to " + numberText(r.hi, 10) +
+                       r.unit + " (got " + numberText(v, 10) + ")");
         return false;
     }
 
@@ -526,8 +520,9 @@ void readChecks(Reader& rd, const Json& doc, TrackingSettings& t) {
     auto bounded = [&](const char* key, double& target, double lo, double hi, const char* unit) {
         if (auto v = rd.number(*tj, p, key, target)) {
             if (!(*v > lo && *v <= hi))
-                rd.error(child(p, key), "must be > " + fmt(lo) + " and <= " + fmt(hi) + unit +
-                                            " (got " + fmt(*v) + ")");
+                rd.error(child(p, key), "must be > " + numberText(lo, 10) +
+                                            " and <= " + numberText(hi, 10) + unit + " (got " +
+                                            numberText(*v, 10) + ")");
             else
                 target = *v;
         }
@@ -552,7 +547,7 @@ void nonNegativeLength(Reader& rd, const Json& obj, const std::string& ptr, cons
                        double def, double& target, const Range& range) {
     if (auto v = rd.number(obj, ptr, key, def)) {
         if (*v < 0)
-            rd.error(child(ptr, key), "must be >= 0 m (got " + fmt(*v) + ")");
+            rd.error(child(ptr, key), "must be >= 0 m (got " + numberText(*v, 10) + ")");
         else if (rd.within(child(ptr, key), *v, range))
             target = *v;
     }
@@ -582,7 +577,7 @@ void readLoadGeometry(Reader& rd, const Json& gj, const std::string& p, SceneGeo
                     // not a sensible body
                     if (!(*rho >= 1 && *rho <= 1e5))
                         rd.error(lp + "/density",
-                                 "must be 1 to 100000 kg/m^3 (got " + fmt(*rho) + ")");
+                                 "must be 1 to 100000 kg/m^3 (got " + numberText(*rho, 10) + ")");
                     else
                         G.loadDensity = *rho;
                 }
@@ -635,7 +630,8 @@ bool readLinkGeometry(Reader& rd, const Json& l, const std::string& lp, const Ro
                              " (or set \"shape\": \"box\")");
         if (auto r = rd.number(l, lp, "radius")) {
             if (!(*r > 0))
-                rd.error(lp + "/radius", "link radius must be > 0 m (got " + fmt(*r) + ")");
+                rd.error(lp + "/radius",
+                         "link radius must be > 0 m (got " + numberText(*r, 10) + ")");
             else if (rd.within(lp + "/radius", *r, ranges::kSize))
                 g.radius = *r;
         }
@@ -669,7 +665,7 @@ Obstacle readObstacle(Reader& rd, const Json& o, const std::string& op, size_t i
     auto positiveAt = [&](const char* key) {
         const auto v = rd.number(o, op, key);
         if (v && !(*v > 0))
-            rd.error(child(op, key), "must be > 0 m (got " + fmt(*v) + ")");
+            rd.error(child(op, key), "must be > 0 m (got " + numberText(*v, 10) + ")");
         else if (v && !rd.within(child(op, key), *v, ranges::kSize))
             return 0.0;
         return v.value_or(0.0);
@@ -741,7 +737,7 @@ void checkInertia(Reader& rd, const Mat3& I, const std::string& ptr) {
         if (minEig < -1e-12 * scale)
             rd.error(ptr, "inertia tensor must be positive semi-definite (smallest "
                           "eigenvalue " +
-                              fmt(minEig) + ")");
+                              numberText(minEig, 10) + ")");
     }
 }
 
@@ -752,7 +748,8 @@ void readLimits(Reader& rd, const Json& lim, const std::string& lp, Joint& J) {
     J.lower = limitValue(rd, lim, lp, "lower", -inf);
     J.upper = limitValue(rd, lim, lp, "upper", inf);
     if (J.lower >= J.upper)
-        rd.error(lp, "lower limit " + fmt(J.lower) + " must be below upper limit " + fmt(J.upper));
+        rd.error(lp, "lower limit " + numberText(J.lower, 10) + " must be below upper limit " +
+                         numberText(J.upper, 10));
 }
 
 void readMotor(Reader& rd, const Json& mo, const std::string& mp, TorqueSpeedLimits& motor) {
@@ -761,14 +758,16 @@ void readMotor(Reader& rd, const Json& mo, const std::string& mp, TorqueSpeedLim
     if (auto k1 = rd.number(mo, mp, "K1")) {
         motor.K1 = *k1;
         if (*k1 <= 0)
-            rd.error(child(mp, "K1"), "stall torque K1 must be > 0 (got " + fmt(*k1) + ")");
+            rd.error(child(mp, "K1"),
+                     "stall torque K1 must be > 0 (got " + numberText(*k1, 10) + ")");
         else
             rd.within(child(mp, "K1"), *k1, ranges::kStallTorque);
     }
     if (auto k2 = rd.number(mo, mp, "K2")) {
         motor.K2 = *k2;
         if (*k2 < 0)
-            rd.error(child(mp, "K2"), "torque-speed slope K2 must be >= 0 (got " + fmt(*k2) + ")");
+            rd.error(child(mp, "K2"),
+                     "torque-speed slope K2 must be >= 0 (got " + numberText(*k2, 10) + ")");
         else
             rd.within(child(mp, "K2"), *k2, ranges::kSlope);
     }
@@ -783,7 +782,7 @@ void readBody(Reader& rd, const Json& bo, const std::string& bp, Joint& J) {
     if (auto m = rd.number(bo, bp, "mass")) {
         J.body.mass = *m;
         if (*m <= 0)
-            rd.error(child(bp, "mass"), "mass must be > 0 kg (got " + fmt(*m) + ")");
+            rd.error(child(bp, "mass"), "mass must be > 0 kg (got " + numberText(*m, 10) + ")");
         else
             rd.within(child(bp, "mass"), *m, ranges::kMass);
     }
@@ -995,13 +994,13 @@ void readTiming(Reader& rd, const Json& tj, const std::string& p, Task& T) {
     if (auto d = rd.number(tj, p, "duration")) {
         T.duration = *d;
         if (*d <= 0)
-            rd.error("/task/duration", "duration T must be > 0 s (got " + fmt(*d) + ")");
+            rd.error("/task/duration", "duration T must be > 0 s (got " + numberText(*d, 10) + ")");
         else if (*d < 1e-2) // h = T/m would reach the rounding of the states (1e-300: nan)
             rd.error("/task/duration",
-                     "duration T of " + fmt(*d) + " s is below the supported 0.01 s");
+                     "duration T of " + numberText(*d, 10) + " s is below the supported 0.01 s");
         else if (*d > 1e4)
             rd.error("/task/duration",
-                     "duration T of " + fmt(*d) + " s is beyond the supported 10000 s");
+                     "duration T of " + numberText(*d, 10) + " s is beyond the supported 10000 s");
     }
     if (auto m = rd.integer(tj, p, "points")) {
         T.points = *m;
@@ -1099,8 +1098,8 @@ void readLoadBounds(Reader& rd, const Json& tj, const std::string& p, Task& T) {
     if (auto r = rd.number(tj, p, "torque_reserve", T.torqueReserve)) {
         if (!(*r >= 0 && *r < 0.5))
             rd.error("/task/torque_reserve",
-                     "the share of K1 held back for feedback must be in [0, 0.5) (got " + fmt(*r) +
-                         ")");
+                     "the share of K1 held back for feedback must be in [0, 0.5) (got " +
+                         numberText(*r, 10) + ")");
         else
             T.torqueReserve = *r;
     }
@@ -1167,7 +1166,7 @@ void readSolver(Reader& rd, const Json& doc, SolverSettings& S) {
     auto positive = [&](const char* key, double& target, const Range& range) {
         if (auto v = rd.number(*sj, p, key, target)) {
             if (*v <= 0)
-                rd.error(child(p, key), "must be > 0 (got " + fmt(*v) + ")");
+                rd.error(child(p, key), "must be > 0 (got " + numberText(*v, 10) + ")");
             else if (rd.within(child(p, key), *v, range))
                 target = *v;
         }
@@ -1183,7 +1182,7 @@ void readSolver(Reader& rd, const Json& doc, SolverSettings& S) {
     positive("lp_time_limit", S.lpTimeLimit, ranges::kLpTimeLimit);
     if (auto v = rd.number(*sj, p, "torque_rate_weight", S.torqueRateWeight)) {
         if (*v < 0)
-            rd.error("/solver/torque_rate_weight", "must be >= 0 (got " + fmt(*v) + ")");
+            rd.error("/solver/torque_rate_weight", "must be >= 0 (got " + numberText(*v, 10) + ")");
         else if (rd.within("/solver/torque_rate_weight", *v, ranges::kRateWeight))
             S.torqueRateWeight = *v;
     }

@@ -1,4 +1,5 @@
 #include "sweep/ParameterSweep.h"
+#include "io/Format.h"
 
 #include <chrono>
 #include <cmath>
@@ -13,12 +14,6 @@ namespace {
 constexpr int kMaxSweepSteps = 100000;
 constexpr int kMaxSweepJobs = 256;
 
-std::string numberText(double v) {
-    std::ostringstream os;
-    os << std::setprecision(17) << v;
-    return os.str();
-}
-
 Json documentFor(const Json& doc, const SweepSpec& spec, double value) {
     Json d = doc;
     for (const auto& o : spec.overrides) {
@@ -27,7 +22,7 @@ Json documentFor(const Json& doc, const SweepSpec& spec, double value) {
             throw ScenarioError({{"", "override \"" + o + "\" is not of the form path=value"}});
         applyOverride(d, o.substr(0, eq), o.substr(eq + 1));
     }
-    applyOverride(d, spec.parameter, numberText(value));
+    applyOverride(d, spec.parameter, numberText(value, 17));
     return d;
 }
 } // namespace
@@ -76,7 +71,7 @@ void validateSweep(const Json& doc, const SweepSpec& spec) {
         // sweep writes it. A key the loader does not know would only be ignored.
         Json probe = doc;
         try {
-            applyOverride(probe, spec.parameter, numberText(spec.from));
+            applyOverride(probe, spec.parameter, numberText(spec.from, 17));
         } catch (const ScenarioError&) {
             throw noValue();
         }

@@ -1,6 +1,7 @@
 #include "trajectory/Trajectory.h"
 
 #include "dynamics/Dynamics.h"
+#include "io/Format.h"
 #include "kinematics/Kinematics.h"
 #include "scene/SceneError.h"
 #include "transcription/Transcription.h"
@@ -10,14 +11,7 @@
 
 namespace maxload {
 
-namespace {
-std::string num(double v, int prec = 4) {
-    std::ostringstream os;
-    os.precision(prec);
-    os << v;
-    return os.str();
-}
-} // namespace
+namespace {} // namespace
 
 SingularityReport singularityReport(const Scenario& sc, const Trajectory& t) {
     SingularityReport r;
@@ -41,9 +35,9 @@ void checkLimits(const Scenario& sc, const VecX& q, const std::string& ptr,
         const Joint& J = sc.model.joint(i);
         const double tol = 1e-9;
         if (q(i) < J.lower - tol || q(i) > J.upper + tol)
-            throw ScenarioError(ptr, where + " needs " + J.name + " = " + num(q(i), 6) +
-                                         ", outside its limits [" + num(J.lower, 6) + ", " +
-                                         num(J.upper, 6) + "]");
+            throw ScenarioError(ptr, where + " needs " + J.name + " = " + numberText(q(i), 6) +
+                                         ", outside its limits [" + numberText(J.lower, 6) + ", " +
+                                         numberText(J.upper, 6) + "]");
     }
 }
 } // namespace
@@ -84,10 +78,11 @@ IkResult startPose(const Scenario& sc, const VecX& xz, double& det0) {
     checkLimits(sc, ik.q, "/task/start", "the start point");
     det0 = augmentedJacobianDeterminant(model, ik.q);
     if (std::fabs(det0) < kSingularDet)
-        throw ScenarioError("/task/start", "the start pose is singular: det(J_a) = " + num(det0));
+        throw ScenarioError("/task/start",
+                            "the start pose is singular: det(J_a) = " + numberText(det0, 4));
     if (task.detSign != 0 && (det0 > 0 ? 1 : -1) != task.detSign)
         throw ScenarioError("/task/branch/det_sign",
-                            "the IK solution from the seed has det(J_a) = " + num(det0) +
+                            "the IK solution from the seed has det(J_a) = " + numberText(det0, 4) +
                                 ", not of sign " + std::to_string(task.detSign) +
                                 ": choose a seed on the other branch");
     return ik;
@@ -105,7 +100,8 @@ void checkGoalPose(const Scenario& sc, const VecX& qStart) {
     checkLimits(sc, g.q, "/task/goal", "the goal point");
     const double detg = augmentedJacobianDeterminant(model, g.q);
     if (std::fabs(detg) < kSingularDet)
-        throw ScenarioError("/task/goal", "the goal pose is singular: det(J_a) = " + num(detg));
+        throw ScenarioError("/task/goal",
+                            "the goal pose is singular: det(J_a) = " + numberText(detg, 4));
 }
 
 /// Every free joint must move some mass or inertia, or M_ff is singular and eq. (11) has no
@@ -157,17 +153,18 @@ Trajectory initialTrajectory(const Scenario& sc, double loadMass) {
                 throw ScenarioError("/task/goal",
                                     "out of reach along the branch of the start: " + ikj.message);
             throw ScenarioError("/task", "the straight path leaves the workspace at t = " +
-                                             num(t.time(j)) + " s: " + ikj.message);
+                                             numberText(t.time(j), 4) + " s: " + ikj.message);
         }
         const double det = augmentedJacobianDeterminant(model, ikj.q);
         if (det * det0 <= 0.0 || std::fabs(det) < kSingularDet)
             throw ScenarioError(j == m ? "/task/goal" : "/task",
                                 std::string(j == m ? "the goal" : "the initial path") +
-                                    " passes through a singularity of J_a (det(J_a) = " + num(det) +
-                                    " at t = " + num(t.time(j)) + " s, " + num(det0) +
-                                    " at the start)");
+                                    " passes through a singularity of J_a (det(J_a) = " +
+                                    numberText(det, 4) + " at t = " + numberText(t.time(j), 4) +
+                                    " s, " + numberText(det0, 4) + " at the start)");
         checkLimits(sc, ikj.q, j == m ? "/task/goal" : "/task",
-                    j == m ? "the goal point" : "the initial path at t = " + num(t.time(j)) + " s");
+                    j == m ? "the goal point"
+                           : "the initial path at t = " + numberText(t.time(j), 4) + " s");
         t.q.col(j) = ikj.q;
         t.qd.col(j) = resolvedRates(model, ikj.q, dx * s.ds / T, xzd);
         t.qdd.col(j) = resolvedAccelerations(model, ikj.q, t.qd.col(j), dx * s.dds / (T * T), xzdd);
@@ -228,12 +225,14 @@ FixedPathCapacity fixedPathCapacity(const Scenario& sc, const Trajectory& t) {
         c.violationAtZero = worst;
         const std::string unit =
             sc.model.joint(worstJoint).type == JointType::Revolute ? " N·m" : " N";
-        c.message = "the initial trajectory is infeasible even at m_L = 0: " +
-                    sc.model.joint(worstJoint).name + " needs " +
-                    num(std::fabs(inverseDynamics(sc.model, t.q.col(worstNode), t.qd.col(worstNode),
-                                                  t.qdd.col(worstNode), 0.0)(worstJoint))) +
-                    unit + " at t = " + num(t.time(worstNode)) +
-                    " s, beyond its motor's window by " + num(worst) + unit;
+        c.message =
+            "the initial trajectory is infeasible even at m_L = 0: " +
+            sc.model.joint(worstJoint).name + " needs " +
+            numberText(std::fabs(inverseDynamics(sc.model, t.q.col(worstNode), t.qd.col(worstNode),
+                                                 t.qdd.col(worstNode), 0.0)(worstJoint)),
+                       4) +
+            unit + " at t = " + numberText(t.time(worstNode), 4) +
+            " s, beyond its motor's window by " + numberText(worst, 4) + unit;
         return c;
     }
     if (hi < lo) {
@@ -252,7 +251,7 @@ FixedPathCapacity fixedPathCapacity(const Scenario& sc, const Trajectory& t) {
     c.message = c.loadCap ? "bounded by the task's max_load"
                           : sc.model.joint(hiJoint).name + " reaches its " +
                                 (hiUpper ? "upper" : "lower") +
-                                " torque limit at t = " + num(t.time(hiNode)) + " s";
+                                " torque limit at t = " + numberText(t.time(hiNode), 4) + " s";
     return c;
 }
 

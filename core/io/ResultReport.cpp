@@ -1,0 +1,238 @@
+#include "io/ResultReport.h"
+
+#include "io/Export.h"
+#include "io/Format.h"
+#include "kinematics/Kinematics.h"
+
+#include <cmath>
+#include <cstdio>
+
+namespace maxload {
+
+std::string scenarioSetup(const Scenario& sc) {
+    return formatted("m = %d intervals, T = %g s, transcription: %s, torque reserve %g %%, LP "
+                     "form: %s",
+                     sc.task.points, sc.task.duration, transcriptionName(sc.solver.transcription),
+                     100 * sc.task.torqueReserve,
+                     sc.solver.lp == LpForm::Sparse ? "sparse" : "condensed (eq. 45)");
+}
+
+namespace {
+using Tone = ReportTone;
+
+const std::string& jointName(const Scenario& sc, int i) {
+    static const std::string unknown = "?";
+    return i >= 0 && i < sc.model.dof() ? sc.model.joint(i).name : unknown;
+}
+
+ReportSection initialSingularityWarning(const IlpResult& r) {
+    const SingularityReport& s = r.initialSingularities;
+    return {"warning",
+            {{formatted("the initial trajectory passes near a singularity of J_a at %zu node(s); "
+                        "smallest |det(J_a)| = %.3g at t = %.4g s",
+                        s.nearNodes.size(), s.minAbsDet, r.initial.time(s.minNode)),
+              Tone::Warning}}};
+}
+
+ReportSection initialCapacity(const IlpResult& r) {
+    const FixedPathCapacity& cap = r.initialCapacity;
+    return {"initial trajectory",
+            {{cap.feasible ? formatted("fixed-path capacity m_L = %.6f kg (%s)", cap.capacity,
+                                       cap.message.c_str())
+                           : cap.message}},
+            true};
+}
+
+ReportSection outcome(const IlpResult& r) {
+    return {"result",
+            {{formatted("%s (%d LP solves, %.3f s): %s", ilpStatusName(r.status), r.lpSolves,
+                        r.solveSeconds, r.message.c_str()),
+              r.status == IlpStatus::Converged ? Tone::Plain : Tone::Bad}},
+            true};
+}
+
+/// The headline: m_L and its gain over the initial trajectory's capacity.
+ReportSection loadMass(const IlpResult& r) {
+    const FixedPathCapacity& cap = r.initialCapacity;
+    if (r.status != IlpStatus::Converged && r.optimalSource != ResultSource::Ilp)
+        return {"",
+                {{formatted("best consistent result: %s, m_L = %.6f kg",
+                            resultSourceName(r.optimalSource), r.loadMass)}}};
+    std::string text = formatted("m_L = %.6f kg", r.loadMass);
+    if (cap.feasible && cap.capacity > 0)
+        text += formatted(" (initial trajectory %.6f kg, %+.1f %%)", cap.capacity,
+                          100.0 * (r.loadMass / cap.capacity - 1.0));
+    return {"", {{text, Tone::Good}}};
+}
+
+std::string fineGridStatement(const Scenario& sc, const SolutionChecks& ch) {
+    if (!(ch.maxTorqueViolationFine > 0)) return "within every window";
+    const bool prismatic =
+        ch.fineJoint >= 0 && sc.model.joint(ch.fineJoint).type == JointType::Prismatic;
+    return formatted("largest window violation %.3g", ch.maxTorqueViolationFine) +
+           (prismatic ? " N" : " N·m") + " (" + jointName(sc, ch.fineJoint) +
+           formatted(" at t = %.4g s)", ch.fineTime);
+}
+
+ReportSection checks(const Scenario& sc, const IlpResult& r) {
+    const SolutionChecks& ch = r.checks;
+    ReportSection s{"checks", {}};
+    s.lines.push_back({formatted("%s defect %.2e; torque windows (less the %g %% reserve) at the "
+                                 "nodes violated by at most %.2e;",
+                                 transcriptionName(ch.transcription), ch.defect,
+                                 100 * ch.torqueReserve, ch.maxTorqueViolationNodes)});
+    s.lines.push_back(
+        {formatted("torque reversals (changes of more than 5 %% of K1 that change sign): %d",
+                   ch.torqueReversals) +
+         (ch.torqueReversals > 0 ? " (" + jointName(sc, ch.torqueReversalsJoint) + ")" : "") +
+         ";"});
+    if (!ch.simulated) {
+        s.lines.push_back({"the finer grid, the RK4 and the closed-loop check: not run (the solve "
+                           "was cancelled)"});
+        s.lines.push_back({formatted("end error %.2e", r.endError)});
+        return s;
+    }
+    s.lines.push_back(
+        {formatted("%dx finer grid (inverse dynamics of the interpolated motion): ", ch.refine) +
+         fineGridStatement(sc, ch) + ";"});
+    s.lines.push_back(
+        {std::isfinite(ch.rk4TipError)
+             ? formatted("end error %.2e; open-loop RK4 of the torques drifts %.3g m from the "
+                         "goal (information)",
+                         r.endError, ch.rk4TipError)
+             : formatted("end error %.2e; the open-loop RK4 of the torques diverges "
+                         "(information)",
+                         r.endError)});
+    return s;
+}
+
+/// The closed-loop verdict: what a controller makes of the plan (checks/Tracking.h).
+ReportSection tracking(const Scenario& sc, const TrackingReport& t) {
+    std::string clipped = "no torque clipped";
+    if (t.saturatedJoint >= 0 && t.saturatedFraction > 0)
+        clipped = formatted("%.1f %% of the time", 100 * t.saturatedFraction) + " clipped (" +
+                  jointName(sc, t.saturatedJoint) + ")";
+    ReportSection s{formatted("closed loop (computed-torque PD, %g rad/s, zeta %g, motors' full "
+                              "windows)",
+                              t.naturalFrequency, t.damping),
+                    {}};
+    s.lines.push_back(
+        t.executable ? ReportLine{"executable", Tone::Good}
+                     : ReportLine{formatted("NOT executable (tolerance %g mm)", 1e3 * t.tolerance),
+                                  Tone::Bad});
+    if (!std::isfinite(t.maxDeviation))
+        s.lines.push_back({"the simulation diverged; " + clipped, Tone::Bad});
+    else
+        s.lines.push_back(
+            {formatted("tool %s %.3g mm %s the plan (largest at t = %.4g s), %.3g "
+                       "mm from the goal at T; ",
+                       t.executable ? "within" : "strays up to", 1e3 * t.maxDeviation,
+                       t.executable ? "of" : "from", t.maxDeviationTime, 1e3 * t.finalError) +
+             clipped});
+    return s;
+}
+
+ReportSection clearance(const Scenario& sc, const char* what, const ClearanceReport& c,
+                        const Trajectory& t, bool isResult) {
+    const bool violated = c.collidingNodes > 0 || c.closeNodes > 0;
+    return {std::string("clearance (") + what + ")",
+            {{formatted("smallest %.4g m (%s) at t = %.4g s; %d node(s) colliding, %d closer "
+                        "than d_min = %g m",
+                        c.minimum, c.minPair.c_str(), t.time(c.minNode), c.collidingNodes,
+                        c.closeNodes, sc.geometry.clearance),
+              isResult && violated ? Tone::Bad : Tone::Plain},
+             {formatted("between the nodes (%dx grid): smallest %.4g m (%s) at t = %.4g s",
+                        kFineGrid, c.fineMinimum, c.finePair.c_str(), c.fineTime),
+              isResult && c.fineMinimum < sc.geometry.clearance - 1e-9 ? Tone::Bad : Tone::Plain}}};
+}
+
+void addSingularityWarnings(std::vector<ReportSection>& out, const Scenario& sc,
+                            const IlpResult& r) {
+    const SingularityReport& s = r.singularities;
+    if (s.nearNodes.empty()) return;
+    const SingularityDirection d = singularityDirection(sc.model, r.optimal.q.col(s.minNode));
+    out.push_back(
+        {"warning", {{"near a " + d.kind + " singularity of J_a: " + d.text, Tone::Warning}}});
+    out.push_back({"warning",
+                   {{formatted("%zu node(s) near a singularity of J_a (|det| < %g); smallest "
+                               "|det(J_a)| = %.3g at t = %.4g s",
+                               s.nearNodes.size(), sc.solver.singularityThreshold, s.minAbsDet,
+                               r.optimal.time(s.minNode)),
+                     Tone::Warning}}});
+}
+
+ReportSection lpFallbacks(const IlpResult& r) {
+    return {"LP fallbacks",
+            {{formatted("%d of %d LPs answered by a second backend (%d interior-point answers "
+                        "failed their certificate; each LP's backends: maxload-cli --verbose, or "
+                        "the JSON's iteration_log)",
+                        r.lpFallbacks, r.lpSolves, r.lpCertificateFailures)}}};
+}
+
+ReportSection lpCheck(const LpCheckSummary& c) {
+    std::string text = formatted("%d LPs, ", c.checked);
+    if (c.worstLp > 0)
+        text += formatted("largest objective difference %.3g (relative to max(1, |Clp|)) at LP %d "
+                          "(%s)",
+                          c.worstDifference, c.worstLp, ilpPhaseName(c.worstPhase));
+    text += formatted("; %d with different status", c.statusMismatches);
+    return {"LP check (each LP solved again by Clp)", {{text}}};
+}
+
+ReportSection infeasibleGroups(const IlpResult& r) {
+    ReportSection s{"constraints that cannot all hold", {}};
+    s.list = true;
+    for (const auto& g : r.infeasibleGroups) s.lines.push_back({g, Tone::Bad});
+    return s;
+}
+
+std::vector<ReportSection> summarySections(const Scenario& sc, const IlpResult& r) {
+    std::vector<ReportSection> out;
+    if (!r.initialSingularities.nearNodes.empty()) out.push_back(initialSingularityWarning(r));
+    out.push_back(initialCapacity(r));
+    out.push_back(outcome(r));
+    out.push_back(loadMass(r));
+    out.push_back(checks(sc, r));
+    if (r.tracking.ran) out.push_back(tracking(sc, r.tracking));
+    if (!r.clearance.nodes.empty()) {
+        out.push_back(clearance(sc, "result", r.clearance, r.optimal, true));
+        out.push_back(clearance(sc, "initial trajectory", r.initialClearance, r.initial, false));
+    }
+    addSingularityWarnings(out, sc, r);
+    if (r.lpFallbacks > 0) out.push_back(lpFallbacks(r));
+    if (const LpCheckSummary c = lpCheckSummary(r); c.checked > 0) out.push_back(lpCheck(c));
+    if (!r.infeasibleGroups.empty()) out.push_back(infeasibleGroups(r));
+    return out;
+}
+} // namespace
+
+ResultReport makeResultReport(const Scenario& sc, const IlpResult& r) {
+    ResultReport report;
+    report.scene = sc.name;
+    report.setup = scenarioSetup(sc);
+    report.sections = summarySections(sc, r);
+    report.json = resultSummaryJson(sc, r);
+    return report;
+}
+
+std::string reportText(const ResultReport& report) {
+    std::string out;
+    for (const ReportSection& s : report.sections) {
+        const std::string indent = s.topLevel ? "" : "  ";
+        if (s.list) {
+            out += indent + s.title + ":\n";
+            for (const ReportLine& l : s.lines) out += "    - " + l.text + "\n";
+            continue;
+        }
+        for (size_t k = 0; k < s.lines.size(); ++k) {
+            if (s.title.empty())
+                out += "  ";
+            else
+                out += k == 0 ? indent + s.title + ": " : std::string(10, ' ');
+            out += s.lines[k].text + "\n";
+        }
+    }
+    return out;
+}
+
+} // namespace maxload

@@ -1,0 +1,56 @@
+#pragma once
+// One result, stated once for every output: ResultReport is built from a scenario and its ILP
+// result in core, and each writer renders it (the CLI's text, the app's summary panel, the JSON
+// summary); the CSV writer renders its trajectory. A statement or a figure is therefore worded
+// and computed in one place, so the CLI and the app cannot disagree on what a result says.
+
+#include "ilp/IlpSolver.h"
+
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+namespace maxload {
+
+/// How a renderer may colour a statement.
+enum class ReportTone {
+    Plain,
+    Good,    ///< a verdict that holds (e.g. "executable")
+    Bad,     ///< a verdict that fails, or a constraint the result violates
+    Warning, ///< information the user must not miss (near a singularity)
+};
+
+struct ReportLine {
+    std::string text;
+    ReportTone tone = ReportTone::Plain;
+};
+
+/// A titled group of statements, e.g. "checks" with one line per check. Untitled: free-standing
+/// lines (the m_L headline). `list`: the lines are items (the infeasible constraint groups).
+struct ReportSection {
+    std::string title;
+    std::vector<ReportLine> lines;
+    bool topLevel = false; ///< the outline's first level ("initial trajectory", "result")
+    bool list = false;
+};
+
+struct ResultReport {
+    std::string scene;                   ///< the scenario's name
+    std::string setup;                   ///< m, T, transcription, reserve, LP form (scenarioSetup)
+    std::vector<ReportSection> sections; ///< the summary, in reading order
+    nlohmann::ordered_json json;         ///< the figures: the JSON summary (docs/cli.md)
+};
+
+/// The report of a finished solve (converged or not, cancelled included).
+ResultReport makeResultReport(const Scenario& sc, const IlpResult& r);
+
+/// "m = 50 intervals, T = 2.4 s, transcription: trapezoidal, torque reserve 5 %, LP form:
+/// sparse": the set-up line both faces print above a run.
+std::string scenarioSetup(const Scenario& sc);
+
+/// The summary as plain text, as maxload-cli prints it: a top-level section starts a line with
+/// "title: ", the others are indented by two, a section's further lines by ten, list items
+/// under their title as "    - item".
+std::string reportText(const ResultReport& report);
+
+} // namespace maxload
