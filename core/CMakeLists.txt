@@ -20,6 +20,11 @@ add_library(maxload_core STATIC
     transcription/Transcription.cpp
     checks/SolutionChecks.cpp
     checks/Tracking.cpp
+    constraints/ConstraintFamily.cpp
+    constraints/TorqueWindows.cpp
+    constraints/ClearanceRows.cpp
+    constraints/JointLimits.cpp
+    constraints/EndState.cpp
     ilp/IlpSolver.cpp
     io/Export.cpp
     io/ResultReport.cpp

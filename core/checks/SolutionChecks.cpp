@@ -1,5 +1,6 @@
 #include "checks/SolutionChecks.h"
 
+#include "constraints/TorqueWindows.h"
 #include "dynamics/Dynamics.h"
 #include "kinematics/Kinematics.h"
 #include "transcription/Transcription.h"
@@ -71,31 +72,6 @@ int torqueReversals(const Eigen::Ref<const VecX>& series, double threshold) {
 }
 
 namespace {
-/// The torque windows (less the reserve) on a grid `refine` times finer than the nodes: the
-/// inverse dynamics of the interpolated motion, against each limited joint's window.
-void checkFineGrid(const Scenario& sc, const Trajectory& t, const Trajectory& smooth, int refine,
-                   SolutionChecks& c) {
-    const RobotModel& model = sc.model;
-    const auto limited = limitedJoints(sc);
-    const double r = sc.task.torqueReserve;
-    VecX q, qd, qdd;
-    const int N = t.points * refine;
-    for (int k = 0; k <= N; ++k) {
-        const double time = t.duration * k / N;
-        interpolateTrajectory(smooth, time, q, qd, qdd);
-        const VecX tau = inverseDynamics(model, q, qd, qdd, t.loadMass);
-        for (int i : limited) {
-            const auto& mo = model.joint(i).motor;
-            const double v = std::max(tau(i) - mo.upper(qd(i), r), mo.lower(qd(i), r) - tau(i));
-            if (v > c.maxTorqueViolationFine) {
-                c.maxTorqueViolationFine = v;
-                c.fineJoint = i;
-                c.fineTime = time;
-            }
-        }
-    }
-}
-
 /// The open-loop RK4 of the torques as the transcription interpolates them (held, or linear),
 /// the prescribed joints on their interpolant: where the tool ends.
 void simulateOpenLoop(const Scenario& sc, const Trajectory& t, const Trajectory& smooth,
@@ -142,16 +118,10 @@ SolutionChecks checkSolution(const Scenario& sc, const Trajectory& t, NodeRates 
     c.transcription = t.transcription;
     const RobotModel& model = sc.model;
     const auto limited = limitedJoints(sc);
-    const double r = c.torqueReserve = sc.task.torqueReserve;
+    c.torqueReserve = sc.task.torqueReserve;
     c.defect = trajectoryDefect(t);
 
-    for (int j = 0; j < t.tau.cols(); ++j)
-        for (int i : limited) {
-            const auto& mo = model.joint(i).motor;
-            const double v = std::max(t.tau(i, j) - mo.upper(t.qd(i, j), r),
-                                      mo.lower(t.qd(i, j), r) - t.tau(i, j));
-            c.maxTorqueViolationNodes = std::max(c.maxTorqueViolationNodes, v);
-        }
+    c.maxTorqueViolationNodes = windowViolationAtNodes(sc, t).amount;
     c.torqueReversalsPerJoint.assign(static_cast<size_t>(model.dof()), 0);
     for (int i : limited) {
         const int n = torqueReversals(t.tau.row(i).transpose(), 0.05 * model.joint(i).motor.K1);
@@ -169,7 +139,8 @@ SolutionChecks checkSolution(const Scenario& sc, const Trajectory& t, NodeRates 
         return c;
     }
     const Trajectory smooth = rates == NodeRates::EulerForward ? smoothedNodes(t) : t;
-    checkFineGrid(sc, t, smooth, refine, c);
+    const WindowViolation fine = windowViolationOnGrid(sc, smooth, refine);
+    c.maxTorqueViolationFine = fine.amount, c.fineJoint = fine.joint, c.fineTime = fine.time;
     simulateOpenLoop(sc, t, smooth, rk4Substeps, c);
     return c;
 }

@@ -43,13 +43,6 @@ double since(Clock::time_point t0) {
     return std::chrono::duration<double>(Clock::now() - t0).count();
 }
 
-/// A discrete trajectory in the LP's variables: X = (q_f, qd_f) at nodes, tau_f, m_L.
-struct Iterate {
-    MatX X; ///< nx x (m+1)
-    MatX u; ///< nu x controls (m or m + 1, by the transcription)
-    double m = 0.0;
-};
-
 /// Per-run workspace: the state-space dynamics, their transcription and the fixed data.
 class Workspace {
 public:
@@ -68,6 +61,9 @@ public:
     VecX xTarget;
     VecX scale; ///< per-state trust-region scale
     double loadScale = 1.0;
+    /// The constraints of every LP (constraints/ConstraintFamily.h), built by start() once X_f
+    /// is known.
+    ConstraintFamilies families;
 
     PrescribedSample sample(int j) const { return tr.sample(j); }
 
@@ -93,6 +89,7 @@ public:
         for (int r = 0; r < nx; ++r)
             scale(r) = std::max(0.1, z.X.row(r).maxCoeff() - z.X.row(r).minCoeff());
         loadScale = std::max(1.0, z.m);
+        families = constraintFamilies(sc, dyn, tr, geometry.get(), xTarget);
         return z;
     }
 
@@ -128,183 +125,26 @@ public:
     /// The scene has geometry with at least one checked pair: the LPs get clearance rows.
     bool hasClearanceRows() const { return geometry && !geometry->empty(); }
 
-    /// The clearance points: nodes 1..m and S - 1 points inside intervals 1..m-1 (see
-    /// addClearanceRows); fn(node j, interpolation weights w) with the geometry posed at the
-    /// transcription's interpolant q_j + w.a0 qd_j + w.a1 qd_j+1.
-    template <class Fn> void forEachClearancePoint(const Iterate& z, Fn&& fn) const {
-        const int S = std::max(1, sc.geometry.samplesPerInterval);
-        geometry->setLoadMass(z.m); // a load given by its density grows with m_L
-        const PrescribedMotion& pm = tr.prescribed();
-        // Interval 0 is left out: with euler its points depend on X(0) alone, which is fixed
-        // (and at rest, so they are the start pose, which solve() checks before any LP); with
-        // trapezoidal they move with qd(1) by at most h/2 |qd(1)|, and interval 1's rows hold.
-        for (int j = 1; j <= m; ++j)
-            for (int k = 0; k < S && (j < m || k == 0); ++k) {
-                const IntervalWeights w = intervalWeights(tr.kind(), double(k) / S, tr.h());
-                VecX qf = z.X.col(j).head(nf) + w.a0 * z.X.col(j).tail(nf);
-                VecX qp = pm.q.col(j) + w.a0 * pm.qd.col(j);
-                if (w.a1 != 0.0) {
-                    qf += w.a1 * z.X.col(j + 1).tail(nf);
-                    qp += w.a1 * pm.qd.col(j + 1);
-                }
-                geometry->closestAt(dyn.assemble(qf, qp));
-                fn(j, w);
-            }
-    }
-
-    /// Elastic cost of a clearance violation, kg of load per m (the rows' slack cost).
-    static constexpr double kClearancePenalty = 1e3;
-
-    /// The ascent's merit: m_L less the clearance violation at its elastic cost, the same
-    /// trade the LP's objective makes. Without geometry it is m_L.
+    /// The ascent's merit: m_L less what the families' elastic slacks would cost (the clearance
+    /// violation), the same trade the LP's objective makes. Without geometry it is m_L.
     double merit(const Iterate& z) const {
-        if (!hasClearanceRows()) return z.m;
-        const double dMin = sc.geometry.clearance;
-        double violation = 0.0;
-        forEachClearancePoint(z, [&](int, const IntervalWeights&) {
-            for (double d : geometry->pairDistances())
-                if (d < dMin) violation += dMin - d;
-        });
-        return z.m - kClearancePenalty * violation;
+        double merit = z.m;
+        for (const auto& f : families) merit -= f->meritPenalty(z);
+        return merit;
     }
 
-    /// The LP about iterate z with trust radius r (r <= 0: no trust box).
-    /// Clearance d(q) >= d_min at nodes 1..m and at S - 1 points inside each interval after the
-    /// first (S = geometry.samples_per_interval), linearized: d + g . dq >= d_min, g the distance
-    /// gradient through the witness points (free joints only: the prescribed ones follow their
-    /// law). Inside interval j the transcription's interpolant is linear in the node states,
-    /// q(t_j + s h) = q_j + a0 qd_j + a1 qd_j+1 (euler: a0 = s h, a1 = 0), so a point inside is a
-    /// row on X(j) and X(j+1): ax = [g_f, a0 g_f], axNext = [0, a1 g_f]. A load sphere sized by
-    /// its density adds the m_L term (dd/dm_L) (m_L - m_L^k). Only pairs within d_min + 0.1 m
-    /// get a row.
-    void addClearanceRows(const Iterate& z, LinearizedProblem& p) const {
-        if (!hasClearanceRows()) return;
-        const double dMin = sc.geometry.clearance, activation = dMin + 0.1;
-        const int group = static_cast<int>(p.groups.size());
-        p.groups.push_back("clearance to obstacles, floor and links (geometry.clearance)");
-        const auto& freeJ = sc.model.freeJoints();
-        forEachClearancePoint(z, [&](int j, const IntervalWeights& w) {
-            const bool inside = w.a0 != 0.0;
-            const auto& d = geometry->pairDistances();
-            for (int pair = 0; pair < geometry->pairCount(); ++pair) {
-                if (!(d[static_cast<size_t>(pair)] < activation)) continue;
-                // Inside an interval only pairs that do not overlap: the gradient of a
-                // penetration (EPA's nearest face) jumps from point to point, and rows from
-                // neighbouring points then pull the path different ways. The node rows push
-                // the trajectory out first; once out, these rows keep it out.
-                if (inside && d[static_cast<size_t>(pair)] < 0) continue;
-                const VecX g = geometry->distanceGradient(pair);
-                LinearizedProblem::NodeRow row;
-                row.node = j;
-                row.ax = VecX::Zero(nx);
-                for (int f = 0; f < nf; ++f) {
-                    row.ax(f) = g(freeJ[static_cast<size_t>(f)]);
-                    row.ax(nf + f) = w.a0 * row.ax(f);
+    /// The trust box of radius r about z (r <= 0: none) on the states at nodes 1..m,
+    /// intersected with the bounds the families set (the joint limits); and m_L within
+    /// [0, max_load], likewise.
+    void applyTrustRegion(const Iterate& z, double r, LinearizedProblem& p) const {
+        if (r > 0)
+            for (int j = 1; j <= m; ++j)
+                for (int r2 = 0; r2 < nx; ++r2) {
+                    double lo = std::max(p.xLower(r2, j), z.X(r2, j) - r * scale(r2));
+                    double hi = std::min(p.xUpper(r2, j), z.X(r2, j) + r * scale(r2));
+                    if (lo > hi) lo = hi = (z.X(r2, j) > hi ? hi : lo); // box outside the limits
+                    p.xLower(r2, j) = lo, p.xUpper(r2, j) = hi;
                 }
-                if (w.a1 != 0.0) {
-                    row.axNext = VecX::Zero(nx);
-                    row.axNext.tail(nf) = w.a1 * row.ax.head(nf);
-                }
-                row.am = geometry->distanceLoadDerivative(pair);
-                if (row.ax.norm() < 1e-12 && row.am == 0) continue; // nothing changes it
-                row.lower =
-                    dMin - d[static_cast<size_t>(pair)] + row.ax.dot(z.X.col(j)) + row.am * z.m;
-                if (row.axNext.size() > 0) row.lower += row.axNext.dot(z.X.col(j + 1));
-                row.group = group;
-                row.elastic = kClearancePenalty; // 1 mm of violation costs 1 kg of load
-                p.nodeRows.push_back(std::move(row));
-            }
-        });
-    }
-
-    /// The constraint groups of the torque windows (for the infeasibility diagnosis): one per
-    /// free joint, then with task.limit_prescribed_torque one per prescribed joint.
-    struct WindowGroups {
-        std::vector<int> free, prescribed;
-    };
-    WindowGroups addWindowGroups(LinearizedProblem& p) const {
-        WindowGroups g;
-        const auto& model = sc.model;
-        for (int k = 0; k < nf; ++k)
-            g.free.push_back(static_cast<int>(p.groups.size())),
-                p.groups.push_back("torque window of " +
-                                   model.joint(model.freeJoints()[static_cast<size_t>(k)]).name +
-                                   " (eqs. 34-37)");
-        if (sc.task.limitPrescribedTorque)
-            for (int pj : model.prescribedJoints())
-                g.prescribed.push_back(static_cast<int>(p.groups.size())),
-                    p.groups.push_back("torque window of the prescribed joint " +
-                                       model.joint(pj).name);
-        return g;
-    }
-
-    /// The torque windows at every control node (eqs. 34-37, less the reserve): the free
-    /// joints' exact rows on tau + K2 qd, and with task.limit_prescribed_torque the prescribed
-    /// joints' needed torque, linearized.
-    void addTorqueWindowRows(const Iterate& z,
-                             const std::vector<StateSpaceDynamics::Linearization>& lin,
-                             const WindowGroups& groups, LinearizedProblem& p) const {
-        const auto& model = sc.model;
-        const auto& freeJ = model.freeJoints();
-        const auto& prescJ = model.prescribedJoints();
-        const double reserve = sc.task.torqueReserve;
-        for (int j = 0; j < nc; ++j) {
-            const PrescribedSample ps = sample(j);
-            const auto& L = lin[static_cast<size_t>(j)];
-            // torque-speed windows less the reserve: -(1 - r) K1 <= tau + K2 qd <= (1 - r) K1
-            // (eqs. 36-37), exact
-            for (int k = 0; k < nf; ++k) {
-                const auto& mo = model.joint(freeJ[static_cast<size_t>(k)]).motor;
-                LinearizedProblem::NodeRow row;
-                row.node = j;
-                row.ax = VecX::Zero(nx);
-                row.ax(nf + k) = mo.K2;
-                row.au = VecX::Unit(nf, k);
-                row.lower = -(1 - reserve) * mo.K1, row.upper = (1 - reserve) * mo.K1;
-                row.group = groups.free[static_cast<size_t>(k)];
-                p.nodeRows.push_back(std::move(row));
-            }
-            // prescribed joints' needed torque, linearized, within their window (switch)
-            if (sc.task.limitPrescribedTorque)
-                for (size_t k = 0; k < prescJ.size(); ++k) {
-                    const auto& mo = model.joint(prescJ[k]).motor;
-                    const auto kk = static_cast<Eigen::Index>(k);
-                    LinearizedProblem::NodeRow row;
-                    row.node = j;
-                    row.ax = L.dtauPdx.row(kk).transpose();
-                    row.au = L.dtauPdtau.row(kk).transpose();
-                    row.am = L.dtauPdm(kk);
-                    const double constant =
-                        L.tauP(kk) - row.ax.dot(z.X.col(j)) - row.au.dot(z.u.col(j)) - row.am * z.m;
-                    row.lower = mo.lower(ps.qd(kk), reserve) - constant;
-                    row.upper = mo.upper(ps.qd(kk), reserve) - constant;
-                    row.group = groups.prescribed[k];
-                    p.nodeRows.push_back(std::move(row));
-                }
-        }
-    }
-
-    /// Bounds on the states at nodes 1..m: the joint limits (eq. 29), intersected with the
-    /// trust box of radius r about z (r <= 0: none); and on m_L, [0, max_load] likewise.
-    void setBounds(const Iterate& z, double r, LinearizedProblem& p) const {
-        const auto& freeJ = sc.model.freeJoints();
-        p.xLower.resize(nx, m + 1), p.xUpper.resize(nx, m + 1);
-        for (int j = 1; j <= m; ++j)
-            for (int r2 = 0; r2 < nx; ++r2) {
-                double lo = -kInf, hi = kInf;
-                if (r2 < nf) {
-                    const Joint& J = sc.model.joint(freeJ[static_cast<size_t>(r2)]);
-                    lo = J.lower, hi = J.upper;
-                }
-                if (r > 0) {
-                    lo = std::max(lo, z.X(r2, j) - r * scale(r2));
-                    hi = std::min(hi, z.X(r2, j) + r * scale(r2));
-                }
-                if (lo > hi) lo = hi = (z.X(r2, j) > hi ? hi : lo); // box outside the limits
-                p.xLower(r2, j) = lo, p.xUpper(r2, j) = hi;
-            }
-        p.uLower = MatX::Constant(nf, nc, -kInf);
-        p.uUpper = MatX::Constant(nf, nc, kInf);
         p.mLower = 0.0, p.mUpper = sc.task.maxLoad;
         if (r > 0) {
             p.mLower = std::max(0.0, z.m - r * loadScale);
@@ -312,14 +152,9 @@ public:
         }
     }
 
-    /// The objective's weights: m_L, the end errors' W within their tolerances (eqs. 32-33),
-    /// the elastic slacks and the torque-rate smoothing (per joint, relative to its K1).
+    /// The objective's weights beyond m_L and the families' (the end errors' W): the elastic
+    /// slacks and the torque-rate smoothing (per joint, relative to its K1).
     void setObjective(bool elastic, LinearizedProblem& p) const {
-        p.xTarget = xTarget;
-        p.eMax.resize(nx);
-        p.eMax.head(nf).setConstant(sc.task.endTolerancePosition);
-        p.eMax.tail(nf).setConstant(sc.task.endToleranceVelocity);
-        p.eWeight = VecX::Constant(nx, sc.task.endErrorWeight);
         p.elasticWeight = elastic ? sc.solver.elasticWeight : 0.0;
         if (sc.solver.torqueRateWeight > 0) {
             p.rateWeight.resize(nf);
@@ -336,11 +171,9 @@ public:
         p.m = m, p.nx = nx, p.nu = nf, p.controlNodes = nc;
         p.x0 = z.X.col(0);
         p.Xlin = z.X, p.ulin = z.u, p.mlin = z.m;
-        const WindowGroups groups = addWindowGroups(p);
         const auto lin = tr.linearize(z.X, z.u, z.m, p);
-        addTorqueWindowRows(z, lin, groups, p);
-        addClearanceRows(z, p);
-        setBounds(z, r, p);
+        for (const auto& family : families) family->addTo({z, lin}, p);
+        applyTrustRegion(z, r, p);
         setObjective(elastic, p);
         return p;
     }
@@ -469,8 +302,9 @@ private:
         const bool eulerNodes =
             source == ResultSource::Ilp && best.transcription == Transcription::Euler;
         const bool simulate = !cancelled();
-        res.checks = checkSolution(
-            sc_, best, eulerNodes ? NodeRates::EulerForward : NodeRates::Exact, 20, 20, simulate);
+        const NodeRates rates = eulerNodes ? NodeRates::EulerForward : NodeRates::Exact;
+        res.checks = checkSolution(sc_, best, rates, 20, 20, simulate);
+        res.constraints = checkFamilies(ws.families, best, {simulate, rates, 20});
         if (simulate) res.tracking = checkTracking(sc_, best);
         res.singularities = singularityReport(sc_, best);
         res.clearance = clearanceAlong(sc_, best);

@@ -14,6 +14,7 @@
 
 #include "checks/SolutionChecks.h"
 #include "checks/Tracking.h"
+#include "constraints/ConstraintFamily.h"
 #include "geometry/Clearance.h"
 #include "ilp/LinearizedProblem.h"
 #include "ilp/LpPolicy.h"
@@ -88,6 +89,7 @@ struct IlpResult {
     int lpCertificateFailures = 0;
     double solveSeconds = 0.0;
     SolutionChecks checks;                     ///< of `optimal`
+    std::vector<FamilyCheck> constraints;      ///< of `optimal`, one per constraint family
     SingularityReport singularities;           ///< of `optimal`
     double endError = 0.0;                     ///< max |X(m) - X_f| of `optimal`
     std::vector<std::string> infeasibleGroups; ///< when infeasible: which constraints

@@ -228,6 +228,17 @@ nlohmann::ordered_json resultSummaryJson(const Scenario& sc, const IlpResult& r)
                      : sc.solver.lpMethod == LpAlgorithm::Clp     ? "clp"
                                                                   : "interior-point";
     if (!r.infeasibleGroups.empty()) j["infeasible_constraints"] = r.infeasibleGroups;
+    J families = J::array();
+    for (const FamilyCheck& c : r.constraints)
+        families.push_back({{"family", c.family},
+                            {"unit", c.unit},
+                            {"at_nodes", finite(c.atNodes)},
+                            {"between_nodes", finite(c.betweenNodes)},
+                            {"at", c.nodesLabel},
+                            {"where", c.where},
+                            {"tolerance", c.tolerance},
+                            {"passed", c.passed}});
+    j["constraints"] = families;
     J its = J::array();
     for (const auto& it : r.iterations) its.push_back(iterationJson(it));
     j["iteration_log"] = its;

@@ -65,25 +65,15 @@ ReportSection loadMass(const IlpResult& r) {
     return {"", {{text, Tone::Good}}};
 }
 
-std::string fineGridStatement(const Scenario& sc, const SolutionChecks& ch) {
-    if (!(ch.maxTorqueViolationFine > 0)) return "within every window";
-    const bool prismatic =
-        ch.fineJoint >= 0 && sc.model.joint(ch.fineJoint).type == JointType::Prismatic;
-    return formatted("largest window violation %.3g", ch.maxTorqueViolationFine) +
-           (prismatic ? " N" : " N·m") + " (" + jointName(sc, ch.fineJoint) +
-           formatted(" at t = %.4g s)", ch.fineTime);
-}
-
+/// The checks of MODEL.md beyond the constraint families: the transcription's defect, the
+/// torques' reversals, the end error and the open-loop RK4 (information).
 ReportSection checks(const Scenario& sc, const IlpResult& r) {
     const SolutionChecks& ch = r.checks;
     ReportSection s{"checks", {}};
-    s.lines.push_back({formatted("%s defect %.2e; torque windows (less the %g %% reserve) at the "
-                                 "nodes violated by at most %.2e;",
-                                 transcriptionName(ch.transcription), ch.defect,
-                                 100 * ch.torqueReserve, ch.maxTorqueViolationNodes)});
     s.lines.push_back(
-        {formatted("torque reversals (changes of more than 5 %% of K1 that change sign): %d",
-                   ch.torqueReversals) +
+        {formatted("%s defect %.2e; torque reversals (changes of more than 5 %% of K1 that change "
+                   "sign): %d",
+                   transcriptionName(ch.transcription), ch.defect, ch.torqueReversals) +
          (ch.torqueReversals > 0 ? " (" + jointName(sc, ch.torqueReversalsJoint) + ")" : "") +
          ";"});
     if (!ch.simulated) {
@@ -93,9 +83,6 @@ ReportSection checks(const Scenario& sc, const IlpResult& r) {
         return s;
     }
     s.lines.push_back(
-        {formatted("%dx finer grid (inverse dynamics of the interpolated motion): ", ch.refine) +
-         fineGridStatement(sc, ch) + ";"});
-    s.lines.push_back(
         {std::isfinite(ch.rk4TipError)
              ? formatted("end error %.2e; open-loop RK4 of the torques drifts %.3g m from the "
                          "goal (information)",
@@ -103,6 +90,24 @@ ReportSection checks(const Scenario& sc, const IlpResult& r) {
              : formatted("end error %.2e; the open-loop RK4 of the torques diverges "
                          "(information)",
                          r.endError)});
+    return s;
+}
+
+/// One line per constraint family (constraints/ConstraintFamily.h): how far the result violates
+/// it at the nodes, where the LP imposes it, and between them.
+ReportSection constraintFamilies(const IlpResult& r) {
+    ReportSection s{"constraints (largest violation)", {}};
+    for (const FamilyCheck& c : r.constraints) {
+        std::string text = c.family + formatted(": %.3g %s", c.atNodes, c.nodesLabel.c_str());
+        if (std::isfinite(c.betweenNodes))
+            text += formatted(", %.3g between them (%dx grid)", c.betweenNodes, kFineGrid);
+        text += ", in " + c.unit;
+        const double worst =
+            std::isfinite(c.betweenNodes) ? std::max(c.atNodes, c.betweenNodes) : c.atNodes;
+        if (!c.where.empty() && worst > c.tolerance) text += "; worst: " + c.where;
+        if (!c.passed) text += "; VIOLATED at the nodes";
+        s.lines.push_back({text, c.passed ? Tone::Plain : Tone::Bad});
+    }
     return s;
 }
 
@@ -193,6 +198,7 @@ std::vector<ReportSection> summarySections(const Scenario& sc, const IlpResult& 
     out.push_back(outcome(r));
     out.push_back(loadMass(r));
     out.push_back(checks(sc, r));
+    if (!r.constraints.empty()) out.push_back(constraintFamilies(r));
     if (r.tracking.ran) out.push_back(tracking(sc, r.tracking));
     if (!r.clearance.nodes.empty()) {
         out.push_back(clearance(sc, "result", r.clearance, r.optimal, true));
