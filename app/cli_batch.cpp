@@ -27,57 +27,10 @@ extern char** environ;
 
 namespace maxload::cli {
 
-void usageError(const std::string& msg) {
-    std::cerr << "maxload-cli: " << msg << "\nTry 'maxload-cli --help'.\n";
-    std::exit(kExitBadInput);
-}
-
-void checkOutputPath(const std::string& option, const std::string& path) {
-    if (path.empty()) return;
-    namespace fs = std::filesystem;
-    std::error_code ec;
-    if (fs::is_directory(fs::status(path, ec)))
-        usageError(option + " " + path + ": is a directory, not a file");
-    const fs::path parent = fs::path(path).parent_path();
-    if (!parent.empty() && !fs::is_directory(fs::status(parent, ec)))
-        usageError(option + " " + path + ": the folder '" + parent.string() + "' does not exist");
-    // the same temporary file the atomic write uses, created and removed again
-    const std::string probe = path + ".tmp-maxload";
-    {
-        std::ofstream f(probe, std::ios::binary | std::ios::trunc);
-        if (!f) usageError(option + " " + path + ": cannot write a file there");
-    }
-    std::remove(probe.c_str());
-}
-
 namespace {
 
-double parseNumber(const std::string& flag, const std::string& v) {
-    char* end = nullptr;
-    const double d = std::strtod(v.c_str(), &end);
-    if (v.empty() || *end != '\0' || !std::isfinite(d))
-        usageError(flag + ": '" + v + "' is not a finite number");
-    return d;
-}
-
-int parseCount(const std::string& flag, const std::string& v, int lo, int hi) {
-    const double d = parseNumber(flag, v);
-    if (d != std::floor(d) || d < lo || d > hi)
-        usageError(flag + " must be a whole number from " + std::to_string(lo) + " to " +
-                   std::to_string(hi) + ", not '" + v + "'");
-    return static_cast<int>(d);
-}
-
-std::vector<int> parseList(const std::string& flag, const std::string& v, int lo, int hi) {
-    std::vector<int> out;
-    std::stringstream ss(v);
-    std::string part;
-    while (std::getline(ss, part, ',')) out.push_back(parseCount(flag, part, lo, hi));
-    if (out.empty()) usageError(flag + " needs a comma-separated list");
-    return out;
-}
-
-Json loadDocument(const std::string& scene) {
+/// The scene as it stands, valid; none (its errors printed) if it is not.
+std::optional<Json> loadDocument(const std::string& scene) {
     try {
         Json doc = readSceneFile(scene);
         scenarioFromJson(doc); // valid as it stands
@@ -85,19 +38,8 @@ Json loadDocument(const std::string& scene) {
     } catch (const ScenarioError& e) {
         std::cerr << "maxload-cli: " << scene << ": invalid scene\n";
         for (const auto& is : e.issues()) std::cerr << "  error: " << is.text() << "\n";
-        std::exit(kExitBadInput);
+        return std::nullopt;
     }
-}
-
-/// An argument that is no known option: the scene file, given once.
-void positional(const std::string& opt, std::string& scene) {
-    if (!opt.empty() && opt[0] == '-') usageError("unknown option '" + opt + "'");
-    if (!scene.empty()) usageError("more than one scene file given");
-    scene = opt;
-}
-
-int defaultJobs() {
-    return std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
 }
 
 /// A closed-loop deviation in mm with its verdict: "1.31 ok", "25.6 NOT" or "diverged NOT".
@@ -125,41 +67,13 @@ void printSweepPoint(const SweepSpec& spec, const SweepPoint& p, int done, int t
 
 // ---- sweep ------------------------------------------------------------------------------
 
-int sweepCommand(int argc, char** argv, const std::atomic<bool>& cancel) {
-    SweepSpec spec;
-    spec.jobs = defaultJobs();
-    std::string scene, csv;
-    bool quiet = false, haveFrom = false, haveTo = false, haveSteps = false;
-    for (int i = 2; i < argc; ++i) {
-        const std::string opt = argv[i];
-        auto value = [&]() -> std::string {
-            if (i + 1 >= argc) usageError(opt + " needs a value");
-            return argv[++i];
-        };
-        if (opt == "--param")
-            spec.parameter = value();
-        else if (opt == "--from")
-            spec.from = parseNumber(opt, value()), haveFrom = true;
-        else if (opt == "--to")
-            spec.to = parseNumber(opt, value()), haveTo = true;
-        else if (opt == "--steps")
-            spec.steps = parseCount(opt, value(), 1, 100000), haveSteps = true;
-        else if (opt == "--jobs")
-            spec.jobs = parseCount(opt, value(), 1, 256);
-        else if (opt == "--set")
-            spec.overrides.push_back(value());
-        else if (opt == "--csv")
-            csv = value();
-        else if (opt == "--quiet" || opt == "-q")
-            quiet = true;
-        else
-            positional(opt, scene);
-    }
-    if (scene.empty()) usageError("sweep needs a SCENE file");
-    if (spec.parameter.empty()) usageError("sweep needs --param PATH (e.g. task.duration)");
-    if (!haveFrom || !haveTo || !haveSteps) usageError("sweep needs --from, --to and --steps");
-    checkOutputPath("--csv", csv);
-    const Json doc = loadDocument(scene);
+int sweepCommand(const SweepArgs& args, const std::atomic<bool>& cancel) {
+    const SweepSpec& spec = args.spec;
+    const std::string &scene = args.scene, &csv = args.csv;
+    const bool quiet = args.quiet;
+    const std::optional<Json> loaded = loadDocument(scene);
+    if (!loaded) return kExitBadInput;
+    const Json& doc = *loaded;
     try {
         validateSweep(doc, spec);
     } catch (const ScenarioError& e) {
@@ -324,54 +238,16 @@ void printBackendTable(const std::vector<SolveFigures>& rows,
     std::fflush(stdout);
 }
 
-std::vector<std::string> parseBackends(const std::string& flag, const std::string& v) {
-    if (v == "none") return {};
-    std::vector<std::string> out;
-    std::stringstream ss(v);
-    std::string b;
-    while (std::getline(ss, b, ','))
-        if (b == "interior-point" || b == "clp" || b == "simplex")
-            out.push_back(b);
-        else
-            usageError(flag + ": '" + b + "' is not a backend (interior-point, clp, simplex)");
-    return out;
-}
 } // namespace
 
-int benchCommand(int argc, char** argv, const std::atomic<bool>& cancel) {
-    std::string scene, jsonOut;
-    std::vector<int> points{50, 100, 200, 400, 800};
-    std::vector<int> condensed{50, 100}; // m = 200: 33 s per LP (measured)
-    int condensedIterations = 3;
-    int sweepSteps = 25;
-    std::vector<int> jobsList{1, 2};
-    std::vector<std::string> backends; // --lp-backends: none by default (lp_solve is O(m^2))
-    for (int i = 2; i < argc; ++i) {
-        const std::string opt = argv[i];
-        auto value = [&]() -> std::string {
-            if (i + 1 >= argc) usageError(opt + " needs a value");
-            return argv[++i];
-        };
-        if (opt == "--points")
-            points = parseList(opt, value(), 2, kMaxPoints);
-        else if (opt == "--condensed")
-            condensed = value() == "none" ? std::vector<int>{}
-                                          : parseList(opt, argv[i], 2, kMaxCondensedPoints);
-        else if (opt == "--condensed-iterations")
-            condensedIterations = parseCount(opt, value(), 1, 1000);
-        else if (opt == "--sweep-steps")
-            sweepSteps = parseCount(opt, value(), 0, 10000);
-        else if (opt == "--jobs")
-            jobsList = parseList(opt, value(), 1, 256);
-        else if (opt == "--json")
-            jsonOut = value();
-        else if (opt == "--lp-backends")
-            backends = parseBackends(opt, value());
-        else
-            positional(opt, scene);
-    }
-    if (scene.empty()) usageError("bench needs a SCENE file");
-    const Json doc = loadDocument(scene);
+int benchCommand(const BenchArgs& args, const std::atomic<bool>& cancel) {
+    const std::string &scene = args.scene, &jsonOut = args.json;
+    const std::vector<int>&points = args.points, &condensed = args.condensed, &jobsList = args.jobs;
+    const int condensedIterations = args.condensedIterations, sweepSteps = args.sweepSteps;
+    const std::vector<std::string>& backends = args.backends;
+    const std::optional<Json> loaded = loadDocument(scene);
+    if (!loaded) return kExitBadInput;
+    const Json& doc = *loaded;
     const auto tmp = std::filesystem::temp_directory_path() /
                      ("maxload-bench-" + std::to_string(getpid()) + ".json");
     Json report;

@@ -4,6 +4,7 @@
 // (the best dynamically consistent result is still written, marked).
 
 #include "cli_batch.h"
+#include "cli_options.h"
 #include "ilp/IlpSolver.h"
 #include "io/Export.h"
 #include "io/ResultReport.h"
@@ -28,7 +29,7 @@ namespace {
 using cli::kExitBadInput;
 using cli::kExitNotSolved;
 using cli::kExitOk;
-using cli::usageError;
+using cli::SolveArgs;
 
 std::atomic<bool> g_cancel{false};
 extern "C" void onSignal(int) {
@@ -88,107 +89,6 @@ the field); 3 infeasible, cancelled (Ctrl-C) or not converged: the best dynamica
 consistent result is still written, marked by "status" in the JSON.
 )";
 
-struct Args {
-    std::string scene;
-    std::vector<std::pair<std::string, std::string>> sets; // dotted path, value
-    std::string csv, json;
-    bool quiet = false;
-    bool verbose = false;
-    bool checkLps = false;
-};
-
-std::string vectorJson(const std::string& flag, const std::string& v) {
-    std::stringstream ss(v);
-    std::string part;
-    std::vector<std::string> parts;
-    while (std::getline(ss, part, ',')) parts.push_back(part);
-    if (parts.size() != 3)
-        usageError(flag + " needs X,Y,Z (three numbers separated by commas), got '" + v + "'");
-    std::string out = "[";
-    for (size_t i = 0; i < 3; ++i) {
-        char* end = nullptr;
-        const double d = std::strtod(parts[i].c_str(), &end);
-        if (end == parts[i].c_str() || *end != '\0' || !std::isfinite(d))
-            usageError(flag + ": '" + parts[i] + "' is not a finite number");
-        // the number as read ("5." and "+5" are numbers here, not JSON), exactly
-        char buf[32];
-        std::snprintf(buf, sizeof buf, "%.17g", d);
-        if (i > 0) out += ',';
-        out += buf;
-    }
-    return out + "]";
-}
-
-Args parseArgs(int argc, char** argv) {
-    Args a;
-    if (argc < 2) usageError("missing command");
-    const std::string cmd = argv[1];
-    if (cmd == "--help" || cmd == "-h" || cmd == "help") {
-        std::cout << kHelp;
-        std::exit(kExitOk);
-    }
-    if (cmd == "--version") {
-        std::cout << "maxload-cli " << MAXLOAD_VERSION << "\n";
-        std::exit(kExitOk);
-    }
-    if (cmd != "solve") usageError("unknown command '" + cmd + "' (solve, sweep or bench)");
-    for (int i = 2; i < argc; ++i) {
-        const std::string opt = argv[i];
-        auto value = [&]() -> std::string {
-            if (i + 1 >= argc) usageError(opt + " needs a value");
-            return argv[++i];
-        };
-        if (opt == "--help" || opt == "-h") {
-            std::cout << kHelp;
-            std::exit(kExitOk);
-        } else if (opt == "--points")
-            a.sets.emplace_back("task.points", value());
-        else if (opt == "--duration")
-            a.sets.emplace_back("task.duration", value());
-        else if (opt == "--start")
-            a.sets.emplace_back("task.start", vectorJson(opt, value()));
-        else if (opt == "--goal")
-            a.sets.emplace_back("task.goal", vectorJson(opt, value()));
-        else if (opt == "--max-iterations")
-            a.sets.emplace_back("solver.max_iterations", value());
-        else if (opt == "--lp") {
-            const std::string v = value();
-            if (v != "sparse" && v != "condensed")
-                usageError("--lp must be 'sparse' or 'condensed', not '" + v + "'");
-            a.sets.emplace_back("solver.lp", "\"" + v + "\"");
-            if (v == "condensed") { // the paper's eq. (45): euler, and no smoothing (simplex)
-                a.sets.emplace_back("solver.transcription", "\"euler\"");
-                a.sets.emplace_back("solver.torque_rate_weight", "0");
-            }
-        } else if (opt == "--set") {
-            const std::string kv = value();
-            const auto eq = kv.find('=');
-            if (eq == std::string::npos || eq == 0)
-                usageError("--set needs KEY=VALUE, got '" + kv + "'");
-            a.sets.emplace_back(kv.substr(0, eq), kv.substr(eq + 1));
-        } else if (opt == "--csv")
-            a.csv = value();
-        else if (opt == "--json")
-            a.json = value();
-        else if (opt == "--quiet" || opt == "-q")
-            a.quiet = true;
-        else if (opt == "--check-lps")
-            a.checkLps = true;
-        else if (opt == "--verbose" || opt == "-v")
-            a.verbose = true;
-        else if (!opt.empty() && opt[0] == '-')
-            usageError("unknown option '" + opt + "'");
-        else if (a.scene.empty())
-            a.scene = opt;
-        else
-            usageError("more than one scene file given ('" + a.scene + "', '" + opt + "')");
-    }
-    if (a.scene.empty()) usageError("solve needs a SCENE file");
-    cli::checkOutputPath("--csv", a.csv);
-    cli::checkOutputPath("--json", a.json);
-    return a;
-}
-
 void printIteration(const IterationReport& it) {
     std::printf(
         "%5d  %-6s  %10.6f  %-8s  %8.4g  %9.2e  %9.3g  %9.2e  %5d x %-5d  %7.3f  %s (%lld)\n",
@@ -217,7 +117,7 @@ void printCertificate(const IterationReport& it) {
 }
 
 /// Exit 3 without a result: the JSON (if asked for) says so; there is no trajectory for a CSV.
-int writeFailure(const Args& args, const Scenario& sc, const std::string& message) {
+int writeFailure(const SolveArgs& args, const Scenario& sc, const std::string& message) {
     try {
         if (!args.json.empty())
             writeFileAtomically(args.json, jsonFileText(failureSummaryJson(sc, message)));
@@ -227,21 +127,9 @@ int writeFailure(const Args& args, const Scenario& sc, const std::string& messag
     return kExitNotSolved;
 }
 
-} // namespace
-
-int main(int argc, char** argv) {
-    if (argc >= 2 && (std::strcmp(argv[1], "sweep") == 0 || std::strcmp(argv[1], "bench") == 0)) {
-        std::signal(SIGINT, onSignal);
-        std::signal(SIGTERM, onSignal);
-        for (int i = 2; i < argc; ++i)
-            if (std::strcmp(argv[i], "--help") == 0 || std::strcmp(argv[i], "-h") == 0) {
-                std::cout << kHelp;
-                return kExitOk;
-            }
-        return std::strcmp(argv[1], "sweep") == 0 ? cli::sweepCommand(argc, argv, g_cancel)
-                                                  : cli::benchCommand(argc, argv, g_cancel);
-    }
-    const Args args = parseArgs(argc, argv);
+/// maxload-cli solve: the scene loaded with the overrides, the ILP with its per-LP table, the
+/// report, the files.
+int solveCommand(const SolveArgs& args) {
     LoadedScenario loaded;
     try {
         Json doc = readSceneFile(args.scene);
@@ -303,4 +191,38 @@ int main(int argc, char** argv) {
         return kExitBadInput;
     }
     return r.status == IlpStatus::Converged ? kExitOk : kExitNotSolved;
+}
+
+/// A usage error as docs/cli.md prints it.
+int usageError(const std::string& message) {
+    std::cerr << "maxload-cli: " << message << "\nTry 'maxload-cli --help'.\n";
+    return kExitBadInput;
+}
+} // namespace
+
+int main(int argc, char** argv) {
+    cli::CommandLine line;
+    try {
+        line = cli::parseCommandLine(argc, argv);
+    } catch (const cli::UsageError& e) {
+        return usageError(e.what());
+    }
+    using Command = cli::CommandLine::Command;
+    switch (line.command) {
+    case Command::Help:
+        std::cout << kHelp;
+        return kExitOk;
+    case Command::Version:
+        std::cout << "maxload-cli " << MAXLOAD_VERSION << "\n";
+        return kExitOk;
+    case Command::Solve:
+        break;
+    case Command::Sweep:
+    case Command::Bench:
+        std::signal(SIGINT, onSignal);
+        std::signal(SIGTERM, onSignal);
+        return line.command == Command::Sweep ? cli::sweepCommand(line.sweep, g_cancel)
+                                              : cli::benchCommand(line.bench, g_cancel);
+    }
+    return solveCommand(line.solve);
 }

@@ -1,0 +1,257 @@
+#include "cli_options.h"
+
+#include "model/Scenario.h"
+
+#include <CLI/CLI.hpp>
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <functional>
+#include <sstream>
+#include <thread>
+
+namespace maxload::cli {
+
+void checkOutputPath(const std::string& option, const std::string& path) {
+    if (path.empty()) return;
+    namespace fs = std::filesystem;
+    std::error_code ec;
+    if (fs::is_directory(fs::status(path, ec)))
+        throw UsageError(option + " " + path + ": is a directory, not a file");
+    const fs::path parent = fs::path(path).parent_path();
+    if (!parent.empty() && !fs::is_directory(fs::status(parent, ec)))
+        throw UsageError(option + " " + path + ": the folder '" + parent.string() +
+                         "' does not exist");
+    // the same temporary file the atomic write uses, created and removed again
+    const std::string probe = path + ".tmp-maxload";
+    {
+        std::ofstream f(probe, std::ios::binary | std::ios::trunc);
+        if (!f) throw UsageError(option + " " + path + ": cannot write a file there");
+    }
+    std::remove(probe.c_str());
+}
+
+namespace {
+
+double parseNumber(const std::string& flag, const std::string& v) {
+    char* end = nullptr;
+    const double d = std::strtod(v.c_str(), &end);
+    if (v.empty() || *end != '\0' || !std::isfinite(d))
+        throw UsageError(flag + ": '" + v + "' is not a finite number");
+    return d;
+}
+
+int parseCount(const std::string& flag, const std::string& v, int lo, int hi) {
+    const double d = parseNumber(flag, v);
+    if (d != std::floor(d) || d < lo || d > hi)
+        throw UsageError(flag + " must be a whole number from " + std::to_string(lo) + " to " +
+                         std::to_string(hi) + ", not '" + v + "'");
+    return static_cast<int>(d);
+}
+
+std::vector<std::string> split(const std::string& v) {
+    std::vector<std::string> parts;
+    std::stringstream ss(v);
+    std::string part;
+    while (std::getline(ss, part, ',')) parts.push_back(part);
+    return parts;
+}
+
+std::vector<int> parseList(const std::string& flag, const std::string& v, int lo, int hi) {
+    std::vector<int> out;
+    for (const std::string& part : split(v)) out.push_back(parseCount(flag, part, lo, hi));
+    if (out.empty()) throw UsageError(flag + " needs a comma-separated list");
+    return out;
+}
+
+/// X,Y,Z as a JSON array, each number exactly as read ("5." and "+5" are numbers here).
+std::string vectorJson(const std::string& flag, const std::string& v) {
+    const std::vector<std::string> parts = split(v);
+    if (parts.size() != 3)
+        throw UsageError(flag + " needs X,Y,Z (three numbers separated by commas), got '" + v +
+                         "'");
+    std::string out = "[";
+    for (size_t i = 0; i < 3; ++i) {
+        char* end = nullptr;
+        const double d = std::strtod(parts[i].c_str(), &end);
+        if (end == parts[i].c_str() || *end != '\0' || !std::isfinite(d))
+            throw UsageError(flag + ": '" + parts[i] + "' is not a finite number");
+        char buf[32];
+        std::snprintf(buf, sizeof buf, "%.17g", d);
+        out += (i > 0 ? "," : "") + std::string(buf);
+    }
+    return out + "]";
+}
+
+std::vector<std::string> parseBackends(const std::string& flag, const std::string& v) {
+    if (v == "none") return {};
+    std::vector<std::string> out;
+    for (const std::string& b : split(v))
+        if (b == "interior-point" || b == "clp" || b == "simplex")
+            out.push_back(b);
+        else
+            throw UsageError(flag + ": '" + b +
+                             "' is not a backend (interior-point, clp, simplex)");
+    return out;
+}
+
+/// One command's option table: each option's value goes to its handler as it is read (so
+/// that --set and the shorthands apply in the order given), the SCENE is the one positional.
+class OptionTable {
+public:
+    OptionTable() {
+        app_.set_help_flag();
+        app_.allow_extras(); // unknown options and extra files are named in docs/cli.md's words
+        app_.add_flag("-h,--help", help_);
+    }
+    void value(const std::string& names, std::function<void(const std::string&)> handler) {
+        app_.add_option_function<std::string>(names, std::move(handler))
+            ->trigger_on_parse()
+            ->multi_option_policy(CLI::MultiOptionPolicy::TakeAll);
+    }
+    void flag(const std::string& names, bool& on) { app_.add_flag(names, on); }
+
+    /// Parses argv[first..]; false: --help was asked for. `scene` gets the positional.
+    bool parse(int argc, const char* const* argv, int first, std::string& scene) {
+        std::vector<std::string> args(argv + first, argv + argc);
+        std::reverse(args.begin(), args.end()); // CLI11 reads a vector from its back
+        try {
+            app_.parse(args);
+        } catch (const CLI::ArgumentMismatch& e) { // "--json: 1 required TEXT missing"
+            const std::string what = e.what();
+            throw UsageError(what.substr(0, what.find(':')) + " needs a value");
+        } catch (const CLI::ParseError& e) {
+            throw UsageError(e.what());
+        }
+        if (help_) return false;
+        for (const std::string& extra : app_.remaining()) {
+            if (!extra.empty() && extra[0] == '-')
+                throw UsageError("unknown option '" + extra + "'");
+            if (!scene.empty())
+                throw UsageError("more than one scene file given ('" + scene + "', '" + extra +
+                                 "')");
+            scene = extra;
+        }
+        return true;
+    }
+
+private:
+    CLI::App app_;
+    bool help_ = false;
+};
+
+bool parseSolve(int argc, const char* const* argv, SolveArgs& a) {
+    OptionTable t;
+    auto set = [&](const char* path) {
+        return [&a, path](const std::string& v) { a.sets.emplace_back(path, v); };
+    };
+    t.value("--points", set("task.points"));
+    t.value("--duration", set("task.duration"));
+    t.value("--max-iterations", set("solver.max_iterations"));
+    t.value("--start", [&](const std::string& v) {
+        a.sets.emplace_back("task.start", vectorJson("--start", v));
+    });
+    t.value("--goal", [&](const std::string& v) {
+        a.sets.emplace_back("task.goal", vectorJson("--goal", v));
+    });
+    t.value("--lp", [&](const std::string& v) {
+        if (v != "sparse" && v != "condensed")
+            throw UsageError("--lp must be 'sparse' or 'condensed', not '" + v + "'");
+        a.sets.emplace_back("solver.lp", "\"" + v + "\"");
+        if (v == "condensed") { // the paper's eq. (45): euler, and no smoothing (simplex)
+            a.sets.emplace_back("solver.transcription", "\"euler\"");
+            a.sets.emplace_back("solver.torque_rate_weight", "0");
+        }
+    });
+    t.value("--set", [&](const std::string& kv) {
+        const auto eq = kv.find('=');
+        if (eq == std::string::npos || eq == 0)
+            throw UsageError("--set needs KEY=VALUE, got '" + kv + "'");
+        a.sets.emplace_back(kv.substr(0, eq), kv.substr(eq + 1));
+    });
+    t.value("--csv", [&](const std::string& v) { a.csv = v; });
+    t.value("--json", [&](const std::string& v) { a.json = v; });
+    t.flag("-q,--quiet", a.quiet);
+    t.flag("-v,--verbose", a.verbose);
+    t.flag("--check-lps", a.checkLps);
+    if (!t.parse(argc, argv, 2, a.scene)) return false;
+    if (a.scene.empty()) throw UsageError("solve needs a SCENE file");
+    checkOutputPath("--csv", a.csv);
+    checkOutputPath("--json", a.json);
+    return true;
+}
+
+bool parseSweep(int argc, const char* const* argv, SweepArgs& a) {
+    OptionTable t;
+    SweepSpec& s = a.spec;
+    s.jobs = std::max(1, static_cast<int>(std::thread::hardware_concurrency()));
+    bool haveFrom = false, haveTo = false, haveSteps = false;
+    t.value("--param", [&](const std::string& v) { s.parameter = v; });
+    t.value("--from",
+            [&](const std::string& v) { s.from = parseNumber("--from", v), haveFrom = true; });
+    t.value("--to", [&](const std::string& v) { s.to = parseNumber("--to", v), haveTo = true; });
+    t.value("--steps", [&](const std::string& v) {
+        s.steps = parseCount("--steps", v, 1, 100000), haveSteps = true;
+    });
+    t.value("--jobs", [&](const std::string& v) { s.jobs = parseCount("--jobs", v, 1, 256); });
+    t.value("--set", [&](const std::string& v) { s.overrides.push_back(v); });
+    t.value("--csv", [&](const std::string& v) { a.csv = v; });
+    t.flag("-q,--quiet", a.quiet);
+    if (!t.parse(argc, argv, 2, a.scene)) return false;
+    if (a.scene.empty()) throw UsageError("sweep needs a SCENE file");
+    if (s.parameter.empty()) throw UsageError("sweep needs --param PATH (e.g. task.duration)");
+    if (!haveFrom || !haveTo || !haveSteps)
+        throw UsageError("sweep needs --from, --to and --steps");
+    checkOutputPath("--csv", a.csv);
+    return true;
+}
+
+bool parseBench(int argc, const char* const* argv, BenchArgs& a) {
+    OptionTable t;
+    t.value("--points",
+            [&](const std::string& v) { a.points = parseList("--points", v, 2, kMaxPoints); });
+    t.value("--condensed", [&](const std::string& v) {
+        a.condensed =
+            v == "none" ? std::vector<int>{} : parseList("--condensed", v, 2, kMaxCondensedPoints);
+    });
+    t.value("--condensed-iterations", [&](const std::string& v) {
+        a.condensedIterations = parseCount("--condensed-iterations", v, 1, 1000);
+    });
+    t.value("--sweep-steps",
+            [&](const std::string& v) { a.sweepSteps = parseCount("--sweep-steps", v, 0, 10000); });
+    t.value("--jobs", [&](const std::string& v) { a.jobs = parseList("--jobs", v, 1, 256); });
+    t.value("--json", [&](const std::string& v) { a.json = v; });
+    t.value("--lp-backends",
+            [&](const std::string& v) { a.backends = parseBackends("--lp-backends", v); });
+    if (!t.parse(argc, argv, 2, a.scene)) return false;
+    if (a.scene.empty()) throw UsageError("bench needs a SCENE file");
+    return true;
+}
+} // namespace
+
+CommandLine parseCommandLine(int argc, const char* const* argv) {
+    using Command = CommandLine::Command;
+    CommandLine c;
+    if (argc < 2) throw UsageError("missing command");
+    const std::string cmd = argv[1];
+    if (cmd == "--help" || cmd == "-h" || cmd == "help") return c;
+    if (cmd == "--version") {
+        c.command = Command::Version;
+        return c;
+    }
+    bool parsed = false;
+    if (cmd == "solve")
+        parsed = parseSolve(argc, argv, c.solve), c.command = Command::Solve;
+    else if (cmd == "sweep")
+        parsed = parseSweep(argc, argv, c.sweep), c.command = Command::Sweep;
+    else if (cmd == "bench")
+        parsed = parseBench(argc, argv, c.bench), c.command = Command::Bench;
+    else
+        throw UsageError("unknown command '" + cmd + "' (solve, sweep or bench)");
+    if (!parsed) c.command = Command::Help;
+    return c;
+}
+
+} // namespace maxload::cli

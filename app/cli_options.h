@@ -1,0 +1,62 @@
+#pragma once
+// maxload-cli's command line: one table of options per command (CLI11), read into plain
+// structs. Nothing here exits: a bad command line throws UsageError, whose message is one of
+// docs/cli.md's ("Usage errors"), and main prints it and exits with status 2.
+
+#include "sweep/ParameterSweep.h"
+
+#include <stdexcept>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace maxload::cli {
+
+/// Exit status of every command: converged; bad scene or arguments; infeasible, cancelled or
+/// not converged.
+constexpr int kExitOk = 0, kExitBadInput = 2, kExitNotSolved = 3;
+
+struct UsageError : std::runtime_error {
+    using std::runtime_error::runtime_error;
+};
+
+/// Before any work: an output file given with `option` must be writable where it is named (its
+/// folder exists, it is not a folder itself, a file can be created there); else a UsageError,
+/// so that no computed result is lost to a bad path.
+void checkOutputPath(const std::string& option, const std::string& path);
+
+struct SolveArgs {
+    std::string scene;
+    std::vector<std::pair<std::string, std::string>> sets; ///< dotted path, value, in order
+    std::string csv, json;
+    bool quiet = false, verbose = false, checkLps = false;
+};
+
+struct SweepArgs {
+    SweepSpec spec;
+    std::string scene, csv;
+    bool quiet = false;
+};
+
+struct BenchArgs {
+    std::string scene, json;
+    std::vector<int> points{50, 100, 200, 400, 800};
+    std::vector<int> condensed{50, 100}; ///< m = 200: 33 s per LP (measured)
+    int condensedIterations = 3;
+    int sweepSteps = 25;
+    std::vector<int> jobs{1, 2};
+    std::vector<std::string> backends; ///< --lp-backends: none by default (lp_solve is O(m^2))
+};
+
+struct CommandLine {
+    enum class Command { Help, Version, Solve, Sweep, Bench };
+    Command command = Command::Help;
+    SolveArgs solve;
+    SweepArgs sweep;
+    BenchArgs bench;
+};
+
+/// argv as maxload-cli reads it; throws UsageError.
+CommandLine parseCommandLine(int argc, const char* const* argv);
+
+} // namespace maxload::cli
