@@ -8,11 +8,11 @@ add_library(maxload_core STATIC
     kinematics/Kinematics.cpp
     dynamics/Dynamics.cpp
     trajectory/Trajectory.cpp
-    ilp/LpSolveModel.cpp
-    ilp/InteriorPoint.cpp
-    ilp/ClpModel.cpp
-    ilp/LpCertificate.cpp
-    ilp/LpPolicy.cpp
+    lp/LpSolveModel.cpp
+    lp/InteriorPoint.cpp
+    lp/ClpModel.cpp
+    lp/LpCertificate.cpp
+    lp/LpPolicy.cpp
     sweep/ParameterSweep.cpp
     geometry/CollisionWorld.cpp
     geometry/Clearance.cpp
@@ -27,7 +27,7 @@ add_library(maxload_core STATIC
     constraints/EndState.cpp
     ilp/IlpSolver.cpp
     io/Export.cpp
-    io/ResultReport.cpp
+    report/ResultReport.cpp
     io/Format.cpp
 )
 target_include_directories(maxload_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

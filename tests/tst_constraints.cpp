@@ -8,7 +8,7 @@
 #include "constraints/ConstraintFamily.h"
 #include "geometry/Clearance.h"
 #include "ilp/IlpSolver.h"
-#include "io/ResultReport.h"
+#include "report/ResultReport.h"
 #include "transcription/Transcription.h"
 
 using namespace maxload;

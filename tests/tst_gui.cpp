@@ -267,7 +267,7 @@ void TstGui::closedLoopVerdictShown() {
     const auto* browser = w.findChild<QTextBrowser*>();
     const QString text = browser->toPlainText(), html = browser->toHtml();
     QVERIFY2(text.contains("Closed loop"), qPrintable(text));
-    // the statement the CLI prints (io/ResultReport.h), verdict first
+    // the statement the CLI prints (report/ResultReport.h), verdict first
     QVERIFY2(text.contains(executable ? "motors' full windows): executable\ntool within"
                                       : "motors' full windows): NOT executable"),
              qPrintable(text));

@@ -396,8 +396,8 @@ QString lineHtml(const ReportLine& l) {
     return colour.isEmpty() ? text : QString("<span style='color:%1'>%2</span>").arg(colour, text);
 }
 
-/// A section of the report (io/ResultReport.h) as a paragraph: its title in bold, capitalized as
-/// a heading, its statements one per line; the untitled headline larger.
+/// A section of the report (report/ResultReport.h) as a paragraph: its title in bold, capitalized
+/// as a heading, its statements one per line; the untitled headline larger.
 QString sectionHtml(const ReportSection& s) {
     QStringList lines;
     for (const ReportLine& l : s.lines) lines << lineHtml(l);

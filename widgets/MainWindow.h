@@ -3,8 +3,8 @@
 // result and its checks. (The editors, result charts and 3D view of issue 3 build on this.)
 
 #include "SolverRunner.h"
-#include "io/ResultReport.h"
 #include "model/Scenario.h"
+#include "report/ResultReport.h"
 
 #include "scene/SceneLoader.h"
 
@@ -97,7 +97,7 @@ private:
     LoadHistoryChart* chart_;
     ResultCharts* results_;
     std::optional<IlpResult> result_;
-    std::optional<ResultReport> report_; ///< of result_ (io/ResultReport.h)
+    std::optional<ResultReport> report_; ///< of result_ (report/ResultReport.h)
     SceneEditor* editor_;
     JointTable* joints_;
     RobotView* robot_ = nullptr; ///< only where OpenGL renders (not the offscreen platform)

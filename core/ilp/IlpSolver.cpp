@@ -1,9 +1,9 @@
 #include "ilp/IlpSolver.h"
 
 #include "dynamics/Dynamics.h"
-#include "ilp/LpPolicy.h"
 #include "io/Format.h"
 #include "kinematics/Kinematics.h"
+#include "lp/LpPolicy.h"
 #include "scene/SceneError.h"
 
 #include <chrono>

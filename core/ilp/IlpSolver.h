@@ -17,7 +17,7 @@
 #include "constraints/ConstraintFamily.h"
 #include "geometry/Clearance.h"
 #include "ilp/LinearizedProblem.h"
-#include "ilp/LpPolicy.h"
+#include "lp/LpPolicy.h"
 #include "model/Scenario.h"
 #include "trajectory/Trajectory.h"
 

@@ -10,7 +10,7 @@
 // Constraints on states (joint limits, trust-region box, torque-speed windows eqs. 34-37,
 // end-state tolerances eqs. 32-33) are written once, on X(j), and each form places them.
 
-#include "ilp/LinearProgram.h"
+#include "lp/LinearProgram.h"
 #include "model/RobotModel.h"
 
 #include <atomic>

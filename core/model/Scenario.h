@@ -2,7 +2,7 @@
 // A scenario: the robot, the point-to-point task and the solver settings, as one value.
 
 #include "geometry/CollisionWorld.h"
-#include "ilp/LinearProgram.h"
+#include "lp/LinearProgram.h"
 #include "model/RobotModel.h"
 
 #include <string>
@@ -42,7 +42,7 @@ struct Task {
 enum class LpForm { Sparse, Condensed };
 /// How continuous time becomes nodes (transcription/Transcription.h).
 enum class Transcription { Euler, Trapezoidal };
-/// The LP algorithm (ilp/LinearProgram.h): interior point with the simplex as fallback, or the
+/// The LP algorithm (lp/LinearProgram.h): interior point with the simplex as fallback, or the
 /// simplex alone.
 using LpAlgorithm = LpMethod;
 

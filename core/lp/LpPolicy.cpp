@@ -1,4 +1,4 @@
-#include "ilp/LpPolicy.h"
+#include "lp/LpPolicy.h"
 
 #include <algorithm>
 

@@ -23,7 +23,7 @@
 // problem) make the matrix quasi-definite, so LDL' exists for any symmetric ordering, free
 // columns included; iterative refinement against the unregularized matrix removes their bias.
 
-#include "ilp/LinearProgram.h"
+#include "lp/LinearProgram.h"
 
 #include "io/Format.h"
 

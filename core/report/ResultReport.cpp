@@ -1,4 +1,4 @@
-#include "io/ResultReport.h"
+#include "report/ResultReport.h"
 
 #include "io/Export.h"
 #include "io/Format.h"

@@ -1,4 +1,4 @@
-#include "ilp/LinearProgram.h"
+#include "lp/LinearProgram.h"
 
 #include <algorithm>
 #include <chrono>

@@ -1,7 +1,7 @@
 // The COIN-OR Clp backend: one ClpSimplex per solve, built from a LinearProgram, solved by the
 // dual simplex after presolve, every status mapped.
 
-#include "ilp/LinearProgram.h"
+#include "lp/LinearProgram.h"
 
 #include <ClpEventHandler.hpp>
 #include <ClpSimplex.hpp>

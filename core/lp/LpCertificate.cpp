@@ -15,7 +15,7 @@
 // reduced cost counts in the gap; only where no bound exists is it a dual residual. Everything
 // is measured in d = x - x_ref (LinearProgram::reference), the step the ILP's LPs are about.
 
-#include "ilp/LinearProgram.h"
+#include "lp/LinearProgram.h"
 
 #include <algorithm>
 #include <cmath>
