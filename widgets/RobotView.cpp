@@ -2,7 +2,6 @@
 
 #include "transcription/Transcription.h"
 
-#include "dynamics/RigidBodyAlgorithms.h"
 #include "kinematics/Kinematics.h"
 
 #include <QComboBox>
@@ -382,7 +381,8 @@ void RobotView::buildScene() {
         linkMaterials_.push_back(mat);
         (void)i, (void)c;
     }
-    // load: a sphere whose volume follows m_L (density of aluminium, 2700 kg/m^3)
+    // load: a sphere of the scene's load body, or one whose volume follows m_L
+    // (SceneGeometry::displayedLoadRadius)
     auto* sphere = new Qt3DExtras::QSphereMesh;
     sphere->setRadius(1.0f);
     sphere->setRings(24), sphere->setSlices(24);
@@ -460,9 +460,8 @@ void RobotView::updatePose() {
     const int j = std::min(int(std::floor(s)), t->points - 1);
     const double f = s - j;
     const VecX q = positionAt(*t, j, f);
-    std::vector<rb::FrameState<double>> fr;
-    const VecX zero = VecX::Zero(m.dof());
-    rb::forwardPass<double>(m, q, zero, zero, Vec3::Zero(), fr);
+    const std::vector<Eigen::Isometry3d> frames = jointFrames(m, q);
+    auto origin = [&](int i) -> Vec3 { return frames[size_t(i)].translation(); };
     const int node = std::clamp(int(std::lround(s)), 0, t->points);
     // highlights at this instant
     nearSingular_ = std::fabs(augmentedJacobianDeterminant(m, t->q.col(node))) <
@@ -478,11 +477,11 @@ void RobotView::updatePose() {
                 t->tau(i, node) <= mo.lower(t->qd(i, node), r) + tol)
                 atLimit_.push_back(i);
         }
-    const Vec3 tool = fr[size_t(m.toolParent())].p + fr[size_t(m.toolParent())].R * m.toolPoint();
+    const Vec3 tool = toolPosition(m, q);
     for (size_t k = 0; k < segments_.size(); ++k) {
         const auto [i, c] = segments_[k];
-        const Vec3 a = fr[size_t(i)].p;
-        const Vec3 b = c >= 0 ? fr[size_t(c)].p : tool;
+        const Vec3 a = origin(i);
+        const Vec3 b = c >= 0 ? origin(c) : tool;
         Vec3 bb = b;
         if ((b - a).norm() < 1e-9) bb = a + Vec3(0, 0, -0.6); // a joint with no offset: a column
         placeSegment(linkTransforms_[k], qv(a), qv(bb));
@@ -493,10 +492,8 @@ void RobotView::updatePose() {
     if (baseTransform_)
         for (int i = 0; i < m.dof(); ++i)
             if (m.joint(i).parent < 0)
-                baseTransform_->setTranslation(qv(fr[size_t(i)].p) + QVector3D(0, 0, -0.6f));
-    loadRadius_ = sc_->geometry.hasLoad()
-                      ? float(sc_->geometry.loadRadiusAt(t->loadMass))
-                      : float(std::cbrt(3.0 * std::max(t->loadMass, 1e-6) / (4.0 * M_PI * 2700.0)));
+                baseTransform_->setTranslation(qv(origin(i)) + QVector3D(0, 0, -0.6f));
+    loadRadius_ = float(sc_->geometry.displayedLoadRadius(t->loadMass));
     loadTransform_->setTranslation(qv(tool));
     loadTransform_->setScale(loadRadius_);
     // collision bodies at this pose; closer than d_min turns red

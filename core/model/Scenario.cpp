@@ -28,4 +28,10 @@ double SceneGeometry::loadRadiusAt(double loadMass) const {
         1e-3, std::cbrt(3.0 * std::max(loadMass, 0.0) / (4.0 * std::numbers::pi * loadDensity)));
 }
 
+double SceneGeometry::displayedLoadRadius(double loadMass) const {
+    if (hasLoad()) return loadRadiusAt(loadMass);
+    constexpr double kAluminium = 2700.0; // kg/m^3
+    return std::cbrt(3.0 * std::max(loadMass, 1e-6) / (4.0 * std::numbers::pi * kAluminium));
+}
+
 } // namespace maxload

@@ -150,6 +150,9 @@ struct SceneGeometry {
     bool hasLoad() const { return loadRadius > 0 || loadDensity > 0; }
     /// The load sphere's radius at m_L (kg), m.
     double loadRadiusAt(double loadMass) const;
+    /// The sphere the app draws for the load: the load body (hasLoad()), else a sphere of
+    /// aluminium (2700 kg/m^3) of mass m_L, so that its size shows the load; m.
+    double displayedLoadRadius(double loadMass) const;
 };
 
 /// The closed-loop execution check (checks/Tracking.h): computed-torque PD feedback on the plan.
