@@ -1,6 +1,7 @@
 #include "cli_batch.h"
 
 #include "io/Export.h"
+#include "io/Format.h"
 #include "scene/SceneLoader.h"
 #include "sweep/ParameterSweep.h"
 #include <chrono>
@@ -240,69 +241,110 @@ void printBackendTable(const std::vector<SolveFigures>& rows,
 
 } // namespace
 
-int benchCommand(const BenchArgs& args, const std::atomic<bool>& cancel) {
-    const std::string &scene = args.scene, &jsonOut = args.json;
-    const std::vector<int>&points = args.points, &condensed = args.condensed, &jobsList = args.jobs;
-    const int condensedIterations = args.condensedIterations, sweepSteps = args.sweepSteps;
-    const std::vector<std::string>& backends = args.backends;
-    const std::optional<Json> loaded = loadDocument(scene);
-    if (!loaded) return kExitBadInput;
-    const Json& doc = *loaded;
-    const auto tmp = std::filesystem::temp_directory_path() /
-                     ("maxload-bench-" + std::to_string(getpid()) + ".json");
-    Json report;
-    report["scene"] = scene;
-    report["hardware_threads"] = std::thread::hardware_concurrency();
+namespace {
+/// The bench's sections (docs/benchmarks.md), each printing its table as it goes; a child
+/// process per solve writes its JSON summary to `tmp`.
+class Bench {
+public:
+    Bench(const BenchArgs& args, const Json& doc, const std::atomic<bool>& cancel)
+        : a_(args), doc_(doc), cancel_(cancel),
+          tmp_((std::filesystem::temp_directory_path() /
+                ("maxload-bench-" + std::to_string(getpid()) + ".json"))
+                   .string()) {}
+    ~Bench() { std::filesystem::remove(tmp_); }
 
-    std::printf("MaxLoad %s bench: %s (%u hardware threads)\n", MAXLOAD_VERSION, scene.c_str(),
-                std::thread::hardware_concurrency());
-    std::printf("\n1) Sparse LP (interior point), whole ILP per m, one child process each; "
-                "s/iteration = solve time / LP solves, x (m0) = that against the first m\n");
-    std::vector<SolveFigures> sparse;
-    for (int m : points) {
-        if (cancel) break;
-        std::printf("  m = %d ...\n", m);
-        std::fflush(stdout);
-        sparse.push_back(benchSolve(scene, m, false, 0, tmp.string()));
-        sparse.back().backend = "default";
+    /// 1) the whole ILP of the sparse form per m.
+    void sparseForm() {
+        std::printf("\n1) Sparse LP (interior point), whole ILP per m, one child process each; "
+                    "s/iteration = solve time / LP solves, x (m0) = that against the first m\n");
+        for (int m : a_.points) {
+            if (cancel_) break;
+            std::printf("  m = %d ...\n", m);
+            std::fflush(stdout);
+            sparse_.push_back(benchSolve(a_.scene, m, false, 0, tmp_));
+            sparse_.back().backend = "default";
+        }
+        printSolveTable(sparse_);
     }
-    printSolveTable(sparse);
-
-    std::vector<SolveFigures> cond;
-    if (!condensed.empty()) {
+    /// 2) the condensed form's first LP solves, for comparison.
+    void condensedForm() {
+        if (a_.condensed.empty()) return;
         std::printf(
             "\n2) Condensed LP (eq. 45, simplex), first %d LP solves per m, for comparison\n",
-            condensedIterations);
-        for (int m : condensed) {
-            if (cancel) break;
-            cond.push_back(benchSolve(scene, m, true, condensedIterations, tmp.string()));
+            a_.condensedIterations);
+        for (int m : a_.condensed) {
+            if (cancel_) break;
+            condensed_.push_back(benchSolve(a_.scene, m, true, a_.condensedIterations, tmp_));
         }
-        printSolveTable(cond);
+        printSolveTable(condensed_);
     }
-    std::vector<SolveFigures> byBackend;
-    if (!backends.empty() && !cancel) {
-        // The same problem on each backend: lp_method "simplex" would drop the default torque
-        // smoothing, so the interior point's weight is passed on as it is.
-        const double rateWeight = scenarioFromJson(doc).scenario.solver.torqueRateWeight;
+    /// 4) each LP backend alone. The same problem on each: lp_method "simplex" would drop the
+    /// default torque smoothing, so the interior point's weight is passed on as it is.
+    void backendsAlone() {
+        if (a_.backends.empty() || cancel_) return;
+        const double rateWeight = scenarioFromJson(doc_).scenario.solver.torqueRateWeight;
         std::printf("\n4) LP backends alone (solver.lp_method), whole ILP per m, the same "
                     "torque_rate_weight %g; x (ip) = against section 1\n",
                     rateWeight);
-        char weight[64];
-        std::snprintf(weight, sizeof weight, "solver.torque_rate_weight=%.17g", rateWeight);
-        for (int m : points)
-            for (const auto& b : backends) {
-                if (cancel) break;
+        const std::string weight = formatted("solver.torque_rate_weight=%.17g", rateWeight);
+        for (int m : a_.points)
+            for (const auto& b : a_.backends) {
+                if (cancel_) break;
                 std::printf("  m = %d, %s ...\n", m, b.c_str());
                 std::fflush(stdout);
-                byBackend.push_back(
-                    benchSolve(scene, m, false, 0, tmp.string(),
+                byBackend_.push_back(
+                    benchSolve(a_.scene, m, false, 0, tmp_,
                                {"--set", "solver.lp_method=" + b, "--set", weight}));
-                byBackend.back().backend = b;
+                byBackend_.back().backend = b;
             }
-        printBackendTable(byBackend, sparse);
+        printBackendTable(byBackend_, sparse_);
     }
-    std::filesystem::remove(tmp);
-    auto figuresJson = [](const std::vector<SolveFigures>& v) {
+    /// 3) a duration sweep on each number of jobs: its speed-up and whether the results agree.
+    Json sweep() {
+        Json sweeps = Json::array();
+        if (a_.sweepSteps <= 0 || cancel_) return sweeps;
+        std::printf("\n3) Sweep of task.duration from 1.6 to 4.0 s in %d steps\n", a_.sweepSteps);
+        SweepSpec spec;
+        spec.parameter = "task.duration";
+        spec.from = 1.6, spec.to = 4.0, spec.steps = a_.sweepSteps;
+        std::vector<SweepResult> runs;
+        const int first = a_.jobs.front();
+        for (int jobs : a_.jobs) {
+            spec.jobs = jobs;
+            runs.push_back(runSweep(doc_, spec, {}, &cancel_));
+            const SweepResult& r = runs.back();
+            double maxDiff = 0.0;
+            for (size_t k = 0; k < r.points.size(); ++k)
+                maxDiff = std::max(
+                    maxDiff, std::fabs(r.points[k].loadMass - runs.front().points[k].loadMass));
+            int converged = 0;
+            for (const auto& p : r.points) converged += p.ran && p.status == IlpStatus::Converged;
+            const double speedup = runs.front().seconds / r.seconds;
+            std::printf("  %d job(s): %8.3f s   speed-up %.2fx against %d job(s)   %d/%zu "
+                        "converged   max |m_L - m_L(%d job)| = %.3g kg\n",
+                        jobs, r.seconds, speedup, first, converged, r.points.size(), first,
+                        maxDiff);
+            sweeps.push_back({{"jobs", jobs},
+                              {"seconds", r.seconds},
+                              {"speedup", speedup},
+                              {"converged", converged},
+                              {"max_load_difference_kg", maxDiff}});
+        }
+        return sweeps;
+    }
+    /// The figures for --json (docs/benchmarks.json).
+    Json figures() const {
+        Json report;
+        report["scene"] = a_.scene;
+        report["hardware_threads"] = std::thread::hardware_concurrency();
+        report["sparse"] = figuresJson(sparse_);
+        report["condensed"] = figuresJson(condensed_);
+        report["lp_backends"] = figuresJson(byBackend_);
+        return report;
+    }
+
+private:
+    static Json figuresJson(const std::vector<SolveFigures>& v) {
         Json a = Json::array();
         for (const auto& f : v)
             a.push_back({{"m", f.m},
@@ -321,44 +363,30 @@ int benchCommand(const BenchArgs& args, const std::atomic<bool>& cancel) {
                          {"lp_fallbacks", f.fallbacks},
                          {"backend", f.backend.empty() ? "default" : f.backend}});
         return a;
-    };
-    report["sparse"] = figuresJson(sparse);
-    report["condensed"] = figuresJson(cond);
-    report["lp_backends"] = figuresJson(byBackend);
-
-    if (sweepSteps > 0 && !cancel) {
-        std::printf("\n3) Sweep of task.duration from 1.6 to 4.0 s in %d steps\n", sweepSteps);
-        SweepSpec spec;
-        spec.parameter = "task.duration";
-        spec.from = 1.6, spec.to = 4.0, spec.steps = sweepSteps;
-        std::vector<SweepResult> runs;
-        Json sweeps = Json::array();
-        for (int jobs : jobsList) {
-            spec.jobs = jobs;
-            runs.push_back(runSweep(doc, spec, {}, &cancel));
-            const SweepResult& r = runs.back();
-            double maxDiff = 0.0;
-            for (size_t k = 0; k < r.points.size(); ++k)
-                maxDiff = std::max(
-                    maxDiff, std::fabs(r.points[k].loadMass - runs.front().points[k].loadMass));
-            int converged = 0;
-            for (const auto& p : r.points) converged += p.ran && p.status == IlpStatus::Converged;
-            const double speedup = runs.front().seconds / r.seconds;
-            std::printf("  %d job(s): %8.3f s   speed-up %.2fx against %d job(s)   %d/%zu "
-                        "converged   max |m_L - m_L(%d job)| = %.3g kg\n",
-                        jobs, r.seconds, speedup, jobsList.front(), converged, r.points.size(),
-                        jobsList.front(), maxDiff);
-            sweeps.push_back({{"jobs", jobs},
-                              {"seconds", r.seconds},
-                              {"speedup", speedup},
-                              {"converged", converged},
-                              {"max_load_difference_kg", maxDiff}});
-        }
-        report["sweep"] = sweeps;
     }
-    if (!jsonOut.empty()) {
+
+    const BenchArgs& a_;
+    const Json& doc_;
+    const std::atomic<bool>& cancel_;
+    const std::string tmp_;
+    std::vector<SolveFigures> sparse_, condensed_, byBackend_;
+};
+} // namespace
+
+int benchCommand(const BenchArgs& args, const std::atomic<bool>& cancel) {
+    const std::optional<Json> doc = loadDocument(args.scene);
+    if (!doc) return kExitBadInput;
+    std::printf("MaxLoad %s bench: %s (%u hardware threads)\n", MAXLOAD_VERSION, args.scene.c_str(),
+                std::thread::hardware_concurrency());
+    Bench bench(args, *doc, cancel);
+    bench.sparseForm();
+    bench.condensedForm();
+    bench.backendsAlone();
+    Json report = bench.figures();
+    if (Json sweeps = bench.sweep(); !sweeps.empty()) report["sweep"] = sweeps;
+    if (!args.json.empty()) {
         try {
-            writeFileAtomically(jsonOut, jsonFileText(report));
+            writeFileAtomically(args.json, jsonFileText(report));
         } catch (const std::exception& e) {
             std::cerr << "maxload-cli: " << e.what() << "\n";
             return kExitBadInput;

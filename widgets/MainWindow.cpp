@@ -39,6 +39,27 @@ namespace maxload {
 
 MainWindow::MainWindow(const MainWindowOptions& options, QWidget* parent)
     : QMainWindow(parent), options_(options), runner_(new SolverRunner(this)) {
+    createResultViews();
+    createEditorDock();
+    createActions();
+    createMenusAndToolBar();
+    progress_ = new QLabel(tr("Ready"));
+    statusBar()->addWidget(progress_, 1);
+    connect(runner_, &SolverRunner::iterationFinished, this, &MainWindow::onIteration);
+    connect(runner_, &SolverRunner::finished, this, &MainWindow::onFinished);
+    connect(runner_, &SolverRunner::failed, this, &MainWindow::onFailed);
+    setAcceptDrops(true);
+    rebuildRecentMenu();
+    QSettings settings;
+    restoreGeometry(settings.value("mainWindow/geometry").toByteArray());
+    if (!settings.contains("mainWindow/geometry")) resize(1200, 720);
+    updateActions();
+    showSummary(nullptr);
+}
+
+/// The summary panel beside the result tabs: m_L per iteration first, the 3D view (unless
+/// MainWindowOptions::robotView is off) and the sweep last.
+void MainWindow::createResultViews() {
     chart_ = new LoadHistoryChart;
     results_ = new ResultCharts;
     results_->insertTab(0, chart_, tr("m_L per iteration (Fig. 3)"));
@@ -57,7 +78,11 @@ MainWindow::MainWindow(const MainWindowOptions& options, QWidget* parent)
     split->addWidget(results_);
     split->setStretchFactor(1, 1);
     setCentralWidget(split);
+}
 
+/// The scene's editors in a dock: every value, the links and motors, the obstacles; one undo
+/// stack for all.
+void MainWindow::createEditorDock() {
     undo_ = new QUndoStack(this);
     editor_ = new SceneEditor(undo_);
     auto* dock = new QDockWidget(tr("Scenario"), this);
@@ -74,7 +99,9 @@ MainWindow::MainWindow(const MainWindowOptions& options, QWidget* parent)
     connect(editor_, &SceneEditor::documentChanged, this, &MainWindow::onDocumentEdited);
     connect(undo_, &QUndoStack::cleanChanged, this,
             [this](bool clean) { setWindowModified(!clean); });
+}
 
+void MainWindow::createActions() {
     openAct_ = new QAction(tr("&Open scene..."), this);
     openAct_->setShortcut(QKeySequence::Open);
     connect(openAct_, &QAction::triggered, this, &MainWindow::openDialog);
@@ -88,37 +115,39 @@ MainWindow::MainWindow(const MainWindowOptions& options, QWidget* parent)
     connect(exportCsvAct_, &QAction::triggered, this, &MainWindow::exportCsv);
     exportJsonAct_ = new QAction(tr("Export summary as &JSON..."), this);
     connect(exportJsonAct_, &QAction::triggered, this, &MainWindow::exportJson);
-    auto* saveAs = new QAction(tr("Save scene &as..."), this);
-    saveAs->setShortcut(QKeySequence::SaveAs);
-    connect(saveAs, &QAction::triggered, this, [this] {
+    saveAsAct_ = new QAction(tr("Save scene &as..."), this);
+    saveAsAct_->setShortcut(QKeySequence::SaveAs);
+    connect(saveAsAct_, &QAction::triggered, this, [this] {
         const QString path = QFileDialog::getSaveFileName(this, tr("Save scene"), scenePath_,
                                                           tr("Scene files (*.json)"));
         if (!path.isEmpty()) saveSceneAs(path);
     });
-    auto* save = new QAction(tr("&Save scene"), this);
-    save->setShortcut(QKeySequence::Save);
-    connect(save, &QAction::triggered, this, [this, saveAs] {
+    saveAct_ = new QAction(tr("&Save scene"), this);
+    saveAct_->setShortcut(QKeySequence::Save);
+    connect(saveAct_, &QAction::triggered, this, [this] {
         if (scenePath_.isEmpty())
-            saveAs->trigger();
+            saveAsAct_->trigger();
         else
             saveSceneAs(scenePath_);
     });
-    auto* resetAct = new QAction(tr("Re&set to the initial trajectory"), this);
-    connect(resetAct, &QAction::triggered, this, &MainWindow::resetToInitial);
-    auto* quit = new QAction(tr("&Quit"), this);
-    quit->setShortcut(QKeySequence::Quit);
-    connect(quit, &QAction::triggered, this, &QWidget::close);
+    resetAct_ = new QAction(tr("Re&set to the initial trajectory"), this);
+    connect(resetAct_, &QAction::triggered, this, &MainWindow::resetToInitial);
+    quitAct_ = new QAction(tr("&Quit"), this);
+    quitAct_->setShortcut(QKeySequence::Quit);
+    connect(quitAct_, &QAction::triggered, this, &QWidget::close);
+}
 
+void MainWindow::createMenusAndToolBar() {
     auto* file = menuBar()->addMenu(tr("&File"));
     file->addAction(openAct_);
     recentMenu_ = file->addMenu(tr("Open &recent"));
-    file->addAction(save);
-    file->addAction(saveAs);
+    file->addAction(saveAct_);
+    file->addAction(saveAsAct_);
     file->addSeparator();
     file->addAction(exportCsvAct_);
     file->addAction(exportJsonAct_);
     file->addSeparator();
-    file->addAction(quit);
+    file->addAction(quitAct_);
     auto* editMenu = menuBar()->addMenu(tr("&Edit"));
     auto* undoAct = undo_->createUndoAction(this, tr("&Undo"));
     undoAct->setShortcut(QKeySequence::Undo);
@@ -129,27 +158,12 @@ MainWindow::MainWindow(const MainWindowOptions& options, QWidget* parent)
     auto* solve = menuBar()->addMenu(tr("&Solve"));
     solve->addAction(runAct_);
     solve->addAction(cancelAct_);
-    solve->addAction(resetAct);
+    solve->addAction(resetAct_);
     auto* tb = addToolBar(tr("Solve"));
     tb->setObjectName("solveToolBar");
     tb->addAction(openAct_);
     tb->addAction(runAct_);
     tb->addAction(cancelAct_);
-
-    progress_ = new QLabel(tr("Ready"));
-    statusBar()->addWidget(progress_, 1);
-
-    connect(runner_, &SolverRunner::iterationFinished, this, &MainWindow::onIteration);
-    connect(runner_, &SolverRunner::finished, this, &MainWindow::onFinished);
-    connect(runner_, &SolverRunner::failed, this, &MainWindow::onFailed);
-
-    setAcceptDrops(true);
-    rebuildRecentMenu();
-    QSettings settings;
-    restoreGeometry(settings.value("mainWindow/geometry").toByteArray());
-    if (!settings.contains("mainWindow/geometry")) resize(1200, 720);
-    updateActions();
-    showSummary(nullptr);
 }
 
 void MainWindow::showObstacleEditor() {

@@ -77,6 +77,11 @@ protected:
     void dropEvent(QDropEvent* e) override;
 
 private:
+    // the window's parts, as the constructor builds them
+    void createResultViews();
+    void createEditorDock();
+    void createActions();
+    void createMenusAndToolBar();
     void showOpenError(const QString& path, const QString& error);
     void openDialog();
     void onIteration(const IterationReport& it);
@@ -100,7 +105,7 @@ private:
     std::optional<ResultReport> report_; ///< of result_ (report/ResultReport.h)
     SceneEditor* editor_;
     JointTable* joints_;
-    RobotView* robot_ = nullptr; ///< only where OpenGL renders (not the offscreen platform)
+    RobotView* robot_ = nullptr; ///< null with MainWindowOptions::robotView off
     SweepPanel* sweep_ = nullptr;
     ObstacleTable* obstacles_ = nullptr;
     class QTabWidget* editTabs_ = nullptr;
@@ -110,6 +115,7 @@ private:
     QTextBrowser* summary_;
     QLabel* progress_;
     QAction *openAct_, *runAct_, *cancelAct_, *exportCsvAct_, *exportJsonAct_;
+    QAction *saveAct_, *saveAsAct_, *resetAct_, *quitAct_;
     void exportCsv();
     void exportJson();
     bool saveText(const QString& path, const std::string& text);

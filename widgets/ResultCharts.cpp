@@ -124,80 +124,99 @@ QChartView* ResultCharts::addChart(QGridLayout* grid, int row, int col, QChart* 
 
 void ResultCharts::showResult(const Scenario& sc, const IlpResult& r) {
     clearResult();
+    showJoints(sc, r);
+    showPath(sc, r);
+    showTorques(sc, r);
+    showMotorLines(sc, r);
+    showTracking(sc, r);
+    showSingularity(sc, r);
+    showClearance(sc, r);
+}
+
+namespace {
+QList<QPointF> timeSeries(const Trajectory& t, const MatX& M, int row) {
+    QList<QPointF> pts;
+    for (int j = 0; j <= t.points; ++j) pts.append(QPointF(t.time(j), M(row, j)));
+    return pts;
+}
+} // namespace
+
+/// Fig. 4: positions and velocities, initial beside optimal.
+void ResultCharts::showJoints(const Scenario& sc, const IlpResult& r) {
     const RobotModel& model = sc.model;
-    const Trajectory& a = r.initial;
-    const Trajectory& b = r.optimal;
-    auto series = [](const Trajectory& t, const MatX& M, int row, int count) {
-        QList<QPointF> pts;
-        for (int j = 0; j < count; ++j) pts.append(QPointF(t.time(j), M(row, j)));
-        return pts;
-    };
-    // Fig. 4: positions and velocities, initial beside optimal
+    const Trajectory &a = r.initial, &b = r.optimal;
     for (int i = 0; i < model.dof(); ++i) {
         const Joint& J = model.joint(i);
         const QString name = QString::fromStdString(J.name);
         auto* cq = makeChart(name, tr("t [s]"), unitOf(J, "q [rad]", "q [m]"));
-        addLine(cq, tr("initial"), series(a, a.q, i, a.points + 1), kInitial, Qt::DashLine);
-        addLine(cq, tr("optimal"), series(b, b.q, i, b.points + 1), kOptimal);
+        addLine(cq, tr("initial"), timeSeries(a, a.q, i), kInitial, Qt::DashLine);
+        addLine(cq, tr("optimal"), timeSeries(b, b.q, i), kOptimal);
         addChart(jointsGrid_, 0, i, cq);
         auto* cv = makeChart(name, tr("t [s]"), unitOf(J, "qd [rad/s]", "qd [m/s]"));
-        addLine(cv, tr("initial"), series(a, a.qd, i, a.points + 1), kInitial, Qt::DashLine);
-        addLine(cv, tr("optimal"), series(b, b.qd, i, b.points + 1), kOptimal);
+        addLine(cv, tr("initial"), timeSeries(a, a.qd, i), kInitial, Qt::DashLine);
+        addLine(cv, tr("optimal"), timeSeries(b, b.qd, i), kOptimal);
         addChart(jointsGrid_, 1, i, cv);
     }
-    // Fig. 5: the load's path (top view) and the base path
-    {
-        auto* c = makeChart(tr("Tool path, top view"), tr("x [m]"), tr("y [m]"));
-        auto path = [&](const Trajectory& t) {
+}
+
+/// Fig. 5: the load's path (top view) with the base path, and the tool's height.
+void ResultCharts::showPath(const Scenario& sc, const IlpResult& r) {
+    const RobotModel& model = sc.model;
+    const Trajectory &a = r.initial, &b = r.optimal;
+    auto* c = makeChart(tr("Tool path, top view"), tr("x [m]"), tr("y [m]"));
+    auto path = [&](const Trajectory& t) {
+        QList<QPointF> pts;
+        for (int j = 0; j <= t.points; ++j) {
+            const Vec3 p = toolPosition(model, t.q.col(j));
+            pts.append(QPointF(p.x(), p.y()));
+        }
+        return pts;
+    };
+    addLine(c, tr("load, initial"), path(a), kInitial, Qt::DashLine);
+    addLine(c, tr("load, optimal"), path(b), kOptimal);
+    // the base: the track joint's position (prismatic joints moving along world x)
+    for (int i = 0; i < model.dof(); ++i)
+        if (model.joint(i).type == JointType::Prismatic && model.joint(i).parent < 0) {
             QList<QPointF> pts;
-            for (int j = 0; j <= t.points; ++j) {
-                const Vec3 p = toolPosition(model, t.q.col(j));
-                pts.append(QPointF(p.x(), p.y()));
-            }
-            return pts;
-        };
-        addLine(c, tr("load, initial"), path(a), kInitial, Qt::DashLine);
-        addLine(c, tr("load, optimal"), path(b), kOptimal);
-        // the base: the track joint's position (prismatic joints moving along world x)
-        for (int i = 0; i < model.dof(); ++i)
-            if (model.joint(i).type == JointType::Prismatic && model.joint(i).parent < 0) {
-                QList<QPointF> pts;
-                for (int j = 0; j <= b.points; ++j) pts.append(QPointF(b.q(i, j), 0.0));
-                addLine(c, tr("base, optimal"), pts, kBase);
-            }
-        addChart(pathGrid_, 0, 0, c);
-        auto* cz = makeChart(tr("Tool height"), tr("t [s]"), tr("z [m]"));
-        auto zs = [&](const Trajectory& t) {
-            QList<QPointF> pts;
-            for (int j = 0; j <= t.points; ++j)
-                pts.append(QPointF(t.time(j), toolPosition(model, t.q.col(j)).z()));
-            return pts;
-        };
-        addLine(cz, tr("initial"), zs(a), kInitial, Qt::DashLine);
-        addLine(cz, tr("optimal"), zs(b), kOptimal);
-        addChart(pathGrid_, 0, 1, cz);
-    }
-    showTorques(sc, r);
-    showMotorLines(sc, r);
-    showTracking(sc, r);
-    // det(J_a) with the near-singularity band
-    {
-        auto* c = makeChart(tr("det(J_a) over time"), tr("t [s]"), tr("det(J_a)"));
-        auto dets = [&](const SingularityReport& s, const Trajectory& t) {
-            QList<QPointF> pts;
-            for (int j = 0; j <= t.points; ++j) pts.append(QPointF(t.time(j), s.detJa(j)));
-            return pts;
-        };
-        addLine(c, tr("initial"), dets(r.initialSingularities, a), kInitial, Qt::DashLine);
-        addLine(c, tr("optimal"), dets(r.singularities, b), kOptimal);
-        const double th = sc.solver.singularityThreshold;
-        addLine(c, tr("+threshold"), {QPointF(0, th), QPointF(b.duration, th)}, kWindow,
-                Qt::DotLine, 1);
-        addLine(c, tr("-threshold"), {QPointF(0, -th), QPointF(b.duration, -th)}, kWindow,
-                Qt::DotLine, 1);
-        addChart(detGrid_, 0, 0, c);
-    }
-    // clearance over time (the report's fine grid: 20 points per interval) against d_min
+            for (int j = 0; j <= b.points; ++j) pts.append(QPointF(b.q(i, j), 0.0));
+            addLine(c, tr("base, optimal"), pts, kBase);
+        }
+    addChart(pathGrid_, 0, 0, c);
+    auto* cz = makeChart(tr("Tool height"), tr("t [s]"), tr("z [m]"));
+    auto zs = [&](const Trajectory& t) {
+        QList<QPointF> pts;
+        for (int j = 0; j <= t.points; ++j)
+            pts.append(QPointF(t.time(j), toolPosition(model, t.q.col(j)).z()));
+        return pts;
+    };
+    addLine(cz, tr("initial"), zs(a), kInitial, Qt::DashLine);
+    addLine(cz, tr("optimal"), zs(b), kOptimal);
+    addChart(pathGrid_, 0, 1, cz);
+}
+
+/// det(J_a) over time with the near-singularity band.
+void ResultCharts::showSingularity(const Scenario& sc, const IlpResult& r) {
+    const Trajectory &a = r.initial, &b = r.optimal;
+    auto* c = makeChart(tr("det(J_a) over time"), tr("t [s]"), tr("det(J_a)"));
+    auto dets = [&](const SingularityReport& s, const Trajectory& t) {
+        QList<QPointF> pts;
+        for (int j = 0; j <= t.points; ++j) pts.append(QPointF(t.time(j), s.detJa(j)));
+        return pts;
+    };
+    addLine(c, tr("initial"), dets(r.initialSingularities, a), kInitial, Qt::DashLine);
+    addLine(c, tr("optimal"), dets(r.singularities, b), kOptimal);
+    const double th = sc.solver.singularityThreshold;
+    addLine(c, tr("+threshold"), {QPointF(0, th), QPointF(b.duration, th)}, kWindow, Qt::DotLine,
+            1);
+    addLine(c, tr("-threshold"), {QPointF(0, -th), QPointF(b.duration, -th)}, kWindow, Qt::DotLine,
+            1);
+    addChart(detGrid_, 0, 0, c);
+}
+
+/// The clearance over time (the report's fine grid: 20 points per interval) against d_min, or
+/// what to do to have one.
+void ResultCharts::showClearance(const Scenario& sc, const IlpResult& r) {
+    const Trajectory &a = r.initial, &b = r.optimal;
     if (r.clearance.fine.empty()) {
         auto* label = new QLabel(tr("The scene has no \"geometry\" section: no collision bodies "
                                     "to check. Add obstacles in the Obstacles editor."));

@@ -30,9 +30,13 @@ public:
 
 private:
     QChartView* addChart(QGridLayout* grid, int row, int col, QChart* chart);
+    void showJoints(const Scenario& sc, const IlpResult& r);
+    void showPath(const Scenario& sc, const IlpResult& r);
     void showTorques(const Scenario& sc, const IlpResult& r);
     void showMotorLines(const Scenario& sc, const IlpResult& r);
     void showTracking(const Scenario& sc, const IlpResult& r);
+    void showSingularity(const Scenario& sc, const IlpResult& r);
+    void showClearance(const Scenario& sc, const IlpResult& r);
     QWidget* joints_;
     QWidget* torques_;
     QWidget* path_;
