@@ -22,23 +22,12 @@ namespace maxload {
 namespace {
 const QStringList kShapes = {"box", "sphere", "cylinder", "capsule"};
 
+/// The scene key a column edits (docs/scene-format.md, geometry.obstacles); null for the shape
+/// column, which has its own editor.
 const char* keyOf(int column) {
-    switch (column) {
-    case ObstacleTable::Name:
-        return "name";
-    case ObstacleTable::Position:
-        return "position";
-    case ObstacleTable::Yaw:
-        return "rotation";
-    case ObstacleTable::HalfExtents:
-        return "half_extents";
-    case ObstacleTable::Radius:
-        return "radius";
-    case ObstacleTable::HalfLength:
-        return "half_length";
-    default:
-        return nullptr;
-    }
+    static const char* const keys[ObstacleTable::ColumnCount] = {
+        "name", nullptr, "position", "rotation", "half_extents", "radius", "half_length"};
+    return column >= 0 && column < ObstacleTable::ColumnCount ? keys[column] : nullptr;
 }
 
 bool applies(const QString& shape, int column) {
