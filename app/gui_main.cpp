@@ -1,5 +1,6 @@
 // maxload: the desktop app. Opens the scene given on the command line, or the bundled default
-// scene. Without a display, run it under xvfb-run or with QT_QPA_PLATFORM=offscreen and --no-3d.
+// scene (from share/maxload/scenes, else the copy compiled into the app). Without a display, run it
+// under xvfb-run or with QT_QPA_PLATFORM=offscreen and --no-3d.
 //
 // Usage: maxload [--no-3d] [SCENE]
 //   --no-3d   no Qt 3D robot view (it needs OpenGL: e.g. over a remote X connection without GLX)
@@ -31,7 +32,10 @@ int main(int argc, char** argv) {
     options.robotView = args.removeAll("--no-3d") == 0;
     maxload::MainWindow w(options);
     const QString scene = args.isEmpty() ? bundledScene() : args.front();
-    if (!scene.isEmpty()) w.openScene(scene);
+    if (!scene.isEmpty())
+        w.openScene(scene);
+    else // no scene on disk (an app copied without its share folder): the compiled-in one
+        w.openExample(":/examples/puma_tracked.json");
     w.show();
     return app.exec();
 }

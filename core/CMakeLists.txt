@@ -29,6 +29,7 @@ add_library(maxload_core STATIC
     io/Export.cpp
     report/ResultReport.cpp
     io/Format.cpp
+    io/Versions.cpp
 )
 target_include_directories(maxload_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(maxload_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json Threads::Threads

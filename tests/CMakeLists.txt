@@ -43,6 +43,11 @@ if(MAXLOAD_GUI)
     add_test(NAME tst_robotview COMMAND xvfb-run -a -s "-screen 0 1280x800x24" $<TARGET_FILE:tst_robotview>)
     set_tests_properties(tst_robotview PROPERTIES TIMEOUT 300 ENVIRONMENT "LIBGL_ALWAYS_SOFTWARE=1")
     add_dependencies(tst_gui maxload-cli)
+    # the window conventions on a 1366x768 laptop screen (the offscreen platform's default
+    # screen is 800x800): the first-start size
+    add_test(NAME tst_gui_1366x768 COMMAND tst_gui firstStartFitsTheScreen)
+    set_tests_properties(tst_gui_1366x768 PROPERTIES TIMEOUT 120 ENVIRONMENT
+        "QT_QPA_PLATFORM=offscreen:configfile=${CMAKE_CURRENT_SOURCE_DIR}/screen-1366x768.json")
 endif()
 
 # Batch-mode instance tests in the manner of HiGHS's check/: run the CLI on a scene file and

@@ -138,8 +138,29 @@ MAXLOAD_TEST(resultReportsEveryFamily) {
     COMPARE(report.json["constraints"][1]["family"].get<std::string>(),
             std::string("clearance (geometry.clearance)"));
     const std::string text = reportText(report);
+    VERIFY2(contains(text, "  verdict: converged; executable; constraints met; clear of obstacles; "
+                           "away from singularities\n"),
+            text);
     VERIFY2(contains(text, "  constraints (largest violation): torque windows"), text);
     VERIFY2(contains(text, "          clearance (geometry.clearance): 0 at the nodes"), text);
+}
+
+MAXLOAD_TEST(verdictsNameWhatFails) {
+    // the paper's method: converged, every family met at the nodes, but no controller follows
+    // it within 5 mm (docs/paper-comparison.md); a red badge, the others green
+    const Scenario sc = paperScenario();
+    const IlpResult r = IlpSolver(sc).solve();
+    const ResultReport report = makeResultReport(sc, r);
+    const std::string text = reportText(report);
+    VERIFY2(contains(text, "  verdict: converged; NOT executable; constraints met; away from "
+                           "singularities\n"),
+            text);
+    const ReportSection* verdict = nullptr;
+    for (const ReportSection& s : report.sections)
+        if (s.badges) verdict = &s;
+    VERIFY(verdict);
+    COMPARE(verdict->lines[1].tone, ReportTone::Bad);
+    COMPARE(verdict->lines[0].tone, ReportTone::Good);
 }
 
 MAXLOAD_TEST_MAIN("TstConstraints")

@@ -17,14 +17,17 @@
 
 #include <QAbstractButton>
 #include <QComboBox>
+#include <QDir>
 #include <QDoubleSpinBox>
 #include <QElapsedTimer>
 #include <QFile>
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QLabel>
+#include <QMenu>
 #include <QMessageBox>
 #include <QProcess>
+#include <QScreen>
 #include <QSettings>
 #include <QSignalSpy>
 #include <QSpinBox>
@@ -86,6 +89,9 @@ private slots:
     void obstacleTableByRowNotName();
     void obstacleTableYaw();
     void resultOfAnotherSceneDropped();
+    void examplesOpenFromResources();
+    void firstStartFitsTheScreen();
+    void helpDialogs();
 };
 
 void TstGui::runOnWorkerThread() {
@@ -674,6 +680,77 @@ void TstGui::obstacleTableYaw() {
     QVERIFY(w.sceneEditor()->setEditedDocument(doc, "tilt"));
     QCOMPARE(t->table()->item(0, ObstacleTable::Yaw)->text(), QString("custom"));
     QVERIFY(!(t->table()->item(0, ObstacleTable::Yaw)->flags() & Qt::ItemIsEditable));
+}
+
+void TstGui::examplesOpenFromResources() {
+    // every bundled scene is compiled in (resources/maxload.qrc) and opens from the menu with
+    // no file behind it; Save then asks where to put it (no path kept)
+    const QStringList examples = MainWindow::exampleScenes();
+    const QStringList onDisk =
+        QDir(QString::fromStdString(scenePath(""))).entryList({"*.json"}, QDir::Files);
+    QCOMPARE(examples.size(), onDisk.size());
+    MainWindow w(kTestWindow);
+    QMenu* menu = nullptr;
+    for (QMenu* m : w.findChildren<QMenu*>())
+        if (m->title() == "Open &example") menu = m;
+    QVERIFY(menu);
+    QCOMPARE(menu->actions().size(), examples.size());
+    for (int k = 0; k < examples.size(); ++k) {
+        QVERIFY(examples[k].startsWith(":/examples/"));
+        menu->actions()[k]->trigger();
+        const Scenario fromDisk = loadScenarioFile(scenePath(onDisk[k].toStdString())).scenario;
+        QVERIFY2(w.scenario() && w.scenario()->name == fromDisk.name, qPrintable(examples[k]));
+        QCOMPARE(menu->actions()[k]->text(), QString::fromStdString(fromDisk.name));
+        QVERIFY(w.windowTitle().startsWith(onDisk[k]));
+        QVERIFY(w.lastError().isEmpty());
+    }
+    QVERIFY(!w.openExample(":/examples/none.json")); // not compiled in: refused, scene kept
+    QVERIFY(w.lastError().contains("is not in the app"));
+    QCOMPARE(w.scenario()->name,
+             loadScenarioFile(scenePath(onDisk.back().toStdString())).scenario.name);
+}
+
+void TstGui::firstStartFitsTheScreen() {
+    QSettings().remove("mainWindow/geometry");
+    MainWindow w(kTestWindow);
+    w.show();
+    const QRect area = w.screen()->availableGeometry();
+    if (area.width() < 1280) // the suite's own 800x800 screen: tst_gui_1366x768 runs this
+        QSKIP(qPrintable(QString("a %1x%2 screen is smaller than the window's minimum %3x%4")
+                             .arg(area.width())
+                             .arg(area.height())
+                             .arg(w.minimumSizeHint().width())
+                             .arg(w.minimumSizeHint().height())));
+    QVERIFY2(area.contains(w.geometry()), qPrintable(QString("%1,%2 %3x%4 in %5x%6")
+                                                         .arg(w.x())
+                                                         .arg(w.y())
+                                                         .arg(w.width())
+                                                         .arg(w.height())
+                                                         .arg(area.width())
+                                                         .arg(area.height())));
+    QVERIFY(w.width() >= std::min(area.width() * 8 / 10, 1600 - 1));
+}
+
+void TstGui::helpDialogs() {
+    MainWindow w(kTestWindow);
+    w.show();
+    auto trigger = [&](const QString& text) {
+        for (QAction* a : w.findChildren<QAction*>())
+            if (a->text() == text) return a->trigger(), true;
+        return false;
+    };
+    QVERIFY(trigger("&About MaxLoad"));
+    QMessageBox* about = nullptr;
+    QTRY_VERIFY((about = w.findChild<QMessageBox*>("aboutDialog")) != nullptr);
+    for (const char* library : {"Qt 6.", "Eigen 3.", "lp_solve 5.5", "COIN-OR Clp 1.", "Bullet "})
+        QVERIFY2(about->text().contains(library), qPrintable(about->text()));
+    about->close();
+    QVERIFY(trigger("&Keyboard shortcuts"));
+    QMessageBox* keys = nullptr;
+    QTRY_VERIFY((keys = w.findChild<QMessageBox*>("shortcutsDialog")) != nullptr);
+    QVERIFY2(keys->text().contains("<b>F5</b>"), qPrintable(keys->text())); // Run
+    QVERIFY(keys->text().contains("Undo"));
+    keys->close();
 }
 
 QTEST_MAIN(TstGui)

@@ -12,6 +12,10 @@ add_library(maxload_widgets STATIC
     JointTable.cpp
     ObstacleTable.cpp
 )
+# resources/maxload.qrc: the bundled scenes compiled in (File > Open Example); MainWindow calls
+# Q_INIT_RESOURCE, as a static library must
+qt_add_resources(MAXLOAD_RESOURCES ${PROJECT_SOURCE_DIR}/resources/maxload.qrc)
+target_sources(maxload_widgets PRIVATE ${MAXLOAD_RESOURCES})
 target_include_directories(maxload_widgets PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(maxload_widgets PUBLIC maxload_core Qt6::Widgets Qt6::Charts Qt6::Svg
                                               Qt6::3DCore Qt6::3DRender Qt6::3DExtras)

@@ -9,6 +9,7 @@
 #include "RobotView.h"
 #include "SceneEditor.h"
 #include "io/Export.h"
+#include "io/Versions.h"
 #include "kinematics/Kinematics.h"
 #include "scene/SceneLoader.h"
 
@@ -16,9 +17,11 @@
 #include <QApplication>
 #include <QCheckBox>
 #include <QCloseEvent>
+#include <QDir>
 #include <QDockWidget>
 #include <QDragEnterEvent>
 #include <QDropEvent>
+#include <QFile>
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QLabel>
@@ -26,6 +29,7 @@
 #include <QMessageBox>
 #include <QMimeData>
 #include <QSaveFile>
+#include <QScreen>
 #include <QSettings>
 #include <QSplitter>
 #include <QStatusBar>
@@ -35,10 +39,16 @@
 #include <cmath>
 #include <sstream>
 
+/// resources/maxload.qrc lives in this static library: its registration must be referenced.
+static void initResources() {
+    Q_INIT_RESOURCE(maxload);
+}
+
 namespace maxload {
 
 MainWindow::MainWindow(const MainWindowOptions& options, QWidget* parent)
     : QMainWindow(parent), options_(options), runner_(new SolverRunner(this)) {
+    initResources();
     createResultViews();
     createEditorDock();
     createActions();
@@ -52,7 +62,7 @@ MainWindow::MainWindow(const MainWindowOptions& options, QWidget* parent)
     rebuildRecentMenu();
     QSettings settings;
     restoreGeometry(settings.value("mainWindow/geometry").toByteArray());
-    if (!settings.contains("mainWindow/geometry")) resize(1200, 720);
+    if (!settings.contains("mainWindow/geometry")) fitFirstStart();
     updateActions();
     showSummary(nullptr);
 }
@@ -141,6 +151,10 @@ void MainWindow::createMenusAndToolBar() {
     auto* file = menuBar()->addMenu(tr("&File"));
     file->addAction(openAct_);
     recentMenu_ = file->addMenu(tr("Open &recent"));
+    auto* examples = file->addMenu(tr("Open &example"));
+    for (const QString& resource : exampleScenes())
+        examples->addAction(exampleTitle(resource), this,
+                            [this, resource] { openExample(resource); });
     file->addAction(saveAct_);
     file->addAction(saveAsAct_);
     file->addSeparator();
@@ -159,6 +173,10 @@ void MainWindow::createMenusAndToolBar() {
     solve->addAction(runAct_);
     solve->addAction(cancelAct_);
     solve->addAction(resetAct_);
+    auto* help = menuBar()->addMenu(tr("&Help"));
+    help->addAction(tr("&Keyboard shortcuts"), this, &MainWindow::showShortcuts);
+    help->addAction(tr("&About MaxLoad"), this, &MainWindow::showAbout);
+    help->addAction(tr("About &Qt"), qApp, &QApplication::aboutQt);
     auto* tb = addToolBar(tr("Solve"));
     tb->setObjectName("solveToolBar");
     tb->addAction(openAct_);
@@ -173,41 +191,72 @@ void MainWindow::showObstacleEditor() {
 bool MainWindow::openScene(const QString& path) {
     if (!maybeDiscard()) return false;
     try {
-        const Json doc = readSceneFile(path.toStdString());
-        LoadedScenario ls = scenarioFromJson(doc);
-        dropCurrentRun();
-        scenario_ = std::move(ls.scenario);
-        scenePath_ = path;
-        lastError_.clear();
-        chart_->clear();
-        results_->clearResult();
-        if (robot_) robot_->clearResult();
-        result_.reset();
-        report_.reset();
-        setWindowTitle(tr("%1[*] - MaxLoad").arg(QFileInfo(path).fileName()));
-        editor_->setDocument(doc);
-        sweep_->setDocument(doc);
-        if (robot_) robot_->setScenario(*scenario_); // the scene and its initial trajectory
+        showDocument(readSceneFile(path.toStdString()), path, QFileInfo(path).fileName());
         rememberRecent(path);
-        undo_->clear();
-        setWindowModified(false);
-        QString warn;
-        for (const auto& w : ls.warnings) warn += QString::fromStdString(w.text()) + "\n";
-        progress_->setText(warn.isEmpty()
-                               ? tr("Loaded %1").arg(QString::fromStdString(scenario_->name))
-                               : tr("Loaded with warnings: %1").arg(warn.trimmed()));
-        showSummary(nullptr);
-        updateActions();
         return true;
     } catch (const ScenarioError& e) {
-        lastError_ = QString::fromStdString(e.what());
-        // keep the current scene; say what is wrong, field by field, in a window-modal box that
-        // does not block (the app stays usable; a test can read and close it)
-        showOpenError(path, lastError_);
-        progress_->setText(tr("Cannot open %1: %2")
-                               .arg(QFileInfo(path).fileName(), lastError_.section('\n', 0, 0)));
+        refuseScene(path, QString::fromStdString(e.what()));
         return false;
     }
+}
+
+QStringList MainWindow::exampleScenes() {
+    QStringList paths;
+    for (const QString& f : QDir(":/examples").entryList({"*.json"}, QDir::Files, QDir::Name))
+        paths << ":/examples/" + f;
+    return paths;
+}
+
+bool MainWindow::openExample(const QString& resource) {
+    if (!maybeDiscard()) return false;
+    QFile f(resource);
+    try {
+        if (!f.open(QIODevice::ReadOnly))
+            throw ScenarioError("", "the example " + resource.toStdString() + " is not in the app");
+        // no file behind it: Save asks where to put it
+        showDocument(parseSceneText(f.readAll().toStdString()), QString(),
+                     QFileInfo(resource).fileName());
+        return true;
+    } catch (const ScenarioError& e) {
+        refuseScene(resource, QString::fromStdString(e.what()));
+        return false;
+    }
+}
+
+/// A scene document becomes the current scene (throws ScenarioError, the current one kept):
+/// the editors, the views and the title follow; undo history and the last result go.
+void MainWindow::showDocument(const Json& doc, const QString& path, const QString& title) {
+    LoadedScenario ls = scenarioFromJson(doc);
+    dropCurrentRun();
+    scenario_ = std::move(ls.scenario);
+    scenePath_ = path;
+    lastError_.clear();
+    chart_->clear();
+    results_->clearResult();
+    if (robot_) robot_->clearResult();
+    result_.reset();
+    report_.reset();
+    setWindowTitle(tr("%1[*] - MaxLoad").arg(title));
+    editor_->setDocument(doc);
+    sweep_->setDocument(doc);
+    if (robot_) robot_->setScenario(*scenario_); // the scene and its initial trajectory
+    undo_->clear();
+    setWindowModified(false);
+    QString warn;
+    for (const auto& w : ls.warnings) warn += QString::fromStdString(w.text()) + "\n";
+    progress_->setText(warn.isEmpty() ? tr("Loaded %1").arg(QString::fromStdString(scenario_->name))
+                                      : tr("Loaded with warnings: %1").arg(warn.trimmed()));
+    showSummary(nullptr);
+    updateActions();
+}
+
+/// The current scene is kept; what is wrong is said field by field, in a window-modal box that
+/// does not block (the app stays usable; a test can read and close it).
+void MainWindow::refuseScene(const QString& path, const QString& error) {
+    lastError_ = error;
+    showOpenError(path, lastError_);
+    progress_->setText(
+        tr("Cannot open %1: %2").arg(QFileInfo(path).fileName(), lastError_.section('\n', 0, 0)));
 }
 
 void MainWindow::showOpenError(const QString& path, const QString& error) {
@@ -416,6 +465,16 @@ QString sectionHtml(const ReportSection& s) {
     QStringList lines;
     for (const ReportLine& l : s.lines) lines << lineHtml(l);
     if (s.title.empty()) return "<p style='font-size:large'><b>" + lines.join("<br>") + "</b></p>";
+    if (s.badges) { // each badge unbroken, the row wrapping between them
+        QStringList badges;
+        for (const ReportLine& l : s.lines)
+            badges << QString(
+                          "<span style='background-color:%1; color:white'>&nbsp;%2&nbsp;</span>")
+                          .arg(toneColour(l.tone).isEmpty() ? "#555" : toneColour(l.tone),
+                               QString::fromStdString(l.text).toHtmlEscaped().replace(' ',
+                                                                                      "&nbsp;"));
+        return "<p>" + badges.join(" ") + "</p>";
+    }
     QString title = QString::fromStdString(s.title).toHtmlEscaped();
     title[0] = title[0].toUpper();
     if (s.list)
@@ -467,6 +526,63 @@ void MainWindow::exportJson() {
         QFileDialog::getSaveFileName(this, tr("Export summary"), QString(), tr("JSON (*.json)"));
     if (path.isEmpty()) return;
     saveText(path, jsonFileText(report_->json));
+}
+
+/// The first start (no saved geometry): 85 % of the screen's available area, at most
+/// 1600x1000, centred on it.
+void MainWindow::fitFirstStart() {
+    const QRect area = screen()->availableGeometry();
+    const QSize size(std::min(1600, area.width() * 85 / 100),
+                     std::min(1000, area.height() * 85 / 100));
+    resize(size);
+    move(area.center() - QPoint(size.width() / 2, size.height() / 2));
+}
+
+/// An example's menu entry: the scene's name, or its file name where it has none.
+QString MainWindow::exampleTitle(const QString& resource) {
+    QFile f(resource);
+    if (f.open(QIODevice::ReadOnly)) try {
+            const Json doc = parseSceneText(f.readAll().toStdString());
+            if (doc.contains("name") && doc["name"].is_string())
+                return QString::fromStdString(doc["name"].get<std::string>());
+        } catch (const ScenarioError&) {
+        }
+    return QFileInfo(resource).fileName();
+}
+
+/// Every action with a shortcut, as a table.
+void MainWindow::showShortcuts() {
+    QString rows;
+    for (QAction* a : findChildren<QAction*>()) {
+        if (a->shortcut().isEmpty()) continue;
+        rows += QString("<tr><td>%1</td><td><b>%2</b></td></tr>")
+                    .arg(a->text().remove('&').remove("...").toHtmlEscaped(),
+                         a->shortcut().toString(QKeySequence::NativeText).toHtmlEscaped());
+    }
+    auto* box =
+        new QMessageBox(QMessageBox::NoIcon, tr("Keyboard shortcuts"),
+                        "<table cellspacing='6'>" + rows + "</table>", QMessageBox::Close, this);
+    box->setObjectName("shortcutsDialog");
+    box->setAttribute(Qt::WA_DeleteOnClose);
+    box->open();
+}
+
+void MainWindow::showAbout() {
+    QString libraries = QString("<li>Qt %1</li>").arg(qVersion());
+    for (const auto& [name, version] : engineLibraries())
+        libraries += QString("<li>%1 %2</li>")
+                         .arg(QString::fromStdString(name), QString::fromStdString(version));
+    auto* box = new QMessageBox(
+        QMessageBox::NoIcon, tr("About MaxLoad"),
+        tr("<h3>MaxLoad %1</h3><p>The heaviest payload a mobile manipulator can carry between "
+           "two points, and the trajectory that carries it: Iterative Linear Programming on the "
+           "linearized dynamics, under DC-motor torque-speed limits, joint limits and end-state "
+           "tolerances.</p><p>Built with:</p><ul>%2</ul>")
+            .arg(QApplication::applicationVersion(), libraries),
+        QMessageBox::Close, this);
+    box->setObjectName("aboutDialog");
+    box->setAttribute(Qt::WA_DeleteOnClose);
+    box->open();
 }
 
 void MainWindow::closeEvent(QCloseEvent* e) {

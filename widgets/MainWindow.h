@@ -56,6 +56,10 @@ public:
     ObstacleTable* obstacleTable() const { return obstacles_; }
     /// Bring the Obstacles editor to the front of the Scenario dock.
     void showObstacleEditor();
+    /// The scenes compiled into the app (resources/maxload.qrc), as resource paths.
+    static QStringList exampleScenes();
+    /// Opens a compiled-in example (a path of exampleScenes()); it has no file until saved.
+    bool openExample(const QString& resource);
     QUndoStack* undoStack() const { return undo_; }
     /// Write the scene document (QSaveFile). Returns success.
     bool saveSceneAs(const QString& path);
@@ -83,6 +87,12 @@ private:
     void createActions();
     void createMenusAndToolBar();
     void showOpenError(const QString& path, const QString& error);
+    void showDocument(const Json& doc, const QString& path, const QString& title);
+    void refuseScene(const QString& path, const QString& error);
+    void fitFirstStart();
+    static QString exampleTitle(const QString& resource);
+    void showShortcuts();
+    void showAbout();
     void openDialog();
     void onIteration(const IterationReport& it);
     void onFinished(const IlpResult& r);

@@ -51,6 +51,37 @@ ReportSection outcome(const IlpResult& r) {
             true};
 }
 
+/// The verdicts a user acts on, each a badge: the solve converged, a controller can execute
+/// the plan, the result keeps clear of obstacles, meets every constraint family where the LP
+/// imposes it, and stays away from singularities.
+ReportSection verdicts(const Scenario& sc, const IlpResult& r) {
+    ReportSection s{"verdict", {}};
+    s.badges = true;
+    const bool converged = r.status == IlpStatus::Converged;
+    s.lines.push_back({ilpStatusName(r.status), converged ? Tone::Good : Tone::Bad});
+    if (r.tracking.ran)
+        s.lines.push_back(r.tracking.executable ? ReportLine{"executable", Tone::Good}
+                                                : ReportLine{"NOT executable", Tone::Bad});
+    bool met = true;
+    for (const FamilyCheck& c : r.constraints) met = met && c.passed;
+    if (!r.constraints.empty())
+        s.lines.push_back(met ? ReportLine{"constraints met", Tone::Good}
+                              : ReportLine{"constraints violated", Tone::Bad});
+    if (!r.clearance.nodes.empty()) {
+        const ClearanceReport& c = r.clearance;
+        const bool clear = c.collidingNodes == 0 && c.closeNodes == 0 &&
+                           !(c.fineMinimum < sc.geometry.clearance - 1e-6);
+        s.lines.push_back(clear ? ReportLine{"clear of obstacles", Tone::Good}
+                          : c.collidingNodes > 0 || c.fineMinimum < 0
+                              ? ReportLine{"collides", Tone::Bad}
+                              : ReportLine{"closer than d_min", Tone::Bad});
+    }
+    s.lines.push_back(r.singularities.nearNodes.empty()
+                          ? ReportLine{"away from singularities", Tone::Good}
+                          : ReportLine{"near a singularity", Tone::Warning});
+    return s;
+}
+
 /// The headline: m_L and its gain over the initial trajectory's capacity.
 ReportSection loadMass(const IlpResult& r) {
     const FixedPathCapacity& cap = r.initialCapacity;
@@ -197,6 +228,7 @@ std::vector<ReportSection> summarySections(const Scenario& sc, const IlpResult& 
     out.push_back(initialCapacity(r));
     out.push_back(outcome(r));
     out.push_back(loadMass(r));
+    out.push_back(verdicts(sc, r));
     out.push_back(checks(sc, r));
     if (!r.constraints.empty()) out.push_back(constraintFamilies(r));
     if (r.tracking.ran) out.push_back(tracking(sc, r.tracking));
@@ -225,6 +257,13 @@ std::string reportText(const ResultReport& report) {
     std::string out;
     for (const ReportSection& s : report.sections) {
         const std::string indent = s.topLevel ? "" : "  ";
+        if (s.badges) {
+            out += indent + s.title + ":";
+            for (size_t k = 0; k < s.lines.size(); ++k)
+                out += (k == 0 ? " " : "; ") + s.lines[k].text;
+            out += "\n";
+            continue;
+        }
         if (s.list) {
             out += indent + s.title + ":\n";
             for (const ReportLine& l : s.lines) out += "    - " + l.text + "\n";

@@ -32,6 +32,7 @@ struct ReportSection {
     std::vector<ReportLine> lines;
     bool topLevel = false; ///< the outline's first level ("initial trajectory", "result")
     bool list = false;
+    bool badges = false; ///< short verdicts, one per line, each with its tone (the "verdict" line)
 };
 
 struct ResultReport {
@@ -50,7 +51,7 @@ std::string scenarioSetup(const Scenario& sc);
 
 /// The summary as plain text, as maxload-cli prints it: a top-level section starts a line with
 /// "title: ", the others are indented by two, a section's further lines by ten, list items
-/// under their title as "    - item".
+/// under their title as "    - item", badges on one line separated by "; ".
 std::string reportText(const ResultReport& report);
 
 } // namespace maxload
