@@ -44,8 +44,8 @@ if(MAXLOAD_GUI)
     set_tests_properties(tst_robotview PROPERTIES TIMEOUT 300 ENVIRONMENT "LIBGL_ALWAYS_SOFTWARE=1")
     add_dependencies(tst_gui maxload-cli)
     # the window conventions on a 1366x768 laptop screen (the offscreen platform's default
-    # screen is 800x800): the first-start size
-    add_test(NAME tst_gui_1366x768 COMMAND tst_gui firstStartFitsTheScreen)
+    # screen is 800x800): the first-start size, the motors editor without scrolling
+    add_test(NAME tst_gui_1366x768 COMMAND tst_gui firstStartFitsTheScreen motorEditorFitsTheDock)
     set_tests_properties(tst_gui_1366x768 PROPERTIES TIMEOUT 120 ENVIRONMENT
         "QT_QPA_PLATFORM=offscreen:configfile=${CMAKE_CURRENT_SOURCE_DIR}/screen-1366x768.json")
 endif()

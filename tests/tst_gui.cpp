@@ -9,6 +9,7 @@
 #include "JointTable.h"
 #include "LoadHistoryChart.h"
 #include "MainWindow.h"
+#include "MotorEditor.h"
 #include "ObstacleTable.h"
 #include "ResultCharts.h"
 #include "SceneEditor.h"
@@ -28,6 +29,7 @@
 #include <QMessageBox>
 #include <QProcess>
 #include <QScreen>
+#include <QScrollBar>
 #include <QSettings>
 #include <QSignalSpy>
 #include <QSpinBox>
@@ -92,6 +94,8 @@ private slots:
     void examplesOpenFromResources();
     void firstStartFitsTheScreen();
     void helpDialogs();
+    void motorEditorEditsAndDraws();
+    void motorEditorFitsTheDock();
 };
 
 void TstGui::runOnWorkerThread() {
@@ -751,6 +755,81 @@ void TstGui::helpDialogs() {
     QVERIFY2(keys->text().contains("<b>F5</b>"), qPrintable(keys->text())); // Run
     QVERIFY(keys->text().contains("Undo"));
     keys->close();
+}
+
+namespace {
+/// The largest y of a chart's series `k` at x = 0 on its line (the window's top at rest).
+double lineAtRest(QChart* c, int k) {
+    const auto* s = static_cast<QXYSeries*>(c->series()[k]);
+    const QPointF a = s->at(0), b = s->at(1);
+    return a.y() + (b.y() - a.y()) * (0.0 - a.x()) / (b.x() - a.x());
+}
+} // namespace
+
+void TstGui::motorEditorEditsAndDraws() {
+    MainWindow w(kTestWindow);
+    QVERIFY(w.openScene(QString::fromStdString(scenePath("puma_tracked.json"))));
+    MotorEditor* m = w.motorEditor();
+    const int theta1 = 1;
+    QCOMPARE(m->table()->rowCount(), w.scenario()->model.dof());
+    QCOMPARE(m->table()->item(theta1, MotorEditor::Joint)->text(),
+             QString("theta1 (N·m, N·m·s/rad)"));
+    const double k1 = w.scenario()->model.joint(theta1).motor.K1;
+    m->selectJoint(theta1);
+    QCOMPARE(lineAtRest(m->chart(), 0), k1); // the motor's upper line: K1 at rest
+    // an edit: the core takes it, the window follows, undo and redo round-trip
+    QVERIFY(m->edit(theta1, MotorEditor::K1, "140"));
+    QCOMPARE(w.scenario()->model.joint(theta1).motor.K1, 140.0);
+    QCOMPARE(lineAtRest(m->chart(), 0), 140.0);
+    const double r = w.scenario()->task.torqueReserve;
+    QVERIFY(std::fabs(lineAtRest(m->chart(), 2) - (1 - r) * 140.0) < 1e-9); // the plan's
+    w.undoStack()->undo();
+    QCOMPARE(w.scenario()->model.joint(theta1).motor.K1, k1);
+    QCOMPARE(m->table()->item(theta1, MotorEditor::K1)->text().toDouble(), k1);
+    QCOMPARE(lineAtRest(m->chart(), 0), k1);
+    w.undoStack()->redo();
+    QCOMPARE(w.scenario()->model.joint(theta1).motor.K1, 140.0);
+    // an invalid value: the core's message beside the table, nothing changed
+    QVERIFY(!m->edit(theta1, MotorEditor::K2, "-3"));
+    QVERIFY2(m->message().contains("motor/K2"), qPrintable(m->message()));
+    QCOMPARE(
+        w.scenario()->model.joint(theta1).motor.K2,
+        loadScenarioFile(scenePath("puma_tracked.json")).scenario.model.joint(theta1).motor.K2);
+    // after a solve: the operating points of the result, one per torque node
+    QSignalSpy done(w.runner(), &SolverRunner::finished);
+    w.run();
+    QTRY_COMPARE_WITH_TIMEOUT(done.count(), 1, 60000);
+    QTRY_VERIFY_WITH_TIMEOUT(w.lastResult().has_value(), 5000);
+    QCOMPARE(m->chart()->series().size(), 5);
+    const auto* points = static_cast<QXYSeries*>(m->chart()->series()[4]);
+    QCOMPARE(points->count(), int(w.lastResult()->optimal.tau.cols()));
+    QCOMPARE(points->at(3).y(), w.lastResult()->optimal.tau(theta1, 3));
+}
+
+void TstGui::motorEditorFitsTheDock() {
+    // every joint's K1 and K2 in view without scrolling, in the dock as the window first starts
+    // (tst_gui_1366x768 runs it on a laptop's screen)
+    QSettings().remove("mainWindow/geometry");
+    MainWindow w(kTestWindow);
+    QVERIFY(w.openScene(QString::fromStdString(scenePath("puma_wrist_planar_base.json"))));
+    w.show();
+    if (w.screen()->availableGeometry().width() < 1280)
+        QSKIP("the suite's 800x800 screen: tst_gui_1366x768 runs this");
+    auto* tabs = w.motorEditor()->parentWidget();
+    while (tabs && !qobject_cast<QTabWidget*>(tabs)) tabs = tabs->parentWidget();
+    QVERIFY(tabs);
+    static_cast<QTabWidget*>(tabs)->setCurrentWidget(w.motorEditor());
+    QTest::qWait(20);
+    QTableWidget* t = w.motorEditor()->table();
+    const QRect view = t->viewport()->rect();
+    for (int row = 0; row < t->rowCount(); ++row)
+        for (int col : {int(MotorEditor::K1), int(MotorEditor::K2)}) {
+            const QRect cell = t->visualItemRect(t->item(row, col));
+            QVERIFY2(view.contains(cell),
+                     qPrintable(QString("row %1 column %2").arg(row).arg(col)));
+        }
+    QVERIFY(!t->horizontalScrollBar()->isVisible());
+    QVERIFY(!t->verticalScrollBar()->isVisible());
 }
 
 QTEST_MAIN(TstGui)

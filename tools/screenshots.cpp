@@ -49,7 +49,12 @@ int main(int argc, char** argv) {
     w.show();
     QDir().mkpath(shotDir);
     w.resize(1600, 960);
-    if (w.scenario() && !w.scenario()->geometry.obstacles.empty()) w.showObstacleEditor();
+    // the editor that scene is about: its obstacles, else its motors (their windows fill in
+    // with the result's operating points)
+    if (w.scenario() && !w.scenario()->geometry.obstacles.empty())
+        w.showObstacleEditor();
+    else
+        w.showMotorEditor();
     QObject::connect(
         w.runner(), &maxload::SolverRunner::finished, &w, [&w, shotDir, prefix, reserveSweep] {
             QTimer::singleShot(300, &w, [&w, shotDir, prefix, reserveSweep] {

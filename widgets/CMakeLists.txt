@@ -11,6 +11,7 @@ add_library(maxload_widgets STATIC
     RobotView.cpp
     JointTable.cpp
     ObstacleTable.cpp
+    MotorEditor.cpp
 )
 # resources/maxload.qrc: the bundled scenes compiled in (File > Open Example); MainWindow calls
 # Q_INIT_RESOURCE, as a static library must

@@ -4,6 +4,7 @@
 
 #include "JointTable.h"
 #include "LoadHistoryChart.h"
+#include "MotorEditor.h"
 #include "ObstacleTable.h"
 #include "ResultCharts.h"
 #include "RobotView.h"
@@ -101,6 +102,8 @@ void MainWindow::createEditorDock() {
     obstacles_ = new ObstacleTable(editor_);
     editTabs_ = new QTabWidget;
     editTabs_->addTab(editor_, tr("All values"));
+    motors_ = new MotorEditor(editor_);
+    editTabs_->addTab(motors_, tr("Motors"));
     editTabs_->addTab(joints_, tr("Links and motors"));
     editTabs_->addTab(obstacles_, tr("Obstacles"));
     dock->setWidget(editTabs_);
@@ -188,6 +191,10 @@ void MainWindow::showObstacleEditor() {
     editTabs_->setCurrentWidget(obstacles_);
 }
 
+void MainWindow::showMotorEditor() {
+    editTabs_->setCurrentWidget(motors_);
+}
+
 bool MainWindow::openScene(const QString& path) {
     if (!maybeDiscard()) return false;
     try {
@@ -236,6 +243,7 @@ void MainWindow::showDocument(const Json& doc, const QString& path, const QStrin
     if (robot_) robot_->clearResult();
     result_.reset();
     report_.reset();
+    motors_->setResult(nullptr);
     setWindowTitle(tr("%1[*] - MaxLoad").arg(title));
     editor_->setDocument(doc);
     sweep_->setDocument(doc);
@@ -387,6 +395,7 @@ void MainWindow::resetToInitial() {
     results_->clearResult();
     if (robot_) robot_->clearResult();
     if (robot_ && scenario_) robot_->setScenario(*scenario_);
+    motors_->setResult(nullptr);
     result_.reset();
     report_.reset();
     showSummary(nullptr);
@@ -418,6 +427,7 @@ void MainWindow::onFinished(const IlpResult& r) {
     if (scenario_) report_ = makeResultReport(*scenario_, r);
     if (scenario_) results_->showResult(*scenario_, r);
     if (scenario_ && robot_) robot_->setResult(*scenario_, r);
+    motors_->setResult(&r);
     progress_->setText(tr("%1: m_L = %2 kg after %3 LP solves (%4 s)")
                            .arg(QString::fromStdString(ilpStatusName(r.status)))
                            .arg(r.loadMass, 0, 'f', 4)

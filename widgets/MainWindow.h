@@ -23,6 +23,7 @@ class LoadHistoryChart;
 class SceneEditor;
 class RobotView;
 class JointTable;
+class MotorEditor;
 class ResultCharts;
 class SweepPanel;
 class ObstacleTable;
@@ -56,6 +57,8 @@ public:
     ObstacleTable* obstacleTable() const { return obstacles_; }
     /// Bring the Obstacles editor to the front of the Scenario dock.
     void showObstacleEditor();
+    void showMotorEditor();
+    MotorEditor* motorEditor() const { return motors_; }
     /// The scenes compiled into the app (resources/maxload.qrc), as resource paths.
     static QStringList exampleScenes();
     /// Opens a compiled-in example (a path of exampleScenes()); it has no file until saved.
@@ -118,6 +121,7 @@ private:
     RobotView* robot_ = nullptr; ///< null with MainWindowOptions::robotView off
     SweepPanel* sweep_ = nullptr;
     ObstacleTable* obstacles_ = nullptr;
+    MotorEditor* motors_ = nullptr;
     class QTabWidget* editTabs_ = nullptr;
     QUndoStack* undo_;
     void onDocumentEdited(const Json& doc);

@@ -1,0 +1,195 @@
+#include "MotorEditor.h"
+
+#include "SceneEditor.h"
+#include "scene/SceneLoader.h"
+
+#include <QChart>
+#include <QChartView>
+#include <QHeaderView>
+#include <QLabel>
+#include <QLegendMarker>
+#include <QLineSeries>
+#include <QScatterSeries>
+#include <QTableWidget>
+#include <QVBoxLayout>
+#include <QValueAxis>
+
+namespace maxload {
+
+MotorEditor::MotorEditor(SceneEditor* editor, QWidget* parent)
+    : QWidget(parent), editor_(editor), table_(new QTableWidget), message_(new QLabel),
+      chart_(new QChart), view_(new QChartView(chart_)) {
+    table_->setColumnCount(ColumnCount);
+    table_->setHorizontalHeaderLabels({tr("Joint"), tr("K1"), tr("K2")});
+    table_->horizontalHeader()->setSectionResizeMode(Joint, QHeaderView::ResizeToContents);
+    table_->horizontalHeader()->setSectionResizeMode(K1, QHeaderView::Stretch);
+    table_->horizontalHeader()->setSectionResizeMode(K2, QHeaderView::Stretch);
+    table_->verticalHeader()->hide();
+    table_->setSelectionBehavior(QAbstractItemView::SelectRows);
+    table_->setSelectionMode(QAbstractItemView::SingleSelection);
+    table_->setSizeAdjustPolicy(QAbstractScrollArea::AdjustToContents);
+    table_->setToolTip(tr("K1: stall torque (N·m) or force (N); K2: slope of the torque-speed "
+                          "line (N·m·s/rad or N·s/m). The window at speed qd is "
+                          "-K1 - K2 qd <= tau <= K1 - K2 qd (eqs. 36-37)."));
+    message_->setWordWrap(true);
+    message_->setStyleSheet("color: #c62828");
+    message_->setObjectName("motorMessage");
+    chart_->legend()->setAlignment(Qt::AlignBottom);
+    chart_->setMargins(QMargins(2, 2, 2, 2));
+    view_->setRenderHint(QPainter::Antialiasing);
+    view_->setMinimumHeight(220);
+    view_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Expanding);
+    auto* layout = new QVBoxLayout(this);
+    layout->setContentsMargins(0, 0, 0, 0);
+    layout->addWidget(table_);
+    layout->addWidget(message_);
+    layout->addWidget(view_, 1);
+    connect(editor_, &SceneEditor::documentShown, this, &MotorEditor::refresh);
+    connect(table_, &QTableWidget::itemChanged, this, [this](QTableWidgetItem* item) {
+        if (!updating_) edit(item->row(), item->column(), item->text());
+    });
+    connect(table_, &QTableWidget::currentCellChanged, this,
+            [this](int row, int, int, int) { selectJoint(row); });
+}
+
+QString MotorEditor::pathFor(int row, int column) const {
+    if (!scenario_ || row < 0 || row >= scenario_->model.dof()) return {};
+    const QString joint = "joints." + QString::fromStdString(scenario_->model.joint(row).name);
+    if (column == K1) return joint + ".motor.K1";
+    if (column == K2) return joint + ".motor.K2";
+    return {};
+}
+
+QString MotorEditor::message() const {
+    return message_->text();
+}
+
+void MotorEditor::refresh() {
+    try {
+        scenario_ = scenarioFromJson(editor_->document()).scenario;
+    } catch (const ScenarioError&) {
+        scenario_.reset(); // the editor shows why; nothing to draw
+    }
+    updating_ = true;
+    const int n = scenario_ ? scenario_->model.dof() : 0;
+    table_->setRowCount(n);
+    for (int i = 0; i < n; ++i) {
+        const auto& J = scenario_->model.joint(i);
+        const bool prismatic = J.type == JointType::Prismatic;
+        auto* name = new QTableWidgetItem(QString::fromStdString(J.name) +
+                                          (prismatic ? " (N, N·s/m)" : " (N·m, N·m·s/rad)"));
+        name->setFlags(name->flags() & ~Qt::ItemIsEditable);
+        name->setToolTip(prismatic ? tr("prismatic: K1 in N, K2 in N·s/m")
+                                   : tr("revolute: K1 in N·m, K2 in N·m·s/rad"));
+        table_->setItem(i, Joint, name);
+        auto value = [&](double v, const QString& unit) {
+            auto* it = new QTableWidgetItem(QString::number(v, 'g', 8));
+            it->setData(Qt::ToolTipRole, unit);
+            return it;
+        };
+        table_->setItem(i, K1, value(J.motor.K1, prismatic ? "N" : "N·m"));
+        table_->setItem(i, K2, value(J.motor.K2, prismatic ? "N·s/m" : "N·m·s/rad"));
+    }
+    updating_ = false;
+    joint_ = std::clamp(joint_, 0, std::max(0, n - 1));
+    drawWindow();
+}
+
+bool MotorEditor::edit(int row, int column, const QString& text) {
+    const QString path = pathFor(row, column);
+    if (path.isEmpty()) return false;
+    const bool ok = editor_->setValue(path, text);
+    message_->setText(ok ? QString() : editor_->lastError());
+    if (!ok) {
+        refresh(); // the value as it was
+        if (auto* it = table_->item(row, column)) {
+            updating_ = true;
+            it->setBackground(QColor(255, 225, 225));
+            it->setToolTip(editor_->lastError());
+            updating_ = false;
+        }
+    }
+    selectJoint(row);
+    return ok;
+}
+
+void MotorEditor::selectJoint(int row) {
+    if (row < 0) return;
+    joint_ = row;
+    drawWindow();
+}
+
+void MotorEditor::setResult(const IlpResult* r) {
+    if (r)
+        result_ = r->optimal;
+    else
+        result_.reset();
+    drawWindow();
+}
+
+namespace {
+QLineSeries* line(const QString& name, const QList<QPointF>& pts, QColor colour,
+                  Qt::PenStyle style) {
+    auto* s = new QLineSeries;
+    s->setName(name);
+    s->append(pts);
+    QPen pen(colour);
+    pen.setStyle(style);
+    pen.setWidthF(2.0);
+    s->setPen(pen);
+    return s;
+}
+} // namespace
+
+/// The window of the selected joint over the speeds from -qd0 to qd0, qd0 its no-load speed
+/// K1 / K2 (or the result's largest speed, where K2 is 0), with the result's operating points.
+void MotorEditor::drawWindow() {
+    chart_->removeAllSeries();
+    for (auto* a : chart_->axes()) chart_->removeAxis(a), delete a;
+    if (!scenario_ || joint_ >= scenario_->model.dof()) return;
+    const auto& J = scenario_->model.joint(joint_);
+    const auto& mo = J.motor;
+    const double reserve = scenario_->task.torqueReserve;
+    double qdMax = mo.K2 > 0 ? mo.K1 / mo.K2 : 1.0;
+    const bool withResult = result_ && result_->qd.rows() == scenario_->model.dof();
+    if (withResult) qdMax = std::max(qdMax, 1.1 * result_->qd.row(joint_).cwiseAbs().maxCoeff());
+    const bool prismatic = J.type == JointType::Prismatic;
+    chart_->setTitle(tr("%1: torque-speed window").arg(QString::fromStdString(J.name)));
+    QList<QLineSeries*> series{
+        line(tr("motor"), {{-qdMax, mo.upper(-qdMax)}, {qdMax, mo.upper(qdMax)}},
+             QColor(200, 40, 40), Qt::SolidLine),
+        line(QString(), {{-qdMax, mo.lower(-qdMax)}, {qdMax, mo.lower(qdMax)}}, QColor(200, 40, 40),
+             Qt::SolidLine),
+        line(tr("plan (less %1 %)").arg(100 * reserve),
+             {{-qdMax, mo.upper(-qdMax, reserve)}, {qdMax, mo.upper(qdMax, reserve)}},
+             QColor(230, 140, 30), Qt::DashLine),
+        line(QString(), {{-qdMax, mo.lower(-qdMax, reserve)}, {qdMax, mo.lower(qdMax, reserve)}},
+             QColor(230, 140, 30), Qt::DashLine)};
+    auto* ax = new QValueAxis;
+    ax->setTitleText(prismatic ? tr("qd [m/s]") : tr("qd [rad/s]"));
+    auto* ay = new QValueAxis;
+    ay->setTitleText(prismatic ? tr("force [N]") : tr("torque [N·m]"));
+    chart_->addAxis(ax, Qt::AlignBottom);
+    chart_->addAxis(ay, Qt::AlignLeft);
+    for (auto* s : series) {
+        chart_->addSeries(s);
+        s->attachAxis(ax), s->attachAxis(ay);
+    }
+    for (auto* marker : chart_->legend()->markers())
+        if (marker->label().isEmpty()) marker->setVisible(false);
+    if (withResult && joint_ < result_->tau.rows()) {
+        auto* points = new QScatterSeries;
+        points->setName(tr("last result"));
+        points->setMarkerSize(6);
+        points->setColor(QColor(31, 119, 180));
+        for (int j = 0; j < result_->tau.cols(); ++j)
+            points->append(result_->qd(joint_, j), result_->tau(joint_, j));
+        chart_->addSeries(points);
+        points->attachAxis(ax), points->attachAxis(ay);
+    }
+    ax->setRange(-qdMax, qdMax);
+    const double top = std::abs(mo.K1) + std::abs(mo.K2) * qdMax;
+    ay->setRange(-1.05 * top, 1.05 * top);
+}
+
+} // namespace maxload
