@@ -96,6 +96,7 @@ private slots:
     void helpDialogs();
     void motorEditorEditsAndDraws();
     void motorEditorFitsTheDock();
+    void previewFollowsEdits();
 };
 
 void TstGui::runOnWorkerThread() {
@@ -830,6 +831,32 @@ void TstGui::motorEditorFitsTheDock() {
         }
     QVERIFY(!t->horizontalScrollBar()->isVisible());
     QVERIFY(!t->verticalScrollBar()->isVisible());
+}
+
+void TstGui::previewFollowsEdits() {
+    // before any solve the summary shows what needs no ILP: the initial trajectory's capacity
+    // and limiting joint, recomputed as the scene is edited
+    MainWindow w(kTestWindow);
+    QVERIFY(w.openScene(QString::fromStdString(scenePath("puma_tracked.json"))));
+    auto summary = [&] { return w.findChild<QTextBrowser*>()->toPlainText(); };
+    QVERIFY2(summary().contains("fixed-path capacity m_L = 1.910713 kg (theta1 reaches its upper "
+                                "torque limit at t = 2.4 s)"),
+             qPrintable(summary()));
+    QVERIFY(w.motorEditor()->edit(1, MotorEditor::K1, "40")); // theta1's stall torque
+    Trajectory t = initialTrajectory(*w.scenario(), 0.0);
+    const FixedPathCapacity cap = fixedPathCapacity(*w.scenario(), t);
+    QVERIFY(std::fabs(cap.capacity - 1.910713) > 0.1);
+    QVERIFY2(
+        summary().contains(QString("fixed-path capacity m_L = %1 kg").arg(cap.capacity, 0, 'f', 6)),
+        qPrintable(summary()));
+    // a goal off the track: the scene is valid, its initial trajectory cannot be built, and the
+    // preview says why before Run is pressed
+    QVERIFY(w.sceneEditor()->setValue("task.goal", "[3.0, 0.4, 0.3]"));
+    QVERIFY2(summary().contains("/task/goal: the goal point needs x_b"), qPrintable(summary()));
+    w.undoStack()->undo();
+    QVERIFY2(
+        summary().contains(QString("fixed-path capacity m_L = %1 kg").arg(cap.capacity, 0, 'f', 6)),
+        qPrintable(summary()));
 }
 
 QTEST_MAIN(TstGui)

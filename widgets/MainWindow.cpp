@@ -501,10 +501,12 @@ void MainWindow::showSummary(const ResultReport* report) {
     QString h = QString("<h3>%1</h3><p>%2</p>")
                     .arg(QString::fromStdString(scenario_->name).toHtmlEscaped(),
                          QString::fromStdString(scenarioSetup(*scenario_)).toHtmlEscaped());
-    if (report)
+    if (report) {
         for (const ReportSection& s : report->sections) h += sectionHtml(s);
-    else
+    } else { // before a solve: what the scene says without the ILP, as it is edited
+        for (const ReportSection& s : makePreviewReport(*scenario_).sections) h += sectionHtml(s);
         h += tr("<p>Press <b>Run</b> (F5) to find the heaviest load.</p>");
+    }
     summary_->setHtml(h);
 }
 

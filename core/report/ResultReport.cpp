@@ -3,6 +3,7 @@
 #include "io/Export.h"
 #include "io/Format.h"
 #include "kinematics/Kinematics.h"
+#include "scene/SceneError.h"
 
 #include <cmath>
 #include <cstdio>
@@ -250,6 +251,35 @@ ResultReport makeResultReport(const Scenario& sc, const IlpResult& r) {
     report.setup = scenarioSetup(sc);
     report.sections = summarySections(sc, r);
     report.json = resultSummaryJson(sc, r);
+    return report;
+}
+
+ResultReport makePreviewReport(const Scenario& sc) {
+    ResultReport report;
+    report.scene = sc.name;
+    report.setup = scenarioSetup(sc);
+    if (sc.task.points > kPreviewPoints) {
+        report.sections.push_back(
+            {"initial trajectory",
+             {{formatted("%d intervals: its capacity is computed when the solve starts",
+                         sc.task.points)}},
+             true});
+        return report;
+    }
+    IlpResult r; // the parts of a result that need no ILP
+    try {
+        r.initial = initialTrajectory(sc, 0.0);
+    } catch (const ScenarioError& e) {
+        ReportSection s{"initial trajectory", {}, true};
+        for (const auto& issue : e.issues()) s.lines.push_back({issue.text(), Tone::Bad});
+        report.sections.push_back(std::move(s));
+        return report;
+    }
+    r.initialCapacity = fixedPathCapacity(sc, r.initial);
+    r.initialSingularities = singularityReport(sc, r.initial);
+    if (!r.initialSingularities.nearNodes.empty())
+        report.sections.push_back(initialSingularityWarning(r));
+    report.sections.push_back(initialCapacity(r));
     return report;
 }
 

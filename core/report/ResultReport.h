@@ -45,6 +45,13 @@ struct ResultReport {
 /// The report of a finished solve (converged or not, cancelled included).
 ResultReport makeResultReport(const Scenario& sc, const IlpResult& r);
 
+/// What a scene says before any solve, in milliseconds (the app shows it as the scene is
+/// edited): its initial trajectory's fixed-path capacity and limiting joint, or why it cannot be
+/// built, and the singularities on it. Scenes of more than kPreviewPoints intervals are only
+/// announced (their initial trajectory takes longer than an edit should wait).
+ResultReport makePreviewReport(const Scenario& sc);
+constexpr int kPreviewPoints = 2000;
+
 /// "m = 50 intervals, T = 2.4 s, transcription: trapezoidal, torque reserve 5 %, LP form:
 /// sparse": the set-up line both faces print above a run.
 std::string scenarioSetup(const Scenario& sc);
