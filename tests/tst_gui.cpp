@@ -15,6 +15,7 @@
 #include "SceneEditor.h"
 #include "SolverRunner.h"
 #include "SweepPanel.h"
+#include "TaskEditor.h"
 
 #include <QAbstractButton>
 #include <QComboBox>
@@ -25,6 +26,7 @@
 #include <QJsonDocument>
 #include <QJsonObject>
 #include <QLabel>
+#include <QLineEdit>
 #include <QMenu>
 #include <QMessageBox>
 #include <QProcess>
@@ -97,6 +99,7 @@ private slots:
     void motorEditorEditsAndDraws();
     void motorEditorFitsTheDock();
     void previewFollowsEdits();
+    void taskEditorEditsAndMarks();
 };
 
 void TstGui::runOnWorkerThread() {
@@ -857,6 +860,50 @@ void TstGui::previewFollowsEdits() {
     QVERIFY2(
         summary().contains(QString("fixed-path capacity m_L = %1 kg").arg(cap.capacity, 0, 'f', 6)),
         qPrintable(summary()));
+}
+
+void TstGui::taskEditorEditsAndMarks() {
+    MainWindow w(kTestWindow);
+    QVERIFY(w.openScene(QString::fromStdString(scenePath("puma_tracked.json"))));
+    TaskEditor* t = w.taskEditor();
+    QCOMPARE(t->field(TaskEditor::StartX)->text(), QString("0.5"));
+    QCOMPARE(t->field(TaskEditor::GoalY)->text(), QString("0.4"));
+    QVERIFY2(t->goalMark().contains("reachable; det(J_a) = "), qPrintable(t->goalMark()));
+    // an edit of one coordinate: the point changes, the mark is recomputed, undo and redo
+    const int steps = w.undoStack()->count();
+    QVERIFY(t->edit(TaskEditor::GoalX, "1.2"));
+    QCOMPARE(w.scenario()->task.goal.x(), 1.2);
+    QCOMPARE(w.scenario()->task.goal.y(), 0.4);
+    QCOMPARE(w.undoStack()->count(), steps + 1);
+    QVERIFY(t->edit(TaskEditor::GoalX, "1.2")); // the same value again: no undo step
+    QCOMPARE(w.undoStack()->count(), steps + 1);
+    w.undoStack()->undo();
+    QCOMPARE(w.scenario()->task.goal.x(), 1.3);
+    QCOMPARE(t->field(TaskEditor::GoalX)->text(), QString("1.3"));
+    w.undoStack()->redo();
+    QCOMPARE(t->field(TaskEditor::GoalX)->text(), QString("1.2"));
+    // out of the track's reach: a valid scene, but its mark says why before any solve
+    QVERIFY(t->edit(TaskEditor::GoalX, "3.0"));
+    QVERIFY2(t->goalMark().contains("/task/goal: the goal point needs x_b"),
+             qPrintable(t->goalMark()));
+    QVERIFY2(t->startMark().contains("reachable"), qPrintable(t->startMark()));
+    w.undoStack()->undo();
+    QVERIFY(t->goalMark().contains("reachable; det(J_a)"));
+    // refused values: the core's message under the form, nothing changed
+    const double T = w.scenario()->task.duration;
+    QVERIFY(!t->edit(TaskEditor::Duration, "-1"));
+    QVERIFY2(t->message().startsWith("/task/duration"), qPrintable(t->message()));
+    QCOMPARE(w.scenario()->task.duration, T);
+    QCOMPARE(t->field(TaskEditor::Duration)->text(), QString::number(T));
+    QVERIFY(!t->edit(TaskEditor::StartZ, "high"));
+    QVERIFY2(t->message().contains("/task/start"), qPrintable(t->message()));
+    QCOMPARE(w.scenario()->task.start.z(), 0.3);
+    QVERIFY(t->edit(TaskEditor::Points, "40"));
+    QCOMPARE(w.scenario()->task.points, 40);
+    QVERIFY(t->message().isEmpty());
+    QVERIFY(t->setTimeLaw("quintic"));
+    QCOMPARE(w.sceneEditor()->document()["task"]["time_law"].get<std::string>(),
+             std::string("quintic"));
 }
 
 QTEST_MAIN(TstGui)

@@ -100,6 +100,14 @@ int main(int argc, char** argv) {
                     QApplication::processEvents();
                     w.grab().save(file(names[t]));
                 }
+                // The purpose-built editors, beside the first result tab
+                tabs->setCurrentIndex(0);
+                w.showTaskEditor();
+                settle(100);
+                w.grab().save(file("editor-task"));
+                w.showMotorEditor();
+                settle(100);
+                w.grab().save(file("editor-motors"));
                 // Last, the Sweep tab: a 25-point duration sweep, then a 21-point sweep of the
                 // torque reserve from 0 to 0.2 (--reserve-sweep), each grabbed when it is done.
                 auto* sp = w.sweepPanel();

@@ -12,6 +12,7 @@ add_library(maxload_widgets STATIC
     JointTable.cpp
     ObstacleTable.cpp
     MotorEditor.cpp
+    TaskEditor.cpp
 )
 # resources/maxload.qrc: the bundled scenes compiled in (File > Open Example); MainWindow calls
 # Q_INIT_RESOURCE, as a static library must

@@ -1,6 +1,7 @@
 #include "MainWindow.h"
 
 #include "SweepPanel.h"
+#include "TaskEditor.h"
 
 #include "JointTable.h"
 #include "LoadHistoryChart.h"
@@ -102,6 +103,8 @@ void MainWindow::createEditorDock() {
     obstacles_ = new ObstacleTable(editor_);
     editTabs_ = new QTabWidget;
     editTabs_->addTab(editor_, tr("All values"));
+    task_ = new TaskEditor(editor_);
+    editTabs_->addTab(task_, tr("Task"));
     motors_ = new MotorEditor(editor_);
     editTabs_->addTab(motors_, tr("Motors"));
     editTabs_->addTab(joints_, tr("Links and motors"));
@@ -193,6 +196,10 @@ void MainWindow::showObstacleEditor() {
 
 void MainWindow::showMotorEditor() {
     editTabs_->setCurrentWidget(motors_);
+}
+
+void MainWindow::showTaskEditor() {
+    editTabs_->setCurrentWidget(task_);
 }
 
 bool MainWindow::openScene(const QString& path) {

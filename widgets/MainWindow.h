@@ -24,6 +24,7 @@ class SceneEditor;
 class RobotView;
 class JointTable;
 class MotorEditor;
+class TaskEditor;
 class ResultCharts;
 class SweepPanel;
 class ObstacleTable;
@@ -58,7 +59,9 @@ public:
     /// Bring the Obstacles editor to the front of the Scenario dock.
     void showObstacleEditor();
     void showMotorEditor();
+    void showTaskEditor();
     MotorEditor* motorEditor() const { return motors_; }
+    TaskEditor* taskEditor() const { return task_; }
     /// The scenes compiled into the app (resources/maxload.qrc), as resource paths.
     static QStringList exampleScenes();
     /// Opens a compiled-in example (a path of exampleScenes()); it has no file until saved.
@@ -122,6 +125,7 @@ private:
     SweepPanel* sweep_ = nullptr;
     ObstacleTable* obstacles_ = nullptr;
     MotorEditor* motors_ = nullptr;
+    TaskEditor* task_ = nullptr;
     class QTabWidget* editTabs_ = nullptr;
     QUndoStack* undo_;
     void onDocumentEdited(const Json& doc);
