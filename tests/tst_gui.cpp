@@ -11,6 +11,7 @@
 #include "MainWindow.h"
 #include "MotorEditor.h"
 #include "ObstacleTable.h"
+#include "RedundancyEditor.h"
 #include "ResultCharts.h"
 #include "SceneEditor.h"
 #include "SolverRunner.h"
@@ -100,6 +101,7 @@ private slots:
     void motorEditorFitsTheDock();
     void previewFollowsEdits();
     void taskEditorEditsAndMarks();
+    void redundancyEditorEditsAndDraws();
 };
 
 void TstGui::runOnWorkerThread() {
@@ -904,6 +906,39 @@ void TstGui::taskEditorEditsAndMarks() {
     QVERIFY(t->setTimeLaw("quintic"));
     QCOMPARE(w.sceneEditor()->document()["task"]["time_law"].get<std::string>(),
              std::string("quintic"));
+}
+
+void TstGui::redundancyEditorEditsAndDraws() {
+    MainWindow w(kTestWindow);
+    QVERIFY(w.openScene(QString::fromStdString(scenePath("puma_tracked.json"))));
+    RedundancyEditor* r = w.redundancyEditor();
+    QCOMPARE(r->table()->rowCount(), 1);
+    QCOMPARE(r->table()->item(0, RedundancyEditor::Function)->text(), QString("beta"));
+    QCOMPARE(r->table()->item(0, RedundancyEditor::Start)->text().toDouble(), 45.0); // pi/4
+    QCOMPARE(r->table()->item(0, RedundancyEditor::End)->text().toDouble(), 72.0);   // 2 pi/5
+    // the chart: beta over the motion, and theta2 = beta - pi that it prescribes
+    auto first = [&](int k) { return static_cast<QXYSeries*>(r->chart()->series()[k])->at(0).y(); };
+    auto last = [&](int k) {
+        const auto* s = static_cast<QXYSeries*>(r->chart()->series()[k]);
+        return s->at(s->count() - 1).y();
+    };
+    QCOMPARE(r->chart()->series().size(), 2);
+    QVERIFY(std::fabs(first(0) - 45.0) < 1e-9 && std::fabs(last(0) - 72.0) < 1e-9);
+    QVERIFY(std::fabs(first(1) - (45.0 - 180.0)) < 1e-9);
+    // an edit in degrees: radians in the scene, the chart follows; undo and redo
+    QVERIFY(r->edit(0, RedundancyEditor::Start, "50"));
+    QVERIFY(std::fabs(w.scenario()->task.redundancyStart[0] - 50.0 * M_PI / 180.0) < 1e-15);
+    QVERIFY(std::fabs(first(0) - 50.0) < 1e-9);
+    QVERIFY(std::fabs(first(1) - (50.0 - 180.0)) < 1e-9);
+    w.undoStack()->undo();
+    QVERIFY(std::fabs(w.scenario()->task.redundancyStart[0] - M_PI / 4) < 1e-15);
+    QVERIFY(std::fabs(first(0) - 45.0) < 1e-9);
+    w.undoStack()->redo();
+    QCOMPARE(r->table()->item(0, RedundancyEditor::Start)->text().toDouble(), 50.0);
+    // refused: the core's message, nothing changed
+    QVERIFY(!r->edit(0, RedundancyEditor::End, "north"));
+    QVERIFY2(r->message().contains("/task/redundancy/beta/end"), qPrintable(r->message()));
+    QVERIFY(std::fabs(w.scenario()->task.redundancyEnd[0] - 2 * M_PI / 5) < 1e-15);
 }
 
 QTEST_MAIN(TstGui)

@@ -11,8 +11,10 @@ add_library(maxload_widgets STATIC
     RobotView.cpp
     JointTable.cpp
     ObstacleTable.cpp
+    TableChartEditor.cpp
     MotorEditor.cpp
     TaskEditor.cpp
+    RedundancyEditor.cpp
 )
 # resources/maxload.qrc: the bundled scenes compiled in (File > Open Example); MainWindow calls
 # Q_INIT_RESOURCE, as a static library must

@@ -7,6 +7,7 @@
 #include "LoadHistoryChart.h"
 #include "MotorEditor.h"
 #include "ObstacleTable.h"
+#include "RedundancyEditor.h"
 #include "ResultCharts.h"
 #include "RobotView.h"
 #include "SceneEditor.h"
@@ -105,6 +106,8 @@ void MainWindow::createEditorDock() {
     editTabs_->addTab(editor_, tr("All values"));
     task_ = new TaskEditor(editor_);
     editTabs_->addTab(task_, tr("Task"));
+    redundancy_ = new RedundancyEditor(editor_);
+    editTabs_->addTab(redundancy_, tr("Redundancy"));
     motors_ = new MotorEditor(editor_);
     editTabs_->addTab(motors_, tr("Motors"));
     editTabs_->addTab(joints_, tr("Links and motors"));
@@ -200,6 +203,10 @@ void MainWindow::showMotorEditor() {
 
 void MainWindow::showTaskEditor() {
     editTabs_->setCurrentWidget(task_);
+}
+
+void MainWindow::showRedundancyEditor() {
+    editTabs_->setCurrentWidget(redundancy_);
 }
 
 bool MainWindow::openScene(const QString& path) {

@@ -25,6 +25,7 @@ class RobotView;
 class JointTable;
 class MotorEditor;
 class TaskEditor;
+class RedundancyEditor;
 class ResultCharts;
 class SweepPanel;
 class ObstacleTable;
@@ -60,8 +61,10 @@ public:
     void showObstacleEditor();
     void showMotorEditor();
     void showTaskEditor();
+    void showRedundancyEditor();
     MotorEditor* motorEditor() const { return motors_; }
     TaskEditor* taskEditor() const { return task_; }
+    RedundancyEditor* redundancyEditor() const { return redundancy_; }
     /// The scenes compiled into the app (resources/maxload.qrc), as resource paths.
     static QStringList exampleScenes();
     /// Opens a compiled-in example (a path of exampleScenes()); it has no file until saved.
@@ -126,6 +129,7 @@ private:
     ObstacleTable* obstacles_ = nullptr;
     MotorEditor* motors_ = nullptr;
     TaskEditor* task_ = nullptr;
+    RedundancyEditor* redundancy_ = nullptr;
     class QTabWidget* editTabs_ = nullptr;
     QUndoStack* undo_;
     void onDocumentEdited(const Json& doc);

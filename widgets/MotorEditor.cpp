@@ -17,37 +17,15 @@
 namespace maxload {
 
 MotorEditor::MotorEditor(SceneEditor* editor, QWidget* parent)
-    : QWidget(parent), editor_(editor), table_(new QTableWidget), message_(new QLabel),
-      chart_(new QChart), view_(new QChartView(chart_)) {
-    table_->setColumnCount(ColumnCount);
-    table_->setHorizontalHeaderLabels({tr("Joint"), tr("K1"), tr("K2")});
+    : TableChartEditor(editor, {tr("Joint"), tr("K1"), tr("K2")}, parent) {
     table_->horizontalHeader()->setSectionResizeMode(Joint, QHeaderView::ResizeToContents);
-    table_->horizontalHeader()->setSectionResizeMode(K1, QHeaderView::Stretch);
-    table_->horizontalHeader()->setSectionResizeMode(K2, QHeaderView::Stretch);
-    table_->verticalHeader()->hide();
     table_->setSelectionBehavior(QAbstractItemView::SelectRows);
     table_->setSelectionMode(QAbstractItemView::SingleSelection);
-    table_->setSizeAdjustPolicy(QAbstractScrollArea::AdjustToContents);
     table_->setToolTip(tr("K1: stall torque (N·m) or force (N); K2: slope of the torque-speed "
                           "line (N·m·s/rad or N·s/m). The window at speed qd is "
                           "-K1 - K2 qd <= tau <= K1 - K2 qd (eqs. 36-37)."));
-    message_->setWordWrap(true);
-    message_->setStyleSheet("color: #c62828");
     message_->setObjectName("motorMessage");
-    chart_->legend()->setAlignment(Qt::AlignBottom);
-    chart_->setMargins(QMargins(2, 2, 2, 2));
-    view_->setRenderHint(QPainter::Antialiasing);
-    view_->setMinimumHeight(220);
-    view_->setSizePolicy(QSizePolicy::Ignored, QSizePolicy::Expanding);
-    auto* layout = new QVBoxLayout(this);
-    layout->setContentsMargins(0, 0, 0, 0);
-    layout->addWidget(table_);
-    layout->addWidget(message_);
-    layout->addWidget(view_, 1);
     connect(editor_, &SceneEditor::documentShown, this, &MotorEditor::refresh);
-    connect(table_, &QTableWidget::itemChanged, this, [this](QTableWidgetItem* item) {
-        if (!updating_) edit(item->row(), item->column(), item->text());
-    });
     connect(table_, &QTableWidget::currentCellChanged, this,
             [this](int row, int, int, int) { selectJoint(row); });
 }
@@ -58,10 +36,6 @@ QString MotorEditor::pathFor(int row, int column) const {
     if (column == K1) return joint + ".motor.K1";
     if (column == K2) return joint + ".motor.K2";
     return {};
-}
-
-QString MotorEditor::message() const {
-    return message_->text();
 }
 
 void MotorEditor::refresh() {
@@ -99,7 +73,7 @@ bool MotorEditor::edit(int row, int column, const QString& text) {
     const QString path = pathFor(row, column);
     if (path.isEmpty()) return false;
     const bool ok = editor_->setValue(path, text);
-    message_->setText(ok ? QString() : editor_->lastError());
+    showOutcome(ok);
     if (!ok) {
         refresh(); // the value as it was
         if (auto* it = table_->item(row, column)) {
@@ -144,8 +118,7 @@ QLineSeries* line(const QString& name, const QList<QPointF>& pts, QColor colour,
 /// The window of the selected joint over the speeds from -qd0 to qd0, qd0 its no-load speed
 /// K1 / K2 (or the result's largest speed, where K2 is 0), with the result's operating points.
 void MotorEditor::drawWindow() {
-    chart_->removeAllSeries();
-    for (auto* a : chart_->axes()) chart_->removeAxis(a), delete a;
+    clearChart();
     if (!scenario_ || joint_ >= scenario_->model.dof()) return;
     const auto& J = scenario_->model.joint(joint_);
     const auto& mo = J.motor;

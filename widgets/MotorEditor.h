@@ -5,52 +5,33 @@
 // (qd, tau) at the nodes. Edits go through the scene editor, so the core validates them and the
 // undo stack holds them; a refused value shows the core's message under the table.
 
+#include "TableChartEditor.h"
 #include "ilp/IlpSolver.h"
 
-#include <QWidget>
 #include <optional>
-
-class QChart;
-class QChartView;
-class QLabel;
-class QTableWidget;
 
 namespace maxload {
 
-class SceneEditor;
-
-class MotorEditor : public QWidget {
+class MotorEditor : public TableChartEditor {
     Q_OBJECT
 public:
     explicit MotorEditor(SceneEditor* editor, QWidget* parent = nullptr);
     enum Column { Joint, K1, K2, ColumnCount };
     /// Type a value into the row of joint `row`; returns whether the core accepted it.
-    bool edit(int row, int column, const QString& text);
+    bool edit(int row, int column, const QString& text) override;
     /// The joint whose window is drawn.
     void selectJoint(int row);
     /// The last result's operating points (none: cleared).
     void setResult(const IlpResult* r);
-
-    QTableWidget* table() const { return table_; }
-    QChart* chart() const { return chart_; }
-    QString message() const; ///< the core's message for the last refused edit, or empty
-    /// As narrow as the other editors of the dock: the chart and the table take what it has.
-    QSize sizeHint() const override { return {340, 560}; }
 
 private:
     void refresh();
     void drawWindow();
     QString pathFor(int row, int column) const;
 
-    SceneEditor* editor_;
-    QTableWidget* table_;
-    QLabel* message_;
-    QChart* chart_;
-    QChartView* view_;
     std::optional<Scenario> scenario_; ///< of the editor's document, when it is valid
     std::optional<Trajectory> result_; ///< the last result's trajectory
     int joint_ = 0;
-    bool updating_ = false;
 };
 
 } // namespace maxload
