@@ -7,6 +7,7 @@
 
 #include "ChartExport.h"
 #include "JointTable.h"
+#include "LinksEditor.h"
 #include "LoadHistoryChart.h"
 #include "MainWindow.h"
 #include "MotorEditor.h"
@@ -102,6 +103,7 @@ private slots:
     void previewFollowsEdits();
     void taskEditorEditsAndMarks();
     void redundancyEditorEditsAndDraws();
+    void linksEditorEditsAndChecks();
 };
 
 void TstGui::runOnWorkerThread() {
@@ -939,6 +941,41 @@ void TstGui::redundancyEditorEditsAndDraws() {
     QVERIFY(!r->edit(0, RedundancyEditor::End, "north"));
     QVERIFY2(r->message().contains("/task/redundancy/beta/end"), qPrintable(r->message()));
     QVERIFY(std::fabs(w.scenario()->task.redundancyEnd[0] - 2 * M_PI / 5) < 1e-15);
+}
+
+void TstGui::linksEditorEditsAndChecks() {
+    MainWindow w(kTestWindow);
+    QVERIFY(w.openScene(QString::fromStdString(scenePath("puma_tracked.json"))));
+    LinksEditor* l = w.linksEditor();
+    l->selectJoint(0); // theta0, the waist column: I = diag(0.2, 0.2, 0), semi-definite
+    QCOMPARE(l->length(), QString("0")); // theta1 sits on its axis: no offset
+    QVERIFY2(l->inertiaMark().startsWith("symmetric, positive semi-definite"),
+             qPrintable(l->inertiaMark()));
+    l->selectJoint(1);
+    const Joint& before = w.scenario()->model.joint(1);
+    const double mass = before.body.mass;
+    QVERIFY(l->editMass("11.5"));
+    QCOMPARE(w.scenario()->model.joint(1).body.mass, 11.5);
+    w.undoStack()->undo();
+    QCOMPARE(w.scenario()->model.joint(1).body.mass, mass);
+    w.undoStack()->redo();
+    QCOMPARE(w.scenario()->model.joint(1).body.mass, 11.5);
+    QCOMPARE(l->joint(), 1); // the joint shown survives the edits
+    // the COM as x, y, z
+    QVERIFY(l->editCom(2, "0.05"));
+    QVERIFY(std::fabs(w.sceneEditor()->document()["joints"][1]["body"]["com"][2].get<double>() -
+                      0.05) < 1e-15);
+    // an inertia that no body has: marked as typed, refused by the core, nothing changed
+    const Json inertia = w.sceneEditor()->document()["joints"][1]["body"]["inertia"];
+    QVERIFY(!l->editInertia(0, 0, "-1"));
+    QVERIFY2(l->message().contains("inertia tensor must be positive semi-definite"),
+             qPrintable(l->message()));
+    QCOMPARE(w.sceneEditor()->document()["joints"][1]["body"]["inertia"], inertia);
+    QVERIFY2(l->inertiaMark().startsWith("symmetric, positive"), qPrintable(l->inertiaMark()));
+    QVERIFY(!l->editInertia(0, 1, "0.3")); // (0, 1) without (1, 0): not symmetric
+    QVERIFY2(l->message().contains("symmetric"), qPrintable(l->message()));
+    QVERIFY(l->message().contains("/joints/1/body/inertia"));
+    QCOMPARE(w.sceneEditor()->document()["joints"][1]["body"]["inertia"], inertia);
 }
 
 QTEST_MAIN(TstGui)

@@ -111,6 +111,9 @@ int main(int argc, char** argv) {
                 w.showRedundancyEditor();
                 settle(100);
                 w.grab().save(file("editor-redundancy"));
+                w.showLinksEditor();
+                settle(100);
+                w.grab().save(file("editor-links"));
                 // Last, the Sweep tab: a 25-point duration sweep, then a 21-point sweep of the
                 // torque reserve from 0 to 0.2 (--reserve-sweep), each grabbed when it is done.
                 auto* sp = w.sweepPanel();

@@ -15,6 +15,7 @@ add_library(maxload_widgets STATIC
     MotorEditor.cpp
     TaskEditor.cpp
     RedundancyEditor.cpp
+    LinksEditor.cpp
 )
 # resources/maxload.qrc: the bundled scenes compiled in (File > Open Example); MainWindow calls
 # Q_INIT_RESOURCE, as a static library must

@@ -4,6 +4,7 @@
 #include "TaskEditor.h"
 
 #include "JointTable.h"
+#include "LinksEditor.h"
 #include "LoadHistoryChart.h"
 #include "MotorEditor.h"
 #include "ObstacleTable.h"
@@ -103,15 +104,18 @@ void MainWindow::createEditorDock() {
     joints_ = new JointTable(editor_);
     obstacles_ = new ObstacleTable(editor_);
     editTabs_ = new QTabWidget;
-    editTabs_->addTab(editor_, tr("All values"));
+    // the purpose-built editors first; the joint table and the tree of every value last
     task_ = new TaskEditor(editor_);
-    editTabs_->addTab(task_, tr("Task"));
     redundancy_ = new RedundancyEditor(editor_);
-    editTabs_->addTab(redundancy_, tr("Redundancy"));
     motors_ = new MotorEditor(editor_);
+    links_ = new LinksEditor(editor_);
+    editTabs_->addTab(task_, tr("Task"));
+    editTabs_->addTab(redundancy_, tr("Redundancy"));
     editTabs_->addTab(motors_, tr("Motors"));
-    editTabs_->addTab(joints_, tr("Links and motors"));
+    editTabs_->addTab(links_, tr("Links"));
     editTabs_->addTab(obstacles_, tr("Obstacles"));
+    editTabs_->addTab(joints_, tr("Joints"));
+    editTabs_->addTab(editor_, tr("All values"));
     dock->setWidget(editTabs_);
     editor_->setMinimumWidth(380);
     addDockWidget(Qt::LeftDockWidgetArea, dock);
@@ -207,6 +211,10 @@ void MainWindow::showTaskEditor() {
 
 void MainWindow::showRedundancyEditor() {
     editTabs_->setCurrentWidget(redundancy_);
+}
+
+void MainWindow::showLinksEditor() {
+    editTabs_->setCurrentWidget(links_);
 }
 
 bool MainWindow::openScene(const QString& path) {

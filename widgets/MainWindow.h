@@ -26,6 +26,7 @@ class JointTable;
 class MotorEditor;
 class TaskEditor;
 class RedundancyEditor;
+class LinksEditor;
 class ResultCharts;
 class SweepPanel;
 class ObstacleTable;
@@ -62,9 +63,11 @@ public:
     void showMotorEditor();
     void showTaskEditor();
     void showRedundancyEditor();
+    void showLinksEditor();
     MotorEditor* motorEditor() const { return motors_; }
     TaskEditor* taskEditor() const { return task_; }
     RedundancyEditor* redundancyEditor() const { return redundancy_; }
+    LinksEditor* linksEditor() const { return links_; }
     /// The scenes compiled into the app (resources/maxload.qrc), as resource paths.
     static QStringList exampleScenes();
     /// Opens a compiled-in example (a path of exampleScenes()); it has no file until saved.
@@ -130,6 +133,7 @@ private:
     MotorEditor* motors_ = nullptr;
     TaskEditor* task_ = nullptr;
     RedundancyEditor* redundancy_ = nullptr;
+    LinksEditor* links_ = nullptr;
     class QTabWidget* editTabs_ = nullptr;
     QUndoStack* undo_;
     void onDocumentEdited(const Json& doc);
