@@ -104,6 +104,7 @@ private slots:
     void taskEditorEditsAndMarks();
     void redundancyEditorEditsAndDraws();
     void linksEditorEditsAndChecks();
+    void chartsFollowThePalette();
 };
 
 void TstGui::runOnWorkerThread() {
@@ -976,6 +977,33 @@ void TstGui::linksEditorEditsAndChecks() {
     QVERIFY2(l->message().contains("symmetric"), qPrintable(l->message()));
     QVERIFY(l->message().contains("/joints/1/body/inertia"));
     QCOMPARE(w.sceneEditor()->document()["joints"][1]["body"]["inertia"], inertia);
+}
+
+void TstGui::chartsFollowThePalette() {
+    // a dark desktop palette: every chart in Qt Charts' dark theme; back to light after
+    const QPalette light = QApplication::palette();
+    QPalette dark = light;
+    dark.setColor(QPalette::Window, QColor(40, 40, 40));
+    dark.setColor(QPalette::Base, QColor(30, 30, 30));
+    dark.setColor(QPalette::WindowText, Qt::white);
+    dark.setColor(QPalette::Text, Qt::white);
+    QApplication::setPalette(dark);
+    {
+        MainWindow w(kTestWindow);
+        QVERIFY(w.openScene(QString::fromStdString(scenePath("puma_tracked.json"))));
+        QCOMPARE(w.motorEditor()->chart()->theme(), QChart::ChartThemeDark);
+        QCOMPARE(w.redundancyEditor()->chart()->theme(), QChart::ChartThemeDark);
+        QSignalSpy done(w.runner(), &SolverRunner::finished);
+        w.run();
+        QTRY_COMPARE_WITH_TIMEOUT(done.count(), 1, 60000);
+        QTRY_VERIFY_WITH_TIMEOUT(w.lastResult().has_value(), 5000);
+        QVERIFY(!w.resultCharts()->chartViews().isEmpty());
+        for (QChartView* v : w.resultCharts()->chartViews())
+            QCOMPARE(v->chart()->theme(), QChart::ChartThemeDark);
+    }
+    QApplication::setPalette(light);
+    MainWindow w(kTestWindow);
+    QCOMPARE(w.motorEditor()->chart()->theme(), QChart::ChartThemeLight);
 }
 
 QTEST_MAIN(TstGui)

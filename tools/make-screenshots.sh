@@ -22,6 +22,9 @@ for tab in robot-3d robot-3d-initial clearance; do
     cp "$tmp/obstacle-scene-$tab.png" "$out/"
 done
 rm -f "$out/main-window-clearance.png" # the paper scene has no geometry
+# a dark desktop: the app and its charts follow the palette
+run "$tmp" --prefix dark --dark scenes/puma_tracked.json
+cp "$tmp/dark-editor-motors.png" "$out/dark-palette.png"
 # the paper's method: its Closed loop tab, not executable
 run "$tmp" --prefix paper-method scenes/puma_tracked_paper.json
 cp "$tmp/paper-method-closed-loop.png" "$out/"

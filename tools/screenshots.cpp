@@ -15,6 +15,7 @@
 #include <QComboBox>
 #include <QDir>
 #include <QDoubleSpinBox>
+#include <QPalette>
 #include <QScreen>
 #include <QSpinBox>
 #include <QThread>
@@ -34,9 +35,28 @@ int main(int argc, char** argv) {
         args.remove(k, 2);
     }
     const bool reserveSweep = args.removeAll("--reserve-sweep") > 0;
+    // --dark: a dark desktop's palette (Fusion), to show the app following it
+    if (args.removeAll("--dark") > 0) {
+        QApplication::setStyle("Fusion");
+        QPalette p;
+        p.setColor(QPalette::Window, QColor(45, 45, 48));
+        p.setColor(QPalette::WindowText, QColor(230, 230, 230));
+        p.setColor(QPalette::Base, QColor(30, 30, 32));
+        p.setColor(QPalette::AlternateBase, QColor(45, 45, 48));
+        p.setColor(QPalette::Text, QColor(230, 230, 230));
+        p.setColor(QPalette::Button, QColor(55, 55, 58));
+        p.setColor(QPalette::ButtonText, QColor(230, 230, 230));
+        p.setColor(QPalette::Highlight, QColor(38, 110, 190));
+        p.setColor(QPalette::HighlightedText, Qt::white);
+        p.setColor(QPalette::ToolTipBase, QColor(30, 30, 32));
+        p.setColor(QPalette::ToolTipText, QColor(230, 230, 230));
+        p.setColor(QPalette::PlaceholderText, QColor(140, 140, 140));
+        QApplication::setPalette(p);
+    }
     if (args.size() != 2) {
-        std::fprintf(stderr,
-                     "usage: maxload-screenshots DIR [--prefix NAME] [--reserve-sweep] SCENE\n");
+        std::fprintf(
+            stderr,
+            "usage: maxload-screenshots DIR [--prefix NAME] [--reserve-sweep] [--dark] SCENE\n");
         return 2;
     }
     const QString shotDir = args[0], scene = args[1];

@@ -1,5 +1,7 @@
 #include "ChartExport.h"
 
+#include <QApplication>
+
 #include <QChartView>
 #include <QFileDialog>
 #include <QKeyEvent>
@@ -103,6 +105,14 @@ void installChartContextMenu(QChartView* view) {
             view->chart()->zoomReset();
         }
     });
+}
+
+bool darkPalette() {
+    return QApplication::palette().color(QPalette::Window).lightness() < 128;
+}
+
+void followPalette(QChart* chart) {
+    chart->setTheme(darkPalette() ? QChart::ChartThemeDark : QChart::ChartThemeLight);
 }
 
 } // namespace maxload

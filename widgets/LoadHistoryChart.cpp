@@ -10,6 +10,7 @@ namespace maxload {
 
 LoadHistoryChart::LoadHistoryChart(QWidget* parent) : QChartView(parent) {
     auto* chart = new QChart;
+    followPalette(chart);
     chart->setTitle(tr("Load m_L per LP solve"));
     accepted_ = new QLineSeries;
     accepted_->setName(tr("accepted"));

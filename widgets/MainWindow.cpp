@@ -3,6 +3,7 @@
 #include "SweepPanel.h"
 #include "TaskEditor.h"
 
+#include "ChartExport.h"
 #include "JointTable.h"
 #include "LinksEditor.h"
 #include "LoadHistoryChart.h"
@@ -479,10 +480,13 @@ void MainWindow::updateActions() {
 }
 
 namespace {
-QString toneColour(ReportTone tone) {
-    if (tone == ReportTone::Good) return "#1a7f37";
-    if (tone == ReportTone::Bad) return "#c62828";
-    return tone == ReportTone::Warning ? "#a15c00" : QString();
+/// A tone's colour, readable on the palette (lighter shades on a dark desktop; a badge, white
+/// text on the colour, keeps the deep ones).
+QString toneColour(ReportTone tone, bool forBadge = false) {
+    const bool dark = darkPalette() && !forBadge;
+    if (tone == ReportTone::Good) return dark ? "#3fb950" : "#1a7f37";
+    if (tone == ReportTone::Bad) return dark ? "#ff6b6b" : "#c62828";
+    return tone == ReportTone::Warning ? (dark ? "#e3a33b" : "#a15c00") : QString();
 }
 
 QString lineHtml(const ReportLine& l) {
@@ -500,11 +504,10 @@ QString sectionHtml(const ReportSection& s) {
     if (s.badges) { // each badge unbroken, the row wrapping between them
         QStringList badges;
         for (const ReportLine& l : s.lines)
-            badges << QString(
-                          "<span style='background-color:%1; color:white'>&nbsp;%2&nbsp;</span>")
-                          .arg(toneColour(l.tone).isEmpty() ? "#555" : toneColour(l.tone),
-                               QString::fromStdString(l.text).toHtmlEscaped().replace(' ',
-                                                                                      "&nbsp;"));
+            badges
+                << QString("<span style='background-color:%1; color:white'>&nbsp;%2&nbsp;</span>")
+                       .arg(toneColour(l.tone, true).isEmpty() ? "#555" : toneColour(l.tone, true),
+                            QString::fromStdString(l.text).toHtmlEscaped().replace(' ', "&nbsp;"));
         return "<p>" + badges.join(" ") + "</p>";
     }
     QString title = QString::fromStdString(s.title).toHtmlEscaped();

@@ -19,6 +19,7 @@ namespace maxload {
 namespace {
 QChart* makeChart(const QString& title, const QString& xTitle, const QString& yTitle) {
     auto* c = new QChart;
+    followPalette(c);
     c->setTitle(title);
     auto* ax = new QValueAxis;
     ax->setTitleText(xTitle);

@@ -1,5 +1,7 @@
 #include "SweepPanel.h"
 
+#include "ChartExport.h"
+
 #include "io/Export.h"
 
 #include <QChart>
@@ -105,6 +107,7 @@ SweepPanel::SweepPanel(QWidget* parent) : QWidget(parent) {
     form->addRow(buttons);
 
     chart_ = new QChart;
+    followPalette(chart_);
     chart_->legend()->setVisible(true);
     chart_->legend()->setAlignment(Qt::AlignBottom);
     line_ = new QLineSeries;

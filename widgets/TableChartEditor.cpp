@@ -1,5 +1,7 @@
 #include "TableChartEditor.h"
 
+#include "ChartExport.h"
+
 #include "SceneEditor.h"
 
 #include <QChart>
@@ -19,6 +21,7 @@ TableChartEditor::TableChartEditor(SceneEditor* editor, const QStringList& colum
     table_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
     table_->verticalHeader()->hide();
     table_->setSizeAdjustPolicy(QAbstractScrollArea::AdjustToContents);
+    followPalette(chart_);
     message_->setWordWrap(true);
     message_->setStyleSheet("color: #c62828");
     chart_->legend()->setAlignment(Qt::AlignBottom);
