@@ -22,6 +22,7 @@
 #include <QAbstractButton>
 #include <QComboBox>
 #include <QDir>
+#include <QDockWidget>
 #include <QDoubleSpinBox>
 #include <QElapsedTimer>
 #include <QFile>
@@ -105,6 +106,7 @@ private slots:
     void redundancyEditorEditsAndDraws();
     void linksEditorEditsAndChecks();
     void chartsFollowThePalette();
+    void layoutRestored();
 };
 
 void TstGui::runOnWorkerThread() {
@@ -1004,6 +1006,32 @@ void TstGui::chartsFollowThePalette() {
     QApplication::setPalette(light);
     MainWindow w(kTestWindow);
     QCOMPARE(w.motorEditor()->chart()->theme(), QChart::ChartThemeLight);
+}
+
+void TstGui::layoutRestored() {
+    // the dock's place and the editor shown come back at the next start (QSettings)
+    QString editor;
+    {
+        MainWindow w(kTestWindow);
+        w.show();
+        auto* dock = w.findChild<QDockWidget*>("scenarioDock");
+        QVERIFY(dock);
+        w.addDockWidget(Qt::RightDockWidgetArea, dock);
+        w.showLinksEditor();
+        editor = "Links";
+        w.close();
+    }
+    MainWindow w(kTestWindow);
+    w.show();
+    auto* dock = w.findChild<QDockWidget*>("scenarioDock");
+    QCOMPARE(w.dockWidgetArea(dock), Qt::RightDockWidgetArea);
+    QTabWidget* tabs = nullptr;
+    for (QTabWidget* t : dock->findChildren<QTabWidget*>()) tabs = t;
+    QVERIFY(tabs);
+    QCOMPARE(tabs->tabText(tabs->currentIndex()), editor);
+    w.addDockWidget(Qt::LeftDockWidgetArea, dock); // as the other tests expect it
+    w.showTaskEditor();
+    w.close();
 }
 
 QTEST_MAIN(TstGui)

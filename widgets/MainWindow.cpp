@@ -68,6 +68,8 @@ MainWindow::MainWindow(const MainWindowOptions& options, QWidget* parent)
     QSettings settings;
     restoreGeometry(settings.value("mainWindow/geometry").toByteArray());
     if (!settings.contains("mainWindow/geometry")) fitFirstStart();
+    restoreState(settings.value("mainWindow/state").toByteArray()); // the dock and toolbar
+    editTabs_->setCurrentIndex(settings.value("mainWindow/editor", 0).toInt());
     updateActions();
     showSummary(nullptr);
 }
@@ -627,7 +629,10 @@ void MainWindow::closeEvent(QCloseEvent* e) {
         e->ignore();
         return;
     }
-    QSettings().setValue("mainWindow/geometry", saveGeometry());
+    QSettings settings;
+    settings.setValue("mainWindow/geometry", saveGeometry());
+    settings.setValue("mainWindow/state", saveState());
+    settings.setValue("mainWindow/editor", editTabs_->currentIndex());
     runner_->cancel();
     e->accept();
 }
