@@ -23,6 +23,7 @@
 #include <cstdio>
 #include <iterator>
 #include <memory>
+#include <utility>
 
 int main(int argc, char** argv) {
     QApplication app(argc, argv);
@@ -122,18 +123,17 @@ int main(int argc, char** argv) {
                 }
                 // The purpose-built editors, beside the first result tab
                 tabs->setCurrentIndex(0);
-                w.showTaskEditor();
-                settle(100);
-                w.grab().save(file("editor-task"));
-                w.showMotorEditor();
-                settle(100);
-                w.grab().save(file("editor-motors"));
-                w.showRedundancyEditor();
-                settle(100);
-                w.grab().save(file("editor-redundancy"));
-                w.showLinksEditor();
-                settle(100);
-                w.grab().save(file("editor-links"));
+                using Show = void (maxload::MainWindow::*)();
+                const std::pair<Show, const char*> editors[] = {
+                    {&maxload::MainWindow::showTaskEditor, "editor-task"},
+                    {&maxload::MainWindow::showMotorEditor, "editor-motors"},
+                    {&maxload::MainWindow::showRedundancyEditor, "editor-redundancy"},
+                    {&maxload::MainWindow::showLinksEditor, "editor-links"}};
+                for (const auto& [show, name] : editors) {
+                    (w.*show)();
+                    settle(100);
+                    w.grab().save(file(name));
+                }
                 // Last, the Sweep tab: a 25-point duration sweep, then a 21-point sweep of the
                 // torque reserve from 0 to 0.2 (--reserve-sweep), each grabbed when it is done.
                 auto* sp = w.sweepPanel();
