@@ -27,6 +27,7 @@ int main(int argc, char** argv) {
     QApplication::setApplicationName("MaxLoad");
     QApplication::setOrganizationName("MaxLoad");
     QApplication::setApplicationVersion(MAXLOAD_VERSION);
+    QGuiApplication::setDesktopFileName("org.maxload.MaxLoad"); // the icon and name on Wayland
     QStringList args = QApplication::arguments().mid(1);
     maxload::MainWindowOptions options;
     options.robotView = args.removeAll("--no-3d") == 0;

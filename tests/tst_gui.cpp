@@ -107,6 +107,9 @@ private slots:
     void linksEditorEditsAndChecks();
     void chartsFollowThePalette();
     void layoutRestored();
+    void stepPausesAfterEachLp();
+    void cancelWhilePaused();
+    void actionsHaveIcons();
 };
 
 void TstGui::runOnWorkerThread() {
@@ -1036,3 +1039,83 @@ void TstGui::layoutRestored() {
 
 QTEST_MAIN(TstGui)
 #include "tst_gui.moc"
+
+void TstGui::stepPausesAfterEachLp() {
+    // Step runs one LP and pauses in the worker (the GUI keeps its event loop); Run goes on to
+    // the same result as a run without pauses
+    MainWindow w(kTestWindow);
+    QVERIFY(w.openScene(QString::fromStdString(scenePath("puma_tracked_paper.json"))));
+    IlpSolver direct(*w.scenario());
+    const IlpResult plain = direct.solve();
+    QSignalSpy its(w.runner(), &SolverRunner::iterationFinished);
+    QSignalSpy paused(w.runner(), &SolverRunner::paused);
+    QSignalSpy done(w.runner(), &SolverRunner::finished);
+    w.step();
+    QTRY_COMPARE_WITH_TIMEOUT(paused.count(), 1, 30000);
+    QCOMPARE(paused.at(0).at(0).toInt(), 1);
+    QVERIFY(w.runner()->isRunning() && w.runner()->isPaused());
+    QTest::qWait(300); // paused means paused: no LP solve meanwhile
+    QCOMPARE(its.count(), 1);
+    QCOMPARE(done.count(), 0);
+    w.step();
+    QTRY_COMPARE_WITH_TIMEOUT(paused.count(), 2, 30000);
+    QCOMPARE(paused.at(1).at(0).toInt(), 2);
+    QCOMPARE(its.count(), 2);
+    QTRY_VERIFY(w.loadChart()->pointCount() >= 1);
+    w.run(); // on to the end
+    QTRY_COMPARE_WITH_TIMEOUT(done.count(), 1, 60000);
+    QCOMPARE(paused.count(), 2);
+    const auto r = done.takeFirst().at(0).value<IlpResult>();
+    QCOMPARE(r.status, IlpStatus::Converged);
+    QCOMPARE(r.loadMass, plain.loadMass); // bit-identical: pausing changes nothing
+    QCOMPARE(r.lpSolves, plain.lpSolves);
+    QTRY_VERIFY(!w.runner()->isRunning());
+}
+
+void TstGui::cancelWhilePaused() {
+    // a paused run cancels at once (the cancel wakes the worker), as does closing the window
+    MainWindow w(kTestWindow);
+    QVERIFY(w.openScene(QString::fromStdString(scenePath("puma_tracked_paper.json"))));
+    QSignalSpy paused(w.runner(), &SolverRunner::paused);
+    QSignalSpy done(w.runner(), &SolverRunner::finished);
+    w.step();
+    QTRY_COMPARE_WITH_TIMEOUT(paused.count(), 1, 30000);
+    QElapsedTimer clock;
+    clock.start();
+    w.cancelRun();
+    QTRY_COMPARE_WITH_TIMEOUT(done.count(), 1, 10000);
+    QVERIFY2(clock.elapsed() < 5000, qPrintable(QString::number(clock.elapsed())));
+    QCOMPARE(done.takeFirst().at(0).value<IlpResult>().status, IlpStatus::Cancelled);
+    QTRY_VERIFY(!w.runner()->isRunning());
+    // a runner destroyed while paused joins its worker instead of hanging
+    auto* runner = new SolverRunner;
+    QSignalSpy p2(runner, &SolverRunner::paused);
+    runner->step(*w.scenario());
+    QTRY_COMPARE_WITH_TIMEOUT(p2.count(), 1, 30000);
+    clock.restart();
+    delete runner;
+    QVERIFY(clock.elapsed() < 5000);
+}
+
+void TstGui::actionsHaveIcons() {
+    // run, step, cancel, open, save and export have icons (the theme's or the compiled-in
+    // SVGs, which render), as has the app
+    MainWindow w(kTestWindow);
+    QVERIFY(!QApplication::windowIcon().isNull());
+    QVERIFY(!QApplication::windowIcon().pixmap(64, 64).isNull());
+    QStringList withIcon;
+    for (QAction* a : w.findChildren<QAction*>())
+        if (!a->icon().isNull() && !a->icon().pixmap(24, 24).isNull())
+            withIcon << QString(a->text()).remove('&');
+    for (const char* name : {"Open scene...", "Run", "Step", "Cancel", "Save scene",
+                             "Export trajectory as CSV..."})
+        QVERIFY2(withIcon.contains(name), name);
+    for (const char* svg : {"run", "step", "cancel", "open", "save", "export", "maxload"}) {
+        const QImage img = QIcon(QString(":/icons/%1.svg").arg(svg)).pixmap(32, 32).toImage();
+        QVERIFY2(!img.isNull(), svg);
+        int opaque = 0; // the SVG is drawn, not an empty pixmap
+        for (int y = 0; y < img.height(); ++y)
+            for (int x = 0; x < img.width(); ++x) opaque += qAlpha(img.pixel(x, y)) > 0;
+        QVERIFY2(opaque > 60, svg);
+    }
+}

@@ -16,8 +16,9 @@ add_library(maxload_widgets STATIC
     TaskEditor.cpp
     RedundancyEditor.cpp
     LinksEditor.cpp
+    Icons.cpp
 )
-# resources/maxload.qrc: the bundled scenes compiled in (File > Open Example); MainWindow calls
+# resources/maxload.qrc: the bundled scenes (File > Open Example) and the icons; MainWindow calls
 # Q_INIT_RESOURCE, as a static library must
 qt_add_resources(MAXLOAD_RESOURCES ${PROJECT_SOURCE_DIR}/resources/maxload.qrc)
 target_sources(maxload_widgets PRIVATE ${MAXLOAD_RESOURCES})

@@ -4,6 +4,7 @@
 #include "TaskEditor.h"
 
 #include "ChartExport.h"
+#include "Icons.h"
 #include "JointTable.h"
 #include "LinksEditor.h"
 #include "LoadHistoryChart.h"
@@ -54,6 +55,7 @@ namespace maxload {
 MainWindow::MainWindow(const MainWindowOptions& options, QWidget* parent)
     : QMainWindow(parent), options_(options), runner_(new SolverRunner(this)) {
     initResources();
+    QApplication::setWindowIcon(appIcon()); // the windows' and dialogs' (and the task bar's)
     createResultViews();
     createEditorDock();
     createActions();
@@ -61,6 +63,7 @@ MainWindow::MainWindow(const MainWindowOptions& options, QWidget* parent)
     progress_ = new QLabel(tr("Ready"));
     statusBar()->addWidget(progress_, 1);
     connect(runner_, &SolverRunner::iterationFinished, this, &MainWindow::onIteration);
+    connect(runner_, &SolverRunner::paused, this, &MainWindow::onPaused);
     connect(runner_, &SolverRunner::finished, this, &MainWindow::onFinished);
     connect(runner_, &SolverRunner::failed, this, &MainWindow::onFailed);
     setAcceptDrops(true);
@@ -128,16 +131,23 @@ void MainWindow::createEditorDock() {
 }
 
 void MainWindow::createActions() {
-    openAct_ = new QAction(tr("&Open scene..."), this);
+    openAct_ = new QAction(actionIcon(ActionIcon::Open), tr("&Open scene..."), this);
     openAct_->setShortcut(QKeySequence::Open);
     connect(openAct_, &QAction::triggered, this, &MainWindow::openDialog);
-    runAct_ = new QAction(tr("&Run"), this);
+    runAct_ = new QAction(actionIcon(ActionIcon::Run), tr("&Run"), this);
     runAct_->setShortcut(Qt::Key_F5);
+    runAct_->setToolTip(tr("Run the ILP to its end (F5); after Step, go on from the pause"));
     connect(runAct_, &QAction::triggered, this, &MainWindow::run);
-    cancelAct_ = new QAction(tr("&Cancel"), this);
+    stepAct_ = new QAction(actionIcon(ActionIcon::Step), tr("S&tep"), this);
+    stepAct_->setShortcut(Qt::Key_F10);
+    stepAct_->setToolTip(tr("Solve one LP of the ILP, then pause (F10): watch the method "
+                            "iteration by iteration"));
+    connect(stepAct_, &QAction::triggered, this, &MainWindow::step);
+    cancelAct_ = new QAction(actionIcon(ActionIcon::Cancel), tr("&Cancel"), this);
     cancelAct_->setShortcut(Qt::Key_Escape);
     connect(cancelAct_, &QAction::triggered, this, &MainWindow::cancelRun);
-    exportCsvAct_ = new QAction(tr("Export trajectory as &CSV..."), this);
+    exportCsvAct_ =
+        new QAction(actionIcon(ActionIcon::Export), tr("Export trajectory as &CSV..."), this);
     connect(exportCsvAct_, &QAction::triggered, this, &MainWindow::exportCsv);
     exportJsonAct_ = new QAction(tr("Export summary as &JSON..."), this);
     connect(exportJsonAct_, &QAction::triggered, this, &MainWindow::exportJson);
@@ -148,7 +158,7 @@ void MainWindow::createActions() {
                                                           tr("Scene files (*.json)"));
         if (!path.isEmpty()) saveSceneAs(path);
     });
-    saveAct_ = new QAction(tr("&Save scene"), this);
+    saveAct_ = new QAction(actionIcon(ActionIcon::Save), tr("&Save scene"), this);
     saveAct_->setShortcut(QKeySequence::Save);
     connect(saveAct_, &QAction::triggered, this, [this] {
         if (scenePath_.isEmpty())
@@ -187,6 +197,7 @@ void MainWindow::createMenusAndToolBar() {
     editMenu->addAction(redoAct);
     auto* solve = menuBar()->addMenu(tr("&Solve"));
     solve->addAction(runAct_);
+    solve->addAction(stepAct_);
     solve->addAction(cancelAct_);
     solve->addAction(resetAct_);
     auto* help = menuBar()->addMenu(tr("&Help"));
@@ -196,8 +207,13 @@ void MainWindow::createMenusAndToolBar() {
     auto* tb = addToolBar(tr("Solve"));
     tb->setObjectName("solveToolBar");
     tb->addAction(openAct_);
+    tb->addAction(saveAct_);
+    tb->addSeparator();
     tb->addAction(runAct_);
+    tb->addAction(stepAct_);
     tb->addAction(cancelAct_);
+    tb->addSeparator();
+    tb->addAction(exportCsvAct_);
 }
 
 void MainWindow::showObstacleEditor() {
@@ -396,10 +412,34 @@ void MainWindow::openDialog() {
 
 void MainWindow::run() {
     if (!scenario_) return;
+    if (runner_->isRunning() && runner_->isPaused()) { // after Step: go on to the end
+        runner_->resume();
+        progress_->setText(tr("Solving..."));
+        updateActions();
+        return;
+    }
     chart_->clear();
     runClock_.start();
     runner_->start(*scenario_);
     progress_->setText(tr("Solving..."));
+    updateActions();
+}
+
+void MainWindow::step() {
+    if (!scenario_) return;
+    if (!runner_->isRunning()) {
+        chart_->clear();
+        runClock_.start();
+    }
+    runner_->step(*scenario_);
+    progress_->setText(tr("Solving one LP..."));
+    updateActions();
+}
+
+void MainWindow::onPaused(int lpSolves) {
+    progress_->setText(progress_->text() + tr(" | paused after LP %1: Step (F10) for the next, "
+                                              "Run (F5) to go on")
+                                               .arg(lpSolves));
     updateActions();
 }
 
@@ -476,6 +516,7 @@ void MainWindow::onFailed(const QString& message) {
 void MainWindow::updateActions() {
     const bool running = runner_->isRunning();
     runAct_->setEnabled(scenario_.has_value());
+    stepAct_->setEnabled(scenario_.has_value());
     cancelAct_->setEnabled(running);
     exportCsvAct_->setEnabled(result_.has_value());
     exportJsonAct_->setEnabled(result_.has_value());

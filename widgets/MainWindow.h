@@ -81,6 +81,8 @@ public:
 
 public slots:
     void run();
+    /// Solve > Step: one LP solve of the ILP, then pause (Run goes on to the end).
+    void step();
     void cancelRun();
     /// Back to the initial trajectory: cancel a run and clear its results.
     void resetToInitial();
@@ -107,6 +109,7 @@ private:
     void showAbout();
     void openDialog();
     void onIteration(const IterationReport& it);
+    void onPaused(int lpSolves);
     void onFinished(const IlpResult& r);
     void onFailed(const QString& message);
     void updateActions();
@@ -140,7 +143,7 @@ private:
     bool maybeDiscard();
     QTextBrowser* summary_;
     QLabel* progress_;
-    QAction *openAct_, *runAct_, *cancelAct_, *exportCsvAct_, *exportJsonAct_;
+    QAction *openAct_, *runAct_, *stepAct_, *cancelAct_, *exportCsvAct_, *exportJsonAct_;
     QAction *saveAct_, *saveAsAct_, *resetAct_, *quitAct_;
     void exportCsv();
     void exportJson();

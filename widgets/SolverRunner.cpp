@@ -4,6 +4,38 @@
 
 namespace maxload {
 
+void StepGate::allowOne() {
+    {
+        std::lock_guard lock(mu_);
+        ++permits_;
+    }
+    cv_.notify_all();
+}
+
+void StepGate::release() {
+    {
+        std::lock_guard lock(mu_);
+        stepping_ = false;
+    }
+    cv_.notify_all();
+}
+
+void StepGate::pauseNext() {
+    std::lock_guard lock(mu_);
+    stepping_ = true;
+    permits_ = 0;
+}
+
+void StepGate::wake() {
+    { std::lock_guard lock(mu_); }
+    cv_.notify_all();
+}
+
+bool StepGate::paused() const {
+    std::lock_guard lock(mu_);
+    return paused_;
+}
+
 SolverRunner::SolverRunner(QObject* parent) : QObject(parent) {
     // results cross threads as values through queued signals (Qt 6 needs no declaration)
     qRegisterMetaType<maxload::IterationReport>();
@@ -14,6 +46,7 @@ SolverRunner::~SolverRunner() {
     pending_.reset();
     if (thread_) {
         cancel_->store(true);
+        gate_->wake();
         thread_->wait(); // within one LP solve
         delete thread_;
     }
@@ -23,6 +56,7 @@ void SolverRunner::start(const Scenario& scenario) {
     if (thread_) { // restart: stop the current run, start the new one when it has returned
         pending_ = scenario;
         cancel_->store(true);
+        gate_->wake();
         return;
     }
     launch(scenario);
@@ -31,16 +65,38 @@ void SolverRunner::start(const Scenario& scenario) {
 void SolverRunner::cancel() {
     pending_.reset();
     if (cancel_) cancel_->store(true);
+    if (gate_) gate_->wake();
 }
 
-void SolverRunner::launch(Scenario scenario) {
+void SolverRunner::step(const Scenario& scenario) {
+    if (!thread_) {
+        launch(scenario, true);
+        return;
+    }
+    if (gate_->paused())
+        gate_->allowOne();
+    else
+        gate_->pauseNext();
+}
+
+void SolverRunner::resume() {
+    if (gate_) gate_->release();
+}
+
+void SolverRunner::launch(Scenario scenario, bool stepping) {
     cancel_ = std::make_shared<std::atomic<bool>>(false);
+    gate_ = std::make_shared<StepGate>(stepping);
     auto flag = cancel_;
-    thread_ = QThread::create([this, flag, sc = std::move(scenario)]() {
+    auto gate = gate_;
+    thread_ = QThread::create([this, flag, gate, sc = std::move(scenario)]() {
         try {
             IlpSolver solver(sc);
             IlpResult r = solver.solve(
-                [this](const IterationReport& it) { emit iterationFinished(it); }, flag.get());
+                [this, flag, gate](const IterationReport& it) {
+                    emit iterationFinished(it);
+                    gate->pass(*flag, [this, &it] { emit paused(it.index); });
+                },
+                flag.get());
             emit finished(r);
         } catch (const ScenarioError& e) {
             emit failed(QString::fromStdString(e.what()));
