@@ -42,7 +42,8 @@ if(MAXLOAD_GUI)
     target_compile_definitions(tst_robotview PRIVATE MAXLOAD_SCENES_DIR="${MAXLOAD_SCENES_DIR}")
     add_test(NAME tst_robotview COMMAND xvfb-run -a -s "-screen 0 1280x800x24" $<TARGET_FILE:tst_robotview>)
     set_tests_properties(tst_robotview PROPERTIES TIMEOUT 300 ENVIRONMENT "LIBGL_ALWAYS_SOFTWARE=1")
-    add_dependencies(tst_gui maxload-cli)
+    add_dependencies(tst_gui maxload-cli maxload)
+    target_compile_definitions(tst_gui PRIVATE MAXLOAD_APP="$<TARGET_FILE:maxload>")
     # the window conventions on a 1366x768 laptop screen (the offscreen platform's default
     # screen is 800x800): the first-start size, the motors editor without scrolling
     add_test(NAME tst_gui_1366x768 COMMAND tst_gui firstStartFitsTheScreen motorEditorFitsTheDock)

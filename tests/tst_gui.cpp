@@ -18,6 +18,7 @@
 #include "SolverRunner.h"
 #include "SweepPanel.h"
 #include "TaskEditor.h"
+#include "trajectory/Trajectory.h"
 
 #include <QAbstractButton>
 #include <QComboBox>
@@ -110,6 +111,7 @@ private slots:
     void stepPausesAfterEachLp();
     void cancelWhilePaused();
     void actionsHaveIcons();
+    void appChecksItsExamples();
 };
 
 void TstGui::runOnWorkerThread() {
@@ -1117,5 +1119,38 @@ void TstGui::actionsHaveIcons() {
         for (int y = 0; y < img.height(); ++y)
             for (int x = 0; x < img.width(); ++x) opaque += qAlpha(img.pixel(x, y)) > 0;
         QVERIFY2(opaque > 60, svg);
+    }
+}
+
+void TstGui::appChecksItsExamples() {
+    // the installed app's own check (packaging/test-clean-install.sh): from a folder with no
+    // scene file, each example opens from the menu and shows the initial trajectory's capacity,
+    // the core's figure
+    QTemporaryDir empty;
+    QProcess app;
+    app.setWorkingDirectory(empty.path());
+    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+    env.insert("QT_QPA_PLATFORM", "offscreen");
+    app.setProcessEnvironment(env);
+    app.start(MAXLOAD_APP, {"--no-3d", "--check-examples"});
+    QVERIFY(app.waitForFinished(60000));
+    QCOMPARE(app.exitStatus(), QProcess::NormalExit);
+    QCOMPARE(app.exitCode(), 0);
+    const QStringList lines =
+        QString::fromUtf8(app.readAllStandardOutput()).split('\n', Qt::SkipEmptyParts);
+    const QStringList onDisk =
+        QDir(QString::fromStdString(scenePath(""))).entryList({"*.json"}, QDir::Files, QDir::Name);
+    QCOMPARE(lines.size(), onDisk.size());
+    for (int k = 0; k < onDisk.size(); ++k) {
+        const Scenario sc = loadScenarioFile(scenePath(onDisk[k].toStdString())).scenario;
+        QVERIFY2(lines[k].startsWith(onDisk[k] + " (" + QString::fromStdString(sc.name) + "): "
+                                     "Initial trajectory: "),
+                 qPrintable(lines[k]));
+        const FixedPathCapacity cap = fixedPathCapacity(sc, initialTrajectory(sc, 0.0));
+        if (cap.feasible)
+            QVERIFY2(lines[k].contains(QString("m_L = %1 kg").arg(cap.capacity, 0, 'f', 6)),
+                     qPrintable(lines[k]));
+        else
+            QVERIFY2(lines[k].contains("infeasible even at m_L = 0"), qPrintable(lines[k]));
     }
 }

@@ -177,10 +177,10 @@ void MainWindow::createMenusAndToolBar() {
     auto* file = menuBar()->addMenu(tr("&File"));
     file->addAction(openAct_);
     recentMenu_ = file->addMenu(tr("Open &recent"));
-    auto* examples = file->addMenu(tr("Open &example"));
+    examplesMenu_ = file->addMenu(tr("Open &example"));
     for (const QString& resource : exampleScenes())
-        examples->addAction(exampleTitle(resource), this,
-                            [this, resource] { openExample(resource); });
+        examplesMenu_->addAction(exampleTitle(resource), this,
+                                 [this, resource] { openExample(resource); });
     file->addAction(saveAct_);
     file->addAction(saveAsAct_);
     file->addSeparator();
@@ -560,6 +560,14 @@ QString sectionHtml(const ReportSection& s) {
     return "<p><b>" + title + "</b>: " + lines.join("<br>") + "</p>";
 }
 } // namespace
+
+QString MainWindow::summaryText() const {
+    return summary_->toPlainText();
+}
+
+QList<QAction*> MainWindow::exampleActions() const {
+    return examplesMenu_->actions();
+}
 
 void MainWindow::showSummary(const ResultReport* report) {
     if (!scenario_) {

@@ -78,6 +78,10 @@ public:
     const std::optional<IlpResult>& lastResult() const { return result_; }
     SolverRunner* runner() const { return runner_; }
     QString lastError() const { return lastError_; }
+    /// The summary panel as plain text (what it shows: the preview before a solve).
+    QString summaryText() const;
+    /// File > Open example: one action per compiled-in scene.
+    QList<QAction*> exampleActions() const;
 
 public slots:
     void run();
@@ -116,6 +120,7 @@ private:
     void rememberRecent(const QString& path);
     void rebuildRecentMenu();
     QMenu* recentMenu_ = nullptr;
+    QMenu* examplesMenu_ = nullptr;
     void showSummary(const ResultReport* report);
 
     bool askToRestart();
