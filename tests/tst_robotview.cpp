@@ -32,6 +32,7 @@ private slots:
     void obstaclesDrawnAndTooCloseTurnRed();
     void previewAndEditedScene();
     void mainWindowViewFollowsObstacleEdits();
+    void toolPathsAreLines();
 };
 
 void TstRobotView::followsTheTrajectory() {
@@ -203,3 +204,43 @@ void TstRobotView::mainWindowViewFollowsObstacleEdits() {
 
 QTEST_MAIN(TstRobotView)
 #include "tst_robotview.moc"
+
+void TstRobotView::toolPathsAreLines() {
+    // the tool paths are drawn as connected lines through the tool point at the nodes, from
+    // the start point to the goal: the initial trajectory's before a solve, both after one; a
+    // long trajectory is drawn with at most 120 segments, its goal node included
+    RobotView v;
+    v.resize(900, 600);
+    v.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&v));
+    v.setScenario(sc);
+    QCOMPARE(v.toolPathLines().size(), size_t(1));
+    v.setResult(sc, r);
+    const auto& lines = v.toolPathLines();
+    QCOMPARE(lines.size(), size_t(2));
+    const auto at = [&](const Vec3& p) {
+        return QVector3D(float(p.x()), float(p.y()), float(p.z()));
+    };
+    for (const Trajectory* t : {&r.initial, &r.optimal}) {
+        const auto& line = lines[t == &r.initial ? 0 : 1];
+        QCOMPARE(line.size(), size_t(t->points + 1)); // m = 50: every node
+        for (int j = 0; j <= t->points; ++j)
+            QVERIFY((line[size_t(j)] - at(toolPosition(sc.model, t->q.col(j)))).length() < 1e-5f);
+        QVERIFY((line.front() - at(sc.task.start)).length() < 1e-4f);
+        QVERIFY((line.back() - at(sc.task.goal)).length() < 1e-4f);
+    }
+    // the optimal path leaves the straight line (the initial one is the straight line)
+    float farthest = 0;
+    const QVector3D a = at(sc.task.start), b = at(sc.task.goal);
+    for (const QVector3D& p : lines[1])
+        farthest = std::max(farthest, p.distanceToLine(a, (b - a).normalized()));
+    QVERIFY(farthest > 0.01f);
+    Scenario fine = sc;
+    fine.task.points = 250;
+    v.clearResult();
+    v.setScenario(fine); // another node count: the preview of its initial trajectory
+    const auto& preview = v.toolPathLines();
+    QCOMPARE(preview.size(), size_t(1));
+    QCOMPARE(preview[0].size(), size_t(250 / 3 + 2)); // every 3rd node and the goal
+    QVERIFY((preview[0].back() - at(fine.task.goal)).length() < 1e-4f);
+}

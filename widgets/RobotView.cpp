@@ -394,24 +394,46 @@ void RobotView::buildScene() {
         s->setRadius(0.025f);
         addBody(dynamicRoot_, s, col)->setTranslation(qv(p));
     }
-    std::vector<const Trajectory*> paths;
-    if (r_)
-        paths = {&r_->initial, &r_->optimal};
-    else
-        paths = {&*preview_};
-    for (const Trajectory* t : paths) {
-        const QColor col = r_ && t == &r_->optimal ? QColor(31, 119, 180) : QColor(150, 150, 150);
-        for (int j = 0; j <= t->points; j += std::max(1, t->points / 50)) {
-            auto* s = new Qt3DExtras::QSphereMesh;
-            s->setRadius(0.008f);
-            s->setRings(6), s->setSlices(6);
-            addBody(dynamicRoot_, s, col)->setTranslation(qv(toolPosition(m, t->q.col(j))));
-        }
+    toolPaths_.clear();
+    if (r_) {
+        addToolPath(r_->initial, QColor(150, 150, 150));
+        addToolPath(r_->optimal, QColor(31, 119, 180));
+    } else {
+        addToolPath(*preview_, QColor(150, 150, 150));
     }
     buildGeometry(); // last: its see-through bodies must be drawn after everything opaque
     if (sc_->geometry.hasLoad()) // the load's collision sphere is drawn instead
         if (auto* e = qobject_cast<Qt3DCore::QEntity*>(loadTransform_->parent()))
             e->setEnabled(false);
+}
+
+/// A trajectory's tool path as a line in space: a tube of thin cylinders through the tool point
+/// at the nodes (at most kPathSegments of them, the goal node always), one mesh and one material
+/// for all its segments. (A tube, not GL lines: core-profile OpenGL draws lines 1 px wide.)
+void RobotView::addToolPath(const Trajectory& t, QColor colour) {
+    constexpr int kPathSegments = 120;
+    const RobotModel& m = sc_->model;
+    std::vector<QVector3D> vertices;
+    const int stride = std::max(1, (t.points + kPathSegments - 1) / kPathSegments);
+    for (int j = 0; j <= t.points; j += stride) vertices.push_back(qv(toolPosition(m, t.q.col(j))));
+    if (t.points % stride != 0) vertices.push_back(qv(toolPosition(m, t.q.col(t.points))));
+    auto* path = new Qt3DCore::QEntity(dynamicRoot_);
+    auto* mesh = new Qt3DExtras::QCylinderMesh(path);
+    mesh->setRadius(0.004f);
+    mesh->setLength(1.0f);
+    mesh->setSlices(8);
+    auto* mat = new Qt3DExtras::QPhongMaterial(path);
+    mat->setDiffuse(colour);
+    mat->setAmbient(colour.darker(150));
+    for (size_t k = 0; k + 1 < vertices.size(); ++k) {
+        auto* segment = new Qt3DCore::QEntity(path);
+        auto* tr = new Qt3DCore::QTransform(segment);
+        placeSegment(tr, vertices[k], vertices[k + 1]);
+        segment->addComponent(mesh);
+        segment->addComponent(mat);
+        segment->addComponent(tr);
+    }
+    toolPaths_.push_back(std::move(vertices));
 }
 
 void RobotView::setShowOptimal(bool optimal) {

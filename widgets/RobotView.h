@@ -1,8 +1,8 @@
 #pragma once
 // The robot in 3D (Qt 3D): the track, the base, every link with its real length, the load as a
-// sphere sized by m_L, start and goal markers and the tool path. Play, pause, scrub, speed,
-// initial or optimal trajectory; orbit and zoom with the mouse, preset views. At each instant
-// the links turn orange near a singularity of J_a and a joint at a torque limit turns red.
+// sphere sized by m_L, start and goal markers and the tool paths as lines. Play, pause, scrub,
+// speed, initial or optimal trajectory; orbit and zoom with the mouse, preset views. At each
+// instant the links turn orange near a singularity of J_a and a joint at a torque limit turns red.
 // A scene with a "geometry" section also shows its collision bodies (link capsules, load sphere,
 // obstacles, floor); a body closer than d_min to another at that instant turns red. Before a
 // solve, or after an edit, the view shows the scene's initial trajectory.
@@ -12,6 +12,7 @@
 #include "model/Scenario.h"
 
 #include <QTimer>
+#include <QVector3D>
 #include <QWidget>
 #include <memory>
 #include <optional>
@@ -64,6 +65,9 @@ public:
     std::vector<int> tooCloseBodies() const { return tooClose_; }
     QString bodyName(int body) const;
     QString infoText() const;
+    /// The tool paths drawn as lines, the vertices of each (the initial trajectory's first,
+    /// then the optimal one's after a solve).
+    const std::vector<std::vector<QVector3D>>& toolPathLines() const { return toolPaths_; }
     /// Below d_min by more than this (m) counts as too close: the pose between two nodes is
     /// interpolated, and the ILP keeps d_min at the nodes and 3 points between them.
     static constexpr double kTooCloseTolerance = 1e-4;
@@ -76,6 +80,7 @@ public slots:
 private:
     void buildScene();
     void buildGeometry();
+    void addToolPath(const Trajectory& t, QColor colour);
     void updatePose();
     const Trajectory* current() const;
 
@@ -84,7 +89,8 @@ private:
     Qt3DCore::QEntity* dynamicRoot_ = nullptr;
     std::vector<Qt3DCore::QTransform*> linkTransforms_;
     std::vector<Qt3DExtras::QPhongMaterial*> linkMaterials_;
-    std::vector<std::pair<int, int>> segments_; ///< (joint, child joint or -1 for the tool)
+    std::vector<std::pair<int, int>> segments_;     ///< (joint, child joint or -1 for the tool)
+    std::vector<std::vector<QVector3D>> toolPaths_; ///< the tool paths drawn (toolPathLines)
     Qt3DCore::QTransform* loadTransform_ = nullptr;
     Qt3DCore::QTransform* baseTransform_ = nullptr;
     std::optional<Scenario> sc_;
