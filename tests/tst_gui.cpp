@@ -18,6 +18,7 @@
 #include "SolverRunner.h"
 #include "SweepPanel.h"
 #include "TaskEditor.h"
+#include "report/ResultReport.h"
 #include "trajectory/Trajectory.h"
 
 #include <QAbstractButton>
@@ -41,8 +42,10 @@
 #include <QSpinBox>
 #include <QStandardPaths>
 #include <QTemporaryDir>
+#include <QTextBlock>
 #include <QTextBrowser>
 #include <QTimer>
+#include <QToolTip>
 #include <QValueAxis>
 #include <QWheelEvent>
 #include <QtTest>
@@ -112,6 +115,7 @@ private slots:
     void cancelWhilePaused();
     void actionsHaveIcons();
     void appChecksItsExamples();
+    void summaryExplainsEachCheck();
 };
 
 void TstGui::runOnWorkerThread() {
@@ -1109,8 +1113,8 @@ void TstGui::actionsHaveIcons() {
     for (QAction* a : w.findChildren<QAction*>())
         if (!a->icon().isNull() && !a->icon().pixmap(24, 24).isNull())
             withIcon << QString(a->text()).remove('&');
-    for (const char* name : {"Open scene...", "Run", "Step", "Cancel", "Save scene",
-                             "Export trajectory as CSV..."})
+    for (const char* name :
+         {"Open scene...", "Run", "Step", "Cancel", "Save scene", "Export trajectory as CSV..."})
         QVERIFY2(withIcon.contains(name), name);
     for (const char* svg : {"run", "step", "cancel", "open", "save", "export", "maxload"}) {
         const QImage img = QIcon(QString(":/icons/%1.svg").arg(svg)).pixmap(32, 32).toImage();
@@ -1143,7 +1147,8 @@ void TstGui::appChecksItsExamples() {
     QCOMPARE(lines.size(), onDisk.size());
     for (int k = 0; k < onDisk.size(); ++k) {
         const Scenario sc = loadScenarioFile(scenePath(onDisk[k].toStdString())).scenario;
-        QVERIFY2(lines[k].startsWith(onDisk[k] + " (" + QString::fromStdString(sc.name) + "): "
+        QVERIFY2(lines[k].startsWith(onDisk[k] + " (" + QString::fromStdString(sc.name) +
+                                     "): "
                                      "Initial trajectory: "),
                  qPrintable(lines[k]));
         const FixedPathCapacity cap = fixedPathCapacity(sc, initialTrajectory(sc, 0.0));
@@ -1153,4 +1158,76 @@ void TstGui::appChecksItsExamples() {
         else
             QVERIFY2(lines[k].contains("infeasible even at m_L = 0"), qPrintable(lines[k]));
     }
+}
+
+namespace {
+/// The summary's links (href, text of the link) in document order.
+QList<QPair<QString, QString>> summaryLinks(QTextBrowser* b) {
+    QList<QPair<QString, QString>> out;
+    for (QTextBlock block = b->document()->begin(); block.isValid(); block = block.next())
+        for (auto it = block.begin(); !it.atEnd(); ++it)
+            if (it.fragment().charFormat().isAnchor()) {
+                const QString href = it.fragment().charFormat().anchorHref();
+                if (!out.isEmpty() && out.back().first == href)
+                    out.back().second += it.fragment().text();
+                else
+                    out.append({href, it.fragment().text()});
+            }
+    return out;
+}
+} // namespace
+
+void TstGui::summaryExplainsEachCheck() {
+    // every titled section of the summary and every verdict badge links to its explanation,
+    // which hovering shows as a tooltip; before a solve the preview's too
+    MainWindow w(kTestWindow);
+    w.show();
+    QVERIFY(w.openScene(QString::fromStdString(scenePath("puma_tracked.json"))));
+    auto* browser = w.findChild<QTextBrowser*>("summary");
+    QVERIFY(browser);
+    QCOMPARE(summaryLinks(browser).size(), 1); // the preview: the initial trajectory
+    QSignalSpy done(w.runner(), &SolverRunner::finished);
+    w.run();
+    QTRY_COMPARE_WITH_TIMEOUT(done.count(), 1, 120000);
+    QTRY_VERIFY_WITH_TIMEOUT(w.lastResult().has_value(), 5000);
+    const auto links = summaryLinks(browser);
+    QStringList texts;
+    for (const auto& l : links) texts << l.second;
+    const ResultReport report = makeResultReport(*w.scenario(), *w.lastResult());
+    int expected = 0;
+    for (const ReportSection& s : report.sections) {
+        if (!s.title.empty() && !s.badges) {
+            QVERIFY2(!s.help.empty(), s.title.c_str()); // no titled section unexplained
+            ++expected;
+        }
+        if (s.badges)
+            for (const ReportLine& l : s.lines) {
+                QVERIFY2(!l.help.empty(), l.text.c_str());
+                ++expected;
+            }
+    }
+    QCOMPARE(links.size(), expected);
+    for (const char* label :
+         {"Initial trajectory", "Result", "converged", "executable", "constraints met",
+          "away from singularities", "Checks", "Constraints (largest violation)", "Closed loop"})
+        QVERIFY2(
+            std::any_of(texts.begin(), texts.end(),
+                        [&](const QString& t) {
+                            return QString(t).replace(QChar::Nbsp, ' ').trimmed().startsWith(label);
+                        }),
+            label);
+    // hovering "Checks" shows what the checks mean; leaving hides it
+    const auto checks = std::find_if(links.begin(), links.end(),
+                                     [](const auto& l) { return l.second == "Checks"; });
+    QVERIFY(checks != links.end());
+    emit browser->highlighted(QUrl(checks->first));
+    QTRY_VERIFY(QToolTip::isVisible());
+    QVERIFY(QToolTip::text().contains("Torque reversals: node-to-node changes"));
+    QVERIFY(QToolTip::text().contains("state units (rad, m, rad/s, m/s)"));
+    emit browser->highlighted(QUrl());
+    QTRY_VERIFY(!QToolTip::isVisible());
+    // a click explains too, and does not navigate away
+    emit browser->anchorClicked(QUrl(checks->first));
+    QTRY_VERIFY(QToolTip::isVisible());
+    QVERIFY(browser->toPlainText().contains("Checks"));
 }

@@ -42,6 +42,7 @@
 #include <QTabWidget>
 #include <QTextBrowser>
 #include <QToolBar>
+#include <QToolTip>
 #include <cmath>
 #include <sstream>
 
@@ -91,8 +92,14 @@ void MainWindow::createResultViews() {
     sweep_ = new SweepPanel;
     results_->addTab(sweep_, tr("Sweep"));
     summary_ = new QTextBrowser;
+    summary_->setObjectName("summary");
     summary_->setMinimumWidth(240);
     summary_->setMaximumWidth(420);
+    // each section title and badge links to its explanation (ReportSection::help): shown as a
+    // tooltip on hover, and on a click (no navigation)
+    summary_->setOpenLinks(false);
+    connect(summary_, &QTextBrowser::highlighted, this, &MainWindow::showSummaryHelp);
+    connect(summary_, &QTextBrowser::anchorClicked, this, &MainWindow::showSummaryHelp);
     auto* split = new QSplitter;
     split->addWidget(summary_);
     split->addWidget(results_);
@@ -538,28 +545,56 @@ QString lineHtml(const ReportLine& l) {
     return colour.isEmpty() ? text : QString("<span style='color:%1'>%2</span>").arg(colour, text);
 }
 
+/// `html` as a link to explanation number k of `helps` (MainWindow::showSummaryHelp), in the
+/// text's own colour; none without an explanation.
+QString helpLink(const QString& html, const std::string& help, QStringList& helps,
+                 const QString& colour) {
+    if (help.empty()) return html;
+    helps << QString::fromStdString(help);
+    return QString("<a href='help:%1' style='color:%2; text-decoration:none'>%3</a>")
+        .arg(helps.size() - 1)
+        .arg(colour, html);
+}
+
 /// A section of the report (report/ResultReport.h) as a paragraph: its title in bold, capitalized
-/// as a heading, its statements one per line; the untitled headline larger.
-QString sectionHtml(const ReportSection& s) {
+/// as a heading, its statements one per line; the untitled headline larger. The title and each
+/// badge link to their explanations, appended to `helps`.
+QString sectionHtml(const ReportSection& s, QStringList& helps) {
     QStringList lines;
     for (const ReportLine& l : s.lines) lines << lineHtml(l);
     if (s.title.empty()) return "<p style='font-size:large'><b>" + lines.join("<br>") + "</b></p>";
     if (s.badges) { // each badge unbroken, the row wrapping between them
         QStringList badges;
-        for (const ReportLine& l : s.lines)
-            badges
-                << QString("<span style='background-color:%1; color:white'>&nbsp;%2&nbsp;</span>")
-                       .arg(toneColour(l.tone, true).isEmpty() ? "#555" : toneColour(l.tone, true),
-                            QString::fromStdString(l.text).toHtmlEscaped().replace(' ', "&nbsp;"));
+        for (const ReportLine& l : s.lines) {
+            const QString text =
+                QString::fromStdString(l.text).toHtmlEscaped().replace(' ', "&nbsp;");
+            badges << QString(
+                          "<span style='background-color:%1; color:white'>&nbsp;%2&nbsp;</span>")
+                          .arg(toneColour(l.tone, true).isEmpty() ? "#555"
+                                                                  : toneColour(l.tone, true),
+                               helpLink(text, l.help, helps, "white"));
+        }
         return "<p>" + badges.join(" ") + "</p>";
     }
     QString title = QString::fromStdString(s.title).toHtmlEscaped();
     title[0] = title[0].toUpper();
+    title = helpLink(title, s.help, helps, qApp->palette().color(QPalette::Text).name());
     if (s.list)
         return "<p><b>" + title + "</b>:</p><ul><li>" + lines.join("</li><li>") + "</li></ul>";
     return "<p><b>" + title + "</b>: " + lines.join("<br>") + "</p>";
 }
 } // namespace
+
+void MainWindow::showSummaryHelp(const QUrl& link) {
+    bool ok = false;
+    const int k = link.scheme() == "help" ? link.path().toInt(&ok) : -1;
+    if (!ok || k < 0 || k >= summaryHelp_.size()) {
+        QToolTip::hideText();
+        return;
+    }
+    // rich text, so that the tooltip wraps
+    QToolTip::showText(QCursor::pos(), "<p>" + summaryHelp_[k].toHtmlEscaped() + "</p>", summary_);
+}
 
 QString MainWindow::summaryText() const {
     return summary_->toPlainText();
@@ -577,10 +612,12 @@ void MainWindow::showSummary(const ResultReport* report) {
     QString h = QString("<h3>%1</h3><p>%2</p>")
                     .arg(QString::fromStdString(scenario_->name).toHtmlEscaped(),
                          QString::fromStdString(scenarioSetup(*scenario_)).toHtmlEscaped());
+    summaryHelp_.clear();
     if (report) {
-        for (const ReportSection& s : report->sections) h += sectionHtml(s);
+        for (const ReportSection& s : report->sections) h += sectionHtml(s, summaryHelp_);
     } else { // before a solve: what the scene says without the ILP, as it is edited
-        for (const ReportSection& s : makePreviewReport(*scenario_).sections) h += sectionHtml(s);
+        for (const ReportSection& s : makePreviewReport(*scenario_).sections)
+            h += sectionHtml(s, summaryHelp_);
         h += tr("<p>Press <b>Run</b> (F5) to find the heaviest load.</p>");
     }
     summary_->setHtml(h);

@@ -122,6 +122,8 @@ private:
     QMenu* recentMenu_ = nullptr;
     QMenu* examplesMenu_ = nullptr;
     void showSummary(const ResultReport* report);
+    void showSummaryHelp(const QUrl& link);
+    QStringList summaryHelp_; ///< the explanations the summary links to (help:K)
 
     bool askToRestart();
 

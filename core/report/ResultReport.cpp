@@ -21,6 +21,74 @@ std::string scenarioSetup(const Scenario& sc) {
 namespace {
 using Tone = ReportTone;
 
+// What each part of the summary means, for a reader who has not read the paper (the app shows
+// these as tooltips).
+constexpr const char* kHelpInitial =
+    "The initial trajectory: the tool on the straight line from start to goal, timed by the "
+    "task's time law, the redundancy functions (beta) fixing the base. Its fixed-path capacity is "
+    "the heaviest load whose torques stay inside every motor's window (eqs. 34-37, less the "
+    "torque reserve) along that path, and the joint that limits it. The ILP starts from it.";
+constexpr const char* kHelpResult =
+    "How the Iterative Linear Programming ended. Converged: m_L and the trajectory stopped "
+    "changing (solver.stop_load_change) and the dynamics' defect was polished to "
+    "solver.polish_defect. Otherwise the best dynamically consistent trajectory found is "
+    "returned, and the reason given.";
+constexpr const char* kHelpConverged =
+    "The ILP met its stop test: m_L and the trajectory stopped changing, the dynamics hold at "
+    "the nodes.";
+constexpr const char* kHelpExecutable =
+    "A controller can carry out the plan: simulated through the continuous dynamics under "
+    "computed-torque PD feedback, each motor clipped to its full window, the tool stays within "
+    "the tolerance of the planned path (closed loop, below).";
+constexpr const char* kHelpConstraintsMet =
+    "Every constraint family (torque windows, joint limits, end state, clearance) holds at the "
+    "nodes, where the LP imposes it.";
+constexpr const char* kHelpClear =
+    "No collision body comes closer than d_min (geometry.clearance) to another, at the nodes "
+    "or on the finer grid between them.";
+constexpr const char* kHelpSingular =
+    "|det(J_a)| of the augmented Jacobian stays above solver.singularity_threshold at every "
+    "node: near a singularity small tool motions need large joint rates.";
+constexpr const char* kHelpChecks =
+    "Defect: the largest residual of the transcription's equations of motion between nodes, in "
+    "state units (rad, m, rad/s, m/s): how far the trajectory is from obeying the dynamics. "
+    "Torque reversals: node-to-node changes of a torque of more than 5 % of its K1 that change "
+    "sign, the chatter a motor cannot follow. End error: the final state's largest distance from "
+    "the goal state. Open-loop RK4: the planned torques integrated without feedback; "
+    "information only, since open-loop drift is expected; the closed loop is the verdict.";
+constexpr const char* kHelpConstraints =
+    "Each constraint family's largest violation (0 when it holds). At the nodes: where the LP "
+    "imposes it, so it must be about 0. Between them: on a grid 20 times finer, the trajectory "
+    "interpolated, information on what happens between the samples. Torque windows: "
+    "-(1 - r) K1 <= tau + K2 qd <= (1 - r) K1, in N·m (revolute) or N (prismatic). Joint limits "
+    "in rad or m. End state: the final state against the task's tolerances.";
+constexpr const char* kHelpTracking =
+    "The plan run through the continuous dynamics (RK4) under computed-torque PD feedback with "
+    "these gains, each motor's torque clipped to its full window: executable if the tool stays "
+    "within the tolerance of the planned path. 'Clipped' is the share of the time a motor was "
+    "at its limit.";
+constexpr const char* kHelpClearance =
+    "The smallest distance between collision bodies (link capsules, the load, obstacles) along "
+    "the trajectory: at the nodes, where the ILP keeps d_min, and on the finer grid between "
+    "them.";
+constexpr const char* kHelpWarning =
+    "Near a singularity of the augmented Jacobian J_a the inverse kinematics needs large joint "
+    "rates for small tool motions; change the redundancy (beta) profile or the end points.";
+constexpr const char* kHelpFallbacks =
+    "LPs that the interior point did not answer with a certified optimum, solved again by Clp "
+    "or lp_solve (docs/method.md); the answer is certified either way.";
+constexpr const char* kHelpLpCheck =
+    "--check-lps: every LP of the run solved again by COIN-OR Clp, and the largest relative "
+    "difference of the objectives: an oracle for the LP solvers.";
+constexpr const char* kHelpInfeasible =
+    "The groups of constraints of the infeasible LP that cannot all hold together: loosen one "
+    "(a motor's K1, the duration, a joint limit, a tolerance) or move the end points.";
+
+ReportSection helped(const char* help, ReportSection s) {
+    s.help = help;
+    return s;
+}
+
 const std::string& jointName(const Scenario& sc, int i) {
     static const std::string unknown = "?";
     return i >= 0 && i < sc.model.dof() ? sc.model.joint(i).name : unknown;
@@ -28,28 +96,32 @@ const std::string& jointName(const Scenario& sc, int i) {
 
 ReportSection initialSingularityWarning(const IlpResult& r) {
     const SingularityReport& s = r.initialSingularities;
-    return {"warning",
-            {{formatted("the initial trajectory passes near a singularity of J_a at %zu node(s); "
-                        "smallest |det(J_a)| = %.3g at t = %.4g s",
-                        s.nearNodes.size(), s.minAbsDet, r.initial.time(s.minNode)),
-              Tone::Warning}}};
+    return helped(
+        kHelpWarning,
+        {"warning",
+         {{formatted("the initial trajectory passes near a singularity of J_a at %zu node(s); "
+                     "smallest |det(J_a)| = %.3g at t = %.4g s",
+                     s.nearNodes.size(), s.minAbsDet, r.initial.time(s.minNode)),
+           Tone::Warning}}});
 }
 
 ReportSection initialCapacity(const IlpResult& r) {
     const FixedPathCapacity& cap = r.initialCapacity;
-    return {"initial trajectory",
-            {{cap.feasible ? formatted("fixed-path capacity m_L = %.6f kg (%s)", cap.capacity,
-                                       cap.message.c_str())
-                           : cap.message}},
-            true};
+    return helped(kHelpInitial,
+                  {"initial trajectory",
+                   {{cap.feasible ? formatted("fixed-path capacity m_L = %.6f kg (%s)",
+                                              cap.capacity, cap.message.c_str())
+                                  : cap.message}},
+                   true});
 }
 
 ReportSection outcome(const IlpResult& r) {
-    return {"result",
-            {{formatted("%s (%d LP solves, %.3f s): %s", ilpStatusName(r.status), r.lpSolves,
-                        r.solveSeconds, r.message.c_str()),
-              r.status == IlpStatus::Converged ? Tone::Plain : Tone::Bad}},
-            true};
+    return helped(kHelpResult,
+                  {"result",
+                   {{formatted("%s (%d LP solves, %.3f s): %s", ilpStatusName(r.status), r.lpSolves,
+                               r.solveSeconds, r.message.c_str()),
+                     r.status == IlpStatus::Converged ? Tone::Plain : Tone::Bad}},
+                   true});
 }
 
 /// The verdicts a user acts on, each a badge: the solve converged, a controller can execute
@@ -59,27 +131,29 @@ ReportSection verdicts(const Scenario& sc, const IlpResult& r) {
     ReportSection s{"verdict", {}};
     s.badges = true;
     const bool converged = r.status == IlpStatus::Converged;
-    s.lines.push_back({ilpStatusName(r.status), converged ? Tone::Good : Tone::Bad});
+    s.lines.push_back({ilpStatusName(r.status), converged ? Tone::Good : Tone::Bad,
+                       converged ? kHelpConverged : kHelpResult});
     if (r.tracking.ran)
-        s.lines.push_back(r.tracking.executable ? ReportLine{"executable", Tone::Good}
-                                                : ReportLine{"NOT executable", Tone::Bad});
+        s.lines.push_back(r.tracking.executable
+                              ? ReportLine{"executable", Tone::Good, kHelpExecutable}
+                              : ReportLine{"NOT executable", Tone::Bad, kHelpExecutable});
     bool met = true;
     for (const FamilyCheck& c : r.constraints) met = met && c.passed;
     if (!r.constraints.empty())
-        s.lines.push_back(met ? ReportLine{"constraints met", Tone::Good}
-                              : ReportLine{"constraints violated", Tone::Bad});
+        s.lines.push_back(met ? ReportLine{"constraints met", Tone::Good, kHelpConstraintsMet}
+                              : ReportLine{"constraints violated", Tone::Bad, kHelpConstraintsMet});
     if (!r.clearance.nodes.empty()) {
         const ClearanceReport& c = r.clearance;
         const bool clear = c.collidingNodes == 0 && c.closeNodes == 0 &&
                            !(c.fineMinimum < sc.geometry.clearance - 1e-6);
-        s.lines.push_back(clear ? ReportLine{"clear of obstacles", Tone::Good}
+        s.lines.push_back(clear ? ReportLine{"clear of obstacles", Tone::Good, kHelpClear}
                           : c.collidingNodes > 0 || c.fineMinimum < 0
-                              ? ReportLine{"collides", Tone::Bad}
-                              : ReportLine{"closer than d_min", Tone::Bad});
+                              ? ReportLine{"collides", Tone::Bad, kHelpClear}
+                              : ReportLine{"closer than d_min", Tone::Bad, kHelpClear});
     }
     s.lines.push_back(r.singularities.nearNodes.empty()
-                          ? ReportLine{"away from singularities", Tone::Good}
-                          : ReportLine{"near a singularity", Tone::Warning});
+                          ? ReportLine{"away from singularities", Tone::Good, kHelpSingular}
+                          : ReportLine{"near a singularity", Tone::Warning, kHelpSingular});
     return s;
 }
 
@@ -102,6 +176,7 @@ ReportSection loadMass(const IlpResult& r) {
 ReportSection checks(const Scenario& sc, const IlpResult& r) {
     const SolutionChecks& ch = r.checks;
     ReportSection s{"checks", {}};
+    s.help = kHelpChecks;
     s.lines.push_back(
         {formatted("%s defect %.2e; torque reversals (changes of more than 5 %% of K1 that change "
                    "sign): %d",
@@ -129,6 +204,7 @@ ReportSection checks(const Scenario& sc, const IlpResult& r) {
 /// it at the nodes, where the LP imposes it, and between them.
 ReportSection constraintFamilies(const IlpResult& r) {
     ReportSection s{"constraints (largest violation)", {}};
+    s.help = kHelpConstraints;
     for (const FamilyCheck& c : r.constraints) {
         std::string text = c.family + formatted(": %.3g %s", c.atNodes, c.nodesLabel.c_str());
         if (std::isfinite(c.betweenNodes))
@@ -153,6 +229,7 @@ ReportSection tracking(const Scenario& sc, const TrackingReport& t) {
                               "windows)",
                               t.naturalFrequency, t.damping),
                     {}};
+    s.help = kHelpTracking;
     s.lines.push_back(
         t.executable ? ReportLine{"executable", Tone::Good}
                      : ReportLine{formatted("NOT executable (tolerance %g mm)", 1e3 * t.tolerance),
@@ -172,15 +249,17 @@ ReportSection tracking(const Scenario& sc, const TrackingReport& t) {
 ReportSection clearance(const Scenario& sc, const char* what, const ClearanceReport& c,
                         const Trajectory& t, bool isResult) {
     const bool violated = c.collidingNodes > 0 || c.closeNodes > 0;
-    return {std::string("clearance (") + what + ")",
-            {{formatted("smallest %.4g m (%s) at t = %.4g s; %d node(s) colliding, %d closer "
-                        "than d_min = %g m",
-                        c.minimum, c.minPair.c_str(), t.time(c.minNode), c.collidingNodes,
-                        c.closeNodes, sc.geometry.clearance),
-              isResult && violated ? Tone::Bad : Tone::Plain},
-             {formatted("between the nodes (%dx grid): smallest %.4g m (%s) at t = %.4g s",
-                        kFineGrid, c.fineMinimum, c.finePair.c_str(), c.fineTime),
-              isResult && c.fineMinimum < sc.geometry.clearance - 1e-9 ? Tone::Bad : Tone::Plain}}};
+    return helped(
+        kHelpClearance,
+        {std::string("clearance (") + what + ")",
+         {{formatted("smallest %.4g m (%s) at t = %.4g s; %d node(s) colliding, %d closer "
+                     "than d_min = %g m",
+                     c.minimum, c.minPair.c_str(), t.time(c.minNode), c.collidingNodes,
+                     c.closeNodes, sc.geometry.clearance),
+           isResult && violated ? Tone::Bad : Tone::Plain},
+          {formatted("between the nodes (%dx grid): smallest %.4g m (%s) at t = %.4g s", kFineGrid,
+                     c.fineMinimum, c.finePair.c_str(), c.fineTime),
+           isResult && c.fineMinimum < sc.geometry.clearance - 1e-9 ? Tone::Bad : Tone::Plain}}});
 }
 
 void addSingularityWarnings(std::vector<ReportSection>& out, const Scenario& sc,
@@ -188,22 +267,26 @@ void addSingularityWarnings(std::vector<ReportSection>& out, const Scenario& sc,
     const SingularityReport& s = r.singularities;
     if (s.nearNodes.empty()) return;
     const SingularityDirection d = singularityDirection(sc.model, r.optimal.q.col(s.minNode));
-    out.push_back(
-        {"warning", {{"near a " + d.kind + " singularity of J_a: " + d.text, Tone::Warning}}});
-    out.push_back({"warning",
-                   {{formatted("%zu node(s) near a singularity of J_a (|det| < %g); smallest "
-                               "|det(J_a)| = %.3g at t = %.4g s",
-                               s.nearNodes.size(), sc.solver.singularityThreshold, s.minAbsDet,
-                               r.optimal.time(s.minNode)),
-                     Tone::Warning}}});
+    out.push_back(helped(
+        kHelpWarning,
+        {"warning", {{"near a " + d.kind + " singularity of J_a: " + d.text, Tone::Warning}}}));
+    out.push_back(helped(
+        kHelpWarning, {"warning",
+                       {{formatted("%zu node(s) near a singularity of J_a (|det| < %g); smallest "
+                                   "|det(J_a)| = %.3g at t = %.4g s",
+                                   s.nearNodes.size(), sc.solver.singularityThreshold, s.minAbsDet,
+                                   r.optimal.time(s.minNode)),
+                         Tone::Warning}}}));
 }
 
 ReportSection lpFallbacks(const IlpResult& r) {
-    return {"LP fallbacks",
-            {{formatted("%d of %d LPs answered by a second backend (%d interior-point answers "
-                        "failed their certificate; each LP's backends: maxload-cli --verbose, or "
-                        "the JSON's iteration_log)",
-                        r.lpFallbacks, r.lpSolves, r.lpCertificateFailures)}}};
+    return helped(
+        kHelpFallbacks,
+        {"LP fallbacks",
+         {{formatted("%d of %d LPs answered by a second backend (%d interior-point answers "
+                     "failed their certificate; each LP's backends: maxload-cli --verbose, or "
+                     "the JSON's iteration_log)",
+                     r.lpFallbacks, r.lpSolves, r.lpCertificateFailures)}}});
 }
 
 ReportSection lpCheck(const LpCheckSummary& c) {
@@ -213,12 +296,13 @@ ReportSection lpCheck(const LpCheckSummary& c) {
                           "(%s)",
                           c.worstDifference, c.worstLp, ilpPhaseName(c.worstPhase));
     text += formatted("; %d with different status", c.statusMismatches);
-    return {"LP check (each LP solved again by Clp)", {{text}}};
+    return helped(kHelpLpCheck, {"LP check (each LP solved again by Clp)", {{text}}});
 }
 
 ReportSection infeasibleGroups(const IlpResult& r) {
     ReportSection s{"constraints that cannot all hold", {}};
     s.list = true;
+    s.help = kHelpInfeasible;
     for (const auto& g : r.infeasibleGroups) s.lines.push_back({g, Tone::Bad});
     return s;
 }

@@ -23,6 +23,7 @@ enum class ReportTone {
 struct ReportLine {
     std::string text;
     ReportTone tone = ReportTone::Plain;
+    std::string help = {}; ///< what this statement means, where it is one of several (a badge)
 };
 
 /// A titled group of statements, e.g. "checks" with one line per check. Untitled: free-standing
@@ -33,6 +34,9 @@ struct ReportSection {
     bool topLevel = false; ///< the outline's first level ("initial trajectory", "result")
     bool list = false;
     bool badges = false; ///< short verdicts, one per line, each with its tone (the "verdict" line)
+    /// What the section's checks measure and how to read them (the app's tooltip on its title);
+    /// not part of the printed summary.
+    std::string help = {};
 };
 
 struct ResultReport {
