@@ -49,6 +49,10 @@ if(MAXLOAD_GUI)
     add_test(NAME tst_gui_1366x768 COMMAND tst_gui firstStartFitsTheScreen motorEditorFitsTheDock)
     set_tests_properties(tst_gui_1366x768 PROPERTIES TIMEOUT 120 ENVIRONMENT
         "QT_QPA_PLATFORM=offscreen:configfile=${CMAKE_CURRENT_SOURCE_DIR}/screen-1366x768.json")
+    # and the smallest screen the window is made for: 1024x768 (its minimum width is below)
+    add_test(NAME tst_gui_1024x768 COMMAND tst_gui firstStartFitsTheScreen)
+    set_tests_properties(tst_gui_1024x768 PROPERTIES TIMEOUT 120 ENVIRONMENT
+        "QT_QPA_PLATFORM=offscreen:configfile=${CMAKE_CURRENT_SOURCE_DIR}/screen-1024x768.json")
 endif()
 
 # Batch-mode instance tests in the manner of HiGHS's check/: run the CLI on a scene file and

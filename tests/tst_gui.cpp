@@ -739,7 +739,8 @@ void TstGui::firstStartFitsTheScreen() {
     MainWindow w(kTestWindow);
     w.show();
     const QRect area = w.screen()->availableGeometry();
-    if (area.width() < 1280) // the suite's own 800x800 screen: tst_gui_1366x768 runs this
+    // the suite's own 800x800 screen: tst_gui_1366x768 and tst_gui_1024x768 run this
+    if (area.width() < 1024)
         QSKIP(qPrintable(QString("a %1x%2 screen is smaller than the window's minimum %3x%4")
                              .arg(area.width())
                              .arg(area.height())

@@ -657,8 +657,12 @@ void MainWindow::exportJson() {
 /// 1600x1000, centred on it.
 void MainWindow::fitFirstStart() {
     const QRect area = screen()->availableGeometry();
-    const QSize size(std::min(1600, area.width() * 85 / 100),
-                     std::min(1000, area.height() * 85 / 100));
+    // 85 % of the screen (at most 1600x1000), but not below the window's minimum, where the
+    // screen has room for that (a 1024 px screen)
+    const QSize least = minimumSizeHint().boundedTo(area.size());
+    const QSize size =
+        QSize(std::min(1600, area.width() * 85 / 100), std::min(1000, area.height() * 85 / 100))
+            .expandedTo(least);
     resize(size);
     move(area.center() - QPoint(size.width() / 2, size.height() / 2));
 }

@@ -56,8 +56,24 @@ std::optional<double> currentValue(const Json& doc, const std::string& path) {
 SweepPanel::SweepPanel(QWidget* parent) : QWidget(parent) {
     qRegisterMetaType<maxload::SweepPoint>();
     qRegisterMetaType<maxload::SweepResult>();
+    createControls();
+    QFormLayout* form = createForm();
+    QChartView* view = createChart();
+    auto* lay = new QVBoxLayout(this);
+    lay->addLayout(form);
+    lay->addWidget(status_);
+    lay->addWidget(view, 1);
+    connectSignals();
+}
+
+/// The parameter (any dotted path; the suggested ones listed), the range, the steps and threads,
+/// the buttons and the progress.
+void SweepPanel::createControls() {
     param_ = new QComboBox;
     param_->setEditable(true);
+    // the parameter's name sets no minimum width: the window must fit a 1280 px screen
+    param_->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
+    param_->setMinimumContentsLength(16);
     for (const auto& [path, label] : kSuggested)
         param_->addItem(QString("%1  (%2)").arg(path, label), QString(path));
     param_->setToolTip(tr("Any numeric scene value by its dotted path, e.g. "
@@ -86,19 +102,23 @@ SweepPanel::SweepPanel(QWidget* parent) : QWidget(parent) {
     progress_->setValue(0);
     status_ = new QLabel(tr("Choose a parameter and a range, then run."));
     status_->setWordWrap(true);
+}
 
+QFormLayout* SweepPanel::createForm() {
     auto* form = new QFormLayout;
     form->addRow(tr("Parameter"), param_);
+    // two rows, not one: the tab must fit beside the editors on a 1280 px screen
     auto* range = new QHBoxLayout;
-    range->addWidget(new QLabel(tr("from")));
-    range->addWidget(from_);
+    range->addWidget(from_, 1);
     range->addWidget(new QLabel(tr("to")));
-    range->addWidget(to_);
-    range->addWidget(new QLabel(tr("steps")));
-    range->addWidget(steps_);
-    range->addWidget(new QLabel(tr("jobs")));
-    range->addWidget(jobs_);
-    form->addRow(tr("Range"), range);
+    range->addWidget(to_, 1);
+    form->addRow(tr("From"), range);
+    auto* points = new QHBoxLayout;
+    points->addWidget(steps_, 1);
+    points->addWidget(new QLabel(tr("on")));
+    points->addWidget(jobs_, 1);
+    points->addWidget(new QLabel(tr("worker threads")));
+    form->addRow(tr("Steps"), points);
     auto* buttons = new QHBoxLayout;
     buttons->addWidget(run_);
     buttons->addWidget(stop_);
@@ -106,6 +126,12 @@ SweepPanel::SweepPanel(QWidget* parent) : QWidget(parent) {
     buttons->addWidget(progress_, 1);
     form->addRow(buttons);
 
+    return form;
+}
+
+/// m_L against the parameter, the points that did not converge, and each point's closed-loop
+/// deviation with its tolerance.
+QChartView* SweepPanel::createChart() {
     chart_ = new QChart;
     followPalette(chart_);
     chart_->legend()->setVisible(true);
@@ -152,12 +178,10 @@ SweepPanel::SweepPanel(QWidget* parent) : QWidget(parent) {
     }
     auto* view = new QChartView(chart_);
     view->setRenderHint(QPainter::Antialiasing);
+    return view;
+}
 
-    auto* lay = new QVBoxLayout(this);
-    lay->addLayout(form);
-    lay->addWidget(status_);
-    lay->addWidget(view, 1);
-
+void SweepPanel::connectSignals() {
     // Points arrive from worker threads at any rate: coalesce chart updates (PlotJuggler).
     coalesce_ = new QTimer(this);
     coalesce_->setSingleShot(true);

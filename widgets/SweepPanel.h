@@ -24,6 +24,8 @@ class QProgressBar;
 class QLabel;
 class QThread;
 class QTimer;
+class QFormLayout;
+class QChartView;
 
 namespace maxload {
 
@@ -54,6 +56,11 @@ signals:
     void sweepFinished(const maxload::SweepResult& result);
 
 private:
+    // the panel's parts, as the constructor builds them
+    void createControls();
+    QFormLayout* createForm();
+    QChartView* createChart();
+    void connectSignals();
     void onPoint(const SweepPoint& p, int done, int total);
     void onFinished(const SweepResult& r);
     void flushChart();
