@@ -21,6 +21,7 @@
 #include "report/ResultReport.h"
 #include "trajectory/Trajectory.h"
 
+#include <QAbstractAxis>
 #include <QAbstractButton>
 #include <QComboBox>
 #include <QDir>
@@ -35,17 +36,20 @@
 #include <QMenu>
 #include <QMessageBox>
 #include <QProcess>
+#include <QRegularExpression>
 #include <QScreen>
 #include <QScrollBar>
 #include <QSettings>
 #include <QSignalSpy>
 #include <QSpinBox>
 #include <QStandardPaths>
+#include <QTableWidget>
 #include <QTemporaryDir>
 #include <QTextBlock>
 #include <QTextBrowser>
 #include <QTimer>
 #include <QToolTip>
+#include <QTranslator>
 #include <QValueAxis>
 #include <QWheelEvent>
 #include <QtTest>
@@ -116,6 +120,7 @@ private slots:
     void actionsHaveIcons();
     void appChecksItsExamples();
     void summaryExplainsEachCheck();
+    void everyVisibleStringTranslatable();
 };
 
 void TstGui::runOnWorkerThread() {
@@ -1231,4 +1236,81 @@ void TstGui::summaryExplainsEachCheck() {
     emit browser->anchorClicked(QUrl(checks->first));
     QTRY_VERIFY(QToolTip::isVisible());
     QVERIFY(browser->toPlainText().contains("Checks"));
+}
+
+namespace {
+/// A translation that marks every string it is asked for: what tr() did not see stays bare.
+class MarkingTranslator : public QTranslator {
+public:
+    bool isEmpty() const override { return false; }
+    QString translate(const char*, const char* source, const char* = nullptr,
+                      int = -1) const override {
+        return QString::fromUtf8("\u2039") + QString::fromUtf8(source) +
+               QString::fromUtf8("\u203a");
+    }
+};
+
+bool marked(const QString& s) {
+    return s.contains(QChar(0x2039));
+}
+/// Text a translator must see: words of the interface, not numbers, units or scene data.
+bool needsTranslation(const QString& s) {
+    static const QRegularExpression word("[A-Za-z]{3,}");
+    return word.match(QString(s).remove('&')).hasMatch();
+}
+} // namespace
+
+void TstGui::everyVisibleStringTranslatable() {
+    // every string of the interface goes through tr(): under a translator that marks what it
+    // translates, no menu, action, tab, dock, button, header, label or chart title is left
+    // bare (the scene's own data, the core's report and the editors' values aside)
+    MarkingTranslator marking;
+    QCoreApplication::installTranslator(&marking);
+    {
+        MainWindow w(kTestWindow);
+        w.show();
+        QVERIFY(w.openScene(QString::fromStdString(scenePath("puma_tracked.json"))));
+        QSignalSpy done(w.runner(), &SolverRunner::finished);
+        w.run();
+        QTRY_COMPARE_WITH_TIMEOUT(done.count(), 1, 120000);
+        QTRY_VERIFY_WITH_TIMEOUT(w.lastResult().has_value(), 5000);
+        const Scenario& sc = *w.scenario();
+        QStringList data; // what the scene itself names: shown as it is
+        data << QString::fromStdString(sc.name);
+        for (int i = 0; i < sc.model.dof(); ++i)
+            data << QString::fromStdString(sc.model.joint(i).name);
+        for (const auto& f : sc.model.redundancy()) data << QString::fromStdString(f.name);
+        const auto isData = [&](const QString& t) {
+            QString rest = t;
+            for (const QString& d : data) rest.remove(d);
+            return !needsTranslation(rest);
+        };
+        QStringList bare;
+        const auto check = [&](const QString& where, const QString& text) {
+            if (needsTranslation(text) && !marked(text) && !isData(text))
+                bare << where + ": " + text;
+        };
+        // (the recent files and the examples are named by their files and scenes)
+        QList<QAction*> named = w.findChild<QMenu*>("recentMenu")->actions();
+        named += w.findChild<QMenu*>("examplesMenu")->actions();
+        QVERIFY(!named.isEmpty());
+        for (QAction* a : w.findChildren<QAction*>())
+            if (!a->isSeparator() && !a->menu() && !named.contains(a)) check("action", a->text());
+        for (QMenu* m : w.findChildren<QMenu*>()) check("menu", m->title());
+        for (QTabWidget* t : w.findChildren<QTabWidget*>())
+            for (int k = 0; k < t->count(); ++k) check("tab", t->tabText(k));
+        for (QDockWidget* d : w.findChildren<QDockWidget*>()) check("dock", d->windowTitle());
+        for (QAbstractButton* b : w.findChildren<QAbstractButton*>()) check("button", b->text());
+        for (QTableWidget* t : w.findChildren<QTableWidget*>())
+            for (int k = 0; k < t->columnCount(); ++k)
+                if (t->horizontalHeaderItem(k)) check("column", t->horizontalHeaderItem(k)->text());
+        for (QLabel* l : w.findChildren<QLabel*>()) check("label", l->text());
+        for (QChartView* v : w.findChildren<QChartView*>()) {
+            check("chart", v->chart()->title());
+            for (QAbstractAxis* ax : v->chart()->axes()) check("axis", ax->titleText());
+            for (QAbstractSeries* se : v->chart()->series()) check("series", se->name());
+        }
+        QVERIFY2(bare.isEmpty(), qPrintable(bare.join("\n")));
+    }
+    QCoreApplication::removeTranslator(&marking);
 }

@@ -3,6 +3,7 @@
 #include <QApplication>
 
 #include <QChartView>
+#include <QCoreApplication>
 #include <QFileDialog>
 #include <QKeyEvent>
 #include <QMenu>
@@ -30,7 +31,7 @@ bool exportChartSvg(QChartView* view, const QString& path) {
     gen.setSize(view->size());
     gen.setViewBox(QRect(QPoint(0, 0), view->size()));
     gen.setTitle(view->chart() ? view->chart()->title() : QString());
-    gen.setDescription(QStringLiteral("MaxLoad chart"));
+    gen.setDescription(QCoreApplication::translate("maxload", "MaxLoad chart"));
     QPainter p;
     if (!p.begin(&gen)) return false;
     view->render(&p);

@@ -184,7 +184,9 @@ void MainWindow::createMenusAndToolBar() {
     auto* file = menuBar()->addMenu(tr("&File"));
     file->addAction(openAct_);
     recentMenu_ = file->addMenu(tr("Open &recent"));
+    recentMenu_->setObjectName("recentMenu");
     examplesMenu_ = file->addMenu(tr("Open &example"));
+    examplesMenu_->setObjectName("examplesMenu");
     for (const QString& resource : exampleScenes())
         examplesMenu_->addAction(exampleTitle(resource), this,
                                  [this, resource] { openExample(resource); });
@@ -267,7 +269,8 @@ bool MainWindow::openExample(const QString& resource) {
     QFile f(resource);
     try {
         if (!f.open(QIODevice::ReadOnly))
-            throw ScenarioError("", "the example " + resource.toStdString() + " is not in the app");
+            throw ScenarioError("",
+                                tr("the example %1 is not in the app").arg(resource).toStdString());
         // no file behind it: Save asks where to put it
         showDocument(parseSceneText(f.readAll().toStdString()), QString(),
                      QFileInfo(resource).fileName());

@@ -77,7 +77,7 @@ void hideUnnamedLegendEntries(QChart* c) {
             for (auto* m : c->legend()->markers(s)) m->setVisible(false);
 }
 
-QString unitOf(const Joint& J, const char* rev, const char* pri) {
+QString unitOf(const Joint& J, const QString& rev, const QString& pri) {
     return J.type == JointType::Revolute ? rev : pri;
 }
 } // namespace
@@ -149,11 +149,11 @@ void ResultCharts::showJoints(const Scenario& sc, const IlpResult& r) {
     for (int i = 0; i < model.dof(); ++i) {
         const Joint& J = model.joint(i);
         const QString name = QString::fromStdString(J.name);
-        auto* cq = makeChart(name, tr("t [s]"), unitOf(J, "q [rad]", "q [m]"));
+        auto* cq = makeChart(name, tr("t [s]"), unitOf(J, tr("q [rad]"), tr("q [m]")));
         addLine(cq, tr("initial"), timeSeries(a, a.q, i), kInitial, Qt::DashLine);
         addLine(cq, tr("optimal"), timeSeries(b, b.q, i), kOptimal);
         addChart(jointsGrid_, 0, i, cq);
-        auto* cv = makeChart(name, tr("t [s]"), unitOf(J, "qd [rad/s]", "qd [m/s]"));
+        auto* cv = makeChart(name, tr("t [s]"), unitOf(J, tr("qd [rad/s]"), tr("qd [m/s]")));
         addLine(cv, tr("initial"), timeSeries(a, a.qd, i), kInitial, Qt::DashLine);
         addLine(cv, tr("optimal"), timeSeries(b, b.qd, i), kOptimal);
         addChart(jointsGrid_, 1, i, cv);
@@ -256,7 +256,7 @@ void ResultCharts::showTorques(const Scenario& sc, const IlpResult& r) {
     for (int i : limitedJoints(sc)) {
         const Joint& J = sc.model.joint(i);
         auto* c = makeChart(QString::fromStdString(J.name), tr("t [s]"),
-                            unitOf(J, "tau [N·m]", "force [N]"));
+                            unitOf(J, tr("tau [N·m]"), tr("force [N]")));
         QList<QPointF> tau, lo, hi, loPlan, hiPlan;
         for (int j = 0; j < b.tau.cols(); ++j) {
             tau.append(QPointF(b.time(j), b.tau(i, j)));
@@ -292,8 +292,9 @@ void ResultCharts::showMotorLines(const Scenario& sc, const IlpResult& r) {
     int col = 0;
     for (int i : limitedJoints(sc)) {
         const Joint& J = sc.model.joint(i);
-        auto* c = makeChart(QString::fromStdString(J.name), unitOf(J, "qd [rad/s]", "qd [m/s]"),
-                            unitOf(J, "tau [N·m]", "force [N]"));
+        auto* c =
+            makeChart(QString::fromStdString(J.name), unitOf(J, tr("qd [rad/s]"), tr("qd [m/s]")),
+                      unitOf(J, tr("tau [N·m]"), tr("force [N]")));
         double q0 = 0, q1 = 0;
         for (int j = 0; j <= b.points; ++j)
             q0 = std::min(q0, b.qd(i, j)), q1 = std::max(q1, b.qd(i, j));

@@ -101,7 +101,7 @@ void SolverRunner::launch(Scenario scenario, bool stepping) {
         } catch (const ScenarioError& e) {
             emit failed(QString::fromStdString(e.what()));
         } catch (const std::exception& e) {
-            emit failed(QStringLiteral("the solve failed: ") + QString::fromStdString(e.what()));
+            emit failed(tr("the solve failed: %1").arg(QString::fromStdString(e.what())));
         }
     });
     connect(thread_, &QThread::finished, this, &SolverRunner::onThreadDone);

@@ -30,15 +30,18 @@
 namespace maxload {
 
 namespace {
-/// Suggested parameters: (dotted path, label). Any other numeric path can be typed in.
+/// Suggested parameters: (dotted path, label, translated where shown). Any other numeric path
+/// can be typed in.
 const std::pair<const char*, const char*> kSuggested[] = {
-    {"task.duration", "motion time T [s]"},
-    {"task.redundancy.beta.end", "beta at the goal [rad]"},
-    {"joints.x_b.body.mass", "base mass [kg]"},
-    {"joints.theta0.motor.K1", "waist motor K1 [N·m]"},
-    {"joints.theta1.motor.K1", "shoulder motor K1 [N·m]"},
-    {"task.points", "intervals m"},
-    {"task.torque_reserve", "share of K1 held back for feedback"},
+    {"task.duration", QT_TRANSLATE_NOOP("maxload::SweepPanel", "motion time T [s]")},
+    {"task.redundancy.beta.end",
+     QT_TRANSLATE_NOOP("maxload::SweepPanel", "beta at the goal [rad]")},
+    {"joints.x_b.body.mass", QT_TRANSLATE_NOOP("maxload::SweepPanel", "base mass [kg]")},
+    {"joints.theta0.motor.K1", QT_TRANSLATE_NOOP("maxload::SweepPanel", "waist motor K1 [N·m]")},
+    {"joints.theta1.motor.K1", QT_TRANSLATE_NOOP("maxload::SweepPanel", "shoulder motor K1 [N·m]")},
+    {"task.points", QT_TRANSLATE_NOOP("maxload::SweepPanel", "intervals m")},
+    {"task.torque_reserve",
+     QT_TRANSLATE_NOOP("maxload::SweepPanel", "share of K1 held back for feedback")},
 };
 
 /// The current value at a dotted path when it is a plain number (an expression such as
@@ -75,7 +78,7 @@ void SweepPanel::createControls() {
     param_->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
     param_->setMinimumContentsLength(16);
     for (const auto& [path, label] : kSuggested)
-        param_->addItem(QString("%1  (%2)").arg(path, label), QString(path));
+        param_->addItem(QString("%1  (%2)").arg(path, tr(label)), QString(path));
     param_->setToolTip(tr("Any numeric scene value by its dotted path, e.g. "
                           "joints.theta2.motor.K2; array elements by name or index."));
     from_ = new QDoubleSpinBox;
@@ -294,7 +297,7 @@ void SweepPanel::onPoint(const SweepPoint& p, int done, int total) {
                          .arg(total)
                          .arg(QString::fromStdString(spec_.parameter))
                          .arg(p.value, 0, 'g', 6)
-                         .arg(p.ran ? ilpStatusName(p.status) : "not run")
+                         .arg(p.ran ? QString(ilpStatusName(p.status)) : tr("not run"))
                          .arg(p.loadMass, 0, 'f', 4));
     if (!coalesce_->isActive()) coalesce_->start();
 }
