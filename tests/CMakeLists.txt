@@ -46,7 +46,8 @@ if(MAXLOAD_GUI)
     target_compile_definitions(tst_gui PRIVATE MAXLOAD_APP="$<TARGET_FILE:maxload>")
     # the window conventions on a 1366x768 laptop screen (the offscreen platform's default
     # screen is 800x800): the first-start size, the motors editor without scrolling
-    add_test(NAME tst_gui_1366x768 COMMAND tst_gui firstStartFitsTheScreen motorEditorFitsTheDock)
+    add_test(NAME tst_gui_1366x768 COMMAND tst_gui firstStartFitsTheScreen motorEditorFitsTheDock
+                                            obstacleEditorFitsTheDock editorsFitTheDock)
     set_tests_properties(tst_gui_1366x768 PROPERTIES TIMEOUT 120 ENVIRONMENT
         "QT_QPA_PLATFORM=offscreen:configfile=${CMAKE_CURRENT_SOURCE_DIR}/screen-1366x768.json")
     # and the smallest screen the window is made for: 1024x768 (its minimum width is below)

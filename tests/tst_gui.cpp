@@ -23,6 +23,7 @@
 
 #include <QAbstractAxis>
 #include <QAbstractButton>
+#include <QAbstractScrollArea>
 #include <QComboBox>
 #include <QDir>
 #include <QDockWidget>
@@ -121,6 +122,9 @@ private slots:
     void appChecksItsExamples();
     void summaryExplainsEachCheck();
     void everyVisibleStringTranslatable();
+    void obstacleEditorFitsTheDock();
+    void editorsFitTheDock_data();
+    void editorsFitTheDock();
 };
 
 void TstGui::runOnWorkerThread() {
@@ -1313,4 +1317,76 @@ void TstGui::everyVisibleStringTranslatable() {
         QVERIFY2(bare.isEmpty(), qPrintable(bare.join("\n")));
     }
     QCoreApplication::removeTranslator(&marking);
+}
+
+void TstGui::obstacleEditorFitsTheDock() {
+    // the crate scene's obstacle in view without scrolling: only the size columns its shape has
+    // (a box: half extents); a cylinder brings radius and half length, and the box's goes
+    QSettings().remove("mainWindow/geometry");
+    MainWindow w(kTestWindow);
+    QVERIFY(w.openScene(QString::fromStdString(scenePath("puma_tracked_obstacle.json"))));
+    w.show();
+    w.showObstacleEditor();
+    QTableWidget* t = w.obstacleTable()->table();
+    QVERIFY(!t->isColumnHidden(ObstacleTable::HalfExtents));
+    QVERIFY(t->isColumnHidden(ObstacleTable::Radius));
+    QVERIFY(t->isColumnHidden(ObstacleTable::HalfLength));
+    if (w.screen()->availableGeometry().width() >= 1280) { // tst_gui_1366x768
+        QTest::qWait(20);
+        QVERIFY(!t->horizontalScrollBar()->isVisible());
+        for (int c = 0; c < ObstacleTable::ColumnCount; ++c)
+            if (!t->isColumnHidden(c))
+                QVERIFY2(t->viewport()->rect().contains(t->visualRect(t->model()->index(0, c))),
+                         qPrintable(t->horizontalHeaderItem(c)->text()));
+    }
+    QVERIFY(w.obstacleTable()->setShape(0, "cylinder"));
+    QTRY_VERIFY(t->isColumnHidden(ObstacleTable::HalfExtents));
+    QVERIFY(!t->isColumnHidden(ObstacleTable::Radius));
+    QVERIFY(!t->isColumnHidden(ObstacleTable::HalfLength));
+    w.undoStack()->undo();
+    QTRY_VERIFY(!t->isColumnHidden(ObstacleTable::HalfExtents));
+    QVERIFY(t->isColumnHidden(ObstacleTable::Radius));
+}
+
+void TstGui::editorsFitTheDock_data() {
+    QTest::addColumn<QString>("scene");
+    for (const QString& f :
+         QDir(QString::fromStdString(scenePath(""))).entryList({"*.json"}, QDir::Files, QDir::Name))
+        QTest::newRow(qPrintable(f)) << f;
+}
+
+void TstGui::editorsFitTheDock() {
+    // each purpose-built editor of each bundled scene, in the dock as the window first starts
+    // on a 1366x768 screen: no horizontal scrolling anywhere in it (the Joints table and the
+    // All values tree show every value at once and scroll)
+    QFETCH(QString, scene);
+    QSettings().remove("mainWindow/geometry");
+    QSettings().remove("mainWindow/state");
+    MainWindow w(kTestWindow);
+    QVERIFY(w.openScene(QString::fromStdString(scenePath(scene.toStdString()))));
+    w.show();
+    if (w.screen()->availableGeometry().width() < 1280)
+        QSKIP("the suite's 800x800 screen: tst_gui_1366x768 runs this");
+    const std::pair<void (MainWindow::*)(), QWidget*> editors[] = {
+        {&MainWindow::showTaskEditor, w.taskEditor()},
+        {&MainWindow::showRedundancyEditor, w.redundancyEditor()},
+        {&MainWindow::showMotorEditor, w.motorEditor()},
+        {&MainWindow::showLinksEditor, w.linksEditor()},
+        {&MainWindow::showObstacleEditor, w.obstacleTable()}};
+    for (const auto& [show, editor] : editors) {
+        (w.*show)();
+        QTest::qWait(20);
+        QVERIFY(editor->isVisible());
+        for (QAbstractScrollArea* area : editor->findChildren<QAbstractScrollArea*>())
+            if (area->isVisible())
+                QVERIFY2(!area->horizontalScrollBar()->isVisible(),
+                         qPrintable(QString("%1 in %2")
+                                        .arg(area->metaObject()->className(),
+                                             editor->metaObject()->className())));
+        QVERIFY2(editor->minimumSizeHint().width() <= editor->width(),
+                 qPrintable(QString("%1: %2 > %3")
+                                .arg(editor->metaObject()->className())
+                                .arg(editor->minimumSizeHint().width())
+                                .arg(editor->width())));
+    }
 }

@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Screenshots for docs/screenshots/: the app solves the paper scene under Xvfb and saves the
 # main window with each result tab (main-window-*.png), its Task, Motors, Redundancy and Links editors
-# (main-window-editor-*.png), a duration sweep and a sweep of the
+# (main-window-editor-*.png), the summary with a check explained (main-window-summary-help.png),
+# a duration sweep and a sweep of the
 # torque reserve; then the crate scene, of which the 3D
 # view (optimal, and the initial trajectory inside the crate) and the Clearance tab are kept
 # (obstacle-scene-*.png), the paper's method's Closed loop tab (paper-method-closed-loop.png),

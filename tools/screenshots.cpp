@@ -2,7 +2,8 @@
 // tools/make-screenshots.sh under xvfb-run). Solves SCENE in the main window, saves the window
 // with each result tab as NAME-TAB.png (NAME: main-window), runs a 25-point duration sweep (and
 // with --reserve-sweep a 21-point sweep of the torque reserve) and saves the Sweep tab after
-// each; then quits. Not installed: a tool of the source tree, not of the app.
+// each, and the summary with the Checks explanation as its tooltip; then quits. Not installed: a
+// tool of the source tree, not of the app.
 //
 // Usage: maxload-screenshots DIR [--prefix NAME] [--reserve-sweep] SCENE
 
@@ -13,17 +14,50 @@
 
 #include <QApplication>
 #include <QComboBox>
+#include <QCursor>
 #include <QDir>
 #include <QDoubleSpinBox>
 #include <QPalette>
 #include <QScreen>
 #include <QSpinBox>
+#include <QTextBlock>
+#include <QTextBrowser>
+#include <QTextCursor>
 #include <QThread>
 #include <QTimer>
+#include <QToolTip>
 #include <cstdio>
 #include <iterator>
 #include <memory>
 #include <utility>
+
+namespace {
+/// The summary with the explanation of its "Checks" section as a user sees it on hovering the
+/// title: the pointer on the link, the tooltip up, the screen grabbed (a tooltip is a window of
+/// its own, not in the main window's grab).
+void shotSummaryHelp(maxload::MainWindow& w, const QString& path) {
+    auto* summary = w.findChild<QTextBrowser*>("summary");
+    if (!summary) return;
+    for (QTextBlock b = summary->document()->begin(); b.isValid(); b = b.next())
+        for (auto it = b.begin(); !it.atEnd(); ++it) {
+            const QTextFragment f = it.fragment();
+            if (!f.charFormat().isAnchor() || f.text() != "Checks") continue;
+            QTextCursor c(summary->document());
+            c.setPosition(f.position() + 1);
+            const QPoint at = summary->viewport()->mapToGlobal(summary->cursorRect(c).center());
+            QCursor::setPos(at);
+            for (int k = 0; k < 8; ++k) QApplication::processEvents(), QThread::msleep(25);
+            emit summary->highlighted(QUrl(f.charFormat().anchorHref()));
+            for (int k = 0; k < 12; ++k) QApplication::processEvents(), QThread::msleep(25);
+            const QRect frame = w.frameGeometry();
+            w.screen()
+                ->grabWindow(0, frame.x(), frame.y(), frame.width(), frame.height())
+                .save(path);
+            QToolTip::hideText();
+            return;
+        }
+}
+} // namespace
 
 int main(int argc, char** argv) {
     QApplication app(argc, argv);
@@ -134,6 +168,7 @@ int main(int argc, char** argv) {
                     settle(100);
                     w.grab().save(file(name));
                 }
+                shotSummaryHelp(w, file("summary-help"));
                 // Last, the Sweep tab: a 25-point duration sweep, then a 21-point sweep of the
                 // torque reserve from 0 to 0.2 (--reserve-sweep), each grabbed when it is done.
                 auto* sp = w.sweepPanel();

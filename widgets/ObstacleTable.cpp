@@ -217,8 +217,23 @@ void ObstacleTable::refresh() {
         });
         table_->setCellWidget(r, Shape, box);
     }
+    showSizeColumnsInUse(obs);
     remove_->setEnabled(!table_->selectedItems().isEmpty());
     updating_ = false;
+}
+
+/// Only the size columns some obstacle's shape has (a box's half extents, a sphere's radius, a
+/// cylinder's and a capsule's radius and half length): the table fits its dock.
+void ObstacleTable::showSizeColumnsInUse(const Json* obstacles) {
+    for (int c : {int(HalfExtents), int(Radius), int(HalfLength)}) {
+        bool used = false;
+        for (size_t r = 0; obstacles && r < obstacles->size(); ++r) {
+            const Json& o = (*obstacles)[r];
+            used =
+                used || applies(o.is_object() && o.contains("shape") ? text(o["shape"]) : "box", c);
+        }
+        table_->setColumnHidden(c, !used);
+    }
 }
 
 bool ObstacleTable::commit(const Json& doc, const QString& what, const QString& done) {

@@ -45,6 +45,7 @@ public:
 
 private:
     QString pathFor(int row, int column) const;
+    void showSizeColumnsInUse(const Json* obstacles);
     void showMessage(const QString& text, bool error);
     /// Push an edited document as one undoable command; on success show `done`, else put
     /// the table back and show the core's reason.
