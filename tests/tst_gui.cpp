@@ -1078,13 +1078,15 @@ void TstGui::stepPausesAfterEachLp() {
     QCOMPARE(paused.at(1).at(0).toInt(), 2);
     QCOMPARE(its.count(), 2);
     QTRY_VERIFY(w.loadChart()->pointCount() >= 1);
-    w.run(); // on to the end
+    w.step(); // Run while the stepped LP is still solving goes on too, without a restart
+    w.run();
     QTRY_COMPARE_WITH_TIMEOUT(done.count(), 1, 60000);
-    QCOMPARE(paused.count(), 2);
+    QVERIFY(paused.count() <= 3);
     const auto r = done.takeFirst().at(0).value<IlpResult>();
     QCOMPARE(r.status, IlpStatus::Converged);
     QCOMPARE(r.loadMass, plain.loadMass); // bit-identical: pausing changes nothing
     QCOMPARE(r.lpSolves, plain.lpSolves);
+    QCOMPARE(its.count(), plain.lpSolves); // one run: no restart's LPs on top
     QTRY_VERIFY(!w.runner()->isRunning());
 }
 

@@ -422,7 +422,7 @@ void MainWindow::openDialog() {
 
 void MainWindow::run() {
     if (!scenario_) return;
-    if (runner_->isRunning() && runner_->isPaused()) { // after Step: go on to the end
+    if (runner_->isStepping()) { // after Step, paused or not: go on to the end
         runner_->resume();
         progress_->setText(tr("Solving..."));
         updateActions();

@@ -31,6 +31,11 @@ void StepGate::wake() {
     cv_.notify_all();
 }
 
+bool StepGate::stepping() const {
+    std::lock_guard lock(mu_);
+    return stepping_;
+}
+
 bool StepGate::paused() const {
     std::lock_guard lock(mu_);
     return paused_;

@@ -44,6 +44,7 @@ public:
     void pauseNext(); ///< stepping on: pause after the LP solve under way
     void wake();      ///< after a cancel (under the lock, so a worker about to wait sees it)
     bool paused() const;
+    bool stepping() const;
 
 private:
     mutable std::mutex mu_;
@@ -61,6 +62,8 @@ public:
     bool isRunning() const { return thread_ != nullptr; }
     /// A stepping run waiting for step() or resume().
     bool isPaused() const { return gate_ && gate_->paused(); }
+    /// A run going in steps: paused, or solving the LP that Step let through.
+    bool isStepping() const { return thread_ && gate_ && gate_->stepping(); }
 
 public slots:
     void start(const maxload::Scenario& scenario);
