@@ -577,7 +577,8 @@ QString sectionHtml(const ReportSection& s, QStringList& helps) {
                                                                   : toneColour(l.tone, true),
                                helpLink(text, l.help, helps, "white"));
         }
-        return "<p>" + badges.join(" ") + "</p>";
+        // spaced rows, so that wrapped badges read as separate ones, not as one block
+        return "<p style='line-height:150%'>" + badges.join(" ") + "</p>";
     }
     QString title = QString::fromStdString(s.title).toHtmlEscaped();
     title[0] = title[0].toUpper();
