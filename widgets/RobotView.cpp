@@ -58,6 +58,8 @@ void placeSegment(Qt3DCore::QTransform* tr, const QVector3D& a, const QVector3D&
 const QColor kLink(90, 110, 130), kSingular(255, 140, 0), kAtLimit(214, 39, 40),
     kLoad(230, 165, 30), kTooClose(220, 20, 20), kObstacle(160, 110, 60), kCapsule(120, 160, 200),
     kFloor(205, 205, 200);
+/// Qt 3D's cylinders and planes lie along y; the scene's along z.
+const QQuaternion kYToZ = QQuaternion::fromAxisAndAngle(1, 0, 0, 90);
 
 QQuaternion qq(const Eigen::Matrix3d& R) {
     const Eigen::Quaterniond e(R);
@@ -257,81 +259,102 @@ void RobotView::buildGeometry() {
         return;
     }
     const CollisionWorld& w = geometry_->world();
-    const QQuaternion yToZ = QQuaternion::fromAxisAndAngle(1, 0, 0, 90); // Qt 3D's axes are y
     const auto n = size_t(w.size());
     bodyTransforms_.assign(n, nullptr);
     bodyMaterials_.assign(n, {});
     bodyColors_.assign(n, QColor());
     // Opaque bodies first, the see-through link bodies last: a blended surface writes no depth,
     // so anything drawn after it would paint over it.
-    std::vector<int> order;
     for (int pass = 0; pass < 2; ++pass)
         for (int b = 0; b < w.size(); ++b)
             if ((geometry_->bodyKind(b) == RobotGeometry::BodyKind::Link) == (pass == 1))
-                order.push_back(b);
-    for (int b : order) {
-        const auto kind = geometry_->bodyKind(b);
-        auto* e = new Qt3DCore::QEntity(dynamicRoot_);
-        auto* tr = new Qt3DCore::QTransform(e);
-        e->addComponent(tr);
-        std::vector<QObject*> mats;
-        QColor color = kind == RobotGeometry::BodyKind::Link       ? kCapsule
-                       : kind == RobotGeometry::BodyKind::Load     ? kLoad
-                       : kind == RobotGeometry::BodyKind::Obstacle ? kObstacle
-                       : kind == RobotGeometry::BodyKind::Track    ? QColor(150, 150, 150)
-                                                                   : kFloor;
-        const float alpha = kind == RobotGeometry::BodyKind::Link ? 0.4f : 1.0f;
-        const ShapeSpec& sh = w.shape(b);
-        if (kind == RobotGeometry::BodyKind::Floor) {
-            // a 6 m square under the task (the collision slab is 200 m wide)
-            auto* plane = new Qt3DExtras::QPlaneMesh;
-            plane->setWidth(6.0f), plane->setHeight(6.0f);
-            const Vec3 c = 0.5 * (sc_->task.start + sc_->task.goal);
-            tr->setTranslation(
-                QVector3D(float(c.x()), float(c.y()), float(sc_->geometry.floorHeight) - 0.001f));
-            mats.push_back(addPart(e, plane, color, 1.0f, {}, yToZ));
-            // it does not move: no transform to update
-        } else {
-            switch (sh.kind) {
-            case ShapeKind::Box: {
-                auto* m = new Qt3DExtras::QCuboidMesh;
-                m->setXExtent(float(2 * sh.halfExtents.x()));
-                m->setYExtent(float(2 * sh.halfExtents.y()));
-                m->setZExtent(float(2 * sh.halfExtents.z()));
-                mats.push_back(addPart(e, m, color, alpha));
-                break;
-            }
-            case ShapeKind::Sphere: {
-                auto* m = new Qt3DExtras::QSphereMesh;
-                // the load's radius can follow m_L: a unit sphere, scaled in updatePose()
-                m->setRadius(kind == RobotGeometry::BodyKind::Load ? 1.0f : float(sh.radius));
-                m->setRings(20), m->setSlices(20);
-                mats.push_back(addPart(e, m, color, alpha));
-                break;
-            }
-            case ShapeKind::Cylinder:
-            case ShapeKind::Capsule: {
-                auto* m = new Qt3DExtras::QCylinderMesh;
-                m->setRadius(float(sh.radius));
-                m->setLength(float(2 * sh.halfLength));
-                m->setSlices(24);
-                mats.push_back(addPart(e, m, color, alpha, {}, yToZ));
-                if (sh.kind == ShapeKind::Capsule)
-                    for (float z : {-1.0f, 1.0f}) {
-                        auto* cap = new Qt3DExtras::QSphereMesh;
-                        cap->setRadius(float(sh.radius));
-                        cap->setRings(16), cap->setSlices(24);
-                        mats.push_back(addPart(e, cap, color, alpha,
-                                               QVector3D(0, 0, z * float(sh.halfLength))));
-                    }
-                break;
-            }
-            }
-            bodyTransforms_[size_t(b)] = tr;
-        }
-        bodyMaterials_[size_t(b)] = std::move(mats);
-        bodyColors_[size_t(b)] = color;
+                buildBody(b);
+}
+
+namespace {
+QColor bodyColour(RobotGeometry::BodyKind kind) {
+    switch (kind) {
+    case RobotGeometry::BodyKind::Link:
+        return kCapsule;
+    case RobotGeometry::BodyKind::Load:
+        return kLoad;
+    case RobotGeometry::BodyKind::Obstacle:
+        return kObstacle;
+    case RobotGeometry::BodyKind::Track:
+        return QColor(150, 150, 150);
+    default:
+        return kFloor;
     }
+}
+} // namespace
+
+/// Collision body b of the world: its entity, meshes and materials (the link bodies
+/// see-through), and its transform, which updatePose() moves (the floor does not move).
+void RobotView::buildBody(int b) {
+    const auto kind = geometry_->bodyKind(b);
+    auto* e = new Qt3DCore::QEntity(dynamicRoot_);
+    auto* tr = new Qt3DCore::QTransform(e);
+    e->addComponent(tr);
+    const QColor color = bodyColour(kind);
+    std::vector<QObject*> mats;
+    if (kind == RobotGeometry::BodyKind::Floor) {
+        // a 6 m square under the task (the collision slab is 200 m wide)
+        auto* plane = new Qt3DExtras::QPlaneMesh;
+        plane->setWidth(6.0f), plane->setHeight(6.0f);
+        const Vec3 c = 0.5 * (sc_->task.start + sc_->task.goal);
+        tr->setTranslation(
+            QVector3D(float(c.x()), float(c.y()), float(sc_->geometry.floorHeight) - 0.001f));
+        mats.push_back(addPart(e, plane, color, 1.0f, {}, kYToZ));
+    } else {
+        mats = addShape(e, geometry_->world().shape(b), kind == RobotGeometry::BodyKind::Load,
+                        color, kind == RobotGeometry::BodyKind::Link ? 0.4f : 1.0f);
+        bodyTransforms_[size_t(b)] = tr;
+    }
+    bodyMaterials_[size_t(b)] = std::move(mats);
+    bodyColors_[size_t(b)] = color;
+}
+
+/// The meshes of a box, sphere, cylinder or capsule under entity e; returns their materials.
+/// The load's sphere is a unit sphere, scaled to its radius (which can follow m_L) in
+/// updatePose().
+std::vector<QObject*> RobotView::addShape(Qt3DCore::QEntity* e, const ShapeSpec& sh, bool load,
+                                          QColor color, float alpha) {
+    std::vector<QObject*> mats;
+    switch (sh.kind) {
+    case ShapeKind::Box: {
+        auto* m = new Qt3DExtras::QCuboidMesh;
+        m->setXExtent(float(2 * sh.halfExtents.x()));
+        m->setYExtent(float(2 * sh.halfExtents.y()));
+        m->setZExtent(float(2 * sh.halfExtents.z()));
+        mats.push_back(addPart(e, m, color, alpha));
+        break;
+    }
+    case ShapeKind::Sphere: {
+        auto* m = new Qt3DExtras::QSphereMesh;
+        m->setRadius(load ? 1.0f : float(sh.radius));
+        m->setRings(20), m->setSlices(20);
+        mats.push_back(addPart(e, m, color, alpha));
+        break;
+    }
+    case ShapeKind::Cylinder:
+    case ShapeKind::Capsule: {
+        auto* m = new Qt3DExtras::QCylinderMesh;
+        m->setRadius(float(sh.radius));
+        m->setLength(float(2 * sh.halfLength));
+        m->setSlices(24);
+        mats.push_back(addPart(e, m, color, alpha, {}, kYToZ));
+        if (sh.kind == ShapeKind::Capsule)
+            for (float z : {-1.0f, 1.0f}) {
+                auto* cap = new Qt3DExtras::QSphereMesh;
+                cap->setRadius(float(sh.radius));
+                cap->setRings(16), cap->setSlices(24);
+                mats.push_back(
+                    addPart(e, cap, color, alpha, QVector3D(0, 0, z * float(sh.halfLength))));
+            }
+        break;
+    }
+    }
+    return mats;
 }
 
 void RobotView::buildScene() {
@@ -475,30 +498,42 @@ float RobotView::loadRadius() const {
 void RobotView::updatePose() {
     const Trajectory* t = current();
     if (!t || !sc_) return;
-    const RobotModel& m = sc_->model;
     // pose between the nodes: as the trajectory's transcription interpolates them (the motion
     // the clearance report and the closed-loop check follow)
     const double s = std::clamp(time_ / t->h(), 0.0, double(t->points));
     const int j = std::min(int(std::floor(s)), t->points - 1);
-    const double f = s - j;
-    const VecX q = positionAt(*t, j, f);
-    const std::vector<Eigen::Isometry3d> frames = jointFrames(m, q);
-    auto origin = [&](int i) -> Vec3 { return frames[size_t(i)].translation(); };
+    const VecX q = positionAt(*t, j, s - j);
     const int node = std::clamp(int(std::lround(s)), 0, t->points);
-    // highlights at this instant
-    nearSingular_ = std::fabs(augmentedJacobianDeterminant(m, t->q.col(node))) <
+    markHighlights(*t, node);
+    placeLinks(q, t->loadMass);
+    const QString clearance = placeBodies(q, t->loadMass);
+    showInfo(*t, node, clearance);
+}
+
+/// The highlights at this instant: near a singularity of J_a, and the joints at a torque limit
+/// of the plan's window (the motor's less the task's reserve).
+void RobotView::markHighlights(const Trajectory& t, int node) {
+    const RobotModel& m = sc_->model;
+    nearSingular_ = std::fabs(augmentedJacobianDeterminant(m, t.q.col(node))) <
                     sc_->solver.singularityThreshold;
     atLimit_.clear();
-    if (node < t->tau.cols())
-        for (int i : limitedJoints(*sc_)) {
-            const auto& mo = m.joint(i).motor;
-            const double tol = 1e-3 * mo.K1;
-            // the plan's window: the motor's less the task's reserve
-            const double r = sc_->task.torqueReserve;
-            if (t->tau(i, node) >= mo.upper(t->qd(i, node), r) - tol ||
-                t->tau(i, node) <= mo.lower(t->qd(i, node), r) + tol)
-                atLimit_.push_back(i);
-        }
+    if (node >= t.tau.cols()) return;
+    const double r = sc_->task.torqueReserve;
+    for (int i : limitedJoints(*sc_)) {
+        const auto& mo = m.joint(i).motor;
+        const double tol = 1e-3 * mo.K1;
+        if (t.tau(i, node) >= mo.upper(t.qd(i, node), r) - tol ||
+            t.tau(i, node) <= mo.lower(t.qd(i, node), r) + tol)
+            atLimit_.push_back(i);
+    }
+}
+
+/// The links from joint frame to joint frame (red at a torque limit, orange near a
+/// singularity), the base on its track, the load sphere at the tool point.
+void RobotView::placeLinks(const VecX& q, double loadMass) {
+    const RobotModel& m = sc_->model;
+    const std::vector<Eigen::Isometry3d> frames = jointFrames(m, q);
+    auto origin = [&](int i) -> Vec3 { return frames[size_t(i)].translation(); };
     const Vec3 tool = toolPosition(m, q);
     for (size_t k = 0; k < segments_.size(); ++k) {
         const auto [i, c] = segments_[k];
@@ -515,40 +550,50 @@ void RobotView::updatePose() {
         for (int i = 0; i < m.dof(); ++i)
             if (m.joint(i).parent < 0)
                 baseTransform_->setTranslation(qv(origin(i)) + QVector3D(0, 0, -0.6f));
-    loadRadius_ = float(sc_->geometry.displayedLoadRadius(t->loadMass));
+    loadRadius_ = float(sc_->geometry.displayedLoadRadius(loadMass));
     loadTransform_->setTranslation(qv(tool));
     loadTransform_->setScale(loadRadius_);
-    // collision bodies at this pose; closer than d_min turns red
-    QString clearance;
+}
+
+/// The collision bodies at this pose, red where closer than d_min to another; returns the
+/// info line's clearance part (empty without a geometry section).
+QString RobotView::placeBodies(const VecX& q, double loadMass) {
     tooClose_.clear();
-    if (geometry_ && !geometry_->empty()) {
-        geometry_->setLoadMass(t->loadMass);
-        const ClearanceSample c = geometry_->closestAt(q);
-        const std::vector<double> d = geometry_->bodyDistances();
-        const CollisionWorld& w = geometry_->world();
-        const double dMin = sc_->geometry.clearance;
-        QString names;
-        for (int b = 0; b < w.size(); ++b) {
-            if (auto* tr = bodyTransforms_[size_t(b)]) {
-                const Eigen::Isometry3d T = w.pose(b);
-                tr->setTranslation(qv(T.translation()));
-                tr->setRotation(qq(T.rotation()));
-                if (geometry_->bodyKind(b) == RobotGeometry::BodyKind::Load)
-                    tr->setScale(float(w.shape(b).radius));
-            }
-            const bool close = d[size_t(b)] < dMin - kTooCloseTolerance;
-            if (close) {
-                tooClose_.push_back(b);
-                names += (names.isEmpty() ? "" : ", ") + QString::fromStdString(w.name(b));
-            }
-            if (geometry_->bodyKind(b) != RobotGeometry::BodyKind::Floor)
-                for (QObject* m : bodyMaterials_[size_t(b)])
-                    m->setProperty("diffuse", close ? kTooClose : bodyColors_[size_t(b)]);
+    if (!geometry_ || geometry_->empty()) return {};
+    geometry_->setLoadMass(loadMass);
+    const ClearanceSample c = geometry_->closestAt(q);
+    const std::vector<double> d = geometry_->bodyDistances();
+    const CollisionWorld& w = geometry_->world();
+    const double dMin = sc_->geometry.clearance;
+    QString names;
+    for (int b = 0; b < w.size(); ++b) {
+        if (auto* tr = bodyTransforms_[size_t(b)]) {
+            const Eigen::Isometry3d T = w.pose(b);
+            tr->setTranslation(qv(T.translation()));
+            tr->setRotation(qq(T.rotation()));
+            if (geometry_->bodyKind(b) == RobotGeometry::BodyKind::Load)
+                tr->setScale(float(w.shape(b).radius));
         }
-        clearance = tr("; clearance %1 m (%2)")
-                        .arg(QString::number(c.distance, 'f', 4), QString::fromStdString(c.pair));
-        if (!names.isEmpty()) clearance += tr("; closer than d_min = %1 m: ").arg(dMin) + names;
+        const bool close = d[size_t(b)] < dMin - kTooCloseTolerance;
+        if (close) {
+            tooClose_.push_back(b);
+            names += (names.isEmpty() ? "" : ", ") + QString::fromStdString(w.name(b));
+        }
+        if (geometry_->bodyKind(b) != RobotGeometry::BodyKind::Floor)
+            for (QObject* m : bodyMaterials_[size_t(b)])
+                m->setProperty("diffuse", close ? kTooClose : bodyColors_[size_t(b)]);
     }
+    QString clearance =
+        tr("; clearance %1 m (%2)")
+            .arg(QString::number(c.distance, 'f', 4), QString::fromStdString(c.pair));
+    if (!names.isEmpty()) clearance += tr("; closer than d_min = %1 m: ").arg(dMin) + names;
+    return clearance;
+}
+
+/// The line under the view: the instant, which trajectory, the clearance, the joints at a
+/// limit, a singularity nearby.
+void RobotView::showInfo(const Trajectory& t, int node, const QString& clearance) {
+    const RobotModel& m = sc_->model;
     QString limits;
     for (int i : atLimit_)
         limits += (limits.isEmpty() ? "" : ", ") + QString::fromStdString(m.joint(i).name);
@@ -559,12 +604,12 @@ void RobotView::updatePose() {
                  !r_ ? tr("initial trajectory (not solved yet)")
                      : tr("%1 trajectory, m_L = %2 kg")
                            .arg(optimal_ ? tr("optimal") : tr("initial"))
-                           .arg(t->loadMass, 0, 'f', 3),
+                           .arg(t.loadMass, 0, 'f', 3),
                  clearance, limits.isEmpty() ? QString() : tr("; at a torque limit: ") + limits,
-                 nearSingular_ ? tr("; near a %1 singularity of J_a")
-                                     .arg(QString::fromStdString(
-                                         singularityDirection(m, t->q.col(node)).kind))
-                               : QString()));
+                 nearSingular_
+                     ? tr("; near a %1 singularity of J_a")
+                           .arg(QString::fromStdString(singularityDirection(m, t.q.col(node)).kind))
+                     : QString()));
 }
 
 } // namespace maxload

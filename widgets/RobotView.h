@@ -80,8 +80,16 @@ public slots:
 private:
     void buildScene();
     void buildGeometry();
+    void buildBody(int body);
+    std::vector<QObject*> addShape(Qt3DCore::QEntity* e, const ShapeSpec& shape, bool load,
+                                   QColor color, float alpha);
     void addToolPath(const Trajectory& t, QColor colour);
     void updatePose();
+    // updatePose's steps
+    void markHighlights(const Trajectory& t, int node);
+    void placeLinks(const VecX& q, double loadMass);
+    QString placeBodies(const VecX& q, double loadMass);
+    void showInfo(const Trajectory& t, int node, const QString& clearance);
     const Trajectory* current() const;
 
     Qt3DExtras::Qt3DWindow* window_;
