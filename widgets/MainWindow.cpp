@@ -334,14 +334,14 @@ void MainWindow::showOpenError(const QString& path, const QString& error) {
 }
 
 void MainWindow::onDocumentEdited(const Json& doc) {
-    try {
-        scenario_ = scenarioFromJson(doc).scenario; // the editor validated it already
-        sweep_->setDocument(doc);
-        if (robot_) robot_->setScenario(*scenario_);
-    } catch (const ScenarioError& e) {
-        progress_->setText(QString::fromStdString(e.what()));
+    const Scenario* edited = editor_->scenario(); // the editor validated it already
+    if (!edited) {
+        progress_->setText(editor_->scenarioError());
         return;
     }
+    scenario_ = *edited;
+    sweep_->setDocument(doc);
+    if (robot_) robot_->setScenario(*scenario_);
     showSummary(nullptr);
     if (runner_->isRunning() && askToRestart()) run();
 }
@@ -571,10 +571,10 @@ QString sectionHtml(const ReportSection& s, QStringList& helps) {
         for (const ReportLine& l : s.lines) {
             const QString text =
                 QString::fromStdString(l.text).toHtmlEscaped().replace(' ', "&nbsp;");
+            const QString colour = toneColour(l.tone, true);
             badges << QString(
                           "<span style='background-color:%1; color:white'>&nbsp;%2&nbsp;</span>")
-                          .arg(toneColour(l.tone, true).isEmpty() ? "#555"
-                                                                  : toneColour(l.tone, true),
+                          .arg(colour.isEmpty() ? "#555" : colour,
                                helpLink(text, l.help, helps, "white"));
         }
         // spaced rows, so that wrapped badges read as separate ones, not as one block
@@ -658,11 +658,10 @@ void MainWindow::exportJson() {
 }
 
 /// The first start (no saved geometry): 85 % of the screen's available area, at most
-/// 1600x1000, centred on it.
+/// 1600x1000, but not below the window's minimum where the screen has room for it (a 1024 px
+/// screen), centred on it.
 void MainWindow::fitFirstStart() {
     const QRect area = screen()->availableGeometry();
-    // 85 % of the screen (at most 1600x1000), but not below the window's minimum, where the
-    // screen has room for that (a 1024 px screen)
     const QSize least = minimumSizeHint().boundedTo(area.size());
     const QSize size =
         QSize(std::min(1600, area.width() * 85 / 100), std::min(1000, area.height() * 85 / 100))

@@ -31,24 +31,21 @@ MotorEditor::MotorEditor(SceneEditor* editor, QWidget* parent)
 }
 
 QString MotorEditor::pathFor(int row, int column) const {
-    if (!scenario_ || row < 0 || row >= scenario_->model.dof()) return {};
-    const QString joint = "joints." + QString::fromStdString(scenario_->model.joint(row).name);
+    const Scenario* sc = editor_->scenario();
+    if (!sc || row < 0 || row >= sc->model.dof()) return {};
+    const QString joint = "joints." + QString::fromStdString(sc->model.joint(row).name);
     if (column == K1) return joint + ".motor.K1";
     if (column == K2) return joint + ".motor.K2";
     return {};
 }
 
 void MotorEditor::refresh() {
-    try {
-        scenario_ = scenarioFromJson(editor_->document()).scenario;
-    } catch (const ScenarioError&) {
-        scenario_.reset(); // the editor shows why; nothing to draw
-    }
+    const Scenario* sc = editor_->scenario(); // null: the editor shows why; nothing to draw
     updating_ = true;
-    const int n = scenario_ ? scenario_->model.dof() : 0;
+    const int n = sc ? sc->model.dof() : 0;
     table_->setRowCount(n);
     for (int i = 0; i < n; ++i) {
-        const auto& J = scenario_->model.joint(i);
+        const auto& J = sc->model.joint(i);
         const bool prismatic = J.type == JointType::Prismatic;
         auto* name = new QTableWidgetItem(QString::fromStdString(J.name) +
                                           (prismatic ? " (N, N·s/m)" : " (N·m, N·m·s/rad)"));
@@ -119,12 +116,13 @@ QLineSeries* line(const QString& name, const QList<QPointF>& pts, QColor colour,
 /// K1 / K2 (or the result's largest speed, where K2 is 0), with the result's operating points.
 void MotorEditor::drawWindow() {
     clearChart();
-    if (!scenario_ || joint_ >= scenario_->model.dof()) return;
-    const auto& J = scenario_->model.joint(joint_);
+    const Scenario* sc = editor_->scenario();
+    if (!sc || joint_ >= sc->model.dof()) return;
+    const auto& J = sc->model.joint(joint_);
     const auto& mo = J.motor;
-    const double reserve = scenario_->task.torqueReserve;
+    const double reserve = sc->task.torqueReserve;
     double qdMax = mo.K2 > 0 ? mo.K1 / mo.K2 : 1.0;
-    const bool withResult = result_ && result_->qd.rows() == scenario_->model.dof();
+    const bool withResult = result_ && result_->qd.rows() == sc->model.dof();
     if (withResult) qdMax = std::max(qdMax, 1.1 * result_->qd.row(joint_).cwiseAbs().maxCoeff());
     const bool prismatic = J.type == JointType::Prismatic;
     chart_->setTitle(tr("%1: torque-speed window").arg(QString::fromStdString(J.name)));

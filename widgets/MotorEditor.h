@@ -29,7 +29,6 @@ private:
     void drawWindow();
     QString pathFor(int row, int column) const;
 
-    std::optional<Scenario> scenario_; ///< of the editor's document, when it is valid
     std::optional<Trajectory> result_; ///< the last result's trajectory
     int joint_ = 0;
 };

@@ -296,11 +296,7 @@ bool ObstacleTable::edit(int row, int column, const QString& value) {
 
 bool ObstacleTable::addObstacle(const QString& shape) {
     Json doc = editor_->document();
-    std::optional<Scenario> sc; // the editor's document is valid; the guard is for an empty one
-    try {
-        sc = scenarioFromJson(doc).scenario;
-    } catch (const ScenarioError&) {
-    }
+    const Scenario* sc = editor_->scenario(); // null only without a scene
     QString note;
     if (!doc.contains("geometry") || !doc["geometry"].is_object()) {
         // A first obstacle needs bodies to check it against: a capsule per link along the

@@ -32,8 +32,8 @@ RedundancyEditor::RedundancyEditor(SceneEditor* editor, QWidget* parent)
 void RedundancyEditor::refresh() {
     updating_ = true;
     table_->setRowCount(0);
-    try {
-        const Scenario sc = scenarioFromJson(editor_->document()).scenario;
+    if (const Scenario* scene = editor_->scenario()) { // none: the editor says why
+        const Scenario& sc = *scene;
         const auto& functions = sc.model.redundancy();
         table_->setRowCount(int(functions.size()));
         for (size_t k = 0; k < functions.size(); ++k) {
@@ -47,8 +47,6 @@ void RedundancyEditor::refresh() {
                 int(k), End,
                 new QTableWidgetItem(QString::number(sc.task.redundancyEnd[k] / kDegree, 'g', 8)));
         }
-    } catch (const ScenarioError&) {
-        // the editor says why; nothing to show
     }
     updating_ = false;
     drawProfiles();
@@ -70,10 +68,14 @@ bool RedundancyEditor::edit(int row, int column, const QString& degrees) {
 /// trajectory (how the task's time law carries it from start to goal).
 void RedundancyEditor::drawProfiles() {
     clearChart();
-    Scenario sc;
+    const Scenario* scene = editor_->scenario();
+    if (!scene) {
+        chart_->setTitle(tr("no initial trajectory: %1").arg(editor_->scenarioError()));
+        return;
+    }
+    const Scenario& sc = *scene;
     Trajectory t;
     try {
-        sc = scenarioFromJson(editor_->document()).scenario;
         t = initialTrajectory(sc, 0.0);
     } catch (const ScenarioError& e) {
         chart_->setTitle(

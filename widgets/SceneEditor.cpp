@@ -73,16 +73,26 @@ SceneEditor::SceneEditor(QUndoStack* undo, QWidget* parent) : QTreeWidget(parent
 }
 
 void SceneEditor::setDocument(const Json& doc) {
-    doc_ = doc;
-    rebuild();
-    emit documentShown();
+    show(doc);
 }
 
 void SceneEditor::applyDocument(const Json& doc) {
+    show(doc);
+    emit documentChanged(doc_);
+}
+
+/// The document, its scenario and its tree; then the views of it refresh.
+void SceneEditor::show(const Json& doc) {
     doc_ = doc;
+    scenarioError_.clear();
+    try {
+        scenario_ = scenarioFromJson(doc_).scenario;
+    } catch (const ScenarioError& e) {
+        scenario_.reset();
+        scenarioError_ = QString::fromStdString(e.what());
+    }
     rebuild();
     emit documentShown();
-    emit documentChanged(doc_);
 }
 
 void SceneEditor::addNode(QTreeWidgetItem* parent, const QString& label, const QString& path,

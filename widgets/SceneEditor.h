@@ -10,6 +10,7 @@
 #include <QTreeWidget>
 #include <QUndoStack>
 #include <functional>
+#include <optional>
 
 namespace maxload {
 
@@ -21,6 +22,11 @@ public:
     /// Show a document (resets the edits' messages; the undo stack is the owner's).
     void setDocument(const Json& doc);
     const Json& document() const { return doc_; }
+    /// The document as the core reads it, parsed once per change for every view (null when the
+    /// document is not a valid scene, e.g. before one is opened).
+    const Scenario* scenario() const { return scenario_ ? &*scenario_ : nullptr; }
+    /// Why scenario() is null: the core's message.
+    QString scenarioError() const { return scenarioError_; }
 
     /// Edit the value at a dotted path as if typed; returns false (and shows why) if the core
     /// rejects it. Used by the tree's delegate and by tests.
@@ -46,12 +52,15 @@ signals:
 
 private:
     void rebuild();
+    void show(const Json& doc);
     void addNode(QTreeWidgetItem* parent, const QString& label, const QString& path, const Json& v);
     QTreeWidgetItem* itemFor(const QString& dottedPath) const;
     void onItemChanged(QTreeWidgetItem* item, int column);
 
     QUndoStack* undo_;
     Json doc_;
+    std::optional<Scenario> scenario_; ///< of doc_
+    QString scenarioError_;
     bool updating_ = false;
     QString lastError_;
 };

@@ -113,12 +113,16 @@ void TaskEditor::updateMarks() {
         l->setText((ok ? QString::fromUtf8("\u2714 ") : QString::fromUtf8("\u2716 ")) + text);
         l->setStyleSheet(ok ? "color: #1a7f37" : "color: #c62828");
     };
+    const Scenario* sc = editor_->scenario();
+    if (!sc) { // no scene: nothing to judge
+        startMark_->clear(), goalMark_->clear();
+        return;
+    }
     try {
-        const Scenario sc = scenarioFromJson(editor_->document()).scenario;
-        const Trajectory t = initialTrajectory(sc, 0.0);
+        const Trajectory t = initialTrajectory(*sc, 0.0);
         auto reached = [&](int j) {
             return tr("reachable; det(J_a) = %1")
-                .arg(augmentedJacobianDeterminant(sc.model, t.q.col(j)), 0, 'g', 3);
+                .arg(augmentedJacobianDeterminant(sc->model, t.q.col(j)), 0, 'g', 3);
         };
         mark(startMark_, true, reached(0));
         mark(goalMark_, true, reached(t.points));
