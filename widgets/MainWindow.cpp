@@ -298,7 +298,7 @@ void MainWindow::showDocument(const Json& doc, const QString& path, const QStrin
     setWindowTitle(tr("%1[*] - MaxLoad").arg(title));
     editor_->setDocument(doc);
     sweep_->setDocument(doc);
-    if (robot_) robot_->setScenario(*scenario_); // the scene and its initial trajectory
+    if (robot_) robot_->setScenario(*scenario_, &editor_->initial()); // and its initial trajectory
     undo_->clear();
     setWindowModified(false);
     QString warn;
@@ -341,7 +341,7 @@ void MainWindow::onDocumentEdited(const Json& doc) {
     }
     scenario_ = *edited;
     sweep_->setDocument(doc);
-    if (robot_) robot_->setScenario(*scenario_);
+    if (robot_) robot_->setScenario(*scenario_, &editor_->initial());
     showSummary(nullptr);
     if (runner_->isRunning() && askToRestart()) run();
 }
@@ -469,7 +469,7 @@ void MainWindow::resetToInitial() {
     chart_->clear();
     results_->clearResult();
     if (robot_) robot_->clearResult();
-    if (robot_ && scenario_) robot_->setScenario(*scenario_);
+    if (robot_ && scenario_) robot_->setScenario(*scenario_, &editor_->initial());
     motors_->setResult(nullptr);
     result_.reset();
     report_.reset();
@@ -620,7 +620,7 @@ void MainWindow::showSummary(const ResultReport* report) {
     if (report) {
         for (const ReportSection& s : report->sections) h += sectionHtml(s, summaryHelp_);
     } else { // before a solve: what the scene says without the ILP, as it is edited
-        for (const ReportSection& s : makePreviewReport(*scenario_).sections)
+        for (const ReportSection& s : makePreviewReport(*scenario_, editor_->initial()).sections)
             h += sectionHtml(s, summaryHelp_);
         h += tr("<p>Press <b>Run</b> (F5) to find the heaviest load.</p>");
     }

@@ -74,14 +74,13 @@ void RedundancyEditor::drawProfiles() {
         return;
     }
     const Scenario& sc = *scene;
-    Trajectory t;
-    try {
-        t = initialTrajectory(sc, 0.0);
-    } catch (const ScenarioError& e) {
-        chart_->setTitle(
-            tr("no initial trajectory: %1").arg(QString::fromStdString(e.issues().front().text())));
+    const InitialOutcome& initial = editor_->initial();
+    if (!initial.trajectory) {
+        chart_->setTitle(tr("no initial trajectory: %1")
+                             .arg(QString::fromStdString(initial.issues.front().text())));
         return;
     }
+    const Trajectory& t = *initial.trajectory;
     chart_->setTitle(tr("Redundancy over the motion"));
     auto* ax = new QValueAxis;
     ax->setTitleText(tr("t [s]"));

@@ -216,7 +216,7 @@ void RobotView::setResult(const Scenario& sc, const IlpResult& r) {
     setTime(0.0);
 }
 
-void RobotView::setScenario(const Scenario& sc) {
+void RobotView::setScenario(const Scenario& sc, const InitialOutcome* initial) {
     // the result's trajectories still mean something for the same joints (an obstacle moved)
     std::optional<IlpResult> keep;
     if (r_ && r_->optimal.q.rows() == sc.model.dof()) keep = std::move(r_);
@@ -227,11 +227,11 @@ void RobotView::setScenario(const Scenario& sc) {
     r_ = std::move(keep);
     QString why;
     if (!r_) {
-        try {
-            preview_ = initialTrajectory(*sc_);
-        } catch (const std::exception& e) {
-            why = QString::fromStdString(e.what()).section('\n', 0, 0);
-        }
+        const InitialOutcome built = initial ? InitialOutcome{} : tryInitialTrajectory(*sc_);
+        const InitialOutcome& shown = initial ? *initial : built;
+        preview_ = shown.trajectory;
+        if (!preview_ && !shown.issues.empty())
+            why = QString::fromStdString(shown.issues.front().text());
     }
     if (!current()) {
         info_->setText(tr("No initial trajectory to show: %1").arg(why));

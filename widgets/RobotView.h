@@ -41,8 +41,9 @@ public:
     void clearResult();
     /// A new or edited scene: keeps the result's trajectories when the robot has the same
     /// joints (so a moved obstacle shows against them), otherwise previews the initial
-    /// trajectory (nothing, and the reason in the info line, if it cannot be built).
-    void setScenario(const Scenario& sc);
+    /// trajectory (nothing, and the reason in the info line, if it cannot be built): `initial`
+    /// where the caller has it, else built here.
+    void setScenario(const Scenario& sc, const InitialOutcome* initial = nullptr);
     bool hasResult() const { return r_.has_value(); }
 
     /// Show the instant t (s) of the chosen trajectory.

@@ -81,12 +81,15 @@ void SceneEditor::applyDocument(const Json& doc) {
     emit documentChanged(doc_);
 }
 
-/// The document, its scenario and its tree; then the views of it refresh.
+/// The document, its scenario, its initial trajectory and its tree; then the views of it
+/// refresh.
 void SceneEditor::show(const Json& doc) {
     doc_ = doc;
     scenarioError_.clear();
+    initial_ = {};
     try {
         scenario_ = scenarioFromJson(doc_).scenario;
+        initial_ = tryInitialTrajectory(*scenario_);
     } catch (const ScenarioError& e) {
         scenario_.reset();
         scenarioError_ = QString::fromStdString(e.what());

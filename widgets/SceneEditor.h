@@ -6,6 +6,7 @@
 // an undoable command (QUndoStack).
 
 #include "scene/SceneLoader.h"
+#include "trajectory/Trajectory.h"
 
 #include <QTreeWidget>
 #include <QUndoStack>
@@ -27,6 +28,9 @@ public:
     const Scenario* scenario() const { return scenario_ ? &*scenario_ : nullptr; }
     /// Why scenario() is null: the core's message.
     QString scenarioError() const { return scenarioError_; }
+    /// The scenario's initial trajectory or why it has none, built once per change (empty
+    /// without a scenario).
+    const InitialOutcome& initial() const { return initial_; }
 
     /// Edit the value at a dotted path as if typed; returns false (and shows why) if the core
     /// rejects it. Used by the tree's delegate and by tests.
@@ -61,6 +65,7 @@ private:
     Json doc_;
     std::optional<Scenario> scenario_; ///< of doc_
     QString scenarioError_;
+    InitialOutcome initial_; ///< of scenario_
     bool updating_ = false;
     QString lastError_;
 };

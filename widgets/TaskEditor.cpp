@@ -118,17 +118,16 @@ void TaskEditor::updateMarks() {
         startMark_->clear(), goalMark_->clear();
         return;
     }
-    try {
-        const Trajectory t = initialTrajectory(*sc, 0.0);
+    if (const auto& t = editor_->initial().trajectory) {
         auto reached = [&](int j) {
             return tr("reachable; det(J_a) = %1")
-                .arg(augmentedJacobianDeterminant(sc->model, t.q.col(j)), 0, 'g', 3);
+                .arg(augmentedJacobianDeterminant(sc->model, t->q.col(j)), 0, 'g', 3);
         };
         mark(startMark_, true, reached(0));
-        mark(goalMark_, true, reached(t.points));
-    } catch (const ScenarioError& e) {
+        mark(goalMark_, true, reached(t->points));
+    } else {
         QStringList start, goal;
-        for (const auto& issue : e.issues()) {
+        for (const auto& issue : editor_->initial().issues) {
             const QString text = QString::fromStdString(issue.text());
             (QString::fromStdString(issue.pointer).startsWith("/task/start") ? start : goal)
                 << text;

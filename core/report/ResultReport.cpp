@@ -339,6 +339,12 @@ ResultReport makeResultReport(const Scenario& sc, const IlpResult& r) {
 }
 
 ResultReport makePreviewReport(const Scenario& sc) {
+    // a long trajectory is only announced: not built for the preview
+    return makePreviewReport(sc, sc.task.points > kPreviewPoints ? InitialOutcome{}
+                                                                 : tryInitialTrajectory(sc));
+}
+
+ResultReport makePreviewReport(const Scenario& sc, const InitialOutcome& initial) {
     ResultReport report;
     report.scene = sc.name;
     report.setup = scenarioSetup(sc);
@@ -350,15 +356,14 @@ ResultReport makePreviewReport(const Scenario& sc) {
              true});
         return report;
     }
-    IlpResult r; // the parts of a result that need no ILP
-    try {
-        r.initial = initialTrajectory(sc, 0.0);
-    } catch (const ScenarioError& e) {
+    if (!initial.trajectory) {
         ReportSection s{"initial trajectory", {}, true};
-        for (const auto& issue : e.issues()) s.lines.push_back({issue.text(), Tone::Bad});
+        for (const auto& issue : initial.issues) s.lines.push_back({issue.text(), Tone::Bad});
         report.sections.push_back(std::move(s));
         return report;
     }
+    IlpResult r; // the parts of a result that need no ILP
+    r.initial = *initial.trajectory;
     r.initialCapacity = fixedPathCapacity(sc, r.initial);
     r.initialSingularities = singularityReport(sc, r.initial);
     if (!r.initialSingularities.nearNodes.empty())

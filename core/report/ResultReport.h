@@ -54,6 +54,8 @@ ResultReport makeResultReport(const Scenario& sc, const IlpResult& r);
 /// built, and the singularities on it. Scenes of more than kPreviewPoints intervals are only
 /// announced (their initial trajectory takes longer than an edit should wait).
 ResultReport makePreviewReport(const Scenario& sc);
+/// The same from an initial trajectory already built (or the reason it could not be).
+ResultReport makePreviewReport(const Scenario& sc, const InitialOutcome& initial);
 constexpr int kPreviewPoints = 2000;
 
 /// "m = 50 intervals, T = 2.4 s, transcription: trapezoidal, torque reserve 5 %, LP form:

@@ -117,6 +117,18 @@ void checkFreeJointsMoveMass(const RobotModel& model, const VecX& q) {
 }
 } // namespace
 
+InitialOutcome tryInitialTrajectory(const Scenario& sc) {
+    InitialOutcome out;
+    try {
+        out.trajectory = initialTrajectory(sc, 0.0);
+    } catch (const ScenarioError& e) {
+        out.issues = e.issues();
+    } catch (const std::exception& e) { // a last guard: a view must not lose its event loop
+        out.issues = {{"/task", e.what()}};
+    }
+    return out;
+}
+
 Trajectory initialTrajectory(const Scenario& sc, double loadMass) {
     const RobotModel& model = sc.model;
     const Task& task = sc.task;

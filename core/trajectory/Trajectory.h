@@ -3,8 +3,10 @@
 // the construction of the initial trajectory and its fixed-path load capacity (MODEL.md).
 
 #include "model/Scenario.h"
+#include "scene/SceneError.h"
 #include "transcription/Transcription.h"
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -43,6 +45,14 @@ SingularityReport singularityReport(const Scenario& sc, const Trajectory& t);
 /// (continued from the seed's branch) with rates and accelerations from eqs. (8)-(9).
 /// Throws ScenarioError naming the field for unreachable or singular points and joint limits.
 Trajectory initialTrajectory(const Scenario& sc, double loadMass = 0.0);
+
+/// The initial trajectory (at m_L = 0) or why the task cannot be set up, as a value: computed
+/// once per scene edit and shared by the views that show either.
+struct InitialOutcome {
+    std::optional<Trajectory> trajectory;
+    std::vector<SceneIssue> issues; ///< why there is none (each naming its field)
+};
+InitialOutcome tryInitialTrajectory(const Scenario& sc);
 
 /// Torques of every joint along q, qd, qdd at load m, at the transcription's control nodes.
 MatX trajectoryTorques(const Scenario& sc, const Trajectory& t, double loadMass);
