@@ -17,6 +17,7 @@ add_library(maxload_widgets STATIC
     RedundancyEditor.cpp
     LinksEditor.cpp
     Icons.cpp
+    SceneDocument.cpp
 )
 # resources/maxload.qrc: the bundled scenes (File > Open Example) and the icons; MainWindow calls
 # Q_INIT_RESOURCE, as a static library must

@@ -1,21 +1,12 @@
 #include "JointTable.h"
 
+#include "SceneDocument.h"
 #include "SceneEditor.h"
 
 #include <QHeaderView>
 #include <cmath>
 
 namespace maxload {
-
-namespace {
-/// Euclidean norm of a JSON array of numbers (0 for anything else; the loader validates).
-double vectorNorm(const Json& v) {
-    double s2 = 0.0;
-    if (v.is_array())
-        for (const auto& c : v) s2 += c.is_number() ? c.get<double>() * c.get<double>() : 0.0;
-    return std::sqrt(s2);
-}
-} // namespace
 
 JointTable::JointTable(SceneEditor* editor, QWidget* parent)
     : QTableWidget(parent), editor_(editor) {
@@ -68,41 +59,24 @@ void JointTable::refresh() {
     setRowCount(joints ? int(joints->size()) : 0);
     for (int r = 0; joints && r < int(joints->size()); ++r) {
         const Json& jj = (*joints)[size_t(r)];
-        auto text = [&](const Json* v) {
-            if (!v || v->is_null()) return QString();
-            return v->is_string() ? QString::fromStdString(v->get<std::string>())
-                                  : QString::fromStdString(v->dump());
+        auto text = [&](std::initializer_list<const char*> keys) {
+            return jsonText(jsonAt(jj, keys));
         };
-        auto at = [&](std::initializer_list<const char*> keys) -> const Json* {
-            const Json* v = &jj;
-            for (const char* k : keys) {
-                if (!v->is_object() || !v->contains(k)) return nullptr;
-                v = &(*v)[k];
-            }
-            return v;
-        };
-        auto* name = new QTableWidgetItem(text(at({"name"})) + " (" + text(at({"type"})) + ")");
+        auto* name = new QTableWidgetItem(text({"name"}) + " (" + text({"type"}) + ")");
         name->setFlags(name->flags() & ~Qt::ItemIsEditable);
         setItem(r, Name, name);
         // the link's length: the offset to the next joint (or to the tool point), read-only here
         // because it is the child's origin (edit it there)
-        double len = 0.0;
-        for (const auto& other : *joints)
-            if (other.is_object() && other.value("parent", Json()) == jj.value("name", Json()))
-                len = std::max(len, vectorNorm(other.value("origin", Json())));
-        if (doc.contains("tool") && doc["tool"].is_object() &&
-            doc["tool"].value("joint", Json()) == jj.value("name", Json()))
-            len = std::max(len, vectorNorm(doc["tool"].value("point", Json())));
-        auto* length = new QTableWidgetItem(QString::number(len, 'g', 6));
+        auto* length = new QTableWidgetItem(QString::number(linkLength(doc, jj), 'g', 6));
         length->setFlags(length->flags() & ~Qt::ItemIsEditable);
         setItem(r, Length, length);
-        setItem(r, Mass, new QTableWidgetItem(text(at({"body", "mass"}))));
-        setItem(r, Com, new QTableWidgetItem(text(at({"body", "com"}))));
-        setItem(r, Inertia, new QTableWidgetItem(text(at({"body", "inertia"}))));
-        setItem(r, K1, new QTableWidgetItem(text(at({"motor", "K1"}))));
-        setItem(r, K2, new QTableWidgetItem(text(at({"motor", "K2"}))));
-        setItem(r, Lower, new QTableWidgetItem(text(at({"limits", "lower"}))));
-        setItem(r, Upper, new QTableWidgetItem(text(at({"limits", "upper"}))));
+        setItem(r, Mass, new QTableWidgetItem(text({"body", "mass"})));
+        setItem(r, Com, new QTableWidgetItem(text({"body", "com"})));
+        setItem(r, Inertia, new QTableWidgetItem(text({"body", "inertia"})));
+        setItem(r, K1, new QTableWidgetItem(text({"motor", "K1"})));
+        setItem(r, K2, new QTableWidgetItem(text({"motor", "K2"})));
+        setItem(r, Lower, new QTableWidgetItem(text({"limits", "lower"})));
+        setItem(r, Upper, new QTableWidgetItem(text({"limits", "upper"})));
     }
     updating_ = false;
 }

@@ -1,5 +1,6 @@
 #include "LinksEditor.h"
 
+#include "SceneDocument.h"
 #include "SceneEditor.h"
 #include "scene/SceneLoader.h"
 
@@ -13,28 +14,6 @@
 #include <cmath>
 
 namespace maxload {
-
-namespace {
-QString text(const Json& v) {
-    if (v.is_number()) return QString::number(v.get<double>(), 'g', 10);
-    if (v.is_string()) return QString::fromStdString(v.get<std::string>());
-    return v.is_null() ? QString() : QString::fromStdString(v.dump());
-}
-const Json* at(const Json& j, std::initializer_list<const char*> keys) {
-    const Json* v = &j;
-    for (const char* k : keys) {
-        if (!v->is_object() || !v->contains(k)) return nullptr;
-        v = &(*v)[k];
-    }
-    return v;
-}
-double norm(const Json* v) {
-    double s = 0;
-    if (v && v->is_array())
-        for (const auto& c : *v) s += c.is_number() ? c.get<double>() * c.get<double>() : 0.0;
-    return std::sqrt(s);
-}
-} // namespace
 
 LinksEditor::LinksEditor(SceneEditor* editor, QWidget* parent)
     : QWidget(parent), editor_(editor), joints_(new QComboBox), length_(new QLabel),
@@ -100,36 +79,29 @@ QString LinksEditor::jointPath() const {
 void LinksEditor::refresh() {
     updating_ = true;
     const Json& doc = editor_->document();
-    const Json* joints = at(doc, {"joints"});
+    const Json* joints = jsonAt(doc, {"joints"});
     const int keep = std::max(0, joints_->currentIndex());
     joints_->clear();
     if (joints && joints->is_array())
-        for (const auto& j : *joints) joints_->addItem(text(j.value("name", Json())));
+        for (const auto& j : *joints) joints_->addItem(fieldText(j.value("name", Json())));
     joints_->setCurrentIndex(std::min(keep, joints_->count() - 1));
     const int i = joints_->currentIndex();
     if (i >= 0) {
         const Json& jj = (*joints)[size_t(i)];
-        double len = 0.0; // the child's origin, or the tool point
-        for (const auto& other : *joints)
-            if (other.is_object() && other.value("parent", Json()) == jj.value("name", Json()))
-                len = std::max(len, norm(at(other, {"origin"})));
-        if (const Json* tool = at(doc, {"tool"});
-            tool && tool->value("joint", Json()) == jj.value("name", Json()))
-            len = std::max(len, norm(at(*tool, {"point"})));
-        length_->setText(QString::number(len, 'g', 6));
-        const Json* m = at(jj, {"body", "mass"});
-        mass_->setText(m ? text(*m) : QString());
-        const Json* c = at(jj, {"body", "com"});
+        length_->setText(QString::number(linkLength(doc, jj), 'g', 6));
+        const Json* m = jsonAt(jj, {"body", "mass"});
+        mass_->setText(m ? fieldText(*m) : QString());
+        const Json* c = jsonAt(jj, {"body", "com"});
         for (int k = 0; k < 3; ++k)
-            com_[k]->setText(c && c->is_array() && c->size() == 3 ? text((*c)[size_t(k)])
+            com_[k]->setText(c && c->is_array() && c->size() == 3 ? fieldText((*c)[size_t(k)])
                                                                   : QString("0"));
-        const Json* I = at(jj, {"body", "inertia"});
+        const Json* I = jsonAt(jj, {"body", "inertia"});
         for (int r = 0; r < 3; ++r)
             for (int col = 0; col < 3; ++col)
                 inertia_[r][col]->setText(I && I->is_array() && I->size() == 3 &&
                                                   (*I)[size_t(r)].is_array() &&
                                                   (*I)[size_t(r)].size() == 3
-                                              ? text((*I)[size_t(r)][size_t(col)])
+                                              ? fieldText((*I)[size_t(r)][size_t(col)])
                                               : QString("0"));
     }
     updating_ = false;
@@ -171,7 +143,7 @@ bool LinksEditor::commit(const QString& key, const QString& value) {
     if (updating_) return true;
     const QString path = jointPath() + ".body." + key;
     try { // a revisited value makes no undo step
-        const Json* now = at(editor_->document(), {"joints"});
+        const Json* now = jsonAt(editor_->document(), {"joints"});
         if (now && joint() >= 0 &&
             parseSceneValue(value.toStdString(), "") == (*now)[size_t(joint())]
                                                             .value("body", Json::object())

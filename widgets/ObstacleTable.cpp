@@ -1,5 +1,6 @@
 #include "ObstacleTable.h"
 
+#include "SceneDocument.h"
 #include "SceneEditor.h"
 
 #include <QComboBox>
@@ -101,11 +102,6 @@ Json* obstacleAt(Json& doc, int row) {
     return obs && row >= 0 && row < int(obs->size()) ? &(*obs)[size_t(row)] : nullptr;
 }
 
-QString text(const Json& v) {
-    if (v.is_null()) return {};
-    return v.is_string() ? QString::fromStdString(v.get<std::string>())
-                         : QString::fromStdString(v.dump());
-}
 } // namespace
 
 ObstacleTable::ObstacleTable(SceneEditor* editor, QWidget* parent)
@@ -183,17 +179,17 @@ void ObstacleTable::refresh() {
     const Json* g =
         doc.contains("geometry") && doc["geometry"].is_object() ? &doc["geometry"] : nullptr;
     const Json* obs = obstaclesOf(doc);
-    clearance_->setText(g && g->contains("clearance") ? text((*g)["clearance"]) : "0");
+    clearance_->setText(g && g->contains("clearance") ? jsonText(&(*g)["clearance"]) : "0");
     clearance_->setModified(false);
     table_->setRowCount(obs ? int(obs->size()) : 0);
     for (int r = 0; obs && r < int(obs->size()); ++r) {
         const Json& o = (*obs)[size_t(r)];
-        const QString shape = o.is_object() && o.contains("shape") ? text(o["shape"]) : "box";
+        const QString shape = o.is_object() && o.contains("shape") ? jsonText(&o["shape"]) : "box";
         for (int c = 0; c < ColumnCount; ++c) {
             if (c == Shape) continue;
             const char* key = keyOf(c);
-            auto* item =
-                new QTableWidgetItem(o.is_object() && o.contains(key) ? text(o[key]) : QString());
+            auto* item = new QTableWidgetItem(o.is_object() && o.contains(key) ? jsonText(&o[key])
+                                                                               : QString());
             if (c == Yaw) {
                 const auto yaw = yawOf(o);
                 item->setText(yaw ? QString::number(*yaw, 'g', 10) : tr("custom"));
@@ -229,8 +225,8 @@ void ObstacleTable::showSizeColumnsInUse(const Json* obstacles) {
         bool used = false;
         for (size_t r = 0; obstacles && r < obstacles->size(); ++r) {
             const Json& o = (*obstacles)[r];
-            used =
-                used || applies(o.is_object() && o.contains("shape") ? text(o["shape"]) : "box", c);
+            used = used ||
+                   applies(o.is_object() && o.contains("shape") ? jsonText(&o["shape"]) : "box", c);
         }
         table_->setColumnHidden(c, !used);
     }
@@ -348,7 +344,7 @@ bool ObstacleTable::removeObstacle(int row) {
     Json doc = editor_->document();
     const Json* at = obstacleAt(doc, row);
     if (!at) return false;
-    const QString name = text(at->value("name", Json()));
+    const QString name = jsonText(jsonAt(*at, {"name"}));
     obstaclesOf(doc)->erase(size_t(row));
     return commit(doc, tr("remove obstacle %1").arg(name),
                   tr("Removed \"%1\" (Undo brings it back).").arg(name));

@@ -1,5 +1,6 @@
 #include "TaskEditor.h"
 
+#include "SceneDocument.h"
 #include "SceneEditor.h"
 #include "kinematics/Kinematics.h"
 #include "scene/SceneLoader.h"
@@ -30,11 +31,6 @@ bool unchanged(const Json& doc, const QString& path, const QString& text) {
     }
 }
 
-QString numberText(const Json& v) {
-    if (v.is_number()) return QString::number(v.get<double>(), 'g', 10);
-    if (v.is_string()) return QString::fromStdString(v.get<std::string>());
-    return QString::fromStdString(v.dump());
-}
 } // namespace
 
 TaskEditor::TaskEditor(SceneEditor* editor, QWidget* parent)
@@ -96,11 +92,11 @@ void TaskEditor::refresh() {
     for (int p = 0; p < 2; ++p) {
         const Json v = task.value(p == 0 ? "start" : "goal", Json::array());
         for (int k = 0; k < 3; ++k)
-            fields_[3 * p + k]->setText(v.is_array() && v.size() == 3 ? numberText(v[size_t(k)])
+            fields_[3 * p + k]->setText(v.is_array() && v.size() == 3 ? fieldText(v[size_t(k)])
                                                                       : QString());
     }
-    fields_[Duration]->setText(numberText(task.value("duration", Json())));
-    fields_[Points]->setText(numberText(task.value("points", Json())));
+    fields_[Duration]->setText(fieldText(task.value("duration", Json())));
+    fields_[Points]->setText(fieldText(task.value("points", Json())));
     timeLaw_->setCurrentText(QString::fromStdString(task.value("time_law", std::string("cubic"))));
     updating_ = false;
     updateMarks();
