@@ -75,6 +75,15 @@ double cliLoad() {
     if (!f.open(QIODevice::ReadOnly)) return -1;
     return QJsonDocument::fromJson(f.readAll()).object()["m_load"].toDouble();
 }
+
+/// Run the window's solve and wait until its result is shown (the spy records in the worker
+/// thread; the window's slot runs when the event loop does). On failure the test has failed.
+void solveInWindow(MainWindow& w, int timeoutMs = 120000) {
+    QSignalSpy done(w.runner(), &SolverRunner::finished);
+    w.run();
+    QTRY_COMPARE_WITH_TIMEOUT(done.count(), 1, timeoutMs);
+    QTRY_VERIFY_WITH_TIMEOUT(w.lastResult().has_value(), 5000);
+}
 } // namespace
 
 class TstGui : public QObject {
@@ -298,10 +307,8 @@ void TstGui::closedLoopVerdictShown() {
     MainWindow w(kTestWindow);
     w.show();
     QVERIFY(w.openScene(QString::fromStdString(scenePath(file.toUtf8().constData()))));
-    QSignalSpy done(w.runner(), &SolverRunner::finished);
-    w.run();
-    QTRY_COMPARE_WITH_TIMEOUT(done.count(), 1, 120000);
-    QTRY_VERIFY_WITH_TIMEOUT(w.lastResult().has_value(), 5000);
+    solveInWindow(w);
+    if (QTest::currentTestFailed()) return;
     QCOMPARE(w.lastResult()->tracking.executable, executable);
     const auto* browser = w.findChild<QTextBrowser*>();
     const QString text = browser->toPlainText(), html = browser->toHtml();
@@ -524,10 +531,8 @@ void TstGui::geometrySceneSolves() {
     MainWindow w(kTestWindow);
     QVERIFY(w.openScene(QString::fromStdString(scenePath("puma_tracked_obstacle.json"))));
     QCOMPARE(static_cast<int>(w.scenario()->geometry.obstacles.size()), 1);
-    QSignalSpy done(w.runner(), &SolverRunner::finished);
-    w.run();
-    QTRY_COMPARE_WITH_TIMEOUT(done.count(), 1, 120000);
-    QTRY_VERIFY_WITH_TIMEOUT(w.lastResult().has_value(), 5000);
+    solveInWindow(w);
+    if (QTest::currentTestFailed()) return;
     const IlpResult& r = *w.lastResult();
     QCOMPARE(r.status, IlpStatus::Converged);
     QCOMPARE(r.clearance.collidingNodes, 0);
@@ -826,10 +831,8 @@ void TstGui::motorEditorEditsAndDraws() {
         w.scenario()->model.joint(theta1).motor.K2,
         loadScenarioFile(scenePath("puma_tracked.json")).scenario.model.joint(theta1).motor.K2);
     // after a solve: the operating points of the result, one per torque node
-    QSignalSpy done(w.runner(), &SolverRunner::finished);
-    w.run();
-    QTRY_COMPARE_WITH_TIMEOUT(done.count(), 1, 60000);
-    QTRY_VERIFY_WITH_TIMEOUT(w.lastResult().has_value(), 5000);
+    solveInWindow(w, 60000);
+    if (QTest::currentTestFailed()) return;
     QCOMPARE(m->chart()->series().size(), 5);
     const auto* points = static_cast<QXYSeries*>(m->chart()->series()[4]);
     QCOMPARE(points->count(), int(w.lastResult()->optimal.tau.cols()));
@@ -1014,10 +1017,8 @@ void TstGui::chartsFollowThePalette() {
         QVERIFY(w.openScene(QString::fromStdString(scenePath("puma_tracked.json"))));
         QCOMPARE(w.motorEditor()->chart()->theme(), QChart::ChartThemeDark);
         QCOMPARE(w.redundancyEditor()->chart()->theme(), QChart::ChartThemeDark);
-        QSignalSpy done(w.runner(), &SolverRunner::finished);
-        w.run();
-        QTRY_COMPARE_WITH_TIMEOUT(done.count(), 1, 60000);
-        QTRY_VERIFY_WITH_TIMEOUT(w.lastResult().has_value(), 5000);
+        solveInWindow(w, 60000);
+        if (QTest::currentTestFailed()) return;
         QVERIFY(!w.resultCharts()->chartViews().isEmpty());
         for (QChartView* v : w.resultCharts()->chartViews())
             QCOMPARE(v->chart()->theme(), QChart::ChartThemeDark);
@@ -1198,10 +1199,8 @@ void TstGui::summaryExplainsEachCheck() {
     auto* browser = w.findChild<QTextBrowser*>("summary");
     QVERIFY(browser);
     QCOMPARE(summaryLinks(browser).size(), 1); // the preview: the initial trajectory
-    QSignalSpy done(w.runner(), &SolverRunner::finished);
-    w.run();
-    QTRY_COMPARE_WITH_TIMEOUT(done.count(), 1, 120000);
-    QTRY_VERIFY_WITH_TIMEOUT(w.lastResult().has_value(), 5000);
+    solveInWindow(w);
+    if (QTest::currentTestFailed()) return;
     const auto links = summaryLinks(browser);
     QStringList texts;
     for (const auto& l : links) texts << l.second;
@@ -1276,10 +1275,8 @@ void TstGui::everyVisibleStringTranslatable() {
         MainWindow w(kTestWindow);
         w.show();
         QVERIFY(w.openScene(QString::fromStdString(scenePath("puma_tracked.json"))));
-        QSignalSpy done(w.runner(), &SolverRunner::finished);
-        w.run();
-        QTRY_COMPARE_WITH_TIMEOUT(done.count(), 1, 120000);
-        QTRY_VERIFY_WITH_TIMEOUT(w.lastResult().has_value(), 5000);
+        solveInWindow(w);
+        if (QTest::currentTestFailed()) return;
         const Scenario& sc = *w.scenario();
         QStringList data; // what the scene itself names: shown as it is
         data << QString::fromStdString(sc.name);
