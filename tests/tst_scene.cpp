@@ -1,5 +1,5 @@
-// Scene files: the paper scene loads as MODEL.md fixes it; every bad input of MODEL.md's list
-// gives a clear error naming its field by JSON pointer.
+// Scene files: the paper scene loads as the model notes (docs/model.md) fix it; every bad input
+// of their list gives a clear error naming its field by JSON pointer.
 
 #include "CoreTest.h"
 #include "TestSupport.h"
@@ -49,7 +49,7 @@ MAXLOAD_TEST(paperSceneLoads) {
     COMPARE(m.joint(0).name, std::string("theta0"));
     COMPARE(m.joint(3).name, std::string("x_b"));
     COMPARE(m.joint(3).type, JointType::Prismatic);
-    // Motors in the order (x_b, theta0, theta1, theta2) of MODEL.md.
+    // Motors in the order (x_b, theta0, theta1, theta2) of docs/model.md.
     COMPARE(m.joint(3).motor.K1, 40.62);
     COMPARE(m.joint(0).motor.K2, 1.75);
     COMPARE(m.joint(1).motor.K1, 30.0);
@@ -196,7 +196,7 @@ MAXLOAD_DATA_TEST(
     VERIFY2(namesIssue(*e, row.pointer, row.message), e->what());
 }
 
-// The settings of issue 10 (transcription, torque reserve, closed-loop check) on the defaults
+// The execution settings (transcription, torque reserve, closed-loop check) on the defaults
 // scene: each bad value is named by its pointer.
 MAXLOAD_DATA_TEST(
     executionSettings, EditRow,
@@ -327,7 +327,7 @@ MAXLOAD_TEST(malformedJson) {
     }
 }
 
-// Files that a stranger could send (issue 11): each a clear error at once, never a crash, a
+// Files that a stranger could send: each a clear error at once, never a crash, a
 // hang or an unbounded read.
 namespace {
 struct HostileFilesRow {
@@ -379,6 +379,34 @@ MAXLOAD_DATA_TEST(hostileFiles, HostileFilesRow,
     VERIFY2(t.seconds() < 2.0, str(t.seconds(), " s"));
 }
 
+// A scene is read by its size: a 2 KB file must not cost the 16 MiB that bound a file's size
+// (a zero-filled buffer of the limit once took a quarter of a default solve and set every
+// run's peak memory). The peak resident memory of this process (VmHWM, reset through
+// /proc/self/clear_refs) rises by less than 2 MiB while the bundled scene is read.
+namespace {
+long residentPeakKiB() {
+    std::ifstream status("/proc/self/status");
+    std::string line;
+    while (std::getline(status, line))
+        if (line.rfind("VmHWM:", 0) == 0) return std::stol(line.substr(6));
+    return -1;
+}
+} // namespace
+
+MAXLOAD_TEST(sceneReadBySize) {
+    {
+        std::ofstream reset("/proc/self/clear_refs");
+        if (!reset) SKIP("no /proc/self/clear_refs to reset the peak resident memory");
+        reset << "5";
+    }
+    const long before = residentPeakKiB();
+    if (before < 0) SKIP("no VmHWM in /proc/self/status");
+    const Json doc = readSceneFile(scenePath("puma_tracked.json"));
+    const long after = residentPeakKiB();
+    VERIFY(doc.contains("joints"));
+    VERIFY2(after - before < 2048, str("the peak rose by ", after - before, " KiB"));
+}
+
 MAXLOAD_TEST(hugeNumbers) {
     // nlohmann-json refuses numbers beyond a double with out_of_range, not parse_error.
     try {
@@ -396,7 +424,7 @@ MAXLOAD_TEST(hugeNumbers) {
     }
 }
 
-// Numbers that once reached the engine (issue 11): each in its physically meaningful range,
+// Numbers that once reached the engine unchecked: each in its physically meaningful range,
 // refused at its own pointer with the range in the message.
 namespace {
 struct AbsurdNumbersRefusedRow {

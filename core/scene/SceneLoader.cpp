@@ -398,15 +398,24 @@ Json readSceneFile(const std::string& path) {
         throw ScenarioError("", "'" + path +
                                     "' is not a regular file (a FIFO, a socket or a device): "
                                     "a scene must be a JSON file");
+    const auto tooLarge = [&] {
+        return ScenarioError("", "scene file '" + path + "' is larger than " +
+                                     std::to_string(kMaxSceneBytes >> 20) + " MiB");
+    };
+    const auto size = std::filesystem::file_size(path, ec);
+    if (!ec && size > kMaxSceneBytes) throw tooLarge();
     std::ifstream in(path, std::ios::binary);
     if (!in) throw ScenarioError("", "cannot open scene file '" + path + "'");
-    // read at most the limit and one byte more, whatever size the file claims
-    std::string text(kMaxSceneBytes + 1, '\0');
-    in.read(text.data(), static_cast<std::streamsize>(text.size()));
-    text.resize(static_cast<size_t>(in.gcount()));
-    if (text.size() > kMaxSceneBytes)
-        throw ScenarioError("", "scene file '" + path + "' is larger than " +
-                                    std::to_string(kMaxSceneBytes >> 20) + " MiB");
+    // Read by the size the file has, in chunks: a file that grows while it is read is still
+    // cut at the limit and one byte more, and a 2 KB scene costs 2 KB, not the limit.
+    std::string text;
+    text.reserve(ec ? 0 : static_cast<size_t>(size) + 1);
+    char chunk[64 * 1024];
+    while (in && text.size() <= kMaxSceneBytes) {
+        in.read(chunk, sizeof chunk);
+        text.append(chunk, static_cast<size_t>(in.gcount()));
+    }
+    if (text.size() > kMaxSceneBytes) throw tooLarge();
     return parseSceneText(text);
 }
 
