@@ -107,7 +107,7 @@ int sweepCommand(const SweepArgs& args, const std::atomic<bool>& cancel) {
                 r.seconds, r.jobs, r.cancelled ? " (cancelled)" : "", notConverged);
     if (!csv.empty()) {
         try {
-            writeFileAtomically(csv, sweepCsv(spec, r));
+            writeOutput(csv, sweepCsv(spec, r));
         } catch (const std::exception& e) {
             std::cerr << "maxload-cli: " << e.what() << "\n";
             return kExitBadInput;
@@ -386,7 +386,7 @@ int benchCommand(const BenchArgs& args, const std::atomic<bool>& cancel) {
     if (Json sweeps = bench.sweep(); !sweeps.empty()) report["sweep"] = sweeps;
     if (!args.json.empty()) {
         try {
-            writeFileAtomically(args.json, jsonFileText(report));
+            writeOutput(args.json, jsonFileText(report));
         } catch (const std::exception& e) {
             std::cerr << "maxload-cli: " << e.what() << "\n";
             return kExitBadInput;

@@ -30,6 +30,7 @@ using cli::kExitBadInput;
 using cli::kExitNotSolved;
 using cli::kExitOk;
 using cli::SolveArgs;
+using cli::writeOutput;
 
 std::atomic<bool> g_cancel{false};
 extern "C" void onSignal(int) {
@@ -120,7 +121,7 @@ void printCertificate(const IterationReport& it) {
 int writeFailure(const SolveArgs& args, const Scenario& sc, const std::string& message) {
     try {
         if (!args.json.empty())
-            writeFileAtomically(args.json, jsonFileText(failureSummaryJson(sc, message)));
+            writeOutput(args.json, jsonFileText(failureSummaryJson(sc, message)));
     } catch (const std::exception& e) {
         std::cerr << "maxload-cli: " << e.what() << "\n";
     }
@@ -183,9 +184,9 @@ int solveCommand(const SolveArgs& args) {
         if (!args.csv.empty()) {
             std::ostringstream os;
             writeTrajectoryCsv(os, sc, r.optimal);
-            writeFileAtomically(args.csv, os.str());
+            writeOutput(args.csv, os.str());
         }
-        if (!args.json.empty()) writeFileAtomically(args.json, jsonFileText(report.json));
+        if (!args.json.empty()) writeOutput(args.json, jsonFileText(report.json));
     } catch (const std::exception& e) {
         std::cerr << "maxload-cli: " << e.what() << "\n";
         return kExitBadInput;

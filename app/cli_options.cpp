@@ -1,36 +1,64 @@
 #include "cli_options.h"
 
+#include "io/OutputFile.h"
 #include "model/Scenario.h"
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
+#include <cerrno>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <iostream>
 #include <sstream>
 #include <thread>
+#include <unistd.h>
 
 namespace maxload::cli {
 
 void checkOutputPath(const std::string& option, const std::string& path) {
-    if (path.empty()) return;
-    namespace fs = std::filesystem;
-    std::error_code ec;
-    if (fs::is_directory(fs::status(path, ec)))
-        throw UsageError(option + " " + path + ": is a directory, not a file");
-    const fs::path parent = fs::path(path).parent_path();
-    if (!parent.empty() && !fs::is_directory(fs::status(parent, ec)))
-        throw UsageError(option + " " + path + ": the folder '" + parent.string() +
-                         "' does not exist");
-    // the same temporary file the atomic write uses, created and removed again
-    const std::string probe = path + ".tmp-maxload";
-    {
-        std::ofstream f(probe, std::ios::binary | std::ios::trunc);
-        if (!f) throw UsageError(option + " " + path + ": cannot write a file there");
+    if (path.empty() || path == "-") return;
+    const std::string problem = outputPathProblem(path);
+    if (!problem.empty()) throw UsageError(option + " " + path + ": " + problem);
+}
+
+namespace {
+int g_dataFd = -1; ///< the original standard output, once routeOutputs has moved it
+} // namespace
+
+void routeOutputs(const std::vector<std::pair<std::string, std::string>>& outputs) {
+    const std::string* toStdout = nullptr;
+    for (const auto& [option, path] : outputs) {
+        if (path != "-") continue;
+        if (toStdout)
+            throw UsageError(*toStdout + " and " + option +
+                             " cannot both be standard output ('-')");
+        toStdout = &option;
     }
-    std::remove(probe.c_str());
+    if (!toStdout || g_dataFd >= 0) return;
+    std::fflush(stdout);
+    std::cout.flush();
+    g_dataFd = ::dup(STDOUT_FILENO);
+    if (g_dataFd < 0 || ::dup2(STDERR_FILENO, STDOUT_FILENO) < 0)
+        throw UsageError(*toStdout + " -: cannot use standard output");
+}
+
+void writeOutput(const std::string& path, const std::string& text) {
+    std::fflush(stdout); // what was printed before goes first, wherever the output lands
+    std::cout.flush();
+    if (path != "-") {
+        writeOutputFile(path, text);
+        return;
+    }
+    const int fd = g_dataFd >= 0 ? g_dataFd : STDOUT_FILENO;
+    for (size_t done = 0; done < text.size();) {
+        const ssize_t n = ::write(fd, text.data() + done, text.size() - done);
+        if (n < 0 && errno == EINTR) continue;
+        if (n <= 0) throw std::runtime_error("cannot write to standard output");
+        done += static_cast<size_t>(n);
+    }
 }
 
 namespace {
@@ -180,6 +208,7 @@ bool parseSolve(int argc, const char* const* argv, SolveArgs& a) {
     if (a.scene.empty()) throw UsageError("solve needs a SCENE file");
     checkOutputPath("--csv", a.csv);
     checkOutputPath("--json", a.json);
+    routeOutputs({{"--csv", a.csv}, {"--json", a.json}});
     return true;
 }
 
@@ -205,6 +234,7 @@ bool parseSweep(int argc, const char* const* argv, SweepArgs& a) {
     if (!haveFrom || !haveTo || !haveSteps)
         throw UsageError("sweep needs --from, --to and --steps");
     checkOutputPath("--csv", a.csv);
+    routeOutputs({{"--csv", a.csv}});
     return true;
 }
 
@@ -227,6 +257,8 @@ bool parseBench(int argc, const char* const* argv, BenchArgs& a) {
             [&](const std::string& v) { a.backends = parseBackends("--lp-backends", v); });
     if (!t.parse(argc, argv, 2, a.scene)) return false;
     if (a.scene.empty()) throw UsageError("bench needs a SCENE file");
+    checkOutputPath("--json", a.json);
+    routeOutputs({{"--json", a.json}});
     return true;
 }
 } // namespace

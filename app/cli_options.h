@@ -21,9 +21,21 @@ struct UsageError : std::runtime_error {
 };
 
 /// Before any work: an output file given with `option` must be writable where it is named (its
-/// folder exists, it is not a folder itself, a file can be created there); else a UsageError,
-/// so that no computed result is lost to a bad path.
+/// folder exists, it is not a folder itself, a file can be created there, a device can be
+/// written); else a UsageError, so that no computed result is lost to a bad path. "-" is
+/// standard output.
 void checkOutputPath(const std::string& option, const std::string& path);
+
+/// "-" as an output (option, path): the file goes to standard output, and everything the
+/// command prints for a person goes to standard error instead, so that a pipe gets the file
+/// alone. At most one output may be "-" (else a UsageError). Call after parsing, before any
+/// output.
+void routeOutputs(const std::vector<std::pair<std::string, std::string>>& outputs);
+
+/// An output file's text: "-" to standard output (as routeOutputs set it), any other path by
+/// writeOutputFile (io/OutputFile.h: atomic for a regular file, through symbolic links, in place
+/// for a device). Throws std::runtime_error.
+void writeOutput(const std::string& path, const std::string& text);
 
 struct SolveArgs {
     std::string scene;

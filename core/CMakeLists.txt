@@ -27,6 +27,7 @@ add_library(maxload_core STATIC
     constraints/EndState.cpp
     ilp/IlpSolver.cpp
     io/Export.cpp
+    io/OutputFile.cpp
     report/ResultReport.cpp
     io/Format.cpp
     io/Versions.cpp

@@ -253,6 +253,52 @@ MAXLOAD_DATA_TEST(badInputExitsTwo, BadInputExitsTwoRow, (badInputExitsTwoRows()
     VERIFY(t.seconds() < 5.0);
 }
 
+// Outputs go where the user names them, as a shell's `>` would put them: through a symbolic
+// link to its target (the link stays a link), to a device or an open descriptor in place (a
+// link to /dev/null or to this run's own standard output stays a link, the text reaches it),
+// "-" as standard output (no file named "-"; the report then goes to standard error), and a
+// regular file replaced with its permissions kept. The links are made in a temporary folder:
+// a test must never risk replacing the machine's own /dev/stdout.
+MAXLOAD_TEST(outputsWhereNamed) {
+    namespace fs = std::filesystem;
+    TemporaryDir dir;
+    const std::string target = dir.filePath("target.json"), link = dir.filePath("link.json");
+    std::ofstream(target) << "old";
+    ::chmod(target.c_str(), 0640);
+    fs::create_symlink("target.json", link);
+    const std::string dangling = dir.filePath("dangling.csv");
+    fs::create_symlink("made-by-the-run.csv", dangling);
+    const std::string toNull = dir.filePath("null.csv"), toOut = dir.filePath("stdout.csv");
+    fs::create_symlink("/dev/null", toNull);
+    fs::create_symlink("/proc/self/fd/1", toOut);
+
+    Run r = runCli({"solve", paperScene(), "--quiet", "--json", link, "--csv", dangling});
+    VERIFY2(r.exitCode == 0, r.err);
+    VERIFY2(fs::is_symlink(fs::symlink_status(link)), "the link was replaced by a file");
+    VERIFY(readJson(target).contains("m_load"));
+    COMPARE(fs::status(target).permissions() & fs::perms::mask,
+            fs::perms::owner_read | fs::perms::owner_write | fs::perms::group_read);
+    VERIFY(fs::is_symlink(fs::symlink_status(dangling)));
+    VERIFY(contains(readText(dir.filePath("made-by-the-run.csv")), "t,q_theta0"));
+
+    r = runCli({"solve", paperScene(), "--quiet", "--csv", toNull, "--json", toOut});
+    VERIFY2(r.exitCode == 0, r.err);
+    VERIFY(fs::is_symlink(fs::symlink_status(toNull)) && fs::is_symlink(fs::symlink_status(toOut)));
+    const auto brace = r.out.find("\n{");
+    VERIFY2(brace != std::string::npos, r.out); // the report, then the JSON on the same stream
+    VERIFY(JsonObject::parse(r.out.substr(brace + 1), nullptr, false).contains("m_load"));
+
+    const bool dashBefore = fs::exists("-");
+    r = runCli({"solve", paperScene(), "--quiet", "--json", "-"});
+    VERIFY2(r.exitCode == 0, r.err);
+    VERIFY2(JsonObject::parse(r.out, nullptr, false).contains("m_load"), r.out);
+    VERIFY(contains(r.err, "m_L = ")); // the report, for the person watching
+    VERIFY(dashBefore || !fs::exists("-"));
+    r = runCli({"solve", paperScene(), "--quiet", "--csv", "-", "--json", "-"});
+    COMPARE(r.exitCode, 2);
+    VERIFY2(contains(r.err, "--csv and --json cannot both be standard output"), r.err);
+}
+
 // A name typed with a broken UTF-8 byte (issue 11): the solve's JSON is still written, the
 // byte replaced by U+FFFD.
 MAXLOAD_TEST(brokenUtf8NameStillWritesJson) {

@@ -3,6 +3,7 @@
 #include "ChartExport.h"
 
 #include "io/Export.h"
+#include "io/OutputFile.h"
 
 #include <QChart>
 #include <QChartView>
@@ -357,7 +358,7 @@ void SweepPanel::exportCsv() {
                                                       tr("CSV files (*.csv)"));
     if (path.isEmpty()) return;
     try {
-        writeFileAtomically(path.toStdString(), sweepCsv(spec_, result_));
+        writeOutputFile(path.toStdString(), sweepCsv(spec_, result_));
     } catch (const std::exception& e) {
         QMessageBox::warning(this, tr("Export sweep"), QString::fromStdString(e.what()));
     }

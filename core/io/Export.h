@@ -39,7 +39,4 @@ nlohmann::ordered_json failureSummaryJson(const Scenario& sc, const std::string&
 /// failing the write.
 std::string jsonFileText(const nlohmann::ordered_json& j);
 
-/// Write text to a file atomically (temporary file, then rename); throws std::runtime_error.
-void writeFileAtomically(const std::string& path, const std::string& text);
-
 } // namespace maxload
