@@ -63,6 +63,7 @@ MainWindow::MainWindow(const MainWindowOptions& options, QWidget* parent)
     createMenusAndToolBar();
     progress_ = new QLabel(tr("Ready"));
     statusBar()->addWidget(progress_, 1);
+    connect(runner_, &SolverRunner::started, this, &MainWindow::updateActions);
     connect(runner_, &SolverRunner::iterationFinished, this, &MainWindow::onIteration);
     connect(runner_, &SolverRunner::paused, this, &MainWindow::onPaused);
     connect(runner_, &SolverRunner::finished, this, &MainWindow::onFinished);

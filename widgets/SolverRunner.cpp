@@ -91,22 +91,23 @@ void SolverRunner::resume() {
 void SolverRunner::launch(Scenario scenario, bool stepping) {
     cancel_ = std::make_shared<std::atomic<bool>>(false);
     gate_ = std::make_shared<StepGate>(stepping);
+    outcome_ = std::make_shared<Outcome>();
     auto flag = cancel_;
     auto gate = gate_;
-    thread_ = QThread::create([this, flag, gate, sc = std::move(scenario)]() {
+    auto outcome = outcome_;
+    thread_ = QThread::create([this, flag, gate, outcome, sc = std::move(scenario)]() {
         try {
             IlpSolver solver(sc);
-            IlpResult r = solver.solve(
+            outcome->result = solver.solve(
                 [this, flag, gate](const IterationReport& it) {
                     emit iterationFinished(it);
                     gate->pass(*flag, [this, &it] { emit paused(it.index); });
                 },
                 flag.get());
-            emit finished(r);
         } catch (const ScenarioError& e) {
-            emit failed(QString::fromStdString(e.what()));
+            outcome->error = QString::fromStdString(e.what());
         } catch (const std::exception& e) {
-            emit failed(tr("the solve failed: %1").arg(QString::fromStdString(e.what())));
+            outcome->error = tr("the solve failed: %1").arg(QString::fromStdString(e.what()));
         }
     });
     connect(thread_, &QThread::finished, this, &SolverRunner::onThreadDone);
@@ -115,14 +116,22 @@ void SolverRunner::launch(Scenario scenario, bool stepping) {
 }
 
 void SolverRunner::onThreadDone() {
+    // The run's end is told only now, with its thread joined: a slot of finished() or failed()
+    // that asks isRunning() learns the truth (a queued signal from the worker arrived while
+    // the thread was still set, and the window kept Cancel enabled after a solve).
     thread_->wait();
     delete thread_;
     thread_ = nullptr;
-    if (pending_) {
+    const std::shared_ptr<Outcome> outcome = std::move(outcome_);
+    if (pending_) { // a restart: the new run is going before the old one's end is told
         Scenario next = std::move(*pending_);
         pending_.reset();
         launch(std::move(next));
     }
+    if (outcome->result)
+        emit finished(*outcome->result);
+    else
+        emit failed(outcome->error);
 }
 
 } // namespace maxload

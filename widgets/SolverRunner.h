@@ -80,15 +80,25 @@ signals:
     void iterationFinished(const maxload::IterationReport& report);
     /// A stepping run waits after its LP solve number `lpSolves`.
     void paused(int lpSolves);
+    /// The run ended (converged or not, cancelled): emitted on the runner's thread once the
+    /// worker has returned, so isRunning() is false in its slots (unless a restart is going).
     void finished(const maxload::IlpResult& result);
-    /// The scenario could not be set up (unreachable points, singular path...).
+    /// The scenario could not be set up (unreachable points, singular path...); emitted as
+    /// finished() is.
     void failed(const QString& message);
 
 private:
     void launch(Scenario scenario, bool stepping = false);
     void onThreadDone();
 
+    /// What the worker returned, handed over when its thread has ended.
+    struct Outcome {
+        std::optional<IlpResult> result;
+        QString error;
+    };
+
     QThread* thread_ = nullptr;
+    std::shared_ptr<Outcome> outcome_; ///< of the run going
     std::shared_ptr<std::atomic<bool>> cancel_;
     std::shared_ptr<StepGate> gate_;  ///< of the run going
     std::optional<Scenario> pending_; ///< queued by start() while a run was cancelling
