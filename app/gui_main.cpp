@@ -1,6 +1,6 @@
 // maxload: the desktop app. Opens the scene given on the command line, or the bundled default
 // scene (from share/maxload/scenes, else the copy compiled into the app). Without a display, run it
-// under xvfb-run or with QT_QPA_PLATFORM=offscreen and --no-3d.
+// under xvfb-run or with QT_QPA_PLATFORM=offscreen and --no-3d; --help and --version need none.
 //
 // Usage: maxload [--no-3d] [--check-examples] [SCENE]
 //   --no-3d            no Qt 3D robot view (it needs OpenGL: e.g. over a remote X connection
@@ -13,6 +13,7 @@
 #include <QAction>
 #include <QApplication>
 #include <QCommandLineParser>
+#include <QCoreApplication>
 #include <QDir>
 #include <QFileInfo>
 #include <QTextStream>
@@ -57,38 +58,76 @@ int checkExamples(maxload::MainWindow& w) {
     out.flush();
     return failures == 0 ? 0 : 1;
 }
-} // namespace
 
-int main(int argc, char** argv) {
-    QApplication app(argc, argv);
-    QApplication::setApplicationName("MaxLoad");
-    QApplication::setOrganizationName("MaxLoad");
-    QApplication::setApplicationVersion(MAXLOAD_VERSION);
-    QGuiApplication::setDesktopFileName("org.maxload.MaxLoad"); // the icon and name on Wayland
+/// What the command line asks for.
+struct Arguments {
+    bool robotView = true, checkExamples = false;
+    QString scene;
+};
+
+void setIdentity() {
+    QCoreApplication::setApplicationName("MaxLoad");
+    QCoreApplication::setOrganizationName("MaxLoad");
+    QCoreApplication::setApplicationVersion(MAXLOAD_VERSION);
+}
+
+/// The command line, read before any window system is asked for: --help, --version and a bad
+/// option are answered (and the process ends) without a display.
+Arguments parseArguments(int argc, char** argv) {
+    QCoreApplication app(argc, argv);
+    setIdentity();
     QCommandLineParser parser;
     parser.setApplicationDescription(
-        QApplication::translate("main", "The heaviest load a mobile manipulator can carry "
-                                        "between two points, and the trajectory that carries it."));
+        QCoreApplication::translate("main", "The heaviest load a mobile manipulator can carry "
+                                            "between two points, and the trajectory that "
+                                            "carries it."));
     parser.addHelpOption();
     parser.addVersionOption();
     const QCommandLineOption noRobotView(
-        "no-3d", QApplication::translate("main", "No Qt 3D robot view (it needs OpenGL)."));
+        "no-3d", QCoreApplication::translate("main", "No Qt 3D robot view (it needs OpenGL)."));
     const QCommandLineOption check(
         "check-examples",
-        QApplication::translate("main", "Open each bundled example from the menu, print what it "
-                                        "shows, and exit (0 if every one opened)."));
+        QCoreApplication::translate("main", "Open each bundled example from the menu, print what "
+                                            "it shows, and exit (0 if every one opened)."));
     parser.addOption(noRobotView);
     parser.addOption(check);
     parser.addPositionalArgument(
-        "scene", QApplication::translate("main", "The scene file to open (JSON)."), "[SCENE]");
+        "scene", QCoreApplication::translate("main", "The scene file to open (JSON)."), "[SCENE]");
     parser.process(app);
+    Arguments a;
+    a.robotView = !parser.isSet(noRobotView);
+    a.checkExamples = parser.isSet(check);
+    if (!parser.positionalArguments().isEmpty()) a.scene = parser.positionalArguments().front();
+    return a;
+}
+
+/// Whether a window system can be asked for: a platform chosen (QT_QPA_PLATFORM), or an X or a
+/// Wayland display named. Without one, Qt's xcb plugin would abort the process (status 134).
+bool haveDisplay() {
+    for (const char* var : {"QT_QPA_PLATFORM", "DISPLAY", "WAYLAND_DISPLAY"})
+        if (!qEnvironmentVariableIsEmpty(var)) return true;
+    return false;
+}
+} // namespace
+
+int main(int argc, char** argv) {
+    const Arguments args = parseArguments(argc, argv);
+    if (!haveDisplay()) {
+        QTextStream(stderr)
+            << "maxload: no display (neither DISPLAY nor WAYLAND_DISPLAY is set). Start it under "
+               "a virtual one, xvfb-run -a maxload, or offscreen, QT_QPA_PLATFORM=offscreen "
+               "maxload --no-3d; maxload-cli solves a scene without any.\n";
+        return 2;
+    }
+    QApplication app(argc, argv);
+    setIdentity();
+    QGuiApplication::setDesktopFileName("org.maxload.MaxLoad"); // the icon and name on Wayland
     maxload::MainWindowOptions options;
-    options.robotView = !parser.isSet(noRobotView);
-    options.confirmDiscard = !parser.isSet(check);
+    options.robotView = args.robotView;
+    options.confirmDiscard = !args.checkExamples;
     maxload::MainWindow w(options);
-    if (parser.isSet(check)) return checkExamples(w);
-    const QStringList args = parser.positionalArguments();
-    const QString scene = args.isEmpty() ? bundledScene() : args.front();
+    if (args.checkExamples) return checkExamples(w);
+    const QString scene = args.scene.isEmpty() ? bundledScene() : args.scene;
     if (!scene.isEmpty())
         w.openScene(scene);
     else // no scene on disk (an app copied without its share folder): the compiled-in one

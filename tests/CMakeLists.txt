@@ -43,7 +43,8 @@ if(MAXLOAD_GUI)
     add_test(NAME tst_robotview COMMAND xvfb-run -a -s "-screen 0 1280x800x24" $<TARGET_FILE:tst_robotview>)
     set_tests_properties(tst_robotview PROPERTIES TIMEOUT 300 ENVIRONMENT "LIBGL_ALWAYS_SOFTWARE=1")
     add_dependencies(tst_gui maxload-cli maxload)
-    target_compile_definitions(tst_gui PRIVATE MAXLOAD_APP="$<TARGET_FILE:maxload>")
+    target_compile_definitions(tst_gui PRIVATE MAXLOAD_APP="$<TARGET_FILE:maxload>"
+                                               MAXLOAD_VERSION="${PROJECT_VERSION}")
     # the window conventions on a 1366x768 laptop screen (the offscreen platform's default
     # screen is 800x800): the first-start size, the motors editor without scrolling
     add_test(NAME tst_gui_1366x768 COMMAND tst_gui firstStartFitsTheScreen motorEditorFitsTheDock
@@ -109,14 +110,14 @@ add_test(NAME cli_sweep_unknown_element
 set_tests_properties(cli_sweep_unknown_element PROPERTIES
     PASS_REGULAR_EXPRESSION "/joints: --param joints.elbow.motor.K1: has no element named 'elbow'"
     TIMEOUT 60)
-# bench --lp-backends (issue 12): the whole ILP on Clp alone beside the default path.
+# bench --lp-backends: the whole ILP on Clp alone beside the default path.
 add_test(NAME cli_bench_lp_backends
          COMMAND maxload-cli bench ${MAXLOAD_SCENES_DIR}/puma_tracked.json --points 50
                  --condensed none --sweep-steps 0 --lp-backends clp)
 set_tests_properties(cli_bench_lp_backends PROPERTIES
     PASS_REGULAR_EXPRESSION "4\\) LP backends alone.*\n +50 +clp +converged +3\\.08[0-9]+ +[0-9]+ +0 +[0-9.]+ +[0-9.]+ +[0-9.]+ +[0-9.]+\n"
     TIMEOUT 120)
-# Clp's dual simplex as the only LP solver (issue 12) converges on the default scene.
+# Clp's dual simplex as the only LP solver converges on the default scene.
 add_test(NAME cli_clp_backend_converges
          COMMAND maxload-cli solve ${MAXLOAD_SCENES_DIR}/puma_tracked.json --quiet
                  --set solver.lp_method=clp)

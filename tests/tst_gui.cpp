@@ -128,7 +128,11 @@ private slots:
     void stepPausesAfterEachLp();
     void cancelWhilePaused();
     void actionsHaveIcons();
+    void actionsRightAfterEveryEnd_data();
+    void actionsRightAfterEveryEnd();
     void appChecksItsExamples();
+    void appAnswersWithoutDisplay_data();
+    void appAnswersWithoutDisplay();
     void summaryExplainsEachCheck();
     void everyVisibleStringTranslatable();
     void obstacleEditorFitsTheDock();
@@ -265,7 +269,7 @@ void TstGui::brokenSceneKeepsCurrent() {
     QVERIFY(w.lastError().contains("/joints/1/motor/K1"));
     closeErrorBox(w, "/joints/1/motor/K1");
     QCOMPARE(w.scenario()->name, name);
-    // hostile files (issue 11): nested 100,000 deep, a device that never ends; each refused at
+    // hostile files: nested 100,000 deep, a device that never ends; each refused at
     // once with the current scene kept and the app usable (it still solves)
     QFile h(bad);
     QVERIFY(h.open(QIODevice::WriteOnly | QIODevice::Truncate));
@@ -1116,6 +1120,49 @@ void TstGui::cancelWhilePaused() {
     QVERIFY(clock.elapsed() < 5000);
 }
 
+void TstGui::actionsRightAfterEveryEnd_data() {
+    QTest::addColumn<QString>("end");
+    QTest::newRow("converged") << "converged";
+    QTest::newRow("not converged (iteration cap)") << "capped";
+    QTest::newRow("cancelled") << "cancelled";
+    QTest::newRow("cannot be set up") << "failed";
+}
+
+void TstGui::actionsRightAfterEveryEnd() {
+    // The moment a solve has ended, in the first slot that hears of it, the window's actions
+    // say so: Cancel off, Run and Step on (Cancel once stayed enabled after every solve)
+    QFETCH(QString, end);
+    MainWindow w(kTestWindow);
+    QVERIFY(w.openScene(QString::fromStdString(scenePath("puma_tracked.json"))));
+    QAction *run = nullptr, *cancel = nullptr, *step = nullptr;
+    for (QAction* a : w.findChildren<QAction*>()) {
+        const QString text = a->text().remove('&');
+        if (text == "Run") run = a;
+        if (text == "Cancel") cancel = a;
+        if (text == "Step") step = a;
+    }
+    QVERIFY(run && cancel && step);
+    Scenario sc = *w.scenario();
+    if (end == "capped") sc.solver.maxIterations = 2;
+    if (end == "failed") sc.task.goal = Vec3(9, 9, 9); // out of reach: no initial trajectory
+    QList<bool> states; // cancel, run, step, isRunning: in the slot after the window's
+    auto record = [&] {
+        states = {cancel->isEnabled(), run->isEnabled(), step->isEnabled(),
+                  w.runner()->isRunning()};
+    };
+    connect(w.runner(), &SolverRunner::finished, this, record);
+    connect(w.runner(), &SolverRunner::failed, this, record);
+    QSignalSpy its(w.runner(), &SolverRunner::iterationFinished);
+    w.runner()->start(sc);
+    QVERIFY(cancel->isEnabled()); // while it runs
+    if (end == "cancelled") {
+        QTRY_VERIFY_WITH_TIMEOUT(its.count() >= 1, 30000);
+        w.runner()->cancel();
+    }
+    QTRY_VERIFY_WITH_TIMEOUT(!states.isEmpty(), 60000);
+    QCOMPARE(states, (QList<bool>{false, true, true, false}));
+}
+
 void TstGui::actionsHaveIcons() {
     // run, step, cancel, open, save and export have icons (the theme's or the compiled-in
     // SVGs, which render), as has the app
@@ -1137,6 +1184,35 @@ void TstGui::actionsHaveIcons() {
             for (int x = 0; x < img.width(); ++x) opaque += qAlpha(img.pixel(x, y)) > 0;
         QVERIFY2(opaque > 60, svg);
     }
+}
+
+void TstGui::appAnswersWithoutDisplay_data() {
+    QTest::addColumn<QStringList>("args");
+    QTest::addColumn<int>("exitCode");
+    QTest::addColumn<QString>("says");
+    QTest::newRow("--help") << QStringList{"--help"} << 0 << "--no-3d";
+    QTest::newRow("--version") << QStringList{"--version"} << 0 << MAXLOAD_VERSION;
+    QTest::newRow("a bad option") << QStringList{"--bogus"} << 1 << "Unknown option 'bogus'";
+    QTest::newRow("a window") << QStringList{} << 2 << "no display";
+}
+
+void TstGui::appAnswersWithoutDisplay() {
+    // on a server or over ssh, with no display and no platform chosen: --help and --version
+    // answer, a bad option is named, and a window asked for says how to get one (the app
+    // once aborted with status 134 in every case)
+    QFETCH(QStringList, args);
+    QFETCH(int, exitCode);
+    QFETCH(QString, says);
+    QProcess app;
+    QProcessEnvironment env = QProcessEnvironment::systemEnvironment();
+    for (const char* var : {"DISPLAY", "WAYLAND_DISPLAY", "QT_QPA_PLATFORM"}) env.remove(var);
+    app.setProcessEnvironment(env);
+    app.start(MAXLOAD_APP, args);
+    QVERIFY(app.waitForFinished(20000));
+    const QString out = QString::fromUtf8(app.readAllStandardOutput() + app.readAllStandardError());
+    QCOMPARE(app.exitStatus(), QProcess::NormalExit);
+    QVERIFY2(app.exitCode() == exitCode, qPrintable(QString::number(app.exitCode()) + ": " + out));
+    QVERIFY2(out.contains(says), qPrintable(out));
 }
 
 void TstGui::appChecksItsExamples() {
