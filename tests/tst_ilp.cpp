@@ -1,11 +1,13 @@
-// The ILP on the paper scene: convergence, the checks of MODEL.md on the result, the fixed-path
-// capacity, infeasibility named clearly, the iteration cap, and cancellation within one LP.
+// The ILP on the paper scene: convergence, the checks of a solution (docs/model.md) on the
+// result, the fixed-path capacity, infeasibility named clearly, the iteration cap, and
+// cancellation within one LP.
 
 #include "CoreTest.h"
 #include "TestSupport.h"
 
 #include "dynamics/Dynamics.h"
 #include "ilp/IlpSolver.h"
+#include "transcription/Transcription.h"
 
 #include <thread>
 
@@ -24,7 +26,8 @@ const IlpResult& paper() {
 MAXLOAD_TEST(paperSceneConverges) {
     COMPARE(paper().status, IlpStatus::Converged);
     COMPARE(paper().optimalSource, ResultSource::Ilp);
-    // MODEL.md: a capacity of a few kg on the initial trajectory, raised by roughly half again.
+    // docs/model.md: a capacity of a few kg on the initial trajectory, raised by roughly half
+    // again.
     VERIFY2(paper().initialCapacity.capacity > 2.0 && paper().initialCapacity.capacity < 2.5,
             str(paper().initialCapacity.capacity));
     VERIFY2(paper().loadMass > 1.4 * paper().initialCapacity.capacity, str(paper().loadMass));
@@ -118,8 +121,51 @@ MAXLOAD_TEST(eulerResimulationReproducesStates) {
     VERIFY2(worst < 1e-8, argf("re-simulated state error %1", worst));
 }
 
+// The prescribed joints in the transcription's own discrete form of their time law: under
+// every law and transcription they satisfy the same rule as the free joints, to rounding
+// (the quintic law's velocities once missed the trapezoidal rule by 4.6e-5 rad/s), start and
+// end at rest at their end values, and stay within O(h^2) of the continuous law.
+namespace {
+struct PrescribedRuleRow {
+    Transcription transcription;
+    TimeLaw law;
+};
+} // namespace
+
+MAXLOAD_DATA_TEST(prescribedJointsSatisfyTheRule, PrescribedRuleRow,
+                  {{"euler, cubic", {Transcription::Euler, TimeLaw::Cubic}},
+                   {"euler, quintic", {Transcription::Euler, TimeLaw::Quintic}},
+                   {"trapezoidal, cubic", {Transcription::Trapezoidal, TimeLaw::Cubic}},
+                   {"trapezoidal, quintic", {Transcription::Trapezoidal, TimeLaw::Quintic}}}) {
+    Scenario s = paperScenario();
+    s.solver.transcription = row.transcription;
+    s.task.timeLaw = row.law;
+    const PrescribedMotion pm = prescribedMotion(s);
+    const int m = s.task.points;
+    const double h = s.task.duration / m;
+    const bool euler = row.transcription == Transcription::Euler;
+    double rule = 0.0, fromLaw = 0.0;
+    for (int j = 0; j < m; ++j) {
+        const VecX dq = pm.q.col(j + 1) - pm.q.col(j), dqd = pm.qd.col(j + 1) - pm.qd.col(j);
+        const VecX slopeQ =
+            euler ? VecX(pm.qd.col(j)) : VecX(0.5 * (pm.qd.col(j) + pm.qd.col(j + 1)));
+        const VecX slopeQd =
+            euler ? VecX(pm.qdd.col(j)) : VecX(0.5 * (pm.qdd.col(j) + pm.qdd.col(j + 1)));
+        rule = std::max({rule, (dq - h * slopeQ).cwiseAbs().maxCoeff(),
+                         (dqd - h * slopeQd).cwiseAbs().maxCoeff()});
+        const PrescribedSample law = prescribedLaw(s, j * h);
+        fromLaw = std::max(fromLaw, (pm.q.col(j) - law.q).cwiseAbs().maxCoeff());
+    }
+    VERIFY2(rule < 1e-14, argf("the rule missed by %1", rule));
+    const PrescribedSample goal = prescribedLaw(s, s.task.duration);
+    COMPARE(pm.q(0, m), goal.q(0));
+    VERIFY(std::fabs(pm.qd(0, 0)) < 1e-15 && std::fabs(pm.qd(0, m)) < 1e-14);
+    // euler is first order in h, the trapezoidal rule second: h = 0.048 s here
+    VERIFY2(fromLaw < (euler ? 0.02 : 1e-4), argf("%1 rad from the law", fromLaw));
+}
+
 MAXLOAD_TEST(elbowSwitchIsInfeasible) {
-    // MODEL.md: with the prescribed joint's torque limited too, gravity alone needs about
+    // docs/model.md: with the prescribed joint's torque limited too, gravity alone needs about
     // 11.8 N·m at the elbow against 6.67: infeasible even at zero load, said clearly.
     Scenario c = sc;
     c.task.limitPrescribedTorque = true;

@@ -567,9 +567,10 @@ private:
         if (!(converged && polished)) return Phase::Continue;
         res.history.push_back(best.m);
         finishWith(IlpStatus::Converged, ws.toTrajectory(best), ResultSource::Ilp,
-                   std::string("m_L and the trajectory stopped changing; ") +
-                       transcriptionName(ws.tr.kind()) + " defect polished to " +
-                       numberText(ws.defect(best), 2));
+                   // the defect itself is the result's check (SolutionChecks::defect), of
+                   // every joint: printed once, there
+                   std::string("m_L and the trajectory stopped changing; its ") +
+                       transcriptionName(ws.tr.kind()) + " defect polished (see the checks)");
         return Phase::Done;
     }
 

@@ -17,6 +17,10 @@ TimeLawValue evaluateTimeLaw(TimeLaw law, double u) {
     return {0, 0, 0};
 }
 
+bool accelerationIsLinear(TimeLaw law) {
+    return law == TimeLaw::Cubic;
+}
+
 const char* timeLawName(TimeLaw law) {
     return law == TimeLaw::Cubic ? "cubic" : "quintic";
 }

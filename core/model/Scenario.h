@@ -18,6 +18,9 @@ struct TimeLawValue {
 };
 TimeLawValue evaluateTimeLaw(TimeLaw law, double u);
 const char* timeLawName(TimeLaw law);
+/// Whether s'' is linear in u (the cubic law): the trapezoidal rule then integrates the law's
+/// own velocities and positions from its accelerations exactly, as nodes hold them.
+bool accelerationIsLinear(TimeLaw law);
 
 struct Task {
     Vec3 start = Vec3::Zero(); ///< tool point at t = 0, m
@@ -105,7 +108,7 @@ struct SolverSettings {
     double singularityThreshold = 1e-3; ///< |det J_a| below this is flagged near-singular
     double lpTimeLimit = 60.0;          ///< seconds per LP solve; a timed-out LP shrinks the radius
     /// Re-solve every LP with Clp and report the disagreement (maxload-cli solve --check-lps;
-    /// not a scene key): the oracle of issue 12. It does not change the run.
+    /// not a scene key): the Clp oracle of the LPs. It does not change the run.
     bool checkLps = false;
 };
 
@@ -128,7 +131,7 @@ struct Obstacle {
     Mat3 rotation = Mat3::Identity();
 };
 
-/// The scene's geometry (issue 5): link capsules, the floor, the load sphere and obstacles.
+/// The scene's geometry: link capsules, the floor, the load sphere and obstacles.
 /// Empty (no links, no obstacles, no floor) when the scene has no "geometry" section.
 struct SceneGeometry {
     double clearance = 0.0; ///< d_min, m: the required distance of every checked pair

@@ -87,8 +87,62 @@ PrescribedSample prescribedLaw(const Scenario& sc, double time) {
     return p;
 }
 
+namespace {
+/// The law's node velocities, scaled so that euler's rule q(j+1) = q(j) + h qd(j) ends at q1;
+/// qdd the velocities' forward differences, so both rules hold exactly.
+void eulerMotion(const VecX& v0, double q0, double q1, double h, PrescribedMotion& pm, int k) {
+    const int m = static_cast<int>(v0.size()) - 1;
+    const double travelled = h * v0.head(m).sum();
+    const VecX v = v0 * (travelled != 0.0 ? (q1 - q0) / travelled : 1.0);
+    pm.q(k, 0) = q0;
+    for (int j = 0; j < m; ++j) pm.q(k, j + 1) = pm.q(k, j) + h * v(j);
+    pm.q(k, m) = q1; // exact up to rounding; make it exact
+    pm.qd.row(k) = v.transpose();
+    for (int j = 0; j < m; ++j) pm.qdd(k, j) = (v(j + 1) - v(j)) / h;
+    pm.qdd(k, m) = pm.qdd(k, m - 1);
+}
+
+/// trapezoidal, for a law whose acceleration is linear (the cubic): the law's node velocities,
+/// the positions the rule integrates from them, and the law's accelerations, all scaled so
+/// that q ends at q1. The velocity rule then holds exactly, as it does for the free joints.
+void linearAccelerationMotion(const VecX& v0, const VecX& a0, double q0, double q1, double h,
+                              PrescribedMotion& pm, int k) {
+    const int m = static_cast<int>(v0.size()) - 1;
+    const double travelled = 0.5 * h * (v0.head(m).sum() + v0.tail(m).sum());
+    const double scale = travelled != 0.0 ? (q1 - q0) / travelled : 1.0;
+    const VecX v = v0 * scale, a = a0 * scale;
+    pm.q(k, 0) = q0;
+    for (int j = 0; j < m; ++j) pm.q(k, j + 1) = pm.q(k, j) + 0.5 * h * (v(j) + v(j + 1));
+    pm.q(k, m) = q1; // exact up to rounding; make it exact
+    pm.qd.row(k) = v.transpose();
+    pm.qdd.row(k) = a.transpose();
+}
+
+/// trapezoidal, for any other law (the quintic): the law's node accelerations, and the
+/// velocities and positions the rule integrates from them (qd(j+1) = qd(j) + h/2 (qdd(j) +
+/// qdd(j+1)), then the same for q), all scaled so that q ends at q1. The law's own velocities
+/// would miss the velocity rule where its acceleration is not linear (the quintic law's by
+/// 4.6e-5 rad/s on the paper's task). The laws' accelerations are odd about the middle of the
+/// motion, so the integrated velocity ends at rest.
+void integratedAccelerationMotion(const VecX& a0, double q0, double q1, double h,
+                                  PrescribedMotion& pm, int k) {
+    const int m = static_cast<int>(a0.size()) - 1;
+    VecX v(m + 1), q(m + 1);
+    v(0) = 0.0, q(0) = 0.0;
+    for (int j = 0; j < m; ++j) {
+        v(j + 1) = v(j) + 0.5 * h * (a0(j) + a0(j + 1));
+        q(j + 1) = q(j) + 0.5 * h * (v(j) + v(j + 1));
+    }
+    v(m) = 0.0; // rest at the goal: zero up to rounding, by the law's symmetry
+    const double scale = q(m) != 0.0 ? (q1 - q0) / q(m) : 1.0;
+    pm.q.row(k) = (q0 + scale * q.array()).transpose();
+    pm.q(k, m) = q1; // exact up to rounding; make it exact
+    pm.qd.row(k) = scale * v.transpose();
+    pm.qdd.row(k) = scale * a0.transpose();
+}
+} // namespace
+
 PrescribedMotion prescribedMotion(const Scenario& sc) {
-    const Transcription tr = sc.solver.transcription;
     const int m = sc.task.points;
     const double T = sc.task.duration, h = T / m;
     const int np = static_cast<int>(sc.model.prescribedJoints().size());
@@ -101,25 +155,12 @@ PrescribedMotion prescribedMotion(const Scenario& sc) {
             v(j) = (q1 - q0) * law.ds / T;
             a(j) = (q1 - q0) * law.dds / (T * T);
         }
-        // the travel the rule integrates from these velocities, scaled to the exact travel
-        const double travelled = tr == Transcription::Euler
-                                     ? h * v.head(m).sum()
-                                     : 0.5 * h * (v.head(m).sum() + v.tail(m).sum());
-        const double scale = travelled != 0.0 ? (q1 - q0) / travelled : 1.0;
-        v *= scale;
-        a *= scale;
-        pm.q(k, 0) = q0;
-        for (int j = 0; j < m; ++j)
-            pm.q(k, j + 1) =
-                pm.q(k, j) + (tr == Transcription::Euler ? h * v(j) : 0.5 * h * (v(j) + v(j + 1)));
-        pm.q(k, m) = q1; // exact up to rounding; make it exact
-        pm.qd.row(k) = v.transpose();
-        if (tr == Transcription::Euler) {
-            for (int j = 0; j < m; ++j) pm.qdd(k, j) = (v(j + 1) - v(j)) / h;
-            pm.qdd(k, m) = pm.qdd(k, m - 1);
-        } else {
-            pm.qdd.row(k) = a.transpose();
-        }
+        if (sc.solver.transcription == Transcription::Euler)
+            eulerMotion(v, q0, q1, h, pm, k);
+        else if (accelerationIsLinear(sc.task.timeLaw))
+            linearAccelerationMotion(v, a, q0, q1, h, pm, k);
+        else
+            integratedAccelerationMotion(a, q0, q1, h, pm, k);
     }
     return pm;
 }

@@ -51,11 +51,14 @@ TrajectorySample sampleTrajectory(const Trajectory& t, int j, double s);
 VecX positionAt(const Trajectory& t, int j, double s);
 
 /// The prescribed joints' motion at the nodes, in the transcription's discrete form of their
-/// time law: the law's velocities at the nodes, scaled so that the positions that the rule
-/// integrates from them end exactly at the end value. euler: q(j+1) = q(j) + h qd(j) and
-/// qdd(j) = (qd(j+1) - qd(j))/h; trapezoidal: q(j+1) = q(j) + h/2 (qd(j) + qd(j+1)) and qdd the
-/// law's accelerations, equally scaled (exact for the cubic law, whose acceleration is linear).
-/// So the prescribed joints start and end at rest and reach their end values exactly.
+/// time law, scaled so that the positions end exactly at the end value. euler: the law's
+/// velocities at the nodes, q(j+1) = q(j) + h qd(j) and qdd(j) = (qd(j+1) - qd(j))/h;
+/// trapezoidal: q(j+1) = q(j) + h/2 (qd(j) + qd(j+1)) and qd(j+1) = qd(j) + h/2 (qdd(j) +
+/// qdd(j+1)) with qdd the law's accelerations and qd the law's velocities where its
+/// acceleration is linear (the cubic law: the rule is exact for it), else the velocities the
+/// rule integrates from the accelerations (the quintic). So every law satisfies the
+/// transcription's rule exactly, as the free joints do, and the prescribed joints start and
+/// end at rest and reach their end values exactly (the law's own values to O(h^2)).
 struct PrescribedMotion {
     MatX q, qd, qdd; ///< n_p x (m+1)
 };
