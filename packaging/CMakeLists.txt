@@ -8,6 +8,14 @@ if(MAXLOAD_GUI) # the desktop app's integration
 endif()
 install(DIRECTORY ${PROJECT_SOURCE_DIR}/scenes/ DESTINATION ${CMAKE_INSTALL_DATADIR}/maxload/scenes
         FILES_MATCHING PATTERN "*.json")
+# The license, the machine-readable copyright (Debian's /usr/share/doc/PACKAGE/copyright) and the
+# documentation that the programs' messages point to (docs/method.md and the rest), in
+# share/doc/maxload: the package's name, where GNUInstallDirs' CMAKE_INSTALL_DOCDIR would take
+# the project's (share/doc/MaxLoad).
+set(MAXLOAD_INSTALL_DOCDIR ${CMAKE_INSTALL_DATAROOTDIR}/doc/maxload)
+install(FILES copyright ${PROJECT_SOURCE_DIR}/LICENSE DESTINATION ${MAXLOAD_INSTALL_DOCDIR})
+install(DIRECTORY ${PROJECT_SOURCE_DIR}/docs/ DESTINATION ${MAXLOAD_INSTALL_DOCDIR}/docs
+        FILES_MATCHING PATTERN "*.md" PATTERN "benchmarks.json" PATTERN "*.png")
 
 set(CPACK_PACKAGE_NAME "maxload")
 set(CPACK_PACKAGE_VENDOR "MaxLoad")

@@ -333,7 +333,7 @@ MAXLOAD_DATA_TEST(energyConserved, EnergyConservedRow,
 }
 
 MAXLOAD_TEST(staticGravityTorques) {
-    // MODEL.md: at the start pose, gravity alone needs about 11.8 N·m at the elbow.
+    // docs/model.md: at the start pose, gravity alone needs about 11.8 N·m at the elbow.
     const Trajectory t = initialTrajectory(sc);
     const VecX zero = VecX::Zero(4);
     const VecX g = inverseDynamics(sc.model, t.q.col(0), zero, zero, 0.0);

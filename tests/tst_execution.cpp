@@ -1,4 +1,4 @@
-// What makes a plan executable (issue 10): the closed-loop simulator against cases with a known
+// What makes a plan executable: the closed-loop simulator against cases with a known
 // answer, the transcriptions' linearizations against finite differences, torque reversals on
 // made-up series, and the bundled scenes' verdicts.
 

@@ -392,7 +392,7 @@ MAXLOAD_TEST(resultReportsClearance) {
 MAXLOAD_TEST(optimalTrajectoryKeepsClearance) {
     // The ILP with the linearized clearance rows: the initial straight path runs through the
     // crate, the optimal trajectory keeps d >= d_min at every node, and between the nodes (a 20x
-    // finer grid, joints interpolated linearly) within 1 mm of it (issue 5), because the ILP
+    // finer grid, joints interpolated linearly) within 1 mm of it, because the ILP
     // also checks 3 points inside every interval (geometry.samples_per_interval = 4). Measured:
     // 0.09 mm below d_min; with the nodes only (samples_per_interval = 1) 5.2 mm, with 2 1.1 mm.
     const Scenario sc = scenarioFromJson(geometryDocument(true)).scenario;

@@ -14,7 +14,7 @@ using namespace maxload;
 using namespace maxload::test;
 
 namespace {
-// eq. (51) with MODEL.md's conventions (l = 0.5, h = 0): written out independently.
+// eq. (51) with the conventions of docs/model.md (l = 0.5, h = 0): written out independently.
 Vec3 paperTool(const VecX& q) {
     const double l = 0.5, t0 = q(0), t1 = q(1), t2 = q(2), xb = q(3);
     const double r = l * (std::sin(t1) + std::sin(t1 + t2));
@@ -35,7 +35,7 @@ const Scenario& paper() {
 
 MAXLOAD_TEST(modelPoses) {
     const Scenario& sc = paper();
-    // MODEL.md's start and goal poses on the cos(theta0) < 0 branch
+    // The start and goal poses of docs/model.md, on the cos(theta0) < 0 branch
     const Trajectory t = initialTrajectory(sc);
     VecX qs(4), qg(4);
     qs << 4.14221, 0.50828, -2.35619, 0.37176;

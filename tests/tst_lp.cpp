@@ -336,7 +336,7 @@ MAXLOAD_TEST(interiorPointReferenceShift) {
     }
 }
 
-// Clp (issue 12): the small LPs' optima, their duals in the LP's own sense, infeasible and
+// Clp as an LP backend: the small LPs' optima, their duals in the LP's own sense, infeasible and
 // unbounded LPs told apart.
 MAXLOAD_TEST(clpSmallLps) {
     LpOptions clp;
@@ -425,7 +425,7 @@ MAXLOAD_DATA_TEST(clpEqualsSimplex, ClpEqualsSimplexRow,
           a.lp.iterations, a.lp.seconds, b.m, b.lp.iterations, b.lp.seconds);
 }
 
-// The certificate (issue 12) on an LP whose optimum and duals are known: max x + y,
+// The LP certificate on an LP whose optimum and duals are known: max x + y,
 // x + 2y <= 4, 3x + y <= 6, x, y >= 0 at x = (1.6, 1.2), y = (0.4, 0.2). The exact pair passes
 // with residuals and gap at rounding; each kind of defect shows in its own figure.
 MAXLOAD_TEST(certificateOfKnownOptimum) {

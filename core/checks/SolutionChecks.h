@@ -1,5 +1,5 @@
 #pragma once
-// The checks of MODEL.md ("Checks of a solution"), run on every result:
+// The checks of docs/model.md ("Checks of a solution"), run on every result:
 //  - dynamic consistency: the transcription's defect of the returned nodes (eq. 13 for euler);
 //  - the torque windows (less the task's reserve) at every control node, and the torques'
 //    reversals (chatter);

@@ -1,5 +1,5 @@
 #pragma once
-// Clearance of the robot, its load and its surroundings along a trajectory (issue 5): the
+// Clearance of the robot, its load and its surroundings along a trajectory: the
 // scene's link capsules and boxes, load sphere, floor, track and obstacles in one
 // CollisionWorld, posed at each node, and the closest distance of every checked pair:
 //   link - obstacle, load - obstacle, link - floor, load - floor, link - track except the links

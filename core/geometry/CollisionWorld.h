@@ -1,5 +1,5 @@
 #pragma once
-// Geometry for clearances (issue 5): convex collision shapes with poses, kept in one Bullet
+// Geometry for clearances: convex collision shapes with poses, kept in one Bullet
 // btCollisionWorld (double precision), and the closest points between any two of them.
 //
 // Distances come from Bullet's GJK (separated shapes) and EPA (penetrating shapes: negative

@@ -1,5 +1,6 @@
 #pragma once
-// Iterative Linear Programming (section 6 of the paper), globalized as MODEL.md requires.
+// Iterative Linear Programming (section 6 of the paper), globalized: the paper's plain iteration
+// does not converge on its example (docs/model.md).
 //
 // Each LP maximizes m_L about the current trajectory with the LINEARIZED EULER STEPS AS
 // EQUALITIES (eq. 14), so every LP is also a Newton correction of the dynamics (Newton-SLP).

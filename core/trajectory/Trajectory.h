@@ -1,6 +1,6 @@
 #pragma once
 // A discretized trajectory (nodes j = 0..m, h = T/m) as a value that can cross threads, and
-// the construction of the initial trajectory and its fixed-path load capacity (MODEL.md).
+// the construction of the initial trajectory and its fixed-path load capacity (docs/model.md).
 
 #include "model/Scenario.h"
 #include "scene/SceneError.h"
@@ -40,9 +40,9 @@ struct SingularityReport {
 };
 SingularityReport singularityReport(const Scenario& sc, const Trajectory& t);
 
-/// The initial trajectory of MODEL.md: the tool point on the straight line start -> goal with
-/// the rest-to-rest law, the redundancy function on the same law, joints by IK at every node
-/// (continued from the seed's branch) with rates and accelerations from eqs. (8)-(9).
+/// The initial trajectory of docs/model.md: the tool point on the straight line start -> goal
+/// with the rest-to-rest law, the redundancy function on the same law, joints by IK at every
+/// node (continued from the seed's branch) with rates and accelerations from eqs. (8)-(9).
 /// Throws ScenarioError naming the field for unreachable or singular points and joint limits.
 Trajectory initialTrajectory(const Scenario& sc, double loadMass = 0.0);
 
