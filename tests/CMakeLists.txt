@@ -149,3 +149,16 @@ if(APPSTREAMCLI AND MAXLOAD_GUI)
     add_test(NAME packaging_metainfo
              COMMAND ${APPSTREAMCLI} validate --no-net ${PROJECT_SOURCE_DIR}/packaging/org.maxload.MaxLoad.metainfo.xml)
 endif()
+
+# The figures the README and docs/ quote from runs agree with a fresh run, as printed
+# (tools/doc-figures: the fast ones here; the slow ones, written by hand with --slow, carry
+# their date). A changed result fails this until `tools/doc-figures --cli ... --write` is run.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+    add_test(NAME doc_figures
+             COMMAND ${Python3_EXECUTABLE} ${PROJECT_SOURCE_DIR}/tools/doc-figures
+                     --cli $<TARGET_FILE:maxload-cli> --check)
+    set_tests_properties(doc_figures PROPERTIES TIMEOUT 300)
+else()
+    message(WARNING "python3 not found: the doc_figures check is left out")
+endif()
