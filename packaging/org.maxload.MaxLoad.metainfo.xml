@@ -2,6 +2,7 @@
 <component type="desktop-application">
   <id>org.maxload.MaxLoad</id>
   <metadata_license>CC0-1.0</metadata_license>
+  <project_license>MIT</project_license>
   <name>MaxLoad</name>
   <summary>Heaviest load a mobile manipulator can carry between two points</summary>
   <description>
