@@ -170,6 +170,42 @@ private:
     bool help_ = false;
 };
 
+/// solve --help: every option of parseSolve's table.
+const char* const kSolveHelp =
+    R"(Usage: maxload-cli solve SCENE [options]
+
+Runs the Iterative Linear Programming method on the scene file SCENE (maximize m_L under
+DC-motor torque-speed limits, joint limits and end-state tolerances), prints one line per LP
+solve and a summary, and writes the optimal trajectory and a summary on request (docs/cli.md).
+
+Options:
+  --points M            number of intervals m                 (task.points)
+  --duration T          motion time T in s                    (task.duration)
+  --start X,Y,Z         start point of the tool in m          (task.start)
+  --goal X,Y,Z          goal point of the tool in m           (task.goal)
+  --set KEY=VALUE       override any scene value by its dotted path, e.g.
+                        --set joints.theta1.motor.K1=35 --set task.redundancy.beta.end=2*pi/5
+                        (array elements by name or index; VALUE is JSON or a bare word);
+                        may be repeated, applied in order with the options above
+  --lp condensed|sparse LP form: the paper's condensed eq. (45) (with the euler transcription and
+                        no torque smoothing, which it needs) or the sparse form (default)
+  --max-iterations N    cap on LP solves                      (solver.max_iterations)
+  --csv FILE            write the trajectory, one row per node (see docs/cli.md)
+  --json FILE           write the summary as JSON
+  -q, --quiet           print only the summary
+  -v, --verbose         under each LP, its certificate (primal and dual residuals, duality gap,
+                        each against the LP's own scale) and the backends it went through
+  --check-lps           solve every LP again with COIN-OR Clp and print the largest difference
+                        of the objectives (an oracle for the LP solvers; the run is unchanged)
+  -h, --help            print this text
+
+Exit status: 0 converged and every constraint met; 2 bad scene or arguments (the message names
+the field), or a task that cannot be set up; 3 infeasible, cancelled (Ctrl-C) or not converged;
+4 converged, but the result violates a constraint family beyond its tolerance (the verdict
+"constraints violated", the JSON's "constraints"). With 3 and 4 the best dynamically
+consistent result is still written, marked by "status" in the JSON.
+)";
+
 bool parseSolve(int argc, const char* const* argv, SolveArgs& a) {
     OptionTable t;
     auto set = [&](const char* path) {
@@ -212,6 +248,33 @@ bool parseSolve(int argc, const char* const* argv, SolveArgs& a) {
     return true;
 }
 
+/// sweep --help: every option of parseSweep's table.
+const char* const kSweepHelp =
+    R"(Usage: maxload-cli sweep SCENE --param PATH --from A --to B --steps N [--jobs N] [--csv FILE]
+                         [--set KEY=VALUE ...] [--quiet]
+
+One ILP per value of PATH, from A to B inclusive in N evenly spaced steps, each an independent
+run on a worker thread. Prints each point as it finishes, then the table in parameter order
+and a summary line (docs/cli.md).
+
+Options:
+  --param PATH          the scene value to sweep, by its dotted path as for --set
+                        (any numeric scene value: task.duration, task.redundancy.beta.end,
+                        joints.x_b.body.mass, joints.theta1.motor.K1, ...)
+  --from A              the first value
+  --to B                the last value
+  --steps N             number of values, 1 to 100000 (1: A alone)
+  --jobs N              worker threads, 1 to 256 (default: one per hardware thread)
+  --set KEY=VALUE       override a scene value at every point, before PATH; may be repeated
+  --csv FILE            write the table, one row per value (see docs/cli.md)
+  -q, --quiet           print only the table and the summary, not each point as it finishes
+  -h, --help            print this text
+
+Exit status: 0 every point converged with every constraint met; 2 bad scene, parameter or
+arguments (the message names the field); 3 a point did not converge (infeasible, cancelled, not
+converged, failed or not run); else 4 a point converged with a constraint family violated.
+)";
+
 bool parseSweep(int argc, const char* const* argv, SweepArgs& a) {
     OptionTable t;
     SweepSpec& s = a.spec;
@@ -237,6 +300,36 @@ bool parseSweep(int argc, const char* const* argv, SweepArgs& a) {
     routeOutputs({{"--csv", a.csv}});
     return true;
 }
+
+/// bench --help: every option of parseBench's table.
+const char* const kBenchHelp =
+    R"(Usage: maxload-cli bench SCENE [--points 50,100,200,400,800] [--condensed 50,100|none]
+                         [--condensed-iterations 3] [--sweep-steps 25] [--jobs 1,2] [--json FILE]
+                         [--lp-backends interior-point,clp,simplex|none]
+
+The figures of docs/benchmarks.md. For each m, the whole ILP of the sparse form in a child
+process: time per iteration (solve time / LP solves), LP and assembly times, LP size, peak
+resident memory; the condensed form's first LP solves beside it; a duration sweep on each job
+count, its speed-up and whether the results are identical.
+
+Options:
+  --points LIST         the m of the sparse form's runs, 2 to 20000 (default 50,100,200,400,800)
+  --condensed LIST|none the m of the condensed form's runs, 2 to 400 (default 50,100)
+  --condensed-iterations N
+                        LP solves of each condensed run, 1 to 1000 (default 3)
+  --sweep-steps N       points of the sweep of task.duration from 1.6 to 4.0 s, 0 to 10000
+                        (default 25; 0: no sweep)
+  --jobs LIST           the sweep's job counts, each 1 to 256 (default 1,2)
+  --json FILE           write the figures as JSON
+  --lp-backends LIST|none
+                        also the whole ILP on each named LP backend alone (interior-point,
+                        clp, simplex: solver.lp_method) at each m, with the default path's
+                        torque smoothing, beside the default path (default none: lp_solve's
+                        simplex is O(m^2) per LP)
+  -h, --help            print this text
+
+Exit status: 0 done; 2 bad scene or arguments; 3 cancelled (Ctrl-C).
+)";
 
 bool parseBench(int argc, const char* const* argv, BenchArgs& a) {
     OptionTable t;
@@ -274,15 +367,16 @@ CommandLine parseCommandLine(int argc, const char* const* argv) {
         return c;
     }
     bool parsed = false;
+    const char* help = nullptr; // the command's own, for its --help
     if (cmd == "solve")
-        parsed = parseSolve(argc, argv, c.solve), c.command = Command::Solve;
+        parsed = parseSolve(argc, argv, c.solve), c.command = Command::Solve, help = kSolveHelp;
     else if (cmd == "sweep")
-        parsed = parseSweep(argc, argv, c.sweep), c.command = Command::Sweep;
+        parsed = parseSweep(argc, argv, c.sweep), c.command = Command::Sweep, help = kSweepHelp;
     else if (cmd == "bench")
-        parsed = parseBench(argc, argv, c.bench), c.command = Command::Bench;
+        parsed = parseBench(argc, argv, c.bench), c.command = Command::Bench, help = kBenchHelp;
     else
         throw UsageError("unknown command '" + cmd + "' (solve, sweep or bench)");
-    if (!parsed) c.command = Command::Help;
+    if (!parsed) c.command = Command::Help, c.help = help;
     return c;
 }
 

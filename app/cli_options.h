@@ -12,9 +12,10 @@
 
 namespace maxload::cli {
 
-/// Exit status of every command: converged; bad scene or arguments; infeasible, cancelled or
-/// not converged.
-constexpr int kExitOk = 0, kExitBadInput = 2, kExitNotSolved = 3;
+/// Exit status of every command: converged (solve: and every constraint family met); bad scene
+/// or arguments; infeasible, cancelled or not converged; solve: converged, but the result
+/// violates a constraint family beyond its tolerance (IlpResult::constraints).
+constexpr int kExitOk = 0, kExitBadInput = 2, kExitNotSolved = 3, kExitViolated = 4;
 
 struct UsageError : std::runtime_error {
     using std::runtime_error::runtime_error;
@@ -63,6 +64,9 @@ struct BenchArgs {
 struct CommandLine {
     enum class Command { Help, Version, Solve, Sweep, Bench };
     Command command = Command::Help;
+    /// Command::Help: a command's own usage and options (solve --help), or null for the general
+    /// help (maxload-cli --help)
+    const char* help = nullptr;
     SolveArgs solve;
     SweepArgs sweep;
     BenchArgs bench;

@@ -136,6 +136,136 @@ MAXLOAD_TEST(unknownKeysWarn) {
     VERIFY(ls.warnings[0].message.find("unknown key") != std::string::npos);
 }
 
+// A misspelled key says what was meant: a required key that is missing names the near miss
+// the scene has beside it (the same key in other case, or a couple of letters off), and an
+// unknown key names the known key it is nearest to. A key far from every known one, or one
+// whose known key is there too, gets no guess.
+namespace {
+struct MisspelledKeyRow {
+    std::string object; ///< a JSON pointer in the paper scene
+    std::string from;   ///< the key renamed (empty: none)
+    std::string to;     ///< its new name, or a key added when `from` is empty
+    std::string pointer;
+    std::string message; ///< the whole message
+    bool error;          ///< an error (the scene refused), else a warning
+};
+} // namespace
+
+MAXLOAD_DATA_TEST(misspelledKeySuggested, MisspelledKeyRow,
+                  {{"missing K1 beside k1",
+                    {"/joints/1/motor", "K1", "k1", "/joints/1/motor/K1",
+                     "is missing; did you mean 'K1' (the scene has 'k1')?", true}},
+                   {"missing duration beside duraton",
+                    {"/task", "duration", "duraton", "/task/duration",
+                     "is missing; did you mean 'duration' (the scene has 'duraton')?", true}},
+                   {"missing redundancy entry beside Beta",
+                    {"/task/redundancy", "beta", "Beta", "/task/redundancy/beta",
+                     "is missing; did you mean 'beta' (the scene has 'Beta')?", true}},
+                   {"missing duration, nothing near",
+                    {"/task", "duration", "length", "/task/duration", "is missing", true}},
+                   {"unknown key near an absent one",
+                    {"/solver", "", "polish_defct", "/solver/polish_defct",
+                     "unknown key, ignored; did you mean 'polish_defect'?", false}},
+                   {"unknown key near a present one",
+                    {"/task", "", "durration", "/task/durration", "unknown key, ignored", false}},
+                   {"unknown key far from all",
+                    {"/task", "", "colour", "/task/colour", "unknown key, ignored", false}},
+                   {"unknown redundancy entry",
+                    {"/task/redundancy", "", "bta", "/task/redundancy/bta",
+                     "no redundancy function of that name, ignored", false}}}) {
+    Json doc = paperDocument();
+    Json& obj = doc[Json::json_pointer(row.object)];
+    if (row.from.empty()) {
+        obj[row.to] = obj.contains("start") ? obj["start"] : Json(1e-10);
+    } else {
+        obj[row.to] = obj[row.from];
+        obj.erase(row.from);
+    }
+    std::vector<SceneIssue> issues;
+    try {
+        issues = scenarioFromJson(doc).warnings;
+        VERIFY2(!row.error, "the scene was accepted");
+    } catch (const ScenarioError& e) {
+        VERIFY2(row.error, e.what());
+        issues = e.issues();
+    }
+    bool found = false;
+    std::string all;
+    for (const auto& is : issues) {
+        found = found || (is.pointer == row.pointer && is.message == row.message);
+        all += is.text() + "\n";
+    }
+    VERIFY2(found, all);
+}
+
+// A --set path that goes wrong says what is there instead: the keys of the object where it
+// stopped, or the names of the array's elements; the sweep's parameter check says the same.
+MAXLOAD_TEST(overridePathListsWhatIsThere) {
+    struct Case {
+        std::string path, pointer, message;
+    };
+    const std::vector<Case> cases{
+        {"task.end_tolerence.position", "/task",
+         "--set task.end_tolerence.position: /task has no key 'end_tolerence'; its keys: start, "
+         "goal, duration, points, time_law, redundancy, branch, end_tolerance, "
+         "limit_prescribed_torque, max_load, torque_reserve"},
+        {"joints.elbow.motor.K1", "/joints",
+         "--set joints.elbow.motor.K1: /joints has no element named 'elbow'; the joints are "
+         "theta0, theta1, theta2, x_b (or 0 to 3 by index)"},
+        {"joints.7.motor.K1", "/joints",
+         "--set joints.7.motor.K1: /joints has no element named '7'; the joints are theta0, "
+         "theta1, theta2, x_b (or 0 to 3 by index)"},
+        {"redundancy.gamma.offset", "/redundancy",
+         "--set redundancy.gamma.offset: /redundancy has no element named 'gamma'; the "
+         "redundancy functions are beta (or 0 by index)"},
+        {"tsk.duration", "",
+         "--set tsk.duration: the scene has no key 'tsk'; its keys: format_version, name, "
+         "description, gravity, joints, tool, redundancy, task, solver"},
+    };
+    for (const Case& c : cases) {
+        Json doc = paperDocument();
+        try {
+            applyOverride(doc, c.path, "1");
+            FAIL("accepted " + c.path);
+        } catch (const ScenarioError& e) {
+            COMPARE(e.issues().size(), size_t(1));
+            COMPARE(e.issues()[0].pointer, c.pointer);
+            COMPARE(e.issues()[0].message, c.message);
+        }
+    }
+    std::string deepest = "unset";
+    COMPARE(pathProblem(paperDocument(), "joints.elbow.motor.K1", deepest),
+            std::string("has no element named 'elbow'; the joints are theta0, theta1, theta2, x_b "
+                        "(or 0 to 3 by index)"));
+    COMPARE(deepest, std::string("/joints"));
+    VERIFY(contains(pathProblem(paperDocument(), "tsk.duration", deepest),
+                    "has no key 'tsk'; its keys: format_version, name,"));
+    COMPARE(deepest, std::string("")); // the whole scene: not "/", which names the key ""
+}
+
+// A problem of the whole scene is printed as docs/cli.md and docs/scene-format.md write it:
+// "the scene: ...", never the pointer "/" (which would name a key "").
+MAXLOAD_TEST(wholeScenePrintedAsTheScene) {
+    COMPARE((SceneIssue{"", "cannot open"}.text()), std::string("the scene: cannot open"));
+    COMPARE((SceneIssue{"/task", "is missing"}.text()), std::string("/task: is missing"));
+    try {
+        readSceneFile(scenePath("does-not-exist.json"));
+        FAIL("accepted");
+    } catch (const ScenarioError& e) {
+        VERIFY2(std::string(e.what()).rfind("the scene: cannot open scene file", 0) == 0, e.what());
+    }
+    Json doc = paperDocument();
+    try {
+        applyOverride(doc, "tsk.duration", "1");
+        FAIL("accepted");
+    } catch (const ScenarioError& e) {
+        VERIFY2(std::string(e.what()).rfind("the scene: --set tsk.duration: the scene has no key "
+                                            "'tsk'",
+                                            0) == 0,
+                e.what());
+    }
+}
+
 // Each row edits the paper scene at a dotted path (empty value: remove the key) and expects an
 // error at `pointer` whose message contains `message`.
 namespace {
@@ -346,7 +476,8 @@ MAXLOAD_DATA_TEST(hostileFiles, HostileFilesRow,
                    {"/dev/urandom", {"/dev/urandom", "", "not a regular file"}},
                    {"a FIFO", {"fifo", "", "not a regular file"}},
                    {"a directory", {"directory", "", "is a directory"}},
-                   {"17 MiB", {"large", "", "larger than 16 MiB"}}}) {
+                   {"17 MiB", {"large", "", "larger than 16 MiB"}},
+                   {"700,000 keys in one object", {"wide", "/task", "has more than 10000 keys"}}}) {
     TemporaryDir dir;
     std::string path = row.kind;
     auto write = [&](const std::string& text) {
@@ -366,6 +497,10 @@ MAXLOAD_DATA_TEST(hostileFiles, HostileFilesRow,
         VERIFY(::mkfifo(path.c_str(), 0600) == 0);
     } else if (row.kind == "directory") {
         path = dir.path();
+    } else if (row.kind == "wide") { // took the parser 9 minutes, a 10 MB file
+        std::string t = "{\"format_version\": 1, \"task\": {";
+        for (size_t k = 0; k < 700000; ++k) t += (k ? ",\"k" : "\"k") + std::to_string(k) + "\": 1";
+        write(t + "}}");
     } else if (row.kind == "large") {
         write("{\"format_version\": 1, \"name\": \"" + std::string(17u << 20, 'x') + "\"}");
     }

@@ -1,6 +1,6 @@
 #pragma once
 // The main window: open a scene, run the ILP on a worker thread, watch m_L grow, read the
-// result and its checks. (The editors, result charts and 3D view of issue 3 build on this.)
+// result and its checks. (The scene editors, the result charts and the 3D view build on this.)
 
 #include "SolverRunner.h"
 #include "model/Scenario.h"

@@ -1,9 +1,10 @@
 #pragma once
-// The scene's obstacles as a table (issue 5): name, shape, position, yaw and size, one row each,
-// with units; add, remove, move (edit the position) and resize (edit the size), and the
-// required clearance d_min above it. Every edit goes through the scene editor, so the core
-// validates it and it is undoable like any other. Adding the first obstacle to a scene without
-// a "geometry" section creates one (link capsules, load sphere, d_min) and says so.
+// The scene's obstacles as a table (the Obstacles editor of the Scenario dock): name, shape,
+// position, yaw and size, one row each, with units; add, remove, move (edit the position) and
+// resize (edit the size), and the required clearance d_min above it. Every edit goes through
+// the scene editor, so the core validates it and it is undoable like any other. Adding the
+// first obstacle to a scene without a "geometry" section creates one (link capsules, load
+// sphere, d_min) and says so.
 
 #include "scene/SceneLoader.h"
 

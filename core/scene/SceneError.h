@@ -10,8 +10,9 @@ namespace maxload {
 struct SceneIssue {
     std::string pointer; ///< e.g. "/joints/1/motor/K1"; "" for the whole document
     std::string message; ///< what is wrong, in plain words
+    /// "POINTER: message"; the whole document is written "the scene" (docs/scene-format.md)
     std::string text() const {
-        return (pointer.empty() ? std::string("scene") : pointer) + ": " + message;
+        return (pointer.empty() ? std::string("the scene") : pointer) + ": " + message;
     }
 };
 

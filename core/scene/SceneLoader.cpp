@@ -4,11 +4,14 @@
 #include "scene/Expression.h"
 
 #include <Eigen/Eigenvalues>
+#include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
 #include <functional>
 #include <initializer_list>
+#include <map>
 #include <optional>
 #include <set>
 #include <sstream>
@@ -55,6 +58,80 @@ const char* typeName(const Json& v) {
     default:
         return "an unsupported value";
     }
+}
+
+/// The edit distance of two keys with case ignored, a swap of two neighbours counting as one
+/// edit (the optimal string alignment distance).
+size_t keyDistance(const std::string& a, const std::string& b) {
+    const auto low = [](char c) {
+        return static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    };
+    const size_t n = a.size(), m = b.size();
+    std::vector<std::vector<size_t>> d(n + 1, std::vector<size_t>(m + 1, 0));
+    for (size_t i = 0; i <= n; ++i) d[i][0] = i;
+    for (size_t j = 0; j <= m; ++j) d[0][j] = j;
+    for (size_t i = 1; i <= n; ++i)
+        for (size_t j = 1; j <= m; ++j) {
+            const size_t cost = low(a[i - 1]) == low(b[j - 1]) ? 0 : 1;
+            d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + cost});
+            if (i > 1 && j > 1 && low(a[i - 1]) == low(b[j - 2]) && low(a[i - 2]) == low(b[j - 1]))
+                d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
+        }
+    return d[n][m];
+}
+
+/// Whether the key `typed` is a near miss of the key `meant`: the same but for case, or a few
+/// edits off for its length (two from 6 characters, one from 3, none below: "K1" and "K2" are
+/// both keys). -1: no, else the distance.
+int nearMiss(const std::string& typed, const std::string& meant) {
+    const size_t longer = std::max(typed.size(), meant.size());
+    if (longer - std::min(typed.size(), meant.size()) > 2) return -1; // (and a huge key is cheap)
+    const size_t d = keyDistance(typed, meant);
+    return d <= std::min<size_t>(2, meant.size() / 3) ? static_cast<int>(d) : -1;
+}
+
+/// At most this many keys or names are listed in a message (a stranger's file may have millions).
+constexpr size_t kMaxListed = 24;
+
+/// The object's keys as a message lists them: "start, goal, duration".
+std::string keyList(const Json& obj) {
+    std::string s;
+    size_t k = 0;
+    for (auto it = obj.begin(); it != obj.end(); ++it, ++k) {
+        if (k == kMaxListed) {
+            s += ", ... (" + std::to_string(obj.size()) + " keys)";
+            break;
+        }
+        s += (k > 0 ? ", " : "") + it.key();
+    }
+    return s;
+}
+
+/// An array's elements as a message names them, by the array's key `key`: "the joints are
+/// theta0, theta1 (or 0 to 1 by index)".
+std::string elementList(const Json& arr, const std::string& key) {
+    if (arr.empty()) return "the array is empty";
+    const std::string what = key == "joints"       ? "joints"
+                             : key == "redundancy" ? "redundancy functions"
+                             : key == "obstacles"  ? "obstacles"
+                             : key == "links"      ? "links"
+                                                   : "elements";
+    const std::string byIndex =
+        arr.size() == 1 ? "0 by index" : "0 to " + std::to_string(arr.size() - 1) + " by index";
+    std::string names;
+    bool named = false;
+    for (size_t i = 0; i < arr.size(); ++i) {
+        if (i == kMaxListed) {
+            names += ", ...";
+            break;
+        }
+        const Json& e = arr[i];
+        const bool hasName = e.is_object() && e.contains("name") && e["name"].is_string();
+        named = named || hasName;
+        names += (i > 0 ? ", " : "") + (hasName ? e["name"].get<std::string>() : std::to_string(i));
+    }
+    if (!named) return "the " + what + " have no names: " + byIndex;
+    return "the " + what + " are " + names + " (or " + byIndex + ")";
 }
 
 /// A physically meaningful range of a scene number: the loader refuses a value outside it with
@@ -114,18 +191,35 @@ public:
         return false;
     }
 
+    /// The keys the object at `ptr` may have (checkKeys says them), for the guesses at a typo.
+    void knownKeys(const std::string& ptr, std::vector<std::string> keys) {
+        known_[ptr] = std::move(keys);
+    }
+
+    /// Warns of each key of `obj` not in `known`, naming the known key it is a near miss of
+    /// (one the object lacks: "duraton" beside "duration" is a second key, not a typo).
     void checkKeys(const Json& obj, const std::string& ptr,
                    std::initializer_list<const char*> known) {
+        knownKeys(ptr, std::vector<std::string>(known.begin(), known.end()));
         const std::set<std::string> k(known.begin(), known.end());
-        for (auto it = obj.begin(); it != obj.end(); ++it)
-            if (!k.count(it.key())) warn(child(ptr, it.key()), "unknown key, ignored");
+        for (auto it = obj.begin(); it != obj.end(); ++it) {
+            if (k.count(it.key())) continue;
+            const std::string* meant = nullptr;
+            int best = -1;
+            for (const std::string& m : known_[ptr])
+                if (const int d = nearMiss(it.key(), m);
+                    d >= 0 && !obj.contains(m) && (best < 0 || d < best))
+                    meant = &m, best = d;
+            warn(child(ptr, it.key()),
+                 "unknown key, ignored" + (meant ? "; did you mean '" + *meant + "'?" : ""));
+        }
     }
 
     const Json* member(const Json& obj, const std::string& ptr, const char* key, bool required) {
         if (!obj.is_object()) return nullptr;
         auto it = obj.find(key);
         if (it == obj.end()) {
-            if (required) error(child(ptr, key), "is missing");
+            if (required) error(child(ptr, key), "is missing" + typoOf(obj, ptr, key));
             return nullptr;
         }
         return &*it;
@@ -286,6 +380,26 @@ public:
         }
         return R;
     }
+
+private:
+    /// For a missing required `key`: the unknown key of `obj` that is its nearest near miss, as
+    /// "; did you mean 'K1' (the scene has 'k1')?"; "" if there is none.
+    std::string typoOf(const Json& obj, const std::string& ptr, const std::string& key) const {
+        const auto known = known_.find(ptr);
+        const auto isKnown = [&](const std::string& k) {
+            return known != known_.end() &&
+                   std::find(known->second.begin(), known->second.end(), k) != known->second.end();
+        };
+        std::string typed;
+        int best = -1;
+        for (auto it = obj.begin(); it != obj.end(); ++it)
+            if (const int d = nearMiss(it.key(), key);
+                d >= 0 && !isKnown(it.key()) && (best < 0 || d < best))
+                typed = it.key(), best = d;
+        return best < 0 ? "" : "; did you mean '" + key + "' (the scene has '" + typed + "')?";
+    }
+
+    std::map<std::string, std::vector<std::string>> known_; ///< by the object's pointer
 };
 
 double limitValue(Reader& rd, const Json& lim, const std::string& ptr, const char* key,
@@ -318,6 +432,12 @@ public:
             frames_.push_back({event == E::array_start, 0, {}});
             break;
         case E::key:
+            // an ordered object looks a key up by a linear search, so a million keys in one
+            // object (a 10 MB file) would take the parser minutes
+            if (++frames_.back().index > kMaxObjectKeys)
+                throw ScenarioError(pointer(frames_.size() - 1),
+                                    "has more than " + std::to_string(kMaxObjectKeys) +
+                                        " keys (a scene's objects have a few dozen)");
             frames_.back().key = parsed.get<std::string>();
             break;
         case E::object_end:
@@ -335,15 +455,20 @@ public:
 private:
     struct Frame {
         bool array;
-        size_t index;
+        size_t index; ///< an array's element, or the number of an object's keys so far
         std::string key;
     };
     void next() {
         if (!frames_.empty() && frames_.back().array) ++frames_.back().index;
     }
-    std::string pointer() const {
+    /// Where the parser is: the pointer through the first `frames` containers (all of them by
+    /// default; one fewer names the innermost container itself).
+    std::string pointer(size_t frames = size_t(-1)) const {
         std::string p = base_;
-        for (const auto& f : frames_) p = f.array ? child(p, f.index) : child(p, f.key);
+        for (size_t k = 0; k < std::min(frames, frames_.size()); ++k) {
+            const Frame& f = frames_[k];
+            p = f.array ? child(p, f.index) : child(p, f.key);
+        }
         return p;
     }
     std::string base_; ///< where the parsed text goes in the scene (a --set value's field)
@@ -424,7 +549,8 @@ namespace {
 Json* step(Json& node, const std::string& seg, bool last, std::string& ptr, std::string& why) {
     if (node.is_object()) {
         if (!node.contains(seg) && !last) {
-            why = "has no key '" + seg + "'";
+            why = "has no key '" + seg + "'" +
+                  (node.empty() ? std::string("; it is empty") : "; its keys: " + keyList(node));
             return nullptr;
         }
         ptr = child(ptr, seg);
@@ -444,7 +570,8 @@ Json* step(Json& node, const std::string& seg, bool last, std::string& ptr, std:
                 return &node[i];
             }
         }
-        why = "has no element named '" + seg + "'";
+        why = "has no element named '" + seg + "'; " +
+              elementList(node, ptr.substr(ptr.rfind('/') + 1));
         return nullptr;
     }
     why = "is not an object or array";
@@ -477,9 +604,7 @@ std::string pathProblem(const Json& doc, const std::string& dottedPath, std::str
         if (segs[k].empty()) return "has an empty path segment";
         node = step(*node, segs[k], k + 1 == segs.size(), deepest, why);
     }
-    if (node) return "";
-    if (deepest.empty()) deepest = "/";
-    return why;
+    return node ? "" : why; // (deepest "": the whole scene)
 }
 
 std::string pointerOfPath(const Json& doc, const std::string& dottedPath) {
@@ -500,10 +625,9 @@ void applyOverride(Json& doc, const std::string& dottedPath, const std::string& 
     std::string ptr, why;
     for (size_t k = 0; k < segs.size(); ++k) {
         Json* next = step(*node, segs[k], k + 1 == segs.size(), ptr, why);
-        if (!next)
-            throw ScenarioError(ptr.empty() ? "/" : ptr, "--set " + dottedPath + ": " +
-                                                             (ptr.empty() ? "the scene" : ptr) +
-                                                             " " + why);
+        if (!next) // ("": the whole scene, which SceneIssue::text() writes "the scene")
+            throw ScenarioError(ptr, "--set " + dottedPath + ": " +
+                                         (ptr.empty() ? "the scene" : ptr) + " " + why);
         node = next;
     }
     try {
@@ -1031,6 +1155,9 @@ void readTaskRedundancy(Reader& rd, const Json& tj, const std::string& p,
     T.redundancyEnd.assign(red.size(), 0.0);
     const Json* rj = rd.member(tj, p, "redundancy", !red.empty());
     if (rj && rd.isObject(*rj, "/task/redundancy")) {
+        std::vector<std::string> names;
+        for (const auto& g : red) names.push_back(g.name);
+        rd.knownKeys("/task/redundancy", std::move(names));
         for (auto it = rj->begin(); it != rj->end(); ++it) {
             bool found = false;
             for (const auto& g : red) found = found || g.name == it.key();

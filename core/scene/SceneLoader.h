@@ -1,7 +1,8 @@
 #pragma once
 // Scene files: versioned JSON <-> Scenario. Every error names its field by JSON pointer; all
 // errors of a document are reported together. Unknown keys are warnings (a newer file or a
-// typo), never silently accepted. See docs/scene-format.md.
+// typo), never silently accepted; a near miss of a known key is named as the likely typo.
+// See docs/scene-format.md.
 
 #include "model/Scenario.h"
 #include "scene/SceneError.h"
@@ -23,6 +24,8 @@ struct LoadedScenario {
 
 /// Containers nested deeper than this are refused (the pointer names the first such value).
 constexpr int kMaxSceneDepth = 64;
+/// Objects with more keys than this are refused (a scene's objects have a few dozen).
+constexpr size_t kMaxObjectKeys = 10000;
 /// Scene files larger than this are refused without reading further.
 constexpr size_t kMaxSceneBytes = size_t(16) << 20;
 /// Parse JSON text; a syntax error becomes a ScenarioError naming line and column, a value
@@ -34,7 +37,8 @@ Json readSceneFile(const std::string& path);
 
 /// Set the value at a dotted path ("joints.theta1.motor.K1"); array elements are addressed by
 /// their "name" or by index. The value is read as JSON when it parses, else as a string (so
-/// "2*pi/5" and "sparse" work unquoted). Throws ScenarioError naming the path.
+/// "2*pi/5" and "sparse" work unquoted). Throws ScenarioError naming the path, where it stopped
+/// and the keys (or the elements' names) there.
 void applyOverride(Json& doc, const std::string& dottedPath, const std::string& value);
 
 /// Build and validate the scenario. Throws ScenarioError with every problem found.
@@ -48,8 +52,9 @@ Json parseSceneValue(const std::string& text, const std::string& pointer);
 /// JSON pointer of a dotted path in this document ("task.duration" -> "/task/duration").
 std::string pointerOfPath(const Json& doc, const std::string& dottedPath);
 /// Why a dotted path names nothing in this document: `deepest` is set to the pointer of the
-/// last element it reaches ("/" for the document) and the text says what that element lacks
-/// ("has no element named 'elbow'"); empty when the path exists.
+/// last element it reaches ("" for the document) and the text says what that element lacks and
+/// what it has ("has no element named 'elbow'; the joints are theta0, ..."); empty when the
+/// path exists.
 std::string pathProblem(const Json& doc, const std::string& dottedPath, std::string& deepest);
 
 } // namespace maxload
