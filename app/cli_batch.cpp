@@ -95,16 +95,19 @@ int sweepCommand(const SweepArgs& args, const std::atomic<bool>& cancel) {
         &cancel);
     std::printf("\n  %14s  %-13s  %12s  %12s  %5s  %16s\n", spec.parameter.c_str(), "status",
                 "m_L [kg]", "initial [kg]", "LPs", "closed loop [mm]");
-    int notConverged = 0;
+    int notConverged = 0, violated = 0;
     for (const auto& p : r.points) {
         const std::string loop = !p.ran ? "" : fmtDeviation(p.trackingDeviation, p.executable);
         std::printf("  %14.6g  %-13s  %12.6f  %12.6f  %5d  %16s\n", p.value,
                     p.ran ? ilpStatusName(p.status) : "not run", p.loadMass, p.initialCapacity,
                     p.lpSolves, loop.c_str());
         notConverged += !(p.ran && p.status == IlpStatus::Converged);
+        violated += p.ran && p.status == IlpStatus::Converged && !p.constraintsMet;
     }
-    std::printf("sweep: %zu points in %.3f s with %d job(s)%s; %d not converged\n", r.points.size(),
+    std::printf("sweep: %zu points in %.3f s with %d job(s)%s; %d not converged", r.points.size(),
                 r.seconds, r.jobs, r.cancelled ? " (cancelled)" : "", notConverged);
+    if (violated > 0) std::printf("; %d converged with a constraint violated", violated);
+    std::printf("\n");
     if (!csv.empty()) {
         try {
             writeOutput(csv, sweepCsv(spec, r));
@@ -113,7 +116,7 @@ int sweepCommand(const SweepArgs& args, const std::atomic<bool>& cancel) {
             return kExitBadInput;
         }
     }
-    return notConverged == 0 ? kExitOk : kExitNotSolved;
+    return notConverged > 0 ? kExitNotSolved : violated > 0 ? kExitViolated : kExitOk;
 }
 
 // ---- bench ------------------------------------------------------------------------------

@@ -1,7 +1,8 @@
 // maxload-cli: the headless face of the engine, for batch studies and tests.
-//   maxload-cli solve SCENE [options]      see --help
-// Exit codes: 0 converged; 2 bad scene or arguments; 3 infeasible, cancelled or not converged
-// (the best dynamically consistent result is still written, marked).
+//   maxload-cli solve SCENE [options]      see --help, and solve --help (sweep, bench alike)
+// Exit codes: 0 converged (and every constraint met); 2 bad scene or arguments; 3 infeasible,
+// cancelled or not converged; 4 converged, but the result violates a constraint family beyond
+// its tolerance (solve; the best dynamically consistent result is still written, marked).
 
 #include "cli_batch.h"
 #include "cli_options.h"
@@ -29,6 +30,7 @@ namespace {
 using cli::kExitBadInput;
 using cli::kExitNotSolved;
 using cli::kExitOk;
+using cli::kExitViolated;
 using cli::SolveArgs;
 using cli::writeOutput;
 
@@ -47,6 +49,7 @@ Usage:
   maxload-cli bench SCENE [--points 50,100,200,400,800] [--condensed 50,100|none]
                     [--condensed-iterations 3] [--sweep-steps 25] [--jobs 1,2] [--json FILE]
                     [--lp-backends interior-point,clp,simplex|none]
+  maxload-cli solve|sweep|bench --help    (that command's own options)
   maxload-cli --help | --version
 
 Runs the Iterative Linear Programming method (maximize m_L under DC-motor torque-speed limits,
@@ -73,9 +76,9 @@ Options:
                         of the objectives (an oracle for the LP solvers; the run is unchanged)
 
 sweep: one ILP per value of PATH (any numeric scene value: task.duration,
-  task.redundancy.beta.end, base.mass, joints.theta1.motor.K1, ...), from A to B inclusive
-  in N evenly spaced steps, on --jobs worker threads (default: one per hardware thread).
-  Prints each point as it finishes, then the table; --csv writes it (docs/cli.md).
+  task.redundancy.beta.end, joints.x_b.body.mass, joints.theta1.motor.K1, ...), from A to B
+  inclusive in N evenly spaced steps, on --jobs worker threads (default: one per hardware
+  thread). Prints each point as it finishes, then the table; --csv writes it (docs/cli.md).
 
 bench: the figures of docs/benchmarks.md. For each m, the whole ILP of the sparse form in a
   child process: time per iteration (solve time / LP solves), LP and assembly times, LP size,
@@ -87,7 +90,9 @@ bench: the figures of docs/benchmarks.md. For each m, the whole ILP of the spars
 
 Exit status: 0 converged (sweep: every point); 2 bad scene or arguments (the message names
 the field); 3 infeasible, cancelled (Ctrl-C) or not converged: the best dynamically
-consistent result is still written, marked by "status" in the JSON.
+consistent result is still written, marked by "status" in the JSON; 4 converged (sweep: every
+point), but a result violates a constraint family beyond its tolerance ("constraints
+violated").
 )";
 
 void printIteration(const IterationReport& it) {
@@ -126,6 +131,16 @@ int writeFailure(const SolveArgs& args, const Scenario& sc, const std::string& m
         std::cerr << "maxload-cli: " << e.what() << "\n";
     }
     return kExitNotSolved;
+}
+
+/// The exit status of a solve's result: 0 converged with every constraint family within its
+/// tolerance (the report's "constraints met"), 4 converged but a family's check failed, 3 not
+/// converged (infeasible, cancelled, not converged, failed).
+int exitCodeFor(const IlpResult& r) {
+    if (r.status != IlpStatus::Converged) return kExitNotSolved;
+    for (const FamilyCheck& c : r.constraints)
+        if (!c.passed) return kExitViolated;
+    return kExitOk;
 }
 
 /// maxload-cli solve: the scene loaded with the overrides, the ILP with its per-LP table, the
@@ -191,7 +206,7 @@ int solveCommand(const SolveArgs& args) {
         std::cerr << "maxload-cli: " << e.what() << "\n";
         return kExitBadInput;
     }
-    return r.status == IlpStatus::Converged ? kExitOk : kExitNotSolved;
+    return exitCodeFor(r);
 }
 
 /// A usage error as docs/cli.md prints it.
@@ -211,7 +226,7 @@ int main(int argc, char** argv) {
     using Command = cli::CommandLine::Command;
     switch (line.command) {
     case Command::Help:
-        std::cout << kHelp;
+        std::cout << (line.help ? line.help : kHelp);
         return kExitOk;
     case Command::Version:
         std::cout << "maxload-cli " << MAXLOAD_VERSION << "\n";

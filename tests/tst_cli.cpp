@@ -6,13 +6,17 @@
 #include "Process.h"
 #include "TestSupport.h"
 
+#include "scene/Expression.h"
+
 #include <nlohmann/json.hpp>
 
 #include <csignal>
 #include <filesystem>
 #include <fstream>
 #include <numbers>
+#include <optional>
 #include <regex>
+#include <set>
 #include <sstream>
 #include <sys/stat.h>
 
@@ -91,6 +95,108 @@ MAXLOAD_TEST(help) {
     VERIFY(contains(r.out, "--lp condensed|sparse"));
 }
 
+// Each command's --help prints that command's usage and every one of its options, and none of
+// the other commands' (not the general help); exit 0, before anything is checked.
+namespace {
+struct CommandHelpRow {
+    Args args;
+    Args own;    ///< the usage line and every option of the command
+    Args others; ///< options of the other commands only
+};
+std::vector<Named<CommandHelpRow>> commandHelpRows() {
+    const Args solveOwn{"Usage: maxload-cli solve SCENE [options]",
+                        "--points M",
+                        "--duration T",
+                        "--start X,Y,Z",
+                        "--goal X,Y,Z",
+                        "--set KEY=VALUE",
+                        "--lp condensed|sparse",
+                        "--max-iterations N",
+                        "--csv FILE",
+                        "--json FILE",
+                        "-q, --quiet",
+                        "-v, --verbose",
+                        "--check-lps",
+                        "-h, --help",
+                        "4 converged, but"};
+    const Args sweepOwn{"Usage: maxload-cli sweep SCENE --param PATH --from A --to B --steps N",
+                        "--param PATH",
+                        "--from A",
+                        "--to B",
+                        "--steps N",
+                        "--jobs N",
+                        "--set KEY=VALUE",
+                        "--csv FILE",
+                        "-q, --quiet",
+                        "-h, --help"};
+    const Args benchOwn{"Usage: maxload-cli bench SCENE",
+                        "--points LIST",
+                        "--condensed LIST|none",
+                        "--condensed-iterations N",
+                        "--sweep-steps N",
+                        "--jobs LIST",
+                        "--json FILE",
+                        "--lp-backends LIST|none",
+                        "-h, --help"};
+    const Args solveOnly{"--check-lps", "--verbose", "--max-iterations", "--duration"};
+    const Args sweepOnly{"--param", "--from", "--steps"};
+    const Args benchOnly{"--points 50,100", "--lp-backends", "--sweep-steps", "--condensed"};
+    std::vector<Named<CommandHelpRow>> rows;
+    for (const char* h : {"--help", "-h"}) {
+        rows.push_back({argf("solve %1", h), {{"solve", h}, solveOwn, sweepOnly + benchOnly}});
+        rows.push_back({argf("sweep %1", h), {{"sweep", h}, sweepOwn, solveOnly + benchOnly}});
+        rows.push_back({argf("bench %1", h), {{"bench", h}, benchOwn, solveOnly + sweepOnly}});
+    }
+    // after a scene and other options too, even a bad one: the help is all that is done
+    rows.push_back({"solve SCENE --points 0 --help",
+                    {{"solve", paperScene(), "--points", "0", "--help"}, solveOwn, sweepOnly}});
+    return rows;
+}
+} // namespace
+
+MAXLOAD_DATA_TEST(commandHelp, CommandHelpRow, (commandHelpRows())) {
+    const Run r = runCli(row.args);
+    COMPARE(r.exitCode, 0);
+    COMPARE(r.err, std::string());
+    VERIFY2(!contains(r.out, "the heaviest load a mobile manipulator can carry"), r.out);
+    for (const auto& o : row.own) VERIFY2(contains(r.out, o), o + " missing in:\n" + r.out);
+    for (const auto& o : row.others) VERIFY2(!contains(r.out, o), o + " in:\n" + r.out);
+}
+
+// Every sweep parameter that --help and sweep --help give as an example is a path of the
+// bundled scene that a sweep accepts (at its own value, one point: it converges).
+MAXLOAD_TEST(sweepExamplesInHelpAccepted) {
+    std::set<std::string> paths;
+    for (const Args& a : {Args{"--help"}, Args{"sweep", "--help"}}) {
+        const Run r = runCli(a);
+        COMPARE(r.exitCode, 0);
+        const auto from = r.out.find("any numeric scene value:");
+        VERIFY2(from != std::string::npos, r.out);
+        const auto to = r.out.find("...", from);
+        VERIFY2(to != std::string::npos, r.out);
+        const std::string list = r.out.substr(from, to - from);
+        const std::regex path("[A-Za-z_][A-Za-z0-9_]*(\\.[A-Za-z0-9_]+)+");
+        for (auto it = std::sregex_iterator(list.begin(), list.end(), path);
+             it != std::sregex_iterator(); ++it)
+            paths.insert(it->str());
+    }
+    VERIFY2(paths.size() >= 4, str(paths.size(), " examples"));
+    const maxload::Json doc = maxload::readSceneFile(paperScene());
+    for (const std::string& p : paths) {
+        const std::string ptr = maxload::pointerOfPath(doc, p);
+        VERIFY2(!ptr.empty(), p + " is not in " + paperScene());
+        const maxload::Json& v = doc.at(maxload::Json::json_pointer(ptr));
+        const std::optional<double> value = v.is_string()
+                                                ? maxload::evaluateExpression(v.get<std::string>())
+                                                : std::optional<double>(v.get<double>());
+        VERIFY2(value, p);
+        const Run r = runCli({"sweep", paperScene(), "--param", p, "--from", str(*value), "--to",
+                              str(*value), "--steps", "1", "--jobs", "1", "--quiet"});
+        VERIFY2(r.exitCode == 0, argf("--param %1: exit %2: %3", p, r.exitCode, r.err));
+        VERIFY2(contains(r.out, "sweep: 1 points"), r.out);
+    }
+}
+
 // Both bundled scenes of the paper's task: the engineering defaults (trapezoidal, 5 % reserve,
 // smoothed torques) and the paper's method (euler, no reserve, no smoothing).
 namespace {
@@ -99,12 +205,16 @@ struct SceneSolvesRow {
     bool trapezoidal;
     double reserve;
     bool executable;
+    Args extra = {};
 };
 std::vector<Named<SceneSolvesRow>> sceneSolvesRows() {
     std::vector<Named<SceneSolvesRow>> rows;
     rows.push_back({"defaults (puma_tracked.json)", {"puma_tracked.json", true, 0.05, true}});
     rows.push_back({"paper's method (puma_tracked_paper.json)",
                     {"puma_tracked_paper.json", false, 0.0, false}});
+    // the prescribed elbow on the quintic law: its CSV rows satisfy the rule as the free ones
+    rows.push_back({"defaults, quintic law",
+                    {"puma_tracked.json", true, 0.05, true, {"--set", "task.time_law=quintic"}}});
     return rows;
 }
 } // namespace
@@ -112,7 +222,8 @@ std::vector<Named<SceneSolvesRow>> sceneSolvesRows() {
 MAXLOAD_DATA_TEST(sceneSolves, SceneSolvesRow, (sceneSolvesRows())) {
     TemporaryDir dir;
     const std::string csv = dir.filePath("out.csv"), json = dir.filePath("out.json");
-    const Run r = runCli({"solve", scenePath(row.file), "--json", json, "--csv", csv});
+    const Run r =
+        runCli(Args{"solve", scenePath(row.file), "--json", json, "--csv", csv} + row.extra);
     VERIFY2(r.exitCode == 0, r.out + r.err);
     VERIFY(contains(r.out, "result: converged"));
     VERIFY(std::regex_search(r.out, std::regex("m_L = 3\\.\\d+ kg")));
@@ -193,7 +304,8 @@ MAXLOAD_DATA_TEST(sceneSolves, SceneSolvesRow, (sceneSolvesRows())) {
         }
     }
     VERIFY2(window <= 1e-9, argf("torque outside its window by %1", window));
-    VERIFY2(defect <= 1e-6, argf("defect %1", defect));
+    // the result's own rule, every joint, prescribed or free (the CSV has 17 digits)
+    VERIFY2(defect <= 1e-9, argf("defect %1", defect));
     // theta2 has no window (the paper leaves its torque unlimited): -inf, inf
     VERIFY(std::isinf(c.at(0, "tau_max_theta2")));
     // end state: the goal at rest (scene tolerances are 0), start at rest at the start point
@@ -229,6 +341,24 @@ std::vector<Named<BadInputExitsTwoRow>> badInputExitsTwoRows() {
     rows.push_back({"bad vector", {Args{"--goal", "1,2"}, "--goal needs X,Y,Z"}});
     rows.push_back(
         {"unknown path", {Args{"--set", "joints.elbow.motor.K1=3"}, "no element named 'elbow'"}});
+    // what is there instead: the joints' names, the keys of the level where the path stopped
+    rows.push_back(
+        {"unknown joint lists the joints",
+         {Args{"--set", "joints.elbow.motor.K1=3"},
+          "  error: /joints: --set joints.elbow.motor.K1: /joints has no element named "
+          "'elbow'; the joints are theta0, theta1, theta2, x_b (or 0 to 3 by index)\n"}});
+    rows.push_back({"unknown key lists the keys",
+                    {Args{"--set", "task.end_tolerence.position=0.01"},
+                     "  error: /task: --set task.end_tolerence.position: /task has no key "
+                     "'end_tolerence'; its keys: start, goal, duration, points, time_law, "
+                     "redundancy, branch, end_tolerance, limit_prescribed_torque, max_load, "
+                     "torque_reserve\n"}});
+    // the whole scene is "the scene", as docs/cli.md writes it (not the pointer "/")
+    rows.push_back({"unknown top-level key",
+                    {Args{"--set", "tsk.points=3"},
+                     "  error: the scene: --set tsk.points: the scene has no key 'tsk'; its keys: "
+                     "format_version, name, description, gravity, joints, tool, redundancy, task, "
+                     "solver, checks\n"}});
     rows.push_back({"bad lp", {Args{"--lp", "dense"}, "--lp must be"}});
     rows.push_back({"unknown option", {Args{"--fast"}, "unknown option '--fast'"}});
     // output paths are checked before the solve: a bad one loses no computed result
@@ -299,8 +429,8 @@ MAXLOAD_TEST(outputsWhereNamed) {
     VERIFY2(contains(r.err, "--csv and --json cannot both be standard output"), r.err);
 }
 
-// A name typed with a broken UTF-8 byte (issue 11): the solve's JSON is still written, the
-// byte replaced by U+FFFD.
+// A name typed with a broken UTF-8 byte (one of the hostile-input checks): the solve's JSON is
+// still written, the byte replaced by U+FFFD.
 MAXLOAD_TEST(brokenUtf8NameStillWritesJson) {
     TemporaryDir dir;
     const std::string json = dir.filePath("u.json");
@@ -316,7 +446,8 @@ MAXLOAD_TEST(brokenUtf8NameStillWritesJson) {
     VERIFY(JsonObject::parse(text)["converged"].get<bool>());
 }
 
-// "5." and "+0.2" are numbers as a user types them (issue 11): not refused as "a string".
+// "5." and "+0.2" are numbers as a user types them (a hostile-input check): not refused as "a
+// string".
 MAXLOAD_TEST(vectorArgumentsAsTyped) {
     const Run r = runCli({"solve", paperScene(), "--start", "0.5,+0.2,.30", "--goal", "1.3,0.4,0.3",
                           "--points", "20", "--quiet"});
@@ -324,6 +455,63 @@ MAXLOAD_TEST(vectorArgumentsAsTyped) {
     const Run bad = runCli({"solve", paperScene(), "--start", "0.5,0.2x,0.3"});
     COMPARE(bad.exitCode, 2);
     VERIFY2(contains(bad.err, "--start: '0.2x' is not a finite number"), bad.err);
+}
+
+// A misspelled --set key is created and then ignored: the warning says which key was meant.
+MAXLOAD_TEST(misspelledSetKeyWarns) {
+    const Run r = runCli({"solve", paperScene(), "--set", "solver.polish_defct=1e-10",
+                          "--max-iterations", "1", "--quiet"});
+    COMPARE(r.exitCode, 3);
+    VERIFY2(contains(r.err, "  warning: /solver/polish_defct: unknown key, ignored; did you mean "
+                            "'polish_defect'?\n"),
+            r.err);
+}
+
+// A converged run whose result violates a constraint family beyond its tolerance exits 4, not
+// 0: the report says "constraints violated", the files are written. The scene: a bracket on the
+// upper arm (a 1 mm sphere in theta1's frame) just where the load (a 1 cm sphere) passes at
+// t = T/2 as the prescribed elbow opens. Their distance depends on theta2 alone, which the
+// task prescribes, so no trajectory the LP can choose keeps it; the start and goal poses are
+// 11 cm clear of it, so the task sets up and the ILP converges as without the bracket.
+MAXLOAD_TEST(violatedConstraintsExitFour) {
+    TemporaryDir dir;
+    const std::string json = dir.filePath("v.json"), csv = dir.filePath("v.csv");
+    // the tool in theta1's frame at theta2 = -121.5 degrees (beta half way, pi/4 to 2 pi/5)
+    const double th = (std::numbers::pi / 4 + 2 * std::numbers::pi / 5) / 2 - std::numbers::pi;
+    const std::string at = argf("[%1, 0, %2]", 0.5 * std::sin(th), 0.5 + 0.5 * std::cos(th));
+    const std::string geometry = "geometry={\"clearance\": 0, \"load\": 0.01, \"links\": "
+                                 "[{\"joint\": \"theta1\", \"radius\": 0.001, \"from\": " +
+                                 at + ", \"to\": " + at + "}]}";
+    const Run r =
+        runCli({"solve", paperScene(), "--set", geometry, "--quiet", "--json", json, "--csv", csv});
+    VERIFY2(r.exitCode == 4, argf("exit %1: %2%3", r.exitCode, r.out, r.err));
+    VERIFY2(contains(r.out, "result: converged"), r.out);
+    VERIFY2(std::regex_search(r.out, std::regex("verdict: converged; [^;]*; constraints violated; "
+                                                "collides")),
+            r.out);
+    // half way: the bracket's place, a grid point or two off between the nodes
+    VERIFY2(std::regex_search(r.out, std::regex("clearance [^\n]*; worst: load - link theta1 at "
+                                                "t = 1\\.2[0-9]* s; VIOLATED at the nodes")),
+            r.out);
+    const JsonObject j = readJson(json);
+    COMPARE(j["status"].get<std::string>(), std::string("converged"));
+    bool clearanceFailed = false;
+    for (const auto& c : j["constraints"])
+        if (c["family"].get<std::string>().starts_with("clearance"))
+            clearanceFailed = !c["passed"].get<bool>();
+    VERIFY(clearanceFailed);
+    VERIFY(exists(csv));
+
+    // a sweep's point that converged so is counted as such: exit 4, the CSV says which
+    const std::string sweepCsv = dir.filePath("sweep.csv");
+    const Run s =
+        runCli({"sweep", paperScene(), "--param", "task.duration", "--from", "2.4", "--to", "2.4",
+                "--steps", "1", "--jobs", "1", "--set", geometry, "--quiet", "--csv", sweepCsv});
+    VERIFY2(s.exitCode == 4, argf("exit %1: %2%3", s.exitCode, s.out, s.err));
+    VERIFY2(contains(s.out, "; 0 not converged; 1 converged with a constraint violated"), s.out);
+    const Csv c = readCsv(sweepCsv);
+    VERIFY(c.col("constraints_met") >= 0 && c.rows.size() == 1);
+    COMPARE(c.rows[0][static_cast<size_t>(c.col("constraints_met"))], std::string("false"));
 }
 
 MAXLOAD_TEST(elbowSwitchExitsThree) {
@@ -353,8 +541,8 @@ MAXLOAD_TEST(iterationCapExitsThree) {
     VERIFY(j.contains("result_source"));
 }
 
-// Hostile input as a stranger's file or arguments bring it (issue 11): exit 2 with the field's
-// pointer within seconds, never a signal, a hang or an output file.
+// Hostile input as a stranger's file or arguments bring it: exit 2 with the field's pointer
+// within seconds, never a signal, a hang or an output file.
 namespace {
 struct HostileInputClearAndFastRow {
     std::string scene;
@@ -436,7 +624,7 @@ MAXLOAD_TEST(absurdTaskOutputsFinite) {
         }
 }
 
-// SIGTERM at m = 20000 (issue 11: ignored for more than 5 s): the process ends within one LP,
+// SIGTERM at m = 20000 (once ignored for more than 5 s): the process ends within one LP,
 // skipping the simulation checks, and writes the best consistent result.
 MAXLOAD_TEST(sigtermEndsWithinOneLp) {
     TemporaryDir dir;
@@ -460,7 +648,7 @@ MAXLOAD_TEST(sigtermEndsWithinOneLp) {
     VERIFY(j["tracking"].is_null());
 }
 
-// The oracle of issue 12: every LP the ILP solved (by the interior point, certified, or by a
+// The LP oracle (--check-lps): every LP the ILP solved (by the interior point, certified, or by a
 // fallback) solved again by Clp, on the paper's scene and the crate scene at m = 50 and 200;
 // the objectives agree to 1e-6 relative (to max(1, |Clp|)) or both say the same status. At
 // m = 50 the run with the oracle is also the run without it (the oracle changes nothing).

@@ -171,8 +171,8 @@ ReportSection loadMass(const IlpResult& r) {
     return {"", {{text, Tone::Good}}};
 }
 
-/// The checks of a solution (docs/model.md) beyond the constraint families: the transcription's defect, the
-/// torques' reversals, the end error and the open-loop RK4 (information).
+/// The checks of a solution (docs/model.md) beyond the constraint families: the transcription's
+/// defect, the torques' reversals, the end error and the open-loop RK4 (information).
 ReportSection checks(const Scenario& sc, const IlpResult& r) {
     const SolutionChecks& ch = r.checks;
     ReportSection s{"checks", {}};

@@ -1,6 +1,7 @@
 #include "sweep/ParameterSweep.h"
 #include "io/Format.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <iomanip>
@@ -124,6 +125,8 @@ SweepResult runSweep(const Json& doc, const SweepSpec& spec, const SweepProgress
                 pt.trackingDeviation = r.tracking.ran ? r.tracking.maxDeviation : std::nan("");
                 pt.executable = r.tracking.executable;
                 pt.trackingTolerance = r.tracking.tolerance;
+                pt.constraintsMet = std::all_of(r.constraints.begin(), r.constraints.end(),
+                                                [](const FamilyCheck& c) { return c.passed; });
             } catch (const std::exception& e) { // an invalid scene at this value: report it
                 pt.status = IlpStatus::Failed;
                 pt.message = e.what();
@@ -148,7 +151,7 @@ std::string sweepCsv(const SweepSpec& spec, const SweepResult& r) {
     os << std::setprecision(10);
     os << spec.parameter
        << ",status,m_load_kg,m_load_initial_kg,lp_solves,seconds,defect,tracking_deviation_m,"
-          "executable\n";
+          "executable,constraints_met\n";
     for (const auto& p : r.points) {
         os << p.value << ',' << (p.ran ? ilpStatusName(p.status) : "not run") << ',';
         if (p.ran) {
@@ -156,8 +159,9 @@ std::string sweepCsv(const SweepSpec& spec, const SweepResult& r) {
                << ',' << p.defect << ',';
             if (std::isfinite(p.trackingDeviation)) os << p.trackingDeviation; // diverged: empty
             os << ',' << (p.executable ? "true" : "false");
+            os << ',' << (p.constraintsMet ? "true" : "false");
         } else {
-            os << ",,,,,,";
+            os << ",,,,,,,";
         }
         os << '\n';
     }

@@ -40,6 +40,8 @@ struct SweepPoint {
     double trackingDeviation = 0.0;
     double trackingTolerance = 0.0; ///< m, the verdict's bound
     bool executable = false;
+    /// every constraint family within its tolerance (the report's "constraints met")
+    bool constraintsMet = false;
 };
 
 struct SweepResult {
