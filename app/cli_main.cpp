@@ -39,8 +39,11 @@ extern "C" void onSignal(int) {
     g_cancel.store(true);
 }
 
-const char* kHelp =
-    R"(maxload-cli: the heaviest load a mobile manipulator can carry between two points.
+/// maxload-cli --help: the commands, solve's options (cli_options.cpp, as solve --help lists
+/// them), what sweep and bench do, the exit statuses.
+std::string generalHelp() {
+    return std::string(
+               R"(maxload-cli: the heaviest load a mobile manipulator can carry between two points.
 
 Usage:
   maxload-cli solve SCENE [options]
@@ -56,25 +59,9 @@ Runs the Iterative Linear Programming method (maximize m_L under DC-motor torque
 joint limits and end-state tolerances) on a scene file, prints one line per LP solve and a
 summary, and writes the optimal trajectory and a summary on request.
 
-Options:
-  --points M            number of intervals m                 (task.points)
-  --duration T          motion time T in s                    (task.duration)
-  --start X,Y,Z         start point of the tool in m          (task.start)
-  --goal X,Y,Z          goal point of the tool in m           (task.goal)
-  --set KEY=VALUE       override any scene value by its dotted path, e.g.
-                        --set joints.theta1.motor.K1=35 --set task.redundancy.beta.end=2*pi/5
-                        (array elements by name or index; VALUE is JSON or a bare word)
-  --lp condensed|sparse LP form: the paper's condensed eq. (45) (with the euler transcription and
-                        no torque smoothing, which it needs) or the sparse form (default)
-  --max-iterations N    cap on LP solves                      (solver.max_iterations)
-  --csv FILE            write the trajectory, one row per node (see docs/cli.md)
-  --json FILE           write the summary as JSON
-  --quiet               print only the summary
-  --verbose             under each LP, its certificate (primal and dual residuals, duality gap,
-                        each against the LP's own scale) and the backends it went through
-  --check-lps           solve every LP again with COIN-OR Clp and print the largest difference
-                        of the objectives (an oracle for the LP solvers; the run is unchanged)
-
+Options (solve):
+)") + cli::solveOptionsHelp() +
+           R"(
 sweep: one ILP per value of PATH (any numeric scene value: task.duration,
   task.redundancy.beta.end, joints.x_b.body.mass, joints.theta1.motor.K1, ...), from A to B
   inclusive in N evenly spaced steps, on --jobs worker threads (default: one per hardware
@@ -94,6 +81,7 @@ consistent result is still written, marked by "status" in the JSON; 4 converged 
 point), but a result violates a constraint family beyond its tolerance ("constraints
 violated").
 )";
+}
 
 void printIteration(const IterationReport& it) {
     std::printf(
@@ -226,7 +214,7 @@ int main(int argc, char** argv) {
     using Command = cli::CommandLine::Command;
     switch (line.command) {
     case Command::Help:
-        std::cout << (line.help ? line.help : kHelp);
+        std::cout << (line.help ? std::string(line.help) : generalHelp());
         return kExitOk;
     case Command::Version:
         std::cout << "maxload-cli " << MAXLOAD_VERSION << "\n";

@@ -170,16 +170,9 @@ private:
     bool help_ = false;
 };
 
-/// solve --help: every option of parseSolve's table.
-const char* const kSolveHelp =
-    R"(Usage: maxload-cli solve SCENE [options]
-
-Runs the Iterative Linear Programming method on the scene file SCENE (maximize m_L under
-DC-motor torque-speed limits, joint limits and end-state tolerances), prints one line per LP
-solve and a summary, and writes the optimal trajectory and a summary on request (docs/cli.md).
-
-Options:
-  --points M            number of intervals m                 (task.points)
+/// solve's options, as solve --help and the general --help list them.
+const char* const kSolveOptions =
+    R"(  --points M            number of intervals m                 (task.points)
   --duration T          motion time T in s                    (task.duration)
   --start X,Y,Z         start point of the tool in m          (task.start)
   --goal X,Y,Z          goal point of the tool in m           (task.goal)
@@ -190,14 +183,25 @@ Options:
   --lp condensed|sparse LP form: the paper's condensed eq. (45) (with the euler transcription and
                         no torque smoothing, which it needs) or the sparse form (default)
   --max-iterations N    cap on LP solves                      (solver.max_iterations)
-  --csv FILE            write the trajectory, one row per node (see docs/cli.md)
-  --json FILE           write the summary as JSON
+  --csv FILE            write the trajectory, one row per node (see docs/cli.md); FILE - is
+                        standard output (the report then goes to standard error)
+  --json FILE           write the summary as JSON; FILE - is standard output
   -q, --quiet           print only the summary
   -v, --verbose         under each LP, its certificate (primal and dual residuals, duality gap,
                         each against the LP's own scale) and the backends it went through
   --check-lps           solve every LP again with COIN-OR Clp and print the largest difference
                         of the objectives (an oracle for the LP solvers; the run is unchanged)
-  -h, --help            print this text
+)";
+
+/// solve --help: every option of parseSolve's table.
+const std::string kSolveHelp = std::string(R"(Usage: maxload-cli solve SCENE [options]
+
+Runs the Iterative Linear Programming method on the scene file SCENE (maximize m_L under
+DC-motor torque-speed limits, joint limits and end-state tolerances), prints one line per LP
+solve and a summary, and writes the optimal trajectory and a summary on request (docs/cli.md).
+
+Options:
+)") + kSolveOptions + R"(  -h, --help            print this text
 
 Exit status: 0 converged and every constraint met; 2 bad scene or arguments (the message names
 the field), or a task that cannot be set up; 3 infeasible, cancelled (Ctrl-C) or not converged;
@@ -266,7 +270,7 @@ Options:
   --steps N             number of values, 1 to 100000 (1: A alone)
   --jobs N              worker threads, 1 to 256 (default: one per hardware thread)
   --set KEY=VALUE       override a scene value at every point, before PATH; may be repeated
-  --csv FILE            write the table, one row per value (see docs/cli.md)
+  --csv FILE            write the table, one row per value (see docs/cli.md); - is stdout
   -q, --quiet           print only the table and the summary, not each point as it finishes
   -h, --help            print this text
 
@@ -320,7 +324,7 @@ Options:
   --sweep-steps N       points of the sweep of task.duration from 1.6 to 4.0 s, 0 to 10000
                         (default 25; 0: no sweep)
   --jobs LIST           the sweep's job counts, each 1 to 256 (default 1,2)
-  --json FILE           write the figures as JSON
+  --json FILE           write the figures as JSON; FILE - is standard output
   --lp-backends LIST|none
                         also the whole ILP on each named LP backend alone (interior-point,
                         clp, simplex: solver.lp_method) at each m, with the default path's
@@ -356,6 +360,10 @@ bool parseBench(int argc, const char* const* argv, BenchArgs& a) {
 }
 } // namespace
 
+const char* solveOptionsHelp() {
+    return kSolveOptions;
+}
+
 CommandLine parseCommandLine(int argc, const char* const* argv) {
     using Command = CommandLine::Command;
     CommandLine c;
@@ -369,7 +377,8 @@ CommandLine parseCommandLine(int argc, const char* const* argv) {
     bool parsed = false;
     const char* help = nullptr; // the command's own, for its --help
     if (cmd == "solve")
-        parsed = parseSolve(argc, argv, c.solve), c.command = Command::Solve, help = kSolveHelp;
+        parsed = parseSolve(argc, argv, c.solve), c.command = Command::Solve,
+        help = kSolveHelp.c_str();
     else if (cmd == "sweep")
         parsed = parseSweep(argc, argv, c.sweep), c.command = Command::Sweep, help = kSweepHelp;
     else if (cmd == "bench")

@@ -72,6 +72,10 @@ struct CommandLine {
     BenchArgs bench;
 };
 
+/// solve's options, one per line with their meaning, as solve --help lists them (the general
+/// --help lists them too).
+const char* solveOptionsHelp();
+
 /// argv as maxload-cli reads it; throws UsageError.
 CommandLine parseCommandLine(int argc, const char* const* argv);
 
