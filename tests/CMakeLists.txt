@@ -162,3 +162,14 @@ if(Python3_Interpreter_FOUND)
 else()
     message(WARNING "python3 not found: the doc_figures check is left out")
 endif()
+
+# The Debian package's copyright file names every library the programs link.
+find_program(READELF readelf)
+if(READELF)
+    set(MAXLOAD_PROGRAMS $<TARGET_FILE:maxload-cli>)
+    if(MAXLOAD_GUI)
+        list(APPEND MAXLOAD_PROGRAMS $<TARGET_FILE:maxload>)
+    endif()
+    add_test(NAME packaging_copyright
+             COMMAND ${PROJECT_SOURCE_DIR}/tools/check-copyright.sh ${MAXLOAD_PROGRAMS})
+endif()
