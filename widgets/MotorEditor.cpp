@@ -126,16 +126,19 @@ void MotorEditor::drawWindow() {
     if (withResult) qdMax = std::max(qdMax, 1.1 * result_->qd.row(joint_).cwiseAbs().maxCoeff());
     const bool prismatic = J.type == JointType::Prismatic;
     chart_->setTitle(tr("%1: torque-speed window").arg(QString::fromStdString(J.name)));
-    QList<QLineSeries*> series{
-        line(tr("motor"), {{-qdMax, mo.upper(-qdMax)}, {qdMax, mo.upper(qdMax)}},
-             QColor(200, 40, 40), Qt::SolidLine),
-        line(QString(), {{-qdMax, mo.lower(-qdMax)}, {qdMax, mo.lower(qdMax)}}, QColor(200, 40, 40),
-             Qt::SolidLine),
-        line(tr("plan (less %1 %)").arg(100 * reserve),
-             {{-qdMax, mo.upper(-qdMax, reserve)}, {qdMax, mo.upper(qdMax, reserve)}},
-             QColor(230, 140, 30), Qt::DashLine),
-        line(QString(), {{-qdMax, mo.lower(-qdMax, reserve)}, {qdMax, mo.lower(qdMax, reserve)}},
-             QColor(230, 140, 30), Qt::DashLine)};
+    const TorqueWindow motorLo = motorWindow(*sc, joint_, -qdMax),
+                       motorHi = motorWindow(*sc, joint_, qdMax),
+                       planLo = planWindow(*sc, joint_, -qdMax),
+                       planHi = planWindow(*sc, joint_, qdMax);
+    QList<QLineSeries*> series{line(tr("motor"), {{-qdMax, motorLo.upper}, {qdMax, motorHi.upper}},
+                                    QColor(200, 40, 40), Qt::SolidLine),
+                               line(QString(), {{-qdMax, motorLo.lower}, {qdMax, motorHi.lower}},
+                                    QColor(200, 40, 40), Qt::SolidLine),
+                               line(tr("plan (less %1 %)").arg(100 * reserve),
+                                    {{-qdMax, planLo.upper}, {qdMax, planHi.upper}},
+                                    QColor(230, 140, 30), Qt::DashLine),
+                               line(QString(), {{-qdMax, planLo.lower}, {qdMax, planHi.lower}},
+                                    QColor(230, 140, 30), Qt::DashLine)};
     auto* ax = new QValueAxis;
     ax->setTitleText(prismatic ? tr("qd [m/s]") : tr("qd [rad/s]"));
     auto* ay = new QValueAxis;

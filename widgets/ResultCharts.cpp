@@ -264,10 +264,12 @@ void ResultCharts::showTorques(const Scenario& sc, const IlpResult& r) {
                 tau.append(QPointF(b.time(j + 1), b.tau(i, j)));
         }
         for (int j = 0; j <= b.points; ++j) {
-            lo.append(QPointF(b.time(j), J.motor.lower(b.qd(i, j))));
-            hi.append(QPointF(b.time(j), J.motor.upper(b.qd(i, j))));
-            loPlan.append(QPointF(b.time(j), J.motor.lower(b.qd(i, j), reserve)));
-            hiPlan.append(QPointF(b.time(j), J.motor.upper(b.qd(i, j), reserve)));
+            const TorqueWindow motor = motorWindow(sc, i, b.qd(i, j)),
+                               plan = planWindow(sc, i, b.qd(i, j));
+            lo.append(QPointF(b.time(j), motor.lower));
+            hi.append(QPointF(b.time(j), motor.upper));
+            loPlan.append(QPointF(b.time(j), plan.lower));
+            hiPlan.append(QPointF(b.time(j), plan.upper));
         }
         addLine(c, tr("tau_max"), hi, kWindow, Qt::DashLine, 1.5);
         addLine(c, tr("tau_min"), lo, kWindow, Qt::DotLine, 1.5);
@@ -300,21 +302,17 @@ void ResultCharts::showMotorLines(const Scenario& sc, const IlpResult& r) {
             q0 = std::min(q0, b.qd(i, j)), q1 = std::max(q1, b.qd(i, j));
         const double pad = std::max(0.1, 0.1 * (q1 - q0));
         q0 -= pad, q1 += pad;
+        const TorqueWindow motor0 = motorWindow(sc, i, q0), motor1 = motorWindow(sc, i, q1),
+                           plan0 = planWindow(sc, i, q0), plan1 = planWindow(sc, i, q1);
         addLine(c, tr("tau_max = K1 - K2 qd"),
-                {QPointF(q0, J.motor.upper(q0)), QPointF(q1, J.motor.upper(q1))}, kWindow,
-                Qt::DashLine, 1.5);
+                {QPointF(q0, motor0.upper), QPointF(q1, motor1.upper)}, kWindow, Qt::DashLine, 1.5);
         addLine(c, tr("tau_min = -K1 - K2 qd"),
-                {QPointF(q0, J.motor.lower(q0)), QPointF(q1, J.motor.lower(q1))}, kWindow,
-                Qt::DotLine, 1.5);
+                {QPointF(q0, motor0.lower), QPointF(q1, motor1.lower)}, kWindow, Qt::DotLine, 1.5);
         if (reserve > 0) {
-            addLine(
-                c, tr("less the reserve"),
-                {QPointF(q0, J.motor.upper(q0, reserve)), QPointF(q1, J.motor.upper(q1, reserve))},
-                kReserve, Qt::DashLine, 1.0);
-            addLine(
-                c, QString(),
-                {QPointF(q0, J.motor.lower(q0, reserve)), QPointF(q1, J.motor.lower(q1, reserve))},
-                kReserve, Qt::DashLine, 1.0);
+            addLine(c, tr("less the reserve"), {QPointF(q0, plan0.upper), QPointF(q1, plan1.upper)},
+                    kReserve, Qt::DashLine, 1.0);
+            addLine(c, QString(), {QPointF(q0, plan0.lower), QPointF(q1, plan1.lower)}, kReserve,
+                    Qt::DashLine, 1.0);
         }
         auto addPoints = [&](const Trajectory& t, const QString& name, QColor color) {
             auto* s = new QScatterSeries;

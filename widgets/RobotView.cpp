@@ -518,12 +518,10 @@ void RobotView::markHighlights(const Trajectory& t, int node) {
                     sc_->solver.singularityThreshold;
     atLimit_.clear();
     if (node >= t.tau.cols()) return;
-    const double r = sc_->task.torqueReserve;
     for (int i : limitedJoints(*sc_)) {
-        const auto& mo = m.joint(i).motor;
-        const double tol = 1e-3 * mo.K1;
-        if (t.tau(i, node) >= mo.upper(t.qd(i, node), r) - tol ||
-            t.tau(i, node) <= mo.lower(t.qd(i, node), r) + tol)
+        const double tol = 1e-3 * m.joint(i).motor.K1;
+        const TorqueWindow w = planWindow(*sc_, i, t.qd(i, node));
+        if (t.tau(i, node) >= w.upper - tol || t.tau(i, node) <= w.lower + tol)
             atLimit_.push_back(i);
     }
 }

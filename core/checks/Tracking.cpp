@@ -30,8 +30,8 @@ public:
         VecX tau = dyn_.freePart(ref.tau) + dyn_.freeBlock(M) * (kp_ * e + kd_ * ed);
         clipped.assign(static_cast<size_t>(nf), false);
         for (int k = 0; k < nf; ++k) {
-            const auto& mo = sc_.model.joint(freeJ[static_cast<size_t>(k)]).motor;
-            const double lo = mo.lower(x(nf + k)), hi = mo.upper(x(nf + k));
+            const TorqueWindow w = motorWindow(sc_, freeJ[static_cast<size_t>(k)], x(nf + k));
+            const double lo = w.lower, hi = w.upper;
             if (tau(k) > hi || tau(k) < lo) {
                 tau(k) = std::clamp(tau(k), lo, hi);
                 clipped[static_cast<size_t>(k)] = true;
@@ -46,8 +46,7 @@ public:
         const PrescribedSample p = prescribedLaw(sc_, (j + s) * plan_.h());
         const MatX M = massMatrix(sc_.model, dyn_.assemble(x.head(nf), p.q), plan_.loadMass);
         VecX dx(2 * nf);
-        dx << x.tail(nf),
-            dyn_.acceleration(x, torque(j, s, x, M, clipped), plan_.loadMass, p, M);
+        dx << x.tail(nf), dyn_.acceleration(x, torque(j, s, x, M, clipped), plan_.loadMass, p, M);
         return dx;
     }
 

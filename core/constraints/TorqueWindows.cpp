@@ -10,13 +10,10 @@ namespace maxload {
 
 WindowViolation windowViolationAtNodes(const Scenario& sc, const Trajectory& t) {
     WindowViolation w;
-    const double r = sc.task.torqueReserve;
     const auto limited = limitedJoints(sc);
     for (int j = 0; j < t.tau.cols(); ++j)
         for (int i : limited) {
-            const auto& mo = sc.model.joint(i).motor;
-            const double v = std::max(t.tau(i, j) - mo.upper(t.qd(i, j), r),
-                                      mo.lower(t.qd(i, j), r) - t.tau(i, j));
+            const double v = planWindow(sc, i, t.qd(i, j)).excess(t.tau(i, j));
             if (v > w.amount) w = {v, i, t.time(j)};
         }
     return w;
@@ -26,7 +23,6 @@ WindowViolation windowViolationOnGrid(const Scenario& sc, const Trajectory& smoo
     WindowViolation w;
     const RobotModel& model = sc.model;
     const auto limited = limitedJoints(sc);
-    const double r = sc.task.torqueReserve;
     VecX q, qd, qdd;
     const int N = smooth.points * refine;
     for (int k = 0; k <= N; ++k) {
@@ -34,8 +30,7 @@ WindowViolation windowViolationOnGrid(const Scenario& sc, const Trajectory& smoo
         interpolateTrajectory(smooth, time, q, qd, qdd);
         const VecX tau = inverseDynamics(model, q, qd, qdd, smooth.loadMass);
         for (int i : limited) {
-            const auto& mo = model.joint(i).motor;
-            const double v = std::max(tau(i) - mo.upper(qd(i), r), mo.lower(qd(i), r) - tau(i));
+            const double v = planWindow(sc, i, qd(i)).excess(tau(i));
             if (v > w.amount) w = {v, i, time};
         }
     }
@@ -67,15 +62,16 @@ TorqueWindows::Groups TorqueWindows::addGroups(LinearizedProblem& p) const {
 void TorqueWindows::addFreeRows(int j, const Groups& g, LinearizedProblem& p) const {
     const auto& freeJ = sc_.model.freeJoints();
     const int nf = p.nu;
-    const double reserve = sc_.task.torqueReserve;
     for (int k = 0; k < nf; ++k) {
-        const auto& mo = sc_.model.joint(freeJ[static_cast<size_t>(k)]).motor;
+        const int joint = freeJ[static_cast<size_t>(k)];
+        // the window at qd = 0; its slope -K2 qd goes to the row's left side
+        const TorqueWindow w = planWindow(sc_, joint, 0.0);
         LinearizedProblem::NodeRow row;
         row.node = j;
         row.ax = VecX::Zero(p.nx);
-        row.ax(nf + k) = mo.K2;
+        row.ax(nf + k) = sc_.model.joint(joint).motor.K2;
         row.au = VecX::Unit(nf, k);
-        row.lower = -(1 - reserve) * mo.K1, row.upper = (1 - reserve) * mo.K1;
+        row.lower = w.lower, row.upper = w.upper;
         row.group = g.free[static_cast<size_t>(k)];
         p.nodeRows.push_back(std::move(row));
     }
@@ -87,9 +83,7 @@ void TorqueWindows::addPrescribedRows(int j, const LinearizationPoint& at, const
     const auto& prescJ = sc_.model.prescribedJoints();
     const PrescribedSample ps = tr_.sample(j);
     const auto& L = at.dynamics[static_cast<size_t>(j)];
-    const double reserve = sc_.task.torqueReserve;
     for (size_t k = 0; k < prescJ.size(); ++k) {
-        const auto& mo = sc_.model.joint(prescJ[k]).motor;
         const auto kk = static_cast<Eigen::Index>(k);
         LinearizedProblem::NodeRow row;
         row.node = j;
@@ -98,8 +92,9 @@ void TorqueWindows::addPrescribedRows(int j, const LinearizationPoint& at, const
         row.am = L.dtauPdm(kk);
         const double constant =
             L.tauP(kk) - row.ax.dot(at.z.X.col(j)) - row.au.dot(at.z.u.col(j)) - row.am * at.z.m;
-        row.lower = mo.lower(ps.qd(kk), reserve) - constant;
-        row.upper = mo.upper(ps.qd(kk), reserve) - constant;
+        const TorqueWindow w = planWindow(sc_, prescJ[k], ps.qd(kk));
+        row.lower = w.lower - constant;
+        row.upper = w.upper - constant;
         row.group = g.prescribed[k];
         p.nodeRows.push_back(std::move(row));
     }

@@ -63,13 +63,12 @@ void writeTrajectoryCsv(std::ostream& out, const Scenario& sc, const Trajectory&
     for (int j = 0; j <= t.points; ++j) {
         out << g17(t.time(j));
         for (int i = 0; i < n; ++i) {
-            const auto& mo = model.joint(i).motor;
+            const TorqueWindow w = motorWindow(sc, i, t.qd(i, j));
             const bool ctrl = j < t.tau.cols(); // euler: row m has no control
             const bool lim = limited[static_cast<size_t>(i)];
             out << ',' << g17(t.q(i, j)) << ',' << g17(t.qd(i, j)) << ','
                 << (ctrl ? g17(t.qdd(i, j)) : "") << ',' << (ctrl ? g17(t.tau(i, j)) : "") << ','
-                << g17(lim ? mo.lower(t.qd(i, j)) : -kInf) << ','
-                << g17(lim ? mo.upper(t.qd(i, j)) : kInf);
+                << g17(lim ? w.lower : -kInf) << ',' << g17(lim ? w.upper : kInf);
         }
         const Vec3 x = toolPosition(model, t.q.col(j));
         out << ',' << g17(x.x()) << ',' << g17(x.y()) << ',' << g17(x.z()) << ','

@@ -25,6 +25,17 @@ const char* timeLawName(TimeLaw law) {
     return law == TimeLaw::Cubic ? "cubic" : "quintic";
 }
 
+TorqueWindow planWindow(const Scenario& sc, int joint, double qd) {
+    const TorqueSpeedLimits& mo = sc.model.joint(joint).motor;
+    const double r = sc.task.torqueReserve;
+    return {mo.lower(qd, r), mo.upper(qd, r)};
+}
+
+TorqueWindow motorWindow(const Scenario& sc, int joint, double qd) {
+    const TorqueSpeedLimits& mo = sc.model.joint(joint).motor;
+    return {mo.lower(qd), mo.upper(qd)};
+}
+
 double SceneGeometry::loadRadiusAt(double loadMass) const {
     if (!(loadDensity > 0)) return loadRadius;
     // at least 1 mm: a load of (almost) nothing is still a sphere for Bullet

@@ -5,6 +5,7 @@
 #include "lp/LinearProgram.h"
 #include "model/RobotModel.h"
 
+#include <algorithm>
 #include <string>
 #include <vector>
 
@@ -175,6 +176,20 @@ struct Scenario {
     SceneGeometry geometry;
     TrackingSettings tracking;
 };
+
+/// A torque window at one instant, N·m (revolute) or N (prismatic): lower <= tau <= upper.
+struct TorqueWindow {
+    double lower = 0.0, upper = 0.0;
+    /// How far tau lies above or below it; negative inside.
+    double excess(double tau) const { return std::max(tau - upper, lower - tau); }
+};
+/// The window the plan keeps joint i's torque in at its rate qd (rad/s or m/s): its motor's
+/// lines (eqs. 36-37) less the task's torque reserve r K1. The one owner of "the plan window",
+/// asked by the LP's rows, the fixed-path capacity, the checks, the charts and the 3D view.
+TorqueWindow planWindow(const Scenario& sc, int joint, double qd);
+/// The motor's full window of joint i at qd (no reserve): what a controller can use, and what
+/// the closed-loop check clips to.
+TorqueWindow motorWindow(const Scenario& sc, int joint, double qd);
 
 /// The largest m accepted (nodes); sizes beyond it are refused as absurd.
 constexpr int kMaxPoints = 20000;

@@ -214,9 +214,8 @@ FixedPathCapacity fixedPathCapacity(const Scenario& sc, const Trajectory& t) {
         const VecX tau0 = inverseDynamics(sc.model, t.q.col(j), t.qd.col(j), t.qdd.col(j), 0.0);
         const VecX tauL = loadTorque(sc.model, t.q.col(j), t.qd.col(j), t.qdd.col(j));
         for (int i : joints) {
-            const auto& mot = sc.model.joint(i).motor;
-            const double r = sc.task.torqueReserve;
-            const double tmin = mot.lower(t.qd(i, j), r), tmax = mot.upper(t.qd(i, j), r);
+            const TorqueWindow w = planWindow(sc, i, t.qd(i, j));
+            const double tmin = w.lower, tmax = w.upper;
             const double viol = std::max(tau0(i) - tmax, tmin - tau0(i));
             if (viol > worst) worst = viol, worstJoint = i, worstNode = j;
             // tmin <= tau0 + m tauL <= tmax
