@@ -111,6 +111,26 @@ MAXLOAD_TEST(augmentedJacobianAndDeterminant) {
     COMPARE(d.text, std::string("the null motion moves theta0"));
 }
 
+// The base a scene implies without a base section: the prismatic joints at the root and those
+// they carry are a rail; an arm with none stands fixed.
+MAXLOAD_TEST(impliedBase) {
+    const RobotModel& paperModel = paper().model;
+    VERIFY(paperModel.base().kind == BaseKind::Rail);
+    COMPARE(paperModel.base().joints, std::vector<int>{paperModel.jointIndex("x_b")});
+    const RobotModel planar =
+        loadScenarioFile(scenePath("puma_wrist_planar_base.json")).scenario.model;
+    VERIFY(planar.base().kind == BaseKind::Rail);
+    COMPARE(planar.base().joints,
+            (std::vector<int>{planar.jointIndex("y_b"), planar.jointIndex("x_b")}));
+    // without x_b the waist is the root: a revolute joint, so the arm stands fixed
+    std::vector<Joint> arm(paperModel.joints().begin(), paperModel.joints().begin() + 3);
+    arm[0].parent = -1;
+    const BaseDescription fixed = impliedBase(arm);
+    VERIFY(fixed.kind == BaseKind::Fixed);
+    VERIFY(fixed.joints.empty());
+    COMPARE(std::string(baseKindName(BaseKind::Rail)), std::string("rail"));
+}
+
 MAXLOAD_TEST(jacobianDot) {
     const Scenario& sc = paper();
     // Jdot qd against the finite difference of J(q + qd dt) qd

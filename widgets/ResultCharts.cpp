@@ -175,13 +175,17 @@ void ResultCharts::showPath(const Scenario& sc, const IlpResult& r) {
     };
     addLine(c, tr("load, initial"), path(a), kInitial, Qt::DashLine);
     addLine(c, tr("load, optimal"), path(b), kOptimal);
-    // the base: the track joint's position (prismatic joints moving along world x)
-    for (int i = 0; i < model.dof(); ++i)
-        if (model.joint(i).type == JointType::Prismatic && model.joint(i).parent < 0) {
-            QList<QPointF> pts;
-            for (int j = 0; j <= b.points; ++j) pts.append(QPointF(b.q(i, j), 0.0));
-            addLine(c, tr("base, optimal"), pts, kBase);
+    // the base: where its last joint's frame (the carriage) goes
+    if (!model.base().joints.empty()) {
+        const int carriage = model.base().joints.back();
+        QList<QPointF> pts;
+        for (int j = 0; j <= b.points; ++j) {
+            const Vec3 p =
+                jointFrames(model, b.q.col(j))[static_cast<size_t>(carriage)].translation();
+            pts.append(QPointF(p.x(), p.y()));
         }
+        addLine(c, tr("base, optimal"), pts, kBase);
+    }
     addChart(pathGrid_, 0, 0, c);
     auto* cz = makeChart(tr("Tool height"), tr("t [s]"), tr("z [m]"));
     auto zs = [&](const Trajectory& t) {

@@ -364,16 +364,16 @@ void RobotView::buildScene() {
     which_->blockSignals(false);
     const RobotModel& m = sc_->model;
     dynamicRoot_ = new Qt3DCore::QEntity(root_);
-    // the track: a root prismatic joint with finite limits, drawn along its axis (unless the
+    // the track: a rail joint at the root with finite limits, drawn along its axis (unless the
     // scene's geometry has its own track and carriage bodies)
     const auto& G = sc_->geometry;
     const bool ownBase = std::any_of(G.links.begin(), G.links.end(), [&](const LinkGeometry& l) {
-        return m.joint(l.joint).parent < 0;
+        return m.base().contains(l.joint);
     });
-    for (int i = 0; i < m.dof() && !(G.hasTrack && ownBase); ++i) {
+    for (int i : m.base().joints) {
         const Joint& J = m.joint(i);
-        if (J.parent >= 0 || J.type != JointType::Prismatic || !std::isfinite(J.lower) ||
-            !std::isfinite(J.upper))
+        if ((G.hasTrack && ownBase) || m.base().kind != BaseKind::Rail || J.parent >= 0 ||
+            !std::isfinite(J.lower) || !std::isfinite(J.upper))
             continue;
         auto* mesh = new Qt3DExtras::QCuboidMesh;
         const Vec3 a = J.origin + J.rotation * J.axis * J.lower,
@@ -544,10 +544,8 @@ void RobotView::placeLinks(const VecX& q, double loadMass) {
             std::find(atLimit_.begin(), atLimit_.end(), c >= 0 ? c : i) != atLimit_.end();
         linkMaterials_[k]->setDiffuse(limit ? kAtLimit : nearSingular_ ? kSingular : kLink);
     }
-    if (baseTransform_)
-        for (int i = 0; i < m.dof(); ++i)
-            if (m.joint(i).parent < 0)
-                baseTransform_->setTranslation(qv(origin(i)) + QVector3D(0, 0, -0.6f));
+    if (baseTransform_ && !m.base().joints.empty()) // the carriage: the base's last joint
+        baseTransform_->setTranslation(qv(origin(m.base().joints.back())) + QVector3D(0, 0, -0.6f));
     loadRadius_ = float(sc_->geometry.displayedLoadRadius(loadMass));
     loadTransform_->setTranslation(qv(tool));
     loadTransform_->setScale(loadRadius_);

@@ -79,7 +79,7 @@ RobotGeometry::RobotGeometry(const Scenario& sc) : sc_(sc) {
                           : -1;
     for (const auto& l : links_) {
         for (int f : fixed) pairs_.emplace_back(l.body, f);
-        if (track >= 0 && model.joint(l.joint).parent >= 0) pairs_.emplace_back(l.body, track);
+        if (track >= 0 && !model.base().contains(l.joint)) pairs_.emplace_back(l.body, track);
     }
     if (load_ >= 0) {
         for (int f : fixed) pairs_.emplace_back(load_, f);

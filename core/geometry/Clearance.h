@@ -3,7 +3,7 @@
 // scene's link capsules and boxes, load sphere, floor, track and obstacles in one
 // CollisionWorld, posed at each node, and the closest distance of every checked pair:
 //   link - obstacle, load - obstacle, link - floor, load - floor, link - track except the links
-//   of the root joints (the carriage rides on it), load - track, and link - link for links that
+//   of the base's joints (the carriage rides on it), load - track, and link - link for links that
 //   are not parent and child (their bodies meet at the joint by construction).
 // The load is not checked against the link that carries it. Units: m.
 

@@ -120,8 +120,7 @@ SingularityDirection singularityDirection(const RobotModel& model, const VecX& q
               [&](int a, int b) { return std::fabs(v(a)) > std::fabs(v(b)); });
     d.kind = "arm";
     for (int i : d.joints)
-        if (model.joint(i).parent < 0 && model.joint(i).type == JointType::Prismatic)
-            d.kind = "base";
+        if (model.base().contains(i)) d.kind = "base";
     d.text = "the null motion moves ";
     for (size_t k = 0; k < d.joints.size(); ++k)
         d.text += (k == 0 ? "" : (k + 1 == d.joints.size() ? " and " : ", ")) +

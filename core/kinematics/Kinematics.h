@@ -45,8 +45,8 @@ struct SingularityDirection {
     double smallestSingularValue = 0.0;
     double conditionNumber = 0.0;
     std::vector<int> joints; ///< joints with |v_i| >= 0.05 in the null direction, largest first
-    std::string kind;        ///< "base" when the null motion moves a mobile-base joint (a root
-                             ///< prismatic joint), else "arm": the paper's two families
+    std::string kind;        ///< "base" when the null motion moves a joint of the base
+                             ///< (model.base()), else "arm": the paper's two families
     std::string text;        ///< "the null motion moves theta0 and x_b"
 };
 SingularityDirection singularityDirection(const RobotModel& model, const VecX& q);

@@ -5,10 +5,45 @@
 
 namespace maxload {
 
+const char* baseKindName(BaseKind kind) {
+    switch (kind) {
+    case BaseKind::Fixed:
+        return "fixed";
+    case BaseKind::Rail:
+        return "rail";
+    }
+    return "?";
+}
+
+bool BaseDescription::contains(int joint) const {
+    return std::find(joints.begin(), joints.end(), joint) != joints.end();
+}
+
+BaseDescription impliedBase(const std::vector<Joint>& joints) {
+    BaseDescription b;
+    // the prismatic joints at the root and the prismatic joints they carry (a cross slide under
+    // a track), parents first
+    for (bool grew = true; grew;) {
+        grew = false;
+        for (size_t i = 0; i < joints.size(); ++i) {
+            const Joint& J = joints[i];
+            if (J.type != JointType::Prismatic || b.contains(static_cast<int>(i))) continue;
+            if (J.parent < 0 || b.contains(J.parent)) {
+                b.joints.push_back(static_cast<int>(i));
+                grew = true;
+            }
+        }
+    }
+    if (!b.joints.empty()) b.kind = BaseKind::Rail;
+    return b;
+}
+
 RobotModel::RobotModel(std::vector<Joint> joints, int toolParent, Vec3 toolPoint, Vec3 gravity,
-                       std::vector<RedundancyFunction> redundancy)
+                       std::vector<RedundancyFunction> redundancy,
+                       std::optional<BaseDescription> base)
     : joints_(std::move(joints)), toolParent_(toolParent), toolPoint_(std::move(toolPoint)),
-      gravity_(std::move(gravity)), redundancy_(std::move(redundancy)) {
+      gravity_(std::move(gravity)), redundancy_(std::move(redundancy)),
+      base_(base ? std::move(*base) : impliedBase(joints_)) {
     const int n = dof();
     // Kahn-style ordering; the scene loader has already rejected cycles and bad parents.
     std::vector<bool> placed(static_cast<size_t>(n), false);

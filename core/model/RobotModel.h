@@ -60,11 +60,32 @@ struct RedundancyFunction {
     int prescribed = -1; ///< joint index that the function prescribes, or -1
 };
 
+/// What carries the arm (docs/model.md, "The base"). Fixed: nothing moves the arm's root. Rail:
+/// prismatic joints at the root of the tree, each with a motor of its own (the paper's linear
+/// track, or a track on a cross slide).
+enum class BaseKind { Fixed, Rail };
+const char* baseKindName(BaseKind kind);
+
+/// The base: its kind and its joints. Every place that treats the base apart (the singular
+/// kind of J_a, the carriage that rides the track, the base's path in the charts, the track in
+/// the 3D view) asks this, not the shape of the joint tree.
+struct BaseDescription {
+    BaseKind kind = BaseKind::Fixed;
+    std::vector<int> joints; ///< the base's joints, model indices (a rail: its prismatic joint)
+    bool contains(int joint) const;
+};
+/// The base a joint tree implies when its scene names none: the prismatic joints at its root,
+/// and the prismatic joints they carry (a cross slide under a track), are a rail; else the robot
+/// stands fixed.
+BaseDescription impliedBase(const std::vector<Joint>& joints);
+
 class RobotModel {
 public:
     RobotModel() = default;
+    /// `base` defaults to impliedBase(joints).
     RobotModel(std::vector<Joint> joints, int toolParent, Vec3 toolPoint, Vec3 gravity,
-               std::vector<RedundancyFunction> redundancy);
+               std::vector<RedundancyFunction> redundancy,
+               std::optional<BaseDescription> base = std::nullopt);
 
     int dof() const { return static_cast<int>(joints_.size()); }
     const std::vector<Joint>& joints() const { return joints_; }
@@ -80,6 +101,7 @@ public:
     const Vec3& toolPoint() const { return toolPoint_; }
     const Vec3& gravity() const { return gravity_; }
     const std::vector<RedundancyFunction>& redundancy() const { return redundancy_; }
+    const BaseDescription& base() const { return base_; }
     /// Joints that are decision variables (not prescribed), in scene order.
     const std::vector<int>& freeJoints() const { return free_; }
     const std::vector<int>& prescribedJoints() const { return prescribed_; }
@@ -94,6 +116,7 @@ private:
     Vec3 toolPoint_ = Vec3::Zero();
     Vec3 gravity_ = Vec3(0, 0, -9.81);
     std::vector<RedundancyFunction> redundancy_;
+    BaseDescription base_;
     std::vector<int> free_, prescribed_;
 };
 

@@ -146,8 +146,8 @@ struct SceneGeometry {
     /// kg/m^3; > 0: the load sphere's radius follows m_L, r = (3 m_L / (4 pi rho))^(1/3)
     double loadDensity = 0.0;
     std::vector<Obstacle> obstacles;
-    /// The track the base rides on: a fixed box, not checked against the links of the root
-    /// joints (the carriage that slides on it).
+    /// The track the base rides on: a fixed box, not checked against the links of the base's
+    /// joints (the carriage that slides on it; RobotModel::base()).
     bool hasTrack = false;
     Obstacle track;
     bool empty() const { return links.empty() && obstacles.empty() && !hasFloor && !hasTrack; }
