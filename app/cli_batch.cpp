@@ -1,8 +1,8 @@
 #include "cli_batch.h"
 
-#include "io/Export.h"
-#include "io/Format.h"
+#include "report/Export.h"
 #include "scene/SceneLoader.h"
+#include "support/Format.h"
 #include "sweep/ParameterSweep.h"
 #include <chrono>
 

@@ -7,8 +7,8 @@
 #include "cli_batch.h"
 #include "cli_options.h"
 #include "ilp/IlpSolver.h"
-#include "io/Export.h"
 #include "kinematics/Kinematics.h"
+#include "report/Export.h"
 #include "report/ResultReport.h"
 #include "scene/SceneLoader.h"
 

@@ -7,7 +7,7 @@ add_library(maxload_core STATIC
     scene/SceneLoader.cpp
     kinematics/Kinematics.cpp
     dynamics/Dynamics.cpp
-    trajectory/Trajectory.cpp
+    trajectory/InitialTrajectory.cpp
     lp/LpSolveModel.cpp
     lp/InteriorPoint.cpp
     lp/ClpModel.cpp
@@ -16,8 +16,9 @@ add_library(maxload_core STATIC
     sweep/ParameterSweep.cpp
     geometry/CollisionWorld.cpp
     geometry/Clearance.cpp
-    ilp/LinearizedProblem.cpp
+    lp/LinearizedProblem.cpp
     transcription/Transcription.cpp
+    transcription/Trajectory.cpp
     checks/SolutionChecks.cpp
     checks/Tracking.cpp
     constraints/ConstraintFamily.cpp
@@ -26,11 +27,11 @@ add_library(maxload_core STATIC
     constraints/JointLimits.cpp
     constraints/EndState.cpp
     ilp/IlpSolver.cpp
-    io/Export.cpp
+    report/Export.cpp
     io/OutputFile.cpp
     report/ResultReport.cpp
-    io/Format.cpp
-    io/Versions.cpp
+    support/Format.cpp
+    support/Versions.cpp
 )
 target_include_directories(maxload_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(maxload_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json Threads::Threads

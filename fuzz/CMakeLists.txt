@@ -21,7 +21,7 @@ add_library(fuzz_scene_core STATIC
     ${CORE}/model/Scenario.cpp
     ${CORE}/scene/Expression.cpp
     ${CORE}/scene/SceneLoader.cpp
-    ${CORE}/io/Format.cpp
+    ${CORE}/support/Format.cpp
 )
 target_include_directories(fuzz_scene_core PUBLIC ${CORE})
 target_link_libraries(fuzz_scene_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json)

@@ -8,7 +8,7 @@
 
 #include "dynamics/Dynamics.h"
 #include "kinematics/Kinematics.h"
-#include "trajectory/Trajectory.h"
+#include "trajectory/InitialTrajectory.h"
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>

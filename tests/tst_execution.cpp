@@ -8,7 +8,7 @@
 #include "checks/SolutionChecks.h"
 #include "checks/Tracking.h"
 #include "ilp/IlpSolver.h"
-#include "ilp/LinearizedProblem.h"
+#include "lp/LinearizedProblem.h"
 #include "transcription/Transcription.h"
 
 using namespace maxload;

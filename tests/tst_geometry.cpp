@@ -8,8 +8,8 @@
 #include "geometry/Clearance.h"
 #include "geometry/CollisionWorld.h"
 #include "ilp/IlpSolver.h"
-#include "io/Export.h"
-#include "trajectory/Trajectory.h"
+#include "report/Export.h"
+#include "trajectory/InitialTrajectory.h"
 
 #include "kinematics/Kinematics.h"
 #include <algorithm>

@@ -19,7 +19,7 @@
 #include "SweepPanel.h"
 #include "TaskEditor.h"
 #include "report/ResultReport.h"
-#include "trajectory/Trajectory.h"
+#include "trajectory/InitialTrajectory.h"
 
 #include <QAbstractAxis>
 #include <QAbstractButton>

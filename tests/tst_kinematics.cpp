@@ -5,7 +5,7 @@
 #include "TestSupport.h"
 
 #include "kinematics/Kinematics.h"
-#include "trajectory/Trajectory.h"
+#include "trajectory/InitialTrajectory.h"
 
 #include <cmath>
 #include <numbers>

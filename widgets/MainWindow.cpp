@@ -14,10 +14,10 @@
 #include "ResultCharts.h"
 #include "RobotView.h"
 #include "SceneEditor.h"
-#include "io/Export.h"
-#include "io/Versions.h"
 #include "kinematics/Kinematics.h"
+#include "report/Export.h"
 #include "scene/SceneLoader.h"
+#include "support/Versions.h"
 
 #include <QAction>
 #include <QApplication>

@@ -2,7 +2,7 @@
 
 #include "SceneEditor.h"
 #include "scene/SceneLoader.h"
-#include "trajectory/Trajectory.h"
+#include "trajectory/InitialTrajectory.h"
 
 #include <QChart>
 #include <QChartView>

@@ -6,7 +6,7 @@
 // an undoable command (QUndoStack).
 
 #include "scene/SceneLoader.h"
-#include "trajectory/Trajectory.h"
+#include "trajectory/InitialTrajectory.h"
 
 #include <QTreeWidget>
 #include <QUndoStack>

@@ -1,6 +1,6 @@
 #include "SolverRunner.h"
 
-#include "scene/SceneError.h"
+#include "support/SceneError.h"
 
 namespace maxload {
 

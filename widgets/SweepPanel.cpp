@@ -2,8 +2,8 @@
 
 #include "ChartExport.h"
 
-#include "io/Export.h"
 #include "io/OutputFile.h"
+#include "report/Export.h"
 
 #include <QChart>
 #include <QChartView>

@@ -4,7 +4,7 @@
 #include "SceneEditor.h"
 #include "kinematics/Kinematics.h"
 #include "scene/SceneLoader.h"
-#include "trajectory/Trajectory.h"
+#include "trajectory/InitialTrajectory.h"
 
 #include <QComboBox>
 #include <QFormLayout>

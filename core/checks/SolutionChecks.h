@@ -18,15 +18,9 @@
 //    that says whether a controller can execute the plan is checks/Tracking.h.
 
 #include "model/Scenario.h"
-#include "trajectory/Trajectory.h"
+#include "transcription/Trajectory.h"
 
 namespace maxload {
-
-/// The smooth motion through a trajectory's node positions used by the checks: node positions
-/// with central-difference velocities and accelerations (see above).
-Trajectory smoothedNodes(const Trajectory& t);
-/// q, qd, qdd at time t by quintic Hermite interpolation of the nodes' q, qd, qdd.
-void interpolateTrajectory(const Trajectory& t, double time, VecX& q, VecX& qd, VecX& qdd);
 
 struct SolutionChecks {
     Transcription transcription = Transcription::Euler;
@@ -52,19 +46,9 @@ struct SolutionChecks {
     bool simulated = true;
 };
 
-/// The transcription's defect of a trajectory, all joints: max over intervals and rows of
-/// |q(j+1) - q(j) - h qd(j)| and |qd(j+1) - qd(j) - h qdd(j)| (euler), or the same with the
-/// trapezoid's h/2 (y'(j) + y'(j+1)).
-double trajectoryDefect(const Trajectory& t);
-
 /// Reversals of a torque series: nodes k where the change tau(k+1) - tau(k) has the opposite
 /// sign of tau(k) - tau(k-1) and both changes exceed `threshold` (5 % of K1 in the checks).
 int torqueReversals(const Eigen::Ref<const VecX>& series, double threshold);
-
-/// How the nodes' qd and qdd relate to q: samples of a smooth motion (the initial trajectory or
-/// a trapezoidal result), or explicit Euler's forward differences (an euler ILP result), which
-/// are interpolated through the node positions with central differences instead.
-enum class NodeRates { Exact, EulerForward };
 
 /// The checks of a result. `simulate` false skips the two O(m x refine) simulations (the fine
 /// grid and the RK4), leaving the node checks.

@@ -15,7 +15,7 @@
 // the planned tool path all the way.
 
 #include "model/Scenario.h"
-#include "trajectory/Trajectory.h"
+#include "transcription/Trajectory.h"
 
 #include <vector>
 

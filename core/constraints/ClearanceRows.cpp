@@ -1,7 +1,7 @@
 #include "constraints/ClearanceRows.h"
 
 #include "geometry/Clearance.h"
-#include "io/Format.h"
+#include "support/Format.h"
 
 #include <cmath>
 

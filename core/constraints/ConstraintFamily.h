@@ -3,17 +3,16 @@
 // spirit of TOPP-RA's constraint classes): what a family adds to the LP of one step, what it
 // costs the ascent's merit, and how far a result violates it, at the nodes and between them.
 // The ILP (ilp/IlpSolver.cpp) asks the families; it knows none of them. The forms of the LP
-// (ilp/LinearizedProblem.h) place what a family writes: node rows, state bounds, the end state.
+// (lp/LinearizedProblem.h) place what a family writes: node rows, state bounds, the end state.
 //
 // To add a family (tip-over stability, a nonholonomic base): a class here, its scene section
 // read in scene/SceneLoader.cpp into Scenario, one line in constraintFamilies(); its check then
 // appears in the result's report and JSON ("constraints") with no other change.
 
-#include "checks/SolutionChecks.h"
 #include "dynamics/Dynamics.h"
-#include "ilp/LinearizedProblem.h"
+#include "lp/LinearizedProblem.h"
 #include "model/Scenario.h"
-#include "trajectory/Trajectory.h"
+#include "transcription/Trajectory.h"
 
 #include <memory>
 #include <string>

@@ -1,6 +1,6 @@
 #include "constraints/JointLimits.h"
 
-#include "io/Format.h"
+#include "support/Format.h"
 
 #include <cmath>
 

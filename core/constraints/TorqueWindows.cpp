@@ -1,7 +1,6 @@
 #include "constraints/TorqueWindows.h"
 
-#include "checks/SolutionChecks.h"
-#include "io/Format.h"
+#include "support/Format.h"
 #include "transcription/Transcription.h"
 
 #include <cmath>

@@ -1,7 +1,7 @@
 #include "geometry/Clearance.h"
 
 #include "kinematics/Kinematics.h"
-#include "scene/SceneError.h"
+#include "support/SceneError.h"
 #include "transcription/Transcription.h"
 
 #include <algorithm>

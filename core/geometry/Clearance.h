@@ -9,7 +9,7 @@
 
 #include "geometry/CollisionWorld.h"
 #include "model/Scenario.h"
-#include "trajectory/Trajectory.h"
+#include "transcription/Trajectory.h"
 
 #include <string>
 #include <vector>

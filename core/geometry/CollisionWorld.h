@@ -8,35 +8,14 @@
 // distances near a corner wrong by up to 0.04 m. Spheres and capsules are exact by nature
 // (Bullet models them as a point or segment plus a radius). Units: m.
 
+#include "model/Shape.h"
+
 #include <Eigen/Geometry>
 #include <memory>
 #include <string>
 #include <vector>
 
 namespace maxload {
-
-enum class ShapeKind { Sphere, Box, Capsule, Cylinder };
-
-/// A convex shape in its own frame, centred at the origin:
-///  - Sphere:   radius
-///  - Box:      halfExtents (x, y, z)
-///  - Capsule:  radius and halfLength: the segment from (0, 0, -halfLength) to (0, 0, halfLength)
-///  - Cylinder: radius and halfLength, axis z
-struct ShapeSpec {
-    ShapeKind kind = ShapeKind::Sphere;
-    double radius = 0.0;
-    double halfLength = 0.0;
-    Eigen::Vector3d halfExtents = Eigen::Vector3d::Zero();
-
-    static ShapeSpec sphere(double r) { return {ShapeKind::Sphere, r, 0.0, {}}; }
-    static ShapeSpec box(const Eigen::Vector3d& half) { return {ShapeKind::Box, 0.0, 0.0, half}; }
-    static ShapeSpec capsule(double r, double halfLength) {
-        return {ShapeKind::Capsule, r, halfLength, {}};
-    }
-    static ShapeSpec cylinder(double r, double halfLength) {
-        return {ShapeKind::Cylinder, r, halfLength, {}};
-    }
-};
 
 /// Closest points of two shapes, in world coordinates.
 struct ClosestPoints {

@@ -1,10 +1,11 @@
 #include "ilp/IlpSolver.h"
 
 #include "dynamics/Dynamics.h"
-#include "io/Format.h"
 #include "kinematics/Kinematics.h"
 #include "lp/LpPolicy.h"
-#include "scene/SceneError.h"
+#include "support/Format.h"
+#include "support/SceneError.h"
+#include "transcription/Transcription.h"
 
 #include <chrono>
 #include <cmath>

@@ -17,10 +17,10 @@
 #include "checks/Tracking.h"
 #include "constraints/ConstraintFamily.h"
 #include "geometry/Clearance.h"
-#include "ilp/LinearizedProblem.h"
+#include "lp/LinearizedProblem.h"
 #include "lp/LpPolicy.h"
 #include "model/Scenario.h"
-#include "trajectory/Trajectory.h"
+#include "trajectory/InitialTrajectory.h"
 
 #include <atomic>
 #include <functional>

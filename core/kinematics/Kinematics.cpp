@@ -1,6 +1,6 @@
 #include "kinematics/Kinematics.h"
 
-#include "dynamics/RigidBodyAlgorithms.h"
+#include "kinematics/FramePass.h"
 
 #include <Eigen/LU>
 #include <Eigen/SVD>

@@ -25,7 +25,7 @@
 
 #include "lp/LinearProgram.h"
 
-#include "io/Format.h"
+#include "support/Format.h"
 
 #include <Eigen/QR>
 #include <Eigen/Sparse>

@@ -2,6 +2,9 @@
 // A linear program as plain data (columns with bounds and costs, sparse range rows), and the
 // one wrapper around the lp_solve C library that solves it.
 
+#include "model/Methods.h"
+#include "support/Numbers.h"
+
 #include <atomic>
 #include <limits>
 #include <memory>
@@ -9,8 +12,6 @@
 #include <vector>
 
 namespace maxload {
-
-constexpr double kInf = std::numeric_limits<double>::infinity();
 
 struct LinearProgram {
     struct Row {
@@ -95,11 +96,6 @@ struct LpSolution {
     std::vector<unsigned char> basis;
     bool ok() const { return status == LpStatus::Optimal; }
 };
-
-/// The algorithm: lp_solve's simplex, the interior-point method of InteriorPoint.cpp, which
-/// is O(m) per LP on the ILP's time-staged LPs where the simplex is O(m^2), or COIN-OR Clp's
-/// dual simplex (ClpModel.cpp).
-enum class LpMethod { Simplex, InteriorPoint, Clp };
 
 /// The interior point's constants (InteriorPoint.cpp), each with why it has its value; the
 /// measurements behind them are in docs/benchmarks.md. Not scene keys: they are the method's

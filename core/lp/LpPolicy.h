@@ -8,7 +8,7 @@
 //  - lp_solve's simplex (LpSolveModel.cpp): the paper's condensed form, solver.lp_method =
 //    "simplex", and the last resort should Clp fail numerically.
 
-#include "ilp/LinearizedProblem.h"
+#include "lp/LinearizedProblem.h"
 #include "model/Scenario.h"
 
 #include <atomic>

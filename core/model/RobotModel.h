@@ -4,6 +4,8 @@
 // function X_z = g(q) of eq. (6). Nothing in here is specific to the paper's PUMA: that robot
 // is one scene file. Units: m, kg, s, rad, N, N·m.
 
+#include "support/Numbers.h"
+
 #include <Eigen/Core>
 #include <cmath>
 #include <limits>
@@ -43,8 +45,8 @@ struct Joint {
     Vec3 origin = Vec3::Zero();       ///< joint frame origin in the parent joint frame, m
     Mat3 rotation = Mat3::Identity(); ///< joint frame orientation in the parent frame (q = 0)
     Vec3 axis = Vec3::UnitZ();        ///< unit axis in the joint frame
-    double lower = -std::numeric_limits<double>::infinity(); ///< joint limit (rad or m)
-    double upper = std::numeric_limits<double>::infinity();
+    double lower = -kInf;             ///< joint limit (rad or m)
+    double upper = kInf;
     TorqueSpeedLimits motor;
     RigidBody body; ///< the body this joint moves
     bool hasLimits() const { return std::isfinite(lower) || std::isfinite(upper); }

@@ -25,6 +25,13 @@ const char* timeLawName(TimeLaw law) {
     return law == TimeLaw::Cubic ? "cubic" : "quintic";
 }
 
+std::vector<int> limitedJoints(const Scenario& sc) {
+    std::vector<int> out = sc.model.freeJoints();
+    if (sc.task.limitPrescribedTorque)
+        for (int p : sc.model.prescribedJoints()) out.push_back(p);
+    return out;
+}
+
 TorqueWindow planWindow(const Scenario& sc, int joint, double qd) {
     const TorqueSpeedLimits& mo = sc.model.joint(joint).motor;
     const double r = sc.task.torqueReserve;

@@ -1,9 +1,9 @@
 #pragma once
 // A scenario: the robot, the point-to-point task and the solver settings, as one value.
 
-#include "geometry/CollisionWorld.h"
-#include "lp/LinearProgram.h"
+#include "model/Methods.h"
 #include "model/RobotModel.h"
+#include "model/Shape.h"
 
 #include <algorithm>
 #include <string>
@@ -43,11 +43,7 @@ struct Task {
     double maxLoad = 1000.0; ///< m_max of eq. (45), kg
 };
 
-enum class LpForm { Sparse, Condensed };
-/// How continuous time becomes nodes (transcription/Transcription.h).
-enum class Transcription { Euler, Trapezoidal };
-/// The LP algorithm (lp/LinearProgram.h): interior point with the simplex as fallback, or the
-/// simplex alone.
+/// The ILP's LP algorithm: interior point with the simplex as fallback, or the simplex alone.
 using LpAlgorithm = LpMethod;
 
 /// The default torque-rate weight of the interior point's LPs (the simplex's is 0).
@@ -187,6 +183,9 @@ struct TorqueWindow {
 /// lines (eqs. 36-37) less the task's torque reserve r K1. The one owner of "the plan window",
 /// asked by the LP's rows, the fixed-path capacity, the checks, the charts and the 3D view.
 TorqueWindow planWindow(const Scenario& sc, int joint, double qd);
+/// The joints held to a torque window: the free joints, and the prescribed ones if the task
+/// says so.
+std::vector<int> limitedJoints(const Scenario& sc);
 /// The motor's full window of joint i at qd (no reserve): what a controller can use, and what
 /// the closed-loop check clips to.
 TorqueWindow motorWindow(const Scenario& sc, int joint, double qd);

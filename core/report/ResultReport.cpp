@@ -1,9 +1,10 @@
 #include "report/ResultReport.h"
 
-#include "io/Export.h"
-#include "io/Format.h"
 #include "kinematics/Kinematics.h"
-#include "scene/SceneError.h"
+#include "report/Export.h"
+#include "support/Format.h"
+#include "support/SceneError.h"
+#include "transcription/Transcription.h"
 
 #include <cmath>
 #include <cstdio>

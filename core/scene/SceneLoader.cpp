@@ -1,6 +1,6 @@
 #include "scene/SceneLoader.h"
 
-#include "io/Format.h"
+#include "support/Format.h"
 #include "scene/Expression.h"
 
 #include <Eigen/Eigenvalues>

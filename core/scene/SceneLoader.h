@@ -5,7 +5,7 @@
 // See docs/scene-format.md.
 
 #include "model/Scenario.h"
-#include "scene/SceneError.h"
+#include "support/SceneError.h"
 
 #include <nlohmann/json.hpp>
 #include <string>

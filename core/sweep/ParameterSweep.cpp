@@ -1,5 +1,5 @@
 #include "sweep/ParameterSweep.h"
-#include "io/Format.h"
+#include "support/Format.h"
 
 #include <algorithm>
 #include <chrono>

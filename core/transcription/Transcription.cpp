@@ -1,7 +1,7 @@
 #include "transcription/Transcription.h"
 
-#include "ilp/LinearizedProblem.h"
-#include "trajectory/Trajectory.h"
+#include "lp/LinearizedProblem.h"
+#include "transcription/Trajectory.h"
 
 #include <cmath>
 

@@ -1,6 +1,6 @@
-#include "io/Versions.h"
+#include "support/Versions.h"
 
-#include "io/Format.h"
+#include "support/Format.h"
 
 #include <ClpConfig.h>
 #include <Eigen/Core>

@@ -1,5 +1,5 @@
-#include "io/Export.h"
-#include "io/Format.h"
+#include "report/Export.h"
+#include "support/Format.h"
 
 #include "geometry/Clearance.h"
 

@@ -1,31 +1,16 @@
 #pragma once
-// A discretized trajectory (nodes j = 0..m, h = T/m) as a value that can cross threads, and
-// the construction of the initial trajectory and its fixed-path load capacity (docs/model.md).
+// The initial trajectory and its fixed-path load capacity (docs/model.md), and the singularity
+// report of a trajectory.
 
 #include "model/Scenario.h"
-#include "scene/SceneError.h"
-#include "transcription/Transcription.h"
+#include "support/SceneError.h"
+#include "transcription/Trajectory.h"
 
 #include <optional>
 #include <string>
 #include <vector>
 
 namespace maxload {
-
-struct Trajectory {
-    double duration = 0.0; ///< T, s
-    int points = 0;        ///< m
-    double loadMass = 0.0; ///< m_L carried, kg
-    /// What the nodes stand for between them (transcription/Transcription.h).
-    Transcription transcription = Transcription::Euler;
-    MatX q, qd, qdd; ///< n x (m+1), all joints; euler: qdd column m is the held end acceleration
-    /// n x controlCount(transcription, m): euler tau(j) held on [t_j, t_j+1), j < m;
-    /// trapezoidal tau(j) at every node, linear in between. Prescribed joints: the torque they
-    /// need.
-    MatX tau;
-    double h() const { return duration / points; }
-    double time(int j) const { return duration * j / points; }
-};
 
 /// |det(J_a)| below this at a start, goal or path node is a singular pose: an error. (Nodes
 /// below SolverSettings::singularityThreshold are only flagged as near-singular.)
@@ -69,9 +54,6 @@ struct FixedPathCapacity {
     double violationAtZero = 0.0; ///< when infeasible: the worst window violation at m_L = 0
     std::string message;
 };
-/// The joints held to a torque window: the free joints, and the prescribed ones if the task
-/// says so.
-std::vector<int> limitedJoints(const Scenario& sc);
 FixedPathCapacity fixedPathCapacity(const Scenario& sc, const Trajectory& t);
 
 } // namespace maxload

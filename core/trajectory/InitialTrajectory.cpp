@@ -1,9 +1,9 @@
-#include "trajectory/Trajectory.h"
+#include "trajectory/InitialTrajectory.h"
 
 #include "dynamics/Dynamics.h"
-#include "io/Format.h"
 #include "kinematics/Kinematics.h"
-#include "scene/SceneError.h"
+#include "support/Format.h"
+#include "support/SceneError.h"
 #include "transcription/Transcription.h"
 
 #include <cmath>
@@ -191,13 +191,6 @@ MatX trajectoryTorques(const Scenario& sc, const Trajectory& t, double loadMass)
     for (int j = 0; j < tau.cols(); ++j)
         tau.col(j) = inverseDynamics(sc.model, t.q.col(j), t.qd.col(j), t.qdd.col(j), loadMass);
     return tau;
-}
-
-std::vector<int> limitedJoints(const Scenario& sc) {
-    std::vector<int> out = sc.model.freeJoints();
-    if (sc.task.limitPrescribedTorque)
-        for (int p : sc.model.prescribedJoints()) out.push_back(p);
-    return out;
 }
 
 FixedPathCapacity fixedPathCapacity(const Scenario& sc, const Trajectory& t) {

@@ -1,4 +1,4 @@
-#include "io/Format.h"
+#include "support/Format.h"
 
 #include <cmath>
 #include <cstdarg>

@@ -1,4 +1,4 @@
-#include "ilp/LinearizedProblem.h"
+#include "lp/LinearizedProblem.h"
 
 #include <algorithm>
 #include <chrono>

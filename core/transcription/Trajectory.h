@@ -1,0 +1,41 @@
+#pragma once
+// A discretized trajectory (nodes j = 0..m, h = T/m) as a value that can cross threads; the
+// transcription's defect of it; and the smooth motion through its node positions that the
+// checks on the fine grid use (checks/SolutionChecks.h says why).
+
+#include "model/Scenario.h"
+
+namespace maxload {
+
+struct Trajectory {
+    double duration = 0.0; ///< T, s
+    int points = 0;        ///< m
+    double loadMass = 0.0; ///< m_L carried, kg
+    /// What the nodes stand for between them (transcription/Transcription.h).
+    Transcription transcription = Transcription::Euler;
+    MatX q, qd, qdd; ///< n x (m+1), all joints; euler: qdd column m is the held end acceleration
+    /// n x controlCount(transcription, m): euler tau(j) held on [t_j, t_j+1), j < m;
+    /// trapezoidal tau(j) at every node, linear in between. Prescribed joints: the torque they
+    /// need.
+    MatX tau;
+    double h() const { return duration / points; }
+    double time(int j) const { return duration * j / points; }
+};
+
+/// The transcription's defect of a trajectory, all joints: max over intervals and rows of
+/// |q(j+1) - q(j) - h qd(j)| and |qd(j+1) - qd(j) - h qdd(j)| (euler), or the same with the
+/// trapezoid's h/2 (y'(j) + y'(j+1)).
+double trajectoryDefect(const Trajectory& t);
+
+/// How the nodes' qd and qdd relate to q: samples of a smooth motion (the initial trajectory or
+/// a trapezoidal result), or explicit Euler's forward differences (an euler ILP result), which
+/// are interpolated through the node positions with central differences instead.
+enum class NodeRates { Exact, EulerForward };
+
+/// The smooth motion through a trajectory's node positions used by the checks: node positions
+/// with central-difference velocities and accelerations (see above).
+Trajectory smoothedNodes(const Trajectory& t);
+/// q, qd, qdd at time t by quintic Hermite interpolation of the nodes' q, qd, qdd.
+void interpolateTrajectory(const Trajectory& t, double time, VecX& q, VecX& qd, VecX& qdd);
+
+} // namespace maxload
