@@ -5,6 +5,12 @@ add_library(maxload_core STATIC
     model/Scenario.cpp
     scene/Expression.cpp
     scene/SceneLoader.cpp
+    scene/SceneText.cpp
+    scene/SceneOverride.cpp
+    scene/ReadJoints.cpp
+    scene/ReadTask.cpp
+    scene/ReadSolver.cpp
+    scene/ReadGeometry.cpp
     kinematics/Kinematics.cpp
     dynamics/Dynamics.cpp
     trajectory/InitialTrajectory.cpp

@@ -21,6 +21,12 @@ add_library(fuzz_scene_core STATIC
     ${CORE}/model/Scenario.cpp
     ${CORE}/scene/Expression.cpp
     ${CORE}/scene/SceneLoader.cpp
+    ${CORE}/scene/SceneText.cpp
+    ${CORE}/scene/SceneOverride.cpp
+    ${CORE}/scene/ReadJoints.cpp
+    ${CORE}/scene/ReadTask.cpp
+    ${CORE}/scene/ReadSolver.cpp
+    ${CORE}/scene/ReadGeometry.cpp
     ${CORE}/support/Format.cpp
 )
 target_include_directories(fuzz_scene_core PUBLIC ${CORE})

@@ -6,7 +6,8 @@
 // (lp/LinearizedProblem.h) place what a family writes: node rows, state bounds, the end state.
 //
 // To add a family (tip-over stability, a nonholonomic base): a class here, its scene section
-// read in scene/SceneLoader.cpp into Scenario, one line in constraintFamilies(); its check then
+// read by a file of its own in scene/ (scene/SceneSections.h) into Scenario, one line in
+// constraintFamilies(); its check then
 // appears in the result's report and JSON ("constraints") with no other change.
 
 #include "dynamics/Dynamics.h"
