@@ -107,6 +107,7 @@ private slots:
     void jointTable();
     void sweepTabRunsAndMatchesCore();
     void sweepTabCancels();
+    void sweepSuggestsTheScenesParameters();
     void geometrySceneSolves();
     void obstacleTableEdits_data();
     void obstacleTableEdits();
@@ -499,6 +500,38 @@ void TstGui::sweepTabRunsAndMatchesCore() {
         QCOMPARE(r.points[k].status, IlpStatus::Converged);
         QCOMPARE(r.points[k].loadMass, ref.points[k].loadMass); // independent runs: identical
     }
+}
+
+// The Sweep tab suggests the opened scene's own parameters: its joints' motors, its base, its
+// redundancy functions; a scene of other joints replaces the list.
+void TstGui::sweepSuggestsTheScenesParameters() {
+    auto paths = [](const Scenario& sc) {
+        QStringList out;
+        for (const auto& [path, label] : SweepPanel::suggestedParameters(sc)) out << path;
+        return out;
+    };
+    const QStringList tracked = paths(loadScenarioFile(scenePath("puma_tracked.json")).scenario);
+    QCOMPARE(tracked,
+             (QStringList{"task.duration", "task.redundancy.beta.end", "joints.x_b.body.mass",
+                          "joints.theta0.motor.K1", "joints.theta1.motor.K1", "joints.x_b.motor.K1",
+                          "task.points", "task.torque_reserve"}));
+    const Scenario planar = loadScenarioFile(scenePath("puma_wrist_planar_base.json")).scenario;
+    const QStringList planarPaths = paths(planar);
+    for (const Joint& J : planar.model.joints())
+        if (!planar.model.isPrescribed(planar.model.jointIndex(J.name)))
+            QVERIFY2(planarPaths.contains(QString("joints.%1.motor.K1").arg(J.name.c_str())),
+                     J.name.c_str());
+    QVERIFY(planarPaths.contains("joints.y_b.body.mass"));
+    QVERIFY(planarPaths.contains("joints.x_b.body.mass"));
+    // the window's panel follows the scene it opens
+    MainWindow w(kTestWindow);
+    QVERIFY(w.openScene(QString::fromStdString(scenePath("puma_tracked.json"))));
+    QComboBox* box = w.sweepPanel()->parameterBox();
+    QCOMPARE(box->count(), tracked.size());
+    QVERIFY(w.openScene(QString::fromStdString(scenePath("puma_wrist_planar_base.json"))));
+    QCOMPARE(box->count(), planarPaths.size());
+    QCOMPARE(box->itemData(0).toString(), QString("task.duration"));
+    QVERIFY(box->findData("task.redundancy.gamma.end") >= 0);
 }
 
 void TstGui::sweepTabCancels() {

@@ -298,7 +298,7 @@ void MainWindow::showDocument(const Json& doc, const QString& path, const QStrin
     motors_->setResult(nullptr);
     setWindowTitle(tr("%1[*] - MaxLoad").arg(title));
     editor_->setDocument(doc);
-    sweep_->setDocument(doc);
+    sweep_->setDocument(doc, *scenario_);
     if (robot_) robot_->setScenario(*scenario_, &editor_->initial()); // and its initial trajectory
     undo_->clear();
     setWindowModified(false);
@@ -341,7 +341,7 @@ void MainWindow::onDocumentEdited(const Json& doc) {
         return;
     }
     scenario_ = *edited;
-    sweep_->setDocument(doc);
+    sweep_->setDocument(doc, *scenario_);
     if (robot_) robot_->setScenario(*scenario_, &editor_->initial());
     showSummary(nullptr);
     if (runner_->isRunning() && askToRestart()) run();

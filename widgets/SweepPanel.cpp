@@ -31,20 +31,6 @@
 namespace maxload {
 
 namespace {
-/// Suggested parameters: (dotted path, label, translated where shown). Any other numeric path
-/// can be typed in.
-const std::pair<const char*, const char*> kSuggested[] = {
-    {"task.duration", QT_TRANSLATE_NOOP("maxload::SweepPanel", "motion time T [s]")},
-    {"task.redundancy.beta.end",
-     QT_TRANSLATE_NOOP("maxload::SweepPanel", "beta at the goal [rad]")},
-    {"joints.x_b.body.mass", QT_TRANSLATE_NOOP("maxload::SweepPanel", "base mass [kg]")},
-    {"joints.theta0.motor.K1", QT_TRANSLATE_NOOP("maxload::SweepPanel", "waist motor K1 [N·m]")},
-    {"joints.theta1.motor.K1", QT_TRANSLATE_NOOP("maxload::SweepPanel", "shoulder motor K1 [N·m]")},
-    {"task.points", QT_TRANSLATE_NOOP("maxload::SweepPanel", "intervals m")},
-    {"task.torque_reserve",
-     QT_TRANSLATE_NOOP("maxload::SweepPanel", "share of K1 held back for feedback")},
-};
-
 /// The current value at a dotted path when it is a plain number (an expression such as
 /// "2*pi/5" leaves the range as it was).
 std::optional<double> currentValue(const Json& doc, const std::string& path) {
@@ -78,8 +64,6 @@ void SweepPanel::createControls() {
     // the parameter's name sets no minimum width: the window must fit a 1280 px screen
     param_->setSizeAdjustPolicy(QComboBox::AdjustToMinimumContentsLengthWithIcon);
     param_->setMinimumContentsLength(16);
-    for (const auto& [path, label] : kSuggested)
-        param_->addItem(QString("%1  (%2)").arg(path, tr(label)), QString(path));
     param_->setToolTip(tr("Any numeric scene value by its dotted path, e.g. "
                           "joints.theta2.motor.K2; array elements by name or index."));
     from_ = new QDoubleSpinBox;
@@ -204,9 +188,56 @@ SweepPanel::~SweepPanel() {
     if (thread_) thread_->wait();
 }
 
-void SweepPanel::setDocument(const Json& doc) {
+std::vector<std::pair<QString, QString>> SweepPanel::suggestedParameters(const Scenario& sc) {
+    const RobotModel& model = sc.model;
+    auto name = [&](int i) { return QString::fromStdString(model.joint(i).name); };
+    auto prismatic = [&](int i) { return model.joint(i).type == JointType::Prismatic; };
+    std::vector<std::pair<QString, QString>> out;
+    out.emplace_back("task.duration", tr("motion time T [s]"));
+    for (const RedundancyFunction& r : model.redundancy()) {
+        // its unit: rad for a function of revolute joints, m of prismatic ones
+        bool rad = false, m = false;
+        for (int i = 0; i < model.dof(); ++i)
+            if (i < r.coefficients.size() && r.coefficients(i) != 0)
+                (prismatic(i) ? m : rad) = true;
+        const QString unit = rad == m ? QString() : rad ? tr(" [rad]") : tr(" [m]");
+        const QString rn = QString::fromStdString(r.name);
+        out.emplace_back(QString("task.redundancy.%1.end").arg(rn),
+                         tr("%1 at the goal%2").arg(rn, unit));
+    }
+    for (int i : model.base().joints)
+        out.emplace_back(QString("joints.%1.body.mass").arg(name(i)),
+                         tr("base mass on %1 [kg]").arg(name(i)));
+    for (int i : limitedJoints(sc))
+        out.emplace_back(QString("joints.%1.motor.K1").arg(name(i)),
+                         prismatic(i) ? tr("%1 motor K1 [N]").arg(name(i))
+                                      : tr("%1 motor K1 [N·m]").arg(name(i)));
+    out.emplace_back("task.points", tr("intervals m"));
+    out.emplace_back("task.torque_reserve", tr("share of K1 held back for feedback"));
+    return out;
+}
+
+void SweepPanel::setDocument(const Json& doc, const Scenario& sc) {
     doc_ = doc;
     haveDoc_ = true;
+    const auto suggested = suggestedParameters(sc);
+    bool same = static_cast<int>(suggested.size()) == param_->count();
+    for (int k = 0; same && k < param_->count(); ++k)
+        same = param_->itemData(k).toString() == suggested[static_cast<size_t>(k)].first;
+    if (!same) { // a scene of other joints: its own list, keeping the choice where it still is
+        const QString chosen = param_->currentData().toString();
+        const bool typed = param_->count() > 0 &&
+                           param_->currentText() != param_->itemText(param_->currentIndex());
+        const QString text = param_->currentText();
+        param_->blockSignals(true);
+        param_->clear();
+        for (const auto& [path, label] : suggested)
+            param_->addItem(QString("%1  (%2)").arg(path, label), path);
+        const int at = param_->findData(chosen);
+        param_->setCurrentIndex(at >= 0 ? at : 0);
+        if (typed) param_->setEditText(text);
+        param_->blockSignals(false);
+    }
     if (!isRunning() && result_.points.empty()) fillRange();
 }
 

@@ -35,8 +35,14 @@ public:
     explicit SweepPanel(QWidget* parent = nullptr);
     ~SweepPanel() override; ///< cancels and joins
 
-    /// The scene a sweep runs on (the editor's document); fills the parameter's from/to.
-    void setDocument(const Json& doc);
+    /// The scene a sweep runs on (the editor's document and what it builds): lists the scene's
+    /// own parameters (suggestedParameters) and fills the parameter's from/to.
+    void setDocument(const Json& doc, const Scenario& sc);
+    /// The parameters a sweep of this scene is likely to want, (dotted path, label): the motion
+    /// time, each redundancy function's end value, the base's masses, the K1 of each motor the
+    /// plan holds to a window, the interval count and the torque reserve. Any other numeric
+    /// path can be typed in.
+    static std::vector<std::pair<QString, QString>> suggestedParameters(const Scenario& sc);
     bool isRunning() const { return thread_ != nullptr; }
     const SweepResult& lastResult() const { return result_; }
     int pointsShown() const;
