@@ -13,6 +13,7 @@ add_library(maxload_core STATIC
     scene/ReadGeometry.cpp
     kinematics/Kinematics.cpp
     dynamics/Dynamics.cpp
+    dynamics/ConstrainedDynamics.cpp
     trajectory/InitialTrajectory.cpp
     lp/LpSolveModel.cpp
     lp/InteriorPoint.cpp

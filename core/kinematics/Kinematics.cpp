@@ -80,12 +80,37 @@ VecX redundancyValues(const RobotModel& model, const VecX& q) {
     return xz;
 }
 
+MatX nonholonomicJacobian(const RobotModel& model, const VecX& q) {
+    const BaseDescription& base = model.base();
+    MatX Jc = MatX::Zero(base.constraintCount(), model.dof());
+    if (base.kind == BaseKind::DifferentialDrive) { // eq. (3): -x' sin(phi) + y' cos(phi) - d phi'
+        const DifferentialDrive& w = base.drive;
+        Jc(0, w.x) = -std::sin(q(w.phi));
+        Jc(0, w.y) = std::cos(q(w.phi));
+        Jc(0, w.phi) = -w.axleOffset;
+    }
+    return Jc;
+}
+
+VecX nonholonomicJacobianDotTimesRate(const RobotModel& model, const VecX& q, const VecX& qd) {
+    const BaseDescription& base = model.base();
+    VecX r = VecX::Zero(base.constraintCount());
+    if (base.kind == BaseKind::DifferentialDrive) { // d/dt(J_c) qd = -(x' cos + y' sin) phi'
+        const DifferentialDrive& w = base.drive;
+        const double phi = q(w.phi);
+        r(0) = -(qd(w.x) * std::cos(phi) + qd(w.y) * std::sin(phi)) * qd(w.phi);
+    }
+    return r;
+}
+
 MatX augmentedJacobian(const RobotModel& model, const VecX& q) {
     const int r = static_cast<int>(model.redundancy().size());
-    MatX Ja(3 + r, model.dof());
+    const int c = model.base().constraintCount();
+    MatX Ja(3 + r + c, model.dof());
     Ja.topRows(3) = toolJacobian(model, q);
     for (int k = 0; k < r; ++k)
         Ja.row(3 + k) = model.redundancy()[static_cast<size_t>(k)].coefficients.transpose();
+    if (c > 0) Ja.bottomRows(c) = nonholonomicJacobian(model, q);
     return Ja;
 }
 
@@ -94,16 +119,19 @@ double augmentedJacobianDeterminant(const RobotModel& model, const VecX& q) {
 }
 
 VecX resolvedRates(const RobotModel& model, const VecX& q, const Vec3& xDot, const VecX& xzDot) {
-    VecX rhs(3 + xzDot.size());
-    rhs << xDot, xzDot;
+    const int c = model.base().constraintCount();
+    VecX rhs(3 + xzDot.size() + c);
+    rhs << xDot, xzDot, VecX::Zero(c); // the constraint rows: J_c qd = 0
     return augmentedJacobian(model, q).partialPivLu().solve(rhs);
 }
 
 VecX resolvedAccelerations(const RobotModel& model, const VecX& q, const VecX& qd,
                            const Vec3& xDdot, const VecX& xzDdot) {
-    // J_z is constant (g is affine), so Jdot_a qd has only the tool rows.
-    VecX rhs(3 + xzDdot.size());
-    rhs << xDdot - toolJacobianDotTimesRate(model, q, qd), xzDdot;
+    // J_z is constant (g is affine), so Jdot_a qd has the tool rows and the constraint rows.
+    const int c = model.base().constraintCount();
+    VecX rhs(3 + xzDdot.size() + c);
+    rhs << xDdot - toolJacobianDotTimesRate(model, q, qd), xzDdot,
+        -nonholonomicJacobianDotTimesRate(model, q, qd);
     return augmentedJacobian(model, q).partialPivLu().solve(rhs);
 }
 
@@ -141,7 +169,8 @@ IkResult inverseKinematics(const RobotModel& model, const Vec3& target, const Ve
     for (res.iterations = 0; res.iterations < maxIterations; ++res.iterations) {
         res.residual = r.cwiseAbs().maxCoeff();
         if (res.residual <= tolerance) break;
-        const MatX Ja = augmentedJacobian(model, res.q);
+        // the task rows of J_a: a position has no velocity constraint to meet
+        const MatX Ja = augmentedJacobian(model, res.q).topRows(r.size());
         Eigen::FullPivLU<MatX> lu(Ja);
         if (!lu.isInvertible()) {
             res.message = "the point is at a singularity of J_a (J_a is singular at an IK iterate)";

@@ -1,6 +1,6 @@
 #pragma once
 // Forward kinematics of the tool point, the Jacobian J (eq. 2), the augmented Jacobian
-// J_a = (J; J_z) (eq. 5; the track base has no nonholonomic rows J_c), det(J_a) (eq. 7),
+// J_a = (J; J_z; J_c) (eq. 5; a rail has no nonholonomic rows J_c), det(J_a) (eq. 7),
 // resolved rates (eqs. 8-9) and a Newton inverse kinematics whose branch is chosen by a seed.
 
 #include "model/RobotModel.h"
@@ -27,13 +27,19 @@ MatX pointJacobian(const RobotModel& model, const std::vector<Eigen::Isometry3d>
 Vec3 toolJacobianDotTimesRate(const RobotModel& model, const VecX& q, const VecX& qd);
 /// X_z = g(q), one entry per redundancy function (eq. 6).
 VecX redundancyValues(const RobotModel& model, const VecX& q);
-/// J_a = (J; J_z), (3 + r) x n (eq. 5).
+/// J_c: the nonholonomic constraint rows of eq. (3), J_c qd = 0, c x n (c = 1 for a
+/// differential-drive base: (-sin phi, cos phi, -d) on x_b, y_b, phi_b; none for a rail).
+MatX nonholonomicJacobian(const RobotModel& model, const VecX& q);
+/// Jdot_c qd, so that J_c qdd + Jdot_c qd = 0 keeps the constraint: -(x' cos phi + y' sin phi)
+/// phi' for a differential drive.
+VecX nonholonomicJacobianDotTimesRate(const RobotModel& model, const VecX& q, const VecX& qd);
+/// J_a = (J; J_z; J_c), (3 + r + c) x n (eq. 5).
 MatX augmentedJacobian(const RobotModel& model, const VecX& q);
 double augmentedJacobianDeterminant(const RobotModel& model, const VecX& q);
 
-/// qd = J_a^-1 (Xdot; Xz_dot) (eq. 8).
+/// qd = J_a^-1 (Xdot; Xz_dot; 0) (eq. 8).
 VecX resolvedRates(const RobotModel& model, const VecX& q, const Vec3& xDot, const VecX& xzDot);
-/// qdd = J_a^-1 ((Xddot; Xz_ddot) - Jdot_a qd) (eq. 9).
+/// qdd = J_a^-1 ((Xddot; Xz_ddot; 0) - Jdot_a qd) (eq. 9).
 VecX resolvedAccelerations(const RobotModel& model, const VecX& q, const VecX& qd,
                            const Vec3& xDdot, const VecX& xzDdot);
 

@@ -11,6 +11,8 @@ const char* baseKindName(BaseKind kind) {
         return "fixed";
     case BaseKind::Rail:
         return "rail";
+    case BaseKind::DifferentialDrive:
+        return "differential_drive";
     }
     return "?";
 }

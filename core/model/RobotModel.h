@@ -64,9 +64,28 @@ struct RedundancyFunction {
 
 /// What carries the arm (docs/model.md, "The base"). Fixed: nothing moves the arm's root. Rail:
 /// prismatic joints at the root of the tree, each with a motor of its own (the paper's linear
-/// track, or a track on a cross slide).
-enum class BaseKind { Fixed, Rail };
+/// track, or a track on a cross slide). Differential drive: a wheeled base whose pose x_b, y_b,
+/// phi_b are joints without motors, driven by two wheels that cannot slip sideways (the
+/// nonholonomic constraint J_c qd = 0 of eq. 3).
+enum class BaseKind { Fixed, Rail, DifferentialDrive };
 const char* baseKindName(BaseKind kind);
+
+/// A differential-drive base (docs/model.md, "The base"). Its pose is three joints of the tree:
+/// x_b (prismatic along world x, at the root), y_b (prismatic along world y, on x_b) and phi_b
+/// (revolute about world z, on y_b), whose body is the chassis with the arm on it. The axle
+/// midpoint lies `axleOffset` behind the base reference point (x_b, y_b) along the heading, so
+/// the no-slip constraint is -x' sin(phi) + y' cos(phi) - d phi' = 0. The wheels' speeds
+/// relative to the chassis are omega = (v -/+ b/2 phi') / r (left, right; v = x' cos(phi) +
+/// y' sin(phi)); each wheel's motor drives its spin, with its torque-speed lines on the wheel
+/// torque and wheel speed. Units: m, kg·m^2, N·m, rad/s.
+struct DifferentialDrive {
+    int x = -1, y = -1, phi = -1; ///< the pose joints, model indices
+    double wheelRadius = 0.0;     ///< r, m
+    double trackWidth = 0.0;      ///< b: the distance between the wheels' contacts, m
+    double axleOffset = 0.0;      ///< d: the axle midpoint's distance behind (x_b, y_b), m
+    double wheelInertia = 0.0;    ///< I_w: each wheel's (and its motor's) spin inertia, kg·m^2
+    TorqueSpeedLimits leftMotor, rightMotor; ///< on the wheel torque and wheel speed
+};
 
 /// The base: its kind and its joints. Every place that treats the base apart (the singular
 /// kind of J_a, the carriage that rides the track, the base's path in the charts, the track in
@@ -74,7 +93,14 @@ const char* baseKindName(BaseKind kind);
 struct BaseDescription {
     BaseKind kind = BaseKind::Fixed;
     std::vector<int> joints; ///< the base's joints, model indices (a rail: its prismatic joint)
+    DifferentialDrive drive; ///< kind DifferentialDrive: its wheels (joints = x, y, phi)
     bool contains(int joint) const;
+    /// c: the rows of J_c (1 for a differential drive, 0 for a rail or a fixed base).
+    int constraintCount() const { return kind == BaseKind::DifferentialDrive ? 1 : 0; }
+    /// Whether joint i has a motor of its own (not a wheeled base's pose joint).
+    bool jointHasMotor(int joint) const {
+        return kind != BaseKind::DifferentialDrive || !contains(joint);
+    }
 };
 /// The base a joint tree implies when its scene names none: the prismatic joints at its root,
 /// and the prismatic joints they carry (a cross slide under a track), are a rail; else the robot

@@ -1,0 +1,159 @@
+#include "dynamics/ConstrainedDynamics.h"
+
+#include "dynamics/Dynamics.h"
+#include "kinematics/Kinematics.h"
+
+#include <Eigen/Dense>
+#include <cmath>
+
+namespace maxload {
+
+namespace {
+
+bool wheeled(const RobotModel& model) {
+    return model.base().kind == BaseKind::DifferentialDrive;
+}
+
+/// The wheels' columns of B and their derivative by phi: speed omega = B_w^T qd.
+struct WheelColumns {
+    MatX B, dBdphi; ///< n x 2
+};
+WheelColumns wheelColumns(const RobotModel& model, double phi) {
+    const DifferentialDrive& w = model.base().drive;
+    const double r = w.wheelRadius, half = 0.5 * w.trackWidth, c = std::cos(phi), s = std::sin(phi);
+    WheelColumns W{MatX::Zero(model.dof(), 2), MatX::Zero(model.dof(), 2)};
+    for (int k = 0; k < 2; ++k) {
+        const double side = k == 0 ? -1.0 : 1.0; // left: v - b/2 phi', right: v + b/2 phi'
+        W.B(w.x, k) = c / r, W.B(w.y, k) = s / r, W.B(w.phi, k) = side * half / r;
+        W.dBdphi(w.x, k) = -s / r, W.dBdphi(w.y, k) = c / r;
+    }
+    return W;
+}
+
+/// The wheels' columns of S and their derivative by phi: the base's rates of a unit wheel
+/// speed, v = r (omega_L + omega_R) / 2, phi' = r (omega_R - omega_L) / b, and the reference
+/// point's lateral speed d phi' (the constraint).
+WheelColumns wheelBasis(const RobotModel& model, double phi) {
+    const DifferentialDrive& w = model.base().drive;
+    const double r = w.wheelRadius, b = w.trackWidth, d = w.axleOffset, c = std::cos(phi),
+                 s = std::sin(phi);
+    WheelColumns W{MatX::Zero(model.dof(), 2), MatX::Zero(model.dof(), 2)};
+    for (int k = 0; k < 2; ++k) {
+        const double dv = 0.5 * r, dphi = (k == 0 ? -1.0 : 1.0) * r / b;
+        // x' = v cos - d phi' sin, y' = v sin + d phi' cos
+        W.B(w.x, k) = dv * c - d * dphi * s, W.B(w.y, k) = dv * s + d * dphi * c;
+        W.B(w.phi, k) = dphi;
+        W.dBdphi(w.x, k) = -dv * s - d * dphi * c, W.dBdphi(w.y, k) = dv * c - d * dphi * s;
+    }
+    return W;
+}
+
+} // namespace
+
+Actuators actuators(const RobotModel& model) {
+    Actuators a;
+    a.wheels = wheeled(model) ? 2 : 0;
+    for (int i = 0; i < model.dof(); ++i)
+        if (model.base().jointHasMotor(i)) a.joints.push_back(i);
+    return a;
+}
+
+namespace {
+/// A matrix over the actuators: the wheels' two columns, then a unit column per joint with a
+/// motor of its own (B and S agree on those).
+MatX actuatorColumns(const RobotModel& model, WheelColumns (*wheels)(const RobotModel&, double),
+                     const VecX& q) {
+    const Actuators a = actuators(model);
+    MatX A = MatX::Zero(model.dof(), a.count());
+    if (a.wheels) A.leftCols(2) = wheels(model, q(model.base().drive.phi)).B;
+    for (size_t k = 0; k < a.joints.size(); ++k) A(a.joints[k], a.wheels + int(k)) = 1.0;
+    return A;
+}
+} // namespace
+
+MatX actuationMap(const RobotModel& model, const VecX& q) {
+    return actuatorColumns(model, wheelColumns, q);
+}
+
+MatX admissibleBasis(const RobotModel& model, const VecX& q) {
+    return actuatorColumns(model, wheelBasis, q);
+}
+
+VecX admissibleBasisRate(const RobotModel& model, const VecX& q, const VecX& nu) {
+    VecX r = VecX::Zero(model.dof());
+    if (!wheeled(model)) return r;
+    const WheelColumns W = wheelBasis(model, q(model.base().drive.phi));
+    const double phiDot = W.B.row(model.base().drive.phi).dot(nu.head(2));
+    return W.dBdphi * nu.head(2) * phiDot;
+}
+
+VecX quasiVelocities(const RobotModel& model, const VecX& q, const VecX& qd) {
+    return actuationMap(model, q).transpose() * qd;
+}
+
+namespace {
+/// M_r and S^T (M Sdot nu + C) of the reduced form.
+struct ReducedTerms {
+    MatX Mr;
+    VecX bias;
+};
+ReducedTerms reducedTerms(const RobotModel& model, const VecX& q, const VecX& nu, double loadMass) {
+    const MatX S = admissibleBasis(model, q);
+    const VecX qd = S * nu;
+    const MatX M = massMatrix(model, q, loadMass);
+    ReducedTerms t{S.transpose() * M * S, S.transpose() * (M * admissibleBasisRate(model, q, nu) +
+                                                           biasForces(model, q, qd, loadMass))};
+    if (wheeled(model))
+        t.Mr.topLeftCorner(2, 2).diagonal().array() += model.base().drive.wheelInertia;
+    return t;
+}
+} // namespace
+
+VecX reducedForwardDynamics(const RobotModel& model, const VecX& q, const VecX& nu, const VecX& u,
+                            double loadMass) {
+    const ReducedTerms t = reducedTerms(model, q, nu, loadMass);
+    return t.Mr.ldlt().solve(u - t.bias);
+}
+
+VecX reducedInverseDynamics(const RobotModel& model, const VecX& q, const VecX& nu,
+                            const VecX& nuDot, double loadMass) {
+    const ReducedTerms t = reducedTerms(model, q, nu, loadMass);
+    return t.Mr * nuDot + t.bias;
+}
+
+ConstrainedAcceleration constrainedForwardDynamics(const RobotModel& model, const VecX& q,
+                                                   const VecX& qd, const VecX& u, double loadMass) {
+    const int n = model.dof(), c = model.base().constraintCount();
+    MatX M = massMatrix(model, q, loadMass);
+    VecX h = biasForces(model, q, qd, loadMass);
+    if (wheeled(model)) { // the wheels' spin, 1/2 I_w |B^T qd|^2, by Lagrange's equations
+        const DifferentialDrive& w = model.base().drive;
+        const WheelColumns W = wheelColumns(model, q(w.phi));
+        const double Iw = w.wheelInertia, phiDot = qd(w.phi);
+        const VecX omega = W.B.transpose() * qd, omegaPhi = W.dBdphi.transpose() * qd;
+        M += Iw * W.B * W.B.transpose();
+        h += Iw * phiDot * (W.dBdphi * omega + W.B * omegaPhi); // d/dt(B B^T) qd
+        h(w.phi) -= Iw * omega.dot(omegaPhi);                   // - dT/dphi
+    }
+    const MatX Jc = nonholonomicJacobian(model, q);
+    MatX K = MatX::Zero(n + c, n + c);
+    K.topLeftCorner(n, n) = M;
+    K.topRightCorner(n, c) = -Jc.transpose();
+    K.bottomLeftCorner(c, n) = Jc;
+    VecX rhs(n + c);
+    rhs << actuationMap(model, q) * u - h, -nonholonomicJacobianDotTimesRate(model, q, qd);
+    const VecX sol = K.partialPivLu().solve(rhs);
+    return {sol.head(n), sol.tail(c)};
+}
+
+double constrainedKineticEnergy(const RobotModel& model, const VecX& q, const VecX& qd,
+                                double loadMass) {
+    double T = kineticEnergy(model, q, qd, loadMass);
+    if (wheeled(model)) {
+        const VecX omega = wheelColumns(model, q(model.base().drive.phi)).B.transpose() * qd;
+        T += 0.5 * model.base().drive.wheelInertia * omega.squaredNorm();
+    }
+    return T;
+}
+
+} // namespace maxload

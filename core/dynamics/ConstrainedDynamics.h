@@ -1,0 +1,63 @@
+#pragma once
+// The dynamics of a base whose wheels cannot slip sideways (J_c qd = 0, eq. 3), in two
+// independent forms (docs/method.md, "A wheeled base"):
+//
+//  - reduced to the admissible velocities: qd = S(q) nu, with nu = (omega_L, omega_R, the rates
+//    of the joints with motors of their own) and S spanning the null space of J_c. The actuators'
+//    torques u act on nu directly (u . nu is their power), and the wheels' spin inertia I_w is
+//    a constant diagonal in these coordinates:
+//        M_r nu' = u - S^T (M Sdot nu + C),   M_r = S^T M S + I_w (on the wheels' entries)
+//  - with multipliers: the wheels' spin energy written in q, 1/2 I_w |B^T qd|^2, gives
+//        (M + I_w B B^T) qdd + C + I_w (Bdot B^T + B Bdot^T) qd - I_w dT/dphi = B u + J_c^T lambda
+//        J_c qdd + Jdot_c qd = 0
+//    where B(q) is the actuation map (the actuators' speeds are B^T qd) and lambda the lateral
+//    force the ground exerts on the wheels (N).
+//
+// For a rail or a fixed base, c = 0, S = B = I and nu = qd: both forms are eq. (10)'s forward
+// dynamics. M and C come from the Newton-Euler recursion (Dynamics.h) at m_L.
+
+#include "model/RobotModel.h"
+
+#include <vector>
+
+namespace maxload {
+
+/// The actuators in the order of u and nu: a differential drive's left and right wheel, then
+/// every joint with a motor of its own, in model order (a rail or fixed base: every joint).
+struct Actuators {
+    int wheels = 0;          ///< 2 for a differential drive, else 0
+    std::vector<int> joints; ///< the joints driven directly, after the wheels
+    int count() const { return wheels + static_cast<int>(joints.size()); }
+};
+Actuators actuators(const RobotModel& model);
+
+/// B(q), n x n_u: the generalized forces of the actuators' torques, Q = B u; their speeds are
+/// B^T qd (a wheel's: (v -/+ b/2 phi') / r).
+MatX actuationMap(const RobotModel& model, const VecX& q);
+/// S(q), n x (n - c): the admissible velocities qd = S nu (J_c S = 0, B^T S = I).
+MatX admissibleBasis(const RobotModel& model, const VecX& q);
+/// Sdot nu: d/dt S(q(t)) nu at qd = S nu.
+VecX admissibleBasisRate(const RobotModel& model, const VecX& q, const VecX& nu);
+/// nu of an admissible qd: the actuators' speeds B^T qd.
+VecX quasiVelocities(const RobotModel& model, const VecX& q, const VecX& qd);
+
+/// nu' of the reduced form, from the actuators' torques u (N·m, N).
+VecX reducedForwardDynamics(const RobotModel& model, const VecX& q, const VecX& nu, const VecX& u,
+                            double loadMass);
+/// The actuators' torques u that give nu' (the reduced form solved for u).
+VecX reducedInverseDynamics(const RobotModel& model, const VecX& q, const VecX& nu,
+                            const VecX& nuDot, double loadMass);
+
+/// qdd and the multipliers lambda (N) of the form with multipliers.
+struct ConstrainedAcceleration {
+    VecX qdd;
+    VecX lambda; ///< c: the ground's lateral force on the wheels along J_c's row
+};
+ConstrainedAcceleration constrainedForwardDynamics(const RobotModel& model, const VecX& q,
+                                                   const VecX& qd, const VecX& u, double loadMass);
+
+/// Kinetic energy with the wheels' spin, 1/2 qd^T M qd + 1/2 I_w |omega|^2, J.
+double constrainedKineticEnergy(const RobotModel& model, const VecX& q, const VecX& qd,
+                                double loadMass);
+
+} // namespace maxload
