@@ -9,8 +9,11 @@
 #include "dynamics/ConstrainedDynamics.h"
 #include "dynamics/Dynamics.h"
 #include "kinematics/Kinematics.h"
+#include "lp/LinearizedProblem.h"
+#include "transcription/Transcription.h"
 
 #include <cmath>
+#include <numbers>
 
 using namespace maxload;
 using namespace maxload::test;
@@ -19,7 +22,7 @@ namespace {
 /// The paper's arm (theta0..theta2 of puma_tracked_paper) on a differential-drive base: x_b,
 /// y_b (massless slides), phi_b (the chassis: 40 kg, its COM behind and above the reference
 /// point), the waist 0.2 m ahead of the reference point and 0.3 m above it.
-RobotModel wheeledPuma(double axleOffset) {
+RobotModel wheeledPuma(double axleOffset, bool beta = false) {
     const RobotModel paper = paperScenario().model;
     std::vector<Joint> js;
     Joint x, y, phi;
@@ -39,7 +42,14 @@ RobotModel wheeledPuma(double axleOffset) {
     base.kind = BaseKind::DifferentialDrive;
     base.joints = {0, 1, 2};
     base.drive = {0, 1, 2, 0.1, 0.5, axleOffset, 0.04, {20, 0.5}, {20, 0.5}};
-    return RobotModel(js, 5, paper.toolPoint(), Vec3(0, 0, -9.81), {}, base);
+    std::vector<RedundancyFunction> red;
+    if (beta) { // the paper's elbow angle, beta = pi + theta2, prescribing theta2
+        RedundancyFunction g;
+        g.name = "beta", g.offset = std::numbers::pi, g.coefficients = VecX::Unit(6, 5);
+        g.prescribed = 5;
+        red.push_back(g);
+    }
+    return RobotModel(js, 5, paper.toolPoint(), Vec3(0, 0, -9.81), red, base);
 }
 
 VecX randomQ(RandomStates& rs, int n) {
@@ -155,6 +165,147 @@ MAXLOAD_TEST(energyConservedWithoutTorques) {
     VERIFY2(e1 / std::max(1.0, E0) < 1e-6, str("drift ", e1));
     VERIFY2(e1 / e2 > 10.0, str("order: the drift fell by ", e1 / e2, " when h halved (16: h^4)"));
     VERIFY2(std::max(slip1, slip2) < 1e-12, "the constraint holds along the motion");
+}
+
+// The reduced inverse dynamics by the recursion: the same u as M_r nu' + S^T (M Sdot nu + C), and
+// its derivatives by q and nu against central differences.
+MAXLOAD_TEST(reducedRecursionAndItsDerivatives) {
+    RandomStates rs(23);
+    const RobotModel m = wheeledPuma(0.25);
+    for (int k = 0; k < 5; ++k) {
+        const VecX q = randomQ(rs, m.dof());
+        const int nv = m.dof() - 1;
+        const VecX nu = rs.q(nv) * 2.0, nuDot = rs.q(nv) * 3.0;
+        const double mL = rs.uniform(0, 5);
+        const ReducedInverseDynamics R = reducedInverseDynamicsWithDerivatives(m, q, nu, nuDot, mL);
+        VERIFY2(relErr(R.u, reducedInverseDynamics(m, q, nu, nuDot, mL)) < 1e-12, "u");
+        VERIFY2(relErr(reducedMassMatrix(m, q, mL) * nuDot,
+                       reducedInverseDynamics(m, q, nu, nuDot, mL) -
+                           reducedInverseDynamics(m, q, nu, VecX::Zero(nv), mL)) < 1e-12,
+                "M_r");
+        const double h = 1e-6;
+        MatX dq(nv, m.dof()), dnu(nv, nv);
+        for (int i = 0; i < m.dof(); ++i) {
+            const VecX e = VecX::Unit(m.dof(), i) * h;
+            dq.col(i) = (reducedInverseDynamics(m, q + e, nu, nuDot, mL) -
+                         reducedInverseDynamics(m, q - e, nu, nuDot, mL)) /
+                        (2 * h);
+        }
+        for (int i = 0; i < nv; ++i) {
+            const VecX e = VecX::Unit(nv, i) * h;
+            dnu.col(i) = (reducedInverseDynamics(m, q, nu + e, nuDot, mL) -
+                          reducedInverseDynamics(m, q, nu - e, nuDot, mL)) /
+                         (2 * h);
+        }
+        VERIFY2(relErr(R.dudq, dq) < 1e-7, str("du/dq ", relErr(R.dudq, dq)));
+        VERIFY2(relErr(R.dudnu, dnu) < 1e-7, str("du/dnu ", relErr(R.dudnu, dnu)));
+        const VecX fdm = (reducedInverseDynamics(m, q, nu, nuDot, mL + 1) -
+                          reducedInverseDynamics(m, q, nu, nuDot, mL));
+        VERIFY2(relErr(R.dudm, fdm) < 1e-10, "du/dm_L");
+    }
+}
+
+// The state-space form over (q_f, nu_f) with a prescribed arm joint (theta2 through beta): its
+// linearization against central differences of f, of q_f' = (S nu)_f and of the prescribed
+// joint's torque.
+MAXLOAD_TEST(stateSpaceLinearization) {
+    const RobotModel m = wheeledPuma(0.25, true);
+    const StateSpaceDynamics dyn(m);
+    COMPARE(dyn.freeCount(), 5);     // x_b, y_b, phi_b, theta0, theta1
+    COMPARE(dyn.velocityCount(), 4); // omega_L, omega_R, theta0', theta1'
+    RandomStates rs(31);
+    for (int k = 0; k < 4; ++k) {
+        const VecX x = rs.q(dyn.stateSize()) * 1.5;
+        const VecX u = rs.q(4) * 10.0;
+        const PrescribedSample p{rs.q(1), rs.q(1), rs.q(1)};
+        const double mL = rs.uniform(0, 5);
+        const auto L = dyn.linearize(x, u, mL, p);
+        VERIFY2(relErr(L.f, dyn.acceleration(x, u, mL, p)) < 1e-13, "f");
+        VERIFY2(relErr(L.qdot, dyn.positionRate(x, p)) < 1e-15, "qdot");
+        auto tauP = [&](const VecX& xx, const VecX& uu, double mm) {
+            const VecX all = dyn.jointTorques(xx, dyn.acceleration(xx, uu, mm, p), mm, p);
+            return VecX(all.tail(1)); // theta2's, the last actuator
+        };
+        VERIFY2(relErr(L.tauP, tauP(x, u, mL)) < 1e-12, "tau_p");
+        // the free actuators' torques come back from their accelerations
+        VERIFY2(relErr(dyn.jointTorques(x, L.f, mL, p).head(4), u) < 1e-10, "u");
+        const double h = 1e-6;
+        MatX fx(4, 9), qx(5, 9), px(1, 9), fu(4, 4);
+        for (int i = 0; i < 9; ++i) {
+            const VecX e = VecX::Unit(9, i) * h;
+            fx.col(i) =
+                (dyn.acceleration(x + e, u, mL, p) - dyn.acceleration(x - e, u, mL, p)) / (2 * h);
+            qx.col(i) = (dyn.positionRate(x + e, p) - dyn.positionRate(x - e, p)) / (2 * h);
+            px.col(i) = (tauP(x + e, u, mL) - tauP(x - e, u, mL)) / (2 * h);
+        }
+        for (int i = 0; i < 4; ++i) {
+            const VecX e = VecX::Unit(4, i) * h;
+            fu.col(i) =
+                (dyn.acceleration(x, u + e, mL, p) - dyn.acceleration(x, u - e, mL, p)) / (2 * h);
+        }
+        VERIFY2(relErr(L.dfdx, fx) < 1e-6, str("df/dx ", relErr(L.dfdx, fx)));
+        VERIFY2(relErr(L.dqdotdx, qx) < 1e-8, str("dqdot/dx ", relErr(L.dqdotdx, qx)));
+        VERIFY2(relErr(L.dtauPdx, px) < 1e-6, str("dtau_p/dx ", relErr(L.dtauPdx, px)));
+        VERIFY2(relErr(L.dfdtau, fu) < 1e-7, "df/du");
+        const VecX fm =
+            (dyn.acceleration(x, u, mL + 1e-4, p) - dyn.acceleration(x, u, mL - 1e-4, p)) / 2e-4;
+        VERIFY2(relErr(L.dfdm, fm) < 1e-7, str("df/dm_L ", relErr(L.dfdm, fm)));
+    }
+}
+
+// Both transcriptions' linearized steps reproduce the true rule's defect at the linearization
+// point and follow it to second order away from it.
+MAXLOAD_TEST(transcriptionLinearization) {
+    for (Transcription kind : {Transcription::Euler, Transcription::Trapezoidal}) {
+        Scenario sc;
+        sc.model = wheeledPuma(0.25, true);
+        sc.task.points = 6, sc.task.duration = 1.2;
+        sc.task.redundancyStart = {std::numbers::pi / 4}, sc.task.redundancyEnd = {1.2};
+        sc.solver.transcription = kind;
+        const StateSpaceDynamics dyn(sc.model);
+        const TranscribedDynamics tr(sc, dyn);
+        RandomStates rs(41);
+        const MatX X = MatX::Random(9, 7) * 0.5, U = MatX::Random(4, tr.controls()) * 10.0;
+        const double mL = 2.0;
+        LinearizedProblem p;
+        p.m = 6, p.nx = 9, p.nu = 4, p.controlNodes = tr.controls();
+        tr.linearize(X, U, mL, p);
+        const double d0 = tr.defect(X, U, mL);
+        VERIFY2(std::fabs(linearizedStepResidual(p, X, U, mL) - d0) < 1e-12 * std::max(1.0, d0),
+                "the rows' residual at the point is the defect");
+        // away from it by eps: the linear rows miss the true defect by O(eps^2)
+        const MatX dX = MatX::Random(9, 7), dU = MatX::Random(4, tr.controls());
+        double miss[2];
+        for (int s = 0; s < 2; ++s) {
+            const double eps = s == 0 ? 1e-3 : 5e-4;
+            MatX Xe = X + eps * dX;
+            Xe.col(0) = X.col(0);
+            const MatX Ue = U + eps * dU;
+            // per-row signed residuals: true rule and linear rows
+            double worst = 0.0;
+            for (int j = 0; j < 6; ++j) {
+                const auto js = static_cast<size_t>(j);
+                const bool trap = kind == Transcription::Trapezoidal;
+                VecX lin = (trap ? VecX(p.E[js] * Xe.col(j + 1)) : VecX(Xe.col(j + 1))) -
+                           p.G[js] * Xe.col(j) - p.H[js] * Ue.col(j) - p.B[js] * mL - p.D[js];
+                if (trap) lin -= p.Hn[js] * Ue.col(j + 1);
+                const VecX Fj = tr.derivative(
+                    j, Xe.col(j), Ue.col(TranscribedDynamics::controlAt(kind, j, 6)), mL);
+                VecX truth;
+                if (trap)
+                    truth = Xe.col(j + 1) - Xe.col(j) -
+                            0.1 * (Fj + tr.derivative(j + 1, Xe.col(j + 1), Ue.col(j + 1), mL));
+                else
+                    truth = Xe.col(j + 1) - Xe.col(j) - 0.2 * Fj;
+                worst = std::max(worst, (lin - truth).cwiseAbs().maxCoeff());
+            }
+            miss[s] = worst;
+        }
+        infof("%s: linear rows miss the rule by %.2e at eps, %.2e at eps/2",
+              transcriptionName(kind), miss[0], miss[1]);
+        VERIFY2(miss[0] / miss[1] > 3.0, str("second order: ratio ", miss[0] / miss[1]));
+        (void)rs;
+    }
 }
 
 MAXLOAD_TEST_MAIN("TstWheeled")

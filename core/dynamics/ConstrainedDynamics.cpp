@@ -1,6 +1,7 @@
 #include "dynamics/ConstrainedDynamics.h"
 
 #include "dynamics/Dynamics.h"
+#include "dynamics/RigidBodyAlgorithms.h"
 #include "kinematics/Kinematics.h"
 
 #include <Eigen/Dense>
@@ -79,6 +80,12 @@ MatX admissibleBasis(const RobotModel& model, const VecX& q) {
     return actuatorColumns(model, wheelBasis, q);
 }
 
+MatX admissibleBasisByHeading(const RobotModel& model, const VecX& q) {
+    MatX dS = MatX::Zero(model.dof(), actuators(model).count());
+    if (wheeled(model)) dS.leftCols(2) = wheelBasis(model, q(model.base().drive.phi)).dBdphi;
+    return dS;
+}
+
 VecX admissibleBasisRate(const RobotModel& model, const VecX& q, const VecX& nu) {
     VecX r = VecX::Zero(model.dof());
     if (!wheeled(model)) return r;
@@ -154,6 +161,91 @@ double constrainedKineticEnergy(const RobotModel& model, const VecX& q, const Ve
         T += 0.5 * model.base().drive.wheelInertia * omega.squaredNorm();
     }
     return T;
+}
+
+MatX reducedMassMatrix(const RobotModel& model, const VecX& q, double loadMass) {
+    const MatX S = admissibleBasis(model, q);
+    MatX Mr = S.transpose() * massMatrix(model, q, loadMass) * S;
+    if (wheeled(model))
+        Mr.topLeftCorner(2, 2).diagonal().array() += model.base().drive.wheelInertia;
+    return Mr;
+}
+
+namespace {
+/// qd = S nu and qdd = S nu' + Sdot nu in any scalar (S depends on phi alone).
+template <typename T>
+void admissibleMotion(const RobotModel& model, const Actuators& a, const rb::VX<T>& q,
+                      const rb::VX<T>& nu, const rb::VX<T>& nuDot, rb::VX<T>& qd, rb::VX<T>& qdd) {
+    using std::cos;
+    using std::sin;
+    const int n = model.dof();
+    qd = rb::VX<T>::Zero(n), qdd = rb::VX<T>::Zero(n);
+    for (size_t k = 0; k < a.joints.size(); ++k) {
+        qd(a.joints[k]) = nu(a.wheels + int(k));
+        qdd(a.joints[k]) = nuDot(a.wheels + int(k));
+    }
+    if (!a.wheels) return;
+    const DifferentialDrive& w = model.base().drive;
+    const double r = w.wheelRadius, b = w.trackWidth, d = w.axleOffset;
+    const T c = cos(q(w.phi)), s = sin(q(w.phi));
+    const T v = 0.5 * r * (nu(0) + nu(1)), phid = r / b * (nu(1) - nu(0));
+    const T vd = 0.5 * r * (nuDot(0) + nuDot(1)), phidd = r / b * (nuDot(1) - nuDot(0));
+    // x' = v cos - d phi' sin, y' = v sin + d phi' cos, and their time derivatives
+    qd(w.x) = v * c - d * phid * s, qd(w.y) = v * s + d * phid * c, qd(w.phi) = phid;
+    qdd(w.x) = vd * c - d * phidd * s - (v * s + d * phid * c) * phid;
+    qdd(w.y) = vd * s + d * phidd * c + (v * c - d * phid * s) * phid;
+    qdd(w.phi) = phidd;
+}
+
+/// S^T tau in any scalar.
+template <typename T>
+rb::VX<T> projected(const RobotModel& model, const Actuators& a, const rb::VX<T>& q,
+                    const rb::VX<T>& tau) {
+    using std::cos;
+    using std::sin;
+    rb::VX<T> u(a.count());
+    for (size_t k = 0; k < a.joints.size(); ++k) u(a.wheels + int(k)) = tau(a.joints[k]);
+    if (!a.wheels) return u;
+    const DifferentialDrive& w = model.base().drive;
+    const double r = w.wheelRadius, b = w.trackWidth, d = w.axleOffset;
+    const T c = cos(q(w.phi)), s = sin(q(w.phi));
+    for (int k = 0; k < 2; ++k) { // the columns of S (wheelBasis)
+        const double dv = 0.5 * r, dphi = (k == 0 ? -1.0 : 1.0) * r / b;
+        u(k) = (dv * c - d * dphi * s) * tau(w.x) + (dv * s + d * dphi * c) * tau(w.y) +
+               dphi * tau(w.phi);
+    }
+    return u;
+}
+} // namespace
+
+ReducedInverseDynamics reducedInverseDynamicsWithDerivatives(const RobotModel& model, const VecX& q,
+                                                             const VecX& nu, const VecX& nuDot,
+                                                             double loadMass) {
+    using rb::AD;
+    const Actuators a = actuators(model);
+    const int n = model.dof(), nv = a.count(), nd = n + nv;
+    rb::VX<AD> qa(n), nua(nv), nuda(nv);
+    for (int i = 0; i < n; ++i) qa(i) = AD(q(i), rb::Gradient::Unit(nd, i));
+    for (int k = 0; k < nv; ++k) {
+        nua(k) = AD(nu(k), rb::Gradient::Unit(nd, n + k));
+        nuda(k) = AD(nuDot(k), rb::Gradient::Zero(nd));
+    }
+    rb::VX<AD> qda, qdda;
+    admissibleMotion<AD>(model, a, qa, nua, nuda, qda, qdda);
+    const rb::VX<AD> ua =
+        projected<AD>(model, a, qa, rb::inverseDynamics<AD>(model, qa, qda, qdda, loadMass, true));
+    ReducedInverseDynamics R{VecX(nv), MatX(nv, n), MatX(nv, nv), VecX()};
+    for (int k = 0; k < nv; ++k) {
+        R.u(k) = ua(k).value();
+        R.dudq.row(k) = ua(k).derivatives().head(n).transpose();
+        R.dudnu.row(k) = ua(k).derivatives().segment(n, nv).transpose();
+    }
+    if (a.wheels) R.u.head(2) += model.base().drive.wheelInertia * nuDot.head(2);
+    // the load's share: S^T of the torques a unit mass at the tool needs
+    rb::VX<double> qd, qdd;
+    admissibleMotion<double>(model, a, q, nu, nuDot, qd, qdd);
+    R.dudm = projected<double>(model, a, q, loadTorque(model, q, qd, qdd));
+    return R;
 }
 
 } // namespace maxload

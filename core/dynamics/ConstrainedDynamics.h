@@ -36,6 +36,8 @@ Actuators actuators(const RobotModel& model);
 MatX actuationMap(const RobotModel& model, const VecX& q);
 /// S(q), n x (n - c): the admissible velocities qd = S nu (J_c S = 0, B^T S = I).
 MatX admissibleBasis(const RobotModel& model, const VecX& q);
+/// dS/dphi, n x n_u (zero for a rail or a fixed base): S depends on the heading alone.
+MatX admissibleBasisByHeading(const RobotModel& model, const VecX& q);
 /// Sdot nu: d/dt S(q(t)) nu at qd = S nu.
 VecX admissibleBasisRate(const RobotModel& model, const VecX& q, const VecX& nu);
 /// nu of an admissible qd: the actuators' speeds B^T qd.
@@ -59,5 +61,20 @@ ConstrainedAcceleration constrainedForwardDynamics(const RobotModel& model, cons
 /// Kinetic energy with the wheels' spin, 1/2 qd^T M qd + 1/2 I_w |omega|^2, J.
 double constrainedKineticEnergy(const RobotModel& model, const VecX& q, const VecX& qd,
                                 double loadMass);
+
+/// The reduced inverse dynamics by the Newton-Euler recursion, and its exact derivatives:
+/// u = RID(q, nu, nu') = S^T ID(q, S nu, S nu' + Sdot nu) + I_w nu'_wheels (the actuators'
+/// torques), with d u / dq (n columns) and d u / dnu (n_u columns) by forward-mode automatic
+/// differentiation through S(q) and the recursion, and d u / dm_L (u is affine in m_L).
+struct ReducedInverseDynamics {
+    VecX u;
+    MatX dudq, dudnu;
+    VecX dudm;
+};
+ReducedInverseDynamics reducedInverseDynamicsWithDerivatives(const RobotModel& model, const VecX& q,
+                                                             const VecX& nu, const VecX& nuDot,
+                                                             double loadMass);
+/// M_r = S^T M S + I_w on the wheels: the reduced form's mass matrix, n_u x n_u.
+MatX reducedMassMatrix(const RobotModel& model, const VecX& q, double loadMass);
 
 } // namespace maxload

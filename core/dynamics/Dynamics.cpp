@@ -1,5 +1,6 @@
 #include "dynamics/Dynamics.h"
 
+#include "dynamics/ConstrainedDynamics.h"
 #include "dynamics/RigidBodyAlgorithms.h"
 #include "kinematics/Kinematics.h"
 
@@ -53,8 +54,16 @@ double potentialEnergy(const RobotModel& model, const VecX& q, double loadMass) 
 
 StateSpaceDynamics::StateSpaceDynamics(const RobotModel& model)
     : model_(model), nf_(static_cast<int>(model.freeJoints().size())),
-      np_(static_cast<int>(model.prescribedJoints().size())), free_(model.freeJoints()),
-      presc_(model.prescribedJoints()) {}
+      np_(static_cast<int>(model.prescribedJoints().size())), nv_(nf_),
+      wheeled_(model.base().kind == BaseKind::DifferentialDrive), free_(model.freeJoints()),
+      presc_(model.prescribedJoints()) {
+    if (!wheeled_) return;
+    const Actuators a = actuators(model);
+    for (int k = 0; k < a.wheels; ++k) vFree_.push_back(k);
+    for (size_t k = 0; k < a.joints.size(); ++k)
+        (model.isPrescribed(a.joints[k]) ? vPresc_ : vFree_).push_back(a.wheels + int(k));
+    nv_ = static_cast<int>(vFree_.size());
+}
 
 VecX StateSpaceDynamics::assemble(const VecX& free, const VecX& prescribed) const {
     VecX q(model_.dof());
@@ -90,14 +99,40 @@ VecX subv(const VecX& v, const std::vector<int>& idx) {
 }
 } // namespace
 
+VecX StateSpaceDynamics::fullRates(const VecX& x, const PrescribedSample& p) const {
+    VecX nu(nv_ + np_);
+    for (int k = 0; k < nv_; ++k) nu(vFree_[static_cast<size_t>(k)]) = x(nf_ + k);
+    for (int k = 0; k < np_; ++k) nu(vPresc_[static_cast<size_t>(k)]) = p.qd(k);
+    return nu;
+}
+
+VecX StateSpaceDynamics::jointRates(const VecX& x, const PrescribedSample& p) const {
+    if (!wheeled_) return assemble(x.tail(nf_), p.qd);
+    return admissibleBasis(model_, assemble(x.head(nf_), p.q)) * fullRates(x, p);
+}
+
+VecX StateSpaceDynamics::positionRate(const VecX& x, const PrescribedSample& p) const {
+    return wheeled_ ? freePart(jointRates(x, p)) : VecX(x.tail(nf_));
+}
+
 VecX StateSpaceDynamics::acceleration(const VecX& x, const VecX& tauFree, double loadMass,
                                       const PrescribedSample& p) const {
+    if (wheeled_) return acceleration(x, tauFree, loadMass, p, MatX());
     return acceleration(x, tauFree, loadMass, p,
                         massMatrix(model_, assemble(x.head(nf_), p.q), loadMass));
 }
 
 VecX StateSpaceDynamics::acceleration(const VecX& x, const VecX& tauFree, double loadMass,
                                       const PrescribedSample& p, const MatX& M) const {
+    if (wheeled_) { // the reduced form: M_r,ff v_f' = u_f - RID_f(q, nu, [0; qdd_p])
+        const VecX q = assemble(x.head(nf_), p.q), nu = fullRates(x, p);
+        VecX nuDot = VecX::Zero(nu.size());
+        for (int k = 0; k < np_; ++k) nuDot(vPresc_[static_cast<size_t>(k)]) = p.qdd(k);
+        const VecX b = reducedInverseDynamics(model_, q, nu, nuDot, loadMass);
+        return sub(reducedMassMatrix(model_, q, loadMass), vFree_, vFree_)
+            .llt()
+            .solve(tauFree - subv(b, vFree_));
+    }
     const VecX q = assemble(x.head(nf_), p.q);
     const VecX qd = assemble(x.tail(nf_), p.qd);
     const VecX b = inverseDynamics(model_, q, qd, assemble(VecX::Zero(nf_), p.qdd), loadMass);
@@ -110,6 +145,13 @@ MatX StateSpaceDynamics::freeBlock(const MatX& M) const {
 
 VecX StateSpaceDynamics::jointTorques(const VecX& x, const VecX& qddFree, double loadMass,
                                       const PrescribedSample& p) const {
+    if (wheeled_) {
+        VecX nuDot(nv_ + np_);
+        for (int k = 0; k < nv_; ++k) nuDot(vFree_[static_cast<size_t>(k)]) = qddFree(k);
+        for (int k = 0; k < np_; ++k) nuDot(vPresc_[static_cast<size_t>(k)]) = p.qdd(k);
+        return reducedInverseDynamics(model_, assemble(x.head(nf_), p.q), fullRates(x, p), nuDot,
+                                      loadMass);
+    }
     return inverseDynamics(model_, assemble(x.head(nf_), p.q), assemble(x.tail(nf_), p.qd),
                            assemble(qddFree, p.qdd), loadMass);
 }
@@ -117,6 +159,7 @@ VecX StateSpaceDynamics::jointTorques(const VecX& x, const VecX& qddFree, double
 StateSpaceDynamics::Linearization StateSpaceDynamics::linearize(const VecX& x, const VecX& tauFree,
                                                                 double loadMass,
                                                                 const PrescribedSample& p) const {
+    if (wheeled_) return linearizeWheeled(x, tauFree, loadMass, p);
     Linearization L;
     const int n = model_.dof();
     const VecX q = assemble(x.head(nf_), p.q);
@@ -169,6 +212,54 @@ StateSpaceDynamics::Linearization StateSpaceDynamics::linearize(const VecX& x, c
         L.dtauPdtau.resize(0, nf_);
         L.dtauPdm.resize(0);
     }
+    return L;
+}
+
+// The reduced form differentiated like eq. (10)'s: RID(q, nu, [f; qdd_p]) = u_f gives
+// df/dX = -M_r,ff^-1 dRID_f/dX, df/du = M_r,ff^-1, df/dm_L = -M_r,ff^-1 dRID_f/dm_L; and
+// q_f' = (S nu)_f differentiated through S(phi).
+StateSpaceDynamics::Linearization
+StateSpaceDynamics::linearizeWheeled(const VecX& x, const VecX& tauFree, double loadMass,
+                                     const PrescribedSample& p) const {
+    Linearization L;
+    const int nx = nf_ + nv_;
+    const VecX q = assemble(x.head(nf_), p.q), nu = fullRates(x, p);
+    const MatX Mr = reducedMassMatrix(model_, q, loadMass);
+    const Eigen::LLT<MatX> Mff(sub(Mr, vFree_, vFree_));
+    L.f = acceleration(x, tauFree, loadMass, p, MatX());
+    VecX nuDot(nv_ + np_);
+    for (int k = 0; k < nv_; ++k) nuDot(vFree_[static_cast<size_t>(k)]) = L.f(k);
+    for (int k = 0; k < np_; ++k) nuDot(vPresc_[static_cast<size_t>(k)]) = p.qdd(k);
+    const ReducedInverseDynamics R =
+        reducedInverseDynamicsWithDerivatives(model_, q, nu, nuDot, loadMass);
+    // dRID/dX: the free joints' columns of d/dq, the free velocities' of d/dnu
+    MatX dRdx(nv_ + np_, nx);
+    for (int k = 0; k < nf_; ++k) dRdx.col(k) = R.dudq.col(free_[static_cast<size_t>(k)]);
+    for (int k = 0; k < nv_; ++k) dRdx.col(nf_ + k) = R.dudnu.col(vFree_[static_cast<size_t>(k)]);
+    MatX dRf(nv_, nx);
+    for (int k = 0; k < nv_; ++k) dRf.row(k) = dRdx.row(vFree_[static_cast<size_t>(k)]);
+    L.dfdx = -Mff.solve(dRf);
+    L.dfdtau = Mff.solve(MatX::Identity(nv_, nv_));
+    L.dfdm = -Mff.solve(subv(R.dudm, vFree_));
+    L.tauP = subv(R.u, vPresc_);
+    L.dtauPdx.resize(np_, nx), L.dtauPdtau.resize(np_, nv_), L.dtauPdm.resize(np_);
+    if (np_ > 0) {
+        const MatX Mpf = sub(Mr, vPresc_, vFree_);
+        for (int k = 0; k < np_; ++k) L.dtauPdx.row(k) = dRdx.row(vPresc_[static_cast<size_t>(k)]);
+        L.dtauPdx += Mpf * L.dfdx;
+        L.dtauPdtau = Mpf * L.dfdtau;
+        L.dtauPdm = subv(R.dudm, vPresc_) + Mpf * L.dfdm;
+    }
+    // q_f' = (S(q) nu)_f: S depends on phi (a free joint: the base's pose is never prescribed)
+    const MatX S = admissibleBasis(model_, q);
+    L.qdot = freePart(S * nu);
+    L.dqdotdx = MatX::Zero(nf_, nx);
+    const VecX dSnu = admissibleBasisByHeading(model_, q) * nu; // d(S nu)/dphi
+    const int phi = model_.base().drive.phi;
+    for (int k = 0; k < nf_; ++k)
+        if (free_[static_cast<size_t>(k)] == phi) L.dqdotdx.col(k) = freePart(dSnu);
+    for (int k = 0; k < nv_; ++k)
+        L.dqdotdx.col(nf_ + k) = freePart(S.col(vFree_[static_cast<size_t>(k)]));
     return L;
 }
 

@@ -39,50 +39,76 @@ struct PrescribedSample {
 };
 
 /// The state-space dynamics of eq. (12) over the free joints, and its linearization.
+///
+/// The state is X = (q_f, v_f): the free joints' positions and their velocity coordinates. For a
+/// rail or a fixed base v = qd (the paper's X = (q_f, qd_f)). For a differential drive
+/// (dynamics/ConstrainedDynamics.h) v = nu, the admissible velocities (the wheels' speeds, then
+/// the rates of the joints with motors), so that q_f' = (S(q) nu)_f has one entry more than
+/// v_f and the no-slip constraint holds for every state; its accelerations are the reduced
+/// form's and its controls the actuators' torques (the wheels', then the free joints').
 class StateSpaceDynamics {
 public:
     explicit StateSpaceDynamics(const RobotModel& model);
 
-    int freeCount() const { return nf_; }
-    int stateSize() const { return 2 * nf_; }
+    int freeCount() const { return nf_; }     ///< n_q: the free joints (positions in X)
+    int velocityCount() const { return nv_; } ///< n_v: the velocity coordinates in X = controls
+    int stateSize() const { return nf_ + nv_; }
     int prescribedCount() const { return np_; }
+    bool wheeled() const { return wheeled_; }
     const RobotModel& model() const { return model_; }
 
     /// Full q from free values and prescribed values.
     VecX assemble(const VecX& free, const VecX& prescribed) const;
     VecX freePart(const VecX& full) const;
     VecX prescribedPart(const VecX& full) const;
+    /// Every joint's rate qd at state x (S nu for a differential drive).
+    VecX jointRates(const VecX& x, const PrescribedSample& p) const;
+    /// q_f' at state x: v_f, or the free rows of S nu.
+    VecX positionRate(const VecX& x, const PrescribedSample& p) const;
 
-    /// f(X, tau_f, m_L) of eq. (11): accelerations of the free joints.
+    /// f(X, tau_f, m_L) of eq. (11): accelerations of the free joints (v_f').
     VecX acceleration(const VecX& x, const VecX& tauFree, double loadMass,
                       const PrescribedSample& p) const;
-    /// The same with M(q, m_L) of the full q already computed (massMatrix).
-    VecX acceleration(const VecX& x, const VecX& tauFree, double loadMass, const PrescribedSample& p,
-                      const MatX& M) const;
+    /// The same with M(q, m_L) of the full q already computed (massMatrix; a differential
+    /// drive's reduced form does not use it).
+    VecX acceleration(const VecX& x, const VecX& tauFree, double loadMass,
+                      const PrescribedSample& p, const MatX& M) const;
     /// M_ff: the free joints' block of a full mass matrix.
     MatX freeBlock(const MatX& M) const;
 
     struct Linearization {
-        VecX f;         ///< qdd_f, n_f
-        MatX dfdx;      ///< n_f x 2 n_f
-        MatX dfdtau;    ///< n_f x n_f
-        VecX dfdm;      ///< n_f
+        VecX f;         ///< v_f', n_v
+        MatX dfdx;      ///< n_v x (n_q + n_v)
+        MatX dfdtau;    ///< n_v x n_v
+        VecX dfdm;      ///< n_v
         VecX tauP;      ///< torques of the prescribed joints, n_p
-        MatX dtauPdx;   ///< n_p x 2 n_f
-        MatX dtauPdtau; ///< n_p x n_f
+        MatX dtauPdx;   ///< n_p x (n_q + n_v)
+        MatX dtauPdtau; ///< n_p x n_v
         VecX dtauPdm;   ///< n_p
+        /// a differential drive's q_f' = (S nu)_f and its derivative by X (else empty: q_f' =
+        /// v_f)
+        VecX qdot;
+        MatX dqdotdx; ///< n_q x (n_q + n_v)
     };
     Linearization linearize(const VecX& x, const VecX& tauFree, double loadMass,
                             const PrescribedSample& p) const;
 
-    /// Torques of all joints for given free accelerations (the prescribed ones follow p).
+    /// Torques of all joints for given free accelerations (the prescribed ones follow p); a
+    /// differential drive: the actuators' torques (the wheels', then the joints').
     VecX jointTorques(const VecX& x, const VecX& qddFree, double loadMass,
                       const PrescribedSample& p) const;
 
 private:
+    /// The full velocity coordinates nu of state x (a differential drive).
+    VecX fullRates(const VecX& x, const PrescribedSample& p) const;
+    Linearization linearizeWheeled(const VecX& x, const VecX& tauFree, double loadMass,
+                                   const PrescribedSample& p) const;
+
     const RobotModel& model_;
-    int nf_, np_;
+    int nf_, np_, nv_;
+    bool wheeled_;
     std::vector<int> free_, presc_;
+    std::vector<int> vFree_, vPresc_; ///< a differential drive: indices into nu
 };
 
 } // namespace maxload

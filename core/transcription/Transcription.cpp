@@ -167,12 +167,12 @@ PrescribedMotion prescribedMotion(const Scenario& sc) {
 
 TranscribedDynamics::TranscribedDynamics(const Scenario& sc, const StateSpaceDynamics& dyn)
     : dyn_(dyn), kind_(sc.solver.transcription), m_(sc.task.points), nf_(dyn.freeCount()),
-      h_(sc.task.duration / sc.task.points), pm_(prescribedMotion(sc)) {}
+      nv_(dyn.velocityCount()), h_(sc.task.duration / sc.task.points), pm_(prescribedMotion(sc)) {}
 
 VecX TranscribedDynamics::derivative(int j, const VecX& x, const VecX& tauFree,
                                      double loadMass) const {
-    VecX F(2 * nf_);
-    F << x.tail(nf_), dyn_.acceleration(x, tauFree, loadMass, sample(j));
+    VecX F(nf_ + nv_);
+    F << dyn_.positionRate(x, sample(j)), dyn_.acceleration(x, tauFree, loadMass, sample(j));
     return F;
 }
 
@@ -198,7 +198,9 @@ double TranscribedDynamics::defect(const MatX& X, const MatX& u, double loadMass
 std::vector<StateSpaceDynamics::Linearization>
 TranscribedDynamics::linearize(const MatX& X, const MatX& u, double loadMass,
                                LinearizedProblem& p) const {
-    const int nx = 2 * nf_, nc = controls();
+    const int nx = nf_ + nv_, nc = controls();
+    // q_f' = v_f (a rail: exact ones and zeros in the rows, kept exact below) or (S nu)_f
+    const bool kinematicRows = dyn_.wheeled();
     std::vector<StateSpaceDynamics::Linearization> L;
     // F(X, tau, m_L) ~ F_j + A_j dX + Bt_j dtau + c_j dm_L at every control node (eq. 14)
     std::vector<MatX> A(static_cast<size_t>(nc)), Bt(static_cast<size_t>(nc));
@@ -208,14 +210,17 @@ TranscribedDynamics::linearize(const MatX& X, const MatX& u, double loadMass,
         L.push_back(dyn_.linearize(X.col(j), u.col(j), loadMass, sample(j)));
         const auto& Lj = L.back();
         A[js] = MatX::Zero(nx, nx);
-        A[js].topRightCorner(nf_, nf_).setIdentity();
-        A[js].bottomRows(nf_) = Lj.dfdx;
-        Bt[js] = MatX::Zero(nx, nf_);
-        Bt[js].bottomRows(nf_) = Lj.dfdtau;
+        if (kinematicRows)
+            A[js].topRows(nf_) = Lj.dqdotdx;
+        else
+            A[js].topRightCorner(nf_, nf_).setIdentity();
+        A[js].bottomRows(nv_) = Lj.dfdx;
+        Bt[js] = MatX::Zero(nx, nv_);
+        Bt[js].bottomRows(nv_) = Lj.dfdtau;
         c[js] = VecX::Zero(nx);
-        c[js].tail(nf_) = Lj.dfdm;
+        c[js].tail(nv_) = Lj.dfdm;
         VecX F(nx);
-        F << X.col(j).tail(nf_), Lj.f;
+        F << (kinematicRows ? Lj.qdot : VecX(X.col(j).tail(nf_))), Lj.f;
         // the affine part: F - A X - Bt tau - c m_L (eqs. 18-19 without the h)
         d[js] = F - A[js] * X.col(j) - Bt[js] * u.col(j) - c[js] * loadMass;
     }
@@ -225,11 +230,11 @@ TranscribedDynamics::linearize(const MatX& X, const MatX& u, double loadMass,
     const MatX I = MatX::Identity(nx, nx), If = MatX::Identity(nf_, nf_);
     if (kind_ == Transcription::Euler) {
         for (size_t j = 0; j < ms; ++j) {
-            p.G[j] = I + h_ * A[j];                    // eq. (15)
-            p.G[j].topRightCorner(nf_, nf_) = h_ * If; // exact zeros kept
-            p.H[j] = h_ * Bt[j];                       // eq. (16)
-            p.B[j] = h_ * c[j];                        // eq. (17)
-            p.D[j] = h_ * d[j];                        // eqs. (18-19)
+            p.G[j] = I + h_ * A[j];                                        // eq. (15)
+            if (!kinematicRows) p.G[j].topRightCorner(nf_, nf_) = h_ * If; // exact zeros kept
+            p.H[j] = h_ * Bt[j];                                           // eq. (16)
+            p.B[j] = h_ * c[j];                                            // eq. (17)
+            p.D[j] = h_ * d[j];                                            // eqs. (18-19)
         }
         return L;
     }
@@ -239,9 +244,11 @@ TranscribedDynamics::linearize(const MatX& X, const MatX& u, double loadMass,
     const double hh = 0.5 * h_;
     for (size_t j = 0; j < ms; ++j) {
         p.E[j] = I - hh * A[j + 1];
-        p.E[j].topRightCorner(nf_, nf_) = -hh * If;
         p.G[j] = I + hh * A[j];
-        p.G[j].topRightCorner(nf_, nf_) = hh * If;
+        if (!kinematicRows) {
+            p.E[j].topRightCorner(nf_, nf_) = -hh * If;
+            p.G[j].topRightCorner(nf_, nf_) = hh * If;
+        }
         p.H[j] = hh * Bt[j];
         p.Hn[j] = hh * Bt[j + 1];
         p.B[j] = hh * (c[j] + c[j + 1]);

@@ -11,7 +11,8 @@
 //    next node exactly (that is the trapezoidal rule). Second order: the node values are those
 //    of the continuous motion to O(h^2), against euler's O(h).
 //
-// The state is X = (q_f, qd_f) of the free joints (eq. 12); the prescribed joints are given at
+// The state is X = (q_f, qd_f) of the free joints (eq. 12; a differential drive's: (q_f, nu_f),
+// dynamics/Dynamics.h); the prescribed joints are given at
 // every node in the transcription's own discrete form of their law (prescribedMotion), so they
 // satisfy the same rule as the free ones.
 
@@ -100,7 +101,7 @@ public:
 private:
     const StateSpaceDynamics& dyn_;
     Transcription kind_;
-    int m_, nf_;
+    int m_, nf_, nv_; ///< intervals, n_q and n_v of the state X = (q_f, v_f)
     double h_;
     PrescribedMotion pm_;
 };
