@@ -14,6 +14,7 @@ add_library(maxload_core STATIC
     kinematics/Kinematics.cpp
     dynamics/Dynamics.cpp
     dynamics/ConstrainedDynamics.cpp
+    dynamics/GroundReaction.cpp
     trajectory/InitialTrajectory.cpp
     lp/LpSolveModel.cpp
     lp/InteriorPoint.cpp

@@ -8,8 +8,11 @@
 
 #include "dynamics/ConstrainedDynamics.h"
 #include "dynamics/Dynamics.h"
+#include "dynamics/GroundReaction.h"
+#include "kinematics/FramePass.h"
 #include "kinematics/Kinematics.h"
 #include "lp/LinearizedProblem.h"
+#include "trajectory/InitialTrajectory.h"
 #include "transcription/Transcription.h"
 
 #include <cmath>
@@ -22,7 +25,7 @@ namespace {
 /// The paper's arm (theta0..theta2 of puma_tracked_paper) on a differential-drive base: x_b,
 /// y_b (massless slides), phi_b (the chassis: 40 kg, its COM behind and above the reference
 /// point), the waist 0.2 m ahead of the reference point and 0.3 m above it.
-RobotModel wheeledPuma(double axleOffset, bool beta = false) {
+RobotModel wheeledPuma(double axleOffset, bool beta = false, bool armYaw = false) {
     const RobotModel paper = paperScenario().model;
     std::vector<Joint> js;
     Joint x, y, phi;
@@ -47,6 +50,11 @@ RobotModel wheeledPuma(double axleOffset, bool beta = false) {
         RedundancyFunction g;
         g.name = "beta", g.offset = std::numbers::pi, g.coefficients = VecX::Unit(6, 5);
         g.prescribed = 5;
+        red.push_back(g);
+    }
+    if (armYaw) { // the arm's yaw on the chassis, theta0, prescribed
+        RedundancyFunction g;
+        g.name = "yaw", g.coefficients = VecX::Unit(6, 3), g.prescribed = 3;
         red.push_back(g);
     }
     return RobotModel(js, 5, paper.toolPoint(), Vec3(0, 0, -9.81), red, base);
@@ -306,6 +314,111 @@ MAXLOAD_TEST(transcriptionLinearization) {
         VERIFY2(miss[0] / miss[1] > 3.0, str("second order: ratio ", miss[0] / miss[1]));
         (void)rs;
     }
+}
+
+namespace {
+/// The ground's reaction summed over the bodies and the load from each one's own motion (the
+/// frames' velocities and accelerations), not by the recursion's backward pass.
+GroundWrench summedReaction(const RobotModel& m, const VecX& q, const VecX& qd, const VecX& qdd,
+                            double mL) {
+    std::vector<rb::FrameState<double>> s;
+    rb::forwardPass<double>(m, q, qd, qdd, Vec3::Zero(), s);
+    GroundWrench w;
+    auto add = [&](double mass, const Mat3& Iworld, const rb::FrameState<double>& S,
+                   const Vec3& r) { // r: the point's offset from the frame origin, world axes
+        const Vec3 a = S.dv + S.dw.cross(r) + S.w.cross(S.w.cross(r));
+        const Vec3 F = mass * (a - m.gravity()), p = S.p + r;
+        w.force += F;
+        w.moment += p.cross(F) + Iworld * S.dw + S.w.cross(Iworld * S.w);
+    };
+    for (int i = 0; i < m.dof(); ++i) {
+        const auto& S = s[static_cast<size_t>(i)];
+        const Joint& J = m.joint(i);
+        add(J.body.mass, S.R * J.body.inertia * S.R.transpose(), S, S.R * J.body.com);
+        if (i == m.toolParent()) add(mL, Mat3::Zero(), S, S.R * m.toolPoint());
+    }
+    return w;
+}
+} // namespace
+
+// The ZMP from the Newton-Euler recursion's root wrench against the reaction summed body by
+// body, to 1e-10 relative at random states; at rest it is the centre of mass's projection.
+MAXLOAD_TEST(zeroMomentPoint) {
+    RandomStates rs(53);
+    for (const RobotModel& m : {wheeledPuma(0.25), paperScenario().model}) {
+        for (int k = 0; k < 8; ++k) {
+            const VecX q = randomQ(rs, m.dof()), qd = rs.q(m.dof()), qdd = rs.q(m.dof()) * 2.0;
+            const double mL = rs.uniform(0, 10), z0 = rs.uniform(-0.8, 0.0);
+            const GroundWrench a = groundReaction(m, q, qd, qdd, mL),
+                               b = summedReaction(m, q, qd, qdd, mL);
+            VERIFY2(relErr(a.force, b.force) < 1e-12 && relErr(a.moment, b.moment) < 1e-12,
+                    str("wrench ", relErr(a.moment, b.moment)));
+            const auto pa = zeroMomentPoint(a, z0), pb = zeroMomentPoint(b, z0);
+            VERIFY(pa && pb);
+            VERIFY2(relErr(*pa, *pb) < 1e-10, str("ZMP ", relErr(*pa, *pb)));
+        }
+        // at rest the reaction is the weight through the centre of mass
+        const VecX q = randomQ(rs, m.dof()), zero = VecX::Zero(m.dof());
+        const double mL = 3.0;
+        std::vector<rb::FrameState<double>> s;
+        rb::forwardPass<double>(m, q, zero, zero, Vec3::Zero(), s);
+        Vec3 c = mL * toolPosition(m, q);
+        double M = mL;
+        for (int i = 0; i < m.dof(); ++i) {
+            const auto& S = s[static_cast<size_t>(i)];
+            c += m.joint(i).body.mass * (S.p + S.R * m.joint(i).body.com);
+            M += m.joint(i).body.mass;
+        }
+        const auto p = zeroMomentPoint(groundReaction(m, q, zero, zero, mL), -0.5);
+        VERIFY(p && std::fabs(p->x() - c.x() / M) < 1e-12 && std::fabs(p->y() - c.y() / M) < 1e-12);
+    }
+}
+
+// Integrating the resolved rates of eq. (8): on the rail it is the node-wise IK's motion; on the
+// wheeled base it keeps the tool on its line, the redundancy functions on their law and the
+// wheels from slipping, at every node.
+MAXLOAD_TEST(resolvedRateMotion) {
+    {
+        const Scenario sc = paperScenario();
+        const Trajectory t = initialTrajectory(sc);
+        const NodeMotion mo = resolvedRateMotion(sc, t.q.col(0));
+        VERIFY2(relErr(mo.q, t.q) < 1e-9, str("q ", relErr(mo.q, t.q)));
+        VERIFY2(relErr(mo.qd, t.qd) < 1e-8, str("qd ", relErr(mo.qd, t.qd)));
+        VERIFY2(relErr(mo.qdd, t.qdd) < 1e-7, str("qdd ", relErr(mo.qdd, t.qdd)));
+    }
+    Scenario sc;
+    sc.model = wheeledPuma(0.25, true, true);
+    VecX q0(6);
+    q0 << 0, 0, 0, 0, 1.0, -1.2; // beta = pi - 1.2, the arm reaching forward
+    sc.task.start = toolPosition(sc.model, q0);
+    sc.task.goal = sc.task.start + Vec3(1.2, 0.9, -0.1);
+    sc.task.duration = 3.0, sc.task.points = 60;
+    sc.task.redundancyStart = {std::numbers::pi - 1.2, 0.0};
+    sc.task.redundancyEnd = {std::numbers::pi - 1.0, 0.0};
+    const NodeMotion mo = resolvedRateMotion(sc, q0);
+    double slip = 0, slipAcc = 0, line = 0, law = 0;
+    for (int j = 0; j <= sc.task.points; ++j) {
+        const VecX q = mo.q.col(j), qd = mo.qd.col(j);
+        slip = std::max(slip, std::fabs((nonholonomicJacobian(sc.model, q) * qd)(0)));
+        slipAcc =
+            std::max(slipAcc, std::fabs((nonholonomicJacobian(sc.model, q) * mo.qdd.col(j) +
+                                         nonholonomicJacobianDotTimesRate(sc.model, q, qd))(0)));
+        const double s = evaluateTimeLaw(sc.task.timeLaw, double(j) / sc.task.points).s;
+        line = std::max(
+            line, (toolPosition(sc.model, q) - (sc.task.start + s * (sc.task.goal - sc.task.start)))
+                      .norm());
+        law = std::max(law, std::fabs(q(5) - (-1.2 + 0.2 * s)) + std::fabs(q(3)));
+    }
+    const double turn = mo.q(2, sc.task.points) - mo.q(2, 0);
+    infof("wheeled: slip %.1e m/s, J_c qdd + Jdot_c qd %.1e, tool off the line %.1e m, "
+          "law %.1e rad; the base turned by %.1f deg and drove %.3f m",
+          slip, slipAcc, line, law, turn * 180 / std::numbers::pi,
+          std::hypot(mo.q(0, sc.task.points), mo.q(1, sc.task.points)));
+    VERIFY2(slip < 1e-12, "no slip at the nodes");
+    VERIFY2(slipAcc < 1e-10, "nor in the accelerations");
+    VERIFY2(line < 1e-8, "the tool on its line (RK4 at h/20, its error held by the feedback)");
+    VERIFY2(law < 1e-9, "the redundancy functions on their law");
+    VERIFY2(std::fabs(turn) > 0.1, "the base turns to carry the tool sideways");
 }
 
 MAXLOAD_TEST_MAIN("TstWheeled")

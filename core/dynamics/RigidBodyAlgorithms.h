@@ -9,11 +9,17 @@
 
 namespace maxload::rb {
 
+/// The wrench the world exerts on the robot through its root joints: force, and moment about
+/// the world origin (world axes; N, N·m).
+template <typename T> struct RootWrench { V3<T> force = V3<T>::Zero(), moment = V3<T>::Zero(); };
+
 /// Inverse dynamics (eq. 10) by recursive Newton-Euler. bodyScale multiplies every body's mass
 /// and inertia (1 for the robot, 0 to isolate the load's share); loadMass is m_L at the tool.
+/// `root`, if given, receives the wrench the backward pass ends with at the root joints.
 template <typename T>
 VX<T> inverseDynamics(const RobotModel& model, const VX<T>& q, const VX<T>& qd, const VX<T>& qdd,
-                      double loadMass, bool withGravity, double bodyScale = 1.0) {
+                      double loadMass, bool withGravity, double bodyScale = 1.0,
+                      RootWrench<T>* root = nullptr) {
     const int n = model.dof();
     std::vector<FrameState<T>> s;
     const V3<T> baseAcc = withGravity ? V3<T>(lift<T>(-model.gravity())) : V3<T>(V3<T>::Zero());
@@ -50,6 +56,9 @@ VX<T> inverseDynamics(const RobotModel& model, const VX<T>& q, const VX<T>& qd, 
             const auto p = static_cast<size_t>(J.parent);
             f[p] += f[static_cast<size_t>(i)];
             nm[p] += nm[static_cast<size_t>(i)] + (S.p - s[p].p).cross(f[static_cast<size_t>(i)]);
+        } else if (root) { // about the world origin: the root frame's moment moved from S.p
+            root->force += f[static_cast<size_t>(i)];
+            root->moment += nm[static_cast<size_t>(i)] + S.p.cross(f[static_cast<size_t>(i)]);
         }
     }
     return tau;

@@ -60,6 +60,28 @@ void redundancyAt(const Task& task, int r, int j, VecX& xz, VecX& xzd, VecX& xzd
     }
 }
 
+/// The task's reference at time `time` (s): the tool on the straight line and the redundancy
+/// functions on the time law, with their rates and accelerations.
+struct TaskReference {
+    Vec3 x, xd, xdd;
+    VecX xz, xzd, xzdd;
+};
+TaskReference taskReference(const Task& task, int r, double time) {
+    const double T = task.duration;
+    const TimeLawValue s = evaluateTimeLaw(task.timeLaw, std::clamp(time / T, 0.0, 1.0));
+    const Vec3 dx = task.goal - task.start;
+    TaskReference ref{
+        task.start + dx * s.s, dx * s.ds / T, dx * s.dds / (T * T), VecX(r), VecX(r), VecX(r)};
+    for (int k = 0; k < r; ++k) {
+        const auto ks = static_cast<size_t>(k);
+        const double d = task.redundancyEnd[ks] - task.redundancyStart[ks];
+        ref.xz(k) = task.redundancyStart[ks] + d * s.s;
+        ref.xzd(k) = d * s.ds / T;
+        ref.xzdd(k) = d * s.dds / (T * T);
+    }
+    return ref;
+}
+
 /// The start pose: IK from the task's seed (a prescribed joint's start is known), inside the
 /// joint limits, away from a singularity and on the branch the task asks for; det0 is its
 /// det(J_a).
@@ -184,6 +206,38 @@ Trajectory initialTrajectory(const Scenario& sc, double loadMass) {
     }
     t.tau = trajectoryTorques(sc, t, loadMass);
     return t;
+}
+
+NodeMotion resolvedRateMotion(const Scenario& sc, const VecX& q0, int substeps) {
+    const RobotModel& model = sc.model;
+    const Task& task = sc.task;
+    const int n = model.dof(), m = task.points, r = static_cast<int>(model.redundancy().size());
+    const double h = task.duration / m, dt = h / substeps;
+    // eq. (8) with the task error fed back at a rate well above the motion's (1 / 50 s), so
+    // that the integration's error does not accumulate along the line
+    constexpr double kFeedback = 50.0;
+    auto rates = [&](double time, const VecX& q) {
+        const TaskReference ref = taskReference(task, r, time);
+        return VecX(resolvedRates(model, q, ref.xd + kFeedback * (ref.x - toolPosition(model, q)),
+                                  ref.xzd + kFeedback * (ref.xz - redundancyValues(model, q))));
+    };
+    NodeMotion mo{MatX(n, m + 1), MatX(n, m + 1), MatX(n, m + 1)};
+    VecX q = q0;
+    for (int j = 0; j <= m; ++j) {
+        const double tj = j * h;
+        const TaskReference ref = taskReference(task, r, tj);
+        mo.q.col(j) = q;
+        mo.qd.col(j) = resolvedRates(model, q, ref.xd, ref.xzd); // eq. (8) itself at the nodes
+        mo.qdd.col(j) = resolvedAccelerations(model, q, mo.qd.col(j), ref.xdd, ref.xzdd);
+        if (j == m) break;
+        for (int k = 0; k < substeps; ++k) { // RK4
+            const double t = tj + k * dt;
+            const VecX k1 = rates(t, q), k2 = rates(t + dt / 2, q + dt / 2 * k1),
+                       k3 = rates(t + dt / 2, q + dt / 2 * k2), k4 = rates(t + dt, q + dt * k3);
+            q += dt / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
+        }
+    }
+    return mo;
 }
 
 MatX trajectoryTorques(const Scenario& sc, const Trajectory& t, double loadMass) {

@@ -31,6 +31,16 @@ SingularityReport singularityReport(const Scenario& sc, const Trajectory& t);
 /// Throws ScenarioError naming the field for unreachable or singular points and joint limits.
 Trajectory initialTrajectory(const Scenario& sc, double loadMass = 0.0);
 
+/// Joints along the task by integrating the resolved rates of eq. (8) from q0: the tool on the
+/// straight line and the redundancy functions on the time law, J_c qd = 0 on every row of J_a
+/// (RK4, `substeps` per interval, the task error fed back so that the integration's error does
+/// not accumulate). The motion a base with nonholonomic rows must take, where a node-wise IK
+/// cannot respect the constraint. qd and qdd at the nodes are eqs. (8) and (9).
+struct NodeMotion {
+    MatX q, qd, qdd; ///< n x (m+1)
+};
+NodeMotion resolvedRateMotion(const Scenario& sc, const VecX& q0, int substeps = 20);
+
 /// The initial trajectory (at m_L = 0) or why the task cannot be set up, as a value: computed
 /// once per scene edit and shared by the views that show either.
 struct InitialOutcome {
