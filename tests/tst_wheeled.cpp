@@ -421,4 +421,33 @@ MAXLOAD_TEST(resolvedRateMotion) {
     VERIFY2(std::fabs(turn) > 0.1, "the base turns to carry the tool sideways");
 }
 
+// J_a = (J; J_z; J_c) is square with two redundancy functions (the elbow angle and the arm's
+// yaw): n = 6 = 3 + 2 + 1. It is singular, of the base's kind, where the tool lies on the axle's
+// line (the wheels cannot move it sideways: phi' turns it about the axle midpoint, on the
+// line), and of the arm's where sin(theta1) + sin(theta1 + theta2) = 0, as on the rail.
+MAXLOAD_TEST(singularKinds) {
+    const RobotModel m = wheeledPuma(0.25, true, true);
+    VecX q(6);
+    q << 0.3, -0.2, 0.4, 0, 1.0, -1.2;
+    COMPARE(augmentedJacobian(m, q).rows(), Eigen::Index(6));
+    VERIFY(std::fabs(augmentedJacobianDeterminant(m, q)) > 1e-3);
+    // the arm singularity
+    q(4) = 0.6; // sin(0.6) + sin(-0.6) = 0
+    VERIFY(std::fabs(augmentedJacobianDeterminant(m, q)) < 1e-15);
+    COMPARE(singularityDirection(m, q).kind, std::string("arm"));
+    // the base singularity: the tool's reach r = l (sin theta1 + sin(theta1 + theta2)) puts it
+    // on the axle's line, 0.2 + r = -d along the heading
+    double t1 = -0.5;
+    for (int k = 0; k < 50; ++k) { // Newton on 0.5 (sin t1 + sin(t1 - 1.2)) = -0.45
+        const double g = 0.5 * (std::sin(t1) + std::sin(t1 - 1.2)) + 0.45;
+        t1 -= g / (0.5 * (std::cos(t1) + std::cos(t1 - 1.2)));
+    }
+    q(4) = t1;
+    VERIFY2(std::fabs(augmentedJacobianDeterminant(m, q)) < 1e-12,
+            str("det ", augmentedJacobianDeterminant(m, q)));
+    const SingularityDirection d = singularityDirection(m, q);
+    COMPARE(d.kind, std::string("base"));
+    infof("%s", d.text.c_str());
+}
+
 MAXLOAD_TEST_MAIN("TstWheeled")

@@ -135,6 +135,27 @@ VecX resolvedAccelerations(const RobotModel& model, const VecX& q, const VecX& q
     return augmentedJacobian(model, q).partialPivLu().solve(rhs);
 }
 
+namespace {
+/// Whether the arm alone (the base's joints held) loses the tool's motion as J_a does: the
+/// smallest singular value of J restricted to the arm's joints within ten times J_a's. The
+/// paper's arm singularity (the reach sin(theta1) + sin(theta1 + theta2) vanishes) is the
+/// arm's; where the arm keeps its rank and J_a does not, the base's motion has become
+/// dependent on the arm's (the paper's cos(theta0) = 0, a wheeled base's tool on the axle line).
+bool armLosesRank(const RobotModel& model, const VecX& q, double smallestOfJa) {
+    std::vector<int> arm;
+    for (int i = 0; i < model.dof(); ++i)
+        if (!model.base().contains(i)) arm.push_back(i);
+    if (arm.size() == static_cast<size_t>(model.dof())) return true; // no base: the arm's
+    if (arm.empty()) return false;
+    const MatX J = toolJacobian(model, q);
+    MatX Jarm(3, static_cast<Eigen::Index>(arm.size()));
+    for (size_t k = 0; k < arm.size(); ++k) Jarm.col(static_cast<Eigen::Index>(k)) = J.col(arm[k]);
+    // the arm's generic rank: min(3, its joints)
+    const VecX s = Eigen::JacobiSVD<MatX>(Jarm).singularValues();
+    return s(std::min<Eigen::Index>(3, s.size()) - 1) <= 10.0 * smallestOfJa;
+}
+} // namespace
+
 SingularityDirection singularityDirection(const RobotModel& model, const VecX& q) {
     SingularityDirection d;
     const Eigen::JacobiSVD<MatX> svd(augmentedJacobian(model, q), Eigen::ComputeFullV);
@@ -146,9 +167,10 @@ SingularityDirection singularityDirection(const RobotModel& model, const VecX& q
         if (std::fabs(v(i)) >= 0.05) d.joints.push_back(i);
     std::sort(d.joints.begin(), d.joints.end(),
               [&](int a, int b) { return std::fabs(v(a)) > std::fabs(v(b)); });
-    d.kind = "arm";
-    for (int i : d.joints)
-        if (model.base().contains(i)) d.kind = "base";
+    d.kind = armLosesRank(model, q, d.smallestSingularValue) ? "arm" : "base";
+    if (std::none_of(d.joints.begin(), d.joints.end(),
+                     [&](int i) { return model.base().contains(i); }))
+        d.kind = "arm"; // the null motion leaves the base still
     d.text = "the null motion moves ";
     for (size_t k = 0; k < d.joints.size(); ++k)
         d.text += (k == 0 ? "" : (k + 1 == d.joints.size() ? " and " : ", ")) +

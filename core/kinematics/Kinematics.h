@@ -51,9 +51,13 @@ struct SingularityDirection {
     double smallestSingularValue = 0.0;
     double conditionNumber = 0.0;
     std::vector<int> joints; ///< joints with |v_i| >= 0.05 in the null direction, largest first
-    std::string kind;        ///< "base" when the null motion moves a joint of the base
-                             ///< (model.base()), else "arm": the paper's two families
-    std::string text;        ///< "the null motion moves theta0 and x_b"
+    /// the paper's two families: "arm" when the arm alone (the base's joints held) loses the
+    /// tool's motion too (its tool Jacobian's smallest singular value within ten times J_a's:
+    /// the reach sin(theta1) + sin(theta1 + theta2) = 0) or the null motion leaves the base
+    /// still; else "base" (the base's motion dependent on the arm's: cos(theta0) = 0 on the
+    /// track, the tool on the axle's line on wheels)
+    std::string kind;
+    std::string text; ///< "the null motion moves theta0 and x_b"
 };
 SingularityDirection singularityDirection(const RobotModel& model, const VecX& q);
 
