@@ -11,6 +11,7 @@ add_library(maxload_core STATIC
     scene/ReadTask.cpp
     scene/ReadSolver.cpp
     scene/ReadGeometry.cpp
+    scene/ReadBase.cpp
     kinematics/Kinematics.cpp
     dynamics/Dynamics.cpp
     dynamics/ConstrainedDynamics.cpp

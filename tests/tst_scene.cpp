@@ -712,4 +712,40 @@ MAXLOAD_TEST(allErrorsReported) {
     COMPARE(e->issues().size(), size_t(3));
 }
 
+// The "base" section names the base; without it the tree implies one. Its mistakes are named
+// by pointer.
+MAXLOAD_TEST(baseSection) {
+    Json doc = defaultDocument();
+    const Scenario implied = scenarioFromJson(doc).scenario;
+    doc["base"] = Json::parse(R"({"kind": "rail", "joints": ["x_b"]})");
+    const Scenario rail = scenarioFromJson(doc).scenario;
+    VERIFY(rail.model.base().kind == BaseKind::Rail);
+    COMPARE(rail.model.base().joints, implied.model.base().joints);
+    doc["base"] = Json::parse(R"({"kind": "fixed"})"); // the track's joint is then the arm's
+    const Scenario fixed = scenarioFromJson(doc).scenario;
+    VERIFY(fixed.model.base().kind == BaseKind::Fixed && fixed.model.base().joints.empty());
+    const std::pair<const char*, std::pair<const char*, const char*>> bad[] = {
+        {R"({"kind": "hovercraft", "joints": ["x_b"]})", {"/base/kind", "must be \"rail\""}},
+        {R"({"kind": "rail", "joints": ["theta0"]})", {"/base/joints/0", "is revolute"}},
+        {R"({"kind": "rail", "joints": ["track"]})", {"/base/joints/0", "no joint named 'track'"}},
+        {R"({"kind": "rail", "joints": ["x_b", "x_b"]})", {"/base/joints/1", "named twice"}},
+        {R"({"kind": "rail", "joints": []})", {"/base/joints", "non-empty array"}},
+        {R"({"kind": "rail"})", {"/base/joints", "is missing"}},
+        {R"({"kind": "fixed", "joints": ["x_b"]})", {"/base/joints", "has no joints"}},
+        {R"([1, 2])", {"/base", "must be an object"}},
+    };
+    for (const auto& [text, expected] : bad) {
+        doc["base"] = Json::parse(text);
+        const auto e = refusal(doc);
+        VERIFY2(e && namesIssue(*e, expected.first, expected.second),
+                str(text, ": ", e ? e->what() : "accepted"));
+    }
+    // a rail joint that rides on the arm
+    doc = defaultDocument();
+    doc["joints"][3]["parent"] = "theta0", doc["joints"][0]["parent"] = nullptr;
+    doc["base"] = Json::parse(R"({"kind": "rail", "joints": ["x_b"]})");
+    const auto e = refusal(doc);
+    VERIFY2(e && namesIssue(*e, "/base/joints/0", "rides on 'theta0'"), e ? e->what() : "accepted");
+}
+
 MAXLOAD_TEST_MAIN("TstScene")

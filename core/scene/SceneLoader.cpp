@@ -9,7 +9,7 @@ namespace scene {
 void readHeader(Reader& rd, const Json& doc, Scenario& sc, Vec3& gravity) {
     rd.checkKeys(doc, "",
                  {"format_version", "name", "description", "gravity", "joints", "tool",
-                  "redundancy", "task", "solver", "checks", "geometry"});
+                  "redundancy", "task", "solver", "checks", "geometry", "base"});
     if (auto v = rd.integer(doc, "", "format_version")) {
         if (*v != kSceneFormatVersion)
             rd.error("/format_version", "version " + std::to_string(*v) +
@@ -34,6 +34,7 @@ LoadedScenario scenarioFromJson(const Json& doc) {
     readHeader(rd, doc, sc, gravity);
     std::vector<Joint> joints = readJoints(rd, doc);
     const ToolSpec tool = readTool(rd, doc, joints);
+    std::optional<BaseDescription> base = readBase(rd, doc, joints);
     std::vector<RedundancyFunction> red = readRedundancy(rd, doc, joints);
     readTask(rd, doc, joints, red, sc.task);
     readSolver(rd, doc, sc.solver);
@@ -44,7 +45,8 @@ LoadedScenario scenarioFromJson(const Json& doc) {
                      std::to_string(kMaxCondensedPoints) + " intervals (got " +
                      std::to_string(sc.task.points) + "); use \"sparse\"");
     if (!rd.errors.empty()) throw ScenarioError(rd.errors);
-    sc.model = RobotModel(std::move(joints), tool.parent, tool.point, gravity, std::move(red));
+    sc.model = RobotModel(std::move(joints), tool.parent, tool.point, gravity, std::move(red),
+                          std::move(base));
     if (const Json* gj = rd.member(doc, "", "geometry", false); gj && rd.isObject(*gj, "/geometry"))
         readGeometry(rd, *gj, sc);
     if (!rd.errors.empty()) throw ScenarioError(rd.errors);

@@ -16,6 +16,9 @@ struct ToolSpec {
     int parent = -1;
     Vec3 point = Vec3::Zero();
 };
+/// /base, if the scene has one (ReadBase.cpp); none: the tree implies the base.
+std::optional<BaseDescription> readBase(Reader& rd, const Json& doc,
+                                        const std::vector<Joint>& joints);
 /// /tool (ReadJoints.cpp).
 ToolSpec readTool(Reader& rd, const Json& doc, const std::vector<Joint>& joints);
 /// /redundancy (ReadTask.cpp).
