@@ -67,6 +67,24 @@ VecX randomQ(RandomStates& rs, int n) {
 }
 } // namespace
 
+// The actuators: the two wheels with their motors, then the joints with motors of their own;
+// on the rail every joint, in model order.
+MAXLOAD_TEST(actuators) {
+    const RobotModel m = wheeledPuma(0.25);
+    COMPARE(m.actuators().count(), 5);
+    COMPARE(m.actuators().joints, (std::vector<int>{3, 4, 5}));
+    COMPARE(m.actuatorName(0), std::string("wheel_left"));
+    COMPARE(m.actuatorName(1), std::string("wheel_right"));
+    COMPARE(m.actuatorName(2), std::string("theta0"));
+    COMPARE(m.actuatorMotor(1).K1, 20.0);
+    COMPARE(m.actuatorMotor(4).K1, m.joint(5).motor.K1);
+    VERIFY(!m.base().jointHasMotor(2) && m.base().jointHasMotor(3));
+    const RobotModel rail = paperScenario().model;
+    COMPARE(rail.actuators().wheels, 0);
+    COMPARE(rail.actuators().joints, (std::vector<int>{0, 1, 2, 3}));
+    COMPARE(rail.actuatorName(3), std::string("x_b"));
+}
+
 // J_c qd = 0 is the wheels' contacts moving along the heading only, and S spans its null space
 // with B^T S = I (the wheels' speeds are the quasi-velocities).
 MAXLOAD_TEST(noSlipRowsAndAdmissibleBasis) {

@@ -51,20 +51,12 @@ WheelColumns wheelBasis(const RobotModel& model, double phi) {
 
 } // namespace
 
-Actuators actuators(const RobotModel& model) {
-    Actuators a;
-    a.wheels = wheeled(model) ? 2 : 0;
-    for (int i = 0; i < model.dof(); ++i)
-        if (model.base().jointHasMotor(i)) a.joints.push_back(i);
-    return a;
-}
-
 namespace {
 /// A matrix over the actuators: the wheels' two columns, then a unit column per joint with a
 /// motor of its own (B and S agree on those).
 MatX actuatorColumns(const RobotModel& model, WheelColumns (*wheels)(const RobotModel&, double),
                      const VecX& q) {
-    const Actuators a = actuators(model);
+    const Actuators& a = model.actuators();
     MatX A = MatX::Zero(model.dof(), a.count());
     if (a.wheels) A.leftCols(2) = wheels(model, q(model.base().drive.phi)).B;
     for (size_t k = 0; k < a.joints.size(); ++k) A(a.joints[k], a.wheels + int(k)) = 1.0;
@@ -81,7 +73,7 @@ MatX admissibleBasis(const RobotModel& model, const VecX& q) {
 }
 
 MatX admissibleBasisByHeading(const RobotModel& model, const VecX& q) {
-    MatX dS = MatX::Zero(model.dof(), actuators(model).count());
+    MatX dS = MatX::Zero(model.dof(), model.actuators().count());
     if (wheeled(model)) dS.leftCols(2) = wheelBasis(model, q(model.base().drive.phi)).dBdphi;
     return dS;
 }
@@ -222,7 +214,7 @@ ReducedInverseDynamics reducedInverseDynamicsWithDerivatives(const RobotModel& m
                                                              const VecX& nu, const VecX& nuDot,
                                                              double loadMass) {
     using rb::AD;
-    const Actuators a = actuators(model);
+    const Actuators& a = model.actuators();
     const int n = model.dof(), nv = a.count(), nd = n + nv;
     rb::VX<AD> qa(n), nua(nv), nuda(nv);
     for (int i = 0; i < n; ++i) qa(i) = AD(q(i), rb::Gradient::Unit(nd, i));

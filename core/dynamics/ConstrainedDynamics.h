@@ -22,15 +22,6 @@
 
 namespace maxload {
 
-/// The actuators in the order of u and nu: a differential drive's left and right wheel, then
-/// every joint with a motor of its own, in model order (a rail or fixed base: every joint).
-struct Actuators {
-    int wheels = 0;          ///< 2 for a differential drive, else 0
-    std::vector<int> joints; ///< the joints driven directly, after the wheels
-    int count() const { return wheels + static_cast<int>(joints.size()); }
-};
-Actuators actuators(const RobotModel& model);
-
 /// B(q), n x n_u: the generalized forces of the actuators' torques, Q = B u; their speeds are
 /// B^T qd (a wheel's: (v -/+ b/2 phi') / r).
 MatX actuationMap(const RobotModel& model, const VecX& q);

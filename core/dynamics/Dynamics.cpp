@@ -58,7 +58,7 @@ StateSpaceDynamics::StateSpaceDynamics(const RobotModel& model)
       wheeled_(model.base().kind == BaseKind::DifferentialDrive), free_(model.freeJoints()),
       presc_(model.prescribedJoints()) {
     if (!wheeled_) return;
-    const Actuators a = actuators(model);
+    const Actuators& a = model.actuators();
     for (int k = 0; k < a.wheels; ++k) vFree_.push_back(k);
     for (size_t k = 0; k < a.joints.size(); ++k)
         (model.isPrescribed(a.joints[k]) ? vPresc_ : vFree_).push_back(a.wheels + int(k));

@@ -62,6 +62,19 @@ RobotModel::RobotModel(std::vector<Joint> joints, int toolParent, Vec3 toolPoint
         if (!progress) throw std::invalid_argument("joint tree has a cycle");
     }
     for (int i = 0; i < n; ++i) (isPrescribed(i) ? prescribed_ : free_).push_back(i);
+    actuators_.wheels = base_.kind == BaseKind::DifferentialDrive ? 2 : 0;
+    for (int i = 0; i < n; ++i)
+        if (base_.jointHasMotor(i)) actuators_.joints.push_back(i);
+}
+
+std::string RobotModel::actuatorName(int k) const {
+    if (k < actuators_.wheels) return k == 0 ? "wheel_left" : "wheel_right";
+    return joint(actuators_.joints[static_cast<size_t>(k - actuators_.wheels)]).name;
+}
+
+const TorqueSpeedLimits& RobotModel::actuatorMotor(int k) const {
+    if (k < actuators_.wheels) return k == 0 ? base_.drive.leftMotor : base_.drive.rightMotor;
+    return joint(actuators_.joints[static_cast<size_t>(k - actuators_.wheels)]).motor;
 }
 
 int RobotModel::jointIndex(const std::string& name) const {

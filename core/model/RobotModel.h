@@ -102,6 +102,16 @@ struct BaseDescription {
         return kind != BaseKind::DifferentialDrive || !contains(joint);
     }
 };
+/// The actuators, in the order of the controls u and of a wheeled base's velocity coordinates
+/// nu: a differential drive's left and right wheel, then every joint with a motor of its own,
+/// in model order (a rail or a fixed base: every joint). The actuation map from their torques
+/// to generalized forces is dynamics/ConstrainedDynamics.h's B(q).
+struct Actuators {
+    int wheels = 0;          ///< 2 for a differential drive, else 0
+    std::vector<int> joints; ///< the joints driven directly, after the wheels
+    int count() const { return wheels + static_cast<int>(joints.size()); }
+};
+
 /// The base a joint tree implies when its scene names none: the prismatic joints at its root,
 /// and the prismatic joints they carry (a cross slide under a track), are a rail; else the robot
 /// stands fixed.
@@ -130,6 +140,10 @@ public:
     const Vec3& gravity() const { return gravity_; }
     const std::vector<RedundancyFunction>& redundancy() const { return redundancy_; }
     const BaseDescription& base() const { return base_; }
+    const Actuators& actuators() const { return actuators_; }
+    /// Actuator k's name ("wheel_left", "wheel_right", or its joint's) and motor.
+    std::string actuatorName(int k) const;
+    const TorqueSpeedLimits& actuatorMotor(int k) const;
     /// Joints that are decision variables (not prescribed), in scene order.
     const std::vector<int>& freeJoints() const { return free_; }
     const std::vector<int>& prescribedJoints() const { return prescribed_; }
@@ -145,6 +159,7 @@ private:
     Vec3 gravity_ = Vec3(0, 0, -9.81);
     std::vector<RedundancyFunction> redundancy_;
     BaseDescription base_;
+    Actuators actuators_;
     std::vector<int> free_, prescribed_;
 };
 
