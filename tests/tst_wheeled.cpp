@@ -83,6 +83,11 @@ MAXLOAD_TEST(actuators) {
     COMPARE(rail.actuators().wheels, 0);
     COMPARE(rail.actuators().joints, (std::vector<int>{0, 1, 2, 3}));
     COMPARE(rail.actuatorName(3), std::string("x_b"));
+    // the controls' actuators: the wheels and the free joints; theta2 is prescribed (beta)
+    const RobotModel withBeta = wheeledPuma(0.25, true);
+    const StateSpaceDynamics wheels(withBeta), track(rail);
+    COMPARE(wheels.controlActuators(), (std::vector<int>{0, 1, 2, 3}));
+    COMPARE(track.controlActuators(), (std::vector<int>{0, 1, 3}));
 }
 
 // J_c qd = 0 is the wheels' contacts moving along the heading only, and S spans its null space

@@ -57,12 +57,16 @@ StateSpaceDynamics::StateSpaceDynamics(const RobotModel& model)
       np_(static_cast<int>(model.prescribedJoints().size())), nv_(nf_),
       wheeled_(model.base().kind == BaseKind::DifferentialDrive), free_(model.freeJoints()),
       presc_(model.prescribedJoints()) {
-    if (!wheeled_) return;
+    if (!wheeled_) { // every joint has its motor: actuator i is joint i
+        controlActuators_ = free_;
+        return;
+    }
     const Actuators& a = model.actuators();
     for (int k = 0; k < a.wheels; ++k) vFree_.push_back(k);
     for (size_t k = 0; k < a.joints.size(); ++k)
         (model.isPrescribed(a.joints[k]) ? vPresc_ : vFree_).push_back(a.wheels + int(k));
     nv_ = static_cast<int>(vFree_.size());
+    controlActuators_ = vFree_; // nu's order is the actuators'
 }
 
 VecX StateSpaceDynamics::assemble(const VecX& free, const VecX& prescribed) const {

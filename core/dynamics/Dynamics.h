@@ -55,6 +55,9 @@ public:
     int stateSize() const { return nf_ + nv_; }
     int prescribedCount() const { return np_; }
     bool wheeled() const { return wheeled_; }
+    /// The actuator (model.actuators() index) of each control u_k, k < n_v: the free joints'
+    /// motors, or a differential drive's wheels and then its free joints'.
+    const std::vector<int>& controlActuators() const { return controlActuators_; }
     const RobotModel& model() const { return model_; }
 
     /// Full q from free values and prescribed values.
@@ -109,6 +112,7 @@ private:
     bool wheeled_;
     std::vector<int> free_, presc_;
     std::vector<int> vFree_, vPresc_; ///< a differential drive: indices into nu
+    std::vector<int> controlActuators_;
 };
 
 } // namespace maxload

@@ -67,6 +67,10 @@ public:
     ConstraintFamilies families;
 
     PrescribedSample sample(int j) const { return tr.sample(j); }
+    /// The motor of control k (its actuator's): the scale of its torque-rate and polish weights.
+    const TorqueSpeedLimits& controlMotor(int k) const {
+        return sc.model.actuatorMotor(dyn.controlActuators()[static_cast<size_t>(k)]);
+    }
 
     Iterate fromTrajectory(const Trajectory& t) const {
         Iterate z;
@@ -160,9 +164,7 @@ public:
         if (sc.solver.torqueRateWeight > 0) {
             p.rateWeight.resize(nf);
             for (int k = 0; k < nf; ++k)
-                p.rateWeight(k) =
-                    sc.solver.torqueRateWeight /
-                    sc.model.joint(sc.model.freeJoints()[static_cast<size_t>(k)]).motor.K1;
+                p.rateWeight(k) = sc.solver.torqueRateWeight / controlMotor(k).K1;
         }
     }
 
@@ -491,9 +493,7 @@ private:
         p.rateWeight.resize(0);
         p.uRef = w.u;
         p.uWeight.resize(ws.nf);
-        for (int i = 0; i < ws.nf; ++i)
-            p.uWeight(i) =
-                1.0 / sc_.model.joint(sc_.model.freeJoints()[static_cast<size_t>(i)]).motor.K1;
+        for (int i = 0; i < ws.nf; ++i) p.uWeight(i) = 1.0 / ws.controlMotor(i).K1;
         return p;
     }
 
