@@ -46,29 +46,15 @@ namespace {
 /// X_z at node j of m, on the same rest-to-rest law as the tool point. (The ILP's discrete
 /// model uses the transcription's form of the prescribed joints' law, prescribedMotion(); the
 /// initial trajectory is the designed continuous motion, sampled.)
-void redundancyAt(const Task& task, int r, int j, VecX& xz, VecX& xzd, VecX& xzdd) {
-    const int m = task.points;
-    const double T = task.duration;
-    const TimeLawValue s = evaluateTimeLaw(task.timeLaw, double(j) / m);
-    xz.resize(r), xzd.resize(r), xzdd.resize(r);
-    for (int k = 0; k < r; ++k) {
-        const auto ks = static_cast<size_t>(k);
-        const double d = task.redundancyEnd[ks] - task.redundancyStart[ks];
-        xz(k) = task.redundancyStart[ks] + d * s.s;
-        xzd(k) = d * s.ds / T;
-        xzdd(k) = d * s.dds / (T * T);
-    }
-}
-
-/// The task's reference at time `time` (s): the tool on the straight line and the redundancy
-/// functions on the time law, with their rates and accelerations.
+/// The task's reference at the fraction u (0..1) of the motion: the tool on the straight line
+/// and the redundancy functions on the time law, with their rates and accelerations.
 struct TaskReference {
     Vec3 x, xd, xdd;
     VecX xz, xzd, xzdd;
 };
-TaskReference taskReference(const Task& task, int r, double time) {
+TaskReference taskReference(const Task& task, int r, double u) {
     const double T = task.duration;
-    const TimeLawValue s = evaluateTimeLaw(task.timeLaw, std::clamp(time / T, 0.0, 1.0));
+    const TimeLawValue s = evaluateTimeLaw(task.timeLaw, std::clamp(u, 0.0, 1.0));
     const Vec3 dx = task.goal - task.start;
     TaskReference ref{
         task.start + dx * s.s, dx * s.ds / T, dx * s.dds / (T * T), VecX(r), VecX(r), VecX(r)};
@@ -80,6 +66,12 @@ TaskReference taskReference(const Task& task, int r, double time) {
         ref.xzdd(k) = d * s.dds / (T * T);
     }
     return ref;
+}
+
+/// The redundancy functions' values, rates and accelerations at node j.
+void redundancyAt(const Task& task, int r, int j, VecX& xz, VecX& xzd, VecX& xzdd) {
+    TaskReference ref = taskReference(task, r, double(j) / task.points);
+    xz = std::move(ref.xz), xzd = std::move(ref.xzd), xzdd = std::move(ref.xzdd);
 }
 
 /// The start pose: IK from the task's seed (a prescribed joint's start is known), inside the
@@ -217,7 +209,7 @@ NodeMotion resolvedRateMotion(const Scenario& sc, const VecX& q0, int substeps) 
     // that the integration's error does not accumulate along the line
     constexpr double kFeedback = 50.0;
     auto rates = [&](double time, const VecX& q) {
-        const TaskReference ref = taskReference(task, r, time);
+        const TaskReference ref = taskReference(task, r, time / task.duration);
         return VecX(resolvedRates(model, q, ref.xd + kFeedback * (ref.x - toolPosition(model, q)),
                                   ref.xzd + kFeedback * (ref.xz - redundancyValues(model, q))));
     };
@@ -225,7 +217,7 @@ NodeMotion resolvedRateMotion(const Scenario& sc, const VecX& q0, int substeps) 
     VecX q = q0;
     for (int j = 0; j <= m; ++j) {
         const double tj = j * h;
-        const TaskReference ref = taskReference(task, r, tj);
+        const TaskReference ref = taskReference(task, r, tj / task.duration);
         mo.q.col(j) = q;
         mo.qd.col(j) = resolvedRates(model, q, ref.xd, ref.xzd); // eq. (8) itself at the nodes
         mo.qdd.col(j) = resolvedAccelerations(model, q, mo.qd.col(j), ref.xdd, ref.xzdd);
