@@ -116,10 +116,10 @@ MAXLOAD_TEST(tooLittleTorqueIsClipped) {
     COMPARE(plan.tau(0, 0), 20.0); // (9 + 1) kg x 2 m/s^2
     sc.task.goal = plan.q.col(plan.points);
     const TrackingReport r = checkTracking(sc, plan);
-    COMPARE(r.saturatedJoint, 0);
+    COMPARE(r.saturatedActuator, 0);
     VERIFY2(r.saturatedFraction > 0.95, str(r.saturatedFraction));
-    COMPARE(r.saturatedFractionPerJoint[1], 0.0);
-    COMPARE(r.saturatedFractionPerJoint[2], 0.0);
+    COMPARE(r.saturatedFractionPerActuator[1], 0.0);
+    COMPARE(r.saturatedFractionPerActuator[2], 0.0);
     // at most 10 N - K2 qd against 20 N: about half the acceleration, so about a quarter of the
     // 2 m/s^2 t^2/2 travel (1 m at T = 1 s) is missing at the end
     VERIFY2(r.finalError > 0.4, str(r.finalError));
@@ -273,7 +273,7 @@ MAXLOAD_TEST(reserveKeepsHeadroomAtEveryNode) {
     const IlpResult r = IlpSolver(sc).solve();
     COMPARE(r.status, IlpStatus::Converged);
     double closest = kInf;
-    for (int i : limitedJoints(sc)) {
+    for (int i : limitedActuators(sc)) {
         const auto& mo = sc.model.joint(i).motor;
         for (int j = 0; j < r.optimal.tau.cols(); ++j) {
             const double qd = r.optimal.qd(i, j), tau = r.optimal.tau(i, j);

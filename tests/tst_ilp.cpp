@@ -73,7 +73,7 @@ MAXLOAD_TEST(fixedPathCapacity) {
     const Trajectory t = initialTrajectory(sc);
     const FixedPathCapacity cap = maxload::fixedPathCapacity(sc, t);
     VERIFY(cap.feasible);
-    COMPARE(sc.model.joint(cap.joint).name, std::string("theta1"));
+    COMPARE(sc.model.joint(cap.actuator).name, std::string("theta1"));
     // every node, j = 0..m: tau is affine in m_L, so the capacity sits exactly on a bound
     auto torquesAt = [&](int j, double m) {
         return inverseDynamics(sc.model, t.q.col(j), t.qd.col(j), t.qdd.col(j), m);
@@ -82,7 +82,7 @@ MAXLOAD_TEST(fixedPathCapacity) {
         double w = -kInf;
         for (int j = 0; j <= t.points; ++j) {
             const VecX tau = torquesAt(j, m);
-            for (int i : limitedJoints(sc)) {
+            for (int i : limitedActuators(sc)) {
                 const auto& mo = sc.model.joint(i).motor;
                 w = std::max(
                     w, std::max(tau(i) - mo.upper(t.qd(i, j)), mo.lower(t.qd(i, j)) - tau(i)));
@@ -94,8 +94,9 @@ MAXLOAD_TEST(fixedPathCapacity) {
     VERIFY(worst(cap.capacity * 0.999) < 0);
     VERIFY(worst(cap.capacity * 1.001) > 0);
     const VecX tau = torquesAt(cap.node, cap.capacity);
-    VERIFY(std::fabs(tau(cap.joint) -
-                     sc.model.joint(cap.joint).motor.upper(t.qd(cap.joint, cap.node))) < 1e-9);
+    VERIFY(std::fabs(tau(cap.actuator) -
+                     sc.model.joint(cap.actuator).motor.upper(t.qd(cap.actuator, cap.node))) <
+           1e-9);
 }
 
 MAXLOAD_TEST(eulerResimulationReproducesStates) {

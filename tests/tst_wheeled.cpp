@@ -44,7 +44,7 @@ RobotModel wheeledPuma(double axleOffset, bool beta = false, bool armYaw = false
     BaseDescription base;
     base.kind = BaseKind::DifferentialDrive;
     base.joints = {0, 1, 2};
-    base.drive = {0, 1, 2, 0.1, 0.5, axleOffset, 0.04, {20, 0.5}, {20, 0.5}};
+    base.drive = {0, 1, 2, 0.1, 0.5, axleOffset, 0.04, {20, 0.5}, {20, 0.5}, {{0.45, 0.0}}};
     std::vector<RedundancyFunction> red;
     if (beta) { // the paper's elbow angle, beta = pi + theta2, prescribing theta2
         RedundancyFunction g;

@@ -117,7 +117,9 @@ QLineSeries* line(const QString& name, const QList<QPointF>& pts, QColor colour,
 void MotorEditor::drawWindow() {
     clearChart();
     const Scenario* sc = editor_->scenario();
-    if (!sc || joint_ >= sc->model.dof()) return;
+    // a wheeled base's pose joints have no motor of their own (the wheels drive them)
+    if (!sc || joint_ >= sc->model.dof() || sc->model.actuatorOfJoint(joint_) < 0) return;
+    const int actuator = sc->model.actuatorOfJoint(joint_);
     const auto& J = sc->model.joint(joint_);
     const auto& mo = J.motor;
     const double reserve = sc->task.torqueReserve;
@@ -126,10 +128,10 @@ void MotorEditor::drawWindow() {
     if (withResult) qdMax = std::max(qdMax, 1.1 * result_->qd.row(joint_).cwiseAbs().maxCoeff());
     const bool prismatic = J.type == JointType::Prismatic;
     chart_->setTitle(tr("%1: torque-speed window").arg(QString::fromStdString(J.name)));
-    const TorqueWindow motorLo = motorWindow(*sc, joint_, -qdMax),
-                       motorHi = motorWindow(*sc, joint_, qdMax),
-                       planLo = planWindow(*sc, joint_, -qdMax),
-                       planHi = planWindow(*sc, joint_, qdMax);
+    const TorqueWindow motorLo = motorWindow(*sc, actuator, -qdMax),
+                       motorHi = motorWindow(*sc, actuator, qdMax),
+                       planLo = planWindow(*sc, actuator, -qdMax),
+                       planHi = planWindow(*sc, actuator, qdMax);
     QList<QLineSeries*> series{line(tr("motor"), {{-qdMax, motorLo.upper}, {qdMax, motorHi.upper}},
                                     QColor(200, 40, 40), Qt::SolidLine),
                                line(QString(), {{-qdMax, motorLo.lower}, {qdMax, motorHi.lower}},
@@ -151,13 +153,13 @@ void MotorEditor::drawWindow() {
     }
     for (auto* marker : chart_->legend()->markers())
         if (marker->label().isEmpty()) marker->setVisible(false);
-    if (withResult && joint_ < result_->tau.rows()) {
+    if (withResult && actuator < result_->tau.rows()) {
         auto* points = new QScatterSeries;
         points->setName(tr("last result"));
         points->setMarkerSize(6);
         points->setColor(QColor(31, 119, 180));
         for (int j = 0; j < result_->tau.cols(); ++j)
-            points->append(result_->qd(joint_, j), result_->tau(joint_, j));
+            points->append(result_->qd(joint_, j), result_->tau(actuator, j));
         chart_->addSeries(points);
         points->attachAxis(ax), points->attachAxis(ay);
     }

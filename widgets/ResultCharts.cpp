@@ -1,6 +1,7 @@
 #include "ResultCharts.h"
 
 #include "ChartExport.h"
+#include "dynamics/ConstrainedDynamics.h"
 #include "kinematics/Kinematics.h"
 
 #include <QCategoryAxis>
@@ -79,6 +80,19 @@ void hideUnnamedLegendEntries(QChart* c) {
 
 QString unitOf(const Joint& J, const QString& rev, const QString& pri) {
     return J.type == JointType::Revolute ? rev : pri;
+}
+/// The same for actuator k (a wheel turns: N·m, rad/s).
+QString unitOf(const RobotModel& model, int k, const QString& rev, const QString& pri) {
+    return std::string(model.actuatorUnit(k)) == "N" ? pri : rev;
+}
+QString actuatorTitle(const RobotModel& model, int k) {
+    return QString::fromStdString(model.actuatorName(k));
+}
+/// The actuators' speeds at every node of t (a rail's: the joints' rates), n_a x (m+1).
+MatX actuatorSpeedsAlong(const RobotModel& model, const Trajectory& t) {
+    MatX v(model.actuators().count(), t.points + 1);
+    for (int j = 0; j <= t.points; ++j) v.col(j) = actuatorSpeeds(model, t.q.col(j), t.qd.col(j));
+    return v;
 }
 } // namespace
 
@@ -256,11 +270,11 @@ void ResultCharts::showTorques(const Scenario& sc, const IlpResult& r) {
     // reserve), the controls drawn as the transcription interpolates them
     const Trajectory& b = r.optimal;
     const double reserve = sc.task.torqueReserve;
+    const MatX speed = actuatorSpeedsAlong(sc.model, b);
     int col = 0;
-    for (int i : limitedJoints(sc)) {
-        const Joint& J = sc.model.joint(i);
-        auto* c = makeChart(QString::fromStdString(J.name), tr("t [s]"),
-                            unitOf(J, tr("tau [N·m]"), tr("force [N]")));
+    for (int i : limitedActuators(sc)) {
+        auto* c = makeChart(actuatorTitle(sc.model, i), tr("t [s]"),
+                            unitOf(sc.model, i, tr("tau [N·m]"), tr("force [N]")));
         QList<QPointF> tau, lo, hi, loPlan, hiPlan;
         for (int j = 0; j < b.tau.cols(); ++j) {
             tau.append(QPointF(b.time(j), b.tau(i, j)));
@@ -268,8 +282,8 @@ void ResultCharts::showTorques(const Scenario& sc, const IlpResult& r) {
                 tau.append(QPointF(b.time(j + 1), b.tau(i, j)));
         }
         for (int j = 0; j <= b.points; ++j) {
-            const TorqueWindow motor = motorWindow(sc, i, b.qd(i, j)),
-                               plan = planWindow(sc, i, b.qd(i, j));
+            const TorqueWindow motor = motorWindow(sc, i, speed(i, j)),
+                               plan = planWindow(sc, i, speed(i, j));
             lo.append(QPointF(b.time(j), motor.lower));
             hi.append(QPointF(b.time(j), motor.upper));
             loPlan.append(QPointF(b.time(j), plan.lower));
@@ -295,15 +309,15 @@ void ResultCharts::showMotorLines(const Scenario& sc, const IlpResult& r) {
     const Trajectory& a = r.initial;
     const Trajectory& b = r.optimal;
     const double reserve = sc.task.torqueReserve;
+    const MatX speedA = actuatorSpeedsAlong(sc.model, a), speedB = actuatorSpeedsAlong(sc.model, b);
     int col = 0;
-    for (int i : limitedJoints(sc)) {
-        const Joint& J = sc.model.joint(i);
-        auto* c =
-            makeChart(QString::fromStdString(J.name), unitOf(J, tr("qd [rad/s]"), tr("qd [m/s]")),
-                      unitOf(J, tr("tau [N·m]"), tr("force [N]")));
+    for (int i : limitedActuators(sc)) {
+        auto* c = makeChart(actuatorTitle(sc.model, i),
+                            unitOf(sc.model, i, tr("qd [rad/s]"), tr("qd [m/s]")),
+                            unitOf(sc.model, i, tr("tau [N·m]"), tr("force [N]")));
         double q0 = 0, q1 = 0;
         for (int j = 0; j <= b.points; ++j)
-            q0 = std::min(q0, b.qd(i, j)), q1 = std::max(q1, b.qd(i, j));
+            q0 = std::min(q0, speedB(i, j)), q1 = std::max(q1, speedB(i, j));
         const double pad = std::max(0.1, 0.1 * (q1 - q0));
         q0 -= pad, q1 += pad;
         const TorqueWindow motor0 = motorWindow(sc, i, q0), motor1 = motorWindow(sc, i, q1),
@@ -318,18 +332,19 @@ void ResultCharts::showMotorLines(const Scenario& sc, const IlpResult& r) {
             addLine(c, QString(), {QPointF(q0, plan0.lower), QPointF(q1, plan1.lower)}, kReserve,
                     Qt::DashLine, 1.0);
         }
-        auto addPoints = [&](const Trajectory& t, const QString& name, QColor color) {
+        auto addPoints = [&](const Trajectory& t, const MatX& speed, const QString& name,
+                             QColor color) {
             auto* s = new QScatterSeries;
             s->setName(name);
             s->setMarkerSize(6);
             s->setColor(color);
             s->setBorderColor(color);
-            for (int j = 0; j < t.tau.cols(); ++j) s->append(t.qd(i, j), t.tau(i, j));
+            for (int j = 0; j < t.tau.cols(); ++j) s->append(speed(i, j), t.tau(i, j));
             c->addSeries(s);
             for (auto* ax : c->axes()) s->attachAxis(ax);
         };
-        addPoints(a, tr("initial"), kInitial);
-        addPoints(b, tr("optimal"), kOptimal);
+        addPoints(a, speedA, tr("initial"), kInitial);
+        addPoints(b, speedB, tr("optimal"), kOptimal);
         hideUnnamedLegendEntries(c);
         addChart(motorsGrid_, col / 2, col % 2, c);
         ++col;
@@ -381,14 +396,13 @@ void ResultCharts::showTracking(const Scenario& sc, const IlpResult& r) {
 
     // clipped stretches: one row per limited joint, a mark at every clipped RK4 step
     auto* cc = makeChart(tr("Clipped torque (motor at its full window)"), tr("t [s]"), tr("joint"));
-    const auto joints = limitedJoints(sc);
+    const auto joints = limitedActuators(sc);
     for (size_t row = 0; row < joints.size(); ++row) {
         const int i = joints[row];
         auto* s = new QScatterSeries;
-        const double share = t.saturatedFractionPerJoint[static_cast<size_t>(i)];
-        s->setName(QString("%1 (%2 %)")
-                       .arg(QString::fromStdString(sc.model.joint(i).name))
-                       .arg(100 * share, 0, 'f', 1));
+        const double share = t.saturatedFractionPerActuator[static_cast<size_t>(i)];
+        s->setName(
+            QString("%1 (%2 %)").arg(actuatorTitle(sc.model, i)).arg(100 * share, 0, 'f', 1));
         s->setMarkerShape(QScatterSeries::MarkerShapeRectangle);
         s->setMarkerSize(5);
         s->setColor(share > 0 ? kWindow : kInitial);
@@ -403,7 +417,7 @@ void ResultCharts::showTracking(const Scenario& sc, const IlpResult& r) {
     auto* names = new QCategoryAxis;
     names->setLabelsPosition(QCategoryAxis::AxisLabelsPositionOnValue);
     for (size_t row = 0; row < joints.size(); ++row)
-        names->append(QString::fromStdString(sc.model.joint(joints[row]).name), double(row));
+        names->append(actuatorTitle(sc.model, joints[row]), double(row));
     names->setRange(-0.5, double(joints.size()) - 0.5);
     QAbstractAxis* old = cc->axes(Qt::Vertical).front();
     cc->removeAxis(old);

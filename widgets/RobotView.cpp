@@ -2,6 +2,7 @@
 
 #include "transcription/Transcription.h"
 
+#include "dynamics/ConstrainedDynamics.h"
 #include "kinematics/Kinematics.h"
 
 #include <QComboBox>
@@ -518,11 +519,14 @@ void RobotView::markHighlights(const Trajectory& t, int node) {
                     sc_->solver.singularityThreshold;
     atLimit_.clear();
     if (node >= t.tau.cols()) return;
-    for (int i : limitedJoints(*sc_)) {
-        const double tol = 1e-3 * m.joint(i).motor.K1;
-        const TorqueWindow w = planWindow(*sc_, i, t.qd(i, node));
-        if (t.tau(i, node) >= w.upper - tol || t.tau(i, node) <= w.lower + tol)
-            atLimit_.push_back(i);
+    const VecX speed = actuatorSpeeds(m, t.q.col(node), t.qd.col(node));
+    const Actuators& a = m.actuators();
+    for (int k : limitedActuators(*sc_)) {
+        if (k < a.wheels) continue; // a wheel has no link of its own to colour
+        const double tol = 1e-3 * m.actuatorMotor(k).K1;
+        const TorqueWindow w = planWindow(*sc_, k, speed(k));
+        if (t.tau(k, node) >= w.upper - tol || t.tau(k, node) <= w.lower + tol)
+            atLimit_.push_back(a.joints[static_cast<size_t>(k - a.wheels)]);
     }
 }
 

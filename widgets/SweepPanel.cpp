@@ -208,7 +208,7 @@ std::vector<std::pair<QString, QString>> SweepPanel::suggestedParameters(const S
     for (int i : model.base().joints)
         out.emplace_back(QString("joints.%1.body.mass").arg(name(i)),
                          tr("base mass on %1 [kg]").arg(name(i)));
-    for (int i : limitedJoints(sc))
+    for (int i : limitedActuators(sc))
         out.emplace_back(QString("joints.%1.motor.K1").arg(name(i)),
                          prismatic(i) ? tr("%1 motor K1 [N]").arg(name(i))
                                       : tr("%1 motor K1 [N·m]").arg(name(i)));

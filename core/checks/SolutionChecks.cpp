@@ -26,19 +26,18 @@ void simulateOpenLoop(const Scenario& sc, const Trajectory& t, const Trajectory&
                       int rk4Substeps, SolutionChecks& c) {
     const RobotModel& model = sc.model;
     const StateSpaceDynamics dyn(model);
-    const int nf = dyn.freeCount();
+    const int nq = dyn.freeCount();
     const VecX qGoal = t.q.col(t.points);
     VecX q, qd, qdd;
-    VecX x(2 * nf);
-    x << dyn.freePart(t.q.col(0)), dyn.freePart(t.qd.col(0));
+    VecX x = dyn.stateOf(t.q.col(0), t.qd.col(0));
     // (stages name their interval, as in checks/Tracking.cpp: a held torque is tau(j) at the
     // interval's own end too)
     auto rhs = [&](int j, double s, const VecX& xs) {
         interpolateTrajectory(smooth, (j + s) * t.h(), q, qd, qdd);
         PrescribedSample p{dyn.prescribedPart(q), dyn.prescribedPart(qd), dyn.prescribedPart(qdd)};
-        const VecX tauF = dyn.freePart(sampleTrajectory(t, j, s).tau);
-        VecX dx(2 * nf);
-        dx << xs.tail(nf), dyn.acceleration(xs, tauF, t.loadMass, p);
+        const VecX u = dyn.controlPart(sampleTrajectory(t, j, s).tau);
+        VecX dx(xs.size());
+        dx << dyn.positionRate(xs, p), dyn.acceleration(xs, u, t.loadMass, p);
         return dx;
     };
     const double H = t.h() / rk4Substeps, ds = 1.0 / rk4Substeps;
@@ -51,7 +50,7 @@ void simulateOpenLoop(const Scenario& sc, const Trajectory& t, const Trajectory&
             const VecX k4 = rhs(j, s0 + ds, x + H * k3);
             x += H / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
         }
-    const VecX qEnd = dyn.assemble(x.head(nf), dyn.prescribedPart(qGoal));
+    const VecX qEnd = dyn.assemble(x.head(nq), dyn.prescribedPart(qGoal));
     c.rk4Tip = x.allFinite() ? toolPosition(model, qEnd) : Vec3::Constant(std::nan(""));
     c.rk4TipError =
         x.allFinite() ? (c.rk4Tip - sc.task.goal).norm() : std::numeric_limits<double>::infinity();
@@ -65,19 +64,20 @@ SolutionChecks checkSolution(const Scenario& sc, const Trajectory& t, NodeRates 
     c.rk4Substeps = rk4Substeps;
     c.transcription = t.transcription;
     const RobotModel& model = sc.model;
-    const auto limited = limitedJoints(sc);
+    const auto limited = limitedActuators(sc);
     c.torqueReserve = sc.task.torqueReserve;
-    c.defect = trajectoryDefect(t);
+    c.defect = trajectoryDefect(model, t);
 
     c.maxTorqueViolationNodes = windowViolationAtNodes(sc, t).amount;
-    c.torqueReversalsPerJoint.assign(static_cast<size_t>(model.dof()), 0);
-    for (int i : limited) {
-        const int n = torqueReversals(t.tau.row(i).transpose(), 0.05 * model.joint(i).motor.K1);
-        c.torqueReversalsPerJoint[static_cast<size_t>(i)] = n;
-        if (n > c.torqueReversals || c.torqueReversalsJoint < 0)
-            c.torqueReversals = n, c.torqueReversalsJoint = i;
+    c.torqueReversalsPerActuator.assign(static_cast<size_t>(model.actuators().count()), 0);
+    for (int k : limited) {
+        const int n = torqueReversals(t.tau.row(k).transpose(), 0.05 * model.actuatorMotor(k).K1);
+        c.torqueReversalsPerActuator[static_cast<size_t>(k)] = n;
+        if (n > c.torqueReversals || c.torqueReversalsActuator < 0)
+            c.torqueReversals = n, c.torqueReversalsActuator = k;
     }
 
+    c.noSlip = nonholonomicResidual(model, t, refine);
     c.endToolError = (toolPosition(model, t.q.col(t.points)) - sc.task.goal).norm();
     c.endRate = t.qd.col(t.points).cwiseAbs().maxCoeff();
     if (!simulate) {
@@ -88,7 +88,7 @@ SolutionChecks checkSolution(const Scenario& sc, const Trajectory& t, NodeRates 
     }
     const Trajectory smooth = rates == NodeRates::EulerForward ? smoothedNodes(t) : t;
     const WindowViolation fine = windowViolationOnGrid(sc, smooth, refine);
-    c.maxTorqueViolationFine = fine.amount, c.fineJoint = fine.joint, c.fineTime = fine.time;
+    c.maxTorqueViolationFine = fine.amount, c.fineActuator = fine.actuator, c.fineTime = fine.time;
     simulateOpenLoop(sc, t, smooth, rk4Substeps, c);
     return c;
 }

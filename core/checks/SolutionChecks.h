@@ -28,12 +28,12 @@ struct SolutionChecks {
     /// violation of the plan's windows (the motor's less the reserve) at the control nodes
     double maxTorqueViolationNodes = 0.0; ///< N·m or N
     double torqueReserve = 0.0;           ///< r of those windows
-    /// torque reversals (torqueReversals) of each joint held to a window, and the largest
-    std::vector<int> torqueReversalsPerJoint; ///< per joint of the model (0: not limited)
+    /// torque reversals (torqueReversals) of each actuator held to a window, and the largest
+    std::vector<int> torqueReversalsPerActuator; ///< per actuator of the model (0: not limited)
     int torqueReversals = 0;
-    int torqueReversalsJoint = -1;
+    int torqueReversalsActuator = -1;
     double maxTorqueViolationFine = 0.0; ///< on the fine grid
-    int fineJoint = -1;                  ///< where the fine-grid violation is largest
+    int fineActuator = -1;               ///< where the fine-grid violation is largest
     double fineTime = 0.0;
     int refine = 20;
     double endRate = 0.0;      ///< max |qd(m)|, rad/s or m/s (rest at the goal)
@@ -41,6 +41,9 @@ struct SolutionChecks {
     double rk4TipError = 0.0;  ///< |tool(q_rk4(T)) - goal|, m
     Vec3 rk4Tip = Vec3::Zero();
     int rk4Substeps = 20;
+    /// a differential drive's no-slip residual |J_c qd| (m/s), at the nodes and on the
+    /// transcription's interpolant `refine` times finer (zeros for a rail or a fixed base)
+    NonholonomicResidual noSlip;
     /// false: the fine grid and the RK4 were not run (a cancelled solve skips them, so a cancel
     /// ends within one LP at any m); their fields are then NaN
     bool simulated = true;

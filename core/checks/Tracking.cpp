@@ -18,19 +18,28 @@ public:
         : sc_(sc), plan_(plan), dyn_(dyn), kp_(s.naturalFrequency * s.naturalFrequency),
           kd_(2 * s.damping * s.naturalFrequency) {}
 
-    /// The free joints' torques at fraction s of interval j in state x = (q_f, qd_f) with the
-    /// prescribed joints at p; `clipped` (per free joint) says which hit their window.
-    /// M: the mass matrix at the current q.
-    VecX torque(int j, double s, const VecX& x, const MatX& M, std::vector<bool>& clipped) const {
-        const int nf = dyn_.freeCount();
+    /// The controls' torques at fraction s of interval j in state x = (q_f, v_f); `clipped`
+    /// (per control) says which hit their window. Mc: the velocity coordinates' mass matrix
+    /// at the current q (M_ff; a differential drive's M_r,ff).
+    VecX torque(int j, double s, const VecX& x, const MatX& Mc, std::vector<bool>& clipped) const {
+        const int nq = dyn_.freeCount(), nv = dyn_.velocityCount();
         const TrajectorySample ref = sampleTrajectory(plan_, j, s);
-        const VecX e = dyn_.freePart(ref.q) - x.head(nf);
-        const VecX ed = dyn_.freePart(ref.qd) - x.tail(nf);
-        const auto& freeJ = sc_.model.freeJoints();
-        VecX tau = dyn_.freePart(ref.tau) + dyn_.freeBlock(M) * (kp_ * e + kd_ * ed);
-        clipped.assign(static_cast<size_t>(nf), false);
-        for (int k = 0; k < nf; ++k) {
-            const TorqueWindow w = motorWindow(sc_, freeJ[static_cast<size_t>(k)], x(nf + k));
+        const VecX xRef = dyn_.stateOf(ref.q, ref.qd);
+        const VecX ed = xRef.tail(nv) - x.tail(nv);
+        const VecX eq = xRef.head(nq) - x.head(nq);
+        // a differential drive: the pose error as the velocity coordinates that best make it
+        // up (least squares on q_f' = S_f v_f; the lateral error, which no admissible velocity
+        // corrects at once, is left to the heading's and the arm's feedback)
+        const VecX e = dyn_.wheeled()
+                           ? VecX(dyn_.positionRateMap(x, prescribedLaw(sc_, (j + s) * plan_.h()))
+                                      .completeOrthogonalDecomposition()
+                                      .solve(eq))
+                           : eq;
+        VecX tau = dyn_.controlPart(ref.tau) + Mc * (kp_ * e + kd_ * ed);
+        clipped.assign(static_cast<size_t>(nv), false);
+        const auto& actuator = dyn_.controlActuators();
+        for (int k = 0; k < nv; ++k) {
+            const TorqueWindow w = motorWindow(sc_, actuator[static_cast<size_t>(k)], x(nq + k));
             const double lo = w.lower, hi = w.upper;
             if (tau(k) > hi || tau(k) < lo) {
                 tau(k) = std::clamp(tau(k), lo, hi);
@@ -42,11 +51,18 @@ public:
 
     /// dx/dt of the closed loop at fraction s of interval j.
     VecX rate(int j, double s, const VecX& x, std::vector<bool>& clipped) const {
-        const int nf = dyn_.freeCount();
+        const int nq = dyn_.freeCount();
         const PrescribedSample p = prescribedLaw(sc_, (j + s) * plan_.h());
-        const MatX M = massMatrix(sc_.model, dyn_.assemble(x.head(nf), p.q), plan_.loadMass);
-        VecX dx(2 * nf);
-        dx << x.tail(nf), dyn_.acceleration(x, torque(j, s, x, M, clipped), plan_.loadMass, p, M);
+        MatX M, Mc;
+        if (dyn_.wheeled()) {
+            Mc = dyn_.controlMassMatrix(x, plan_.loadMass, p);
+        } else {
+            M = massMatrix(sc_.model, dyn_.assemble(x.head(nq), p.q), plan_.loadMass);
+            Mc = dyn_.freeBlock(M);
+        }
+        VecX dx(x.size());
+        dx << dyn_.positionRate(x, p),
+            dyn_.acceleration(x, torque(j, s, x, Mc, clipped), plan_.loadMass, p, M);
         return dx;
     }
 
@@ -95,16 +111,16 @@ TrackingReport checkTracking(const Scenario& sc, const Trajectory& plan,
     r.substeps = std::max(1, settings.substeps);
     const RobotModel& model = sc.model;
     const StateSpaceDynamics dyn(model);
-    const int nf = dyn.freeCount();
+    const int nv = dyn.velocityCount();
     const Controller controller(sc, plan, dyn, settings);
-    const auto& freeJ = model.freeJoints();
+    const auto& actuator = dyn.controlActuators();
 
     const int steps = plan.points * r.substeps;
     const double H = plan.duration / steps;
-    std::vector<int> clippedSteps(static_cast<size_t>(nf), 0);
-    r.clipped.assign(static_cast<size_t>(model.dof()), std::vector<bool>(steps, false));
-    VecX x(2 * nf);
-    x << dyn.freePart(plan.q.col(0)), dyn.freePart(plan.qd.col(0));
+    std::vector<int> clippedSteps(static_cast<size_t>(nv), 0);
+    const auto na = static_cast<size_t>(model.actuators().count());
+    r.clipped.assign(na, std::vector<bool>(steps, false));
+    VecX x = dyn.stateOf(plan.q.col(0), plan.qd.col(0));
     std::vector<bool> clipped;
     bool diverged = false;
     for (int k = 0; k < steps && !diverged; ++k) {
@@ -114,10 +130,10 @@ TrackingReport checkTracking(const Scenario& sc, const Trajectory& plan,
         const int j = k / r.substeps;
         const double ds = 1.0 / r.substeps;
         x = rk4Step(controller, j, (k % r.substeps) * ds, ds, H, x, clipped);
-        for (int f = 0; f < nf; ++f)
+        for (int f = 0; f < nv; ++f)
             if (clipped[static_cast<size_t>(f)]) {
                 ++clippedSteps[static_cast<size_t>(f)];
-                r.clipped[static_cast<size_t>(freeJ[static_cast<size_t>(f)])]
+                r.clipped[static_cast<size_t>(actuator[static_cast<size_t>(f)])]
                          [static_cast<size_t>(k)] = true;
             }
         diverged = !x.allFinite();
@@ -129,12 +145,13 @@ TrackingReport checkTracking(const Scenario& sc, const Trajectory& plan,
         if (dev > r.maxDeviation) r.maxDeviation = dev, r.maxDeviationTime = plan.duration;
         r.finalError = (r.executedTool.back() - sc.task.goal).norm();
     }
-    r.saturatedFractionPerJoint.assign(static_cast<size_t>(model.dof()), 0.0);
-    for (int f = 0; f < nf; ++f) {
+    r.saturatedFractionPerActuator.assign(na, 0.0);
+    for (int f = 0; f < nv; ++f) {
         const double share = double(clippedSteps[static_cast<size_t>(f)]) / steps;
-        r.saturatedFractionPerJoint[static_cast<size_t>(freeJ[static_cast<size_t>(f)])] = share;
-        if (share > r.saturatedFraction || r.saturatedJoint < 0)
-            r.saturatedFraction = share, r.saturatedJoint = freeJ[static_cast<size_t>(f)];
+        const int a = actuator[static_cast<size_t>(f)];
+        r.saturatedFractionPerActuator[static_cast<size_t>(a)] = share;
+        if (share > r.saturatedFraction || r.saturatedActuator < 0)
+            r.saturatedFraction = share, r.saturatedActuator = a;
     }
     r.executable = !diverged && r.maxDeviation <= r.tolerance;
     return r;

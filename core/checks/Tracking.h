@@ -13,6 +13,12 @@
 // (the plan's reserve is the feedback's room). Prescribed joints follow their continuous law
 // (their own controller). The verdict: executable when the tool stays within `tolerance` of
 // the planned tool path all the way.
+//
+// A differential drive (dynamics/ConstrainedDynamics.h) is simulated in its reduced form, the
+// state (q_f, nu_f) with q_f' = (S nu)_f, so the no-slip constraint holds at every instant;
+// the wheel torques are clipped to their motors' windows on the wheel speeds, and the feedback
+// acts on the velocity coordinates through M_r, the pose error mapped to them by least squares
+// on q_f' = S_f nu_f.
 
 #include "model/Scenario.h"
 #include "transcription/Trajectory.h"
@@ -29,17 +35,17 @@ struct TrackingReport {
     double maxDeviation = 0.0;
     double maxDeviationTime = 0.0; ///< s
     double finalError = 0.0;       ///< |tool(q(T)) - goal|, m
-    /// share of the motion time each joint's torque is clipped, 0..1, per joint of the model
-    /// (0 for joints without a window)
-    std::vector<double> saturatedFractionPerJoint;
+    /// share of the motion time each actuator's torque is clipped, 0..1, per actuator of the
+    /// model (RobotModel::actuators(); 0 for those without a window)
+    std::vector<double> saturatedFractionPerActuator;
     double saturatedFraction = 0.0; ///< the largest
-    int saturatedJoint = -1;
+    int saturatedActuator = -1;
     bool executable = false;
     /// The simulated motion at every RK4 step (for plots): time, planned and executed tool
-    /// points, and for each joint whether its torque was clipped in that step.
+    /// points, and for each actuator whether its torque was clipped in that step.
     std::vector<double> time;
     std::vector<Vec3> plannedTool, executedTool;
-    std::vector<std::vector<bool>> clipped; ///< [joint][step]
+    std::vector<std::vector<bool>> clipped; ///< [actuator][step]
 };
 
 /// Simulates the plan under the controller of the header and judges it.

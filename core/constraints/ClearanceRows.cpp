@@ -18,13 +18,19 @@ template <class Fn> void ClearanceRows::forEachPoint(const Iterate& z, Fn&& fn) 
     const int m = tr_.intervals(), nf = dyn_.freeCount();
     geometry_.setLoadMass(z.m); // a load given by its density grows with m_L
     const PrescribedMotion& pm = tr_.prescribed();
+    // q_f' at node j: v_f, or a differential drive's (S nu)_f
+    auto rate = [&](int j) {
+        return dyn_.wheeled() ? dyn_.positionRate(z.X.col(j), tr_.sample(j))
+                              : VecX(z.X.col(j).tail(nf));
+    };
     for (int j = 1; j <= m; ++j)
         for (int k = 0; k < S && (j < m || k == 0); ++k) {
             const IntervalWeights w = intervalWeights(tr_.kind(), double(k) / S, tr_.h());
-            VecX qf = z.X.col(j).head(nf) + w.a0 * z.X.col(j).tail(nf);
+            VecX qf = z.X.col(j).head(nf);
+            if (w.a0 != 0.0) qf += w.a0 * rate(j);
             VecX qp = pm.q.col(j) + w.a0 * pm.qd.col(j);
             if (w.a1 != 0.0) {
-                qf += w.a1 * z.X.col(j + 1).tail(nf);
+                qf += w.a1 * rate(j + 1);
                 qp += w.a1 * pm.qd.col(j + 1);
             }
             geometry_.closestAt(dyn_.assemble(qf, qp));
@@ -48,12 +54,15 @@ double ClearanceRows::meritPenalty(const Iterate& z) const {
 /// gradient through the witness points (free joints only: the prescribed ones follow their
 /// law). Inside interval j the interpolant is linear in the node states, so a point inside is
 /// a row on X(j) and X(j+1): ax = [g_f, a0 g_f], axNext = [0, a1 g_f]. A load sphere sized by
-/// its density adds the m_L term (dd/dm_L) (m_L - m_L^k).
-void ClearanceRows::addPairRows(const Iterate& z, int j, const IntervalWeights& w, int group,
-                                LinearizedProblem& p) const {
+/// its density adds the m_L term (dd/dm_L) (m_L - m_L^k). A differential drive's q_f' =
+/// (S nu)_f is not linear in X: inside an interval its linearization at the nodes
+/// (StateSpaceDynamics::Linearization::dqdotdx) takes the place of the identity.
+void ClearanceRows::addPairRows(const LinearizationPoint& at, int j, const IntervalWeights& w,
+                                int group, LinearizedProblem& p) const {
+    const Iterate& z = at.z;
     const double dMin = sc_.geometry.clearance, activation = dMin + 0.1;
     const auto& freeJ = sc_.model.freeJoints();
-    const int nf = p.nu;
+    const int nf = p.nx - p.nu;
     const bool inside = w.a0 != 0.0;
     const auto& d = geometry_.pairDistances();
     for (int pair = 0; pair < geometry_.pairCount(); ++pair) {
@@ -67,13 +76,22 @@ void ClearanceRows::addPairRows(const Iterate& z, int j, const IntervalWeights& 
         LinearizedProblem::NodeRow row;
         row.node = j;
         row.ax = VecX::Zero(p.nx);
-        for (int f = 0; f < nf; ++f) {
-            row.ax(f) = g(freeJ[static_cast<size_t>(f)]);
-            row.ax(nf + f) = w.a0 * row.ax(f);
-        }
-        if (w.a1 != 0.0) {
-            row.axNext = VecX::Zero(p.nx);
-            row.axNext.tail(nf) = w.a1 * row.ax.head(nf);
+        if (dyn_.wheeled()) {
+            VecX gf(nf);
+            for (int f = 0; f < nf; ++f) gf(f) = g(freeJ[static_cast<size_t>(f)]);
+            row.ax.head(nf) = gf;
+            if (w.a0 != 0.0) row.ax += w.a0 * at.dynamics[size_t(j)].dqdotdx.transpose() * gf;
+            if (w.a1 != 0.0)
+                row.axNext = w.a1 * at.dynamics[size_t(j + 1)].dqdotdx.transpose() * gf;
+        } else {
+            for (int f = 0; f < nf; ++f) {
+                row.ax(f) = g(freeJ[static_cast<size_t>(f)]);
+                row.ax(nf + f) = w.a0 * row.ax(f);
+            }
+            if (w.a1 != 0.0) {
+                row.axNext = VecX::Zero(p.nx);
+                row.axNext.tail(nf) = w.a1 * row.ax.head(nf);
+            }
         }
         row.am = geometry_.distanceLoadDerivative(pair);
         if (row.ax.norm() < 1e-12 && row.am == 0) continue; // nothing changes it
@@ -88,7 +106,7 @@ void ClearanceRows::addPairRows(const Iterate& z, int j, const IntervalWeights& 
 void ClearanceRows::addTo(const LinearizationPoint& at, LinearizedProblem& p) const {
     const int group = static_cast<int>(p.groups.size());
     p.groups.push_back("clearance to obstacles, floor and links (geometry.clearance)");
-    forEachPoint(at.z, [&](int j, const IntervalWeights& w) { addPairRows(at.z, j, w, group, p); });
+    forEachPoint(at.z, [&](int j, const IntervalWeights& w) { addPairRows(at, j, w, group, p); });
 }
 
 FamilyCheck ClearanceRows::check(const Trajectory& t, const FamilyCheckOptions& o) const {

@@ -26,7 +26,7 @@ public:
 
 private:
     template <class Fn> void forEachPoint(const Iterate& z, Fn&& fn) const;
-    void addPairRows(const Iterate& z, int j, const IntervalWeights& w, int group,
+    void addPairRows(const LinearizationPoint& at, int j, const IntervalWeights& w, int group,
                      LinearizedProblem& p) const;
 
     const Scenario& sc_;

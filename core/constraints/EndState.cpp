@@ -5,11 +5,11 @@
 namespace maxload {
 
 void EndState::addTo(const LinearizationPoint&, LinearizedProblem& p) const {
-    const int nf = p.nu;
+    const int nq = p.nx - p.nu, nv = p.nu;
     p.xTarget = target_;
     p.eMax.resize(p.nx);
-    p.eMax.head(nf).setConstant(sc_.task.endTolerancePosition);
-    p.eMax.tail(nf).setConstant(sc_.task.endToleranceVelocity);
+    p.eMax.head(nq).setConstant(sc_.task.endTolerancePosition);
+    p.eMax.tail(nv).setConstant(sc_.task.endToleranceVelocity);
     p.eWeight = VecX::Constant(p.nx, sc_.task.endErrorWeight);
 }
 
@@ -18,13 +18,12 @@ FamilyCheck EndState::check(const Trajectory& t, const FamilyCheckOptions&) cons
     c.family = name();
     c.unit = "rad, m, /s";
     c.nodesLabel = "at T";
-    const int nf = dyn_.freeCount(), m = t.points;
-    VecX x(2 * nf);
-    x << dyn_.freePart(t.q.col(m)), dyn_.freePart(t.qd.col(m));
+    const int nq = dyn_.freeCount(), m = t.points;
+    const VecX x = dyn_.stateOf(t.q.col(m), t.qd.col(m));
     int worst = -1;
-    for (int r = 0; r < 2 * nf; ++r) {
+    for (int r = 0; r < x.size(); ++r) {
         const double tolerance =
-            r < nf ? sc_.task.endTolerancePosition : sc_.task.endToleranceVelocity;
+            r < nq ? sc_.task.endTolerancePosition : sc_.task.endToleranceVelocity;
         const double v = std::abs(x(r) - target_(r)) - tolerance;
         if (v > c.atNodes) c.atNodes = v, worst = r;
     }
@@ -33,9 +32,12 @@ FamilyCheck EndState::check(const Trajectory& t, const FamilyCheckOptions&) cons
     c.passed = c.atNodes <= kTolerance;
     c.betweenNodes = std::nan("");
     if (worst >= 0) {
-        const auto& name =
-            sc_.model.joint(sc_.model.freeJoints()[static_cast<size_t>(worst % nf)]).name;
-        c.where = (worst < nf ? "position of " : "velocity of ") + name;
+        // a velocity row is a control's speed (a rail's: its free joint's rate)
+        const auto& model = sc_.model;
+        c.where =
+            worst < nq
+                ? "position of " + model.joint(model.freeJoints()[static_cast<size_t>(worst)]).name
+                : "velocity of " + model.actuatorName(dyn_.controlActuators()[size_t(worst - nq)]);
     }
     return c;
 }

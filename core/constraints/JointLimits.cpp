@@ -8,19 +8,19 @@ namespace maxload {
 
 void JointLimits::addTo(const LinearizationPoint&, LinearizedProblem& p) const {
     const auto& freeJ = sc_.model.freeJoints();
-    const int nf = p.nu;
+    const int nq = p.nx - p.nu;
     p.xLower.resize(p.nx, p.m + 1), p.xUpper.resize(p.nx, p.m + 1);
     for (int j = 1; j <= p.m; ++j)
         for (int r = 0; r < p.nx; ++r) {
             double lo = -kInf, hi = kInf;
-            if (r < nf) {
+            if (r < nq) {
                 const Joint& J = sc_.model.joint(freeJ[static_cast<size_t>(r)]);
                 lo = J.lower, hi = J.upper;
             }
             p.xLower(r, j) = lo, p.xUpper(r, j) = hi;
         }
-    p.uLower = MatX::Constant(nf, p.controlNodes, -kInf);
-    p.uUpper = MatX::Constant(nf, p.controlNodes, kInf);
+    p.uLower = MatX::Constant(p.nu, p.controlNodes, -kInf);
+    p.uUpper = MatX::Constant(p.nu, p.controlNodes, kInf);
 }
 
 namespace {

@@ -1,5 +1,6 @@
 #include "constraints/TorqueWindows.h"
 
+#include "dynamics/ConstrainedDynamics.h"
 #include "support/Format.h"
 #include "transcription/Transcription.h"
 
@@ -9,28 +10,31 @@ namespace maxload {
 
 WindowViolation windowViolationAtNodes(const Scenario& sc, const Trajectory& t) {
     WindowViolation w;
-    const auto limited = limitedJoints(sc);
-    for (int j = 0; j < t.tau.cols(); ++j)
-        for (int i : limited) {
-            const double v = planWindow(sc, i, t.qd(i, j)).excess(t.tau(i, j));
-            if (v > w.amount) w = {v, i, t.time(j)};
+    const auto limited = limitedActuators(sc);
+    for (int j = 0; j < t.tau.cols(); ++j) {
+        const VecX speed = actuatorSpeeds(sc.model, t.q.col(j), t.qd.col(j));
+        for (int k : limited) {
+            const double v = planWindow(sc, k, speed(k)).excess(t.tau(k, j));
+            if (v > w.amount) w = {v, k, t.time(j)};
         }
+    }
     return w;
 }
 
 WindowViolation windowViolationOnGrid(const Scenario& sc, const Trajectory& smooth, int refine) {
     WindowViolation w;
     const RobotModel& model = sc.model;
-    const auto limited = limitedJoints(sc);
+    const auto limited = limitedActuators(sc);
     VecX q, qd, qdd;
     const int N = smooth.points * refine;
     for (int k = 0; k <= N; ++k) {
         const double time = smooth.duration * k / N;
         interpolateTrajectory(smooth, time, q, qd, qdd);
-        const VecX tau = inverseDynamics(model, q, qd, qdd, smooth.loadMass);
-        for (int i : limited) {
-            const double v = planWindow(sc, i, qd(i)).excess(tau(i));
-            if (v > w.amount) w = {v, i, time};
+        const VecX tau = actuatorTorques(model, q, qd, qdd, smooth.loadMass);
+        const VecX speed = actuatorSpeeds(model, q, qd);
+        for (int k : limited) {
+            const double v = planWindow(sc, k, speed(k)).excess(tau(k));
+            if (v > w.amount) w = {v, k, time};
         }
     }
     return w;
@@ -43,13 +47,13 @@ TorqueWindows::TorqueWindows(const Scenario& sc, const TranscribedDynamics& tr)
                        "task.limit_prescribed_torque"),
       sc_(sc), tr_(tr) {}
 
-/// One group per free joint, then with task.limit_prescribed_torque one per prescribed joint.
+/// One group per control, then with task.limit_prescribed_torque one per prescribed joint.
 TorqueWindows::Groups TorqueWindows::addGroups(LinearizedProblem& p) const {
     Groups g;
     const auto& model = sc_.model;
-    for (int fj : model.freeJoints())
+    for (int k : tr_.dynamics().controlActuators())
         g.free.push_back(static_cast<int>(p.groups.size())),
-            p.groups.push_back("torque window of " + model.joint(fj).name + " (eqs. 34-37)");
+            p.groups.push_back("torque window of " + model.actuatorName(k) + " (eqs. 34-37)");
     if (sc_.task.limitPrescribedTorque)
         for (int pj : model.prescribedJoints())
             g.prescribed.push_back(static_cast<int>(p.groups.size())),
@@ -57,19 +61,20 @@ TorqueWindows::Groups TorqueWindows::addGroups(LinearizedProblem& p) const {
     return g;
 }
 
-/// -(1 - r) K1 <= tau + K2 qd <= (1 - r) K1 (eqs. 36-37), exact in the LP's variables.
+/// -(1 - r) K1 <= u_k + K2 v_k <= (1 - r) K1 (eqs. 36-37), exact in the LP's variables: control
+/// k's speed is the state's velocity coordinate v_k.
 void TorqueWindows::addFreeRows(int j, const Groups& g, LinearizedProblem& p) const {
-    const auto& freeJ = sc_.model.freeJoints();
-    const int nf = p.nu;
-    for (int k = 0; k < nf; ++k) {
-        const int joint = freeJ[static_cast<size_t>(k)];
-        // the window at qd = 0; its slope -K2 qd goes to the row's left side
-        const TorqueWindow w = planWindow(sc_, joint, 0.0);
+    const auto& actuator = tr_.dynamics().controlActuators();
+    const int nv = p.nu, nq = p.nx - p.nu;
+    for (int k = 0; k < nv; ++k) {
+        const int a = actuator[static_cast<size_t>(k)];
+        // the window at zero speed; its slope -K2 v goes to the row's left side
+        const TorqueWindow w = planWindow(sc_, a, 0.0);
         LinearizedProblem::NodeRow row;
         row.node = j;
         row.ax = VecX::Zero(p.nx);
-        row.ax(nf + k) = sc_.model.joint(joint).motor.K2;
-        row.au = VecX::Unit(nf, k);
+        row.ax(nq + k) = sc_.model.actuatorMotor(a).K2;
+        row.au = VecX::Unit(nv, k);
         row.lower = w.lower, row.upper = w.upper;
         row.group = g.free[static_cast<size_t>(k)];
         p.nodeRows.push_back(std::move(row));
@@ -91,7 +96,7 @@ void TorqueWindows::addPrescribedRows(int j, const LinearizationPoint& at, const
         row.am = L.dtauPdm(kk);
         const double constant =
             L.tauP(kk) - row.ax.dot(at.z.X.col(j)) - row.au.dot(at.z.u.col(j)) - row.am * at.z.m;
-        const TorqueWindow w = planWindow(sc_, prescJ[k], ps.qd(kk));
+        const TorqueWindow w = planWindow(sc_, sc_.model.actuatorOfJoint(prescJ[k]), ps.qd(kk));
         row.lower = w.lower - constant;
         row.upper = w.upper - constant;
         row.group = g.prescribed[k];
@@ -112,9 +117,9 @@ namespace {
 constexpr double kTolerance = 1e-6;
 
 std::string placeOf(const Scenario& sc, const WindowViolation& w) {
-    return w.joint < 0
+    return w.actuator < 0
                ? std::string()
-               : formatted("%s at t = %.4g s", sc.model.joint(w.joint).name.c_str(), w.time);
+               : formatted("%s at t = %.4g s", sc.model.actuatorName(w.actuator).c_str(), w.time);
 }
 } // namespace
 

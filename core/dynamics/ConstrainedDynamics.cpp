@@ -90,6 +90,32 @@ VecX quasiVelocities(const RobotModel& model, const VecX& q, const VecX& qd) {
     return actuationMap(model, q).transpose() * qd;
 }
 
+VecX actuatorSpeeds(const RobotModel& model, const VecX& q, const VecX& qd) {
+    return wheeled(model) ? quasiVelocities(model, q, qd) : qd;
+}
+
+VecX actuatorAccelerations(const RobotModel& model, const VecX& q, const VecX& qd,
+                           const VecX& qdd) {
+    if (!wheeled(model)) return qdd;
+    const int phi = model.base().drive.phi;
+    VecX nuDot = actuationMap(model, q).transpose() * qdd;
+    nuDot.head(2) += qd(phi) * wheelColumns(model, q(phi)).dBdphi.transpose() * qd;
+    return nuDot;
+}
+
+VecX actuatorTorques(const RobotModel& model, const VecX& q, const VecX& qd, const VecX& qdd,
+                     double loadMass) {
+    if (!wheeled(model)) return inverseDynamics(model, q, qd, qdd, loadMass);
+    VecX u = admissibleBasis(model, q).transpose() * inverseDynamics(model, q, qd, qdd, loadMass);
+    u.head(2) += model.base().drive.wheelInertia * actuatorAccelerations(model, q, qd, qdd).head(2);
+    return u;
+}
+
+VecX actuatorLoadTorques(const RobotModel& model, const VecX& q, const VecX& qd, const VecX& qdd) {
+    if (!wheeled(model)) return loadTorque(model, q, qd, qdd);
+    return admissibleBasis(model, q).transpose() * loadTorque(model, q, qd, qdd);
+}
+
 namespace {
 /// M_r and S^T (M Sdot nu + C) of the reduced form.
 struct ReducedTerms {

@@ -34,6 +34,19 @@ VecX admissibleBasisRate(const RobotModel& model, const VecX& q, const VecX& nu)
 /// nu of an admissible qd: the actuators' speeds B^T qd.
 VecX quasiVelocities(const RobotModel& model, const VecX& q, const VecX& qd);
 
+/// The actuators along a motion (q, qd, qdd) of all joints, in RobotModel::actuators() order:
+/// their speeds nu = B^T qd, accelerations nu' = B^T qdd + Bdot^T qd, and the torques that
+/// move the robot so, u = S^T ID(q, qd, qdd) + I_w nu'_wheels, with their load share
+/// S^T dID/dm_L (u is affine in m_L). For a rail or a fixed base these are qd, qdd, eq. (10)'s
+/// torques and loadTorque, unchanged. For an admissible motion (qd = S nu, qdd = S nu' +
+/// Sdot nu) the torques equal reducedInverseDynamics; elsewhere (between the nodes of an
+/// interpolant) they are the actuators' share of the joint torques the motion needs.
+VecX actuatorSpeeds(const RobotModel& model, const VecX& q, const VecX& qd);
+VecX actuatorAccelerations(const RobotModel& model, const VecX& q, const VecX& qd, const VecX& qdd);
+VecX actuatorTorques(const RobotModel& model, const VecX& q, const VecX& qd, const VecX& qdd,
+                     double loadMass);
+VecX actuatorLoadTorques(const RobotModel& model, const VecX& q, const VecX& qd, const VecX& qdd);
+
 /// nu' of the reduced form, from the actuators' torques u (N·m, N).
 VecX reducedForwardDynamics(const RobotModel& model, const VecX& q, const VecX& nu, const VecX& u,
                             double loadMass);

@@ -115,6 +115,41 @@ VecX StateSpaceDynamics::jointRates(const VecX& x, const PrescribedSample& p) co
     return admissibleBasis(model_, assemble(x.head(nf_), p.q)) * fullRates(x, p);
 }
 
+VecX StateSpaceDynamics::stateOf(const VecX& q, const VecX& qd) const {
+    VecX x(nf_ + nv_);
+    if (!wheeled_)
+        x << freePart(q), freePart(qd);
+    else
+        x << freePart(q), subv(quasiVelocities(model_, q, qd), vFree_);
+    return x;
+}
+
+VecX StateSpaceDynamics::controlPart(const VecX& actuatorTorques) const {
+    return subv(actuatorTorques, controlActuators_);
+}
+
+VecX StateSpaceDynamics::jointAccelerations(const VecX& x, const VecX& vDotFree,
+                                            const PrescribedSample& p) const {
+    if (!wheeled_) return assemble(vDotFree, p.qdd);
+    const VecX q = assemble(x.head(nf_), p.q), nu = fullRates(x, p);
+    VecX nuDot(nv_ + np_);
+    for (int k = 0; k < nv_; ++k) nuDot(vFree_[static_cast<size_t>(k)]) = vDotFree(k);
+    for (int k = 0; k < np_; ++k) nuDot(vPresc_[static_cast<size_t>(k)]) = p.qdd(k);
+    return admissibleBasis(model_, q) * nuDot + admissibleBasisRate(model_, q, nu);
+}
+
+MatX StateSpaceDynamics::positionRateMap(const VecX& x, const PrescribedSample& p) const {
+    if (!wheeled_) return MatX::Identity(nf_, nf_);
+    return sub(admissibleBasis(model_, assemble(x.head(nf_), p.q)), free_, vFree_);
+}
+
+MatX StateSpaceDynamics::controlMassMatrix(const VecX& x, double loadMass,
+                                           const PrescribedSample& p) const {
+    const VecX q = assemble(x.head(nf_), p.q);
+    if (!wheeled_) return freeBlock(massMatrix(model_, q, loadMass));
+    return sub(reducedMassMatrix(model_, q, loadMass), vFree_, vFree_);
+}
+
 VecX StateSpaceDynamics::positionRate(const VecX& x, const PrescribedSample& p) const {
     return wheeled_ ? freePart(jointRates(x, p)) : VecX(x.tail(nf_));
 }

@@ -64,10 +64,23 @@ public:
     VecX assemble(const VecX& free, const VecX& prescribed) const;
     VecX freePart(const VecX& full) const;
     VecX prescribedPart(const VecX& full) const;
+    /// The state X = (q_f, v_f) of a motion's q and qd (all joints; a differential drive's qd
+    /// admissible).
+    VecX stateOf(const VecX& q, const VecX& qd) const;
+    /// The controls u among the actuators' torques (RobotModel::actuators() order).
+    VecX controlPart(const VecX& actuatorTorques) const;
     /// Every joint's rate qd at state x (S nu for a differential drive).
     VecX jointRates(const VecX& x, const PrescribedSample& p) const;
     /// q_f' at state x: v_f, or the free rows of S nu.
     VecX positionRate(const VecX& x, const PrescribedSample& p) const;
+
+    /// Every joint's acceleration at state x with the free velocity coordinates' rates vDot
+    /// (S nu' + Sdot nu for a differential drive).
+    VecX jointAccelerations(const VecX& x, const VecX& vDotFree, const PrescribedSample& p) const;
+    /// dq_f'/dv_f at x: the identity, or a differential drive's free rows and columns of S.
+    MatX positionRateMap(const VecX& x, const PrescribedSample& p) const;
+    /// The mass matrix of the free velocity coordinates at x: M_ff, or M_r,ff (n_v x n_v).
+    MatX controlMassMatrix(const VecX& x, double loadMass, const PrescribedSample& p) const;
 
     /// f(X, tau_f, m_L) of eq. (11): accelerations of the free joints (v_f').
     VecX acceleration(const VecX& x, const VecX& tauFree, double loadMass,

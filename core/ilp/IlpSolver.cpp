@@ -48,13 +48,15 @@ double since(Clock::time_point t0) {
 class Workspace {
 public:
     explicit Workspace(const Scenario& sc)
-        : sc(sc), dyn(sc.model), tr(sc, dyn), nf(dyn.freeCount()), nx(2 * nf), m(sc.task.points),
-          nc(tr.controls()) {}
+        : sc(sc), dyn(sc.model), tr(sc, dyn), nf(dyn.freeCount()), nv(dyn.velocityCount()),
+          nx(dyn.stateSize()), m(sc.task.points), nc(tr.controls()) {}
 
     const Scenario& sc;
     StateSpaceDynamics dyn;
     TranscribedDynamics tr;
-    int nf, nx, m;
+    int nf; ///< n_q: the free joints' positions in X
+    int nv; ///< n_v: the velocity coordinates in X, and the controls (a rail's: n_f)
+    int nx, m;
     int nc; ///< torque nodes
     /// The scene's collision geometry (null without a "geometry" section); posed per node.
     std::unique_ptr<RobotGeometry> geometry =
@@ -75,10 +77,10 @@ public:
     Iterate fromTrajectory(const Trajectory& t) const {
         Iterate z;
         z.X.resize(nx, m + 1);
-        z.u.resize(nf, nc);
+        z.u.resize(nv, nc);
         for (int j = 0; j <= m; ++j) {
-            z.X.col(j) << dyn.freePart(t.q.col(j)), dyn.freePart(t.qd.col(j));
-            if (j < nc) z.u.col(j) = dyn.freePart(t.tau.col(j));
+            z.X.col(j) = dyn.stateOf(t.q.col(j), t.qd.col(j));
+            if (j < nc) z.u.col(j) = dyn.controlPart(t.tau.col(j));
         }
         z.m = t.loadMass;
         return z;
@@ -89,7 +91,7 @@ public:
     Iterate start(const Trajectory& t0) {
         Iterate z = fromTrajectory(t0);
         xTarget = z.X.col(m);
-        xTarget.tail(nf).setZero();
+        xTarget.tail(nv).setZero();
         scale.resize(nx);
         for (int r = 0; r < nx; ++r)
             scale(r) = std::max(0.1, z.X.row(r).maxCoeff() - z.X.row(r).minCoeff());
@@ -107,20 +109,20 @@ public:
         t.points = m;
         t.loadMass = z.m;
         t.transcription = tr.kind();
-        const int n = sc.model.dof();
-        t.q.resize(n, m + 1), t.qd.resize(n, m + 1), t.qdd.resize(n, m + 1), t.tau.resize(n, nc);
+        const int n = sc.model.dof(), na = sc.model.actuators().count();
+        t.q.resize(n, m + 1), t.qd.resize(n, m + 1), t.qdd.resize(n, m + 1), t.tau.resize(na, nc);
+        const auto& actuator = dyn.controlActuators();
         for (int j = 0; j <= m; ++j) {
             const PrescribedSample p = sample(j);
             const VecX uj = z.u.col(TranscribedDynamics::controlAt(tr.kind(), j, m));
             const VecX f = dyn.acceleration(z.X.col(j), uj, z.m, p);
             t.q.col(j) = dyn.assemble(z.X.col(j).head(nf), p.q);
-            t.qd.col(j) = dyn.assemble(z.X.col(j).tail(nf), p.qd);
-            t.qdd.col(j) = dyn.assemble(f, p.qdd);
+            t.qd.col(j) = dyn.jointRates(z.X.col(j), p);
+            t.qdd.col(j) = dyn.jointAccelerations(z.X.col(j), f, p);
             if (j < nc) {
-                VecX tau = dyn.jointTorques(z.X.col(j), f, z.m, p);
-                // free joints: the control itself (equal to ID up to rounding)
-                for (int k = 0; k < nf; ++k)
-                    tau(sc.model.freeJoints()[static_cast<size_t>(k)]) = z.u(k, j);
+                VecX tau = dyn.jointTorques(z.X.col(j), f, z.m, p); // the actuators'
+                // the controls themselves (equal to the inverse dynamics up to rounding)
+                for (int k = 0; k < nv; ++k) tau(actuator[static_cast<size_t>(k)]) = z.u(k, j);
                 t.tau.col(j) = tau;
             }
         }
@@ -162,8 +164,8 @@ public:
     void setObjective(bool elastic, LinearizedProblem& p) const {
         p.elasticWeight = elastic ? sc.solver.elasticWeight : 0.0;
         if (sc.solver.torqueRateWeight > 0) {
-            p.rateWeight.resize(nf);
-            for (int k = 0; k < nf; ++k)
+            p.rateWeight.resize(nv);
+            for (int k = 0; k < nv; ++k)
                 p.rateWeight(k) = sc.solver.torqueRateWeight / controlMotor(k).K1;
         }
     }
@@ -171,7 +173,7 @@ public:
     /// The LP of one ILP step about z (eqs. 42-45 in the sparse form's terms), trust radius r.
     LinearizedProblem linearize(const Iterate& z, double r, bool elastic) const {
         LinearizedProblem p;
-        p.m = m, p.nx = nx, p.nu = nf, p.controlNodes = nc;
+        p.m = m, p.nx = nx, p.nu = nv, p.controlNodes = nc;
         p.x0 = z.X.col(0);
         p.Xlin = z.X, p.ulin = z.u, p.mlin = z.m;
         const auto lin = tr.linearize(z.X, z.u, z.m, p);
@@ -492,8 +494,8 @@ private:
         p.loadWeight = 0.0;
         p.rateWeight.resize(0);
         p.uRef = w.u;
-        p.uWeight.resize(ws.nf);
-        for (int i = 0; i < ws.nf; ++i) p.uWeight(i) = 1.0 / ws.controlMotor(i).K1;
+        p.uWeight.resize(ws.nv);
+        for (int i = 0; i < ws.nv; ++i) p.uWeight(i) = 1.0 / ws.controlMotor(i).K1;
         return p;
     }
 

@@ -182,9 +182,14 @@ IkResult inverseKinematics(const RobotModel& model, const Vec3& target, const Ve
                            const VecX& seed, int maxIterations, double tolerance) {
     IkResult res;
     res.q = seed;
+    // a wheeled base: its heading held at the seed's, the one pose coordinate the task leaves
+    // (the no-slip rows of J_a constrain velocities, not a pose)
+    const int phi = model.base().kind == BaseKind::DifferentialDrive ? model.base().drive.phi : -1;
+    const auto rows = static_cast<Eigen::Index>(3 + xz.size() + (phi >= 0 ? 1 : 0));
     auto residual = [&](const VecX& q) {
-        VecX r(3 + xz.size());
-        r << toolPosition(model, q) - target, redundancyValues(model, q) - xz;
+        VecX r(rows);
+        r.head(3 + xz.size()) << toolPosition(model, q) - target, redundancyValues(model, q) - xz;
+        if (phi >= 0) r(rows - 1) = q(phi) - seed(phi);
         return r;
     };
     VecX r = residual(res.q);
@@ -192,7 +197,9 @@ IkResult inverseKinematics(const RobotModel& model, const Vec3& target, const Ve
         res.residual = r.cwiseAbs().maxCoeff();
         if (res.residual <= tolerance) break;
         // the task rows of J_a: a position has no velocity constraint to meet
-        const MatX Ja = augmentedJacobian(model, res.q).topRows(r.size());
+        MatX Ja(rows, model.dof());
+        Ja.topRows(3 + xz.size()) = augmentedJacobian(model, res.q).topRows(3 + xz.size());
+        if (phi >= 0) Ja.bottomRows(1) = MatX::Zero(1, model.dof()), Ja(rows - 1, phi) = 1.0;
         Eigen::FullPivLU<MatX> lu(Ja);
         if (!lu.isInvertible()) {
             res.message = "the point is at a singularity of J_a (J_a is singular at an IK iterate)";

@@ -70,7 +70,9 @@ struct IkResult {
 };
 
 /// Solve tool(q) = target, g(q) = xz by Newton's method on J_a from `seed`. The seed selects
-/// the branch: the solution returned is the one Newton's method reaches from it.
+/// the branch: the solution returned is the one Newton's method reaches from it. A
+/// differential drive's heading phi_b stays at the seed's (its no-slip row constrains
+/// velocities, not a pose: with the heading given the task rows of J_a and that row are square).
 IkResult inverseKinematics(const RobotModel& model, const Vec3& target, const VecX& xz,
                            const VecX& seed, int maxIterations = 100, double tolerance = 1e-13);
 

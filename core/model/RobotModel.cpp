@@ -17,6 +17,40 @@ const char* baseKindName(BaseKind kind) {
     return "?";
 }
 
+std::vector<Eigen::Vector2d> convexHull(std::vector<Eigen::Vector2d> points) {
+    // Andrew's monotone chain
+    std::sort(points.begin(), points.end(), [](const auto& a, const auto& b) {
+        return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
+    });
+    points.erase(std::unique(points.begin(), points.end()), points.end());
+    if (points.size() < 3) return points;
+    auto cross = [](const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+        return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
+    };
+    std::vector<Eigen::Vector2d> hull(2 * points.size());
+    size_t k = 0;
+    for (size_t i = 0; i < points.size(); ++i) { // lower chain
+        while (k >= 2 && cross(hull[k - 2], hull[k - 1], points[i]) <= 0) --k;
+        hull[k++] = points[i];
+    }
+    for (size_t i = points.size() - 1, t = k + 1; i-- > 0;) { // upper chain
+        while (k >= t && cross(hull[k - 2], hull[k - 1], points[i]) <= 0) --k;
+        hull[k++] = points[i];
+    }
+    hull.resize(k - 1);
+    return hull;
+}
+
+double polygonArea(const std::vector<Eigen::Vector2d>& polygon) {
+    double a = 0.0;
+    for (size_t i = 0; i < polygon.size(); ++i) {
+        const auto& p = polygon[i];
+        const auto& q = polygon[(i + 1) % polygon.size()];
+        a += p.x() * q.y() - q.x() * p.y();
+    }
+    return polygon.size() < 3 ? 0.0 : 0.5 * a;
+}
+
 bool BaseDescription::contains(int joint) const {
     return std::find(joints.begin(), joints.end(), joint) != joints.end();
 }
@@ -63,8 +97,12 @@ RobotModel::RobotModel(std::vector<Joint> joints, int toolParent, Vec3 toolPoint
     }
     for (int i = 0; i < n; ++i) (isPrescribed(i) ? prescribed_ : free_).push_back(i);
     actuators_.wheels = base_.kind == BaseKind::DifferentialDrive ? 2 : 0;
+    actuatorOf_.assign(static_cast<size_t>(n), -1);
     for (int i = 0; i < n; ++i)
-        if (base_.jointHasMotor(i)) actuators_.joints.push_back(i);
+        if (base_.jointHasMotor(i)) {
+            actuatorOf_[static_cast<size_t>(i)] = actuators_.count();
+            actuators_.joints.push_back(i);
+        }
 }
 
 std::string RobotModel::actuatorName(int k) const {
@@ -75,6 +113,12 @@ std::string RobotModel::actuatorName(int k) const {
 const TorqueSpeedLimits& RobotModel::actuatorMotor(int k) const {
     if (k < actuators_.wheels) return k == 0 ? base_.drive.leftMotor : base_.drive.rightMotor;
     return joint(actuators_.joints[static_cast<size_t>(k - actuators_.wheels)]).motor;
+}
+
+const char* RobotModel::actuatorUnit(int k) const {
+    if (k < actuators_.wheels) return "N·m";
+    const Joint& J = joint(actuators_.joints[static_cast<size_t>(k - actuators_.wheels)]);
+    return J.type == JointType::Revolute ? "N·m" : "N";
 }
 
 int RobotModel::jointIndex(const std::string& name) const {

@@ -85,7 +85,21 @@ struct DifferentialDrive {
     double axleOffset = 0.0;      ///< d: the axle midpoint's distance behind (x_b, y_b), m
     double wheelInertia = 0.0;    ///< I_w: each wheel's (and its motor's) spin inertia, kg·m^2
     TorqueSpeedLimits leftMotor, rightMotor; ///< on the wheel torque and wheel speed
+    /// The passive casters' floor contacts in the chassis frame (x along the heading from the
+    /// reference point, y to the left), m.
+    std::vector<Eigen::Vector2d> casters;
+    /// The wheels' floor contacts in the chassis frame: the axle midpoint (-d, 0) -/+ b/2 to the
+    /// sides (left at +y).
+    Eigen::Vector2d wheelContact(int side) const { ///< 0: left, 1: right
+        return {-axleOffset, (side == 0 ? 0.5 : -0.5) * trackWidth};
+    }
 };
+
+/// The convex hull of points in the plane, counter-clockwise without repeated or collinear
+/// vertices (fewer than three points, or all on a line: what is left of the hull).
+std::vector<Eigen::Vector2d> convexHull(std::vector<Eigen::Vector2d> points);
+/// The area of a convex polygon listed counter-clockwise, m^2 (0 for fewer than three points).
+double polygonArea(const std::vector<Eigen::Vector2d>& polygon);
 
 /// The base: its kind and its joints. Every place that treats the base apart (the singular
 /// kind of J_a, the carriage that rides the track, the base's path in the charts, the track in
@@ -144,6 +158,10 @@ public:
     /// Actuator k's name ("wheel_left", "wheel_right", or its joint's) and motor.
     std::string actuatorName(int k) const;
     const TorqueSpeedLimits& actuatorMotor(int k) const;
+    /// The actuator that drives joint i directly, or -1 (a wheeled base's pose joint).
+    int actuatorOfJoint(int i) const { return actuatorOf_[static_cast<size_t>(i)]; }
+    /// "N·m" or "N": the unit of actuator k's torque (a wheel's is N·m).
+    const char* actuatorUnit(int k) const;
     /// Joints that are decision variables (not prescribed), in scene order.
     const std::vector<int>& freeJoints() const { return free_; }
     const std::vector<int>& prescribedJoints() const { return prescribed_; }
@@ -160,6 +178,7 @@ private:
     std::vector<RedundancyFunction> redundancy_;
     BaseDescription base_;
     Actuators actuators_;
+    std::vector<int> actuatorOf_;
     std::vector<int> free_, prescribed_;
 };
 

@@ -25,22 +25,27 @@ const char* timeLawName(TimeLaw law) {
     return law == TimeLaw::Cubic ? "cubic" : "quintic";
 }
 
-std::vector<int> limitedJoints(const Scenario& sc) {
-    std::vector<int> out = sc.model.freeJoints();
+std::vector<int> limitedActuators(const Scenario& sc) {
+    const RobotModel& model = sc.model;
+    std::vector<int> out;
+    for (int k = 0; k < model.actuators().wheels; ++k) out.push_back(k);
+    for (int i : model.freeJoints())
+        if (model.actuatorOfJoint(i) >= 0) out.push_back(model.actuatorOfJoint(i));
     if (sc.task.limitPrescribedTorque)
-        for (int p : sc.model.prescribedJoints()) out.push_back(p);
+        for (int p : model.prescribedJoints())
+            if (model.actuatorOfJoint(p) >= 0) out.push_back(model.actuatorOfJoint(p));
     return out;
 }
 
-TorqueWindow planWindow(const Scenario& sc, int joint, double qd) {
-    const TorqueSpeedLimits& mo = sc.model.joint(joint).motor;
+TorqueWindow planWindow(const Scenario& sc, int actuator, double speed) {
+    const TorqueSpeedLimits& mo = sc.model.actuatorMotor(actuator);
     const double r = sc.task.torqueReserve;
-    return {mo.lower(qd, r), mo.upper(qd, r)};
+    return {mo.lower(speed, r), mo.upper(speed, r)};
 }
 
-TorqueWindow motorWindow(const Scenario& sc, int joint, double qd) {
-    const TorqueSpeedLimits& mo = sc.model.joint(joint).motor;
-    return {mo.lower(qd), mo.upper(qd)};
+TorqueWindow motorWindow(const Scenario& sc, int actuator, double speed) {
+    const TorqueSpeedLimits& mo = sc.model.actuatorMotor(actuator);
+    return {mo.lower(speed), mo.upper(speed)};
 }
 
 double SceneGeometry::loadRadiusAt(double loadMass) const {

@@ -179,16 +179,18 @@ struct TorqueWindow {
     /// How far tau lies above or below it; negative inside.
     double excess(double tau) const { return std::max(tau - upper, lower - tau); }
 };
-/// The window the plan keeps joint i's torque in at its rate qd (rad/s or m/s): its motor's
-/// lines (eqs. 36-37) less the task's torque reserve r K1. The one owner of "the plan window",
-/// asked by the LP's rows, the fixed-path capacity, the checks, the charts and the 3D view.
-TorqueWindow planWindow(const Scenario& sc, int joint, double qd);
-/// The joints held to a torque window: the free joints, and the prescribed ones if the task
-/// says so.
-std::vector<int> limitedJoints(const Scenario& sc);
-/// The motor's full window of joint i at qd (no reserve): what a controller can use, and what
-/// the closed-loop check clips to.
-TorqueWindow motorWindow(const Scenario& sc, int joint, double qd);
+/// The window the plan keeps actuator k's torque in at its speed (rad/s or m/s; a wheel's:
+/// the wheel's speed relative to the chassis): its motor's lines (eqs. 36-37) less the task's
+/// torque reserve r K1. The one owner of "the plan window", asked by the LP's rows, the
+/// fixed-path capacity, the checks, the charts and the 3D view. Actuators are
+/// RobotModel::actuators(): for a rail or a fixed base actuator i is joint i.
+TorqueWindow planWindow(const Scenario& sc, int actuator, double speed);
+/// The actuators held to a torque window: those of the free joints (and a differential
+/// drive's wheels), and those of the prescribed joints if the task says so.
+std::vector<int> limitedActuators(const Scenario& sc);
+/// The motor's full window of actuator k at its speed (no reserve): what a controller can use,
+/// and what the closed-loop check clips to.
+TorqueWindow motorWindow(const Scenario& sc, int actuator, double speed);
 
 /// The largest m accepted (nodes); sizes beyond it are refused as absurd.
 constexpr int kMaxPoints = 20000;

@@ -3,6 +3,7 @@
 
 #include "geometry/Clearance.h"
 
+#include "dynamics/ConstrainedDynamics.h"
 #include "kinematics/Kinematics.h"
 #include "transcription/Transcription.h"
 
@@ -47,28 +48,51 @@ nlohmann::ordered_json attemptsJson(const std::vector<LpAttempt>& attempts) {
 }
 } // namespace
 
+namespace {
+/// One actuator's torque and its motor's full window at a row (empty where a row has no
+/// control: euler's last node; +-inf where the actuator is not held to a window).
+void writeActuatorTorque(std::ostream& out, const Scenario& sc, const Trajectory& t, int j, int k,
+                         double speed, bool limited) {
+    const TorqueWindow w = motorWindow(sc, k, speed);
+    const bool ctrl = j < t.tau.cols(); // euler: row m has no control
+    out << ',' << (ctrl ? g17(t.tau(k, j)) : "") << ',' << g17(limited ? w.lower : -kInf) << ','
+        << g17(limited ? w.upper : kInf);
+}
+} // namespace
+
 void writeTrajectoryCsv(std::ostream& out, const Scenario& sc, const Trajectory& t) {
     const RobotModel& model = sc.model;
-    const int n = model.dof();
-    std::vector<bool> limited(static_cast<size_t>(n), false);
-    for (int i : limitedJoints(sc)) limited[static_cast<size_t>(i)] = true;
+    const int n = model.dof(), wheels = model.actuators().wheels;
+    std::vector<bool> limited(static_cast<size_t>(model.actuators().count()), false);
+    for (int k : limitedActuators(sc)) limited[static_cast<size_t>(k)] = true;
     out << "t";
-    for (const auto& J : model.joints())
-        out << ",q_" << J.name << ",qd_" << J.name << ",qdd_" << J.name << ",tau_" << J.name
-            << ",tau_min_" << J.name << ",tau_max_" << J.name;
+    for (int i = 0; i < n; ++i) {
+        const std::string& name = model.joint(i).name;
+        out << ",q_" << name << ",qd_" << name << ",qdd_" << name;
+        if (model.actuatorOfJoint(i) >= 0)
+            out << ",tau_" << name << ",tau_min_" << name << ",tau_max_" << name;
+    }
+    for (int k = 0; k < wheels; ++k) {
+        const std::string name = model.actuatorName(k);
+        out << ",omega_" << name << ",tau_" << name << ",tau_min_" << name << ",tau_max_" << name;
+    }
     out << ",x_e,y_e,z_e,det_Ja,min_clearance\n";
     // scenes without a "geometry" section leave min_clearance empty (and build no Bullet world)
     std::optional<RobotGeometry> geometry;
     if (!sc.geometry.empty()) geometry.emplace(sc), geometry->setLoadMass(t.loadMass);
     for (int j = 0; j <= t.points; ++j) {
         out << g17(t.time(j));
+        const bool ctrl = j < t.tau.cols(); // euler: row m has no control
+        const VecX speed = actuatorSpeeds(model, t.q.col(j), t.qd.col(j));
         for (int i = 0; i < n; ++i) {
-            const TorqueWindow w = motorWindow(sc, i, t.qd(i, j));
-            const bool ctrl = j < t.tau.cols(); // euler: row m has no control
-            const bool lim = limited[static_cast<size_t>(i)];
             out << ',' << g17(t.q(i, j)) << ',' << g17(t.qd(i, j)) << ','
-                << (ctrl ? g17(t.qdd(i, j)) : "") << ',' << (ctrl ? g17(t.tau(i, j)) : "") << ','
-                << g17(lim ? w.lower : -kInf) << ',' << g17(lim ? w.upper : kInf);
+                << (ctrl ? g17(t.qdd(i, j)) : "");
+            const int k = model.actuatorOfJoint(i);
+            if (k >= 0) writeActuatorTorque(out, sc, t, j, k, speed(k), limited[size_t(k)]);
+        }
+        for (int k = 0; k < wheels; ++k) {
+            out << ',' << g17(speed(k));
+            writeActuatorTorque(out, sc, t, j, k, speed(k), limited[size_t(k)]);
         }
         const Vec3 x = toolPosition(model, t.q.col(j));
         out << ',' << g17(x.x()) << ',' << g17(x.y()) << ',' << g17(x.z()) << ','
@@ -110,24 +134,27 @@ nlohmann::ordered_json failureSummaryJson(const Scenario& sc, const std::string&
 namespace {
 using J = nlohmann::ordered_json;
 
-J jointName(const Scenario& sc, int i) {
-    return i >= 0 ? J(sc.model.joint(i).name) : J(nullptr);
+/// An actuator's name (a rail's actuators are its joints; a wheel's "wheel_left" or
+/// "wheel_right"), or null.
+J actuatorName(const Scenario& sc, int k) {
+    return k >= 0 ? J(sc.model.actuatorName(k)) : J(nullptr);
 }
 
 /// The closed-loop check (checks/Tracking.h), or null where it did not run.
 J trackingJson(const Scenario& sc, const IlpResult& r) {
     if (!r.tracking.ran) return nullptr;
-    auto name = [&](int i) { return jointName(sc, i); };
+    auto name = [&](int k) { return actuatorName(sc, k); };
     const TrackingReport& tr = r.tracking;
     J perJoint = J::object();
-    for (int i : limitedJoints(sc))
-        perJoint[sc.model.joint(i).name] = tr.saturatedFractionPerJoint[static_cast<size_t>(i)];
+    for (int k : limitedActuators(sc))
+        perJoint[sc.model.actuatorName(k)] =
+            tr.saturatedFractionPerActuator[static_cast<size_t>(k)];
     return J{{"executable", tr.executable},
              {"max_deviation", finite(tr.maxDeviation)},
              {"max_deviation_time", tr.maxDeviationTime},
              {"final_error", finite(tr.finalError)},
              {"saturated_fraction", tr.saturatedFraction},
-             {"saturated_joint", name(tr.saturatedJoint)},
+             {"saturated_joint", name(tr.saturatedActuator)},
              {"saturated_fraction_per_joint", perJoint},
              {"tolerance", tr.tolerance},
              {"natural_frequency", tr.naturalFrequency},
@@ -175,13 +202,14 @@ J iterationJson(const IterationReport& it) {
 
 nlohmann::ordered_json resultSummaryJson(const Scenario& sc, const IlpResult& r) {
     J j;
-    auto name = [&](int i) { return jointName(sc, i); };
+    // the limiting and worst "joint" of a window is an actuator (a rail's: its joint)
+    auto name = [&](int k) { return actuatorName(sc, k); };
     j["scene"] = sc.name;
     j["status"] = ilpStatusName(r.status);
     j["message"] = r.message;
     j["converged"] = r.status == IlpStatus::Converged;
     j["m_load_initial"] = r.initialCapacity.feasible ? J(r.initialCapacity.capacity) : J(nullptr);
-    j["limiting_joint_initial"] = name(r.initialCapacity.joint);
+    j["limiting_joint_initial"] = name(r.initialCapacity.actuator);
     j["limiting_time_initial"] =
         r.initialCapacity.node >= 0 ? J(r.initial.time(r.initialCapacity.node)) : J(nullptr);
     j["m_load"] = r.loadMass;
@@ -198,7 +226,7 @@ nlohmann::ordered_json resultSummaryJson(const Scenario& sc, const IlpResult& r)
                          {"worst_phase", ilpPhaseName(c.worstPhase)}};
     j["history"] = r.history;
     j["max_torque_violation_fine"] = finite(r.checks.maxTorqueViolationFine);
-    j["max_torque_violation_fine_joint"] = name(r.checks.fineJoint);
+    j["max_torque_violation_fine_joint"] = name(r.checks.fineActuator);
     j["max_torque_violation_fine_time"] = r.checks.fineTime;
     j["max_torque_violation_nodes"] = finite(r.checks.maxTorqueViolationNodes);
     j["transcription"] = transcriptionName(sc.solver.transcription);
@@ -206,8 +234,15 @@ nlohmann::ordered_json resultSummaryJson(const Scenario& sc, const IlpResult& r)
     j["torque_rate_weight"] = sc.solver.torqueRateWeight;
     j["defect"] = finite(r.checks.defect);
     j["torque_reversals"] = r.checks.torqueReversals;
-    j["torque_reversals_joint"] = name(r.checks.torqueReversalsJoint);
+    j["torque_reversals_joint"] = name(r.checks.torqueReversalsActuator);
     j["end_error"] = finite(r.endError);
+    j["base_kind"] = baseKindName(sc.model.base().kind);
+    j["nonholonomic_residual"] = sc.model.base().constraintCount() == 0
+                                     ? J(nullptr)
+                                     : J{{"nodes", finite(r.checks.noSlip.nodes)},
+                                         {"fine", finite(r.checks.noSlip.fine)},
+                                         {"fine_time", r.checks.noSlip.fineTime},
+                                         {"unit", "m/s"}};
     j["rk4_tip_error"] = finite(r.checks.rk4TipError);
     j["checks_simulated"] = r.checks.simulated; // false: cancelled, fine grid/RK4/tracking null
     j["tracking"] = trackingJson(sc, r);

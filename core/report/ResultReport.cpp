@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <numbers>
 
 namespace maxload {
 
@@ -90,9 +91,9 @@ ReportSection helped(const char* help, ReportSection s) {
     return s;
 }
 
-const std::string& jointName(const Scenario& sc, int i) {
-    static const std::string unknown = "?";
-    return i >= 0 && i < sc.model.dof() ? sc.model.joint(i).name : unknown;
+/// Actuator k's name (a rail's actuators are its joints), "?" for none.
+std::string actuatorName(const Scenario& sc, int k) {
+    return k >= 0 && k < sc.model.actuators().count() ? sc.model.actuatorName(k) : "?";
 }
 
 ReportSection initialSingularityWarning(const IlpResult& r) {
@@ -182,8 +183,20 @@ ReportSection checks(const Scenario& sc, const IlpResult& r) {
         {formatted("%s defect %.2e; torque reversals (changes of more than 5 %% of K1 that change "
                    "sign): %d",
                    transcriptionName(ch.transcription), ch.defect, ch.torqueReversals) +
-         (ch.torqueReversals > 0 ? " (" + jointName(sc, ch.torqueReversalsJoint) + ")" : "") +
+         (ch.torqueReversals > 0 ? " (" + actuatorName(sc, ch.torqueReversalsActuator) + ")" : "") +
          ";"});
+    if (sc.model.base().kind == BaseKind::DifferentialDrive) {
+        const DifferentialDrive& w = sc.model.base().drive;
+        const Trajectory& t = r.optimal;
+        const double turn = t.q(w.phi, t.points) - t.q(w.phi, 0);
+        const double drove =
+            std::hypot(t.q(w.x, t.points) - t.q(w.x, 0), t.q(w.y, t.points) - t.q(w.y, 0));
+        s.lines.push_back({formatted("no-slip residual |J_c qd| %.2e m/s at the nodes, %.2e on the "
+                                     "%dx grid (t = %.4g s); the base turns by %.1f deg and its "
+                                     "reference point moves %.3f m",
+                                     ch.noSlip.nodes, ch.noSlip.fine, ch.refine, ch.noSlip.fineTime,
+                                     turn * 180 / std::numbers::pi, drove)});
+    }
     if (!ch.simulated) {
         s.lines.push_back({"the finer grid, the RK4 and the closed-loop check: not run (the solve "
                            "was cancelled)"});
@@ -223,9 +236,9 @@ ReportSection constraintFamilies(const IlpResult& r) {
 /// The closed-loop verdict: what a controller makes of the plan (checks/Tracking.h).
 ReportSection tracking(const Scenario& sc, const TrackingReport& t) {
     std::string clipped = "no torque clipped";
-    if (t.saturatedJoint >= 0 && t.saturatedFraction > 0)
+    if (t.saturatedActuator >= 0 && t.saturatedFraction > 0)
         clipped = formatted("%.1f %% of the time", 100 * t.saturatedFraction) + " clipped (" +
-                  jointName(sc, t.saturatedJoint) + ")";
+                  actuatorName(sc, t.saturatedActuator) + ")";
     ReportSection s{formatted("closed loop (computed-torque PD, %g rad/s, zeta %g, motors' full "
                               "windows)",
                               t.naturalFrequency, t.damping),

@@ -123,7 +123,9 @@ Joint readJoint(Reader& rd, const Json& jj, const std::string& p, const std::vec
     }
     if (const Json* lim = rd.member(jj, p, "limits", false))
         readLimits(rd, *lim, child(p, "limits"), J);
-    if (const Json* mo = rd.member(jj, p, "motor", true))
+    // required of every joint but a wheeled base's pose joints (checkJointMotors, once the base
+    // is known)
+    if (const Json* mo = rd.member(jj, p, "motor", false))
         readMotor(rd, *mo, child(p, "motor"), J.motor);
     if (const Json* bo = rd.member(jj, p, "body", true)) readBody(rd, *bo, child(p, "body"), J);
     return J;

@@ -50,8 +50,8 @@ RedundancyFunction readRedundancyFunction(Reader& rd, const Json& rj, const std:
     return g;
 }
 
-std::vector<RedundancyFunction> readRedundancy(Reader& rd, const Json& doc,
-                                               const std::vector<Joint>& joints) {
+std::vector<RedundancyFunction>
+readRedundancy(Reader& rd, const Json& doc, const std::vector<Joint>& joints, int constraintRows) {
     std::vector<RedundancyFunction> red;
     if (const Json* ra = rd.member(doc, "", "redundancy", false)) {
         if (!ra->is_array())
@@ -63,12 +63,14 @@ std::vector<RedundancyFunction> readRedundancy(Reader& rd, const Json& doc,
                     red.push_back(readRedundancyFunction(rd, (*ra)[k], p, joints));
             }
     }
-    const size_t n = joints.size();
-    if (n > 0 && 3 + red.size() != n)
+    const size_t n = joints.size(), c = static_cast<size_t>(constraintRows);
+    if (n > 0 && 3 + red.size() + c != n)
         rd.error("/redundancy",
                  "the robot has " + std::to_string(n) + " joints but the tool point and " +
                      std::to_string(red.size()) + " redundancy function(s) fix " +
-                     std::to_string(3 + red.size()) + " coordinates: J_a (eq. 5) must be square");
+                     std::to_string(3 + red.size()) + " coordinates" +
+                     (c ? " and the wheels' no-slip row " + std::to_string(c) + " more" : "") +
+                     ": J_a (eq. 5) must be square");
 
     return red;
 }

@@ -35,7 +35,10 @@ LoadedScenario scenarioFromJson(const Json& doc) {
     std::vector<Joint> joints = readJoints(rd, doc);
     const ToolSpec tool = readTool(rd, doc, joints);
     std::optional<BaseDescription> base = readBase(rd, doc, joints);
-    std::vector<RedundancyFunction> red = readRedundancy(rd, doc, joints);
+    checkJointMotors(rd, doc, joints, base);
+    std::vector<RedundancyFunction> red =
+        readRedundancy(rd, doc, joints, base ? base->constraintCount() : 0);
+    checkPrescribedJoints(rd, joints, red, base);
     readTask(rd, doc, joints, red, sc.task);
     readSolver(rd, doc, sc.solver);
     readChecks(rd, doc, sc.tracking);

@@ -19,11 +19,21 @@ struct ToolSpec {
 /// /base, if the scene has one (ReadBase.cpp); none: the tree implies the base.
 std::optional<BaseDescription> readBase(Reader& rd, const Json& doc,
                                         const std::vector<Joint>& joints);
+/// A motor's K1 and K2 at `mp` (ReadJoints.cpp; a joint's, a wheel's).
+void readMotor(Reader& rd, const Json& mo, const std::string& mp, TorqueSpeedLimits& motor);
+/// Every joint has its /joints/i/motor but a differential drive's pose joints, which have none
+/// (ReadBase.cpp).
+void checkJointMotors(Reader& rd, const Json& doc, const std::vector<Joint>& joints,
+                      const std::optional<BaseDescription>& base);
+/// A redundancy function prescribes no pose joint of a differential drive (ReadBase.cpp).
+void checkPrescribedJoints(Reader& rd, const std::vector<Joint>& joints,
+                           const std::vector<RedundancyFunction>& red,
+                           const std::optional<BaseDescription>& base);
 /// /tool (ReadJoints.cpp).
 ToolSpec readTool(Reader& rd, const Json& doc, const std::vector<Joint>& joints);
-/// /redundancy (ReadTask.cpp).
-std::vector<RedundancyFunction> readRedundancy(Reader& rd, const Json& doc,
-                                               const std::vector<Joint>& joints);
+/// /redundancy (ReadTask.cpp): with the base's c rows of J_c, 3 + r + c = n (J_a square).
+std::vector<RedundancyFunction>
+readRedundancy(Reader& rd, const Json& doc, const std::vector<Joint>& joints, int constraintRows);
 /// /task (ReadTask.cpp).
 void readTask(Reader& rd, const Json& doc, const std::vector<Joint>& joints,
               const std::vector<RedundancyFunction>& red, Task& T);

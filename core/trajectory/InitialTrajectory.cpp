@@ -1,5 +1,6 @@
 #include "trajectory/InitialTrajectory.h"
 
+#include "dynamics/ConstrainedDynamics.h"
 #include "dynamics/Dynamics.h"
 #include "kinematics/Kinematics.h"
 #include "support/Format.h"
@@ -10,8 +11,6 @@
 #include <sstream>
 
 namespace maxload {
-
-namespace {} // namespace
 
 SingularityReport singularityReport(const Scenario& sc, const Trajectory& t) {
     SingularityReport r;
@@ -129,6 +128,73 @@ void checkFreeJointsMoveMass(const RobotModel& model, const VecX& q) {
                                     " moves no mass or inertia along its axis: the mass "
                                     "matrix M is singular (eq. 11)");
 }
+bool wheeled(const RobotModel& model) {
+    return model.base().kind == BaseKind::DifferentialDrive;
+}
+
+/// Node j of the initial path: on the start's branch of J_a (det(J_a) of det0's sign, away from
+/// zero) and inside the joint limits.
+void checkPathNode(const Scenario& sc, const VecX& q, double det0, int j, double time) {
+    const bool goal = j == sc.task.points;
+    const double det = augmentedJacobianDeterminant(sc.model, q);
+    if (det * det0 <= 0.0 || std::fabs(det) < kSingularDet)
+        throw ScenarioError(
+            goal ? "/task/goal" : "/task",
+            std::string(goal ? "the goal" : "the initial path") +
+                " passes through a singularity of J_a (det(J_a) = " + numberText(det, 4) +
+                " at t = " + numberText(time, 4) + " s, " + numberText(det0, 4) + " at the start)");
+    checkLimits(sc, q, goal ? "/task/goal" : "/task",
+                goal ? "the goal point" : "the initial path at t = " + numberText(time, 4) + " s");
+}
+
+/// A rail or a fixed base: the straight line on the time law, each node's IK from the previous
+/// node's pose, qd and qdd by eqs. (8)-(9).
+NodeMotion nodeWisePath(const Scenario& sc, const IkResult& ik, double det0, const Trajectory& t) {
+    const RobotModel& model = sc.model;
+    const Task& task = sc.task;
+    const int n = model.dof(), m = task.points, r = static_cast<int>(model.redundancy().size());
+    NodeMotion mo{MatX(n, m + 1), MatX(n, m + 1), MatX(n, m + 1)};
+    VecX prev = ik.q;
+    for (int j = 0; j <= m; ++j) {
+        const TaskReference ref = taskReference(task, r, double(j) / m);
+        IkResult ikj = j == 0 ? ik : inverseKinematics(model, ref.x, ref.xz, prev);
+        if (!ikj.converged) {
+            if (j == m)
+                throw ScenarioError("/task/goal",
+                                    "out of reach along the branch of the start: " + ikj.message);
+            throw ScenarioError("/task", "the straight path leaves the workspace at t = " +
+                                             numberText(t.time(j), 4) + " s: " + ikj.message);
+        }
+        checkPathNode(sc, ikj.q, det0, j, t.time(j));
+        mo.q.col(j) = ikj.q;
+        mo.qd.col(j) = resolvedRates(model, ikj.q, ref.xd, ref.xzd);
+        mo.qdd.col(j) = resolvedAccelerations(model, ikj.q, mo.qd.col(j), ref.xdd, ref.xzdd);
+        prev = ikj.q;
+    }
+    return mo;
+}
+
+/// A differential drive: the resolved rates integrated from the start (the pose the wheels
+/// reach; no node-wise IK can respect the no-slip constraint), each node checked as the
+/// node-wise path's are, and the tool at the goal at the end.
+NodeMotion integratedPath(const Scenario& sc, const VecX& q0, double det0, const Trajectory& t) {
+    NodeMotion mo = resolvedRateMotion(sc, q0);
+    const int m = sc.task.points;
+    for (int j = 0; j <= m; ++j) {
+        if (!mo.q.col(j).allFinite())
+            throw ScenarioError("/task", "the resolved rates of the wheeled base diverge at t = " +
+                                             numberText(t.time(j), 4) + " s");
+        checkPathNode(sc, mo.q.col(j), det0, j, t.time(j));
+    }
+    // the integration feeds the task error back; what is left at the goal is its tolerance
+    constexpr double kGoalTolerance = 1e-6; // m
+    const double miss = (toolPosition(sc.model, mo.q.col(m)) - sc.task.goal).norm();
+    if (!(miss <= kGoalTolerance))
+        throw ScenarioError("/task/goal",
+                            "the wheeled base's resolved-rate motion ends " + numberText(miss, 4) +
+                                " m from the goal: the goal is not reachable along the line");
+    return mo;
+}
 } // namespace
 
 InitialOutcome tryInitialTrajectory(const Scenario& sc) {
@@ -146,56 +212,24 @@ InitialOutcome tryInitialTrajectory(const Scenario& sc) {
 Trajectory initialTrajectory(const Scenario& sc, double loadMass) {
     const RobotModel& model = sc.model;
     const Task& task = sc.task;
-    const int n = model.dof(), m = task.points;
-    const double T = task.duration;
     const int r = static_cast<int>(model.redundancy().size());
 
     Trajectory t;
-    t.duration = T;
-    t.points = m;
+    t.duration = task.duration;
+    t.points = task.points;
     t.loadMass = loadMass;
     t.transcription = sc.solver.transcription;
-    t.q.resize(n, m + 1);
-    t.qd.resize(n, m + 1);
-    t.qdd.resize(n, m + 1);
 
     VecX xz, xzd, xzdd;
     redundancyAt(task, r, 0, xz, xzd, xzdd);
     double det0 = 0.0;
     const IkResult ik = startPose(sc, xz, det0);
-    checkGoalPose(sc, ik.q);
+    if (!wheeled(model)) checkGoalPose(sc, ik.q); // a wheeled goal pose is where the wheels go
     checkFreeJointsMoveMass(model, ik.q);
 
-    // The straight line on the time law, each node's IK from the previous node's pose.
-    const Vec3 dx = task.goal - task.start;
-    VecX prev = ik.q;
-    for (int j = 0; j <= m; ++j) {
-        const TimeLawValue s = evaluateTimeLaw(task.timeLaw, double(j) / m);
-        redundancyAt(task, r, j, xz, xzd, xzdd);
-        const Vec3 target = task.start + dx * s.s;
-        IkResult ikj = j == 0 ? ik : inverseKinematics(model, target, xz, prev);
-        if (!ikj.converged) {
-            if (j == m)
-                throw ScenarioError("/task/goal",
-                                    "out of reach along the branch of the start: " + ikj.message);
-            throw ScenarioError("/task", "the straight path leaves the workspace at t = " +
-                                             numberText(t.time(j), 4) + " s: " + ikj.message);
-        }
-        const double det = augmentedJacobianDeterminant(model, ikj.q);
-        if (det * det0 <= 0.0 || std::fabs(det) < kSingularDet)
-            throw ScenarioError(j == m ? "/task/goal" : "/task",
-                                std::string(j == m ? "the goal" : "the initial path") +
-                                    " passes through a singularity of J_a (det(J_a) = " +
-                                    numberText(det, 4) + " at t = " + numberText(t.time(j), 4) +
-                                    " s, " + numberText(det0, 4) + " at the start)");
-        checkLimits(sc, ikj.q, j == m ? "/task/goal" : "/task",
-                    j == m ? "the goal point"
-                           : "the initial path at t = " + numberText(t.time(j), 4) + " s");
-        t.q.col(j) = ikj.q;
-        t.qd.col(j) = resolvedRates(model, ikj.q, dx * s.ds / T, xzd);
-        t.qdd.col(j) = resolvedAccelerations(model, ikj.q, t.qd.col(j), dx * s.dds / (T * T), xzdd);
-        prev = ikj.q;
-    }
+    const NodeMotion mo =
+        wheeled(model) ? integratedPath(sc, ik.q, det0, t) : nodeWisePath(sc, ik, det0, t);
+    t.q = mo.q, t.qd = mo.qd, t.qdd = mo.qdd;
     t.tau = trajectoryTorques(sc, t, loadMass);
     return t;
 }
@@ -233,75 +267,88 @@ NodeMotion resolvedRateMotion(const Scenario& sc, const VecX& q0, int substeps) 
 }
 
 MatX trajectoryTorques(const Scenario& sc, const Trajectory& t, double loadMass) {
-    MatX tau(sc.model.dof(), controlCount(t.transcription, t.points));
+    MatX tau(sc.model.actuators().count(), controlCount(t.transcription, t.points));
     for (int j = 0; j < tau.cols(); ++j)
-        tau.col(j) = inverseDynamics(sc.model, t.q.col(j), t.qd.col(j), t.qdd.col(j), loadMass);
+        tau.col(j) = actuatorTorques(sc.model, t.q.col(j), t.qd.col(j), t.qdd.col(j), loadMass);
     return tau;
 }
 
-FixedPathCapacity fixedPathCapacity(const Scenario& sc, const Trajectory& t) {
-    FixedPathCapacity c;
-    double lo = 0.0, hi = sc.task.maxLoad;
-    int hiJoint = -1, hiNode = -1;
+namespace {
+/// The tightest load bound of the windows at the nodes, and the worst violation at m_L = 0.
+struct CapacityScan {
+    double lo = 0.0, hi = kInf;
+    int hiActuator = -1, hiNode = -1;
     bool hiUpper = true;
-    double worst = 0.0;
-    int worstJoint = -1, worstNode = -1;
-    const auto joints = limitedJoints(sc);
-    bool locked = false; // a window violated at m_L = 0 that the load does not change
-    // every node, the last too (at rest at the goal, still decelerating per eq. 9)
+    double worst = 0.0; ///< at m_L = 0
+    int worstActuator = -1, worstNode = -1;
+    double worstTorque = 0.0;
+    bool locked = false; ///< a window violated at m_L = 0 that the load does not change
+};
+
+/// tmin <= tau0 + m_L tauL <= tmax for every limited actuator at every node, the last too (at
+/// rest at the goal, still decelerating per eq. 9).
+CapacityScan scanWindows(const Scenario& sc, const Trajectory& t) {
+    CapacityScan c;
+    c.hi = sc.task.maxLoad;
+    const auto actuators = limitedActuators(sc);
     for (int j = 0; j <= t.points; ++j) {
-        const VecX tau0 = inverseDynamics(sc.model, t.q.col(j), t.qd.col(j), t.qdd.col(j), 0.0);
-        const VecX tauL = loadTorque(sc.model, t.q.col(j), t.qd.col(j), t.qdd.col(j));
-        for (int i : joints) {
-            const TorqueWindow w = planWindow(sc, i, t.qd(i, j));
-            const double tmin = w.lower, tmax = w.upper;
-            const double viol = std::max(tau0(i) - tmax, tmin - tau0(i));
-            if (viol > worst) worst = viol, worstJoint = i, worstNode = j;
-            // tmin <= tau0 + m tauL <= tmax
-            if (std::fabs(tauL(i)) < 1e-14) {
-                locked = locked || viol > 0.0;
+        const VecX q = t.q.col(j), qd = t.qd.col(j), qdd = t.qdd.col(j);
+        const VecX tau0 = actuatorTorques(sc.model, q, qd, qdd, 0.0);
+        const VecX tauL = actuatorLoadTorques(sc.model, q, qd, qdd);
+        const VecX speed = actuatorSpeeds(sc.model, q, qd);
+        for (int k : actuators) {
+            const TorqueWindow w = planWindow(sc, k, speed(k));
+            const double viol = w.excess(tau0(k));
+            if (viol > c.worst)
+                c.worst = viol, c.worstActuator = k, c.worstNode = j, c.worstTorque = tau0(k);
+            if (std::fabs(tauL(k)) < 1e-14) {
+                c.locked = c.locked || viol > 0.0;
                 continue;
             }
-            const double a = (tmax - tau0(i)) / tauL(i), b = (tmin - tau0(i)) / tauL(i);
-            const double up = tauL(i) > 0 ? a : b, low = tauL(i) > 0 ? b : a;
-            if (up < hi) hi = up, hiJoint = i, hiNode = j, hiUpper = tauL(i) > 0;
-            lo = std::max(lo, low);
+            const double a = (w.upper - tau0(k)) / tauL(k), b = (w.lower - tau0(k)) / tauL(k);
+            const double up = tauL(k) > 0 ? a : b, low = tauL(k) > 0 ? b : a;
+            if (up < c.hi) c.hi = up, c.hiActuator = k, c.hiNode = j, c.hiUpper = tauL(k) > 0;
+            c.lo = std::max(c.lo, low);
         }
     }
-    if (worst > 0.0 && worstJoint >= 0 && (hi < lo || hi < 0 || locked)) {
+    return c;
+}
+} // namespace
+
+FixedPathCapacity fixedPathCapacity(const Scenario& sc, const Trajectory& t) {
+    FixedPathCapacity c;
+    const RobotModel& model = sc.model;
+    const CapacityScan s = scanWindows(sc, t);
+    if (s.worst > 0.0 && s.worstActuator >= 0 && (s.hi < s.lo || s.hi < 0 || s.locked)) {
         c.feasible = false;
-        c.joint = worstJoint;
-        c.node = worstNode;
-        c.violationAtZero = worst;
-        const std::string unit =
-            sc.model.joint(worstJoint).type == JointType::Revolute ? " N·m" : " N";
-        c.message =
-            "the initial trajectory is infeasible even at m_L = 0: " +
-            sc.model.joint(worstJoint).name + " needs " +
-            numberText(std::fabs(inverseDynamics(sc.model, t.q.col(worstNode), t.qd.col(worstNode),
-                                                 t.qdd.col(worstNode), 0.0)(worstJoint)),
-                       4) +
-            unit + " at t = " + numberText(t.time(worstNode), 4) +
-            " s, beyond its motor's window by " + numberText(worst, 4) + unit;
+        c.actuator = s.worstActuator;
+        c.node = s.worstNode;
+        c.violationAtZero = s.worst;
+        const std::string unit = std::string(" ") + model.actuatorUnit(s.worstActuator);
+        c.message = "the initial trajectory is infeasible even at m_L = 0: " +
+                    model.actuatorName(s.worstActuator) + " needs " +
+                    numberText(std::fabs(s.worstTorque), 4) + unit +
+                    " at t = " + numberText(t.time(s.worstNode), 4) +
+                    " s, beyond its motor's window by " + numberText(s.worst, 4) + unit;
         return c;
     }
-    if (hi < lo) {
+    if (s.hi < s.lo) {
         c.feasible = false;
-        c.joint = hiJoint;
-        c.node = hiNode;
+        c.actuator = s.hiActuator;
+        c.node = s.hiNode;
         c.message = "no load satisfies every torque window on the initial trajectory";
         return c;
     }
     c.feasible = true;
-    c.capacity = hi;
-    c.joint = hiJoint;
-    c.node = hiNode;
-    c.upperBound = hiUpper;
-    c.loadCap = hiJoint < 0;
+    c.capacity = s.hi;
+    c.actuator = s.hiActuator;
+    c.node = s.hiNode;
+    c.upperBound = s.hiUpper;
+    c.loadCap = s.hiActuator < 0;
     c.message = c.loadCap ? "bounded by the task's max_load"
-                          : sc.model.joint(hiJoint).name + " reaches its " +
-                                (hiUpper ? "upper" : "lower") +
-                                " torque limit at t = " + numberText(t.time(hiNode), 4) + " s";
+                          : model.actuatorName(s.hiActuator) + " reaches its " +
+                                (s.hiUpper ? "upper" : "lower") +
+                                " torque limit at t = " + numberText(t.time(s.hiNode), 4) + " s";
     return c;
 }
 

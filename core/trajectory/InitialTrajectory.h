@@ -49,7 +49,8 @@ struct InitialOutcome {
 };
 InitialOutcome tryInitialTrajectory(const Scenario& sc);
 
-/// Torques of every joint along q, qd, qdd at load m, at the transcription's control nodes.
+/// The actuators' torques (RobotModel::actuators(); a rail's: every joint's) along q, qd, qdd
+/// at load m, at the transcription's control nodes.
 MatX trajectoryTorques(const Scenario& sc, const Trajectory& t, double loadMass);
 
 /// The largest m_L a fixed trajectory can carry: tau is affine in m_L, so each torque bound at
@@ -57,7 +58,7 @@ MatX trajectoryTorques(const Scenario& sc, const Trajectory& t, double loadMass)
 struct FixedPathCapacity {
     bool feasible = false;
     double capacity = 0.0; ///< kg (0 if infeasible)
-    int joint = -1;        ///< joint that limits it (or that is violated at m_L = 0)
+    int actuator = -1;     ///< the actuator that limits it (or that is violated at m_L = 0)
     int node = -1;
     bool upperBound = true;       ///< the limiting side of the window: tau_max or tau_min
     bool loadCap = false;         ///< the task's max_load bounds it, not a motor

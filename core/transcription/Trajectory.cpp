@@ -1,7 +1,12 @@
 #include "transcription/Trajectory.h"
 
+#include "dynamics/ConstrainedDynamics.h"
+#include "kinematics/Kinematics.h"
+#include "transcription/Transcription.h"
+
 #include <algorithm>
 #include <cmath>
+#include <tuple>
 
 namespace maxload {
 
@@ -40,6 +45,59 @@ Trajectory smoothedNodes(const Trajectory& t) {
     s.qd.col(m) = (t.q.col(m) - t.q.col(m - 1)) / (2 * h);
     s.qdd.col(m) = (t.q.col(m - 1) - t.q.col(m)) / (h * h);
     return s;
+}
+
+namespace {
+/// The velocity coordinates' defect rows: nu and nu' of every node (a rail's: qd and qdd).
+std::pair<MatX, MatX> velocityCoordinates(const RobotModel& model, const Trajectory& t) {
+    const int na = model.actuators().count();
+    MatX nu(na, t.points + 1), nuDot(na, t.points + 1);
+    for (int j = 0; j <= t.points; ++j) {
+        nu.col(j) = actuatorSpeeds(model, t.q.col(j), t.qd.col(j));
+        nuDot.col(j) = actuatorAccelerations(model, t.q.col(j), t.qd.col(j), t.qdd.col(j));
+    }
+    return {nu, nuDot};
+}
+} // namespace
+
+double trajectoryDefect(const RobotModel& model, const Trajectory& t) {
+    if (model.base().kind != BaseKind::DifferentialDrive) return trajectoryDefect(t);
+    Trajectory v = t; // q against qd, and nu against nu'
+    std::tie(v.qd, v.qdd) = velocityCoordinates(model, t);
+    const double h = t.h();
+    const bool euler = t.transcription == Transcription::Euler;
+    double d = 0.0;
+    for (int j = 0; j < t.points; ++j) {
+        const VecX rates =
+            euler ? VecX(h * t.qd.col(j)) : VecX(0.5 * h * (t.qd.col(j) + t.qd.col(j + 1)));
+        d = std::max(d, (t.q.col(j + 1) - t.q.col(j) - rates).cwiseAbs().maxCoeff());
+        const VecX acc =
+            euler ? VecX(h * v.qdd.col(j)) : VecX(0.5 * h * (v.qdd.col(j) + v.qdd.col(j + 1)));
+        d = std::max(d, (v.qd.col(j + 1) - v.qd.col(j) - acc).cwiseAbs().maxCoeff());
+    }
+    return d;
+}
+
+NonholonomicResidual nonholonomicResidual(const RobotModel& model, const Trajectory& t,
+                                          int refine) {
+    NonholonomicResidual r;
+    if (model.base().constraintCount() == 0) return r;
+    auto residual = [&](const VecX& q, const VecX& qd) {
+        return (nonholonomicJacobian(model, q) * qd).cwiseAbs().maxCoeff();
+    };
+    for (int j = 0; j <= t.points; ++j)
+        r.nodes = std::max(r.nodes, residual(t.q.col(j), t.qd.col(j)));
+    // the rates of the interpolated positions: what a base that follows them must roll at
+    const bool euler = t.transcription == Transcription::Euler;
+    for (int j = 0; j < t.points; ++j)
+        for (int k = 0; k <= refine; ++k) {
+            const double s = double(k) / refine;
+            const VecX qd =
+                euler ? VecX(t.qd.col(j)) : VecX((1 - s) * t.qd.col(j) + s * t.qd.col(j + 1));
+            const double v = residual(positionAt(t, j, s), qd);
+            if (v > r.fine) r.fine = v, r.fineTime = t.time(j) + s * t.h();
+        }
+    return r;
 }
 
 double trajectoryDefect(const Trajectory& t) {

@@ -26,6 +26,21 @@ struct Trajectory {
 /// |q(j+1) - q(j) - h qd(j)| and |qd(j+1) - qd(j) - h qdd(j)| (euler), or the same with the
 /// trapezoid's h/2 (y'(j) + y'(j+1)).
 double trajectoryDefect(const Trajectory& t);
+/// The same in the state's own coordinates: a differential drive's velocity rows are those of
+/// its velocity coordinates nu = B^T qd (the wheels' speeds, the joints' rates), against
+/// nu' = B^T qdd + Bdot^T qd, as the transcription integrates them; a rail's are qd's.
+double trajectoryDefect(const RobotModel& model, const Trajectory& t);
+/// The no-slip residual of a differential drive, max |J_c(q) qd| (m/s): at the nodes, and on
+/// a grid `refine` times finer of the transcription's interpolant of the positions
+/// (positionAt) with its own time derivative (trapezoidal: qd linear between the nodes; euler:
+/// held), the rolling a base that follows the interpolated poses needs; 0 for a rail or a
+/// fixed base.
+struct NonholonomicResidual {
+    double nodes = 0.0, fine = 0.0;
+    double fineTime = 0.0; ///< s
+};
+NonholonomicResidual nonholonomicResidual(const RobotModel& model, const Trajectory& t,
+                                          int refine = 20);
 
 /// How the nodes' qd and qdd relate to q: samples of a smooth motion (the initial trajectory or
 /// a trapezoidal result), or explicit Euler's forward differences (an euler ILP result), which

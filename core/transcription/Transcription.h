@@ -73,6 +73,7 @@ public:
     TranscribedDynamics(const Scenario& sc, const StateSpaceDynamics& dyn);
 
     Transcription kind() const { return kind_; }
+    const StateSpaceDynamics& dynamics() const { return dyn_; }
     int intervals() const { return m_; }
     int controls() const { return controlCount(kind_, m_); }
     double h() const { return h_; }
