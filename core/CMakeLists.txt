@@ -34,6 +34,7 @@ add_library(maxload_core STATIC
     constraints/TorqueWindows.cpp
     constraints/ClearanceRows.cpp
     constraints/JointLimits.cpp
+    constraints/NoSlipRows.cpp
     constraints/EndState.cpp
     ilp/IlpSolver.cpp
     report/Export.cpp

@@ -699,4 +699,53 @@ MAXLOAD_DATA_TEST(checkLpsAgreesWithClp, CheckLpsAgreesWithClpRow, (checkLpsAgre
           j["lp_fallbacks"].get<int>(), j["lp_certificate_failures"].get<int>());
 }
 
+// The wheeled scene as a user runs it: converged, executable, the base turning by more than
+// 30 degrees; its CSV has the pose joints' q/qd/qdd (no torque: they have no motor) and the
+// wheels' speed, torque and window; its JSON the no-slip residual.
+MAXLOAD_TEST(diffDriveSolves) {
+    const std::string dir = std::filesystem::temp_directory_path().string();
+    const std::string csv = dir + "/maxload-diffdrive.csv", json = dir + "/maxload-diffdrive.json";
+    const Run r = runCli({"solve", scenePath("puma_diffdrive.json"), "--csv", csv, "--json", json});
+    COMPARE(r.exitCode, 0);
+    VERIFY2(contains(r.out, "verdict: converged; executable"), r.out);
+    VERIFY2(contains(r.out, "the base turns by 36.5 deg"), r.out);
+    const Csv c = readCsv(csv);
+    for (const char* col : {"q_x_b", "qd_phi_b", "qdd_y_b", "omega_wheel_left", "tau_wheel_left",
+                            "tau_min_wheel_right", "tau_max_wheel_right", "tau_theta1"})
+        VERIFY2(c.col(col) >= 0, col);
+    VERIFY(c.col("tau_x_b") < 0 && c.col("tau_phi_b") < 0);
+    const size_t m = 60;
+    COMPARE(c.rows.size(), m + 1);
+    const double turn = c.at(m, "q_phi_b") - c.at(0, "q_phi_b");
+    VERIFY2(turn >= 30 * std::numbers::pi / 180, str(turn));
+    for (size_t j = 0; j <= m; ++j) { // the wheels within their motors' windows, at rest at T
+        const double tau = c.at(j, "tau_wheel_left");
+        VERIFY(tau <= c.at(j, "tau_max_wheel_left") + 1e-9 &&
+               tau >= c.at(j, "tau_min_wheel_left") - 1e-9);
+    }
+    VERIFY(std::fabs(c.at(m, "omega_wheel_right")) < 1e-12); // at rest (the end state)
+    const JsonObject j = readJson(json);
+    COMPARE(j["base_kind"].get<std::string>(), std::string("differential_drive"));
+    VERIFY(j["nonholonomic_residual"]["nodes"].get<double>() <= 1e-9);
+    VERIFY(j["nonholonomic_residual"]["fine"].get<double>() <= 1e-4);
+    VERIFY(j["tracking"]["executable"].get<bool>());
+    std::filesystem::remove(csv), std::filesystem::remove(json);
+}
+
+// A wheeled base's bad values are refused at their pointers before any LP, exit 2.
+MAXLOAD_TEST(diffDriveBadInputExitsTwo) {
+    const std::pair<const char*, const char*> bad[] = {
+        {"base.wheel_radius=0", "/base/wheel_radius: must be > 0 (got 0 m)"},
+        {"base.track_width=0", "/base/track_width: must be > 0 (got 0 m)"},
+        {"base.casters=[[-0.25,0.3]]", "/base/casters: the casters and the two wheels' contacts "
+                                       "leave no support polygon"},
+    };
+    for (const auto& [set, message] : bad) {
+        const Run r = runCli({"solve", scenePath("puma_diffdrive.json"), "--set", set});
+        COMPARE(r.exitCode, 2);
+        VERIFY2(contains(r.err, message), r.err);
+        VERIFY(!contains(r.out, "LP  phase"));
+    }
+}
+
 MAXLOAD_TEST_MAIN("TstCli")

@@ -748,4 +748,66 @@ MAXLOAD_TEST(baseSection) {
     VERIFY2(e && namesIssue(*e, "/base/joints/0", "rides on 'theta0'"), e ? e->what() : "accepted");
 }
 
+// A differential drive (scenes/puma_diffdrive.json): its wheels, motors and casters are read;
+// each bad value is refused at its pointer.
+MAXLOAD_TEST(differentialDriveSection) {
+    std::ifstream in(scenePath("puma_diffdrive.json"));
+    const Json good = Json::parse(in);
+    const Scenario sc = scenarioFromJson(good).scenario;
+    const BaseDescription& b = sc.model.base();
+    VERIFY(b.kind == BaseKind::DifferentialDrive);
+    COMPARE(b.joints, (std::vector<int>{0, 1, 2}));
+    COMPARE(b.drive.wheelRadius, 0.1);
+    COMPARE(b.drive.trackWidth, 0.5);
+    COMPARE(b.drive.axleOffset, 0.25);
+    COMPARE(b.drive.leftMotor.K1, 20.0);
+    COMPARE(b.drive.rightMotor.K2, 0.5);
+    COMPARE(b.drive.casters.size(), size_t(1));
+    COMPARE(b.drive.slipTolerance, 5e-5);
+    COMPARE(sc.model.actuators().count(), 5);
+    // the support polygon: the two wheels' contacts and the caster
+    const auto hull =
+        convexHull({b.drive.wheelContact(0), b.drive.wheelContact(1), b.drive.casters[0]});
+    COMPARE(hull.size(), size_t(3));
+    VERIFY(std::fabs(polygonArea(hull) - 0.5 * 0.5 * 0.7) < 1e-15);
+    const std::pair<const char*, std::pair<const char*, const char*>> bad[] = {
+        {"/base/wheel_radius=0", {"/base/wheel_radius", "must be > 0 (got 0 m)"}},
+        {"/base/track_width=0", {"/base/track_width", "must be > 0 (got 0 m)"}},
+        {"/base/wheel_radius=-0.1", {"/base/wheel_radius", "must be > 0"}},
+        {"/base/casters=[[-0.25, 0.1]]", {"/base/casters", "leave no support polygon"}},
+        {"/base/casters=[]", {"/base/casters", "non-empty array"}},
+        {"/base/casters=[[0.4]]", {"/base/casters/0", "must be [x, y]"}},
+        {"/base/wheel_inertia=-1", {"/base/wheel_inertia", "must be >= 0"}},
+        {"/base/wheel_motor/K1=0", {"/base/wheel_motor/K1", "must be > 0"}},
+        {"/base/slip_tolerance=0", {"/base/slip_tolerance", "must be > 0 m/s, or null"}},
+        {"/base/joints=[\"x_b\", \"y_b\"]", {"/base/joints", "three pose joints"}},
+        {"/base/joints=[\"y_b\", \"x_b\", \"phi_b\"]",
+         {"/base/joints/0", "must stand at the root"}},
+        {"/joints/1/axis=[1, 0, 0]", {"/base/joints/1", "must slide along world y"}},
+        {"/joints/2/origin=[0.1, 0, 0]", {"/base/joints/2", "zero origin"}},
+        {"/joints/2/motor={\"K1\": 5, \"K2\": 0}", {"/joints/2/motor", "has no motor"}},
+        {"/redundancy/1/prescribes=\"phi_b\"",
+         {"/redundancy/1/prescribes", "not x_b, y_b or phi_b"}},
+    };
+    for (const auto& [edit, expected] : bad) {
+        Json doc = good;
+        const std::string e = edit;
+        const auto eq = e.find('=');
+        doc[Json::json_pointer(e.substr(0, eq))] = Json::parse(e.substr(eq + 1));
+        const auto err = refusal(doc);
+        VERIFY2(err && namesIssue(*err, expected.first, expected.second),
+                str(edit, ": ", err ? err->what() : "accepted"));
+    }
+    // an arm joint without its motor: required as before
+    Json doc = good;
+    doc["joints"][4].erase("motor");
+    const auto err = refusal(doc);
+    VERIFY2(err && namesIssue(*err, "/joints/4/motor", "is missing"),
+            err ? err->what() : "accepted");
+    // null: no rows between the nodes
+    doc = good;
+    doc["base"]["slip_tolerance"] = nullptr;
+    COMPARE(scenarioFromJson(doc).scenario.model.base().drive.slipTolerance, 0.0);
+}
+
 MAXLOAD_TEST_MAIN("TstScene")

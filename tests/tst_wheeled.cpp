@@ -9,6 +9,7 @@
 #include "dynamics/ConstrainedDynamics.h"
 #include "dynamics/Dynamics.h"
 #include "dynamics/GroundReaction.h"
+#include "ilp/IlpSolver.h"
 #include "kinematics/FramePass.h"
 #include "kinematics/Kinematics.h"
 #include "lp/LinearizedProblem.h"
@@ -474,3 +475,116 @@ MAXLOAD_TEST(singularKinds) {
 }
 
 MAXLOAD_TEST_MAIN("TstWheeled")
+
+namespace {
+const Scenario& diffDrive() {
+    static const Scenario sc = loadScenarioFile(scenePath("puma_diffdrive.json")).scenario;
+    return sc;
+}
+const IlpResult& diffDriveResult() {
+    static const IlpResult r = IlpSolver(diffDrive()).solve();
+    return r;
+}
+} // namespace
+
+// scenes/puma_diffdrive.json: the ILP on the wheeled base converges to an executable result
+// that turns the base by more than 30 degrees, keeps the wheels from slipping at the nodes
+// (the state carries their speeds) and, with the rows between the nodes, on the 20x grid.
+MAXLOAD_TEST(diffDriveSceneSolves) {
+    const Scenario& sc = diffDrive();
+    const IlpResult& r = diffDriveResult();
+    COMPARE(r.status, IlpStatus::Converged);
+    VERIFY2(r.tracking.executable, str("deviation ", r.tracking.maxDeviation));
+    const DifferentialDrive& w = sc.model.base().drive;
+    const Trajectory& t = r.optimal;
+    const double turn = (t.q(w.phi, t.points) - t.q(w.phi, 0)) * 180 / std::numbers::pi;
+    infof("m_L %.6f kg (initial %.6f), turn %.2f deg, no slip %.2e m/s at the nodes, %.2e on "
+          "the 20x grid; closed loop within %.3g mm",
+          r.loadMass, r.initialCapacity.capacity, turn, r.checks.noSlip.nodes, r.checks.noSlip.fine,
+          1e3 * r.tracking.maxDeviation);
+    VERIFY2(turn >= 30.0, str("turn ", turn));
+    VERIFY(r.checks.noSlip.nodes <= 1e-9);
+    VERIFY2(r.checks.noSlip.fine <= 1e-4, str("fine ", r.checks.noSlip.fine));
+    VERIFY(r.loadMass > 2 * r.initialCapacity.capacity);
+    VERIFY2(r.checks.defect < 1e-9, str("defect ", r.checks.defect));
+    for (const FamilyCheck& c : r.constraints) VERIFY2(c.passed, c.family + " " + c.where);
+    // the wheels are controls: their torques stay in the plan's windows at every node, on
+    // their own speeds
+    COMPARE(t.tau.rows(), Eigen::Index(5));
+    for (int j = 0; j < t.tau.cols(); ++j) {
+        const VecX nu = actuatorSpeeds(sc.model, t.q.col(j), t.qd.col(j));
+        for (int k = 0; k < 2; ++k) VERIFY(planWindow(sc, k, nu(k)).excess(t.tau(k, j)) < 1e-9);
+        // and they are the reduced inverse dynamics of the nodes' motion
+        const VecX u = reducedInverseDynamics(
+            sc.model, t.q.col(j), nu,
+            actuatorAccelerations(sc.model, t.q.col(j), t.qd.col(j), t.qdd.col(j)), t.loadMass);
+        VERIFY2(relErr(u, VecX(t.tau.col(j))) < 1e-9, str("node ", j));
+    }
+}
+
+// The rows between the nodes are what keeps the interpolant from slipping: without them
+// (slip_tolerance null) the same task slips by more than 1e-3 m/s between the nodes, and
+// carries a little more.
+MAXLOAD_TEST(noSlipRowsMatter) {
+    Scenario sc = diffDrive();
+    DifferentialDrive w = sc.model.base().drive;
+    w.slipTolerance = 0.0;
+    BaseDescription b = sc.model.base();
+    b.drive = w;
+    sc.model = RobotModel(sc.model.joints(), sc.model.toolParent(), sc.model.toolPoint(),
+                          sc.model.gravity(), sc.model.redundancy(), b);
+    const IlpResult r = IlpSolver(sc).solve();
+    COMPARE(r.status, IlpStatus::Converged);
+    infof("without the rows: m_L %.6f kg, %.2e m/s between the nodes", r.loadMass,
+          r.checks.noSlip.fine);
+    VERIFY(r.checks.noSlip.nodes <= 1e-9);
+    VERIFY(r.checks.noSlip.fine > 1e-3);
+    VERIFY(r.loadMass > diffDriveResult().loadMass);
+}
+
+// The plan's wheel torques, fed open-loop to the form with multipliers (q, qd of every joint,
+// the ground's lateral force from J_c qdd + Jdot_c qd = 0), move the robot as the reduced form
+// the checks simulate does: the two agree along the plan's first 0.5 s to 1e-9.
+MAXLOAD_TEST(planUnderTheFormWithMultipliers) {
+    const Scenario& sc = diffDrive();
+    const Trajectory& t = diffDriveResult().optimal;
+    const RobotModel& model = sc.model;
+    const StateSpaceDynamics dyn(model);
+    const int n = model.dof(), steps = 200;
+    const double T = 0.5, h = T / steps;
+    // the prescribed joints move by their law; here every actuator's torque is the plan's
+    // (the prescribed joints' too), so both forms see the same inputs
+    auto u = [&](double time) { return VecX(sampleTrajectory(t, time).tau); };
+    VecX x(2 * n);
+    x << t.q.col(0), t.qd.col(0);
+    auto multipliers = [&](double time, const VecX& s) {
+        VecX d(2 * n);
+        d << s.tail(n),
+            constrainedForwardDynamics(model, s.head(n), s.tail(n), u(time), t.loadMass).qdd;
+        return d;
+    };
+    VecX y(n + model.actuators().count()); // q and nu: the reduced form
+    y << t.q.col(0), actuatorSpeeds(model, t.q.col(0), t.qd.col(0));
+    auto reduced = [&](double time, const VecX& s) {
+        const VecX q = s.head(n), nu = s.tail(s.size() - n);
+        VecX d(s.size());
+        d << admissibleBasis(model, q) * nu,
+            reducedForwardDynamics(model, q, nu, u(time), t.loadMass);
+        return d;
+    };
+    auto rk4 = [&](auto f, VecX& s, double time) {
+        const VecX k1 = f(time, s), k2 = f(time + h / 2, s + h / 2 * k1),
+                   k3 = f(time + h / 2, s + h / 2 * k2), k4 = f(time + h, s + h * k3);
+        s += h / 6 * (k1 + 2 * k2 + 2 * k3 + k4);
+    };
+    for (int k = 0; k < steps; ++k) rk4(multipliers, x, k * h), rk4(reduced, y, k * h);
+    const VecX qd = admissibleBasis(model, y.head(n)) * y.tail(y.size() - n);
+    const double dq = (x.head(n) - y.head(n)).cwiseAbs().maxCoeff();
+    const double dqd = (x.tail(n) - qd).cwiseAbs().maxCoeff();
+    const double slip = std::fabs((nonholonomicJacobian(model, x.head(n)) * x.tail(n))(0));
+    infof("after %.1f s: |q| differs by %.1e, |qd| by %.1e; the multipliers' motion slips by "
+          "%.1e m/s",
+          T, dq, dqd, slip);
+    VERIFY(dq < 1e-9 && dqd < 1e-9);
+    VERIFY(slip < 1e-9);
+}

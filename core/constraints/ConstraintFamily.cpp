@@ -3,6 +3,7 @@
 #include "constraints/ClearanceRows.h"
 #include "constraints/EndState.h"
 #include "constraints/JointLimits.h"
+#include "constraints/NoSlipRows.h"
 #include "constraints/TorqueWindows.h"
 #include "geometry/Clearance.h"
 
@@ -15,6 +16,7 @@ ConstraintFamilies constraintFamilies(const Scenario& sc, const StateSpaceDynami
     f.push_back(std::make_unique<TorqueWindows>(sc, tr));
     if (geometry && !geometry->empty())
         f.push_back(std::make_unique<ClearanceRows>(sc, dyn, tr, *geometry));
+    if (NoSlipRows::appliesTo(sc)) f.push_back(std::make_unique<NoSlipRows>(sc, dyn, tr));
     f.push_back(std::make_unique<JointLimits>(sc));
     f.push_back(std::make_unique<EndState>(sc, dyn, target));
     return f;

@@ -86,7 +86,8 @@ private:
 using ConstraintFamilies = std::vector<std::unique_ptr<ConstraintFamily>>;
 
 /// The scene's families in the order their rows enter the LP: the torque windows (eqs. 34-37),
-/// the clearance (with a "geometry" section that checks a pair), the joint limits (eq. 29) and
+/// the clearance (with a "geometry" section that checks a pair), a differential drive's no slip
+/// between the nodes (trapezoidal, constraints/NoSlipRows.h), the joint limits (eq. 29) and
 /// the end state (eqs. 32-33). `geometry` may be null; `target` is X_f (the goal at rest).
 /// The families keep references to their arguments, which must outlive them.
 ConstraintFamilies constraintFamilies(const Scenario& sc, const StateSpaceDynamics& dyn,

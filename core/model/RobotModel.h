@@ -88,6 +88,9 @@ struct DifferentialDrive {
     /// The passive casters' floor contacts in the chassis frame (x along the heading from the
     /// reference point, y to the left), m.
     std::vector<Eigen::Vector2d> casters;
+    /// The no-slip rows between the nodes hold |J_c q'| within this, m/s (<= 0: no rows;
+    /// constraints/NoSlipRows.h).
+    double slipTolerance = 5e-5;
     /// The wheels' floor contacts in the chassis frame: the axle midpoint (-d, 0) -/+ b/2 to the
     /// sides (left at +y).
     Eigen::Vector2d wheelContact(int side) const { ///< 0: left, 1: right

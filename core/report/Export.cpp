@@ -243,6 +243,14 @@ nlohmann::ordered_json resultSummaryJson(const Scenario& sc, const IlpResult& r)
                                          {"fine", finite(r.checks.noSlip.fine)},
                                          {"fine_time", r.checks.noSlip.fineTime},
                                          {"unit", "m/s"}};
+    j["base_motion"] = nullptr;
+    if (sc.model.base().kind == BaseKind::DifferentialDrive) {
+        const DifferentialDrive& w = sc.model.base().drive;
+        const Trajectory& t = r.optimal;
+        j["base_motion"] = {{"heading_change", t.q(w.phi, t.points) - t.q(w.phi, 0)},
+                            {"distance", std::hypot(t.q(w.x, t.points) - t.q(w.x, 0),
+                                                    t.q(w.y, t.points) - t.q(w.y, 0))}};
+    }
     j["rk4_tip_error"] = finite(r.checks.rk4TipError);
     j["checks_simulated"] = r.checks.simulated; // false: cancelled, fine grid/RK4/tracking null
     j["tracking"] = trackingJson(sc, r);

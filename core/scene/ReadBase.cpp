@@ -171,6 +171,17 @@ void readDrive(Reader& rd, const Json& bj, const std::string& p, DifferentialDri
         w.rightMotor = w.leftMotor;
     }
     readCasters(rd, bj, p, w);
+    // null: no rows between the nodes (the constraint still holds at the nodes)
+    if (const Json* st = rd.member(bj, p, "slip_tolerance", false); st && st->is_null()) {
+        w.slipTolerance = 0.0;
+    } else if (const auto tol = rd.number(bj, p, "slip_tolerance", w.slipTolerance)) {
+        if (!(*tol > 0))
+            rd.error(child(p, "slip_tolerance"),
+                     "must be > 0 m/s, or null for no rows between the nodes (got " +
+                         numberText(*tol, 10) + ")");
+        else if (rd.within(child(p, "slip_tolerance"), *tol, {1e-9, 10, " m/s"}))
+            w.slipTolerance = *tol;
+    }
 }
 } // namespace
 
@@ -187,7 +198,7 @@ std::optional<BaseDescription> readBase(Reader& rd, const Json& doc,
     if (base.kind == BaseKind::DifferentialDrive) {
         rd.checkKeys(*bj, p,
                      {"kind", "joints", "wheel_radius", "track_width", "axle_offset",
-                      "wheel_inertia", "wheel_motor", "casters"});
+                      "wheel_inertia", "wheel_motor", "casters", "slip_tolerance"});
         base.joints = readDriveJoints(rd, *bj, p, joints);
         if (base.joints.size() == 3)
             base.drive.x = base.joints[0], base.drive.y = base.joints[1],
