@@ -12,6 +12,7 @@ add_library(maxload_core STATIC
     scene/ReadSolver.cpp
     scene/ReadGeometry.cpp
     scene/ReadBase.cpp
+    scene/ReadStability.cpp
     kinematics/Kinematics.cpp
     dynamics/Dynamics.cpp
     dynamics/ConstrainedDynamics.cpp
@@ -35,6 +36,7 @@ add_library(maxload_core STATIC
     constraints/ClearanceRows.cpp
     constraints/JointLimits.cpp
     constraints/NoSlipRows.cpp
+    constraints/StabilityRows.cpp
     constraints/EndState.cpp
     ilp/IlpSolver.cpp
     report/Export.cpp

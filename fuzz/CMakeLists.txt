@@ -28,6 +28,7 @@ add_library(fuzz_scene_core STATIC
     ${CORE}/scene/ReadSolver.cpp
     ${CORE}/scene/ReadGeometry.cpp
     ${CORE}/scene/ReadBase.cpp
+    ${CORE}/scene/ReadStability.cpp
     ${CORE}/support/Format.cpp
 )
 target_include_directories(fuzz_scene_core PUBLIC ${CORE})

@@ -21,9 +21,19 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
     try {
         const Scenario sc = scenarioFromJson(parseSceneText(text)).scenario;
         const RobotModel& m = sc.model;
+        for (int k = 0; k < m.actuators().count(); ++k) { // a wheeled base's pose joints have none
+            const TorqueSpeedLimits& mo = m.actuatorMotor(k);
+            require(mo.K1 > 0 && std::isfinite(mo.K1) && std::isfinite(mo.K2) && mo.K2 >= 0);
+        }
+        if (m.base().kind == BaseKind::DifferentialDrive) {
+            const DifferentialDrive& w = m.base().drive;
+            require(w.wheelRadius > 0 && std::isfinite(w.wheelRadius));
+            require(w.trackWidth > 0 && std::isfinite(w.trackWidth));
+            require(std::isfinite(w.axleOffset) && w.wheelInertia >= 0 && !w.casters.empty());
+        }
+        require(std::isfinite(sc.stability.margin) && sc.stability.margin >= 0);
         for (int i = 0; i < m.dof(); ++i) {
             const Joint& J = m.joint(i);
-            require(J.motor.K1 > 0 && std::isfinite(J.motor.K1) && std::isfinite(J.motor.K2));
             require(J.body.mass > 0 && std::isfinite(J.body.mass));
             require(J.origin.allFinite() && J.body.com.allFinite() && J.body.inertia.allFinite());
             require(J.axis.allFinite() && std::fabs(J.axis.norm() - 1) < 1e-9);

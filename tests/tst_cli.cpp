@@ -746,6 +746,13 @@ MAXLOAD_TEST(diffDriveBadInputExitsTwo) {
         VERIFY2(contains(r.err, message), r.err);
         VERIFY(!contains(r.out, "LP  phase"));
     }
+    // casters behind the axle: the polygon does not hold the robot at rest (stability rows on)
+    const Run r = runCli({"solve", scenePath("puma_diffdrive_tipover.json"), "--set",
+                          "base.casters=[[-0.6,0.1],[-0.6,-0.1]]"});
+    COMPARE(r.exitCode, 2);
+    VERIFY2(contains(r.err, "/base/casters: the support polygon does not hold the robot at rest"),
+            r.err);
+    VERIFY(!contains(r.out, "LP  phase"));
 }
 
 MAXLOAD_TEST_MAIN("TstCli")

@@ -4,6 +4,7 @@
 #include "CoreTest.h"
 #include "TestSupport.h"
 
+#include "dynamics/GroundReaction.h"
 #include "ilp/IlpSolver.h"
 #include "kinematics/Kinematics.h"
 #include "scene/Expression.h"
@@ -748,6 +749,23 @@ MAXLOAD_TEST(baseSection) {
     VERIFY2(e && namesIssue(*e, "/base/joints/0", "rides on 'theta0'"), e ? e->what() : "accepted");
 }
 
+namespace {
+/// An edit "POINTER=JSON" of a document and the issue it must be refused with: its pointer and
+/// a part of its message.
+using RefusedEdit = std::pair<const char*, std::pair<const char*, const char*>>;
+template <size_t N> void expectRefusals(const Json& good, const RefusedEdit (&bad)[N]) {
+    for (const auto& [edit, expected] : bad) {
+        Json doc = good;
+        const std::string e = edit;
+        const auto eq = e.find('=');
+        doc[Json::json_pointer(e.substr(0, eq))] = Json::parse(e.substr(eq + 1));
+        const auto err = refusal(doc);
+        VERIFY2(err && namesIssue(*err, expected.first, expected.second),
+                str(edit, ": ", err ? err->what() : "accepted"));
+    }
+}
+} // namespace
+
 // A differential drive (scenes/puma_diffdrive.json): its wheels, motors and casters are read;
 // each bad value is refused at its pointer.
 MAXLOAD_TEST(differentialDriveSection) {
@@ -770,7 +788,7 @@ MAXLOAD_TEST(differentialDriveSection) {
         convexHull({b.drive.wheelContact(0), b.drive.wheelContact(1), b.drive.casters[0]});
     COMPARE(hull.size(), size_t(3));
     VERIFY(std::fabs(polygonArea(hull) - 0.5 * 0.5 * 0.7) < 1e-15);
-    const std::pair<const char*, std::pair<const char*, const char*>> bad[] = {
+    const RefusedEdit bad[] = {
         {"/base/wheel_radius=0", {"/base/wheel_radius", "must be > 0 (got 0 m)"}},
         {"/base/track_width=0", {"/base/track_width", "must be > 0 (got 0 m)"}},
         {"/base/wheel_radius=-0.1", {"/base/wheel_radius", "must be > 0"}},
@@ -789,15 +807,7 @@ MAXLOAD_TEST(differentialDriveSection) {
         {"/redundancy/1/prescribes=\"phi_b\"",
          {"/redundancy/1/prescribes", "not x_b, y_b or phi_b"}},
     };
-    for (const auto& [edit, expected] : bad) {
-        Json doc = good;
-        const std::string e = edit;
-        const auto eq = e.find('=');
-        doc[Json::json_pointer(e.substr(0, eq))] = Json::parse(e.substr(eq + 1));
-        const auto err = refusal(doc);
-        VERIFY2(err && namesIssue(*err, expected.first, expected.second),
-                str(edit, ": ", err ? err->what() : "accepted"));
-    }
+    expectRefusals(good, bad);
     // an arm joint without its motor: required as before
     Json doc = good;
     doc["joints"][4].erase("motor");
@@ -808,6 +818,39 @@ MAXLOAD_TEST(differentialDriveSection) {
     doc = good;
     doc["base"]["slip_tolerance"] = nullptr;
     COMPARE(scenarioFromJson(doc).scenario.model.base().drive.slipTolerance, 0.0);
+}
+
+// The stability section: a differential drive's polygon defaults to its contacts, a rail needs
+// its own; bad values are refused at their pointers, and a polygon that does not hold the robot
+// at rest at the start is refused before any LP.
+MAXLOAD_TEST(stabilitySection) {
+    std::ifstream in(scenePath("puma_diffdrive_tipover.json"));
+    const Json good = Json::parse(in);
+    const Scenario sc = scenarioFromJson(good).scenario;
+    VERIFY(sc.stability.enabled && sc.stability.margin == 0.02 && !sc.stability.known());
+    COMPARE(basePolygon(sc).size(), size_t(4));
+    const RefusedEdit bad[] = {
+        {"/stability/margin=-0.01", {"/stability/margin", "must be >= 0"}},
+        {"/stability/polygon=[[0, 0], [1, 0], [2, 0]]", {"/stability/polygon", "span no polygon"}},
+        {"/stability/polygon=[[0, 0], [1, 0]]", {"/stability/polygon", "three or more"}},
+        {"/stability/enabled=1", {"/stability/enabled", "must be true or false"}},
+    };
+    expectRefusals(good, bad);
+    // a rail has no contacts to default to
+    Json rail = defaultDocument();
+    rail["stability"] = Json::parse(R"({"margin": 0.01})");
+    const auto err = refusal(rail);
+    VERIFY2(err && namesIssue(*err, "/stability/polygon", "is missing"), err ? err->what() : "");
+    // a polygon the robot at rest stands outside of: refused when the task is set up
+    Json doc = good;
+    doc["stability"]["polygon"] = Json::parse("[[1, 1], [2, 1], [2, 2], [1, 2]]");
+    const Scenario far = scenarioFromJson(doc).scenario;
+    const InitialOutcome o = tryInitialTrajectory(far);
+    VERIFY(!o.trajectory);
+    VERIFY2(!o.issues.empty() && o.issues.front().pointer == "/stability/polygon" &&
+                o.issues.front().message.find("does not hold the robot at rest") !=
+                    std::string::npos,
+            o.issues.empty() ? "none" : o.issues.front().message);
 }
 
 MAXLOAD_TEST_MAIN("TstScene")

@@ -588,3 +588,40 @@ MAXLOAD_TEST(planUnderTheFormWithMultipliers) {
     VERIFY(dq < 1e-9 && dqd < 1e-9);
     VERIFY(slip < 1e-9);
 }
+
+// scenes/puma_diffdrive_tipover.json: without the stability rows the optimum's ZMP leaves the
+// support polygon; with them the margin holds at every node and on the 20x grid to 1 mm, and the
+// load is lower. The margin at the nodes is the ZMP the result's own wrench gives.
+MAXLOAD_TEST(tipOverRows) {
+    Scenario sc = loadScenarioFile(scenePath("puma_diffdrive_tipover.json")).scenario;
+    VERIFY(sc.stability.enabled);
+    const IlpResult on = IlpSolver(sc).solve();
+    sc.stability.enabled = false;
+    const IlpResult off = IlpSolver(sc).solve();
+    COMPARE(on.status, IlpStatus::Converged);
+    COMPARE(off.status, IlpStatus::Converged);
+    infof("without the rows: m_L %.6f kg, ZMP %.4f m inside at t = %.3f s (edge %d); with them: "
+          "m_L %.6f kg, margin %.5f m at the nodes, %.5f m on the 20x grid",
+          off.loadMass, off.stability.minMargin, off.stability.time, off.stability.edge,
+          on.loadMass, on.stability.minMargin, on.stability.minMarginFine);
+    VERIFY2(off.stability.minMargin < -0.01, "the optimum without the rows tips");
+    const double margin = sc.stability.margin;
+    VERIFY(on.stability.minMargin >= margin - 1e-6);
+    VERIFY(on.stability.minMarginFine >= margin - 1e-3);
+    VERIFY(on.loadMass < off.loadMass);
+    VERIFY(on.tracking.executable);
+    for (const FamilyCheck& c : on.constraints) VERIFY2(c.passed, c.family + " " + c.where);
+    // the reported margin is the polygon's against the node's own ZMP
+    const Trajectory& t = on.optimal;
+    const int j = static_cast<int>(std::lround(on.stability.time / t.h()));
+    const GroundWrench w =
+        groundReaction(sc.model, t.q.col(j), t.qd.col(j), t.qdd.col(j), t.loadMass);
+    const Eigen::Vector2d p = *zeroMomentPoint(w, 0.0);
+    const auto poly = supportPolygonAt(sc, t.q.col(j));
+    double inside = kInf;
+    for (size_t e = 0; e < poly.size(); ++e) {
+        const Eigen::Vector2d a = poly[e], d = poly[(e + 1) % poly.size()] - a;
+        inside = std::min(inside, (p - a).dot(Eigen::Vector2d(-d.y(), d.x()).normalized()));
+    }
+    VERIFY2(std::fabs(inside - on.stability.minMargin) < 1e-12, str(inside));
+}

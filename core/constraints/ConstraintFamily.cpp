@@ -4,6 +4,7 @@
 #include "constraints/EndState.h"
 #include "constraints/JointLimits.h"
 #include "constraints/NoSlipRows.h"
+#include "constraints/StabilityRows.h"
 #include "constraints/TorqueWindows.h"
 #include "geometry/Clearance.h"
 
@@ -16,6 +17,7 @@ ConstraintFamilies constraintFamilies(const Scenario& sc, const StateSpaceDynami
     f.push_back(std::make_unique<TorqueWindows>(sc, tr));
     if (geometry && !geometry->empty())
         f.push_back(std::make_unique<ClearanceRows>(sc, dyn, tr, *geometry));
+    if (sc.stability.enabled) f.push_back(std::make_unique<StabilityRows>(sc, dyn, tr));
     if (NoSlipRows::appliesTo(sc)) f.push_back(std::make_unique<NoSlipRows>(sc, dyn, tr));
     f.push_back(std::make_unique<JointLimits>(sc));
     f.push_back(std::make_unique<EndState>(sc, dyn, target));

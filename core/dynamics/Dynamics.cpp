@@ -138,6 +138,17 @@ VecX StateSpaceDynamics::jointAccelerations(const VecX& x, const VecX& vDotFree,
     return admissibleBasis(model_, q) * nuDot + admissibleBasisRate(model_, q, nu);
 }
 
+MatX StateSpaceDynamics::accelerationMap(const VecX& x, const PrescribedSample& p) const {
+    MatX Q = MatX::Zero(model_.dof(), nv_);
+    if (!wheeled_) {
+        for (int k = 0; k < nf_; ++k) Q(free_[static_cast<size_t>(k)], k) = 1.0;
+        return Q;
+    }
+    const MatX S = admissibleBasis(model_, assemble(x.head(nf_), p.q));
+    for (int k = 0; k < nv_; ++k) Q.col(k) = S.col(vFree_[static_cast<size_t>(k)]);
+    return Q;
+}
+
 MatX StateSpaceDynamics::positionRateMap(const VecX& x, const PrescribedSample& p) const {
     if (!wheeled_) return MatX::Identity(nf_, nf_);
     return sub(admissibleBasis(model_, assemble(x.head(nf_), p.q)), free_, vFree_);

@@ -77,6 +77,9 @@ public:
     /// Every joint's acceleration at state x with the free velocity coordinates' rates vDot
     /// (S nu' + Sdot nu for a differential drive).
     VecX jointAccelerations(const VecX& x, const VecX& vDotFree, const PrescribedSample& p) const;
+    /// d qdd / d v_f' at x (n x n_v): every joint's acceleration by the velocity coordinates'
+    /// rates (unit columns on the free joints, or a differential drive's columns of S).
+    MatX accelerationMap(const VecX& x, const PrescribedSample& p) const;
     /// dq_f'/dv_f at x: the identity, or a differential drive's free rows and columns of S.
     MatX positionRateMap(const VecX& x, const PrescribedSample& p) const;
     /// The mass matrix of the free velocity coordinates at x: M_ff, or M_r,ff (n_v x n_v).

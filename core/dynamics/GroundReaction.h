@@ -8,10 +8,11 @@
 // qdd and in m_L, so a support-polygon edge's moment is too: one linearized LP row per edge per
 // node.
 
-#include "model/RobotModel.h"
+#include "model/Scenario.h"
 
 #include <Eigen/Core>
 #include <optional>
+#include <vector>
 
 namespace maxload {
 
@@ -26,5 +27,29 @@ GroundWrench groundReaction(const RobotModel& model, const VecX& q, const VecX& 
 /// horizontal part: p_x = (z F_x - N_y) / F_z, p_y = (N_x + z F_y) / F_z. None when F_z <= 0
 /// (the floor would have to pull).
 std::optional<Eigen::Vector2d> zeroMomentPoint(const GroundWrench& w, double floorHeight);
+
+/// The support polygon in the world at pose q: the scene's (or a differential drive's contacts'
+/// hull), carried by the base frame (the frame of the base's last joint, projected on the
+/// floor: its position and heading), counter-clockwise.
+std::vector<Eigen::Vector2d> supportPolygonAt(const Scenario& sc, const VecX& q);
+/// The base frame's polygon: stability.polygon, or a differential drive's wheel and caster
+/// contacts' convex hull (empty: none known).
+std::vector<Eigen::Vector2d> basePolygon(const Scenario& sc);
+
+/// Edge e of a counter-clockwise polygon (from vertex e to e + 1): its inward unit normal and
+/// its start vertex.
+std::pair<Eigen::Vector2d, Eigen::Vector2d> polygonEdge(const std::vector<Eigen::Vector2d>& poly,
+                                                        size_t e);
+
+/// The ZMP's place against the polygon: the smallest signed distance of p inside an edge's line
+/// (m; negative: outside), which edge, and whether the floor would have to pull (F_z <= 0).
+struct StabilityMargin {
+    double margin = kInf; ///< m
+    int edge = -1;
+    Eigen::Vector2d zmp = Eigen::Vector2d::Zero();
+    bool lifts = false;
+};
+StabilityMargin stabilityMargin(const Scenario& sc, const VecX& q, const VecX& qd, const VecX& qdd,
+                                double loadMass);
 
 } // namespace maxload

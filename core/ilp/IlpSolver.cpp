@@ -312,6 +312,7 @@ private:
         res.constraints = checkFamilies(ws.families, best, {simulate, rates, 20});
         if (simulate) res.tracking = checkTracking(sc_, best);
         res.singularities = singularityReport(sc_, best);
+        res.stability = stabilityAlong(sc_, best, 20, simulate);
         res.clearance = clearanceAlong(sc_, best);
         res.initialClearance = clearanceAlong(sc_, res.initial);
         const Iterate zb = ws.fromTrajectory(best);

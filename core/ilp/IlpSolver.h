@@ -16,6 +16,7 @@
 #include "checks/SolutionChecks.h"
 #include "checks/Tracking.h"
 #include "constraints/ConstraintFamily.h"
+#include "constraints/StabilityRows.h"
 #include "geometry/Clearance.h"
 #include "lp/LinearizedProblem.h"
 #include "lp/LpPolicy.h"
@@ -97,6 +98,9 @@ struct IlpResult {
     ClearanceReport clearance;                 ///< of `optimal` (empty: the scene has no geometry)
     ClearanceReport initialClearance;          ///< of the initial trajectory
     TrackingReport tracking;                   ///< closed-loop execution of `optimal`
+    /// the ZMP against the support polygon along `optimal` (known: a polygon is; with or
+    /// without the tip-over rows)
+    StabilityReport stability;
 };
 
 using IlpProgress = std::function<void(const IterationReport&)>;

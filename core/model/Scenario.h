@@ -155,6 +155,19 @@ struct SceneGeometry {
     double displayedLoadRadius(double loadMass) const;
 };
 
+/// The tip-over constraint (constraints/StabilityRows.h, scene section "stability"): the
+/// zero-moment point of the ground's reaction stays inside the support polygon shrunk by a
+/// margin. The polygon is in the base frame (a differential drive's chassis, a rail's carriage;
+/// the world for a fixed base) projected on the floor.
+struct StabilitySettings {
+    bool enabled = false;     ///< the LP's rows (the check is reported whenever a polygon is known)
+    double margin = 0.0;      ///< m: the polygon shrunk by this on every side
+    double floorHeight = 0.0; ///< z of the floor the robot stands on, m
+    /// vertices, counter-clockwise (convexHull), m; empty: a differential drive's contacts
+    std::vector<Eigen::Vector2d> polygon;
+    bool known() const { return !polygon.empty(); }
+};
+
 /// The closed-loop execution check (checks/Tracking.h): computed-torque PD feedback on the plan.
 struct TrackingSettings {
     double naturalFrequency = 20.0; ///< omega_n of the error dynamics, rad/s
@@ -171,6 +184,7 @@ struct Scenario {
     SolverSettings solver;
     SceneGeometry geometry;
     TrackingSettings tracking;
+    StabilitySettings stability;
 };
 
 /// A torque window at one instant, N·m (revolute) or N (prismatic): lower <= tau <= upper.

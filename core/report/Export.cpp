@@ -243,6 +243,19 @@ nlohmann::ordered_json resultSummaryJson(const Scenario& sc, const IlpResult& r)
                                          {"fine", finite(r.checks.noSlip.fine)},
                                          {"fine_time", r.checks.noSlip.fineTime},
                                          {"unit", "m/s"}};
+    j["stability"] = nullptr;
+    if (r.stability.known) {
+        const StabilityReport& st = r.stability;
+        j["stability"] = {{"rows", sc.stability.enabled},
+                          {"margin_required", sc.stability.margin},
+                          {"min_margin", finite(st.minMargin)},
+                          {"time", st.time},
+                          {"edge", st.edge},
+                          {"min_margin_fine", finite(st.minMarginFine)},
+                          {"fine_time", st.fineTime},
+                          {"fine_edge", st.fineEdge},
+                          {"stable", st.minMargin >= 0 && !(st.minMarginFine < 0)}};
+    }
     j["base_motion"] = nullptr;
     if (sc.model.base().kind == BaseKind::DifferentialDrive) {
         const DifferentialDrive& w = sc.model.base().drive;

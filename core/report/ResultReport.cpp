@@ -86,6 +86,12 @@ constexpr const char* kHelpInfeasible =
     "The groups of constraints of the infeasible LP that cannot all hold together: loosen one "
     "(a motor's K1, the duration, a joint limit, a tolerance) or move the end points.";
 
+constexpr const char* kHelpStable =
+    "The zero-moment point of the floor's reaction (every body's and the load's gravity and "
+    "inertial forces) stays inside the support polygon at every node and between them: the "
+    "robot does not tip. 'tips over': it leaves the polygon somewhere (see the stability line; "
+    "turn the scene's stability rows on to keep it inside).";
+
 ReportSection helped(const char* help, ReportSection s) {
     s.help = help;
     return s;
@@ -153,6 +159,11 @@ ReportSection verdicts(const Scenario& sc, const IlpResult& r) {
                               ? ReportLine{"collides", Tone::Bad, kHelpClear}
                               : ReportLine{"closer than d_min", Tone::Bad, kHelpClear});
     }
+    if (r.stability.known) {
+        const bool stable = r.stability.minMargin >= 0 && !(r.stability.minMarginFine < 0);
+        s.lines.push_back(stable ? ReportLine{"stable", Tone::Good, kHelpStable}
+                                 : ReportLine{"tips over", Tone::Bad, kHelpStable});
+    }
     s.lines.push_back(r.singularities.nearNodes.empty()
                           ? ReportLine{"away from singularities", Tone::Good, kHelpSingular}
                           : ReportLine{"near a singularity", Tone::Warning, kHelpSingular});
@@ -196,6 +207,18 @@ ReportSection checks(const Scenario& sc, const IlpResult& r) {
                                      "reference point moves %.3f m",
                                      ch.noSlip.nodes, ch.noSlip.fine, ch.refine, ch.noSlip.fineTime,
                                      turn * 180 / std::numbers::pi, drove)});
+    }
+    if (r.stability.known) {
+        const StabilityReport& st = r.stability;
+        std::string line = formatted("stability: the ZMP's smallest margin inside the support "
+                                     "polygon %.4g m at the nodes (t = %.4g s, edge %d)",
+                                     st.minMargin, st.time, st.edge);
+        if (std::isfinite(st.minMarginFine))
+            line += formatted(", %.4g m on the %dx grid (t = %.4g s)", st.minMarginFine, ch.refine,
+                              st.fineTime);
+        s.lines.push_back(
+            {line + (sc.stability.enabled ? formatted(" (rows keep %.4g m)", sc.stability.margin)
+                                          : std::string(" (no rows)"))});
     }
     if (!ch.simulated) {
         s.lines.push_back({"the finer grid, the RK4 and the closed-loop check: not run (the solve "

@@ -128,21 +128,9 @@ void readCasters(Reader& rd, const Json& bj, const std::string& p, DifferentialD
         rd.error(cp, "must be a non-empty array of [x, y] contacts in the chassis frame (m)");
         return;
     }
-    bool ok = true;
-    for (size_t k = 0; k < ca->size(); ++k) {
-        const Json& e = (*ca)[k];
-        const std::string ep = child(cp, k);
-        if (!e.is_array() || e.size() != 2) {
-            rd.error(ep, "must be [x, y], m in the chassis frame");
-            ok = false;
-            continue;
-        }
-        const auto x = rd.number(e[0], child(ep, size_t(0))),
-                   y = rd.number(e[1], child(ep, size_t(1)));
-        ok = ok && x && y && rd.within(child(ep, size_t(0)), *x, ranges::kCoordinate) &&
-             rd.within(child(ep, size_t(1)), *y, ranges::kCoordinate);
-        if (x && y) w.casters.emplace_back(*x, *y);
-    }
+    const auto points = readPlanarPoints(rd, *ca, cp, "the chassis frame");
+    if (points) w.casters = *points;
+    const bool ok = points.has_value();
     if (!ok || !(w.trackWidth > 0)) return;
     std::vector<Eigen::Vector2d> contacts = w.casters;
     contacts.push_back(w.wheelContact(0)), contacts.push_back(w.wheelContact(1));
@@ -184,6 +172,28 @@ void readDrive(Reader& rd, const Json& bj, const std::string& p, DifferentialDri
     }
 }
 } // namespace
+
+std::optional<std::vector<Eigen::Vector2d>>
+readPlanarPoints(Reader& rd, const Json& arr, const std::string& ptr, const std::string& frame) {
+    std::vector<Eigen::Vector2d> out;
+    bool ok = true;
+    for (size_t k = 0; k < arr.size(); ++k) {
+        const Json& e = arr[k];
+        const std::string ep = child(ptr, k);
+        if (!e.is_array() || e.size() != 2) {
+            rd.error(ep, "must be [x, y], m in " + frame);
+            ok = false;
+            continue;
+        }
+        const auto x = rd.number(e[0], child(ep, size_t(0))),
+                   y = rd.number(e[1], child(ep, size_t(1)));
+        ok = ok && x && y && rd.within(child(ep, size_t(0)), *x, ranges::kCoordinate) &&
+             rd.within(child(ep, size_t(1)), *y, ranges::kCoordinate);
+        if (x && y) out.emplace_back(*x, *y);
+    }
+    if (!ok) return std::nullopt;
+    return out;
+}
 
 std::optional<BaseDescription> readBase(Reader& rd, const Json& doc,
                                         const std::vector<Joint>& joints) {

@@ -9,7 +9,7 @@ namespace scene {
 void readHeader(Reader& rd, const Json& doc, Scenario& sc, Vec3& gravity) {
     rd.checkKeys(doc, "",
                  {"format_version", "name", "description", "gravity", "joints", "tool",
-                  "redundancy", "task", "solver", "checks", "geometry", "base"});
+                  "redundancy", "task", "solver", "checks", "geometry", "base", "stability"});
     if (auto v = rd.integer(doc, "", "format_version")) {
         if (*v != kSceneFormatVersion)
             rd.error("/format_version", "version " + std::to_string(*v) +
@@ -50,6 +50,7 @@ LoadedScenario scenarioFromJson(const Json& doc) {
     if (!rd.errors.empty()) throw ScenarioError(rd.errors);
     sc.model = RobotModel(std::move(joints), tool.parent, tool.point, gravity, std::move(red),
                           std::move(base));
+    readStability(rd, doc, sc);
     if (const Json* gj = rd.member(doc, "", "geometry", false); gj && rd.isObject(*gj, "/geometry"))
         readGeometry(rd, *gj, sc);
     if (!rd.errors.empty()) throw ScenarioError(rd.errors);

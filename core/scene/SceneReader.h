@@ -239,9 +239,9 @@ public:
         if (v.is_string()) {
             std::string why;
             auto d = evaluateExpression(v.get<std::string>(), &why);
-            if (!d)
-                error(ptr, "\"" + v.get<std::string>() + "\" is not a number or expression (" +
-                               why + ")");
+            if (!d) // (appended, not "\"" + text: GCC 12's -Wrestrict false positive, bug 105651)
+                error(ptr, std::string(1, '"').append(v.get<std::string>()) +
+                               "\" is not a number or expression (" + why + ")");
             return d;
         }
         error(ptr, std::string("must be a number, not ") + typeName(v));

@@ -19,6 +19,10 @@ struct ToolSpec {
 /// /base, if the scene has one (ReadBase.cpp); none: the tree implies the base.
 std::optional<BaseDescription> readBase(Reader& rd, const Json& doc,
                                         const std::vector<Joint>& joints);
+/// [x, y] points of the array `arr` at `ptr` (m in `frame`, each within the coordinates' range);
+/// none if any is bad (its error given).
+std::optional<std::vector<Eigen::Vector2d>>
+readPlanarPoints(Reader& rd, const Json& arr, const std::string& ptr, const std::string& frame);
 /// A motor's K1 and K2 at `mp` (ReadJoints.cpp; a joint's, a wheel's).
 void readMotor(Reader& rd, const Json& mo, const std::string& mp, TorqueSpeedLimits& motor);
 /// Every joint has its /joints/i/motor but a differential drive's pose joints, which have none
@@ -41,6 +45,9 @@ void readTask(Reader& rd, const Json& doc, const std::vector<Joint>& joints,
 void readSolver(Reader& rd, const Json& doc, SolverSettings& S);
 /// /checks (ReadSolver.cpp).
 void readChecks(Reader& rd, const Json& doc, TrackingSettings& t);
+/// /stability, after the model is built (ReadStability.cpp): a rail or a fixed base needs
+/// its polygon; a differential drive's defaults to its contacts' hull.
+void readStability(Reader& rd, const Json& doc, Scenario& sc);
 /// /geometry, after the model is built (ReadGeometry.cpp).
 void readGeometry(Reader& rd, const Json& gj, Scenario& sc);
 

@@ -2,6 +2,7 @@
 
 #include "dynamics/ConstrainedDynamics.h"
 #include "dynamics/Dynamics.h"
+#include "dynamics/GroundReaction.h"
 #include "kinematics/Kinematics.h"
 #include "support/Format.h"
 #include "support/SceneError.h"
@@ -128,6 +129,23 @@ void checkFreeJointsMoveMass(const RobotModel& model, const VecX& q) {
                                     " moves no mass or inertia along its axis: the mass "
                                     "matrix M is singular (eq. 11)");
 }
+/// With the tip-over rows on, the robot must stand at the start at rest (its centre of mass over
+/// the support polygon shrunk by the margin), or no motion from there can keep it.
+void checkStandsAtRest(const Scenario& sc, const VecX& q0) {
+    if (!sc.stability.enabled) return;
+    const VecX zero = VecX::Zero(q0.size());
+    const StabilityMargin s = stabilityMargin(sc, q0, zero, zero, 0.0);
+    if (s.margin >= sc.stability.margin - 1e-12) return;
+    const bool own = sc.stability.known();
+    throw ScenarioError(
+        own ? "/stability/polygon" : "/base/casters",
+        "the support polygon does not hold the robot at rest at the start: its centre of mass "
+        "stands at (" +
+            numberText(s.zmp.x(), 4) + ", " + numberText(s.zmp.y(), 4) + ") m, " +
+            numberText(sc.stability.margin - s.margin, 4) +
+            " m outside the polygon less its margin (edge " + std::to_string(s.edge) + ")");
+}
+
 bool wheeled(const RobotModel& model) {
     return model.base().kind == BaseKind::DifferentialDrive;
 }
@@ -226,6 +244,7 @@ Trajectory initialTrajectory(const Scenario& sc, double loadMass) {
     const IkResult ik = startPose(sc, xz, det0);
     if (!wheeled(model)) checkGoalPose(sc, ik.q); // a wheeled goal pose is where the wheels go
     checkFreeJointsMoveMass(model, ik.q);
+    checkStandsAtRest(sc, ik.q);
 
     const NodeMotion mo =
         wheeled(model) ? integratedPath(sc, ik.q, det0, t) : nodeWisePath(sc, ik, det0, t);

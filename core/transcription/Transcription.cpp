@@ -53,6 +53,9 @@ TrajectorySample sampleTrajectory(const Trajectory& t, int j, double s) {
     TrajectorySample out;
     out.q = t.q.col(j) + w.a0 * t.qd.col(j) + w.a1 * t.qd.col(j + 1);
     out.qd = t.qd.col(j) + w.a0 * t.qdd.col(j) + w.a1 * t.qdd.col(j + 1);
+    out.qdd = t.transcription == Transcription::Euler
+                  ? VecX(t.qdd.col(j))
+                  : VecX((1 - s) * t.qdd.col(j) + s * t.qdd.col(j + 1));
     out.tau = w.c0 * t.tau.col(j);
     if (w.c1 != 0.0) out.tau += w.c1 * t.tau.col(j + 1);
     return out;

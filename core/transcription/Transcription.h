@@ -43,6 +43,7 @@ IntervalWeights intervalWeights(Transcription tr, double s, double h);
 /// interpolant: the motion the plan itself stands for between its nodes.
 struct TrajectorySample {
     VecX q, qd, tau;
+    VecX qdd; ///< the rates' own interpolant: linear (trapezoidal) or held (euler)
 };
 TrajectorySample sampleTrajectory(const Trajectory& t, double time);
 /// The same inside interval j at fraction s (0..1): s = 1 is the end of interval j, where an
