@@ -120,6 +120,7 @@ private slots:
     void helpDialogs();
     void motorEditorEditsAndDraws();
     void motorEditorFitsTheDock();
+    void wheeledBaseInTheEditorsAndCharts();
     void previewFollowsEdits();
     void taskEditorEditsAndMarks();
     void redundancyEditorEditsAndDraws();
@@ -874,6 +875,37 @@ void TstGui::motorEditorEditsAndDraws() {
     const auto* points = static_cast<QXYSeries*>(m->chart()->series()[4]);
     QCOMPARE(points->count(), int(w.lastResult()->optimal.tau.cols()));
     QCOMPARE(points->at(3).y(), w.lastResult()->optimal.tau(theta1, 3));
+}
+
+void TstGui::wheeledBaseInTheEditorsAndCharts() {
+    // a differential drive: the Motors editor lists the actuators (the wheels share
+    // base.wheel_motor; the pose joints have no motor), and a result has a Stability tab with
+    // the margin over time and the ZMP over the polygon
+    MainWindow w(kTestWindow);
+    QVERIFY(w.openScene(QString::fromStdString(scenePath("puma_diffdrive_tipover.json"))));
+    MotorEditor* m = w.motorEditor();
+    QCOMPARE(m->table()->rowCount(), 5);
+    QCOMPARE(m->table()->item(0, MotorEditor::Joint)->text(),
+             QString("wheel_left (N·m, N·m·s/rad)"));
+    QCOMPARE(m->table()->item(2, MotorEditor::Joint)->text(), QString("theta0 (N·m, N·m·s/rad)"));
+    QVERIFY(m->edit(1, MotorEditor::K1, "25"));
+    QCOMPARE(w.scenario()->model.base().drive.leftMotor.K1, 25.0);
+    QCOMPARE(w.scenario()->model.base().drive.rightMotor.K1, 25.0);
+    w.undoStack()->undo();
+    QCOMPARE(w.scenario()->model.base().drive.rightMotor.K1, 20.0);
+    solveInWindow(w, 120000);
+    if (QTest::currentTestFailed()) return;
+    auto* charts = w.resultCharts();
+    QWidget* stability = nullptr;
+    for (int k = 0; k < charts->count(); ++k)
+        if (charts->tabText(k) == "Stability") stability = charts->widget(k);
+    QVERIFY(stability);
+    QCOMPARE(stability->findChildren<QChartView*>().size(), 2);
+    // the optimal margin line: one point per node, none below the margin the rows keep
+    const QChart* c = stability->findChildren<QChartView*>().front()->chart();
+    const auto* optimal = static_cast<QXYSeries*>(c->series()[1]);
+    QCOMPARE(optimal->count(), w.lastResult()->optimal.points + 1);
+    for (int k = 0; k < optimal->count(); ++k) QVERIFY(optimal->at(k).y() >= 0.02 - 1e-6);
 }
 
 void TstGui::motorEditorFitsTheDock() {

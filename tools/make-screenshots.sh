@@ -6,6 +6,7 @@
 # torque reserve; then the crate scene, of which the 3D
 # view (optimal, and the initial trajectory inside the crate) and the Clearance tab are kept
 # (obstacle-scene-*.png), the paper's method's Closed loop tab (paper-method-closed-loop.png),
+# the tip-over scene's Stability tab and Motors editor (wheeled-*.png),
 # and the Obstacles editor on the paper scene before a solve
 # (obstacle-editor-preview.png). Needs xvfb (apt-get install xvfb xauth) and a build in ./build
 # (its tools/maxload-screenshots and tests/tst_robotview).
@@ -29,6 +30,10 @@ cp "$tmp/dark-editor-motors.png" "$out/dark-palette.png"
 # the paper's method: its Closed loop tab, not executable
 run "$tmp" --prefix paper-method scenes/puma_tracked_paper.json
 cp "$tmp/paper-method-closed-loop.png" "$out/"
+# the wheeled base on the tip-over scene: its Stability tab and the wheels in the Motors editor
+run "$tmp" --prefix wheeled scenes/puma_diffdrive_tipover.json
+cp "$tmp/wheeled-stability.png" "$out/"
+cp "$tmp/wheeled-editor-motors.png" "$out/wheeled-motors.png"
 # the Obstacles editor: a box added to the paper scene, in 3D before any solve (a view test)
 MAXLOAD_SCREENSHOT_EDITOR="$out/obstacle-editor-preview.png" LIBGL_ALWAYS_SOFTWARE=1 \
     xvfb-run -a -s "-screen 0 1600x1000x24" ./build/tests/tst_robotview \

@@ -1,6 +1,7 @@
 #include "MotorEditor.h"
 
 #include "SceneEditor.h"
+#include "dynamics/ConstrainedDynamics.h"
 #include "scene/SceneLoader.h"
 
 #include <QChart>
@@ -30,36 +31,55 @@ MotorEditor::MotorEditor(SceneEditor* editor, QWidget* parent)
             [this](int row, int, int, int) { selectJoint(row); });
 }
 
+namespace {
+/// Whether actuator k's torque is a force (a prismatic joint's).
+bool isForce(const RobotModel& model, int k) {
+    return std::string(model.actuatorUnit(k)) == "N";
+}
+} // namespace
+
+// one row per actuator (a rail's: per joint): a differential drive's two wheels share
+// base.wheel_motor, its pose joints have none
 QString MotorEditor::pathFor(int row, int column) const {
     const Scenario* sc = editor_->scenario();
-    if (!sc || row < 0 || row >= sc->model.dof()) return {};
-    const QString joint = "joints." + QString::fromStdString(sc->model.joint(row).name);
-    if (column == K1) return joint + ".motor.K1";
-    if (column == K2) return joint + ".motor.K2";
+    if (!sc || row < 0 || row >= sc->model.actuators().count()) return {};
+    const Actuators& a = sc->model.actuators();
+    const QString motor =
+        row < a.wheels
+            ? QString("base.wheel_motor")
+            : "joints." +
+                  QString::fromStdString(
+                      sc->model.joint(a.joints[static_cast<size_t>(row - a.wheels)]).name) +
+                  ".motor";
+    if (column == K1) return motor + ".K1";
+    if (column == K2) return motor + ".K2";
     return {};
 }
 
 void MotorEditor::refresh() {
     const Scenario* sc = editor_->scenario(); // null: the editor shows why; nothing to draw
     updating_ = true;
-    const int n = sc ? sc->model.dof() : 0;
+    const int n = sc ? sc->model.actuators().count() : 0;
     table_->setRowCount(n);
     for (int i = 0; i < n; ++i) {
-        const auto& J = sc->model.joint(i);
-        const bool prismatic = J.type == JointType::Prismatic;
-        auto* name = new QTableWidgetItem(QString::fromStdString(J.name) +
+        const TorqueSpeedLimits& motor = sc->model.actuatorMotor(i);
+        const bool prismatic = isForce(sc->model, i);
+        const bool wheel = i < sc->model.actuators().wheels;
+        auto* name = new QTableWidgetItem(QString::fromStdString(sc->model.actuatorName(i)) +
                                           (prismatic ? " (N, N·s/m)" : " (N·m, N·m·s/rad)"));
         name->setFlags(name->flags() & ~Qt::ItemIsEditable);
-        name->setToolTip(prismatic ? tr("prismatic: K1 in N, K2 in N·s/m")
-                                   : tr("revolute: K1 in N·m, K2 in N·m·s/rad"));
+        name->setToolTip(wheel       ? tr("a wheel: K1 in N·m, K2 in N·m·s/rad on the wheel's "
+                                                "speed; both wheels share base.wheel_motor")
+                         : prismatic ? tr("prismatic: K1 in N, K2 in N·s/m")
+                                     : tr("revolute: K1 in N·m, K2 in N·m·s/rad"));
         table_->setItem(i, Joint, name);
         auto value = [&](double v, const QString& unit) {
             auto* it = new QTableWidgetItem(QString::number(v, 'g', 8));
             it->setData(Qt::ToolTipRole, unit);
             return it;
         };
-        table_->setItem(i, K1, value(J.motor.K1, prismatic ? "N" : "N·m"));
-        table_->setItem(i, K2, value(J.motor.K2, prismatic ? "N·s/m" : "N·m·s/rad"));
+        table_->setItem(i, K1, value(motor.K1, prismatic ? "N" : "N·m"));
+        table_->setItem(i, K2, value(motor.K2, prismatic ? "N·s/m" : "N·m·s/rad"));
     }
     updating_ = false;
     joint_ = std::clamp(joint_, 0, std::max(0, n - 1));
@@ -117,17 +137,23 @@ QLineSeries* line(const QString& name, const QList<QPointF>& pts, QColor colour,
 void MotorEditor::drawWindow() {
     clearChart();
     const Scenario* sc = editor_->scenario();
-    // a wheeled base's pose joints have no motor of their own (the wheels drive them)
-    if (!sc || joint_ >= sc->model.dof() || sc->model.actuatorOfJoint(joint_) < 0) return;
-    const int actuator = sc->model.actuatorOfJoint(joint_);
-    const auto& J = sc->model.joint(joint_);
-    const auto& mo = J.motor;
+    if (!sc || joint_ >= sc->model.actuators().count()) return;
+    const int actuator = joint_; // the row: an actuator (a rail's: a joint)
+    const auto& mo = sc->model.actuatorMotor(actuator);
     const double reserve = sc->task.torqueReserve;
     double qdMax = mo.K2 > 0 ? mo.K1 / mo.K2 : 1.0;
-    const bool withResult = result_ && result_->qd.rows() == sc->model.dof();
-    if (withResult) qdMax = std::max(qdMax, 1.1 * result_->qd.row(joint_).cwiseAbs().maxCoeff());
-    const bool prismatic = J.type == JointType::Prismatic;
-    chart_->setTitle(tr("%1: torque-speed window").arg(QString::fromStdString(J.name)));
+    const bool withResult = result_ && result_->qd.rows() == sc->model.dof() &&
+                            result_->tau.rows() == sc->model.actuators().count();
+    VecX speed; // the result's speeds of this actuator at its nodes
+    if (withResult) {
+        speed.resize(result_->points + 1);
+        for (int j = 0; j <= result_->points; ++j)
+            speed(j) = actuatorSpeeds(sc->model, result_->q.col(j), result_->qd.col(j))(actuator);
+        qdMax = std::max(qdMax, 1.1 * speed.cwiseAbs().maxCoeff());
+    }
+    const bool prismatic = isForce(sc->model, actuator);
+    chart_->setTitle(tr("%1: torque-speed window")
+                         .arg(QString::fromStdString(sc->model.actuatorName(actuator))));
     const TorqueWindow motorLo = motorWindow(*sc, actuator, -qdMax),
                        motorHi = motorWindow(*sc, actuator, qdMax),
                        planLo = planWindow(*sc, actuator, -qdMax),
@@ -153,13 +179,13 @@ void MotorEditor::drawWindow() {
     }
     for (auto* marker : chart_->legend()->markers())
         if (marker->label().isEmpty()) marker->setVisible(false);
-    if (withResult && actuator < result_->tau.rows()) {
+    if (withResult) {
         auto* points = new QScatterSeries;
         points->setName(tr("last result"));
         points->setMarkerSize(6);
         points->setColor(QColor(31, 119, 180));
         for (int j = 0; j < result_->tau.cols(); ++j)
-            points->append(result_->qd(joint_, j), result_->tau(actuator, j));
+            points->append(speed(j), result_->tau(actuator, j));
         chart_->addSeries(points);
         points->attachAxis(ax), points->attachAxis(ay);
     }

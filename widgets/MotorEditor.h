@@ -1,5 +1,6 @@
 #pragma once
-// The motors: K1 and K2 of every joint with their units, and beside them the selected joint's
+// The motors: K1 and K2 of every actuator (a rail's: every joint; a differential drive's: its
+// wheels' shared motor, then the arm's) with their units, and beside them the selected one's
 // torque-speed window (eqs. 36-37), drawn live as the constants are typed: the motor's two
 // lines, the plan's window less task.torque_reserve, and the last result's operating points
 // (qd, tau) at the nodes. Edits go through the scene editor, so the core validates them and the

@@ -1,6 +1,7 @@
 #include "ResultCharts.h"
 
 #include "ChartExport.h"
+#include "constraints/StabilityRows.h"
 #include "dynamics/ConstrainedDynamics.h"
 #include "kinematics/Kinematics.h"
 
@@ -111,6 +112,7 @@ ResultCharts::ResultCharts(QWidget* parent) : QTabWidget(parent) {
     det_ = page(tr("det(J_a)"), detGrid_);
     clearance_ = page(tr("Clearance"), clearanceGrid_);
     tracking_ = page(tr("Closed loop"), trackingGrid_);
+    stability_ = page(tr("Stability"), stabilityGrid_);
 }
 
 int ResultCharts::chartCount() const {
@@ -122,6 +124,8 @@ void ResultCharts::clearResult() {
     views_.clear();
     delete noGeometry_;
     noGeometry_ = nullptr;
+    delete noPolygon_;
+    noPolygon_ = nullptr;
     delete trackingLabel_;
     trackingLabel_ = nullptr;
 }
@@ -146,6 +150,68 @@ void ResultCharts::showResult(const Scenario& sc, const IlpResult& r) {
     showTracking(sc, r);
     showSingularity(sc, r);
     showClearance(sc, r);
+    showStability(sc, r);
+}
+
+/// The ZMP's margin inside the support polygon over time (initial and optimal, with the
+/// margin the rows keep and the polygon's edge), and its trace in the base frame over the
+/// polygon; or what gives a scene a polygon.
+void ResultCharts::showStability(const Scenario& sc, const IlpResult& r) {
+    const Trajectory &a = r.initial, &b = r.optimal;
+    const StabilityReport sa = stabilityAlong(sc, a, 20, false),
+                          sb = stabilityAlong(sc, b, 20, false);
+    if (!sb.known) {
+        auto* label = new QLabel(tr("No support polygon: a differential-drive base has one from "
+                                    "its wheel and caster contacts; for a rail or a fixed base "
+                                    "give \"stability.polygon\" (docs/scene-format.md)."));
+        label->setAlignment(Qt::AlignCenter);
+        label->setWordWrap(true);
+        noPolygon_ = label;
+        stabilityGrid_->addWidget(noPolygon_, 0, 0);
+        return;
+    }
+    auto* c =
+        makeChart(tr("ZMP's margin inside the support polygon"), tr("t [s]"), tr("margin [m]"));
+    auto margins = [](const StabilityReport& s, const Trajectory& t) {
+        QList<QPointF> pts;
+        for (size_t j = 0; j < s.margin.size(); ++j)
+            if (std::isfinite(s.margin[j])) pts.append(QPointF(t.time(int(j)), s.margin[j]));
+        return pts;
+    };
+    addLine(c, tr("initial"), margins(sa, a), kInitial, Qt::DashLine);
+    addLine(c, tr("optimal"), margins(sb, b), kOptimal);
+    if (sc.stability.enabled)
+        addLine(c, tr("margin kept = %1 m").arg(sc.stability.margin),
+                {QPointF(0, sc.stability.margin), QPointF(b.duration, sc.stability.margin)},
+                kReserve, Qt::DashLine, 1.5);
+    addLine(c, tr("edge (tips over below)"), {QPointF(0, 0), QPointF(b.duration, 0)}, kWindow,
+            Qt::DotLine, 1.5);
+    addChart(stabilityGrid_, 0, 0, c);
+    // the ZMP in the base frame: the polygon does not move there
+    auto* cp = makeChart(tr("ZMP over the support polygon (base frame, top view)"), tr("x [m]"),
+                         tr("y [m]"));
+    QList<QPointF> poly;
+    for (const auto& v : basePolygon(sc)) poly.append(QPointF(v.x(), v.y()));
+    if (!poly.isEmpty()) poly.append(poly.front());
+    addLine(cp, tr("support polygon"), poly, QColor(60, 60, 60), Qt::SolidLine, 2.0);
+    auto inBase = [&](const StabilityReport& s, const Trajectory& t) {
+        QList<QPointF> pts;
+        const auto& base = sc.model.base();
+        for (size_t j = 0; j < s.zmp.size(); ++j) {
+            Eigen::Vector2d p = s.zmp[j];
+            if (!base.joints.empty()) {
+                const Eigen::Isometry3d F =
+                    jointFrames(sc.model, t.q.col(int(j)))[static_cast<size_t>(base.joints.back())];
+                const Vec3 x = F.linear().col(0);
+                p = Eigen::Rotation2Dd(-std::atan2(x.y(), x.x())) * (p - F.translation().head<2>());
+            }
+            pts.append(QPointF(p.x(), p.y()));
+        }
+        return pts;
+    };
+    addLine(cp, tr("ZMP, initial"), inBase(sa, a), kInitial, Qt::DashLine);
+    addLine(cp, tr("ZMP, optimal"), inBase(sb, b), kOptimal);
+    addChart(stabilityGrid_, 0, 1, cp);
 }
 
 namespace {

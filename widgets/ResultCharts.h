@@ -4,7 +4,8 @@
 // torque against its torque-speed window (Figs. 6-8); det(J_a) over time with the
 // near-singularity band; with a scene geometry, the clearance over time against d_min; the
 // closed-loop execution check (the tool's deviation from the plan, planned and executed paths,
-// where each motor was clipped) with its verdict.
+// where each motor was clipped) with its verdict; the tip-over stability (the ZMP's margin inside
+// the support polygon over time, initial and optimal, and the ZMP's trace in the base frame).
 // Rubber-band zoom, hover shows values.
 
 #include "ilp/IlpSolver.h"
@@ -37,6 +38,7 @@ private:
     void showTracking(const Scenario& sc, const IlpResult& r);
     void showSingularity(const Scenario& sc, const IlpResult& r);
     void showClearance(const Scenario& sc, const IlpResult& r);
+    void showStability(const Scenario& sc, const IlpResult& r);
     QWidget* joints_;
     QWidget* torques_;
     QWidget* path_;
@@ -44,9 +46,11 @@ private:
     QWidget* motors_;
     QWidget* clearance_;
     QWidget* tracking_;
+    QWidget* stability_;
     QGridLayout *jointsGrid_, *torquesGrid_, *pathGrid_, *detGrid_, *motorsGrid_, *clearanceGrid_,
-        *trackingGrid_;
+        *trackingGrid_, *stabilityGrid_;
     QWidget* noGeometry_ = nullptr;
+    QWidget* noPolygon_ = nullptr;
     QWidget* trackingLabel_ = nullptr;
     QList<QChartView*> views_;
 };

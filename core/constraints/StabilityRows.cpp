@@ -15,6 +15,7 @@ StabilityReport stabilityAlong(const Scenario& sc, const Trajectory& t, int refi
         const StabilityMargin s =
             stabilityMargin(sc, t.q.col(j), t.qd.col(j), t.qdd.col(j), t.loadMass);
         r.zmp.push_back(s.zmp);
+        r.margin.push_back(s.margin);
         if (s.margin < r.minMargin) r.minMargin = s.margin, r.time = t.time(j), r.edge = s.edge;
     }
     if (!fine) return r;
@@ -111,7 +112,7 @@ double StabilityRows::meritPenalty(const Iterate& z) const {
 FamilyCheck StabilityRows::check(const Trajectory& t, const FamilyCheckOptions& o) const {
     FamilyCheck c;
     c.family = name();
-    c.unit = "m";
+    c.unit = std::string("m"); // (a one-character literal trips GCC 12's -Wrestrict, bug 105651)
     const StabilityReport r = stabilityAlong(sc_, t, o.refine, o.simulate);
     const double delta = sc_.stability.margin;
     c.atNodes = std::max(0.0, delta - r.minMargin);

@@ -30,6 +30,7 @@ struct StabilityReport {
     double minMarginFine = kInf, fineTime = 0.0;
     int fineEdge = -1;
     std::vector<Eigen::Vector2d> zmp; ///< at each node (world, m)
+    std::vector<double> margin;       ///< at each node: the ZMP's distance inside, m
 };
 StabilityReport stabilityAlong(const Scenario& sc, const Trajectory& t, int refine = 20,
                                bool fine = true);
