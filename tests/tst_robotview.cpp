@@ -7,6 +7,7 @@
 #include "ObstacleTable.h"
 #include "ResultCharts.h"
 #include "RobotView.h"
+#include "ilp/IlpSolver.h"
 #include "kinematics/Kinematics.h"
 
 #include <QScreen>
@@ -33,6 +34,7 @@ private slots:
     void previewAndEditedScene();
     void mainWindowViewFollowsObstacleEdits();
     void toolPathsAreLines();
+    void supportPolygonAndZmp();
 };
 
 void TstRobotView::followsTheTrajectory() {
@@ -200,6 +202,28 @@ void TstRobotView::mainWindowViewFollowsObstacleEdits() {
     }
     w.undoStack()->undo();
     QCOMPARE(v->geometryBodyCount(), 0);
+}
+
+void TstRobotView::supportPolygonAndZmp() {
+    // the tip-over scene without its stability rows: the support polygon's four edges on the
+    // floor, the ZMP outside it where the result tips (and inside at rest); the paper scene has
+    // no polygon
+    Scenario tip = loadScenarioFile(scenePath("puma_diffdrive_tipover.json")).scenario;
+    tip.stability.enabled = false;
+    const IlpResult res = IlpSolver(tip).solve();
+    QVERIFY(res.stability.minMargin < 0);
+    RobotView v;
+    v.resize(900, 600);
+    v.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&v));
+    v.setResult(tip, res);
+    QCOMPARE(v.supportEdgeCount(), 4);
+    v.setTime(res.stability.time);
+    QVERIFY(v.zmpOutside());
+    v.setTime(0.0);
+    QVERIFY(!v.zmpOutside());
+    v.setResult(sc, r);
+    QCOMPARE(v.supportEdgeCount(), 0);
 }
 
 QTEST_MAIN(TstRobotView)

@@ -6,7 +6,7 @@
 # torque reserve; then the crate scene, of which the 3D
 # view (optimal, and the initial trajectory inside the crate) and the Clearance tab are kept
 # (obstacle-scene-*.png), the paper's method's Closed loop tab (paper-method-closed-loop.png),
-# the tip-over scene's Stability tab and Motors editor (wheeled-*.png),
+# the tip-over scene's Stability tab, Motors editor and 3D view without its rows (wheeled-*.png),
 # and the Obstacles editor on the paper scene before a solve
 # (obstacle-editor-preview.png). Needs xvfb (apt-get install xvfb xauth) and a build in ./build
 # (its tools/maxload-screenshots and tests/tst_robotview).
@@ -34,6 +34,10 @@ cp "$tmp/paper-method-closed-loop.png" "$out/"
 run "$tmp" --prefix wheeled scenes/puma_diffdrive_tipover.json
 cp "$tmp/wheeled-stability.png" "$out/"
 cp "$tmp/wheeled-editor-motors.png" "$out/wheeled-motors.png"
+# and without its stability rows: in 3D the ZMP's trace leaves the support polygon (red)
+sed 's/"enabled": true/"enabled": false/' scenes/puma_diffdrive_tipover.json >"$tmp/tips.json"
+run "$tmp" --prefix tips "$tmp/tips.json"
+cp "$tmp/tips-robot-3d.png" "$out/wheeled-robot-3d-tips.png"
 # the Obstacles editor: a box added to the paper scene, in 3D before any solve (a view test)
 MAXLOAD_SCREENSHOT_EDITOR="$out/obstacle-editor-preview.png" LIBGL_ALWAYS_SOFTWARE=1 \
     xvfb-run -a -s "-screen 0 1600x1000x24" ./build/tests/tst_robotview \

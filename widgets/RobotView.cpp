@@ -2,6 +2,7 @@
 
 #include "transcription/Transcription.h"
 
+#include "constraints/StabilityRows.h"
 #include "dynamics/ConstrainedDynamics.h"
 #include "kinematics/Kinematics.h"
 
@@ -25,6 +26,7 @@
 #include <Qt3DRender/QCamera>
 #include <Qt3DRender/QDirectionalLight>
 #include <cmath>
+#include <numbers>
 
 namespace maxload {
 
@@ -202,6 +204,11 @@ void RobotView::clearResult() {
     bodyColors_.clear();
     tooClose_.clear();
     loadTransform_ = baseTransform_ = nullptr;
+    polygonEdges_.clear();
+    chassisTransform_ = zmpTransform_ = nullptr;
+    wheelTransforms_ = {};
+    zmpMaterial_ = nullptr;
+    zmpOutside_ = false;
     info_->clear();
 }
 
@@ -390,9 +397,12 @@ void RobotView::buildScene() {
         baseTransform_ = addBody(dynamicRoot_, base, QColor(60, 60, 70));
     }
     // links: from each joint frame to each child joint frame, and to the tool point
+    const bool wheeled = m.base().kind == BaseKind::DifferentialDrive;
     for (int i = 0; i < m.dof(); ++i) {
         for (int c = 0; c < m.dof(); ++c)
-            if (m.joint(c).parent == i) segments_.emplace_back(i, c);
+            // a differential drive's pose joints are drawn as its chassis, not as links
+            if (m.joint(c).parent == i && !(wheeled && m.base().contains(c)))
+                segments_.emplace_back(i, c);
         if (i == m.toolParent()) segments_.emplace_back(i, -1);
     }
     // the waist column of a base joint has no child offset: draw it down to the track
@@ -425,10 +435,136 @@ void RobotView::buildScene() {
     } else {
         addToolPath(*preview_, QColor(150, 150, 150));
     }
+    buildBase();
     buildGeometry(); // last: its see-through bodies must be drawn after everything opaque
     if (sc_->geometry.hasLoad()) // the load's collision sphere is drawn instead
         if (auto* e = qobject_cast<Qt3DCore::QEntity*>(loadTransform_->parent()))
             e->setEnabled(false);
+}
+
+namespace {
+constexpr float kFloorLift = 0.003f; ///< m: the floor drawings just above the floor
+const QColor kPolygon(40, 40, 40), kZmpInside(20, 150, 60), kZmpOutside(220, 30, 30);
+
+/// The polygon's bounding box: its lowest and highest x and y.
+std::pair<Eigen::Vector2d, Eigen::Vector2d> bounds(const std::vector<Eigen::Vector2d>& poly) {
+    Eigen::Vector2d lo(kInf, kInf), hi(-kInf, -kInf);
+    for (const auto& v : poly) {
+        lo.x() = std::min(lo.x(), v.x()), lo.y() = std::min(lo.y(), v.y());
+        hi.x() = std::max(hi.x(), v.x()), hi.y() = std::max(hi.y(), v.y());
+    }
+    return {lo, hi};
+}
+
+/// Cumulative trapezoid of the wheels' speeds at the nodes: each wheel's angle at every node.
+MatX wheelAngles(const RobotModel& m, const Trajectory& t) {
+    MatX speed(2, t.points + 1);
+    for (int j = 0; j <= t.points; ++j) {
+        const VecX nu = actuatorSpeeds(m, t.q.col(j), t.qd.col(j));
+        speed(0, j) = nu(0), speed(1, j) = nu(1);
+    }
+    MatX a = MatX::Zero(2, t.points + 1);
+    for (int j = 1; j <= t.points; ++j)
+        for (int k = 0; k < 2; ++k)
+            a(k, j) = a(k, j - 1) + 0.5 * t.h() * (speed(k, j - 1) + speed(k, j));
+    return a;
+}
+} // namespace
+
+/// The base's drawings: the support polygon's edges (thin tubes on the floor), a differential
+/// drive's chassis box and its two wheels, the ZMP marker, and the ZMP's trace along the shown
+/// trajectories (red where it leaves the polygon).
+void RobotView::buildBase() {
+    const auto poly = basePolygon(*sc_);
+    if (poly.empty()) return;
+    auto tube = [&](QColor colour, float radius) {
+        auto* mesh = new Qt3DExtras::QCylinderMesh;
+        mesh->setRadius(radius), mesh->setLength(1.0f), mesh->setSlices(8);
+        return addBody(dynamicRoot_, mesh, colour);
+    };
+    for (size_t e = 0; e < poly.size(); ++e) polygonEdges_.push_back(tube(kPolygon, 0.006f));
+    const BaseDescription& b = sc_->model.base();
+    if (b.kind == BaseKind::DifferentialDrive) {
+        const auto [lo, hi] = bounds(poly);
+        auto* box = new Qt3DExtras::QCuboidMesh;
+        box->setXExtent(float(hi.x() - lo.x())), box->setYExtent(float(hi.y() - lo.y()) * 0.8f);
+        box->setZExtent(0.06f);
+        chassisTransform_ = addBody(dynamicRoot_, box, QColor(90, 90, 105));
+        for (auto& w : wheelTransforms_) {
+            auto* wheel = new Qt3DExtras::QCylinderMesh;
+            wheel->setRadius(float(b.drive.wheelRadius)), wheel->setLength(0.04f);
+            wheel->setSlices(12); // few slices: the turning shows
+            w = addBody(dynamicRoot_, wheel, QColor(30, 30, 30));
+        }
+    }
+    auto* marker = new Qt3DExtras::QSphereMesh;
+    marker->setRadius(0.02f);
+    zmpTransform_ = addBody(dynamicRoot_, marker, kZmpInside, &zmpMaterial_);
+    if (r_) {
+        addZmpTrace(r_->initial, QColor(150, 150, 150));
+        addZmpTrace(r_->optimal, QColor(31, 119, 180));
+    } else {
+        addZmpTrace(*preview_, QColor(150, 150, 150));
+    }
+}
+
+/// The ZMP at the nodes of t as a line on the floor, red where it is outside the polygon.
+void RobotView::addZmpTrace(const Trajectory& t, QColor colour) {
+    const StabilityReport s = stabilityAlong(*sc_, t, 1, false);
+    const float z = float(sc_->stability.floorHeight) + kFloorLift;
+    for (size_t j = 0; j + 1 < s.zmp.size(); ++j) {
+        const bool outside = s.margin[j] < 0 || s.margin[j + 1] < 0;
+        auto* mesh = new Qt3DExtras::QCylinderMesh;
+        mesh->setRadius(0.004f), mesh->setLength(1.0f), mesh->setSlices(6);
+        auto* tr = addBody(dynamicRoot_, mesh, outside ? kZmpOutside : colour);
+        placeSegment(tr, QVector3D(float(s.zmp[j].x()), float(s.zmp[j].y()), z),
+                     QVector3D(float(s.zmp[j + 1].x()), float(s.zmp[j + 1].y()), z));
+    }
+}
+
+/// The base at fraction s of interval j (pose q): the polygon's edges where the base stands,
+/// the chassis and its wheels turned by their integrated speeds, the ZMP of the nearest node.
+void RobotView::placeBase(const Trajectory& t, int j, double s, const VecX& q) {
+    if (polygonEdges_.empty()) return;
+    const auto poly = supportPolygonAt(*sc_, q);
+    const float z = float(sc_->stability.floorHeight) + kFloorLift;
+    for (size_t e = 0; e < poly.size() && e < polygonEdges_.size(); ++e) {
+        const auto& a = poly[e];
+        const auto& b = poly[(e + 1) % poly.size()];
+        placeSegment(polygonEdges_[e], QVector3D(float(a.x()), float(a.y()), z),
+                     QVector3D(float(b.x()), float(b.y()), z));
+    }
+    const int node = std::clamp(int(std::lround(j + s)), 0, t.points);
+    const StabilityMargin m =
+        stabilityMargin(*sc_, t.q.col(node), t.qd.col(node), t.qdd.col(node), t.loadMass);
+    zmpOutside_ = m.margin < 0;
+    zmpTransform_->setTranslation(QVector3D(float(m.zmp.x()), float(m.zmp.y()), z));
+    zmpMaterial_->setDiffuse(zmpOutside_ ? kZmpOutside : kZmpInside);
+    const BaseDescription& b = sc_->model.base();
+    if (!chassisTransform_) return;
+    const DifferentialDrive& w = b.drive;
+    const double phi = q(w.phi);
+    const QQuaternion heading =
+        QQuaternion::fromAxisAndAngle(0, 0, 1, float(phi * 180 / std::numbers::pi));
+    const Eigen::Rotation2Dd R(phi);
+    const Eigen::Vector2d o(q(w.x), q(w.y));
+    const auto [lo, hi] = bounds(basePolygon(*sc_));
+    const Eigen::Vector2d mid = o + R * (0.5 * (lo + hi));
+    chassisTransform_->setTranslation(
+        QVector3D(float(mid.x()), float(mid.y()), float(2 * w.wheelRadius)));
+    chassisTransform_->setRotation(heading);
+    const MatX angles = wheelAngles(sc_->model, t);
+    for (int k = 0; k < 2; ++k) {
+        const Eigen::Vector2d c = o + R * w.wheelContact(k);
+        const double angle = (1 - (j + s - std::floor(j + s))) * angles(k, j) +
+                             (j + s - std::floor(j + s)) * angles(k, std::min(j + 1, t.points));
+        wheelTransforms_[size_t(k)]->setTranslation(
+            QVector3D(float(c.x()), float(c.y()), float(w.wheelRadius)));
+        // the cylinder's axis (y) along the axle, turned about it by the wheel's angle
+        wheelTransforms_[size_t(k)]->setRotation(
+            heading *
+            QQuaternion::fromAxisAndAngle(0, 1, 0, float(angle * 180 / std::numbers::pi)));
+    }
 }
 
 /// A trajectory's tool path as a line in space: a tube of thin cylinders through the tool point
@@ -507,6 +643,7 @@ void RobotView::updatePose() {
     const int node = std::clamp(int(std::lround(s)), 0, t->points);
     markHighlights(*t, node);
     placeLinks(q, t->loadMass);
+    placeBase(*t, j, s - j, q);
     const QString clearance = placeBodies(q, t->loadMass);
     showInfo(*t, node, clearance);
 }
@@ -542,7 +679,12 @@ void RobotView::placeLinks(const VecX& q, double loadMass) {
         const Vec3 a = origin(i);
         const Vec3 b = c >= 0 ? origin(c) : tool;
         Vec3 bb = b;
-        if ((b - a).norm() < 1e-9) bb = a + Vec3(0, 0, -0.6); // a joint with no offset: a column
+        // a joint with no offset: a column, down to the track (0.6 m: the paper's shoulder above
+        // it) or to a differential drive's chassis
+        if ((b - a).norm() < 1e-9)
+            bb = m.base().kind == BaseKind::DifferentialDrive
+                     ? Vec3(a.x(), a.y(), std::min(a.z(), 2 * m.base().drive.wheelRadius + 0.03))
+                     : a + Vec3(0, 0, -0.6);
         placeSegment(linkTransforms_[k], qv(a), qv(bb));
         const bool limit =
             std::find(atLimit_.begin(), atLimit_.end(), c >= 0 ? c : i) != atLimit_.end();

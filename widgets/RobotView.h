@@ -14,6 +14,7 @@
 #include <QTimer>
 #include <QVector3D>
 #include <QWidget>
+#include <array>
 #include <memory>
 #include <optional>
 
@@ -85,10 +86,13 @@ private:
     std::vector<QObject*> addShape(Qt3DCore::QEntity* e, const ShapeSpec& shape, bool load,
                                    QColor color, float alpha);
     void addToolPath(const Trajectory& t, QColor colour);
+    void buildBase();
+    void addZmpTrace(const Trajectory& t, QColor colour);
     void updatePose();
     // updatePose's steps
     void markHighlights(const Trajectory& t, int node);
     void placeLinks(const VecX& q, double loadMass);
+    void placeBase(const Trajectory& t, int j, double s, const VecX& q);
     QString placeBodies(const VecX& q, double loadMass);
     void showInfo(const Trajectory& t, int node, const QString& clearance);
     const Trajectory* current() const;
@@ -102,6 +106,23 @@ private:
     std::vector<std::vector<QVector3D>> toolPaths_; ///< the tool paths drawn (toolPathLines)
     Qt3DCore::QTransform* loadTransform_ = nullptr;
     Qt3DCore::QTransform* baseTransform_ = nullptr;
+    /// A base with a support polygon: its edges on the floor (moving with the base), a
+    /// differential drive's chassis and wheels (turning by their integrated speeds), and the
+    /// ZMP at this instant (red outside the polygon).
+    std::vector<Qt3DCore::QTransform*> polygonEdges_;
+    Qt3DCore::QTransform* chassisTransform_ = nullptr;
+    std::array<Qt3DCore::QTransform*, 2> wheelTransforms_{};
+    Qt3DCore::QTransform* zmpTransform_ = nullptr;
+    Qt3DExtras::QPhongMaterial* zmpMaterial_ = nullptr;
+    bool zmpOutside_ = false;
+
+public:
+    /// The ZMP at this instant is outside the support polygon (false without one).
+    bool zmpOutside() const { return zmpOutside_; }
+    /// The support polygon's edges drawn on the floor (0 without one).
+    int supportEdgeCount() const { return int(polygonEdges_.size()); }
+
+private:
     std::optional<Scenario> sc_;
     std::optional<IlpResult> r_;
     std::optional<Trajectory> preview_;       ///< the initial trajectory, shown without a result
