@@ -714,6 +714,11 @@ MAXLOAD_TEST(diffDriveSolves) {
                             "tau_min_wheel_right", "tau_max_wheel_right", "tau_theta1"})
         VERIFY2(c.col(col) >= 0, col);
     VERIFY(c.col("tau_x_b") < 0 && c.col("tau_phi_b") < 0);
+    // the ZMP of each node inside the support polygon: at rest at the start, the centre of
+    // mass's projection, ahead of the axle (x_b = 0, heading 0: the axle at x = -0.25 m)
+    VERIFY(c.col("zmp_x") >= 0 && c.col("zmp_y") >= 0);
+    VERIFY(c.at(0, "zmp_x") > -0.25 && c.at(0, "zmp_x") < 0.45);
+    VERIFY(std::fabs(c.at(0, "zmp_y")) < 0.25);
     const size_t m = 60;
     COMPARE(c.rows.size(), m + 1);
     const double turn = c.at(m, "q_phi_b") - c.at(0, "q_phi_b");

@@ -4,6 +4,7 @@
 #include "geometry/Clearance.h"
 
 #include "dynamics/ConstrainedDynamics.h"
+#include "dynamics/GroundReaction.h"
 #include "kinematics/Kinematics.h"
 #include "transcription/Transcription.h"
 
@@ -76,6 +77,9 @@ void writeTrajectoryCsv(std::ostream& out, const Scenario& sc, const Trajectory&
         const std::string name = model.actuatorName(k);
         out << ",omega_" << name << ",tau_" << name << ",tau_min_" << name << ",tau_max_" << name;
     }
+    // with a support polygon (a wheeled base, or a scene's stability section): the ZMP
+    const bool zmp = !basePolygon(sc).empty();
+    if (zmp) out << ",zmp_x,zmp_y";
     out << ",x_e,y_e,z_e,det_Ja,min_clearance\n";
     // scenes without a "geometry" section leave min_clearance empty (and build no Bullet world)
     std::optional<RobotGeometry> geometry;
@@ -93,6 +97,11 @@ void writeTrajectoryCsv(std::ostream& out, const Scenario& sc, const Trajectory&
         for (int k = 0; k < wheels; ++k) {
             out << ',' << g17(speed(k));
             writeActuatorTorque(out, sc, t, j, k, speed(k), limited[size_t(k)]);
+        }
+        if (zmp) { // empty where the floor would have to pull (F_z <= 0)
+            const StabilityMargin m =
+                stabilityMargin(sc, t.q.col(j), t.qd.col(j), t.qdd.col(j), t.loadMass);
+            out << ',' << (m.lifts ? "" : g17(m.zmp.x())) << ',' << (m.lifts ? "" : g17(m.zmp.y()));
         }
         const Vec3 x = toolPosition(model, t.q.col(j));
         out << ',' << g17(x.x()) << ',' << g17(x.y()) << ',' << g17(x.z()) << ','
