@@ -209,6 +209,7 @@ void RobotView::clearResult() {
     wheelTransforms_ = {};
     zmpMaterial_ = nullptr;
     zmpOutside_ = false;
+    wheelAnglesOf_ = nullptr;
     info_->clear();
 }
 
@@ -553,7 +554,8 @@ void RobotView::placeBase(const Trajectory& t, int j, double s, const VecX& q) {
     chassisTransform_->setTranslation(
         QVector3D(float(mid.x()), float(mid.y()), float(2 * w.wheelRadius)));
     chassisTransform_->setRotation(heading);
-    const MatX angles = wheelAngles(sc_->model, t);
+    if (wheelAnglesOf_ != &t) wheelAngles_ = wheelAngles(sc_->model, t), wheelAnglesOf_ = &t;
+    const MatX& angles = wheelAngles_;
     for (int k = 0; k < 2; ++k) {
         const Eigen::Vector2d c = o + R * w.wheelContact(k);
         const double angle = (1 - (j + s - std::floor(j + s))) * angles(k, j) +

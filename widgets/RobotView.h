@@ -115,6 +115,9 @@ private:
     Qt3DCore::QTransform* zmpTransform_ = nullptr;
     Qt3DExtras::QPhongMaterial* zmpMaterial_ = nullptr;
     bool zmpOutside_ = false;
+    /// each wheel's angle at the nodes of the trajectory shown (computed once per trajectory)
+    MatX wheelAngles_;
+    const Trajectory* wheelAnglesOf_ = nullptr;
 
 public:
     /// The ZMP at this instant is outside the support polygon (false without one).

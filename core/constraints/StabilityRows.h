@@ -31,6 +31,8 @@ struct StabilityReport {
     int fineEdge = -1;
     std::vector<Eigen::Vector2d> zmp; ///< at each node (world, m)
     std::vector<double> margin;       ///< at each node: the ZMP's distance inside, m
+    /// inside the polygon at every node and on the fine grid (where it was run)
+    bool stable() const { return minMargin >= 0 && !(minMarginFine < 0); }
 };
 StabilityReport stabilityAlong(const Scenario& sc, const Trajectory& t, int refine = 20,
                                bool fine = true);

@@ -263,15 +263,12 @@ nlohmann::ordered_json resultSummaryJson(const Scenario& sc, const IlpResult& r)
                           {"min_margin_fine", finite(st.minMarginFine)},
                           {"fine_time", st.fineTime},
                           {"fine_edge", st.fineEdge},
-                          {"stable", st.minMargin >= 0 && !(st.minMarginFine < 0)}};
+                          {"stable", st.stable()}};
     }
     j["base_motion"] = nullptr;
     if (sc.model.base().kind == BaseKind::DifferentialDrive) {
-        const DifferentialDrive& w = sc.model.base().drive;
-        const Trajectory& t = r.optimal;
-        j["base_motion"] = {{"heading_change", t.q(w.phi, t.points) - t.q(w.phi, 0)},
-                            {"distance", std::hypot(t.q(w.x, t.points) - t.q(w.x, 0),
-                                                    t.q(w.y, t.points) - t.q(w.y, 0))}};
+        const BaseMotion bm = baseMotion(sc.model, r.optimal);
+        j["base_motion"] = {{"heading_change", bm.headingChange}, {"distance", bm.distance}};
     }
     j["rk4_tip_error"] = finite(r.checks.rk4TipError);
     j["checks_simulated"] = r.checks.simulated; // false: cancelled, fine grid/RK4/tracking null

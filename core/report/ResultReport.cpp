@@ -160,9 +160,8 @@ ReportSection verdicts(const Scenario& sc, const IlpResult& r) {
                               : ReportLine{"closer than d_min", Tone::Bad, kHelpClear});
     }
     if (r.stability.known) {
-        const bool stable = r.stability.minMargin >= 0 && !(r.stability.minMarginFine < 0);
-        s.lines.push_back(stable ? ReportLine{"stable", Tone::Good, kHelpStable}
-                                 : ReportLine{"tips over", Tone::Bad, kHelpStable});
+        s.lines.push_back(r.stability.stable() ? ReportLine{"stable", Tone::Good, kHelpStable}
+                                               : ReportLine{"tips over", Tone::Bad, kHelpStable});
     }
     s.lines.push_back(r.singularities.nearNodes.empty()
                           ? ReportLine{"away from singularities", Tone::Good, kHelpSingular}
@@ -197,16 +196,12 @@ ReportSection checks(const Scenario& sc, const IlpResult& r) {
          (ch.torqueReversals > 0 ? " (" + actuatorName(sc, ch.torqueReversalsActuator) + ")" : "") +
          ";"});
     if (sc.model.base().kind == BaseKind::DifferentialDrive) {
-        const DifferentialDrive& w = sc.model.base().drive;
-        const Trajectory& t = r.optimal;
-        const double turn = t.q(w.phi, t.points) - t.q(w.phi, 0);
-        const double drove =
-            std::hypot(t.q(w.x, t.points) - t.q(w.x, 0), t.q(w.y, t.points) - t.q(w.y, 0));
+        const BaseMotion bm = baseMotion(sc.model, r.optimal);
         s.lines.push_back({formatted("no-slip residual |J_c qd| %.2e m/s at the nodes, %.2e on the "
                                      "%dx grid (t = %.4g s); the base turns by %.1f deg and its "
                                      "reference point moves %.3f m",
                                      ch.noSlip.nodes, ch.noSlip.fine, ch.refine, ch.noSlip.fineTime,
-                                     turn * 180 / std::numbers::pi, drove)});
+                                     bm.headingChange * 180 / std::numbers::pi, bm.distance)});
     }
     if (r.stability.known) {
         const StabilityReport& st = r.stability;

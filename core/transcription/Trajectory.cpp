@@ -78,6 +78,14 @@ double trajectoryDefect(const RobotModel& model, const Trajectory& t) {
     return d;
 }
 
+BaseMotion baseMotion(const RobotModel& model, const Trajectory& t) {
+    if (model.base().kind != BaseKind::DifferentialDrive) return {};
+    const DifferentialDrive& w = model.base().drive;
+    const int m = t.points;
+    return {t.q(w.phi, m) - t.q(w.phi, 0),
+            std::hypot(t.q(w.x, m) - t.q(w.x, 0), t.q(w.y, m) - t.q(w.y, 0))};
+}
+
 NonholonomicResidual nonholonomicResidual(const RobotModel& model, const Trajectory& t,
                                           int refine) {
     NonholonomicResidual r;

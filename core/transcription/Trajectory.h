@@ -30,6 +30,12 @@ double trajectoryDefect(const Trajectory& t);
 /// its velocity coordinates nu = B^T qd (the wheels' speeds, the joints' rates), against
 /// nu' = B^T qdd + Bdot^T qd, as the transcription integrates them; a rail's are qd's.
 double trajectoryDefect(const RobotModel& model, const Trajectory& t);
+/// A differential drive's motion start to goal: the heading's change (rad) and the reference
+/// point's distance (m); zeros for a rail or a fixed base.
+struct BaseMotion {
+    double headingChange = 0.0, distance = 0.0;
+};
+BaseMotion baseMotion(const RobotModel& model, const Trajectory& t);
 /// The no-slip residual of a differential drive, max |J_c(q) qd| (m/s): at the nodes, and on
 /// a grid `refine` times finer of the transcription's interpolant of the positions
 /// (positionAt) with its own time derivative (trapezoidal: qd linear between the nodes; euler:
