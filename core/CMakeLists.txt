@@ -13,6 +13,7 @@ add_library(maxload_core STATIC
     scene/ReadGeometry.cpp
     scene/ReadBase.cpp
     scene/ReadStability.cpp
+    scene/BaseConversion.cpp
     kinematics/Kinematics.cpp
     dynamics/Dynamics.cpp
     dynamics/ConstrainedDynamics.cpp

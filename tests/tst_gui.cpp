@@ -5,6 +5,7 @@
 
 #include "TestSupport.h"
 
+#include "BaseEditor.h"
 #include "ChartExport.h"
 #include "JointTable.h"
 #include "LinksEditor.h"
@@ -18,6 +19,7 @@
 #include "SolverRunner.h"
 #include "SweepPanel.h"
 #include "TaskEditor.h"
+#include "dynamics/GroundReaction.h"
 #include "report/ResultReport.h"
 #include "trajectory/InitialTrajectory.h"
 
@@ -121,6 +123,8 @@ private slots:
     void motorEditorEditsAndDraws();
     void motorEditorFitsTheDock();
     void wheeledBaseInTheEditorsAndCharts();
+    void baseEditorEditsAndPreviews();
+    void baseEditorChangesTheKind();
     void previewFollowsEdits();
     void taskEditorEditsAndMarks();
     void redundancyEditorEditsAndDraws();
@@ -908,6 +912,139 @@ void TstGui::wheeledBaseInTheEditorsAndCharts() {
     for (int k = 0; k < optimal->count(); ++k) QVERIFY(optimal->at(k).y() >= 0.02 - 1e-6);
 }
 
+namespace {
+/// Whether a series of the chart named `name` passes through (x, y) (to 1e-9 m).
+bool seriesHasPoint(const QChart* c, const QString& name, double x, double y) {
+    for (auto* s : c->series())
+        if (auto* xy = qobject_cast<QXYSeries*>(s); xy && xy->name() == name)
+            for (const QPointF& p : xy->points())
+                if (std::abs(p.x() - x) < 1e-9 && std::abs(p.y() - y) < 1e-9) return true;
+    return false;
+}
+} // namespace
+
+void TstGui::baseEditorEditsAndPreviews() {
+    // the tip-over scene's base: every value validated by the core as typed (a refusal names
+    // its pointer and leaves the scene as it was), undoable, and the top view follows
+    MainWindow w(kTestWindow);
+    QVERIFY(w.openScene(QString::fromStdString(scenePath("puma_diffdrive_tipover.json"))));
+    w.show();
+    w.showBaseEditor();
+    BaseEditor* b = w.baseEditor();
+    QCOMPARE(b->kind(), QString("differential_drive"));
+    for (const char* k : {"support polygon", "less the margin (20 mm)", "wheels", "casters",
+                          "arm's mount (theta0)", "centre of mass at rest (start)"})
+        QVERIFY2(b->legend().contains(k), qPrintable(b->legend()));
+    // the mark against the core's margin at the start pose, at rest and empty
+    const Scenario& sc = *w.scenario();
+    const VecX q0 = *w.sceneEditor()->initial().startPose;
+    const VecX zero = VecX::Zero(q0.size());
+    const StabilityMargin s = stabilityMargin(sc, q0, zero, zero, 0.0);
+    QVERIFY(s.margin > 0.02);
+    QVERIFY2(b->standMark().contains(
+                 QString("%1 mm inside edge %2").arg(s.margin * 1e3, 0, 'f', 1).arg(s.edge)),
+             qPrintable(b->standMark()));
+    // the wheels' contacts are polygon vertices at (-d, -/+ b/2)
+    QVERIFY(seriesHasPoint(b->preview(), "support polygon", -0.25, 0.11));
+    QVERIFY(!b->edit(BaseEditor::TrackWidth, "0"));
+    QVERIFY2(b->message().contains("/base/track_width") && b->message().contains("must be > 0"),
+             qPrintable(b->message()));
+    QCOMPARE(w.scenario()->model.base().drive.trackWidth, 0.22);
+    QVERIFY(!b->edit(BaseEditor::WheelRadius, "0"));
+    QVERIFY2(b->message().contains("/base/wheel_radius"), qPrintable(b->message()));
+    QVERIFY(b->edit(BaseEditor::TrackWidth, "0.3"));
+    QVERIFY(b->message().isEmpty());
+    QCOMPARE(w.scenario()->model.base().drive.trackWidth, 0.3);
+    QVERIFY(seriesHasPoint(b->preview(), "support polygon", -0.25, 0.15));
+    QVERIFY(b->edit(BaseEditor::MotorK1, "25"));
+    QCOMPARE(w.scenario()->model.base().drive.rightMotor.K1, 25.0);
+    w.undoStack()->undo();
+    w.undoStack()->undo();
+    QCOMPARE(w.scenario()->model.base().drive.trackWidth, 0.22);
+    QCOMPARE(b->field(BaseEditor::TrackWidth)->text(), QString("0.22"));
+    QVERIFY(seriesHasPoint(b->preview(), "support polygon", -0.25, 0.11));
+    // casters: one removed leaves a triangle; moved onto the axle's line, no polygon is left
+    QVERIFY(b->removePoint(BaseEditor::Points::Casters, 0));
+    QCOMPARE(w.scenario()->model.base().drive.casters.size(), size_t(1));
+    QCOMPARE(basePolygon(*w.scenario()).size(), size_t(3));
+    QVERIFY(!b->editPoint(BaseEditor::Points::Casters, 0, 0, "-0.25"));
+    QVERIFY2(b->message().contains("/base/casters") &&
+                 b->message().contains("leave no support polygon"),
+             qPrintable(b->message()));
+    QCOMPARE(b->table(BaseEditor::Points::Casters)->item(0, 0)->text(), QString("0.35"));
+    QVERIFY(!b->removePoint(BaseEditor::Points::Casters, 0));
+    QVERIFY2(b->message().contains("/base/casters"), qPrintable(b->message()));
+    QVERIFY(b->addPoint(BaseEditor::Points::Casters));
+    QCOMPARE(w.scenario()->model.base().drive.casters.back(), Eigen::Vector2d(0.35, 0.08));
+    // a margin wider than the robot stands inside: accepted, and the mark says the rows
+    // cannot start from there
+    QVERIFY(b->edit(BaseEditor::Margin, "0.07"));
+    QVERIFY2(b->standMark().contains("within the margin of 70.0 mm"), qPrintable(b->standMark()));
+    w.undoStack()->undo();
+    QVERIFY(b->setStabilityEnabled(false));
+    QVERIFY(!w.scenario()->stability.enabled);
+    w.undoStack()->undo();
+    QVERIFY(w.scenario()->stability.enabled);
+    // the polygon: its first vertices are the contacts' hull, then edited as a table
+    QVERIFY(b->addPoint(BaseEditor::Points::Polygon));
+    QVERIFY(w.scenario()->stability.known());
+    QCOMPARE(b->table(BaseEditor::Points::Polygon)->rowCount(), 4);
+    QVERIFY(b->addPoint(BaseEditor::Points::Polygon, 1));
+    QCOMPARE(w.scenario()->stability.polygon.size(), size_t(5));
+    for (int k = 0; k < 2; ++k) QVERIFY(b->removePoint(BaseEditor::Points::Polygon, 0));
+    QVERIFY(!b->removePoint(BaseEditor::Points::Polygon, 0));
+    QVERIFY2(b->message().contains("/stability/polygon") && b->message().contains("three"),
+             qPrintable(b->message()));
+    // the top view to scale: a metre as long across as up
+    QTest::qWait(50);
+    const QChart* c = b->preview();
+    const auto* ax = static_cast<QValueAxis*>(c->axes(Qt::Horizontal).front());
+    const auto* ay = static_cast<QValueAxis*>(c->axes(Qt::Vertical).front());
+    const double sx = (ax->max() - ax->min()) / c->plotArea().width(),
+                 sy = (ay->max() - ay->min()) / c->plotArea().height();
+    QVERIFY2(std::abs(sx / sy - 1) < 0.01, qPrintable(QString("%1 vs %2 m/px").arg(sx).arg(sy)));
+    // and everything drawn is in view
+    for (auto* series : c->series())
+        for (const QPointF& p : static_cast<QXYSeries*>(series)->points())
+            QVERIFY2(
+                p.x() >= ax->min() && p.x() <= ax->max() && p.y() >= ay->min() &&
+                    p.y() <= ay->max(),
+                qPrintable(QString("%1 at (%2, %3)").arg(series->name()).arg(p.x()).arg(p.y())));
+}
+
+void TstGui::baseEditorChangesTheKind() {
+    // the paper scene put on wheels and back, each one undoable step; the scene on wheels
+    // has its initial trajectory
+    MainWindow w(kTestWindow);
+    QVERIFY(w.openScene(QString::fromStdString(scenePath("puma_tracked.json"))));
+    BaseEditor* b = w.baseEditor();
+    const Json original = w.sceneEditor()->document();
+    QCOMPARE(b->kind(), QString("rail"));
+    QVERIFY(b->field(BaseEditor::WheelRadius)->isHidden() ||
+            !b->field(BaseEditor::WheelRadius)->isVisibleTo(b));
+    QVERIFY(b->standMark().contains("No support polygon"));
+    QVERIFY(b->setKind("differential_drive"));
+    QCOMPARE(b->kind(), QString("differential_drive"));
+    QCOMPARE(w.scenario()->model.dof(), 6);
+    QVERIFY2(b->notes().contains("hold_theta0"), qPrintable(b->notes()));
+    QVERIFY(w.sceneEditor()->initial().trajectory);
+    QCOMPARE(b->field(BaseEditor::WheelRadius)->text(), QString("0.1"));
+    QVERIFY(b->legend().contains("wheels"));
+    w.undoStack()->undo();
+    QCOMPARE(b->kind(), QString("rail"));
+    QVERIFY(w.sceneEditor()->document() == original);
+    w.undoStack()->redo();
+    QVERIFY(b->setKind("rail"));
+    QCOMPARE(w.scenario()->model.dof(), 4);
+    QCOMPARE(w.scenario()->model.redundancy().size(), size_t(1));
+    // a rail's tip-over rows need a polygon: switched on, it gets a square to edit
+    QVERIFY(b->setStabilityEnabled(true));
+    QCOMPARE(w.scenario()->stability.polygon.size(), size_t(4));
+    QVERIFY(b->legend().contains("support polygon"));
+    QVERIFY(!b->setKind("fixed"));
+    QCOMPARE(b->kind(), QString("rail"));
+}
+
 void TstGui::motorEditorFitsTheDock() {
     // every joint's K1 and K2 in view without scrolling, in the dock as the window first starts
     // (tst_gui_1366x768 runs it on a laptop's screen)
@@ -1512,6 +1649,7 @@ void TstGui::editorsFitTheDock() {
         {&MainWindow::showRedundancyEditor, w.redundancyEditor()},
         {&MainWindow::showMotorEditor, w.motorEditor()},
         {&MainWindow::showLinksEditor, w.linksEditor()},
+        {&MainWindow::showBaseEditor, w.baseEditor()},
         {&MainWindow::showObstacleEditor, w.obstacleTable()}};
     for (const auto& [show, editor] : editors) {
         (w.*show)();

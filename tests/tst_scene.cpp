@@ -7,7 +7,9 @@
 #include "dynamics/GroundReaction.h"
 #include "ilp/IlpSolver.h"
 #include "kinematics/Kinematics.h"
+#include "scene/BaseConversion.h"
 #include "scene/Expression.h"
+#include "trajectory/InitialTrajectory.h"
 
 #include <fstream>
 #include <numbers>
@@ -851,6 +853,107 @@ MAXLOAD_TEST(stabilitySection) {
                 o.issues.front().message.find("does not hold the robot at rest") !=
                     std::string::npos,
             o.issues.empty() ? "none" : o.issues.front().message);
+}
+
+namespace {
+std::optional<ScenarioError> conversionRefusal(const Json& doc, bool toWheels) {
+    try {
+        toWheels ? toDifferentialDrive(doc) : toRail(doc);
+    } catch (const ScenarioError& e) {
+        return e;
+    }
+    return std::nullopt;
+}
+} // namespace
+
+// The Base editor's kind change: the rail's slide put on wheels and back, each a valid scene
+// whose joints, bodies and functions are what docs/scene-format.md says; the wheels' motors
+// and the rail's equivalent hold the same force window on a straight line.
+MAXLOAD_TEST(baseKindConversion) {
+    const Json rail = defaultDocument();
+    const BaseConversion wheels = toDifferentialDrive(rail);
+    const Scenario w = scenarioFromJson(wheels.doc).scenario;
+    const Scenario r0 = scenarioFromJson(rail).scenario;
+    COMPARE(w.model.base().kind, BaseKind::DifferentialDrive);
+    COMPARE(w.model.dof(), r0.model.dof() + 2);
+    const int phi = w.model.jointIndex("phi_b");
+    VERIFY(phi >= 0 && w.model.joint(phi).body.mass == 21.0); // the carriage is the chassis
+    COMPARE(w.model.joint(w.model.jointIndex("theta0")).parent, phi);
+    COMPARE(w.model.redundancy().size(), size_t(2));
+    COMPARE(w.model.redundancy()[1].name, std::string("hold_theta0"));
+    COMPARE(w.model.redundancy()[1].prescribed, w.model.jointIndex("theta0"));
+    COMPARE(w.task.redundancyStart[1], 4.1); // the seed of theta0
+    COMPARE(w.task.redundancyEnd[1], 4.1);
+    COMPARE(w.task.ikSeed(w.model.jointIndex("x_b")), 0.37); // the slide's seed along x
+    VERIFY(!wheels.doc["task"]["branch"].contains("det_sign"));
+    VERIFY(wheels.notes.size() >= 3);
+    // the scene on wheels starts: its initial trajectory is built
+    const InitialOutcome o = tryInitialTrajectory(w);
+    VERIFY2(o.trajectory, o.issues.empty() ? "" : o.issues.front().text());
+    // and back: the arm on a rail along x with the wheels' straight-line motor
+    const BaseConversion back = toRail(wheels.doc);
+    const Scenario r1 = scenarioFromJson(back.doc).scenario;
+    COMPARE(r1.model.dof(), r0.model.dof());
+    COMPARE(r1.model.base().kind, BaseKind::Rail);
+    COMPARE(r1.model.redundancy().size(), size_t(1));
+    COMPARE(r1.model.redundancy()[0].name, std::string("beta"));
+    for (int i = 0; i < r0.model.dof(); ++i) {
+        const Joint &a = r0.model.joint(i), &b = r1.model.joint(r1.model.jointIndex(a.name));
+        VERIFY2(a.body.mass == b.body.mass && a.origin == b.origin && a.axis == b.axis,
+                a.name.c_str());
+    }
+    const int xb = r1.model.jointIndex("x_b");
+    COMPARE(r1.model.joint(xb).motor.K1, 2 * 20.0 / 0.1);
+    COMPARE(r1.model.joint(xb).motor.K2, 2 * 0.5 / (0.1 * 0.1));
+    // the straight-line equivalence: at speed v the rail's force window is the two wheels'
+    // torque windows at wheel speed v / r, over r (reserve and all)
+    const Scenario d = loadScenarioFile(scenePath("puma_diffdrive.json")).scenario;
+    const Scenario dr =
+        scenarioFromJson(toRail(readSceneFile(scenePath("puma_diffdrive.json"))).doc).scenario;
+    const double rw = d.model.base().drive.wheelRadius;
+    const int slide = dr.model.actuatorOfJoint(dr.model.jointIndex("x_b"));
+    for (double v : {-0.8, 0.0, 0.3, 1.2}) {
+        const TorqueWindow F = planWindow(dr, slide, v);
+        const TorqueWindow L = planWindow(d, 0, v / rw), R = planWindow(d, 1, v / rw);
+        VERIFY2(std::abs(F.upper - (L.upper + R.upper) / rw) <= 1e-12 * std::abs(F.upper),
+                str("upper at v = ", v, ": ", F.upper, " vs ", (L.upper + R.upper) / rw).c_str());
+        VERIFY2(std::abs(F.lower - (L.lower + R.lower) / rw) <= 1e-12 * std::abs(F.lower),
+                str("lower at v = ", v, ": ", F.lower, " vs ", (L.lower + R.lower) / rw).c_str());
+    }
+    // puma_diffdrive's constant arm_yaw is the function a rail does not need
+    COMPARE(dr.model.redundancy().size(), size_t(1));
+    COMPARE(dr.model.redundancy()[0].name, std::string("beta"));
+    // a stability section keeps the wheels' and casters' hull for the carriage
+    const Json tip = readSceneFile(scenePath("puma_diffdrive_tipover.json"));
+    const Scenario t = scenarioFromJson(tip).scenario;
+    const Scenario tr = scenarioFromJson(toRail(tip).doc).scenario;
+    COMPARE(tr.stability.polygon.size(), basePolygon(t).size());
+    for (size_t k = 0; k < basePolygon(t).size(); ++k)
+        VERIFY((tr.stability.polygon[k] - basePolygon(t)[k]).norm() < 1e-15);
+}
+
+MAXLOAD_TEST(baseKindConversionRefusals) {
+    const Json rail = defaultDocument();
+    auto refusedAt = [](const std::optional<ScenarioError>& e, const char* ptr, const char* text) {
+        return e && namesIssue(*e, ptr, text);
+    };
+    auto e = conversionRefusal(rail, false);
+    VERIFY2(refusedAt(e, "/base/kind", "not a differential drive"), e ? e->what() : "accepted");
+    e = conversionRefusal(toDifferentialDrive(rail).doc, true);
+    VERIFY2(refusedAt(e, "/base/kind", "already"), e ? e->what() : "accepted");
+    Json fixed = rail; // the arm alone, bolted to the floor
+    fixed["base"] = Json::parse(R"({"kind": "fixed"})");
+    e = conversionRefusal(fixed, true);
+    VERIFY2(e, "a fixed base put on wheels");
+    Json offset = rail;
+    for (auto& j : offset["joints"])
+        if (j["name"] == "x_b") j["origin"] = Json::parse("[0, 0, 0.1]");
+    e = conversionRefusal(offset, true);
+    VERIFY2(refusedAt(e, "/joints/3", "origin or a rotation"), e ? e->what() : "accepted");
+    Json bad = rail;
+    bad["task"]["duration"] = -1;
+    e = conversionRefusal(bad, true);
+    VERIFY2(refusedAt(e, "/task/duration", ""), e ? e->what() : "accepted");
 }
 
 MAXLOAD_TEST_MAIN("TstScene")

@@ -1,12 +1,12 @@
 #!/usr/bin/env bash
 # Screenshots for docs/screenshots/: the app solves the paper scene under Xvfb and saves the
-# main window with each result tab (main-window-*.png), its Task, Motors, Redundancy and Links editors
+# main window with each result tab (main-window-*.png), its Task, Motors, Redundancy, Links and Base editors
 # (main-window-editor-*.png), the summary with a check explained (main-window-summary-help.png),
 # a duration sweep and a sweep of the
 # torque reserve; then the crate scene, of which the 3D
 # view (optimal, and the initial trajectory inside the crate) and the Clearance tab are kept
 # (obstacle-scene-*.png), the paper's method's Closed loop tab (paper-method-closed-loop.png),
-# the tip-over scene's Stability tab, Motors editor and 3D view without its rows (wheeled-*.png),
+# the tip-over scene's Stability tab, Motors and Base editors and 3D view without its rows (wheeled-*.png),
 # and the Obstacles editor on the paper scene before a solve
 # (obstacle-editor-preview.png). Needs xvfb (apt-get install xvfb xauth) and a build in ./build
 # (its tools/maxload-screenshots and tests/tst_robotview).
@@ -24,6 +24,7 @@ for tab in robot-3d robot-3d-initial clearance; do
     cp "$tmp/obstacle-scene-$tab.png" "$out/"
 done
 rm -f "$out/main-window-clearance.png" # the paper scene has no geometry
+rm -f "$out/main-window-editor-base.png" # a rail without a polygon: the wheeled one is kept
 # a dark desktop: the app and its charts follow the palette
 run "$tmp" --prefix dark --dark scenes/puma_tracked.json
 cp "$tmp/dark-editor-motors.png" "$out/dark-palette.png"
@@ -34,6 +35,7 @@ cp "$tmp/paper-method-closed-loop.png" "$out/"
 run "$tmp" --prefix wheeled scenes/puma_diffdrive_tipover.json
 cp "$tmp/wheeled-stability.png" "$out/"
 cp "$tmp/wheeled-editor-motors.png" "$out/wheeled-motors.png"
+cp "$tmp/wheeled-editor-base.png" "$out/wheeled-base-editor.png"
 # and without its stability rows: in 3D the ZMP's trace leaves the support polygon (red)
 sed 's/"enabled": true/"enabled": false/' scenes/puma_diffdrive_tipover.json >"$tmp/tips.json"
 run "$tmp" --prefix tips "$tmp/tips.json"

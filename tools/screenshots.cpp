@@ -156,7 +156,8 @@ int main(int argc, char** argv) {
                     {&maxload::MainWindow::showTaskEditor, "editor-task"},
                     {&maxload::MainWindow::showMotorEditor, "editor-motors"},
                     {&maxload::MainWindow::showRedundancyEditor, "editor-redundancy"},
-                    {&maxload::MainWindow::showLinksEditor, "editor-links"}};
+                    {&maxload::MainWindow::showLinksEditor, "editor-links"},
+                    {&maxload::MainWindow::showBaseEditor, "editor-base"}};
                 for (const auto& [show, name] : editors) {
                     (w.*show)();
                     settle(100);

@@ -8,6 +8,8 @@ add_library(maxload_widgets STATIC
     ResultCharts.cpp
     SceneEditor.cpp
     ChartExport.cpp
+    ChartAspect.cpp
+    BaseEditor.cpp
     RobotView.cpp
     JointTable.cpp
     ObstacleTable.cpp

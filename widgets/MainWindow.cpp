@@ -3,6 +3,7 @@
 #include "SweepPanel.h"
 #include "TaskEditor.h"
 
+#include "BaseEditor.h"
 #include "ChartExport.h"
 #include "Icons.h"
 #include "JointTable.h"
@@ -123,10 +124,12 @@ void MainWindow::createEditorDock() {
     redundancy_ = new RedundancyEditor(editor_);
     motors_ = new MotorEditor(editor_);
     links_ = new LinksEditor(editor_);
+    base_ = new BaseEditor(editor_);
     editTabs_->addTab(task_, tr("Task"));
     editTabs_->addTab(redundancy_, tr("Redundancy"));
     editTabs_->addTab(motors_, tr("Motors"));
     editTabs_->addTab(links_, tr("Links"));
+    editTabs_->addTab(base_, tr("Base"));
     editTabs_->addTab(obstacles_, tr("Obstacles"));
     editTabs_->addTab(joints_, tr("Joints"));
     editTabs_->addTab(editor_, tr("All values"));
@@ -244,6 +247,10 @@ void MainWindow::showRedundancyEditor() {
 
 void MainWindow::showLinksEditor() {
     editTabs_->setCurrentWidget(links_);
+}
+
+void MainWindow::showBaseEditor() {
+    editTabs_->setCurrentWidget(base_);
 }
 
 bool MainWindow::openScene(const QString& path) {

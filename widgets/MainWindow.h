@@ -27,6 +27,7 @@ class MotorEditor;
 class TaskEditor;
 class RedundancyEditor;
 class LinksEditor;
+class BaseEditor;
 class ResultCharts;
 class SweepPanel;
 class ObstacleTable;
@@ -64,10 +65,12 @@ public:
     void showTaskEditor();
     void showRedundancyEditor();
     void showLinksEditor();
+    void showBaseEditor();
     MotorEditor* motorEditor() const { return motors_; }
     TaskEditor* taskEditor() const { return task_; }
     RedundancyEditor* redundancyEditor() const { return redundancy_; }
     LinksEditor* linksEditor() const { return links_; }
+    BaseEditor* baseEditor() const { return base_; }
     /// The scenes compiled into the app (resources/maxload.qrc), as resource paths.
     static QStringList exampleScenes();
     /// Opens a compiled-in example (a path of exampleScenes()); it has no file until saved.
@@ -144,6 +147,7 @@ private:
     TaskEditor* task_ = nullptr;
     RedundancyEditor* redundancy_ = nullptr;
     LinksEditor* links_ = nullptr;
+    BaseEditor* base_ = nullptr;
     class QTabWidget* editTabs_ = nullptr;
     QUndoStack* undo_;
     void onDocumentEdited(const Json& doc);

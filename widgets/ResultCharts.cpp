@@ -1,5 +1,7 @@
 #include "ResultCharts.h"
 
+#include "ChartAspect.h"
+
 #include "ChartExport.h"
 #include "constraints/StabilityRows.h"
 #include "dynamics/ConstrainedDynamics.h"
@@ -67,6 +69,21 @@ void fitAxes(QChart* c) {
     const double pad = std::max(1e-9, 0.05 * (y1 - y0));
     c->axes(Qt::Horizontal).front()->setRange(x0, x1);
     c->axes(Qt::Vertical).front()->setRange(y0 - pad, y1 + pad);
+}
+
+/// The smallest rectangle holding every finite point of the chart's series, 5 % wider each way.
+QRectF paddedBounds(const QChart* c) {
+    // (by hand: QRectF::united ignores a rectangle of no size, which one point is)
+    double x0 = kInf, x1 = -kInf, y0 = kInf, y1 = -kInf;
+    for (auto* s : c->series())
+        for (const QPointF& p : static_cast<QXYSeries*>(s)->points()) {
+            if (!std::isfinite(p.x()) || !std::isfinite(p.y())) continue;
+            x0 = std::min(x0, p.x()), x1 = std::max(x1, p.x());
+            y0 = std::min(y0, p.y()), y1 = std::max(y1, p.y());
+        }
+    if (x0 > x1) return {-0.5, -0.5, 1, 1};
+    const double pad = 0.05 * std::max({x1 - x0, y1 - y0, 0.1});
+    return QRectF(QPointF(x0, y0), QPointF(x1, y1)).adjusted(-pad, -pad, pad, pad);
 }
 
 const QColor kInitial(130, 130, 130), kOptimal(31, 119, 180), kWindow(214, 39, 40),
@@ -196,15 +213,8 @@ void ResultCharts::showStability(const Scenario& sc, const IlpResult& r) {
     addLine(cp, tr("support polygon"), poly, QColor(60, 60, 60), Qt::SolidLine, 2.0);
     auto inBase = [&](const StabilityReport& s, const Trajectory& t) {
         QList<QPointF> pts;
-        const auto& base = sc.model.base();
         for (size_t j = 0; j < s.zmp.size(); ++j) {
-            Eigen::Vector2d p = s.zmp[j];
-            if (!base.joints.empty()) {
-                const Eigen::Isometry3d F =
-                    jointFrames(sc.model, t.q.col(int(j)))[static_cast<size_t>(base.joints.back())];
-                const Vec3 x = F.linear().col(0);
-                p = Eigen::Rotation2Dd(-std::atan2(x.y(), x.x())) * (p - F.translation().head<2>());
-            }
+            const Eigen::Vector2d p = baseFloorPose(sc, t.q.col(int(j))).toBase(s.zmp[j]);
             pts.append(QPointF(p.x(), p.y()));
         }
         return pts;
@@ -212,6 +222,7 @@ void ResultCharts::showStability(const Scenario& sc, const IlpResult& r) {
     addLine(cp, tr("ZMP, initial"), inBase(sa, a), kInitial, Qt::DashLine);
     addLine(cp, tr("ZMP, optimal"), inBase(sb, b), kOptimal);
     addChart(stabilityGrid_, 0, 1, cp);
+    keepEqualAspect(cp, paddedBounds(cp)); // the polygon as it is on the floor
 }
 
 namespace {

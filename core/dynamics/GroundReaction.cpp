@@ -29,16 +29,18 @@ std::vector<Eigen::Vector2d> basePolygon(const Scenario& sc) {
     return convexHull(contacts);
 }
 
-std::vector<Eigen::Vector2d> supportPolygonAt(const Scenario& sc, const VecX& q) {
-    std::vector<Eigen::Vector2d> poly = basePolygon(sc);
+FloorPose baseFloorPose(const Scenario& sc, const VecX& q) {
     const BaseDescription& b = sc.model.base();
-    if (b.joints.empty()) return poly; // a fixed base: the world's
+    if (b.joints.empty()) return {}; // a fixed base: the world's
     const Eigen::Isometry3d F = jointFrames(sc.model, q)[static_cast<size_t>(b.joints.back())];
     const Vec3 x = F.linear().col(0);
-    const double yaw = std::atan2(x.y(), x.x());
-    const Eigen::Rotation2Dd R(yaw);
-    const Eigen::Vector2d o = F.translation().head<2>();
-    for (auto& v : poly) v = o + R * v;
+    return {F.translation().head<2>(), std::atan2(x.y(), x.x())};
+}
+
+std::vector<Eigen::Vector2d> supportPolygonAt(const Scenario& sc, const VecX& q) {
+    std::vector<Eigen::Vector2d> poly = basePolygon(sc);
+    const FloorPose pose = baseFloorPose(sc, q);
+    for (auto& v : poly) v = pose.toWorld(v);
     return poly;
 }
 

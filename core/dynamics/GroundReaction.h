@@ -11,6 +11,7 @@
 #include "model/Scenario.h"
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <optional>
 #include <vector>
 
@@ -27,6 +28,20 @@ GroundWrench groundReaction(const RobotModel& model, const VecX& q, const VecX& 
 /// horizontal part: p_x = (z F_x - N_y) / F_z, p_y = (N_x + z F_y) / F_z. None when F_z <= 0
 /// (the floor would have to pull).
 std::optional<Eigen::Vector2d> zeroMomentPoint(const GroundWrench& w, double floorHeight);
+
+/// The base frame on the floor at pose q: the frame of the base's last joint projected on the
+/// floor, its origin (m) and heading (rad, from world x); a fixed base's is the world's.
+struct FloorPose {
+    Eigen::Vector2d origin = Eigen::Vector2d::Zero();
+    double heading = 0.0;
+    Eigen::Vector2d toWorld(const Eigen::Vector2d& v) const {
+        return origin + Eigen::Rotation2Dd(heading) * v;
+    }
+    Eigen::Vector2d toBase(const Eigen::Vector2d& p) const {
+        return Eigen::Rotation2Dd(-heading) * (p - origin);
+    }
+};
+FloorPose baseFloorPose(const Scenario& sc, const VecX& q);
 
 /// The support polygon in the world at pose q: the scene's (or a differential drive's contacts'
 /// hull), carried by the base frame (the frame of the base's last joint, projected on the

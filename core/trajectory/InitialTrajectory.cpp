@@ -215,10 +215,14 @@ NodeMotion integratedPath(const Scenario& sc, const VecX& q0, double det0, const
 }
 } // namespace
 
+namespace {
+Trajectory buildInitialTrajectory(const Scenario& sc, double loadMass, std::optional<VecX>* start);
+} // namespace
+
 InitialOutcome tryInitialTrajectory(const Scenario& sc) {
     InitialOutcome out;
     try {
-        out.trajectory = initialTrajectory(sc, 0.0);
+        out.trajectory = buildInitialTrajectory(sc, 0.0, &out.startPose);
     } catch (const ScenarioError& e) {
         out.issues = e.issues();
     } catch (const std::exception& e) { // a last guard: a view must not lose its event loop
@@ -228,6 +232,11 @@ InitialOutcome tryInitialTrajectory(const Scenario& sc) {
 }
 
 Trajectory initialTrajectory(const Scenario& sc, double loadMass) {
+    return buildInitialTrajectory(sc, loadMass, nullptr);
+}
+
+namespace {
+Trajectory buildInitialTrajectory(const Scenario& sc, double loadMass, std::optional<VecX>* start) {
     const RobotModel& model = sc.model;
     const Task& task = sc.task;
     const int r = static_cast<int>(model.redundancy().size());
@@ -242,6 +251,7 @@ Trajectory initialTrajectory(const Scenario& sc, double loadMass) {
     redundancyAt(task, r, 0, xz, xzd, xzdd);
     double det0 = 0.0;
     const IkResult ik = startPose(sc, xz, det0);
+    if (start) *start = ik.q;
     if (!wheeled(model)) checkGoalPose(sc, ik.q); // a wheeled goal pose is where the wheels go
     checkFreeJointsMoveMass(model, ik.q);
     checkStandsAtRest(sc, ik.q);
@@ -252,6 +262,7 @@ Trajectory initialTrajectory(const Scenario& sc, double loadMass) {
     t.tau = trajectoryTorques(sc, t, loadMass);
     return t;
 }
+} // namespace
 
 NodeMotion resolvedRateMotion(const Scenario& sc, const VecX& q0, int substeps) {
     const RobotModel& model = sc.model;

@@ -46,6 +46,9 @@ NodeMotion resolvedRateMotion(const Scenario& sc, const VecX& q0, int substeps =
 struct InitialOutcome {
     std::optional<Trajectory> trajectory;
     std::vector<SceneIssue> issues; ///< why there is none (each naming its field)
+    /// The start's IK pose when it was found, also when a later check refuses the task (the
+    /// Base editor shows where the robot stands against its polygon)
+    std::optional<VecX> startPose;
 };
 InitialOutcome tryInitialTrajectory(const Scenario& sc);
 
