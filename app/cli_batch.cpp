@@ -3,6 +3,7 @@
 #include "report/Export.h"
 #include "scene/SceneLoader.h"
 #include "support/Format.h"
+#include "support/Profile.h"
 #include "sweep/ParameterSweep.h"
 #include <chrono>
 
@@ -335,6 +336,58 @@ public:
         }
         return sweeps;
     }
+    /// 5) --profile: where a solve's time goes at each m, one child 'solve --profile' each,
+    /// side by side; "process (rest)" is the child's wall time less the phases it recorded.
+    void profiles() {
+        std::printf("\n5) Profile of a whole solve per m (seconds, share of the process's wall "
+                    "time), one child process each\n");
+        std::vector<Json> phases;
+        std::vector<SolveFigures> runs;
+        for (int m : a_.points) {
+            if (cancel_) break;
+            runs.push_back(benchSolve(a_.scene, m, false, 0, tmp_, {"--profile"}));
+            std::ifstream in(tmp_);
+            const Json j = in ? Json::parse(in, nullptr, false) : Json();
+            phases.push_back(j.is_object() && j.contains("profile") ? j["profile"] : Json());
+        }
+        std::printf("  %-26s", "phase");
+        for (const auto& f : runs) std::printf("  %9s m = %-5d", "", f.m);
+        std::printf("\n");
+        auto row = [&](const std::string& name, auto secondsOf) {
+            std::printf("  %-26s", name.c_str());
+            for (size_t k = 0; k < runs.size(); ++k) {
+                const double s = secondsOf(k), wall = runs[k].child.wallSeconds;
+                std::printf("  %9.4f s %5.1f %%", s, wall > 0 ? 100 * s / wall : 0.0);
+            }
+            std::printf("\n");
+        };
+        for (int p = 0; p < static_cast<int>(ProfilePhase::Count); ++p) {
+            const std::string name = profilePhaseName(static_cast<ProfilePhase>(p));
+            row(name, [&](size_t k) {
+                return phases[k].is_object() && phases[k].contains(name)
+                           ? phases[k][name].value("seconds", 0.0)
+                           : 0.0;
+            });
+        }
+        auto recorded = [&](size_t k) {
+            double s = 0.0;
+            if (phases[k].is_object())
+                for (const auto& [name, v] : phases[k].items()) s += v.value("seconds", 0.0);
+            return s;
+        };
+        row("process (rest)", [&](size_t k) { return runs[k].child.wallSeconds - recorded(k); });
+        row("process (wall)", [&](size_t k) { return runs[k].child.wallSeconds; });
+        std::printf("  %-26s", "LP solves, fallbacks");
+        for (const auto& f : runs) std::printf("  %10d, %-9d", f.lps, f.fallbacks);
+        std::printf("\n");
+        for (size_t k = 0; k < runs.size(); ++k)
+            profiles_.push_back({{"m", runs[k].m},
+                                 {"phases", phases[k]},
+                                 {"process_seconds", runs[k].child.wallSeconds},
+                                 {"lp_solves", runs[k].lps},
+                                 {"lp_fallbacks", runs[k].fallbacks}});
+        std::fflush(stdout);
+    }
     /// The figures for --json (docs/benchmarks.json).
     Json figures() const {
         Json report;
@@ -343,6 +396,7 @@ public:
         report["sparse"] = figuresJson(sparse_);
         report["condensed"] = figuresJson(condensed_);
         report["lp_backends"] = figuresJson(byBackend_);
+        if (!profiles_.empty()) report["profile"] = profiles_;
         return report;
     }
 
@@ -373,6 +427,7 @@ private:
     const std::atomic<bool>& cancel_;
     const std::string tmp_;
     std::vector<SolveFigures> sparse_, condensed_, byBackend_;
+    Json profiles_ = Json::array();
 };
 } // namespace
 
@@ -382,11 +437,17 @@ int benchCommand(const BenchArgs& args, const std::atomic<bool>& cancel) {
     std::printf("MaxLoad %s bench: %s (%u hardware threads)\n", MAXLOAD_VERSION, args.scene.c_str(),
                 std::thread::hardware_concurrency());
     Bench bench(args, *doc, cancel);
-    bench.sparseForm();
-    bench.condensedForm();
-    bench.backendsAlone();
-    Json report = bench.figures();
-    if (Json sweeps = bench.sweep(); !sweeps.empty()) report["sweep"] = sweeps;
+    Json report;
+    if (args.profile) {
+        bench.profiles();
+        report = bench.figures();
+    } else {
+        bench.sparseForm();
+        bench.condensedForm();
+        bench.backendsAlone();
+        report = bench.figures();
+        if (Json sweeps = bench.sweep(); !sweeps.empty()) report["sweep"] = sweeps;
+    }
     if (!args.json.empty()) {
         try {
             writeOutput(args.json, jsonFileText(report));

@@ -11,7 +11,9 @@
 #include "report/Export.h"
 #include "report/ResultReport.h"
 #include "scene/SceneLoader.h"
+#include "support/Profile.h"
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <csignal>
@@ -52,6 +54,7 @@ Usage:
   maxload-cli bench SCENE [--points 50,100,200,400,800] [--condensed 50,100|none]
                     [--condensed-iterations 3] [--sweep-steps 25] [--jobs 1,2] [--json FILE]
                     [--lp-backends interior-point,clp,simplex|none]
+  maxload-cli bench SCENE --profile [--points 50,800]
   maxload-cli solve|sweep|bench --help    (that command's own options)
   maxload-cli --help | --version
 
@@ -73,7 +76,8 @@ bench: the figures of docs/benchmarks.md. For each m, the whole ILP of the spars
   sweep with 1 and 2 jobs, its speed-up and whether the results are identical.
   --lp-backends (default none) also runs the whole ILP on each named LP backend alone
   (solver.lp_method) at each m, with the default path's torque smoothing, per LP and per run
-  beside the default path.
+  beside the default path. --profile instead: where a solve's time goes at each m, phase by
+  phase (docs/benchmarks.md).
 
 Exit status: 0 converged (sweep: every point); 2 bad scene or arguments (the message names
 the field); 3 infeasible, cancelled (Ctrl-C) or not converged: the best dynamically
@@ -110,6 +114,30 @@ void printCertificate(const IterationReport& it) {
     std::printf("\n");
 }
 
+/// --profile: each phase's seconds and share of the recorded time, the largest first.
+void printProfile(const PhaseProfile& p) {
+    std::vector<int> order;
+    for (int k = 0; k < static_cast<int>(ProfilePhase::Count); ++k) order.push_back(k);
+    std::stable_sort(order.begin(), order.end(),
+                     [&](int a, int b) { return p.seconds[size_t(a)] > p.seconds[size_t(b)]; });
+    const double total = p.total();
+    std::printf("profile (%.4f s recorded; each phase exclusive of those inside it):\n", total);
+    for (int k : order)
+        if (p.entries[size_t(k)] > 0 || p.seconds[size_t(k)] > 0)
+            std::printf("  %-26s %9.4f s  %5.1f %%  %8ld entries\n",
+                        profilePhaseName(static_cast<ProfilePhase>(k)), p.seconds[size_t(k)],
+                        total > 0 ? 100 * p.seconds[size_t(k)] / total : 0.0, p.entries[size_t(k)]);
+}
+
+/// --profile in the JSON: {phase name: {"seconds", "entries"}}.
+Json profileJson(const PhaseProfile& p) {
+    Json j = Json::object();
+    for (int k = 0; k < static_cast<int>(ProfilePhase::Count); ++k)
+        j[profilePhaseName(static_cast<ProfilePhase>(k))] = {{"seconds", p.seconds[size_t(k)]},
+                                                             {"entries", p.entries[size_t(k)]}};
+    return j;
+}
+
 /// Exit 3 without a result: the JSON (if asked for) says so; there is no trajectory for a CSV.
 int writeFailure(const SolveArgs& args, const Scenario& sc, const std::string& message) {
     try {
@@ -134,8 +162,12 @@ int exitCodeFor(const IlpResult& r) {
 /// maxload-cli solve: the scene loaded with the overrides, the ILP with its per-LP table, the
 /// report, the files.
 int solveCommand(const SolveArgs& args) {
+    PhaseProfile profile;
+    std::optional<ProfileRecording> recording; // --profile: this thread's phases into `profile`
+    if (args.profile) recording.emplace(profile);
     LoadedScenario loaded;
     try {
+        ScopedPhase phase(ProfilePhase::SceneRead);
         Json doc = readSceneFile(args.scene);
         for (const auto& [path, value] : args.sets) applyOverride(doc, path, value);
         loaded = scenarioFromJson(doc);
@@ -180,7 +212,8 @@ int solveCommand(const SolveArgs& args) {
         return writeFailure(args, sc, std::string("the solve failed: ") + e.what());
     }
 
-    const ResultReport report = makeResultReport(sc, r);
+    std::optional<ScopedPhase> output(ProfilePhase::Output);
+    ResultReport report = makeResultReport(sc, r);
     std::fputs(reportText(report).c_str(), stdout);
 
     try {
@@ -188,6 +221,12 @@ int solveCommand(const SolveArgs& args) {
             std::ostringstream os;
             writeTrajectoryCsv(os, sc, r.optimal);
             writeOutput(args.csv, os.str());
+        }
+        output.reset();
+        if (args.profile) { // (the JSON's own writing falls outside: the process's rest)
+            recording.reset();
+            printProfile(profile);
+            report.json["profile"] = profileJson(profile);
         }
         if (!args.json.empty()) writeOutput(args.json, jsonFileText(report.json));
     } catch (const std::exception& e) {

@@ -191,6 +191,10 @@ const char* const kSolveOptions =
                         each against the LP's own scale) and the backends it went through
   --check-lps           solve every LP again with COIN-OR Clp and print the largest difference
                         of the objectives (an oracle for the LP solvers; the run is unchanged)
+  --profile             after the summary, where the run's time went: each phase's seconds
+                        (scene read, linearization, LP rows, the interior point's set-up,
+                        factorizations, solves and iterations, certificates, simplex LPs,
+                        checks, output); the JSON gets "profile" (docs/benchmarks.md)
 )";
 
 /// solve --help: every option of parseSolve's table.
@@ -244,6 +248,7 @@ bool parseSolve(int argc, const char* const* argv, SolveArgs& a) {
     t.flag("-q,--quiet", a.quiet);
     t.flag("-v,--verbose", a.verbose);
     t.flag("--check-lps", a.checkLps);
+    t.flag("--profile", a.profile);
     if (!t.parse(argc, argv, 2, a.scene)) return false;
     if (a.scene.empty()) throw UsageError("solve needs a SCENE file");
     checkOutputPath("--csv", a.csv);
@@ -310,6 +315,7 @@ const char* const kBenchHelp =
     R"(Usage: maxload-cli bench SCENE [--points 50,100,200,400,800] [--condensed 50,100|none]
                          [--condensed-iterations 3] [--sweep-steps 25] [--jobs 1,2] [--json FILE]
                          [--lp-backends interior-point,clp,simplex|none]
+       maxload-cli bench SCENE --profile [--points 50,800]
 
 The figures of docs/benchmarks.md. For each m, the whole ILP of the sparse form in a child
 process: time per iteration (solve time / LP solves), LP and assembly times, LP size, peak
@@ -330,6 +336,10 @@ Options:
                         clp, simplex: solver.lp_method) at each m, with the default path's
                         torque smoothing, beside the default path (default none: lp_solve's
                         simplex is O(m^2) per LP)
+  --profile             instead of the sections above: where a solve's time goes at each m of
+                        --points (default 50,800), one child 'solve --profile' each: every
+                        phase's seconds and share, and the process's rest (start, dynamic
+                        loading, the JSON, exit)
   -h, --help            print this text
 
 Exit status: 0 done; 2 bad scene or arguments; 3 cancelled (Ctrl-C).
@@ -337,8 +347,9 @@ Exit status: 0 done; 2 bad scene or arguments; 3 cancelled (Ctrl-C).
 
 bool parseBench(int argc, const char* const* argv, BenchArgs& a) {
     OptionTable t;
-    t.value("--points",
-            [&](const std::string& v) { a.points = parseList("--points", v, 2, kMaxPoints); });
+    t.value("--points", [&](const std::string& v) {
+        a.points = parseList("--points", v, 2, kMaxPoints), a.pointsGiven = true;
+    });
     t.value("--condensed", [&](const std::string& v) {
         a.condensed =
             v == "none" ? std::vector<int>{} : parseList("--condensed", v, 2, kMaxCondensedPoints);
@@ -352,8 +363,10 @@ bool parseBench(int argc, const char* const* argv, BenchArgs& a) {
     t.value("--json", [&](const std::string& v) { a.json = v; });
     t.value("--lp-backends",
             [&](const std::string& v) { a.backends = parseBackends("--lp-backends", v); });
+    t.flag("--profile", a.profile);
     if (!t.parse(argc, argv, 2, a.scene)) return false;
     if (a.scene.empty()) throw UsageError("bench needs a SCENE file");
+    if (a.profile && !a.pointsGiven) a.points = {50, 800};
     checkOutputPath("--json", a.json);
     routeOutputs({{"--json", a.json}});
     return true;

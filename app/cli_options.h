@@ -43,6 +43,7 @@ struct SolveArgs {
     std::vector<std::pair<std::string, std::string>> sets; ///< dotted path, value, in order
     std::string csv, json;
     bool quiet = false, verbose = false, checkLps = false;
+    bool profile = false; ///< --profile: where the run's time went (support/Profile.h)
 };
 
 struct SweepArgs {
@@ -59,6 +60,9 @@ struct BenchArgs {
     int sweepSteps = 25;
     std::vector<int> jobs{1, 2};
     std::vector<std::string> backends; ///< --lp-backends: none by default (lp_solve is O(m^2))
+    bool profile =
+        false; ///< --profile: only the profile of a solve at each m (50, 800 unless --points)
+    bool pointsGiven = false;
 };
 
 struct CommandLine {

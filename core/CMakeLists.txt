@@ -44,6 +44,7 @@ add_library(maxload_core STATIC
     io/OutputFile.cpp
     report/ResultReport.cpp
     support/Format.cpp
+    support/Profile.cpp
     support/Versions.cpp
 )
 target_include_directories(maxload_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})

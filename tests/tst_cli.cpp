@@ -10,6 +10,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <chrono>
 #include <csignal>
 #include <filesystem>
 #include <fstream>
@@ -758,6 +759,41 @@ MAXLOAD_TEST(diffDriveBadInputExitsTwo) {
     VERIFY2(contains(r.err, "/base/casters: the support polygon does not hold the robot at rest"),
             r.err);
     VERIFY(!contains(r.out, "LP  phase"));
+}
+
+// solve --profile: the phases in the printout and the JSON, adding up to the recorded time and
+// within the process's; bench --profile: each m's column with the process's rest.
+MAXLOAD_TEST(profileAddsUp) {
+    const std::string json = std::filesystem::temp_directory_path().string() + "/maxload-prof.json";
+    const auto t0 = std::chrono::steady_clock::now();
+    const Run r = runCli({"solve", paperScene(), "--quiet", "--profile", "--json", json});
+    const double wall =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    COMPARE(r.exitCode, 0);
+    VERIFY2(contains(r.out, "profile (") && contains(r.out, "IP factorization"), r.out);
+    const JsonObject j = readJson(json);
+    VERIFY(j.contains("profile"));
+    double total = 0.0;
+    for (const auto& [name, v] : j["profile"].items()) {
+        VERIFY2(v["seconds"].get<double>() >= 0, name);
+        total += v["seconds"].get<double>();
+    }
+    VERIFY2(total > 0 && total <= wall, str(total, " s recorded, ", wall, " s process"));
+    // one entry per LP into the linearization, one set-up per interior-point LP, and the
+    // factorizations at least one per iteration
+    const int lps = static_cast<int>(j["iteration_log"].size());
+    COMPARE(j["profile"]["linearization"]["entries"].get<int>(), lps);
+    COMPARE(j["profile"]["IP set-up"]["entries"].get<int>(), lps);
+    int iterations = 0;
+    for (const auto& it : j["iteration_log"]) iterations += it["lp_iterations"].get<int>();
+    VERIFY2(j["profile"]["IP factorization"]["entries"].get<int>() >= iterations, str(iterations));
+    std::filesystem::remove(json);
+    const Run b = runCli({"bench", paperScene(), "--profile", "--points", "20,30"});
+    COMPARE(b.exitCode, 0);
+    VERIFY2(contains(b.out, "m = 20") && contains(b.out, "m = 30") &&
+                contains(b.out, "process (rest)") && contains(b.out, "IP solves"),
+            b.out);
+    VERIFY2(!contains(b.out, "Sweep of task.duration"), b.out); // the profile alone
 }
 
 MAXLOAD_TEST_MAIN("TstCli")

@@ -1,5 +1,7 @@
 #include "ilp/IlpSolver.h"
 
+#include "support/Profile.h"
+
 #include "dynamics/Dynamics.h"
 #include "kinematics/Kinematics.h"
 #include "lp/LpPolicy.h"
@@ -176,7 +178,11 @@ public:
         p.m = m, p.nx = nx, p.nu = nv, p.controlNodes = nc;
         p.x0 = z.X.col(0);
         p.Xlin = z.X, p.ulin = z.u, p.mlin = z.m;
-        const auto lin = tr.linearize(z.X, z.u, z.m, p);
+        const auto lin = [&] {
+            ScopedPhase phase(ProfilePhase::Linearization);
+            return tr.linearize(z.X, z.u, z.m, p);
+        }();
+        ScopedPhase phase(ProfilePhase::LpRows);
         for (const auto& family : families) family->addTo({z, lin}, p);
         applyTrustRegion(z, r, p);
         setObjective(elastic, p);
@@ -232,6 +238,7 @@ IlpSolver::IlpSolver(const Scenario& scenario) : sc_(scenario) {}
 namespace {
 /// The initial trajectory carrying its fixed-path capacity (0 when no load fits).
 Trajectory initialAtCapacity(const Scenario& sc, FixedPathCapacity& cap) {
+    ScopedPhase phase(ProfilePhase::Initial);
     Trajectory t0 = initialTrajectory(sc, 0.0);
     cap = fixedPathCapacity(sc, t0);
     t0.loadMass = cap.feasible ? cap.capacity : 0.0;
@@ -307,6 +314,7 @@ private:
         const bool eulerNodes =
             source == ResultSource::Ilp && best.transcription == Transcription::Euler;
         const bool simulate = !cancelled();
+        ScopedPhase phase(ProfilePhase::Checks);
         const NodeRates rates = eulerNodes ? NodeRates::EulerForward : NodeRates::Exact;
         res.checks = checkSolution(sc_, best, rates, 20, 20, simulate);
         res.constraints = checkFamilies(ws.families, best, {simulate, rates, 20});

@@ -26,6 +26,7 @@
 #include "lp/LinearProgram.h"
 
 #include "support/Format.h"
+#include "support/Profile.h"
 
 #include <Eigen/QR>
 #include <Eigen/Sparse>
@@ -35,6 +36,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <memory>
 #include <optional>
 #include <string>
 
@@ -81,6 +83,7 @@ public:
     }
     /// Factorizes `lower` (the pattern given to the constructor); false on a zero pivot.
     bool factorize(const SpMat& lower) {
+        ScopedPhase phase(ProfilePhase::Factorization);
         const double* from = lower.valuePtr();
         double* to = permuted_.valuePtr();
         for (size_t k = 0; k < source_.size(); ++k) to[k] = from[source_[k]];
@@ -88,6 +91,7 @@ public:
         return ldlt_.info() == Eigen::Success;
     }
     Vec solve(const Vec& b) const {
+        ScopedPhase phase(ProfilePhase::LinearSolves);
         const Vec pb = perm_ * b;
         return perm_.transpose() * Vec(ldlt_.solve(pb));
     }
@@ -98,6 +102,44 @@ private:
     std::vector<int> source_;
     Eigen::SimplicialLDLT<SpMat, Eigen::Upper, Eigen::NaturalOrdering<int>> ldlt_;
 };
+
+} // namespace
+
+/// The analyses by pattern: the lower triangle's column starts and row indices, with the LDL'
+/// analysed for it. A few patterns per run (the ascent's, the polish's, with or without the
+/// elastic slacks); the oldest is dropped beyond kKept.
+class InteriorPointCache {
+public:
+    std::shared_ptr<PermutedLdlt> find(const SpMat& lower) const {
+        for (const auto& e : entries_)
+            if (samePattern(e.pattern, lower)) return e.ldlt;
+        return nullptr;
+    }
+    void keep(const SpMat& lower, std::shared_ptr<PermutedLdlt> ldlt) {
+        if (entries_.size() >= kKept) entries_.erase(entries_.begin());
+        entries_.push_back({lower, std::move(ldlt)});
+    }
+
+private:
+    static constexpr size_t kKept = 4;
+    static bool samePattern(const SpMat& a, const SpMat& b) {
+        return a.rows() == b.rows() && a.cols() == b.cols() && a.nonZeros() == b.nonZeros() &&
+               std::equal(a.outerIndexPtr(), a.outerIndexPtr() + a.outerSize() + 1,
+                          b.outerIndexPtr()) &&
+               std::equal(a.innerIndexPtr(), a.innerIndexPtr() + a.nonZeros(), b.innerIndexPtr());
+    }
+    struct Entry {
+        SpMat pattern;
+        std::shared_ptr<PermutedLdlt> ldlt;
+    };
+    std::vector<Entry> entries_;
+};
+
+std::shared_ptr<InteriorPointCache> newInteriorPointCache() {
+    return std::make_shared<InteriorPointCache>();
+}
+
+namespace {
 
 StandardForm toStandardForm(const LinearProgram& lp) {
     StandardForm f;
@@ -253,17 +295,17 @@ public:
           t0_(std::chrono::steady_clock::now()) {}
 
     LpSolution solve() {
-        if (auto bad = checkColumns()) return finishWith(std::move(*bad));
-        form_ = toStandardForm(lp_);
-        shiftToReference();
-        measureInStepUnits();
-        if (auto bad = checkStandardForm()) return finishWith(std::move(*bad));
-        scale();
-        assembleAugmented();
-        startingPoint();
-        if (auto failed = iterate()) return finishWith(std::move(*failed));
+        if (auto bad = setUp()) return finishWith(std::move(*bad));
+        if (auto failed = [&] {
+                ScopedPhase phase(ProfilePhase::IpIterations);
+                return iterate();
+            }())
+            return finishWith(std::move(*failed));
         out_.iterations = iter_;
-        const bool certified = certifyAnswer();
+        const bool certified = [&] {
+            ScopedPhase phase(ProfilePhase::Certificate);
+            return certifyAnswer();
+        }();
         out_.reducedCosts = reducedCostsOf(lp_, out_.rowDuals);
         if (!certified)
             return finishWith(
@@ -273,6 +315,20 @@ public:
     }
 
 private:
+    /// The problem in standard form, shifted, measured, scaled and assembled, and the starting
+    /// point; a failure if the LP cannot be solved as given.
+    std::optional<Failure> setUp() {
+        ScopedPhase phase(ProfilePhase::LpSetup);
+        if (auto bad = checkColumns()) return bad;
+        form_ = toStandardForm(lp_);
+        shiftToReference();
+        measureInStepUnits();
+        if (auto bad = checkStandardForm()) return bad;
+        scale();
+        assembleAugmented();
+        startingPoint();
+        return std::nullopt;
+    }
     LpSolution finishWith(Failure end) {
         out_.status = end.status;
         out_.message = std::move(end.message);
@@ -400,7 +456,13 @@ private:
         for (int j = 0; j < N; ++j)
             for (int p = K_.outerIndexPtr()[j]; p < K_.outerIndexPtr()[j + 1]; ++p)
                 if (K_.innerIndexPtr()[p] == j) diagPos_[static_cast<size_t>(j)] = p;
-        ldlt_.emplace(K_);
+        // the pattern's ordering and symbolic factorization: the run's earlier LP's, if it had it
+        const auto& cache = options_.interiorPointCache;
+        ldlt_ = cache ? cache->find(K_) : nullptr;
+        if (!ldlt_) {
+            ldlt_ = std::make_shared<PermutedLdlt>(K_);
+            if (cache) cache->keep(K_, ldlt_);
+        }
         rhs_.resize(N), sol_.resize(N), res_.resize(N);
     }
     /// Sets the diagonal of K: -(theta + primalReg) on the columns, dualReg on the rows.
@@ -763,7 +825,7 @@ private:
     int nComp_ = 0;                  ///< complementarity pairs
     SpMat K_;                        ///< the augmented matrix's lower triangle
     std::vector<int> diagPos_;
-    std::optional<PermutedLdlt> ldlt_;
+    std::shared_ptr<PermutedLdlt> ldlt_;
 
     Vec x_, y_, zl_, zu_, sl_, su_, theta_; ///< the iterate, its slacks, Z/S
     Vec dx_, dy_, dzl_, dzu_;               ///< the Newton direction

@@ -1,4 +1,5 @@
 #include "lp/LinearizedProblem.h"
+#include "support/Profile.h"
 
 #include <algorithm>
 #include <chrono>
@@ -262,6 +263,7 @@ void setReference(LinearProgram& lp, const LinearizedProblem& p, const Columns& 
 
 LinearizedSolution solveSparseForm(const LinearizedProblem& p, const LpOptions& o,
                                    const std::atomic<bool>* cancel) {
+    ScopedPhase phase(ProfilePhase::LpRows);
     const auto t0 = Clock::now();
     LinearProgram lp;
     lp.maximize = true;
@@ -288,6 +290,7 @@ LinearizedSolution solveSparseForm(const LinearizedProblem& p, const LpOptions& 
 
 LinearizedSolution solveCondensedForm(const LinearizedProblem& p, const LpOptions& o,
                                       const std::atomic<bool>* cancel) {
+    ScopedPhase phase(ProfilePhase::LpRows);
     if (!p.E.empty() || !p.Hn.empty() || p.controlNodes != p.m ||
         std::any_of(p.nodeRows.begin(), p.nodeRows.end(),
                     [](const auto& r) { return r.axNext.size() > 0; }))

@@ -55,6 +55,8 @@ public:
         o.crossoverFrom = crossoverFrom;
         const bool slacks = p.elasticWeight > 0;
         if (warm_ && method == LpMethod::Clp) o.startBasis = warm_->basis(tight_, slacks);
+        if (warm_ && method == LpMethod::InteriorPoint)
+            o.interiorPointCache = warm_->interiorPoint();
         LinearizedSolution s = settings_.lp == LpForm::Condensed ? solveCondensedForm(p, o, cancel_)
                                                                  : solveSparseForm(p, o, cancel_);
         if (warm_ && !s.lp.basis.empty()) warm_->keep(tight_, slacks, std::move(s.lp.basis));

@@ -48,8 +48,11 @@ public:
     void keep(bool tight, bool slacks, std::vector<unsigned char> basis) {
         bases_[index(tight, slacks)] = std::move(basis);
     }
+    /// The interior point's orderings and symbolic factorizations, by pattern.
+    const std::shared_ptr<InteriorPointCache>& interiorPoint() const { return interiorPoint_; }
 
 private:
+    std::shared_ptr<InteriorPointCache> interiorPoint_ = newInteriorPointCache();
     static int index(bool tight, bool slacks) { return (tight ? 2 : 0) + (slacks ? 1 : 0); }
     std::vector<unsigned char> bases_[4];
 };

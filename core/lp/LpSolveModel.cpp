@@ -1,4 +1,5 @@
 #include "lp/LinearProgram.h"
+#include "support/Profile.h"
 
 #include <algorithm>
 #include <chrono>
@@ -267,6 +268,7 @@ long long pivotBudget(const LinearProgram& lp, const LpOptions& options) {
 LpSolution solveLinearProgram(const LinearProgram& lp, const LpOptions& options,
                               const std::atomic<bool>* cancel) {
     if (options.method == LpMethod::InteriorPoint) return solveInteriorPoint(lp, options, cancel);
+    ScopedPhase phase(ProfilePhase::Simplex);
     if (options.method == LpMethod::Clp) return solveClp(lp, options, cancel);
     try {
         LpSolveModel model(lp, options);
