@@ -20,6 +20,7 @@ add_library(maxload_core STATIC
     dynamics/GroundReaction.cpp
     trajectory/InitialTrajectory.cpp
     lp/LpSolveModel.cpp
+    lp/StaticLdlt.cpp
     lp/InteriorPoint.cpp
     lp/ClpModel.cpp
     lp/LpCertificate.cpp

@@ -6,6 +6,11 @@
 #include "TestSupport.h"
 
 #include "ilp/IlpSolver.h"
+#include "lp/StaticLdlt.h"
+
+#include <Eigen/Dense>
+#include <Eigen/SparseCholesky>
+#include <optional>
 
 #include <random>
 
@@ -599,6 +604,62 @@ MAXLOAD_TEST(clpWarmStartFromPreviousBasis) {
     clp.startBasis = &wrong;
     const LinearizedSolution other = solveSparseForm(next, clp);
     COMPARE(other.lp.iterations, cold.lp.iterations);
+}
+
+// The interior point's LDL' with its symbolic work done once: bit-identical to Eigen's
+// simplicial LDL' (the same arithmetic in the same order) on random quasi-definite matrices
+// of the Newton systems' kind, refactorized with new values on the same pattern, and its
+// solution within 1e-12 of a dense one.
+MAXLOAD_TEST(staticLdltMatchesEigen) {
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    using SpMat = StaticLdlt::SpMat;
+    for (int trial = 0; trial < 20; ++trial) {
+        const int n = 30 + 7 * trial, m = 20 + 5 * trial, N = n + m;
+        // [-D A'; A delta] with a block-banded A and a dense column (m_L's)
+        std::vector<Eigen::Triplet<double>> t;
+        for (int i = 0; i < m; ++i) {
+            for (int k = 0; k < 4; ++k) t.emplace_back(i, (i * n / m + k) % n, u(rng));
+            t.emplace_back(i, n - 1, u(rng));
+        }
+        SpMat A(m, n);
+        A.setFromTriplets(t.begin(), t.end());
+        SpMat K(N, N);
+        std::vector<Eigen::Triplet<double>> k;
+        for (int round = 0; round < 2; ++round) { // the pattern analysed once, two value sets
+            k.clear();
+            for (int j = 0; j < n; ++j) k.emplace_back(j, j, -(0.1 + std::abs(u(rng)) * 10));
+            for (int i = 0; i < m; ++i) k.emplace_back(n + i, n + i, 1e-8);
+            for (int c = 0; c < A.outerSize(); ++c)
+                for (SpMat::InnerIterator it(A, c); it; ++it)
+                    k.emplace_back(c, n + static_cast<int>(it.row()), it.value() * (1 + round));
+            K.setFromTriplets(k.begin(), k.end()); // the upper triangle
+            static std::optional<StaticLdlt> ours;
+            if (round == 0) ours.emplace(K);
+            VERIFY(ours->factorize(K));
+            Eigen::SimplicialLDLT<SpMat, Eigen::Upper, Eigen::NaturalOrdering<int>> eigen(K);
+            VERIFY(eigen.info() == Eigen::Success);
+            COMPARE(ours->factorNonZeros(),
+                    static_cast<int>(eigen.matrixL().nestedExpression().nonZeros()));
+            Eigen::VectorXd b(N);
+            for (int i = 0; i < N; ++i) b(i) = u(rng);
+            Eigen::VectorXd x = b;
+            ours->solveInPlace(x);
+            const Eigen::VectorXd xe = eigen.solve(b);
+            for (int i = 0; i < N; ++i)
+                VERIFY2(x(i) == xe(i),
+                        str("trial ", trial, " entry ", i, ": ", x(i), " vs ", xe(i)));
+            const Eigen::MatrixXd dense = Eigen::MatrixXd(K).selfadjointView<Eigen::Upper>();
+            const Eigen::VectorXd xd = dense.lu().solve(b);
+            VERIFY2((x - xd).norm() <= 1e-12 * (1 + xd.norm()), str((x - xd).norm()));
+        }
+    }
+    // a zero pivot is reported, as Eigen's
+    SpMat Z(2, 2);
+    Z.insert(0, 0) = 0.0, Z.insert(0, 1) = 1.0, Z.insert(1, 1) = 1.0;
+    Z.makeCompressed();
+    StaticLdlt z(Z);
+    VERIFY(!z.factorize(Z));
 }
 
 MAXLOAD_TEST_MAIN("TstLp")

@@ -24,6 +24,7 @@
 // columns included; iterative refinement against the unregularized matrix removes their bias.
 
 #include "lp/LinearProgram.h"
+#include "lp/StaticLdlt.h"
 
 #include "support/Format.h"
 #include "support/Profile.h"
@@ -79,7 +80,7 @@ public:
         source_.resize(static_cast<size_t>(permuted_.nonZeros()));
         for (int k = 0; k < permuted_.nonZeros(); ++k)
             source_[static_cast<size_t>(k)] = static_cast<int>(permuted_.valuePtr()[k]);
-        ldlt_.analyzePattern(permuted_);
+        ldlt_.emplace(permuted_);
     }
     /// Factorizes `lower` (the pattern given to the constructor); false on a zero pivot.
     bool factorize(const SpMat& lower) {
@@ -87,20 +88,20 @@ public:
         const double* from = lower.valuePtr();
         double* to = permuted_.valuePtr();
         for (size_t k = 0; k < source_.size(); ++k) to[k] = from[source_[k]];
-        ldlt_.factorize(permuted_);
-        return ldlt_.info() == Eigen::Success;
+        return ldlt_->factorize(permuted_);
     }
     Vec solve(const Vec& b) const {
         ScopedPhase phase(ProfilePhase::LinearSolves);
-        const Vec pb = perm_ * b;
-        return perm_.transpose() * Vec(ldlt_.solve(pb));
+        Vec pb = perm_ * b;
+        ldlt_->solveInPlace(pb);
+        return perm_.transpose() * pb;
     }
 
 private:
     Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> perm_;
     SpMat permuted_;
     std::vector<int> source_;
-    Eigen::SimplicialLDLT<SpMat, Eigen::Upper, Eigen::NaturalOrdering<int>> ldlt_;
+    std::optional<StaticLdlt> ldlt_; ///< of permuted_ (its upper triangle)
 };
 
 } // namespace
