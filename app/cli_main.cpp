@@ -178,6 +178,7 @@ int solveCommand(const SolveArgs& args) {
     }
     for (const auto& w : loaded.warnings) std::cerr << "  warning: " << w.text() << "\n";
     loaded.scenario.solver.checkLps = args.checkLps;
+    loaded.scenario.solver.threads = args.threads;
     const Scenario& sc = loaded.scenario;
 
     std::signal(SIGINT, onSignal);

@@ -191,6 +191,9 @@ const char* const kSolveOptions =
                         each against the LP's own scale) and the backends it went through
   --check-lps           solve every LP again with COIN-OR Clp and print the largest difference
                         of the objectives (an oracle for the LP solvers; the run is unchanged)
+  --threads N           threads for the per-node linearization and the result's simulations,
+                        1 to 64 (default 0: one per hardware thread, at most 4); the results
+                        do not depend on it
   --profile             after the summary, where the run's time went: each phase's seconds
                         (scene read, linearization, LP rows, the interior point's set-up,
                         factorizations, solves and iterations, certificates, simplex LPs,
@@ -249,6 +252,8 @@ bool parseSolve(int argc, const char* const* argv, SolveArgs& a) {
     t.flag("-v,--verbose", a.verbose);
     t.flag("--check-lps", a.checkLps);
     t.flag("--profile", a.profile);
+    t.value("--threads",
+            [&](const std::string& v) { a.threads = parseCount("--threads", v, 0, 64); });
     if (!t.parse(argc, argv, 2, a.scene)) return false;
     if (a.scene.empty()) throw UsageError("solve needs a SCENE file");
     checkOutputPath("--csv", a.csv);

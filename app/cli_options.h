@@ -44,6 +44,7 @@ struct SolveArgs {
     std::string csv, json;
     bool quiet = false, verbose = false, checkLps = false;
     bool profile = false; ///< --profile: where the run's time went (support/Profile.h)
+    int threads = 0;      ///< --threads: the solve's inner threads (0: automatic)
 };
 
 struct SweepArgs {

@@ -313,4 +313,20 @@ MAXLOAD_DATA_TEST(simplexAndInteriorPointAgree, SimplexAndInteriorPointAgreeRow,
           rb.solveSeconds);
 }
 
+// The inner threads (the per-node linearization, the result's simulations) change nothing: the
+// default scene and the wheeled one on 1 and 3 threads give bit-identical results.
+MAXLOAD_TEST(resultsIndependentOfThreads) {
+    for (const char* scene : {"puma_tracked.json", "puma_diffdrive.json"}) {
+        Scenario one = loadScenarioFile(scenePath(scene)).scenario, three = one;
+        one.solver.threads = 1, three.solver.threads = 3;
+        const IlpResult a = IlpSolver(one).solve(), b = IlpSolver(three).solve();
+        COMPARE(a.lpSolves, b.lpSolves);
+        VERIFY2(a.loadMass == b.loadMass, str(scene, ": ", a.loadMass, " vs ", b.loadMass));
+        VERIFY(a.optimal.q == b.optimal.q && a.optimal.tau == b.optimal.tau);
+        VERIFY(a.tracking.maxDeviation == b.tracking.maxDeviation);
+        VERIFY(a.checks.defect == b.checks.defect &&
+               a.checks.maxTorqueViolationFine == b.checks.maxTorqueViolationFine);
+    }
+}
+
 MAXLOAD_TEST_MAIN("TstIlp")

@@ -1,5 +1,6 @@
 #include "ilp/IlpSolver.h"
 
+#include "support/Parallel.h"
 #include "support/Profile.h"
 
 #include "dynamics/Dynamics.h"
@@ -51,7 +52,9 @@ class Workspace {
 public:
     explicit Workspace(const Scenario& sc)
         : sc(sc), dyn(sc.model), tr(sc, dyn), nf(dyn.freeCount()), nv(dyn.velocityCount()),
-          nx(dyn.stateSize()), m(sc.task.points), nc(tr.controls()) {}
+          nx(dyn.stateSize()), m(sc.task.points), nc(tr.controls()) {
+        tr.setThreads(innerThreads(sc.solver.threads));
+    }
 
     const Scenario& sc;
     StateSpaceDynamics dyn;
@@ -316,13 +319,20 @@ private:
         const bool simulate = !cancelled();
         ScopedPhase phase(ProfilePhase::Checks);
         const NodeRates rates = eulerNodes ? NodeRates::EulerForward : NodeRates::Exact;
-        res.checks = checkSolution(sc_, best, rates, 20, 20, simulate);
-        res.constraints = checkFamilies(ws.families, best, {simulate, rates, 20});
-        if (simulate) res.tracking = checkTracking(sc_, best);
-        res.singularities = singularityReport(sc_, best);
-        res.stability = stabilityAlong(sc_, best, 20, simulate);
-        res.clearance = clearanceAlong(sc_, best);
-        res.initialClearance = clearanceAlong(sc_, res.initial);
+        // the two simulations apart from the rest: each job writes its own part of res, and
+        // none touches the families' collision world but the last
+        runJobs({[&] { res.checks = checkSolution(sc_, best, rates, 20, 20, simulate); },
+                 [&] {
+                     if (simulate) res.tracking = checkTracking(sc_, best);
+                 },
+                 [&] {
+                     res.constraints = checkFamilies(ws.families, best, {simulate, rates, 20});
+                     res.singularities = singularityReport(sc_, best);
+                     res.stability = stabilityAlong(sc_, best, 20, simulate);
+                     res.clearance = clearanceAlong(sc_, best);
+                     res.initialClearance = clearanceAlong(sc_, res.initial);
+                 }},
+                innerThreads(S.threads));
         const Iterate zb = ws.fromTrajectory(best);
         res.endError = (zb.X.col(ws.m) - ws.xTarget).cwiseAbs().maxCoeff();
         res.solveSeconds = since(tStart);

@@ -107,6 +107,10 @@ struct SolverSettings {
     /// Re-solve every LP with Clp and report the disagreement (maxload-cli solve --check-lps;
     /// not a scene key): the Clp oracle of the LPs. It does not change the run.
     bool checkLps = false;
+    /// Threads for a solve's inner work, the per-node linearization and the result's
+    /// simulations (not a scene key; 0: one per hardware thread, at most 4; a sweep runs each
+    /// point on 1, its points being its parallel work). Results do not depend on it.
+    int threads = 0;
 };
 
 /// A link's collision body, in its joint frame: a capsule (the segment from..to with a radius,

@@ -111,7 +111,8 @@ SweepResult runSweep(const Json& doc, const SweepSpec& spec, const SweepProgress
             }
             const auto ts = Clock::now();
             try {
-                const Scenario sc = scenarioFromJson(documentFor(doc, spec, pt.value)).scenario;
+                Scenario sc = scenarioFromJson(documentFor(doc, spec, pt.value)).scenario;
+                sc.solver.threads = 1; // the points are the sweep's parallel work
                 IlpSolver solver(sc);
                 const IlpResult r = solver.solve({}, cancel);
                 pt.ran = true;

@@ -1,5 +1,7 @@
 #include "transcription/Transcription.h"
 
+#include "support/Parallel.h"
+
 #include "lp/LinearizedProblem.h"
 #include "transcription/Trajectory.h"
 
@@ -204,14 +206,18 @@ TranscribedDynamics::linearize(const MatX& X, const MatX& u, double loadMass,
     const int nx = nf_ + nv_, nc = controls();
     // q_f' = v_f (a rail: exact ones and zeros in the rows, kept exact below) or (S nu)_f
     const bool kinematicRows = dyn_.wheeled();
-    std::vector<StateSpaceDynamics::Linearization> L;
+    // the dynamics at every control node, each independent of the others
+    std::vector<StateSpaceDynamics::Linearization> L(static_cast<size_t>(nc));
+    parallelRanges(nc, threads_, [&](int begin, int end) {
+        for (int j = begin; j < end; ++j)
+            L[static_cast<size_t>(j)] = dyn_.linearize(X.col(j), u.col(j), loadMass, sample(j));
+    });
     // F(X, tau, m_L) ~ F_j + A_j dX + Bt_j dtau + c_j dm_L at every control node (eq. 14)
     std::vector<MatX> A(static_cast<size_t>(nc)), Bt(static_cast<size_t>(nc));
     std::vector<VecX> c(static_cast<size_t>(nc)), d(static_cast<size_t>(nc));
     for (int j = 0; j < nc; ++j) {
         const auto js = static_cast<size_t>(j);
-        L.push_back(dyn_.linearize(X.col(j), u.col(j), loadMass, sample(j)));
-        const auto& Lj = L.back();
+        const auto& Lj = L[js];
         A[js] = MatX::Zero(nx, nx);
         if (kinematicRows)
             A[js].topRows(nf_) = Lj.dqdotdx;

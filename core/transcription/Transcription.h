@@ -99,6 +99,9 @@ public:
     /// prescribed joints' torques).
     std::vector<StateSpaceDynamics::Linearization>
     linearize(const MatX& X, const MatX& u, double loadMass, LinearizedProblem& p) const;
+    /// The nodes' linearizations split over this many threads (1: on the caller's; the
+    /// results do not depend on it).
+    void setThreads(int threads) { threads_ = std::max(1, threads); }
 
 private:
     const StateSpaceDynamics& dyn_;
@@ -106,6 +109,7 @@ private:
     int m_, nf_, nv_; ///< intervals, n_q and n_v of the state X = (q_f, v_f)
     double h_;
     PrescribedMotion pm_;
+    int threads_ = 1;
 };
 
 } // namespace maxload
