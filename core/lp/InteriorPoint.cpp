@@ -91,10 +91,16 @@ public:
         return ldlt_->factorize(permuted_);
     }
     Vec solve(const Vec& b) const {
+        Vec x(b.size());
+        solveInto(b, x);
+        return x;
+    }
+    /// x = K^-1 b (x sized as b; it may be b itself).
+    void solveInto(const Vec& b, Vec& x) const {
         ScopedPhase phase(ProfilePhase::LinearSolves);
-        Vec pb = perm_ * b;
-        ldlt_->solveInPlace(pb);
-        return perm_.transpose() * pb;
+        work_ = perm_ * b;
+        ldlt_->solveInPlace(work_);
+        x = perm_.transpose() * work_;
     }
 
 private:
@@ -102,6 +108,7 @@ private:
     SpMat permuted_;
     std::vector<int> source_;
     std::optional<StaticLdlt> ldlt_; ///< of permuted_ (its upper triangle)
+    mutable Vec work_;               ///< a solve's right-hand side, permuted
 };
 
 } // namespace
@@ -303,10 +310,7 @@ public:
             }())
             return finishWith(std::move(*failed));
         out_.iterations = iter_;
-        const bool certified = [&] {
-            ScopedPhase phase(ProfilePhase::Certificate);
-            return certifyAnswer();
-        }();
+        const bool certified = certifyAnswer();
         out_.reducedCosts = reducedCostsOf(lp_, out_.rowDuals);
         if (!certified)
             return finishWith(
@@ -565,11 +569,13 @@ private:
         slacks();
         rp_ = b_ - A_ * x_;
         rd_ = c_ - A_.transpose() * y_ - zl_ + zu_;
+        // the sizes the residuals are measured against, from them: |A x| and |A'y| to rounding,
+        // without the products again
+        ax_ = b_ - rp_, aty_ = c_ - rd_ - zl_ + zu_;
         for (int j : hasLo_) m.comp += sl_(j) * zl_(j);
         for (int j : hasUp_) m.comp += su_(j) * zu_(j);
         m.mu = nComp_ > 0 ? m.comp / nComp_ : 0.0;
         const double pobj = c_.dot(x_);
-        ax_ = A_ * x_, aty_ = A_.transpose() * y_;
         m.pres = infNorm(rp_) / (1.0 + std::max(bScale_, infNorm(ax_)));
         m.dres = infNorm(rd_) /
                  (1.0 + std::max({infNorm(c_), infNorm(aty_), infNorm(zl_), infNorm(zu_)}));
@@ -661,7 +667,7 @@ private:
         for (int j : hasLo_) rhs_(j) -= rl_(j) / sl_(j);
         for (int j : hasUp_) rhs_(j) += ru_(j) / su_(j);
         rhs_.tail(mr) = rp_;
-        sol_ = ldlt_->solve(rhs_);
+        ldlt_->solveInto(rhs_, sol_);
         if (krylov_)
             refineByGmres([&](const Vec& v, Vec& o) { applyK(v, o); },
                           [&](const Vec& v) { return ldlt_->solve(v); }, rhs_, sol_, t_.krylovSteps,
@@ -688,7 +694,8 @@ private:
             const double r = infNorm(res_);
             if (r <= t_.refineTolerance * (1.0 + infNorm(target)) || r > 0.25 * last) break;
             last = r;
-            sol_ += ldlt_->solve(res_);
+            ldlt_->solveInto(res_, res_);
+            sol_ += res_;
         }
     }
 
@@ -714,11 +721,12 @@ private:
             if (!ldlt_->factorize(K_)) break;
             rhs_.head(n_).setZero();
             rhs_.tail(mr_) = rp_;
-            sol_ = ldlt_->solve(rhs_);
+            ldlt_->solveInto(rhs_, sol_);
             for (int it = 0; it < 3; ++it) {
                 applyK(sol_, res_);
                 res_ = rhs_ - res_;
-                sol_ += ldlt_->solve(res_);
+                ldlt_->solveInto(res_, res_);
+                sol_ += res_;
             }
             x_ += sol_.head(n_);
         }
@@ -753,7 +761,7 @@ private:
         };
         rhs_.head(n_) = rd_;
         rhs_.tail(mr_).setZero();
-        sol_ = ldlt_->solve(rhs_);
+        ldlt_->solveInto(rhs_, sol_);
         refineByGmres(
             applyRegularized, [&](const Vec& v) { return ldlt_->solve(v); }, rhs_, sol_, 3,
             t_.refineTolerance * (1.0 + rhs_.norm()));
@@ -766,6 +774,7 @@ private:
     /// certificate, which trusts none of the scaled measures of the loop. Returns whether it
     /// passed.
     bool extractAnswer() {
+        ScopedPhase phase(ProfilePhase::Certificate); // (the answer in the LP's terms, certified)
         const StandardForm& f = form_;
         out_.x.resize(static_cast<size_t>(f.nOriginal));
         double obj = 0.0;
