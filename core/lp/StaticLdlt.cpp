@@ -27,6 +27,8 @@ StaticLdlt::StaticLdlt(const SpMat& a) : n_(static_cast<int>(a.cols())) {
     std::vector<int> pattern(static_cast<size_t>(n)), filled(static_cast<size_t>(n), 0);
     std::fill(tags.begin(), tags.end(), -1);
     rowStart_.assign(1, 0);
+    rowStart_.reserve(static_cast<size_t>(n) + 1);
+    rowCols_.reserve(Li_.size()), rowSlots_.reserve(Li_.size());
     for (int k = 0; k < n; ++k) {
         int top = n;
         tags[size_t(k)] = k;
