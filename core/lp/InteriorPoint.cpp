@@ -113,34 +113,30 @@ private:
 
 } // namespace
 
-/// The analyses by pattern: the lower triangle's column starts and row indices, with the LDL'
-/// analysed for it. A few patterns per run (the ascent's, the polish's, with or without the
-/// elastic slacks); the oldest is dropped beyond kKept.
+/// The last pattern's analysis: the lower triangle's column starts and row indices, with the
+/// LDL' analysed (and its storage) for it. One pattern only: a run's LPs come in long stretches
+/// of one pattern (the ascent's, then the polish's), and each kept factor is the size of an
+/// LP's (at m = 800 about 5 MB), so a second one would cost more memory than it saves time.
 class InteriorPointCache {
 public:
     std::shared_ptr<PermutedLdlt> find(const SpMat& lower) const {
-        for (const auto& e : entries_)
-            if (samePattern(e.pattern, lower)) return e.ldlt;
-        return nullptr;
+        return ldlt_ && samePattern(lower) ? ldlt_ : nullptr;
     }
     void keep(const SpMat& lower, std::shared_ptr<PermutedLdlt> ldlt) {
-        if (entries_.size() >= kKept) entries_.erase(entries_.begin());
-        entries_.push_back({lower, std::move(ldlt)});
+        outer_.assign(lower.outerIndexPtr(), lower.outerIndexPtr() + lower.outerSize() + 1);
+        inner_.assign(lower.innerIndexPtr(), lower.innerIndexPtr() + lower.nonZeros());
+        ldlt_ = std::move(ldlt);
     }
 
 private:
-    static constexpr size_t kKept = 4;
-    static bool samePattern(const SpMat& a, const SpMat& b) {
-        return a.rows() == b.rows() && a.cols() == b.cols() && a.nonZeros() == b.nonZeros() &&
-               std::equal(a.outerIndexPtr(), a.outerIndexPtr() + a.outerSize() + 1,
-                          b.outerIndexPtr()) &&
-               std::equal(a.innerIndexPtr(), a.innerIndexPtr() + a.nonZeros(), b.innerIndexPtr());
+    bool samePattern(const SpMat& a) const {
+        return static_cast<size_t>(a.outerSize()) + 1 == outer_.size() &&
+               static_cast<size_t>(a.nonZeros()) == inner_.size() &&
+               std::equal(outer_.begin(), outer_.end(), a.outerIndexPtr()) &&
+               std::equal(inner_.begin(), inner_.end(), a.innerIndexPtr());
     }
-    struct Entry {
-        SpMat pattern;
-        std::shared_ptr<PermutedLdlt> ldlt;
-    };
-    std::vector<Entry> entries_;
+    std::vector<int> outer_, inner_;
+    std::shared_ptr<PermutedLdlt> ldlt_;
 };
 
 std::shared_ptr<InteriorPointCache> newInteriorPointCache() {
@@ -465,6 +461,7 @@ private:
         const auto& cache = options_.interiorPointCache;
         ldlt_ = cache ? cache->find(K_) : nullptr;
         if (!ldlt_) {
+            if (cache) cache->keep(K_, nullptr); // (the last one's storage freed first)
             ldlt_ = std::make_shared<PermutedLdlt>(K_);
             if (cache) cache->keep(K_, ldlt_);
         }

@@ -149,9 +149,9 @@ struct InteriorPointTunables {
 };
 
 /// What the interior point keeps from one LP to the next of a run (lp/InteriorPoint.cpp): the
-/// ordering and symbolic factorization of each augmented-matrix pattern it has met. The ILP's
-/// LPs keep their pattern from one iteration to the next (the ascent's, the polish's), so each
-/// pattern is analysed once per run, not once per LP. Not for concurrent solves.
+/// ordering and symbolic factorization of the last augmented-matrix pattern it met. The ILP's
+/// LPs keep their pattern for long stretches (the ascent's, then the polish's), so a pattern
+/// is analysed once per stretch, not once per LP. Not for concurrent solves.
 class InteriorPointCache;
 std::shared_ptr<InteriorPointCache> newInteriorPointCache();
 
@@ -180,7 +180,7 @@ struct LpOptions {
     /// shape, e.g. the ILP's previous LP; null or another size: none). Presolve is off then,
     /// and should the warm start not end optimal, Clp solves from scratch.
     const std::vector<unsigned char>* startBasis = nullptr;
-    /// The interior point: the analyses of the run's earlier LPs (null: none kept).
+    /// The interior point: the analysis of the run's last LP pattern (null: none kept).
     std::shared_ptr<InteriorPointCache> interiorPointCache;
     /// The certificate of an "optimal" (LpCertificate). Its gap bounds the objective's error
     /// from above (weak duality, with the bounds the rows imply where a column has none), so
