@@ -42,6 +42,12 @@ bool proved(const LinearizedSolution& s) {
     return s.lp.status == LpStatus::Infeasible || s.lp.status == LpStatus::Unbounded;
 }
 
+/// Whether a family's rows carry their own elastic slacks (the clearance rows).
+bool hasElasticRows(const LinearizedProblem& p) {
+    return std::any_of(p.nodeRows.begin(), p.nodeRows.end(),
+                       [](const LinearizedProblem::NodeRow& r) { return r.elastic > 0; });
+}
+
 class Chain {
 public:
     Chain(const SolverSettings& settings, bool tight, const std::atomic<bool>* cancel,
@@ -91,6 +97,13 @@ private:
 /// fail or its certificate not pass, Clp solves the LP with the slacks, so the ILP behaves as
 /// with a simplex alone; lp_solve is the last resort if Clp fails numerically.
 void interiorPointFirst(Chain& chain, const LinearizedProblem& p, bool tight) {
+    // A polish LP with elastic rows (the clearance rows) keeps the dynamics' slacks too: at its
+    // fixed m_L the linearized rows need not all hold together (the crate scene's polish LPs
+    // stalled at a primal residual of 1e-3 to 4e-2 without them, and Clp answered), and with
+    // m_L fixed their cost does not cost the load its accuracy as it does in the ascent.
+    if (tight && p.elasticWeight > 0 && hasElasticRows(p) &&
+        settled(chain.attempt(p, LpMethod::InteriorPoint, "interior point (slacks)")))
+        return;
     LinearizedProblem q = p;
     q.elasticWeight = 0.0;
     const LinearizedSolution& s = chain.attempt(q, LpMethod::InteriorPoint, "interior point");
@@ -110,13 +123,6 @@ void interiorPointFirst(Chain& chain, const LinearizedProblem& p, bool tight) {
             chain.attempt(q, LpMethod::Clp, "clp (fallback)", tight ? &answer : nullptr);
         if (settled(c)) return;
     }
-    // A large polish LP that fails is, as a rule, infeasible at that m_L (with clearance rows),
-    // or too close to it for the interior point without the slacks: with them it solves it in
-    // a fraction of a simplex's time, which grows as m^2. (At small m the simplex's vertex is
-    // the better Newton step, and cheap.)
-    if (tight && p.elasticWeight > 0 && p.m >= 200 &&
-        settled(chain.attempt(p, LpMethod::InteriorPoint, "interior point (slacks)")))
-        return;
     const LinearizedSolution& c = chain.attempt(p, LpMethod::Clp, "clp (fallback)");
     if (settled(c) || proved(c)) return;
     chain.attempt(p, LpMethod::Simplex, "simplex (fallback)");
