@@ -329,4 +329,26 @@ MAXLOAD_TEST(resultsIndependentOfThreads) {
     }
 }
 
+// Every bundled scene but the tip-over one at its own m: each LP answered by its first backend
+// (no fallback to Clp or lp_solve) and certified. The tip-over scene's stability rows still send
+// 41 of its 93 LPs to Clp (37 certificates fail; docs/benchmarks.md): open work, not excused
+// here by a looser figure.
+namespace {
+struct NoFallbackRow {
+    std::string scene;
+};
+} // namespace
+MAXLOAD_DATA_TEST(bundledScenesNeedNoFallback, NoFallbackRow,
+                  {{"puma_tracked", {"puma_tracked.json"}},
+                   {"puma_tracked_paper", {"puma_tracked_paper.json"}},
+                   {"puma_wrist_planar_base", {"puma_wrist_planar_base.json"}},
+                   {"puma_tracked_obstacle", {"puma_tracked_obstacle.json"}},
+                   {"puma_diffdrive", {"puma_diffdrive.json"}}}) {
+    const Scenario s = loadScenarioFile(scenePath(row.scene)).scenario;
+    const IlpResult r = IlpSolver(s).solve();
+    COMPARE(r.status, IlpStatus::Converged);
+    VERIFY2(r.lpFallbacks == 0, str(row.scene, ": ", r.lpFallbacks, " fallbacks"));
+    COMPARE(r.lpCertificateFailures, 0);
+}
+
 MAXLOAD_TEST_MAIN("TstIlp")
