@@ -17,6 +17,15 @@
 using namespace maxload;
 using namespace maxload::test;
 
+namespace {
+/// The view shown at `size` and exposed (its 3D scene renders).
+bool shownAt(RobotView& v, QSize size = {900, 600}) {
+    v.resize(size);
+    v.show();
+    return QTest::qWaitForWindowExposed(&v);
+}
+} // namespace
+
 class TstRobotView : public QObject {
     Q_OBJECT
     Scenario sc = paperScenario();
@@ -39,9 +48,7 @@ private slots:
 
 void TstRobotView::followsTheTrajectory() {
     RobotView v;
-    v.resize(900, 600);
-    v.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&v));
+    QVERIFY(shownAt(v));
     v.setResult(sc, r);
     for (int j : {0, 10, 25, 50}) {
         v.setTime(r.optimal.time(j));
@@ -65,9 +72,7 @@ void TstRobotView::followsTheTrajectory() {
 
 void TstRobotView::animates() {
     RobotView v;
-    v.resize(1000, 640);
-    v.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&v));
+    QVERIFY(shownAt(v, {1000, 640}));
     v.setResult(sc, r);
     v.play();
     QTRY_VERIFY_WITH_TIMEOUT(v.time() > 0.5, 5000);
@@ -103,9 +108,7 @@ void TstRobotView::obstaclesDrawnAndTooCloseTurnRed() {
     const IlpResult res = solver.solve();
     QCOMPARE(res.status, IlpStatus::Converged);
     RobotView v;
-    v.resize(900, 600);
-    v.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&v));
+    QVERIFY(shownAt(v));
     v.setResult(obstacle, res);
     QCOMPARE(v.geometryBodyCount(), 8);
     const int crate = bodyNamed(v, "obstacle crate"), forearm = bodyNamed(v, "link theta2"),
@@ -137,9 +140,7 @@ void TstRobotView::previewAndEditedScene() {
     // with the same joints keeps the result, so a crate moved onto the optimal path turns red.
     Scenario obstacle = loadScenarioFile(scenePath("puma_tracked_obstacle.json")).scenario;
     RobotView v;
-    v.resize(900, 600);
-    v.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&v));
+    QVERIFY(shownAt(v));
     v.setScenario(obstacle);
     QVERIFY(!v.hasResult());
     QCOMPARE(v.geometryBodyCount(), 8);
@@ -213,9 +214,7 @@ void TstRobotView::supportPolygonAndZmp() {
     const IlpResult res = IlpSolver(tip).solve();
     QVERIFY(res.stability.minMargin < 0);
     RobotView v;
-    v.resize(900, 600);
-    v.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&v));
+    QVERIFY(shownAt(v));
     v.setResult(tip, res);
     QCOMPARE(v.supportEdgeCount(), 4);
     v.setTime(res.stability.time);
@@ -234,9 +233,7 @@ void TstRobotView::toolPathsAreLines() {
     // the start point to the goal: the initial trajectory's before a solve, both after one; a
     // long trajectory is drawn with at most 120 segments, its goal node included
     RobotView v;
-    v.resize(900, 600);
-    v.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&v));
+    QVERIFY(shownAt(v));
     v.setScenario(sc);
     QCOMPARE(v.toolPathLines().size(), size_t(1));
     v.setResult(sc, r);

@@ -29,6 +29,7 @@
 #include <QVBoxLayout>
 #include <QValueAxis>
 #include <cmath>
+#include <optional>
 
 namespace maxload {
 
@@ -417,14 +418,18 @@ void BaseEditor::refresh() {
                                   : tr("in the carriage's frame; a rail needs one for the "
                                        "tip-over rows"));
     updating_ = false;
-    drawPreview();
-    updateStandMark();
+    // the robot at rest at the start, against its polygon: drawn and said
+    std::optional<StabilityMargin> atRest;
+    if (sc && editor_->initial().startPose)
+        atRest = marginAtRest(*sc, *editor_->initial().startPose);
+    drawPreview(atRest ? &*atRest : nullptr);
+    updateStandMark(atRest ? &*atRest : nullptr);
 }
 
 /// The base frame from above: the support polygon, the polygon less the margin, the wheels,
 /// the casters, the reference point with its heading, the arm's mount and the centre of mass
 /// at rest at the start, to scale.
-void BaseEditor::drawPreview() {
+void BaseEditor::drawPreview(const StabilityMargin* atRest) {
     preview_->removeAllSeries();
     for (auto* a : preview_->axes()) {
         preview_->removeAxis(a);
@@ -511,21 +516,18 @@ void BaseEditor::drawPreview() {
             }
         }
     }
-    if (const auto& q0 = editor_->initial().startPose) { // the COM at rest at the start
-        const VecX zero = VecX::Zero(q0->size());
-        const StabilityMargin s = stabilityMargin(*sc, *q0, zero, zero, 0.0);
-        if (!s.lifts) {
-            const Eigen::Vector2d p = baseFloorPose(*sc, *q0).toBase(s.zmp);
-            auto* com = new QScatterSeries;
-            com->setName(tr("centre of mass at rest (start)"));
-            com->setMarkerSize(10);
-            const bool inside = poly.empty() || s.margin >= sc->stability.margin - 1e-12;
-            com->setColor(inside ? QColor(26, 127, 55) : QColor(198, 40, 40));
-            com->append(p.x(), p.y());
-            extend(p.x(), p.y());
-            series << com;
-            keyed(QString::fromUtf8("\u25CF"), com->color(), com->name());
-        }
+    if (atRest && !atRest->lifts) { // the COM at rest at the start
+        const Eigen::Vector2d p =
+            baseFloorPose(*sc, *editor_->initial().startPose).toBase(atRest->zmp);
+        auto* com = new QScatterSeries;
+        com->setName(tr("centre of mass at rest (start)"));
+        com->setMarkerSize(10);
+        const bool inside = poly.empty() || keepsMargin(*sc, *atRest);
+        com->setColor(inside ? QColor(26, 127, 55) : QColor(198, 40, 40));
+        com->append(p.x(), p.y());
+        extend(p.x(), p.y());
+        series << com;
+        keyed(QString::fromUtf8("\u25CF"), com->color(), com->name());
     }
     auto* ax = new QValueAxis;
     ax->setTitleText(tr("x ahead [m]"));
@@ -544,22 +546,20 @@ void BaseEditor::drawPreview() {
 
 /// The mark: where the centre of mass of the robot at rest at the start stands against the
 /// polygon (the condition the tip-over rows need to start from).
-void BaseEditor::updateStandMark() {
+void BaseEditor::updateStandMark(const StabilityMargin* atRest) {
     auto mark = [this](const QString& colour, const QString& text) {
         standMark_->setText(text);
         standMark_->setStyleSheet("color: " + colour);
     };
     const Scenario* sc = editor_->scenario();
-    const auto& q0 = editor_->initial().startPose;
     if (!sc) return mark("palette(mid)", QString());
     if (basePolygon(*sc).empty())
         return mark("palette(mid)", tr("No support polygon: the tip-over check needs one "
                                        "(add its vertices below)."));
-    if (!q0)
+    if (!atRest)
         return mark("palette(mid)", tr("Not judged: the start pose is not found (the Task "
                                        "editor says why)."));
-    const VecX zero = VecX::Zero(q0->size());
-    const StabilityMargin s = stabilityMargin(*sc, *q0, zero, zero, 0.0);
+    const StabilityMargin& s = *atRest;
     const double margin = sc->stability.margin;
     if (s.lifts) return mark("#c62828", tr("At rest the floor would have to pull."));
     const QString where = tr("At rest at the start the centre of mass stands %1 mm %2 edge %3")
@@ -567,7 +567,7 @@ void BaseEditor::updateStandMark() {
                               .arg(s.margin >= 0 ? tr("inside") : tr("outside"))
                               .arg(s.edge);
     if (s.margin < 0) return mark("#c62828", where + tr(": the robot tips over at rest."));
-    if (s.margin < margin - 1e-12)
+    if (!keepsMargin(*sc, s))
         return mark("#c62828", where + tr(", within the margin of %1 mm: the tip-over rows "
                                           "cannot start from there.")
                                            .arg(margin * 1e3, 0, 'f', 1));

@@ -22,6 +22,7 @@ class QTableWidget;
 namespace maxload {
 
 class SceneEditor;
+struct StabilityMargin;
 
 class BaseEditor : public QWidget {
     Q_OBJECT
@@ -68,8 +69,8 @@ public:
 private:
     void refresh();
     void fillPoints(QTableWidget* t, const QStringList& xs, const QStringList& ys);
-    void drawPreview();
-    void updateStandMark();
+    void drawPreview(const StabilityMargin* atRest);
+    void updateStandMark(const StabilityMargin* atRest);
     bool commit(const QStringList& keys, const QString& text);
     /// Shows the outcome of an edit (the core's message, or none) and returns whether it took.
     bool accept(bool ok, const QString& error);

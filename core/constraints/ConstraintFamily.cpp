@@ -18,7 +18,7 @@ ConstraintFamilies constraintFamilies(const Scenario& sc, const StateSpaceDynami
     if (geometry && !geometry->empty())
         f.push_back(std::make_unique<ClearanceRows>(sc, dyn, tr, *geometry));
     if (sc.stability.enabled) f.push_back(std::make_unique<StabilityRows>(sc, dyn, tr));
-    if (NoSlipRows::appliesTo(sc)) f.push_back(std::make_unique<NoSlipRows>(sc, dyn, tr));
+    if (NoSlipRows::appliesTo(sc)) f.push_back(std::make_unique<NoSlipRows>(sc, tr));
     f.push_back(std::make_unique<JointLimits>(sc));
     f.push_back(std::make_unique<EndState>(sc, dyn, target));
     return f;

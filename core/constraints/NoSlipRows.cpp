@@ -14,12 +14,11 @@ int freeIndex(const RobotModel& model, int joint) {
 }
 } // namespace
 
-NoSlipRows::NoSlipRows(const Scenario& sc, const StateSpaceDynamics& dyn,
-                       const TranscribedDynamics& tr)
+NoSlipRows::NoSlipRows(const Scenario& sc, const TranscribedDynamics& tr)
     : ConstraintFamily(formatted("no slip between the nodes (|J_c q'| <= %g m/s, eq. 3)",
                                  sc.model.base().drive.slipTolerance),
                        "base.slip_tolerance"),
-      sc_(sc), dyn_(dyn), tr_(tr) {
+      sc_(sc), tr_(tr) {
     const DifferentialDrive& w = sc.model.base().drive;
     fx_ = freeIndex(sc.model, w.x), fy_ = freeIndex(sc.model, w.y);
     fphi_ = freeIndex(sc.model, w.phi);

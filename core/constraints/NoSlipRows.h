@@ -18,7 +18,7 @@ class NoSlipRows final : public ConstraintFamily {
 public:
     static constexpr int kSamples = 4; ///< s = 1/4, 1/2, 3/4 in each interval
 
-    NoSlipRows(const Scenario& sc, const StateSpaceDynamics& dyn, const TranscribedDynamics& tr);
+    NoSlipRows(const Scenario& sc, const TranscribedDynamics& tr);
     /// Whether the scene gets these rows: a differential drive, trapezoidal, a tolerance set.
     static bool appliesTo(const Scenario& sc);
     void addTo(const LinearizationPoint& at, LinearizedProblem& p) const override;
@@ -33,7 +33,6 @@ private:
     Sample lateralSpeed(const LinearizationPoint& at, int j, double s) const;
 
     const Scenario& sc_;
-    const StateSpaceDynamics& dyn_;
     const TranscribedDynamics& tr_;
     int fx_ = -1, fy_ = -1, fphi_ = -1; ///< the pose joints' places among the free joints
 };

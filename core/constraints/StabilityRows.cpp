@@ -39,24 +39,29 @@ StabilityRows::StabilityRows(const Scenario& sc, const StateSpaceDynamics& dyn,
           "stability (enabled, margin, polygon, floor_height); base.casters"),
       sc_(sc), dyn_(dyn), tr_(tr) {}
 
-// g_e = n . (z F_x - N_y, N_x + z F_y) - (n . a + delta) F_z for every edge; affine in (qdd,
-// m_L) at fixed (q, qd), so its gradients are differences of the recursion at unit steps.
+// g_e = n . (z F_x - N_y, N_x + z F_y) - (n . a + delta) F_z for every edge of the polygon.
+VecX StabilityRows::edgeValues(const std::vector<Eigen::Vector2d>& poly,
+                               const GroundWrench& w) const {
+    const double z = sc_.stability.floorHeight, delta = sc_.stability.margin;
+    const int ne = static_cast<int>(poly.size());
+    VecX g(ne);
+    const Eigen::Vector2d pf(z * w.force.x() - w.moment.y(), w.moment.x() + z * w.force.y());
+    for (int e = 0; e < ne; ++e) {
+        const auto [nrm, a] = polygonEdge(poly, static_cast<size_t>(e));
+        g(e) = nrm.dot(pf) - (nrm.dot(a) + delta) * w.force.z();
+    }
+    return g;
+}
+
+// g is affine in (qdd, m_L) at fixed (q, qd), so its gradients are differences of the
+// recursion at unit steps.
 StabilityRows::EdgeMoments StabilityRows::edgeMoments(const VecX& q, const VecX& qd,
                                                       const VecX& qdd, double loadMass) const {
     const auto poly = supportPolygonAt(sc_, q);
-    const double z = sc_.stability.floorHeight, delta = sc_.stability.margin;
     const int ne = static_cast<int>(poly.size()), n = static_cast<int>(q.size());
-    auto moments = [&](const GroundWrench& w) {
-        VecX g(ne);
-        const Eigen::Vector2d pf(z * w.force.x() - w.moment.y(), w.moment.x() + z * w.force.y());
-        for (int e = 0; e < ne; ++e) {
-            const auto [nrm, a] = polygonEdge(poly, static_cast<size_t>(e));
-            g(e) = nrm.dot(pf) - (nrm.dot(a) + delta) * w.force.z();
-        }
-        return g;
-    };
+    auto moments = [&](const GroundWrench& w) { return edgeValues(poly, w); };
     const GroundWrench w0 = groundReaction(sc_.model, q, qd, qdd, loadMass);
-    EdgeMoments out{moments(w0), MatX(ne, n), VecX(ne), w0.force.z()};
+    EdgeMoments out{moments(w0), MatX(ne, n), VecX(ne)};
     for (int i = 0; i < n; ++i) {
         VecX a = qdd;
         a(i) += 1.0;
@@ -103,8 +108,11 @@ double StabilityRows::meritPenalty(const Iterate& z) const {
         const VecX x = z.X.col(j);
         const VecX f = dyn_.acceleration(x, z.u.col(j), z.m, ps);
         const VecX q = dyn_.assemble(x.head(nq), ps.q), qd = dyn_.jointRates(x, ps);
-        const EdgeMoments g = edgeMoments(q, qd, dyn_.jointAccelerations(x, f, ps), z.m);
-        for (int e = 0; e < g.g.size(); ++e) violation += std::max(0.0, -g.g(e));
+        // the edges' values alone: the merit needs no gradients
+        const VecX g =
+            edgeValues(supportPolygonAt(sc_, q),
+                       groundReaction(sc_.model, q, qd, dyn_.jointAccelerations(x, f, ps), z.m));
+        for (int e = 0; e < g.size(); ++e) violation += std::max(0.0, -g(e));
     }
     return kPenalty * violation;
 }

@@ -47,12 +47,13 @@ public:
     FamilyCheck check(const Trajectory& t, const FamilyCheckOptions& o) const override;
 
 private:
+    /// g_e, the edge moments of the wrench w about the polygon's shrunk edges, N·m.
+    VecX edgeValues(const std::vector<Eigen::Vector2d>& poly, const GroundWrench& w) const;
     /// g_e and its gradients by qdd and m_L at node j of the iterate.
     struct EdgeMoments {
-        VecX g;        ///< per edge, N·m
-        MatX dqdd;     ///< edges x n
-        VecX dm;       ///< per edge
-        double fz = 0; ///< N
+        VecX g;    ///< per edge, N·m
+        MatX dqdd; ///< edges x n
+        VecX dm;   ///< per edge
     };
     EdgeMoments edgeMoments(const VecX& q, const VecX& qd, const VecX& qdd, double loadMass) const;
 

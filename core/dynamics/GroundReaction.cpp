@@ -50,6 +50,15 @@ std::pair<Eigen::Vector2d, Eigen::Vector2d> polygonEdge(const std::vector<Eigen:
     return {Eigen::Vector2d(-d.y(), d.x()).normalized(), a};
 }
 
+StabilityMargin marginAtRest(const Scenario& sc, const VecX& q) {
+    const VecX zero = VecX::Zero(q.size());
+    return stabilityMargin(sc, q, zero, zero, 0.0);
+}
+
+bool keepsMargin(const Scenario& sc, const StabilityMargin& s) {
+    return s.margin >= sc.stability.margin - 1e-12;
+}
+
 StabilityMargin stabilityMargin(const Scenario& sc, const VecX& q, const VecX& qd, const VecX& qdd,
                                 double loadMass) {
     StabilityMargin s;

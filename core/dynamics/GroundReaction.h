@@ -66,5 +66,10 @@ struct StabilityMargin {
 };
 StabilityMargin stabilityMargin(const Scenario& sc, const VecX& q, const VecX& qd, const VecX& qdd,
                                 double loadMass);
+/// The margin of the robot at rest at pose q without the load (its centre of mass projected),
+/// and whether it keeps the stability section's margin there (to 1e-12 m): the condition the
+/// tip-over rows need to start from.
+StabilityMargin marginAtRest(const Scenario& sc, const VecX& q);
+bool keepsMargin(const Scenario& sc, const StabilityMargin& s);
 
 } // namespace maxload

@@ -127,6 +127,8 @@ public:
         inner_.assign(lower.innerIndexPtr(), lower.innerIndexPtr() + lower.nonZeros());
         ldlt_ = std::move(ldlt);
     }
+    /// Drops the kept analysis (its storage freed before the next one is built).
+    void forget() { ldlt_.reset(); }
 
 private:
     bool samePattern(const SpMat& a) const {
@@ -461,7 +463,7 @@ private:
         const auto& cache = options_.interiorPointCache;
         ldlt_ = cache ? cache->find(K_) : nullptr;
         if (!ldlt_) {
-            if (cache) cache->keep(K_, nullptr); // (the last one's storage freed first)
+            if (cache) cache->forget();
             ldlt_ = std::make_shared<PermutedLdlt>(K_);
             if (cache) cache->keep(K_, ldlt_);
         }

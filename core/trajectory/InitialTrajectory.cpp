@@ -133,9 +133,8 @@ void checkFreeJointsMoveMass(const RobotModel& model, const VecX& q) {
 /// the support polygon shrunk by the margin), or no motion from there can keep it.
 void checkStandsAtRest(const Scenario& sc, const VecX& q0) {
     if (!sc.stability.enabled) return;
-    const VecX zero = VecX::Zero(q0.size());
-    const StabilityMargin s = stabilityMargin(sc, q0, zero, zero, 0.0);
-    if (s.margin >= sc.stability.margin - 1e-12) return;
+    const StabilityMargin s = marginAtRest(sc, q0);
+    if (keepsMargin(sc, s)) return;
     const bool own = sc.stability.known();
     throw ScenarioError(
         own ? "/stability/polygon" : "/base/casters",
