@@ -165,6 +165,7 @@ struct SolveFigures {
     int fallbacks = 0;   ///< LPs answered by a second backend (lp_fallbacks)
     std::string backend; ///< solver.lp_method of the run
     double solveSeconds = 0.0, meanIteration = 0.0, meanLp = 0.0, meanBuild = 0.0;
+    Json profile; ///< the child's "profile" (solve --profile), else null
     ChildRun child;
 };
 
@@ -195,6 +196,7 @@ SolveFigures benchSolve(const std::string& scene, int m, bool condensed, int max
     f.mL = j.value("m_load", 0.0);
     f.fallbacks = j.value("lp_fallbacks", 0);
     f.solveSeconds = j.value("solve_seconds", 0.0);
+    if (j.contains("profile")) f.profile = j["profile"];
     double lp = 0.0, build = 0.0;
     for (const auto& it : j["iteration_log"]) {
         ++f.lps;
@@ -341,15 +343,13 @@ public:
     void profiles() {
         std::printf("\n5) Profile of a whole solve per m (seconds, share of the process's wall "
                     "time), one child process each\n");
-        std::vector<Json> phases;
         std::vector<SolveFigures> runs;
         for (int m : a_.points) {
             if (cancel_) break;
             runs.push_back(benchSolve(a_.scene, m, false, 0, tmp_, {"--profile"}));
-            std::ifstream in(tmp_);
-            const Json j = in ? Json::parse(in, nullptr, false) : Json();
-            phases.push_back(j.is_object() && j.contains("profile") ? j["profile"] : Json());
         }
+        std::vector<Json> phases;
+        for (const auto& f : runs) phases.push_back(f.profile);
         std::printf("  %-26s", "phase");
         for (const auto& f : runs) std::printf("  %9s m = %-5d", "", f.m);
         std::printf("\n");

@@ -175,8 +175,9 @@ void ResultCharts::showResult(const Scenario& sc, const IlpResult& r) {
 /// polygon; or what gives a scene a polygon.
 void ResultCharts::showStability(const Scenario& sc, const IlpResult& r) {
     const Trajectory &a = r.initial, &b = r.optimal;
-    const StabilityReport sa = stabilityAlong(sc, a, 20, false),
-                          sb = stabilityAlong(sc, b, 20, false);
+    // the optimal trajectory's, as the solve's checks found it
+    const StabilityReport sa = stabilityAlong(sc, a, 20, false);
+    const StabilityReport& sb = r.stability;
     if (!sb.known) {
         auto* label = new QLabel(tr("No support polygon: a differential-drive base has one from "
                                     "its wheel and caster contacts; for a rail or a fixed base "
@@ -214,6 +215,7 @@ void ResultCharts::showStability(const Scenario& sc, const IlpResult& r) {
     auto inBase = [&](const StabilityReport& s, const Trajectory& t) {
         QList<QPointF> pts;
         for (size_t j = 0; j < s.zmp.size(); ++j) {
+            if (!s.zmp[j].allFinite()) continue; // the floor would pull: no ZMP
             const Eigen::Vector2d p = baseFloorPose(sc, t.q.col(int(j))).toBase(s.zmp[j]);
             pts.append(QPointF(p.x(), p.y()));
         }

@@ -502,18 +502,18 @@ void RobotView::buildBase() {
     marker->setRadius(0.02f);
     zmpTransform_ = addBody(dynamicRoot_, marker, kZmpInside, &zmpMaterial_);
     if (r_) {
-        addZmpTrace(r_->initial, QColor(150, 150, 150));
-        addZmpTrace(r_->optimal, QColor(31, 119, 180));
+        addZmpTrace(stabilityAlong(*sc_, r_->initial, 1, false), QColor(150, 150, 150));
+        addZmpTrace(r_->stability, QColor(31, 119, 180)); // (the solve's checks have it)
     } else {
-        addZmpTrace(*preview_, QColor(150, 150, 150));
+        addZmpTrace(stabilityAlong(*sc_, *preview_, 1, false), QColor(150, 150, 150));
     }
 }
 
-/// The ZMP at the nodes of t as a line on the floor, red where it is outside the polygon.
-void RobotView::addZmpTrace(const Trajectory& t, QColor colour) {
-    const StabilityReport s = stabilityAlong(*sc_, t, 1, false);
+/// The ZMP at a trajectory's nodes as a line on the floor, red where it is outside the polygon.
+void RobotView::addZmpTrace(const StabilityReport& s, QColor colour) {
     const float z = float(sc_->stability.floorHeight) + kFloorLift;
     for (size_t j = 0; j + 1 < s.zmp.size(); ++j) {
+        if (!s.zmp[j].allFinite() || !s.zmp[j + 1].allFinite()) continue; // the floor pulls
         const bool outside = s.margin[j] < 0 || s.margin[j + 1] < 0;
         auto* mesh = new Qt3DExtras::QCylinderMesh;
         mesh->setRadius(0.004f), mesh->setLength(1.0f), mesh->setSlices(6);
@@ -539,7 +539,8 @@ void RobotView::placeBase(const Trajectory& t, int j, double s, const VecX& q) {
     const StabilityMargin m =
         stabilityMargin(*sc_, t.q.col(node), t.qd.col(node), t.qdd.col(node), t.loadMass);
     zmpOutside_ = m.margin < 0;
-    zmpTransform_->setTranslation(QVector3D(float(m.zmp.x()), float(m.zmp.y()), z));
+    if (!m.lifts) // (where the floor would pull there is no ZMP: the marker stays, red)
+        zmpTransform_->setTranslation(QVector3D(float(m.zmp.x()), float(m.zmp.y()), z));
     zmpMaterial_->setDiffuse(zmpOutside_ ? kZmpOutside : kZmpInside);
     const BaseDescription& b = sc_->model.base();
     if (!chassisTransform_) return;

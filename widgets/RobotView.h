@@ -87,7 +87,7 @@ private:
                                    QColor color, float alpha);
     void addToolPath(const Trajectory& t, QColor colour);
     void buildBase();
-    void addZmpTrace(const Trajectory& t, QColor colour);
+    void addZmpTrace(const StabilityReport& s, QColor colour);
     void updatePose();
     // updatePose's steps
     void markHighlights(const Trajectory& t, int node);

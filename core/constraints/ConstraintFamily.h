@@ -22,6 +22,7 @@
 namespace maxload {
 
 class RobotGeometry;
+struct StabilityReport;
 class TranscribedDynamics;
 
 /// A discrete trajectory in the LP's variables: X = (q_f, qd_f) at nodes, tau_f, m_L.
@@ -59,6 +60,9 @@ struct FamilyCheckOptions {
     bool simulate = true;
     NodeRates rates = NodeRates::Exact; ///< how the nodes' qd and qdd relate to q
     int refine = 20;                    ///< the fine grid's points per interval
+    /// The trajectory's stability report where the caller has it already, taken with these
+    /// options (stabilityAlong(sc, t, refine, simulate)); null: the tip-over family makes it
+    const StabilityReport* stability = nullptr;
 };
 
 class ConstraintFamily {

@@ -14,7 +14,7 @@ StabilityReport stabilityAlong(const Scenario& sc, const Trajectory& t, int refi
     for (int j = 0; j <= t.points; ++j) {
         const StabilityMargin s =
             stabilityMargin(sc, t.q.col(j), t.qd.col(j), t.qdd.col(j), t.loadMass);
-        r.zmp.push_back(s.zmp);
+        r.zmp.push_back(s.lifts ? Eigen::Vector2d::Constant(std::nan("")) : s.zmp);
         r.margin.push_back(s.margin);
         if (s.margin < r.minMargin) r.minMargin = s.margin, r.time = t.time(j), r.edge = s.edge;
     }
@@ -121,7 +121,8 @@ FamilyCheck StabilityRows::check(const Trajectory& t, const FamilyCheckOptions& 
     FamilyCheck c;
     c.family = name();
     c.unit = std::string("m"); // (a one-character literal trips GCC 12's -Wrestrict, bug 105651)
-    const StabilityReport r = stabilityAlong(sc_, t, o.refine, o.simulate);
+    const StabilityReport r =
+        o.stability ? *o.stability : stabilityAlong(sc_, t, o.refine, o.simulate);
     const double delta = sc_.stability.margin;
     c.atNodes = std::max(0.0, delta - r.minMargin);
     constexpr double kTolerance = 1e-6; // m: the rows hold at the iterate's linearization

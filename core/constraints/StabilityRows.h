@@ -29,7 +29,7 @@ struct StabilityReport {
     int edge = -1;
     double minMarginFine = kInf, fineTime = 0.0;
     int fineEdge = -1;
-    std::vector<Eigen::Vector2d> zmp; ///< at each node (world, m)
+    std::vector<Eigen::Vector2d> zmp; ///< at each node (world, m; NaN where the floor would pull)
     std::vector<double> margin;       ///< at each node: the ZMP's distance inside, m
     /// inside the polygon at every node and on the fine grid (where it was run)
     bool stable() const { return minMargin >= 0 && !(minMarginFine < 0); }

@@ -24,9 +24,7 @@ std::vector<Eigen::Vector2d> basePolygon(const Scenario& sc) {
     if (sc.stability.known()) return sc.stability.polygon;
     const BaseDescription& b = sc.model.base();
     if (b.kind != BaseKind::DifferentialDrive) return {};
-    std::vector<Eigen::Vector2d> contacts = b.drive.casters;
-    contacts.push_back(b.drive.wheelContact(0)), contacts.push_back(b.drive.wheelContact(1));
-    return convexHull(contacts);
+    return b.drive.contactHull();
 }
 
 FloorPose baseFloorPose(const Scenario& sc, const VecX& q) {

@@ -326,9 +326,10 @@ private:
                      if (simulate) res.tracking = checkTracking(sc_, best);
                  },
                  [&] {
-                     res.constraints = checkFamilies(ws.families, best, {simulate, rates, 20});
-                     res.singularities = singularityReport(sc_, best);
                      res.stability = stabilityAlong(sc_, best, 20, simulate);
+                     res.constraints =
+                         checkFamilies(ws.families, best, {simulate, rates, 20, &res.stability});
+                     res.singularities = singularityReport(sc_, best);
                      res.clearance = clearanceAlong(sc_, best);
                      res.initialClearance = clearanceAlong(sc_, res.initial);
                  }},

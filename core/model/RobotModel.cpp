@@ -17,6 +17,12 @@ const char* baseKindName(BaseKind kind) {
     return "?";
 }
 
+std::vector<Eigen::Vector2d> DifferentialDrive::contactHull() const {
+    std::vector<Eigen::Vector2d> contacts = casters;
+    contacts.push_back(wheelContact(0)), contacts.push_back(wheelContact(1));
+    return convexHull(contacts);
+}
+
 std::vector<Eigen::Vector2d> convexHull(std::vector<Eigen::Vector2d> points) {
     // Andrew's monotone chain
     std::sort(points.begin(), points.end(), [](const auto& a, const auto& b) {

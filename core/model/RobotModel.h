@@ -96,6 +96,8 @@ struct DifferentialDrive {
     Eigen::Vector2d wheelContact(int side) const { ///< 0: left, 1: right
         return {-axleOffset, (side == 0 ? 0.5 : -0.5) * trackWidth};
     }
+    /// The convex hull of the casters' and the wheels' contacts: the drive's support polygon.
+    std::vector<Eigen::Vector2d> contactHull() const;
 };
 
 /// The convex hull of points in the plane, counter-clockwise without repeated or collinear

@@ -132,9 +132,7 @@ void readCasters(Reader& rd, const Json& bj, const std::string& p, DifferentialD
     if (points) w.casters = *points;
     const bool ok = points.has_value();
     if (!ok || !(w.trackWidth > 0)) return;
-    std::vector<Eigen::Vector2d> contacts = w.casters;
-    contacts.push_back(w.wheelContact(0)), contacts.push_back(w.wheelContact(1));
-    const double area = polygonArea(convexHull(contacts));
+    const double area = polygonArea(w.contactHull());
     if (!(area > 1e-6))
         rd.error(cp, "the casters and the two wheels' contacts leave no support polygon (its "
                      "area is " +
