@@ -98,13 +98,22 @@ void printIteration(const IterationReport& it) {
     std::fflush(stdout);
 }
 
+/// `message` without its leading "`backend`: " (the line names the backend already).
+std::string withoutPrefix(const std::string& message, const std::string& backend) {
+    const std::string prefix = backend + ": ";
+    return message.rfind(prefix, 0) == 0 ? message.substr(prefix.size()) : message;
+}
+
 /// --verbose: the LP's certificate and fallbacks under its line.
 void printCertificate(const IterationReport& it) {
     for (size_t k = 0; k + 1 < it.lpAttempts.size(); ++k) {
         const LpAttempt& a = it.lpAttempts[k];
         std::printf("%5s  %s%s: %s", "", lpMethodName(a.method), a.slacks ? " (slacks)" : "",
                     lpStatusName(a.status));
-        if (a.certificate.computed) std::printf(", %s", a.certificate.describe().c_str());
+        if (a.certificate.computed)
+            std::printf(", %s", a.certificate.describe().c_str());
+        else if (!a.message.empty())
+            std::printf(" (%s)", withoutPrefix(a.message, lpMethodName(a.method)).c_str());
         std::printf("; then\n");
     }
     std::printf("%5s  certificate: %s", "", it.lpCertificate.describe().c_str());

@@ -761,6 +761,39 @@ MAXLOAD_TEST(diffDriveBadInputExitsTwo) {
     VERIFY(!contains(r.out, "LP  phase"));
 }
 
+// Why a backend gave no optimum reaches the user: each failed attempt of the tip-over scene's
+// LPs (which fall back to Clp) carries its backend's message in the JSON, and --verbose prints it
+// where the attempt has no certificate to show instead.
+MAXLOAD_TEST(failedAttemptsSayWhy) {
+    const std::string json = std::filesystem::temp_directory_path().string() + "/maxload-why.json";
+    const Run r =
+        runCli({"solve", scenePath("puma_diffdrive_tipover.json"), "--verbose", "--json", json});
+    VERIFY2(r.exitCode == 0, r.out + r.err);
+    const JsonObject j = readJson(json);
+    int failed = 0, withoutCertificate = 0;
+    for (const auto& it : j["iteration_log"])
+        for (const auto& a : it["lp_attempts"]) {
+            const std::string status = a["status"].get<std::string>();
+            const std::string message = a["message"].get<std::string>();
+            if (status == "optimal") {
+                VERIFY2(message.empty(), message);
+                continue;
+            }
+            ++failed;
+            const std::string prefix = a["method"].get<std::string>() + ": ";
+            VERIFY2(message.rfind(prefix, 0) == 0, message);
+            if (a["certificate"].is_null()) { // printed without the backend's name again
+                ++withoutCertificate;
+                VERIFY2(contains(r.out, prefix + status + " (" + message.substr(prefix.size()) +
+                                            "); then"),
+                        message);
+            }
+        }
+    VERIFY2(failed > 0 && withoutCertificate > 0,
+            str(failed, " failed attempts, ", withoutCertificate, " without a certificate"));
+    std::filesystem::remove(json);
+}
+
 // solve --profile: the phases in the printout and the JSON, adding up to the recorded time and
 // within the process's; bench --profile: each m's column with the process's rest.
 MAXLOAD_TEST(profileAddsUp) {

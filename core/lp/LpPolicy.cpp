@@ -66,7 +66,8 @@ public:
         LinearizedSolution s = settings_.lp == LpForm::Condensed ? solveCondensedForm(p, o, cancel_)
                                                                  : solveSparseForm(p, o, cancel_);
         if (warm_ && !s.lp.basis.empty()) warm_->keep(tight_, slacks, std::move(s.lp.basis));
-        out_.attempts.push_back({method, slacks, s.lp.status, s.lp.seconds, s.lp.certificate});
+        out_.attempts.push_back({method, slacks, s.lp.status, s.lp.seconds, s.lp.certificate,
+                                 s.lp.ok() ? std::string() : s.lp.message});
         seconds_ += s.lp.seconds;
         build_ += s.buildSeconds;
         if (!out_.solution.lp.message.empty() && s.lp.message.empty() && !s.lp.ok())

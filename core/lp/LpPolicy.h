@@ -24,6 +24,7 @@ struct LpAttempt {
     LpStatus status = LpStatus::Failed;
     double seconds = 0.0;
     LpCertificate certificate;
+    std::string message; ///< the backend's reason where it gave no optimum
 };
 
 struct LpOutcome {

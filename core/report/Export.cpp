@@ -44,7 +44,8 @@ nlohmann::ordered_json attemptsJson(const std::vector<LpAttempt>& attempts) {
                      {"slacks", t.slacks},
                      {"status", lpStatusName(t.status)},
                      {"seconds", t.seconds},
-                     {"certificate", certificateJson(t.certificate)}});
+                     {"certificate", certificateJson(t.certificate)},
+                     {"message", t.message}});
     return a;
 }
 } // namespace
