@@ -679,6 +679,10 @@ MAXLOAD_DATA_TEST(checkLpsAgreesWithClp, CheckLpsAgreesWithClpRow, (checkLpsAgre
     const JsonObject c = j["lp_check"];
     COMPARE(c["lps"].get<int>(), j["iterations"].get<int>());
     COMPARE(c.value("status_mismatches", -1), 0);
+    // Clp's own answer uncertified (a tolerance's worth infeasible against duals of 1e5-1e6)
+    // leaves the oracle without a verdict on that LP: at most one LP in ten
+    const int notCompared = c.value("oracle_uncertified", -1);
+    VERIFY2(notCompared >= 0 && 10 * notCompared <= c["lps"].get<int>(), str(notCompared));
     const double worst = c.value("worst_relative_difference", 1.0);
     VERIFY2(worst <= 1e-6, argf("LP %1 (%2): %3", c["worst_lp"].get<int>(),
                                 c["worst_phase"].get<std::string>(), worst));
@@ -694,10 +698,10 @@ MAXLOAD_DATA_TEST(checkLpsAgreesWithClp, CheckLpsAgreesWithClpRow, (checkLpsAgre
         COMPARE(p.exitCode, 0);
         COMPARE(readJson(plain)["m_load"].get<double>(), j["m_load"].get<double>());
     }
-    INFOF("%s m = %d: %d LPs, worst difference %.3g (LP %d), %d fallbacks, %d certificate "
-          "failures",
+    INFOF("%s m = %d: %d LPs, worst difference %.3g (LP %d), %d not compared, %d fallbacks, %d "
+          "certificate failures",
           row.file.c_str(), row.points, c["lps"].get<int>(), worst, c["worst_lp"].get<int>(),
-          j["lp_fallbacks"].get<int>(), j["lp_certificate_failures"].get<int>());
+          notCompared, j["lp_fallbacks"].get<int>(), j["lp_certificate_failures"].get<int>());
 }
 
 // The wheeled scene as a user runs it: converged, executable, the base turning by more than

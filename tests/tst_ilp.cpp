@@ -351,4 +351,24 @@ MAXLOAD_DATA_TEST(bundledScenesNeedNoFallback, NoFallbackRow,
     COMPARE(r.lpCertificateFailures, 0);
 }
 
+// The crate scene on finer grids: every interior-point answer certified. Its clearance LPs
+// used to fail the certificate 1 and 4 times at m = 100 and 200 (the torques' reduced costs
+// stalled at ~1e-8 once a zero pivot had raised the regularization of every pivot 100x:
+// lp/StaticLdlt factorizeQuasiDefinite, docs/benchmarks.md), and sent 1 and 3 LPs to a second
+// backend; at most one now (m = 200: a polish LP whose elastic form does not converge in the
+// interior point, answered by it without the slacks).
+namespace {
+struct CrateRow {
+    int points;
+};
+} // namespace
+MAXLOAD_DATA_TEST(crateCertifiedOnFinerGrids, CrateRow, {{"m = 100", {100}}, {"m = 200", {200}}}) {
+    Scenario s = loadScenarioFile(scenePath("puma_tracked_obstacle.json")).scenario;
+    s.task.points = row.points;
+    const IlpResult r = IlpSolver(s).solve();
+    COMPARE(r.status, IlpStatus::Converged);
+    COMPARE(r.lpCertificateFailures, 0);
+    VERIFY2(r.lpFallbacks <= 1, str(r.lpFallbacks, " fallbacks"));
+}
+
 MAXLOAD_TEST_MAIN("TstIlp")

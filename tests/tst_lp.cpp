@@ -662,4 +662,40 @@ MAXLOAD_TEST(staticLdltMatchesEigen) {
     VERIFY(!z.factorize(Z));
 }
 
+// The quasi-definite factorization's pivots: one of the wrong sign (or zero) no larger than the
+// regularization is rounding's and takes the regularization of its sign; one of the right sign,
+// or of the wrong sign and larger, is kept; a pivot that is not finite is reported (-1).
+namespace {
+struct QuasiDefinitePivotRow {
+    double corner;     ///< K(1, 1) of [[1, 1], [1, corner]]: the pivot corner - 1
+    signed char sign;  ///< the second pivot's expected sign
+    int replaced;      ///< pivots replaced, -1: not finite
+    double pivotAfter; ///< the second pivot kept, as seen through the solve
+};
+} // namespace
+MAXLOAD_DATA_TEST(quasiDefinitePivots, QuasiDefinitePivotRow,
+                  {{"zero, negative expected", {1.0, -1, 1, -1e-10}},
+                   {"zero, positive expected", {1.0, +1, 1, 1e-10}},
+                   {"tiny, wrong sign", {1.0 + 1e-12, -1, 1, -1e-10}},
+                   {"tiny, right sign", {1.0 + 1e-12, +1, 0, 1e-12}},
+                   {"large, wrong sign", {3.0, -1, 0, 2.0}},
+                   {"not finite", {std::nan(""), +1, -1, 0.0}}}) {
+    using SpMat = StaticLdlt::SpMat;
+    SpMat K(2, 2);
+    K.insert(0, 0) = 1.0, K.insert(0, 1) = 1.0, K.insert(1, 1) = row.corner;
+    K.makeCompressed();
+    StaticLdlt ldlt(K);
+    const double delta = 1e-10;
+    const int replaced = ldlt.factorizeQuasiDefinite(K, {+1, row.sign}, delta);
+    COMPARE(replaced, row.replaced);
+    if (replaced < 0) return;
+    // K^-1 e_2 = [-1; 1] / d_2 for the pivots (1, d_2): the pivot the factor kept
+    Eigen::VectorXd e = Eigen::VectorXd::Unit(2, 1);
+    ldlt.solveInPlace(e);
+    const double d2 = 1.0 / e(1);
+    // (1 + 1e-12 - 1 is 1.00009e-12 in doubles)
+    VERIFY2(std::abs(d2 - row.pivotAfter) <= 1e-4 * std::abs(row.pivotAfter), str(d2));
+    COMPARE(e(0), -e(1));
+}
+
 MAXLOAD_TEST_MAIN("TstLp")

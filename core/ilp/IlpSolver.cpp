@@ -208,6 +208,7 @@ void checkWithClp(const Scenario& sc, const LinearizedProblem& p, bool tight,
     }
     rep.oracleStatus = c.lp.status;
     rep.oracleObjective = c.lp.objective;
+    rep.oracleCertificate = c.lp.certificate;
 }
 
 /// Which constraint groups make an LP infeasible: each group of node rows is dropped in turn,

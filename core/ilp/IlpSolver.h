@@ -61,6 +61,7 @@ struct IterationReport {
     /// SolverSettings::checkLps: the same LP solved again by Clp (none: not checked)
     std::optional<LpStatus> oracleStatus;
     double oracleObjective = 0.0;
+    LpCertificate oracleCertificate; ///< of Clp's answer, against the LP's own data
 };
 
 enum class IlpStatus { Converged, NotConverged, Cancelled, Infeasible, Failed };

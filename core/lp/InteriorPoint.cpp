@@ -65,7 +65,7 @@ struct StandardForm {
 /// ordering would build and permute a new matrix at every factorization).
 class PermutedLdlt {
 public:
-    explicit PermutedLdlt(const SpMat& lower) {
+    PermutedLdlt(const SpMat& lower, int columns) : columns_(columns) {
         const SpMat full = lower.selfadjointView<Eigen::Lower>();
         Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> pinv;
         Eigen::AMDOrdering<int>()(full, pinv);
@@ -81,15 +81,30 @@ public:
         for (int k = 0; k < permuted_.nonZeros(); ++k)
             source_[static_cast<size_t>(k)] = static_cast<int>(permuted_.valuePtr()[k]);
         ldlt_.emplace(permuted_);
+        signs_.resize(static_cast<size_t>(lower.rows()));
+        for (int i = 0; i < lower.rows(); ++i)
+            signs_[static_cast<size_t>(perm_.indices()(i))] = i < columns ? -1 : 1;
     }
+    /// The augmented matrix's leading columns, whose pivots are negative.
+    int columns() const { return columns_; }
     /// Factorizes `lower` (the pattern given to the constructor); false on a zero pivot.
     bool factorize(const SpMat& lower) {
         ScopedPhase phase(ProfilePhase::Factorization);
-        const double* from = lower.valuePtr();
-        double* to = permuted_.valuePtr();
-        for (size_t k = 0; k < source_.size(); ++k) to[k] = from[source_[k]];
+        copyValues(lower);
+        replaced_ = 0;
         return ldlt_->factorize(permuted_);
     }
+    /// The same, quasi-definite with the regularization `delta`
+    /// (StaticLdlt::factorizeQuasiDefinite); false if a pivot is not finite or more than
+    /// `maxReplaced` were replaced.
+    bool factorizeQuasiDefinite(const SpMat& lower, double delta, int maxReplaced) {
+        ScopedPhase phase(ProfilePhase::Factorization);
+        copyValues(lower);
+        replaced_ = ldlt_->factorizeQuasiDefinite(permuted_, signs_, delta);
+        return replaced_ >= 0 && replaced_ <= maxReplaced;
+    }
+    /// Whether the last factorization replaced a pivot (its solves need refining).
+    bool perturbed() const { return replaced_ > 0; }
     Vec solve(const Vec& b) const {
         Vec x(b.size());
         solveInto(b, x);
@@ -104,10 +119,19 @@ public:
     }
 
 private:
+    void copyValues(const SpMat& lower) {
+        const double* from = lower.valuePtr();
+        double* to = permuted_.valuePtr();
+        for (size_t k = 0; k < source_.size(); ++k) to[k] = from[source_[k]];
+    }
+
     Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> perm_;
     SpMat permuted_;
     std::vector<int> source_;
     std::optional<StaticLdlt> ldlt_; ///< of permuted_ (its upper triangle)
+    int columns_ = 0;
+    std::vector<signed char> signs_; ///< each permuted pivot's sign
+    int replaced_ = 0;               ///< pivots the last factorization replaced
     mutable Vec work_;               ///< a solve's right-hand side, permuted
 };
 
@@ -119,8 +143,8 @@ private:
 /// LP's (at m = 800 about 5 MB), so a second one would cost more memory than it saves time.
 class InteriorPointCache {
 public:
-    std::shared_ptr<PermutedLdlt> find(const SpMat& lower) const {
-        return ldlt_ && samePattern(lower) ? ldlt_ : nullptr;
+    std::shared_ptr<PermutedLdlt> find(const SpMat& lower, int columns) const {
+        return ldlt_ && ldlt_->columns() == columns && samePattern(lower) ? ldlt_ : nullptr;
     }
     void keep(const SpMat& lower, std::shared_ptr<PermutedLdlt> ldlt) {
         outer_.assign(lower.outerIndexPtr(), lower.outerIndexPtr() + lower.outerSize() + 1);
@@ -461,10 +485,10 @@ private:
                 if (K_.innerIndexPtr()[p] == j) diagPos_[static_cast<size_t>(j)] = p;
         // the pattern's ordering and symbolic factorization: the run's earlier LP's, if it had it
         const auto& cache = options_.interiorPointCache;
-        ldlt_ = cache ? cache->find(K_) : nullptr;
+        ldlt_ = cache ? cache->find(K_, n_) : nullptr;
         if (!ldlt_) {
             if (cache) cache->forget();
-            ldlt_ = std::make_shared<PermutedLdlt>(K_);
+            ldlt_ = std::make_shared<PermutedLdlt>(K_, n_);
             if (cache) cache->keep(K_, ldlt_);
         }
         rhs_.resize(N), sol_.resize(N), res_.resize(N);
@@ -611,19 +635,34 @@ private:
         for (int j = 0; j < n_; ++j) theta_(j) = 0.0;
         for (int j : hasLo_) theta_(j) += zl_(j) / sl_(j);
         for (int j : hasUp_) theta_(j) += zu_(j) / su_(j);
-        // (a stronger regularization's bias the refinement removes)
         return factorizeRegularized() != 0.0;
     }
-    /// K with Theta and the regularization rho = delta factorized; on a zero pivot (rounding
-    /// near the end, where Theta spans 1e-10..1e10) retried with a 100x stronger one. Returns
-    /// the regularization used, 0 if none worked.
+    /// K with Theta and the regularization rho = delta factorized. A pivot that rounding near
+    /// the end (where Theta spans 1e-10..1e10) leaves zero or of the wrong sign is replaced by
+    /// the regularization of its sign, in that pivot only: the factors are then those of K plus
+    /// a diagonal of rank r (r pivots replaced), which r + 1 GMRES steps remove (solveRefined).
+    /// A 100x stronger regularization of every pivot, as on any zero pivot before, biased every
+    /// later direction by ~1e-8 that the refinement did not remove, and the free columns'
+    /// reduced costs (the torques') stalled at that level, which the certificate counts as gap
+    /// (the crate scene's failures, docs/benchmarks.md). More replaced pivots than the GMRES
+    /// steps can remove, or a pivot that is not finite, retry with the 100x stronger one.
+    /// Returns the regularization used, 0 if none worked.
     double factorizeRegularized() {
         for (int attempt = 0; attempt <= t_.regularizationRetries; ++attempt) {
             const double reg = t_.regularization * std::pow(100.0, attempt);
             setDiagonal((theta_.array() + reg).matrix(), reg);
-            if (ldlt_->factorize(K_)) return reg;
+            if (factorizeAt(reg)) return reg;
         }
         return 0.0;
+    }
+
+    /// The polish LPs (LpOptions::tight) keep the plain factorization, a zero pivot retrying
+    /// with the 100x stronger regularization: at m = 800 their late iterations replace hundreds
+    /// of pivots, more than GMRES corrects, and the stronger regularization answered them
+    /// better (docs/benchmarks.md).
+    bool factorizeAt(double reg) {
+        return options_.tight ? ldlt_->factorize(K_)
+                              : ldlt_->factorizeQuasiDefinite(K_, reg, t_.krylovSteps - 1);
     }
 
     /// The affine-scaling direction; returns the centring parameter sigma = (mu_aff / mu)^3.
@@ -666,17 +705,23 @@ private:
         for (int j : hasLo_) rhs_(j) -= rl_(j) / sl_(j);
         for (int j : hasUp_) rhs_(j) += ru_(j) / su_(j);
         rhs_.tail(mr) = rp_;
+        solveRefined(refinements);
+        dx_ = sol_.head(n);
+        dy_ = sol_.tail(mr);
+        for (int j : hasLo_) dzl_(j) = (rl_(j) - zl_(j) * dx_(j)) / sl_(j);
+        for (int j : hasUp_) dzu_(j) = (ru_(j) + zu_(j) * dx_(j)) / su_(j);
+    }
+    /// sol = K^-1 rhs, refined: by GMRES once the certificate has failed or where the
+    /// factorization replaced a pivot (a low-rank error of the preconditioner, which Krylov
+    /// steps remove and plain refinement need not), else by plain iteration.
+    void solveRefined(int refinements) {
         ldlt_->solveInto(rhs_, sol_);
-        if (krylov_)
+        if (krylov_ || ldlt_->perturbed())
             refineByGmres([&](const Vec& v, Vec& o) { applyK(v, o); },
                           [&](const Vec& v) { return ldlt_->solve(v); }, rhs_, sol_, t_.krylovSteps,
                           t_.refineTolerance * (1.0 + rhs_.norm()));
         else
             refineByIteration(rhs_, refinements);
-        dx_ = sol_.head(n);
-        dy_ = sol_.tail(mr);
-        for (int j : hasLo_) dzl_(j) = (rl_(j) - zl_(j) * dx_(j)) / sl_(j);
-        for (int j : hasUp_) dzu_(j) = (ru_(j) + zu_(j) * dx_(j)) / su_(j);
     }
     /// The unregularized matrix times v.
     void applyK(const Vec& v, Vec& o) const {

@@ -73,7 +73,8 @@ const char* lpStatusName(LpStatus s);
 /// largest finite bound of the step from the reference point; the duality gap, summed as the
 /// complementarity of the projected duals and the reduced costs (against the bounds the rows
 /// imply where a column has none), relative to max(1, |c'x|); the dual infeasibility (reduced
-/// costs that no bound, given or implied, supports) relative to 1 + max |c|.
+/// costs that no bound, given or implied, supports) relative to 1 + max |c|. A negative gap is
+/// a point whose violations (within the primal tolerance) buy objective against the duals.
 struct LpCertificate {
     bool computed = false; ///< false: the solver gave no duals (lp_solve)
     double primalResidual = 0.0, dualResidual = 0.0, gap = 0.0;
@@ -109,17 +110,21 @@ struct InteriorPointTunables {
     /// (capCosts): past 100 the primal residual of the LPs with active elastic slacks no longer
     /// converges.
     double maxCostScaleDown = 100.0;
-    /// rho and delta, on the scaled problem: the best of 1e-13..1e-7 measured. A zero pivot
-    /// retries with 100x more, `regularizationRetries` times (up to 1e-2).
+    /// rho and delta, on the scaled problem: the best of 1e-13..1e-7 measured. In the ascent's
+    /// LPs a pivot of the wrong sign no larger than this (zero included) takes this value, of
+    /// its sign, up to krylovSteps - 1 of them (GMRES then refines); more, a pivot that is not
+    /// finite, or a zero pivot of a polish LP retry with 100x more, `regularizationRetries`
+    /// times (up to 1e-2).
     double regularization = 1e-10;
     int regularizationRetries = 4;
     /// Iterative refinement of the corrector's direction, at most these steps: the triangular
     /// solves are the largest cost of a run, about twice the factorizations. The predictor's
     /// direction only sets the centring, so it is not refined.
     int refinements = 3;
-    /// Once the loop's measures pass and the certificate does not, GMRES instead, at most these
-    /// Krylov steps (plain refinement stalls at ~1e-9 there): 30 certified no more LPs than 8
-    /// on the crate scene, and GMRES from the start cost 1.8x the LP time at m = 400.
+    /// Once the loop's measures pass and the certificate does not, or after a factorization
+    /// that replaced pivots, GMRES instead, at most these Krylov steps (plain refinement stalls
+    /// at ~1e-9 there): 30 certified no more LPs than 8 on the crate scene, and GMRES from the
+    /// start cost 1.8x the LP time at m = 400.
     int krylovSteps = 8;
     double refineTolerance = 1e-12; ///< refinement stops at this relative residual
     /// The primal residual the ILP's Euler steps need, absolute (its defect target is 1e-10):

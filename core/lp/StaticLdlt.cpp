@@ -1,5 +1,7 @@
 #include "lp/StaticLdlt.h"
 
+#include <cmath>
+
 namespace maxload {
 
 StaticLdlt::StaticLdlt(const SpMat& a) : n_(static_cast<int>(a.cols())) {
@@ -57,11 +59,30 @@ StaticLdlt::StaticLdlt(const SpMat& a) : n_(static_cast<int>(a.cols())) {
 }
 
 bool StaticLdlt::factorize(const SpMat& a) {
+    ok_ = eliminate(a, [](int, double d) { return d; }) >= 0;
+    return ok_;
+}
+
+int StaticLdlt::factorizeQuasiDefinite(const SpMat& a, const std::vector<signed char>& signs,
+                                       double delta) {
+    int replaced = 0;
+    bool finite = true;
+    eliminate(a, [&](int k, double d) {
+        finite = finite && std::isfinite(d);
+        const double sign = signs[size_t(k)];
+        if (sign * d > 0.0 || std::abs(d) > delta) return d;
+        ++replaced;
+        return sign * delta;
+    });
+    ok_ = finite;
+    return finite ? replaced : -1;
+}
+
+template <class Pivot> int StaticLdlt::eliminate(const SpMat& a, const Pivot& pivot) {
     const int* Lp = Lp_.data();
     const int* Li = Li_.data();
     double* Lx = Lx_.data();
     double* y = y_.data();
-    ok_ = true;
     for (int k = 0; k < n_; ++k) {
         y[k] = 0.0;
         for (SpMat::InnerIterator it(a, k); it; ++it)
@@ -77,13 +98,10 @@ bool StaticLdlt::factorize(const SpMat& a) {
             d -= lki * yi;
             Lx[slot] = lki;
         }
-        D_[size_t(k)] = d;
-        if (d == 0.0) {
-            ok_ = false;
-            return false;
-        }
+        D_[size_t(k)] = pivot(k, d);
+        if (D_[size_t(k)] == 0.0) return -1;
     }
-    return true;
+    return 0;
 }
 
 void StaticLdlt::solveInPlace(Eigen::VectorXd& x) const {

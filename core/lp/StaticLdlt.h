@@ -22,11 +22,24 @@ public:
     explicit StaticLdlt(const SpMat& upper);
     /// The numeric factorization of a matrix of the analysed pattern; false on a zero pivot.
     bool factorize(const SpMat& upper);
+    /// The same for a quasi-definite matrix [-H A'; A D] (H, D positive definite) whose pivots'
+    /// signs are known (`signs`, -1 or +1 per row in the analysed order). In exact arithmetic
+    /// every pivot has its sign and a magnitude of at least the regularization `delta`
+    /// (Vanderbei 1995); a pivot of the wrong sign no larger than delta, zero included, is
+    /// rounding's (where the diagonal spans 1e-10..1e20 the Schur complement can cancel to
+    /// nothing) and is replaced by signs[k] * delta, a perturbation of that one pivot that
+    /// iterative refinement removes. Returns the number of pivots replaced, -1 if one is not
+    /// finite.
+    int factorizeQuasiDefinite(const SpMat& upper, const std::vector<signed char>& signs,
+                               double delta);
     /// x := A^-1 x with the last factorization.
     void solveInPlace(Eigen::VectorXd& x) const;
     int factorNonZeros() const { return static_cast<int>(Li_.size()); }
 
 private:
+    /// The up-looking elimination; `pivot(k, d)` gives the pivot to keep for d. -1: a zero one.
+    template <class Pivot> int eliminate(const SpMat& upper, const Pivot& pivot);
+
     int n_ = 0;
     std::vector<int> Lp_, Li_; ///< L's column starts and row indices (unit diagonal out)
     std::vector<int> rowStart_,

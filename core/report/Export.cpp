@@ -112,11 +112,26 @@ void writeTrajectoryCsv(std::ostream& out, const Scenario& sc, const Trajectory&
     }
 }
 
+namespace {
+/// Clp's answer is no verdict on the LP (LpCheckSummary::oracleUncertified): it failed its
+/// certificate, or its gap is negative beyond the gap tolerance, its objective bought by row
+/// violations within its primal tolerance.
+bool oracleWithoutVerdict(const IterationReport& it) {
+    const LpCertificate& c = it.oracleCertificate;
+    return *it.oracleStatus == LpStatus::Uncertified ||
+           (c.computed && c.gap < -LpOptions().certificateGapTolerance);
+}
+} // namespace
+
 LpCheckSummary lpCheckSummary(const IlpResult& r) {
     LpCheckSummary c;
     for (const auto& it : r.iterations) {
         if (!it.oracleStatus) continue;
         ++c.checked;
+        if (oracleWithoutVerdict(it)) {
+            ++c.oracleUncertified;
+            continue;
+        }
         const bool a = it.lpStatus == LpStatus::Optimal, b = *it.oracleStatus == LpStatus::Optimal;
         if (a != b) {
             ++c.statusMismatches;
@@ -231,6 +246,7 @@ nlohmann::ordered_json resultSummaryJson(const Scenario& sc, const IlpResult& r)
     if (const LpCheckSummary c = lpCheckSummary(r); c.checked > 0)
         j["lp_check"] = {{"lps", c.checked},
                          {"status_mismatches", c.statusMismatches},
+                         {"oracle_uncertified", c.oracleUncertified},
                          {"worst_relative_difference", c.worstDifference},
                          {"worst_lp", c.worstLp},
                          {"worst_phase", ilpPhaseName(c.worstPhase)}};

@@ -26,6 +26,10 @@ nlohmann::ordered_json resultSummaryJson(const Scenario& sc, const IlpResult& r)
 struct LpCheckSummary {
     int checked = 0;          ///< LPs re-solved
     int statusMismatches = 0; ///< one optimal, the other not (both infeasible agree)
+    /// Clp's answer fails its own certificate or its gap is below -1e-6 (a tolerance's worth
+    /// infeasible: with duals of 1e5-1e6, 1e-11 of violation is 1e-6 of objective): the
+    /// oracle has no verdict on these, which are not compared.
+    int oracleUncertified = 0;
     double worstDifference = 0.0;
     int worstLp = -1; ///< its index (1-based), -1: none
     IlpPhase worstPhase = IlpPhase::Ascent;

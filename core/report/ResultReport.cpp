@@ -81,7 +81,9 @@ constexpr const char* kHelpFallbacks =
     "or lp_solve (docs/method.md); the answer is certified either way.";
 constexpr const char* kHelpLpCheck =
     "--check-lps: every LP of the run solved again by COIN-OR Clp, and the largest relative "
-    "difference of the objectives: an oracle for the LP solvers.";
+    "difference of the objectives: an oracle for the LP solvers. An LP where Clp's own answer "
+    "fails the certificate, or buys objective by its tolerance's infeasibility (a gap below "
+    "-1e-6), is not compared.";
 constexpr const char* kHelpInfeasible =
     "The groups of constraints of the infeasible LP that cannot all hold together: loosen one "
     "(a motor's K1, the duration, a joint limit, a tolerance) or move the end points.";
@@ -328,6 +330,10 @@ ReportSection lpCheck(const LpCheckSummary& c) {
                           "(%s)",
                           c.worstDifference, c.worstLp, ilpPhaseName(c.worstPhase));
     text += formatted("; %d with different status", c.statusMismatches);
+    if (c.oracleUncertified > 0)
+        text += formatted("; %d not compared, where Clp's own answer fails its certificate or "
+                          "its gap is below -1e-6",
+                          c.oracleUncertified);
     return helped(kHelpLpCheck, {"LP check (each LP solved again by Clp)", {{text}}});
 }
 
