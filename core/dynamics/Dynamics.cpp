@@ -21,8 +21,14 @@ MatX massMatrix(const RobotModel& model, const VecX& q, double loadMass) {
     const int n = model.dof();
     MatX M(n, n);
     const VecX zero = VecX::Zero(n);
-    for (int k = 0; k < n; ++k)
-        M.col(k) = rb::inverseDynamics<double>(model, q, zero, VecX::Unit(n, k), loadMass, false);
+    // column k: inverse dynamics at qd = 0, qdd = e_k, without gravity; the poses, which
+    // depend on q alone, once for all n
+    std::vector<rb::FrameState<double>> s;
+    rb::framePoses<double>(model, q, s);
+    for (int k = 0; k < n; ++k) {
+        rb::frameMotion<double>(model, zero, VecX::Unit(n, k), Vec3::Zero(), s);
+        M.col(k) = rb::backwardPass<double>(model, s, loadMass);
+    }
     return 0.5 * (M + M.transpose()); // symmetric up to rounding; make it exactly so
 }
 

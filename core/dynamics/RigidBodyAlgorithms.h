@@ -13,18 +13,15 @@ namespace maxload::rb {
 /// the world origin (world axes; N, N·m).
 template <typename T> struct RootWrench { V3<T> force = V3<T>::Zero(), moment = V3<T>::Zero(); };
 
-/// Inverse dynamics (eq. 10) by recursive Newton-Euler. bodyScale multiplies every body's mass
-/// and inertia (1 for the robot, 0 to isolate the load's share); loadMass is m_L at the tool.
-/// `root`, if given, receives the wrench the backward pass ends with at the root joints.
+/// The backward pass of the Newton-Euler recursion on the frames' motion in `s` (forwardPass):
+/// each body's force and moment, summed from the leaves to the roots, and each joint's share.
+/// bodyScale multiplies every body's mass and inertia (1 for the robot, 0 to isolate the
+/// load's share); loadMass is m_L at the tool. `root`, if given, receives the wrench the pass
+/// ends with at the root joints.
 template <typename T>
-VX<T> inverseDynamics(const RobotModel& model, const VX<T>& q, const VX<T>& qd, const VX<T>& qdd,
-                      double loadMass, bool withGravity, double bodyScale = 1.0,
-                      RootWrench<T>* root = nullptr) {
+VX<T> backwardPass(const RobotModel& model, const std::vector<FrameState<T>>& s, double loadMass,
+                   double bodyScale = 1.0, RootWrench<T>* root = nullptr) {
     const int n = model.dof();
-    std::vector<FrameState<T>> s;
-    const V3<T> baseAcc = withGravity ? V3<T>(lift<T>(-model.gravity())) : V3<T>(V3<T>::Zero());
-    forwardPass<T>(model, q, qd, qdd, baseAcc, s);
-
     std::vector<V3<T>> f(static_cast<size_t>(n)), nm(static_cast<size_t>(n));
     for (int i = 0; i < n; ++i) {
         const Joint& J = model.joint(i);
@@ -62,6 +59,18 @@ VX<T> inverseDynamics(const RobotModel& model, const VX<T>& q, const VX<T>& qd, 
         }
     }
     return tau;
+}
+
+/// Inverse dynamics (eq. 10) by recursive Newton-Euler: the forward pass, then the backward
+/// pass (bodyScale, loadMass and root as there).
+template <typename T>
+VX<T> inverseDynamics(const RobotModel& model, const VX<T>& q, const VX<T>& qd, const VX<T>& qdd,
+                      double loadMass, bool withGravity, double bodyScale = 1.0,
+                      RootWrench<T>* root = nullptr) {
+    std::vector<FrameState<T>> s;
+    const V3<T> baseAcc = withGravity ? V3<T>(lift<T>(-model.gravity())) : V3<T>(V3<T>::Zero());
+    forwardPass<T>(model, q, qd, qdd, baseAcc, s);
+    return backwardPass<T>(model, s, loadMass, bodyScale, root);
 }
 
 } // namespace maxload::rb

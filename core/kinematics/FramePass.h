@@ -54,11 +54,9 @@ template <typename T> V3<T> lift(const Vec3& v) {
     return v.template cast<T>();
 }
 
-/// Forward pass: poses, velocities and accelerations of every joint frame.
-/// baseAcc is the acceleration given to the world (use -g to include gravity).
+/// The poses of every joint frame (R, p and the axis a), which depend on q alone.
 template <typename T>
-void forwardPass(const RobotModel& model, const VX<T>& q, const VX<T>& qd, const VX<T>& qdd,
-                 const V3<T>& baseAcc, std::vector<FrameState<T>>& out) {
+void framePoses(const RobotModel& model, const VX<T>& q, std::vector<FrameState<T>>& out) {
     out.resize(static_cast<size_t>(model.dof()));
     const V3<T> zero = V3<T>::Zero();
     for (int i : model.topologicalOrder()) {
@@ -67,11 +65,6 @@ void forwardPass(const RobotModel& model, const VX<T>& q, const VX<T>& qd, const
         const FrameState<T>* P = hasParent ? &out[static_cast<size_t>(J.parent)] : nullptr;
         const M3<T> Rp = hasParent ? P->R : M3<T>::Identity();
         const V3<T> pp = hasParent ? P->p : zero;
-        const V3<T> wp = hasParent ? P->w : zero;
-        const V3<T> dwp = hasParent ? P->dw : zero;
-        const V3<T> vp = hasParent ? P->v : zero;
-        const V3<T> dvp = hasParent ? P->dv : baseAcc;
-
         FrameState<T>& S = out[static_cast<size_t>(i)];
         const M3<T> R0 = Rp * J.rotation.template cast<T>();
         const V3<T> o = pp + Rp * lift<T>(J.origin);
@@ -79,23 +72,54 @@ void forwardPass(const RobotModel& model, const VX<T>& q, const VX<T>& qd, const
         if (J.type == JointType::Revolute) {
             S.R = R0 * axisRotation<T>(J.axis, q(i));
             S.p = o;
-            S.w = wp + S.a * qd(i);
-            S.dw = dwp + S.a * qdd(i) + wp.cross(S.a * qd(i));
-            const V3<T> r = S.p - pp;
-            S.v = vp + wp.cross(r);
-            S.dv = dvp + dwp.cross(r) + wp.cross(wp.cross(r));
         } else {
             S.R = R0;
             S.p = o + S.a * q(i);
+        }
+    }
+}
+
+/// The angular velocity and acceleration of every body and the velocity and acceleration of
+/// every frame origin, on the poses framePoses left in `out`. baseAcc is the acceleration given
+/// to the world (use -g to include gravity).
+template <typename T>
+void frameMotion(const RobotModel& model, const VX<T>& qd, const VX<T>& qdd, const V3<T>& baseAcc,
+                 std::vector<FrameState<T>>& out) {
+    const V3<T> zero = V3<T>::Zero();
+    for (int i : model.topologicalOrder()) {
+        const Joint& J = model.joint(i);
+        const bool hasParent = J.parent >= 0;
+        const FrameState<T>* P = hasParent ? &out[static_cast<size_t>(J.parent)] : nullptr;
+        const V3<T> pp = hasParent ? P->p : zero;
+        const V3<T> wp = hasParent ? P->w : zero;
+        const V3<T> dwp = hasParent ? P->dw : zero;
+        const V3<T> vp = hasParent ? P->v : zero;
+        const V3<T> dvp = hasParent ? P->dv : baseAcc;
+        FrameState<T>& S = out[static_cast<size_t>(i)];
+        const V3<T> r = S.p - pp;
+        if (J.type == JointType::Revolute) {
+            S.w = wp + S.a * qd(i);
+            S.dw = dwp + S.a * qdd(i) + wp.cross(S.a * qd(i));
+            S.v = vp + wp.cross(r);
+            S.dv = dvp + dwp.cross(r) + wp.cross(wp.cross(r));
+        } else {
             S.w = wp;
             S.dw = dwp;
-            const V3<T> r = S.p - pp;
             const V3<T> aqd = S.a * qd(i);
             S.v = vp + wp.cross(r) + aqd;
             S.dv =
                 dvp + dwp.cross(r) + wp.cross(wp.cross(r)) + T(2.0) * wp.cross(aqd) + S.a * qdd(i);
         }
     }
+}
+
+/// Forward pass: poses, velocities and accelerations of every joint frame.
+/// baseAcc is the acceleration given to the world (use -g to include gravity).
+template <typename T>
+void forwardPass(const RobotModel& model, const VX<T>& q, const VX<T>& qd, const VX<T>& qdd,
+                 const V3<T>& baseAcc, std::vector<FrameState<T>>& out) {
+    framePoses<T>(model, q, out);
+    frameMotion<T>(model, qd, qdd, baseAcc, out);
 }
 
 } // namespace maxload::rb
