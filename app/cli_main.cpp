@@ -120,8 +120,7 @@ void printCertificate(const IterationReport& it) {
     if (it.oracleStatus)
         std::printf("; Clp: %s %.9g (LP %.9g)", lpStatusName(*it.oracleStatus), it.oracleObjective,
                     it.lpObjective);
-    if (it.oracleStatus && it.oracleCertificate.computed &&
-        (!it.oracleCertificate.passed || it.oracleCertificate.gap < 0))
+    if (oracleWithoutVerdict(it) && it.oracleCertificate.computed)
         std::printf(", Clp's %s", it.oracleCertificate.describe().c_str());
     std::printf("\n");
 }

@@ -27,9 +27,9 @@ public:
     /// every pivot has its sign and a magnitude of at least the regularization `delta`
     /// (Vanderbei 1995); a pivot of the wrong sign no larger than delta, zero included, is
     /// rounding's (where the diagonal spans 1e-10..1e20 the Schur complement can cancel to
-    /// nothing) and is replaced by signs[k] * delta, a perturbation of that one pivot that
-    /// iterative refinement removes. Returns the number of pivots replaced, -1 if one is not
-    /// finite.
+    /// nothing) and is replaced by signs[k] * delta: the factors are then those of the matrix
+    /// plus a diagonal of rank r (r pivots replaced), which r + 1 GMRES steps preconditioned by
+    /// them remove. Returns the number of pivots replaced, -1 if one is not finite.
     int factorizeQuasiDefinite(const SpMat& upper, const std::vector<signed char>& signs,
                                double delta);
     /// x := A^-1 x with the last factorization.

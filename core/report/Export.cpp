@@ -112,16 +112,12 @@ void writeTrajectoryCsv(std::ostream& out, const Scenario& sc, const Trajectory&
     }
 }
 
-namespace {
-/// Clp's answer is no verdict on the LP (LpCheckSummary::oracleUncertified): it failed its
-/// certificate, or its gap is negative beyond the gap tolerance, its objective bought by row
-/// violations within its primal tolerance.
 bool oracleWithoutVerdict(const IterationReport& it) {
+    static const double gapTolerance = LpOptions().certificateGapTolerance;
     const LpCertificate& c = it.oracleCertificate;
-    return *it.oracleStatus == LpStatus::Uncertified ||
-           (c.computed && c.gap < -LpOptions().certificateGapTolerance);
+    return it.oracleStatus &&
+           (*it.oracleStatus == LpStatus::Uncertified || (c.computed && c.gap < -gapTolerance));
 }
-} // namespace
 
 LpCheckSummary lpCheckSummary(const IlpResult& r) {
     LpCheckSummary c;

@@ -35,6 +35,10 @@ struct LpCheckSummary {
     IlpPhase worstPhase = IlpPhase::Ascent;
 };
 LpCheckSummary lpCheckSummary(const IlpResult& r);
+/// Whether Clp's answer to an LP the oracle checked is no verdict on it
+/// (LpCheckSummary::oracleUncertified): it failed its certificate, or its gap is negative beyond
+/// the gap tolerance, its objective bought by row violations within its primal tolerance.
+bool oracleWithoutVerdict(const IterationReport& it);
 
 nlohmann::ordered_json failureSummaryJson(const Scenario& sc, const std::string& message);
 
