@@ -239,25 +239,28 @@ rb::VX<T> projected(const RobotModel& model, const Actuators& a, const rb::VX<T>
 ReducedInverseDynamics reducedInverseDynamicsWithDerivatives(const RobotModel& model, const VecX& q,
                                                              const VecX& nu, const VecX& nuDot,
                                                              double loadMass) {
-    using rb::AD;
     const Actuators& a = model.actuators();
     const int n = model.dof(), nv = a.count(), nd = n + nv;
-    rb::VX<AD> qa(n), nua(nv), nuda(nv);
-    for (int i = 0; i < n; ++i) qa(i) = AD(q(i), rb::Gradient::Unit(nd, i));
-    for (int k = 0; k < nv; ++k) {
-        nua(k) = AD(nu(k), rb::Gradient::Unit(nd, n + k));
-        nuda(k) = AD(nuDot(k), rb::Gradient::Zero(nd));
-    }
-    rb::VX<AD> qda, qdda;
-    admissibleMotion<AD>(model, a, qa, nua, nuda, qda, qdda);
-    const rb::VX<AD> ua =
-        projected<AD>(model, a, qa, rb::inverseDynamics<AD>(model, qa, qda, qdda, loadMass, true));
     ReducedInverseDynamics R{VecX(nv), MatX(nv, n), MatX(nv, nv), VecX()};
-    for (int k = 0; k < nv; ++k) {
-        R.u(k) = ua(k).value();
-        R.dudq.row(k) = ua(k).derivatives().head(n).transpose();
-        R.dudnu.row(k) = ua(k).derivatives().segment(n, nv).transpose();
-    }
+    rb::withGradient(nd, [&](auto gradient) {
+        using G = decltype(gradient);
+        using AD = Eigen::AutoDiffScalar<G>;
+        rb::VX<AD> qa(n), nua(nv), nuda(nv);
+        for (int i = 0; i < n; ++i) qa(i) = AD(q(i), G::Unit(nd, i));
+        for (int k = 0; k < nv; ++k) {
+            nua(k) = AD(nu(k), G::Unit(nd, n + k));
+            nuda(k) = AD(nuDot(k), G::Zero(nd));
+        }
+        rb::VX<AD> qda, qdda;
+        admissibleMotion<AD>(model, a, qa, nua, nuda, qda, qdda);
+        const rb::VX<AD> ua = projected<AD>(
+            model, a, qa, rb::inverseDynamics<AD>(model, qa, qda, qdda, loadMass, true));
+        for (int k = 0; k < nv; ++k) {
+            R.u(k) = ua(k).value();
+            R.dudq.row(k) = ua(k).derivatives().head(n).transpose();
+            R.dudnu.row(k) = ua(k).derivatives().segment(n, nv).transpose();
+        }
+    });
     if (a.wheels) R.u.head(2) += model.base().drive.wheelInertia * nuDot.head(2);
     // the load's share: S^T of the torques a unit mass at the tool needs
     rb::VX<double> qd, qdd;

@@ -20,16 +20,25 @@ VecX loadTorque(const RobotModel& model, const VecX& q, const VecX& qd, const Ve
 MatX massMatrix(const RobotModel& model, const VecX& q, double loadMass) {
     const int n = model.dof();
     MatX M(n, n);
-    const VecX zero = VecX::Zero(n);
-    // column k: inverse dynamics at qd = 0, qdd = e_k, without gravity; the poses, which
-    // depend on q alone, once for all n
+    VecX zero = VecX::Zero(n), unit = VecX::Zero(n);
+    // column k: inverse dynamics at qd = 0, qdd = e_k, without gravity; the poses and what the
+    // bodies need of them, which depend on q alone, once for all n
     std::vector<rb::FrameState<double>> s;
     rb::framePoses<double>(model, q, s);
+    std::vector<rb::BodyFrame<double>> bodies;
+    rb::bodyFrames<double>(model, s, loadMass, bodies);
+    rb::JointWrenches<double> w;
     for (int k = 0; k < n; ++k) {
-        rb::frameMotion<double>(model, zero, VecX::Unit(n, k), Vec3::Zero(), s);
-        M.col(k) = rb::backwardPass<double>(model, s, loadMass);
+        unit(k) = 1.0;
+        rb::frameMotion<double>(model, zero, unit, Vec3::Zero(), s);
+        unit(k) = 0.0;
+        rb::backwardPass<double>(model, s, bodies, loadMass, 1.0, nullptr, w, M.col(k));
     }
-    return 0.5 * (M + M.transpose()); // symmetric up to rounding; make it exactly so
+    // symmetric up to rounding; make it exactly so
+    for (int c = 0; c < n; ++c)
+        for (int r = 0; r < c; ++r) M(r, c) = M(c, r) = 0.5 * (M(r, c) + M(c, r));
+    for (int d = 0; d < n; ++d) M(d, d) = 0.5 * (M(d, d) + M(d, d));
+    return M;
 }
 
 VecX biasForces(const RobotModel& model, const VecX& q, const VecX& qd, double loadMass) {
@@ -228,24 +237,27 @@ StateSpaceDynamics::Linearization StateSpaceDynamics::linearize(const VecX& x, c
 
     // dID/d(q_f, qd_f) at qdd = [f; qdd_p] by forward-mode automatic differentiation.
     const int nd = 2 * nf_;
-    using rb::AD;
-    rb::VX<AD> qa(n), qda(n), qdda(n);
-    for (int i = 0; i < n; ++i) {
-        qa(i) = AD(q(i), rb::Gradient::Zero(nd));
-        qda(i) = AD(qd(i), rb::Gradient::Zero(nd));
-        qdda(i) = AD(qdd(i), rb::Gradient::Zero(nd));
-    }
-    for (int k = 0; k < nf_; ++k) {
-        qa(free_[static_cast<size_t>(k)]).derivatives()(k) = 1.0;
-        qda(free_[static_cast<size_t>(k)]).derivatives()(nf_ + k) = 1.0;
-    }
-    const rb::VX<AD> ta = rb::inverseDynamics<AD>(model_, qa, qda, qdda, loadMass, true);
     MatX dIDdx(n, nd);
     VecX tauAll(n);
-    for (int i = 0; i < n; ++i) {
-        tauAll(i) = ta(i).value();
-        dIDdx.row(i) = ta(i).derivatives().head(nd).transpose();
-    }
+    rb::withGradient(nd, [&](auto gradient) {
+        using G = decltype(gradient);
+        using AD = Eigen::AutoDiffScalar<G>;
+        rb::VX<AD> qa(n), qda(n), qdda(n);
+        for (int i = 0; i < n; ++i) {
+            qa(i) = AD(q(i), G::Zero(nd));
+            qda(i) = AD(qd(i), G::Zero(nd));
+            qdda(i) = AD(qdd(i), G::Zero(nd));
+        }
+        for (int k = 0; k < nf_; ++k) {
+            qa(free_[static_cast<size_t>(k)]).derivatives()(k) = 1.0;
+            qda(free_[static_cast<size_t>(k)]).derivatives()(nf_ + k) = 1.0;
+        }
+        const rb::VX<AD> ta = rb::inverseDynamics<AD>(model_, qa, qda, qdda, loadMass, true);
+        for (int i = 0; i < n; ++i) {
+            tauAll(i) = ta(i).value();
+            dIDdx.row(i) = ta(i).derivatives().head(nd).transpose();
+        }
+    });
     const VecX tauL = loadTorque(model_, q, qd, qdd);
 
     MatX dIDf(nf_, nd);

@@ -13,35 +13,69 @@ namespace maxload::rb {
 /// the world origin (world axes; N, N·m).
 template <typename T> struct RootWrench { V3<T> force = V3<T>::Zero(), moment = V3<T>::Zero(); };
 
-/// The backward pass of the Newton-Euler recursion on the frames' motion in `s` (forwardPass):
-/// each body's force and moment, summed from the leaves to the roots, and each joint's share.
-/// bodyScale multiplies every body's mass and inertia (1 for the robot, 0 to isolate the
-/// load's share); loadMass is m_L at the tool. `root`, if given, receives the wrench the pass
-/// ends with at the root joints.
+/// What the backward pass needs of a body that depends on its pose alone (world axes): the
+/// centre of mass from the joint frame's origin, the inertia about it, and for the tool's body
+/// the tool point from the origin. The mass matrix's n passes share one set (massMatrix).
+template <typename T> struct BodyFrame {
+    V3<T> rc;     ///< the centre of mass, from the frame origin
+    M3<T> Iw;     ///< the inertia about the centre of mass
+    V3<T> rt;     ///< the tool point, from the frame origin (the tool's body only)
+    bool hasTool; ///< the tool's body, with a load
+};
+
+/// The bodies' pose-dependent quantities on the poses in `s` (framePoses).
 template <typename T>
-VX<T> backwardPass(const RobotModel& model, const std::vector<FrameState<T>>& s, double loadMass,
-                   double bodyScale = 1.0, RootWrench<T>* root = nullptr) {
+void bodyFrames(const RobotModel& model, const std::vector<FrameState<T>>& s, double loadMass,
+                std::vector<BodyFrame<T>>& out) {
     const int n = model.dof();
-    std::vector<V3<T>> f(static_cast<size_t>(n)), nm(static_cast<size_t>(n));
+    out.resize(static_cast<size_t>(n));
     for (int i = 0; i < n; ++i) {
         const Joint& J = model.joint(i);
         const FrameState<T>& S = s[static_cast<size_t>(i)];
-        const V3<T> rc = S.R * lift<T>(J.body.com);
+        BodyFrame<T>& B = out[static_cast<size_t>(i)];
+        B.rc = S.R * lift<T>(J.body.com);
+        B.Iw = S.R * J.body.inertia.template cast<T>() * S.R.transpose();
+        B.hasTool = i == model.toolParent() && loadMass != 0.0;
+        if (B.hasTool) B.rt = S.R * lift<T>(model.toolPoint());
+    }
+}
+
+/// The backward pass's per-joint force and moment (its workspace).
+template <typename T> struct JointWrenches { std::vector<V3<T>> f, nm; };
+
+/// The backward pass of the Newton-Euler recursion on the frames' motion in `s` (forwardPass)
+/// and the bodies' quantities in `bodies` (bodyFrames): each body's force and moment, summed
+/// from the leaves to the roots, and each joint's share into `tau` (sized dof). bodyScale
+/// multiplies every body's mass and inertia (1 for the robot, 0 to isolate the load's share);
+/// loadMass is m_L at the tool. `root`, if given, receives the wrench the pass ends with at the
+/// root joints.
+template <typename T, typename Out>
+void backwardPass(const RobotModel& model, const std::vector<FrameState<T>>& s,
+                  const std::vector<BodyFrame<T>>& bodies, double loadMass, double bodyScale,
+                  RootWrench<T>* root, JointWrenches<T>& w, Out&& tau) {
+    const int n = model.dof();
+    w.f.resize(static_cast<size_t>(n)), w.nm.resize(static_cast<size_t>(n));
+    auto& f = w.f;
+    auto& nm = w.nm;
+    for (int i = 0; i < n; ++i) {
+        const Joint& J = model.joint(i);
+        const FrameState<T>& S = s[static_cast<size_t>(i)];
+        const BodyFrame<T>& B = bodies[static_cast<size_t>(i)];
+        const V3<T>& rc = B.rc;
         const V3<T> ac = S.dv + S.dw.cross(rc) + S.w.cross(S.w.cross(rc));
-        const M3<T> Iw = S.R * J.body.inertia.template cast<T>() * S.R.transpose();
+        const M3<T>& Iw = B.Iw;
         const V3<T> F = ac * T(J.body.mass * bodyScale);
         const V3<T> N = (Iw * S.dw + S.w.cross(Iw * S.w)) * T(bodyScale);
         f[static_cast<size_t>(i)] = F;
         nm[static_cast<size_t>(i)] = N + rc.cross(F);
-        if (i == model.toolParent() && loadMass != 0.0) {
-            const V3<T> rt = S.R * lift<T>(model.toolPoint());
+        if (B.hasTool) {
+            const V3<T>& rt = B.rt;
             const V3<T> at = S.dv + S.dw.cross(rt) + S.w.cross(S.w.cross(rt));
             const V3<T> FL = at * T(loadMass);
             f[static_cast<size_t>(i)] += FL;
             nm[static_cast<size_t>(i)] += rt.cross(FL);
         }
     }
-    VX<T> tau(n);
     const auto& order = model.topologicalOrder();
     for (auto it = order.rbegin(); it != order.rend(); ++it) {
         const int i = *it;
@@ -58,6 +92,17 @@ VX<T> backwardPass(const RobotModel& model, const std::vector<FrameState<T>>& s,
             root->moment += nm[static_cast<size_t>(i)] + S.p.cross(f[static_cast<size_t>(i)]);
         }
     }
+}
+
+/// The backward pass with its bodies' quantities computed for it; returns the joint torques.
+template <typename T>
+VX<T> backwardPass(const RobotModel& model, const std::vector<FrameState<T>>& s, double loadMass,
+                   double bodyScale = 1.0, RootWrench<T>* root = nullptr) {
+    std::vector<BodyFrame<T>> bodies;
+    bodyFrames<T>(model, s, loadMass, bodies);
+    JointWrenches<T> w;
+    VX<T> tau(model.dof());
+    backwardPass<T>(model, s, bodies, loadMass, bodyScale, root, w, tau);
     return tau;
 }
 

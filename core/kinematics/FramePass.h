@@ -22,6 +22,39 @@ template <typename T> using VX = Eigen::Matrix<T, Eigen::Dynamic, 1>;
 using Gradient = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 32, 1>;
 using AD = Eigen::AutoDiffScalar<Gradient>;
 
+/// A derivative vector whose size is fixed at compile time: each operation of the scalar is then
+/// straight-line vector code, not a loop over a run-time size (the same arithmetic, element by
+/// element, so the same results).
+template <int N> using FixedGradient = Eigen::Matrix<double, N, 1>;
+
+/// Calls f with a default-constructed derivative vector type for nd directions: a
+/// FixedGradient for the counts the linearizations meet most (2 n_f on a rail: 4 to 12; n + n_v
+/// on a differential drive: 7 to 13), the fixed-capacity Gradient for any other.
+template <class F> void withGradient(int nd, F&& f) {
+    switch (nd) {
+    case 4:
+        return f(FixedGradient<4>());
+    case 6:
+        return f(FixedGradient<6>());
+    case 7:
+        return f(FixedGradient<7>());
+    case 8:
+        return f(FixedGradient<8>());
+    case 9:
+        return f(FixedGradient<9>());
+    case 10:
+        return f(FixedGradient<10>());
+    case 11:
+        return f(FixedGradient<11>());
+    case 12:
+        return f(FixedGradient<12>());
+    case 13:
+        return f(FixedGradient<13>());
+    default:
+        return f(Gradient());
+    }
+}
+
 template <typename T> struct FrameState {
     M3<T> R;     ///< orientation of the joint frame (after the joint motion) in the world
     V3<T> p;     ///< origin of the joint frame, world
