@@ -293,12 +293,44 @@ double certificateShortfall(const LpCertificate& c, const LpOptions& o) {
     return std::isfinite(worst) ? worst : kInf;
 }
 
-/// Largest step in (0, 1] keeping v + a dv >= 0 for the entries in `idx`.
-double maxStep(const std::vector<int>& idx, const Vec& v, const Vec& dv) {
+/// Largest step in (0, 1] keeping v + a sign dv >= 0 for the entries in `idx` (sign +-1).
+double maxStep(const std::vector<int>& idx, const Vec& v, const Vec& dv, double sign = 1.0) {
     double a = 1.0;
-    for (int i : idx)
-        if (dv(i) < 0.0) a = std::min(a, -v(i) / dv(i));
+    for (int i : idx) {
+        const double d = sign * dv(i);
+        if (d < 0.0) a = std::min(a, -v(i) / d);
+    }
     return a;
+}
+
+// The products of the iterations without temporaries, each in the order of the Eigen
+// expression it replaces (SparseDenseProduct.h, and the rule that evaluates dst = u +- A v as
+// dst = u, dst += +-A v), so that every result is the same to the last bit: A v column by
+// column, each entry added into its row; A' v column by column, each column's sum from zero.
+
+/// out += alpha A x (alpha 1 or -1).
+void addProduct(const SpMat& A, const double* x, double alpha, double* out) {
+    const int* outer = A.outerIndexPtr();
+    const int* inner = A.innerIndexPtr();
+    const double* value = A.valuePtr();
+    for (int j = 0; j < A.outerSize(); ++j) {
+        const double xj = alpha * x[j];
+        for (int p = outer[j]; p < outer[j + 1]; ++p) out[inner[p]] += value[p] * xj;
+    }
+}
+/// out = A x.
+void multiply(const SpMat& A, const double* x, double* out) {
+    std::fill(out, out + A.rows(), 0.0);
+    addProduct(A, x, 1.0, out);
+}
+/// A's column j times y.
+double columnTimes(const SpMat& A, int j, const double* y) {
+    const int* inner = A.innerIndexPtr();
+    const double* value = A.valuePtr();
+    double t = 0.0;
+    for (int p = A.outerIndexPtr()[j]; p < A.outerIndexPtr()[j + 1]; ++p)
+        t += value[p] * y[inner[p]];
+    return t;
 }
 
 /// The loop's measures of an iterate, on the scaled problem.
@@ -446,12 +478,18 @@ private:
     /// One pass of Ruiz's scaling; returns the largest change of a factor.
     double ruizPass() {
         Vec rn = Vec::Zero(mr_), cn = Vec::Zero(n_);
-        for (int k = 0; k < A_.outerSize(); ++k)
-            for (SpMat::InnerIterator it(A_, k); it; ++it) {
-                const double v = std::abs(it.value());
-                rn(it.row()) = std::max(rn(it.row()), v);
-                cn(it.col()) = std::max(cn(it.col()), v);
+        const int* outer = A_.outerIndexPtr();
+        const int* inner = A_.innerIndexPtr();
+        double* value = A_.valuePtr();
+        for (int k = 0; k < n_; ++k) {
+            double c = 0.0;
+            for (int p = outer[k]; p < outer[k + 1]; ++p) {
+                const double v = std::abs(value[p]);
+                rn(inner[p]) = std::max(rn(inner[p]), v);
+                c = std::max(c, v);
             }
+            cn(k) = c;
+        }
         double worst = 0.0;
         for (int i = 0; i < mr_; ++i) {
             const double s = rn(i) > 0 ? 1.0 / std::sqrt(rn(i)) : 1.0;
@@ -461,8 +499,8 @@ private:
             const double s = cn(j) > 0 ? 1.0 / std::sqrt(cn(j)) : 1.0;
             C_(j) *= s, cn(j) = s, worst = std::max(worst, std::abs(1.0 - s));
         }
-        for (int k = 0; k < A_.outerSize(); ++k)
-            for (SpMat::InnerIterator it(A_, k); it; ++it) it.valueRef() *= rn(it.row()) * cn(k);
+        for (int k = 0; k < n_; ++k)
+            for (int p = outer[k]; p < outer[k + 1]; ++p) value[p] *= rn(inner[p]) * cn(k);
         return worst;
     }
 
@@ -493,10 +531,13 @@ private:
         }
         rhs_.resize(N), sol_.resize(N), res_.resize(N);
     }
-    /// Sets the diagonal of K: -(theta + primalReg) on the columns, dualReg on the rows.
-    void setDiagonal(const Vec& columnTerm, double dualReg) {
+    /// Sets the diagonal of K: -(columnTerm + primalReg) on the columns (primalReg 0: the column
+    /// term as it is, its zeros keeping their sign), dualReg on the rows.
+    void setDiagonal(const Vec& columnTerm, double primalReg, double dualReg) {
         double* kv = K_.valuePtr();
-        for (int j = 0; j < n_; ++j) kv[diagPos_[static_cast<size_t>(j)]] = -columnTerm(j);
+        for (int j = 0; j < n_; ++j)
+            kv[diagPos_[static_cast<size_t>(j)]] =
+                -(primalReg == 0.0 ? columnTerm(j) : columnTerm(j) + primalReg);
         for (int i = 0; i < mr_; ++i) kv[diagPos_[static_cast<size_t>(n_ + i)]] = dualReg;
     }
 
@@ -590,8 +631,7 @@ private:
     Measures measure() {
         Measures m;
         slacks();
-        rp_ = b_ - A_ * x_;
-        rd_ = c_ - A_.transpose() * y_ - zl_ + zu_;
+        residuals();
         // the sizes the residuals are measured against, from them: |A x| and |A'y| to rounding,
         // without the products again
         ax_ = b_ - rp_, aty_ = c_ - rd_ - zl_ + zu_;
@@ -604,6 +644,13 @@ private:
                  (1.0 + std::max({infNorm(c_), infNorm(aty_), infNorm(zl_), infNorm(zu_)}));
         m.gap = m.comp * cScale_ / (1.0 + std::abs(pobj) * cScale_);
         return m;
+    }
+    /// r_p = b - A x and r_d = c - A'y - z_l + z_u.
+    void residuals() {
+        rp_ = b_;
+        addProduct(A_, x_.data(), -1.0, rp_.data());
+        for (int j = 0; j < n_; ++j)
+            rd_(j) = ((c_(j) - (0.0 + columnTimes(A_, j, y_.data()))) - zl_(j)) + zu_(j);
     }
     void slacks() {
         for (int j : hasLo_) sl_(j) = x_(j) - lo_(j);
@@ -650,7 +697,7 @@ private:
     double factorizeRegularized() {
         for (int attempt = 0; attempt <= t_.regularizationRetries; ++attempt) {
             const double reg = t_.regularization * std::pow(100.0, attempt);
-            setDiagonal((theta_.array() + reg).matrix(), reg);
+            setDiagonal(theta_, reg, reg);
             if (factorizeAt(reg)) return reg;
         }
         return 0.0;
@@ -691,7 +738,7 @@ private:
         for (int j : hasUp_) zu_(j) += ad * dzu_(j);
     }
     double primalStep() const {
-        return std::min(maxStep(hasLo_, sl_, dx_), maxStep(hasUp_, su_, -dx_));
+        return std::min(maxStep(hasLo_, sl_, dx_), maxStep(hasUp_, su_, dx_, -1.0));
     }
     double dualStep() const {
         return std::min(maxStep(hasLo_, zl_, dzl_), maxStep(hasUp_, zu_, dzu_));
@@ -725,8 +772,9 @@ private:
     }
     /// The unregularized matrix times v.
     void applyK(const Vec& v, Vec& o) const {
-        o.head(n_) = -theta_.cwiseProduct(v.head(n_)) + A_.transpose() * v.tail(mr_);
-        o.tail(mr_) = A_ * v.head(n_);
+        const double* vy = v.data() + n_;
+        for (int j = 0; j < n_; ++j) o(j) = -(theta_(j) * v(j)) + columnTimes(A_, j, vy);
+        multiply(A_, v.data(), o.data() + n_);
     }
     /// Plain iterative refinement against the unregularized system, while it pays: it stops
     /// once converged or stalled.
@@ -761,7 +809,7 @@ private:
                 if (x_(j) - lo_(j) < zl_(j)) theta_(j) = heldFixed;
             for (int j : hasUp_)
                 if (up_(j) - x_(j) < zu_(j)) theta_(j) = heldFixed;
-            setDiagonal(theta_, 1e-12);
+            setDiagonal(theta_, 0.0, 1e-12);
             if (!ldlt_->factorize(K_)) break;
             rhs_.head(n_).setZero();
             rhs_.tail(mr_) = rp_;
