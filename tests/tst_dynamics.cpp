@@ -7,6 +7,7 @@
 #include "TestSupport.h"
 
 #include "dynamics/Dynamics.h"
+#include "dynamics/RigidBodyAlgorithms.h"
 #include "kinematics/Kinematics.h"
 #include "trajectory/InitialTrajectory.h"
 
@@ -231,6 +232,43 @@ MAXLOAD_DATA_TEST(loadIsAffine, StatesRow, (statesRows())) {
     const VecX t0 = inverseDynamics(m, s.q, s.qd, s.qdd, 0.0);
     const VecX t1 = inverseDynamics(m, s.q, s.qd, s.qdd, s.mL);
     VERIFY(relErr(t1, t0 + s.mL * loadTorque(m, s.q, s.qd, s.qdd)) < 1e-13);
+}
+
+namespace {
+/// Inverse dynamics with forward-mode derivatives in nd directions (q_i: direction i, qd_i:
+/// direction n + i, where they fit), derivatives of type G.
+template <class G> MatX differentiatedTorques(const RobotModel& m, const Sample& s, int nd) {
+    using AD = Eigen::AutoDiffScalar<G>;
+    const int n = m.dof();
+    rb::VX<AD> q(n), qd(n), qdd(n);
+    for (int i = 0; i < n; ++i) {
+        q(i) = AD(s.q(i), G::Zero(nd)), qd(i) = AD(s.qd(i), G::Zero(nd));
+        qdd(i) = AD(s.qdd(i), G::Zero(nd));
+        if (i < nd) q(i).derivatives()(i) = 1.0;
+        if (n + i < nd) qd(i).derivatives()(n + i) = 1.0;
+    }
+    const rb::VX<AD> tau = rb::inverseDynamics<AD>(m, q, qd, qdd, s.mL, true);
+    MatX out(n, nd + 1);
+    for (int i = 0; i < n; ++i) {
+        out(i, 0) = tau(i).value();
+        out.row(i).tail(nd) = tau(i).derivatives().head(nd).transpose();
+    }
+    return out;
+}
+} // namespace
+
+// rb::withGradient's compile-time sizes run the same arithmetic as the run-time-sized gradient:
+// the values and derivatives agree to the last bit, for every count it dispatches and beyond.
+MAXLOAD_DATA_TEST(fixedSizeDerivativesBitIdentical, StatesRow, (statesRows())) {
+    const RobotModel& m = robot(row.which);
+    const Sample s = randomSample(m.dof(), row.seed);
+    for (int nd = 1; nd <= 2 * m.dof(); ++nd) {
+        const MatX dynamic = differentiatedTorques<rb::Gradient>(m, s, nd);
+        MatX dispatched;
+        rb::withGradient(
+            nd, [&](auto g) { dispatched = differentiatedTorques<decltype(g)>(m, s, nd); });
+        VERIFY2(dispatched.cwiseEqual(dynamic).all(), argf("%1 directions", nd));
+    }
 }
 
 MAXLOAD_DATA_TEST(derivativesAgainstFiniteDifferences, StatesRow, (statesRows())) {

@@ -20,7 +20,8 @@ VecX loadTorque(const RobotModel& model, const VecX& q, const VecX& qd, const Ve
 MatX massMatrix(const RobotModel& model, const VecX& q, double loadMass) {
     const int n = model.dof();
     MatX M(n, n);
-    VecX zero = VecX::Zero(n), unit = VecX::Zero(n);
+    const VecX zero = VecX::Zero(n);
+    VecX unit = VecX::Zero(n);
     // column k: inverse dynamics at qd = 0, qdd = e_k, without gravity; the poses and what the
     // bodies need of them, which depend on q alone, once for all n
     std::vector<rb::FrameState<double>> s;
@@ -37,7 +38,6 @@ MatX massMatrix(const RobotModel& model, const VecX& q, double loadMass) {
     // symmetric up to rounding; make it exactly so
     for (int c = 0; c < n; ++c)
         for (int r = 0; r < c; ++r) M(r, c) = M(c, r) = 0.5 * (M(r, c) + M(c, r));
-    for (int d = 0; d < n; ++d) M(d, d) = 0.5 * (M(d, d) + M(d, d));
     return M;
 }
 
