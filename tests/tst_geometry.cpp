@@ -14,6 +14,7 @@
 #include "kinematics/Kinematics.h"
 #include <algorithm>
 #include <cmath>
+#include <random>
 
 using namespace maxload;
 using namespace maxload::test;
@@ -185,6 +186,63 @@ MAXLOAD_TEST(boxBoxRotated) {
     VERIFY(c.valid);
     VERIFY2(std::fabs(c.distance - gap) < 1e-6, str(c.distance, 'g', 12));
     VERIFY(std::fabs(c.onA.x() - std::sqrt(0.5)) < 1e-6 && std::fabs(c.onA.y()) < 1e-6);
+}
+
+// The bounding-sphere bound the clearance rows use to skip far pairs (RobotGeometry::closestAt)
+// never exceeds the distance GJK measures (to GJK's accuracy), for every pair of shapes at
+// random poses, and is the distance itself for two spheres.
+MAXLOAD_TEST(distanceLowerBoundBelowDistance) {
+    CollisionWorld w;
+    const std::vector<ShapeSpec> shapes{
+        ShapeSpec::sphere(0.2), ShapeSpec::box(Vector3d(0.3, 0.1, 0.5)),
+        ShapeSpec::capsule(0.05, 0.3), ShapeSpec::cylinder(0.1, 0.2)};
+    std::vector<int> ids;
+    for (size_t k = 0; k < shapes.size(); ++k)
+        ids.push_back(w.addBody("s" + std::to_string(k), shapes[k]));
+    std::mt19937 rng(7);
+    std::uniform_real_distribution<double> u(-1.5, 1.5);
+    int measured = 0;
+    for (int trial = 0; trial < 200; ++trial) {
+        for (int id : ids)
+            w.setPose(id,
+                      at(Vector3d(u(rng), u(rng), u(rng)),
+                         Eigen::AngleAxisd(u(rng), Vector3d(u(rng), u(rng), u(rng)).normalized())));
+        for (size_t a = 0; a < ids.size(); ++a)
+            for (size_t b = a + 1; b < ids.size(); ++b) {
+                const ClosestPoints c = w.closest(ids[a], ids[b]);
+                if (!c.valid) continue;
+                ++measured;
+                const double bound = w.distanceLowerBound(ids[a], ids[b]);
+                VERIFY2(bound <= c.distance + 1e-6,
+                        argf("bound %1 above the distance %2", bound, c.distance));
+            }
+    }
+    VERIFY2(measured > 1000, argf("%1 pairs measured", measured));
+    // a small sphere off each shape's farthest point (a box's corner, a capsule's cap, a
+    // cylinder's rim) along the line from its origin: there the bound is the distance itself
+    const double gap = 0.05, rs = 0.01;
+    const std::vector<std::pair<ShapeSpec, Vector3d>> tight{
+        {ShapeSpec::box(Vector3d(0.3, 0.1, 0.5)), Vector3d(0.3, 0.1, 0.5)},
+        {ShapeSpec::capsule(0.05, 0.3), Vector3d(0, 0, 0.35)},
+        {ShapeSpec::cylinder(0.1, 0.2), Vector3d(0.1, 0, 0.2)}};
+    for (const auto& [shape, far] : tight) {
+        CollisionWorld pair;
+        const int s0 = pair.addBody("shape", shape),
+                  s1 = pair.addBody("probe", ShapeSpec::sphere(rs));
+        pair.setPose(s1, at(far.normalized() * (far.norm() + gap + rs)));
+        const ClosestPoints c = pair.closest(s0, s1);
+        VERIFY(c.valid);
+        VERIFY2(std::fabs(c.distance - gap) < 1e-6, str(c.distance, 'g', 12));
+        VERIFY2(std::fabs(pair.distanceLowerBound(s0, s1) - gap) < 1e-9,
+                str(pair.distanceLowerBound(s0, s1), 'g', 12));
+    }
+    // two spheres: the bound is the distance itself
+    CollisionWorld two;
+    const int p = two.addBody("p", ShapeSpec::sphere(0.2)),
+              q = two.addBody("q", ShapeSpec::sphere(0.3));
+    two.setPose(q, at(Vector3d(1.0, 0.0, 0.0)));
+    VERIFY2(std::fabs(two.distanceLowerBound(p, q) - 0.5) < 1e-12,
+            str(two.distanceLowerBound(p, q), 'g', 12));
 }
 
 MAXLOAD_TEST(badShapesRefused) {

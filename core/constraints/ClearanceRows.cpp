@@ -33,7 +33,8 @@ template <class Fn> void ClearanceRows::forEachPoint(const Iterate& z, Fn&& fn) 
                 qf += w.a1 * rate(j + 1);
                 qp += w.a1 * pm.qd.col(j + 1);
             }
-            geometry_.closestAt(dyn_.assemble(qf, qp));
+            // (the rows and the merit need the pairs within the rows' activation distance)
+            geometry_.closestAt(dyn_.assemble(qf, qp), sc_.geometry.clearance + kActivation);
             fn(j, w);
         }
 }
@@ -60,7 +61,7 @@ double ClearanceRows::meritPenalty(const Iterate& z) const {
 void ClearanceRows::addPairRows(const LinearizationPoint& at, int j, const IntervalWeights& w,
                                 int group, LinearizedProblem& p) const {
     const Iterate& z = at.z;
-    const double dMin = sc_.geometry.clearance, activation = dMin + 0.1;
+    const double dMin = sc_.geometry.clearance, activation = dMin + kActivation;
     const auto& freeJ = sc_.model.freeJoints();
     const int nf = p.nx - p.nu;
     const bool inside = w.a0 != 0.0;

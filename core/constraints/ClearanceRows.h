@@ -13,6 +13,8 @@ class ClearanceRows final : public ConstraintFamily {
 public:
     /// Elastic cost of a clearance violation, kg of load per m (1 mm costs 1 kg).
     static constexpr double kPenalty = 1e3;
+    /// A pair gets rows where it is within d_min + this (m) at the linearization point.
+    static constexpr double kActivation = 0.1;
 
     ClearanceRows(const Scenario& sc, const StateSpaceDynamics& dyn, const TranscribedDynamics& tr,
                   RobotGeometry& geometry)

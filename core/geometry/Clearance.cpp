@@ -143,7 +143,7 @@ std::string RobotGeometry::pairName(int k) const {
     return world_.name(a) + " - " + world_.name(b);
 }
 
-ClearanceSample RobotGeometry::closestAt(const VecX& q) {
+ClearanceSample RobotGeometry::closestAt(const VecX& q, double exactBelow) {
     ClearanceSample s;
     if (pairs_.empty()) return s;
     lastFrames_ = jointFrames(sc_.model, q); // one forward pass: poses, load and gradients
@@ -158,6 +158,14 @@ ClearanceSample RobotGeometry::closestAt(const VecX& q) {
     }
     s.any = true;
     for (size_t k = 0; k < pairs_.size(); ++k) {
+        if (std::isfinite(exactBelow)) {
+            const double bound = world_.distanceLowerBound(pairs_[k].first, pairs_[k].second);
+            if (bound >= exactBelow) {
+                last_[k] = bound;
+                lastPoints_[k].valid = false; // (no witness points: no gradient)
+                continue;
+            }
+        }
         const ClosestPoints c = world_.closest(pairs_[k].first, pairs_[k].second);
         last_[k] = c.valid ? c.distance : kInf;
         lastPoints_[k] = c;

@@ -34,9 +34,13 @@ public:
     void setLoadMass(double loadMass);
     /// d(distance of pair k)/d m_L: minus the load radius' growth for pairs with the load.
     double distanceLoadDerivative(int k) const;
-    /// Pose the links and the load at q (all joints) and return the closest checked pair.
-    ClearanceSample closestAt(const VecX& q);
-    /// Every checked pair's distance at the last closestAt().
+    /// Pose the links and the load at q (all joints) and return the closest checked pair. A
+    /// pair whose bounding spheres are `exactBelow` or more apart is not measured: its distance
+    /// is that lower bound, it has no witness points, and it is not in the returned sample
+    /// (the LP rows and the merit ask only for pairs closer than their activation distance).
+    ClearanceSample closestAt(const VecX& q, double exactBelow = kInf);
+    /// Every checked pair's distance at the last closestAt() (a lower bound for a pair it did
+    /// not measure).
     const std::vector<double>& pairDistances() const { return last_; }
     std::string pairName(int k) const;
     /// Per body of world(): its smallest distance over the checked pairs at the last

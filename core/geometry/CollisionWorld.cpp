@@ -6,6 +6,7 @@
 #include <BulletCollision/NarrowPhaseCollision/btVoronoiSimplexSolver.h>
 #include <btBulletCollisionCommon.h>
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace maxload {
@@ -142,6 +143,31 @@ const std::string& CollisionWorld::name(int body) const {
 
 const ShapeSpec& CollisionWorld::shape(int body) const {
     return d_->at(body).spec;
+}
+
+namespace {
+/// The radius of the smallest sphere about the shape's origin that holds it.
+double boundingRadius(const ShapeSpec& s) {
+    switch (s.kind) {
+    case ShapeKind::Sphere:
+        return s.radius;
+    case ShapeKind::Box:
+        return s.halfExtents.norm();
+    case ShapeKind::Capsule:
+        return s.halfLength + s.radius;
+    case ShapeKind::Cylinder:
+        return std::hypot(s.halfLength, s.radius);
+    }
+    return std::numeric_limits<double>::infinity();
+}
+} // namespace
+
+double CollisionWorld::distanceLowerBound(int a, int b) const {
+    const Impl::Body& A = d_->at(a);
+    const Impl::Body& B = d_->at(b);
+    const btVector3 between =
+        A.object->getWorldTransform().getOrigin() - B.object->getWorldTransform().getOrigin();
+    return between.length() - boundingRadius(A.spec) - boundingRadius(B.spec);
 }
 
 ClosestPoints CollisionWorld::closest(int a, int b) const {

@@ -48,6 +48,9 @@ public:
 
     /// Closest points between two bodies (GJK, or EPA when they overlap).
     ClosestPoints closest(int a, int b) const;
+    /// A lower bound on their distance: their origins' distance less the radii of the spheres
+    /// about them that hold the shapes (a few operations where GJK takes hundreds).
+    double distanceLowerBound(int a, int b) const;
 
 private:
     struct Impl;
