@@ -12,8 +12,10 @@ namespace maxload {
 /// q_j + w.a0 qd_j + w.a1 qd_j+1. Interval 0 is left out: with euler its points depend on X(0)
 /// alone, which is fixed (and at rest, so they are the start pose, which the ILP checks before
 /// any LP); with trapezoidal they move with qd(1) by at most h/2 |qd(1)|, and interval 1's
-/// rows hold.
-template <class Fn> void ClearanceRows::forEachPoint(const Iterate& z, Fn&& fn) const {
+/// rows hold. Pairs whose bounding spheres are exactBelow or more apart are not measured
+/// (RobotGeometry::closestAt): fn sees a lower bound for them.
+template <class Fn>
+void ClearanceRows::forEachPoint(const Iterate& z, double exactBelow, Fn&& fn) const {
     const int S = std::max(1, sc_.geometry.samplesPerInterval);
     const int m = tr_.intervals(), nf = dyn_.freeCount();
     geometry_.setLoadMass(z.m); // a load given by its density grows with m_L
@@ -33,8 +35,7 @@ template <class Fn> void ClearanceRows::forEachPoint(const Iterate& z, Fn&& fn) 
                 qf += w.a1 * rate(j + 1);
                 qp += w.a1 * pm.qd.col(j + 1);
             }
-            // (the rows and the merit need the pairs within the rows' activation distance)
-            geometry_.closestAt(dyn_.assemble(qf, qp), sc_.geometry.clearance + kActivation);
+            geometry_.closestAt(dyn_.assemble(qf, qp), exactBelow);
             fn(j, w);
         }
 }
@@ -44,7 +45,7 @@ template <class Fn> void ClearanceRows::forEachPoint(const Iterate& z, Fn&& fn) 
 double ClearanceRows::meritPenalty(const Iterate& z) const {
     const double dMin = sc_.geometry.clearance;
     double violation = 0.0;
-    forEachPoint(z, [&](int, const IntervalWeights&) {
+    forEachPoint(z, dMin, [&](int, const IntervalWeights&) { // (only pairs closer than d_min)
         for (double d : geometry_.pairDistances())
             if (d < dMin) violation += dMin - d;
     });
@@ -107,7 +108,9 @@ void ClearanceRows::addPairRows(const LinearizationPoint& at, int j, const Inter
 void ClearanceRows::addTo(const LinearizationPoint& at, LinearizedProblem& p) const {
     const int group = static_cast<int>(p.groups.size());
     p.groups.push_back("clearance to obstacles, floor and links (geometry.clearance)");
-    forEachPoint(at.z, [&](int j, const IntervalWeights& w) { addPairRows(at, j, w, group, p); });
+    // (rows only for the pairs within their activation distance)
+    forEachPoint(at.z, sc_.geometry.clearance + kActivation,
+                 [&](int j, const IntervalWeights& w) { addPairRows(at, j, w, group, p); });
 }
 
 FamilyCheck ClearanceRows::check(const Trajectory& t, const FamilyCheckOptions& o) const {

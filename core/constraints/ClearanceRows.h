@@ -27,7 +27,7 @@ public:
     FamilyCheck check(const Trajectory& t, const FamilyCheckOptions& o) const override;
 
 private:
-    template <class Fn> void forEachPoint(const Iterate& z, Fn&& fn) const;
+    template <class Fn> void forEachPoint(const Iterate& z, double exactBelow, Fn&& fn) const;
     void addPairRows(const LinearizationPoint& at, int j, const IntervalWeights& w, int group,
                      LinearizedProblem& p) const;
 
