@@ -199,11 +199,21 @@ void TstGui::runOnWorkerThread() {
     QVERIFY(longestGap < 0.25 * bigSeconds * 1000); // the solver is off the GUI thread
 }
 
+namespace {
+/// A run long enough to be caught mid-way: m = 400 takes 0.6 s and 19 LPs here (the paper's
+/// m = 50, 0.1 s, could end between two polls of QTRY, and its status be Converged).
+Scenario longScenario() {
+    Scenario sc = paperScenario();
+    sc.task.points = 400;
+    return sc;
+}
+} // namespace
+
 void TstGui::cancelMidRun() {
     SolverRunner runner;
     QSignalSpy its(&runner, &SolverRunner::iterationFinished);
     QSignalSpy done(&runner, &SolverRunner::finished);
-    runner.start(paperScenario());
+    runner.start(longScenario());
     QTRY_VERIFY_WITH_TIMEOUT(its.count() >= 3, 60000);
     double longest = 0;
     for (const auto& a : its) {
@@ -226,7 +236,7 @@ void TstGui::restartWhileRunning() {
     SolverRunner runner;
     QSignalSpy done(&runner, &SolverRunner::finished);
     QSignalSpy its(&runner, &SolverRunner::iterationFinished);
-    runner.start(paperScenario());
+    runner.start(longScenario());
     QTRY_VERIFY_WITH_TIMEOUT(its.count() >= 1, 60000);
     Scenario small = paperScenario();
     small.task.points = 20;
