@@ -76,7 +76,11 @@ struct Csv {
         return it == header.end() ? -1 : static_cast<int>(it - header.begin());
     }
     double at(size_t row, const std::string& name) const {
-        return std::strtod(rows[row][static_cast<size_t>(col(name))].c_str(), nullptr);
+        return std::strtod(text(row, name).c_str(), nullptr);
+    }
+    std::string text(size_t row, const std::string& name) const {
+        const auto k = static_cast<size_t>(col(name));
+        return k < rows[row].size() ? rows[row][k] : std::string();
     }
 };
 Csv readCsv(const std::string& path) {
@@ -289,11 +293,15 @@ MAXLOAD_DATA_TEST(sceneSolves, SceneSolvesRow, (sceneSolvesRows())) {
                 VERIFY(c.rows[j][c.col("tau_" + n)].empty());
                 continue;
             }
-            // the CSV's window is the motor's; the plan keeps the row.reserve r K1 inside it
+            // the CSV's window is the motor's; the plan keeps the row.reserve r K1 inside it (an
+            // unlimited joint's window cells are empty)
+            const bool limited = !c.text(j, "tau_min_" + n).empty();
+            VERIFY(limited == !c.text(j, "tau_max_" + n).empty());
             const double tau = c.at(j, "tau_" + n), lo = c.at(j, "tau_min_" + n),
                          hi = c.at(j, "tau_max_" + n);
-            const double margin = std::isfinite(hi - lo) ? row.reserve * (hi - lo) / 2 : 0.0;
-            window = std::max(window, std::max(tau - (hi - margin), (lo + margin) - tau));
+            const double margin = row.reserve * (hi - lo) / 2;
+            if (limited)
+                window = std::max(window, std::max(tau - (hi - margin), (lo + margin) - tau));
             if (j == m) continue;
             // the transcription's step, every joint
             auto step = [&](const std::string& y, const std::string& yd) {
@@ -307,8 +315,9 @@ MAXLOAD_DATA_TEST(sceneSolves, SceneSolvesRow, (sceneSolvesRows())) {
     VERIFY2(window <= 1e-9, argf("torque outside its window by %1", window));
     // the result's own rule, every joint, prescribed or free (the CSV has 17 digits)
     VERIFY2(defect <= 1e-9, argf("defect %1", defect));
-    // theta2 has no window (the paper leaves its torque unlimited): -inf, inf
-    VERIFY(std::isinf(c.at(0, "tau_max_theta2")));
+    // theta2 has no window (the paper leaves its torque unlimited): its cells are empty
+    COMPARE(c.text(0, "tau_min_theta2"), std::string());
+    COMPARE(c.text(0, "tau_max_theta2"), std::string());
     // end state: the goal at rest (scene tolerances are 0), start at rest at the start point
     VERIFY(std::fabs(c.at(m, "x_e") - 1.30) < 1e-9 && std::fabs(c.at(m, "y_e") - 0.40) < 1e-9 &&
            std::fabs(c.at(m, "z_e") - 0.30) < 1e-9);
@@ -618,7 +627,6 @@ MAXLOAD_TEST(absurdTaskOutputsFinite) {
     COMPARE(c.rows.size(), size_t(51));
     for (const auto& row : c.rows)
         for (size_t k = 0; k < c.header.size(); ++k) {
-            if (c.header[k].starts_with("tau_m")) continue; // an unlimited joint's window is +-inf
             const std::string v = k < row.size() ? row[k] : std::string();
             VERIFY2(v.empty() || std::isfinite(std::strtod(v.c_str(), nullptr)),
                     c.header[k] + " = " + v);

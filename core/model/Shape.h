@@ -19,13 +19,15 @@ struct ShapeSpec {
     double halfLength = 0.0;
     Eigen::Vector3d halfExtents = Eigen::Vector3d::Zero();
 
-    static ShapeSpec sphere(double r) { return {ShapeKind::Sphere, r, 0.0, {}}; }
+    static ShapeSpec sphere(double r) {
+        return {ShapeKind::Sphere, r, 0.0, Eigen::Vector3d::Zero()};
+    }
     static ShapeSpec box(const Eigen::Vector3d& half) { return {ShapeKind::Box, 0.0, 0.0, half}; }
     static ShapeSpec capsule(double r, double halfLength) {
-        return {ShapeKind::Capsule, r, halfLength, {}};
+        return {ShapeKind::Capsule, r, halfLength, Eigen::Vector3d::Zero()};
     }
     static ShapeSpec cylinder(double r, double halfLength) {
-        return {ShapeKind::Cylinder, r, halfLength, {}};
+        return {ShapeKind::Cylinder, r, halfLength, Eigen::Vector3d::Zero()};
     }
 };
 

@@ -22,6 +22,12 @@ std::string g17(double v) {
     return numberText(v, 17);
 }
 
+/// A CSV cell: the number to 17 digits, empty where it is not finite (an unlimited torque
+/// window, a clearance with no pair measured): no inf or nan reaches the file.
+std::string cell(double v) {
+    return std::isfinite(v) ? g17(v) : std::string();
+}
+
 /// A number as JSON, null where it is not finite (JSON has no inf or nan).
 nlohmann::ordered_json finite(double v) {
     return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr);
@@ -51,14 +57,14 @@ nlohmann::ordered_json attemptsJson(const std::vector<LpAttempt>& attempts) {
 } // namespace
 
 namespace {
-/// One actuator's torque and its motor's full window at a row (empty where a row has no
-/// control: euler's last node; +-inf where the actuator is not held to a window).
+/// One actuator's torque and its motor's full window at a row (the torque empty where a row has
+/// no control: euler's last node; the window empty where the actuator is not held to one).
 void writeActuatorTorque(std::ostream& out, const Scenario& sc, const Trajectory& t, int j, int k,
                          double speed, bool limited) {
     const TorqueWindow w = motorWindow(sc, k, speed);
     const bool ctrl = j < t.tau.cols(); // euler: row m has no control
-    out << ',' << (ctrl ? g17(t.tau(k, j)) : "") << ',' << g17(limited ? w.lower : -kInf) << ','
-        << g17(limited ? w.upper : kInf);
+    out << ',' << (ctrl ? cell(t.tau(k, j)) : "") << ',' << (limited ? cell(w.lower) : "") << ','
+        << (limited ? cell(w.upper) : "");
 }
 } // namespace
 
@@ -86,28 +92,29 @@ void writeTrajectoryCsv(std::ostream& out, const Scenario& sc, const Trajectory&
     std::optional<RobotGeometry> geometry;
     if (!sc.geometry.empty()) geometry.emplace(sc), geometry->setLoadMass(t.loadMass);
     for (int j = 0; j <= t.points; ++j) {
-        out << g17(t.time(j));
+        out << cell(t.time(j));
         const bool ctrl = j < t.tau.cols(); // euler: row m has no control
         const VecX speed = actuatorSpeeds(model, t.q.col(j), t.qd.col(j));
         for (int i = 0; i < n; ++i) {
-            out << ',' << g17(t.q(i, j)) << ',' << g17(t.qd(i, j)) << ','
-                << (ctrl ? g17(t.qdd(i, j)) : "");
+            out << ',' << cell(t.q(i, j)) << ',' << cell(t.qd(i, j)) << ','
+                << (ctrl ? cell(t.qdd(i, j)) : "");
             const int k = model.actuatorOfJoint(i);
             if (k >= 0) writeActuatorTorque(out, sc, t, j, k, speed(k), limited[size_t(k)]);
         }
         for (int k = 0; k < wheels; ++k) {
-            out << ',' << g17(speed(k));
+            out << ',' << cell(speed(k));
             writeActuatorTorque(out, sc, t, j, k, speed(k), limited[size_t(k)]);
         }
         if (zmp) { // empty where the floor would have to pull (F_z <= 0)
             const StabilityMargin m =
                 stabilityMargin(sc, t.q.col(j), t.qd.col(j), t.qdd.col(j), t.loadMass);
-            out << ',' << (m.lifts ? "" : g17(m.zmp.x())) << ',' << (m.lifts ? "" : g17(m.zmp.y()));
+            out << ',' << (m.lifts ? "" : cell(m.zmp.x())) << ','
+                << (m.lifts ? "" : cell(m.zmp.y()));
         }
         const Vec3 x = toolPosition(model, t.q.col(j));
-        out << ',' << g17(x.x()) << ',' << g17(x.y()) << ',' << g17(x.z()) << ','
-            << g17(augmentedJacobianDeterminant(model, t.q.col(j))) << ',';
-        if (geometry && !geometry->empty()) out << g17(geometry->closestAt(t.q.col(j)).distance);
+        out << ',' << cell(x.x()) << ',' << cell(x.y()) << ',' << cell(x.z()) << ','
+            << cell(augmentedJacobianDeterminant(model, t.q.col(j))) << ',';
+        if (geometry && !geometry->empty()) out << cell(geometry->closestAt(t.q.col(j)).distance);
         out << '\n';
     }
 }

@@ -7,7 +7,7 @@
 // trapezoidal it has both (torques at every node, linear in between). tau of a prescribed
 // joint is the torque it needs; tau_min/tau_max are the motor's full window at that speed (the
 // plan keeps task.torque_reserve of K1 inside it); a joint whose torque is not limited has the
-// window -inf, inf.
+// window's cells empty. No cell is inf or nan: a value that is not finite is an empty cell.
 
 #include "ilp/IlpSolver.h"
 
