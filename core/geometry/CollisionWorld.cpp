@@ -1,12 +1,13 @@
 #include "geometry/CollisionWorld.h"
 
+#include "support/Numbers.h"
+
 #include <BulletCollision/NarrowPhaseCollision/btGjkEpaPenetrationDepthSolver.h>
 #include <BulletCollision/NarrowPhaseCollision/btGjkPairDetector.h>
 #include <BulletCollision/NarrowPhaseCollision/btPointCollector.h>
 #include <BulletCollision/NarrowPhaseCollision/btVoronoiSimplexSolver.h>
 #include <btBulletCollisionCommon.h>
 #include <cmath>
-#include <limits>
 #include <stdexcept>
 
 namespace maxload {
@@ -158,7 +159,7 @@ double boundingRadius(const ShapeSpec& s) {
     case ShapeKind::Cylinder:
         return std::hypot(s.halfLength, s.radius);
     }
-    return std::numeric_limits<double>::infinity();
+    return kInf;
 }
 } // namespace
 

@@ -10,6 +10,7 @@
 
 #include <Eigen/Dense>
 #include <unsupported/Eigen/AutoDiff>
+#include <utility>
 #include <vector>
 
 namespace maxload::rb {
@@ -31,28 +32,10 @@ template <int N> using FixedGradient = Eigen::Matrix<double, N, 1>;
 /// FixedGradient for the counts the linearizations meet most (2 n_f on a rail: 4 to 12; n + n_v
 /// on a differential drive: 7 to 13), the fixed-capacity Gradient for any other.
 template <class F> void withGradient(int nd, F&& f) {
-    switch (nd) {
-    case 4:
-        return f(FixedGradient<4>());
-    case 6:
-        return f(FixedGradient<6>());
-    case 7:
-        return f(FixedGradient<7>());
-    case 8:
-        return f(FixedGradient<8>());
-    case 9:
-        return f(FixedGradient<9>());
-    case 10:
-        return f(FixedGradient<10>());
-    case 11:
-        return f(FixedGradient<11>());
-    case 12:
-        return f(FixedGradient<12>());
-    case 13:
-        return f(FixedGradient<13>());
-    default:
-        return f(Gradient());
-    }
+    auto among = [&]<int... N>(std::integer_sequence<int, N...>) {
+        return ((nd == N ? (f(FixedGradient<N>()), true) : false) || ...);
+    };
+    if (!among(std::integer_sequence<int, 4, 6, 7, 8, 9, 10, 11, 12, 13>())) f(Gradient());
 }
 
 template <typename T> struct FrameState {

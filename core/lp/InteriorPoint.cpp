@@ -649,6 +649,10 @@ private:
     void residuals() {
         rp_ = b_;
         addProduct(A_, x_.data(), -1.0, rp_.data());
+        dualResidual();
+    }
+    /// r_d = c - A'y - z_l + z_u.
+    void dualResidual() {
         for (int j = 0; j < n_; ++j)
             rd_(j) = ((c_(j) - (0.0 + columnTimes(A_, j, y_.data()))) - zl_(j)) + zu_(j);
     }
@@ -832,7 +836,7 @@ private:
     /// The full step removes it; only y is kept (the certificate rebuilds the reduced costs).
     void correctDual() {
         slacks();
-        rd_ = c_ - A_.transpose() * y_ - zl_ + zu_;
+        dualResidual();
         // (the primal correction may have put a column on its bound, or a hair past it: it
         // counts as at the bound, Theta 1e20, no weight in the least squares below)
         const double atBound = 1e20;
