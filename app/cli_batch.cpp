@@ -34,9 +34,9 @@ namespace {
 /// The scene as it stands, valid; none (its errors printed) if it is not.
 std::optional<Json> loadDocument(const std::string& scene) {
     try {
-        Json doc = readSceneFile(scene);
-        scenarioFromJson(doc); // valid as it stands
-        return doc;
+        SceneDocument sd = readSceneDocument(scene); // a URDF robot expanded
+        scenarioFromDocument(sd);                    // valid as it stands
+        return sd.doc;
     } catch (const ScenarioError& e) {
         std::cerr << "maxload-cli: " << scene << ": invalid scene\n";
         for (const auto& is : e.issues()) std::cerr << "  error: " << is.text() << "\n";

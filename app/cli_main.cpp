@@ -179,9 +179,9 @@ int solveCommand(const SolveArgs& args) {
     LoadedScenario loaded;
     try {
         ScopedPhase phase(ProfilePhase::SceneRead);
-        Json doc = readSceneFile(args.scene);
-        for (const auto& [path, value] : args.sets) applyOverride(doc, path, value);
-        loaded = scenarioFromJson(doc);
+        SceneDocument sd = readSceneDocument(args.scene); // a URDF robot expanded
+        for (const auto& [path, value] : args.sets) applyOverride(sd.doc, path, value);
+        loaded = scenarioFromDocument(sd);
     } catch (const ScenarioError& e) {
         std::cerr << "maxload-cli: " << args.scene << ": invalid scene\n";
         for (const auto& is : e.issues()) std::cerr << "  error: " << is.text() << "\n";

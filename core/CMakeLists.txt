@@ -1,5 +1,5 @@
-# The engine: plain C++20 with Eigen, lp_solve and nlohmann-json. No Qt here, so the CLI, the
-# app and the tests all link the same pure library.
+# The engine: plain C++20 with Eigen, lp_solve, Clp, Bullet, urdfdom and nlohmann-json. No Qt
+# here, so the CLI, the app and the tests all link the same pure library.
 add_library(maxload_core STATIC
     model/RobotModel.cpp
     model/Scenario.cpp
@@ -13,7 +13,9 @@ add_library(maxload_core STATIC
     scene/ReadGeometry.cpp
     scene/ReadBase.cpp
     scene/ReadStability.cpp
+    scene/ReadRobot.cpp
     scene/BaseConversion.cpp
+    urdf/UrdfImporter.cpp
     kinematics/Kinematics.cpp
     dynamics/Dynamics.cpp
     dynamics/ConstrainedDynamics.cpp
@@ -50,5 +52,6 @@ add_library(maxload_core STATIC
 )
 target_include_directories(maxload_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(maxload_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json Threads::Threads
-                                   PRIVATE LpSolve::LpSolve Clp::Clp Bullet::CollisionDouble)
+                                   PRIVATE LpSolve::LpSolve Clp::Clp Bullet::CollisionDouble
+                                           urdfdom::urdfdom_model)
 set_target_properties(maxload_core PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -25,7 +25,45 @@ void readHeader(Reader& rd, const Json& doc, Scenario& sc, Vec3& gravity) {
 
 // Every section is read before the first error is thrown, so that a file with several
 // mistakes lists them all (ScenarioError).
+namespace {
+/// An error at /joints/k of a joint the URDF wrote, said of the URDF's joint.
+std::vector<SceneIssue> ofTheUrdf(std::vector<SceneIssue> issues, const Json& expanded,
+                                  size_t ownJoints) {
+    if (!expanded.is_object() || !expanded.contains("joints") || !expanded["joints"].is_array())
+        return issues;
+    for (SceneIssue& is : issues) {
+        size_t k = 0, used = 0;
+        if (is.pointer.rfind("/joints/", 0) != 0) continue;
+        try {
+            k = std::stoul(is.pointer.substr(8), &used);
+        } catch (const std::exception&) {
+            continue;
+        }
+        if (k < ownJoints || k >= expanded["joints"].size() || !expanded["joints"][k].is_object())
+            continue;
+        const Json& name = expanded["joints"][k]["name"];
+        const std::string rest = is.pointer.substr(8 + used);
+        is.message = "URDF joint '" + (name.is_string() ? name.get<std::string>() : "?") + "'" +
+                     (rest.empty() ? "" : " (" + rest.substr(1) + ")") + ": " + is.message;
+        is.pointer = "/robot/urdf";
+    }
+    return issues;
+}
+} // namespace
+
+LoadedScenario scenarioFromDocument(const SceneDocument& sd) {
+    try {
+        LoadedScenario ls = scenarioFromJson(sd.doc);
+        ls.warnings.insert(ls.warnings.begin(), sd.warnings.begin(), sd.warnings.end());
+        return ls;
+    } catch (const ScenarioError& e) {
+        if (sd.urdfJointsFrom < 0) throw;
+        throw ScenarioError(ofTheUrdf(e.issues(), sd.doc, static_cast<size_t>(sd.urdfJointsFrom)));
+    }
+}
+
 LoadedScenario scenarioFromJson(const Json& doc) {
+    if (doc.is_object() && doc.contains("robot")) return scenarioFromDocument(expandRobot(doc, ""));
     Reader rd;
     LoadedScenario out;
     Scenario& sc = out.scenario;
@@ -58,8 +96,14 @@ LoadedScenario scenarioFromJson(const Json& doc) {
     return out;
 }
 
+SceneDocument readSceneDocument(const std::string& path) {
+    const auto slash = path.rfind('/');
+    return expandRobot(readSceneFile(path),
+                       slash == std::string::npos ? "" : path.substr(0, slash));
+}
+
 LoadedScenario loadScenarioFile(const std::string& path) {
-    return scenarioFromJson(readSceneFile(path));
+    return scenarioFromDocument(readSceneDocument(path));
 }
 
 } // namespace maxload

@@ -41,8 +41,29 @@ Json readSceneFile(const std::string& path);
 /// and the keys (or the elements' names) there.
 void applyOverride(Json& doc, const std::string& dottedPath, const std::string& value);
 
-/// Build and validate the scenario. Throws ScenarioError with every problem found.
+/// A scene document as the loader reads it, with what was noted on the way.
+struct SceneDocument {
+    Json doc;
+    std::vector<SceneIssue> warnings;
+    /// /joints/k from this k on came from the URDF (-1: none did): their errors are said of
+    /// the URDF's joints (scenarioFromDocument).
+    int urdfJointsFrom = -1;
+};
+/// The "robot" section (a URDF, docs/urdf.md) expanded into "joints" and "tool": the document
+/// every other reader, editor and override then sees (the URDF's joints by their names). Its
+/// urdf path is taken from `directory` when relative ("": the working directory). A document
+/// without "robot" comes back as it is. Throws ScenarioError (a URDF's error at /robot/urdf).
+SceneDocument expandRobot(const Json& doc, const std::string& directory);
+/// readSceneFile, then expandRobot from the file's folder.
+SceneDocument readSceneDocument(const std::string& path);
+
+/// Build and validate the scenario. Throws ScenarioError with every problem found. A "robot"
+/// section is expanded first (expandRobot from the working directory; its notes become
+/// warnings).
 LoadedScenario scenarioFromJson(const Json& doc);
+/// scenarioFromJson of sd.doc (edited since, perhaps), with sd's warnings first and the errors
+/// of the URDF's joints said of them.
+LoadedScenario scenarioFromDocument(const SceneDocument& sd);
 LoadedScenario loadScenarioFile(const std::string& path);
 
 /// A JSON value a user typed (a --set value, a table cell) parsed with the scene's nesting

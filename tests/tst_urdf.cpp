@@ -1,0 +1,353 @@
+// The URDF importer (core/urdf, docs/urdf.md): the paper's robot written as a URDF is the
+// scene's robot to the last bit and gives its result; inertial frames, fixed joints, locks and
+// motors as URDF defines them, against hand computations; every malformed URDF of the list is
+// refused with an error that names its element. The tests that read the third-party URDFs of
+// ../shared/robots say so and are skipped when that folder is absent.
+
+#include "CoreTest.h"
+#include "TestSupport.h"
+
+#include "ilp/IlpSolver.h"
+#include "report/Export.h"
+#include "scene/SceneLoader.h"
+#include "urdf/UrdfImporter.h"
+
+#include <Eigen/Geometry>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+using namespace maxload;
+using namespace maxload::test;
+
+namespace {
+
+std::string scene(const std::string& name) {
+    return std::string(MAXLOAD_SCENES_DIR) + "/" + name;
+}
+
+/// The largest difference between two models' joints, bodies, motors and tool (0: identical).
+double modelDifference(const RobotModel& a, const RobotModel& b, std::string& where) {
+    double worst = a.dof() == b.dof() ? 0.0 : kInf;
+    auto note = [&](double d, const std::string& w) {
+        if (d > worst) worst = d, where = w;
+    };
+    for (int i = 0; i < std::min(a.dof(), b.dof()); ++i) {
+        const Joint &x = a.joint(i), &y = b.joint(i);
+        const std::string n = x.name + "/" + y.name;
+        note(x.name == y.name && x.type == y.type && x.parent == y.parent ? 0.0 : kInf,
+             n + " tree");
+        note((x.origin - y.origin).cwiseAbs().maxCoeff(), n + " origin");
+        note((x.rotation - y.rotation).cwiseAbs().maxCoeff(), n + " rotation");
+        note((x.axis - y.axis).cwiseAbs().maxCoeff(), n + " axis");
+        note(x.lower == y.lower && x.upper == y.upper ? 0.0 : kInf, n + " limits");
+        note(std::fabs(x.motor.K1 - y.motor.K1), n + " K1");
+        note(std::fabs(x.motor.K2 - y.motor.K2), n + " K2");
+        note(std::fabs(x.body.mass - y.body.mass), n + " mass");
+        note((x.body.com - y.body.com).cwiseAbs().maxCoeff(), n + " com");
+        note((x.body.inertia - y.body.inertia).cwiseAbs().maxCoeff(), n + " inertia");
+    }
+    note(a.toolParent() == b.toolParent() ? 0.0 : kInf, "tool joint");
+    note((a.toolPoint() - b.toolPoint()).cwiseAbs().maxCoeff(), "tool point");
+    note(a.base().kind == b.base().kind && a.base().joints == b.base().joints ? 0.0 : kInf, "base");
+    return worst;
+}
+
+} // namespace
+
+MAXLOAD_TEST(paperRobotFromUrdfIsTheSceneRobot) {
+    const LoadedScenario urdf = loadScenarioFile(scene("puma_tracked_urdf.json"));
+    const LoadedScenario json = loadScenarioFile(scene("puma_tracked.json"));
+    std::string where;
+    const double d = modelDifference(urdf.scenario.model, json.scenario.model, where);
+    VERIFY2(d == 0.0, argf("the models differ by %1 at %2", d, where));
+}
+
+/// The CSV's cells as numbers, row by row (an empty cell: NaN, compared as such).
+std::vector<std::vector<double>> csvCells(const std::string& text, std::string& header) {
+    std::istringstream in(text);
+    std::getline(in, header);
+    std::vector<std::vector<double>> rows;
+    for (std::string line; std::getline(in, line);) {
+        std::vector<double> row;
+        std::istringstream cells(line);
+        for (std::string c; std::getline(cells, c, ',');)
+            row.push_back(c.empty() ? std::nan("") : std::stod(c));
+        rows.push_back(row);
+    }
+    return rows;
+}
+
+// The issue's figure: the same m_L to 1e-9 relative and the same CSV to 1e-9. The model is the
+// same to the last bit (above), so the runs are too; the tolerance is what is promised.
+MAXLOAD_TEST(paperRobotFromUrdfGivesTheSceneResult) {
+    const Scenario a = loadScenarioFile(scene("puma_tracked_urdf.json")).scenario;
+    const Scenario b = loadScenarioFile(scene("puma_tracked.json")).scenario;
+    const IlpResult ra = IlpSolver(a).solve(), rb = IlpSolver(b).solve();
+    VERIFY(ra.status == IlpStatus::Converged && rb.status == IlpStatus::Converged);
+    VERIFY2(std::fabs(ra.loadMass - rb.loadMass) <= 1e-9 * rb.loadMass,
+            argf("m_L %1 from the URDF, %2 from the scene", ra.loadMass, rb.loadMass));
+    std::ostringstream ca, cb;
+    writeTrajectoryCsv(ca, a, ra.optimal);
+    writeTrajectoryCsv(cb, b, rb.optimal);
+    std::string ha, hb;
+    const auto xa = csvCells(ca.str(), ha), xb = csvCells(cb.str(), hb);
+    COMPARE(ha, hb);
+    COMPARE(xa.size(), xb.size());
+    double worst = 0;
+    for (size_t i = 0; i < xa.size(); ++i) {
+        COMPARE(xa[i].size(), xb[i].size());
+        for (size_t k = 0; k < xa[i].size(); ++k) {
+            VERIFY(std::isnan(xa[i][k]) == std::isnan(xb[i][k]));
+            if (!std::isnan(xa[i][k]))
+                worst = std::max(worst, std::fabs(xa[i][k] - xb[i][k]) /
+                                            std::max(1.0, std::fabs(xb[i][k])));
+        }
+    }
+    VERIFY2(worst <= 1e-9, argf("the CSVs differ by %1", worst));
+}
+
+namespace {
+/// A URDF of two links and a joint between them, its parts given.
+std::string twoLinks(const std::string& joint, const std::string& childInertial,
+                     const std::string& extra = "") {
+    return R"(<robot name="t"><link name="base"/>)"
+           R"(<link name="arm">)" +
+           childInertial + R"(</link>)" + joint + extra + "</robot>";
+}
+const std::string kUnitInertial =
+    R"(<inertial><mass value="2"/><inertia ixx="0.1" iyy="0.1" izz="0.1" ixy="0" ixz="0" iyz="0"/></inertial>)";
+std::string revolute(const std::string& name = "j", const std::string& inner = "") {
+    return R"(<joint name=")" + name +
+           R"(" type="revolute"><parent link="base"/><child link="arm"/><axis xyz="0 0 1"/>)"
+           R"(<limit lower="-1" upper="1" effort="5" velocity="2"/>)" +
+           inner + "</joint>";
+}
+Mat3 rpyRotation(double r, double p, double y) { // URDF: R = Rz(y) Ry(p) Rx(r)
+    return (Eigen::AngleAxisd(y, Vec3::UnitZ()) * Eigen::AngleAxisd(p, Vec3::UnitY()) *
+            Eigen::AngleAxisd(r, Vec3::UnitX()))
+        .toRotationMatrix();
+}
+/// The inertia about the body's own centre of mass from one about the origin, and back.
+Mat3 aboutOrigin(const RigidBody& b) {
+    return b.inertia +
+           b.mass * (b.com.squaredNorm() * Mat3::Identity() - b.com * b.com.transpose());
+}
+} // namespace
+
+// <inertial> with a turned frame: the tensor as R I R^T, the centre of mass at its xyz; the
+// rotation built here from three elementary turns, as URDF defines rpy.
+MAXLOAD_TEST(inertialFrameTurnsTheTensor) {
+    const std::string inertial =
+        R"(<inertial><origin xyz="0.1 0.2 0.3" rpy="0.3 -0.4 1.1"/><mass value="3"/>)"
+        R"(<inertia ixx="0.5" iyy="0.4" izz="0.3" ixy="0.01" ixz="0.02" iyz="-0.03"/></inertial>)";
+    UrdfImportOptions o;
+    o.toolLink = "arm";
+    const UrdfRobot r = importUrdf(twoLinks(revolute(), inertial), o);
+    COMPARE(r.joints.size(), size_t(1));
+    Mat3 I;
+    I << 0.5, 0.01, 0.02, 0.01, 0.4, -0.03, 0.02, -0.03, 0.3;
+    const Mat3 R = rpyRotation(0.3, -0.4, 1.1);
+    const RigidBody& b = r.joints[0].body;
+    COMPARE(b.mass, 3.0);
+    VERIFY((b.com - Vec3(0.1, 0.2, 0.3)).norm() == 0.0);
+    const double err = (b.inertia - R * I * R.transpose()).cwiseAbs().maxCoeff();
+    VERIFY2(err < 1e-15, argf("inertia off by %1", err));
+    // and the joint: its frame, axis, limits and motor as the element gives them
+    const Joint& J = r.joints[0];
+    VERIFY(J.type == JointType::Revolute && J.parent == -1 && J.axis == Vec3::UnitZ());
+    VERIFY(J.lower == -1.0 && J.upper == 1.0);
+    VERIFY(J.motor.K1 == 5.0 && J.motor.K2 == 2.5); // K2 = effort / velocity
+}
+
+// Fixed joints merge the links they carry into the moving body above (mass, centre of mass,
+// inertia); checked here through the inertia about the joint's origin, which simply adds.
+MAXLOAD_TEST(fixedLinksMergeIntoTheMovingBody) {
+    const std::string xml =
+        R"(<robot name="t"><link name="base"/>)"
+        R"(<link name="arm"><inertial><origin xyz="0.2 0 0"/><mass value="2"/>)"
+        R"(<inertia ixx="0.01" iyy="0.02" izz="0.03" ixy="0" ixz="0" iyz="0"/></inertial></link>)"
+        R"(<link name="hand"><inertial><origin xyz="0 0.05 0" rpy="0 0.5 0"/><mass value="0.5"/>)"
+        R"(<inertia ixx="0.004" iyy="0.002" izz="0.003" ixy="0.0005" ixz="0" iyz="0"/></inertial></link>)"
+        R"(<link name="tcp"/>)"
+        R"(<joint name="j" type="continuous"><parent link="base"/><child link="arm"/>)"
+        R"(<origin xyz="0 0 0.1" rpy="0 0 0.25"/><axis xyz="0 1 0"/><limit effort="9" velocity="3"/></joint>)"
+        R"(<joint name="wrist" type="fixed"><parent link="arm"/><child link="hand"/>)"
+        R"(<origin xyz="0.4 0 0" rpy="0.2 0 0.7"/></joint>)"
+        R"(<joint name="flange" type="fixed"><parent link="hand"/><child link="tcp"/>)"
+        R"(<origin xyz="0 0 0.06" rpy="0 0 0"/></joint></robot>)";
+    UrdfImportOptions o;
+    o.toolLink = "tcp";
+    o.toolPoint = Vec3(0.01, 0, 0);
+    const UrdfRobot r = importUrdf(xml, o);
+    COMPARE(r.joints.size(), size_t(1));
+    const Joint& J = r.joints[0];
+    VERIFY(!J.hasLimits()); // continuous
+    VERIFY((J.origin - Vec3(0, 0, 0.1)).norm() == 0.0);
+    VERIFY((J.rotation - rpyRotation(0, 0, 0.25)).cwiseAbs().maxCoeff() < 1e-15);
+    // by hand: the hand's body in the arm's frame
+    const Mat3 Rw = rpyRotation(0.2, 0, 0.7), Ri = rpyRotation(0, 0.5, 0);
+    RigidBody arm, hand;
+    arm.mass = 2, arm.com = Vec3(0.2, 0, 0), arm.inertia = Vec3(0.01, 0.02, 0.03).asDiagonal();
+    Mat3 Ih;
+    Ih << 0.004, 0.0005, 0, 0.0005, 0.002, 0, 0, 0, 0.003;
+    hand.mass = 0.5, hand.com = Vec3(0.4, 0, 0) + Rw * Vec3(0, 0.05, 0);
+    hand.inertia = (Rw * Ri) * Ih * (Rw * Ri).transpose();
+    const RigidBody& b = J.body;
+    VERIFY(std::fabs(b.mass - 2.5) < 1e-15);
+    VERIFY((b.com - (2 * arm.com + 0.5 * hand.com) / 2.5).norm() < 1e-15);
+    const double err =
+        (aboutOrigin(b) - aboutOrigin(arm) - aboutOrigin(hand)).cwiseAbs().maxCoeff();
+    VERIFY2(err < 1e-15, argf("inertia about the origin off by %1", err));
+    // the tool point through both fixed frames
+    const Vec3 tool = Vec3(0.4, 0, 0) + Rw * (Vec3(0, 0, 0.06) + Vec3(0.01, 0, 0));
+    VERIFY2((r.toolPoint - tool).norm() < 1e-15,
+            argf("tool point off by %1", (r.toolPoint - tool).norm()));
+    COMPARE(r.toolJoint, 0);
+}
+
+// A locked joint is fixed at its value: what it carries turns with it into the body above.
+MAXLOAD_TEST(lockedJointMergesAtItsValue) {
+    const std::string xml =
+        R"(<robot name="t"><link name="base"/>)"
+        R"(<link name="arm"><inertial><mass value="1"/><inertia ixx="0.1" iyy="0.1" izz="0.1" ixy="0" ixz="0" iyz="0"/></inertial></link>)"
+        R"(<link name="finger"><inertial><origin xyz="0.1 0 0"/><mass value="0.2"/><inertia ixx="0" iyy="0" izz="0" ixy="0" ixz="0" iyz="0"/></inertial></link>)"
+        R"(<joint name="j" type="revolute"><parent link="base"/><child link="arm"/><axis xyz="0 0 1"/><limit lower="-2" upper="2" effort="5" velocity="2"/></joint>)"
+        R"(<joint name="grip" type="revolute"><parent link="arm"/><child link="finger"/><origin xyz="0 0 0.3"/><axis xyz="0 0 1"/><limit lower="-1" upper="1" effort="1" velocity="1"/></joint>)"
+        "</robot>";
+    UrdfImportOptions o;
+    o.toolLink = "finger";
+    o.locked["grip"] = 0.7;
+    const UrdfRobot r = importUrdf(xml, o);
+    COMPARE(r.joints.size(), size_t(1));
+    const Vec3 finger = Vec3(0, 0, 0.3) + Eigen::AngleAxisd(0.7, Vec3::UnitZ()) * Vec3(0.1, 0, 0);
+    const Vec3 com = 0.2 * finger / 1.2;
+    VERIFY2((r.joints[0].body.com - com).norm() < 1e-15, "the finger turned by its lock");
+    // a value outside the joint's limits is refused, naming the joint
+    o.locked["grip"] = 1.5;
+    try {
+        importUrdf(xml, o);
+        VERIFY2(false, "a lock outside the limits was accepted");
+    } catch (const UrdfError& e) {
+        VERIFY2(contains(e.what(), "joint 'grip'") && contains(e.what(), "outside"), e.what());
+    }
+}
+
+// The order of q is the file's order of the moving joints, not urdfdom's (by name).
+MAXLOAD_TEST(jointOrderIsTheFilesOrder) {
+    const UrdfRobot r =
+        importUrdfFile(scene("puma_tracked.urdf"), UrdfImportOptions{"", "tool", {}, {}, {}});
+    COMPARE(r.joints.size(), size_t(4));
+    COMPARE(r.joints[0].name, std::string("theta0"));
+    COMPARE(r.joints[3].name, std::string("x_b"));
+    COMPARE(r.joints[0].parent, 3); // on the carriage, which x_b moves
+    VERIFY(r.joints[3].type == JointType::Prismatic && r.joints[3].lower == 0 &&
+           r.joints[3].upper == 2);
+}
+
+struct BadUrdf {
+    std::string xml;      ///< the document ("" with `file` set: read that path)
+    std::string expected; ///< what the message must contain: the element and the problem
+    std::string file;
+    std::map<std::string, double> locked = {};
+};
+
+MAXLOAD_DATA_TEST(
+    malformedUrdfsNameTheElement, BadUrdf,
+    ({
+        {"unknown joint type",
+         {twoLinks(
+              R"(<joint name="j" type="spherical"><parent link="base"/><child link="arm"/></joint>)",
+              kUnitInertial),
+          "Joint [j] has no known type [spherical]", ""}},
+        {"missing parent",
+         {twoLinks(R"(<joint name="j" type="fixed"><child link="arm"/></joint>)", kUnitInertial),
+          "Joint [j] is missing a parent", ""}},
+        {"parent link not defined",
+         {twoLinks(R"(<joint name="j" type="fixed"><parent link="zz"/><child link="arm"/></joint>)",
+                   kUnitInertial),
+          "parent link [zz] of joint [j] not found", ""}},
+        {"two parents (a closed loop)",
+         {twoLinks(
+              revolute("j1"), kUnitInertial,
+              R"(<link name="c"/><joint name="j2" type="fixed"><parent link="c"/><child link="arm"/></joint>)"),
+          "link 'arm' (line 1) is the child of 2 joints", ""}},
+        {"a cycle off the tree",
+         {twoLinks(
+              revolute("j1"), kUnitInertial,
+              R"(<link name="p"/><link name="q"/><joint name="a" type="fixed"><parent link="p"/><child link="q"/></joint><joint name="b" type="fixed"><parent link="q"/><child link="p"/></joint>)"),
+          "is part of a closed loop", ""}},
+        {"NaN in an origin",
+         {twoLinks(revolute("j", R"(<origin xyz="0 nan 0"/>)"), kUnitInertial),
+          "Malformed parent origin element for joint [j]", ""}},
+        {"a mass of -1",
+         {twoLinks(
+              revolute(),
+              R"(<inertial><mass value="-1"/><inertia ixx="1" iyy="1" izz="1" ixy="0" ixz="0" iyz="0"/></inertial>)"),
+          "link 'arm' (line 1): <mass value> must be >= 0 kg (got -1)", ""}},
+        {"an unreadable file", {"", "no such file", "/nonexistent/robot.urdf"}},
+        {"a mimic joint",
+         {twoLinks(
+              revolute("j"), kUnitInertial,
+              R"(<link name="f"><inertial><mass value="0.1"/><inertia ixx="0.001" iyy="0.001" izz="0.001" ixy="0" ixz="0" iyz="0"/></inertial></link>)"
+              R"(<joint name="finger" type="prismatic"><parent link="arm"/><child link="f"/><axis xyz="1 0 0"/><limit lower="0" upper="0.04" effort="20" velocity="0.2"/><mimic joint="j"/></joint>)"),
+          "joint 'finger' (line 1) mimics joint 'j'", ""}},
+        {"a planar joint",
+         {twoLinks(
+              R"(<joint name="p" type="planar"><parent link="base"/><child link="arm"/><limit effort="1" velocity="1" lower="0" upper="1"/></joint>)",
+              kUnitInertial),
+          "joint 'p' (line 1) is planar", ""}},
+        {"a floating joint",
+         {twoLinks(
+              R"(<joint name="fl" type="floating"><parent link="base"/><child link="arm"/></joint>)",
+              kUnitInertial),
+          "joint 'fl' (line 1) is floating", ""}},
+        {"a xacro file",
+         {R"(<robot name="x" xmlns:xacro="http://www.ros.org/wiki/xacro"><xacro:property name="a" value="1"/></robot>)",
+          "run xacro first", ""}},
+        {"not XML", {"<robot><link name=\"a\">", "not well-formed XML (line", ""}},
+        {"no robot element", {"<model/>", "root element is <model>, not <robot>", ""}},
+        {"an inertia that breaks the triangle inequality",
+         {twoLinks(
+              revolute(),
+              R"(<inertial><mass value="1"/><inertia ixx="0.1" iyy="0.1" izz="0.3" ixy="0" ixz="0" iyz="0"/></inertial>)"),
+          "link 'arm' (line 1): its <inertia> breaks the triangle inequality", ""}},
+        {"an inertia that is not positive semi-definite",
+         {twoLinks(
+              revolute(),
+              R"(<inertial><mass value="1"/><inertia ixx="0.1" iyy="0.1" izz="0.1" ixy="0.5" ixz="0" iyz="0"/></inertial>)"),
+          "link 'arm' (line 1): its <inertia> is not positive semi-definite", ""}},
+        {"a moving link without mass",
+         {twoLinks(revolute(), ""), "link 'arm' (line 1), moved by joint 'j' (line 1), has no mass",
+          ""}},
+        {"a continuous joint without effort",
+         {twoLinks(
+              R"(<joint name="c" type="continuous"><parent link="base"/><child link="arm"/></joint>)",
+              kUnitInertial),
+          "joint 'c' (line 1) has no <limit effort> > 0", ""}},
+        {"a tool link on the base",
+         {twoLinks(
+              revolute(), kUnitInertial,
+              R"(<link name="stand"/><joint name="s" type="fixed"><parent link="base"/><child link="stand"/></joint>)"),
+          "link 'stand' (line 1) (tool_link) is fixed to the base link", ""}},
+        {"a lock of an unknown joint",
+         {twoLinks(revolute(), kUnitInertial),
+          "no joint named 'elbow' to lock",
+          "",
+          {{"elbow", 0.0}}}},
+    })) {
+    UrdfImportOptions o;
+    o.toolLink = contains(row.expected, "tool_link") ? "stand" : "arm";
+    o.locked = row.locked;
+    try {
+        if (row.file.empty())
+            importUrdf(row.xml, o, "robot.urdf");
+        else
+            importUrdfFile(row.file, o);
+        VERIFY2(false, "accepted");
+    } catch (const UrdfError& e) {
+        VERIFY2(contains(e.what(), row.expected), argf("the message was: %1", e.what()));
+    }
+}
+
+MAXLOAD_TEST_MAIN("TstUrdf")
