@@ -179,8 +179,15 @@ int solveCommand(const SolveArgs& args) {
     LoadedScenario loaded;
     try {
         ScopedPhase phase(ProfilePhase::SceneRead);
-        SceneDocument sd = readSceneDocument(args.scene); // a URDF robot expanded
-        for (const auto& [path, value] : args.sets) applyOverride(sd.doc, path, value);
+        // --set robot.* edits the URDF's section before it is expanded; the rest edits the
+        // expanded scene, where the URDF's joints are joints.NAME
+        auto ofRobot = [](const std::string& path) { return path.rfind("robot.", 0) == 0; };
+        Json doc = readSceneFile(args.scene);
+        for (const auto& [path, value] : args.sets)
+            if (ofRobot(path)) applyOverride(doc, path, value);
+        SceneDocument sd = expandRobot(doc, sceneDirectory(args.scene));
+        for (const auto& [path, value] : args.sets)
+            if (!ofRobot(path)) applyOverride(sd.doc, path, value);
         loaded = scenarioFromDocument(sd);
     } catch (const ScenarioError& e) {
         std::cerr << "maxload-cli: " << args.scene << ": invalid scene\n";

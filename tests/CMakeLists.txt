@@ -1,10 +1,14 @@
 set(MAXLOAD_SCENES_DIR "${PROJECT_SOURCE_DIR}/scenes")
+# The third-party URDFs the importer is tested against live beside the project, not in it
+# (../shared/robots/README.md); the tests that read them are skipped, saying so, without it.
+set(MAXLOAD_SHARED_ROBOTS_DIR "${PROJECT_SOURCE_DIR}/../shared/robots")
 
 # The engine's and the CLI's suites on CoreTest.h, with no Qt: built in the headless build too.
 function(maxload_core_test name)
     add_executable(${name} ${name}.cpp)
     target_link_libraries(${name} PRIVATE maxload_core)
-    target_compile_definitions(${name} PRIVATE MAXLOAD_SCENES_DIR="${MAXLOAD_SCENES_DIR}")
+    target_compile_definitions(${name} PRIVATE MAXLOAD_SCENES_DIR="${MAXLOAD_SCENES_DIR}"
+                                                MAXLOAD_SHARED_ROBOTS_DIR="${MAXLOAD_SHARED_ROBOTS_DIR}")
     add_test(NAME ${name} COMMAND ${name})
     set_tests_properties(${name} PROPERTIES TIMEOUT 300)
 endfunction()
@@ -20,6 +24,7 @@ maxload_core_test(tst_geometry)
 maxload_core_test(tst_lp)
 maxload_core_test(tst_scene)
 maxload_core_test(tst_urdf)
+target_link_libraries(tst_urdf PRIVATE urdfdom::urdfdom_model) # its Lagrangian reads the URDF itself
 maxload_core_test(tst_cli)
 target_compile_definitions(tst_cli PRIVATE MAXLOAD_CLI="$<TARGET_FILE:maxload-cli>")
 add_dependencies(tst_cli maxload-cli)

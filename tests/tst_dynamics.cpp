@@ -10,9 +10,12 @@
 #include "dynamics/RigidBodyAlgorithms.h"
 #include "kinematics/Kinematics.h"
 #include "trajectory/InitialTrajectory.h"
+#include "urdf/UrdfImporter.h"
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
+#include <fstream>
+#include <optional>
 #include <unsupported/Eigen/AutoDiff>
 
 using namespace maxload;
@@ -182,7 +185,32 @@ Sample randomSample(int n, unsigned seed) {
 namespace {
 Scenario sc = paperScenario();
 RobotModel tree = randomTree(42);
+
+/// The UR5 as its vendor's URDF describes it (../shared/robots, not part of this project), its
+/// six joints on a fixed base, the tool at tool0, the elbow prescribed (as the paper's is, for
+/// the state-space rows); none where the folder is absent.
+std::optional<RobotModel> importedUr5() {
+    const std::string path = std::string(MAXLOAD_SHARED_ROBOTS_DIR) + "/ur5_robot.urdf";
+    if (!std::ifstream(path)) return std::nullopt;
+    UrdfImportOptions o;
+    o.baseLink = "base_link";
+    o.toolLink = "tool0";
+    const UrdfRobot r = importUrdfFile(path, o);
+    RedundancyFunction elbow;
+    elbow.name = "elbow";
+    elbow.coefficients = VecX::Unit(static_cast<int>(r.joints.size()), 2);
+    elbow.prescribed = 2; // elbow_joint, the file's third
+    return RobotModel(r.joints, r.toolJoint, r.toolPoint, Vec3(0, 0, -9.81), {elbow});
+}
+const std::optional<RobotModel> ur5 = importedUr5();
+
 const RobotModel& robot(int which) {
+    if (which == 2) {
+        if (!ur5)
+            throw Skipped{"../shared/robots/ur5_robot.urdf is absent (the third-party "
+                          "URDFs beside the project): the imported UR5's rows are skipped"};
+        return *ur5;
+    }
     return which == 0 ? sc.model : tree;
 }
 } // namespace
@@ -197,6 +225,7 @@ std::vector<Named<StatesRow>> statesRows() {
     for (unsigned s = 1; s <= 6; ++s) {
         rows.push_back({argf("paper robot, state %1", s), {0, s}});
         rows.push_back({argf("random tree, state %1", s), {1, s}});
+        rows.push_back({argf("UR5 from its URDF, state %1", s), {2, s}});
     }
     return rows;
 }
@@ -222,7 +251,9 @@ MAXLOAD_DATA_TEST(newtonEulerAgainstLagrange, StatesRow, (statesRows())) {
     const VecX ne = inverseDynamics(m, s.q, s.qd, s.qdd, s.mL);
     const VecX la = L.tau(s.q, s.qd, s.qdd);
     const double e = relErr(ne, la);
-    VERIFY2(e < 1e-8, argf("relative difference %1", e));
+    // the imported UR5: 1e-10, the URDF issue's figure (a wrong frame or inertia of the
+    // importer shows as O(1))
+    VERIFY2(e < (row.which == 2 ? 1e-10 : 1e-8), argf("relative difference %1", e));
     VERIFY2(relErr(massMatrix(m, s.q, s.mL), L.M(s.q)) < 1e-12, "M against sum of Jacobian terms");
 }
 

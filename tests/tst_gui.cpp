@@ -78,6 +78,33 @@ double cliLoad() {
     return QJsonDocument::fromJson(f.readAll()).object()["m_load"].toDouble();
 }
 
+/// The bundled scenes that stand alone (scenes/*.json without a "robot" section): the app
+/// compiles those in as its examples. A scene with a URDF robot needs its URDF beside it.
+QStringList standaloneScenes() {
+    QStringList out;
+    const QDir dir(QString::fromStdString(scenePath("")));
+    for (const QString& f : dir.entryList({"*.json"}, QDir::Files, QDir::Name))
+        if (!readSceneFile(scenePath(f.toStdString())).contains("robot")) out << f;
+    return out;
+}
+
+/// The bundled scenes that open here: the standalone ones and those whose URDF is found (a
+/// scene on a third-party URDF of ../shared/robots needs that folder; tst_urdf says so).
+QStringList openableScenes() {
+    QStringList out;
+    const QDir dir(QString::fromStdString(scenePath("")));
+    for (const QString& f : dir.entryList({"*.json"}, QDir::Files, QDir::Name)) {
+        try {
+            loadScenarioFile(scenePath(f.toStdString()));
+            out << f;
+        } catch (const ScenarioError& e) {
+            if (!QString(e.what()).contains("/robot/urdf")) throw;
+            qInfo("%s: its URDF is not here, left out (%s)", qPrintable(f), e.what());
+        }
+    }
+    return out;
+}
+
 /// Run the window's solve and wait until its result is shown (the spy records in the worker
 /// thread; the window's slot runs when the event loop does). On failure the test has failed.
 void solveInWindow(MainWindow& w, int timeoutMs = 120000) {
@@ -776,8 +803,7 @@ void TstGui::examplesOpenFromResources() {
     // every bundled scene is compiled in (resources/maxload.qrc) and opens from the menu with
     // no file behind it; Save then asks where to put it (no path kept)
     const QStringList examples = MainWindow::exampleScenes();
-    const QStringList onDisk =
-        QDir(QString::fromStdString(scenePath(""))).entryList({"*.json"}, QDir::Files);
+    const QStringList onDisk = standaloneScenes();
     QCOMPARE(examples.size(), onDisk.size());
     MainWindow w(kTestWindow);
     QMenu* menu = nullptr;
@@ -1443,8 +1469,7 @@ void TstGui::appChecksItsExamples() {
     QCOMPARE(app.exitCode(), 0);
     const QStringList lines =
         QString::fromUtf8(app.readAllStandardOutput()).split('\n', Qt::SkipEmptyParts);
-    const QStringList onDisk =
-        QDir(QString::fromStdString(scenePath(""))).entryList({"*.json"}, QDir::Files, QDir::Name);
+    const QStringList onDisk = standaloneScenes();
     QCOMPARE(lines.size(), onDisk.size());
     for (int k = 0; k < onDisk.size(); ++k) {
         const Scenario sc = loadScenarioFile(scenePath(onDisk[k].toStdString())).scenario;
@@ -1637,9 +1662,7 @@ void TstGui::obstacleEditorFitsTheDock() {
 
 void TstGui::editorsFitTheDock_data() {
     QTest::addColumn<QString>("scene");
-    for (const QString& f :
-         QDir(QString::fromStdString(scenePath(""))).entryList({"*.json"}, QDir::Files, QDir::Name))
-        QTest::newRow(qPrintable(f)) << f;
+    for (const QString& f : openableScenes()) QTest::newRow(qPrintable(f)) << f;
 }
 
 void TstGui::editorsFitTheDock() {

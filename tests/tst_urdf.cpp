@@ -7,6 +7,7 @@
 #include "CoreTest.h"
 #include "TestSupport.h"
 
+#include "dynamics/Dynamics.h"
 #include "ilp/IlpSolver.h"
 #include "report/Export.h"
 #include "scene/SceneLoader.h"
@@ -15,7 +16,10 @@
 #include <Eigen/Geometry>
 #include <cmath>
 #include <fstream>
+#include <random>
 #include <sstream>
+#include <unsupported/Eigen/AutoDiff>
+#include <urdf_parser/urdf_parser.h>
 
 using namespace maxload;
 using namespace maxload::test;
@@ -348,6 +352,204 @@ MAXLOAD_DATA_TEST(
     } catch (const UrdfError& e) {
         VERIFY2(contains(e.what(), row.expected), argf("the message was: %1", e.what()));
     }
+}
+
+namespace {
+// ---- An independent computation from the URDF itself: every link's pose by walking urdfdom's
+// tree (each joint's origin as a quaternion and translation, then its motion), every link's
+// <inertial> on its own (nothing merged), M = sum m Jc'Jc + Jw' I Jw with the Jacobians by
+// forward-mode AD, G from the potential energy, the Christoffel terms from dM/dq by
+// Richardson-extrapolated central differences: Lagrange's equations, sharing no code with the
+// importer or with the recursive Newton-Euler it feeds.
+using Deriv = Eigen::Matrix<double, 8, 1>;
+using ADS = Eigen::AutoDiffScalar<Deriv>;
+
+struct UrdfLagrange {
+    urdf::ModelInterfaceSharedPtr model;
+    std::string baseLink, toolLink;
+    std::vector<std::string> joints;      ///< the moving joints, in q's order
+    std::map<std::string, double> locked; ///< joint -> value
+    double mL = 0.0;
+    Vec3 toolPoint = Vec3::Zero();
+
+    struct Pose {
+        Eigen::Matrix<ADS, 3, 3> R;
+        Eigen::Matrix<ADS, 3, 1> p;
+    };
+    static Pose constant(const urdf::Pose& o) {
+        const Mat3 R = Eigen::Quaterniond(o.rotation.w, o.rotation.x, o.rotation.y, o.rotation.z)
+                           .toRotationMatrix();
+        return {R.cast<ADS>(), Vec3(o.position.x, o.position.y, o.position.z).cast<ADS>()};
+    }
+    static Pose times(const Pose& a, const Pose& b) { return {a.R * b.R, a.R * b.p + a.p}; }
+
+    /// World poses of every link below the base link at q (AD in q).
+    std::map<std::string, Pose> poses(const Eigen::Matrix<ADS, -1, 1>& q) const {
+        std::map<std::string, Pose> out;
+        Pose identity{Eigen::Matrix<ADS, 3, 3>::Identity(), Eigen::Matrix<ADS, 3, 1>::Zero()};
+        std::vector<std::pair<urdf::LinkConstSharedPtr, Pose>> open{
+            {model->getLink(baseLink), identity}};
+        while (!open.empty()) {
+            auto [link, T] = open.back();
+            open.pop_back();
+            out[link->name] = T;
+            for (const auto& j : link->child_joints) {
+                Pose step = times(T, constant(j->parent_to_joint_origin_transform));
+                const Vec3 axis = Vec3(j->axis.x, j->axis.y, j->axis.z).normalized();
+                ADS value = 0.0;
+                bool moves = j->type != urdf::Joint::FIXED;
+                if (locked.count(j->name))
+                    value = locked.at(j->name);
+                else if (moves) {
+                    const auto k =
+                        std::find(joints.begin(), joints.end(), j->name) - joints.begin();
+                    value = q(k);
+                }
+                if (moves) {
+                    Pose m{Eigen::Matrix<ADS, 3, 3>::Identity(), Eigen::Matrix<ADS, 3, 1>::Zero()};
+                    if (j->type == urdf::Joint::PRISMATIC)
+                        m.p = axis.cast<ADS>() * value;
+                    else
+                        m.R = Eigen::AngleAxis<ADS>(value, axis.cast<ADS>()).toRotationMatrix();
+                    step = times(step, m);
+                }
+                open.push_back({model->getLink(j->child_link_name), step});
+            }
+        }
+        return out;
+    }
+
+    int n() const { return static_cast<int>(joints.size()); }
+    Eigen::Matrix<ADS, -1, 1> active(const VecX& q) const {
+        Eigen::Matrix<ADS, -1, 1> qa(n());
+        for (int i = 0; i < n(); ++i) qa(i) = ADS(q(i), Deriv::Unit(i));
+        return qa;
+    }
+    static MatX jac(const Eigen::Matrix<ADS, 3, 1>& v, int n) {
+        MatX J(3, n);
+        for (int r = 0; r < 3; ++r) J.row(r) = v(r).derivatives().head(n).transpose();
+        return J;
+    }
+
+    MatX M(const VecX& q) const {
+        const auto P = poses(active(q));
+        MatX out = MatX::Zero(n(), n());
+        for (const auto& [name, T] : P) {
+            const auto link = model->getLink(name);
+            if (!link->inertial) continue;
+            const urdf::Inertial& in = *link->inertial;
+            const Pose c = times(T, constant(in.origin));
+            Mat3 R, I;
+            for (int r = 0; r < 3; ++r)
+                for (int k = 0; k < 3; ++k) R(r, k) = c.R(r, k).value();
+            I << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
+            const MatX Jc = jac(c.p, n());
+            MatX Jw(3, n());
+            for (int k = 0; k < n(); ++k) {
+                Mat3 dR;
+                for (int r = 0; r < 3; ++r)
+                    for (int cc = 0; cc < 3; ++cc) dR(r, cc) = c.R(r, cc).derivatives()(k);
+                const Mat3 W = dR * R.transpose();
+                Jw.col(k) = Vec3(W(2, 1), W(0, 2), W(1, 0));
+            }
+            out += in.mass * Jc.transpose() * Jc + Jw.transpose() * (R * I * R.transpose()) * Jw;
+        }
+        const MatX Jt = jac(toolWorld(P), n());
+        return out + mL * Jt.transpose() * Jt;
+    }
+    Eigen::Matrix<ADS, 3, 1> toolWorld(const std::map<std::string, Pose>& P) const {
+        const Pose& T = P.at(toolLink);
+        return T.R * toolPoint.cast<ADS>() + T.p;
+    }
+    VecX G(const VecX& q, const Vec3& g) const {
+        const auto P = poses(active(q));
+        VecX out = -mL * jac(toolWorld(P), n()).transpose() * g;
+        for (const auto& [name, T] : P) {
+            const auto link = model->getLink(name);
+            if (!link->inertial) continue;
+            const Pose c = times(T, constant(link->inertial->origin));
+            out -= link->inertial->mass * jac(c.p, n()).transpose() * g;
+        }
+        return out;
+    }
+    MatX dM(const VecX& q, int k) const {
+        auto cd = [&](double h) {
+            VecX qp = q, qm = q;
+            qp(k) += h, qm(k) -= h;
+            return MatX((M(qp) - M(qm)) / (2 * h));
+        };
+        const double h = 1e-3;
+        return MatX((4 * cd(h / 2) - cd(h)) / 3);
+    }
+    VecX tau(const VecX& q, const VecX& qd, const VecX& qdd, const Vec3& g) const {
+        MatX Mdot = MatX::Zero(n(), n());
+        VecX dTdq(n());
+        for (int k = 0; k < n(); ++k) {
+            const MatX dMk = dM(q, k);
+            Mdot += dMk * qd(k);
+            dTdq(k) = 0.5 * qd.dot(dMk * qd);
+        }
+        return M(q) * qdd + Mdot * qd - dTdq + G(q, g);
+    }
+};
+
+std::string sharedRobot(const std::string& file) {
+    return std::string(MAXLOAD_SHARED_ROBOTS_DIR) + "/" + file;
+}
+#define REQUIRE_SHARED_ROBOT(file)                                                                 \
+    if (!std::ifstream(sharedRobot(file)))                                                         \
+    SKIP("../shared/robots/" file " is absent (the third-party URDFs beside the project)")
+
+struct Ur5Row {
+    unsigned seed;
+    bool lockWrist3;
+};
+std::vector<Named<Ur5Row>> ur5Rows() {
+    std::vector<Named<Ur5Row>> rows;
+    for (unsigned s = 1; s <= 5; ++s) {
+        rows.push_back({argf("six joints, state %1", s), {s, false}});
+        rows.push_back({argf("wrist_3 locked, state %1", s), {s, true}});
+    }
+    return rows;
+}
+} // namespace
+
+// The figure: the imported UR5's inverse dynamics (the importer's model, recursive
+// Newton-Euler) against Lagrange's equations written from the URDF's own elements, at random
+// states with a load at tool0, to 1e-10 relative.
+MAXLOAD_DATA_TEST(ur5InverseDynamicsAgainstTheUrdfsLagrangian, Ur5Row, (ur5Rows())) {
+    REQUIRE_SHARED_ROBOT("ur5_robot.urdf");
+    UrdfImportOptions o;
+    o.baseLink = "base_link";
+    o.toolLink = "tool0";
+    o.toolPoint = Vec3(0.01, -0.02, 0.05);
+    if (row.lockWrist3) o.locked["wrist_3_joint"] = 0.4;
+    const UrdfRobot r = importUrdfFile(sharedRobot("ur5_robot.urdf"), o);
+    const Vec3 g(0, 0, -9.81);
+    const RobotModel model(r.joints, r.toolJoint, r.toolPoint, g, {});
+    UrdfLagrange L{urdf::parseURDFFile(sharedRobot("ur5_robot.urdf")),
+                   "base_link",
+                   "tool0",
+                   {},
+                   o.locked,
+                   0.0,
+                   o.toolPoint};
+    for (const Joint& J : r.joints) L.joints.push_back(J.name);
+    const std::vector<std::string> expected = {"shoulder_pan_joint", "shoulder_lift_joint",
+                                               "elbow_joint",        "wrist_1_joint",
+                                               "wrist_2_joint",      "wrist_3_joint"};
+    COMPARE(L.joints,
+            std::vector<std::string>(expected.begin(), expected.end() - (row.lockWrist3 ? 1 : 0)));
+    std::mt19937 rng(row.seed);
+    std::uniform_real_distribution<double> u(-1, 1);
+    const int n = L.n();
+    VecX q(n), qd(n), qdd(n);
+    for (int i = 0; i < n; ++i) q(i) = 3 * u(rng), qd(i) = 2 * u(rng), qdd(i) = 5 * u(rng);
+    L.mL = 2.5;
+    const VecX ne = inverseDynamics(model, q, qd, qdd, L.mL);
+    const VecX la = L.tau(q, qd, qdd, g);
+    const double e = (ne - la).norm() / la.norm();
+    VERIFY2(e < 1e-10, argf("relative difference %1 (|tau| %2)", e, la.norm()));
 }
 
 MAXLOAD_TEST_MAIN("TstUrdf")

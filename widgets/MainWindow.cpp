@@ -256,7 +256,9 @@ void MainWindow::showBaseEditor() {
 bool MainWindow::openScene(const QString& path) {
     if (!maybeDiscard()) return false;
     try {
-        showDocument(readSceneFile(path.toStdString()), path, QFileInfo(path).fileName());
+        // a URDF robot is expanded into the scene's joints here: the editors edit those, and
+        // Save writes them (docs/urdf.md)
+        showDocument(readSceneDocument(path.toStdString()), path, QFileInfo(path).fileName());
         rememberRecent(path);
         return true;
     } catch (const ScenarioError& e) {
@@ -280,7 +282,7 @@ bool MainWindow::openExample(const QString& resource) {
             throw ScenarioError("",
                                 tr("the example %1 is not in the app").arg(resource).toStdString());
         // no file behind it: Save asks where to put it
-        showDocument(parseSceneText(f.readAll().toStdString()), QString(),
+        showDocument(SceneDocument{parseSceneText(f.readAll().toStdString()), {}, -1}, QString(),
                      QFileInfo(resource).fileName());
         return true;
     } catch (const ScenarioError& e) {
@@ -291,8 +293,9 @@ bool MainWindow::openExample(const QString& resource) {
 
 /// A scene document becomes the current scene (throws ScenarioError, the current one kept):
 /// the editors, the views and the title follow; undo history and the last result go.
-void MainWindow::showDocument(const Json& doc, const QString& path, const QString& title) {
-    LoadedScenario ls = scenarioFromJson(doc);
+void MainWindow::showDocument(const SceneDocument& sd, const QString& path, const QString& title) {
+    LoadedScenario ls = scenarioFromDocument(sd);
+    const Json& doc = sd.doc;
     dropCurrentRun();
     scenario_ = std::move(ls.scenario);
     scenePath_ = path;

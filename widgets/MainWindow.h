@@ -108,7 +108,7 @@ private:
     void createActions();
     void createMenusAndToolBar();
     void showOpenError(const QString& path, const QString& error);
-    void showDocument(const Json& doc, const QString& path, const QString& title);
+    void showDocument(const SceneDocument& sd, const QString& path, const QString& title);
     void refuseScene(const QString& path, const QString& error);
     void fitFirstStart();
     static QString exampleTitle(const QString& resource);

@@ -97,7 +97,7 @@ RobotSection readSection(Reader& rd, const Json& ro) {
 
 std::string resolved(const std::string& path, const std::string& directory) {
     if (path.empty() || path[0] == '/' || directory.empty()) return path;
-    return directory + "/" + path;
+    return directory.back() == '/' ? directory + path : directory + "/" + path;
 }
 
 /// The base link's own mass joins the body of the scene joint it rides on (both in that

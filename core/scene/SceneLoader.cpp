@@ -96,10 +96,13 @@ LoadedScenario scenarioFromJson(const Json& doc) {
     return out;
 }
 
-SceneDocument readSceneDocument(const std::string& path) {
+std::string sceneDirectory(const std::string& path) {
     const auto slash = path.rfind('/');
-    return expandRobot(readSceneFile(path),
-                       slash == std::string::npos ? "" : path.substr(0, slash));
+    return slash == std::string::npos ? "" : slash == 0 ? "/" : path.substr(0, slash);
+}
+
+SceneDocument readSceneDocument(const std::string& path) {
+    return expandRobot(readSceneFile(path), sceneDirectory(path));
 }
 
 LoadedScenario loadScenarioFile(const std::string& path) {

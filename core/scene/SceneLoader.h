@@ -56,6 +56,8 @@ struct SceneDocument {
 SceneDocument expandRobot(const Json& doc, const std::string& directory);
 /// readSceneFile, then expandRobot from the file's folder.
 SceneDocument readSceneDocument(const std::string& path);
+/// The folder of a scene file, as expandRobot takes it ("" for a bare file name).
+std::string sceneDirectory(const std::string& path);
 
 /// Build and validate the scenario. Throws ScenarioError with every problem found. A "robot"
 /// section is expanded first (expandRobot from the working directory; its notes become

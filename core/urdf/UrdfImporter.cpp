@@ -103,11 +103,17 @@ private:
     const Outline& o_;
 };
 
+/// An unexpanded xacro: macros or properties (xacro:* elements) or substitutions (${...},
+/// $(...)) left in it. (A URDF written by xacro keeps the xmlns:xacro declaration: that alone
+/// is no sign.)
 bool isXacro(const TiXmlElement* e) {
-    for (const TiXmlAttribute* a = e->FirstAttribute(); a; a = a->Next())
-        if (std::string(a->Name()).rfind("xmlns:xacro", 0) == 0) return true;
+    if (std::string(e->Value()).rfind("xacro:", 0) == 0) return true;
+    for (const TiXmlAttribute* a = e->FirstAttribute(); a; a = a->Next()) {
+        const std::string v = a->Value();
+        if (v.find("${") != std::string::npos || v.find("$(") != std::string::npos) return true;
+    }
     for (const TiXmlElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement())
-        if (std::string(c->Value()).rfind("xacro:", 0) == 0 || isXacro(c)) return true;
+        if (isXacro(c)) return true;
     return false;
 }
 
@@ -122,8 +128,9 @@ Outline outlineOf(const std::string& xml, const std::string& label) {
         throw UrdfError(label + ": the document's root element is <" +
                         (robot ? robot->Value() : "") + ">, not <robot>");
     if (isXacro(robot))
-        throw UrdfError(label + ": a xacro file (it uses xacro: macros); run xacro first "
-                                "(xacro FILE.xacro > FILE.urdf) and import the URDF it writes");
+        throw UrdfError(label +
+                        ": a xacro file (xacro: macros or ${...} left in it); run xacro first "
+                        "(xacro FILE.xacro > FILE.urdf) and import the URDF it writes");
     Outline o;
     for (const TiXmlElement* e = robot->FirstChildElement(); e; e = e->NextSiblingElement()) {
         const std::string kind = e->Value();
