@@ -10,4 +10,6 @@
 namespace maxload::cli {
 int sweepCommand(const SweepArgs& args, const std::atomic<bool>& cancel);
 int benchCommand(const BenchArgs& args, const std::atomic<bool>& cancel);
+/// import-urdf (cli_import.cpp)
+int importUrdfCommand(const ImportArgs& args);
 } // namespace maxload::cli

@@ -55,7 +55,10 @@ Usage:
                     [--condensed-iterations 3] [--sweep-steps 25] [--jobs 1,2] [--json FILE]
                     [--lp-backends interior-point,clp,simplex|none]
   maxload-cli bench SCENE --profile [--points 50,800]
-  maxload-cli solve|sweep|bench --help    (that command's own options)
+  maxload-cli import-urdf FILE.urdf -o SCENE.json [--scene TEMPLATE.json] [--tool-link LINK]
+                    [--base-link LINK] [--tool-point X,Y,Z] [--lock JOINT=VALUE ...]
+                    [--motor JOINT=K1,K2 ...]
+  maxload-cli solve|sweep|bench|import-urdf --help    (that command's own options)
   maxload-cli --help | --version
 
 Runs the Iterative Linear Programming method (maximize m_L under DC-motor torque-speed limits,
@@ -65,6 +68,10 @@ summary, and writes the optimal trajectory and a summary on request.
 Options (solve):
 )") + cli::solveOptionsHelp() +
            R"(
+import-urdf: a URDF's robot (revolute, continuous and prismatic joints; fixed ones merged) as
+  a scene file for editing, with a starter task or the task of a template scene (docs/urdf.md).
+  A scene may also name its robot by URDF in its "robot" section.
+
 sweep: one ILP per value of PATH (any numeric scene value: task.duration,
   task.redundancy.beta.end, joints.x_b.body.mass, joints.theta1.motor.K1, ...), from A to B
   inclusive in N evenly spaced steps, on --jobs worker threads (default: one per hardware
@@ -279,6 +286,8 @@ int main(int argc, char** argv) {
         return kExitOk;
     case Command::Solve:
         break;
+    case Command::ImportUrdf:
+        return cli::importUrdfCommand(line.importUrdf);
     case Command::Sweep:
     case Command::Bench:
         std::signal(SIGINT, onSignal);

@@ -378,6 +378,76 @@ bool parseBench(int argc, const char* const* argv, BenchArgs& a) {
 }
 } // namespace
 
+/// import-urdf --help: every option of parseImport's table.
+const char* const kImportHelp =
+    R"(Usage: maxload-cli import-urdf FILE.urdf -o SCENE.json [--scene TEMPLATE.json]
+                               [--base-link LINK] [--tool-link LINK] [--tool-point X,Y,Z]
+                               [--lock JOINT=VALUE ...] [--motor JOINT=K1,K2 ...]
+
+Writes the robot of a URDF as a scene file for editing (docs/urdf.md): its revolute, continuous
+and prismatic joints in the file's order, fixed joints merged, each motor's K1 = <limit effort>
+and K2 = effort / velocity. With --scene, the template's task, base, solver and geometry are
+kept and its "robot" section takes the URDF; without it, the robot stands on a fixed base with
+a starter task (the joints beyond the first three held). What was merged, locked or chosen is
+printed.
+
+Options:
+  -o, --output FILE     the scene written (- is standard output)
+  --scene FILE          a scene with a "robot" section to take everything else from
+  --base-link LINK      the link the robot is mounted by (default: the URDF's root)
+  --tool-link LINK      the link that carries the tool point (default: the end of the first
+                        chain)
+  --tool-point X,Y,Z    the tool point in the tool link's frame, m (default 0,0,0)
+  --lock JOINT=VALUE    hold a joint at a value, rad or m (a mimic joint must be); may be
+                        repeated
+  --motor JOINT=K1,K2   a joint's motor, over the URDF's <limit> (N·m or N, N·m·s/rad or
+                        N·s/m); may be repeated
+  -h, --help            print this text
+
+Exit status: 0 written; 2 a URDF, template or argument that cannot be used (the message names
+the element or the field).
+)";
+
+bool parseImport(int argc, const char* const* argv, ImportArgs& a) {
+    OptionTable t;
+    auto named = [](const std::string& flag, const std::string& v) {
+        const auto eq = v.find('=');
+        if (eq == std::string::npos || eq == 0)
+            throw UsageError(flag + " needs JOINT=VALUE, got '" + v + "'");
+        return std::pair<std::string, std::string>(v.substr(0, eq), v.substr(eq + 1));
+    };
+    t.value("-o,--output", [&](const std::string& v) { a.out = v; });
+    t.value("--scene", [&](const std::string& v) { a.scene = v; });
+    t.value("--base-link", [&](const std::string& v) { a.baseLink = v; });
+    t.value("--tool-link", [&](const std::string& v) { a.toolLink = v; });
+    t.value("--tool-point", [&](const std::string& v) {
+        a.toolPoint.clear();
+        for (const std::string& part : split(v))
+            a.toolPoint.push_back(parseNumber("--tool-point", part));
+        if (a.toolPoint.size() != 3)
+            throw UsageError("--tool-point needs X,Y,Z (three numbers separated by commas), got '" +
+                             v + "'");
+    });
+    t.value("--lock", [&](const std::string& v) {
+        const auto [joint, value] = named("--lock", v);
+        a.locks.emplace_back(joint, parseNumber("--lock " + joint, value));
+    });
+    t.value("--motor", [&](const std::string& v) {
+        const auto [joint, value] = named("--motor", v);
+        const std::vector<std::string> k = split(value);
+        if (k.size() != 2) throw UsageError("--motor needs JOINT=K1,K2, got '" + v + "'");
+        a.motors.push_back({joint,
+                            {parseNumber("--motor " + joint + " K1", k[0]),
+                             parseNumber("--motor " + joint + " K2", k[1])}});
+    });
+    if (!t.parse(argc, argv, 2, a.urdf)) return false;
+    if (a.urdf.empty()) throw UsageError("import-urdf needs a URDF file");
+    if (a.out.empty()) throw UsageError("import-urdf needs -o SCENE.json");
+    checkOutputPath("--output", a.out);
+    routeOutputs({{"--output", a.out}});
+    return true;
+}
+
 const char* solveOptionsHelp() {
     return kSolveOptions;
 }
@@ -401,8 +471,11 @@ CommandLine parseCommandLine(int argc, const char* const* argv) {
         parsed = parseSweep(argc, argv, c.sweep), c.command = Command::Sweep, help = kSweepHelp;
     else if (cmd == "bench")
         parsed = parseBench(argc, argv, c.bench), c.command = Command::Bench, help = kBenchHelp;
+    else if (cmd == "import-urdf")
+        parsed = parseImport(argc, argv, c.importUrdf), c.command = Command::ImportUrdf,
+        help = kImportHelp;
     else
-        throw UsageError("unknown command '" + cmd + "' (solve, sweep or bench)");
+        throw UsageError("unknown command '" + cmd + "' (solve, sweep, bench or import-urdf)");
     if (!parsed) c.command = Command::Help, c.help = help;
     return c;
 }

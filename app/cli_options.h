@@ -66,8 +66,17 @@ struct BenchArgs {
     bool pointsGiven = false;
 };
 
+/// import-urdf: a URDF as a scene for editing (scene/UrdfScene.h).
+struct ImportArgs {
+    std::string urdf, out, scene; ///< the URDF, the scene written, the template scene
+    std::string baseLink, toolLink;
+    std::vector<double> toolPoint;                     ///< X, Y, Z (empty: origin)
+    std::vector<std::pair<std::string, double>> locks; ///< --lock JOINT=VALUE
+    std::vector<std::pair<std::string, std::pair<double, double>>> motors; ///< --motor J=K1,K2
+};
+
 struct CommandLine {
-    enum class Command { Help, Version, Solve, Sweep, Bench };
+    enum class Command { Help, Version, Solve, Sweep, Bench, ImportUrdf };
     Command command = Command::Help;
     /// Command::Help: a command's own usage and options (solve --help), or null for the general
     /// help (maxload-cli --help)
@@ -75,6 +84,7 @@ struct CommandLine {
     SolveArgs solve;
     SweepArgs sweep;
     BenchArgs bench;
+    ImportArgs importUrdf;
 };
 
 /// solve's options, one per line with their meaning, as solve --help lists them (the general

@@ -14,6 +14,7 @@ add_library(maxload_core STATIC
     scene/ReadBase.cpp
     scene/ReadStability.cpp
     scene/ReadRobot.cpp
+    scene/UrdfScene.cpp
     scene/BaseConversion.cpp
     urdf/UrdfImporter.cpp
     kinematics/Kinematics.cpp

@@ -143,14 +143,29 @@ std::vector<Named<CommandHelpRow>> commandHelpRows() {
                         "--json FILE",
                         "--lp-backends LIST|none",
                         "-h, --help"};
+    const Args importOwn{"Usage: maxload-cli import-urdf FILE.urdf -o SCENE.json",
+                         "-o, --output FILE",
+                         "--scene FILE",
+                         "--base-link LINK",
+                         "--tool-link LINK",
+                         "--tool-point X,Y,Z",
+                         "--lock JOINT=VALUE",
+                         "--motor JOINT=K1,K2",
+                         "-h, --help"};
     const Args solveOnly{"--check-lps", "--verbose", "--max-iterations", "--duration"};
     const Args sweepOnly{"--param", "--from", "--steps"};
     const Args benchOnly{"--points 50,100", "--lp-backends", "--sweep-steps", "--condensed"};
+    const Args importOnly{"--tool-link", "--lock JOINT", "--base-link"};
     std::vector<Named<CommandHelpRow>> rows;
     for (const char* h : {"--help", "-h"}) {
-        rows.push_back({argf("solve %1", h), {{"solve", h}, solveOwn, sweepOnly + benchOnly}});
-        rows.push_back({argf("sweep %1", h), {{"sweep", h}, sweepOwn, solveOnly + benchOnly}});
-        rows.push_back({argf("bench %1", h), {{"bench", h}, benchOwn, solveOnly + sweepOnly}});
+        rows.push_back(
+            {argf("solve %1", h), {{"solve", h}, solveOwn, sweepOnly + benchOnly + importOnly}});
+        rows.push_back(
+            {argf("sweep %1", h), {{"sweep", h}, sweepOwn, solveOnly + benchOnly + importOnly}});
+        rows.push_back(
+            {argf("bench %1", h), {{"bench", h}, benchOwn, solveOnly + sweepOnly + importOnly}});
+        rows.push_back({argf("import-urdf %1", h),
+                        {{"import-urdf", h}, importOwn, solveOnly + sweepOnly + benchOnly}});
     }
     // after a scene and other options too, even a bad one: the help is all that is done
     rows.push_back({"solve SCENE --points 0 --help",
@@ -715,6 +730,61 @@ MAXLOAD_DATA_TEST(checkLpsAgreesWithClp, CheckLpsAgreesWithClpRow, (checkLpsAgre
 // The wheeled scene as a user runs it: converged, executable, the base turning by more than
 // 30 degrees; its CSV has the pose joints' q/qd/qdd (no torque: they have no motor) and the
 // wheels' speed, torque and window; its JSON the no-slip residual.
+// import-urdf writes the URDF's robot as a scene that loads and solves: the paper's robot from
+// scenes/puma_tracked.urdf into the paper scene as the template gives the paper scene's result;
+// without a template a starter task that sets up.
+MAXLOAD_TEST(importUrdfWritesAScene) {
+    TemporaryDir dir;
+    const std::string out = dir.filePath("imported.json");
+    Run r = runCli({"import-urdf", scenePath("puma_tracked.urdf"), "--scene",
+                    scenePath("puma_tracked_urdf.json"), "-o", out});
+    COMPARE(r.exitCode, 0);
+    VERIFY2(contains(r.err, "wrote " + out + " (4 joints, tool on 'theta2')"), r.err);
+    const JsonObject doc = readJson(out);
+    VERIFY(!doc.contains("robot") && doc["joints"].size() == 4);
+    COMPARE(doc["joints"][3]["name"].get<std::string>(), std::string("x_b"));
+    r = runCli({"solve", out, "--quiet"});
+    COMPARE(r.exitCode, 0);
+    VERIFY2(contains(r.out, "m_L = 3.084848 kg"), r.out);
+    // a starter scene
+    r = runCli({"import-urdf", scenePath("puma_tracked.urdf"), "--tool-link", "tool", "-o", out});
+    COMPARE(r.exitCode, 0);
+    VERIFY2(contains(r.err, "note: /task: a starter task"), r.err);
+    r = runCli({"solve", out, "--quiet"});
+    VERIFY2(r.exitCode == 0 && contains(r.out, "result: converged"), r.out + r.err);
+}
+
+// A URDF that cannot be imported: exit 2, the element named, from import-urdf and from a scene
+// that names the URDF; nothing written.
+MAXLOAD_TEST(badUrdfExitsTwo) {
+    TemporaryDir dir;
+    const std::string urdf = dir.filePath("bad.urdf"), scene = dir.filePath("scene.json");
+    std::ofstream(urdf) << R"(<robot name="r"><link name="a"/><link name="b"><inertial>)"
+                           R"(<mass value="-1"/><inertia ixx="1" iyy="1" izz="1" ixy="0" ixz="0")"
+                           R"( iyz="0"/></inertial></link><joint name="j" type="revolute">)"
+                           R"(<parent link="a"/><child link="b"/><limit effort="1" )"
+                           R"(velocity="1" lower="0" upper="1"/></joint></robot>)";
+    Run r = runCli({"import-urdf", urdf, "--tool-link", "b", "-o", dir.filePath("out.json")});
+    COMPARE(r.exitCode, 2);
+    VERIFY2(contains(r.err, "link 'b' (line 1): <mass value> must be >= 0 kg (got -1)"), r.err);
+    VERIFY(!exists(dir.filePath("out.json")));
+    JsonObject doc = readJson(paperScene());
+    doc.erase("joints");
+    doc.erase("tool");
+    doc["robot"] = {{"urdf", "bad.urdf"}, {"tool_link", "b"}};
+    std::ofstream(scene) << doc.dump();
+    r = runCli({"solve", scene, "--json", dir.filePath("r.json")});
+    COMPARE(r.exitCode, 2);
+    VERIFY2(contains(r.err, "error: /robot/urdf: " + urdf + ": link 'b' (line 1)"), r.err);
+    VERIFY(!exists(dir.filePath("r.json")));
+    r = runCli({"import-urdf", dir.filePath("none.urdf"), "-o", dir.filePath("out.json")});
+    COMPARE(r.exitCode, 2);
+    VERIFY2(contains(r.err, "none.urdf: no such file"), r.err);
+    r = runCli({"import-urdf", urdf, "--lock", "j"});
+    COMPARE(r.exitCode, 2);
+    VERIFY2(contains(r.err, "--lock needs JOINT=VALUE, got 'j'"), r.err);
+}
+
 MAXLOAD_TEST(diffDriveSolves) {
     const std::string dir = std::filesystem::temp_directory_path().string();
     const std::string csv = dir + "/maxload-diffdrive.csv", json = dir + "/maxload-diffdrive.json";
