@@ -1,4 +1,4 @@
-# libFuzzer targets of the scene reader and the expression evaluator, built with clang and
+# libFuzzer targets of the scene reader, the URDF importer and the expression evaluator, built with clang and
 # AddressSanitizer + UndefinedBehaviorSanitizer. A project of its own, since the main build
 # may use g++: tools/fuzz.sh configures it, builds it and runs each target for a bounded time.
 cmake_minimum_required(VERSION 3.20)
@@ -12,6 +12,7 @@ endif()
 
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(nlohmann_json REQUIRED)
+find_package(urdfdom REQUIRED)
 
 set(SANITIZERS address,undefined)
 set(CORE ${CMAKE_CURRENT_SOURCE_DIR}/../core)
@@ -29,15 +30,18 @@ add_library(fuzz_scene_core STATIC
     ${CORE}/scene/ReadGeometry.cpp
     ${CORE}/scene/ReadBase.cpp
     ${CORE}/scene/ReadStability.cpp
+    ${CORE}/scene/ReadRobot.cpp
+    ${CORE}/urdf/UrdfImporter.cpp
     ${CORE}/support/Format.cpp
 )
 target_include_directories(fuzz_scene_core PUBLIC ${CORE})
-target_link_libraries(fuzz_scene_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json)
+target_link_libraries(fuzz_scene_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
+                                             urdfdom::urdfdom_model)
 target_compile_options(fuzz_scene_core PUBLIC -g -O1 -fno-omit-frame-pointer
                        -fsanitize=fuzzer-no-link,${SANITIZERS} -fno-sanitize-recover=all)
 target_link_options(fuzz_scene_core PUBLIC -fsanitize=fuzzer,${SANITIZERS})
 
-foreach(target fuzz_scene fuzz_expression)
+foreach(target fuzz_scene fuzz_urdf fuzz_expression)
     add_executable(${target} ${target}.cpp)
     target_link_libraries(${target} PRIVATE fuzz_scene_core)
 endforeach()

@@ -552,4 +552,39 @@ MAXLOAD_DATA_TEST(ur5InverseDynamicsAgainstTheUrdfsLagrangian, Ur5Row, (ur5Rows(
     VERIFY2(e < 1e-10, argf("relative difference %1 (|tau| %2)", e, la.norm()));
 }
 
+// The Panda (../shared/robots): its second finger mimics the first. Refused, naming the mimic
+// joint, until both fingers are locked (docs/urdf.md); then its seven arm joints import, the
+// hand and the locked fingers merged into panda_joint7's body.
+MAXLOAD_TEST(pandaMimicFingerRefusedThenLocked) {
+    REQUIRE_SHARED_ROBOT("panda.urdf");
+    UrdfImportOptions o;
+    o.toolLink = "panda_hand_tcp";
+    try {
+        importUrdfFile(sharedRobot("panda.urdf"), o);
+        VERIFY2(false, "a mimic joint was accepted");
+    } catch (const UrdfError& e) {
+        VERIFY2(contains(e.what(), "joint 'panda_finger_joint2' (line ") &&
+                    contains(e.what(), "mimics joint 'panda_finger_joint1'") &&
+                    contains(e.what(), "lock it"),
+                e.what());
+    }
+    o.locked = {{"panda_finger_joint1", 0.02}, {"panda_finger_joint2", 0.02}};
+    const UrdfRobot r = importUrdfFile(sharedRobot("panda.urdf"), o);
+    COMPARE(r.joints.size(), size_t(7));
+    for (int i = 0; i < 7; ++i) {
+        COMPARE(r.joints[static_cast<size_t>(i)].name, "panda_joint" + std::to_string(i + 1));
+        COMPARE(r.joints[static_cast<size_t>(i)].parent, i - 1);
+    }
+    COMPARE(r.toolJoint, 6);
+    // the arm's URDF masses, the hand's and fingers' on the last body: nothing lost or doubled
+    const urdf::ModelInterfaceSharedPtr model = urdf::parseURDFFile(sharedRobot("panda.urdf"));
+    double urdfMass = 0, imported = r.baseBody.mass;
+    for (const auto& [name, link] : model->links_)
+        if (link->inertial) urdfMass += link->inertial->mass;
+    for (const Joint& J : r.joints) imported += J.body.mass;
+    VERIFY2(std::fabs(imported - urdfMass) < 1e-12,
+            argf("%1 kg imported of %2", imported, urdfMass));
+    VERIFY(r.joints[6].body.mass > model->getLink("panda_link7")->inertial->mass);
+}
+
 MAXLOAD_TEST_MAIN("TstUrdf")

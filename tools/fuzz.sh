@@ -1,11 +1,13 @@
 #!/usr/bin/env bash
-# The libFuzzer targets of the scene reader and the expression evaluator (fuzz/), built with
+# The libFuzzer targets of the scene reader, the URDF importer and the expression evaluator
+# (fuzz/), built with
 # clang + AddressSanitizer + UndefinedBehaviorSanitizer, each run for a bounded time.
 #
 #   tools/fuzz.sh [--time SECONDS] [--build-dir DIR] [--jobs N] [TARGET ...]
 #
-# TARGET: fuzz_scene, fuzz_expression (default: both). --time is per target (default 600).
-# Seeds: scenes/*.json and fuzz/corpus/expression; the regressions in fuzz/regressions/ are
+# TARGET: fuzz_scene, fuzz_urdf, fuzz_expression (default: all). --time is per target (default
+# 600). Seeds: scenes/*.json, scenes/*.urdf (and ../shared/robots/*.urdf where that folder is)
+# and fuzz/corpus/expression; the regressions in fuzz/regressions/ are
 # replayed first. A crash, a leak or undefined behaviour ends the run with a non-zero status
 # and leaves the input in DIR/artifacts/ (add it to fuzz/regressions/TARGET/ once fixed).
 # Exit 77 (skipped) when clang or libFuzzer is not installed.
@@ -26,7 +28,7 @@ while [ $# -gt 0 ]; do
     *) targets+=("$1"); shift ;;
     esac
 done
-[ ${#targets[@]} -gt 0 ] || targets=(fuzz_scene fuzz_expression)
+[ ${#targets[@]} -gt 0 ] || targets=(fuzz_scene fuzz_urdf fuzz_expression)
 case "$time" in ''|*[!0-9]*) echo "fuzz.sh: --time needs whole seconds, got '$time'" >&2; exit 2 ;; esac
 
 cxx=$(command -v clang++ || true)
@@ -49,6 +51,7 @@ if ! { cmake -S "$root/fuzz" -B "$build" -DCMAKE_CXX_COMPILER="$cxx" -DCMAKE_BUI
 fi
 
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:symbolize=1
+export LSAN_OPTIONS="suppressions=$root/fuzz/lsan.supp" # urdfdom's own leaks (fuzz/lsan.supp)
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 mkdir -p "$build/artifacts"
 status=0
@@ -59,6 +62,8 @@ for t in "${targets[@]}"; do
     extra=()
     case "$t" in
     fuzz_scene) seeds=("$root"/scenes/*.json); extra=(-dict="$root/fuzz/scene.dict" -max_len=131072) ;;
+    fuzz_urdf) seeds=("$root"/scenes/*.urdf "$root"/../shared/robots/*.urdf)
+        extra=(-dict="$root/fuzz/urdf.dict" -max_len=65536) ;;
     fuzz_expression) seeds=("$root"/fuzz/corpus/expression/*); extra=(-max_len=4096) ;;
     *) echo "fuzz.sh: unknown target '$t'" >&2; exit 2 ;;
     esac
