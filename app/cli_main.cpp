@@ -205,6 +205,16 @@ int solveCommand(const SolveArgs& args) {
     loaded.scenario.solver.checkLps = args.checkLps;
     loaded.scenario.solver.threads = args.threads;
     const Scenario& sc = loaded.scenario;
+    if (args.sampleRate > 0) { // before the solve: no result is lost to a file too long
+        Trajectory probe;
+        probe.duration = sc.task.duration, probe.points = sc.task.points;
+        if (controllerSampleCount(probe, args.sampleRate) > kMaxControllerSamples) {
+            std::cerr << "maxload-cli: --sample-rate " << args.sampleRate
+                      << " over T = " << sc.task.duration << " s gives more than "
+                      << kMaxControllerSamples << " rows\n";
+            return kExitBadInput;
+        }
+    }
 
     std::signal(SIGINT, onSignal);
     std::signal(SIGTERM, onSignal);
@@ -245,7 +255,15 @@ int solveCommand(const SolveArgs& args) {
     try {
         if (!args.csv.empty()) {
             std::ostringstream os;
-            writeTrajectoryCsv(os, sc, r.optimal);
+            if (args.sampleRate > 0 || args.jointTrajectory) {
+                const ControllerSamples s = controllerSamples(sc, r.optimal, args.sampleRate);
+                if (args.jointTrajectory)
+                    writeJointTrajectoryYaml(os, sc, s);
+                else
+                    writeControllerCsv(os, sc, s);
+            } else {
+                writeTrajectoryCsv(os, sc, r.optimal);
+            }
             writeOutput(args.csv, os.str());
         }
         output.reset();

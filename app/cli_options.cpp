@@ -185,6 +185,13 @@ const char* const kSolveOptions =
   --max-iterations N    cap on LP solves                      (solver.max_iterations)
   --csv FILE            write the trajectory, one row per node (see docs/cli.md); FILE - is
                         standard output (the report then goes to standard error)
+  --sample-rate HZ      the --csv file at a controller's cycle instead: t, q, qd, qdd and tau
+                        of every joint at t = k / HZ (and T) on the transcription's own
+                        interpolant, 0.001 to 1e6 Hz
+  --format csv|joint-trajectory
+                        what the --csv file holds: CSV (default), or a ROS
+                        trajectory_msgs/JointTrajectory as YAML (joint_names, points with
+                        positions, velocities, accelerations, effort, time_from_start)
   --json FILE           write the summary as JSON; FILE - is standard output
   -q, --quiet           print only the summary
   -v, --verbose         under each LP, its certificate (primal and dual residuals, duality gap,
@@ -247,6 +254,16 @@ bool parseSolve(int argc, const char* const* argv, SolveArgs& a) {
         a.sets.emplace_back(kv.substr(0, eq), kv.substr(eq + 1));
     });
     t.value("--csv", [&](const std::string& v) { a.csv = v; });
+    t.value("--sample-rate", [&](const std::string& v) {
+        a.sampleRate = parseNumber("--sample-rate", v);
+        if (a.sampleRate < 1e-3 || a.sampleRate > 1e6)
+            throw UsageError("--sample-rate must be from 0.001 to 1e6 Hz, not '" + v + "'");
+    });
+    t.value("--format", [&](const std::string& v) {
+        if (v != "csv" && v != "joint-trajectory")
+            throw UsageError("--format must be 'csv' or 'joint-trajectory', not '" + v + "'");
+        a.jointTrajectory = v == "joint-trajectory";
+    });
     t.value("--json", [&](const std::string& v) { a.json = v; });
     t.flag("-q,--quiet", a.quiet);
     t.flag("-v,--verbose", a.verbose);
@@ -256,6 +273,9 @@ bool parseSolve(int argc, const char* const* argv, SolveArgs& a) {
             [&](const std::string& v) { a.threads = parseCount("--threads", v, 0, 64); });
     if (!t.parse(argc, argv, 2, a.scene)) return false;
     if (a.scene.empty()) throw UsageError("solve needs a SCENE file");
+    if ((a.sampleRate > 0 || a.jointTrajectory) && a.csv.empty())
+        throw UsageError(std::string(a.sampleRate > 0 ? "--sample-rate" : "--format") +
+                         " shapes the --csv file: give --csv FILE");
     checkOutputPath("--csv", a.csv);
     checkOutputPath("--json", a.json);
     routeOutputs({{"--csv", a.csv}, {"--json", a.json}});

@@ -42,6 +42,8 @@ struct SolveArgs {
     std::string scene;
     std::vector<std::pair<std::string, std::string>> sets; ///< dotted path, value, in order
     std::string csv, json;
+    double sampleRate = 0.0;      ///< --sample-rate: the CSV at a controller's cycle (0: nodes)
+    bool jointTrajectory = false; ///< --format joint-trajectory: the CSV file as ROS YAML
     bool quiet = false, verbose = false, checkLps = false;
     bool profile = false; ///< --profile: where the run's time went (support/Profile.h)
     int threads = 0;      ///< --threads: the solve's inner threads (0: automatic)

@@ -27,6 +27,9 @@ maxload_core_test(tst_urdf)
 target_link_libraries(tst_urdf PRIVATE urdfdom::urdfdom_model) # its Lagrangian reads the URDF itself
 maxload_core_test(tst_cli)
 target_compile_definitions(tst_cli PRIVATE MAXLOAD_CLI="$<TARGET_FILE:maxload-cli>")
+# the JointTrajectory YAML read back by a YAML parser (Debian: libyaml-cpp-dev)
+find_package(yaml-cpp REQUIRED)
+target_link_libraries(tst_cli PRIVATE yaml-cpp)
 add_dependencies(tst_cli maxload-cli)
 
 # The desktop's QtTest suites (widgets offscreen, Qt 3D under Xvfb), with MAXLOAD_GUI.

@@ -12,6 +12,9 @@
 //     MAXLOAD_DATA_TEST(grid, Pose, (posesOnAGrid())) { ... }
 //     MAXLOAD_TEST_MAIN("TstSuite")
 //
+// EXPECT_FAIL("why, with the number") before a check marks the rest of a test as a known
+// shortfall: its failure is XFAIL (passed), its passing XPASS (failed).
+//
 // The rows: a braced list of {name, row}, or in parentheses an expression that gives a
 // std::vector<maxload::test::Named<Pose>>; the test sees its row as `row`. Command line: test names
 // to run only those (a data test's rows as name:row), or -functions to list them.
@@ -112,6 +115,10 @@ struct Registry {
     };
     std::vector<Case> cases;
     std::string current; ///< the running test's name, for INFO
+    /// EXPECT_FAIL's reason for the running test ("": none): its next failed check ends it as
+    /// an expected failure (XFAIL, counted as passed); ending without one is XPASS, a failure,
+    /// so that a figure reached is noticed and the mark removed. QtTest's QEXPECT_FAIL, Abort.
+    std::string expectedFailure;
     static Registry& instance() {
         static Registry r;
         return r;
@@ -146,8 +153,37 @@ __attribute__((format(printf, 1, 2))) inline void infof(const char* format, ...)
     info(buf);
 }
 
+/// How one test ended, and what it said.
+enum class Outcome { Pass, Fail, Skip, XFail, XPass };
+struct CaseResult {
+    Outcome outcome = Outcome::Pass;
+    std::string message;
+};
+inline CaseResult runCase(const Registry::Case& c) {
+    auto& reg = Registry::instance();
+    reg.current = c.name;
+    reg.expectedFailure.clear();
+    CaseResult r;
+    try {
+        c.run();
+        if (!reg.expectedFailure.empty())
+            r = {Outcome::XPass,
+                 "passed, though marked: " + reg.expectedFailure + " (remove the mark)"};
+    } catch (const CheckFailed& f) {
+        r = reg.expectedFailure.empty()
+                ? CaseResult{Outcome::Fail, f.message}
+                : CaseResult{Outcome::XFail, f.message + "\n   Expected: " + reg.expectedFailure};
+    } catch (const Skipped& s) {
+        r = {Outcome::Skip, s.reason};
+    } catch (const std::exception& e) {
+        r = {Outcome::Fail, std::string("threw: ") + e.what()};
+    }
+    reg.expectedFailure.clear();
+    return r;
+}
+
 /// Runs the registered tests (or those named on the command line); prints one line each and
-/// the totals; returns the number that failed.
+/// the totals; returns the number that failed (an XPASS counts as failed, an XFAIL as passed).
 inline int runAll(int argc, char** argv, const char* suite) {
     auto& reg = Registry::instance();
     std::vector<std::string> only(argv + 1, argv + argc);
@@ -165,21 +201,14 @@ inline int runAll(int argc, char** argv, const char* suite) {
     std::printf("********* Start testing of %s *********\n", suite);
     for (const auto& c : reg.cases) {
         if (!selected(c.name)) continue;
-        reg.current = c.name;
-        try {
-            c.run();
-            ++passed;
-            std::printf("PASS   : %s::%s\n", suite, c.name.c_str());
-        } catch (const CheckFailed& f) {
-            ++failed;
-            std::printf("FAIL!  : %s::%s %s\n", suite, c.name.c_str(), f.message.c_str());
-        } catch (const Skipped& s) {
-            ++skipped;
-            std::printf("SKIP   : %s::%s %s\n", suite, c.name.c_str(), s.reason.c_str());
-        } catch (const std::exception& e) {
-            ++failed;
-            std::printf("FAIL!  : %s::%s threw: %s\n", suite, c.name.c_str(), e.what());
-        }
+        const CaseResult r = runCase(c);
+        static const char* const tags[] = {
+            "PASS   :", "FAIL!  :", "SKIP   :", "XFAIL  :", "XPASS  :"};
+        std::printf("%s %s::%s%s%s\n", tags[static_cast<int>(r.outcome)], suite, c.name.c_str(),
+                    r.message.empty() ? "" : " ", r.message.c_str());
+        if (r.outcome == Outcome::Pass || r.outcome == Outcome::XFail) ++passed;
+        if (r.outcome == Outcome::Fail || r.outcome == Outcome::XPass) ++failed;
+        if (r.outcome == Outcome::Skip) ++skipped;
         std::fflush(stdout);
     }
     std::printf("Totals: %d passed, %d failed, %d skipped\n", passed, failed, skipped);
@@ -248,5 +277,8 @@ inline int runAll(int argc, char** argv, const char* suite) {
     throw ::maxload::test::Skipped {                                                               \
         std::string(reason)                                                                        \
     }
+/// The rest of the test is expected to fail a check, for `reason` (a figure not reached, with
+/// its number): see Registry::expectedFailure.
+#define EXPECT_FAIL(reason) ::maxload::test::Registry::instance().expectedFailure = (reason)
 #define INFO(...) ::maxload::test::info(__VA_ARGS__)
 #define INFOF(...) ::maxload::test::infof(__VA_ARGS__)

@@ -92,4 +92,24 @@ MAXLOAD_TEST(everyRowRanUnderItsName) {
     VERIFY(std::find(names.begin(), names.end(), "dataTestRunsPerRow:three") != names.end());
 }
 
+// EXPECT_FAIL: the marked failure is XFAIL, a marked test that passes is XPASS (a failure, so
+// that a figure reached is noticed), and the mark ends with its test.
+MAXLOAD_TEST(expectedFailureMarks) {
+    const CaseResult xfail = runCase({"marked", [] {
+                                          EXPECT_FAIL("known: 1.08 of the reserve");
+                                          VERIFY(1 + 1 == 3);
+                                      }});
+    VERIFY(xfail.outcome == Outcome::XFail);
+    VERIFY2(contains(xfail.message, "'1 + 1 == 3' returned FALSE.") &&
+                contains(xfail.message, "Expected: known: 1.08 of the reserve"),
+            xfail.message);
+    const CaseResult xpass = runCase({"marked, passes", [] { EXPECT_FAIL("known"); }});
+    VERIFY(xpass.outcome == Outcome::XPass);
+    VERIFY2(contains(xpass.message, "remove the mark"), xpass.message);
+    const CaseResult plain = runCase({"unmarked", [] { VERIFY(false); }});
+    VERIFY(plain.outcome == Outcome::Fail);
+    COMPARE(runCase({"passes", [] {}}).outcome, Outcome::Pass);
+    Registry::instance().current = "expectedFailureMarks"; // (runCase moved it)
+}
+
 MAXLOAD_TEST_MAIN("TstCoreTest")

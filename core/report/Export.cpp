@@ -8,9 +8,11 @@
 #include "kinematics/Kinematics.h"
 #include "transcription/Transcription.h"
 
+#include <cmath>
 #include <cstdio>
 #include <fstream>
 #include <iomanip>
+#include <limits>
 #include <optional>
 #include <sstream>
 #include <stdexcept>
@@ -116,6 +118,129 @@ void writeTrajectoryCsv(std::ostream& out, const Scenario& sc, const Trajectory&
             << cell(augmentedJacobianDeterminant(model, t.q.col(j))) << ',';
         if (geometry && !geometry->empty()) out << cell(geometry->closestAt(t.q.col(j)).distance);
         out << '\n';
+    }
+}
+
+long long controllerSampleCount(const Trajectory& t, double rate) {
+    if (!(rate > 0)) return t.points + 1;
+    const double cycles = t.duration * rate;
+    if (!std::isfinite(cycles) || cycles > 1e15) return std::numeric_limits<long long>::max();
+    const long long whole = static_cast<long long>(std::floor(cycles * (1 + 1e-12)));
+    const bool endOnCycle =
+        std::fabs(static_cast<double>(whole) / rate - t.duration) <= 1e-12 * t.duration;
+    return whole + 1 + (endOnCycle ? 0 : 1);
+}
+
+ControllerSamples controllerSamples(const Scenario& sc, const Trajectory& t, double rate) {
+    const RobotModel& model = sc.model;
+    const long long rows = controllerSampleCount(t, rate);
+    if (rows > kMaxControllerSamples)
+        throw std::runtime_error("a sampling of " + numberText(t.duration, 6) + " s at " +
+                                 numberText(rate, 6) + " Hz has more than " +
+                                 std::to_string(kMaxControllerSamples) + " rows");
+    const int n = model.dof(), na = model.actuators().count(), nw = model.actuators().wheels;
+    const int R = static_cast<int>(rows);
+    ControllerSamples s{std::vector<double>(static_cast<size_t>(R)),
+                        MatX(n, R),
+                        MatX(n, R),
+                        MatX(n, R),
+                        MatX(na, R),
+                        MatX(nw, R)};
+    for (int k = 0; k < R; ++k) {
+        TrajectorySample x;
+        double time;
+        if (rate > 0) { // on the interpolant; the last row at T, on a cycle or not
+            time = k == R - 1 ? t.duration : k / rate;
+            x = sampleTrajectory(t, time);
+        } else { // the nodes as they are (euler's end node: the last torque and qdd held)
+            time = t.time(k);
+            const int c = std::min(k, static_cast<int>(t.tau.cols()) - 1);
+            x.q = t.q.col(k), x.qd = t.qd.col(k), x.tau = t.tau.col(c);
+            x.qdd = t.qdd.col(k < t.tau.cols() ? k : c);
+        }
+        s.t[static_cast<size_t>(k)] = time;
+        s.q.col(k) = x.q, s.qd.col(k) = x.qd, s.qdd.col(k) = x.qdd, s.tau.col(k) = x.tau;
+        if (nw > 0) s.wheelSpeed.col(k) = actuatorSpeeds(model, x.q, x.qd).head(nw);
+    }
+    return s;
+}
+
+void writeControllerCsv(std::ostream& out, const Scenario& sc, const ControllerSamples& s) {
+    const RobotModel& model = sc.model;
+    const int n = model.dof(), nw = model.actuators().wheels;
+    out << "t";
+    for (int i = 0; i < n; ++i) {
+        const std::string& name = model.joint(i).name;
+        out << ",q_" << name << ",qd_" << name << ",qdd_" << name;
+        if (model.actuatorOfJoint(i) >= 0) out << ",tau_" << name;
+    }
+    for (int k = 0; k < nw; ++k)
+        out << ",omega_" << model.actuatorName(k) << ",tau_" << model.actuatorName(k);
+    out << '\n';
+    for (size_t r = 0; r < s.t.size(); ++r) {
+        const int c = static_cast<int>(r);
+        out << cell(s.t[r]);
+        for (int i = 0; i < n; ++i) {
+            out << ',' << cell(s.q(i, c)) << ',' << cell(s.qd(i, c)) << ',' << cell(s.qdd(i, c));
+            if (const int k = model.actuatorOfJoint(i); k >= 0) out << ',' << cell(s.tau(k, c));
+        }
+        for (int k = 0; k < nw; ++k)
+            out << ',' << cell(s.wheelSpeed(k, c)) << ',' << cell(s.tau(k, c));
+        out << '\n';
+    }
+}
+
+namespace {
+/// A YAML flow sequence of numbers (17 digits; a value that is not finite would be no
+/// number: the samples are finite, and .nan would not be written).
+std::string yamlList(const MatX& m, int col, const std::vector<int>& rows) {
+    std::string out = "[";
+    for (size_t k = 0; k < rows.size(); ++k) {
+        const double v = m(rows[k], col);
+        out += (k ? ", " : "") + (std::isfinite(v) ? g17(v) : std::string("0"));
+    }
+    return out + "]";
+}
+/// A name as a YAML double-quoted scalar.
+std::string yamlString(const std::string& s) {
+    std::string out = "\"";
+    for (unsigned char c : s) {
+        if (c == '"' || c == '\\')
+            out += '\\', out += static_cast<char>(c);
+        else if (c < 0x20)
+            out += formatted("\\x%02x", c);
+        else
+            out += static_cast<char>(c);
+    }
+    return out + "\"";
+}
+} // namespace
+
+void writeJointTrajectoryYaml(std::ostream& out, const Scenario& sc, const ControllerSamples& s) {
+    const RobotModel& model = sc.model;
+    const int n = model.dof();
+    std::vector<int> all(static_cast<size_t>(n)), actuatorOf(static_cast<size_t>(n));
+    bool everyJointDriven = model.actuators().wheels == 0;
+    for (int i = 0; i < n; ++i) {
+        all[static_cast<size_t>(i)] = i;
+        actuatorOf[static_cast<size_t>(i)] = model.actuatorOfJoint(i);
+        everyJointDriven = everyJointDriven && model.actuatorOfJoint(i) >= 0;
+    }
+    out << "# trajectory_msgs/JointTrajectory, written by MaxLoad: " << sc.name << "\n"
+        << "# m_L carried; positions rad or m, velocities /s, accelerations /s^2, effort N m or N\n"
+        << "header:\n  stamp: {sec: 0, nanosec: 0}\n  frame_id: \"\"\n"
+        << "joint_names: [";
+    for (int i = 0; i < n; ++i) out << (i ? ", " : "") << yamlString(model.joint(i).name);
+    out << "]\npoints:\n";
+    for (size_t r = 0; r < s.t.size(); ++r) {
+        const int c = static_cast<int>(r);
+        const long long ns = std::llround(s.t[r] * 1e9);
+        out << "  - positions: " << yamlList(s.q, c, all) << "\n"
+            << "    velocities: " << yamlList(s.qd, c, all) << "\n"
+            << "    accelerations: " << yamlList(s.qdd, c, all) << "\n"
+            << "    effort: " << (everyJointDriven ? yamlList(s.tau, c, actuatorOf) : "[]") << "\n"
+            << "    time_from_start: {sec: " << ns / 1'000'000'000
+            << ", nanosec: " << ns % 1'000'000'000 << "}\n";
     }
 }
 

@@ -18,6 +18,31 @@
 namespace maxload {
 
 void writeTrajectoryCsv(std::ostream& out, const Scenario& sc, const Trajectory& t);
+
+/// A trajectory for a controller (docs/cli.md, "Trajectories for controllers"): its states and
+/// torques at a controller's cycle, on the transcription's own interpolant (sampleTrajectory:
+/// trapezoidal q quadratic and qd, qdd, tau linear or quadratic between the nodes as the
+/// transcription integrates them; euler held rates and torques), at t = k / rate, k = 0, 1, ...,
+/// and at T itself when T is not a whole number of cycles. rate 0: the nodes themselves.
+struct ControllerSamples {
+    std::vector<double> t; ///< s
+    MatX q, qd, qdd;       ///< n x rows, every joint
+    MatX tau;              ///< actuators x rows (RobotModel::actuators())
+    MatX wheelSpeed;       ///< wheels x rows: a differential drive's wheel rates, rad/s
+};
+/// Rows of a sampling at `rate` Hz over [0, T] (rate 0: m + 1).
+long long controllerSampleCount(const Trajectory& t, double rate);
+constexpr long long kMaxControllerSamples = 10'000'000; ///< --sample-rate's row limit
+ControllerSamples controllerSamples(const Scenario& sc, const Trajectory& t, double rate);
+/// CSV: t, then per joint q_NAME,qd_NAME,qdd_NAME and tau_NAME where it has a motor, then per
+/// wheel omega_NAME,tau_NAME. (Euler's end node has no torque of its own: the last one held.)
+void writeControllerCsv(std::ostream& out, const Scenario& sc, const ControllerSamples& s);
+/// YAML shaped as ROS's trajectory_msgs/JointTrajectory (ROS 2: builtin_interfaces/Duration
+/// {sec, nanosec}): joint_names (every joint, scene order) and points with positions,
+/// velocities, accelerations, effort (the joints' torques; empty for a differential drive,
+/// whose pose joints have no motor: its wheels' torques are the CSV's) and time_from_start.
+void writeJointTrajectoryYaml(std::ostream& out, const Scenario& sc, const ControllerSamples& s);
+
 nlohmann::ordered_json resultSummaryJson(const Scenario& sc, const IlpResult& r);
 /// The summary of a solve that ended in an error before it had a result (status "failed"):
 /// a batch script reading the JSON learns what happened instead of finding no file.
