@@ -415,8 +415,8 @@ Options:
   -o, --output FILE     the scene written (- is standard output)
   --scene FILE          a scene with a "robot" section to take everything else from
   --base-link LINK      the link the robot is mounted by (default: the URDF's root)
-  --tool-link LINK      the link that carries the tool point (default: the end of the first
-                        chain)
+  --tool-link LINK      the link that carries the tool point (default: the deepest link named
+                        as a tool, tcp, flange or ee; else the deepest)
   --tool-point X,Y,Z    the tool point in the tool link's frame, m (default 0,0,0)
   --lock JOINT=VALUE    hold a joint at a value, rad or m (a mimic joint must be); may be
                         repeated

@@ -19,13 +19,16 @@
 #include "SolverRunner.h"
 #include "SweepPanel.h"
 #include "TaskEditor.h"
+#include "UrdfImportDialog.h"
 #include "dynamics/GroundReaction.h"
 #include "report/ResultReport.h"
+#include "scene/UrdfScene.h"
 #include "trajectory/InitialTrajectory.h"
 
 #include <QAbstractAxis>
 #include <QAbstractButton>
 #include <QAbstractScrollArea>
+#include <QCheckBox>
 #include <QComboBox>
 #include <QDir>
 #include <QDockWidget>
@@ -133,6 +136,9 @@ private slots:
     void editUndoRedo();
     void badValueLeavesModelUnchanged();
     void saveAndReopen();
+    void importUrdfAsNewScene();
+    void urdfImportDialogOffersTheChoices();
+    void exportTrajectoryForControllers();
     void jointTable();
     void sweepTabRunsAndMatchesCore();
     void sweepTabCancels();
@@ -473,6 +479,105 @@ void TstGui::badValueLeavesModelUnchanged() {
     // typing the value back clears nothing it should not: a valid edit still works
     QVERIFY(ed->setValue("task.points", "40"));
     QCOMPARE(w.scenario()->task.points, 40);
+}
+
+void TstGui::importUrdfAsNewScene() {
+    // File > Import URDF: the robot becomes a new, unsaved scene with a starter task, whose
+    // joints are the URDF's; a bad URDF is refused with its element named, the scene kept
+    MainWindow w(kTestWindow);
+    QVERIFY(w.openScene(QString::fromStdString(scenePath("puma_tracked.json"))));
+    UrdfImportOptions o;
+    o.toolLink = "tool";
+    QVERIFY(w.importUrdf(QString::fromStdString(scenePath("puma_tracked.urdf")), o));
+    QVERIFY(w.scenario());
+    QCOMPARE(w.scenario()->model.dof(), 4);
+    QCOMPARE(QString::fromStdString(w.scenario()->model.joint(3).name), QString("x_b"));
+    QVERIFY(w.windowTitle().startsWith("puma_tracked (imported from puma_tracked.urdf)"));
+    QVERIFY(w.isWindowModified()); // no file yet
+    solveInWindow(w);
+    QCOMPARE(w.lastResult()->status, IlpStatus::Converged);
+    QTemporaryDir dir;
+    const QString bad = dir.filePath("bad.urdf");
+    QFile f(bad);
+    QVERIFY(f.open(QIODevice::WriteOnly));
+    f.write(R"(<robot name="r"><link name="a"/><link name="b"/><joint name="p" type="planar">)"
+            R"(<parent link="a"/><child link="b"/></joint></robot>)");
+    f.close();
+    QVERIFY(!w.importUrdf(bad, UrdfImportOptions{}));
+    QVERIFY2(w.lastError().contains("joint 'p' (line 1) is planar"), qPrintable(w.lastError()));
+    QCOMPARE(w.scenario()->model.dof(), 4); // the imported scene kept
+    for (QMessageBox* box : w.findChildren<QMessageBox*>()) box->close();
+}
+
+void TstGui::urdfImportDialogOffersTheChoices() {
+    // the joints in the file's order, a mimic joint locked (and not to be unlocked), the tool
+    // link the importer would take (the deepest leaf, f1 before f2), and the choices as the
+    // importer takes them
+    QTemporaryDir dir;
+    const QString path = dir.filePath("gripper.urdf");
+    QFile f(path);
+    QVERIFY(f.open(QIODevice::WriteOnly));
+    f.write(
+        R"(<robot name="g"><link name="base"/>)"
+        R"(<link name="arm"><inertial><mass value="1"/><inertia ixx="0.1" iyy="0.1" izz="0.1" ixy="0" ixz="0" iyz="0"/></inertial></link>)"
+        R"(<link name="f1"><inertial><mass value="0.1"/><inertia ixx="0.001" iyy="0.001" izz="0.001" ixy="0" ixz="0" iyz="0"/></inertial></link>)"
+        R"(<link name="f2"><inertial><mass value="0.1"/><inertia ixx="0.001" iyy="0.001" izz="0.001" ixy="0" ixz="0" iyz="0"/></inertial></link>)"
+        R"(<joint name="j" type="revolute"><parent link="base"/><child link="arm"/><axis xyz="0 0 1"/><limit lower="-1" upper="1" effort="5" velocity="2"/></joint>)"
+        R"(<joint name="finger1" type="prismatic"><parent link="arm"/><child link="f1"/><axis xyz="1 0 0"/><limit lower="0" upper="0.04" effort="20" velocity="0.2"/></joint>)"
+        R"(<joint name="finger2" type="prismatic"><parent link="arm"/><child link="f2"/><axis xyz="1 0 0"/><limit lower="0" upper="0.04" effort="20" velocity="0.2"/><mimic joint="finger1"/></joint>)"
+        "</robot>");
+    f.close();
+    const UrdfSummary s = summarizeUrdfFile(path.toStdString());
+    UrdfImportDialog d(path, s);
+    QTableWidget* t = d.jointTable();
+    QCOMPARE(t->rowCount(), 3);
+    QCOMPARE(t->item(0, UrdfImportDialog::Name)->text(), QString("j"));
+    QCOMPARE(t->item(2, UrdfImportDialog::Name)->text(), QString("finger2"));
+    auto* mimicLock = qobject_cast<QCheckBox*>(t->cellWidget(2, UrdfImportDialog::Lock));
+    QVERIFY(mimicLock && mimicLock->isChecked() && !mimicLock->isEnabled());
+    QVERIFY(t->item(2, UrdfImportDialog::Type)->toolTip().contains("mimics finger1"));
+    auto* lock1 = qobject_cast<QCheckBox*>(t->cellWidget(1, UrdfImportDialog::Lock));
+    QVERIFY(lock1 && !lock1->isChecked());
+    lock1->setChecked(true);
+    qobject_cast<QDoubleSpinBox*>(t->cellWidget(1, UrdfImportDialog::Value))->setValue(0.02);
+    QCOMPARE(d.toolLinkBox()->currentText(), QString("f1"));
+    d.toolLinkBox()->setCurrentText("arm");
+    const UrdfImportOptions o = d.options();
+    QCOMPARE(o.locked.size(), size_t(2));
+    QCOMPARE(o.locked.at("finger1"), 0.02);
+    QCOMPARE(o.locked.at("finger2"), 0.0);
+    QCOMPARE(QString::fromStdString(o.toolLink), QString("arm"));
+    QCOMPARE(QString::fromStdString(o.baseLink), QString("base"));
+    // those choices import (one moving joint: too few for a tool point in 3D, said so)
+    try {
+        sceneFromUrdf(path.toStdString(), o);
+        QFAIL("a robot of one joint was given a starter task");
+    } catch (const ScenarioError& e) {
+        QVERIFY2(QString(e.what()).contains("1 moving joint(s)"), e.what());
+    }
+}
+
+void TstGui::exportTrajectoryForControllers() {
+    // File > Export trajectory's three formats, as the CLI writes them
+    MainWindow w(kTestWindow);
+    QVERIFY(w.openScene(QString::fromStdString(scenePath("puma_tracked.json"))));
+    solveInWindow(w);
+    QTemporaryDir dir;
+    using F = MainWindow::TrajectoryFormat;
+    QVERIFY(w.exportTrajectory(dir.filePath("n.csv"), F::NodesCsv, 0));
+    QVERIFY(w.exportTrajectory(dir.filePath("c.csv"), F::ControllerCsv, 500));
+    QVERIFY(w.exportTrajectory(dir.filePath("r.yaml"), F::JointTrajectory, 500));
+    auto lines = [&](const QString& name) {
+        QFile f(dir.filePath(name));
+        return f.open(QIODevice::ReadOnly) ? QString(f.readAll()).split('\n', Qt::SkipEmptyParts)
+                                           : QStringList();
+    };
+    QCOMPARE(lines("n.csv").size(), 52);       // header, 51 nodes
+    QCOMPARE(lines("c.csv").size(), 1 + 1201); // header, 2.4 s at 500 Hz and T
+    QVERIFY(lines("c.csv").front().startsWith("t,q_theta0,qd_theta0,qdd_theta0,tau_theta0,"));
+    QCOMPARE(lines("r.yaml").filter("time_from_start").size(), 1201);
+    QVERIFY(!w.exportTrajectory(dir.filePath("x.csv"), F::ControllerCsv, 1e9)); // too long
+    QVERIFY2(w.lastError().contains("more than 10000000 rows"), qPrintable(w.lastError()));
 }
 
 void TstGui::saveAndReopen() {
@@ -1412,7 +1517,7 @@ void TstGui::actionsHaveIcons() {
         if (!a->icon().isNull() && !a->icon().pixmap(24, 24).isNull())
             withIcon << QString(a->text()).remove('&');
     for (const char* name :
-         {"Open scene...", "Run", "Step", "Cancel", "Save scene", "Export trajectory as CSV..."})
+         {"Open scene...", "Run", "Step", "Cancel", "Save scene", "Export trajectory..."})
         QVERIFY2(withIcon.contains(name), name);
     for (const char* svg : {"run", "step", "cancel", "open", "save", "export", "maxload"}) {
         const QImage img = QIcon(QString(":/icons/%1.svg").arg(svg)).pixmap(32, 32).toImage();

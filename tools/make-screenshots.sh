@@ -17,6 +17,8 @@ out=${1:-docs/screenshots}
 mkdir -p "$out"
 run() { xvfb-run -a -s "-screen 0 1600x1000x24" ./build/tools/maxload-screenshots "$@"; }
 run "$out" --reserve-sweep scenes/puma_tracked.json
+# File > Import URDF's dialog on the paper's robot as a URDF
+run "$out" --prefix main-window --import-dialog scenes/puma_tracked.urdf
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 run "$tmp" --prefix obstacle-scene scenes/puma_tracked_obstacle.json

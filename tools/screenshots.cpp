@@ -6,11 +6,14 @@
 // tool of the source tree, not of the app.
 //
 // Usage: maxload-screenshots DIR [--prefix NAME] [--reserve-sweep] SCENE
+//        maxload-screenshots DIR --import-dialog URDF   (File > Import URDF's dialog, as
+//        NAME-urdf-import.png)
 
 #include "MainWindow.h"
 #include "ResultCharts.h"
 #include "RobotView.h"
 #include "SweepPanel.h"
+#include "UrdfImportDialog.h"
 
 #include <QApplication>
 #include <QComboBox>
@@ -87,6 +90,14 @@ int main(int argc, char** argv) {
         p.setColor(QPalette::ToolTipText, QColor(230, 230, 230));
         p.setColor(QPalette::PlaceholderText, QColor(140, 140, 140));
         QApplication::setPalette(p);
+    }
+    if (const auto k = args.indexOf("--import-dialog"); k >= 0 && k + 1 < args.size()) {
+        const QString urdf = args[k + 1];
+        maxload::UrdfImportDialog d(urdf, maxload::summarizeUrdfFile(urdf.toStdString()));
+        d.show();
+        for (int i = 0; i < 20; ++i) QApplication::processEvents(), QThread::msleep(25);
+        QDir().mkpath(args[0]);
+        return d.grab().save(QDir(args[0]).filePath(prefix + "-urdf-import.png")) ? 0 : 1;
     }
     if (args.size() != 2) {
         std::fprintf(

@@ -20,6 +20,7 @@ add_library(maxload_widgets STATIC
     LinksEditor.cpp
     Icons.cpp
     SceneDocument.cpp
+    UrdfImportDialog.cpp
 )
 # resources/maxload.qrc: the bundled scenes (File > Open Example) and the icons; MainWindow calls
 # Q_INIT_RESOURCE, as a static library must

@@ -15,9 +15,11 @@
 #include "ResultCharts.h"
 #include "RobotView.h"
 #include "SceneEditor.h"
+#include "UrdfImportDialog.h"
 #include "kinematics/Kinematics.h"
 #include "report/Export.h"
 #include "scene/SceneLoader.h"
+#include "scene/UrdfScene.h"
 #include "support/Versions.h"
 
 #include <QAction>
@@ -31,6 +33,7 @@
 #include <QFile>
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QInputDialog>
 #include <QLabel>
 #include <QMenuBar>
 #include <QMessageBox>
@@ -157,8 +160,12 @@ void MainWindow::createActions() {
     cancelAct_ = new QAction(actionIcon(ActionIcon::Cancel), tr("&Cancel"), this);
     cancelAct_->setShortcut(Qt::Key_Escape);
     connect(cancelAct_, &QAction::triggered, this, &MainWindow::cancelRun);
-    exportCsvAct_ =
-        new QAction(actionIcon(ActionIcon::Export), tr("Export trajectory as &CSV..."), this);
+    importUrdfAct_ = new QAction(tr("&Import URDF..."), this);
+    importUrdfAct_->setToolTip(tr("A robot from its URDF as a new scene, with a starter task"));
+    connect(importUrdfAct_, &QAction::triggered, this, &MainWindow::importUrdfFromDialog);
+    exportCsvAct_ = new QAction(actionIcon(ActionIcon::Export), tr("Export &trajectory..."), this);
+    exportCsvAct_->setToolTip(tr("The trajectory as CSV at the nodes, or at a controller's cycle "
+                                 "as CSV or a ROS JointTrajectory (YAML)"));
     connect(exportCsvAct_, &QAction::triggered, this, &MainWindow::exportCsv);
     exportJsonAct_ = new QAction(tr("Export summary as &JSON..."), this);
     connect(exportJsonAct_, &QAction::triggered, this, &MainWindow::exportJson);
@@ -194,6 +201,7 @@ void MainWindow::createMenusAndToolBar() {
     for (const QString& resource : exampleScenes())
         examplesMenu_->addAction(exampleTitle(resource), this,
                                  [this, resource] { openExample(resource); });
+    file->addAction(importUrdfAct_);
     file->addAction(saveAct_);
     file->addAction(saveAsAct_);
     file->addSeparator();
@@ -652,12 +660,85 @@ bool MainWindow::saveText(const QString& path, const std::string& text) {
 
 void MainWindow::exportCsv() {
     if (!result_ || !scenario_) return;
+    const QString nodes = tr("CSV at the nodes (*.csv)");
+    const QString controller = tr("CSV at a controller's cycle (*.csv)");
+    const QString ros = tr("ROS JointTrajectory at a controller's cycle (*.yaml *.yml)");
+    QSettings settings;
+    QString filter = settings.value("export/trajectoryFilter", nodes).toString();
     const QString path =
-        QFileDialog::getSaveFileName(this, tr("Export trajectory"), QString(), tr("CSV (*.csv)"));
+        QFileDialog::getSaveFileName(this, tr("Export trajectory"), QString(),
+                                     QStringList{nodes, controller, ros}.join(";;"), &filter);
     if (path.isEmpty()) return;
+    settings.setValue("export/trajectoryFilter", filter);
+    const TrajectoryFormat format = filter == ros          ? TrajectoryFormat::JointTrajectory
+                                    : filter == controller ? TrajectoryFormat::ControllerCsv
+                                                           : TrajectoryFormat::NodesCsv;
+    double rate = 0.0;
+    if (format != TrajectoryFormat::NodesCsv) {
+        bool ok = false;
+        rate = QInputDialog::getDouble(
+            this, tr("Export trajectory"),
+            tr("The controller's cycle (Hz): states and torques on the transcription's own "
+               "interpolant"),
+            settings.value("export/sampleRate", 1000.0).toDouble(), 0.001, 1e6, 3, &ok);
+        if (!ok) return;
+        settings.setValue("export/sampleRate", rate);
+    }
+    exportTrajectory(path, format, rate);
+}
+
+bool MainWindow::exportTrajectory(const QString& path, TrajectoryFormat format, double rate) {
+    if (!result_ || !scenario_) return false;
     std::ostringstream os;
-    writeTrajectoryCsv(os, *scenario_, result_->optimal);
-    saveText(path, os.str());
+    try {
+        if (format == TrajectoryFormat::NodesCsv) {
+            writeTrajectoryCsv(os, *scenario_, result_->optimal);
+        } else {
+            const ControllerSamples s = controllerSamples(*scenario_, result_->optimal, rate);
+            if (format == TrajectoryFormat::JointTrajectory)
+                writeJointTrajectoryYaml(os, *scenario_, s);
+            else
+                writeControllerCsv(os, *scenario_, s);
+        }
+    } catch (const std::exception& e) { // a sampling too long for a file
+        lastError_ = tr("Cannot export: %1").arg(QString::fromStdString(e.what()));
+        progress_->setText(lastError_);
+        return false;
+    }
+    return saveText(path, os.str());
+}
+
+void MainWindow::importUrdfFromDialog() {
+    if (!maybeDiscard()) return;
+    const QString path = QFileDialog::getOpenFileName(
+        this, tr("Import URDF"), QSettings().value("import/urdfFolder").toString(),
+        tr("URDF (*.urdf *.xml);;All files (*)"));
+    if (path.isEmpty()) return;
+    QSettings().setValue("import/urdfFolder", QFileInfo(path).path());
+    UrdfSummary summary;
+    try {
+        summary = summarizeUrdfFile(path.toStdString());
+    } catch (const UrdfError& e) {
+        refuseScene(path, QString::fromStdString(e.what()));
+        return;
+    }
+    UrdfImportDialog dialog(path, summary, this);
+    if (dialog.exec() != QDialog::Accepted) return;
+    importUrdf(path, dialog.options());
+}
+
+bool MainWindow::importUrdf(const QString& path, const UrdfImportOptions& options) {
+    SceneDocument sd;
+    try {
+        sd = sceneFromUrdf(path.toStdString(), options);
+        showDocument(sd, QString(),
+                     QString::fromStdString(sd.doc.value("name", std::string("robot"))));
+    } catch (const ScenarioError& e) {
+        refuseScene(path, QString::fromStdString(e.what()));
+        return false;
+    }
+    setWindowModified(true); // a scene with no file yet: closing asks to save it
+    return true;
 }
 
 void MainWindow::exportJson() {

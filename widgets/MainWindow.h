@@ -7,6 +7,7 @@
 #include "report/ResultReport.h"
 
 #include "scene/SceneLoader.h"
+#include "urdf/UrdfImporter.h"
 
 #include <QElapsedTimer>
 #include <QMainWindow>
@@ -78,6 +79,14 @@ public:
     QUndoStack* undoStack() const { return undo_; }
     /// Write the scene document (QSaveFile). Returns success.
     bool saveSceneAs(const QString& path);
+    /// File > Import URDF: the URDF's robot as a new scene (scene/UrdfScene.h, with a starter
+    /// task), unsaved and without a file (Save asks where); on error the current scene is kept
+    /// and the error shown. Returns success.
+    bool importUrdf(const QString& path, const UrdfImportOptions& options);
+    /// What File > Export trajectory writes: the nodes as CSV, or samples at `rate` Hz for a
+    /// controller, as CSV or as a ROS JointTrajectory YAML (report/Export.h). Returns success.
+    enum class TrajectoryFormat { NodesCsv, ControllerCsv, JointTrajectory };
+    bool exportTrajectory(const QString& path, TrajectoryFormat format, double rate);
     const std::optional<IlpResult>& lastResult() const { return result_; }
     SolverRunner* runner() const { return runner_; }
     QString lastError() const { return lastError_; }
@@ -155,9 +164,11 @@ private:
     QTextBrowser* summary_;
     QLabel* progress_;
     QAction *openAct_, *runAct_, *stepAct_, *cancelAct_, *exportCsvAct_, *exportJsonAct_;
+    QAction* importUrdfAct_ = nullptr;
     QAction *saveAct_, *saveAsAct_, *resetAct_, *quitAct_;
     void exportCsv();
     void exportJson();
+    void importUrdfFromDialog();
     bool saveText(const QString& path, const std::string& text);
     QElapsedTimer runClock_;
     /// Runs cancelled by opening another scene or a reset: their result (or failure) still

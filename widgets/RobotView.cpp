@@ -379,6 +379,15 @@ void RobotView::buildScene() {
     const bool ownBase = std::any_of(G.links.begin(), G.links.end(), [&](const LinkGeometry& l) {
         return m.base().contains(l.joint);
     });
+    // the carriage under the arm: 0.6 m below a rail frame the arm's first joint sits on (the
+    // paper's shoulder, its waist column drawn down to it), else just below the rail's frame,
+    // on which the arm stands (a URDF robot mounted on the slide)
+    carriageDrop_ = 0.6f;
+    if (!m.base().joints.empty())
+        for (int c = 0; c < m.dof(); ++c)
+            if (m.joint(c).parent == m.base().joints.back() && !m.base().contains(c) &&
+                m.joint(c).origin.norm() > 1e-9)
+                carriageDrop_ = 0.04f; // (half the carriage's height: its top at the frame)
     for (int i : m.base().joints) {
         const Joint& J = m.joint(i);
         if ((G.hasTrack && ownBase) || m.base().kind != BaseKind::Rail || J.parent >= 0 ||
@@ -391,7 +400,7 @@ void RobotView::buildScene() {
         mesh->setYExtent(0.12f);
         mesh->setZExtent(0.02f);
         auto* tr = addBody(dynamicRoot_, mesh, QColor(150, 150, 150));
-        tr->setTranslation(qv((a + b) / 2) + QVector3D(0, 0, -0.62f));
+        tr->setTranslation(qv((a + b) / 2) + QVector3D(0, 0, -carriageDrop_ - 0.02f));
         tr->setRotation(QQuaternion::rotationTo(QVector3D(1, 0, 0), qv((b - a).normalized())));
         auto* base = new Qt3DExtras::QCuboidMesh;
         base->setXExtent(0.3f), base->setYExtent(0.25f), base->setZExtent(0.08f);
@@ -694,7 +703,8 @@ void RobotView::placeLinks(const VecX& q, double loadMass) {
         linkMaterials_[k]->setDiffuse(limit ? kAtLimit : nearSingular_ ? kSingular : kLink);
     }
     if (baseTransform_ && !m.base().joints.empty()) // the carriage: the base's last joint
-        baseTransform_->setTranslation(qv(origin(m.base().joints.back())) + QVector3D(0, 0, -0.6f));
+        baseTransform_->setTranslation(qv(origin(m.base().joints.back())) +
+                                       QVector3D(0, 0, -carriageDrop_));
     loadRadius_ = float(sc_->geometry.displayedLoadRadius(loadMass));
     loadTransform_->setTranslation(qv(tool));
     loadTransform_->setScale(loadRadius_);

@@ -106,6 +106,7 @@ private:
     std::vector<std::vector<QVector3D>> toolPaths_; ///< the tool paths drawn (toolPathLines)
     Qt3DCore::QTransform* loadTransform_ = nullptr;
     Qt3DCore::QTransform* baseTransform_ = nullptr;
+    float carriageDrop_ = 0.6f; ///< the carriage's centre below the rail's frame, m
     /// A base with a support polygon: its edges on the floor (moving with the base), a
     /// differential drive's chassis and wheels (turning by their integrated speeds), and the
     /// ZMP at this instant (red outside the polygon).

@@ -13,6 +13,7 @@
 #include <urdf_parser/urdf_parser.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <fstream>
 #include <mutex>
@@ -250,6 +251,37 @@ Frame motion(const urdf::Joint& j, double q) {
     return {Eigen::AngleAxisd(q, axis).toRotationMatrix(), Vec3::Zero()};
 }
 
+/// The tool link when none is named: a leaf link below `from` whose name says it is the tool
+/// (tcp, tool, flange, ee, end_effector, as vendors name them), the deepest such; else the
+/// deepest leaf (most moving joints above it); on ties the one reached through the joint first
+/// by name (urdfdom keeps a link's children in that order).
+std::string defaultToolLink(const urdf::ModelInterface& model, const urdf::Link& from) {
+    auto toolish = [](std::string n) {
+        std::transform(n.begin(), n.end(), n.begin(),
+                       [](unsigned char c) { return std::tolower(c); });
+        for (const char* w : {"tcp", "tool", "flange", "end_effector", "ee_link", "ee"})
+            if (n.find(w) != std::string::npos) return true;
+        return false;
+    };
+    std::string best, bestNamed;
+    int bestDepth = -1, bestNamedDepth = -1;
+    std::vector<std::pair<const urdf::Link*, int>> open{{&from, 0}};
+    while (!open.empty()) {
+        const auto [l, depth] = open.back();
+        open.pop_back();
+        if (l->child_links.empty()) {
+            if (depth > bestDepth) best = l->name, bestDepth = depth;
+            if (toolish(l->name) && depth > bestNamedDepth)
+                bestNamed = l->name, bestNamedDepth = depth;
+        }
+        for (auto it = l->child_joints.rbegin(); it != l->child_joints.rend(); ++it) {
+            const urdf::LinkConstSharedPtr c = model.getLink((*it)->child_link_name);
+            if (c) open.push_back({c.get(), depth + ((*it)->type == urdf::Joint::FIXED ? 0 : 1)});
+        }
+    }
+    return bestNamed.empty() ? best : bestNamed;
+}
+
 class Importer {
 public:
     Importer(const urdf::ModelInterface& model, const Outline& outline,
@@ -464,11 +496,10 @@ private:
     void placeTool() {
         std::string tool = opt_.toolLink;
         if (tool.empty()) {
-            // the end of the first chain: follow the first child from the base link
-            const urdf::Link* l = model_.getLink(out_.baseLink).get();
-            while (!l->child_links.empty()) l = l->child_links.front().get();
-            tool = l->name;
-            out_.notes.push_back("tool link: '" + tool + "' (the end of the first chain)");
+            tool = defaultToolLink(model_, *model_.getLink(out_.baseLink));
+            out_.notes.push_back("tool link: '" + tool +
+                                 "' (none named: the deepest link that "
+                                 "is named as a tool, else the deepest)");
         }
         const auto it = linkOfGroup_.find(tool);
         if (it == linkOfGroup_.end())
@@ -566,7 +597,8 @@ UrdfRobot importUrdf(const std::string& xml, const UrdfImportOptions& options,
     return Importer(*model, outline, options, label).run();
 }
 
-UrdfRobot importUrdfFile(const std::string& path, const UrdfImportOptions& options) {
+namespace {
+std::string readUrdfText(const std::string& path) {
     const auto dot = path.rfind('.');
     if (dot != std::string::npos && path.substr(dot) == ".xacro")
         throw UrdfError(path + ": a xacro file; run xacro first (xacro " + path +
@@ -582,7 +614,40 @@ UrdfRobot importUrdfFile(const std::string& path, const UrdfImportOptions& optio
     std::ostringstream text;
     text << in.rdbuf();
     if (in.bad()) throw UrdfError(path + ": cannot be read");
-    return importUrdf(text.str(), options, path);
+    return text.str();
+}
+} // namespace
+
+UrdfRobot importUrdfFile(const std::string& path, const UrdfImportOptions& options) {
+    return importUrdf(readUrdfText(path), options, path);
+}
+
+UrdfSummary summarizeUrdfFile(const std::string& path) {
+    const std::string xml = readUrdfText(path);
+    const Outline outline = outlineOf(xml, path);
+    const urdf::ModelInterfaceSharedPtr model = parseModel(xml, path);
+    UrdfSummary s;
+    s.name = model->getName();
+    s.rootLink = model->getRoot()->name;
+    s.defaultToolLink = defaultToolLink(*model, *model->getRoot());
+    std::vector<std::pair<int, std::string>> links;
+    for (const auto& [name, line] : outline.linkLine) links.push_back({line, name});
+    std::sort(links.begin(), links.end());
+    for (const auto& [line, name] : links) s.links.push_back(name);
+    for (const auto& name : outline.jointOrder) {
+        const urdf::JointConstSharedPtr j = model->getJoint(name);
+        if (!j || (j->type != urdf::Joint::REVOLUTE && j->type != urdf::Joint::CONTINUOUS &&
+                   j->type != urdf::Joint::PRISMATIC))
+            continue;
+        UrdfSummary::MovingJoint mj;
+        mj.name = name;
+        mj.type = j->type == urdf::Joint::PRISMATIC ? JointType::Prismatic : JointType::Revolute;
+        if (j->type != urdf::Joint::CONTINUOUS && j->limits)
+            mj.lower = j->limits->lower, mj.upper = j->limits->upper;
+        if (j->mimic) mj.mimics = j->mimic->joint_name;
+        s.joints.push_back(mj);
+    }
+    return s;
 }
 
 } // namespace maxload

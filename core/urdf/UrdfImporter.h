@@ -35,8 +35,8 @@ public:
 
 struct UrdfImportOptions {
     std::string baseLink; ///< the link the robot is mounted by ("": the URDF's root link)
-    std::string toolLink; ///< the link that carries the tool point ("": the last link of the
-                          ///< first chain from the base, following the file's first child)
+    std::string toolLink; ///< the link that carries the tool point ("": the deepest leaf link
+                          ///< named as a tool, tcp, flange or ee, else the deepest leaf)
     Vec3 toolPoint = Vec3::Zero();                   ///< in the tool link's frame, m
     std::map<std::string, TorqueSpeedLimits> motors; ///< K1, K2 by joint name, over the URDF's
     std::map<std::string, double> locked;            ///< joints held at a value (rad or m)
@@ -77,6 +77,24 @@ UrdfRobot importUrdf(const std::string& xml, const UrdfImportOptions& options,
 UrdfRobot importUrdfFile(const std::string& path, const UrdfImportOptions& options);
 
 constexpr size_t kMaxUrdfBytes = size_t(64) << 20;
+
+/// What an import dialog offers before importing: the links, and the joints that could move
+/// (revolute, continuous, prismatic) with their limits and whether they mimic another, in the
+/// file's order; the root link and the tool link the importer takes when none is named.
+struct UrdfSummary {
+    struct MovingJoint {
+        std::string name;
+        JointType type = JointType::Revolute;
+        double lower = -kInf, upper = kInf; ///< rad or m (continuous: none)
+        std::string mimics;                 ///< the joint it mimics ("": none)
+    };
+    std::string name, rootLink, defaultToolLink;
+    std::vector<std::string> links; ///< in the file's order
+    std::vector<MovingJoint> joints;
+};
+/// Throws UrdfError for a file urdfdom cannot read (a robot it reads may still be refused by
+/// importUrdf: a planar joint, an inertia).
+UrdfSummary summarizeUrdfFile(const std::string& path);
 
 /// The combined body of two bodies in one frame: masses summed, centre of mass the weighted
 /// mean, inertias about it by the parallel-axis theorem. kg, m, kg·m^2.
