@@ -186,15 +186,20 @@ int solveCommand(const SolveArgs& args) {
     LoadedScenario loaded;
     try {
         ScopedPhase phase(ProfilePhase::SceneRead);
-        // --set robot.* edits the URDF's section before it is expanded; the rest edits the
-        // expanded scene, where the URDF's joints are joints.NAME
-        auto ofRobot = [](const std::string& path) { return path.rfind("robot.", 0) == 0; };
+        // a --set applies to the scene as written where its path is there (robot.*, the
+        // scene's own joints: a rail's body before the robot's base link joins it), else to
+        // the expanded scene, where the URDF's joints are joints.NAME
         Json doc = readSceneFile(args.scene);
-        for (const auto& [path, value] : args.sets)
-            if (ofRobot(path)) applyOverride(doc, path, value);
+        std::vector<bool> before(args.sets.size(), false);
+        const bool urdf = doc.is_object() && doc.contains("robot");
+        for (size_t k = 0; k < args.sets.size(); ++k) {
+            std::string deepest;
+            before[k] = !urdf || pathProblem(doc, args.sets[k].first, deepest).empty();
+            if (before[k]) applyOverride(doc, args.sets[k].first, args.sets[k].second);
+        }
         SceneDocument sd = expandRobot(doc, sceneDirectory(args.scene));
-        for (const auto& [path, value] : args.sets)
-            if (!ofRobot(path)) applyOverride(sd.doc, path, value);
+        for (size_t k = 0; k < args.sets.size(); ++k)
+            if (!before[k]) applyOverride(sd.doc, args.sets[k].first, args.sets[k].second);
         loaded = scenarioFromDocument(sd);
     } catch (const ScenarioError& e) {
         std::cerr << "maxload-cli: " << args.scene << ": invalid scene\n";

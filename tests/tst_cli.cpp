@@ -729,9 +729,6 @@ MAXLOAD_DATA_TEST(checkLpsAgreesWithClp, CheckLpsAgreesWithClpRow, (checkLpsAgre
           notCompared, j["lp_fallbacks"].get<int>(), j["lp_certificate_failures"].get<int>());
 }
 
-// The wheeled scene as a user runs it: converged, executable, the base turning by more than
-// 30 degrees; its CSV has the pose joints' q/qd/qdd (no torque: they have no motor) and the
-// wheels' speed, torque and window; its JSON the no-slip residual.
 // import-urdf writes the URDF's robot as a scene that loads and solves: the paper's robot from
 // scenes/puma_tracked.urdf into the paper scene as the template gives the paper scene's result;
 // without a template a starter task that sets up.
@@ -871,7 +868,7 @@ MAXLOAD_TEST(controllerExportAt1000Hz) {
     // a rate whose rows would not fit is refused before the solve; a rate needs a file
     r = runCli({"solve", paperScene(), "--csv", csv, "--sample-rate", "1e6", "--duration", "100"});
     COMPARE(r.exitCode, 2);
-    VERIFY2(contains(r.err, "gives more than 10000000 rows"), r.err);
+    VERIFY2(contains(r.err, "gives more than 1000000 rows"), r.err);
     r = runCli({"solve", paperScene(), "--sample-rate", "100"});
     COMPARE(r.exitCode, 2);
     VERIFY2(contains(r.err, "--sample-rate shapes the --csv file"), r.err);
@@ -898,15 +895,21 @@ MAXLOAD_TEST(controllerExportAt1000Hz) {
                 "dynamics| / reserve: theta0 %.3f, theta1 %.3f, theta2 %.3f (prescribed), x_b "
                 "%.3f at t = %.3f s)\n",
                 worstQ, worstQd, worst[0], worst[1], worst[2], worst[3], worstAt[3]);
-    EXPECT_FAIL("the issue's figure is not reached at m = 50: x_b's torque is 1.08 of the reserve "
-                "off the inverse dynamics of the interpolated states in the interval after "
-                "t = 0.24 s, where the plan's torques switch sides (0.58 at m = 100, 0.18 at "
-                "m = 200: the transcription's O(h^2) between the nodes; docs/cli.md)");
-    for (size_t i : {size_t(0), size_t(1), size_t(3)})
+    for (size_t i : {size_t(0), size_t(1), size_t(3)}) {
+        if (i == 3) // (theta0's and theta1's checks stand unmarked)
+            EXPECT_FAIL("the issue's figure is not reached at m = 50: x_b's torque is 1.08 of the "
+                        "reserve off the inverse dynamics of the interpolated states in the "
+                        "interval after t = 0.24 s, where the plan's torques switch sides (0.58 "
+                        "at m = 100, 0.18 at m = 200: the transcription's O(h^2) between the "
+                        "nodes; docs/cli.md)");
         VERIFY2(worst[i] <= 1.0, argf("%1: |tau - inverse dynamics| %2 of the reserve at t = %3 s",
                                       joints[i], worst[i], worstAt[i]));
+    }
 }
 
+// The wheeled scene as a user runs it: converged, executable, the base turning by more than
+// 30 degrees; its CSV has the pose joints' q/qd/qdd (no torque: they have no motor) and the
+// wheels' speed, torque and window; its JSON the no-slip residual.
 MAXLOAD_TEST(diffDriveSolves) {
     const std::string dir = std::filesystem::temp_directory_path().string();
     const std::string csv = dir + "/maxload-diffdrive.csv", json = dir + "/maxload-diffdrive.json";

@@ -202,10 +202,10 @@ std::optional<RobotModel> importedUr5() {
     elbow.prescribed = 2; // elbow_joint, the file's third
     return RobotModel(r.joints, r.toolJoint, r.toolPoint, Vec3(0, 0, -9.81), {elbow});
 }
-const std::optional<RobotModel> ur5 = importedUr5();
-
 const RobotModel& robot(int which) {
     if (which == 2) {
+        // (imported at its first row, not before the suite: a failure ends that row only)
+        static const std::optional<RobotModel> ur5 = importedUr5();
         if (!ur5)
             throw Skipped{"../shared/robots/ur5_robot.urdf is absent (the third-party "
                           "URDFs beside the project): the imported UR5's rows are skipped"};

@@ -577,7 +577,7 @@ void TstGui::exportTrajectoryForControllers() {
     QVERIFY(lines("c.csv").front().startsWith("t,q_theta0,qd_theta0,qdd_theta0,tau_theta0,"));
     QCOMPARE(lines("r.yaml").filter("time_from_start").size(), 1201);
     QVERIFY(!w.exportTrajectory(dir.filePath("x.csv"), F::ControllerCsv, 1e9)); // too long
-    QVERIFY2(w.lastError().contains("more than 10000000 rows"), qPrintable(w.lastError()));
+    QVERIFY2(w.lastError().contains("more than 1000000 rows"), qPrintable(w.lastError()));
 }
 
 void TstGui::saveAndReopen() {

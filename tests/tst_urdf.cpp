@@ -254,7 +254,14 @@ struct BadUrdf {
     std::string expected; ///< what the message must contain: the element and the problem
     std::string file;
     std::map<std::string, double> locked = {};
+    std::string tool = ""; ///< the tool link ("": "arm", or "stand" where the row is about it)
 };
+std::string nested(int depth) {
+    std::string xml = "<robot name=\"deep\">";
+    for (int i = 0; i < depth; ++i) xml += "<a>";
+    for (int i = 0; i < depth; ++i) xml += "</a>";
+    return xml + "</robot>";
+}
 
 MAXLOAD_DATA_TEST(
     malformedUrdfsNameTheElement, BadUrdf,
@@ -339,9 +346,25 @@ MAXLOAD_DATA_TEST(
           "no joint named 'elbow' to lock",
           "",
           {{"elbow", 0.0}}}},
+        {"a tool link that does not exist",
+         {twoLinks(revolute(), kUnitInertial), "no link named 'nope' (tool_link)", "", {}, "nope"}},
+        {"elements nested 300 deep", {nested(300), "elements nested more than 256 deep", ""}},
+        {"a velocity that makes K2 infinite",
+         {twoLinks(
+              R"(<joint name="v" type="continuous"><parent link="base"/><child link="arm"/><limit effort="5" velocity="1e-320"/></joint>)",
+              kUnitInertial),
+          "joint 'v' (line 1): its motor's K1 or K2 = effort / velocity is not finite", ""}},
+        // TinyXML would read past the end of a text that ends inside a UTF-8 character
+        // (fuzz/regressions/fuzz_urdf)
+        {"text ending inside a UTF-8 character",
+         {"<robot name=\"r\"><link name=\"a\xe0", "not UTF-8 text (byte 29)", ""}},
+        {"a NUL byte",
+         {std::string("<robot name=\"r\">\0</robot>", 25), "a NUL byte at offset 16", ""}},
     })) {
     UrdfImportOptions o;
-    o.toolLink = contains(row.expected, "tool_link") ? "stand" : "arm";
+    o.toolLink = !row.tool.empty()                     ? row.tool
+                 : contains(row.expected, "tool_link") ? "stand"
+                                                       : "arm";
     o.locked = row.locked;
     try {
         if (row.file.empty())
@@ -585,6 +608,38 @@ MAXLOAD_TEST(pandaMimicFingerRefusedThenLocked) {
     VERIFY2(std::fabs(imported - urdfMass) < 1e-12,
             argf("%1 kg imported of %2", imported, urdfMass));
     VERIFY(r.joints[6].body.mass > model->getLink("panda_link7")->inertial->mass);
+}
+
+// The tool link when none is named: the deepest leaf with a word of its name saying tool (not
+// the "ee" inside "wheel"), else the deepest leaf.
+MAXLOAD_TEST(defaultToolLinkByItsName) {
+    const std::string link =
+        R"(<link name="%1"><inertial><mass value="1"/><inertia ixx="0.1" iyy="0.1" izz="0.1" ixy="0" ixz="0" iyz="0"/></inertial></link>)";
+    auto chain = [&](const std::vector<std::string>& names) {
+        std::string xml = R"(<robot name="t"><link name="base"/>)";
+        std::string parent = "base";
+        for (const auto& n : names) {
+            xml += argf(link, n);
+            xml += R"(<joint name="j_)" + n + R"(" type="continuous"><parent link=")" + parent +
+                   R"("/><child link=")" + n +
+                   R"("/><axis xyz="0 0 1"/><limit effort="1" velocity="1"/></joint>)";
+            parent = n;
+        }
+        return xml;
+    };
+    // a wheel off the base and an arm ending in a flange: the flange, though not the first leaf
+    std::string xml = chain({"a1", "a2", "a3", "tool_flange"});
+    xml +=
+        argf(link, "wheel") +
+        R"(<joint name="w" type="continuous"><parent link="base"/><child link="wheel"/><axis xyz="0 1 0"/><limit effort="1" velocity="1"/></joint></robot>)";
+    UrdfRobot r = importUrdf(xml, UrdfImportOptions{});
+    COMPARE(r.joints[static_cast<size_t>(r.toolJoint)].name, std::string("j_tool_flange"));
+    // no name says tool: the deepest leaf, not the wheel
+    xml =
+        chain({"a1", "a2", "a3"}) + argf(link, "wheel") +
+        R"(<joint name="w" type="continuous"><parent link="base"/><child link="wheel"/><axis xyz="0 1 0"/><limit effort="1" velocity="1"/></joint></robot>)";
+    r = importUrdf(xml, UrdfImportOptions{});
+    COMPARE(r.joints[static_cast<size_t>(r.toolJoint)].name, std::string("j_a3"));
 }
 
 MAXLOAD_TEST_MAIN("TstUrdf")

@@ -75,7 +75,7 @@ UrdfImportDialog::UrdfImportDialog(const QString& path, const UrdfSummary& summa
         lock->setChecked(!j.mimics.empty()); // a mimic joint must be locked
         lock->setEnabled(j.mimics.empty());
         auto* value = new QDoubleSpinBox;
-        value->setDecimals(4);
+        value->setDecimals(6);
         value->setRange(std::isfinite(j.lower) ? j.lower : -1e4,
                         std::isfinite(j.upper) ? j.upper : 1e4);
         value->setValue(std::clamp(0.0, value->minimum(), value->maximum()));
@@ -118,8 +118,11 @@ UrdfImportOptions UrdfImportDialog::options() const {
     for (int r = 0; r < joints_->rowCount(); ++r) {
         const auto* lock = qobject_cast<QCheckBox*>(joints_->cellWidget(r, Lock));
         const auto* value = qobject_cast<QDoubleSpinBox*>(joints_->cellWidget(r, Value));
+        const auto& j = summary_.joints[static_cast<size_t>(r)];
+        // (the box rounds its range to its decimals: a lock at a limit stays within it)
         if (lock && lock->isChecked() && value)
-            o.locked[summary_.joints[static_cast<size_t>(r)].name] = value->value();
+            o.locked[j.name] = std::clamp(value->value(), std::isfinite(j.lower) ? j.lower : -1e4,
+                                          std::isfinite(j.upper) ? j.upper : 1e4);
     }
     return o;
 }

@@ -191,15 +191,24 @@ void writeControllerCsv(std::ostream& out, const Scenario& sc, const ControllerS
 }
 
 namespace {
-/// A YAML flow sequence of numbers (17 digits; a value that is not finite would be no
-/// number: the samples are finite, and .nan would not be written).
+/// A YAML flow sequence of numbers (17 digits). A value that is not finite is refused: no
+/// .nan or .inf reaches a controller's file.
 std::string yamlList(const MatX& m, int col, const std::vector<int>& rows) {
     std::string out = "[";
     for (size_t k = 0; k < rows.size(); ++k) {
         const double v = m(rows[k], col);
-        out += (k ? ", " : "") + (std::isfinite(v) ? g17(v) : std::string("0"));
+        if (!std::isfinite(v))
+            throw std::runtime_error("the trajectory has a value that is not finite at row " +
+                                     std::to_string(col) + ": no JointTrajectory written");
+        out += (k ? ", " : "") + g17(v);
     }
     return out + "]";
+}
+/// Text for a YAML comment: one line, control characters as spaces.
+std::string commentText(std::string s) {
+    for (char& c : s)
+        if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) c = ' ';
+    return s;
 }
 /// A name as a YAML double-quoted scalar.
 std::string yamlString(const std::string& s) {
@@ -207,7 +216,7 @@ std::string yamlString(const std::string& s) {
     for (unsigned char c : s) {
         if (c == '"' || c == '\\')
             out += '\\', out += static_cast<char>(c);
-        else if (c < 0x20)
+        else if (c < 0x20 || c == 0x7f)
             out += formatted("\\x%02x", c);
         else
             out += static_cast<char>(c);
@@ -226,7 +235,7 @@ void writeJointTrajectoryYaml(std::ostream& out, const Scenario& sc, const Contr
         actuatorOf[static_cast<size_t>(i)] = model.actuatorOfJoint(i);
         everyJointDriven = everyJointDriven && model.actuatorOfJoint(i) >= 0;
     }
-    out << "# trajectory_msgs/JointTrajectory, written by MaxLoad: " << sc.name << "\n"
+    out << "# trajectory_msgs/JointTrajectory, written by MaxLoad: " << commentText(sc.name) << "\n"
         << "# m_L carried; positions rad or m, velocities /s, accelerations /s^2, effort N m or N\n"
         << "header:\n  stamp: {sec: 0, nanosec: 0}\n  frame_id: \"\"\n"
         << "joint_names: [";

@@ -32,7 +32,9 @@ struct ControllerSamples {
 };
 /// Rows of a sampling at `rate` Hz over [0, T] (rate 0: m + 1).
 long long controllerSampleCount(const Trajectory& t, double rate);
-constexpr long long kMaxControllerSamples = 10'000'000; ///< --sample-rate's row limit
+/// --sample-rate's row limit: 1 kHz for 16 minutes (the samples are held in memory, and the
+/// file's text: about 80 MB per million rows and joint)
+constexpr long long kMaxControllerSamples = 1'000'000;
 ControllerSamples controllerSamples(const Scenario& sc, const Trajectory& t, double rate);
 /// CSV: t, then per joint q_NAME,qd_NAME,qdd_NAME and tau_NAME where it has a motor, then per
 /// wheel omega_NAME,tau_NAME. (Euler's end node has no torque of its own: the last one held.)

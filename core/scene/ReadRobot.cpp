@@ -133,6 +133,11 @@ SceneDocument expandRobot(const Json& doc, const std::string& directory) {
     } catch (const UrdfError& e) {
         throw ScenarioError("/robot/urdf", e.what());
     }
+    if (own.size() + robot.joints.size() > static_cast<size_t>(kMaxJoints))
+        rd.error("/robot/urdf", "the URDF's " + std::to_string(robot.joints.size()) +
+                                    " moving joints and the scene's " + std::to_string(own.size()) +
+                                    " are more than " + std::to_string(kMaxJoints) +
+                                    "; lock the ones the task does not use (robot.locked)");
     for (const Joint& J : robot.joints)
         if (jointIndex(own, J.name) >= 0)
             rd.error("/robot/urdf", "URDF joint '" + J.name + "' has the name of a joint of " +

@@ -33,6 +33,10 @@ std::vector<SceneIssue> ofTheUrdf(std::vector<SceneIssue> issues, const Json& ex
         return issues;
     for (SceneIssue& is : issues) {
         size_t k = 0, used = 0;
+        if (is.pointer.rfind("/tool", 0) == 0) { // the tool the URDF's tool link gave
+            is.pointer = "/robot/tool_link";
+            continue;
+        }
         if (is.pointer.rfind("/joints/", 0) != 0) continue;
         try {
             k = std::stoul(is.pointer.substr(8), &used);

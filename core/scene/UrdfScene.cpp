@@ -34,9 +34,13 @@ void fillRobotSection(Json& ro, const std::string& urdfPath, const UrdfImportOpt
 /// A joint's range for the candidate poses: its limits within half a turn either way
 /// (revolute) or half a metre (prismatic).
 std::pair<double, double> range(const Joint& J) {
-    // (a revolute joint's candidates within a turn either way: past it the pose repeats)
+    // (past half a turn a revolute joint's pose repeats; a range the limits leave wholly
+    // outside that window is taken as the limits give it)
     const double wide = J.type == JointType::Revolute ? std::numbers::pi : 0.5;
-    return {std::max(J.lower, -wide), std::min(J.upper, wide)};
+    const double lo = std::max(J.lower, -wide), hi = std::min(J.upper, wide);
+    if (lo < hi) return {lo, hi};
+    return {std::isfinite(J.lower) ? J.lower : J.upper - 2 * wide,
+            std::isfinite(J.upper) ? J.upper : J.lower + 2 * wide};
 }
 
 /// Candidate k of the start pose: k = 0 the middle of every range, then points spread over the
@@ -60,7 +64,7 @@ VecX goalPose(const std::vector<Joint>& joints, const VecX& q, const std::vector
         const double step = joints[i].type == JointType::Revolute ? 0.3 : 0.1;
         const auto [lo, hi] = range(joints[i]);
         const double qi = q(static_cast<int>(i));
-        g(static_cast<int>(i)) = qi + (hi - qi > qi - lo ? step : -step);
+        g(static_cast<int>(i)) = std::clamp(qi + (hi - qi > qi - lo ? step : -step), lo, hi);
     }
     return g;
 }
@@ -147,7 +151,13 @@ void addStarterTask(SceneDocument& sd, const UrdfRobot& robot) {
     for (const StarterTask& t : candidates) {
         SceneDocument trial = sd;
         writeStarterTask(trial.doc, joints, model, t);
-        const Scenario sc = scenarioFromDocument(trial).scenario;
+        Scenario sc;
+        try {
+            sc = scenarioFromDocument(trial).scenario;
+        } catch (const ScenarioError& e) { // (a start or goal out of the range the scene takes)
+            lastWhy = e.issues().empty() ? e.what() : e.issues().front().text();
+            continue;
+        }
         const InitialOutcome io = tryInitialTrajectory(sc);
         if (!io.trajectory) {
             if (!io.issues.empty()) lastWhy = io.issues.front().text();

@@ -4,6 +4,7 @@
 
 #include "urdf/UrdfImporter.h"
 
+#include "model/Scenario.h"
 #include "support/Format.h"
 
 #include <Eigen/Eigenvalues>
@@ -106,19 +107,75 @@ private:
 
 /// An unexpanded xacro: macros or properties (xacro:* elements) or substitutions (${...},
 /// $(...)) left in it. (A URDF written by xacro keeps the xmlns:xacro declaration: that alone
-/// is no sign.)
-bool isXacro(const TiXmlElement* e) {
-    if (std::string(e->Value()).rfind("xacro:", 0) == 0) return true;
-    for (const TiXmlAttribute* a = e->FirstAttribute(); a; a = a->Next()) {
-        const std::string v = a->Value();
-        if (v.find("${") != std::string::npos || v.find("$(") != std::string::npos) return true;
+/// is no sign.) Iterative: the document's depth is bounded, but not by the stack.
+bool isXacro(const TiXmlElement* root) {
+    std::vector<const TiXmlElement*> open{root};
+    while (!open.empty()) {
+        const TiXmlElement* e = open.back();
+        open.pop_back();
+        if (std::string(e->Value()).rfind("xacro:", 0) == 0) return true;
+        for (const TiXmlAttribute* a = e->FirstAttribute(); a; a = a->Next()) {
+            const std::string v = a->Value();
+            if (v.find("${") != std::string::npos || v.find("$(") != std::string::npos) return true;
+        }
+        for (const TiXmlElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement())
+            open.push_back(c);
     }
-    for (const TiXmlElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement())
-        if (isXacro(c)) return true;
     return false;
 }
 
+/// TinyXML parses by recursion: a document nested deeper than this is refused before it is
+/// parsed (a URDF nests five or six levels). A scan of the tags, comments, declarations and
+/// CDATA skipped, that may overcount (never undercount) the depth.
+constexpr int kMaxXmlDepth = 256;
+void checkNesting(const std::string& xml, const std::string& label) {
+    int depth = 0;
+    for (size_t i = xml.find('<'); i != std::string::npos; i = xml.find('<', i + 1)) {
+        if (xml.compare(i, 4, "<!--") == 0) {
+            i = xml.find("-->", i);
+        } else if (xml.compare(i, 9, "<![CDATA[") == 0) {
+            i = xml.find("]]>", i);
+        } else if (i + 1 < xml.size() && (xml[i + 1] == '!' || xml[i + 1] == '?')) {
+            i = xml.find('>', i);
+        } else if (i + 1 < xml.size() && xml[i + 1] == '/') {
+            --depth;
+        } else {
+            const size_t close = xml.find('>', i);
+            if (close == std::string::npos) break; // TinyXML says what is wrong
+            if (xml[close - 1] != '/' && ++depth > kMaxXmlDepth)
+                throw UrdfError(label + ": elements nested more than " +
+                                std::to_string(kMaxXmlDepth) + " deep; a URDF is not");
+            i = close;
+        }
+        if (i == std::string::npos) break;
+    }
+}
+
+/// TinyXML 2.6.2 walks a multi-byte UTF-8 character by its lead byte's length, past a
+/// terminating NUL where the text ends inside one (a heap overflow fuzz_urdf found): a URDF
+/// must be text, UTF-8 with whole characters and no NUL, before TinyXML or urdfdom read it.
+void checkText(const std::string& xml, const std::string& label) {
+    for (size_t i = 0; i < xml.size();) {
+        const auto c = static_cast<unsigned char>(xml[i]);
+        if (c == 0)
+            throw UrdfError(label + ": a NUL byte at offset " + std::to_string(i) +
+                            ": not a text file");
+        const size_t len = c < 0x80           ? 1
+                           : (c >> 5) == 0x6  ? 2
+                           : (c >> 4) == 0xE  ? 3
+                           : (c >> 3) == 0x1E ? 4
+                                              : 0;
+        bool whole = len > 0 && i + len <= xml.size();
+        for (size_t k = 1; whole && k < len; ++k)
+            whole = (static_cast<unsigned char>(xml[i + k]) & 0xC0) == 0x80;
+        if (!whole) throw UrdfError(label + ": not UTF-8 text (byte " + std::to_string(i) + ")");
+        i += len;
+    }
+}
+
 Outline outlineOf(const std::string& xml, const std::string& label) {
+    checkText(xml, label);
+    checkNesting(xml, label);
     TiXmlDocument doc;
     doc.Parse(xml.c_str(), nullptr, TIXML_ENCODING_UTF8);
     if (doc.Error())
@@ -163,17 +220,22 @@ urdf::ModelInterfaceSharedPtr parseModel(const std::string& xml, const std::stri
             if (level >= console_bridge::CONSOLE_BRIDGE_LOG_WARN) errors.push_back(text);
         }
     };
+    struct Installed { // the handler goes when the parse ends, however it ends
+        explicit Installed(Capture* c) { console_bridge::useOutputHandler(c); }
+        ~Installed() { console_bridge::restorePreviousOutputHandler(); }
+    };
     static std::mutex mutex;
     std::lock_guard<std::mutex> lock(mutex);
     Capture capture;
-    console_bridge::useOutputHandler(&capture);
     urdf::ModelInterfaceSharedPtr model;
-    try {
-        model = urdf::parseURDF(xml);
-    } catch (const std::exception& e) {
-        capture.errors.push_back(e.what());
+    {
+        const Installed installed(&capture);
+        try {
+            model = urdf::parseURDF(xml);
+        } catch (const std::exception& e) {
+            capture.errors.push_back(e.what());
+        }
     }
-    console_bridge::restorePreviousOutputHandler();
     if (!model) {
         std::string why;
         for (const auto& e : capture.errors) why += (why.empty() ? "" : "; ") + e;
@@ -251,16 +313,24 @@ Frame motion(const urdf::Joint& j, double q) {
     return {Eigen::AngleAxisd(q, axis).toRotationMatrix(), Vec3::Zero()};
 }
 
-/// The tool link when none is named: a leaf link below `from` whose name says it is the tool
-/// (tcp, tool, flange, ee, end_effector, as vendors name them), the deepest such; else the
+/// The tool link when none is named: a leaf link below `from` with a word of its name that says
+/// it is the tool (tcp, tool, tool0, flange, ee, eef, effector, as vendors name them: not the
+/// "ee" of "wheel"), the deepest such; else the
 /// deepest leaf (most moving joints above it); on ties the one reached through the joint first
 /// by name (urdfdom keeps a link's children in that order).
 std::string defaultToolLink(const urdf::ModelInterface& model, const urdf::Link& from) {
-    auto toolish = [](std::string n) {
-        std::transform(n.begin(), n.end(), n.begin(),
-                       [](unsigned char c) { return std::tolower(c); });
-        for (const char* w : {"tcp", "tool", "flange", "end_effector", "ee_link", "ee"})
-            if (n.find(w) != std::string::npos) return true;
+    auto toolish = [](const std::string& n) { // a word of the name, not a part of one
+        std::string word;
+        for (size_t i = 0; i <= n.size(); ++i) {
+            const unsigned char c = i < n.size() ? static_cast<unsigned char>(n[i]) : '_';
+            if (std::isalnum(c)) {
+                word += static_cast<char>(std::tolower(c));
+                continue;
+            }
+            for (const char* w : {"tcp", "tool", "tool0", "flange", "ee", "eef", "effector"})
+                if (word == w) return true;
+            word.clear();
+        }
         return false;
     };
     std::string best, bestNamed;
@@ -410,9 +480,9 @@ private:
                 index_[name] = k;
             }
         }
-        if (index_.size() > static_cast<size_t>(kMaxMovingJoints))
+        if (index_.size() > static_cast<size_t>(kMaxJoints))
             nm_.fail(std::to_string(index_.size()) + " moving joints; at most " +
-                     std::to_string(kMaxMovingJoints) +
+                     std::to_string(kMaxJoints) +
                      " are supported (lock the ones the task does not use)");
         out_.joints.resize(index_.size());
     }
@@ -479,6 +549,14 @@ private:
     void checkBodies() {
         for (size_t k = 0; k < out_.joints.size(); ++k) {
             const Joint& J = out_.joints[k];
+            if (!std::isfinite(J.body.mass) || !J.body.com.allFinite() ||
+                !J.body.inertia.allFinite())
+                nm_.fail(nm_.link(J.body.name) + ", moved by " + nm_.joint(J.name) +
+                         ": its merged mass, centre of mass or inertia is not finite (the "
+                         "<inertial> values are too large)");
+            if (!std::isfinite(J.motor.K1) || !std::isfinite(J.motor.K2))
+                nm_.fail(nm_.joint(J.name) + ": its motor's K1 or K2 = effort / velocity is not "
+                                             "finite (a <limit velocity> too small)");
             if (!(J.body.mass > 0))
                 nm_.fail(nm_.link(J.body.name) + ", moved by " + nm_.joint(J.name) +
                          ", has no mass (no <inertial>, or mass 0, on it and the links fixed to "
@@ -567,16 +645,17 @@ private:
                                  " joint(s) give <dynamics> damping or friction, which the "
                                  "model does not have: ignored");
         int meshes = 0;
-        for (const auto& sh : out_.shapes) meshes += sh.kind == UrdfShape::Kind::Mesh;
+        std::string first;
+        for (const auto& sh : out_.shapes)
+            if (sh.kind == UrdfShape::Kind::Mesh && meshes++ == 0) first = sh.mesh.substr(0, 80);
         if (meshes)
-            out_.notes.push_back(std::to_string(meshes) + " <collision> mesh(es) (" +
-                                 out_.shapes.front().mesh.substr(0, 80) +
-                                 ", ...): not loaded; the links' geometry is left out");
+            out_.notes.push_back(std::to_string(meshes) + " <collision> mesh(es) (" + first +
+                                 (meshes > 1 ? ", ..." : "") +
+                                 "): not loaded; the links' geometry is left out");
         (void)base;
     }
 
-    static constexpr int kMaxMovingJoints = 16; // model/Scenario.h's kMaxJoints
-    static constexpr size_t kMaxLinks = 4096;   // the walk's depth stays far from the stack's
+    static constexpr size_t kMaxLinks = 4096; // the walk's depth stays far from the stack's
     const urdf::ModelInterface& model_;
     const Outline& outline_;
     const UrdfImportOptions& opt_;
