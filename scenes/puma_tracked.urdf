@@ -4,7 +4,10 @@
      q = (theta0, theta1, theta2, x_b), which the importer keeps. Each motor's <limit> gives
      K1 = effort (stall torque, N m or N) and K2 = effort / velocity (velocity: the no-load
      speed, rad/s or m/s). The links' inertial frames are turned as the scene's body frames:
-     rpy (-pi/2, -pi/2, 0) is the rotation [[0, 1, 0], [0, 0, 1], [1, 0, 0]]. docs/urdf.md. -->
+     rpy (-pi/2, -pi/2, 0) is the rotation [[0, 1, 0], [0, 0, 1], [1, 0, 0]]. The <collision>
+     shapes are the crate scene's link bodies (scenes/puma_tracked_obstacle.json): a box under
+     the carriage and cylinders whose bounding capsules are its capsules; a scene takes them
+     with "collision": true (scenes/puma_tracked_obstacle_urdf.json). docs/urdf.md. -->
 <robot name="puma_tracked">
   <link name="world"/>
 
@@ -49,6 +52,7 @@
       <mass value="21.0"/>
       <inertia ixx="0" ixy="0" ixz="0" iyy="0" iyz="0" izz="0"/>
     </inertial>
+    <collision><origin xyz="0 0 -0.6"/><geometry><box size="0.4 0.3 0.12"/></geometry></collision>
   </link>
   <link name="waist">
     <inertial>
@@ -56,6 +60,7 @@
       <mass value="12.0"/>
       <inertia ixx="0.2" ixy="0" ixz="0" iyy="0.2" iyz="0" izz="0"/>
     </inertial>
+    <collision><origin xyz="0 0 -0.25"/><geometry><cylinder radius="0.08" length="0.5"/></geometry></collision>
   </link>
   <link name="upper_arm">
     <inertial>
@@ -63,6 +68,7 @@
       <mass value="10.0"/>
       <inertia ixx="0" ixy="0" ixz="0" iyy="0.2" iyz="0" izz="0.2"/>
     </inertial>
+    <collision><origin xyz="0 0 0.25"/><geometry><cylinder radius="0.06" length="0.5"/></geometry></collision>
   </link>
   <link name="forearm">
     <inertial>
@@ -70,6 +76,7 @@
       <mass value="5.0"/>
       <inertia ixx="0" ixy="0" ixz="0" iyy="0.105" iyz="0" izz="0.105"/>
     </inertial>
+    <collision><origin xyz="0 0 0.25"/><geometry><cylinder radius="0.05" length="0.5"/></geometry></collision>
   </link>
   <link name="tool"/>
 </robot>

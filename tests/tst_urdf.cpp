@@ -642,4 +642,67 @@ MAXLOAD_TEST(defaultToolLinkByItsName) {
     COMPARE(r.joints[static_cast<size_t>(r.toolJoint)].name, std::string("j_a3"));
 }
 
+// robot.collision: the URDF's <collision> primitives become the scene's link bodies on their
+// joints, in the joints' frames through the fixed links they sit on: a box as a box, a sphere
+// as a capsule of no length, a cylinder as its bounding capsule; the base link's on the mount.
+MAXLOAD_TEST(collisionPrimitivesBecomeLinkBodies) {
+    TemporaryDir dir;
+    std::ofstream(dir.filePath("arm.urdf"))
+        << R"(<robot name="t"><link name="base"><collision><origin xyz="0 0 -0.05"/><geometry><box size="0.4 0.3 0.1"/></geometry></collision></link>)"
+           R"(<link name="arm"><inertial><mass value="1"/><inertia ixx="0.1" iyy="0.1" izz="0.1" ixy="0" ixz="0" iyz="0"/></inertial>)"
+           R"(<collision><origin xyz="0.2 0 0" rpy="0 1.5707963267948966 0"/><geometry><cylinder radius="0.05" length="0.4"/></geometry></collision></link>)"
+           R"(<link name="hand"><collision><geometry><sphere radius="0.04"/></geometry></collision><collision><geometry><mesh filename="hand.stl"/></geometry></collision></link>)"
+           R"(<joint name="j" type="continuous"><parent link="base"/><child link="arm"/><origin xyz="0 0 0.1"/><axis xyz="0 0 1"/><limit effort="5" velocity="2"/></joint>)"
+           R"(<joint name="w" type="fixed"><parent link="arm"/><child link="hand"/><origin xyz="0.4 0 0" rpy="0 0 1.5707963267948966"/></joint></robot>)";
+    Json doc = Json::parse(R"({"format_version": 1,
+        "joints": [{"name": "x_b", "type": "prismatic", "axis": [1, 0, 0], "limits": {"lower": 0, "upper": 1},
+                    "motor": {"K1": 100, "K2": 10}, "body": {"mass": 5}}],
+        "robot": {"urdf": "arm.urdf", "tool_link": "hand", "parent": "x_b", "origin": [0, 0, 0.5],
+                  "collision": true}})");
+    const SceneDocument sd = expandRobot(doc, dir.path());
+    const Json& links = sd.doc["geometry"]["links"];
+    COMPARE(links.size(), size_t(3));
+    // the base link's box on the rail, placed by the mount
+    COMPARE(links[0]["joint"].get<std::string>(), std::string("x_b"));
+    COMPARE(links[0]["shape"].get<std::string>(), std::string("box"));
+    VERIFY(std::fabs(links[0]["center"][2].get<double>() - 0.45) < 1e-15);
+    VERIFY(std::fabs(links[0]["half_extents"][0].get<double>() - 0.2) < 1e-15);
+    // the cylinder along the arm's x (its axis z turned by pi/2 about y): from x = 0 to 0.4
+    COMPARE(links[1]["joint"].get<std::string>(), std::string("j"));
+    VERIFY(std::fabs(links[1]["from"][0].get<double>() - 0.0) < 1e-15);
+    VERIFY(std::fabs(links[1]["to"][0].get<double>() - 0.4) < 1e-15);
+    COMPARE(links[1]["radius"].get<double>(), 0.05);
+    // the hand's sphere through the fixed joint, on j; its mesh left out
+    COMPARE(links[2]["joint"].get<std::string>(), std::string("j"));
+    VERIFY(std::fabs(links[2]["from"][0].get<double>() - 0.4) < 1e-15 &&
+           links[2]["from"] == links[2]["to"]);
+    bool noted = false;
+    for (const auto& w : sd.warnings)
+        noted = noted || contains(w.message, "1 box(es), 1 sphere(s) and 1 cylinder(s)");
+    VERIFY(noted);
+}
+
+// The crate scene from the URDF: scenes/puma_tracked.urdf's <collision> box and cylinders
+// ("collision": true) are the crate scene's carriage box and link capsules, so the result is
+// the crate scene's, to the ILP's 1e-9 of this issue.
+MAXLOAD_TEST(crateSceneFromTheUrdfsCollisionShapes) {
+    const Scenario a = loadScenarioFile(scene("puma_tracked_obstacle_urdf.json")).scenario;
+    const Scenario b = loadScenarioFile(scene("puma_tracked_obstacle.json")).scenario;
+    std::string where;
+    VERIFY2(modelDifference(a.model, b.model, where) == 0.0, where);
+    COMPARE(a.geometry.links.size(), b.geometry.links.size());
+    for (size_t k = 0; k < a.geometry.links.size(); ++k) {
+        const LinkGeometry &x = a.geometry.links[k], &y = b.geometry.links[k];
+        VERIFY2(x.joint == y.joint && x.box == y.box && x.radius == y.radius, argf("body %1", k));
+        VERIFY2((x.from - y.from).norm() < 1e-15 && (x.to - y.to).norm() < 1e-15 &&
+                    (x.center - y.center).norm() < 1e-15 &&
+                    (x.halfExtents - y.halfExtents).norm() < 1e-15,
+                argf("body %1", k));
+    }
+    const IlpResult ra = IlpSolver(a).solve(), rb = IlpSolver(b).solve();
+    VERIFY(ra.status == IlpStatus::Converged && rb.status == IlpStatus::Converged);
+    VERIFY2(std::fabs(ra.loadMass - rb.loadMass) <= 1e-9 * rb.loadMass,
+            argf("m_L %1 from the URDF, %2 from the scene", ra.loadMass, rb.loadMass));
+}
+
 MAXLOAD_TEST_MAIN("TstUrdf")

@@ -53,7 +53,8 @@ Json jointJson(const Joint& J, const Json& parent) {
 struct RobotSection {
     std::string urdf;
     UrdfImportOptions options;
-    std::string parent; ///< the scene joint the base link rides on ("": the world)
+    std::string parent;     ///< the scene joint the base link rides on ("": the world)
+    bool collision = false; ///< the URDF's <collision> primitives as the scene's link bodies
     Vec3 origin = Vec3::Zero();
     Mat3 rotation = Mat3::Identity();
 };
@@ -64,7 +65,8 @@ RobotSection readSection(Reader& rd, const Json& ro) {
     if (!rd.isObject(ro, p)) return s;
     rd.checkKeys(ro, p,
                  {"urdf", "base_link", "tool_link", "tool_point", "parent", "origin", "rotation",
-                  "motors", "locked"});
+                  "motors", "locked", "collision"});
+    s.collision = rd.boolean(ro, p, "collision", false).value_or(false);
     s.urdf = rd.string(ro, p, "urdf").value_or("");
     if (s.urdf.empty() && ro.contains("urdf")) rd.error("/robot/urdf", "must not be empty");
     s.options.baseLink = rd.string(ro, p, "base_link", std::string()).value_or("");
@@ -98,6 +100,52 @@ RobotSection readSection(Reader& rd, const Json& ro) {
 std::string resolved(const std::string& path, const std::string& directory) {
     if (path.empty() || path[0] == '/' || directory.empty()) return path;
     return directory.back() == '/' ? directory + path : directory + "/" + path;
+}
+
+/// The URDF's <collision> boxes, spheres and cylinders as /geometry/links bodies on their
+/// joints (docs/scene-format.md): a box as a box, a sphere as a capsule of no length, a cylinder
+/// as its bounding capsule (the caps reach r past its ends). The base link's shapes ride on the
+/// scene joint it is mounted on, placed by the mount; fixed to the world they are left out, as
+/// are meshes and shapes of no size. Returns what was done, for the notes.
+std::string addCollisionBodies(Json& doc, const UrdfRobot& robot, const std::string& mount,
+                               const Vec3& origin, const Mat3& rotation) {
+    if (!doc.contains("geometry") || !doc["geometry"].is_object()) doc["geometry"] = Json::object();
+    Json& links = doc["geometry"]["links"];
+    if (!links.is_array()) links = Json::array();
+    int boxes = 0, spheres = 0, cylinders = 0, left = 0;
+    for (const UrdfShape& sh : robot.shapes) {
+        if (sh.joint < 0 && mount.empty()) {
+            ++left;
+            continue;
+        }
+        const std::string joint = sh.joint < 0 ? mount : robot.joints[size_t(sh.joint)].name;
+        const Vec3 p = sh.joint < 0 ? Vec3(rotation * sh.position + origin) : sh.position;
+        const Mat3 R = sh.joint < 0 ? Mat3(rotation * sh.rotation) : sh.rotation;
+        Json b = Json::object();
+        b["joint"] = joint;
+        if (sh.kind == UrdfShape::Kind::Box && (sh.halfExtents.array() > 0).all()) {
+            b["shape"] = "box", b["half_extents"] = vecJson(sh.halfExtents);
+            b["center"] = vecJson(p), b["rotation"] = matJson(R), ++boxes;
+        } else if (sh.kind == UrdfShape::Kind::Sphere && sh.radius > 0) {
+            b["radius"] = sh.radius, b["from"] = vecJson(p), b["to"] = vecJson(p), ++spheres;
+        } else if (sh.kind == UrdfShape::Kind::Cylinder && sh.radius > 0 && sh.length >= 0) {
+            const Vec3 half = 0.5 * sh.length * R.col(2);
+            b["radius"] = sh.radius, b["from"] = vecJson(p - half), b["to"] = vecJson(p + half);
+            ++cylinders;
+        } else {
+            ++left;
+            continue;
+        }
+        links.push_back(b);
+    }
+    return std::to_string(boxes) + " box(es), " + std::to_string(spheres) + " sphere(s) and " +
+           std::to_string(cylinders) +
+           " cylinder(s) (as their bounding capsules) of <collision> "
+           "as link bodies" +
+           (left ? "; " + std::to_string(left) +
+                       " left out (meshes, shapes of no size, or on a base "
+                       "fixed to the world)"
+                 : std::string());
 }
 
 /// The base link's own mass joins the body of the scene joint it rides on (both in that
@@ -176,6 +224,9 @@ SceneDocument expandRobot(const Json& doc, const std::string& directory) {
     }
     out.doc = doc;
     out.doc.erase("robot");
+    if (s.collision)
+        robot.notes.push_back(
+            addCollisionBodies(out.doc, robot, parent < 0 ? "" : s.parent, s.origin, s.rotation));
     out.doc["joints"] = joints;
     out.doc["tool"] = Json{{"joint", robot.joints[static_cast<size_t>(robot.toolJoint)].name},
                            {"point", vecJson(robot.toolPoint)}};
