@@ -46,6 +46,7 @@ add_library(maxload_core STATIC
     ilp/IlpSolver.cpp
     report/Export.cpp
     io/OutputFile.cpp
+    io/InputFile.cpp
     report/ResultReport.cpp
     support/Format.cpp
     support/Profile.cpp

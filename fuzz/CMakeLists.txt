@@ -32,6 +32,7 @@ add_library(fuzz_scene_core STATIC
     ${CORE}/scene/ReadStability.cpp
     ${CORE}/scene/ReadRobot.cpp
     ${CORE}/urdf/UrdfImporter.cpp
+    ${CORE}/io/InputFile.cpp
     ${CORE}/support/Format.cpp
 )
 target_include_directories(fuzz_scene_core PUBLIC ${CORE})

@@ -10,22 +10,22 @@ namespace maxload {
 
 using namespace scene;
 
-namespace {
-
-Json vecJson(const Vec3& v) {
+Json scene::vec3Json(const Vec3& v) {
     return Json::array({v.x(), v.y(), v.z()});
 }
-Json matJson(const Mat3& m) {
+Json scene::mat3Json(const Mat3& m) {
     Json rows = Json::array();
     for (int r = 0; r < 3; ++r) rows.push_back(Json::array({m(r, 0), m(r, 1), m(r, 2)}));
     return rows;
 }
+
+namespace {
 Json bodyJson(const RigidBody& b) {
     Json j = Json::object();
     j["name"] = b.name;
     j["mass"] = b.mass;
-    j["com"] = vecJson(b.com);
-    j["inertia"] = matJson(0.5 * (b.inertia + b.inertia.transpose()));
+    j["com"] = vec3Json(b.com);
+    j["inertia"] = mat3Json(0.5 * (b.inertia + b.inertia.transpose()));
     return j;
 }
 
@@ -35,9 +35,9 @@ Json jointJson(const Joint& J, const Json& parent) {
     j["name"] = J.name;
     j["type"] = J.type == JointType::Prismatic ? "prismatic" : "revolute";
     j["parent"] = parent;
-    j["origin"] = vecJson(J.origin);
-    if (!J.rotation.isIdentity(0.0)) j["rotation"] = matJson(J.rotation);
-    j["axis"] = vecJson(J.axis);
+    j["origin"] = vec3Json(J.origin);
+    if (!J.rotation.isIdentity(0.0)) j["rotation"] = mat3Json(J.rotation);
+    j["axis"] = vec3Json(J.axis);
     if (J.hasLimits()) {
         Json lim = Json::object();
         lim["lower"] = std::isfinite(J.lower) ? Json(J.lower) : Json(nullptr);
@@ -124,13 +124,13 @@ std::string addCollisionBodies(Json& doc, const UrdfRobot& robot, const std::str
         Json b = Json::object();
         b["joint"] = joint;
         if (sh.kind == UrdfShape::Kind::Box && (sh.halfExtents.array() > 0).all()) {
-            b["shape"] = "box", b["half_extents"] = vecJson(sh.halfExtents);
-            b["center"] = vecJson(p), b["rotation"] = matJson(R), ++boxes;
+            b["shape"] = "box", b["half_extents"] = vec3Json(sh.halfExtents);
+            b["center"] = vec3Json(p), b["rotation"] = mat3Json(R), ++boxes;
         } else if (sh.kind == UrdfShape::Kind::Sphere && sh.radius > 0) {
-            b["radius"] = sh.radius, b["from"] = vecJson(p), b["to"] = vecJson(p), ++spheres;
+            b["radius"] = sh.radius, b["from"] = vec3Json(p), b["to"] = vec3Json(p), ++spheres;
         } else if (sh.kind == UrdfShape::Kind::Cylinder && sh.radius > 0 && sh.length >= 0) {
             const Vec3 half = 0.5 * sh.length * R.col(2);
-            b["radius"] = sh.radius, b["from"] = vecJson(p - half), b["to"] = vecJson(p + half);
+            b["radius"] = sh.radius, b["from"] = vec3Json(p - half), b["to"] = vec3Json(p + half);
             ++cylinders;
         } else {
             ++left;
@@ -160,6 +160,11 @@ void addBaseBody(Json& parentJoint, const Joint& parsed, const RigidBody& base) 
 } // namespace
 
 SceneDocument expandRobot(const Json& doc, const std::string& directory) {
+    return scene::expandRobotSection(doc, directory, nullptr);
+}
+
+SceneDocument scene::expandRobotSection(const Json& doc, const std::string& directory,
+                                        UrdfRobot* imported) {
     SceneDocument out{doc, {}};
     if (!doc.is_object() || !doc.contains("robot")) return out;
     Reader rd;
@@ -229,8 +234,9 @@ SceneDocument expandRobot(const Json& doc, const std::string& directory) {
             addCollisionBodies(out.doc, robot, parent < 0 ? "" : s.parent, s.origin, s.rotation));
     out.doc["joints"] = joints;
     out.doc["tool"] = Json{{"joint", robot.joints[static_cast<size_t>(robot.toolJoint)].name},
-                           {"point", vecJson(robot.toolPoint)}};
+                           {"point", vec3Json(robot.toolPoint)}};
     for (const auto& n : robot.notes) out.warnings.push_back({"/robot", n});
+    if (imported) *imported = robot;
     return out;
 }
 

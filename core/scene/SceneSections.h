@@ -5,7 +5,19 @@
 
 #include "scene/SceneReader.h"
 
+namespace maxload {
+struct UrdfRobot;
+}
+
 namespace maxload::scene {
+
+/// A 3-vector, and a 3x3 matrix as its rows, as the scene files write them (ReadRobot.cpp).
+Json vec3Json(const Vec3& v);
+Json mat3Json(const Mat3& m);
+/// expandRobot (SceneLoader.h), and the robot it imported (`imported` null: not wanted), for
+/// what builds on it without reading the URDF twice (UrdfScene.cpp).
+SceneDocument expandRobotSection(const Json& doc, const std::string& directory,
+                                 UrdfRobot* imported);
 
 /// The top level: the format version, the name and description, gravity (SceneLoader.cpp).
 void readHeader(Reader& rd, const Json& doc, Scenario& sc, Vec3& gravity);

@@ -2,9 +2,7 @@
 
 #include "scene/SceneReader.h"
 
-#include <filesystem>
-#include <fstream>
-#include <sstream>
+#include "io/InputFile.h"
 
 namespace maxload {
 
@@ -108,37 +106,26 @@ Json parseSceneText(const std::string& text) {
 }
 
 Json readSceneFile(const std::string& path) {
-    // Regular files only, asked before opening: opening a FIFO blocks until a writer comes,
-    // and a device (/dev/zero, /dev/urandom) never ends.
-    std::error_code ec;
-    const auto st = std::filesystem::status(path, ec);
-    if (ec || !std::filesystem::exists(st))
+    using P = BoundedRead::Problem;
+    const BoundedRead r = readBoundedFile(path, kMaxSceneBytes);
+    switch (r.problem) {
+    case P::None:
+        break;
+    case P::Missing:
         throw ScenarioError("", "cannot open scene file '" + path + "': no such file");
-    if (std::filesystem::is_directory(st))
+    case P::Directory:
         throw ScenarioError("", "'" + path + "' is a directory, not a scene file");
-    if (!std::filesystem::is_regular_file(st))
+    case P::NotRegular:
         throw ScenarioError("", "'" + path +
                                     "' is not a regular file (a FIFO, a socket or a device): "
                                     "a scene must be a JSON file");
-    const auto tooLarge = [&] {
-        return ScenarioError("", "scene file '" + path + "' is larger than " +
-                                     std::to_string(kMaxSceneBytes >> 20) + " MiB");
-    };
-    const auto size = std::filesystem::file_size(path, ec);
-    if (!ec && size > kMaxSceneBytes) throw tooLarge();
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw ScenarioError("", "cannot open scene file '" + path + "'");
-    // Read by the size the file has, in chunks: a file that grows while it is read is still
-    // cut at the limit and one byte more, and a 2 KB scene costs 2 KB, not the limit.
-    std::string text;
-    text.reserve(ec ? 0 : static_cast<size_t>(size) + 1);
-    char chunk[64 * 1024];
-    while (in && text.size() <= kMaxSceneBytes) {
-        in.read(chunk, sizeof chunk);
-        text.append(chunk, static_cast<size_t>(in.gcount()));
+    case P::TooLarge:
+        throw ScenarioError("", "scene file '" + path + "' is larger than " +
+                                    std::to_string(kMaxSceneBytes >> 20) + " MiB");
+    case P::Unreadable:
+        throw ScenarioError("", "cannot open scene file '" + path + "'");
     }
-    if (text.size() > kMaxSceneBytes) throw tooLarge();
-    return parseSceneText(text);
+    return parseSceneText(r.text);
 }
 
 } // namespace maxload

@@ -3,6 +3,8 @@
 
 #include "scene/UrdfScene.h"
 
+#include "scene/SceneSections.h"
+
 #include "kinematics/Kinematics.h"
 #include "support/Format.h"
 #include "trajectory/InitialTrajectory.h"
@@ -17,16 +19,14 @@ namespace maxload {
 
 namespace {
 
-Json vecJson(const Vec3& v) {
-    return Json::array({v.x(), v.y(), v.z()});
-}
+using scene::vec3Json;
 
 /// The caller's options over the section's own values.
 void fillRobotSection(Json& ro, const std::string& urdfPath, const UrdfImportOptions& o) {
     ro["urdf"] = urdfPath;
     if (!o.baseLink.empty()) ro["base_link"] = o.baseLink;
     if (!o.toolLink.empty()) ro["tool_link"] = o.toolLink;
-    if (!o.toolPoint.isZero(0.0)) ro["tool_point"] = vecJson(o.toolPoint);
+    if (!o.toolPoint.isZero(0.0)) ro["tool_point"] = vec3Json(o.toolPoint);
     for (const auto& [name, m] : o.motors) ro["motors"][name] = Json{{"K1", m.K1}, {"K2", m.K2}};
     for (const auto& [name, v] : o.locked) ro["locked"][name] = v;
 }
@@ -111,8 +111,8 @@ void writeStarterTask(Json& doc, const std::vector<Joint>& joints, const RobotMo
     for (size_t i = 0; i < joints.size(); ++i) seed[joints[i].name] = t.start(static_cast<int>(i));
     doc["redundancy"] = red;
     Json task = Json::object();
-    task["start"] = vecJson(toolPosition(model, t.start));
-    task["goal"] = vecJson(toolPosition(model, t.goal));
+    task["start"] = vec3Json(toolPosition(model, t.start));
+    task["goal"] = vec3Json(toolPosition(model, t.goal));
     task["duration"] = 2.0;
     task["points"] = 50;
     task["time_law"] = "cubic";
@@ -207,14 +207,9 @@ SceneDocument sceneFromUrdf(const std::string& urdfPath, const UrdfImportOptions
         doc["robot"] = Json::object();
     }
     fillRobotSection(doc["robot"], urdfPath, options);
-    SceneDocument sd = expandRobot(doc, "");
+    UrdfRobot robot; // the robot the expansion read
+    SceneDocument sd = scene::expandRobotSection(doc, "", &robot);
     if (!templateDoc) {
-        UrdfRobot robot; // the robot the expansion read
-        try {
-            robot = importUrdfFile(urdfPath, options);
-        } catch (const UrdfError& e) {
-            throw ScenarioError("/robot/urdf", e.what());
-        }
         const auto slash = urdfPath.rfind('/');
         sd.doc["name"] = robot.name + " (imported from " + urdfPath.substr(slash + 1) + ")";
         sd.doc["description"] =

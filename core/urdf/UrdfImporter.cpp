@@ -4,6 +4,7 @@
 
 #include "urdf/UrdfImporter.h"
 
+#include "io/InputFile.h"
 #include "model/Scenario.h"
 #include "support/Format.h"
 
@@ -16,11 +17,8 @@
 #include <algorithm>
 #include <cctype>
 #include <cmath>
-#include <fstream>
 #include <mutex>
 #include <set>
-#include <sstream>
-#include <sys/stat.h>
 
 namespace maxload {
 
@@ -682,18 +680,23 @@ std::string readUrdfText(const std::string& path) {
     if (dot != std::string::npos && path.substr(dot) == ".xacro")
         throw UrdfError(path + ": a xacro file; run xacro first (xacro " + path +
                         " > robot.urdf) and import the URDF it writes");
-    struct stat st {};
-    if (::stat(path.c_str(), &st) != 0) throw UrdfError(path + ": no such file");
-    if (!S_ISREG(st.st_mode)) throw UrdfError(path + ": not a regular file");
-    if (static_cast<size_t>(st.st_size) > kMaxUrdfBytes)
-        throw UrdfError(path + ": " + std::to_string(st.st_size) + " bytes; at most " +
-                        std::to_string(kMaxUrdfBytes) + " are read");
-    std::ifstream in(path, std::ios::binary);
-    if (!in) throw UrdfError(path + ": cannot be read");
-    std::ostringstream text;
-    text << in.rdbuf();
-    if (in.bad()) throw UrdfError(path + ": cannot be read");
-    return text.str();
+    using P = BoundedRead::Problem;
+    BoundedRead r = readBoundedFile(path, kMaxUrdfBytes);
+    switch (r.problem) {
+    case P::None:
+        break;
+    case P::Missing:
+        throw UrdfError(path + ": no such file");
+    case P::Directory:
+    case P::NotRegular:
+        throw UrdfError(path + ": not a regular file");
+    case P::TooLarge:
+        throw UrdfError(path + ": larger than " + std::to_string(kMaxUrdfBytes >> 20) +
+                        " MiB, which is as much as is read");
+    case P::Unreadable:
+        throw UrdfError(path + ": cannot be read");
+    }
+    return std::move(r.text);
 }
 } // namespace
 
