@@ -1,4 +1,4 @@
-# The engine: plain C++20 with Eigen, lp_solve, Clp, Bullet, urdfdom and nlohmann-json. No Qt
+# The engine: plain C++20 with Eigen, lp_solve, Clp, Bullet, urdfdom, assimp and nlohmann-json. No Qt
 # here, so the CLI, the app and the tests all link the same pure library.
 add_library(maxload_core STATIC
     model/RobotModel.cpp
@@ -17,6 +17,7 @@ add_library(maxload_core STATIC
     scene/UrdfScene.cpp
     scene/BaseConversion.cpp
     urdf/UrdfImporter.cpp
+    urdf/MeshFile.cpp
     kinematics/Kinematics.cpp
     dynamics/Dynamics.cpp
     dynamics/ConstrainedDynamics.cpp
@@ -30,6 +31,7 @@ add_library(maxload_core STATIC
     lp/LpPolicy.cpp
     sweep/ParameterSweep.cpp
     geometry/CollisionWorld.cpp
+    geometry/ConvexHull.cpp
     geometry/Clearance.cpp
     lp/LinearizedProblem.cpp
     transcription/Transcription.cpp
@@ -55,5 +57,5 @@ add_library(maxload_core STATIC
 target_include_directories(maxload_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(maxload_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json Threads::Threads
                                    PRIVATE LpSolve::LpSolve Clp::Clp Bullet::CollisionDouble
-                                           urdfdom::urdfdom_model)
+                                           urdfdom::urdfdom_model assimp::assimp)
 set_target_properties(maxload_core PROPERTIES POSITION_INDEPENDENT_CODE ON)

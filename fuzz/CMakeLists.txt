@@ -13,6 +13,9 @@ endif()
 find_package(Eigen3 REQUIRED NO_MODULE)
 find_package(nlohmann_json REQUIRED)
 find_package(urdfdom REQUIRED)
+find_package(assimp REQUIRED)
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/../cmake)
+find_package(BulletDouble REQUIRED) # the hulls of a URDF's meshes, their overlaps at zero
 
 set(SANITIZERS address,undefined)
 set(CORE ${CMAKE_CURRENT_SOURCE_DIR}/../core)
@@ -32,12 +35,16 @@ add_library(fuzz_scene_core STATIC
     ${CORE}/scene/ReadStability.cpp
     ${CORE}/scene/ReadRobot.cpp
     ${CORE}/urdf/UrdfImporter.cpp
+    ${CORE}/urdf/MeshFile.cpp
+    ${CORE}/geometry/ConvexHull.cpp
+    ${CORE}/geometry/CollisionWorld.cpp
     ${CORE}/io/InputFile.cpp
     ${CORE}/support/Format.cpp
 )
 target_include_directories(fuzz_scene_core PUBLIC ${CORE})
 target_link_libraries(fuzz_scene_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
-                                             urdfdom::urdfdom_model)
+                                             urdfdom::urdfdom_model assimp::assimp
+                                             Bullet::CollisionDouble)
 target_compile_options(fuzz_scene_core PUBLIC -g -O1 -fno-omit-frame-pointer
                        -fsanitize=fuzzer-no-link,${SANITIZERS} -fno-sanitize-recover=all)
 target_link_options(fuzz_scene_core PUBLIC -fsanitize=fuzzer,${SANITIZERS})

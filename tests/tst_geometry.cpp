@@ -514,7 +514,7 @@ MAXLOAD_TEST(boxLinkAndTrack) {
     doc["geometry"]["track"] =
         Json::parse(R"({"position": [1.0, 0, -0.69], "half_extents": [1.2, 0.08, 0.02]})");
     const Scenario sc = scenarioFromJson(doc).scenario;
-    VERIFY(sc.geometry.links[0].box);
+    VERIFY(sc.geometry.links[0].shape == LinkGeometry::Shape::Box);
     RobotGeometry g(sc);
     COMPARE(pairNamed(g, "link x_b - track"), -1);
     const int columnTrack = pairNamed(g, "link theta0 - track");

@@ -8,6 +8,7 @@
 #include "TestSupport.h"
 
 #include "dynamics/Dynamics.h"
+#include "geometry/Clearance.h"
 #include "ilp/IlpSolver.h"
 #include "report/Export.h"
 #include "scene/SceneLoader.h"
@@ -661,7 +662,7 @@ MAXLOAD_TEST(collisionPrimitivesBecomeLinkBodies) {
                   "collision": true}})");
     const SceneDocument sd = expandRobot(doc, dir.path());
     const Json& links = sd.doc["geometry"]["links"];
-    COMPARE(links.size(), size_t(3));
+    COMPARE(links.size(), size_t(4));
     // the base link's box on the rail, placed by the mount
     COMPARE(links[0]["joint"].get<std::string>(), std::string("x_b"));
     COMPARE(links[0]["shape"].get<std::string>(), std::string("box"));
@@ -672,14 +673,21 @@ MAXLOAD_TEST(collisionPrimitivesBecomeLinkBodies) {
     VERIFY(std::fabs(links[1]["from"][0].get<double>() - 0.0) < 1e-15);
     VERIFY(std::fabs(links[1]["to"][0].get<double>() - 0.4) < 1e-15);
     COMPARE(links[1]["radius"].get<double>(), 0.05);
-    // the hand's sphere through the fixed joint, on j; its mesh left out
+    // the hand's sphere through the fixed joint, on j; its mesh, not there, the stand-in
+    // capsule of j's body from the joint to the tool point (tst_meshes)
     COMPARE(links[2]["joint"].get<std::string>(), std::string("j"));
     VERIFY(std::fabs(links[2]["from"][0].get<double>() - 0.4) < 1e-15 &&
            links[2]["from"] == links[2]["to"]);
-    bool noted = false;
-    for (const auto& w : sd.warnings)
-        noted = noted || contains(w.message, "1 box(es), 1 sphere(s) and 1 cylinder(s)");
-    VERIFY(noted);
+    COMPARE(links[3]["joint"].get<std::string>(), std::string("j"));
+    VERIFY(std::fabs(links[3]["to"][0].get<double>() - 0.4) < 1e-15);
+    bool noted = false, warned = false;
+    for (const auto& w : sd.warnings) {
+        noted = noted || contains(w.message, "1 box(es), 1 sphere(s), 1 cylinder(s) (as their "
+                                             "bounding capsules) and 0 mesh(es)");
+        warned = warned || contains(w.message, "<collision> mesh 'hand.stl' of link 'hand': not "
+                                               "found");
+    }
+    VERIFY(noted && warned);
 }
 
 // The crate scene from the URDF: scenes/puma_tracked.urdf's <collision> box and cylinders
@@ -693,7 +701,8 @@ MAXLOAD_TEST(crateSceneFromTheUrdfsCollisionShapes) {
     COMPARE(a.geometry.links.size(), b.geometry.links.size());
     for (size_t k = 0; k < a.geometry.links.size(); ++k) {
         const LinkGeometry &x = a.geometry.links[k], &y = b.geometry.links[k];
-        VERIFY2(x.joint == y.joint && x.box == y.box && x.radius == y.radius, argf("body %1", k));
+        VERIFY2(x.joint == y.joint && x.shape == y.shape && x.radius == y.radius,
+                argf("body %1", k));
         VERIFY2((x.from - y.from).norm() < 1e-15 && (x.to - y.to).norm() < 1e-15 &&
                     (x.center - y.center).norm() < 1e-15 &&
                     (x.halfExtents - y.halfExtents).norm() < 1e-15,
@@ -703,6 +712,42 @@ MAXLOAD_TEST(crateSceneFromTheUrdfsCollisionShapes) {
     VERIFY(ra.status == IlpStatus::Converged && rb.status == IlpStatus::Converged);
     VERIFY2(std::fabs(ra.loadMass - rb.loadMass) <= 1e-9 * rb.loadMass,
             argf("m_L %1 from the URDF, %2 from the scene", ra.loadMass, rb.loadMass));
+}
+
+// The UR5 of ../shared/robots with "collision": true: its seven <collision> meshes are not
+// beside it (the example-robot-data package is not there), so each link gets its stand-in
+// capsule (wrist_3's merged into wrist_2's: one for both), each mesh a warning naming its file;
+// the forearm's and wrist_2's capsules meet with every joint at 0 and are not checked against
+// each other. The task stays clear of every other pair, so m_L is the scene's without bodies.
+MAXLOAD_TEST(ur5WithoutItsMeshesGetsStandInCapsules) {
+    REQUIRE_SHARED_ROBOT("ur5_robot.urdf");
+    Json doc = readSceneFile(scene("ur5_rail.json"));
+    doc["robot"]["collision"] = true;
+    const SceneDocument sd = expandRobot(doc, MAXLOAD_SCENES_DIR);
+    int warned = 0;
+    for (const char* mesh :
+         {"base", "shoulder", "upperarm", "forearm", "wrist1", "wrist2", "wrist3"})
+        for (const auto& w : sd.warnings)
+            warned += contains(w.message, std::string("ur5/collision/") + mesh + ".stl' of link") &&
+                      contains(w.message, "not found");
+    COMPARE(warned, 7);
+    const Json& links = sd.doc["geometry"]["links"];
+    int capsules = 0;
+    for (const auto& l : links) capsules += l.contains("radius");
+    COMPARE(capsules, 6); // (and ee_link's box)
+    COMPARE(sd.doc["geometry"]["ignore_pairs"],
+            Json::parse(R"([["elbow_joint", "wrist_2_joint"]])"));
+    const Scenario withBodies = scenarioFromDocument(sd).scenario;
+    const Scenario plain = loadScenarioFile(scene("ur5_rail.json")).scenario;
+    const IlpResult a = IlpSolver(withBodies).solve(), b = IlpSolver(plain).solve();
+    COMPARE(a.status, IlpStatus::Converged);
+    const ClearanceReport c = clearanceAlong(withBodies, a.optimal);
+    VERIFY2(c.minimum >= 0 && c.fineMinimum >= 0,
+            argf("clearance %1 m at the nodes, %2 m between", c.minimum, c.fineMinimum));
+    VERIFY2(std::fabs(a.loadMass - b.loadMass) <= 1e-9 * b.loadMass,
+            argf("m_L %1 with the bodies, %2 without", a.loadMass, b.loadMass));
+    INFOF("m_L %.9g kg; smallest clearance %.4g m (%s)", a.loadMass, c.fineMinimum,
+          c.finePair.c_str());
 }
 
 MAXLOAD_TEST_MAIN("TstUrdf")

@@ -4,6 +4,7 @@
 
 #include "constraints/StabilityRows.h"
 #include "dynamics/ConstrainedDynamics.h"
+#include "geometry/ConvexHull.h"
 #include "kinematics/Kinematics.h"
 
 #include <QComboBox>
@@ -12,7 +13,10 @@
 #include <QPushButton>
 #include <QSlider>
 #include <QVBoxLayout>
+#include <Qt3DCore/QAttribute>
+#include <Qt3DCore/QBuffer>
 #include <Qt3DCore/QEntity>
+#include <Qt3DCore/QGeometry>
 #include <Qt3DCore/QTransform>
 #include <Qt3DExtras/QCuboidMesh>
 #include <Qt3DExtras/QCylinderMesh>
@@ -25,6 +29,7 @@
 #include <Qt3DExtras/Qt3DWindow>
 #include <Qt3DRender/QCamera>
 #include <Qt3DRender/QDirectionalLight>
+#include <Qt3DRender/QGeometryRenderer>
 #include <cmath>
 #include <numbers>
 
@@ -72,6 +77,44 @@ QQuaternion qq(const Eigen::Matrix3d& R) {
 /// A part of a collision body's drawing: a mesh at a fixed pose in the body's frame. Opaque
 /// parts get an opaque material: a blended one does not write depth, so whatever is drawn
 /// after it would paint over it.
+/// A convex hull's faces as a mesh: every triangle with its own three vertices and its face
+/// normal, so that the flat faces shade flat.
+Qt3DRender::QGeometryRenderer* hullMesh(const HullPoints& points) {
+    const HullFaces hull = convexHull(points);
+    QByteArray data;
+    data.resize(qsizetype(hull.triangles.size() * 3 * 6 * sizeof(float)));
+    auto* f = reinterpret_cast<float*>(data.data());
+    for (const auto& t : hull.triangles) {
+        const Vec3 &a = hull.vertices[size_t(t[0])], &b = hull.vertices[size_t(t[1])],
+                   &c = hull.vertices[size_t(t[2])];
+        const Vec3 n = (b - a).cross(c - a).normalized();
+        for (const Vec3* v : {&a, &b, &c})
+            for (double x : {v->x(), v->y(), v->z(), n.x(), n.y(), n.z()}) *f++ = float(x);
+    }
+    auto* geometry = new Qt3DCore::QGeometry;
+    auto* buffer = new Qt3DCore::QBuffer(geometry);
+    buffer->setData(data);
+    const auto count = uint(hull.triangles.size() * 3);
+    auto attribute = [&](const QString& name, uint offset) {
+        auto* a = new Qt3DCore::QAttribute(geometry);
+        a->setName(name);
+        a->setAttributeType(Qt3DCore::QAttribute::VertexAttribute);
+        a->setVertexBaseType(Qt3DCore::QAttribute::Float);
+        a->setVertexSize(3);
+        a->setBuffer(buffer);
+        a->setByteStride(6 * sizeof(float));
+        a->setByteOffset(offset);
+        a->setCount(count);
+        geometry->addAttribute(a);
+    };
+    attribute(Qt3DCore::QAttribute::defaultPositionAttributeName(), 0);
+    attribute(Qt3DCore::QAttribute::defaultNormalAttributeName(), 3 * sizeof(float));
+    auto* renderer = new Qt3DRender::QGeometryRenderer;
+    renderer->setGeometry(geometry);
+    renderer->setPrimitiveType(Qt3DRender::QGeometryRenderer::Triangles);
+    return renderer;
+}
+
 QObject* addPart(Qt3DCore::QEntity* body, Qt3DCore::QComponent* mesh, QColor color, float alpha,
                  const QVector3D& at = {}, const QQuaternion& turn = {}) {
     Qt3DCore::QTransform* tr = nullptr;
@@ -362,6 +405,9 @@ std::vector<QObject*> RobotView::addShape(Qt3DCore::QEntity* e, const ShapeSpec&
             }
         break;
     }
+    case ShapeKind::Hull:
+        mats.push_back(addPart(e, hullMesh(*sh.points), color, alpha));
+        break;
     }
     return mats;
 }

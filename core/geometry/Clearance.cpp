@@ -25,6 +25,20 @@ Eigen::Isometry3d pose(const Mat3& R, const Vec3& p) {
     T.translation() = p;
     return T;
 }
+
+/// A link body's shape in its own frame (a capsule of no length is a sphere).
+ShapeSpec linkShape(const LinkGeometry& l) {
+    switch (l.shape) {
+    case LinkGeometry::Shape::Box:
+        return ShapeSpec::box(l.halfExtents);
+    case LinkGeometry::Shape::Hull:
+        return ShapeSpec::hull(l.points);
+    case LinkGeometry::Shape::Capsule:
+        break;
+    }
+    const double half = 0.5 * (l.to - l.from).norm();
+    return half > 1e-12 ? ShapeSpec::capsule(l.radius, half) : ShapeSpec::sphere(l.radius);
+}
 } // namespace
 
 int RobotGeometry::addBody(const std::string& name, const ShapeSpec& shape, BodyKind kind,
@@ -51,14 +65,11 @@ RobotGeometry::RobotGeometry(const Scenario& sc) : sc_(sc) {
     for (size_t i = 0; i < G.links.size(); ++i) {
         const LinkGeometry& l = G.links[i];
         const std::string name = "link " + model.joint(l.joint).name;
-        const double half = 0.5 * (l.to - l.from).norm();
-        const ShapeSpec shape = l.box          ? ShapeSpec::box(l.halfExtents)
-                                : half > 1e-12 ? ShapeSpec::capsule(l.radius, half)
-                                               : ShapeSpec::sphere(l.radius);
-        links_.push_back({addSceneBody("/geometry/links/" + std::to_string(i), name, shape,
+        links_.push_back({addSceneBody("/geometry/links/" + std::to_string(i), name, linkShape(l),
                                        BodyKind::Link, l.joint),
                           l.joint,
-                          l.box ? pose(l.rotation, l.center) : segmentFrame(l.from, l.to)});
+                          l.shape == LinkGeometry::Shape::Capsule ? segmentFrame(l.from, l.to)
+                                                                  : pose(l.rotation, l.center)});
     }
     if (G.hasLoad())
         load_ = addSceneBody("/geometry/load", "load", ShapeSpec::sphere(G.loadRadiusAt(loadMass_)),
@@ -90,7 +101,8 @@ RobotGeometry::RobotGeometry(const Scenario& sc) : sc_(sc) {
             const int ja = links_[a].joint, jb = links_[b].joint;
             const bool adjacent =
                 ja == jb || model.joint(ja).parent == jb || model.joint(jb).parent == ja;
-            if (!adjacent) pairs_.emplace_back(links_[a].body, links_[b].body);
+            if (!adjacent && !G.ignored(ja, jb))
+                pairs_.emplace_back(links_[a].body, links_[b].body);
         }
     if (load_ >= 0)
         for (const auto& l : links_)

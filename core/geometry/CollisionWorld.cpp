@@ -6,6 +6,7 @@
 #include <BulletCollision/NarrowPhaseCollision/btGjkPairDetector.h>
 #include <BulletCollision/NarrowPhaseCollision/btPointCollector.h>
 #include <BulletCollision/NarrowPhaseCollision/btVoronoiSimplexSolver.h>
+#include <algorithm>
 #include <btBulletCollisionCommon.h>
 #include <cmath>
 #include <stdexcept>
@@ -63,8 +64,40 @@ std::unique_ptr<btConvexShape> makeShape(const ShapeSpec& s) {
         c->setMargin(0.0);
         return c;
     }
+    case ShapeKind::Hull: {
+        if (!s.points || s.points->size() < 4)
+            throw std::invalid_argument("a convex hull needs at least 4 points");
+        auto h = std::make_unique<btConvexHullShape>();
+        for (const auto& p : *s.points) {
+            if (!p.allFinite()) throw std::invalid_argument("a hull point is not finite");
+            h->addPoint(btVector3(p.x(), p.y(), p.z()), false);
+        }
+        h->recalcLocalAabb();
+        h->setMargin(0.0); // its corners as sharp as a box's (see the header)
+        return h;
+    }
     }
     throw std::invalid_argument("unknown shape kind");
+}
+
+/// The radius of the smallest sphere about the shape's origin that holds it.
+double boundingRadius(const ShapeSpec& s) {
+    switch (s.kind) {
+    case ShapeKind::Sphere:
+        return s.radius;
+    case ShapeKind::Box:
+        return s.halfExtents.norm();
+    case ShapeKind::Capsule:
+        return s.halfLength + s.radius;
+    case ShapeKind::Cylinder:
+        return std::hypot(s.halfLength, s.radius);
+    case ShapeKind::Hull: {
+        double r = 0.0;
+        for (const auto& p : *s.points) r = std::max(r, p.norm());
+        return r;
+    }
+    }
+    return kInf;
 }
 } // namespace
 
@@ -85,6 +118,7 @@ struct CollisionWorld::Impl {
     struct Body {
         std::string name;
         ShapeSpec spec;
+        double bound = 0.0; ///< boundingRadius(spec), m
         std::unique_ptr<btConvexShape> shape;
         std::unique_ptr<btCollisionObject> object;
     };
@@ -109,6 +143,7 @@ int CollisionWorld::addBody(const std::string& name, const ShapeSpec& shape,
     b.name = name;
     b.spec = shape;
     b.shape = makeShape(shape);
+    b.bound = boundingRadius(shape);
     b.object = std::make_unique<btCollisionObject>();
     b.object->setCollisionShape(b.shape.get());
     b.object->setWorldTransform(toBullet(pose));
@@ -124,6 +159,7 @@ void CollisionWorld::setShape(int body, const ShapeSpec& shape) {
     b.object->setCollisionShape(made.get());
     b.shape = std::move(made);
     b.spec = shape;
+    b.bound = boundingRadius(shape);
 }
 
 void CollisionWorld::setPose(int body, const Eigen::Isometry3d& pose) {
@@ -146,29 +182,12 @@ const ShapeSpec& CollisionWorld::shape(int body) const {
     return d_->at(body).spec;
 }
 
-namespace {
-/// The radius of the smallest sphere about the shape's origin that holds it.
-double boundingRadius(const ShapeSpec& s) {
-    switch (s.kind) {
-    case ShapeKind::Sphere:
-        return s.radius;
-    case ShapeKind::Box:
-        return s.halfExtents.norm();
-    case ShapeKind::Capsule:
-        return s.halfLength + s.radius;
-    case ShapeKind::Cylinder:
-        return std::hypot(s.halfLength, s.radius);
-    }
-    return kInf;
-}
-} // namespace
-
 double CollisionWorld::distanceLowerBound(int a, int b) const {
     const Impl::Body& A = d_->at(a);
     const Impl::Body& B = d_->at(b);
     const btVector3 between =
         A.object->getWorldTransform().getOrigin() - B.object->getWorldTransform().getOrigin();
-    return between.length() - boundingRadius(A.spec) - boundingRadius(B.spec);
+    return between.length() - A.bound - B.bound;
 }
 
 ClosestPoints CollisionWorld::closest(int a, int b) const {

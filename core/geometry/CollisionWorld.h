@@ -3,8 +3,8 @@
 // btCollisionWorld (double precision), and the closest points between any two of them.
 //
 // Distances come from Bullet's GJK (separated shapes) and EPA (penetrating shapes: negative
-// distance, the penetration depth). Boxes and cylinders get a zero collision margin, so their
-// corners and rims are sharp: Bullet's default margin (0.04 m) would round them off and make
+// distance, the penetration depth). Boxes, cylinders and hulls get a zero collision margin, so
+// their corners and rims are sharp: Bullet's default margin (0.04 m) would round them off and make
 // distances near a corner wrong by up to 0.04 m. Spheres and capsules are exact by nature
 // (Bullet models them as a point or segment plus a radius). Units: m.
 

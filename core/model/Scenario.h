@@ -113,15 +113,26 @@ struct SolverSettings {
     int threads = 0;
 };
 
+/// A hull body's points: at least 4, at most kMaxHullPoints (a hull of a mesh keeps its
+/// corners only: a few hundred), spread at least kMinHullThickness m across their flattest
+/// direction (a volume).
+constexpr size_t kMinHullPoints = 4, kMaxHullPoints = 10000;
+constexpr double kMinHullThickness = 1e-6;
+
 /// A link's collision body, in its joint frame: a capsule (the segment from..to with a radius,
-/// m), or a box (half extents about a centre, with a rotation).
+/// m), a box (half extents about a centre, with a rotation), or the convex hull of points (a
+/// mesh's, in the mesh's frame, placed at center with rotation).
 struct LinkGeometry {
+    enum class Shape { Capsule, Box, Hull };
     int joint = -1;
+    Shape shape = Shape::Capsule;
     double radius = 0.0;
     Vec3 from = Vec3::Zero(), to = Vec3::Zero();
-    bool box = false;
-    Vec3 halfExtents = Vec3::Zero(), center = Vec3::Zero();
+    Vec3 halfExtents = Vec3::Zero();
+    Vec3 center = Vec3::Zero(); ///< a box's centre; a hull's frame origin
     Mat3 rotation = Mat3::Identity();
+    std::shared_ptr<const HullPoints> points; ///< hull
+    std::string source;                       ///< hull: the mesh file it came from, as given
 };
 
 /// An obstacle in the world: a shape with a pose.
@@ -142,6 +153,15 @@ struct SceneGeometry {
     bool hasFloor = false;
     double floorHeight = 0.0; ///< z of the floor's top, m
     std::vector<LinkGeometry> links;
+    /// Pairs of joints whose link bodies are not checked against each other (joint indices,
+    /// the smaller first): bodies that overlap by construction, as an SRDF's
+    /// <disable_collisions> says of a robot's links.
+    std::vector<std::pair<int, int>> ignoredPairs;
+    bool ignored(int jointA, int jointB) const {
+        const auto p = std::minmax(jointA, jointB);
+        return std::find(ignoredPairs.begin(), ignoredPairs.end(), std::pair(p.first, p.second)) !=
+               ignoredPairs.end();
+    }
     double loadRadius = 0.0; ///< m; 0: the load has no body (unless loadDensity > 0)
     /// kg/m^3; > 0: the load sphere's radius follows m_L, r = (3 m_L / (4 pi rho))^(1/3)
     double loadDensity = 0.0;

@@ -7,6 +7,7 @@
 #include "dynamics/GroundReaction.h"
 #include "support/Format.h"
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 
@@ -49,12 +50,30 @@ void reparent(Json& joints, const std::string& from, const std::string& to) {
         if (j.is_object() && j.contains("parent") && j["parent"] == from) j["parent"] = to;
 }
 
+/// /geometry/ignore_pairs naming `from` name `to`; those naming a joint in `gone`, or that
+/// become one joint twice, are removed.
+void moveIgnoredPairs(Json& geometry, const std::string& from, const std::string& to,
+                      const std::set<std::string>& gone) {
+    if (!geometry.contains("ignore_pairs") || !geometry["ignore_pairs"].is_array()) return;
+    Json kept = Json::array();
+    for (Json pair : geometry["ignore_pairs"]) {
+        if (!pair.is_array() || pair.size() != 2) continue; // (the reader says why)
+        for (auto& name : pair)
+            if (name == from) name = to;
+        const bool lost = std::any_of(pair.begin(), pair.end(), [&](const Json& n) {
+            return n.is_string() && gone.count(n.get<std::string>());
+        });
+        if (!lost && pair[0] != pair[1]) kept.push_back(pair);
+    }
+    geometry["ignore_pairs"] = kept;
+}
+
 /// /geometry/links on joint `from` are carried by `to`; those on a joint in `gone` are removed.
 void moveLinkGeometry(Json& doc, const std::string& from, const std::string& to,
                       const std::set<std::string>& gone, std::vector<std::string>& notes) {
-    if (!doc.contains("geometry") || !doc["geometry"].is_object() ||
-        !doc["geometry"].contains("links") || !doc["geometry"]["links"].is_array())
-        return;
+    if (!doc.contains("geometry") || !doc["geometry"].is_object()) return;
+    moveIgnoredPairs(doc["geometry"], from, to, gone);
+    if (!doc["geometry"].contains("links") || !doc["geometry"]["links"].is_array()) return;
     Json kept = Json::array();
     for (auto& l : doc["geometry"]["links"]) {
         const std::string j = l.is_object() ? l.value("joint", std::string()) : std::string();

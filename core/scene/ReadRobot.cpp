@@ -2,9 +2,18 @@
 // world or on a joint of the scene's own (a rail's slide, a wheeled base's heading), expanded
 // into the "joints" and "tool" sections the rest of the loader reads. docs/urdf.md.
 
+#include "geometry/CollisionWorld.h"
 #include "scene/SceneLoader.h"
 #include "scene/SceneSections.h"
+#include "urdf/MeshFile.h"
 #include "urdf/UrdfImporter.h"
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <set>
 
 namespace maxload {
 
@@ -54,7 +63,7 @@ struct RobotSection {
     std::string urdf;
     UrdfImportOptions options;
     std::string parent;     ///< the scene joint the base link rides on ("": the world)
-    bool collision = false; ///< the URDF's <collision> primitives as the scene's link bodies
+    bool collision = false; ///< the URDF's <collision> shapes as the scene's link bodies
     Vec3 origin = Vec3::Zero();
     Mat3 rotation = Mat3::Identity();
 };
@@ -102,50 +111,243 @@ std::string resolved(const std::string& path, const std::string& directory) {
     return directory.back() == '/' ? directory + path : directory + "/" + path;
 }
 
-/// The URDF's <collision> boxes, spheres and cylinders as /geometry/links bodies on their
-/// joints (docs/scene-format.md): a box as a box, a sphere as a capsule of no length, a cylinder
-/// as its bounding capsule (the caps reach r past its ends). The base link's shapes ride on the
-/// scene joint it is mounted on, placed by the mount; fixed to the world they are left out, as
-/// are meshes and shapes of no size. Returns what was done, for the notes.
-std::string addCollisionBodies(Json& doc, const UrdfRobot& robot, const std::string& mount,
-                               const Vec3& origin, const Mat3& rotation) {
+/// A link body as the clearance will pose it: its shape in the frame `pose` of joint `joint`.
+struct PlacedBody {
+    std::string joint;
+    ShapeSpec shape;
+    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+};
+Eigen::Isometry3d isometry(const Mat3& R, const Vec3& p) {
+    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+    T.linear() = R, T.translation() = p;
+    return T;
+}
+/// A capsule body along from..to (a sphere where they meet), as the scene reads it.
+PlacedBody capsuleBody(const std::string& joint, double radius, const Vec3& from, const Vec3& to) {
+    const Vec3 d = to - from;
+    const Mat3 R =
+        d.norm() > 1e-12
+            ? Mat3(Eigen::Quaterniond::FromTwoVectors(Vec3::UnitZ(), d).toRotationMatrix())
+            : Mat3::Identity();
+    return {joint,
+            d.norm() > 1e-12 ? ShapeSpec::capsule(radius, 0.5 * d.norm())
+                             : ShapeSpec::sphere(radius),
+            isometry(R, 0.5 * (from + to))};
+}
+
+/// What addCollisionBodies made of the URDF's <collision> shapes, for the notes.
+struct CollisionSummary {
+    int boxes = 0, spheres = 0, cylinders = 0, hulls = 0, standIns = 0, left = 0;
+    std::vector<std::string> warnings; ///< one per mesh not read
+    std::vector<PlacedBody> bodies;    ///< the bodies added, as /geometry/links has them
+    std::string text() const {
+        return std::to_string(boxes) + " box(es), " + std::to_string(spheres) + " sphere(s), " +
+               std::to_string(cylinders) + " cylinder(s) (as their bounding capsules) and " +
+               std::to_string(hulls) + " mesh(es) (as their convex hulls) of <collision> as " +
+               "link bodies" +
+               (standIns ? ", " + std::to_string(standIns) +
+                               " stand-in capsule(s) for meshes "
+                               "not read"
+                         : std::string()) +
+               (left ? "; " + std::to_string(left) +
+                           " left out (shapes of no size, or on a base fixed to the world)"
+                     : std::string());
+    }
+};
+
+/// Where a link group's bodies are: the scene joint and, for the base link's group (placed by
+/// the mount), the mount's pose.
+struct BodyPlace {
+    std::string joint;
+    Vec3 origin = Vec3::Zero();
+    Mat3 rotation = Mat3::Identity();
+    Vec3 point(const Vec3& p) const { return rotation * p + origin; }
+    Mat3 axes(const Mat3& R) const { return rotation * R; }
+};
+
+/// The capsule that stands for a link group's mesh where the mesh cannot be read: along the
+/// link, from its joint's origin to the farthest of what it carries (its child joints'
+/// origins, the tool point; else its centre of mass), as thick as a solid cylinder of the
+/// link's mass with its smallest principal moment of inertia, I = m r^2 / 2 (5 cm for a link
+/// without mass), but no thicker than half its length, nor thinner than 1 cm: a URDF's
+/// inertias are often a generator's rough cylinders, and a capsule wider than its link would
+/// meet the links two joints away. In the group's frame, m.
+struct StandIn {
+    Vec3 from = Vec3::Zero(), to = Vec3::Zero();
+    double radius = 0.05;
+};
+StandIn standInCapsule(const UrdfRobot& robot, int group) {
+    StandIn c;
+    const RigidBody& body = group < 0 ? robot.baseBody : robot.joints[size_t(group)].body;
+    double reach = -1.0;
+    auto consider = [&](const Vec3& p) {
+        if (p.norm() > reach) reach = p.norm(), c.to = p;
+    };
+    for (const Joint& J : robot.joints)
+        if (J.parent == group) consider(J.origin);
+    if (group >= 0 && group == robot.toolJoint) consider(robot.toolPoint);
+    if (reach < 0) consider(body.com);
+    if (body.mass > 0) {
+        const double smallest = Eigen::SelfAdjointEigenSolver<Mat3>(body.inertia).eigenvalues()(0);
+        c.radius = std::sqrt(std::max(0.0, 2.0 * smallest / body.mass));
+    }
+    c.radius = std::max(0.01, std::min(c.radius, 0.5 * (c.to - c.from).norm()));
+    return c;
+}
+
+/// A <collision> mesh as a hull body, read where the file is found; else (missing or not
+/// readable) the link's stand-in capsule, once per link group, with a warning naming the file.
+void addMeshBody(Json& links, const UrdfShape& sh, const UrdfRobot& robot, const BodyPlace& at,
+                 const std::string& urdfDirectory, std::set<int>& standIns,
+                 CollisionSummary& summary) {
+    const MeshLocation where = findMeshFile(sh.mesh, urdfDirectory);
+    std::string why;
+    if (where.path.empty()) {
+        why = "not found (looked in " + std::to_string(where.tried.size()) + " place(s)" +
+              (where.tried.empty() ? std::string() : ", the first " + where.tried.front()) + ")";
+    } else {
+        try {
+            const HullPoints hull = meshHull(where.path, sh.meshScale);
+            Json points = Json::array();
+            for (const auto& v : hull) points.push_back(vec3Json(v));
+            links.push_back(Json{{"joint", at.joint},
+                                 {"shape", "hull"},
+                                 {"source", sh.mesh},
+                                 {"center", vec3Json(at.point(sh.position))},
+                                 {"rotation", mat3Json(at.axes(sh.rotation))},
+                                 {"points", points}});
+            summary.bodies.push_back({at.joint, ShapeSpec::hull(std::make_shared<HullPoints>(hull)),
+                                      isometry(at.axes(sh.rotation), at.point(sh.position))});
+            ++summary.hulls;
+            return;
+        } catch (const MeshError& e) {
+            why = e.what();
+        }
+    }
+    std::string instead = "its link's stand-in capsule is there already";
+    if (standIns.insert(sh.joint).second) {
+        const StandIn c = standInCapsule(robot, sh.joint);
+        links.push_back(Json{{"joint", at.joint},
+                             {"radius", c.radius},
+                             {"from", vec3Json(at.point(c.from))},
+                             {"to", vec3Json(at.point(c.to))}});
+        summary.bodies.push_back(capsuleBody(at.joint, c.radius, at.point(c.from), at.point(c.to)));
+        instead = "a capsule along the link stands for it (radius " + numberText(c.radius, 3) +
+                  " m, from the link's inertia and length)";
+        ++summary.standIns;
+    }
+    summary.warnings.push_back("<collision> mesh '" + sh.mesh + "' of link '" + sh.link +
+                               "': " + why + "; " + instead);
+}
+
+/// The URDF's <collision> shapes as /geometry/links bodies on their joints
+/// (docs/scene-format.md): a box as a box, a sphere as a capsule of no length, a cylinder as
+/// its bounding capsule (the caps reach r past its ends), a mesh as its convex hull (or a
+/// stand-in capsule, addMeshBody). The base link's shapes ride on the scene joint it is
+/// mounted on, placed by the mount; fixed to the world they are left out, as are shapes of no
+/// size.
+CollisionSummary addCollisionBodies(Json& doc, const UrdfRobot& robot, const std::string& mount,
+                                    const Vec3& origin, const Mat3& rotation,
+                                    const std::string& urdfDirectory) {
     if (!doc.contains("geometry") || !doc["geometry"].is_object()) doc["geometry"] = Json::object();
     Json& links = doc["geometry"]["links"];
     if (!links.is_array()) links = Json::array();
-    int boxes = 0, spheres = 0, cylinders = 0, left = 0;
+    CollisionSummary n;
+    std::set<int> standIns;
     for (const UrdfShape& sh : robot.shapes) {
         if (sh.joint < 0 && mount.empty()) {
-            ++left;
+            ++n.left;
             continue;
         }
-        const std::string joint = sh.joint < 0 ? mount : robot.joints[size_t(sh.joint)].name;
-        const Vec3 p = sh.joint < 0 ? Vec3(rotation * sh.position + origin) : sh.position;
-        const Mat3 R = sh.joint < 0 ? Mat3(rotation * sh.rotation) : sh.rotation;
+        const BodyPlace at = sh.joint < 0 ? BodyPlace{mount, origin, rotation}
+                                          : BodyPlace{robot.joints[size_t(sh.joint)].name};
+        const Vec3 p = at.point(sh.position);
+        const Mat3 R = at.axes(sh.rotation);
         Json b = Json::object();
-        b["joint"] = joint;
-        if (sh.kind == UrdfShape::Kind::Box && (sh.halfExtents.array() > 0).all()) {
+        b["joint"] = at.joint;
+        if (sh.kind == UrdfShape::Kind::Mesh) {
+            addMeshBody(links, sh, robot, at, urdfDirectory, standIns, n);
+            continue;
+        } else if (sh.kind == UrdfShape::Kind::Box && (sh.halfExtents.array() > 0).all()) {
             b["shape"] = "box", b["half_extents"] = vec3Json(sh.halfExtents);
-            b["center"] = vec3Json(p), b["rotation"] = mat3Json(R), ++boxes;
+            b["center"] = vec3Json(p), b["rotation"] = mat3Json(R), ++n.boxes;
+            n.bodies.push_back({at.joint, ShapeSpec::box(sh.halfExtents), isometry(R, p)});
         } else if (sh.kind == UrdfShape::Kind::Sphere && sh.radius > 0) {
-            b["radius"] = sh.radius, b["from"] = vec3Json(p), b["to"] = vec3Json(p), ++spheres;
+            b["radius"] = sh.radius, b["from"] = vec3Json(p), b["to"] = vec3Json(p), ++n.spheres;
+            n.bodies.push_back(capsuleBody(at.joint, sh.radius, p, p));
         } else if (sh.kind == UrdfShape::Kind::Cylinder && sh.radius > 0 && sh.length >= 0) {
             const Vec3 half = 0.5 * sh.length * R.col(2);
             b["radius"] = sh.radius, b["from"] = vec3Json(p - half), b["to"] = vec3Json(p + half);
-            ++cylinders;
+            n.bodies.push_back(capsuleBody(at.joint, sh.radius, p - half, p + half));
+            ++n.cylinders;
         } else {
-            ++left;
+            ++n.left;
             continue;
         }
         links.push_back(b);
     }
-    return std::to_string(boxes) + " box(es), " + std::to_string(spheres) + " sphere(s) and " +
-           std::to_string(cylinders) +
-           " cylinder(s) (as their bounding capsules) of <collision> "
-           "as link bodies" +
-           (left ? "; " + std::to_string(left) +
-                       " left out (meshes, shapes of no size, or on a base "
-                       "fixed to the world)"
-                 : std::string());
+    return n;
+}
+
+/// The joint frames with every joint at 0 (the pose the URDF draws), in the world: each the
+/// parent's turned by the joint's rotation and moved by its origin (kinematics/FramePass.h).
+std::vector<Eigen::Isometry3d> zeroPoseFrames(const std::vector<Joint>& joints) {
+    std::vector<Eigen::Isometry3d> T(joints.size(), Eigen::Isometry3d::Identity());
+    for (size_t i = 0; i < joints.size(); ++i) {
+        const Joint& J = joints[i];
+        const Eigen::Isometry3d parent = J.parent >= 0 && size_t(J.parent) < i
+                                             ? T[size_t(J.parent)]
+                                             : Eigen::Isometry3d::Identity();
+        T[i] = parent * isometry(J.rotation, J.origin);
+    }
+    return T;
+}
+
+/// The pairs of the bodies added that overlap with every joint at 0, or come closer there than
+/// the scene's clearance, become /geometry/ignore_pairs: bodies that meet by construction
+/// (MoveIt's setup assistant disables the pairs "in collision by default" the same way); a pair
+/// that is parent and child, or already listed, is not checked anyway. Returns the notes.
+std::vector<std::string> ignoreOverlapsAtZero(Json& doc, const std::vector<PlacedBody>& bodies,
+                                              const std::vector<Joint>& joints) {
+    std::vector<std::string> notes;
+    Json& geometry = doc["geometry"];
+    const double clearance = geometry.contains("clearance") && geometry["clearance"].is_number()
+                                 ? std::max(0.0, geometry["clearance"].get<double>())
+                                 : 0.0;
+    auto index = [&](const std::string& name) { return jointIndex(joints, name); };
+    const std::vector<Eigen::Isometry3d> T = zeroPoseFrames(joints);
+    CollisionWorld world;
+    std::vector<int> id, joint;
+    for (const PlacedBody& b : bodies) {
+        const int j = index(b.joint);
+        if (j < 0) continue;
+        id.push_back(world.addBody(b.joint, b.shape, T[size_t(j)] * b.pose));
+        joint.push_back(j);
+    }
+    std::set<std::pair<std::string, std::string>> listed;
+    if (geometry.contains("ignore_pairs") && geometry["ignore_pairs"].is_array())
+        for (const Json& p : geometry["ignore_pairs"])
+            if (p.is_array() && p.size() == 2 && p[0].is_string() && p[1].is_string())
+                listed.insert(std::minmax(p[0].get<std::string>(), p[1].get<std::string>()));
+    for (size_t a = 0; a < id.size(); ++a)
+        for (size_t b = a + 1; b < id.size(); ++b) {
+            const int ja = joint[a], jb = joint[b];
+            if (ja == jb || joints[size_t(ja)].parent == jb || joints[size_t(jb)].parent == ja)
+                continue;
+            const auto names = std::minmax(joints[size_t(ja)].name, joints[size_t(jb)].name);
+            if (listed.count(names)) continue;
+            const ClosestPoints c = world.closest(id[a], id[b]);
+            if (!c.valid || c.distance >= clearance) continue;
+            listed.insert(names);
+            geometry["ignore_pairs"].push_back(Json::array({names.first, names.second}));
+            notes.push_back("the link bodies on '" + names.first + "' and '" + names.second + "' " +
+                            // (no depth: EPA's, deep inside two boxes, can be off by half)
+                            (c.distance < 0 ? std::string("overlap")
+                                            : "are " + numberText(c.distance, 3) + " m apart") +
+                            " with every joint at 0: not checked against each other "
+                            "(geometry.ignore_pairs)");
+        }
+    return notes;
 }
 
 /// The base link's own mass joins the body of the scene joint it rides on (both in that
@@ -229,9 +431,20 @@ SceneDocument scene::expandRobotSection(const Json& doc, const std::string& dire
     }
     out.doc = doc;
     out.doc.erase("robot");
-    if (s.collision)
-        robot.notes.push_back(
-            addCollisionBodies(out.doc, robot, parent < 0 ? "" : s.parent, s.origin, s.rotation));
+    if (s.collision) {
+        const std::string urdfPath = resolved(s.urdf, directory);
+        const CollisionSummary c =
+            addCollisionBodies(out.doc, robot, parent < 0 ? "" : s.parent, s.origin, s.rotation,
+                               std::filesystem::path(urdfPath).parent_path().string());
+        robot.notes.push_back(c.text());
+        for (const auto& w : c.warnings) robot.notes.push_back(w);
+        Reader all; // the expanded joints, as the loader will read them
+        out.doc["joints"] = joints;
+        const std::vector<Joint> expanded = readJoints(all, out.doc);
+        if (all.errors.empty())
+            for (const auto& note : ignoreOverlapsAtZero(out.doc, c.bodies, expanded))
+                robot.notes.push_back(note);
+    }
     out.doc["joints"] = joints;
     out.doc["tool"] = Json{{"joint", robot.joints[static_cast<size_t>(robot.toolJoint)].name},
                            {"point", vec3Json(robot.toolPoint)}};

@@ -643,13 +643,12 @@ private:
                                  " joint(s) give <dynamics> damping or friction, which the "
                                  "model does not have: ignored");
         int meshes = 0;
-        std::string first;
-        for (const auto& sh : out_.shapes)
-            if (sh.kind == UrdfShape::Kind::Mesh && meshes++ == 0) first = sh.mesh.substr(0, 80);
-        if (meshes)
-            out_.notes.push_back(std::to_string(meshes) + " <collision> mesh(es) (" + first +
-                                 (meshes > 1 ? ", ..." : "") +
-                                 "): not loaded; the links' geometry is left out");
+        for (const auto& sh : out_.shapes) meshes += sh.kind == UrdfShape::Kind::Mesh;
+        if (!out_.shapes.empty())
+            out_.notes.push_back(std::to_string(out_.shapes.size()) + " <collision> shape(s), " +
+                                 std::to_string(meshes) +
+                                 " of them mesh(es): the scene's link bodies with "
+                                 "robot.collision true (docs/urdf.md)");
         (void)base;
     }
 
