@@ -22,7 +22,7 @@ int importUrdfCommand(const ImportArgs& args) {
     try {
         std::optional<Json> templateDoc;
         if (!args.scene.empty()) templateDoc = readSceneFile(args.scene);
-        sd = sceneFromUrdf(args.urdf, o, templateDoc ? &*templateDoc : nullptr);
+        sd = sceneFromUrdf(args.urdf, o, templateDoc ? &*templateDoc : nullptr, args.collision);
     } catch (const ScenarioError& e) {
         std::cerr << "maxload-cli: " << args.urdf << ": cannot be imported\n";
         for (const auto& is : e.issues()) std::cerr << "  error: " << is.text() << "\n";

@@ -57,7 +57,7 @@ Usage:
   maxload-cli bench SCENE --profile [--points 50,800]
   maxload-cli import-urdf FILE.urdf -o SCENE.json [--scene TEMPLATE.json] [--tool-link LINK]
                     [--base-link LINK] [--tool-point X,Y,Z] [--lock JOINT=VALUE ...]
-                    [--motor JOINT=K1,K2 ...]
+                    [--motor JOINT=K1,K2 ...] [--collision]
   maxload-cli solve|sweep|bench|import-urdf --help    (that command's own options)
   maxload-cli --help | --version
 

@@ -402,7 +402,7 @@ bool parseBench(int argc, const char* const* argv, BenchArgs& a) {
 const char* const kImportHelp =
     R"(Usage: maxload-cli import-urdf FILE.urdf -o SCENE.json [--scene TEMPLATE.json]
                                [--base-link LINK] [--tool-link LINK] [--tool-point X,Y,Z]
-                               [--lock JOINT=VALUE ...] [--motor JOINT=K1,K2 ...]
+                               [--lock JOINT=VALUE ...] [--motor JOINT=K1,K2 ...] [--collision]
 
 Writes the robot of a URDF as a scene file for editing (docs/urdf.md): its revolute, continuous
 and prismatic joints in the file's order, fixed joints merged, each motor's K1 = <limit effort>
@@ -422,6 +422,9 @@ Options:
                         repeated
   --motor JOINT=K1,K2   a joint's motor, over the URDF's <limit> (N·m or N, N·m·s/rad or
                         N·s/m); may be repeated
+  --collision           the URDF's <collision> shapes as the scene's link bodies: boxes,
+                        spheres, cylinders, and meshes as their convex hulls (a mesh not found
+                        becomes a capsule along its link, with a note)
   -h, --help            print this text
 
 Exit status: 0 written; 2 a URDF, template or argument that cannot be used (the message names
@@ -460,6 +463,7 @@ bool parseImport(int argc, const char* const* argv, ImportArgs& a) {
                             {parseNumber("--motor " + joint + " K1", k[0]),
                              parseNumber("--motor " + joint + " K2", k[1])}});
     });
+    t.flag("--collision", a.collision);
     if (!t.parse(argc, argv, 2, a.urdf)) return false;
     if (a.urdf.empty()) throw UsageError("import-urdf needs a URDF file");
     if (a.out.empty()) throw UsageError("import-urdf needs -o SCENE.json");

@@ -75,6 +75,7 @@ struct ImportArgs {
     std::vector<double> toolPoint;                     ///< X, Y, Z (empty: origin)
     std::vector<std::pair<std::string, double>> locks; ///< --lock JOINT=VALUE
     std::vector<std::pair<std::string, std::pair<double, double>>> motors; ///< --motor J=K1,K2
+    bool collision = false; ///< --collision: the URDF's <collision> shapes as link bodies
 };
 
 struct CommandLine {

@@ -1,4 +1,4 @@
-# libFuzzer targets of the scene reader, the URDF importer and the expression evaluator, built with clang and
+# libFuzzer targets of the scene reader, the URDF importer, its mesh reader and the expression evaluator, built with clang and
 # AddressSanitizer + UndefinedBehaviorSanitizer. A project of its own, since the main build
 # may use g++: tools/fuzz.sh configures it, builds it and runs each target for a bounded time.
 cmake_minimum_required(VERSION 3.20)
@@ -49,7 +49,7 @@ target_compile_options(fuzz_scene_core PUBLIC -g -O1 -fno-omit-frame-pointer
                        -fsanitize=fuzzer-no-link,${SANITIZERS} -fno-sanitize-recover=all)
 target_link_options(fuzz_scene_core PUBLIC -fsanitize=fuzzer,${SANITIZERS})
 
-foreach(target fuzz_scene fuzz_urdf fuzz_expression)
+foreach(target fuzz_scene fuzz_urdf fuzz_expression fuzz_mesh)
     add_executable(${target} ${target}.cpp)
     target_link_libraries(${target} PRIVATE fuzz_scene_core)
 endforeach()

@@ -745,6 +745,15 @@ MAXLOAD_TEST(importUrdfWritesAScene) {
     r = runCli({"solve", out, "--quiet"});
     COMPARE(r.exitCode, 0);
     VERIFY2(contains(r.out, "m_L = 3.084848 kg"), r.out);
+    // --collision: the URDF's box and cylinders as link bodies, clear all the way (m_L kept)
+    r = runCli({"import-urdf", scenePath("puma_tracked.urdf"), "--scene",
+                scenePath("puma_tracked_urdf.json"), "--collision", "-o", out});
+    COMPARE(r.exitCode, 0);
+    VERIFY2(contains(r.err, "1 box(es), 0 sphere(s), 3 cylinder(s)"), r.err);
+    COMPARE(readJson(out)["geometry"]["links"].size(), size_t(4));
+    r = runCli({"solve", out, "--quiet"});
+    COMPARE(r.exitCode, 0);
+    VERIFY2(contains(r.out, "m_L = 3.084848 kg") && contains(r.out, "0 node(s) colliding"), r.out);
     // a starter scene
     r = runCli({"import-urdf", scenePath("puma_tracked.urdf"), "--tool-link", "tool", "-o", out});
     COMPARE(r.exitCode, 0);

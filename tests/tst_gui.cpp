@@ -503,6 +503,11 @@ void TstGui::importUrdfAsNewScene() {
     f.write(R"(<robot name="r"><link name="a"/><link name="b"/><joint name="p" type="planar">)"
             R"(<parent link="a"/><child link="b"/></joint></robot>)");
     f.close();
+    // with its <collision> shapes: the crate scene's carriage box and link capsules
+    QVERIFY(w.importUrdf(QString::fromStdString(scenePath("puma_tracked.urdf")), o, true));
+    QCOMPARE(w.scenario()->geometry.links.size(), size_t(4));
+    QVERIFY(w.importUrdf(QString::fromStdString(scenePath("puma_tracked.urdf")), o));
+    QVERIFY(w.scenario()->geometry.links.empty());
     QVERIFY(!w.importUrdf(bad, UrdfImportOptions{}));
     QVERIFY2(w.lastError().contains("joint 'p' (line 1) is planar"), qPrintable(w.lastError()));
     QCOMPARE(w.scenario()->model.dof(), 4); // the imported scene kept
@@ -548,6 +553,16 @@ void TstGui::urdfImportDialogOffersTheChoices() {
     QCOMPARE(o.locked.at("finger2"), 0.0);
     QCOMPARE(QString::fromStdString(o.toolLink), QString("arm"));
     QCOMPARE(QString::fromStdString(o.baseLink), QString("base"));
+    QVERIFY(!d.collisionBox()->isEnabled() && !d.collisionBodies()); // it has no <collision>
+    {
+        const QString puma = QString::fromStdString(scenePath("puma_tracked.urdf"));
+        UrdfImportDialog withShapes(puma, summarizeUrdfFile(puma.toStdString()));
+        QVERIFY(withShapes.collisionBox()->isEnabled() && !withShapes.collisionBodies());
+        QVERIFY2(withShapes.collisionBox()->text().contains("0 of 4 are meshes"),
+                 qPrintable(withShapes.collisionBox()->text()));
+        withShapes.collisionBox()->setChecked(true);
+        QVERIFY(withShapes.collisionBodies());
+    }
     // those choices import (one moving joint: too few for a tool point in 3D, said so)
     try {
         sceneFromUrdf(path.toStdString(), o);

@@ -22,6 +22,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <random>
 #include <sstream>
 
@@ -333,13 +334,24 @@ MAXLOAD_DATA_TEST(
 namespace {
 struct UnreadRow {
     std::string content; ///< the mesh file's text ("": no file)
-    std::string reason;  ///< what the warning says of it
+    std::string reasons; ///< what the warning says of it (any of them, separated by |)
+    std::string file = "arm.obj";
 };
+
+/// The COLLADA file that crashes assimp 5.2.5 (found by fuzz_mesh; its first byte there picks
+/// the format).
+std::string crashingCollada() {
+    std::ifstream in(std::string(MAXLOAD_SCENES_DIR) + "/../fuzz/regressions/fuzz_mesh/"
+                                                       "collada-broken-unit",
+                     std::ios::binary);
+    std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    return bytes.empty() ? bytes : bytes.substr(1);
+}
 } // namespace
 
-// A mesh that is not there, or that assimp does not read, or that is flat: the link's
-// stand-in capsule (from its joint to what it carries, as thick as its inertia says) with a
-// warning naming the file and why, and the scene still loads.
+// A mesh that is not there, or that assimp does not read, or crashes on (read apart, in a child
+// process), or that is flat: the link's stand-in capsule (from its joint to what it carries, as
+// thick as its inertia says) with a warning naming the file and why, and the scene still loads.
 MAXLOAD_DATA_TEST(
     meshNotReadBecomesAStandInCapsule, UnreadRow,
     ({
@@ -347,10 +359,14 @@ MAXLOAD_DATA_TEST(
         {"not a mesh", {"this is not a mesh\n\x01\x02", "not a mesh assimp reads"}},
         {"flat", {"v 0 0 0\nv 1 0 0\nv 0 1 0\nv 1 1 0\nf 1 2 3\nf 2 4 3\n", "span no volume"}},
         {"empty", {"\n", "not a mesh assimp reads"}},
+        // (a later assimp may refuse it instead of crashing: either is a mesh not read)
+        {"a COLLADA file assimp crashes on",
+         {crashingCollada(), "the mesh reader (assimp) crashed on it|not a mesh assimp reads",
+          "arm.dae"}},
     })) {
     TemporaryDir dir;
-    if (!row.content.empty()) writeFile(dir.filePath("arm.obj"), row.content);
-    writeFile(dir.filePath("arm.urdf"), armUrdf(R"(<mesh filename="arm.obj"/>)"));
+    if (!row.content.empty()) writeFile(dir.filePath(row.file), row.content);
+    writeFile(dir.filePath("arm.urdf"), armUrdf("<mesh filename=\"" + row.file + "\"/>"));
     const SceneDocument sd = expandRobot(armScene("arm.urdf"), dir.path());
     const Json& links = sd.doc["geometry"]["links"];
     COMPARE(links.size(), size_t(1));
@@ -359,10 +375,17 @@ MAXLOAD_DATA_TEST(
     VERIFY(std::fabs(links[0]["radius"].get<double>() - 0.1) < 1e-15);
     COMPARE(links[0]["to"], Json::parse("[0.6, 0.0, 0.0]"));
     bool warned = false;
+    std::vector<std::string> reasons;
+    for (size_t at = 0; at <= row.reasons.size();) {
+        const size_t bar = std::min(row.reasons.find('|', at), row.reasons.size());
+        reasons.push_back(row.reasons.substr(at, bar - at));
+        at = bar + 1;
+    }
     for (const auto& w : sd.warnings)
-        warned = warned || (contains(w.message, "mesh 'arm.obj' of link 'arm'") &&
-                            contains(w.message, row.reason) &&
-                            contains(w.message, "a capsule along the link stands for it"));
+        for (const auto& reason : reasons)
+            warned = warned || (contains(w.message, "mesh '" + row.file + "' of link 'arm'") &&
+                                contains(w.message, reason) &&
+                                contains(w.message, "a capsule along the link stands for it"));
     std::string all;
     for (const auto& w : sd.warnings) all += w.text() + "\n";
     VERIFY2(warned, all);

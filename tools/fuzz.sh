@@ -1,13 +1,13 @@
 #!/usr/bin/env bash
-# The libFuzzer targets of the scene reader, the URDF importer and the expression evaluator
-# (fuzz/), built with
+# The libFuzzer targets of the scene reader, the URDF importer, its mesh reader and the
+# expression evaluator (fuzz/), built with
 # clang + AddressSanitizer + UndefinedBehaviorSanitizer, each run for a bounded time.
 #
 #   tools/fuzz.sh [--time SECONDS] [--build-dir DIR] [--jobs N] [TARGET ...]
 #
-# TARGET: fuzz_scene, fuzz_urdf, fuzz_expression (default: all). --time is per target (default
+# TARGET: fuzz_scene, fuzz_urdf, fuzz_expression, fuzz_mesh (default: all). --time is per target (default
 # 600). Seeds: scenes/*.json, scenes/*.urdf (and ../shared/robots/*.urdf where that folder is)
-# and fuzz/corpus/expression; the regressions in fuzz/regressions/ are
+# and fuzz/corpus/expression and mesh; the regressions in fuzz/regressions/ are
 # replayed first. A crash, a leak or undefined behaviour ends the run with a non-zero status
 # and leaves the input in DIR/artifacts/ (add it to fuzz/regressions/TARGET/ once fixed).
 # Exit 77 (skipped) when clang or libFuzzer is not installed.
@@ -28,7 +28,7 @@ while [ $# -gt 0 ]; do
     *) targets+=("$1"); shift ;;
     esac
 done
-[ ${#targets[@]} -gt 0 ] || targets=(fuzz_scene fuzz_urdf fuzz_expression)
+[ ${#targets[@]} -gt 0 ] || targets=(fuzz_scene fuzz_urdf fuzz_expression fuzz_mesh)
 case "$time" in ''|*[!0-9]*) echo "fuzz.sh: --time needs whole seconds, got '$time'" >&2; exit 2 ;; esac
 
 cxx=$(command -v clang++ || true)
@@ -65,6 +65,7 @@ for t in "${targets[@]}"; do
     fuzz_urdf) seeds=("$root"/scenes/*.urdf "$root"/../shared/robots/*.urdf)
         extra=(-dict="$root/fuzz/urdf.dict" -max_len=65536) ;;
     fuzz_expression) seeds=("$root"/fuzz/corpus/expression/*); extra=(-max_len=4096) ;;
+    fuzz_mesh) seeds=("$root"/fuzz/corpus/mesh/*); extra=(-max_len=65536) ;;
     *) echo "fuzz.sh: unknown target '$t'" >&2; exit 2 ;;
     esac
     cp -n "${seeds[@]}" "$corpus"/

@@ -724,13 +724,14 @@ void MainWindow::importUrdfFromDialog() {
     }
     UrdfImportDialog dialog(path, summary, this);
     if (dialog.exec() != QDialog::Accepted) return;
-    importUrdf(path, dialog.options());
+    importUrdf(path, dialog.options(), dialog.collisionBodies());
 }
 
-bool MainWindow::importUrdf(const QString& path, const UrdfImportOptions& options) {
+bool MainWindow::importUrdf(const QString& path, const UrdfImportOptions& options,
+                            bool collisionBodies) {
     SceneDocument sd;
     try {
-        sd = sceneFromUrdf(path.toStdString(), options);
+        sd = sceneFromUrdf(path.toStdString(), options, nullptr, collisionBodies);
         showDocument(sd, QString(),
                      QString::fromStdString(sd.doc.value("name", std::string("robot"))));
     } catch (const ScenarioError& e) {

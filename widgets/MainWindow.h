@@ -81,8 +81,10 @@ public:
     bool saveSceneAs(const QString& path);
     /// File > Import URDF: the URDF's robot as a new scene (scene/UrdfScene.h, with a starter
     /// task), unsaved and without a file (Save asks where); on error the current scene is kept
-    /// and the error shown. Returns success.
-    bool importUrdf(const QString& path, const UrdfImportOptions& options);
+    /// and the error shown; `collisionBodies`: its <collision> shapes as link bodies. Returns
+    /// success.
+    bool importUrdf(const QString& path, const UrdfImportOptions& options,
+                    bool collisionBodies = false);
     /// What File > Export trajectory writes: the nodes as CSV, or samples at `rate` Hz for a
     /// controller, as CSV or as a ROS JointTrajectory YAML (report/Export.h). Returns success.
     enum class TrajectoryFormat { NodesCsv, ControllerCsv, JointTrajectory };

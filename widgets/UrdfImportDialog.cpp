@@ -88,6 +88,15 @@ UrdfImportDialog::UrdfImportDialog(const QString& path, const UrdfSummary& summa
     }
     joints_->resizeColumnsToContents();
     count_ = new QLabel;
+    collision_ = new QCheckBox(
+        tr("&Collision bodies from the URDF's <collision> shapes (%1 of %2 are meshes: their "
+           "convex hulls, or a capsule along the link where the file is not found)")
+            .arg(summary.collisionMeshes)
+            .arg(summary.collisionShapes));
+    collision_->setObjectName("collisionBodies");
+    collision_->setEnabled(summary.collisionShapes > 0);
+    collision_->setToolTip(tr("Clearances to obstacles, the floor and each other then hold for "
+                              "them (docs/urdf.md)"));
     auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel);
     buttons->button(QDialogButtonBox::Ok)->setText(tr("&Import"));
     connect(buttons, &QDialogButtonBox::accepted, this, &QDialog::accept);
@@ -97,6 +106,7 @@ UrdfImportDialog::UrdfImportDialog(const QString& path, const UrdfSummary& summa
     layout->addWidget(new QLabel(tr("Joints (the file's order, the order of q):")));
     layout->addWidget(joints_);
     layout->addWidget(count_);
+    layout->addWidget(collision_);
     layout->addWidget(buttons);
     updateCount();
     resize(560, 480);
@@ -108,6 +118,10 @@ void UrdfImportDialog::updateCount() {
     count_->setText(tr("%1 moving joint(s); the tool point takes 3, redundancy functions hold "
                        "the rest (a starter task: edit it after the import)")
                         .arg(moving));
+}
+
+bool UrdfImportDialog::collisionBodies() const {
+    return collision_->isEnabled() && collision_->isChecked();
 }
 
 UrdfImportOptions UrdfImportDialog::options() const {

@@ -4,7 +4,8 @@
 // CollisionWorld, posed at each node, and the closest distance of every checked pair:
 //   link - obstacle, load - obstacle, link - floor, load - floor, link - track except the links
 //   of the base's joints (the carriage rides on it), load - track, and link - link for links that
-//   are not parent and child (their bodies meet at the joint by construction).
+//   are not parent and child (their bodies meet at the joint by construction) nor a pair the
+//   scene's ignore_pairs names.
 // The load is not checked against the link that carries it. Units: m.
 
 #include "geometry/CollisionWorld.h"

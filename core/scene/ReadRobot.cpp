@@ -167,7 +167,7 @@ struct BodyPlace {
 
 /// The capsule that stands for a link group's mesh where the mesh cannot be read: along the
 /// link, from its joint's origin to the farthest of what it carries (its child joints'
-/// origins, the tool point; else its centre of mass), as thick as a solid cylinder of the
+/// origins, the tool point) and its centre of mass, as thick as a solid cylinder of the
 /// link's mass with its smallest principal moment of inertia, I = m r^2 / 2 (5 cm for a link
 /// without mass), but no thicker than half its length, nor thinner than 1 cm: a URDF's
 /// inertias are often a generator's rough cylinders, and a capsule wider than its link would
@@ -186,7 +186,7 @@ StandIn standInCapsule(const UrdfRobot& robot, int group) {
     for (const Joint& J : robot.joints)
         if (J.parent == group) consider(J.origin);
     if (group >= 0 && group == robot.toolJoint) consider(robot.toolPoint);
-    if (reach < 0) consider(body.com);
+    if (body.mass > 0) consider(body.com); // (a link that hangs below its joint, as a column)
     if (body.mass > 0) {
         const double smallest = Eigen::SelfAdjointEigenSolver<Mat3>(body.inertia).eigenvalues()(0);
         c.radius = std::sqrt(std::max(0.0, 2.0 * smallest / body.mass));
@@ -222,6 +222,8 @@ void addMeshBody(Json& links, const UrdfShape& sh, const UrdfRobot& robot, const
             return;
         } catch (const MeshError& e) {
             why = e.what();
+            const std::string label = "mesh '" + where.path + "': "; // (said once, below)
+            if (why.compare(0, label.size(), label) == 0) why = why.substr(label.size());
         }
     }
     std::string instead = "its link's stand-in capsule is there already";

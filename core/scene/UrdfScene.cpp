@@ -194,7 +194,7 @@ void addStarterTask(SceneDocument& sd, const UrdfRobot& robot) {
 } // namespace
 
 SceneDocument sceneFromUrdf(const std::string& urdfPath, const UrdfImportOptions& options,
-                            const Json* templateDoc) {
+                            const Json* templateDoc, bool collisionBodies) {
     Json doc;
     if (templateDoc) {
         if (!templateDoc->is_object() || !templateDoc->contains("robot"))
@@ -207,6 +207,7 @@ SceneDocument sceneFromUrdf(const std::string& urdfPath, const UrdfImportOptions
         doc["robot"] = Json::object();
     }
     fillRobotSection(doc["robot"], urdfPath, options);
+    if (collisionBodies) doc["robot"]["collision"] = true;
     UrdfRobot robot; // the robot the expansion read
     SceneDocument sd = scene::expandRobotSection(doc, "", &robot);
     if (!templateDoc) {

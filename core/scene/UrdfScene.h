@@ -18,9 +18,10 @@ namespace maxload {
 /// farthest from singular (the start: the tool there; the goal: the tool with the free joints
 /// turned by 0.3 rad or slid by 0.1 m), checked by building its initial trajectory. Either way the
 /// result is expanded (no "robot" section: the URDF's joints are the scene's) and valid; its
-/// warnings say what was merged, locked and chosen. Throws ScenarioError (the URDF's errors at
-/// /robot/urdf).
+/// warnings say what was merged, locked and chosen. `collisionBodies` sets the robot section's
+/// "collision" (the URDF's <collision> shapes and meshes as link bodies; docs/urdf.md). Throws
+/// ScenarioError (the URDF's errors at /robot/urdf).
 SceneDocument sceneFromUrdf(const std::string& urdfPath, const UrdfImportOptions& options,
-                            const Json* templateDoc = nullptr);
+                            const Json* templateDoc = nullptr, bool collisionBodies = false);
 
 } // namespace maxload

@@ -9,9 +9,17 @@
 #include <assimp/config.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
+#include <cerrno>
+#include <chrono>
+#include <csignal>
+#include <cstdint>
 #include <cstdlib>
+#include <cstring>
 #include <filesystem>
+#include <poll.h>
+#include <sys/wait.h>
 #include <system_error>
+#include <unistd.h>
 
 namespace maxload {
 
@@ -140,15 +148,127 @@ HullPoints meshHull(const std::string& path, const Vec3& scale) {
     case BoundedRead::Problem::Unreadable:
         throw MeshError(label + ": cannot be read");
     }
-    if (read.text.empty()) throw MeshError(label + ": the file is empty");
+    const std::string extension = fs::path(path).extension().string();
+    return meshHullApart(read.text, extension.empty() ? "" : extension.substr(1), scale, label);
+}
+
+namespace {
+/// Write all of `n` bytes to a pipe (the child's side of meshHullApart).
+bool writeAll(int fd, const void* data, size_t n) {
+    const char* p = static_cast<const char*>(data);
+    while (n > 0) {
+        const ssize_t k = ::write(fd, p, n);
+        if (k < 0 && errno == EINTR) continue;
+        if (k <= 0) return false;
+        p += k, n -= size_t(k);
+    }
+    return true;
+}
+
+/// The child of meshHullApart: the hull, or the error, down the pipe; then _exit (no atexit
+/// handlers, no destructors of the parent's objects).
+[[noreturn]] void readInChild(int fd, const std::string& bytes, const std::string& format,
+                              const Vec3& scale, const std::string& label) {
+    char status = 0;
+    std::string message;
+    HullPoints hull;
+    try {
+        hull = meshHullOfBytes(bytes, format, scale, label);
+    } catch (const MeshError& e) {
+        status = 1, message = e.what();
+    } catch (const std::exception& e) {
+        status = 1, message = label + ": " + e.what();
+    }
+    bool ok = writeAll(fd, &status, 1);
+    if (status == 0) {
+        const uint32_t count = uint32_t(hull.size());
+        ok = ok && writeAll(fd, &count, sizeof count) &&
+             writeAll(fd, hull.data(), hull.size() * sizeof(Vec3));
+    } else {
+        ok = ok && writeAll(fd, message.data(), std::min<size_t>(message.size(), 4096));
+    }
+    ::_exit(ok ? 0 : 1);
+}
+
+/// All the child writes, until it closes the pipe or the deadline passes (then false).
+bool readUntilClosed(int fd, std::string& out, std::chrono::steady_clock::time_point deadline) {
+    char buffer[65536];
+    const size_t most = kMaxHullPoints * sizeof(Vec3) + 4096 + 8;
+    for (;;) {
+        const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(
+            deadline - std::chrono::steady_clock::now());
+        if (left.count() <= 0) return false;
+        pollfd p{fd, POLLIN, 0};
+        const int r = ::poll(&p, 1, int(std::min<long long>(left.count(), 1000)));
+        if (r < 0 && errno == EINTR) continue;
+        if (r < 0) return false;
+        if (r == 0) continue;
+        const ssize_t k = ::read(fd, buffer, sizeof buffer);
+        if (k < 0 && errno == EINTR) continue;
+        if (k <= 0) return true; // closed (or broken: the status says what came)
+        out.append(buffer, size_t(k));
+        if (out.size() > most) return true; // (more than a hull: the parse below refuses it)
+    }
+}
+} // namespace
+
+HullPoints meshHullApart(const std::string& bytes, const std::string& format, const Vec3& scale,
+                         const std::string& label, double seconds) {
+    int fds[2];
+    if (::pipe(fds) != 0)
+        throw MeshError(label + ": no pipe for the mesh reader (" + std::strerror(errno) + ")");
+    const pid_t pid = ::fork();
+    if (pid < 0) {
+        ::close(fds[0]), ::close(fds[1]);
+        throw MeshError(label + ": no process for the mesh reader (" + std::strerror(errno) + ")");
+    }
+    if (pid == 0) {
+        ::close(fds[0]);
+        readInChild(fds[1], bytes, format, scale, label);
+    }
+    ::close(fds[1]);
+    std::string got;
+    const bool inTime =
+        readUntilClosed(fds[0], got,
+                        std::chrono::steady_clock::now() +
+                            std::chrono::milliseconds(static_cast<long long>(1000 * seconds)));
+    ::close(fds[0]);
+    if (!inTime) ::kill(pid, SIGKILL);
+    int status = 0;
+    while (::waitpid(pid, &status, 0) < 0 && errno == EINTR) {
+    }
+    if (!inTime)
+        throw MeshError(label + ": the mesh reader took more than " + numberText(seconds, 3) +
+                        " s on it (stopped)");
+    if (WIFSIGNALED(status))
+        throw MeshError(label + ": the mesh reader (assimp) crashed on it (signal " +
+                        std::to_string(WTERMSIG(status)) + ": " + strsignal(WTERMSIG(status)) +
+                        ")");
+    if (got.empty() || (got[0] != 0 && got[0] != 1) || !WIFEXITED(status) ||
+        WEXITSTATUS(status) != 0)
+        throw MeshError(label + ": the mesh reader (assimp) stopped on it (exit status " +
+                        std::to_string(WIFEXITED(status) ? WEXITSTATUS(status) : -1) + ")");
+    if (got[0] == 1) throw MeshError(got.substr(1));
+    uint32_t count = 0;
+    if (got.size() < 1 + sizeof count) throw MeshError(label + ": the mesh reader's answer is cut");
+    std::memcpy(&count, got.data() + 1, sizeof count);
+    if (count > kMaxHullPoints || got.size() != 1 + sizeof count + count * sizeof(Vec3))
+        throw MeshError(label + ": the mesh reader's answer is cut");
+    HullPoints hull(count);
+    std::memcpy(static_cast<void*>(hull.data()), got.data() + 1 + sizeof count,
+                count * sizeof(Vec3));
+    return hull;
+}
+
+HullPoints meshHullOfBytes(const std::string& bytes, const std::string& format, const Vec3& scale,
+                           const std::string& label) {
+    if (bytes.empty()) throw MeshError(label + ": the file is empty");
     Assimp::Importer importer;
     // ROS reads a COLLADA file's vertices in its own axes (rviz does the same): its up_axis
     // would turn a Z_UP mesh over
     importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
-    const std::string hint = fs::path(path).extension().string();
-    const aiScene* scene = importer.ReadFileFromMemory(read.text.data(), read.text.size(),
-                                                       aiProcess_ValidateDataStructure,
-                                                       hint.size() > 1 ? hint.c_str() + 1 : "");
+    const aiScene* scene = importer.ReadFileFromMemory(
+        bytes.data(), bytes.size(), aiProcess_ValidateDataStructure, format.c_str());
     if (!scene || !scene->mRootNode)
         throw MeshError(label + ": not a mesh assimp reads (" + importer.GetErrorString() + ")");
     const HullPoints points = sceneVertices(*scene, scale, label);

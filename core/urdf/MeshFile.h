@@ -41,5 +41,15 @@ constexpr size_t kMaxMeshVertices = size_t(4) << 20;
 /// mesh, with no vertices or too many, a coordinate that is not finite, or a hull with no
 /// volume or more than kMaxHullPoints corners.
 HullPoints meshHull(const std::string& path, const Vec3& scale);
+/// The same of a file's bytes, read as `format` (its extension: "stl", "dae", "obj", ...; assimp
+/// also looks at the bytes), in this process; `label` names it in the errors.
+HullPoints meshHullOfBytes(const std::string& bytes, const std::string& format, const Vec3& scale,
+                           const std::string& label);
+/// meshHullOfBytes in a child process (fork), which meshHull uses: assimp's readers can crash
+/// on a malformed file (5.2.5's COLLADA reader reads through a null pointer on a broken
+/// <asset>, found by fuzz/fuzz_mesh.cpp), and loop or take long on others. A crash, or more
+/// than `seconds`, is a MeshError here, not the end of the program.
+HullPoints meshHullApart(const std::string& bytes, const std::string& format, const Vec3& scale,
+                         const std::string& label, double seconds = 60.0);
 
 } // namespace maxload

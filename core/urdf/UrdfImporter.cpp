@@ -715,6 +715,12 @@ UrdfSummary summarizeUrdfFile(const std::string& path) {
     for (const auto& [name, line] : outline.linkLine) links.push_back({line, name});
     std::sort(links.begin(), links.end());
     for (const auto& [line, name] : links) s.links.push_back(name);
+    for (const auto& [name, link] : model->links_)
+        for (const auto& c : link->collision_array)
+            if (c && c->geometry) {
+                ++s.collisionShapes;
+                s.collisionMeshes += c->geometry->type == urdf::Geometry::MESH;
+            }
     for (const auto& name : outline.jointOrder) {
         const urdf::JointConstSharedPtr j = model->getJoint(name);
         if (!j || (j->type != urdf::Joint::REVOLUTE && j->type != urdf::Joint::CONTINUOUS &&

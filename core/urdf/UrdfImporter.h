@@ -91,6 +91,7 @@ struct UrdfSummary {
     std::string name, rootLink, defaultToolLink;
     std::vector<std::string> links; ///< in the file's order
     std::vector<MovingJoint> joints;
+    int collisionShapes = 0, collisionMeshes = 0; ///< the links' <collision> elements
 };
 /// Throws UrdfError for a file urdfdom cannot read (a robot it reads may still be refused by
 /// importUrdf: a planar joint, an inertia).
