@@ -4,8 +4,9 @@
 // (package:// beside the URDF or on ROS_PACKAGE_PATH, file://, relative), in STL (text and
 // binary), OBJ and COLLADA (its unit applied, its up axis not), becoming the hull body of its
 // link, with the same distances as the URDF's <box> of that size; a mesh not found or not
-// readable becoming its link's stand-in capsule with a warning naming the file; and a scene's
-// hull bodies refused where they are not a body.
+// readable becoming its link's stand-in capsule with a warning naming the file; bodies that meet
+// at the zero pose left unchecked; a scene's hull bodies refused where they are not a body; and
+// the bundled mesh scene between the capsules' load and the free one's.
 
 #include "CoreTest.h"
 #include "TestSupport.h"
@@ -13,6 +14,7 @@
 #include "geometry/Clearance.h"
 #include "geometry/CollisionWorld.h"
 #include "geometry/ConvexHull.h"
+#include "ilp/IlpSolver.h"
 #include "scene/SceneLoader.h"
 #include "urdf/MeshFile.h"
 
@@ -534,6 +536,50 @@ MAXLOAD_DATA_TEST(
     } catch (const ScenarioError& e) {
         VERIFY2(contains(e.what(), row.error), e.what());
     }
+}
+
+// The bundled mesh scene (scenes/puma_tracked_obstacle_meshes.json): the URDF's STL links, each
+// a 16-sided prism inside the crate scene's cylinder, are hull bodies of 32 corners inside the
+// crate scene's capsules; so every clearance is at least the capsules' and m_L lies between the
+// crate scene's and the scene's without the crate (a body that shrinks can only free the path).
+MAXLOAD_TEST(bundledMeshSceneLiesBetweenCapsulesAndNone) {
+    const Scenario meshes =
+        loadScenarioFile(scenePath("puma_tracked_obstacle_meshes.json")).scenario;
+    const Scenario capsules =
+        loadScenarioFile(scenePath("puma_tracked_obstacle_urdf.json")).scenario;
+    int hulls = 0;
+    for (const LinkGeometry& l : meshes.geometry.links)
+        if (l.shape == LinkGeometry::Shape::Hull) {
+            ++hulls;
+            COMPARE(l.points->size(), size_t(32));
+            COMPARE(l.source.substr(0, 12), std::string("meshes/puma_"));
+        }
+    COMPARE(hulls, 3);
+    // the same poses: every pair at least as far apart as with the capsules
+    RobotGeometry a(meshes), b(capsules);
+    COMPARE(a.pairCount(), b.pairCount());
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<double> u(-2, 2);
+    for (int k = 0; k < 50; ++k) {
+        VecX q(4);
+        q << u(rng), u(rng), u(rng), 0.5 + 0.5 * u(rng);
+        a.closestAt(q), b.closestAt(q);
+        for (int p = 0; p < a.pairCount(); ++p)
+            VERIFY2(a.pairDistances()[size_t(p)] >= b.pairDistances()[size_t(p)] - 1e-9,
+                    argf("%1: hull %2 m, capsule %3 m", a.pairName(p), a.pairDistances()[size_t(p)],
+                         b.pairDistances()[size_t(p)]));
+    }
+    const IlpResult rm = IlpSolver(meshes).solve(), rc = IlpSolver(capsules).solve();
+    Scenario free = capsules;
+    free.geometry.obstacles.clear();
+    const IlpResult rf = IlpSolver(free).solve();
+    for (const IlpResult* r : {&rm, &rc, &rf}) COMPARE(r->status, IlpStatus::Converged);
+    VERIFY2(
+        rc.loadMass - 1e-9 <= rm.loadMass && rm.loadMass <= rf.loadMass + 1e-9,
+        argf("m_L: capsules %1, meshes %2, no crate %3", rc.loadMass, rm.loadMass, rf.loadMass));
+    VERIFY(clearanceAlong(meshes, rm.optimal).fineMinimum >= meshes.geometry.clearance - 1e-6);
+    INFOF("m_L: capsules %.9g, meshes %.9g, no crate %.9g kg", rc.loadMass, rm.loadMass,
+          rf.loadMass);
 }
 
 MAXLOAD_TEST_MAIN("TstMeshes")

@@ -461,7 +461,6 @@ void RobotView::buildScene() {
                 segments_.emplace_back(i, c);
         if (i == m.toolParent()) segments_.emplace_back(i, -1);
     }
-    // the waist column of a base joint has no child offset: draw it down to the track
     for (auto [i, c] : segments_) {
         auto* mesh = new Qt3DExtras::QCylinderMesh;
         mesh->setRadius(0.035f);
@@ -737,12 +736,16 @@ void RobotView::placeLinks(const VecX& q, double loadMass) {
         const Vec3 a = origin(i);
         const Vec3 b = c >= 0 ? origin(c) : tool;
         Vec3 bb = b;
-        // a joint with no offset: a column, down to the track (0.6 m: the paper's shoulder above
-        // it) or to a differential drive's chassis
-        if ((b - a).norm() < 1e-9)
+        // the arm's first joint on the base with no offset to the next (the paper's waist): a
+        // column down to the carriage (0.6 m: the paper's shoulder above it) or to a
+        // differential drive's chassis; a joint with no offset elsewhere in the arm (a URDF's
+        // coincident axes, as the Panda's first two) has no link to draw
+        const int parent = m.joint(i).parent;
+        const bool onBase = parent >= 0 && m.base().contains(parent) && !m.base().contains(i);
+        if ((b - a).norm() < 1e-9 && onBase)
             bb = m.base().kind == BaseKind::DifferentialDrive
                      ? Vec3(a.x(), a.y(), std::min(a.z(), 2 * m.base().drive.wheelRadius + 0.03))
-                     : a + Vec3(0, 0, -0.6);
+                     : a + Vec3(0, 0, -double(carriageDrop_));
         placeSegment(linkTransforms_[k], qv(a), qv(bb));
         const bool limit =
             std::find(atLimit_.begin(), atLimit_.end(), c >= 0 ? c : i) != atLimit_.end();
