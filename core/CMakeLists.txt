@@ -38,6 +38,7 @@ add_library(maxload_core STATIC
     transcription/Trajectory.cpp
     checks/SolutionChecks.cpp
     checks/Tracking.cpp
+    checks/Utilization.cpp
     constraints/ConstraintFamily.cpp
     constraints/TorqueWindows.cpp
     constraints/ClearanceRows.cpp

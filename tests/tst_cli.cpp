@@ -1045,4 +1045,53 @@ MAXLOAD_TEST(profileAddsUp) {
     VERIFY2(!contains(b.out, "Sweep of task.duration"), b.out); // the profile alone
 }
 
+namespace {
+struct UtilizationRow {
+    std::string scene;
+};
+} // namespace
+
+// Issue 27's figure: each actuator's utilization peak in the JSON equals the max over the CSV's
+// control nodes of |tau + K2 v| / K1 (v its speed: qd, a wheel's omega) to 1e-9, on a rail
+// (trapezoidal), the paper's method (euler: the CSV's last row holds the last torque at the end
+// speed, not a control node) and the differential drive (its wheels).
+MAXLOAD_DATA_TEST(utilizationPeaksFromTheCsv, UtilizationRow,
+                  ({{"default scene", {"puma_tracked.json"}},
+                    {"paper's method", {"puma_tracked_paper.json"}},
+                    {"differential drive", {"puma_diffdrive.json"}}})) {
+    TemporaryDir dir;
+    const std::string csv = dir.filePath("r.csv"), json = dir.filePath("r.json");
+    const Run r = runCli({"solve", scenePath(row.scene), "--quiet", "--csv", csv, "--json", json});
+    COMPARE(r.exitCode, 0);
+    const Csv c = readCsv(csv);
+    const JsonObject j = readJson(json);
+    const maxload::Scenario sc = maxload::loadScenarioFile(scenePath(row.scene)).scenario;
+    const bool euler = sc.solver.transcription == maxload::Transcription::Euler;
+    const size_t nodes = c.rows.size() - (euler ? 1 : 0);
+    COMPARE(j["utilization"].size(), size_t(sc.model.actuators().count()));
+    for (const auto& a : j["utilization"]) {
+        const std::string name = a["actuator"].get<std::string>();
+        const int k = [&] {
+            for (int i = 0; i < sc.model.actuators().count(); ++i)
+                if (sc.model.actuatorName(i) == name) return i;
+            return -1;
+        }();
+        VERIFY2(k >= 0, name);
+        const auto& motor = sc.model.actuatorMotor(k);
+        const std::string speed = c.col("omega_" + name) >= 0 ? "omega_" + name : "qd_" + name;
+        double peak = 0;
+        for (size_t n = 0; n < nodes; ++n)
+            peak = std::max(peak, std::fabs(c.at(n, "tau_" + name) + motor.K2 * c.at(n, speed)) /
+                                      motor.K1);
+        const double reported = a["peak"].get<double>();
+        VERIFY2(std::fabs(reported - peak) <= 1e-9 * std::max(1.0, peak),
+                argf("%1: peak %2 in the JSON, %3 from the CSV", name, reported, peak));
+        // a joint the plan holds to its window: at most the plan's limit, 1 - reserve
+        if (a["limited"].get<bool>())
+            VERIFY2(peak <= 1 - sc.task.torqueReserve + 1e-6, argf("%1: peak %2", name, peak));
+    }
+    VERIFY(j["utilization_initial"].size() == j["utilization"].size());
+    VERIFY2(contains(r.out, "motor utilization (peak of |tau + K2 qd| / K1"), r.out);
+}
+
 MAXLOAD_TEST_MAIN("TstCli")

@@ -7,6 +7,7 @@
 
 #include "checks/SolutionChecks.h"
 #include "checks/Tracking.h"
+#include "checks/Utilization.h"
 #include "ilp/IlpSolver.h"
 #include "lp/LinearizedProblem.h"
 #include "transcription/Transcription.h"
@@ -287,6 +288,45 @@ MAXLOAD_TEST(reserveKeepsHeadroomAtEveryNode) {
     const IlpResult d = IlpSolver(defaults).solve();
     VERIFY(r.initialCapacity.capacity < d.initialCapacity.capacity);
     VERIFY(r.loadMass < d.loadMass);
+}
+
+// Utilization by hand on a built trajectory (checks/Utilization.h): the default scene's robot at
+// rest (qd = 0, so the share is |tau| / K1), x_b's force at the plan's limit on nodes 0..9 and
+// at 99.5 % of its motor on node 10: the seconds are the nodes' trapezoidal weights (h/2 at the
+// first), its verdict says so; theta1 at 40 %: headroom 60 %; theta2, prescribed, at twice its
+// motor: said to be beyond it. Euler's control nodes each stand for h.
+MAXLOAD_TEST(utilizationByHand) {
+    const Scenario sc = defaultScenario();
+    Trajectory t;
+    t.duration = 2.0, t.points = 20, t.transcription = Transcription::Trapezoidal;
+    const int n = sc.model.dof();
+    t.q = MatX::Zero(n, 21), t.qd = MatX::Zero(n, 21), t.qdd = MatX::Zero(n, 21);
+    t.tau = MatX::Zero(sc.model.actuators().count(), 21);
+    const int xb = sc.model.actuatorOfJoint(sc.model.jointIndex("x_b"));
+    const int th1 = sc.model.actuatorOfJoint(sc.model.jointIndex("theta1"));
+    const int th2 = sc.model.actuatorOfJoint(sc.model.jointIndex("theta2"));
+    const double r = sc.task.torqueReserve;
+    for (int j = 0; j < 10; ++j) t.tau(xb, j) = -(1 - r) * sc.model.actuatorMotor(xb).K1;
+    t.tau(xb, 10) = 0.995 * sc.model.actuatorMotor(xb).K1;
+    t.tau.row(th1).setConstant(0.4 * sc.model.actuatorMotor(th1).K1);
+    t.tau(th2, 5) = 2 * sc.model.actuatorMotor(th2).K1;
+    const UtilizationReport u = utilization(sc, t);
+    const ActuatorUtilization &a = u.actuators[size_t(xb)], &b = u.actuators[size_t(th1)],
+                              &c = u.actuators[size_t(th2)];
+    const double h = 0.1;
+    // nodes 0..10 at the limit or past it: h/2 for the first, h for each of the ten after it
+    VERIFY2(std::fabs(a.secondsAtLimit - (0.5 * h + 10 * h)) < 1e-12,
+            argf("%1 s", a.secondsAtLimit));
+    VERIFY2(std::fabs(a.secondsAbove99 - h) < 1e-12, argf("%1 s", a.secondsAbove99));
+    VERIFY(std::fabs(a.peak - 0.995) < 1e-12 && std::fabs(a.peakTime - 1.0) < 1e-12);
+    COMPARE(a.verdict, std::string("at its limit 1.05 s"));
+    COMPARE(b.verdict, std::string("headroom 60.0 %"));
+    VERIFY(!c.limited && c.beyondMotor());
+    VERIFY2(contains(c.verdict, "prescribed: needs 200.0 % of its motor"), c.verdict);
+    // euler: m control nodes, each h: the same eleven nodes
+    t.transcription = Transcription::Euler;
+    t.tau = t.tau.leftCols(20).eval();
+    VERIFY(std::fabs(utilization(sc, t).actuators[size_t(xb)].secondsAtLimit - 11 * h) < 1e-12);
 }
 
 MAXLOAD_TEST_MAIN("TstExecution")

@@ -1,4 +1,6 @@
 #include "report/Export.h"
+
+#include "checks/Utilization.h"
 #include "support/Format.h"
 
 #include "geometry/Clearance.h"
@@ -360,6 +362,21 @@ J iterationJson(const IterationReport& it) {
             {"lp_certificate_failures", certificateFailures(it.lpAttempts)},
             {"lp_certificate", certificateJson(it.lpCertificate)}};
 }
+
+/// Per actuator: its peak share of the window, when, the seconds at the plan's limit and above
+/// 99 %, and the verdict (checks/Utilization.h).
+J utilizationJson(const UtilizationReport& u) {
+    J out = J::array();
+    for (const ActuatorUtilization& a : u.actuators)
+        out.push_back({{"actuator", a.name},
+                       {"limited", a.limited},
+                       {"peak", finite(a.peak)},
+                       {"peak_time", a.peakTime},
+                       {"seconds_at_limit", a.secondsAtLimit},
+                       {"seconds_above_99", a.secondsAbove99},
+                       {"verdict", a.verdict}});
+    return out;
+}
 } // namespace
 
 nlohmann::ordered_json resultSummaryJson(const Scenario& sc, const IlpResult& r) {
@@ -427,6 +444,8 @@ nlohmann::ordered_json resultSummaryJson(const Scenario& sc, const IlpResult& r)
     j["rk4_tip_error"] = finite(r.checks.rk4TipError);
     j["checks_simulated"] = r.checks.simulated; // false: cancelled, fine grid/RK4/tracking null
     j["tracking"] = trackingJson(sc, r);
+    j["utilization"] = utilizationJson(utilization(sc, r.optimal));
+    j["utilization_initial"] = utilizationJson(utilization(sc, r.initial));
     addClearance(j, r.clearance, r.optimal, "");
     addClearance(j, r.initialClearance, r.initial, "_initial");
     j["clearance_required"] = sc.geometry.empty() ? J(nullptr) : J(sc.geometry.clearance);

@@ -1,5 +1,7 @@
 #include "report/ResultReport.h"
 
+#include "checks/Utilization.h"
+
 #include "kinematics/Kinematics.h"
 #include "report/Export.h"
 #include "support/Format.h"
@@ -69,6 +71,11 @@ constexpr const char* kHelpTracking =
     "these gains, each motor's torque clipped to its full window: executable if the tool stays "
     "within the tolerance of the planned path. 'Clipped' is the share of the time a motor was "
     "at its limit.";
+constexpr const char* kHelpUtilization =
+    "How much of each motor the trajectory uses: the share of its torque-speed window, "
+    "|tau + K2 qd| / K1 (1 is the motor's edge), at its peak over the nodes; 'at its limit' "
+    "says how long the plan holds it at its window less the torque reserve, 'headroom' how much "
+    "of the motor is left at the peak.";
 constexpr const char* kHelpClearance =
     "The smallest distance between collision bodies (link capsules, the load, obstacles) along "
     "the trajectory: at the nodes, where the ILP keeps d_min, and on the finer grid between "
@@ -280,6 +287,34 @@ ReportSection tracking(const Scenario& sc, const TrackingReport& t) {
     return s;
 }
 
+/// Each motor's peak share of its window and its verdict (checks/Utilization.h), on one line.
+ReportLine utilizationLine(const UtilizationReport& u) {
+    std::string text;
+    bool beyond = false;
+    for (const ActuatorUtilization& a : u.actuators) {
+        text += (text.empty() ? "" : "; ") + a.name + formatted(" %.1f %%", 100 * a.peak) +
+                (a.limited         ? " (" + a.verdict + ")"
+                 : a.beyondMotor() ? " (prescribed: beyond its motor)"
+                                   : " (prescribed)");
+        beyond = beyond || a.beyondMotor();
+    }
+    return {text, beyond ? Tone::Warning : Tone::Plain};
+}
+
+ReportLine initialUtilization(const Scenario& sc, const IlpResult& r) {
+    ReportLine l = utilizationLine(utilization(sc, r.initial));
+    l.text = "initial trajectory: " + l.text;
+    return l;
+}
+
+ReportSection motorUtilization(const Scenario& sc, const IlpResult& r) {
+    return helped(kHelpUtilization,
+                  {formatted("motor utilization (peak of |tau + K2 qd| / K1 at the nodes; the "
+                             "plan's limit %g %%)",
+                             100 * (1 - sc.task.torqueReserve)),
+                   {utilizationLine(utilization(sc, r.optimal)), initialUtilization(sc, r)}});
+}
+
 ReportSection clearance(const Scenario& sc, const char* what, const ClearanceReport& c,
                         const Trajectory& t, bool isResult) {
     const bool violated = c.collidingNodes > 0 || c.closeNodes > 0;
@@ -354,6 +389,7 @@ std::vector<ReportSection> summarySections(const Scenario& sc, const IlpResult& 
     out.push_back(verdicts(sc, r));
     out.push_back(checks(sc, r));
     if (!r.constraints.empty()) out.push_back(constraintFamilies(r));
+    if (r.optimal.tau.cols() > 0) out.push_back(motorUtilization(sc, r));
     if (r.tracking.ran) out.push_back(tracking(sc, r.tracking));
     if (!r.clearance.nodes.empty()) {
         out.push_back(clearance(sc, "result", r.clearance, r.optimal, true));
