@@ -256,6 +256,7 @@ int solveCommand(const SolveArgs& args) {
     std::optional<ScopedPhase> output(ProfilePhase::Output);
     ResultReport report = makeResultReport(sc, r);
     std::fputs(reportText(report).c_str(), stdout);
+    if (args.explain) std::fputs(reportText(makeExplanationReport(sc, r)).c_str(), stdout);
 
     try {
         if (!args.csv.empty()) {

@@ -205,6 +205,10 @@ const char* const kSolveOptions =
                         (scene read, linearization, LP rows, the interior point's set-up,
                         factorizations, solves and iterations, certificates, simplex LPs,
                         checks, output); the JSON gets "profile" (docs/benchmarks.md)
+  --explain             after the summary, why the load is what it is: each motor's
+                        utilization (peak of |tau + K2 qd| / K1, time at the plan's limit,
+                        verdict) and the constraints the optimum holds with equality, node by
+                        node (the JSON always has "utilization" and "active_set")
 )";
 
 /// solve --help: every option of parseSolve's table.
@@ -269,6 +273,7 @@ bool parseSolve(int argc, const char* const* argv, SolveArgs& a) {
     t.flag("-v,--verbose", a.verbose);
     t.flag("--check-lps", a.checkLps);
     t.flag("--profile", a.profile);
+    t.flag("--explain", a.explain);
     t.value("--threads",
             [&](const std::string& v) { a.threads = parseCount("--threads", v, 0, 64); });
     if (!t.parse(argc, argv, 2, a.scene)) return false;

@@ -46,6 +46,7 @@ struct SolveArgs {
     bool jointTrajectory = false; ///< --format joint-trajectory: the CSV file as ROS YAML
     bool quiet = false, verbose = false, checkLps = false;
     bool profile = false; ///< --profile: where the run's time went (support/Profile.h)
+    bool explain = false; ///< --explain: utilization and active constraints after the summary
     int threads = 0;      ///< --threads: the solve's inner threads (0: automatic)
 };
 

@@ -39,6 +39,7 @@ add_library(maxload_core STATIC
     checks/SolutionChecks.cpp
     checks/Tracking.cpp
     checks/Utilization.cpp
+    checks/ActiveSet.cpp
     constraints/ConstraintFamily.cpp
     constraints/TorqueWindows.cpp
     constraints/ClearanceRows.cpp

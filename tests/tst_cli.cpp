@@ -16,6 +16,7 @@
 #include <csignal>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <numbers>
 #include <optional>
 #include <regex>
@@ -1092,6 +1093,49 @@ MAXLOAD_DATA_TEST(utilizationPeaksFromTheCsv, UtilizationRow,
     }
     VERIFY(j["utilization_initial"].size() == j["utilization"].size());
     VERIFY2(contains(r.out, "motor utilization (peak of |tau + K2 qd| / K1"), r.out);
+}
+
+// The active set in the JSON against the CSV: on the crate scene, a window is listed as active
+// at exactly the nodes where the CSV's torque is within 1e-6 K1 of the plan's window (its
+// speed's lines less the reserve), on that side; the crate's clearance is active in an interval
+// (at the ILP's points between the nodes); --explain prints both tables.
+MAXLOAD_TEST(activeSetFromTheCsv) {
+    TemporaryDir dir;
+    const std::string csv = dir.filePath("r.csv"), json = dir.filePath("r.json");
+    const std::string scene = scenePath("puma_tracked_obstacle.json");
+    const Run r = runCli({"solve", scene, "--quiet", "--explain", "--csv", csv, "--json", json});
+    COMPARE(r.exitCode, 0);
+    const Csv c = readCsv(csv);
+    const JsonObject j = readJson(json);
+    const maxload::Scenario sc = maxload::loadScenarioFile(scene).scenario;
+    std::map<std::string, std::vector<int>> listed;
+    bool clearance = false;
+    for (const auto& a : j["active_set"]) {
+        const std::string kind = a["kind"].get<std::string>();
+        if (kind == "window")
+            listed[a["constraint"].get<std::string>()] = a["nodes"].get<std::vector<int>>();
+        clearance = clearance || kind == "clearance";
+    }
+    VERIFY(clearance);
+    for (int k : maxload::limitedActuators(sc)) {
+        const std::string name = sc.model.actuatorName(k);
+        const auto& motor = sc.model.actuatorMotor(k);
+        std::vector<int> upper, lower;
+        for (size_t n = 0; n < c.rows.size(); ++n) {
+            const double tau = c.at(n, "tau_" + name), v = c.at(n, "qd_" + name);
+            if (tau >= motor.upper(v, sc.task.torqueReserve) - 1e-6 * motor.K1)
+                upper.push_back(int(n));
+            else if (tau <= motor.lower(v, sc.task.torqueReserve) + 1e-6 * motor.K1)
+                lower.push_back(int(n));
+        }
+        COMPARE(listed[name + " torque window (upper)"], upper);
+        COMPARE(listed[name + " torque window (lower)"], lower);
+    }
+    VERIFY(!listed["theta1 torque window (upper)"].empty());
+    VERIFY2(contains(r.out, "active constraints (within 1e-06 of their bounds") &&
+                contains(r.out, "    - theta1 torque window (upper): nodes ") &&
+                contains(r.out, "    - theta1: peak 95.0 %"),
+            r.out);
 }
 
 MAXLOAD_TEST_MAIN("TstCli")

@@ -1,5 +1,6 @@
 #include "report/Export.h"
 
+#include "checks/ActiveSet.h"
 #include "checks/Utilization.h"
 #include "support/Format.h"
 
@@ -377,6 +378,19 @@ J utilizationJson(const UtilizationReport& u) {
                        {"verdict", a.verdict}});
     return out;
 }
+
+/// Per constraint active at a node at least: its name, kind, nodes and seconds.
+J activeSetJson(const ActiveSet& a) {
+    J out = J::array();
+    for (const ActiveConstraint& c : a.constraints)
+        out.push_back({{"constraint", c.name},
+                       {"kind", c.kind == ActiveConstraint::Kind::Window       ? "window"
+                                : c.kind == ActiveConstraint::Kind::JointLimit ? "joint_limit"
+                                                                               : "clearance"},
+                       {"nodes", c.nodes},
+                       {"seconds", c.seconds}});
+    return out;
+}
 } // namespace
 
 nlohmann::ordered_json resultSummaryJson(const Scenario& sc, const IlpResult& r) {
@@ -446,6 +460,7 @@ nlohmann::ordered_json resultSummaryJson(const Scenario& sc, const IlpResult& r)
     j["tracking"] = trackingJson(sc, r);
     j["utilization"] = utilizationJson(utilization(sc, r.optimal));
     j["utilization_initial"] = utilizationJson(utilization(sc, r.initial));
+    j["active_set"] = activeSetJson(activeSet(sc, r.optimal, r.clearance));
     addClearance(j, r.clearance, r.optimal, "");
     addClearance(j, r.initialClearance, r.initial, "_initial");
     j["clearance_required"] = sc.geometry.empty() ? J(nullptr) : J(sc.geometry.clearance);

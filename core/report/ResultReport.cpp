@@ -1,5 +1,6 @@
 #include "report/ResultReport.h"
 
+#include "checks/ActiveSet.h"
 #include "checks/Utilization.h"
 
 #include "kinematics/Kinematics.h"
@@ -409,6 +410,35 @@ ResultReport makeResultReport(const Scenario& sc, const IlpResult& r) {
     report.setup = scenarioSetup(sc);
     report.sections = summarySections(sc, r);
     report.json = resultSummaryJson(sc, r);
+    return report;
+}
+
+ResultReport makeExplanationReport(const Scenario& sc, const IlpResult& r) {
+    ResultReport report;
+    report.scene = sc.name;
+    report.setup = scenarioSetup(sc);
+    ReportSection use{formatted("motor utilization (|tau + K2 qd| / K1 at the nodes; the plan's "
+                                "limit %g %%)",
+                                100 * (1 - sc.task.torqueReserve)),
+                      {}};
+    use.list = true, use.help = kHelpUtilization;
+    for (const ActuatorUtilization& a : utilization(sc, r.optimal).actuators)
+        use.lines.push_back(
+            {formatted("%s: peak %.1f %% at t = %.4g s, at the plan's limit %.4g s, at 99 %% or "
+                       "more %.4g s: ",
+                       a.name.c_str(), 100 * a.peak, a.peakTime, a.secondsAtLimit,
+                       a.secondsAbove99) +
+                 a.verdict,
+             a.beyondMotor() ? Tone::Warning : Tone::Plain});
+    ReportSection active{formatted("active constraints (within %g of their bounds; nodes 0..%d)",
+                                   kActiveTolerance, r.optimal.points),
+                         {}};
+    active.list = true;
+    for (const ActiveConstraint& c : activeSet(sc, r.optimal, r.clearance).constraints)
+        active.lines.push_back(
+            {c.name + ": nodes " + nodeRuns(c.nodes) + formatted(" (%.4g s)", c.seconds)});
+    if (active.lines.empty()) active.lines.push_back({"none: no constraint holds with equality"});
+    report.sections = {use, active};
     return report;
 }
 

@@ -49,6 +49,11 @@ struct ResultReport {
 /// The report of a finished solve (converged or not, cancelled included).
 ResultReport makeResultReport(const Scenario& sc, const IlpResult& r);
 
+/// maxload-cli solve --explain: why the result is what it is, so far each motor's utilization
+/// (checks/Utilization.h) and the constraints the optimum holds with equality, node by node
+/// (checks/ActiveSet.h), of the result; list sections.
+ResultReport makeExplanationReport(const Scenario& sc, const IlpResult& r);
+
 /// What a scene says before any solve, in milliseconds (the app shows it as the scene is
 /// edited): its initial trajectory's fixed-path capacity and limiting joint, or why it cannot be
 /// built, and the singularities on it. Scenes of more than kPreviewPoints intervals are only

@@ -1,0 +1,112 @@
+#include "checks/ActiveSet.h"
+
+#include "dynamics/ConstrainedDynamics.h"
+
+#include <map>
+
+namespace maxload {
+
+namespace {
+/// The time node j stands for: trapezoidal h (h/2 at the ends), euler h; the joint limits'
+/// and the clearance's nodes 0..m by the trapezoid.
+double nodeSeconds(const Trajectory& t, int j, bool controlNode) {
+    const bool trapezoidal = !controlNode || t.tau.cols() == t.points + 1;
+    return trapezoidal && (j == 0 || j == t.points) ? 0.5 * t.h() : t.h();
+}
+
+/// The constraints in the order they are first met, by name.
+struct Collector {
+    std::vector<ActiveConstraint> list;
+    std::map<std::string, size_t> index;
+    void add(ActiveConstraint::Kind kind, const std::string& name, int node, double seconds) {
+        auto [it, fresh] = index.try_emplace(name, list.size());
+        if (fresh) list.push_back({kind, name, {}, 0.0});
+        ActiveConstraint& c = list[it->second];
+        c.nodes.push_back(node);
+        c.seconds += seconds;
+    }
+};
+
+void addWindows(const Scenario& sc, const Trajectory& t, Collector& out) {
+    const std::vector<int> limited = limitedActuators(sc);
+    for (int j = 0; j < t.tau.cols(); ++j) {
+        const VecX speed = actuatorSpeeds(sc.model, t.q.col(j), t.qd.col(j));
+        for (int k : limited) {
+            const TorqueWindow w = planWindow(sc, k, speed(k));
+            const double tol = kActiveTolerance * sc.model.actuatorMotor(k).K1, tau = t.tau(k, j);
+            const std::string name = sc.model.actuatorName(k) + " torque window";
+            if (tau >= w.upper - tol)
+                out.add(ActiveConstraint::Kind::Window, name + " (upper)", j,
+                        nodeSeconds(t, j, true));
+            else if (tau <= w.lower + tol)
+                out.add(ActiveConstraint::Kind::Window, name + " (lower)", j,
+                        nodeSeconds(t, j, true));
+        }
+    }
+}
+
+void addJointLimits(const Scenario& sc, const Trajectory& t, Collector& out) {
+    for (int i : sc.model.freeJoints()) {
+        const Joint& J = sc.model.joint(i);
+        for (int j = 1; j <= t.points; ++j) { // (eq. 29 holds from node 1: node 0 is the start)
+            const double q = t.q(i, j);
+            if (std::isfinite(J.upper) && q >= J.upper - kActiveTolerance)
+                out.add(ActiveConstraint::Kind::JointLimit, J.name + " joint limit (upper)", j,
+                        nodeSeconds(t, j, false));
+            else if (std::isfinite(J.lower) && q <= J.lower + kActiveTolerance)
+                out.add(ActiveConstraint::Kind::JointLimit, J.name + " joint limit (lower)", j,
+                        nodeSeconds(t, j, false));
+        }
+    }
+}
+
+/// At the nodes, the closest pair at d_min; between them, at the points inside each interval
+/// where the ILP also keeps d_min (geometry.samples_per_interval), read off the report's fine
+/// grid where those points are on it: the interval, by its first node.
+void addClearance(const Scenario& sc, const Trajectory& t, const ClearanceReport& c,
+                  Collector& out) {
+    const double bound = sc.geometry.clearance + kActiveTolerance;
+    for (size_t j = 0; j < c.nodes.size(); ++j) {
+        const ClearanceSample& s = c.nodes[j];
+        if (s.any && s.distance <= bound)
+            out.add(ActiveConstraint::Kind::Clearance, "clearance " + s.pair, int(j),
+                    nodeSeconds(t, int(j), false));
+    }
+    const int S = sc.geometry.samplesPerInterval;
+    if (S < 2 || kFineGrid % S != 0 || c.fine.size() != size_t(t.points) * kFineGrid + 1) return;
+    for (int j = 0; j < t.points; ++j)
+        for (int k = 1; k < S; ++k)
+            if (c.fine[size_t(j * kFineGrid + k * (kFineGrid / S))] <= bound) {
+                out.add(ActiveConstraint::Kind::Clearance,
+                        "clearance between the nodes (the ILP's points inside the interval)", j,
+                        t.h());
+                break;
+            }
+}
+} // namespace
+
+ActiveSet activeSet(const Scenario& sc, const Trajectory& t, const ClearanceReport& clearance) {
+    Collector c;
+    addWindows(sc, t, c);
+    addJointLimits(sc, t, c);
+    addClearance(sc, t, clearance, c);
+    return {c.list};
+}
+
+std::string nodeRuns(const std::vector<int>& nodes) {
+    std::string out;
+    for (size_t a = 0; a < nodes.size();) {
+        size_t b = a;
+        while (b + 1 < nodes.size() && nodes[b + 1] == nodes[b] + 1) ++b;
+        if (!out.empty()) out += ", ";
+        out += std::to_string(nodes[a]);
+        if (b > a) {
+            out += '-';
+            out += std::to_string(nodes[b]);
+        }
+        a = b + 1;
+    }
+    return out;
+}
+
+} // namespace maxload
