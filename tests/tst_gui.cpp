@@ -20,6 +20,7 @@
 #include "SweepPanel.h"
 #include "TaskEditor.h"
 #include "UrdfImportDialog.h"
+#include "checks/Utilization.h"
 #include "dynamics/GroundReaction.h"
 #include "report/ResultReport.h"
 #include "scene/UrdfScene.h"
@@ -397,9 +398,34 @@ void TstGui::mainWindowRun() {
     QTRY_VERIFY_WITH_TIMEOUT(w.lastResult().has_value(), 5000);
     QCOMPARE(w.loadChart()->lastLoad(), r.loadMass);
     QVERIFY(w.loadChart()->pointCount() >= 10);
-    // Figs. 4-8, the tau-qd motor lines, det(J_a) and the closed loop: 2 per joint, path and
-    // height, 2 per limited joint, det, and deviation, tool paths and clipped torques
-    QTRY_COMPARE(w.resultCharts()->chartCount(), 2 * 4 + 2 + 3 + 3 + 1 + 3);
+    // Figs. 4-8, the tau-qd motor lines, det(J_a), the closed loop and the utilization: 2 per
+    // joint, path and height, 2 per limited joint, det, deviation, tool paths and clipped
+    // torques, and one for every motor
+    QTRY_COMPARE(w.resultCharts()->chartCount(), 2 * 4 + 2 + 3 + 3 + 1 + 3 + 1);
+    // the Utilization tab: a line per motor whose peak is the report's (theta2, prescribed at
+    // 395 %, held to the axis' 110 % and its peak in its name), the plan's limit at 95 %
+    {
+        ResultCharts* charts = w.resultCharts();
+        QWidget* page = nullptr;
+        for (int k = 0; k < charts->count(); ++k)
+            if (charts->tabText(k) == "Utilization") page = charts->widget(k);
+        QVERIFY(page);
+        const auto views = page->findChildren<QChartView*>();
+        QCOMPARE(views.size(), 1);
+        const UtilizationReport u = utilization(*w.scenario(), r.optimal);
+        const auto series = views.front()->chart()->series();
+        QCOMPARE(series.size(), qsizetype(u.actuators.size() + 2));
+        for (size_t k = 0; k < u.actuators.size(); ++k) {
+            const auto* s = static_cast<QXYSeries*>(series[qsizetype(k)]);
+            double peak = 0;
+            for (const QPointF& p : s->points()) peak = std::max(peak, p.y());
+            QVERIFY2(std::fabs(peak - 100 * std::min(u.actuators[k].peak, 1.1)) < 1e-9,
+                     qPrintable(s->name()));
+        }
+        QVERIFY2(static_cast<QXYSeries*>(series[2])->name() == "theta2 (prescribed, peak 395 %)",
+                 qPrintable(static_cast<QXYSeries*>(series[2])->name()));
+        QCOMPARE(static_cast<QXYSeries*>(series[4])->points().front().y(), 95.0);
+    }
     QVERIFY(w.lastResult().has_value());
     // any chart exports as PNG and SVG
     QTemporaryDir dir;

@@ -25,6 +25,9 @@ run "$tmp" --prefix obstacle-scene scenes/puma_tracked_obstacle.json
 for tab in robot-3d robot-3d-initial clearance; do
     cp "$tmp/obstacle-scene-$tab.png" "$out/"
 done
+# the crate scene with its links' STL meshes, drawn as their hulls
+run "$tmp" --prefix mesh-scene scenes/puma_tracked_obstacle_meshes.json
+cp "$tmp/mesh-scene-robot-3d.png" "$out/"
 rm -f "$out/main-window-clearance.png" # the paper scene has no geometry
 rm -f "$out/main-window-editor-base.png" # a rail without a polygon: the wheeled one is kept
 # a dark desktop: the app and its charts follow the palette

@@ -125,9 +125,10 @@ int main(int argc, char** argv) {
         w.runner(), &maxload::SolverRunner::finished, &w, [&w, shotDir, prefix, reserveSweep] {
             QTimer::singleShot(300, &w, [&w, shotDir, prefix, reserveSweep] {
                 auto* tabs = w.resultCharts();
-                const char* names[] = {"load-per-iteration", "joints",  "path",      "torques",
-                                       "motor-lines",        "det-Ja",  "clearance", "closed-loop",
-                                       "stability",          "robot-3d"};
+                const char* names[] = {
+                    "load-per-iteration", "joints",      "path",      "torques",
+                    "motor-lines",        "det-Ja",      "clearance", "closed-loop",
+                    "stability",          "utilization", "robot-3d"};
                 const int shots = static_cast<int>(std::size(names));
                 auto file = [shotDir, prefix](const QString& tab) {
                     return QDir(shotDir).filePath(QString("%1-%2.png").arg(prefix, tab));

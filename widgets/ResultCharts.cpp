@@ -1,5 +1,7 @@
 #include "ResultCharts.h"
 
+#include "checks/Utilization.h"
+
 #include "ChartAspect.h"
 
 #include "ChartExport.h"
@@ -130,6 +132,7 @@ ResultCharts::ResultCharts(QWidget* parent) : QTabWidget(parent) {
     clearance_ = page(tr("Clearance"), clearanceGrid_);
     tracking_ = page(tr("Closed loop"), trackingGrid_);
     stability_ = page(tr("Stability"), stabilityGrid_);
+    utilization_ = page(tr("Utilization"), utilizationGrid_);
 }
 
 int ResultCharts::chartCount() const {
@@ -168,6 +171,40 @@ void ResultCharts::showResult(const Scenario& sc, const IlpResult& r) {
     showSingularity(sc, r);
     showClearance(sc, r);
     showStability(sc, r);
+    showUtilization(sc, r);
+}
+
+/// Each motor's share of its torque-speed window over time, |tau + K2 qd| / K1 in % at the
+/// control nodes (checks/Utilization.h), with the plan's limit (1 - reserve) and 99 %; a
+/// prescribed joint dashed, its line held to 110 % on an axis to 120 % (a prescribed joint that
+/// needs more says its peak in its name).
+void ResultCharts::showUtilization(const Scenario& sc, const IlpResult& r) {
+    const Trajectory& t = r.optimal;
+    if (t.tau.cols() == 0) return;
+    auto* c = makeChart(tr("Motor utilization: |tau + K2 qd| / K1"), tr("t [s]"), tr("share [%]"));
+    const QColor colours[] = {QColor(31, 119, 180), QColor(44, 160, 44),   QColor(148, 103, 189),
+                              QColor(140, 86, 75),  QColor(227, 119, 194), QColor(23, 190, 207),
+                              QColor(188, 189, 34), QColor(127, 127, 127)};
+    int n = 0;
+    for (const ActuatorUtilization& a : utilization(sc, t).actuators) {
+        QList<QPointF> pts;
+        for (size_t j = 0; j < a.share.size(); ++j)
+            pts.append(QPointF(t.time(int(j)), 100 * std::min(a.share[j], 1.1)));
+        QString name = QString::fromStdString(a.name);
+        if (!a.limited)
+            name += a.beyondMotor() ? tr(" (prescribed, peak %1 %)").arg(100 * a.peak, 0, 'f', 0)
+                                    : tr(" (prescribed)");
+        addLine(c, name, pts, colours[n++ % 8], a.limited ? Qt::SolidLine : Qt::DashLine);
+    }
+    const double limit = 100 * (1 - sc.task.torqueReserve);
+    addLine(c, tr("plan's limit"), {QPointF(0, limit), QPointF(t.duration, limit)}, kReserve,
+            Qt::DashLine, 1);
+    addLine(c, tr("99 %"), {QPointF(0, 99), QPointF(t.duration, 99)}, kWindow, Qt::DotLine, 1);
+    addChart(utilizationGrid_, 0, 0, c);
+    // (fitAxes would follow an overload): 0 to 120 % in steps of 20
+    auto* y = static_cast<QValueAxis*>(c->axes(Qt::Vertical).front());
+    y->setRange(0, 120);
+    y->setTickCount(7);
 }
 
 /// The ZMP's margin inside the support polygon over time (initial and optimal, with the

@@ -5,7 +5,8 @@
 // near-singularity band; with a scene geometry, the clearance over time against d_min; the
 // closed-loop execution check (the tool's deviation from the plan, planned and executed paths,
 // where each motor was clipped) with its verdict; the tip-over stability (the ZMP's margin inside
-// the support polygon over time, initial and optimal, and the ZMP's trace in the base frame).
+// the support polygon over time, initial and optimal, and the ZMP's trace in the base frame);
+// each motor's utilization over time against the plan's limit and 99 %.
 // Rubber-band zoom, hover shows values.
 
 #include "ilp/IlpSolver.h"
@@ -39,6 +40,7 @@ private:
     void showSingularity(const Scenario& sc, const IlpResult& r);
     void showClearance(const Scenario& sc, const IlpResult& r);
     void showStability(const Scenario& sc, const IlpResult& r);
+    void showUtilization(const Scenario& sc, const IlpResult& r);
     QWidget* joints_;
     QWidget* torques_;
     QWidget* path_;
@@ -47,8 +49,9 @@ private:
     QWidget* clearance_;
     QWidget* tracking_;
     QWidget* stability_;
+    QWidget* utilization_;
     QGridLayout *jointsGrid_, *torquesGrid_, *pathGrid_, *detGrid_, *motorsGrid_, *clearanceGrid_,
-        *trackingGrid_, *stabilityGrid_;
+        *trackingGrid_, *stabilityGrid_, *utilizationGrid_;
     QWidget* noGeometry_ = nullptr;
     QWidget* noPolygon_ = nullptr;
     QWidget* trackingLabel_ = nullptr;
