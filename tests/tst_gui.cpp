@@ -20,6 +20,7 @@
 #include "SweepPanel.h"
 #include "TaskEditor.h"
 #include "UrdfImportDialog.h"
+#include "checks/ActiveSet.h"
 #include "checks/Utilization.h"
 #include "dynamics/GroundReaction.h"
 #include "report/ResultReport.h"
@@ -400,8 +401,8 @@ void TstGui::mainWindowRun() {
     QVERIFY(w.loadChart()->pointCount() >= 10);
     // Figs. 4-8, the tau-qd motor lines, det(J_a), the closed loop and the utilization: 2 per
     // joint, path and height, 2 per limited joint, det, deviation, tool paths and clipped
-    // torques, and one for every motor
-    QTRY_COMPARE(w.resultCharts()->chartCount(), 2 * 4 + 2 + 3 + 3 + 1 + 3 + 1);
+    // torques, one for every motor and the active constraints
+    QTRY_COMPARE(w.resultCharts()->chartCount(), 2 * 4 + 2 + 3 + 3 + 1 + 3 + 2);
     // the Utilization tab: a line per motor whose peak is the report's (theta2, prescribed at
     // 395 %, held to the axis' 110 % and its peak in its name), the plan's limit at 95 %
     {
@@ -411,7 +412,15 @@ void TstGui::mainWindowRun() {
             if (charts->tabText(k) == "Utilization") page = charts->widget(k);
         QVERIFY(page);
         const auto views = page->findChildren<QChartView*>();
-        QCOMPARE(views.size(), 1);
+        QCOMPARE(views.size(), 2);
+        // the strip chart: a row of marks per active constraint, a mark per active node
+        const ActiveSet set = activeSet(*w.scenario(), r.optimal, r.clearance);
+        const auto rows = views[1]->chart()->series();
+        QCOMPARE(rows.size(), qsizetype(set.constraints.size()));
+        QVERIFY(!set.constraints.empty());
+        for (qsizetype k = 0; k < rows.size(); ++k)
+            QCOMPARE(static_cast<QXYSeries*>(rows[k])->count(),
+                     qsizetype(set.constraints[size_t(k)].nodes.size()));
         const UtilizationReport u = utilization(*w.scenario(), r.optimal);
         const auto series = views.front()->chart()->series();
         QCOMPARE(series.size(), qsizetype(u.actuators.size() + 2));

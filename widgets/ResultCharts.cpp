@@ -1,10 +1,10 @@
 #include "ResultCharts.h"
 
-#include "checks/Utilization.h"
-
 #include "ChartAspect.h"
 
 #include "ChartExport.h"
+#include "checks/ActiveSet.h"
+#include "checks/Utilization.h"
 #include "constraints/StabilityRows.h"
 #include "dynamics/ConstrainedDynamics.h"
 #include "kinematics/Kinematics.h"
@@ -174,6 +174,47 @@ void ResultCharts::showResult(const Scenario& sc, const IlpResult& r) {
     showUtilization(sc, r);
 }
 
+/// The constraints the result holds with equality over time (checks/ActiveSet.h), a row each,
+/// a mark at every node where it is active, on the utilization chart's time axis.
+void ResultCharts::showActiveSet(const Scenario& sc, const IlpResult& r) {
+    const Trajectory& t = r.optimal;
+    const ActiveSet set = activeSet(sc, t, r.clearance);
+    auto* c = makeChart(tr("Active constraints: held with equality (within 1e-6)"), tr("t [s]"),
+                        QString());
+    c->legend()->hide();
+    // row k + 1 from the top for the k-th constraint met first: the categories (k - 0.5, k + 0.5]
+    // from the bottom up
+    auto* rows = new QCategoryAxis;
+    const int n = int(set.constraints.size());
+    rows->setStartValue(0.5);
+    for (int row = 1; row <= n; ++row)
+        rows->append(QString::fromStdString(set.constraints[size_t(n - row)].name), row + 0.5);
+    for (int k = 0; k < n; ++k) {
+        const ActiveConstraint& a = set.constraints[size_t(k)];
+        auto* marks = new QScatterSeries;
+        marks->setName(QString::fromStdString(a.name));
+        marks->setMarkerSize(7);
+        marks->setColor(a.kind == ActiveConstraint::Kind::Window       ? kWindow
+                        : a.kind == ActiveConstraint::Kind::JointLimit ? kReserve
+                                                                       : kBase);
+        marks->setBorderColor(Qt::transparent);
+        // (between the nodes: the clearance's interval, marked at its middle)
+        const double shift = a.name.rfind("clearance between", 0) == 0 ? 0.5 * t.h() : 0.0;
+        for (int j : a.nodes) marks->append(t.time(j) + shift, n - k);
+        c->addSeries(marks);
+    }
+    c->removeAxis(c->axes(Qt::Vertical).front());
+    c->addAxis(rows, Qt::AlignLeft);
+    for (auto* s : c->series())
+        for (auto* a : c->axes()) s->attachAxis(a);
+    addChart(utilizationGrid_, 1, 0, c);
+    c->axes(Qt::Horizontal).front()->setRange(0, t.duration);
+    rows->setRange(0.5, n + 0.5);
+    // (the utilization chart first; the strip a line per constraint)
+    utilizationGrid_->setRowStretch(0, 6);
+    utilizationGrid_->setRowStretch(1, 2 + std::min(n, 8) / 2);
+}
+
 /// Each motor's share of its torque-speed window over time, |tau + K2 qd| / K1 in % at the
 /// control nodes (checks/Utilization.h), with the plan's limit (1 - reserve) and 99 %; a
 /// prescribed joint dashed, its line held to 110 % on an axis to 120 % (a prescribed joint that
@@ -201,6 +242,7 @@ void ResultCharts::showUtilization(const Scenario& sc, const IlpResult& r) {
             Qt::DashLine, 1);
     addLine(c, tr("99 %"), {QPointF(0, 99), QPointF(t.duration, 99)}, kWindow, Qt::DotLine, 1);
     addChart(utilizationGrid_, 0, 0, c);
+    showActiveSet(sc, r);
     // (fitAxes would follow an overload): 0 to 120 % in steps of 20
     auto* y = static_cast<QValueAxis*>(c->axes(Qt::Vertical).front());
     y->setRange(0, 120);

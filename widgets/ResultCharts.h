@@ -6,7 +6,8 @@
 // closed-loop execution check (the tool's deviation from the plan, planned and executed paths,
 // where each motor was clipped) with its verdict; the tip-over stability (the ZMP's margin inside
 // the support polygon over time, initial and optimal, and the ZMP's trace in the base frame);
-// each motor's utilization over time against the plan's limit and 99 %.
+// each motor's utilization over time against the plan's limit and 99 %, and the constraints
+// held with equality over time.
 // Rubber-band zoom, hover shows values.
 
 #include "ilp/IlpSolver.h"
@@ -41,6 +42,7 @@ private:
     void showClearance(const Scenario& sc, const IlpResult& r);
     void showStability(const Scenario& sc, const IlpResult& r);
     void showUtilization(const Scenario& sc, const IlpResult& r);
+    void showActiveSet(const Scenario& sc, const IlpResult& r);
     QWidget* joints_;
     QWidget* torques_;
     QWidget* path_;

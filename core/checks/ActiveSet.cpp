@@ -77,9 +77,8 @@ void addClearance(const Scenario& sc, const Trajectory& t, const ClearanceReport
     for (int j = 0; j < t.points; ++j)
         for (int k = 1; k < S; ++k)
             if (c.fine[size_t(j * kFineGrid + k * (kFineGrid / S))] <= bound) {
-                out.add(ActiveConstraint::Kind::Clearance,
-                        "clearance between the nodes (the ILP's points inside the interval)", j,
-                        t.h());
+                // (at the ILP's own points inside the interval)
+                out.add(ActiveConstraint::Kind::Clearance, "clearance between the nodes", j, t.h());
                 break;
             }
 }
