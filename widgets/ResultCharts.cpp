@@ -187,12 +187,28 @@ void ResultCharts::showActiveSet(const Scenario& sc, const IlpResult& r) {
     auto* rows = new QCategoryAxis;
     const int n = int(set.constraints.size());
     rows->setStartValue(0.5);
+    // (the names in the interface's words: the core's are its report's)
+    auto label = [this](const ActiveConstraint& a) {
+        const QString subject = QString::fromStdString(a.subject);
+        switch (a.kind) {
+        case ActiveConstraint::Kind::Window:
+            return a.upper ? tr("%1 torque window (upper)").arg(subject)
+                           : tr("%1 torque window (lower)").arg(subject);
+        case ActiveConstraint::Kind::JointLimit:
+            return a.upper ? tr("%1 joint limit (upper)").arg(subject)
+                           : tr("%1 joint limit (lower)").arg(subject);
+        case ActiveConstraint::Kind::Clearance:
+            break;
+        }
+        return subject.isEmpty() ? tr("clearance between the nodes")
+                                 : tr("clearance %1").arg(subject);
+    };
     for (int row = 1; row <= n; ++row)
-        rows->append(QString::fromStdString(set.constraints[size_t(n - row)].name), row + 0.5);
+        rows->append(label(set.constraints[size_t(n - row)]), row + 0.5);
     for (int k = 0; k < n; ++k) {
         const ActiveConstraint& a = set.constraints[size_t(k)];
         auto* marks = new QScatterSeries;
-        marks->setName(QString::fromStdString(a.name));
+        marks->setName(label(a));
         marks->setMarkerSize(7);
         marks->setColor(a.kind == ActiveConstraint::Kind::Window       ? kWindow
                         : a.kind == ActiveConstraint::Kind::JointLimit ? kReserve

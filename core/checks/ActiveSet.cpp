@@ -18,9 +18,10 @@ double nodeSeconds(const Trajectory& t, int j, bool controlNode) {
 struct Collector {
     std::vector<ActiveConstraint> list;
     std::map<std::string, size_t> index;
-    void add(ActiveConstraint::Kind kind, const std::string& name, int node, double seconds) {
+    void add(ActiveConstraint::Kind kind, const std::string& name, int node, double seconds,
+             const std::string& subject = "", bool upper = false) {
         auto [it, fresh] = index.try_emplace(name, list.size());
-        if (fresh) list.push_back({kind, name, {}, 0.0});
+        if (fresh) list.push_back({kind, name, subject, upper, {}, 0.0});
         ActiveConstraint& c = list[it->second];
         c.nodes.push_back(node);
         c.seconds += seconds;
@@ -37,10 +38,10 @@ void addWindows(const Scenario& sc, const Trajectory& t, Collector& out) {
             const std::string name = sc.model.actuatorName(k) + " torque window";
             if (tau >= w.upper - tol)
                 out.add(ActiveConstraint::Kind::Window, name + " (upper)", j,
-                        nodeSeconds(t, j, true));
+                        nodeSeconds(t, j, true), sc.model.actuatorName(k), true);
             else if (tau <= w.lower + tol)
                 out.add(ActiveConstraint::Kind::Window, name + " (lower)", j,
-                        nodeSeconds(t, j, true));
+                        nodeSeconds(t, j, true), sc.model.actuatorName(k), false);
         }
     }
 }
@@ -52,10 +53,10 @@ void addJointLimits(const Scenario& sc, const Trajectory& t, Collector& out) {
             const double q = t.q(i, j);
             if (std::isfinite(J.upper) && q >= J.upper - kActiveTolerance)
                 out.add(ActiveConstraint::Kind::JointLimit, J.name + " joint limit (upper)", j,
-                        nodeSeconds(t, j, false));
+                        nodeSeconds(t, j, false), J.name, true);
             else if (std::isfinite(J.lower) && q <= J.lower + kActiveTolerance)
                 out.add(ActiveConstraint::Kind::JointLimit, J.name + " joint limit (lower)", j,
-                        nodeSeconds(t, j, false));
+                        nodeSeconds(t, j, false), J.name, false);
         }
     }
 }
@@ -70,7 +71,7 @@ void addClearance(const Scenario& sc, const Trajectory& t, const ClearanceReport
         const ClearanceSample& s = c.nodes[j];
         if (s.any && s.distance <= bound)
             out.add(ActiveConstraint::Kind::Clearance, "clearance " + s.pair, int(j),
-                    nodeSeconds(t, int(j), false));
+                    nodeSeconds(t, int(j), false), s.pair);
     }
     const int S = sc.geometry.samplesPerInterval;
     if (S < 2 || kFineGrid % S != 0 || c.fine.size() != size_t(t.points) * kFineGrid + 1) return;

@@ -22,8 +22,12 @@ struct ActiveConstraint {
     enum class Kind { Window, JointLimit, Clearance };
     Kind kind = Kind::Window;
     std::string name; ///< "theta1 torque window (upper)", "clearance link theta2 - obstacle crate"
-    std::vector<int>
-        nodes; ///< where it is active, ascending (between the nodes: the interval's first)
+    /// What it holds: the actuator or joint ("theta1"), the pair ("link theta2 - obstacle
+    /// crate"), or "" for the clearance between the nodes; and which bound (windows, limits).
+    std::string subject;
+    bool upper = false;
+    /// where it is active, ascending (between the nodes: the interval's first)
+    std::vector<int> nodes;
     double seconds = 0.0; ///< the time those nodes stand for (Utilization.h's weights)
 };
 
