@@ -1476,6 +1476,22 @@ void TstGui::stepPausesAfterEachLp() {
     QCOMPARE(paused.at(1).at(0).toInt(), 2);
     QCOMPARE(its.count(), 2);
     QTRY_VERIFY(w.loadChart()->pointCount() >= 1);
+    // the summary says what the step did, in the method's words and equation numbers (the
+    // paper's method: Euler's rule, no smoothing term), with the LP's own figures
+    {
+        const auto second = its.at(1).at(0).value<IterationReport>();
+        QTRY_VERIFY(w.summaryText().contains("LP 2 (ascent)"));
+        const QString text = w.summaryText();
+        for (const QString& part :
+             {QString("about the trajectory LP 1 found"), QString("eqs. 14-19"),
+              QString("Euler's rule (eq. 13)"), QString("(eq. 46)"), QString("(eqs. 34-37)"),
+              QString("(eq. 29)"), QString("(eqs. 32-33)"),
+              QString("%1 rows x %2 columns").arg(second.lpRows).arg(second.lpCols),
+              QString("trust region of radius %1").arg(second.radius, 0, 'g', 3),
+              QString(second.accepted ? "accepted" : "rejected")})
+            QVERIFY2(text.contains(part), qPrintable(part + " in:\n" + text));
+        QVERIFY2(!text.contains("torque smoothing"), qPrintable(text));
+    }
     w.step(); // Run while the stepped LP is still solving goes on too, without a restart
     w.run();
     QTRY_COMPARE_WITH_TIMEOUT(done.count(), 1, 60000);

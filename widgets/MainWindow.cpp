@@ -469,7 +469,25 @@ void MainWindow::onPaused(int lpSolves) {
     progress_->setText(progress_->text() + tr(" | paused after LP %1: Step (F10) for the next, "
                                               "Run (F5) to go on")
                                                .arg(lpSolves));
+    showStepExplanation();
     updateActions();
+}
+
+namespace {
+QString sectionHtml(const ReportSection& s, QStringList& helps); // (below, with the summary)
+} // namespace
+
+void MainWindow::showStepExplanation() {
+    if (!scenario_ || !lastIteration_) return;
+    const ReportSection s = iterationExplanation(
+        *scenario_, *lastIteration_, previousIteration_ ? &*previousIteration_ : nullptr);
+    QString h = QString("<h3>%1</h3><p>%2</p>")
+                    .arg(QString::fromStdString(scenario_->name).toHtmlEscaped(),
+                         QString::fromStdString(scenarioSetup(*scenario_)).toHtmlEscaped());
+    summaryHelp_.clear();
+    h += sectionHtml(s, summaryHelp_);
+    h += tr("<p>Step (F10) solves the next LP, Run (F5) goes on to the end.</p>");
+    summary_->setHtml(h);
 }
 
 void MainWindow::cancelRun() {
@@ -499,6 +517,8 @@ void MainWindow::resetToInitial() {
 
 void MainWindow::onIteration(const IterationReport& it) {
     chart_->addIteration(it);
+    previousIteration_ = it.index > 1 ? lastIteration_ : std::nullopt;
+    lastIteration_ = it;
     progress_->setText(tr("LP %1 (%2): m_L = %3 kg, %4, trust radius %5, defect %6")
                            .arg(it.index)
                            .arg(ilpPhaseName(it.phase))

@@ -127,6 +127,8 @@ private:
     void showAbout();
     void openDialog();
     void onIteration(const IterationReport& it);
+    /// Paused after a Step: the summary says what that LP did (iterationExplanation).
+    void showStepExplanation();
     void onPaused(int lpSolves);
     void onFinished(const IlpResult& r);
     void onFailed(const QString& message);
@@ -164,6 +166,8 @@ private:
     void onDocumentEdited(const Json& doc);
     bool maybeDiscard();
     QTextBrowser* summary_;
+    /// this run's last two LP reports, for the step explanation
+    std::optional<IterationReport> lastIteration_, previousIteration_;
     QLabel* progress_;
     QAction *openAct_, *runAct_, *stepAct_, *cancelAct_, *exportCsvAct_, *exportJsonAct_;
     QAction* importUrdfAct_ = nullptr;

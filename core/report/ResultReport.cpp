@@ -442,6 +442,59 @@ ResultReport makeExplanationReport(const Scenario& sc, const IlpResult& r) {
     return report;
 }
 
+ReportSection iterationExplanation(const Scenario& sc, const IterationReport& it,
+                                   const IterationReport* previous) {
+    const bool trapezoidal = sc.solver.transcription == Transcription::Trapezoidal;
+    // (after a rejected LP the ILP linearizes again about the trajectory it had accepted)
+    const std::string about =
+        !previous ? std::string("the initial trajectory")
+        : previous->accepted
+            ? formatted("the trajectory LP %d found (m_L = %.6g kg)", previous->index,
+                        previous->acceptedLoad)
+            : formatted("the trajectory accepted before LP %d, which was rejected (m_L = %.6g kg)",
+                        previous->index, previous->acceptedLoad);
+    const std::string windows =
+        sc.task.torqueReserve > 0
+            ? formatted("torque windows less the %g %% reserve", 100 * sc.task.torqueReserve)
+            : std::string("motors' torque windows");
+    ReportSection s{formatted("LP %d (%s)", it.index, ilpPhaseName(it.phase)), {}};
+    s.lines.push_back(
+        {"linearized the state-space dynamics x' = F(x, tau, m_L) (eq. 11; eqs. 14-19) about " +
+         about + ", each step by " +
+         (trapezoidal ? "the trapezoid rule" : "Euler's rule (eq. 13)")});
+    if (it.phase == IlpPhase::Ascent)
+        s.lines.push_back(
+            {formatted("the LP maximizes m_L less the end error's weight%s (eq. 46) under the "
+                       "linearized steps (eq. 14), the %s (eqs. 34-37), the joint limits (eq. "
+                       "29), the end state (eqs. 32-33) and a trust region of radius %.3g",
+                       sc.solver.torqueRateWeight > 0 ? " and the torque smoothing" : "",
+                       windows.c_str(), it.radius)});
+    else
+        s.lines.push_back(
+            {formatted("polish: m_L held at %.6g kg, the LP takes the smallest torque change "
+                       "(sum |dtau| / K1: a minimum-norm Newton step) that meets the same rows, "
+                       "to drive the transcription's defect below 1e-10",
+                       it.loadMass)});
+    s.lines.push_back(
+        {formatted("%d rows x %d columns, solved by %s in %.3g s (%lld iterations)", it.lpRows,
+                   it.lpCols, it.lpMethod.c_str(), it.lpSeconds, it.lpIterations)});
+    const bool rejected = !it.accepted;
+    s.lines.push_back(
+        {formatted("its candidate carries %.6g kg; simulated, its true defect is %.3g: %s",
+                   it.loadMass, it.defect,
+                   rejected ? "rejected (a linearization too far from the dynamics), the trust "
+                              "radius shrinks"
+                            : "accepted, the next LP linearizes about it"),
+         rejected ? ReportTone::Warning : ReportTone::Plain});
+    s.lines.push_back({formatted("the trajectory now carries %.6g kg; |dm_L| = %.3g kg (eq. 49), "
+                                 "max |dX| = %.3g (eq. 48), end error %.3g (eq. 47)",
+                                 it.acceptedLoad, it.loadChange, it.stateChange, it.endError)});
+    if (previous && previous->radius != it.radius)
+        s.lines.push_back({formatted("the trust radius went from %.3g to %.3g after LP %d",
+                                     previous->radius, it.radius, previous->index)});
+    return s;
+}
+
 ResultReport makePreviewReport(const Scenario& sc) {
     // a long trajectory is only announced: not built for the preview
     return makePreviewReport(sc, sc.task.points > kPreviewPoints ? InitialOutcome{}

@@ -54,6 +54,14 @@ ResultReport makeResultReport(const Scenario& sc, const IlpResult& r);
 /// (checks/ActiveSet.h), of the result; list sections.
 ResultReport makeExplanationReport(const Scenario& sc, const IlpResult& r);
 
+/// Solve > Step: what LP `it` of the ILP did and why, in the method's words with the paper's
+/// equation numbers (docs/method.md, "One ILP iteration"): what it was linearized about (the
+/// trajectory accepted after `previous`, or the initial one), the LP's objective, rows and
+/// size, the backend, the candidate's load, its true defect and the verdict on it, the trust
+/// radius. A section of one line per statement.
+ReportSection iterationExplanation(const Scenario& sc, const IterationReport& it,
+                                   const IterationReport* previous);
+
 /// What a scene says before any solve, in milliseconds (the app shows it as the scene is
 /// edited): its initial trajectory's fixed-path capacity and limiting joint, or why it cannot be
 /// built, and the singularities on it. Scenes of more than kPreviewPoints intervals are only
