@@ -458,10 +458,10 @@ ReportSection iterationExplanation(const Scenario& sc, const IterationReport& it
             ? formatted("torque windows less the %g %% reserve", 100 * sc.task.torqueReserve)
             : std::string("motors' torque windows");
     ReportSection s{formatted("LP %d (%s)", it.index, ilpPhaseName(it.phase)), {}};
-    s.lines.push_back(
-        {"linearized the state-space dynamics x' = F(x, tau, m_L) (eq. 11; eqs. 14-19) about " +
-         about + ", each step by " +
-         (trapezoidal ? "the trapezoid rule" : "Euler's rule (eq. 13)")});
+    s.lines.push_back({"linearized the state-space dynamics x' = F(x, tau, m_L) (eqs. 11-12; "
+                       "linearized, eqs. 14-19) about " +
+                       about + ", each step by " +
+                       (trapezoidal ? "the trapezoid rule" : "Euler's rule (eq. 13)")});
     if (it.phase == IlpPhase::Ascent)
         s.lines.push_back(
             {formatted("the LP maximizes m_L less the end error's weight%s (eq. 46) under the "
