@@ -7,13 +7,6 @@
 namespace maxload {
 
 namespace {
-/// The time node j stands for: trapezoidal h (h/2 at the ends), euler h; the joint limits'
-/// and the clearance's nodes 0..m by the trapezoid.
-double nodeSeconds(const Trajectory& t, int j, bool controlNode) {
-    const bool trapezoidal = !controlNode || t.tau.cols() == t.points + 1;
-    return trapezoidal && (j == 0 || j == t.points) ? 0.5 * t.h() : t.h();
-}
-
 /// The constraints in the order they are first met, by name.
 struct Collector {
     std::vector<ActiveConstraint> list;
@@ -38,10 +31,10 @@ void addWindows(const Scenario& sc, const Trajectory& t, Collector& out) {
             const std::string name = sc.model.actuatorName(k) + " torque window";
             if (tau >= w.upper - tol)
                 out.add(ActiveConstraint::Kind::Window, name + " (upper)", j,
-                        nodeSeconds(t, j, true), sc.model.actuatorName(k), true);
+                        t.nodeSeconds(j, true), sc.model.actuatorName(k), true);
             else if (tau <= w.lower + tol)
                 out.add(ActiveConstraint::Kind::Window, name + " (lower)", j,
-                        nodeSeconds(t, j, true), sc.model.actuatorName(k), false);
+                        t.nodeSeconds(j, true), sc.model.actuatorName(k), false);
         }
     }
 }
@@ -53,10 +46,10 @@ void addJointLimits(const Scenario& sc, const Trajectory& t, Collector& out) {
             const double q = t.q(i, j);
             if (std::isfinite(J.upper) && q >= J.upper - kActiveTolerance)
                 out.add(ActiveConstraint::Kind::JointLimit, J.name + " joint limit (upper)", j,
-                        nodeSeconds(t, j, false), J.name, true);
+                        t.nodeSeconds(j, false), J.name, true);
             else if (std::isfinite(J.lower) && q <= J.lower + kActiveTolerance)
                 out.add(ActiveConstraint::Kind::JointLimit, J.name + " joint limit (lower)", j,
-                        nodeSeconds(t, j, false), J.name, false);
+                        t.nodeSeconds(j, false), J.name, false);
         }
     }
 }
@@ -71,7 +64,7 @@ void addClearance(const Scenario& sc, const Trajectory& t, const ClearanceReport
         const ClearanceSample& s = c.nodes[j];
         if (s.any && s.distance <= bound)
             out.add(ActiveConstraint::Kind::Clearance, "clearance " + s.pair, int(j),
-                    nodeSeconds(t, int(j), false), s.pair);
+                    t.nodeSeconds(int(j), false), s.pair);
     }
     const int S = sc.geometry.samplesPerInterval;
     if (S < 2 || kFineGrid % S != 0 || c.fine.size() != size_t(t.points) * kFineGrid + 1) return;

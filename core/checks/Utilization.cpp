@@ -9,12 +9,6 @@
 namespace maxload {
 
 namespace {
-/// The time control node j stands for, s.
-double nodeSeconds(const Trajectory& t, int j) {
-    const bool trapezoidal = t.tau.cols() == t.points + 1;
-    return trapezoidal && (j == 0 || j == t.points) ? 0.5 * t.h() : t.h();
-}
-
 std::string percentText(double share) {
     return formatted("%.1f %%", 100 * share);
 }
@@ -50,8 +44,8 @@ UtilizationReport utilization(const Scenario& sc, const Trajectory& t) {
             u.share.push_back(share);
             if (share > u.peak) u.peak = share, u.peakTime = t.time(j);
             // (1e-6 of K1: the LP's rounding at an active row)
-            if (share >= 1 - r.reserve - 1e-6) u.secondsAtLimit += nodeSeconds(t, j);
-            if (share >= 0.99) u.secondsAbove99 += nodeSeconds(t, j);
+            if (share >= 1 - r.reserve - 1e-6) u.secondsAtLimit += t.nodeSeconds(j);
+            if (share >= 0.99) u.secondsAbove99 += t.nodeSeconds(j);
         }
     }
     for (auto& u : r.actuators) u.verdict = verdictOf(u);

@@ -20,6 +20,13 @@ struct Trajectory {
     MatX tau;
     double h() const { return duration / points; }
     double time(int j) const { return duration * j / points; }
+    /// The time node j stands for, s: trapezoidal h (h/2 at the ends); a control node of euler
+    /// (its torque held over the interval after it) h. `controlNode` false: the states' nodes
+    /// 0..m, by the trapezoid.
+    double nodeSeconds(int j, bool controlNode = true) const {
+        const bool trapezoid = !controlNode || tau.cols() == points + 1;
+        return trapezoid && (j == 0 || j == points) ? 0.5 * h() : h();
+    }
 };
 
 /// The transcription's defect of a trajectory, all joints: max over intervals and rows of
