@@ -22,6 +22,8 @@ find_package(Clp 1.17 REQUIRED)
 find_package(Threads REQUIRED)
 find_package(BulletDouble REQUIRED)
 find_package(urdfdom REQUIRED) # liburdfdom-dev: the URDF importer (core/urdf)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt) # coinor-libipopt-dev: core/refine
 find_package(assimp REQUIRED)  # libassimp-dev: a URDF's collision meshes (core/urdf/MeshFile)
 if(MAXLOAD_GUI)
     find_package(Qt6 6.4 REQUIRED COMPONENTS Core Widgets Charts Svg Test 3DCore 3DRender 3DExtras)

@@ -1,4 +1,5 @@
-add_executable(maxload-cli cli_main.cpp cli_options.cpp cli_batch.cpp cli_import.cpp)
+add_executable(maxload-cli cli_main.cpp cli_options.cpp cli_batch.cpp cli_import.cpp
+                           cli_whatif.cpp)
 # CLI11: the option tables of cli_options.cpp (header-only; Debian: libcli11-dev)
 find_package(CLI11 REQUIRED CONFIG)
 target_link_libraries(maxload-cli PRIVATE maxload_core CLI11::CLI11)

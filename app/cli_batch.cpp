@@ -388,6 +388,49 @@ public:
                                  {"lp_fallbacks", runs[k].fallbacks}});
         std::fflush(stdout);
     }
+    /// 6) the refinement's cost end to end: the scene's first m solved as whole processes with
+    /// solver.refine none and ipopt in turn, --refine-runs times each; medians and their ratio
+    /// from the same run (the machines are shared).
+    Json refinement() {
+        if (a_.refineRuns <= 0 || cancel_) return nullptr;
+        const int m = a_.points.front();
+        std::printf("\n6) The refinement (solver.refine), m = %d: whole processes, %d runs each, "
+                    "alternating\n",
+                    m, a_.refineRuns);
+        std::vector<double> wall[2], solve[2];
+        SolveFigures last[2];
+        for (int k = 0; k < a_.refineRuns && !cancel_; ++k)
+            for (int on = 0; on < 2; ++on) {
+                last[on] = benchSolve(a_.scene, m, false, 0, tmp_,
+                                      {"--set", on ? "solver.refine=ipopt" : "solver.refine=none"});
+                wall[on].push_back(last[on].child.wallSeconds);
+                solve[on].push_back(last[on].solveSeconds);
+            }
+        auto median = [](std::vector<double> v) {
+            if (v.empty()) return 0.0;
+            std::sort(v.begin(), v.end());
+            return v[v.size() / 2];
+        };
+        const double w0 = median(wall[0]), w1 = median(wall[1]);
+        const double ratio = w0 > 0 ? w1 / w0 : 0.0;
+        std::printf("  %-8s  %-11s  %14s  %5s  %12s  %12s\n", "refine", "status", "m_L [kg]", "LPs",
+                    "solve [s]", "process [s]");
+        for (int on = 0; on < 2; ++on)
+            std::printf("  %-8s  %-11s  %14.9f  %5d  %12.4f  %12.4f\n", on ? "ipopt" : "none",
+                        last[on].status.c_str(), last[on].mL, last[on].lps, median(solve[on]),
+                        median(wall[on]));
+        std::printf("  end to end with the refinement: %.2fx the time without (medians)\n", ratio);
+        return {{"m", m},
+                {"runs", a_.refineRuns},
+                {"process_seconds_none", w0},
+                {"process_seconds_ipopt", w1},
+                {"solve_seconds_none", median(solve[0])},
+                {"solve_seconds_ipopt", median(solve[1])},
+                {"m_load_none", last[0].mL},
+                {"m_load_ipopt", last[1].mL},
+                {"ratio", ratio}};
+    }
+
     /// The figures for --json (docs/benchmarks.json).
     Json figures() const {
         Json report;
@@ -445,7 +488,9 @@ int benchCommand(const BenchArgs& args, const std::atomic<bool>& cancel) {
         bench.sparseForm();
         bench.condensedForm();
         bench.backendsAlone();
+        const Json refinement = bench.refinement();
         report = bench.figures();
+        if (!refinement.is_null()) report["refinement"] = refinement;
         if (Json sweeps = bench.sweep(); !sweeps.empty()) report["sweep"] = sweeps;
     }
     if (!args.json.empty()) {

@@ -12,4 +12,6 @@ int sweepCommand(const SweepArgs& args, const std::atomic<bool>& cancel);
 int benchCommand(const BenchArgs& args, const std::atomic<bool>& cancel);
 /// import-urdf (cli_import.cpp)
 int importUrdfCommand(const ImportArgs& args);
+/// whatif (cli_whatif.cpp)
+int whatIfCommand(const WhatIfArgs& args, const std::atomic<bool>& cancel);
 } // namespace maxload::cli

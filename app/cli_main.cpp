@@ -53,12 +53,13 @@ Usage:
                     [--set KEY=VALUE ...] [--quiet]
   maxload-cli bench SCENE [--points 50,100,200,400,800] [--condensed 50,100|none]
                     [--condensed-iterations 3] [--sweep-steps 25] [--jobs 1,2] [--json FILE]
-                    [--lp-backends interior-point,clp,simplex|none]
+                    [--lp-backends interior-point,clp,simplex|none] [--refine-runs 5]
   maxload-cli bench SCENE --profile [--points 50,800]
+  maxload-cli whatif SCENE --set KEY=VALUE [--set KEY=VALUE ...] [--cold] [--json FILE]
   maxload-cli import-urdf FILE.urdf -o SCENE.json [--scene TEMPLATE.json] [--tool-link LINK]
                     [--base-link LINK] [--tool-point X,Y,Z] [--lock JOINT=VALUE ...]
                     [--motor JOINT=K1,K2 ...] [--collision]
-  maxload-cli solve|sweep|bench|import-urdf --help    (that command's own options)
+  maxload-cli solve|sweep|bench|whatif|import-urdf --help    (that command's own options)
   maxload-cli --help | --version
 
 Runs the Iterative Linear Programming method (maximize m_L under DC-motor torque-speed limits,
@@ -83,8 +84,13 @@ bench: the figures of docs/benchmarks.md. For each m, the whole ILP of the spars
   sweep with 1 and 2 jobs, its speed-up and whether the results are identical.
   --lp-backends (default none) also runs the whole ILP on each named LP backend alone
   (solver.lp_method) at each m, with the default path's torque smoothing, per LP and per run
-  beside the default path. --profile instead: where a solve's time goes at each m, phase by
+  beside the default path. --refine-runs N (default 5) times whole solves with and without the
+  refinement (solver.refine). --profile instead: where a solve's time goes at each m, phase by
   phase (docs/benchmarks.md).
+
+whatif: SCENE solved with the refinement (a certified optimum), then again with the change of
+  every --set, warm from that optimum; prints the new load beside the first-order prediction
+  of the sensitivities; --cold solves the changed scene from scratch too (docs/cli.md).
 
 Exit status: 0 converged (sweep: every point); 2 bad scene or arguments (the message names
 the field); 3 infeasible, cancelled (Ctrl-C) or not converged: the best dynamically
@@ -184,6 +190,7 @@ int solveCommand(const SolveArgs& args) {
     std::optional<ProfileRecording> recording; // --profile: this thread's phases into `profile`
     if (args.profile) recording.emplace(profile);
     LoadedScenario loaded;
+    SceneDocument sd; // as solved: the sensitivities change it a parameter at a time
     try {
         ScopedPhase phase(ProfilePhase::SceneRead);
         // a --set applies to the scene as written where its path is there (robot.*, the
@@ -197,7 +204,7 @@ int solveCommand(const SolveArgs& args) {
             before[k] = !urdf || pathProblem(doc, args.sets[k].first, deepest).empty();
             if (before[k]) applyOverride(doc, args.sets[k].first, args.sets[k].second);
         }
-        SceneDocument sd = expandRobot(doc, sceneDirectory(args.scene));
+        sd = expandRobot(doc, sceneDirectory(args.scene));
         for (size_t k = 0; k < args.sets.size(); ++k)
             if (!before[k]) applyOverride(sd.doc, args.sets[k].first, args.sets[k].second);
         loaded = scenarioFromDocument(sd);
@@ -256,7 +263,14 @@ int solveCommand(const SolveArgs& args) {
     std::optional<ScopedPhase> output(ProfilePhase::Output);
     ResultReport report = makeResultReport(sc, r);
     std::fputs(reportText(report).c_str(), stdout);
-    if (args.explain) std::fputs(reportText(makeExplanationReport(sc, r)).c_str(), stdout);
+    // the sensitivities re-evaluate the rows a parameter at a time: for --explain and the JSON
+    std::optional<SensitivityReport> sens;
+    if ((args.explain || !args.json.empty()) && !g_cancel.load())
+        sens = sensitivities(sd, sc, r, &g_cancel);
+    if (sens) report.json["sensitivity"] = sensitivityJson(sd.doc, *sens);
+    if (args.explain)
+        std::fputs(reportText(makeExplanationReport(sc, r, sens ? &*sens : nullptr)).c_str(),
+                   stdout);
 
     try {
         if (!args.csv.empty()) {
@@ -312,6 +326,10 @@ int main(int argc, char** argv) {
         break;
     case Command::ImportUrdf:
         return cli::importUrdfCommand(line.importUrdf);
+    case Command::WhatIf:
+        std::signal(SIGINT, onSignal);
+        std::signal(SIGTERM, onSignal);
+        return cli::whatIfCommand(line.whatIf, g_cancel);
     case Command::Sweep:
     case Command::Bench:
         std::signal(SIGINT, onSignal);

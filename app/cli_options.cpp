@@ -205,10 +205,13 @@ const char* const kSolveOptions =
                         (scene read, linearization, LP rows, the interior point's set-up,
                         factorizations, solves and iterations, certificates, simplex LPs,
                         checks, output); the JSON gets "profile" (docs/benchmarks.md)
-  --explain             after the summary, why the load is what it is: each motor's
+  --explain             after the summary, why the load is what it is: the sensitivities of a
+                        certified optimum (what +1 % of each motor's K1 and K2, of T, the
+                        reserve, ... buys; solver.refine = ipopt certifies it), each motor's
                         utilization (peak of |tau + K2 qd| / K1, time at the plan's limit,
                         verdict) and the constraints the optimum holds with equality, node by
-                        node (the JSON always has "utilization" and "active_set")
+                        node (the JSON always has "utilization" and "active_set", and with
+                        --json "sensitivity")
 )";
 
 /// solve --help: every option of parseSolve's table.
@@ -344,13 +347,13 @@ bool parseSweep(int argc, const char* const* argv, SweepArgs& a) {
 const char* const kBenchHelp =
     R"(Usage: maxload-cli bench SCENE [--points 50,100,200,400,800] [--condensed 50,100|none]
                          [--condensed-iterations 3] [--sweep-steps 25] [--jobs 1,2] [--json FILE]
-                         [--lp-backends interior-point,clp,simplex|none]
+                         [--lp-backends interior-point,clp,simplex|none] [--refine-runs 5]
        maxload-cli bench SCENE --profile [--points 50,800]
 
 The figures of docs/benchmarks.md. For each m, the whole ILP of the sparse form in a child
 process: time per iteration (solve time / LP solves), LP and assembly times, LP size, peak
 resident memory; the condensed form's first LP solves beside it; a duration sweep on each job
-count, its speed-up and whether the results are identical.
+count, its speed-up and whether the results are identical; the refinement's cost end to end.
 
 Options:
   --points LIST         the m of the sparse form's runs, 2 to 20000 (default 50,100,200,400,800)
@@ -366,6 +369,8 @@ Options:
                         clp, simplex: solver.lp_method) at each m, with the default path's
                         torque smoothing, beside the default path (default none: lp_solve's
                         simplex is O(m^2) per LP)
+  --refine-runs N       whole solves at the first m with solver.refine none and ipopt in
+                        turn, 0 to 100 each (default 5; 0: none): their medians and ratio
   --profile             instead of the sections above: where a solve's time goes at each m of
                         --points (default 50,800), one child 'solve --profile' each: every
                         phase's seconds and share, and the process's rest (start, dynamic
@@ -393,6 +398,8 @@ bool parseBench(int argc, const char* const* argv, BenchArgs& a) {
     t.value("--json", [&](const std::string& v) { a.json = v; });
     t.value("--lp-backends",
             [&](const std::string& v) { a.backends = parseBackends("--lp-backends", v); });
+    t.value("--refine-runs",
+            [&](const std::string& v) { a.refineRuns = parseCount("--refine-runs", v, 0, 100); });
     t.flag("--profile", a.profile);
     if (!t.parse(argc, argv, 2, a.scene)) return false;
     if (a.scene.empty()) throw UsageError("bench needs a SCENE file");
@@ -477,6 +484,49 @@ bool parseImport(int argc, const char* const* argv, ImportArgs& a) {
     return true;
 }
 
+/// whatif --help: every option of parseWhatIf's table.
+const char* const kWhatIfHelp =
+    R"(Usage: maxload-cli whatif SCENE --set KEY=VALUE [--set KEY=VALUE ...] [--cold]
+                          [--json FILE] [--threads N]
+
+Solves SCENE with the refinement (solver.refine = ipopt, so that the optimum is certified and
+its multipliers price the parameters), then the scene with the change (every --set together),
+warm from that optimum, and prints the new load beside the first-order prediction of the
+sensitivities (solve --explain lists them). With --cold the changed scene is solved from its
+initial trajectory too, and both LP counts are printed.
+
+Options:
+  --set KEY=VALUE       the change: a scene value by its dotted path, e.g.
+                        --set joints.theta1.motor.K1=36; may be repeated
+  --cold                also solve the changed scene cold and compare
+  --json FILE           the figures as JSON (- is standard output)
+  --threads N           the solves' inner threads, 1 to 64 (default 0: automatic)
+  -h, --help            print this text
+
+Exit status: 0 both solves converged; 2 a bad scene, change or argument; 3 a solve did not
+converge.
+)";
+
+bool parseWhatIf(int argc, const char* const* argv, WhatIfArgs& a) {
+    OptionTable t;
+    t.value("--set", [&](const std::string& kv) {
+        const auto eq = kv.find('=');
+        if (eq == std::string::npos || eq == 0)
+            throw UsageError("--set needs KEY=VALUE, got '" + kv + "'");
+        a.sets.emplace_back(kv.substr(0, eq), kv.substr(eq + 1));
+    });
+    t.flag("--cold", a.cold);
+    t.value("--json", [&](const std::string& v) { a.json = v; });
+    t.value("--threads",
+            [&](const std::string& v) { a.threads = parseCount("--threads", v, 0, 64); });
+    if (!t.parse(argc, argv, 2, a.scene)) return false;
+    if (a.scene.empty()) throw UsageError("whatif needs a SCENE file");
+    if (a.sets.empty()) throw UsageError("whatif needs a change: --set KEY=VALUE");
+    checkOutputPath("--json", a.json);
+    routeOutputs({{"--json", a.json}});
+    return true;
+}
+
 const char* solveOptionsHelp() {
     return kSolveOptions;
 }
@@ -503,8 +553,11 @@ CommandLine parseCommandLine(int argc, const char* const* argv) {
     else if (cmd == "import-urdf")
         parsed = parseImport(argc, argv, c.importUrdf), c.command = Command::ImportUrdf,
         help = kImportHelp;
+    else if (cmd == "whatif")
+        parsed = parseWhatIf(argc, argv, c.whatIf), c.command = Command::WhatIf, help = kWhatIfHelp;
     else
-        throw UsageError("unknown command '" + cmd + "' (solve, sweep, bench or import-urdf)");
+        throw UsageError("unknown command '" + cmd +
+                         "' (solve, sweep, bench, whatif or import-urdf)");
     if (!parsed) c.command = Command::Help, c.help = help;
     return c;
 }

@@ -64,9 +64,18 @@ struct BenchArgs {
     int sweepSteps = 25;
     std::vector<int> jobs{1, 2};
     std::vector<std::string> backends; ///< --lp-backends: none by default (lp_solve is O(m^2))
+    int refineRuns = 5; ///< --refine-runs: section 6, the refinement end to end (0: skip)
     bool profile =
         false; ///< --profile: only the profile of a solve at each m (50, 800 unless --points)
     bool pointsGiven = false;
+};
+
+/// whatif: a change re-solved warm from the optimum, beside the first-order prediction.
+struct WhatIfArgs {
+    std::string scene, json;
+    std::vector<std::pair<std::string, std::string>> sets; ///< the change: dotted path, value
+    bool cold = false; ///< --cold: the changed scene solved cold too, for comparison
+    int threads = 0;
 };
 
 /// import-urdf: a URDF as a scene for editing (scene/UrdfScene.h).
@@ -80,7 +89,7 @@ struct ImportArgs {
 };
 
 struct CommandLine {
-    enum class Command { Help, Version, Solve, Sweep, Bench, ImportUrdf };
+    enum class Command { Help, Version, Solve, Sweep, Bench, ImportUrdf, WhatIf };
     Command command = Command::Help;
     /// Command::Help: a command's own usage and options (solve --help), or null for the general
     /// help (maxload-cli --help)
@@ -89,6 +98,7 @@ struct CommandLine {
     SweepArgs sweep;
     BenchArgs bench;
     ImportArgs importUrdf;
+    WhatIfArgs whatIf;
 };
 
 /// solve's options, one per line with their meaning, as solve --help lists them (the general

@@ -48,6 +48,11 @@ add_library(maxload_core STATIC
     constraints/StabilityRows.cpp
     constraints/EndState.cpp
     ilp/IlpSolver.cpp
+    refine/TranscribedNlp.cpp
+    refine/Optimality.cpp
+    refine/Refinement.cpp
+    refine/Sensitivity.cpp
+    refine/WhatIf.cpp
     report/Export.cpp
     io/OutputFile.cpp
     io/InputFile.cpp
@@ -59,5 +64,6 @@ add_library(maxload_core STATIC
 target_include_directories(maxload_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(maxload_core PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json Threads::Threads
                                    PRIVATE LpSolve::LpSolve Clp::Clp Bullet::CollisionDouble
-                                           urdfdom::urdfdom_model assimp::assimp)
+                                           urdfdom::urdfdom_model assimp::assimp
+                                           PkgConfig::IPOPT)
 set_target_properties(maxload_core PROPERTIES POSITION_INDEPENDENT_CODE ON)

@@ -25,6 +25,7 @@ maxload_core_test(tst_lp)
 maxload_core_test(tst_scene)
 maxload_core_test(tst_urdf)
 maxload_core_test(tst_meshes)
+maxload_core_test(tst_refine)
 target_link_libraries(tst_urdf PRIVATE urdfdom::urdfdom_model) # its Lagrangian reads the URDF itself
 maxload_core_test(tst_cli)
 target_compile_definitions(tst_cli PRIVATE MAXLOAD_CLI="$<TARGET_FILE:maxload-cli>")

@@ -158,8 +158,9 @@ MAXLOAD_TEST(verdictsNameWhatFails) {
     const IlpResult r = IlpSolver(sc).solve();
     const ResultReport report = makeResultReport(sc, r);
     const std::string text = reportText(report);
-    VERIFY2(contains(text, "  verdict: converged; NOT executable; constraints met; away from "
-                           "singularities\n"),
+    // (the ILP alone: its last LP still wanted to move, the KKT residual says so)
+    VERIFY2(contains(text, "  verdict: converged; NOT executable; constraints met; optimum not "
+                           "certified; away from singularities\n"),
             text);
     const ReportSection* verdict = nullptr;
     for (const ReportSection& s : report.sections)

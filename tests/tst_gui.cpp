@@ -20,6 +20,7 @@
 #include "SweepPanel.h"
 #include "TaskEditor.h"
 #include "UrdfImportDialog.h"
+#include "WhyPanel.h"
 #include "checks/ActiveSet.h"
 #include "checks/Utilization.h"
 #include "dynamics/GroundReaction.h"
@@ -28,8 +29,10 @@
 #include "trajectory/InitialTrajectory.h"
 
 #include <QAbstractAxis>
+#include <QAbstractBarSeries>
 #include <QAbstractButton>
 #include <QAbstractScrollArea>
+#include <QBarSet>
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDir>
@@ -61,6 +64,8 @@
 #include <QValueAxis>
 #include <QWheelEvent>
 #include <QtTest>
+#include <cmath>
+#include <fstream>
 #include <numbers>
 
 using namespace maxload;
@@ -167,6 +172,7 @@ private slots:
     void chartsFollowThePalette();
     void layoutRestored();
     void stepPausesAfterEachLp();
+    void whyPanelExplainsAndRunsWhatIf();
     void cancelWhilePaused();
     void actionsHaveIcons();
     void actionsRightAfterEveryEnd_data();
@@ -1453,6 +1459,68 @@ void TstGui::layoutRestored() {
 
 QTEST_MAIN(TstGui)
 #include "tst_gui.moc"
+
+void TstGui::whyPanelExplainsAndRunsWhatIf() {
+    // the default scene with the refinement: a certified optimum, its sensitivities as bars;
+    // a click on a bar re-solves with that +1 % in the background (the window stays live) and
+    // its load appears beside the prediction, equal to the core's what-if
+    TemporaryDir dir;
+    Json doc = defaultDocument();
+    doc["solver"]["refine"] = "ipopt";
+    const std::string path = dir.filePath("refined.json");
+    {
+        std::ofstream out(path);
+        out << doc.dump(2);
+    }
+    MainWindow w(kTestWindow);
+    w.show();
+    QVERIFY(w.openScene(QString::fromStdString(path)));
+    auto* panel = w.findChild<WhyPanel*>("whyPanel");
+    QVERIFY(panel);
+    QSignalSpy shown(panel, &WhyPanel::sensitivitiesShown);
+    QSignalSpy done(w.runner(), &SolverRunner::finished);
+    w.run();
+    QTRY_COMPARE_WITH_TIMEOUT(done.count(), 1, 120000);
+    QTRY_COMPARE_WITH_TIMEOUT(shown.count(), 1, 60000);
+    // K1 and K2 of theta0, theta1, x_b, T and the reserve (the end tolerance is degenerate)
+    QCOMPARE(panel->barCount(), 8);
+    QCOMPARE(panel->table()->rowCount(), 9);
+    QVERIFY(panel->table()->item(8, 2)->text().contains("degenerate"));
+    const auto views = panel->findChildren<QChartView*>();
+    QCOMPARE(views.size(), 1);
+    auto* series = static_cast<QAbstractBarSeries*>(views.front()->chart()->series().front());
+    QBarSet* bars = series->barSets().front();
+    QCOMPARE(bars->count(), 8);
+    // theta1's K1: the third bar (the motors in joint order, K1 then K2)
+    QCOMPARE(panel->table()->item(2, 0)->text(), QString("theta1 stall torque K1"));
+    QSignalSpy resolved(panel, &WhyPanel::whatIfShown);
+    QElapsedTimer wall;
+    wall.start();
+    emit bars->clicked(2);         // what a click on the bar sends
+    QVERIFY(wall.elapsed() < 200); // the GUI does not wait on the re-solve
+    QVERIFY(panel->busy());
+    QTRY_COMPARE_WITH_TIMEOUT(resolved.count(), 1, 60000);
+    QCOMPARE(resolved.at(0).at(0).toInt(), 2);
+    const double objective = resolved.at(0).at(1).toDouble();
+    QVERIFY(panel->table()->item(2, 3)->text().contains("kg"));
+    // the core's what-if of the same change
+    const SceneDocument sd{doc, {}, -1};
+    LoadedScenario ls = changedScenario(sd, {});
+    const IlpResult base = IlpSolver(ls.scenario).solve();
+    const SensitivityReport s = sensitivities(sd, ls.scenario, base);
+    const WhatIfOutcome core =
+        whatIf(sd, ls.scenario, base, s,
+               {{"joints.theta1.motor.K1", QString::number(30 * 1.01, 'g', 17).toStdString()}});
+    QVERIFY2(std::fabs(objective - core.result.optimality.objective) < 1e-9,
+             qPrintable(QString("%1 vs %2")
+                            .arg(objective, 0, 'g', 12)
+                            .arg(core.result.optimality.objective, 0, 'g', 12)));
+    // and it is near the prediction the bar shows (+1 %: second order off)
+    const double predicted = s.items[2].perPercent();
+    const double change = objective - base.optimality.objective;
+    QVERIFY2(std::fabs(change - predicted) < 0.1 * std::fabs(predicted),
+             qPrintable(QString("%1 vs %2").arg(change).arg(predicted)));
+}
 
 void TstGui::stepPausesAfterEachLp() {
     // Step runs one LP and pauses in the worker (the GUI keeps its event loop); Run goes on to

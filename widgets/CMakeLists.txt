@@ -6,6 +6,7 @@ add_library(maxload_widgets STATIC
     LoadHistoryChart.cpp
     MainWindow.cpp
     ResultCharts.cpp
+    WhyPanel.cpp
     SceneEditor.cpp
     ChartExport.cpp
     ChartAspect.cpp

@@ -2,6 +2,7 @@
 
 #include "SweepPanel.h"
 #include "TaskEditor.h"
+#include "WhyPanel.h"
 
 #include "BaseEditor.h"
 #include "ChartExport.h"
@@ -94,6 +95,9 @@ void MainWindow::createResultViews() {
         robot_ = new RobotView;
         results_->addTab(robot_, tr("Robot (3D)"));
     }
+    why_ = new WhyPanel;
+    why_->setObjectName("whyPanel");
+    results_->addTab(why_, tr("Why this load"));
     sweep_ = new SweepPanel;
     results_->addTab(sweep_, tr("Sweep"));
     summary_ = new QTextBrowser;
@@ -310,6 +314,7 @@ void MainWindow::showDocument(const SceneDocument& sd, const QString& path, cons
     lastError_.clear();
     chart_->clear();
     results_->clearResult();
+    why_->clear();
     if (robot_) robot_->clearResult();
     result_.reset();
     report_.reset();
@@ -505,6 +510,7 @@ void MainWindow::resetToInitial() {
     dropCurrentRun();
     chart_->clear();
     results_->clearResult();
+    why_->clear();
     if (robot_) robot_->clearResult();
     if (robot_ && scenario_) robot_->setScenario(*scenario_, &editor_->initial());
     motors_->setResult(nullptr);
@@ -540,6 +546,7 @@ void MainWindow::onFinished(const IlpResult& r) {
     result_ = r;
     if (scenario_) report_ = makeResultReport(*scenario_, r);
     if (scenario_) results_->showResult(*scenario_, r);
+    if (scenario_) why_->setResult(editor_->document(), *scenario_, r);
     if (scenario_ && robot_) robot_->setResult(*scenario_, r);
     motors_->setResult(&r);
     progress_->setText(tr("%1: m_L = %2 kg after %3 LP solves (%4 s)")

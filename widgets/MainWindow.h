@@ -155,6 +155,7 @@ private:
     JointTable* joints_;
     RobotView* robot_ = nullptr; ///< null with MainWindowOptions::robotView off
     SweepPanel* sweep_ = nullptr;
+    class WhyPanel* why_ = nullptr;
     ObstacleTable* obstacles_ = nullptr;
     MotorEditor* motors_ = nullptr;
     TaskEditor* task_ = nullptr;

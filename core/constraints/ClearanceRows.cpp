@@ -62,7 +62,8 @@ double ClearanceRows::meritPenalty(const Iterate& z) const {
 void ClearanceRows::addPairRows(const LinearizationPoint& at, int j, const IntervalWeights& w,
                                 int group, LinearizedProblem& p) const {
     const Iterate& z = at.z;
-    const double dMin = sc_.geometry.clearance, activation = dMin + kActivation;
+    const double dMin = sc_.geometry.clearance;
+    const double activation = at.everyRow ? kInf : dMin + kActivation;
     const auto& freeJ = sc_.model.freeJoints();
     const int nf = p.nx - p.nu;
     const bool inside = w.a0 != 0.0;
@@ -73,7 +74,7 @@ void ClearanceRows::addPairRows(const LinearizationPoint& at, int j, const Inter
         // (EPA's nearest face) jumps from point to point, and rows from neighbouring points
         // then pull the path different ways. The node rows push the trajectory out first; once
         // out, these rows keep it out.
-        if (inside && d[static_cast<size_t>(pair)] < 0) continue;
+        if (inside && d[static_cast<size_t>(pair)] < 0 && !at.everyRow) continue;
         const VecX g = geometry_.distanceGradient(pair);
         LinearizedProblem::NodeRow row;
         row.node = j;
@@ -96,7 +97,7 @@ void ClearanceRows::addPairRows(const LinearizationPoint& at, int j, const Inter
             }
         }
         row.am = geometry_.distanceLoadDerivative(pair);
-        if (row.ax.norm() < 1e-12 && row.am == 0) continue; // nothing changes it
+        if (row.ax.norm() < 1e-12 && row.am == 0 && !at.everyRow) continue; // nothing changes it
         row.lower = dMin - d[static_cast<size_t>(pair)] + row.ax.dot(z.X.col(j)) + row.am * z.m;
         if (row.axNext.size() > 0) row.lower += row.axNext.dot(z.X.col(j + 1));
         row.group = group;
@@ -109,7 +110,7 @@ void ClearanceRows::addTo(const LinearizationPoint& at, LinearizedProblem& p) co
     const int group = static_cast<int>(p.groups.size());
     p.groups.push_back("clearance to obstacles, floor and links (geometry.clearance)");
     // (rows only for the pairs within their activation distance)
-    forEachPoint(at.z, sc_.geometry.clearance + kActivation,
+    forEachPoint(at.z, at.everyRow ? kInf : sc_.geometry.clearance + kActivation,
                  [&](int j, const IntervalWeights& w) { addPairRows(at, j, w, group, p); });
 }
 

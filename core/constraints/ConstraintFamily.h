@@ -37,6 +37,10 @@ struct Iterate {
 struct LinearizationPoint {
     const Iterate& z;
     const std::vector<StateSpaceDynamics::Linearization>& dynamics;
+    /// Every row the family can have, active or not (a clearance pair far from its bound, an
+    /// overlap inside an interval): the rows are then the same at every iterate, as the
+    /// refinement's NLP needs. false: only the rows an LP step needs.
+    bool everyRow = false;
 };
 
 /// How far a result violates one family (0: not at all), in the family's own unit.

@@ -1,4 +1,5 @@
 #include "ilp/IlpSolver.h"
+#include "ilp/IlpWorkspace.h"
 
 #include "support/Parallel.h"
 #include "support/Profile.h"
@@ -6,6 +7,8 @@
 #include "dynamics/Dynamics.h"
 #include "kinematics/Kinematics.h"
 #include "lp/LpPolicy.h"
+#include "refine/Refinement.h"
+#include "refine/TranscribedNlp.h"
 #include "support/Format.h"
 #include "support/SceneError.h"
 #include "transcription/Transcription.h"
@@ -34,7 +37,15 @@ const char* ilpStatusName(IlpStatus s) {
 }
 
 const char* ilpPhaseName(IlpPhase p) {
-    return p == IlpPhase::Polish ? "polish" : "ascent";
+    switch (p) {
+    case IlpPhase::Ascent:
+        return "ascent";
+    case IlpPhase::Polish:
+        return "polish";
+    case IlpPhase::Refine:
+        return "refine";
+    }
+    return "?";
 }
 
 const char* resultSourceName(ResultSource s) {
@@ -46,152 +57,6 @@ using Clock = std::chrono::steady_clock;
 double since(Clock::time_point t0) {
     return std::chrono::duration<double>(Clock::now() - t0).count();
 }
-
-/// Per-run workspace: the state-space dynamics, their transcription and the fixed data.
-class Workspace {
-public:
-    explicit Workspace(const Scenario& sc)
-        : sc(sc), dyn(sc.model), tr(sc, dyn), nf(dyn.freeCount()), nv(dyn.velocityCount()),
-          nx(dyn.stateSize()), m(sc.task.points), nc(tr.controls()) {
-        tr.setThreads(innerThreads(sc.solver.threads));
-    }
-
-    const Scenario& sc;
-    StateSpaceDynamics dyn;
-    TranscribedDynamics tr;
-    int nf; ///< n_q: the free joints' positions in X
-    int nv; ///< n_v: the velocity coordinates in X, and the controls (a rail's: n_f)
-    int nx, m;
-    int nc; ///< torque nodes
-    /// The scene's collision geometry (null without a "geometry" section); posed per node.
-    std::unique_ptr<RobotGeometry> geometry =
-        sc.geometry.empty() ? nullptr : std::make_unique<RobotGeometry>(sc);
-    VecX xTarget;
-    VecX scale; ///< per-state trust-region scale
-    double loadScale = 1.0;
-    /// The constraints of every LP (constraints/ConstraintFamily.h), built by start() once X_f
-    /// is known.
-    ConstraintFamilies families;
-
-    PrescribedSample sample(int j) const { return tr.sample(j); }
-    /// The motor of control k (its actuator's): the scale of its torque-rate and polish weights.
-    const TorqueSpeedLimits& controlMotor(int k) const {
-        return sc.model.actuatorMotor(dyn.controlActuators()[static_cast<size_t>(k)]);
-    }
-
-    Iterate fromTrajectory(const Trajectory& t) const {
-        Iterate z;
-        z.X.resize(nx, m + 1);
-        z.u.resize(nv, nc);
-        for (int j = 0; j <= m; ++j) {
-            z.X.col(j) = dyn.stateOf(t.q.col(j), t.qd.col(j));
-            if (j < nc) z.u.col(j) = dyn.controlPart(t.tau.col(j));
-        }
-        z.m = t.loadMass;
-        return z;
-    }
-
-    /// The ILP's first iterate from the initial trajectory; fixes X_f (the goal at rest) and the
-    /// trust-region scales (each state's range on the initial trajectory, at least 0.1).
-    Iterate start(const Trajectory& t0) {
-        Iterate z = fromTrajectory(t0);
-        xTarget = z.X.col(m);
-        xTarget.tail(nv).setZero();
-        scale.resize(nx);
-        for (int r = 0; r < nx; ++r)
-            scale(r) = std::max(0.1, z.X.row(r).maxCoeff() - z.X.row(r).minCoeff());
-        loadScale = std::max(1.0, z.m);
-        families = constraintFamilies(sc, dyn, tr, geometry.get(), xTarget);
-        return z;
-    }
-
-    /// The transcription's defect (eq. 13 for euler).
-    double defect(const Iterate& z) const { return tr.defect(z.X, z.u, z.m); }
-
-    Trajectory toTrajectory(const Iterate& z) const {
-        Trajectory t;
-        t.duration = sc.task.duration;
-        t.points = m;
-        t.loadMass = z.m;
-        t.transcription = tr.kind();
-        const int n = sc.model.dof(), na = sc.model.actuators().count();
-        t.q.resize(n, m + 1), t.qd.resize(n, m + 1), t.qdd.resize(n, m + 1), t.tau.resize(na, nc);
-        const auto& actuator = dyn.controlActuators();
-        for (int j = 0; j <= m; ++j) {
-            const PrescribedSample p = sample(j);
-            const VecX uj = z.u.col(TranscribedDynamics::controlAt(tr.kind(), j, m));
-            const VecX f = dyn.acceleration(z.X.col(j), uj, z.m, p);
-            t.q.col(j) = dyn.assemble(z.X.col(j).head(nf), p.q);
-            t.qd.col(j) = dyn.jointRates(z.X.col(j), p);
-            t.qdd.col(j) = dyn.jointAccelerations(z.X.col(j), f, p);
-            if (j < nc) {
-                VecX tau = dyn.jointTorques(z.X.col(j), f, z.m, p); // the actuators'
-                // the controls themselves (equal to the inverse dynamics up to rounding)
-                for (int k = 0; k < nv; ++k) tau(actuator[static_cast<size_t>(k)]) = z.u(k, j);
-                t.tau.col(j) = tau;
-            }
-        }
-        return t;
-    }
-
-    /// The scene has geometry with at least one checked pair: the LPs get clearance rows.
-    bool hasClearanceRows() const { return geometry && !geometry->empty(); }
-
-    /// The ascent's merit: m_L less what the families' elastic slacks would cost (the clearance
-    /// violation), the same trade the LP's objective makes. Without geometry it is m_L.
-    double merit(const Iterate& z) const {
-        double merit = z.m;
-        for (const auto& f : families) merit -= f->meritPenalty(z);
-        return merit;
-    }
-
-    /// The trust box of radius r about z (r <= 0: none) on the states at nodes 1..m,
-    /// intersected with the bounds the families set (the joint limits); and m_L within
-    /// [0, max_load], likewise.
-    void applyTrustRegion(const Iterate& z, double r, LinearizedProblem& p) const {
-        if (r > 0)
-            for (int j = 1; j <= m; ++j)
-                for (int r2 = 0; r2 < nx; ++r2) {
-                    double lo = std::max(p.xLower(r2, j), z.X(r2, j) - r * scale(r2));
-                    double hi = std::min(p.xUpper(r2, j), z.X(r2, j) + r * scale(r2));
-                    if (lo > hi) lo = hi = (z.X(r2, j) > hi ? hi : lo); // box outside the limits
-                    p.xLower(r2, j) = lo, p.xUpper(r2, j) = hi;
-                }
-        p.mLower = 0.0, p.mUpper = sc.task.maxLoad;
-        if (r > 0) {
-            p.mLower = std::max(0.0, z.m - r * loadScale);
-            p.mUpper = std::min(sc.task.maxLoad, z.m + r * loadScale);
-        }
-    }
-
-    /// The objective's weights beyond m_L and the families' (the end errors' W): the elastic
-    /// slacks and the torque-rate smoothing (per joint, relative to its K1).
-    void setObjective(bool elastic, LinearizedProblem& p) const {
-        p.elasticWeight = elastic ? sc.solver.elasticWeight : 0.0;
-        if (sc.solver.torqueRateWeight > 0) {
-            p.rateWeight.resize(nv);
-            for (int k = 0; k < nv; ++k)
-                p.rateWeight(k) = sc.solver.torqueRateWeight / controlMotor(k).K1;
-        }
-    }
-
-    /// The LP of one ILP step about z (eqs. 42-45 in the sparse form's terms), trust radius r.
-    LinearizedProblem linearize(const Iterate& z, double r, bool elastic) const {
-        LinearizedProblem p;
-        p.m = m, p.nx = nx, p.nu = nv, p.controlNodes = nc;
-        p.x0 = z.X.col(0);
-        p.Xlin = z.X, p.ulin = z.u, p.mlin = z.m;
-        const auto lin = [&] {
-            ScopedPhase phase(ProfilePhase::Linearization);
-            return tr.linearize(z.X, z.u, z.m, p);
-        }();
-        ScopedPhase phase(ProfilePhase::LpRows);
-        for (const auto& family : families) family->addTo({z, lin}, p);
-        applyTrustRegion(z, r, p);
-        setObjective(elastic, p);
-        return p;
-    }
-};
 
 /// The oracle (SolverSettings::checkLps): the very LP the answer came from (with or without the
 /// slacks, as its last backend had it) solved again by Clp, its status and objective in `rep`.
@@ -252,7 +117,7 @@ Trajectory initialAtCapacity(const Scenario& sc, FixedPathCapacity& cap) {
 } // namespace
 
 LinearizedProblem IlpSolver::firstLinearization(double radius, bool elastic) {
-    Workspace ws(sc_);
+    IlpWorkspace ws(sc_);
     FixedPathCapacity cap;
     const Iterate z = ws.start(initialAtCapacity(sc_, cap));
     return ws.linearize(z, radius, elastic);
@@ -267,9 +132,10 @@ enum class Phase { Continue, Done, Cancelled };
 /// the diagnosis of an infeasible LP, and the polish (minimum-norm Newton steps at fixed m_L).
 class IlpRun {
 public:
-    IlpRun(const Scenario& sc, const IlpProgress& progress, const std::atomic<bool>* cancel)
+    IlpRun(const Scenario& sc, const IlpProgress& progress, const std::atomic<bool>* cancel,
+           const Trajectory* warm, double warmLoad)
         : sc_(sc), S(sc.solver), T(sc.solver.tunables), progress_(progress), cancel_(cancel),
-          ws(sc) {}
+          ws(sc), warm_(warm), warmLoad_(warmLoad) {}
 
     IlpResult run() {
         t0 = initialAtCapacity(sc_, res.initialCapacity);
@@ -283,10 +149,20 @@ public:
         initialNote =
             res.initialCapacity.feasible ? std::string() : res.initialCapacity.message + "; ";
         r = S.initialRadius;
+        const bool warmed = warm_ && warm_->points == ws.m && warm_->q.rows() == sc_.model.dof() &&
+                            warm_->tau.cols() == ws.nc && warm_->tau.rows() == t0.tau.rows();
+        if (warmed) {
+            const VecX x0 = z.X.col(0); // the start state is the task's
+            z = ws.fromTrajectory(*warm_);
+            z.X.col(0) = x0;
+            if (std::isfinite(warmLoad_) && warmLoad_ >= 0) z.m = warmLoad_;
+            r = T.warmRadius;
+        }
         zDefect = ws.defect(z);
-        if (!res.initialCapacity.feasible) z.m = 0.0;
+        if (!res.initialCapacity.feasible && !warmed) z.m = 0.0;
         zMerit = ws.merit(z);
-        Phase phase = ascend();
+        Phase phase = warmed ? polishWarmStart() : Phase::Continue;
+        if (phase == Phase::Continue) phase = ascend();
         if (phase == Phase::Continue) phase = polish();
         if (phase == Phase::Cancelled)
             finishWith(IlpStatus::Cancelled, bestTrajectory(), bestSource(), "cancelled");
@@ -386,6 +262,17 @@ private:
         rep.buildSeconds = buildSeconds + sol.buildSeconds;
         rep.lpStatus = sol.lp.status;
         return sol;
+    }
+
+    /// A warm start near the optimum of its problem: polish it at its load and end there (with
+    /// the refinement); Continue (to the ascent from it) if the polish cannot make it
+    /// consistent at that load.
+    Phase polishWarmStart() {
+        converged = fell = true;
+        const Phase phase = polish();
+        if (phase != Phase::Continue) return phase;
+        converged = fell = false;
+        return Phase::Continue;
     }
 
     /// The ascent: an LP per step about the current iterate within the trust radius, until
@@ -590,12 +477,139 @@ private:
         }
         if (!(converged && polished)) return Phase::Continue;
         res.history.push_back(best.m);
+        std::optional<ScopedPhase> judging;
+        judging.emplace(ProfilePhase::Optimality);
+        multipliersAboutBest();
+        if (S.refine == RefineMethod::Ipopt && refine() == Phase::Cancelled) {
+            finishWith(IlpStatus::Cancelled, ws.toTrajectory(best), ResultSource::Ilp,
+                       "cancelled during the refinement; the ILP's optimum");
+            return Phase::Done;
+        }
+        judgeOptimality();
+        judging.reset();
         finishWith(IlpStatus::Converged, ws.toTrajectory(best), ResultSource::Ilp,
                    // the defect itself is the result's check (SolutionChecks::defect), of
                    // every joint: printed once, there
                    std::string("m_L and the trajectory stopped changing; its ") +
-                       transcriptionName(ws.tr.kind()) + " defect polished (see the checks)");
+                       transcriptionName(ws.tr.kind()) + " defect polished (see the checks)" +
+                       (res.optimality.refined ? "; refined to a KKT point" : ""));
         return Phase::Done;
+    }
+
+    /// The last step (solver.refine = ipopt): Ipopt from the polished optimum. Its point
+    /// replaces the ILP's if Ipopt converged, the point is as consistent as a polished one,
+    /// every family holds at the nodes and the stated objective did not fall.
+    Phase refine() {
+        OptimalityReport& o = res.optimality;
+        const TranscribedNlp nlp(ws, best);
+        o.loadBeforeRefine = best.m;
+        o.objectiveBeforeRefine = nlp.objective(nlp.point(best).data());
+        const Refinement rf = refineWithIpopt(ws, best, lpMultipliers_, S, cancel_);
+        o.refineStatus = rf.status;
+        o.refineIterations = rf.iterations;
+        o.refineSeconds = rf.seconds;
+        IterationReport rep;
+        rep.index = res.lpSolves + 1;
+        rep.phase = IlpPhase::Refine;
+        rep.lpMethod = "ipopt";
+        rep.lpIterations = rf.iterations;
+        rep.lpSeconds = rf.seconds;
+        rep.lpRows = nlp.constraints(), rep.lpCols = nlp.variables();
+        rep.lpNonZeros = nlp.jacobianRows().size();
+        rep.lpStatus = rf.converged ? LpStatus::Optimal : LpStatus::Failed;
+        rep.lpObjective = rf.objectiveEnd;
+        rep.acceptedLoad = best.m;
+        if (cancelled()) {
+            report(rep);
+            return Phase::Cancelled;
+        }
+        const std::string why = refinementRejection(rf, nlp);
+        rep.accepted = why.empty();
+        if (rf.z.X.size()) {
+            rep.loadMass = rf.z.m;
+            rep.defect = ws.defect(rf.z);
+            rep.stateChange = (rf.z.X - best.X).cwiseAbs().maxCoeff();
+            rep.loadChange = std::fabs(rf.z.m - best.m);
+        }
+        if (rep.accepted) {
+            best = rf.z, bestMerit = ws.merit(best);
+            o.refined = true;
+            o.x = nlp.point(best);
+            o.lambda = rf.lambda;
+            o.multipliers = "the refinement's (Ipopt's at its end point)";
+            res.history.push_back(best.m);
+        } else {
+            o.note = "the refinement's point was not taken: " + why;
+        }
+        rep.acceptedLoad = best.m;
+        report(rep);
+        return Phase::Continue;
+    }
+
+    /// Why a refinement's point cannot replace the ILP's ("" if it can).
+    std::string refinementRejection(const Refinement& rf, const TranscribedNlp& nlp) const {
+        if (!rf.converged) return "Ipopt ended with " + rf.status;
+        if (!rf.z.X.size()) return "Ipopt returned no point";
+        const double e = ws.defect(rf.z);
+        if (!(e <= T.consistentDefect))
+            return "its " + std::string(transcriptionName(ws.tr.kind())) + " defect is " +
+                   numberText(e, 3);
+        const double before = nlp.objective(nlp.point(best).data());
+        const double after = nlp.objective(nlp.point(rf.z).data());
+        if (after < before - 1e-9 * std::max(1.0, std::fabs(before)))
+            return "its objective " + numberText(after, 10) + " kg is below the ILP's " +
+                   numberText(before, 10) + " kg";
+        const auto checks = checkFamilies(ws.families, ws.toTrajectory(rf.z),
+                                          {false, NodeRates::Exact, 20, nullptr});
+        for (const auto& c : checks)
+            if (!c.passed)
+                return c.family + " violated by " + numberText(c.atNodes, 3) + " " + c.unit +
+                       (c.where.empty() ? "" : " (" + c.where + ")");
+        return {};
+    }
+
+    /// The multipliers of the LP about the polished optimum within the last trust radius
+    /// (Clp: a vertex's exact duals), in the NLP's rows and columns (the LP without slacks has
+    /// the NLP's rows and columns, refine/TranscribedNlp.h): the ILP's own KKT residual, and
+    /// the refinement's warm start.
+    void multipliersAboutBest() {
+        const LinearizedProblem p = ws.linearize(best, std::max(r, S.minRadius), false, true);
+        const LinearizedSolution sol = solveSparseForm(p, ilpLpOptions(S, LpMethod::Clp, true));
+        lpStatus_ = sol.lp.status;
+        if (!sol.lp.ok()) return;
+        lpMultipliers_.rows = sol.lp.rowDuals;
+        lpMultipliers_.columns = sol.lp.reducedCosts;
+        lpStepEndsOnBox_ = (sol.X - best.X).cwiseAbs().maxCoeff() > 1e-9;
+    }
+
+    /// The result's KKT residual (refine/Optimality.h): with the refinement's multipliers, or
+    /// else with those of the LP about the result within the last trust radius.
+    void judgeOptimality() {
+        OptimalityReport& o = res.optimality;
+        const TranscribedNlp nlp(ws, best);
+        const std::vector<double> x = nlp.point(best);
+        if (!o.refined) {
+            if (lpMultipliers_.rows.size() != size_t(nlp.constraints())) {
+                o.note += std::string(o.note.empty() ? "" : "; ") +
+                          "no multipliers: the LP about the result is " + lpStatusName(lpStatus_);
+                return;
+            }
+            o.lambda = lpMultipliers_.rows;
+            o.x = x;
+            o.multipliers = "the LP's about the result (trust radius " + numberText(r, 3) + ")";
+            o.trustRegionActive = lpStepEndsOnBox_;
+        }
+        const TranscribedNlp::Evaluation ev = nlp.evaluate(x.data());
+        o.kkt = kktResidual(nlp, x.data(), ev, o.lambda);
+        o.tolerance = T.kktTolerance;
+        o.certified = o.kkt.residual() <= T.kktTolerance;
+        o.objective = nlp.objective(x.data());
+        o.endErrorCost = 0.0;
+        for (int k = 0; k < ws.nx; ++k)
+            o.endErrorCost -=
+                nlp.cost()[size_t(nlp.layout().e0 + k)] * x[size_t(nlp.layout().e0 + k)];
+        o.smoothing = best.m - o.objective - o.endErrorCost;
+        o.computed = true;
     }
 
     /// No convergence: the best consistent trajectory, and why.
@@ -623,7 +637,7 @@ private:
     const std::atomic<bool>* cancel_;
     const Clock::time_point tStart = Clock::now();
     IlpResult res;
-    Workspace ws;
+    IlpWorkspace ws;
     LpWarmStarts warm;
     Trajectory t0;
     std::string initialNote;
@@ -631,6 +645,11 @@ private:
     double r = 0.0; ///< the trust radius
     double zDefect = 0.0, zMerit = 0.0;
     bool fell = false, converged = false;
+    const Trajectory* warm_;    ///< the start instead of the initial trajectory (null: none)
+    double warmLoad_;           ///< its m_L (NaN: its own)
+    Multipliers lpMultipliers_; ///< of the LP about the polished optimum (multipliersAboutBest)
+    LpStatus lpStatus_ = LpStatus::Failed;
+    bool lpStepEndsOnBox_ = false;
     Iterate best; ///< best dynamically consistent iterate so far (by the merit)
     double bestMerit = -kInf;
     bool haveBest = false;
@@ -638,7 +657,7 @@ private:
 } // namespace
 
 IlpResult IlpSolver::solve(const IlpProgress& progress, const std::atomic<bool>* cancel) {
-    return IlpRun(sc_, progress, cancel).run();
+    return IlpRun(sc_, progress, cancel, warm_ ? &*warm_ : nullptr, warmLoad_).run();
 }
 
 } // namespace maxload

@@ -21,23 +21,27 @@
 #include "lp/LinearizedProblem.h"
 #include "lp/LpPolicy.h"
 #include "model/Scenario.h"
+#include "refine/Optimality.h"
 #include "trajectory/InitialTrajectory.h"
 
 #include <atomic>
 #include <functional>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
 
 namespace maxload {
 
-/// The ILP's two phases: the ascent maximizes m_L within the trust radius; the polish fixes
-/// m_L a hair below and drives the Euler defect to ~1e-10 with minimum-norm Newton steps.
-enum class IlpPhase { Ascent, Polish };
-const char* ilpPhaseName(IlpPhase p); ///< "ascent", "polish"
+/// The ILP's phases: the ascent maximizes m_L within the trust radius; the polish fixes m_L a
+/// hair below and drives the Euler defect to ~1e-10 with minimum-norm Newton steps; the
+/// refinement (solver.refine, refine/Refinement.h) takes the polished optimum to a KKT point
+/// of the transcribed problem (one report: Ipopt's run, not an LP).
+enum class IlpPhase { Ascent, Polish, Refine };
+const char* ilpPhaseName(IlpPhase p); ///< "ascent", "polish", "refine"
 
 struct IterationReport {
-    int index = 0; ///< LP solve number, 1-based
+    int index = 0; ///< LP solve number, 1-based (the refinement: one past the last LP)
     IlpPhase phase = IlpPhase::Ascent;
     double loadMass = 0.0;     ///< m_L of the LP's candidate, kg
     double acceptedLoad = 0.0; ///< m_L of the current accepted trajectory after this LP, kg
@@ -102,6 +106,8 @@ struct IlpResult {
     /// the ZMP against the support polygon along `optimal` (known: a polygon is; with or
     /// without the tip-over rows)
     StabilityReport stability;
+    /// Whether `optimal` is a KKT point of the transcribed problem (a converged ILP only)
+    OptimalityReport optimality;
 };
 
 using IlpProgress = std::function<void(const IterationReport&)>;
@@ -115,12 +121,27 @@ public:
     /// Throws ScenarioError for a scenario whose initial trajectory cannot be built.
     IlpResult solve(const IlpProgress& progress = {}, const std::atomic<bool>* cancel = nullptr);
 
+    /// Start from this trajectory (another run's optimum, e.g. before a parameter changed:
+    /// maxload-cli whatif) instead of the initial trajectory at its capacity, carrying `load`
+    /// (kg; NaN: the trajectory's own m_L), e.g. the sensitivities' prediction. The run first
+    /// polishes it at that load (the Newton steps of the polish, with their back-offs) and,
+    /// with solver.refine, refines it; only if the polish fails does the ascent start from it,
+    /// with trust radius IlpTunables::warmRadius. The initial trajectory is still built: it
+    /// fixes X_f and the trust scales and is the result's reference. A trajectory of another
+    /// grid is ignored (the ILP from the initial trajectory).
+    void setWarmStart(const Trajectory& t, double load = std::numeric_limits<double>::quiet_NaN()) {
+        warm_ = t;
+        warmLoad_ = load;
+    }
+
     /// The LP of the first iteration (about the initial trajectory at its capacity) with radius
     /// r, for verifying the two forms against each other.
     LinearizedProblem firstLinearization(double radius, bool elastic);
 
 private:
     const Scenario& sc_;
+    std::optional<Trajectory> warm_;
+    double warmLoad_ = 0.0;
 };
 
 } // namespace maxload

@@ -11,21 +11,8 @@ namespace maxload {
 namespace {
 using Clock = std::chrono::steady_clock;
 
-// Column layout shared by both forms, except the states that only the sparse form has.
-struct Columns {
-    int mL = 0;
-    int x0 = -1; ///< first state column (sparse only): X(j)_r at x0 + (j-1) nx + r
-    int u0 = 0;  ///< tau(j)_c at u0 + j nu + c
-    int e0 = 0;  ///< e_r at e0 + r
-    int s0 = -1; ///< slacks: s+(j)_r at s0 + 2 j nx + r, s-(j)_r at s0 + (2j+1) nx + r
-    /// polish: tau - uRef = a+ - a-, a+ at a0 + 2 (j nu + k), a- after it
-    int a0 = -1;
-    /// torque rates: tau(j+1) - tau(j) = v+ - v-, j = 0..controlNodes-2, laid out as a0's
-    int v0 = -1;
-};
-
-Columns addCommonColumns(LinearProgram& lp, const LinearizedProblem& p, bool withStates) {
-    Columns c;
+LpColumns addCommonColumns(LinearProgram& lp, const LinearizedProblem& p, bool withStates) {
+    LpColumns c;
     c.mL = lp.addColumn(p.mLower, p.mUpper, p.loadWeight);
     if (withStates) {
         c.x0 = lp.columns();
@@ -57,7 +44,7 @@ Columns addCommonColumns(LinearProgram& lp, const LinearizedProblem& p, bool wit
     return c;
 }
 
-void addPolishRows(LinearProgram& lp, const LinearizedProblem& p, const Columns& c) {
+void addPolishRows(LinearProgram& lp, const LinearizedProblem& p, const LpColumns& c) {
     if (c.v0 >= 0) {
         const int g = lp.addGroup("torque-rate regularization");
         for (int j = 0; j + 1 < p.controlNodes; ++j)
@@ -75,7 +62,7 @@ void addPolishRows(LinearProgram& lp, const LinearizedProblem& p, const Columns&
         }
 }
 
-void unpackCommon(const LinearizedProblem& p, const Columns& c, LinearizedSolution& s) {
+void unpackCommon(const LinearizedProblem& p, const LpColumns& c, LinearizedSolution& s) {
     const auto& x = s.lp.x;
     s.m = x[static_cast<size_t>(c.mL)];
     s.u.resize(p.nu, p.controlNodes);
@@ -91,7 +78,7 @@ void unpackCommon(const LinearizedProblem& p, const Columns& c, LinearizedSoluti
 
 // X(j+1) = G X(j) + H u(j) + B m + D - s+ + s- from a solution's controls (the condensed form
 // recovers its states this way; it is the same affine map as eqs. 20-26).
-void rollOut(const LinearizedProblem& p, const Columns& c, LinearizedSolution& s) {
+void rollOut(const LinearizedProblem& p, const LpColumns& c, LinearizedSolution& s) {
     s.X.resize(p.nx, p.m + 1);
     s.X.col(0) = p.x0;
     for (int j = 0; j < p.m; ++j) {
@@ -106,7 +93,7 @@ void rollOut(const LinearizedProblem& p, const Columns& c, LinearizedSolution& s
     }
 }
 
-LinearizedSolution finish(LinearProgram& lp, const LinearizedProblem& p, const Columns& c,
+LinearizedSolution finish(LinearProgram& lp, const LinearizedProblem& p, const LpColumns& c,
                           const LpOptions& o, const std::atomic<bool>* cancel, Clock::time_point t0,
                           bool statesInLp) {
     LinearizedSolution s;
@@ -143,14 +130,13 @@ double linearizedStepResidual(const LinearizedProblem& p, const MatX& X, const M
 }
 
 namespace {
-/// The column of state r at node j (j >= 1; node 0 is fixed) in the sparse form.
-int stateColumn(const Columns& c, const LinearizedProblem& p, int j, int r) {
-    return c.x0 + (j - 1) * p.nx + r;
+int stateColumn(const LpColumns& c, const LinearizedProblem& p, int j, int r) {
+    return c.stateColumn(j, r, p.nx);
 }
 
 /// Linearized dynamics as equalities: E X(j+1) - G X(j) - H tau(j) - Hn tau(j+1) - B m
 /// + s+ - s- = D (eq. 14 for Euler; E and Hn for the trapezoidal steps).
-void addStepRows(LinearProgram& lp, const LinearizedProblem& p, const Columns& c, int gSteps) {
+void addStepRows(LinearProgram& lp, const LinearizedProblem& p, const LpColumns& c, int gSteps) {
     auto xcol = [&](int j, int r) { return stateColumn(c, p, j, r); };
     for (int j = 0; j < p.m; ++j) {
         const MatX& G = p.G[static_cast<size_t>(j)];
@@ -199,7 +185,7 @@ void addStepRows(LinearProgram& lp, const LinearizedProblem& p, const Columns& c
 
 /// Constraints at nodes: torque-speed windows and any other linear row. Returns the columns of
 /// the elastic rows' slacks.
-std::vector<int> addNodeRows(LinearProgram& lp, const LinearizedProblem& p, const Columns& c) {
+std::vector<int> addNodeRows(LinearProgram& lp, const LinearizedProblem& p, const LpColumns& c) {
     auto xcol = [&](int j, int r) { return stateColumn(c, p, j, r); };
     std::vector<int> rowSlacks;
     for (const auto& nr : p.nodeRows) {
@@ -236,7 +222,7 @@ std::vector<int> addNodeRows(LinearProgram& lp, const LinearizedProblem& p, cons
 
 /// The reference point of the step (LinearProgram::reference): the linearization's states,
 /// torques and m_L, with the |.| splits at their values.
-void setReference(LinearProgram& lp, const LinearizedProblem& p, const Columns& c) {
+void setReference(LinearProgram& lp, const LinearizedProblem& p, const LpColumns& c) {
     auto xcol = [&](int j, int r) { return stateColumn(c, p, j, r); };
     lp.reference.assign(static_cast<size_t>(lp.columns()), 0.0);
     auto at = [&](int col) -> double& { return lp.reference[static_cast<size_t>(col)]; };
@@ -261,19 +247,18 @@ void setReference(LinearProgram& lp, const LinearizedProblem& p, const Columns& 
 }
 } // namespace
 
-LinearizedSolution solveSparseForm(const LinearizedProblem& p, const LpOptions& o,
-                                   const std::atomic<bool>* cancel) {
-    ScopedPhase phase(ProfilePhase::LpRows);
-    const auto t0 = Clock::now();
+LinearProgram sparseFormProgram(const LinearizedProblem& p, LpColumns& c,
+                                std::vector<int>* rowSlacks) {
     LinearProgram lp;
     lp.maximize = true;
     lp.groups = p.groups;
-    const Columns c = addCommonColumns(lp, p, true);
+    c = addCommonColumns(lp, p, true);
     const int gSteps = lp.addGroup(p.E.empty() ? "linearized Euler steps (eq. 14)"
                                                : "linearized trapezoidal steps");
     const int gEnd = lp.addGroup("end state (eqs. 32-33)");
     addStepRows(lp, p, c, gSteps);
-    const std::vector<int> rowSlacks = addNodeRows(lp, p, c);
+    std::vector<int> slacks = addNodeRows(lp, p, c);
+    if (rowSlacks) *rowSlacks = std::move(slacks);
     // End state: -e <= X(m) - X_f <= e.
     for (int r = 0; r < p.nx; ++r) {
         const int x = stateColumn(c, p, p.m, r);
@@ -282,6 +267,16 @@ LinearizedSolution solveSparseForm(const LinearizedProblem& p, const LpOptions& 
     }
     addPolishRows(lp, p, c);
     if (p.Xlin.cols() == p.m + 1 && p.ulin.cols() == p.controlNodes) setReference(lp, p, c);
+    return lp;
+}
+
+LinearizedSolution solveSparseForm(const LinearizedProblem& p, const LpOptions& o,
+                                   const std::atomic<bool>* cancel) {
+    ScopedPhase phase(ProfilePhase::LpRows);
+    const auto t0 = Clock::now();
+    LpColumns c;
+    std::vector<int> rowSlacks;
+    LinearProgram lp = sparseFormProgram(p, c, &rowSlacks);
     LinearizedSolution s = finish(lp, p, c, o, cancel, t0, true);
     if (s.lp.ok())
         for (int col : rowSlacks) s.slack = std::max(s.slack, s.lp.x[static_cast<size_t>(col)]);
@@ -300,7 +295,7 @@ LinearizedSolution solveCondensedForm(const LinearizedProblem& p, const LpOption
     LinearProgram lp;
     lp.maximize = true;
     lp.groups = p.groups;
-    const Columns c = addCommonColumns(lp, p, false);
+    const LpColumns c = addCommonColumns(lp, p, false);
     const int n = lp.columns();
     const int gBox = lp.addGroup("state bounds: joint limits and trust region (eq. 42)");
     const int gEnd = lp.addGroup("end state (eqs. 32-33)");

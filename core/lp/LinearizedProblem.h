@@ -80,6 +80,30 @@ struct LinearizedSolution {
     double buildSeconds = 0.0;
 };
 
+/// Where each variable of a LinearizedProblem sits among its LP's columns (both forms; the
+/// states are columns of the sparse form only).
+struct LpColumns {
+    int mL = 0;
+    int x0 = -1; ///< first state column (sparse only): X(j)_r at x0 + (j-1) nx + r
+    int u0 = 0;  ///< tau(j)_c at u0 + j nu + c
+    int e0 = 0;  ///< e_r at e0 + r
+    int s0 = -1; ///< slacks: s+(j)_r at s0 + 2 j nx + r, s-(j)_r at s0 + (2j+1) nx + r
+    /// polish: tau - uRef = a+ - a-, a+ at a0 + 2 (j nu + k), a- after it
+    int a0 = -1;
+    /// torque rates: tau(j+1) - tau(j) = v+ - v-, j = 0..controlNodes-2, laid out as a0's
+    int v0 = -1;
+    /// The column of state r at node j >= 1 (node 0 is fixed), sparse form.
+    int stateColumn(int j, int r, int nx) const { return x0 + (j - 1) * nx + r; }
+    int controlColumn(int j, int k, int nu) const { return u0 + j * nu + k; }
+};
+
+/// The sparse form's LP, built and not solved: its rows are the linearized steps (eq. 14, nx
+/// per interval in order), then the node rows in p.nodeRows' order, then the end state's two
+/// rows per state (eqs. 32-33), then the torque-rate rows; `c` gets its columns, `rowSlacks`
+/// the columns of the elastic node rows' slacks.
+LinearProgram sparseFormProgram(const LinearizedProblem& p, LpColumns& c,
+                                std::vector<int>* rowSlacks = nullptr);
+
 /// max_j |E_j X(j+1) - (G_j X(j) + H_j tau(j) + Hn_j tau(j+1) + B_j m_L + D_j)|: how far
 /// (X, tau, m_L) is from satisfying the linearized steps (eq. 14).
 double linearizedStepResidual(const LinearizedProblem& p, const MatX& X, const MatX& u, double mL);

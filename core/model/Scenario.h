@@ -80,6 +80,24 @@ struct IlpTunables {
     /// where an interior-point answer can carry the states far; Newton steps that remove a
     /// defect of 1e-3 or less stay well inside it.
     double polishBoxWithClearance = 0.05;
+    /// The refinement (refine/Refinement.h): Ipopt's tol and constr_viol_tol (its scaled KKT
+    /// error and the rows' violation), its iteration cap, and the barrier parameter it starts
+    /// at (small: the start is the ILP's optimum, already near the bounds it holds).
+    double refineTolerance = 1e-11;
+    int refineMaxIterations = 100;
+    double refineMuInit = 1e-8;
+    /// The refinement's Hessian of the Lagrangian: differences of the exact first derivatives
+    /// (true) or Ipopt's limited-memory quasi-Newton update (false).
+    bool refineExactHessian = true;
+    /// ... computed anew at every this many Ipopt iterations, kept in between (3: each costs
+    /// 3 (n_x + n_u) + 1 evaluations of the rows; near the optimum it changes little).
+    int refineHessianEvery = 3;
+    /// A result whose KKT residual (refine/Optimality.h) is at most this is certified a local
+    /// optimum of the transcribed problem.
+    double kktTolerance = 1e-8;
+    /// The trust radius of an ILP started from another run's optimum (IlpSolver::setWarmStart):
+    /// the optimum of a changed scene is near, and a wide first step would leave it.
+    double warmRadius = 0.05;
 };
 
 struct SolverSettings {
@@ -104,6 +122,8 @@ struct SolverSettings {
     double torqueRateWeight = kDefaultTorqueRateWeight;
     double singularityThreshold = 1e-3; ///< |det J_a| below this is flagged near-singular
     double lpTimeLimit = 60.0;          ///< seconds per LP solve; a timed-out LP shrinks the radius
+    /// The ILP's last step (solver.refine): Ipopt from the ILP's optimum to a KKT point.
+    RefineMethod refine = RefineMethod::None;
     /// Re-solve every LP with Clp and report the disagreement (maxload-cli solve --check-lps;
     /// not a scene key): the Clp oracle of the LPs. It does not change the run.
     bool checkLps = false;

@@ -366,6 +366,27 @@ J iterationJson(const IterationReport& it) {
 
 /// Per actuator: its peak share of the window, when, the seconds at the plan's limit and above
 /// 99 %, and the verdict (checks/Utilization.h).
+/// "optimality": null where not judged (docs/cli.md).
+J optimalityJson(const OptimalityReport& o) {
+    if (!o.computed) return nullptr;
+    return {{"kkt_residual", finite(o.kkt.residual())},
+            {"stationarity", finite(o.kkt.stationarity)},
+            {"complementarity", finite(o.kkt.complementarity)},
+            {"primal_infeasibility", finite(o.kkt.primal)},
+            {"tolerance", o.tolerance},
+            {"certified", o.certified},
+            {"multipliers", o.multipliers},
+            {"trust_region_active", o.trustRegionActive},
+            {"refined", o.refined},
+            {"objective", finite(o.objective)},
+            {"smoothing", finite(o.smoothing)},
+            {"refine_status", o.refineStatus},
+            {"refine_iterations", o.refineIterations},
+            {"refine_seconds", o.refineSeconds},
+            {"load_before_refine", finite(o.loadBeforeRefine)},
+            {"note", o.note}};
+}
+
 J utilizationJson(const UtilizationReport& u) {
     J out = J::array();
     for (const ActuatorUtilization& a : u.actuators)
@@ -426,6 +447,8 @@ nlohmann::ordered_json resultSummaryJson(const Scenario& sc, const IlpResult& r)
     j["transcription"] = transcriptionName(sc.solver.transcription);
     j["torque_reserve"] = sc.task.torqueReserve;
     j["torque_rate_weight"] = sc.solver.torqueRateWeight;
+    j["refine"] = sc.solver.refine == RefineMethod::Ipopt ? "ipopt" : "none";
+    j["optimality"] = optimalityJson(r.optimality);
     j["defect"] = finite(r.checks.defect);
     j["torque_reversals"] = r.checks.torqueReversals;
     j["torque_reversals_joint"] = name(r.checks.torqueReversalsActuator);

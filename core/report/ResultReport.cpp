@@ -102,6 +102,22 @@ constexpr const char* kHelpStable =
     "robot does not tip. 'tips over': it leaves the polygon somewhere (see the stability line; "
     "turn the scene's stability rows on to keep it inside).";
 
+const char* const kHelpOptimality =
+    "Whether the result is a local optimum of the transcribed problem: its first-order (KKT) "
+    "conditions hold to the tolerance, with the multipliers named. Stationarity: how far the "
+    "objective's gradient is from the rows' and bounds' (kg per unit of a variable); "
+    "complementarity: a multiplier times its constraint's distance from the bound it holds; "
+    "primal: the largest violation. Without the refinement the multipliers are those of the LP "
+    "about the result; where its step ends on the trust region, the ILP had not finished "
+    "climbing.";
+
+const char* const kHelpSensitivity =
+    "How the optimal objective (m_L less the smoothing and the end error's weight) changes with "
+    "each parameter, to first order, from the multipliers at the certified optimum (the "
+    "envelope theorem; nothing is re-solved). 'degenerate': the active constraints' gradients "
+    "are dependent, the multipliers are not unique, and this parameter moves along that "
+    "dependence: there is no single derivative (re-solve with the change: maxload-cli whatif).";
+
 ReportSection helped(const char* help, ReportSection s) {
     s.help = help;
     return s;
@@ -169,6 +185,11 @@ ReportSection verdicts(const Scenario& sc, const IlpResult& r) {
                               ? ReportLine{"collides", Tone::Bad, kHelpClear}
                               : ReportLine{"closer than d_min", Tone::Bad, kHelpClear});
     }
+    if (r.optimality.computed)
+        s.lines.push_back(
+            r.optimality.certified
+                ? ReportLine{"local optimum certified", Tone::Good, kHelpOptimality}
+                : ReportLine{"optimum not certified", Tone::Warning, kHelpOptimality});
     if (r.stability.known) {
         s.lines.push_back(r.stability.stable() ? ReportLine{"stable", Tone::Good, kHelpStable}
                                                : ReportLine{"tips over", Tone::Bad, kHelpStable});
@@ -288,6 +309,40 @@ ReportSection tracking(const Scenario& sc, const TrackingReport& t) {
     return s;
 }
 
+/// Whether the result is a KKT point of the transcribed problem (refine/Optimality.h), with
+/// which multipliers, and what the refinement did.
+ReportSection optimality(const IlpResult& r) {
+    const OptimalityReport& o = r.optimality;
+    ReportSection s{"optimality", {}};
+    s.help = kHelpOptimality;
+    const KktResidual& k = o.kkt;
+    s.lines.push_back(
+        {formatted("%s: KKT residual %.3g (stationarity %.3g, complementarity %.3g, primal %.3g; "
+                   "tolerance %g) with %s",
+                   o.certified ? "local optimum certified" : "not certified", k.residual(),
+                   k.stationarity, k.complementarity, k.primal, o.tolerance,
+                   o.multipliers.c_str()) +
+             (o.trustRegionActive ? "; that LP's step ends on its trust region" : "") +
+             (o.certified || k.worstColumn.empty() ? "" : "; largest residual at " + k.worstColumn),
+         o.certified ? Tone::Plain : Tone::Warning});
+    s.lines.push_back({formatted("stated objective %.9g kg: m_L less %.3g kg of torque smoothing "
+                                 "and %.3g kg of end-error weight (eq. 46)",
+                                 o.objective, o.smoothing, o.endErrorCost)});
+    if (!o.refineStatus.empty())
+        s.lines.push_back(
+            {formatted("refinement (Ipopt, %d iterations, %.3f s): %s; ", o.refineIterations,
+                       o.refineSeconds, o.refineStatus.c_str()) +
+                 (o.refined ? formatted("m_L %+.3g kg and objective %+.3g kg over the ILP's "
+                                        "polished %.9g kg",
+                                        r.loadMass - o.loadBeforeRefine,
+                                        o.objective - o.objectiveBeforeRefine, o.loadBeforeRefine)
+                            : o.note),
+             o.refined ? Tone::Plain : Tone::Warning});
+    else if (!o.note.empty())
+        s.lines.push_back({o.note});
+    return s;
+}
+
 /// Each motor's peak share of its window and its verdict (checks/Utilization.h), on one line.
 ReportLine utilizationLine(const UtilizationReport& u) {
     std::string text;
@@ -390,6 +445,7 @@ std::vector<ReportSection> summarySections(const Scenario& sc, const IlpResult& 
     out.push_back(verdicts(sc, r));
     out.push_back(checks(sc, r));
     if (!r.constraints.empty()) out.push_back(constraintFamilies(r));
+    if (r.optimality.computed) out.push_back(optimality(r));
     if (r.optimal.tau.cols() > 0) out.push_back(motorUtilization(sc, r));
     if (r.tracking.ran) out.push_back(tracking(sc, r.tracking));
     if (!r.clearance.nodes.empty()) {
@@ -413,7 +469,65 @@ ResultReport makeResultReport(const Scenario& sc, const IlpResult& r) {
     return report;
 }
 
-ResultReport makeExplanationReport(const Scenario& sc, const IlpResult& r) {
+namespace {
+/// One sensitivity in the user's units: "+1 N·m of theta1 stall torque K1: +0.09 kg".
+std::string sensitivityText(const Sensitivity& s) {
+    if (s.degenerate)
+        return s.label + " (" + s.parameter + "): degenerate, the multipliers do not determine it";
+    return formatted("%s = %.6g %s (%s): %+.4g kg per %s, %+.4g kg for +1 %%", s.label.c_str(),
+                     s.value, s.unit.c_str(), s.parameter.c_str(), s.derivative, s.unit.c_str(),
+                     s.perPercent());
+}
+
+ReportSection sensitivitySection(const SensitivityReport& s) {
+    ReportSection out{"sensitivities (d objective / d parameter at the certified optimum, "
+                      "envelope theorem; kg of stated objective)",
+                      {}};
+    out.list = true;
+    out.help = kHelpSensitivity;
+    if (!s.computed) {
+        out.lines.push_back({"not computed: " + s.why, Tone::Warning});
+        return out;
+    }
+    for (const Sensitivity& x : s.items)
+        out.lines.push_back({sensitivityText(x), x.degenerate ? Tone::Warning : Tone::Plain});
+    out.lines.push_back(
+        {formatted("%d active rows, %d columns at a bound, %d dependent "
+                   "direction(s) among their gradients (%.3f s)",
+                   s.activeRows, s.activeBounds, s.dependentDirections, s.seconds)});
+    return out;
+}
+} // namespace
+
+nlohmann::ordered_json sensitivityJson(const Json& doc, const SensitivityReport& s) {
+    using J = nlohmann::ordered_json;
+    if (!s.computed) return J{{"computed", false}, {"why", s.why}, {"parameters", J::array()}};
+    J items = J::array();
+    for (const Sensitivity& x : s.items) {
+        std::string pointer;
+        try {
+            pointer = pointerOfPath(doc, x.parameter);
+        } catch (const std::exception&) {
+        }
+        items.push_back({{"parameter", x.parameter},
+                         {"pointer", pointer},
+                         {"label", x.label},
+                         {"value", x.value},
+                         {"unit", x.unit},
+                         {"kind", x.kind},
+                         {"derivative", x.degenerate ? J(nullptr) : J(x.derivative)},
+                         {"per_percent", x.degenerate ? J(nullptr) : J(x.perPercent())},
+                         {"degenerate", x.degenerate}});
+    }
+    return J{{"computed", true},
+             {"active_rows", s.activeRows},
+             {"active_bounds", s.activeBounds},
+             {"dependent_directions", s.dependentDirections},
+             {"parameters", items}};
+}
+
+ResultReport makeExplanationReport(const Scenario& sc, const IlpResult& r,
+                                   const SensitivityReport* sens) {
     ResultReport report;
     report.scene = sc.name;
     report.setup = scenarioSetup(sc);
@@ -439,6 +553,9 @@ ResultReport makeExplanationReport(const Scenario& sc, const IlpResult& r) {
             {c.name + ": nodes " + nodeRuns(c.nodes) + formatted(" (%.4g s)", c.seconds)});
     if (active.lines.empty()) active.lines.push_back({"none: no constraint holds with equality"});
     report.sections = {use, active};
+    if (sens) {
+        report.sections.insert(report.sections.begin(), sensitivitySection(*sens));
+    }
     return report;
 }
 

@@ -5,6 +5,7 @@
 // and computed in one place, so the CLI and the app cannot disagree on what a result says.
 
 #include "ilp/IlpSolver.h"
+#include "refine/Sensitivity.h"
 
 #include <nlohmann/json.hpp>
 #include <string>
@@ -52,7 +53,12 @@ ResultReport makeResultReport(const Scenario& sc, const IlpResult& r);
 /// maxload-cli solve --explain: why the result is what it is, so far each motor's utilization
 /// (checks/Utilization.h) and the constraints the optimum holds with equality, node by node
 /// (checks/ActiveSet.h), of the result; list sections.
-ResultReport makeExplanationReport(const Scenario& sc, const IlpResult& r);
+/// With `sens`: first the optimality and the sensitivities (refine/Sensitivity.h).
+ResultReport makeExplanationReport(const Scenario& sc, const IlpResult& r,
+                                   const SensitivityReport* sens = nullptr);
+/// The JSON "sensitivity" (docs/cli.md): null where not computed (with "why"), else one object
+/// per parameter: its path and JSON pointer in `doc`, value, unit, kind, derivative.
+nlohmann::ordered_json sensitivityJson(const Json& doc, const SensitivityReport& s);
 
 /// Solve > Step: what LP `it` of the ILP did and why, in the method's words with the paper's
 /// equation numbers (docs/method.md, "One ILP iteration"): what it was linearized about (the

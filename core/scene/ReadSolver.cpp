@@ -17,6 +17,9 @@ void readSolverChoices(Reader& rd, const Json& sj, const std::string& p, SolverS
     const bool simplexLps = S.lp == LpForm::Condensed || S.lpMethod == LpAlgorithm::Simplex;
     if (S.lp == LpForm::Condensed) S.transcription = Transcription::Euler;
     if (simplexLps) S.torqueRateWeight = 0.0;
+    // (the first is the default: the ILP alone; the refinement costs about as much again)
+    rd.choice(sj, p, "refine", S.refine,
+              {{"none", RefineMethod::None}, {"ipopt", RefineMethod::Ipopt}});
     if (sj.contains("transcription")) {
         rd.choice(sj, p, "transcription", S.transcription,
                   {{"trapezoidal", Transcription::Trapezoidal}, {"euler", Transcription::Euler}});
@@ -36,7 +39,7 @@ void readSolver(Reader& rd, const Json& doc, SolverSettings& S) {
                  {"lp", "lp_method", "max_iterations", "initial_radius", "accept_defect",
                   "target_defect", "stop_defect", "stop_load_change", "polish_defect",
                   "elastic_weight", "singularity_threshold", "torque_rate_weight", "lp_time_limit",
-                  "transcription"});
+                  "transcription", "refine"});
     readSolverChoices(rd, *sj, p, S);
     if (auto it = rd.integer(*sj, p, "max_iterations", S.maxIterations)) {
         S.maxIterations = *it;

@@ -49,6 +49,8 @@ const char* profilePhaseName(ProfilePhase p) {
         return "simplex LPs (fallbacks)";
     case ProfilePhase::Checks:
         return "checks";
+    case ProfilePhase::Optimality:
+        return "optimality";
     case ProfilePhase::Output:
         return "output";
     case ProfilePhase::Count:
