@@ -1,10 +1,10 @@
 // maxload-cli whatif: the scene solved and certified, the change re-solved warm from its
-// optimum, the new load beside the sensitivities' first-order prediction (refine/WhatIf.h).
+// optimum, the new load beside the sensitivities' first-order prediction (sensitivity/WhatIf.h).
 
 #include "cli_batch.h"
 
-#include "refine/WhatIf.h"
 #include "report/ResultReport.h"
+#include "sensitivity/WhatIf.h"
 #include "support/SceneError.h"
 
 #include <cmath>

@@ -48,11 +48,11 @@ add_library(maxload_core STATIC
     constraints/StabilityRows.cpp
     constraints/EndState.cpp
     ilp/IlpSolver.cpp
-    refine/TranscribedNlp.cpp
-    refine/Optimality.cpp
-    refine/Refinement.cpp
-    refine/Sensitivity.cpp
-    refine/WhatIf.cpp
+    ilp/TranscribedNlp.cpp
+    ilp/Optimality.cpp
+    ilp/Refinement.cpp
+    sensitivity/Sensitivity.cpp
+    sensitivity/WhatIf.cpp
     report/Export.cpp
     io/OutputFile.cpp
     io/InputFile.cpp

@@ -140,6 +140,18 @@ add_test(NAME cli_obstacle_scene_keeps_clearance
 set_tests_properties(cli_obstacle_scene_keeps_clearance PROPERTIES
     PASS_REGULAR_EXPRESSION "result: converged .*clearance \\(result\\): smallest 0\\.02 m \\([^)]*crate\\) at t = [0-9.]+ s; 0 node\\(s\\) colliding, 0 closer than d_min = 0\\.02 m\n +between the nodes \\(20x grid\\): smallest 0\\.(019[0-9]*|02[0-9]*) m.*clearance \\(initial trajectory\\): smallest -0\\.1 m"
     TIMEOUT 120)
+# whatif: +1 % of theta1's K1 re-solved warm in 3 LPs, certified, beside its prediction
+add_test(NAME cli_whatif_warm_beside_prediction
+         COMMAND maxload-cli whatif ${MAXLOAD_SCENES_DIR}/puma_tracked.json
+                 --set joints.theta1.motor.K1=30.3)
+set_tests_properties(cli_whatif_warm_beside_prediction PROPERTIES
+    PASS_REGULAR_EXPRESSION "as it is: +m_L = 3\\.0849149[0-9]+ kg[^\n]*certified.*change joints\\.theta1\\.motor\\.K1: 30 -> 30\\.3 \\(\\+1 %\\)\n +predicted \\(1st order\\): objective 3\\.1348[0-9]+ kg.*re-solved warm: +m_L = 3\\.1422[0-9]+ kg[^\n]* +[1-5] LPs \\+ refinement[^\n]*: certified"
+    TIMEOUT 120)
+add_test(NAME cli_whatif_bad_change_names_field
+         COMMAND maxload-cli whatif ${MAXLOAD_SCENES_DIR}/puma_tracked.json
+                 --set joints.theta1.motor.K1=-3)
+set_tests_properties(cli_whatif_bad_change_names_field PROPERTIES
+    PASS_REGULAR_EXPRESSION "/joints/1/motor/K1: stall torque K1 must be > 0" TIMEOUT 60)
 add_test(NAME cli_six_joint_scene_converges
          COMMAND maxload-cli solve ${MAXLOAD_SCENES_DIR}/puma_wrist_planar_base.json --quiet)
 set_tests_properties(cli_six_joint_scene_converges PROPERTIES

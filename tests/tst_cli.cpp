@@ -1031,12 +1031,12 @@ MAXLOAD_TEST(profileAddsUp) {
     VERIFY2(total > 0 && total <= wall, str(total, " s recorded, ", wall, " s process"));
     // one entry per LP into the linearization, and four for the KKT judgement (the LP about the
     // result, the NLP's rows at the result and at a point beside it for their pattern, and its
-    // evaluation); one set-up per interior-point LP, and the factorizations at least one per
-    // iteration
+    // evaluation); one set-up per interior-point LP (the judgement's too), and the
+    // factorizations at least one per iteration
     const int lps = static_cast<int>(j["iteration_log"].size());
     COMPARE(j["profile"]["linearization"]["entries"].get<int>(), lps + 4);
     VERIFY(j["profile"].contains("optimality"));
-    COMPARE(j["profile"]["IP set-up"]["entries"].get<int>(), lps);
+    COMPARE(j["profile"]["IP set-up"]["entries"].get<int>(), lps + 1); // and the judgement's
     int iterations = 0;
     for (const auto& it : j["iteration_log"]) iterations += it["lp_iterations"].get<int>();
     VERIFY2(j["profile"]["IP factorization"]["entries"].get<int>() >= iterations, str(iterations));

@@ -1489,20 +1489,26 @@ void TstGui::whyPanelExplainsAndRunsWhatIf() {
     const auto views = panel->findChildren<QChartView*>();
     QCOMPARE(views.size(), 1);
     auto* series = static_cast<QAbstractBarSeries*>(views.front()->chart()->series().front());
+    QCOMPARE(series->barSets().size(), 2); // predicted, re-solved
     QBarSet* bars = series->barSets().front();
     QCOMPARE(bars->count(), 8);
-    // theta1's K1: the third bar (the motors in joint order, K1 then K2)
+    // theta1's K1: the third from the top (the motors in joint order, K1 then K2), the
+    // categories counting bottom-up
     QCOMPARE(panel->table()->item(2, 0)->text(), QString("theta1 stall torque K1"));
     QSignalSpy resolved(panel, &WhyPanel::whatIfShown);
     QElapsedTimer wall;
     wall.start();
-    emit bars->clicked(2);         // what a click on the bar sends
+    emit bars->clicked(8 - 1 - 2); // what a click on the bar sends
     QVERIFY(wall.elapsed() < 200); // the GUI does not wait on the re-solve
     QVERIFY(panel->busy());
     QTRY_COMPARE_WITH_TIMEOUT(resolved.count(), 1, 60000);
     QCOMPARE(resolved.at(0).at(0).toInt(), 2);
     const double objective = resolved.at(0).at(1).toDouble();
+    const double base0 = w.lastResult()->optimality.objective;
     QVERIFY(panel->table()->item(2, 3)->text().contains("kg"));
+    // the re-solved bar beside the predicted one, the same +0.057 kg
+    QVERIFY(std::fabs(series->barSets().at(1)->at(8 - 1 - 2) - (objective - base0)) < 1e-12);
+    QVERIFY(std::fabs(bars->at(8 - 1 - 2) - 0.0573) < 1e-3);
     // the core's what-if of the same change
     const SceneDocument sd{doc, {}, -1};
     LoadedScenario ls = changedScenario(sd, {});

@@ -7,8 +7,8 @@
 #include "TestSupport.h"
 
 #include "ilp/IlpSolver.h"
-#include "refine/Sensitivity.h"
-#include "refine/WhatIf.h"
+#include "sensitivity/Sensitivity.h"
+#include "sensitivity/WhatIf.h"
 #include "support/Format.h"
 #include "support/Parallel.h"
 

@@ -14,6 +14,7 @@
 #include "RobotView.h"
 #include "SweepPanel.h"
 #include "UrdfImportDialog.h"
+#include "WhyPanel.h"
 
 #include <QApplication>
 #include <QComboBox>
@@ -73,6 +74,9 @@ int main(int argc, char** argv) {
         args.remove(k, 2);
     }
     const bool reserveSweep = args.removeAll("--reserve-sweep") > 0;
+    // --why: the scene solved (with its refinement), then the Why this load tab once its
+    // sensitivities are in and a bar's what-if has run: PREFIX-why-this-load.png, and exit
+    const bool why = args.removeAll("--why") > 0;
     // --dark: a dark desktop's palette (Fusion), to show the app following it
     if (args.removeAll("--dark") > 0) {
         QApplication::setStyle("Fusion");
@@ -121,6 +125,23 @@ int main(int argc, char** argv) {
         w.showObstacleEditor();
     else
         w.showMotorEditor();
+    if (why) {
+        auto* panel = w.findChild<maxload::WhyPanel*>("whyPanel");
+        auto* tabs = w.resultCharts();
+        QObject::connect(panel, &maxload::WhyPanel::sensitivitiesShown, panel, [panel, tabs] {
+            tabs->setCurrentWidget(panel);
+            panel->runWhatIf(2); // the third bar: the default scene's theta1 K1
+        });
+        QObject::connect(panel, &maxload::WhyPanel::whatIfShown, panel, [&w, shotDir, prefix] {
+            QTimer::singleShot(300, &w, [&w, shotDir, prefix] {
+                QApplication::processEvents();
+                w.grab().save(QDir(shotDir).filePath(prefix + "-why-this-load.png"));
+                QApplication::quit();
+            });
+        });
+        QTimer::singleShot(200, &w, [&w] { w.run(); });
+        return app.exec();
+    }
     QObject::connect(
         w.runner(), &maxload::SolverRunner::finished, &w, [&w, shotDir, prefix, reserveSweep] {
             QTimer::singleShot(300, &w, [&w, shotDir, prefix, reserveSweep] {

@@ -91,7 +91,7 @@ void WhyPanel::clear() {
     chart_->chart()->removeAllSeries();
     for (auto* a : chart_->chart()->axes()) chart_->chart()->removeAxis(a);
     chart_->chart()->setTitle(QString());
-    bars_ = nullptr;
+    bars_ = resolved_ = nullptr;
     barItem_.clear();
     table_->setRowCount(0);
     note_->clear();
@@ -142,9 +142,9 @@ void WhyPanel::showSensitivities(const SensitivityReport& s) {
         return;
     }
     auto* chart = chart_->chart();
-    chart->setTitle(tr("What +1 % of each parameter buys, to first order [kg]"));
-    chart->legend()->hide();
-    bars_ = new QBarSet(tr("+1 %"));
+    chart->setTitle(tr("What +1 % of each parameter buys [kg]"));
+    bars_ = new QBarSet(tr("predicted (first order)"));
+    resolved_ = new QBarSet(tr("re-solved (click a bar)"));
     auto* series = new QHorizontalBarSeries;
     QStringList names;
     table_->setRowCount(int(s.items.size()));
@@ -159,10 +159,13 @@ void WhyPanel::showSensitivities(const SensitivityReport& s) {
              x.degenerate ? tr("degenerate") : QString::asprintf("%+.4g kg", x.perPercent()));
         if (x.degenerate || x.value == 0.0) continue; // no bar: nothing to buy per percent
         barItem_.push_back(k);
-        bars_->append(x.perPercent());
-        names << QString::fromStdString(x.label);
+        // (the chart's categories run bottom-up: the first parameter on top, as in the table)
+        bars_->insert(0, x.perPercent());
+        resolved_->insert(0, 0.0);
+        names.prepend(QString::fromStdString(x.label));
     }
     series->append(bars_);
+    series->append(resolved_);
     chart->addSeries(series);
     auto* y = new QBarCategoryAxis;
     y->append(names);
@@ -172,7 +175,11 @@ void WhyPanel::showSensitivities(const SensitivityReport& s) {
     x->setTitleText(tr("d objective for +1 % [kg]"));
     chart->addAxis(x, Qt::AlignBottom);
     series->attachAxis(x);
-    connect(bars_, &QBarSet::clicked, this, &WhyPanel::runWhatIf);
+    x->applyNiceNumbers();
+    for (QBarSet* set : {bars_, resolved_})
+        connect(set, &QBarSet::clicked, this, [this](int i) { runWhatIf(barCount() - 1 - i); });
+    chart->legend()->setVisible(true);
+    chart->legend()->setAlignment(Qt::AlignBottom);
     note_->setText(tr("Click a bar (or double-click a row) to re-solve with that +1 %, warm "
                       "from this optimum."));
     emit sensitivitiesShown(barCount());
@@ -211,6 +218,7 @@ void WhyPanel::showWhatIf(int index, const WhatIfOutcome& w) {
                                                     r.optimality.objective - base, r.loadMass)
                                 : QString::fromStdString(ilpStatusName(r.status))));
     table_->setItem(item, Lps, new QTableWidgetItem(QString::number(r.lpSolves)));
+    if (ok && resolved_) resolved_->replace(barCount() - 1 - index, r.optimality.objective - base);
     note_->setText(
         ok ? tr("Predicted %1 kg, re-solved %2 kg (%3 LPs, %4 s).")
                  .arg(w.predicted - base, 0, 'g', 4)

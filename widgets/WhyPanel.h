@@ -1,15 +1,15 @@
 #pragma once
 // "Why this load": what the optimum says about itself (issue: "what would a bigger shoulder
-// motor buy me?"). The optimality verdict (refine/Optimality.h); a bar per parameter with the
-// load change its +1 % would buy to first order (refine/Sensitivity.h, from the multipliers of
+// motor buy me?"). The optimality verdict (ilp/Optimality.h); a bar per parameter with the
+// load change its +1 % would buy to first order (sensitivity/Sensitivity.h, from the multipliers of
 // the certified optimum); clicking a bar re-solves the scene with that change in the
-// background, warm from the optimum (refine/WhatIf.h), and shows the new objective beside the
+// background, warm from the optimum (sensitivity/WhatIf.h), and shows the new objective beside the
 // prediction. The sensitivities are computed in the background too, after each result; the GUI
 // thread never waits on either.
 
 #include "ilp/IlpSolver.h"
-#include "refine/Sensitivity.h"
-#include "refine/WhatIf.h"
+#include "sensitivity/Sensitivity.h"
+#include "sensitivity/WhatIf.h"
 
 #include <QWidget>
 #include <atomic>
@@ -36,7 +36,8 @@ public:
     void setResult(const Json& doc, const Scenario& sc, const IlpResult& r);
     void clear();
 
-    /// Bars shown (for tests), and the what-if of bar `index` as a click runs it.
+    /// Parameters with a bar (for tests), and the what-if of the `index`-th of them (from the
+    /// top, as the table lists them) as a click on its bar runs it.
     int barCount() const;
     void runWhatIf(int index);
     /// A background computation going (the sensitivities or a what-if).
@@ -60,7 +61,7 @@ private:
     QChartView* chart_;
     QTableWidget* table_;
     QLabel* note_;
-    QBarSet* bars_ = nullptr;
+    QBarSet *bars_ = nullptr, *resolved_ = nullptr; ///< bottom-up: the last parameter first
     struct Run; ///< the result the panel explains: document, scenario, result, sensitivities
     std::shared_ptr<Run> run_;
     QThread* thread_ = nullptr;

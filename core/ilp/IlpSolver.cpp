@@ -5,10 +5,10 @@
 #include "support/Profile.h"
 
 #include "dynamics/Dynamics.h"
+#include "ilp/Refinement.h"
+#include "ilp/TranscribedNlp.h"
 #include "kinematics/Kinematics.h"
 #include "lp/LpPolicy.h"
-#include "refine/Refinement.h"
-#include "refine/TranscribedNlp.h"
 #include "support/Format.h"
 #include "support/SceneError.h"
 #include "transcription/Transcription.h"
@@ -154,6 +154,9 @@ public:
         if (warmed) {
             const VecX x0 = z.X.col(0); // the start state is the task's
             z = ws.fromTrajectory(*warm_);
+            // another T: the same path at the same share of the time, its speeds scaled
+            if (warm_->duration > 0 && warm_->duration != sc_.task.duration)
+                z.X.bottomRows(ws.nv) *= warm_->duration / sc_.task.duration;
             z.X.col(0) = x0;
             if (std::isfinite(warmLoad_) && warmLoad_ >= 0) z.m = warmLoad_;
             r = T.warmRadius;
@@ -570,11 +573,12 @@ private:
 
     /// The multipliers of the LP about the polished optimum within the last trust radius
     /// (Clp: a vertex's exact duals), in the NLP's rows and columns (the LP without slacks has
-    /// the NLP's rows and columns, refine/TranscribedNlp.h): the ILP's own KKT residual, and
+    /// the NLP's rows and columns, ilp/TranscribedNlp.h): the ILP's own KKT residual, and
     /// the refinement's warm start.
     void multipliersAboutBest() {
         const LinearizedProblem p = ws.linearize(best, std::max(r, S.minRadius), false, true);
-        const LinearizedSolution sol = solveSparseForm(p, ilpLpOptions(S, LpMethod::Clp, true));
+        const LinearizedSolution sol =
+            solveSparseForm(p, ilpLpOptions(S, LpMethod::InteriorPoint, true));
         lpStatus_ = sol.lp.status;
         if (!sol.lp.ok()) return;
         lpMultipliers_.rows = sol.lp.rowDuals;
@@ -582,7 +586,7 @@ private:
         lpStepEndsOnBox_ = (sol.X - best.X).cwiseAbs().maxCoeff() > 1e-9;
     }
 
-    /// The result's KKT residual (refine/Optimality.h): with the refinement's multipliers, or
+    /// The result's KKT residual (ilp/Optimality.h): with the refinement's multipliers, or
     /// else with those of the LP about the result within the last trust radius.
     void judgeOptimality() {
         OptimalityReport& o = res.optimality;

@@ -18,10 +18,10 @@
 #include "constraints/ConstraintFamily.h"
 #include "constraints/StabilityRows.h"
 #include "geometry/Clearance.h"
+#include "ilp/Optimality.h"
 #include "lp/LinearizedProblem.h"
 #include "lp/LpPolicy.h"
 #include "model/Scenario.h"
-#include "refine/Optimality.h"
 #include "trajectory/InitialTrajectory.h"
 
 #include <atomic>
@@ -35,7 +35,7 @@ namespace maxload {
 
 /// The ILP's phases: the ascent maximizes m_L within the trust radius; the polish fixes m_L a
 /// hair below and drives the Euler defect to ~1e-10 with minimum-norm Newton steps; the
-/// refinement (solver.refine, refine/Refinement.h) takes the polished optimum to a KKT point
+/// refinement (solver.refine, ilp/Refinement.h) takes the polished optimum to a KKT point
 /// of the transcribed problem (one report: Ipopt's run, not an LP).
 enum class IlpPhase { Ascent, Polish, Refine };
 const char* ilpPhaseName(IlpPhase p); ///< "ascent", "polish", "refine"

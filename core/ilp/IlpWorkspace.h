@@ -1,6 +1,6 @@
 #pragma once
 // The per-run workspace of the ILP (ilp/IlpSolver.h) and of its refinement
-// (refine/Refinement.h): the state-space dynamics of one scenario, their transcription, the
+// (ilp/Refinement.h): the state-space dynamics of one scenario, their transcription, the
 // constraint families and the fixed data of the run (X_f, the trust-region scales), and the
 // LP of one step about an iterate.
 
@@ -78,7 +78,7 @@ public:
     }
 
     /// The fixed data of another run's workspace (X_f, the trust scales), and this scenario's
-    /// families: the same problem's rows under a changed parameter (refine/Sensitivity.h).
+    /// families: the same problem's rows under a changed parameter (sensitivity/Sensitivity.h).
     void adopt(const IlpWorkspace& other) {
         xTarget = other.xTarget;
         scale = other.scale;
@@ -158,7 +158,7 @@ public:
 
     /// The LP of one ILP step about z (eqs. 42-45 in the sparse form's terms), trust radius r
     /// (r <= 0: none). everyRow: each family writes every row it can have, active or not, so
-    /// that the rows are the same at every z (the refinement's NLP, refine/TranscribedNlp.h).
+    /// that the rows are the same at every z (the refinement's NLP, ilp/TranscribedNlp.h).
     LinearizedProblem linearize(const Iterate& z, double r, bool elastic,
                                 bool everyRow = false) const {
         LinearizedProblem p;

@@ -13,7 +13,7 @@ enum class Transcription { Euler, Trapezoidal };
 /// lp/InteriorPoint.cpp, which is O(m) per LP on the ILP's time-staged LPs where the simplex is
 /// O(m^2), or COIN-OR Clp's dual simplex (lp/ClpModel.cpp).
 enum class LpMethod { Simplex, InteriorPoint, Clp };
-/// The ILP's last step (refine/Refinement.h): none, or Ipopt on the transcribed NLP from the
+/// The ILP's last step (ilp/Refinement.h): none, or Ipopt on the transcribed NLP from the
 /// ILP's optimum to a KKT point.
 enum class RefineMethod { None, Ipopt };
 

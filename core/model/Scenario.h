@@ -80,7 +80,7 @@ struct IlpTunables {
     /// where an interior-point answer can carry the states far; Newton steps that remove a
     /// defect of 1e-3 or less stay well inside it.
     double polishBoxWithClearance = 0.05;
-    /// The refinement (refine/Refinement.h): Ipopt's tol and constr_viol_tol (its scaled KKT
+    /// The refinement (ilp/Refinement.h): Ipopt's tol and constr_viol_tol (its scaled KKT
     /// error and the rows' violation), its iteration cap, and the barrier parameter it starts
     /// at (small: the start is the ILP's optimum, already near the bounds it holds).
     double refineTolerance = 1e-11;
@@ -92,7 +92,7 @@ struct IlpTunables {
     /// ... computed anew at every this many Ipopt iterations, kept in between (3: each costs
     /// 3 (n_x + n_u) + 1 evaluations of the rows; near the optimum it changes little).
     int refineHessianEvery = 3;
-    /// A result whose KKT residual (refine/Optimality.h) is at most this is certified a local
+    /// A result whose KKT residual (ilp/Optimality.h) is at most this is certified a local
     /// optimum of the transcribed problem.
     double kktTolerance = 1e-8;
     /// The trust radius of an ILP started from another run's optimum (IlpSolver::setWarmStart):

@@ -309,7 +309,7 @@ ReportSection tracking(const Scenario& sc, const TrackingReport& t) {
     return s;
 }
 
-/// Whether the result is a KKT point of the transcribed problem (refine/Optimality.h), with
+/// Whether the result is a KKT point of the transcribed problem (ilp/Optimality.h), with
 /// which multipliers, and what the refinement did.
 ReportSection optimality(const IlpResult& r) {
     const OptimalityReport& o = r.optimality;

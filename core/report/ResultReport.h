@@ -5,7 +5,7 @@
 // and computed in one place, so the CLI and the app cannot disagree on what a result says.
 
 #include "ilp/IlpSolver.h"
-#include "refine/Sensitivity.h"
+#include "sensitivity/Sensitivity.h"
 
 #include <nlohmann/json.hpp>
 #include <string>
@@ -53,7 +53,7 @@ ResultReport makeResultReport(const Scenario& sc, const IlpResult& r);
 /// maxload-cli solve --explain: why the result is what it is, so far each motor's utilization
 /// (checks/Utilization.h) and the constraints the optimum holds with equality, node by node
 /// (checks/ActiveSet.h), of the result; list sections.
-/// With `sens`: first the optimality and the sensitivities (refine/Sensitivity.h).
+/// With `sens`: first the optimality and the sensitivities (sensitivity/Sensitivity.h).
 ResultReport makeExplanationReport(const Scenario& sc, const IlpResult& r,
                                    const SensitivityReport* sens = nullptr);
 /// The JSON "sensitivity" (docs/cli.md): null where not computed (with "why"), else one object

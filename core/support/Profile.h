@@ -24,7 +24,7 @@ enum class ProfilePhase {
     Simplex,       ///< LPs solved by Clp or lp_solve: the interior point's fallbacks (or the
                    ///< backend solver.lp_method names, or the --check-lps oracle)
     Checks,        ///< the result's checks: solution, families, closed loop, stability
-    Optimality,    ///< the KKT judgement and the refinement (refine/)
+    Optimality,    ///< the KKT judgement and the refinement (ilp/Optimality.h, ilp/Refinement.h)
     Output,        ///< the report, JSON and CSV written
     Count
 };

@@ -1,5 +1,5 @@
 #pragma once
-// First-order optimality (KKT) of a point of the transcribed NLP (refine/TranscribedNlp.h)
+// First-order optimality (KKT) of a point of the transcribed NLP (ilp/TranscribedNlp.h)
 // with given row multipliers. In the minimization form min -c.x s.t. gl <= g(x) <= gu,
 // xl <= x <= xu, the Lagrangian is -c.x + lambda . g(x) - zl . (x - xl) + zu . (xu - x):
 // lambda_i > 0 holds row i at its upper bound, < 0 at its lower one (the LP's row duals in
@@ -8,7 +8,7 @@
 // d_k > 0 and x_k has a finite lower bound, zu = -d_k likewise), and what no bound can take is
 // the stationarity residual.
 
-#include "refine/TranscribedNlp.h"
+#include "ilp/TranscribedNlp.h"
 
 #include <string>
 #include <vector>
@@ -36,7 +36,7 @@ struct KktResidual {
 struct OptimalityReport {
     /// false: not judged (no converged ILP optimum, the paper's method, or cancelled)
     bool computed = false;
-    /// the result is the refinement's KKT point (refine/Refinement.h), not the ILP's polished one
+    /// the result is the refinement's KKT point (ilp/Refinement.h), not the ILP's polished one
     bool refined = false;
     bool certified = false; ///< kkt.residual() <= IlpTunables::kktTolerance
     double tolerance = 0.0; ///< that tolerance

@@ -1,12 +1,12 @@
 #pragma once
 // What if a parameter changed: the scene re-solved with the change, warm from the optimum
 // before it (IlpSolver::setWarmStart), beside the first-order prediction of the sensitivities
-// (refine/Sensitivity.h). Both solves end with the refinement, so that the two loads are KKT
+// (sensitivity/Sensitivity.h). Both solves end with the refinement, so that the two loads are KKT
 // points of their problems and the prediction has multipliers to come from.
 
 #include "ilp/IlpSolver.h"
-#include "refine/Sensitivity.h"
 #include "scene/SceneLoader.h"
+#include "sensitivity/Sensitivity.h"
 
 #include <atomic>
 #include <string>

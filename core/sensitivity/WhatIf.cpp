@@ -1,4 +1,4 @@
-#include "refine/WhatIf.h"
+#include "sensitivity/WhatIf.h"
 
 #include "support/Format.h"
 

@@ -3,7 +3,7 @@
 // me?"): the derivative of the optimal stated objective (m_L less the smoothing and the end
 // error's weight, kg) with respect to the parameter, from the multipliers of a certified KKT
 // point (envelope theorem): d obj*/dp = dL/dp at fixed x*, lambda*, where the Lagrangian's
-// dependence on p is the rows' and bounds' (refine/Optimality.h's convention):
+// dependence on p is the rows' and bounds' (ilp/Optimality.h's convention):
 //   dL/dp = dc/dp . x* - sum_i lambda_i d r_i/dp + sum_k d_k d b_k/dp,
 // r_i the row's value less the bound it holds, b_k the bound a column holds, d = c - J' lambda.
 // The rows and bounds under p +- delta come from the same transcription built for the changed

@@ -1,4 +1,4 @@
-#include "refine/TranscribedNlp.h"
+#include "ilp/TranscribedNlp.h"
 
 #include "ilp/IlpWorkspace.h"
 #include "support/Format.h"

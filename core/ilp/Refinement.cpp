@@ -1,7 +1,7 @@
-#include "refine/Refinement.h"
+#include "ilp/Refinement.h"
 
 #include "ilp/IlpWorkspace.h"
-#include "refine/TranscribedNlp.h"
+#include "ilp/TranscribedNlp.h"
 
 #include <IpIpoptApplication.hpp>
 #include <IpTNLP.hpp>

@@ -1,7 +1,7 @@
-#include "refine/Sensitivity.h"
+#include "sensitivity/Sensitivity.h"
 
 #include "ilp/IlpWorkspace.h"
-#include "refine/TranscribedNlp.h"
+#include "ilp/TranscribedNlp.h"
 #include "support/Format.h"
 
 #include <Eigen/LU>

@@ -1,4 +1,4 @@
-#include "refine/Optimality.h"
+#include "ilp/Optimality.h"
 
 #include "support/Format.h"
 
