@@ -173,6 +173,7 @@ private slots:
     void layoutRestored();
     void stepPausesAfterEachLp();
     void whyPanelExplainsAndRunsWhatIf();
+    void iterationInspectorDrawsTheCandidate();
     void cancelWhilePaused();
     void actionsHaveIcons();
     void actionsRightAfterEveryEnd_data();
@@ -1526,6 +1527,44 @@ void TstGui::whyPanelExplainsAndRunsWhatIf() {
     const double change = objective - base.optimality.objective;
     QVERIFY2(std::fabs(change - predicted) < 0.1 * std::fabs(predicted),
              qPrintable(QString("%1 vs %2").arg(change).arg(predicted)));
+}
+
+void TstGui::iterationInspectorDrawsTheCandidate() {
+    // a point of the m_L chart (LP 3's, and a rejected one where there is one) draws that LP's
+    // candidate beside the result on every joint and torque chart; LP 0 the initial trajectory
+    MainWindow w(kTestWindow);
+    w.show();
+    QVERIFY(w.openScene(QString::fromStdString(scenePath("puma_tracked.json"))));
+    QSignalSpy its(w.runner(), &SolverRunner::iterationFinished);
+    QSignalSpy done(w.runner(), &SolverRunner::finished);
+    w.run();
+    QTRY_COMPARE_WITH_TIMEOUT(done.count(), 1, 120000);
+    QTRY_VERIFY_WITH_TIMEOUT(w.lastResult().has_value(), 5000);
+    const auto lp3 = its.at(2).at(0).value<IterationReport>();
+    QCOMPARE(lp3.index, 3);
+    QVERIFY(lp3.candidate);
+    QVERIFY(w.resultCharts()->iterateSeries().isEmpty());
+    w.loadChart()->selectIteration(3);
+    const auto series = w.resultCharts()->iterateSeries();
+    const Scenario& sc = *w.scenario();
+    const int limited = static_cast<int>(limitedActuators(sc).size());
+    QCOMPARE(series.size(), qsizetype(2 * sc.model.dof() + limited));
+    QVERIFY(series.front()->name().startsWith("LP 3 (ascent, accepted"));
+    // the first chart: joint 0's q at every node, the candidate's own
+    QCOMPARE(series.front()->count(), qsizetype(lp3.candidate->points + 1));
+    for (int j = 0; j <= lp3.candidate->points; ++j)
+        QCOMPARE(series.front()->at(j).y(), lp3.candidate->q(0, j));
+    QVERIFY(series.front()->chart()); // drawn, on a chart of the Joints tab
+    // its candidate is not the result: LP 3 carried less load
+    QVERIFY(lp3.loadMass < w.lastResult()->loadMass);
+    // another point replaces it; LP 0 is the initial trajectory
+    w.loadChart()->selectIteration(0);
+    QCOMPARE(w.resultCharts()->iterateSeries().size(), series.size());
+    QCOMPARE(w.resultCharts()->iterateSeries().front()->at(5).y(), w.lastResult()->initial.q(0, 5));
+    // a new result drops it
+    w.run();
+    QTRY_COMPARE_WITH_TIMEOUT(done.count(), 2, 120000);
+    QTRY_VERIFY(w.resultCharts()->iterateSeries().isEmpty());
 }
 
 void TstGui::stepPausesAfterEachLp() {

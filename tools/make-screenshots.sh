@@ -25,6 +25,8 @@ run "$tmp" --prefix obstacle-scene scenes/puma_tracked_obstacle.json
 for tab in robot-3d robot-3d-initial clearance; do
     cp "$tmp/obstacle-scene-$tab.png" "$out/"
 done
+# the iteration inspector: LP 4's candidate beside the result on the Joints tab
+run "$out" --prefix main-window --inspect 4 scenes/puma_tracked.json
 # the Why this load tab: the default scene refined, its sensitivities, one bar's what-if
 python3 -c "import json,sys; j=json.load(open('scenes/puma_tracked.json')); j['solver']['refine']='ipopt'; json.dump(j, open(sys.argv[1], 'w'), indent=2)" "$tmp/refined.json"
 run "$out" --prefix main-window --why "$tmp/refined.json"

@@ -9,6 +9,7 @@
 //        maxload-screenshots DIR --import-dialog URDF   (File > Import URDF's dialog, as
 //        NAME-urdf-import.png)
 
+#include "LoadHistoryChart.h"
 #include "MainWindow.h"
 #include "ResultCharts.h"
 #include "RobotView.h"
@@ -77,6 +78,13 @@ int main(int argc, char** argv) {
     // --why: the scene solved (with its refinement), then the Why this load tab once its
     // sensitivities are in and a bar's what-if has run: PREFIX-why-this-load.png, and exit
     const bool why = args.removeAll("--why") > 0;
+    // --inspect N: the scene solved, LP N's point of the m_L chart selected, the Joints tab
+    // with its candidate beside the result: PREFIX-iteration-inspector.png, and exit
+    int inspect = -1;
+    if (const auto k = args.indexOf("--inspect"); k >= 0 && k + 1 < args.size()) {
+        inspect = args[k + 1].toInt();
+        args.remove(k, 2);
+    }
     // --dark: a dark desktop's palette (Fusion), to show the app following it
     if (args.removeAll("--dark") > 0) {
         QApplication::setStyle("Fusion");
@@ -125,6 +133,22 @@ int main(int argc, char** argv) {
         w.showObstacleEditor();
     else
         w.showMotorEditor();
+    if (inspect >= 0) {
+        QObject::connect(w.runner(), &maxload::SolverRunner::finished, &w,
+                         [&w, shotDir, prefix, inspect] {
+                             QTimer::singleShot(300, &w, [&w, shotDir, prefix, inspect] {
+                                 w.loadChart()->selectIteration(inspect);
+                                 w.resultCharts()->setCurrentIndex(1); // Joints (Fig. 4)
+                                 for (int k = 0; k < 12; ++k)
+                                     QApplication::processEvents(), QThread::msleep(25);
+                                 w.grab().save(QDir(shotDir).filePath(
+                                     prefix + "-iteration-inspector.png"));
+                                 QApplication::quit();
+                             });
+                         });
+        QTimer::singleShot(200, &w, [&w] { w.run(); });
+        return app.exec();
+    }
     if (why) {
         auto* panel = w.findChild<maxload::WhyPanel*>("whyPanel");
         auto* tabs = w.resultCharts();

@@ -18,8 +18,14 @@ LoadHistoryChart::LoadHistoryChart(QWidget* parent) : QChartView(parent) {
     rejected_ = new QScatterSeries;
     rejected_->setName(tr("rejected"));
     rejected_->setMarkerSize(7);
+    selected_ = new QScatterSeries;
+    selected_->setName(tr("inspected"));
+    selected_->setMarkerSize(13);
+    selected_->setColor(Qt::transparent);
+    selected_->setBorderColor(QColor(214, 39, 40));
     chart->addSeries(accepted_);
     chart->addSeries(rejected_);
+    chart->addSeries(selected_);
     ax_ = new QValueAxis;
     ax_->setTitleText(tr("LP solve"));
     ax_->setLabelFormat("%d");
@@ -29,9 +35,13 @@ LoadHistoryChart::LoadHistoryChart(QWidget* parent) : QChartView(parent) {
     ay_->setTitleText(tr("m_L [kg]"));
     chart->addAxis(ax_, Qt::AlignBottom);
     chart->addAxis(ay_, Qt::AlignLeft);
-    for (auto* s : {static_cast<QXYSeries*>(accepted_), static_cast<QXYSeries*>(rejected_)}) {
+    for (auto* s : {static_cast<QXYSeries*>(accepted_), static_cast<QXYSeries*>(rejected_),
+                    static_cast<QXYSeries*>(selected_)}) {
         s->attachAxis(ax_);
         s->attachAxis(ay_);
+        // a click on a point inspects that LP's candidate (the initial trajectory: LP 0)
+        connect(s, &QXYSeries::clicked, this,
+                [this](const QPointF& p) { selectIteration(qRound(p.x())); });
     }
     setChart(chart);
     setRenderHint(QPainter::Antialiasing);
@@ -51,9 +61,18 @@ double LoadHistoryChart::lastLoad() const {
     return accepted_->count() ? accepted_->at(accepted_->count() - 1).y() : 0.0;
 }
 
+void LoadHistoryChart::selectIteration(int index) {
+    selected_->clear();
+    for (QXYSeries* s : {static_cast<QXYSeries*>(accepted_), static_cast<QXYSeries*>(rejected_)})
+        for (int k = 0; k < s->count(); ++k)
+            if (qRound(s->at(k).x()) == index) selected_->replace(QList<QPointF>{s->at(k)});
+    emit iterationSelected(index);
+}
+
 void LoadHistoryChart::clear() {
     accepted_->clear();
     rejected_->clear();
+    selected_->clear();
     pendingAccepted_.clear();
     pendingRejected_.clear();
     yMin_ = 0, yMax_ = 1, xMax_ = 5;

@@ -31,8 +31,16 @@ public slots:
     /// The run's answer, after the last iteration: the polish may return the best of its
     /// back-offs, which is not the last accepted iterate, so the final m_L is added if needed.
     void setFinalLoad(int index, double mL); ///< draw what has arrived
+    /// Marks LP `index`'s point as the one inspected (-1: none) and emits iterationSelected.
+    void selectIteration(int index);
+
+signals:
+    /// A point of the chart was clicked (or selectIteration called): the LP solve it stands
+    /// for, whose candidate the result charts then draw beside the result.
+    void iterationSelected(int index);
 
 private:
+    QScatterSeries* selected_;
     void setLpRange();
     QLineSeries* accepted_;
     QScatterSeries* rejected_;

@@ -95,6 +95,8 @@ void MainWindow::createResultViews() {
         robot_ = new RobotView;
         results_->addTab(robot_, tr("Robot (3D)"));
     }
+    // the iteration inspector: a point of the m_L chart draws its LP's candidate
+    connect(chart_, &LoadHistoryChart::iterationSelected, this, &MainWindow::inspectIteration);
     why_ = new WhyPanel;
     why_->setObjectName("whyPanel");
     results_->addTab(why_, tr("Why this load"));
@@ -313,6 +315,7 @@ void MainWindow::showDocument(const SceneDocument& sd, const QString& path, cons
     scenePath_ = path;
     lastError_.clear();
     chart_->clear();
+    runIterations_.clear();
     results_->clearResult();
     why_->clear();
     if (robot_) robot_->clearResult();
@@ -453,6 +456,7 @@ void MainWindow::run() {
         return;
     }
     chart_->clear();
+    runIterations_.clear();
     runClock_.start();
     runner_->start(*scenario_);
     progress_->setText(tr("Solving..."));
@@ -463,6 +467,7 @@ void MainWindow::step() {
     if (!scenario_) return;
     if (!runner_->isRunning()) {
         chart_->clear();
+        runIterations_.clear();
         runClock_.start();
     }
     runner_->step(*scenario_);
@@ -509,6 +514,7 @@ void MainWindow::dropCurrentRun() {
 void MainWindow::resetToInitial() {
     dropCurrentRun();
     chart_->clear();
+    runIterations_.clear();
     results_->clearResult();
     why_->clear();
     if (robot_) robot_->clearResult();
@@ -521,8 +527,33 @@ void MainWindow::resetToInitial() {
     updateActions();
 }
 
+void MainWindow::inspectIteration(int lp) {
+    if (!scenario_ || !result_) return;
+    if (lp == 0) { // the initial trajectory at its capacity
+        results_->showIterate(*scenario_, &result_->initial, tr("initial (LP 0)"));
+        return;
+    }
+    for (const IterationReport& it : runIterations_)
+        if (it.index == lp && it.candidate) {
+            results_->showIterate(*scenario_, it.candidate.get(),
+                                  tr("LP %1 (%2, %3)")
+                                      .arg(lp)
+                                      .arg(QString::fromStdString(ilpPhaseName(it.phase)))
+                                      .arg(it.accepted ? tr("accepted") : tr("rejected")));
+            progress_->setText(tr("LP %1's candidate: m_L = %2 kg, defect %3, %4; drawn beside "
+                                  "the result on the Joints and Torques tabs")
+                                   .arg(lp)
+                                   .arg(it.loadMass, 0, 'f', 4)
+                                   .arg(it.defect, 0, 'e', 1)
+                                   .arg(it.accepted ? tr("accepted") : tr("rejected")));
+            return;
+        }
+    results_->showIterate(*scenario_, nullptr, QString());
+}
+
 void MainWindow::onIteration(const IterationReport& it) {
     chart_->addIteration(it);
+    runIterations_.push_back(it);
     previousIteration_ = it.index > 1 ? lastIteration_ : std::nullopt;
     lastIteration_ = it;
     progress_->setText(tr("LP %1 (%2): m_L = %3 kg, %4, trust radius %5, defect %6")

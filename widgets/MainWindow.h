@@ -127,6 +127,9 @@ private:
     void showAbout();
     void openDialog();
     void onIteration(const IterationReport& it);
+    /// The iteration inspector: LP `lp`'s candidate (0: the initial trajectory) drawn beside
+    /// the result on the result charts.
+    void inspectIteration(int lp);
     /// Paused after a Step: the summary says what that LP did (iterationExplanation).
     void showStepExplanation();
     void onPaused(int lpSolves);
@@ -169,6 +172,7 @@ private:
     QTextBrowser* summary_;
     /// this run's last two LP reports, for the step explanation
     std::optional<IterationReport> lastIteration_, previousIteration_;
+    std::vector<IterationReport> runIterations_; ///< this run's, with their candidates
     QLabel* progress_;
     QAction *openAct_, *runAct_, *stepAct_, *cancelAct_, *exportCsvAct_, *exportJsonAct_;
     QAction* importUrdfAct_ = nullptr;

@@ -88,6 +88,7 @@ QRectF paddedBounds(const QChart* c) {
     return QRectF(QPointF(x0, y0), QPointF(x1, y1)).adjusted(-pad, -pad, pad, pad);
 }
 
+const QColor kIterate(148, 103, 189); ///< an inspected LP candidate
 const QColor kInitial(130, 130, 130), kOptimal(31, 119, 180), kWindow(214, 39, 40),
     kBase(44, 160, 44), kReserve(255, 127, 14);
 
@@ -142,6 +143,8 @@ int ResultCharts::chartCount() const {
 void ResultCharts::clearResult() {
     for (auto* v : views_) v->deleteLater();
     views_.clear();
+    iterateCharts_.clear(); // (their series go with their charts)
+    iterate_.clear();
     delete noGeometry_;
     noGeometry_ = nullptr;
     delete noPolygon_;
@@ -341,10 +344,37 @@ void ResultCharts::showJoints(const Scenario& sc, const IlpResult& r) {
         addLine(cq, tr("initial"), timeSeries(a, a.q, i), kInitial, Qt::DashLine);
         addLine(cq, tr("optimal"), timeSeries(b, b.q, i), kOptimal);
         addChart(jointsGrid_, 0, i, cq);
+        iterateCharts_.append({cq, i, IterateChart::Position});
         auto* cv = makeChart(name, tr("t [s]"), unitOf(J, tr("qd [rad/s]"), tr("qd [m/s]")));
         addLine(cv, tr("initial"), timeSeries(a, a.qd, i), kInitial, Qt::DashLine);
         addLine(cv, tr("optimal"), timeSeries(b, b.qd, i), kOptimal);
         addChart(jointsGrid_, 1, i, cv);
+        iterateCharts_.append({cv, i, IterateChart::Velocity});
+    }
+}
+
+void ResultCharts::showIterate(const Scenario&, const Trajectory* t, const QString& name) {
+    for (QLineSeries* s : iterate_) {
+        if (auto* c = s->chart()) c->removeSeries(s);
+        delete s;
+    }
+    iterate_.clear();
+    if (!t) return;
+    for (const IterateChart& ic : iterateCharts_) {
+        QList<QPointF> pts;
+        if (ic.kind == IterateChart::Torque) {
+            if (ic.row >= t->tau.rows()) continue;
+            for (int j = 0; j < t->tau.cols(); ++j) {
+                pts.append(QPointF(t->time(j), t->tau(ic.row, j)));
+                if (t->transcription == Transcription::Euler) // held over the interval
+                    pts.append(QPointF(t->time(j + 1), t->tau(ic.row, j)));
+            }
+        } else {
+            const MatX& M = ic.kind == IterateChart::Position ? t->q : t->qd;
+            if (ic.row >= M.rows()) continue;
+            pts = timeSeries(*t, M, ic.row);
+        }
+        iterate_.append(addLine(ic.chart, name, pts, kIterate, Qt::DashDotLine, 1.5));
     }
 }
 
@@ -474,6 +504,7 @@ void ResultCharts::showTorques(const Scenario& sc, const IlpResult& r) {
         addLine(c, tr("optimal"), tau, kOptimal);
         hideUnnamedLegendEntries(c);
         addChart(torquesGrid_, col / 2, col % 2, c);
+        iterateCharts_.append({c, i, IterateChart::Torque});
         ++col;
     }
 }

@@ -17,6 +17,7 @@
 
 class QChart;
 class QChartView;
+class QLineSeries;
 class QGridLayout;
 
 namespace maxload {
@@ -27,6 +28,11 @@ public:
     explicit ResultCharts(QWidget* parent = nullptr);
     void showResult(const Scenario& sc, const IlpResult& r);
     void clearResult();
+    /// The iteration inspector: trajectory `t` (an LP's candidate) drawn beside the result on
+    /// the joint and torque charts, named `name`; another call replaces it, null removes it.
+    void showIterate(const Scenario& sc, const Trajectory* t, const QString& name);
+    /// The series showIterate drew (for tests).
+    QList<QLineSeries*> iterateSeries() const { return iterate_; }
     /// Number of charts currently shown (for tests).
     int chartCount() const;
     QList<QChartView*> chartViews() const { return views_; }
@@ -58,6 +64,14 @@ private:
     QWidget* noPolygon_ = nullptr;
     QWidget* trackingLabel_ = nullptr;
     QList<QChartView*> views_;
+    /// the charts an iterate is drawn on: the chart, the row of q, qd (joint) or tau (actuator)
+    struct IterateChart {
+        QChart* chart;
+        int row;
+        enum Kind { Position, Velocity, Torque } kind;
+    };
+    QList<IterateChart> iterateCharts_;
+    QList<QLineSeries*> iterate_;
 };
 
 } // namespace maxload

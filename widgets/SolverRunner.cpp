@@ -95,6 +95,7 @@ void SolverRunner::launch(Scenario scenario, bool stepping) {
     auto flag = cancel_;
     auto gate = gate_;
     auto outcome = outcome_;
+    scenario.solver.keepIterates = true; // for the iteration inspector
     thread_ = QThread::create([this, flag, gate, outcome, sc = std::move(scenario)]() {
         try {
             IlpSolver solver(sc);

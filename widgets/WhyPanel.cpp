@@ -14,6 +14,7 @@
 #include <QVBoxLayout>
 #include <QValueAxis>
 
+#include <algorithm>
 #include <cmath>
 
 namespace maxload {
@@ -58,29 +59,32 @@ WhyPanel::WhyPanel(QWidget* parent) : QWidget(parent) {
 }
 
 WhyPanel::~WhyPanel() {
+    // the only wait: its work posts to this panel, which must outlive it (a cancelled solve
+    // returns within one LP, the sensitivities within one parameter)
     stopWork();
-}
-
-void WhyPanel::stopWork() {
-    if (cancel_) cancel_->store(true);
-    if (thread_) {
-        thread_->wait(); // a cancelled solve returns within one LP
-        delete thread_;
-        thread_ = nullptr;
+    for (QThread* t : threads_) {
+        t->wait();
+        delete t;
     }
 }
 
-void WhyPanel::startWork(std::function<void(const std::atomic<bool>*)> work) {
+void WhyPanel::stopWork() {
+    if (cancel_) cancel_->store(true); // the work going ends early and posts nothing
+    thread_ = nullptr;                 // (it deletes itself when done: startWork)
+}
+
+void WhyPanel::startWork(std::function<void(std::shared_ptr<std::atomic<bool>>)> work) {
     stopWork();
     cancel_ = std::make_shared<std::atomic<bool>>(false);
-    thread_ = QThread::create([work = std::move(work), cancel = cancel_] { work(cancel.get()); });
-    connect(thread_, &QThread::finished, this, [this, t = thread_] {
-        if (thread_ == t) {
-            thread_->deleteLater();
-            thread_ = nullptr;
-        }
+    auto* t = QThread::create([work = std::move(work), cancel = cancel_] { work(cancel); });
+    threads_.push_back(t);
+    connect(t, &QThread::finished, this, [this, t] {
+        threads_.erase(std::remove(threads_.begin(), threads_.end(), t), threads_.end());
+        if (thread_ == t) thread_ = nullptr;
+        t->deleteLater();
     });
-    thread_->start();
+    thread_ = t;
+    t->start();
 }
 
 void WhyPanel::clear() {
@@ -92,6 +96,7 @@ void WhyPanel::clear() {
     for (auto* a : chart_->chart()->axes()) chart_->chart()->removeAxis(a);
     chart_->chart()->setTitle(QString());
     bars_ = resolved_ = nullptr;
+    pendingItem_ = -1;
     barItem_.clear();
     table_->setRowCount(0);
     note_->clear();
@@ -122,12 +127,12 @@ void WhyPanel::setResult(const Json& doc, const Scenario& sc, const IlpResult& r
     run->result = r;
     run_ = run;
     note_->setText(tr("Computing the sensitivities..."));
-    startWork([this, run](const std::atomic<bool>* cancel) {
-        SensitivityReport s = sensitivities(run->sd, run->sc, run->result, cancel);
+    startWork([this, run](std::shared_ptr<std::atomic<bool>> cancel) {
+        SensitivityReport s = sensitivities(run->sd, run->sc, run->result, cancel.get());
         QMetaObject::invokeMethod(
             this,
-            [this, run, s = std::move(s)] {
-                if (run_ != run) return; // a newer result
+            [this, run, cancel, s = std::move(s)] {
+                if (cancel->load() || run_ != run) return; // cancelled, or a newer result
                 run->sens = s;
                 showSensitivities(s);
             },
@@ -191,17 +196,21 @@ void WhyPanel::runWhatIf(int index) {
     const Sensitivity& x = run_->sens->items[size_t(item)];
     const std::vector<std::pair<std::string, std::string>> change{
         {x.parameter, QString::number(x.value * 1.01, 'g', 17).toStdString()}};
+    if (pendingItem_ >= 0 && busy()) // the what-if going is cancelled for this one
+        table_->setItem(pendingItem_, WhatIf, new QTableWidgetItem(tr("cancelled")));
+    pendingItem_ = item;
     table_->setItem(item, WhatIf, new QTableWidgetItem(tr("solving...")));
     note_->setText(tr("Re-solving with %1 = %2...")
                        .arg(QString::fromStdString(x.parameter))
                        .arg(x.value * 1.01, 0, 'g', 6));
     auto run = run_;
-    startWork([this, run, change, index](const std::atomic<bool>* cancel) {
-        WhatIfOutcome w = whatIf(run->sd, run->sc, run->result, *run->sens, change, {}, cancel);
+    startWork([this, run, change, index](std::shared_ptr<std::atomic<bool>> cancel) {
+        WhatIfOutcome w =
+            whatIf(run->sd, run->sc, run->result, *run->sens, change, {}, cancel.get());
         QMetaObject::invokeMethod(
             this,
-            [this, run, index, w = std::move(w)] {
-                if (run_ == run) showWhatIf(index, w);
+            [this, run, cancel, index, w = std::move(w)] {
+                if (!cancel->load() && run_ == run) showWhatIf(index, w);
             },
             Qt::QueuedConnection);
     });
@@ -209,6 +218,7 @@ void WhyPanel::runWhatIf(int index) {
 
 void WhyPanel::showWhatIf(int index, const WhatIfOutcome& w) {
     const int item = barItem_[size_t(index)];
+    pendingItem_ = -1;
     const IlpResult& r = w.result;
     const double base = run_->result.optimality.objective;
     const bool ok = r.status == IlpStatus::Converged && r.optimality.computed;

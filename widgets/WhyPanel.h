@@ -52,10 +52,10 @@ signals:
 private:
     void showSensitivities(const SensitivityReport& s);
     void showWhatIf(int index, const WhatIfOutcome& w);
-    /// `work` on a thread of its own with a fresh cancel flag (the previous work cancelled and
-    /// joined first).
-    void startWork(std::function<void(const std::atomic<bool>*)> work);
-    void stopWork();
+    /// `work` on a thread of its own with a fresh cancel flag; the previous work is cancelled,
+    /// not waited for (its thread deletes itself when it ends).
+    void startWork(std::function<void(std::shared_ptr<std::atomic<bool>>)> work);
+    void stopWork(); ///< cancels the work going; the GUI thread does not wait for it
 
     QLabel* verdict_;
     QChartView* chart_;
@@ -64,9 +64,11 @@ private:
     QBarSet *bars_ = nullptr, *resolved_ = nullptr; ///< bottom-up: the last parameter first
     struct Run; ///< the result the panel explains: document, scenario, result, sensitivities
     std::shared_ptr<Run> run_;
-    QThread* thread_ = nullptr;
+    QThread* thread_ = nullptr;     ///< the work whose result the panel waits for
+    std::vector<QThread*> threads_; ///< every thread not yet finished (cancelled ones too)
     std::shared_ptr<std::atomic<bool>> cancel_;
     std::vector<int> barItem_; ///< per bar: its index in the sensitivities
+    int pendingItem_ = -1;     ///< the row of the what-if going (-1: none)
 };
 
 } // namespace maxload

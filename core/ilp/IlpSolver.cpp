@@ -278,6 +278,13 @@ private:
         return Phase::Continue;
     }
 
+    /// The candidate in its report, for the app's iteration inspector (SolverSettings::
+    /// keepIterates).
+    void keepCandidate(const Iterate& cand, IterationReport& rep) const {
+        if (S.keepIterates && ws.m <= kMaxKeptIteratePoints)
+            rep.candidate = std::make_shared<const Trajectory>(ws.toTrajectory(cand));
+    }
+
     /// The ascent: an LP per step about the current iterate within the trust radius, until
     /// m_L and the trajectory stop changing, the radius collapses or the LP cap is reached.
     Phase ascend() {
@@ -346,6 +353,7 @@ private:
     void takeStep(const LinearizedSolution& sol, IterationReport& rep) {
         Iterate cand{sol.X, sol.u, sol.m};
         const double e = ws.defect(cand);
+        keepCandidate(cand, rep);
         rep.loadMass = cand.m;
         rep.defect = e;
         rep.endError = sol.e.size() ? sol.e.maxCoeff() : 0.0;
@@ -434,6 +442,7 @@ private:
             }
             Iterate cand{sol.X, sol.u, w.m};
             const double ec = ws.defect(cand);
+            keepCandidate(cand, rep);
             rep.loadMass = cand.m;
             rep.defect = ec;
             rep.slack = sol.slack;
@@ -529,6 +538,7 @@ private:
         const std::string why = refinementRejection(rf, nlp);
         rep.accepted = why.empty();
         if (rf.z.X.size()) {
+            keepCandidate(rf.z, rep);
             rep.loadMass = rf.z.m;
             rep.defect = ws.defect(rf.z);
             rep.stateChange = (rf.z.X - best.X).cwiseAbs().maxCoeff();

@@ -27,6 +27,7 @@
 #include <atomic>
 #include <functional>
 #include <limits>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -66,7 +67,14 @@ struct IterationReport {
     std::optional<LpStatus> oracleStatus;
     double oracleObjective = 0.0;
     LpCertificate oracleCertificate; ///< of Clp's answer, against the LP's own data
+    /// The LP's candidate (the polish's, the refinement's point), accepted or not, as a
+    /// trajectory: with SolverSettings::keepIterates at m <= kMaxKeptIteratePoints (null else)
+    std::shared_ptr<const Trajectory> candidate;
 };
+
+/// The largest m whose iterates SolverSettings::keepIterates keeps (a 100-LP run at m = 2000
+/// keeps about 40 MB of them).
+constexpr int kMaxKeptIteratePoints = 2000;
 
 enum class IlpStatus { Converged, NotConverged, Cancelled, Infeasible, Failed };
 const char* ilpStatusName(IlpStatus s);

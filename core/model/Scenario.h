@@ -124,6 +124,9 @@ struct SolverSettings {
     double lpTimeLimit = 60.0;          ///< seconds per LP solve; a timed-out LP shrinks the radius
     /// The ILP's last step (solver.refine): Ipopt from the ILP's optimum to a KKT point.
     RefineMethod refine = RefineMethod::None;
+    /// Each LP's candidate as a trajectory in its IterationReport (not a scene key: the app's
+    /// iteration inspector sets it; up to kMaxKeptIteratePoints intervals).
+    bool keepIterates = false;
     /// Re-solve every LP with Clp and report the disagreement (maxload-cli solve --check-lps;
     /// not a scene key): the Clp oracle of the LPs. It does not change the run.
     bool checkLps = false;
