@@ -25,6 +25,8 @@ run "$tmp" --prefix obstacle-scene scenes/puma_tracked_obstacle.json
 for tab in robot-3d robot-3d-initial clearance; do
     cp "$tmp/obstacle-scene-$tab.png" "$out/"
 done
+# Solve > Step, three times: the summary says what LP 3 did
+run "$out" --prefix main-window --step 3 scenes/puma_tracked.json
 # the iteration inspector: LP 4's candidate beside the result on the Joints tab
 run "$out" --prefix main-window --inspect 4 scenes/puma_tracked.json
 # the Why this load tab: the default scene refined, its sensitivities, one bar's what-if

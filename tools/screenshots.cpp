@@ -81,6 +81,13 @@ int main(int argc, char** argv) {
     // --inspect N: the scene solved, LP N's point of the m_L chart selected, the Joints tab
     // with its candidate beside the result: PREFIX-iteration-inspector.png, and exit
     int inspect = -1;
+    // --step N: Solve > Step N times; the summary then says what LP N did:
+    // PREFIX-step-explanation.png, and exit
+    int steps = 0;
+    if (const auto k = args.indexOf("--step"); k >= 0 && k + 1 < args.size()) {
+        steps = args[k + 1].toInt();
+        args.remove(k, 2);
+    }
     if (const auto k = args.indexOf("--inspect"); k >= 0 && k + 1 < args.size()) {
         inspect = args[k + 1].toInt();
         args.remove(k, 2);
@@ -133,19 +140,33 @@ int main(int argc, char** argv) {
         w.showObstacleEditor();
     else
         w.showMotorEditor();
+    if (steps > 0) {
+        QObject::connect(
+            w.runner(), &maxload::SolverRunner::paused, &w, [&w, shotDir, prefix, steps](int lps) {
+                QTimer::singleShot(300, &w, [&w, shotDir, prefix, steps, lps] {
+                    if (lps < steps) {
+                        w.step();
+                        return;
+                    }
+                    QApplication::processEvents();
+                    w.grab().save(QDir(shotDir).filePath(prefix + "-step-explanation.png"));
+                    QApplication::quit();
+                });
+            });
+        QTimer::singleShot(200, &w, [&w] { w.step(); });
+        return app.exec();
+    }
     if (inspect >= 0) {
-        QObject::connect(w.runner(), &maxload::SolverRunner::finished, &w,
-                         [&w, shotDir, prefix, inspect] {
-                             QTimer::singleShot(300, &w, [&w, shotDir, prefix, inspect] {
-                                 w.loadChart()->selectIteration(inspect);
-                                 w.resultCharts()->setCurrentIndex(1); // Joints (Fig. 4)
-                                 for (int k = 0; k < 12; ++k)
-                                     QApplication::processEvents(), QThread::msleep(25);
-                                 w.grab().save(QDir(shotDir).filePath(
-                                     prefix + "-iteration-inspector.png"));
-                                 QApplication::quit();
-                             });
-                         });
+        QObject::connect(
+            w.runner(), &maxload::SolverRunner::finished, &w, [&w, shotDir, prefix, inspect] {
+                QTimer::singleShot(300, &w, [&w, shotDir, prefix, inspect] {
+                    w.loadChart()->selectIteration(inspect);
+                    w.resultCharts()->setCurrentIndex(1); // Joints (Fig. 4)
+                    for (int k = 0; k < 12; ++k) QApplication::processEvents(), QThread::msleep(25);
+                    w.grab().save(QDir(shotDir).filePath(prefix + "-iteration-inspector.png"));
+                    QApplication::quit();
+                });
+            });
         QTimer::singleShot(200, &w, [&w] { w.run(); });
         return app.exec();
     }
