@@ -516,7 +516,7 @@ private:
         const TranscribedNlp nlp(ws, best);
         o.loadBeforeRefine = best.m;
         o.objectiveBeforeRefine = nlp.objective(nlp.point(best).data());
-        const Refinement rf = refineWithIpopt(ws, best, lpMultipliers_, S, cancel_);
+        const Refinement rf = refineWithIpopt(nlp, best, lpMultipliers_, S, cancel_);
         o.refineStatus = rf.status;
         o.refineIterations = rf.iterations;
         o.refineSeconds = rf.seconds;

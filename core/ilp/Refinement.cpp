@@ -309,12 +309,12 @@ public:
 };
 } // namespace
 
-Refinement refineWithIpopt(const IlpWorkspace& ws, const Iterate& start, const Multipliers& guess,
-                           const SolverSettings& s, const std::atomic<bool>* cancel) {
+Refinement refineWithIpopt(const TranscribedNlp& nlp, const Iterate& start,
+                           const Multipliers& guess, const SolverSettings& s,
+                           const std::atomic<bool>* cancel) {
     const auto t0 = std::chrono::steady_clock::now();
     Refinement out;
     out.ran = true;
-    const TranscribedNlp nlp(ws, start);
     const std::vector<double> x0 = nlp.point(start);
     out.objectiveStart = nlp.objective(x0.data());
     Ipopt::SmartPtr<IpoptProblem> problem =

@@ -15,7 +15,7 @@
 
 namespace maxload {
 
-class IlpWorkspace;
+class TranscribedNlp;
 
 struct Refinement {
     bool ran = false;
@@ -38,9 +38,10 @@ struct Multipliers {
     bool empty() const { return rows.empty(); }
 };
 
-/// Ipopt from `start` (a consistent iterate of the workspace's run), warm from `guess` where
+/// Ipopt on `nlp` (built at `start`) from `start`, warm from `guess` where
 /// given. Polls `cancel` at every iteration; a cancel ends it with status "cancelled".
-Refinement refineWithIpopt(const IlpWorkspace& ws, const Iterate& start, const Multipliers& guess,
-                           const SolverSettings& s, const std::atomic<bool>* cancel);
+Refinement refineWithIpopt(const TranscribedNlp& nlp, const Iterate& start,
+                           const Multipliers& guess, const SolverSettings& s,
+                           const std::atomic<bool>* cancel);
 
 } // namespace maxload
