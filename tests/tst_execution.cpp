@@ -5,6 +5,7 @@
 #include "CoreTest.h"
 #include "TestSupport.h"
 
+#include "checks/ActiveSet.h"
 #include "checks/SolutionChecks.h"
 #include "checks/Tracking.h"
 #include "checks/Utilization.h"
@@ -327,6 +328,51 @@ MAXLOAD_TEST(utilizationByHand) {
     t.transcription = Transcription::Euler;
     t.tau = t.tau.leftCols(20).eval();
     VERIFY(std::fabs(utilization(sc, t).actuators[size_t(xb)].secondsAtLimit - 11 * h) < 1e-12);
+}
+
+// The end state in the active set (checks/ActiveSet.h, eqs. 32-33) on built trajectories of the
+// default scene's robot: with e = 0 the end positions and velocities are pinned, one
+// constraint each at the last node; with e = 0.01 rad (m) and 0.02 /s, theta1's end position
+// at X_f + e and x_b's end speed at -e are active on their side, theta2's (prescribed: not a
+// state) and a position at X_f + e/2 are not.
+MAXLOAD_TEST(activeEndStateByHand) {
+    Scenario sc = defaultScenario();
+    const int n = sc.model.dof(), m = 20;
+    Trajectory initial;
+    initial.duration = 2.0, initial.points = m, initial.transcription = Transcription::Trapezoidal;
+    initial.q = MatX::Constant(n, m + 1, 0.3), initial.qd = MatX::Zero(n, m + 1);
+    initial.qdd = MatX::Zero(n, m + 1);
+    initial.tau = MatX::Zero(sc.model.actuators().count(), m + 1);
+    Trajectory t = initial;
+    auto endOnly = [](const ActiveSet& a) {
+        std::vector<ActiveConstraint> out;
+        for (const ActiveConstraint& c : a.constraints)
+            if (c.kind == ActiveConstraint::Kind::EndState) out.push_back(c);
+        return out;
+    };
+    std::vector<ActiveConstraint> end = endOnly(activeSet(sc, t, ClearanceReport{}, initial));
+    COMPARE(end.size(), size_t(2));
+    COMPARE(end[0].name, std::string("end positions (e = 0)"));
+    COMPARE(end[1].name, std::string("end velocities (e = 0)"));
+    COMPARE(end[0].nodes, std::vector<int>{m});
+    VERIFY(std::fabs(end[0].seconds - 0.5 * t.h()) < 1e-12); // the last node's trapezoid weight
+    sc.task.endTolerancePosition = 0.01, sc.task.endToleranceVelocity = 0.02;
+    const int th1 = sc.model.jointIndex("theta1"), xb = sc.model.jointIndex("x_b"),
+              th0 = sc.model.jointIndex("theta0"), th2 = sc.model.jointIndex("theta2");
+    VERIFY(sc.model.isPrescribed(th2));
+    t.q(th1, m) += 0.01;
+    t.q(th2, m) += 0.05;
+    t.q(th0, m) += 0.005;
+    t.qd(xb, m) = -0.02 + 1e-7;
+    end = endOnly(activeSet(sc, t, ClearanceReport{}, initial));
+    COMPARE(end.size(), size_t(2));
+    COMPARE(end[0].name, std::string("theta1 end position (upper)"));
+    VERIFY(end[0].upper && end[0].subject == "theta1" && end[0].nodes == std::vector<int>{m});
+    COMPARE(end[1].name, std::string("x_b end velocity (lower)"));
+    VERIFY(!end[1].upper);
+    // off its bound by more than the tolerance: not active
+    t.qd(xb, m) = -0.02 + 1e-5;
+    COMPARE(endOnly(activeSet(sc, t, ClearanceReport{}, initial)).size(), size_t(1));
 }
 
 MAXLOAD_TEST_MAIN("TstExecution")

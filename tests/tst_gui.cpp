@@ -24,6 +24,7 @@
 #include "checks/ActiveSet.h"
 #include "checks/Utilization.h"
 #include "dynamics/GroundReaction.h"
+#include "kinematics/Kinematics.h"
 #include "report/ResultReport.h"
 #include "scene/UrdfScene.h"
 #include "trajectory/InitialTrajectory.h"
@@ -408,8 +409,9 @@ void TstGui::mainWindowRun() {
     QVERIFY(w.loadChart()->pointCount() >= 10);
     // Figs. 4-8, the tau-qd motor lines, det(J_a), the closed loop and the utilization: 2 per
     // joint, path and height, 2 per limited joint, det, deviation, tool paths and clipped
-    // torques, one for every motor and the active constraints
-    QTRY_COMPARE(w.resultCharts()->chartCount(), 2 * 4 + 2 + 3 + 3 + 1 + 3 + 2);
+    // torques, one for every motor and the active constraints; an active-set strip under each
+    // torque chart
+    QTRY_COMPARE(w.resultCharts()->chartCount(), 2 * 4 + 2 + 3 + 3 + 3 + 1 + 3 + 2);
     // the Utilization tab: a line per motor whose peak is the report's (theta2, prescribed at
     // 395 %, held to the axis' 110 % and its peak in its name), the plan's limit at 95 %
     {
@@ -421,7 +423,7 @@ void TstGui::mainWindowRun() {
         const auto views = page->findChildren<QChartView*>();
         QCOMPARE(views.size(), 2);
         // the strip chart: a row of marks per active constraint, a mark per active node
-        const ActiveSet set = activeSet(*w.scenario(), r.optimal, r.clearance);
+        const ActiveSet set = activeSet(*w.scenario(), r.optimal, r.clearance, r.initial);
         const auto rows = views[1]->chart()->series();
         QCOMPARE(rows.size(), qsizetype(set.constraints.size()));
         QVERIFY(!set.constraints.empty());
@@ -441,6 +443,53 @@ void TstGui::mainWindowRun() {
         QVERIFY2(static_cast<QXYSeries*>(series[2])->name() == "theta2 (prescribed, peak 395 %)",
                  qPrintable(static_cast<QXYSeries*>(series[2])->name()));
         QCOMPARE(static_cast<QXYSeries*>(series[4])->points().front().y(), 95.0);
+    }
+    // the Torques tab: under each torque chart, on its time axis, a strip with a mark at every
+    // node where that motor's window is active (upper, lower), as the active set says; its plot
+    // area spans the chart's pixels (to 1 px), so a mark sits under its node
+    {
+        ResultCharts* charts = w.resultCharts();
+        for (int k = 0; k < charts->count(); ++k)
+            if (charts->tabText(k).startsWith("Torques")) charts->setCurrentIndex(k);
+        const ActiveSet set = activeSet(*w.scenario(), r.optimal, r.clearance, r.initial);
+        const std::vector<int> limited = limitedActuators(*w.scenario());
+        const auto strips = charts->torqueStrips();
+        QCOMPARE(strips.size(), qsizetype(limited.size()));
+        int marked = 0;
+        for (size_t a = 0; a < limited.size(); ++a) {
+            const std::string name = w.scenario()->model.actuatorName(limited[a]);
+            const auto rows = strips[qsizetype(a)]->chart()->series();
+            QVERIFY(rows.size() >= 2);
+            for (int side = 0; side < 2; ++side) {
+                std::vector<double> expected, drawn;
+                for (const ActiveConstraint& c : set.constraints)
+                    if (c.kind == ActiveConstraint::Kind::Window && c.subject == name &&
+                        c.upper == (side == 0))
+                        for (int j : c.nodes) expected.push_back(r.optimal.time(j));
+                for (const QPointF& p : static_cast<QXYSeries*>(rows[side])->points())
+                    drawn.push_back(p.x());
+                QCOMPARE(drawn, expected);
+                marked += int(drawn.size());
+            }
+            // the torque chart is the view above it in the same grid column
+            QChart* torque = nullptr;
+            for (QChartView* v : charts->chartViews())
+                if (v->chart()->title() == QString::fromStdString(name) &&
+                    v->geometry().left() == strips[qsizetype(a)]->geometry().left())
+                    torque = v->chart();
+            QVERIFY(torque);
+            QTRY_VERIFY2(std::fabs(torque->plotArea().left() -
+                                   strips[qsizetype(a)]->chart()->plotArea().left()) <= 1.0 &&
+                             std::fabs(torque->plotArea().right() -
+                                       strips[qsizetype(a)]->chart()->plotArea().right()) <= 1.0,
+                         qPrintable(QString("%1: chart %2..%3, strip %4..%5")
+                                        .arg(QString::fromStdString(name))
+                                        .arg(torque->plotArea().left())
+                                        .arg(torque->plotArea().right())
+                                        .arg(strips[qsizetype(a)]->chart()->plotArea().left())
+                                        .arg(strips[qsizetype(a)]->chart()->plotArea().right())));
+        }
+        QVERIFY(marked > 0);
     }
     QVERIFY(w.lastResult().has_value());
     // any chart exports as PNG and SVG
@@ -1530,8 +1579,9 @@ void TstGui::whyPanelExplainsAndRunsWhatIf() {
 }
 
 void TstGui::iterationInspectorDrawsTheCandidate() {
-    // a point of the m_L chart (LP 3's, and a rejected one where there is one) draws that LP's
-    // candidate beside the result on every joint and torque chart; LP 0 the initial trajectory
+    // a point of the m_L chart (LP 3's) draws that LP's candidate beside the result on every
+    // joint, tool path and torque chart; LP 0 the initial trajectory; a rejected LP (the crate
+    // scene's) also the trajectory it was linearized about
     MainWindow w(kTestWindow);
     w.show();
     QVERIFY(w.openScene(QString::fromStdString(scenePath("puma_tracked.json"))));
@@ -1548,8 +1598,20 @@ void TstGui::iterationInspectorDrawsTheCandidate() {
     const auto series = w.resultCharts()->iterateSeries();
     const Scenario& sc = *w.scenario();
     const int limited = static_cast<int>(limitedActuators(sc).size());
-    QCOMPARE(series.size(), qsizetype(2 * sc.model.dof() + limited));
-    QVERIFY(series.front()->name().startsWith("LP 3 (ascent, accepted"));
+    // q and qd of each joint, the tool path (top view), each limited actuator's torque
+    const qsizetype perOverlay = 2 * sc.model.dof() + 1 + limited;
+    QCOMPARE(series.size(), perOverlay);
+    QCOMPARE(series.front()->name(), QString("LP 3")); // (its phase and verdict in the status)
+    const QString status = w.findChild<QLabel*>("progress")->text();
+    QVERIFY2(status.startsWith("LP 3's candidate (dash-dot)") && status.contains("accepted"),
+             qPrintable(status));
+    {
+        const QLineSeries* path = series[2 * sc.model.dof()];
+        QCOMPARE(path->count(), qsizetype(lp3.candidate->points + 1));
+        const Vec3 p = toolPosition(sc.model, lp3.candidate->q.col(7));
+        QVERIFY(std::fabs(path->at(7).x() - p.x()) < 1e-12 &&
+                std::fabs(path->at(7).y() - p.y()) < 1e-12);
+    }
     // the first chart: joint 0's q at every node, the candidate's own
     QCOMPARE(series.front()->count(), qsizetype(lp3.candidate->points + 1));
     for (int j = 0; j <= lp3.candidate->points; ++j)
@@ -1565,6 +1627,43 @@ void TstGui::iterationInspectorDrawsTheCandidate() {
     w.run();
     QTRY_COMPARE_WITH_TIMEOUT(done.count(), 2, 120000);
     QTRY_VERIFY(w.resultCharts()->iterateSeries().isEmpty());
+    // a rejected LP (the crate scene's run rejects LPs 28 and 30: its trust region shrinks
+    // there): its candidate, and the trajectory it was linearized about (the one the ILP had
+    // accepted last) beside it
+    QVERIFY(w.openScene(QString::fromStdString(scenePath("puma_tracked_obstacle.json"))));
+    its.clear();
+    w.run();
+    QTRY_COMPARE_WITH_TIMEOUT(done.count(), 3, 120000);
+    const double crate = done.last().at(0).value<IlpResult>().loadMass;
+    QTRY_VERIFY_WITH_TIMEOUT(w.lastResult() && w.lastResult()->loadMass == crate, 5000);
+    bool rejectedShown = false;
+    for (qsizetype k = 1; k < its.size(); ++k) {
+        const auto it = its.at(k).at(0).value<IterationReport>();
+        if (it.accepted || !it.candidate) continue;
+        IterationReport about;
+        for (qsizetype b = k - 1; b >= 0 && !about.candidate; --b)
+            if (its.at(b).at(0).value<IterationReport>().accepted)
+                about = its.at(b).at(0).value<IterationReport>();
+        QVERIFY(about.candidate);
+        w.loadChart()->selectIteration(it.index);
+        const auto both = w.resultCharts()->iterateSeries();
+        QCOMPARE(both.size(), 2 * perOverlay);
+        QCOMPARE(both.front()->name(), QString("LP %1").arg(it.index));
+        QCOMPARE(both[perOverlay]->name(), QString("LP %1").arg(about.index));
+        const QString said = w.findChild<QLabel*>("progress")->text();
+        QVERIFY2(
+            said.contains(
+                QString("rejected; linearized about: LP %1's result (dash-dot)").arg(about.index)),
+            qPrintable(said));
+        for (int j = 0; j <= it.candidate->points; j += 5) {
+            QCOMPARE(both.front()->at(j).y(), it.candidate->q(0, j));
+            QCOMPARE(both[perOverlay]->at(j).y(), about.candidate->q(0, j));
+        }
+        QVERIFY(both.front()->pen().color() != both[perOverlay]->pen().color());
+        rejectedShown = true;
+        break;
+    }
+    QVERIFY(rejectedShown);
 }
 
 void TstGui::stepPausesAfterEachLp() {

@@ -3,12 +3,15 @@
 
 #include "TestSupport.h"
 
+#include "LoadHistoryChart.h"
 #include "MainWindow.h"
 #include "ObstacleTable.h"
 #include "ResultCharts.h"
 #include "RobotView.h"
+#include "SolverRunner.h"
 #include "ilp/IlpSolver.h"
 #include "kinematics/Kinematics.h"
+#include "transcription/Transcription.h"
 
 #include <QScreen>
 #include <Qt3DExtras/Qt3DWindow>
@@ -44,6 +47,8 @@ private slots:
     void mainWindowViewFollowsObstacleEdits();
     void toolPathsAreLines();
     void supportPolygonAndZmp();
+    void iteratesBesideTheResult();
+    void mainWindowInspectorDrawsIn3d();
 };
 
 void TstRobotView::followsTheTrajectory() {
@@ -225,9 +230,6 @@ void TstRobotView::supportPolygonAndZmp() {
     QCOMPARE(v.supportEdgeCount(), 0);
 }
 
-QTEST_MAIN(TstRobotView)
-#include "tst_robotview.moc"
-
 void TstRobotView::toolPathsAreLines() {
     // the tool paths are drawn as connected lines through the tool point at the nodes, from
     // the start point to the goal: the initial trajectory's before a solve, both after one; a
@@ -265,3 +267,98 @@ void TstRobotView::toolPathsAreLines() {
     QCOMPARE(preview[0].size(), size_t(250 / 3 + 2)); // every 3rd node and the goal
     QVERIFY((preview[0].back() - at(fine.task.goal)).length() < 1e-4f);
 }
+
+namespace {
+QVector3D q3(const Vec3& p) {
+    return QVector3D(float(p.x()), float(p.y()), float(p.z()));
+}
+} // namespace
+
+void TstRobotView::iteratesBesideTheResult() {
+    // the inspector's trajectories as see-through robots beside the optimal one: at each instant
+    // their tool point is their own trajectory's (between nodes, as the transcription
+    // interpolates), their tool path is drawn; a new list replaces them, a new result drops them
+    RobotView v;
+    QVERIFY(shownAt(v));
+    v.setResult(sc, r);
+    QCOMPARE(v.iterateCount(), 0);
+    auto initial = std::make_shared<const Trajectory>(r.initial);
+    Trajectory shifted = r.initial;
+    shifted.q.row(1).array() += 0.2; // theta1 turned: another path
+    auto other = std::make_shared<const Trajectory>(shifted);
+    v.showIterates({{initial, "initial (LP 0)", "LP 0", false},
+                    {other, "LP 2 (ascent, rejected)", "LP 2", true}});
+    QCOMPARE(v.iterateCount(), 2);
+    for (int j : {0, 17, 50}) {
+        v.setTime(r.optimal.time(j));
+        QVERIFY(
+            (v.iterateToolPosition(0) - q3(toolPosition(sc.model, r.initial.q.col(j)))).length() <
+            1e-5f);
+        QVERIFY((v.iterateToolPosition(1) - q3(toolPosition(sc.model, shifted.q.col(j)))).length() <
+                1e-5f);
+        // the robot shown is still the optimal one
+        QVERIFY((v.loadPosition() - q3(toolPosition(sc.model, r.optimal.q.col(j)))).length() <
+                1e-5f);
+    }
+    v.setTime(0.5 * r.optimal.h() + r.optimal.time(20)); // between two nodes
+    const VecX mid = positionAt(r.initial, 20, 0.5);
+    QVERIFY((v.iterateToolPosition(0) - q3(toolPosition(sc.model, mid))).length() < 1e-5f);
+    QCOMPARE(v.iteratePath(1).size(), size_t(r.initial.points + 1));
+    QVERIFY((v.iteratePath(1).back() - q3(toolPosition(sc.model, shifted.q.col(shifted.points))))
+                .length() < 1e-5f);
+    QVERIFY2(v.infoText().contains("beside it: initial (LP 0) (purple, see-through), LP 2 "
+                                   "(ascent, rejected) (pink, see-through)"),
+             qPrintable(v.infoText()));
+    v.showIterates({{other, "LP 2", "LP 2", true}});
+    QCOMPARE(v.iterateCount(), 1);
+    v.play();
+    QTest::qWait(200); // animating moves them with the result
+    v.pause();
+    QVERIFY((v.iterateToolPosition(0) -
+             q3(toolPosition(
+                 sc.model,
+                 positionAt(shifted, std::min(int(v.time() / shifted.h()), shifted.points - 1),
+                            v.time() / shifted.h() -
+                                std::min(int(v.time() / shifted.h()), shifted.points - 1)))))
+                .length() < 1e-5f);
+    v.showIterates({});
+    QCOMPARE(v.iterateCount(), 0);
+    QVERIFY(!v.infoText().contains("beside it"));
+    v.showIterates({{other, "LP 2", "LP 2", true}});
+    v.setResult(sc, r);
+    QCOMPARE(v.iterateCount(), 0);
+}
+
+void TstRobotView::mainWindowInspectorDrawsIn3d() {
+    // in the app: a point of the m_L chart puts that LP's candidate in 3D beside the result
+    MainWindow w;
+    w.resize(1400, 900);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QVERIFY(w.openScene(QString::fromStdString(scenePath("puma_tracked.json"))));
+    QSignalSpy its(w.runner(), &SolverRunner::iterationFinished);
+    QSignalSpy done(w.runner(), &SolverRunner::finished);
+    w.run();
+    QTRY_COMPARE_WITH_TIMEOUT(done.count(), 1, 120000);
+    QTRY_VERIFY_WITH_TIMEOUT(w.lastResult().has_value(), 5000);
+    const auto lp3 = its.at(2).at(0).value<IterationReport>();
+    QVERIFY(lp3.candidate);
+    w.loadChart()->selectIteration(3);
+    RobotView* v = w.robotView();
+    QCOMPARE(v->iterateCount(), 1);
+    v->setTime(lp3.candidate->time(10));
+    QVERIFY((v->iterateToolPosition(0) -
+             q3(toolPosition(w.scenario()->model, lp3.candidate->q.col(10))))
+                .length() < 1e-5f);
+    QVERIFY(v->infoText().contains("beside it: LP 3 (ascent, accepted)"));
+    if (qEnvironmentVariableIsSet("MAXLOAD_SCREENSHOT_INSPECTOR_3D")) {
+        w.resultCharts()->setCurrentWidget(v);
+        v->setTime(0.45 * w.scenario()->task.duration);
+        QTest::qWait(800);
+        w.screen()->grabWindow(w.winId()).save(
+            qEnvironmentVariable("MAXLOAD_SCREENSHOT_INSPECTOR_3D"));
+    }
+}
+
+QTEST_MAIN(TstRobotView)
+#include "tst_robotview.moc"

@@ -4,8 +4,8 @@
 # (main-window-editor-*.png), the summary with a check explained (main-window-summary-help.png),
 # a duration sweep and a sweep of the
 # torque reserve; then the crate scene, of which the 3D
-# view (optimal, and the initial trajectory inside the crate) and the Clearance tab are kept
-# (obstacle-scene-*.png), the paper's method's Closed loop tab (paper-method-closed-loop.png),
+# view (optimal, and the initial trajectory inside the crate), the Clearance tab, the Torques tab
+# with its active-set strips and the inspector on a rejected LP are kept (obstacle-scene-*.png), the paper's method's Closed loop tab (paper-method-closed-loop.png),
 # the tip-over scene's Stability tab, Motors and Base editors and 3D view without its rows (wheeled-*.png),
 # and the Obstacles editor on the paper scene before a solve
 # (obstacle-editor-preview.png). Needs xvfb (apt-get install xvfb xauth) and a build in ./build
@@ -22,13 +22,16 @@ run "$out" --prefix main-window --import-dialog scenes/puma_tracked.urdf
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 run "$tmp" --prefix obstacle-scene scenes/puma_tracked_obstacle.json
-for tab in robot-3d robot-3d-initial clearance; do
+for tab in robot-3d robot-3d-initial clearance torques; do
     cp "$tmp/obstacle-scene-$tab.png" "$out/"
 done
 # Solve > Step, three times: the summary says what LP 3 did
 run "$out" --prefix main-window --step 3 scenes/puma_tracked.json
-# the iteration inspector: LP 4's candidate beside the result on the Joints tab
+# the iteration inspector: LP 4's candidate beside the result on the Joints tab and in 3D
 run "$out" --prefix main-window --inspect 4 scenes/puma_tracked.json
+# on the crate scene, LP 28, rejected, beside the trajectory it was linearized about
+run "$tmp" --prefix obstacle-scene --inspect 28 scenes/puma_tracked_obstacle.json
+cp "$tmp/obstacle-scene-iteration-inspector.png" "$out/obstacle-scene-inspector-rejected.png"
 # the Why this load tab: the default scene refined, its sensitivities, one bar's what-if
 python3 -c "import json,sys; j=json.load(open('scenes/puma_tracked.json')); j['solver']['refine']='ipopt'; json.dump(j, open(sys.argv[1], 'w'), indent=2)" "$tmp/refined.json"
 run "$out" --prefix main-window --why "$tmp/refined.json"

@@ -79,7 +79,8 @@ int main(int argc, char** argv) {
     // sensitivities are in and a bar's what-if has run: PREFIX-why-this-load.png, and exit
     const bool why = args.removeAll("--why") > 0;
     // --inspect N: the scene solved, LP N's point of the m_L chart selected, the Joints tab
-    // with its candidate beside the result: PREFIX-iteration-inspector.png, and exit
+    // with its candidate beside the result: PREFIX-iteration-inspector.png, the 3D view with
+    // it: PREFIX-iteration-inspector-3d.png, and exit
     int inspect = -1;
     // --step N: Solve > Step N times; the summary then says what LP N did:
     // PREFIX-step-explanation.png, and exit
@@ -164,6 +165,19 @@ int main(int argc, char** argv) {
                     w.resultCharts()->setCurrentIndex(1); // Joints (Fig. 4)
                     for (int k = 0; k < 12; ++k) QApplication::processEvents(), QThread::msleep(25);
                     w.grab().save(QDir(shotDir).filePath(prefix + "-iteration-inspector.png"));
+                    // and in 3D, mid-motion: the candidate's robot see-through beside the result
+                    if (auto* v = w.robotView()) {
+                        w.resultCharts()->setCurrentWidget(v);
+                        v->setTime(0.45 * w.scenario()->task.duration);
+                        v->play(); // (as the 3D tab's shot: the first frames draw the scene)
+                        for (int k = 0; k < 12; ++k)
+                            QApplication::processEvents(), QThread::msleep(25);
+                        v->pause();
+                        for (int k = 0; k < 12; ++k)
+                            QApplication::processEvents(), QThread::msleep(25);
+                        w.screen()->grabWindow(w.winId()).save(
+                            QDir(shotDir).filePath(prefix + "-iteration-inspector-3d.png"));
+                    }
                     QApplication::quit();
                 });
             });

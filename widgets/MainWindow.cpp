@@ -67,6 +67,7 @@ MainWindow::MainWindow(const MainWindowOptions& options, QWidget* parent)
     createActions();
     createMenusAndToolBar();
     progress_ = new QLabel(tr("Ready"));
+    progress_->setObjectName("progress");
     statusBar()->addWidget(progress_, 1);
     connect(runner_, &SolverRunner::started, this, &MainWindow::updateActions);
     connect(runner_, &SolverRunner::iterationFinished, this, &MainWindow::onIteration);
@@ -527,28 +528,53 @@ void MainWindow::resetToInitial() {
     updateActions();
 }
 
+/// The iteration inspector: LP `lp`'s candidate beside the result (LP 0: the initial
+/// trajectory), and where the ILP rejected it, the trajectory that LP linearized about (the one
+/// accepted last before it), on the charts and in 3D.
 void MainWindow::inspectIteration(int lp) {
     if (!scenario_ || !result_) return;
-    if (lp == 0) { // the initial trajectory at its capacity
-        results_->showIterate(*scenario_, &result_->initial, tr("initial (LP 0)"));
-        return;
-    }
-    for (const IterationReport& it : runIterations_)
-        if (it.index == lp && it.candidate) {
-            results_->showIterate(*scenario_, it.candidate.get(),
-                                  tr("LP %1 (%2, %3)")
-                                      .arg(lp)
-                                      .arg(QString::fromStdString(ilpPhaseName(it.phase)))
-                                      .arg(it.accepted ? tr("accepted") : tr("rejected")));
-            progress_->setText(tr("LP %1's candidate: m_L = %2 kg, defect %3, %4; drawn beside "
-                                  "the result on the Joints and Torques tabs")
-                                   .arg(lp)
-                                   .arg(it.loadMass, 0, 'f', 4)
-                                   .arg(it.defect, 0, 'e', 1)
-                                   .arg(it.accepted ? tr("accepted") : tr("rejected")));
-            return;
+    QList<IterateOverlay> shown;
+    auto initial = [this] { return std::make_shared<const Trajectory>(result_->initial); };
+    if (lp == 0) shown.append({initial(), tr("initial (LP 0)"), tr("LP 0"), false});
+    for (size_t k = 0; k < runIterations_.size() && lp > 0; ++k) {
+        const IterationReport& it = runIterations_[k];
+        if (it.index != lp || !it.candidate) continue;
+        const QString phase = QString::fromStdString(ilpPhaseName(it.phase));
+        shown.append({it.candidate,
+                      it.accepted ? tr("LP %1 (%2, accepted)").arg(lp).arg(phase)
+                                  : tr("LP %1 (%2, rejected)").arg(lp).arg(phase),
+                      tr("LP %1").arg(lp), !it.accepted});
+        QString about;
+        if (!it.accepted) {
+            // (after a rejection the ILP keeps the trajectory it had: the last accepted one;
+            // the refinement, no LP, starts from the ILP's result)
+            const QString how =
+                it.phase == IlpPhase::Refine ? tr("started from") : tr("linearized about");
+            IterateOverlay from{initial(), tr("%1: the initial trajectory").arg(how), tr("LP 0"),
+                                false};
+            for (size_t b = k; b-- > 0;)
+                if (runIterations_[b].accepted && runIterations_[b].candidate) {
+                    const int index = runIterations_[b].index;
+                    from = {runIterations_[b].candidate,
+                            tr("%1: LP %2's result").arg(how).arg(index), tr("LP %1").arg(index),
+                            false};
+                    break;
+                }
+            shown.append(from);
+            about = tr("; %1 (dash-dot)").arg(from.name);
         }
-    results_->showIterate(*scenario_, nullptr, QString());
+        progress_->setText(tr("LP %1's candidate (%2): m_L = %3 kg, defect %4, %5%6; beside the "
+                              "result on the Joints, Path and Torques tabs and in 3D")
+                               .arg(lp)
+                               .arg(it.accepted ? tr("dash-dot") : tr("dotted"))
+                               .arg(it.loadMass, 0, 'f', 4)
+                               .arg(it.defect, 0, 'e', 1)
+                               .arg(it.accepted ? tr("accepted") : tr("rejected"))
+                               .arg(about));
+        break;
+    }
+    results_->showIterates(*scenario_, shown);
+    if (robot_) robot_->showIterates(shown);
 }
 
 void MainWindow::onIteration(const IterationReport& it) {

@@ -12,6 +12,8 @@
 #include <QCategoryAxis>
 #include <QChart>
 #include <QChartView>
+#include <QFont>
+#include <QGraphicsSimpleTextItem>
 #include <QGridLayout>
 #include <QLabel>
 #include <QLegendMarker>
@@ -88,7 +90,8 @@ QRectF paddedBounds(const QChart* c) {
     return QRectF(QPointF(x0, y0), QPointF(x1, y1)).adjusted(-pad, -pad, pad, pad);
 }
 
-const QColor kIterate(148, 103, 189); ///< an inspected LP candidate
+const QColor kIterate(148, 103, 189);  ///< an inspected LP's result or linearization point
+const QColor kRejected(227, 119, 194); ///< an inspected LP's rejected candidate
 const QColor kInitial(130, 130, 130), kOptimal(31, 119, 180), kWindow(214, 39, 40),
     kBase(44, 160, 44), kReserve(255, 127, 14);
 
@@ -114,6 +117,43 @@ MatX actuatorSpeedsAlong(const RobotModel& model, const Trajectory& t) {
     MatX v(model.actuators().count(), t.points + 1);
     for (int j = 0; j <= t.points; ++j) v.col(j) = actuatorSpeeds(model, t.q.col(j), t.qd.col(j));
     return v;
+}
+
+/// Keeps `strip`'s plot area under `chart`'s: the same left and right edges to a pixel (their
+/// views share a grid column), so that a node of the strip sits under the same node of the
+/// chart. By the strip's side margins: its own layout still sizes its row labels.
+void alignTimeAxis(QChart* chart, QChart* strip) {
+    auto align = [chart, strip] {
+        const QRectF a = chart->plotArea(), b = strip->plotArea();
+        if (a.width() <= 0 || b.width() <= 0) return;
+        QMargins m = strip->margins();
+        const int left = std::max(0, m.left() + int(std::lround(a.left() - b.left())));
+        const int right = std::max(0, m.right() + int(std::lround(b.right() - a.right())));
+        if (left == m.left() && right == m.right()) return;
+        m.setLeft(left), m.setRight(right);
+        strip->setMargins(m);
+    };
+    QObject::connect(chart, &QChart::plotAreaChanged, strip, align);
+    QObject::connect(strip, &QChart::plotAreaChanged, strip, align);
+}
+
+/// A mark at each of `nodes` (time t(j) + shift), row `row` of a strip chart; hover names it.
+QScatterSeries* addMarks(QChart* c, const QString& name, const std::vector<int>& nodes,
+                         const Trajectory& t, double row, QColor colour, double shift = 0.0) {
+    auto* marks = new QScatterSeries;
+    marks->setName(name);
+    marks->setMarkerSize(7);
+    marks->setColor(colour);
+    marks->setBorderColor(Qt::transparent);
+    for (int j : nodes) marks->append(t.time(j) + shift, row);
+    c->addSeries(marks);
+    QObject::connect(marks, &QScatterSeries::hovered, marks, [marks](const QPointF& p, bool on) {
+        if (on)
+            QToolTip::showText(
+                QCursor::pos(),
+                QStringLiteral("%1\nt = %2 s").arg(marks->name()).arg(p.x(), 0, 'g', 4));
+    });
+    return marks;
 }
 } // namespace
 
@@ -143,6 +183,7 @@ int ResultCharts::chartCount() const {
 void ResultCharts::clearResult() {
     for (auto* v : views_) v->deleteLater();
     views_.clear();
+    strips_.clear();
     iterateCharts_.clear(); // (their series go with their charts)
     iterate_.clear();
     delete noGeometry_;
@@ -181,7 +222,7 @@ void ResultCharts::showResult(const Scenario& sc, const IlpResult& r) {
 /// a mark at every node where it is active, on the utilization chart's time axis.
 void ResultCharts::showActiveSet(const Scenario& sc, const IlpResult& r) {
     const Trajectory& t = r.optimal;
-    const ActiveSet set = activeSet(sc, t, r.clearance);
+    const ActiveSet set = activeSet(sc, t, r.clearance, r.initial);
     auto* c = makeChart(tr("Active constraints: held with equality (within 1e-6)"), tr("t [s]"),
                         QString());
     c->legend()->hide();
@@ -200,6 +241,16 @@ void ResultCharts::showActiveSet(const Scenario& sc, const IlpResult& r) {
         case ActiveConstraint::Kind::JointLimit:
             return a.upper ? tr("%1 joint limit (upper)").arg(subject)
                            : tr("%1 joint limit (lower)").arg(subject);
+        case ActiveConstraint::Kind::EndState: {
+            const bool position = a.name.find("end position") != std::string::npos;
+            if (subject.isEmpty())
+                return position ? tr("end positions (e = 0)") : tr("end velocities (e = 0)");
+            if (position)
+                return a.upper ? tr("%1 end position (upper)").arg(subject)
+                               : tr("%1 end position (lower)").arg(subject);
+            return a.upper ? tr("%1 end velocity (upper)").arg(subject)
+                           : tr("%1 end velocity (lower)").arg(subject);
+        }
         case ActiveConstraint::Kind::Clearance:
             break;
         }
@@ -353,28 +404,45 @@ void ResultCharts::showJoints(const Scenario& sc, const IlpResult& r) {
     }
 }
 
-void ResultCharts::showIterate(const Scenario&, const Trajectory* t, const QString& name) {
+void ResultCharts::showIterates(const Scenario& sc, const QList<IterateOverlay>& shown) {
     for (QLineSeries* s : iterate_) {
         if (auto* c = s->chart()) c->removeSeries(s);
         delete s;
     }
     iterate_.clear();
-    if (!t) return;
-    for (const IterateChart& ic : iterateCharts_) {
-        QList<QPointF> pts;
-        if (ic.kind == IterateChart::Torque) {
-            if (ic.row >= t->tau.rows()) continue;
-            for (int j = 0; j < t->tau.cols(); ++j) {
-                pts.append(QPointF(t->time(j), t->tau(ic.row, j)));
-                if (t->transcription == Transcription::Euler) // held over the interval
-                    pts.append(QPointF(t->time(j + 1), t->tau(ic.row, j)));
+    for (const IterateOverlay& o : shown) {
+        const Trajectory* t = o.trajectory.get();
+        if (!t) continue;
+        const QColor colour = o.rejected ? kRejected : kIterate;
+        const Qt::PenStyle style = o.rejected ? Qt::DotLine : Qt::DashDotLine;
+        for (const IterateChart& ic : iterateCharts_) {
+            QList<QPointF> pts;
+            if (ic.kind == IterateChart::ToolPath) {
+                if (t->q.rows() != sc.model.dof()) continue;
+                for (int j = 0; j <= t->points; ++j) {
+                    const Vec3 p = toolPosition(sc.model, t->q.col(j));
+                    pts.append(QPointF(p.x(), p.y()));
+                }
+            } else if (ic.kind == IterateChart::Torque) {
+                if (ic.row >= t->tau.rows()) continue;
+                for (int j = 0; j < t->tau.cols(); ++j) {
+                    pts.append(QPointF(t->time(j), t->tau(ic.row, j)));
+                    if (t->transcription == Transcription::Euler) // held over the interval
+                        pts.append(QPointF(t->time(j + 1), t->tau(ic.row, j)));
+                }
+            } else {
+                const MatX& M = ic.kind == IterateChart::Position ? t->q : t->qd;
+                if (ic.row >= M.rows()) continue;
+                pts = timeSeries(*t, M, ic.row);
             }
-        } else {
-            const MatX& M = ic.kind == IterateChart::Position ? t->q : t->qd;
-            if (ic.row >= M.rows()) continue;
-            pts = timeSeries(*t, M, ic.row);
+            QLineSeries* line =
+                addLine(ic.chart, o.label.isEmpty() ? o.name : o.label, pts, colour, style, 1.5);
+            // (the Joints tab's charts are a quarter wide: two more legend entries would elide
+            // all four; its lines are named on hover and in the status line)
+            if (ic.kind == IterateChart::Position || ic.kind == IterateChart::Velocity)
+                for (auto* m : ic.chart->legend()->markers(line)) m->setVisible(false);
+            iterate_.append(line);
         }
-        iterate_.append(addLine(ic.chart, name, pts, kIterate, Qt::DashDotLine, 1.5));
     }
 }
 
@@ -393,6 +461,7 @@ void ResultCharts::showPath(const Scenario& sc, const IlpResult& r) {
     };
     addLine(c, tr("load, initial"), path(a), kInitial, Qt::DashLine);
     addLine(c, tr("load, optimal"), path(b), kOptimal);
+    iterateCharts_.append({c, 0, IterateChart::ToolPath});
     // the base: where its last joint's frame (the carriage) goes
     if (!model.base().joints.empty()) {
         const int carriage = model.base().joints.back();
@@ -475,6 +544,7 @@ void ResultCharts::showTorques(const Scenario& sc, const IlpResult& r) {
     const Trajectory& b = r.optimal;
     const double reserve = sc.task.torqueReserve;
     const MatX speed = actuatorSpeedsAlong(sc.model, b);
+    const ActiveSet set = activeSet(sc, b, r.clearance, r.initial);
     int col = 0;
     for (int i : limitedActuators(sc)) {
         auto* c = makeChart(actuatorTitle(sc.model, i), tr("t [s]"),
@@ -503,10 +573,95 @@ void ResultCharts::showTorques(const Scenario& sc, const IlpResult& r) {
         }
         addLine(c, tr("optimal"), tau, kOptimal);
         hideUnnamedLegendEntries(c);
-        addChart(torquesGrid_, col / 2, col % 2, c);
+        addChart(torquesGrid_, 2 * (col / 2), col % 2, c);
         iterateCharts_.append({c, i, IterateChart::Torque});
+        addTorqueStrip(sc, r, set, i, c, 2 * (col / 2) + 1, col % 2);
+        torquesGrid_->setRowStretch(2 * (col / 2), 1);
         ++col;
     }
+}
+
+/// Under actuator k's torque chart, on its time axis: the nodes where its window's upper or
+/// lower side is active (always both rows), and, where they are active, its joint's limits and
+/// its end state's tolerance (checks/ActiveSet.h).
+void ResultCharts::addTorqueStrip(const Scenario& sc, const IlpResult& r, const ActiveSet& set,
+                                  int k, QChart* chart, int row, int col) {
+    const Trajectory& t = r.optimal;
+    const std::string subject = sc.model.actuatorName(k);
+    const bool force = std::string(sc.model.actuatorUnit(k)) == "N";
+    struct Row {
+        QString label;
+        const ActiveConstraint* c;
+        QColor colour;
+    };
+    std::vector<Row> rows;
+    auto find = [&](ActiveConstraint::Kind kind, bool upper) -> const ActiveConstraint* {
+        for (const ActiveConstraint& a : set.constraints)
+            if (a.kind == kind && a.subject == subject && a.upper == upper) return &a;
+        return nullptr;
+    };
+    rows.push_back(
+        {force ? tr("F max") : tr("tau max"), find(ActiveConstraint::Kind::Window, true), kWindow});
+    rows.push_back({force ? tr("F min") : tr("tau min"),
+                    find(ActiveConstraint::Kind::Window, false), kWindow});
+    for (bool upper : {true, false})
+        if (const ActiveConstraint* a = find(ActiveConstraint::Kind::JointLimit, upper))
+            rows.push_back({upper ? tr("q max") : tr("q min"), a, kReserve});
+    for (const ActiveConstraint& a : set.constraints)
+        if (a.kind == ActiveConstraint::Kind::EndState && a.subject == subject)
+            rows.push_back({a.upper ? tr("end +e") : tr("end -e"), &a, kBase});
+    auto* strip = new QChart;
+    followPalette(strip);
+    strip->legend()->hide();
+    strip->setMargins(QMargins(0, 4, 0, 4));
+    auto* time = new QValueAxis;
+    time->setRange(0, t.duration);
+    time->setLabelsVisible(false);
+    // the rows on a hidden axis, named by text items left of the plot area: a category axis
+    // elides its names in a strip this low (it gives each a third of the height or less)
+    auto* rowAxis = new QValueAxis;
+    const int n = int(rows.size());
+    rowAxis->setRange(0.5, n + 0.5);
+    rowAxis->setVisible(false);
+    strip->addAxis(time, Qt::AlignBottom);
+    strip->addAxis(rowAxis, Qt::AlignLeft);
+    QFont small = time->labelsFont();
+    small.setPointSizeF(0.85 * small.pointSizeF());
+    std::vector<std::pair<QGraphicsSimpleTextItem*, QScatterSeries*>> names;
+    for (int k2 = 0; k2 < n; ++k2) {
+        const Row& w = rows[size_t(k2)];
+        const QString name = QString::fromStdString(subject) + ": " + w.label;
+        QScatterSeries* marks =
+            addMarks(strip, name, w.c ? w.c->nodes : std::vector<int>{}, t, n - k2, w.colour);
+        marks->attachAxis(time);
+        marks->attachAxis(rowAxis);
+        auto* text = new QGraphicsSimpleTextItem(w.label, strip);
+        text->setFont(small);
+        text->setBrush(time->labelsBrush());
+        names.emplace_back(text, marks);
+    }
+    connect(strip, &QChart::plotAreaChanged, strip, [strip, names, n](const QRectF& area) {
+        for (int k2 = 0; k2 < n; ++k2) {
+            auto [text, marks] = names[size_t(k2)];
+            const QPointF at = strip->mapToPosition(QPointF(0, n - k2), marks);
+            const QRectF box = text->boundingRect();
+            text->setPos(area.left() - box.width() - 6, at.y() - box.height() / 2);
+        }
+    });
+    auto* v = new QChartView(strip);
+    v->setRenderHint(QPainter::Antialiasing);
+    v->setFixedHeight(20 * n + 16);
+    torquesGrid_->addWidget(v, row, col);
+    views_.append(v);
+    strips_.append(v);
+    // the torque chart's time axis, once fitted: the same range and grid
+    if (auto* x = qobject_cast<QValueAxis*>(chart->axes(Qt::Horizontal).front())) {
+        time->setRange(x->min(), x->max());
+        time->setTickCount(x->tickCount());
+        connect(x, &QValueAxis::rangeChanged, time,
+                [time](qreal a, qreal b) { time->setRange(a, b); });
+    }
+    alignTimeAxis(chart, strip);
 }
 
 void ResultCharts::showMotorLines(const Scenario& sc, const IlpResult& r) {
@@ -621,6 +776,9 @@ void ResultCharts::showTracking(const Scenario& sc, const IlpResult& r) {
     // the joints by name on the vertical axis
     auto* names = new QCategoryAxis;
     names->setLabelsPosition(QCategoryAxis::AxisLabelsPositionOnValue);
+    QFont small = names->labelsFont();
+    small.setPointSizeF(0.85 * small.pointSizeF());
+    names->setLabelsFont(small);
     for (size_t row = 0; row < joints.size(); ++row)
         names->append(actuatorTitle(sc.model, joints[row]), double(row));
     names->setRange(-0.5, double(joints.size()) - 0.5);

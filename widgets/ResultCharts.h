@@ -10,6 +10,8 @@
 // held with equality over time.
 // Rubber-band zoom, hover shows values.
 
+#include "IterateOverlay.h"
+#include "checks/ActiveSet.h"
 #include "ilp/IlpSolver.h"
 #include "model/Scenario.h"
 
@@ -28,20 +30,25 @@ public:
     explicit ResultCharts(QWidget* parent = nullptr);
     void showResult(const Scenario& sc, const IlpResult& r);
     void clearResult();
-    /// The iteration inspector: trajectory `t` (an LP's candidate) drawn beside the result on
-    /// the joint and torque charts, named `name`; another call replaces it, null removes it.
-    void showIterate(const Scenario& sc, const Trajectory* t, const QString& name);
-    /// The series showIterate drew (for tests).
+    /// The iteration inspector: each trajectory (an LP's candidate, the one it linearized
+    /// about) drawn beside the result on the joint, torque and tool path charts, under its
+    /// name; another call replaces them, an empty list removes them.
+    void showIterates(const Scenario& sc, const QList<IterateOverlay>& shown);
+    /// The series showIterates drew (for tests), the first overlay's first.
     QList<QLineSeries*> iterateSeries() const { return iterate_; }
     /// Number of charts currently shown (for tests).
     int chartCount() const;
     QList<QChartView*> chartViews() const { return views_; }
+    /// The active-set strips under the torque charts, in the charts' order (for tests).
+    QList<QChartView*> torqueStrips() const { return strips_; }
 
 private:
     QChartView* addChart(QGridLayout* grid, int row, int col, QChart* chart);
     void showJoints(const Scenario& sc, const IlpResult& r);
     void showPath(const Scenario& sc, const IlpResult& r);
     void showTorques(const Scenario& sc, const IlpResult& r);
+    void addTorqueStrip(const Scenario& sc, const IlpResult& r, const ActiveSet& set, int k,
+                        QChart* chart, int row, int col);
     void showMotorLines(const Scenario& sc, const IlpResult& r);
     void showTracking(const Scenario& sc, const IlpResult& r);
     void showSingularity(const Scenario& sc, const IlpResult& r);
@@ -64,11 +71,13 @@ private:
     QWidget* noPolygon_ = nullptr;
     QWidget* trackingLabel_ = nullptr;
     QList<QChartView*> views_;
+    QList<QChartView*> strips_;
     /// the charts an iterate is drawn on: the chart, the row of q, qd (joint) or tau (actuator)
+    /// (the tool path's: unused)
     struct IterateChart {
         QChart* chart;
         int row;
-        enum Kind { Position, Velocity, Torque } kind;
+        enum Kind { Position, Velocity, Torque, ToolPath } kind;
     };
     QList<IterateChart> iterateCharts_;
     QList<QLineSeries*> iterate_;

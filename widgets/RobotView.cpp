@@ -237,8 +237,9 @@ void RobotView::clearResult() {
     r_.reset();
     preview_.reset();
     geometry_.reset();
-    delete dynamicRoot_;
+    delete dynamicRoot_; // (the iterates' robots with it)
     dynamicRoot_ = nullptr;
+    ghosts_.clear();
     linkTransforms_.clear();
     linkMaterials_.clear();
     segments_.clear();
@@ -627,13 +628,19 @@ void RobotView::placeBase(const Trajectory& t, int j, double s, const VecX& q) {
 /// A trajectory's tool path as a line in space: a tube of thin cylinders through the tool point
 /// at the nodes (at most kPathSegments of them, the goal node always), one mesh and one material
 /// for all its segments. (A tube, not GL lines: core-profile OpenGL draws lines 1 px wide.)
-void RobotView::addToolPath(const Trajectory& t, QColor colour) {
+/// The tool's position at the nodes, at most 121 of them (every k-th node, and the last).
+std::vector<QVector3D> RobotView::toolPathVertices(const Trajectory& t) const {
     constexpr int kPathSegments = 120;
     const RobotModel& m = sc_->model;
     std::vector<QVector3D> vertices;
     const int stride = std::max(1, (t.points + kPathSegments - 1) / kPathSegments);
     for (int j = 0; j <= t.points; j += stride) vertices.push_back(qv(toolPosition(m, t.q.col(j))));
     if (t.points % stride != 0) vertices.push_back(qv(toolPosition(m, t.q.col(t.points))));
+    return vertices;
+}
+
+void RobotView::addToolPath(const Trajectory& t, QColor colour) {
+    std::vector<QVector3D> vertices = toolPathVertices(t);
     auto* path = new Qt3DCore::QEntity(dynamicRoot_);
     auto* mesh = new Qt3DExtras::QCylinderMesh(path);
     mesh->setRadius(0.004f);
@@ -701,6 +708,7 @@ void RobotView::updatePose() {
     markHighlights(*t, node);
     placeLinks(q, t->loadMass);
     placeBase(*t, j, s - j, q);
+    placeIterates();
     const QString clearance = placeBodies(q, t->loadMass);
     showInfo(*t, node, clearance);
 }
@@ -728,11 +736,30 @@ void RobotView::markHighlights(const Trajectory& t, int node) {
 /// singularity), the base on its track, the load sphere at the tool point.
 void RobotView::placeLinks(const VecX& q, double loadMass) {
     const RobotModel& m = sc_->model;
+    const auto ends = segmentEnds(q);
+    for (size_t k = 0; k < segments_.size(); ++k) {
+        const auto [i, c] = segments_[k];
+        placeSegment(linkTransforms_[k], ends[k].first, ends[k].second);
+        const bool limit =
+            std::find(atLimit_.begin(), atLimit_.end(), c >= 0 ? c : i) != atLimit_.end();
+        linkMaterials_[k]->setDiffuse(limit ? kAtLimit : nearSingular_ ? kSingular : kLink);
+    }
+    if (baseTransform_ && !m.base().joints.empty()) // the carriage: the base's last joint
+        baseTransform_->setTranslation(
+            qv(jointFrames(m, q)[size_t(m.base().joints.back())].translation()) +
+            QVector3D(0, 0, -carriageDrop_));
+    loadRadius_ = float(sc_->geometry.displayedLoadRadius(loadMass));
+    loadTransform_->setTranslation(qv(toolPosition(m, q)));
+    loadTransform_->setScale(loadRadius_);
+}
+
+std::vector<std::pair<QVector3D, QVector3D>> RobotView::segmentEnds(const VecX& q) const {
+    const RobotModel& m = sc_->model;
     const std::vector<Eigen::Isometry3d> frames = jointFrames(m, q);
     auto origin = [&](int i) -> Vec3 { return frames[size_t(i)].translation(); };
     const Vec3 tool = toolPosition(m, q);
-    for (size_t k = 0; k < segments_.size(); ++k) {
-        const auto [i, c] = segments_[k];
+    std::vector<std::pair<QVector3D, QVector3D>> ends;
+    for (const auto& [i, c] : segments_) {
         const Vec3 a = origin(i);
         const Vec3 b = c >= 0 ? origin(c) : tool;
         Vec3 bb = b;
@@ -746,17 +773,80 @@ void RobotView::placeLinks(const VecX& q, double loadMass) {
             bb = m.base().kind == BaseKind::DifferentialDrive
                      ? Vec3(a.x(), a.y(), std::min(a.z(), 2 * m.base().drive.wheelRadius + 0.03))
                      : a + Vec3(0, 0, -double(carriageDrop_));
-        placeSegment(linkTransforms_[k], qv(a), qv(bb));
-        const bool limit =
-            std::find(atLimit_.begin(), atLimit_.end(), c >= 0 ? c : i) != atLimit_.end();
-        linkMaterials_[k]->setDiffuse(limit ? kAtLimit : nearSingular_ ? kSingular : kLink);
+        ends.emplace_back(qv(a), qv(bb));
     }
-    if (baseTransform_ && !m.base().joints.empty()) // the carriage: the base's last joint
-        baseTransform_->setTranslation(qv(origin(m.base().joints.back())) +
-                                       QVector3D(0, 0, -carriageDrop_));
-    loadRadius_ = float(sc_->geometry.displayedLoadRadius(loadMass));
-    loadTransform_->setTranslation(qv(tool));
-    loadTransform_->setScale(loadRadius_);
+    return ends;
+}
+
+namespace {
+/// The inspector's colours: an LP's result or the trajectory an LP linearized about, and a
+/// rejected candidate (ResultCharts' kIterate and kRejected).
+const QColor kIterate3d(148, 103, 189), kRejected3d(227, 119, 194);
+} // namespace
+
+void RobotView::showIterates(const QList<IterateOverlay>& shown) {
+    for (Ghost& g : ghosts_) delete g.root;
+    ghosts_.clear();
+    if (!sc_ || !dynamicRoot_) return;
+    for (const IterateOverlay& o : shown) {
+        const Trajectory* t = o.trajectory.get();
+        if (!t || t->q.rows() != sc_->model.dof() || t->points < 1) continue;
+        Ghost g;
+        g.overlay = o;
+        g.root = new Qt3DCore::QEntity(dynamicRoot_);
+        const QColor colour = o.rejected ? kRejected3d : kIterate3d;
+        // one see-through material and mesh for its links: drawn over the robot shown, not
+        // hiding it
+        auto* mat = new Qt3DExtras::QPhongAlphaMaterial(g.root);
+        mat->setDiffuse(colour), mat->setAmbient(colour.darker(200)), mat->setAlpha(0.45f);
+        auto* mesh = new Qt3DExtras::QCylinderMesh(g.root);
+        mesh->setRadius(0.03f), mesh->setLength(1.0f);
+        for (size_t k = 0; k < segments_.size(); ++k) {
+            auto* e = new Qt3DCore::QEntity(g.root);
+            auto* tr = new Qt3DCore::QTransform(e);
+            e->addComponent(mesh), e->addComponent(mat), e->addComponent(tr);
+            g.links.push_back(tr);
+        }
+        auto* sphere = new Qt3DExtras::QSphereMesh(g.root);
+        sphere->setRadius(0.03f);
+        auto* e = new Qt3DCore::QEntity(g.root);
+        g.tool = new Qt3DCore::QTransform(e);
+        e->addComponent(sphere), e->addComponent(mat), e->addComponent(g.tool);
+        // its tool path, as the result's is drawn
+        g.path = toolPathVertices(*t);
+        auto* pathMesh = new Qt3DExtras::QCylinderMesh(g.root);
+        pathMesh->setRadius(0.004f), pathMesh->setLength(1.0f), pathMesh->setSlices(8);
+        auto* pathMat = new Qt3DExtras::QPhongMaterial(g.root);
+        pathMat->setDiffuse(colour), pathMat->setAmbient(colour.darker(150));
+        for (size_t k = 0; k + 1 < g.path.size(); ++k) {
+            auto* segment = new Qt3DCore::QEntity(g.root);
+            auto* tr = new Qt3DCore::QTransform(segment);
+            placeSegment(tr, g.path[k], g.path[k + 1]);
+            segment->addComponent(pathMesh), segment->addComponent(pathMat);
+            segment->addComponent(tr);
+        }
+        ghosts_.push_back(std::move(g));
+    }
+    updatePose();
+}
+
+QVector3D RobotView::iterateToolPosition(int k) const {
+    return ghosts_[size_t(k)].tool->translation();
+}
+
+/// Each iterate's robot at this instant, as its transcription interpolates it (its own T: the
+/// run's).
+void RobotView::placeIterates() {
+    for (Ghost& g : ghosts_) {
+        const Trajectory& t = *g.overlay.trajectory;
+        const double s = std::clamp(time_ / t.h(), 0.0, double(t.points));
+        const int j = std::min(int(std::floor(s)), t.points - 1);
+        const VecX q = positionAt(t, j, s - j);
+        const auto ends = segmentEnds(q);
+        for (size_t k = 0; k < g.links.size() && k < ends.size(); ++k)
+            placeSegment(g.links[k], ends[k].first, ends[k].second);
+        g.tool->setTranslation(qv(toolPosition(sc_->model, q)));
+    }
 }
 
 /// The collision bodies at this pose, red where closer than d_min to another; returns the
@@ -801,9 +891,13 @@ void RobotView::showInfo(const Trajectory& t, int node, const QString& clearance
     QString limits;
     for (int i : atLimit_)
         limits += (limits.isEmpty() ? "" : ", ") + QString::fromStdString(m.joint(i).name);
+    QString beside;
+    for (const Ghost& g : ghosts_)
+        beside += (beside.isEmpty() ? tr("; beside it: ") : QStringLiteral(", ")) + g.overlay.name +
+                  (g.overlay.rejected ? tr(" (pink, see-through)") : tr(" (purple, see-through)"));
     info_->setText(
         // one multi-argument arg(): a body name with "%1" in it is not substituted again
-        tr("t = %1 s, %2%3%4%5")
+        tr("t = %1 s, %2%3%4%5%6")
             .arg(QString::number(time_, 'f', 3),
                  !r_ ? tr("initial trajectory (not solved yet)")
                      : tr("%1 trajectory, m_L = %2 kg")
@@ -813,7 +907,8 @@ void RobotView::showInfo(const Trajectory& t, int node, const QString& clearance
                  nearSingular_
                      ? tr("; near a %1 singularity of J_a")
                            .arg(QString::fromStdString(singularityDirection(m, t.q.col(node)).kind))
-                     : QString()));
+                     : QString(),
+                 beside));
 }
 
 } // namespace maxload

@@ -7,6 +7,7 @@
 // obstacles, floor); a body closer than d_min to another at that instant turns red. Before a
 // solve, or after an edit, the view shows the scene's initial trajectory.
 
+#include "IterateOverlay.h"
 #include "geometry/Clearance.h"
 #include "ilp/IlpSolver.h"
 #include "model/Scenario.h"
@@ -46,6 +47,14 @@ public:
     /// where the caller has it, else built here.
     void setScenario(const Scenario& sc, const InitialOutcome* initial = nullptr);
     bool hasResult() const { return r_.has_value(); }
+    /// The iteration inspector: each trajectory drawn as a see-through robot beside the one
+    /// shown, at the same instant, with its tool path; another call replaces them, an empty
+    /// list removes them (as does a new result or scene).
+    void showIterates(const QList<IterateOverlay>& shown);
+    int iterateCount() const { return int(ghosts_.size()); }
+    /// The tool point of iterate k's robot at this instant, and its tool path's vertices.
+    QVector3D iterateToolPosition(int k) const;
+    const std::vector<QVector3D>& iteratePath(int k) const { return ghosts_[size_t(k)].path; }
 
     /// Show the instant t (s) of the chosen trajectory.
     void setTime(double t);
@@ -92,6 +101,11 @@ private:
     // updatePose's steps
     void markHighlights(const Trajectory& t, int node);
     void placeLinks(const VecX& q, double loadMass);
+    /// Each drawn link's ends at q (segments_' order; a column down to the carriage under a
+    /// joint on the base with no offset to the next).
+    std::vector<std::pair<QVector3D, QVector3D>> segmentEnds(const VecX& q) const;
+    void placeIterates();
+    std::vector<QVector3D> toolPathVertices(const Trajectory& t) const;
     void placeBase(const Trajectory& t, int j, double s, const VecX& q);
     QString placeBodies(const VecX& q, double loadMass);
     void showInfo(const Trajectory& t, int node, const QString& clearance);
@@ -104,6 +118,15 @@ private:
     std::vector<Qt3DExtras::QPhongMaterial*> linkMaterials_;
     std::vector<std::pair<int, int>> segments_;     ///< (joint, child joint or -1 for the tool)
     std::vector<std::vector<QVector3D>> toolPaths_; ///< the tool paths drawn (toolPathLines)
+    /// the inspector's iterates: their links and tool point, placed at each instant
+    struct Ghost {
+        IterateOverlay overlay;
+        Qt3DCore::QEntity* root = nullptr; ///< under dynamicRoot_: goes with the scene
+        std::vector<Qt3DCore::QTransform*> links;
+        Qt3DCore::QTransform* tool = nullptr;
+        std::vector<QVector3D> path;
+    };
+    std::vector<Ghost> ghosts_;
     Qt3DCore::QTransform* loadTransform_ = nullptr;
     Qt3DCore::QTransform* baseTransform_ = nullptr;
     float carriageDrop_ = 0.6f; ///< the carriage's centre below the rail's frame, m

@@ -1,6 +1,7 @@
 #include "checks/ActiveSet.h"
 
 #include "dynamics/ConstrainedDynamics.h"
+#include "dynamics/Dynamics.h"
 
 #include <map>
 
@@ -76,13 +77,47 @@ void addClearance(const Scenario& sc, const Trajectory& t, const ClearanceReport
                 break;
             }
 }
+/// At T, |X(m) - X_f| <= e (eqs. 32-33), X_f the initial trajectory's end at rest: each state
+/// at a side of its tolerance, named as EndState's check names it; with e = 0 every end
+/// position (velocity) is held, listed once.
+void addEndState(const Scenario& sc, const Trajectory& t, const Trajectory& initial,
+                 Collector& out) {
+    if (initial.q.cols() == 0 || initial.q.rows() != t.q.rows()) return;
+    const StateSpaceDynamics dyn(sc.model);
+    const int nq = dyn.freeCount(), m = t.points;
+    const VecX x = dyn.stateOf(t.q.col(m), t.qd.col(m));
+    VecX target = dyn.stateOf(initial.q.col(initial.points), initial.qd.col(initial.points));
+    target.tail(x.size() - nq).setZero();
+    const double seconds = t.nodeSeconds(m, false);
+    for (int r = 0; r < x.size(); ++r) {
+        const bool position = r < nq;
+        const double e = position ? sc.task.endTolerancePosition : sc.task.endToleranceVelocity;
+        if (e <= 0) { // (once for all of them: at their first state)
+            if (r == 0 || r == nq)
+                out.add(ActiveConstraint::Kind::EndState,
+                        position ? "end positions (e = 0)" : "end velocities (e = 0)", m, seconds);
+            continue;
+        }
+        const double d = x(r) - target(r);
+        if (std::abs(d) < e - kActiveTolerance) continue;
+        const std::string subject =
+            position ? sc.model.joint(sc.model.freeJoints()[size_t(r)]).name
+                     : sc.model.actuatorName(dyn.controlActuators()[size_t(r - nq)]);
+        out.add(ActiveConstraint::Kind::EndState,
+                subject + (position ? " end position" : " end velocity") +
+                    (d > 0 ? " (upper)" : " (lower)"),
+                m, seconds, subject, d > 0);
+    }
+}
 } // namespace
 
-ActiveSet activeSet(const Scenario& sc, const Trajectory& t, const ClearanceReport& clearance) {
+ActiveSet activeSet(const Scenario& sc, const Trajectory& t, const ClearanceReport& clearance,
+                    const Trajectory& initial) {
     Collector c;
     addWindows(sc, t, c);
     addJointLimits(sc, t, c);
     addClearance(sc, t, clearance, c);
+    addEndState(sc, t, initial, c);
     return {c.list};
 }
 

@@ -407,7 +407,8 @@ J activeSetJson(const ActiveSet& a) {
         out.push_back({{"constraint", c.name},
                        {"kind", c.kind == ActiveConstraint::Kind::Window       ? "window"
                                 : c.kind == ActiveConstraint::Kind::JointLimit ? "joint_limit"
-                                                                               : "clearance"},
+                                : c.kind == ActiveConstraint::Kind::Clearance  ? "clearance"
+                                                                               : "end_state"},
                        {"nodes", c.nodes},
                        {"seconds", c.seconds}});
     return out;
@@ -483,7 +484,7 @@ nlohmann::ordered_json resultSummaryJson(const Scenario& sc, const IlpResult& r)
     j["tracking"] = trackingJson(sc, r);
     j["utilization"] = utilizationJson(utilization(sc, r.optimal));
     j["utilization_initial"] = utilizationJson(utilization(sc, r.initial));
-    j["active_set"] = activeSetJson(activeSet(sc, r.optimal, r.clearance));
+    j["active_set"] = activeSetJson(activeSet(sc, r.optimal, r.clearance, r.initial));
     addClearance(j, r.clearance, r.optimal, "");
     addClearance(j, r.initialClearance, r.initial, "_initial");
     j["clearance_required"] = sc.geometry.empty() ? J(nullptr) : J(sc.geometry.clearance);

@@ -548,7 +548,7 @@ ResultReport makeExplanationReport(const Scenario& sc, const IlpResult& r,
                                    kActiveTolerance, r.optimal.points),
                          {}};
     active.list = true;
-    for (const ActiveConstraint& c : activeSet(sc, r.optimal, r.clearance).constraints)
+    for (const ActiveConstraint& c : activeSet(sc, r.optimal, r.clearance, r.initial).constraints)
         active.lines.push_back(
             {c.name + ": nodes " + nodeRuns(c.nodes) + formatted(" (%.4g s)", c.seconds)});
     if (active.lines.empty()) active.lines.push_back({"none: no constraint holds with equality"});
