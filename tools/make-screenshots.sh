@@ -40,6 +40,7 @@ run "$tmp" --prefix mesh-scene scenes/puma_tracked_obstacle_meshes.json
 cp "$tmp/mesh-scene-robot-3d.png" "$out/"
 rm -f "$out/main-window-clearance.png" # the paper scene has no geometry
 rm -f "$out/main-window-editor-base.png" # a rail without a polygon: the wheeled one is kept
+rm -f "$out/main-window-stability.png"   # (the same)
 # a dark desktop: the app and its charts follow the palette
 run "$tmp" --prefix dark --dark scenes/puma_tracked.json
 cp "$tmp/dark-editor-motors.png" "$out/dark-palette.png"
