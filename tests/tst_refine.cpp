@@ -13,6 +13,8 @@
 #include "support/Parallel.h"
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 
 using namespace maxload;
 using namespace maxload::test;
@@ -100,7 +102,16 @@ MAXLOAD_TEST(kktResidualTellsAnUnfinishedIlpFromAnOptimum) {
     VERIFY(!o.certified && o.trustRegionActive);
     VERIFY(o.kkt.stationarity > 1e-4);
     sc.solver.refine = RefineMethod::Ipopt;
-    IlpResult refined = IlpSolver(sc).solve();
+    // in a folder with an ipopt.opt that would stop Ipopt at once: MaxLoad reads no such file
+    IlpResult refined;
+    {
+        TemporaryDir dir;
+        std::ofstream(dir.filePath("ipopt.opt")) << "max_iter 0\n";
+        const std::filesystem::path was = std::filesystem::current_path();
+        std::filesystem::current_path(dir.path());
+        refined = IlpSolver(sc).solve();
+        std::filesystem::current_path(was);
+    }
     VERIFY(refined.optimality.certified);
     // the stated objective did not fall, and the load rose
     VERIFY(refined.optimality.objective >= o.objective);

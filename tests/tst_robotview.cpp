@@ -314,12 +314,9 @@ void TstRobotView::iteratesBesideTheResult() {
     v.play();
     QTest::qWait(200); // animating moves them with the result
     v.pause();
-    QVERIFY((v.iterateToolPosition(0) -
-             q3(toolPosition(
-                 sc.model,
-                 positionAt(shifted, std::min(int(v.time() / shifted.h()), shifted.points - 1),
-                            v.time() / shifted.h() -
-                                std::min(int(v.time() / shifted.h()), shifted.points - 1)))))
+    const double s = v.time() / shifted.h();
+    const int j = std::min(int(s), shifted.points - 1);
+    QVERIFY((v.iterateToolPosition(0) - q3(toolPosition(sc.model, positionAt(shifted, j, s - j))))
                 .length() < 1e-5f);
     v.showIterates({});
     QCOMPARE(v.iterateCount(), 0);

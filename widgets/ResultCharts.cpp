@@ -119,6 +119,50 @@ MatX actuatorSpeedsAlong(const RobotModel& model, const Trajectory& t) {
     return v;
 }
 
+/// A row of an actuator's active-set strip: its name, and the constraint (null: never active).
+struct StripRow {
+    QString label;
+    const ActiveConstraint* c;
+    QColor colour;
+};
+
+QColor activeColour(ActiveConstraint::Kind kind) {
+    return kind == ActiveConstraint::Kind::Window       ? kWindow
+           : kind == ActiveConstraint::Kind::JointLimit ? kReserve
+                                                        : kBase;
+}
+
+/// Actuator k's rows: its window's upper and lower sides always, its joint's limits and its end
+/// state's tolerance where active.
+std::vector<StripRow> torqueStripRows(const Scenario& sc, const ActiveSet& set, int k) {
+    const std::string subject = sc.model.actuatorName(k);
+    const bool force = std::string(sc.model.actuatorUnit(k)) == "N";
+    auto find = [&](ActiveConstraint::Kind kind, bool upper) -> const ActiveConstraint* {
+        for (const ActiveConstraint& a : set.constraints)
+            if (a.kind == kind && a.subject == subject && a.upper == upper) return &a;
+        return nullptr;
+    };
+    using Kind = ActiveConstraint::Kind;
+    std::vector<StripRow> rows;
+    rows.push_back({force ? ResultCharts::tr("F max") : ResultCharts::tr("tau max"),
+                    find(Kind::Window, true), kWindow});
+    rows.push_back({force ? ResultCharts::tr("F min") : ResultCharts::tr("tau min"),
+                    find(Kind::Window, false), kWindow});
+    for (bool upper : {true, false})
+        if (const ActiveConstraint* a = find(Kind::JointLimit, upper))
+            rows.push_back(
+                {upper ? ResultCharts::tr("q max") : ResultCharts::tr("q min"), a, kReserve});
+    for (const ActiveConstraint& a : set.constraints) {
+        if (a.kind != Kind::EndState || a.subject != subject) continue;
+        const bool position = a.name.find("end position") != std::string::npos;
+        rows.push_back({position
+                            ? (a.upper ? ResultCharts::tr("q(T) +e") : ResultCharts::tr("q(T) -e"))
+                            : (a.upper ? ResultCharts::tr("v(T) +e") : ResultCharts::tr("v(T) -e")),
+                        &a, kBase});
+    }
+    return rows;
+}
+
 /// Keeps `strip`'s plot area under `chart`'s: the same left and right edges to a pixel (their
 /// views share a grid column), so that a node of the strip sits under the same node of the
 /// chart. By the strip's side margins: its own layout still sizes its row labels.
@@ -261,17 +305,9 @@ void ResultCharts::showActiveSet(const Scenario& sc, const IlpResult& r) {
         rows->append(label(set.constraints[size_t(n - row)]), row + 0.5);
     for (int k = 0; k < n; ++k) {
         const ActiveConstraint& a = set.constraints[size_t(k)];
-        auto* marks = new QScatterSeries;
-        marks->setName(label(a));
-        marks->setMarkerSize(7);
-        marks->setColor(a.kind == ActiveConstraint::Kind::Window       ? kWindow
-                        : a.kind == ActiveConstraint::Kind::JointLimit ? kReserve
-                                                                       : kBase);
-        marks->setBorderColor(Qt::transparent);
         // (between the nodes: the clearance's interval, marked at its middle)
         const double shift = a.name.rfind("clearance between", 0) == 0 ? 0.5 * t.h() : 0.0;
-        for (int j : a.nodes) marks->append(t.time(j) + shift, n - k);
-        c->addSeries(marks);
+        addMarks(c, label(a), a.nodes, t, n - k, activeColour(a.kind), shift);
     }
     c->removeAxis(c->axes(Qt::Vertical).front());
     c->addAxis(rows, Qt::AlignLeft);
@@ -588,28 +624,7 @@ void ResultCharts::addTorqueStrip(const Scenario& sc, const IlpResult& r, const 
                                   int k, QChart* chart, int row, int col) {
     const Trajectory& t = r.optimal;
     const std::string subject = sc.model.actuatorName(k);
-    const bool force = std::string(sc.model.actuatorUnit(k)) == "N";
-    struct Row {
-        QString label;
-        const ActiveConstraint* c;
-        QColor colour;
-    };
-    std::vector<Row> rows;
-    auto find = [&](ActiveConstraint::Kind kind, bool upper) -> const ActiveConstraint* {
-        for (const ActiveConstraint& a : set.constraints)
-            if (a.kind == kind && a.subject == subject && a.upper == upper) return &a;
-        return nullptr;
-    };
-    rows.push_back(
-        {force ? tr("F max") : tr("tau max"), find(ActiveConstraint::Kind::Window, true), kWindow});
-    rows.push_back({force ? tr("F min") : tr("tau min"),
-                    find(ActiveConstraint::Kind::Window, false), kWindow});
-    for (bool upper : {true, false})
-        if (const ActiveConstraint* a = find(ActiveConstraint::Kind::JointLimit, upper))
-            rows.push_back({upper ? tr("q max") : tr("q min"), a, kReserve});
-    for (const ActiveConstraint& a : set.constraints)
-        if (a.kind == ActiveConstraint::Kind::EndState && a.subject == subject)
-            rows.push_back({a.upper ? tr("end +e") : tr("end -e"), &a, kBase});
+    const std::vector<StripRow> rows = torqueStripRows(sc, set, k);
     auto* strip = new QChart;
     followPalette(strip);
     strip->legend()->hide();
@@ -629,7 +644,7 @@ void ResultCharts::addTorqueStrip(const Scenario& sc, const IlpResult& r, const 
     small.setPointSizeF(0.85 * small.pointSizeF());
     std::vector<std::pair<QGraphicsSimpleTextItem*, QScatterSeries*>> names;
     for (int k2 = 0; k2 < n; ++k2) {
-        const Row& w = rows[size_t(k2)];
+        const StripRow& w = rows[size_t(k2)];
         const QString name = QString::fromStdString(subject) + ": " + w.label;
         QScatterSeries* marks =
             addMarks(strip, name, w.c ? w.c->nodes : std::vector<int>{}, t, n - k2, w.colour);

@@ -625,10 +625,8 @@ void RobotView::placeBase(const Trajectory& t, int j, double s, const VecX& q) {
     }
 }
 
-/// A trajectory's tool path as a line in space: a tube of thin cylinders through the tool point
-/// at the nodes (at most kPathSegments of them, the goal node always), one mesh and one material
-/// for all its segments. (A tube, not GL lines: core-profile OpenGL draws lines 1 px wide.)
-/// The tool's position at the nodes, at most 121 of them (every k-th node, and the last).
+/// The tool's position at the nodes of t: at most kPathSegments + 1 of them (every k-th node),
+/// the goal node always.
 std::vector<QVector3D> RobotView::toolPathVertices(const Trajectory& t) const {
     constexpr int kPathSegments = 120;
     const RobotModel& m = sc_->model;
@@ -639,9 +637,12 @@ std::vector<QVector3D> RobotView::toolPathVertices(const Trajectory& t) const {
     return vertices;
 }
 
-void RobotView::addToolPath(const Trajectory& t, QColor colour) {
-    std::vector<QVector3D> vertices = toolPathVertices(t);
-    auto* path = new Qt3DCore::QEntity(dynamicRoot_);
+namespace {
+/// A path as a line in space: a tube of thin cylinders through its vertices, one mesh and one
+/// material for all its segments. (A tube, not GL lines: core-profile OpenGL draws lines 1 px
+/// wide.)
+void addTube(Qt3DCore::QEntity* parent, const std::vector<QVector3D>& vertices, QColor colour) {
+    auto* path = new Qt3DCore::QEntity(parent);
     auto* mesh = new Qt3DExtras::QCylinderMesh(path);
     mesh->setRadius(0.004f);
     mesh->setLength(1.0f);
@@ -657,6 +658,13 @@ void RobotView::addToolPath(const Trajectory& t, QColor colour) {
         segment->addComponent(mat);
         segment->addComponent(tr);
     }
+}
+} // namespace
+
+/// A trajectory's tool path as a line in space (toolPathLines).
+void RobotView::addToolPath(const Trajectory& t, QColor colour) {
+    std::vector<QVector3D> vertices = toolPathVertices(t);
+    addTube(dynamicRoot_, vertices, colour);
     toolPaths_.push_back(std::move(vertices));
 }
 
@@ -812,19 +820,8 @@ void RobotView::showIterates(const QList<IterateOverlay>& shown) {
         auto* e = new Qt3DCore::QEntity(g.root);
         g.tool = new Qt3DCore::QTransform(e);
         e->addComponent(sphere), e->addComponent(mat), e->addComponent(g.tool);
-        // its tool path, as the result's is drawn
-        g.path = toolPathVertices(*t);
-        auto* pathMesh = new Qt3DExtras::QCylinderMesh(g.root);
-        pathMesh->setRadius(0.004f), pathMesh->setLength(1.0f), pathMesh->setSlices(8);
-        auto* pathMat = new Qt3DExtras::QPhongMaterial(g.root);
-        pathMat->setDiffuse(colour), pathMat->setAmbient(colour.darker(150));
-        for (size_t k = 0; k + 1 < g.path.size(); ++k) {
-            auto* segment = new Qt3DCore::QEntity(g.root);
-            auto* tr = new Qt3DCore::QTransform(segment);
-            placeSegment(tr, g.path[k], g.path[k + 1]);
-            segment->addComponent(pathMesh), segment->addComponent(pathMat);
-            segment->addComponent(tr);
-        }
+        g.path = toolPathVertices(*t); // (its tool path, as the result's is drawn)
+        addTube(g.root, g.path, colour);
         ghosts_.push_back(std::move(g));
     }
     updatePose();

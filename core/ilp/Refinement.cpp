@@ -354,7 +354,8 @@ Refinement refineWithIpopt(const TranscribedNlp& nlp, const Iterate& start,
     // two solves at once (a sweep's jobs) corrupt each other's memory. One at a time.
     static std::mutex oneAtATime;
     std::lock_guard lock(oneAtATime);
-    Ipopt::ApplicationReturnStatus st = app->Initialize();
+    // (no options file: an ipopt.opt in the working directory would change the result)
+    Ipopt::ApplicationReturnStatus st = app->Initialize(std::string());
     if (st == Ipopt::Solve_Succeeded) st = app->OptimizeTNLP(problem);
     out.status = statusText(st);
     out.converged = st == Ipopt::Solve_Succeeded;
