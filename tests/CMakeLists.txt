@@ -54,13 +54,22 @@ if(MAXLOAD_GUI)
     target_compile_definitions(tst_robotview PRIVATE MAXLOAD_SCENES_DIR="${MAXLOAD_SCENES_DIR}")
     add_test(NAME tst_robotview COMMAND xvfb-run -a -s "-screen 0 1280x800x24" $<TARGET_FILE:tst_robotview>)
     set_tests_properties(tst_robotview PROPERTIES TIMEOUT 300 ENVIRONMENT "LIBGL_ALWAYS_SOFTWARE=1")
+    # the first start on a laptop's and a desktop's screen: the robot in view beside the charts
+    foreach(screen 1366x768 1920x1080)
+        add_test(NAME tst_robotview_${screen}
+                 COMMAND xvfb-run -a -s "-screen 0 ${screen}x24" $<TARGET_FILE:tst_robotview>
+                         firstStartShowsTheRobot)
+        set_tests_properties(tst_robotview_${screen} PROPERTIES TIMEOUT 120
+                             ENVIRONMENT "LIBGL_ALWAYS_SOFTWARE=1")
+    endforeach()
     add_dependencies(tst_gui maxload-cli maxload)
     target_compile_definitions(tst_gui PRIVATE MAXLOAD_APP="$<TARGET_FILE:maxload>"
                                                MAXLOAD_VERSION="${PROJECT_VERSION}")
     # the window conventions on a 1366x768 laptop screen (the offscreen platform's default
     # screen is 800x800): the first-start size, the motors editor without scrolling
     add_test(NAME tst_gui_1366x768 COMMAND tst_gui firstStartFitsTheScreen motorEditorFitsTheDock
-                                            obstacleEditorFitsTheDock editorsFitTheDock)
+                                            obstacleEditorFitsTheDock editorsFitTheDock
+                                            chartsReadWell)
     set_tests_properties(tst_gui_1366x768 PROPERTIES TIMEOUT 120 ENVIRONMENT
         "QT_QPA_PLATFORM=offscreen:configfile=${CMAKE_CURRENT_SOURCE_DIR}/screen-1366x768.json")
     # and the smallest screen the window is made for: 1024x768 (its minimum width is below)

@@ -34,6 +34,7 @@
 #include <QAbstractButton>
 #include <QAbstractScrollArea>
 #include <QBarSet>
+#include <QCategoryAxis>
 #include <QCheckBox>
 #include <QComboBox>
 #include <QDir>
@@ -187,6 +188,8 @@ private slots:
     void obstacleEditorFitsTheDock();
     void editorsFitTheDock_data();
     void editorsFitTheDock();
+    void chartsReadWell_data();
+    void chartsReadWell();
 };
 
 void TstGui::runOnWorkerThread() {
@@ -389,7 +392,8 @@ void TstGui::closedLoopVerdictShown() {
     for (int k = 0; k < charts->count(); ++k)
         if (charts->tabText(k) == "Closed loop") tab = k;
     QVERIFY(tab >= 0);
-    const auto labels = charts->widget(tab)->findChildren<QLabel*>();
+    QList<QLabel*> labels = charts->widget(tab)->findChildren<QLabel*>();
+    labels.removeIf([](const QLabel* l) { return l->objectName() == "legend"; }); // (the tab's)
     QCOMPARE(labels.size(), 1);
     QVERIFY(labels.front()->text().startsWith(executable ? "Executable" : "NOT executable"));
     QCOMPARE(charts->widget(tab)->findChildren<QChartView*>().size(), 3);
@@ -1505,6 +1509,109 @@ void TstGui::layoutRestored() {
     w.addDockWidget(Qt::LeftDockWidgetArea, dock); // as the other tests expect it
     w.showTaskEditor();
     w.close();
+}
+
+namespace {
+/// Whether x is 1, 2 or 5 times a power of ten (to 1e-9 relative).
+bool roundNumber(double x) {
+    if (!(x > 0)) return false;
+    const double q = x / std::pow(10.0, std::floor(std::log10(x) + 1e-12));
+    return std::fabs(q - 1) < 1e-9 || std::fabs(q - 2) < 1e-9 || std::fabs(q - 5) < 1e-9 ||
+           std::fabs(q - 10) < 1e-9;
+}
+/// The axis ticks at multiples of a round step: dynamic ticks anchored at 0, or fixed ticks
+/// from a multiple of their round step.
+QString tickProblem(const QValueAxis* a) {
+    if (a->tickType() == QValueAxis::TicksDynamic) {
+        if (!roundNumber(a->tickInterval()) || std::fabs(a->tickAnchor()) > 0)
+            return QString("ticks every %1 from %2").arg(a->tickInterval()).arg(a->tickAnchor());
+        return {};
+    }
+    const double step = (a->max() - a->min()) / (a->tickCount() - 1);
+    const double k = a->min() / step;
+    if (!roundNumber(step) || std::fabs(k - std::round(k)) > 1e-6)
+        return QString("%1 ticks from %2 to %3").arg(a->tickCount()).arg(a->min()).arg(a->max());
+    return {};
+}
+} // namespace
+
+void TstGui::chartsReadWell_data() {
+    QTest::addColumn<QString>("scene");
+    for (const QString& f : openableScenes()) QTest::newRow(qPrintable(f)) << f;
+}
+
+void TstGui::chartsReadWell() {
+    // every result chart of every bundled scene, solved (tst_gui_1366x768 runs it on a laptop's
+    // screen): each tab's legend names every series of its charts in full, wrapped, never
+    // elided (the charts' own legends, which elided four entries to "tau_...", are hidden); each
+    // value axis ticks at multiples of 1, 2 or 5 times a power of ten, zoomed too
+    QFETCH(QString, scene);
+    QSettings().remove("mainWindow/geometry");
+    MainWindow w(kTestWindow);
+    w.show();
+    QVERIFY(w.openScene(QString::fromStdString(scenePath(scene.toStdString()))));
+    solveInWindow(w);
+    if (QTest::currentTestFailed()) return;
+    ResultCharts* charts = w.resultCharts();
+    int axes = 0, pages = 0;
+    for (int k = 0; k < charts->count(); ++k) {
+        QWidget* page = charts->widget(k);
+        auto* legend = page->findChild<QLabel*>("legend");
+        if (!legend) continue; // (the m_L chart, the Why and Sweep panels)
+        charts->setCurrentIndex(k);
+        QCoreApplication::processEvents();
+        QStringList named;
+        for (QChartView* v : page->findChildren<QChartView*>()) {
+            if (!charts->chartViews().contains(v)) continue;
+            QVERIFY2(!v->chart()->legend()->isVisible(), qPrintable(v->chart()->title()));
+            // a strip names its rows beside them (the torque strips, the Utilization tab's)
+            const bool strip = charts->torqueStrips().contains(v) ||
+                               v->chart()->title().startsWith("Active constraints");
+            QCOMPARE(v->chart()->property("sharedLegend").toBool(), !strip);
+            for (QAbstractSeries* ser : v->chart()->series())
+                if (!strip && !ser->name().isEmpty() && !named.contains(ser->name()))
+                    named << ser->name();
+            for (QAbstractAxis* a : v->chart()->axes()) {
+                const auto* va = qobject_cast<QValueAxis*>(a);
+                // (a category axis: rows named, not ticks)
+                if (!va || !va->isVisible() || qobject_cast<QCategoryAxis*>(a)) continue;
+                const QString problem = tickProblem(va);
+                QVERIFY2(problem.isEmpty(),
+                         qPrintable(QString("%1, %2 axis \"%3\": %4")
+                                        .arg(v->chart()->title())
+                                        .arg(a->orientation() == Qt::Horizontal ? "x" : "y")
+                                        .arg(a->titleText())
+                                        .arg(problem)));
+                ++axes;
+            }
+        }
+        if (named.isEmpty()) continue;
+        ++pages;
+        QVERIFY2(legend->isVisible(), qPrintable(charts->tabText(k)));
+        const QStringList entries = legend->property("entries").toStringList();
+        QCOMPARE(entries, named);
+        // in full: the label holds its wrapped text (a QLabel wraps, it does not elide)
+        QVERIFY(legend->wordWrap());
+        QVERIFY2(legend->height() >= legend->heightForWidth(legend->width()),
+                 qPrintable(QString("%1: %2 px of %3")
+                                .arg(charts->tabText(k))
+                                .arg(legend->height())
+                                .arg(legend->heightForWidth(legend->width()))));
+    }
+    QVERIFY(pages >= 5 && axes >= 20);
+    // and the m_L chart's load axis, the Motors and Redundancy editors' charts
+    for (QChart* c :
+         {w.loadChart()->chart(), w.motorEditor()->chart(), w.redundancyEditor()->chart()})
+        for (QAbstractAxis* a : c->axes())
+            if (const auto* va = qobject_cast<QValueAxis*>(a); va && a->isVisible())
+                QVERIFY2(tickProblem(va).isEmpty() || a->titleText() == "LP solve",
+                         qPrintable(c->title() + ": " + tickProblem(va)));
+    // zoomed in, the ticks stay round
+    QChartView* first = charts->chartViews().front();
+    first->chart()->zoom(3.7);
+    for (QAbstractAxis* a : first->chart()->axes())
+        if (const auto* va = qobject_cast<QValueAxis*>(a))
+            QVERIFY2(tickProblem(va).isEmpty(), qPrintable(tickProblem(va)));
 }
 
 QTEST_MAIN(TstGui)

@@ -13,7 +13,11 @@
 #include "kinematics/Kinematics.h"
 #include "transcription/Transcription.h"
 
+#include <QChartView>
+#include <QDockWidget>
 #include <QScreen>
+#include <QSettings>
+#include <QSplitter>
 #include <Qt3DExtras/Qt3DWindow>
 #include <QtTest>
 
@@ -36,6 +40,7 @@ class TstRobotView : public QObject {
 
 private slots:
     void initTestCase() {
+        QStandardPaths::setTestModeEnabled(true); // settings away from the user's
         IlpSolver solver(sc);
         r = solver.solve();
         QCOMPARE(r.status, IlpStatus::Converged);
@@ -49,6 +54,8 @@ private slots:
     void supportPolygonAndZmp();
     void iteratesBesideTheResult();
     void mainWindowInspectorDrawsIn3d();
+    void firstStartShowsTheRobot();
+    void timeCursorFollowsTheRobot();
 };
 
 void TstRobotView::followsTheTrajectory() {
@@ -355,6 +362,111 @@ void TstRobotView::mainWindowInspectorDrawsIn3d() {
         w.screen()->grabWindow(w.winId()).save(
             qEnvironmentVariable("MAXLOAD_SCREENSHOT_INSPECTOR_3D"));
     }
+}
+
+void TstRobotView::firstStartShowsTheRobot() {
+    // at first start (no saved layout) the 3D view is in view beside the charts, on whatever
+    // screen this runs (tst_robotview_1366x768, tst_robotview_1920x1080), and no result tab
+    // hides it; the layout the user leaves comes back
+    for (const char* key :
+         {"mainWindow/geometry", "mainWindow/state", "mainWindow/central", "mainWindow/column"})
+        QSettings().remove(key);
+    QList<int> sizes;
+    {
+        MainWindow w;
+        w.show();
+        QVERIFY(QTest::qWaitForWindowExposed(&w));
+        RobotView* v = w.robotView();
+        QVERIFY(v);
+        const QRect area = w.screen()->availableGeometry();
+        qInfo("screen %dx%d: window %dx%d, editors %d wide, 3D view %dx%d, charts %dx%d",
+              area.width(), area.height(), w.width(), w.height(),
+              w.findChild<QDockWidget*>("scenarioDock")->width(), v->width(), v->height(),
+              w.resultCharts()->width(), w.resultCharts()->height());
+        QVERIFY(area.contains(w.frameGeometry()) || area.contains(w.geometry()));
+        ResultCharts* charts = w.resultCharts();
+        for (int k = 0; k < charts->count(); ++k) {
+            charts->setCurrentIndex(k);
+            QCoreApplication::processEvents();
+            QVERIFY2(v->isVisible() && v->width() >= 240 && v->height() >= 180,
+                     qPrintable(QString("tab %1: %2x%3")
+                                    .arg(charts->tabText(k))
+                                    .arg(v->width())
+                                    .arg(v->height())));
+            const QRect robot(v->mapTo(&w, QPoint(0, 0)), v->size());
+            const QRect tabs(charts->mapTo(&w, QPoint(0, 0)), charts->size());
+            QVERIFY(!robot.intersects(tabs));
+            QVERIFY(w.rect().contains(robot));
+        }
+        // the charts keep their room: at 1366x768 the editors need 506 px (the obstacle
+        // table's columns), the column 264 (the view's controls), the charts 381 of 1161
+        QVERIFY(charts->width() >= 3 * w.width() / 10);
+        auto* column = w.findChild<QSplitter*>("robotColumn");
+        QVERIFY(column);
+        column->setSizes({300, 200});
+        sizes = column->sizes();
+        w.close();
+    }
+    MainWindow again;
+    again.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&again));
+    QCOMPARE(again.findChild<QSplitter*>("robotColumn")->sizes(), sizes);
+}
+
+void TstRobotView::timeCursorFollowsTheRobot() {
+    // the 3D view's instant is a vertical line on every chart over time (the joints, the
+    // torques and their strips, det(J_a), the closed loop, the utilization), where Qt's own
+    // axis maps that time; a click on such a chart moves the robot to the time under it
+    MainWindow w;
+    w.resize(1600, 960);
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QVERIFY(w.openScene(QString::fromStdString(scenePath("puma_tracked.json"))));
+    QSignalSpy done(w.runner(), &SolverRunner::finished);
+    w.run();
+    QTRY_COMPARE_WITH_TIMEOUT(done.count(), 1, 120000);
+    QTRY_VERIFY_WITH_TIMEOUT(w.lastResult().has_value(), 5000);
+    ResultCharts* charts = w.resultCharts();
+    RobotView* v = w.robotView();
+    for (int k = 0; k < charts->count(); ++k)
+        if (charts->tabText(k).startsWith("Torques")) charts->setCurrentIndex(k);
+    QTest::qWait(100);
+    const auto timeCharts = charts->timeCharts();
+    // 4 joints x 2, 3 torques and their strips, det, 2 closed loop, utilization and its strip
+    QVERIFY2(timeCharts.size() >= 2 * 4 + 3 + 3 + 1 + 2 + 2,
+             qPrintable(QString::number(timeCharts.size())));
+    v->setTime(1.2);
+    QCOMPARE(charts->timeCursor(), 1.2);
+    int checked = 0;
+    for (QChart* c : timeCharts) {
+        if (!c->isVisible() || c->plotArea().width() <= 0) continue;
+        const double x = c->mapToPosition(QPointF(1.2, 0), c->series().front()).x();
+        QVERIFY2(std::fabs(charts->cursorX(c) - x) < 0.5,
+                 qPrintable(QString("%1: cursor at %2, t = 1.2 s at %3")
+                                .arg(c->title())
+                                .arg(charts->cursorX(c))
+                                .arg(x)));
+        ++checked;
+    }
+    QVERIFY(checked >= 6); // the Torques tab's, shown
+    // the reverse: a click on the first torque chart at t = 0.6 s
+    QChartView* view = nullptr;
+    for (QChartView* cv : charts->chartViews())
+        if (cv->isVisible() && timeCharts.contains(cv->chart()) && !view) view = cv;
+    QVERIFY(view);
+    QChart* c = view->chart();
+    const QPointF at = c->mapToPosition(QPointF(0.6, 0), c->series().front());
+    const QPoint pixel = view->mapFromScene(c->mapToScene(at));
+    QTest::mouseClick(view->viewport(), Qt::LeftButton, {}, pixel);
+    const double perPixel = w.scenario()->task.duration / c->plotArea().width();
+    QVERIFY2(std::fabs(v->time() - 0.6) <= 1.5 * perPixel, qPrintable(QString::number(v->time())));
+    QVERIFY(std::fabs(charts->timeCursor() - v->time()) < 1e-12);
+    // a drag is the rubber band's zoom, not a click: the time stays
+    const double before = v->time();
+    QTest::mousePress(view->viewport(), Qt::LeftButton, {}, pixel);
+    QTest::mouseMove(view->viewport(), pixel + QPoint(40, 30));
+    QTest::mouseRelease(view->viewport(), Qt::LeftButton, {}, pixel + QPoint(40, 30));
+    QCOMPARE(v->time(), before);
 }
 
 QTEST_MAIN(TstRobotView)

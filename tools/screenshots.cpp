@@ -79,8 +79,8 @@ int main(int argc, char** argv) {
     // sensitivities are in and a bar's what-if has run: PREFIX-why-this-load.png, and exit
     const bool why = args.removeAll("--why") > 0;
     // --inspect N: the scene solved, LP N's point of the m_L chart selected, the Joints tab
-    // with its candidate beside the result: PREFIX-iteration-inspector.png, the 3D view with
-    // it: PREFIX-iteration-inspector-3d.png, and exit
+    // with its candidate beside the result, in 3D too: PREFIX-iteration-inspector.png, and
+    // exit
     int inspect = -1;
     // --step N: Solve > Step N times; the summary then says what LP N did:
     // PREFIX-step-explanation.png, and exit
@@ -135,6 +135,7 @@ int main(int argc, char** argv) {
     w.show();
     QDir().mkpath(shotDir);
     w.resize(1600, 960);
+    w.move(0, 0); // (on the 1600x1000 screen whole: the screen is grabbed, not the widget)
     // the editor that scene is about: its obstacles, else its motors (their windows fill in
     // with the result's operating points)
     if (w.scenario() && !w.scenario()->geometry.obstacles.empty())
@@ -142,45 +143,44 @@ int main(int argc, char** argv) {
     else
         w.showMotorEditor();
     if (steps > 0) {
-        QObject::connect(
-            w.runner(), &maxload::SolverRunner::paused, &w, [&w, shotDir, prefix, steps](int lps) {
-                QTimer::singleShot(300, &w, [&w, shotDir, prefix, steps, lps] {
-                    if (lps < steps) {
-                        w.step();
-                        return;
-                    }
-                    QApplication::processEvents();
-                    w.grab().save(QDir(shotDir).filePath(prefix + "-step-explanation.png"));
-                    QApplication::quit();
-                });
-            });
+        QObject::connect(w.runner(), &maxload::SolverRunner::paused, &w,
+                         [&w, shotDir, prefix, steps](int lps) {
+                             QTimer::singleShot(300, &w, [&w, shotDir, prefix, steps, lps] {
+                                 if (lps < steps) {
+                                     w.step();
+                                     return;
+                                 }
+                                 QApplication::processEvents();
+                                 w.screen()->grabWindow(w.winId()).save(
+                                     QDir(shotDir).filePath(prefix + "-step-explanation.png"));
+                                 QApplication::quit();
+                             });
+                         });
         QTimer::singleShot(200, &w, [&w] { w.step(); });
         return app.exec();
     }
     if (inspect >= 0) {
-        QObject::connect(
-            w.runner(), &maxload::SolverRunner::finished, &w, [&w, shotDir, prefix, inspect] {
-                QTimer::singleShot(300, &w, [&w, shotDir, prefix, inspect] {
-                    w.loadChart()->selectIteration(inspect);
-                    w.resultCharts()->setCurrentIndex(1); // Joints (Fig. 4)
-                    for (int k = 0; k < 12; ++k) QApplication::processEvents(), QThread::msleep(25);
-                    w.grab().save(QDir(shotDir).filePath(prefix + "-iteration-inspector.png"));
-                    // and in 3D, mid-motion: the candidate's robot see-through beside the result
-                    if (auto* v = w.robotView()) {
-                        w.resultCharts()->setCurrentWidget(v);
-                        v->setTime(0.45 * w.scenario()->task.duration);
-                        v->play(); // (as the 3D tab's shot: the first frames draw the scene)
-                        for (int k = 0; k < 12; ++k)
-                            QApplication::processEvents(), QThread::msleep(25);
-                        v->pause();
-                        for (int k = 0; k < 12; ++k)
-                            QApplication::processEvents(), QThread::msleep(25);
-                        w.screen()->grabWindow(w.winId()).save(
-                            QDir(shotDir).filePath(prefix + "-iteration-inspector-3d.png"));
-                    }
-                    QApplication::quit();
-                });
-            });
+        QObject::connect(w.runner(), &maxload::SolverRunner::finished, &w,
+                         [&w, shotDir, prefix, inspect] {
+                             QTimer::singleShot(300, &w, [&w, shotDir, prefix, inspect] {
+                                 w.loadChart()->selectIteration(inspect);
+                                 w.resultCharts()->setCurrentIndex(1); // Joints (Fig. 4)
+                                 // the 3D view mid-motion: the candidate's robot see-through beside
+                                 // the result
+                                 if (auto* v = w.robotView()) {
+                                     v->setTime(0.45 * w.scenario()->task.duration);
+                                     v->play(); // (its first frames draw the scene)
+                                     for (int k = 0; k < 12; ++k)
+                                         QApplication::processEvents(), QThread::msleep(25);
+                                     v->pause();
+                                 }
+                                 for (int k = 0; k < 12; ++k)
+                                     QApplication::processEvents(), QThread::msleep(25);
+                                 w.screen()->grabWindow(w.winId()).save(
+                                     QDir(shotDir).filePath(prefix + "-iteration-inspector.png"));
+                                 QApplication::quit();
+                             });
+                         });
         QTimer::singleShot(200, &w, [&w] { w.run(); });
         return app.exec();
     }
@@ -194,7 +194,8 @@ int main(int argc, char** argv) {
         QObject::connect(panel, &maxload::WhyPanel::whatIfShown, panel, [&w, shotDir, prefix] {
             QTimer::singleShot(300, &w, [&w, shotDir, prefix] {
                 QApplication::processEvents();
-                w.grab().save(QDir(shotDir).filePath(prefix + "-why-this-load.png"));
+                w.screen()->grabWindow(w.winId()).save(
+                    QDir(shotDir).filePath(prefix + "-why-this-load.png"));
                 QApplication::quit();
             });
         });
@@ -206,9 +207,9 @@ int main(int argc, char** argv) {
             QTimer::singleShot(300, &w, [&w, shotDir, prefix, reserveSweep] {
                 auto* tabs = w.resultCharts();
                 const char* names[] = {
-                    "load-per-iteration", "joints",      "path",      "torques",
-                    "motor-lines",        "det-Ja",      "clearance", "closed-loop",
-                    "stability",          "utilization", "robot-3d"};
+                    "load-per-iteration", "joints",     "path",      "torques",
+                    "motor-lines",        "det-Ja",     "clearance", "closed-loop",
+                    "stability",          "utilization"};
                 const int shots = static_cast<int>(std::size(names));
                 auto file = [shotDir, prefix](const QString& tab) {
                     return QDir(shotDir).filePath(QString("%1-%2.png").arg(prefix, tab));
@@ -217,29 +218,32 @@ int main(int argc, char** argv) {
                     for (int k = 0; k < ms / 25; ++k)
                         QApplication::processEvents(), QThread::msleep(25);
                 };
+                // the screen, not the widget: the 3D view beside the charts is OpenGL
+                auto grab = [&w](const QString& path) {
+                    w.screen()->grabWindow(w.winId()).save(path);
+                };
                 for (int t = 0; t < tabs->count() && t < shots; ++t) {
                     tabs->setCurrentIndex(t);
-                    if (auto* rv = w.robotView(); tabs->widget(t) == rv) {
-                        // OpenGL: grab the screen, mid-animation
-                        rv->setTime(0.8);
-                        rv->play();
-                        settle(300);
-                        rv->pause();
-                        settle(300);
-                        w.screen()->grabWindow(w.winId()).save(file(names[t]));
-                        if (const auto& r = w.lastResult();
-                            r && !r->initialClearance.nodes.empty()) {
-                            // the initial trajectory where it comes closest: red bodies
-                            rv->setShowOptimal(false);
-                            rv->setTime(r->initial.time(r->initialClearance.minNode));
-                            settle(400);
-                            w.screen()->grabWindow(w.winId()).save(file("robot-3d-initial"));
-                            rv->setShowOptimal(true);
-                        }
-                        continue;
+                    settle(100);
+                    grab(file(names[t]));
+                }
+                if (auto* rv = w.robotView()) {
+                    // mid-animation, beside the torques
+                    tabs->setCurrentIndex(3);
+                    rv->setTime(0.8);
+                    rv->play();
+                    settle(300);
+                    rv->pause();
+                    settle(300);
+                    grab(file("robot-3d"));
+                    if (const auto& r = w.lastResult(); r && !r->initialClearance.nodes.empty()) {
+                        // the initial trajectory where it comes closest: red bodies
+                        rv->setShowOptimal(false);
+                        rv->setTime(r->initial.time(r->initialClearance.minNode));
+                        settle(400);
+                        grab(file("robot-3d-initial"));
+                        rv->setShowOptimal(true);
                     }
-                    QApplication::processEvents();
-                    w.grab().save(file(names[t]));
                 }
                 // The purpose-built editors, beside the first result tab
                 tabs->setCurrentIndex(0);
@@ -253,7 +257,7 @@ int main(int argc, char** argv) {
                 for (const auto& [show, name] : editors) {
                     (w.*show)();
                     settle(100);
-                    w.grab().save(file(name));
+                    w.screen()->grabWindow(w.winId()).save(file(name));
                 }
                 shotSummaryHelp(w, file("summary-help"));
                 // Last, the Sweep tab: a 25-point duration sweep, then a 21-point sweep of the
@@ -279,7 +283,8 @@ int main(int argc, char** argv) {
                     sp, &maxload::SweepPanel::sweepFinished, &w,
                     [&w, file, sweep, round, reserveSweep] {
                         QTimer::singleShot(300, &w, [&w, file, sweep, round, reserveSweep] {
-                            w.grab().save(file(*round == 0 ? "sweep" : "sweep-torque-reserve"));
+                            w.screen()->grabWindow(w.winId()).save(
+                                file(*round == 0 ? "sweep" : "sweep-torque-reserve"));
                             if ((*round)++ == 0 && reserveSweep) {
                                 sweep("task.torque_reserve", 0.0, 0.2, 21);
                                 return;

@@ -1,6 +1,7 @@
 #include "BaseEditor.h"
 
 #include "ChartAspect.h"
+#include "ChartExport.h"
 #include "SceneDocument.h"
 #include "SceneEditor.h"
 #include "dynamics/GroundReaction.h"
@@ -535,6 +536,8 @@ void BaseEditor::drawPreview(const StabilityMargin* atRest) {
     ay->setTitleText(tr("y left [m]"));
     preview_->addAxis(ax, Qt::AlignBottom);
     preview_->addAxis(ay, Qt::AlignLeft);
+    keepRoundTicks(ax);
+    keepRoundTicks(ay);
     for (auto* s : series) {
         preview_->addSeries(s);
         s->attachAxis(ax), s->attachAxis(ay);

@@ -9,7 +9,9 @@
 #include <QMenu>
 #include <QPainter>
 #include <QSvgGenerator>
+#include <QValueAxis>
 #include <QWheelEvent>
+#include <cmath>
 
 namespace maxload {
 
@@ -114,6 +116,32 @@ bool darkPalette() {
 
 void followPalette(QChart* chart) {
     chart->setTheme(darkPalette() ? QChart::ChartThemeDark : QChart::ChartThemeLight);
+}
+
+namespace {
+/// The largest of 1, 2 or 5 times a power of ten below about `x` (Heckbert's nice number,
+/// Graphics Gems I, as Qt's QValueAxis::applyNiceNumbers rounds).
+double niceStep(double x) {
+    const double z = std::pow(10.0, std::floor(std::log10(x))), q = x / z;
+    return (q < 1.5 ? 1.0 : q < 3.0 ? 2.0 : q < 7.0 ? 5.0 : 10.0) * z;
+}
+} // namespace
+
+/// Ticks at the multiples of a round step (1, 2 or 5 times a power of ten; about five over the
+/// range) wherever the range goes: fitted to the data, set by hand, zoomed. The range itself is
+/// kept (the data's own ends, not rounded out).
+void keepRoundTicks(QValueAxis* a) {
+    auto round = [a](qreal lo, qreal hi) {
+        if (!(hi > lo) || !std::isfinite(hi - lo)) return;
+        const double step = niceStep((hi - lo) / 5.0);
+        a->setTickType(QValueAxis::TicksDynamic);
+        a->setTickAnchor(0.0);
+        a->setTickInterval(step);
+        const int decimals = std::max(0, int(-std::floor(std::log10(step) + 1e-9)));
+        a->setLabelFormat(QStringLiteral("%.%1f").arg(decimals));
+    };
+    QObject::connect(a, &QValueAxis::rangeChanged, a, round);
+    round(a->min(), a->max());
 }
 
 } // namespace maxload

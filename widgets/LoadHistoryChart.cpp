@@ -33,6 +33,7 @@ LoadHistoryChart::LoadHistoryChart(QWidget* parent) : QChartView(parent) {
     ax_->setTickAnchor(0);
     ay_ = new QValueAxis;
     ay_->setTitleText(tr("m_L [kg]"));
+    keepRoundTicks(ay_); // (the LP axis steps by 1, 2, 5, 10, ... LPs of its own)
     chart->addAxis(ax_, Qt::AlignBottom);
     chart->addAxis(ay_, Qt::AlignLeft);
     for (auto* s : {static_cast<QXYSeries*>(accepted_), static_cast<QXYSeries*>(rejected_),

@@ -80,13 +80,19 @@ MainWindow::MainWindow(const MainWindowOptions& options, QWidget* parent)
     restoreGeometry(settings.value("mainWindow/geometry").toByteArray());
     if (!settings.contains("mainWindow/geometry")) fitFirstStart();
     restoreState(settings.value("mainWindow/state").toByteArray()); // the dock and toolbar
+    // the robot's column and the charts beside it, as the user left them
+    // (once laid out: a splitter not yet shown hands its space out by stretch factors)
+    if (!central_->restoreState(settings.value("mainWindow/central").toByteArray()) ||
+        !column_->restoreState(settings.value("mainWindow/column").toByteArray()))
+        QTimer::singleShot(0, this, &MainWindow::sizeCentralAtFirstStart);
     editTabs_->setCurrentIndex(settings.value("mainWindow/editor", 0).toInt());
     updateActions();
     showSummary(nullptr);
 }
 
-/// The summary panel beside the result tabs: m_L per iteration first, the 3D view (unless
-/// MainWindowOptions::robotView is off) and the sweep last.
+/// The 3D view above the summary (unless MainWindowOptions::robotView is off), beside the
+/// result tabs: m_L per iteration first, the sweep last. The robot stays in view whichever tab
+/// is shown; its instant is a cursor on every time chart, and a click on one moves it there.
 void MainWindow::createResultViews() {
     chart_ = new LoadHistoryChart;
     results_ = new ResultCharts;
@@ -94,7 +100,12 @@ void MainWindow::createResultViews() {
     results_->setCurrentIndex(0);
     if (options_.robotView) {
         robot_ = new RobotView;
-        results_->addTab(robot_, tr("Robot (3D)"));
+        robot_->setObjectName("robotView");
+        connect(robot_, &RobotView::timeChanged, results_, &ResultCharts::setTimeCursor);
+        connect(results_, &ResultCharts::timeClicked, robot_, [this](double t) {
+            robot_->pause();
+            robot_->setTime(t);
+        });
     }
     // the iteration inspector: a point of the m_L chart draws its LP's candidate
     connect(chart_, &LoadHistoryChart::iterationSelected, this, &MainWindow::inspectIteration);
@@ -112,11 +123,28 @@ void MainWindow::createResultViews() {
     summary_->setOpenLinks(false);
     connect(summary_, &QTextBrowser::highlighted, this, &MainWindow::showSummaryHelp);
     connect(summary_, &QTextBrowser::anchorClicked, this, &MainWindow::showSummaryHelp);
-    auto* split = new QSplitter;
-    split->addWidget(summary_);
-    split->addWidget(results_);
-    split->setStretchFactor(1, 1);
-    setCentralWidget(split);
+    column_ = new QSplitter(Qt::Vertical);
+    column_->setObjectName("robotColumn");
+    column_->setChildrenCollapsible(false);
+    if (robot_) column_->addWidget(robot_);
+    column_->addWidget(summary_);
+    central_ = new QSplitter;
+    central_->setObjectName("centralSplit");
+    central_->setChildrenCollapsible(false);
+    central_->addWidget(column_);
+    central_->addWidget(results_);
+    central_->setStretchFactor(1, 1);
+    setCentralWidget(central_);
+}
+
+/// At first start: the robot 45 % of its column's height, the column as wide as the summary
+/// allows (420 px) when the charts keep 560 px, else down to its least (the view's controls).
+void MainWindow::sizeCentralAtFirstStart() {
+    const int h = column_->height();
+    if (robot_) column_->setSizes({h * 45 / 100, h - h * 45 / 100});
+    const int w = central_->width();
+    const int col = std::clamp(w - 560, 240, 420);
+    central_->setSizes({col, std::max(200, w - col)});
 }
 
 /// The scene's editors in a dock: every value, the links and motors, the obstacles; one undo
@@ -902,6 +930,8 @@ void MainWindow::closeEvent(QCloseEvent* e) {
     QSettings settings;
     settings.setValue("mainWindow/geometry", saveGeometry());
     settings.setValue("mainWindow/state", saveState());
+    settings.setValue("mainWindow/central", central_->saveState());
+    settings.setValue("mainWindow/column", column_->saveState());
     settings.setValue("mainWindow/editor", editTabs_->currentIndex());
     runner_->cancel();
     e->accept();

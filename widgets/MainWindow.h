@@ -16,6 +16,7 @@
 
 class QAction;
 class QLabel;
+class QSplitter;
 class QTextBrowser;
 
 namespace maxload {
@@ -122,6 +123,7 @@ private:
     void showDocument(const SceneDocument& sd, const QString& path, const QString& title);
     void refuseScene(const QString& path, const QString& error);
     void fitFirstStart();
+    void sizeCentralAtFirstStart();
     static QString exampleTitle(const QString& resource);
     void showShortcuts();
     void showAbout();
@@ -152,6 +154,8 @@ private:
     SolverRunner* runner_;
     LoadHistoryChart* chart_;
     ResultCharts* results_;
+    QSplitter* column_ = nullptr;  ///< the 3D view over the summary
+    QSplitter* central_ = nullptr; ///< that column beside the result tabs
     std::optional<IlpResult> result_;
     std::optional<ResultReport> report_; ///< of result_ (report/ResultReport.h)
     SceneEditor* editor_;

@@ -1,5 +1,6 @@
 #include "MotorEditor.h"
 
+#include "ChartExport.h"
 #include "SceneEditor.h"
 #include "dynamics/ConstrainedDynamics.h"
 #include "scene/SceneLoader.h"
@@ -173,6 +174,8 @@ void MotorEditor::drawWindow() {
     ay->setTitleText(prismatic ? tr("force [N]") : tr("torque [N·m]"));
     chart_->addAxis(ax, Qt::AlignBottom);
     chart_->addAxis(ay, Qt::AlignLeft);
+    keepRoundTicks(ax);
+    keepRoundTicks(ay);
     for (auto* s : series) {
         chart_->addSeries(s);
         s->attachAxis(ax), s->attachAxis(ay);

@@ -1,5 +1,6 @@
 #include "RedundancyEditor.h"
 
+#include "ChartExport.h"
 #include "SceneEditor.h"
 #include "scene/SceneLoader.h"
 #include "trajectory/InitialTrajectory.h"
@@ -88,6 +89,8 @@ void RedundancyEditor::drawProfiles() {
     ay->setTitleText(tr("angle [°]"));
     chart_->addAxis(ax, Qt::AlignBottom);
     chart_->addAxis(ay, Qt::AlignLeft);
+    keepRoundTicks(ax);
+    keepRoundTicks(ay);
     double lo = 1e300, hi = -1e300;
     auto add = [&](const QString& name, auto value, QColor colour, Qt::PenStyle style) {
         auto* s = new QLineSeries;

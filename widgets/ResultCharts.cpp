@@ -13,14 +13,18 @@
 #include <QChart>
 #include <QChartView>
 #include <QFont>
+#include <QGraphicsLineItem>
 #include <QGraphicsSimpleTextItem>
 #include <QGridLayout>
 #include <QLabel>
 #include <QLegendMarker>
 #include <QLineSeries>
+#include <QMouseEvent>
 #include <QScatterSeries>
 #include <QToolTip>
+#include <QVBoxLayout>
 #include <QValueAxis>
+#include <cmath>
 
 namespace maxload {
 
@@ -33,6 +37,8 @@ QChart* makeChart(const QString& title, const QString& xTitle, const QString& yT
     ax->setTitleText(xTitle);
     auto* ay = new QValueAxis;
     ay->setTitleText(yTitle);
+    keepRoundTicks(ax);
+    keepRoundTicks(ay);
     c->addAxis(ax, Qt::AlignBottom);
     c->addAxis(ay, Qt::AlignLeft);
     c->legend()->setAlignment(Qt::AlignBottom);
@@ -202,10 +208,24 @@ QScatterSeries* addMarks(QChart* c, const QString& name, const std::vector<int>&
 } // namespace
 
 ResultCharts::ResultCharts(QWidget* parent) : QTabWidget(parent) {
+    // each page: one legend for its charts over them (sharedLegends), the charts in a grid
     auto page = [this](const QString& name, QGridLayout*& grid) {
         auto* w = new QWidget;
-        grid = new QGridLayout(w);
+        auto* column = new QVBoxLayout(w);
+        column->setContentsMargins(0, 0, 0, 0);
+        column->setSpacing(0);
+        auto* legend = new QLabel;
+        legend->setObjectName("legend");
+        legend->setWordWrap(true);
+        legend->setTextFormat(Qt::RichText);
+        legend->setContentsMargins(6, 3, 6, 1);
+        legend->hide();
+        column->addWidget(legend);
+        auto* charts = new QWidget;
+        grid = new QGridLayout(charts);
         grid->setContentsMargins(2, 2, 2, 2);
+        column->addWidget(charts, 1);
+        legends_.insert(w, legend);
         addTab(w, name);
         return w;
     };
@@ -227,7 +247,10 @@ int ResultCharts::chartCount() const {
 void ResultCharts::clearResult() {
     for (auto* v : views_) v->deleteLater();
     views_.clear();
+    for (QLabel* legend : legends_) legend->clear(), legend->hide();
     strips_.clear();
+    timeCharts_.clear(); // (their cursors go with them)
+    cursorItems_.clear();
     iterateCharts_.clear(); // (their series go with their charts)
     iterate_.clear();
     delete noGeometry_;
@@ -246,7 +269,75 @@ QChartView* ResultCharts::addChart(QGridLayout* grid, int row, int col, QChart* 
     installChartContextMenu(v);
     grid->addWidget(v, row, col);
     views_.append(v);
+    const auto x = chart->axes(Qt::Horizontal);
+    if (!x.isEmpty() && x.front()->titleText() == tr("t [s]")) followTime(chart, v);
     return v;
+}
+
+void ResultCharts::followTime(QChart* c, QChartView* v) {
+    timeCharts_.append(c);
+    auto* line = new QGraphicsLineItem(c);
+    QPen pen(QColor(90, 90, 90));
+    pen.setWidthF(1.2);
+    pen.setStyle(Qt::DashLine);
+    line->setPen(pen);
+    line->setZValue(100); // over the series
+    line->setVisible(false);
+    cursorItems_.insert(c, line);
+    connect(c, &QChart::plotAreaChanged, this, [this, c] { placeCursor(c); });
+    if (auto* x = qobject_cast<QValueAxis*>(c->axes(Qt::Horizontal).front()))
+        connect(x, &QValueAxis::rangeChanged, this, [this, c] { placeCursor(c); });
+    v->viewport()->installEventFilter(this);
+    placeCursor(c);
+}
+
+/// The cursor at cursor_ across the plot area; hidden outside the time axis' range (a zoom).
+void ResultCharts::placeCursor(QChart* c) {
+    QGraphicsLineItem* line = cursorItems_.value(c);
+    if (!line) return;
+    const auto* x = qobject_cast<QValueAxis*>(c->axes(Qt::Horizontal).front());
+    const QRectF area = c->plotArea();
+    if (!x || c->series().isEmpty() || area.width() <= 0 || cursor_ < x->min() ||
+        cursor_ > x->max()) {
+        line->setVisible(false);
+        return;
+    }
+    const double at = area.left() + area.width() * (cursor_ - x->min()) / (x->max() - x->min());
+    line->setLine(at, area.top(), at, area.bottom());
+    line->setVisible(true);
+}
+
+void ResultCharts::setTimeCursor(double t) {
+    cursor_ = t;
+    for (QChart* c : timeCharts_) placeCursor(c);
+}
+
+double ResultCharts::cursorX(const QChart* c) const {
+    const QGraphicsLineItem* line = cursorItems_.value(c);
+    return line && line->isVisible() ? line->line().x1() : std::nan("");
+}
+
+/// A click on a chart over time (press and release within 4 px: a drag is the rubber band's
+/// zoom) inside its plot area: that instant.
+bool ResultCharts::eventFilter(QObject* watched, QEvent* e) {
+    if (e->type() != QEvent::MouseButtonPress && e->type() != QEvent::MouseButtonRelease)
+        return QTabWidget::eventFilter(watched, e);
+    const auto* me = static_cast<QMouseEvent*>(e);
+    if (me->button() != Qt::LeftButton) return false;
+    const QPoint at = me->position().toPoint();
+    if (e->type() == QEvent::MouseButtonPress) {
+        pressAt_ = at;
+        return false;
+    }
+    auto* view = qobject_cast<QChartView*>(watched->parent());
+    if (!view || (at - pressAt_).manhattanLength() > 4) return false;
+    QChart* c = view->chart();
+    const QPointF local = c->mapFromScene(view->mapToScene(at));
+    const auto* x = qobject_cast<QValueAxis*>(c->axes(Qt::Horizontal).front());
+    const QRectF area = c->plotArea();
+    if (!x || !area.contains(local) || area.width() <= 0) return false;
+    emit timeClicked(x->min() + (x->max() - x->min()) * (local.x() - area.left()) / area.width());
+    return false;
 }
 
 void ResultCharts::showResult(const Scenario& sc, const IlpResult& r) {
@@ -260,6 +351,68 @@ void ResultCharts::showResult(const Scenario& sc, const IlpResult& r) {
     showClearance(sc, r);
     showStability(sc, r);
     showUtilization(sc, r);
+    shareLegends();
+}
+
+namespace {
+/// A series' line as a legend draws it: its colour, and its pen's dashes in box-drawing
+/// characters (a scatter series: a dot).
+QString legendSample(const QAbstractSeries* s) {
+    QColor colour;
+    QString glyphs;
+    if (const auto* sc = qobject_cast<const QScatterSeries*>(s)) {
+        colour = sc->color(), glyphs = QStringLiteral("\u25cf");
+    } else if (const auto* line = qobject_cast<const QLineSeries*>(s)) {
+        colour = line->pen().color();
+        switch (line->pen().style()) {
+        case Qt::DashLine:
+            glyphs = QStringLiteral("\u2501 \u2501");
+            break;
+        case Qt::DotLine:
+            glyphs = QStringLiteral("\u2509\u2509\u2509");
+            break;
+        case Qt::DashDotLine:
+            glyphs = QStringLiteral("\u2501\u00b7\u2501");
+            break;
+        default:
+            glyphs = QStringLiteral("\u2501\u2501\u2501");
+            break;
+        }
+    } else {
+        return {};
+    }
+    return QStringLiteral("<span style=\"color:%1; font-weight:bold\">%2</span>")
+        .arg(colour.name(), glyphs);
+}
+} // namespace
+
+/// One legend per tab over its charts, every named series once, in full: the charts' own
+/// legends hidden (a quarter-wide chart elided four entries to "tau_..."); wraps to the page's
+/// width. Called when the series change.
+void ResultCharts::shareLegends() {
+    for (auto it = legends_.begin(); it != legends_.end(); ++it) {
+        QStringList entries, seen;
+        for (QChartView* v : it.key()->findChildren<QChartView*>()) {
+            if (!views_.contains(v)) continue; // (the last result's, deleted later)
+            QChart* c = v->chart();
+            if (!c->property("sharedLegend").toBool()) {
+                if (!c->legend()->isVisible()) continue; // (a strip: its rows are named)
+                c->setProperty("sharedLegend", true);
+                c->legend()->hide();
+            }
+            for (QAbstractSeries* s : c->series()) {
+                const QString name = s->name(), sample = legendSample(s);
+                if (name.isEmpty() || sample.isEmpty() || seen.contains(name)) continue;
+                seen.append(name);
+                entries.append(
+                    QStringLiteral("<span style=\"white-space:nowrap\">%1&nbsp;%2</span>")
+                        .arg(sample, name.toHtmlEscaped()));
+            }
+        }
+        it.value()->setText(entries.join(QStringLiteral(" &nbsp;&nbsp; ")));
+        it.value()->setVisible(!entries.isEmpty());
+        it.value()->setProperty("entries", seen);
+    }
 }
 
 /// The constraints the result holds with equality over time (checks/ActiveSet.h), a row each,
@@ -351,8 +504,7 @@ void ResultCharts::showUtilization(const Scenario& sc, const IlpResult& r) {
     showActiveSet(sc, r);
     // (fitAxes would follow an overload): 0 to 120 % in steps of 20
     auto* y = static_cast<QValueAxis*>(c->axes(Qt::Vertical).front());
-    y->setRange(0, 120);
-    y->setTickCount(7);
+    y->setRange(0, 120); // (ticks every 20 %)
 }
 
 /// The ZMP's margin inside the support polygon over time (initial and optimal, with the
@@ -473,13 +625,10 @@ void ResultCharts::showIterates(const Scenario& sc, const QList<IterateOverlay>&
             }
             QLineSeries* line =
                 addLine(ic.chart, o.label.isEmpty() ? o.name : o.label, pts, colour, style, 1.5);
-            // (the Joints tab's charts are a quarter wide: two more legend entries would elide
-            // all four; its lines are named on hover and in the status line)
-            if (ic.kind == IterateChart::Position || ic.kind == IterateChart::Velocity)
-                for (auto* m : ic.chart->legend()->markers(line)) m->setVisible(false);
             iterate_.append(line);
         }
     }
+    shareLegends();
 }
 
 /// Fig. 5: the load's path (top view) with the base path, and the tool's height.
@@ -669,10 +818,11 @@ void ResultCharts::addTorqueStrip(const Scenario& sc, const IlpResult& r, const 
     torquesGrid_->addWidget(v, row, col);
     views_.append(v);
     strips_.append(v);
+    followTime(strip, v);
     // the torque chart's time axis, once fitted: the same range and grid
+    keepRoundTicks(time);
     if (auto* x = qobject_cast<QValueAxis*>(chart->axes(Qt::Horizontal).front())) {
         time->setRange(x->min(), x->max());
-        time->setTickCount(x->tickCount());
         connect(x, &QValueAxis::rangeChanged, time,
                 [time](qreal a, qreal b) { time->setRange(a, b); });
     }

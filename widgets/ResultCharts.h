@@ -15,12 +15,15 @@
 #include "ilp/IlpSolver.h"
 #include "model/Scenario.h"
 
+#include <QHash>
 #include <QTabWidget>
 
 class QChart;
 class QChartView;
 class QLineSeries;
 class QGridLayout;
+class QGraphicsLineItem;
+class QLabel;
 
 namespace maxload {
 
@@ -36,14 +39,32 @@ public:
     void showIterates(const Scenario& sc, const QList<IterateOverlay>& shown);
     /// The series showIterates drew (for tests), the first overlay's first.
     QList<QLineSeries*> iterateSeries() const { return iterate_; }
+    /// The 3D view's instant as a vertical line on every chart over time (t [s]).
+    void setTimeCursor(double t);
+    double timeCursor() const { return cursor_; }
+    /// The charts over time, the torque strips among them (for tests).
+    QList<QChart*> timeCharts() const { return timeCharts_; }
+    /// The cursor's x on chart c, in its scene's coordinates (NaN: not drawn) (for tests).
+    double cursorX(const QChart* c) const;
     /// Number of charts currently shown (for tests).
     int chartCount() const;
     QList<QChartView*> chartViews() const { return views_; }
     /// The active-set strips under the torque charts, in the charts' order (for tests).
     QList<QChartView*> torqueStrips() const { return strips_; }
 
+signals:
+    /// A click (not a drag) on a chart over time, at t seconds.
+    void timeClicked(double t);
+
+protected:
+    bool eventFilter(QObject* watched, QEvent* e) override;
+
 private:
     QChartView* addChart(QGridLayout* grid, int row, int col, QChart* chart);
+    /// Chart c runs over time: it gets the cursor, and its view's clicks set the time.
+    void followTime(QChart* c, QChartView* v);
+    void placeCursor(QChart* c);
+    void shareLegends();
     void showJoints(const Scenario& sc, const IlpResult& r);
     void showPath(const Scenario& sc, const IlpResult& r);
     void showTorques(const Scenario& sc, const IlpResult& r);
@@ -72,6 +93,11 @@ private:
     QWidget* trackingLabel_ = nullptr;
     QList<QChartView*> views_;
     QList<QChartView*> strips_;
+    QList<QChart*> timeCharts_;
+    QHash<const QChart*, QGraphicsLineItem*> cursorItems_;
+    QHash<QWidget*, QLabel*> legends_; ///< each page's shared legend
+    double cursor_ = 0.0;
+    QPoint pressAt_; ///< where a press on a time chart's view began (a click or a drag?)
     /// the charts an iterate is drawn on: the chart, the row of q, qd (joint) or tau (actuator)
     /// (the tool path's: unused)
     struct IterateChart {

@@ -12,6 +12,7 @@
 #include <QLabel>
 #include <QPushButton>
 #include <QSlider>
+#include <QToolButton>
 #include <QVBoxLayout>
 #include <Qt3DCore/QAttribute>
 #include <Qt3DCore/QBuffer>
@@ -142,7 +143,7 @@ QObject* addPart(Qt3DCore::QEntity* body, Qt3DCore::QComponent* mesh, QColor col
 RobotView::RobotView(QWidget* parent) : QWidget(parent), window_(new Qt3DExtras::Qt3DWindow) {
     window_->defaultFrameGraph()->setClearColor(QColor(235, 240, 245));
     auto* container = QWidget::createWindowContainer(window_, this);
-    container->setMinimumSize(320, 240);
+    container->setMinimumSize(240, 180); // (a column beside the charts on a laptop screen)
     container->setFocusPolicy(Qt::StrongFocus);
 
     slider_ = new QSlider(Qt::Horizontal);
@@ -155,21 +156,28 @@ RobotView::RobotView(QWidget* parent) : QWidget(parent), window_(new Qt3DExtras:
     which_->addItems({tr("optimal"), tr("initial")});
     info_ = new QLabel;
     info_->setWordWrap(true); // the clearance and limit notes can be long
-    auto* front = new QPushButton(tr("Front"));
-    auto* top = new QPushButton(tr("Top"));
-    auto* iso = new QPushButton(tr("3D"));
-    auto* controls = new QHBoxLayout;
-    controls->addWidget(playButton_);
-    controls->addWidget(slider_, 1);
-    controls->addWidget(speed_);
-    controls->addWidget(which_);
-    controls->addWidget(front);
-    controls->addWidget(top);
-    controls->addWidget(iso);
+    // (tool buttons: narrower than push buttons, for the column beside the charts)
+    auto* front = new QToolButton;
+    front->setText(tr("Front"));
+    auto* top = new QToolButton;
+    top->setText(tr("Top"));
+    auto* iso = new QToolButton;
+    iso->setText(tr("3D"));
+    // two rows: the view sits in a column as narrow as the summary (320 px and up)
+    auto* timeline = new QHBoxLayout;
+    timeline->addWidget(playButton_);
+    timeline->addWidget(slider_, 1);
+    auto* options = new QHBoxLayout;
+    options->addWidget(speed_);
+    options->addWidget(which_);
+    options->addStretch(1);
+    for (QToolButton* b : {front, top, iso}) options->addWidget(b);
     auto* lay = new QVBoxLayout(this);
     lay->setContentsMargins(0, 0, 0, 0);
+    lay->setSpacing(2);
     lay->addWidget(container, 1);
-    lay->addLayout(controls);
+    lay->addLayout(timeline);
+    lay->addLayout(options);
     lay->addWidget(info_);
 
     connect(playButton_, &QPushButton::clicked, this, [this] { isPlaying() ? pause() : play(); });
@@ -181,9 +189,9 @@ RobotView::RobotView(QWidget* parent) : QWidget(parent), window_(new Qt3DExtras:
     });
     connect(which_, &QComboBox::currentIndexChanged, this,
             [this](int i) { setShowOptimal(i == 0); });
-    connect(front, &QPushButton::clicked, this, &RobotView::viewFront);
-    connect(top, &QPushButton::clicked, this, &RobotView::viewTop);
-    connect(iso, &QPushButton::clicked, this, &RobotView::viewIso);
+    connect(front, &QToolButton::clicked, this, &RobotView::viewFront);
+    connect(top, &QToolButton::clicked, this, &RobotView::viewTop);
+    connect(iso, &QToolButton::clicked, this, &RobotView::viewIso);
     timer_.setInterval(33);
     connect(&timer_, &QTimer::timeout, this, [this] {
         const Trajectory* t = current();
@@ -707,6 +715,7 @@ float RobotView::loadRadius() const {
 void RobotView::updatePose() {
     const Trajectory* t = current();
     if (!t || !sc_) return;
+    emit timeChanged(time_);
     // pose between the nodes: as the trajectory's transcription interpolates them (the motion
     // the clearance report and the closed-loop check follow)
     const double s = std::clamp(time_ / t->h(), 0.0, double(t->points));

@@ -83,6 +83,10 @@ public:
     /// interpolated, and the ILP keeps d_min at the nodes and 3 points between them.
     static constexpr double kTooCloseTolerance = 1e-4;
 
+signals:
+    /// The instant shown changed (s): a scrub, the animation, a new trajectory.
+    void timeChanged(double t);
+
 public slots:
     void viewFront();
     void viewTop();

@@ -149,6 +149,8 @@ QChartView* SweepPanel::createChart() {
     ax_ = new QValueAxis;
     ay_ = new QValueAxis;
     ay_->setTitleText(tr("m_L [kg]"));
+    keepRoundTicks(ax_);
+    keepRoundTicks(ay_);
     ayDev_ = new QLogValueAxis;
     ayDev_->setTitleText(tr("closed-loop deviation [mm]"));
     ayDev_->setLabelFormat("%g");
