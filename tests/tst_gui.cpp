@@ -13,6 +13,7 @@
 #include "MainWindow.h"
 #include "MotorEditor.h"
 #include "ObstacleTable.h"
+#include "PresentationView.h"
 #include "RedundancyEditor.h"
 #include "ResultCharts.h"
 #include "SceneEditor.h"
@@ -190,6 +191,7 @@ private slots:
     void editorsFitTheDock();
     void chartsReadWell_data();
     void chartsReadWell();
+    void presentationMode();
 };
 
 void TstGui::runOnWorkerThread() {
@@ -1612,6 +1614,64 @@ void TstGui::chartsReadWell() {
     for (QAbstractAxis* a : first->chart()->axes())
         if (const auto* va = qobject_cast<QValueAxis*>(a))
             QVERIFY2(tickProblem(va).isEmpty(), qPrintable(tickProblem(va)));
+}
+
+void TstGui::presentationMode() {
+    // View > Present (F11): full screen; the chosen chart, a copy of the result's with its
+    // points, fills the tabs' place; its fonts and the summary's at 1.6x; F11 again puts the
+    // window back as it was
+    MainWindow w(kTestWindow);
+    w.show();
+    QVERIFY(w.openScene(QString::fromStdString(scenePath("puma_tracked.json"))));
+    solveInWindow(w);
+    if (QTest::currentTestFailed()) return;
+    auto* summary = w.findChild<QTextBrowser*>("summary");
+    const double summaryPoints = summary->font().pointSizeF();
+    const QRect before = w.geometry();
+    w.setPresenting(true);
+    QTRY_VERIFY(w.isFullScreen());
+    PresentationView* p = w.presentation();
+    QVERIFY(p->isVisible() && !w.resultCharts()->isVisible());
+    QVERIFY(!w.findChild<QDockWidget*>("scenarioDock")->isVisible());
+    QVERIFY(p->choose("Torques (Figs. 6-8): theta1"));
+    QChart* shown = p->view()->chart();
+    QCOMPARE(shown->title(), QString("theta1"));
+    QChart* source = nullptr;
+    for (QChartView* v : w.resultCharts()->chartViews())
+        if (v->chart()->title() == "theta1" &&
+            v->chart()->axes(Qt::Horizontal).front()->titleText() == "t [s]")
+            source = v->chart();
+    QVERIFY(source);
+    QCOMPARE(shown->series().size(), source->series().size());
+    const auto* a = static_cast<QXYSeries*>(source->series().back());
+    const auto* b = static_cast<QXYSeries*>(shown->series().back());
+    QCOMPARE(b->points(), a->points());
+    QCOMPARE(b->name(), a->name());
+    // large: 1.5x and more
+    QVERIFY(shown->titleFont().pointSizeF() >= 1.5 * source->titleFont().pointSizeF());
+    for (int k = 0; k < 2; ++k)
+        QVERIFY(shown->axes()[k]->labelsFont().pointSizeF() >=
+                1.5 * source->axes()[k]->labelsFont().pointSizeF());
+    QVERIFY(summary->font().pointSizeF() >= 1.5 * summaryPoints);
+    // the chart fills its half of the screen (without a 3D view here, the summary the other)
+    const QRect screen = w.screen()->geometry();
+    QTRY_VERIFY2(p->view()->width() >= 45 * screen.width() / 100 &&
+                     p->view()->height() >= 80 * screen.height() / 100,
+                 qPrintable(QString("%1x%2 on %3x%4")
+                                .arg(p->view()->width())
+                                .arg(p->view()->height())
+                                .arg(screen.width())
+                                .arg(screen.height())));
+    // a new result: the same chart, of it
+    solveInWindow(w);
+    QTRY_COMPARE(p->view()->chart()->title(), QString("theta1"));
+    // F11 ends it
+    QTest::keyClick(&w, Qt::Key_F11);
+    QTRY_VERIFY(!w.isFullScreen());
+    QVERIFY(!w.isPresenting() && !p->isVisible() && w.resultCharts()->isVisible());
+    QTRY_VERIFY(w.findChild<QDockWidget*>("scenarioDock")->isVisible());
+    QCOMPARE(summary->font().pointSizeF(), summaryPoints);
+    QTRY_COMPARE(w.geometry().size(), before.size());
 }
 
 QTEST_MAIN(TstGui)

@@ -6,9 +6,11 @@
 #include "LoadHistoryChart.h"
 #include "MainWindow.h"
 #include "ObstacleTable.h"
+#include "PresentationView.h"
 #include "ResultCharts.h"
 #include "RobotView.h"
 #include "SolverRunner.h"
+#include "TimeCursor.h"
 #include "ilp/IlpSolver.h"
 #include "kinematics/Kinematics.h"
 #include "transcription/Transcription.h"
@@ -18,6 +20,7 @@
 #include <QScreen>
 #include <QSettings>
 #include <QSplitter>
+#include <QTextBrowser>
 #include <Qt3DExtras/Qt3DWindow>
 #include <QtTest>
 
@@ -56,6 +59,7 @@ private slots:
     void mainWindowInspectorDrawsIn3d();
     void firstStartShowsTheRobot();
     void timeCursorFollowsTheRobot();
+    void presentationWithTheRobot();
 };
 
 void TstRobotView::followsTheTrajectory() {
@@ -467,6 +471,55 @@ void TstRobotView::timeCursorFollowsTheRobot() {
     QTest::mouseMove(view->viewport(), pixel + QPoint(40, 30));
     QTest::mouseRelease(view->viewport(), Qt::LeftButton, {}, pixel + QPoint(40, 30));
     QCOMPARE(v->time(), before);
+}
+
+void TstRobotView::presentationWithTheRobot() {
+    // View > Present with the 3D view: the robot and the chosen chart share the screen, the
+    // chart's cursor moves with the robot; Solve > Step explains the step in large type
+    MainWindow w;
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QVERIFY(w.openScene(QString::fromStdString(scenePath("puma_tracked.json"))));
+    QSignalSpy done(w.runner(), &SolverRunner::finished);
+    w.run();
+    QTRY_COMPARE_WITH_TIMEOUT(done.count(), 1, 120000);
+    QTRY_VERIFY_WITH_TIMEOUT(w.lastResult().has_value(), 5000);
+    w.setPresenting(true);
+    QTRY_VERIFY(w.isFullScreen());
+    PresentationView* p = w.presentation();
+    QVERIFY(p->choose("Torques (Figs. 6-8): theta1"));
+    RobotView* v = w.robotView();
+    const QRect screen = w.screen()->geometry();
+    QTRY_VERIFY2(v->width() >= 40 * screen.width() / 100 &&
+                     v->height() >= 50 * screen.height() / 100 &&
+                     p->view()->width() >= 40 * screen.width() / 100 &&
+                     v->width() + p->view()->width() >= 90 * screen.width() / 100,
+                 qPrintable(QString("robot %1x%2, chart %3x%4 on %5x%6")
+                                .arg(v->width())
+                                .arg(v->height())
+                                .arg(p->view()->width())
+                                .arg(p->view()->height())
+                                .arg(screen.width())
+                                .arg(screen.height())));
+    v->setTime(1.0);
+    QChart* c = p->view()->chart();
+    QTRY_VERIFY(std::fabs(timeCursorX(c) -
+                          c->mapToPosition(QPointF(1.0, 0), c->series().front()).x()) < 0.5);
+    // a step, explained in large type
+    QSignalSpy paused(w.runner(), &SolverRunner::paused);
+    w.step();
+    QTRY_COMPARE_WITH_TIMEOUT(paused.count(), 1, 30000);
+    QTRY_VERIFY(w.summaryText().contains("LP 1 (ascent)"));
+    QVERIFY(w.findChild<QTextBrowser*>("summary")->font().pointSizeF() >=
+            1.5 * QApplication::font().pointSizeF());
+    if (qEnvironmentVariableIsSet("MAXLOAD_SCREENSHOT_PRESENT")) {
+        v->setTime(1.0);
+        QTest::qWait(800);
+        w.screen()->grabWindow(w.winId()).save(qEnvironmentVariable("MAXLOAD_SCREENSHOT_PRESENT"));
+    }
+    w.cancelRun();
+    w.setPresenting(false);
+    QTRY_VERIFY(!w.isFullScreen());
 }
 
 QTEST_MAIN(TstRobotView)

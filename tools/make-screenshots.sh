@@ -7,8 +7,8 @@
 # view (optimal, and the initial trajectory inside the crate), the Clearance tab, the Torques tab
 # with its active-set strips and the inspector on a rejected LP are kept (obstacle-scene-*.png), the paper's method's Closed loop tab (paper-method-closed-loop.png),
 # the tip-over scene's Stability tab, Motors and Base editors and 3D view without its rows (wheeled-*.png),
-# and the Obstacles editor on the paper scene before a solve
-# (obstacle-editor-preview.png). Needs xvfb (apt-get install xvfb xauth) and a build in ./build
+# the Obstacles editor on the paper scene before a solve (obstacle-editor-preview.png), and
+# presentation mode (presentation-mode.png). Needs xvfb (apt-get install xvfb xauth) and a build in ./build
 # (its tools/maxload-screenshots and tests/tst_robotview).
 # Usage: tools/make-screenshots.sh [OUTPUT_DIR]
 set -euo pipefail
@@ -60,4 +60,8 @@ cp "$tmp/tips-robot-3d.png" "$out/wheeled-robot-3d-tips.png"
 MAXLOAD_SCREENSHOT_EDITOR="$out/obstacle-editor-preview.png" LIBGL_ALWAYS_SOFTWARE=1 \
     xvfb-run -a -s "-screen 0 1600x1000x24" ./build/tests/tst_robotview \
     mainWindowViewFollowsObstacleEdits >/dev/null
+# View > Present: the robot and the theta1 torque chart full screen, a step explained in large type
+MAXLOAD_SCREENSHOT_PRESENT="$out/presentation-mode.png" LIBGL_ALWAYS_SOFTWARE=1 \
+    xvfb-run -a -s "-screen 0 1600x1000x24" ./build/tests/tst_robotview \
+    presentationWithTheRobot >/dev/null
 ls -1 "$out"

@@ -6,6 +6,8 @@ add_library(maxload_widgets STATIC
     LoadHistoryChart.cpp
     MainWindow.cpp
     ResultCharts.cpp
+    TimeCursor.cpp
+    PresentationView.cpp
     WhyPanel.cpp
     SceneEditor.cpp
     ChartExport.cpp

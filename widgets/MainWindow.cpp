@@ -12,6 +12,7 @@
 #include "LoadHistoryChart.h"
 #include "MotorEditor.h"
 #include "ObstacleTable.h"
+#include "PresentationView.h"
 #include "RedundancyEditor.h"
 #include "ResultCharts.h"
 #include "RobotView.h"
@@ -134,7 +135,65 @@ void MainWindow::createResultViews() {
     central_->addWidget(column_);
     central_->addWidget(results_);
     central_->setStretchFactor(1, 1);
+    // presentation mode's chart, in the tabs' place while presenting
+    present_ = new PresentationView(results_, kPresentScale);
+    present_->setObjectName("presentation");
+    present_->hide();
+    central_->addWidget(present_);
+    if (robot_)
+        connect(robot_, &RobotView::timeChanged, present_, &PresentationView::setTimeCursor);
     setCentralWidget(central_);
+}
+
+void MainWindow::setPresenting(bool on) {
+    if (on == presenting_) return;
+    presenting_ = on;
+    presentAct_->setChecked(on);
+    auto scaled = [](QFont f, double k) {
+        f.setPointSizeF(f.pointSizeF() * k);
+        return f;
+    };
+    if (on) {
+        beforePresenting_ = {saveGeometry(),
+                             saveState(),
+                             central_->saveState(),
+                             summary_->font(),
+                             robot_ ? robot_->font() : QFont(),
+                             isMaximized()};
+        for (QDockWidget* d : findChildren<QDockWidget*>()) d->hide();
+        for (QToolBar* t : findChildren<QToolBar*>()) t->hide();
+        menuBar()->hide();
+        results_->hide();
+        present_->refresh();
+        present_->show();
+        summary_->setFont(scaled(summary_->font(), kPresentScale));
+        summary_->document()->setDefaultFont(summary_->font());
+        summary_->setMaximumWidth(QWIDGETSIZE_MAX);
+        if (robot_) robot_->setFont(scaled(robot_->font(), kPresentScale));
+        setGeometry(screen()->geometry()); // (where no window manager does it)
+        showFullScreen();
+        // once laid out full screen: the robot and the chart half the screen each, the robot
+        // over the summary's explanation of the last step
+        QTimer::singleShot(0, this, [this] {
+            if (!presenting_) return;
+            const QRect area = screen()->geometry();
+            central_->setSizes({area.width() / 2, 0, area.width() / 2});
+            column_->setSizes({area.height() * 62 / 100, area.height() * 38 / 100});
+        });
+        progress_->setText(tr("Presenting: F11 ends it; F5 runs, F10 steps"));
+        return;
+    }
+    present_->hide();
+    results_->show();
+    summary_->setFont(beforePresenting_.summaryFont);
+    summary_->document()->setDefaultFont(beforePresenting_.summaryFont);
+    summary_->setMaximumWidth(420);
+    if (robot_) robot_->setFont(beforePresenting_.infoFont);
+    menuBar()->show();
+    beforePresenting_.maximized ? showMaximized() : showNormal();
+    restoreGeometry(beforePresenting_.geometry);
+    restoreState(beforePresenting_.state); // (the dock and the toolbar where they were)
+    central_->restoreState(beforePresenting_.central);
 }
 
 /// At first start: the robot 45 % of its column's height, the column as wide as the summary
@@ -224,6 +283,14 @@ void MainWindow::createActions() {
     quitAct_ = new QAction(tr("&Quit"), this);
     quitAct_->setShortcut(QKeySequence::Quit);
     connect(quitAct_, &QAction::triggered, this, &QWidget::close);
+    presentAct_ = new QAction(tr("&Present"), this);
+    presentAct_->setShortcut(Qt::Key_F11);
+    presentAct_->setCheckable(true);
+    presentAct_->setToolTip(tr("Full screen for a projector: the robot and one chart large, the "
+                               "step explanation in large type (F11 again ends it)"));
+    connect(presentAct_, &QAction::toggled, this, &MainWindow::setPresenting);
+    // (on the window too: their shortcuts work with the menu bar and tool bar hidden)
+    addActions({runAct_, stepAct_, cancelAct_, presentAct_});
 }
 
 void MainWindow::createMenusAndToolBar() {
@@ -256,6 +323,8 @@ void MainWindow::createMenusAndToolBar() {
     solve->addAction(stepAct_);
     solve->addAction(cancelAct_);
     solve->addAction(resetAct_);
+    auto* view = menuBar()->addMenu(tr("&View"));
+    view->addAction(presentAct_);
     auto* help = menuBar()->addMenu(tr("&Help"));
     help->addAction(tr("&Keyboard shortcuts"), this, &MainWindow::showShortcuts);
     help->addAction(tr("&About MaxLoad"), this, &MainWindow::showAbout);
@@ -346,6 +415,7 @@ void MainWindow::showDocument(const SceneDocument& sd, const QString& path, cons
     chart_->clear();
     runIterations_.clear();
     results_->clearResult();
+    if (presenting_) present_->refresh();
     why_->clear();
     if (robot_) robot_->clearResult();
     result_.reset();
@@ -545,6 +615,7 @@ void MainWindow::resetToInitial() {
     chart_->clear();
     runIterations_.clear();
     results_->clearResult();
+    if (presenting_) present_->refresh();
     why_->clear();
     if (robot_) robot_->clearResult();
     if (robot_ && scenario_) robot_->setScenario(*scenario_, &editor_->initial());
@@ -631,6 +702,7 @@ void MainWindow::onFinished(const IlpResult& r) {
     result_ = r;
     if (scenario_) report_ = makeResultReport(*scenario_, r);
     if (scenario_) results_->showResult(*scenario_, r);
+    if (presenting_) present_->refresh(); // (the chosen chart, of the new result)
     if (scenario_) why_->setResult(editor_->document(), *scenario_, r);
     if (scenario_ && robot_) robot_->setResult(*scenario_, r);
     motors_->setResult(&r);

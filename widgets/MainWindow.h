@@ -9,7 +9,9 @@
 #include "scene/SceneLoader.h"
 #include "urdf/UrdfImporter.h"
 
+#include <QByteArray>
 #include <QElapsedTimer>
+#include <QFont>
 #include <QMainWindow>
 #include <QUndoStack>
 #include <optional>
@@ -23,6 +25,7 @@ namespace maxload {
 
 class LoadHistoryChart;
 class SceneEditor;
+class PresentationView;
 class RobotView;
 class JointTable;
 class MotorEditor;
@@ -97,6 +100,13 @@ public:
     QString summaryText() const;
     /// File > Open example: one action per compiled-in scene.
     QList<QAction*> exampleActions() const;
+    /// View > Present (F11): full screen, the 3D view and one chart large (PresentationView),
+    /// the summary (the step explanation) in large type; off: the layout as it was.
+    void setPresenting(bool on);
+    bool isPresenting() const { return presenting_; }
+    PresentationView* presentation() const { return present_; }
+    /// Fonts and lines in presentation mode against the normal ones.
+    static constexpr double kPresentScale = 1.6;
 
 public slots:
     void run();
@@ -154,8 +164,17 @@ private:
     SolverRunner* runner_;
     LoadHistoryChart* chart_;
     ResultCharts* results_;
-    QSplitter* column_ = nullptr;  ///< the 3D view over the summary
-    QSplitter* central_ = nullptr; ///< that column beside the result tabs
+    QSplitter* column_ = nullptr;         ///< the 3D view over the summary
+    QSplitter* central_ = nullptr;        ///< that column beside the result tabs
+    PresentationView* present_ = nullptr; ///< in the result tabs' place while presenting
+    QAction* presentAct_ = nullptr;
+    bool presenting_ = false;
+    /// what presentation mode changed, to put back
+    struct BeforePresenting {
+        QByteArray geometry, state, central;
+        QFont summaryFont, infoFont;
+        bool maximized = false;
+    } beforePresenting_;
     std::optional<IlpResult> result_;
     std::optional<ResultReport> report_; ///< of result_ (report/ResultReport.h)
     SceneEditor* editor_;

@@ -3,6 +3,7 @@
 #include "ChartAspect.h"
 
 #include "ChartExport.h"
+#include "TimeCursor.h"
 #include "checks/ActiveSet.h"
 #include "checks/Utilization.h"
 #include "constraints/StabilityRows.h"
@@ -13,7 +14,6 @@
 #include <QChart>
 #include <QChartView>
 #include <QFont>
-#include <QGraphicsLineItem>
 #include <QGraphicsSimpleTextItem>
 #include <QGridLayout>
 #include <QLabel>
@@ -249,8 +249,7 @@ void ResultCharts::clearResult() {
     views_.clear();
     for (QLabel* legend : legends_) legend->clear(), legend->hide();
     strips_.clear();
-    timeCharts_.clear(); // (their cursors go with them)
-    cursorItems_.clear();
+    timeCharts_.clear();    // (their cursors go with them)
     iterateCharts_.clear(); // (their series go with their charts)
     iterate_.clear();
     delete noGeometry_;
@@ -276,45 +275,18 @@ QChartView* ResultCharts::addChart(QGridLayout* grid, int row, int col, QChart* 
 
 void ResultCharts::followTime(QChart* c, QChartView* v) {
     timeCharts_.append(c);
-    auto* line = new QGraphicsLineItem(c);
-    QPen pen(QColor(90, 90, 90));
-    pen.setWidthF(1.2);
-    pen.setStyle(Qt::DashLine);
-    line->setPen(pen);
-    line->setZValue(100); // over the series
-    line->setVisible(false);
-    cursorItems_.insert(c, line);
-    connect(c, &QChart::plotAreaChanged, this, [this, c] { placeCursor(c); });
-    if (auto* x = qobject_cast<QValueAxis*>(c->axes(Qt::Horizontal).front()))
-        connect(x, &QValueAxis::rangeChanged, this, [this, c] { placeCursor(c); });
+    addTimeCursor(c);
+    maxload::setTimeCursor(c, cursor_);
     v->viewport()->installEventFilter(this);
-    placeCursor(c);
-}
-
-/// The cursor at cursor_ across the plot area; hidden outside the time axis' range (a zoom).
-void ResultCharts::placeCursor(QChart* c) {
-    QGraphicsLineItem* line = cursorItems_.value(c);
-    if (!line) return;
-    const auto* x = qobject_cast<QValueAxis*>(c->axes(Qt::Horizontal).front());
-    const QRectF area = c->plotArea();
-    if (!x || c->series().isEmpty() || area.width() <= 0 || cursor_ < x->min() ||
-        cursor_ > x->max()) {
-        line->setVisible(false);
-        return;
-    }
-    const double at = area.left() + area.width() * (cursor_ - x->min()) / (x->max() - x->min());
-    line->setLine(at, area.top(), at, area.bottom());
-    line->setVisible(true);
 }
 
 void ResultCharts::setTimeCursor(double t) {
     cursor_ = t;
-    for (QChart* c : timeCharts_) placeCursor(c);
+    for (QChart* c : timeCharts_) maxload::setTimeCursor(c, t);
 }
 
 double ResultCharts::cursorX(const QChart* c) const {
-    const QGraphicsLineItem* line = cursorItems_.value(c);
-    return line && line->isVisible() ? line->line().x1() : std::nan("");
+    return timeCursorX(c);
 }
 
 /// A click on a chart over time (press and release within 4 px: a drag is the rubber band's

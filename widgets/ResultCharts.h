@@ -22,7 +22,6 @@ class QChart;
 class QChartView;
 class QLineSeries;
 class QGridLayout;
-class QGraphicsLineItem;
 class QLabel;
 
 namespace maxload {
@@ -63,7 +62,6 @@ private:
     QChartView* addChart(QGridLayout* grid, int row, int col, QChart* chart);
     /// Chart c runs over time: it gets the cursor, and its view's clicks set the time.
     void followTime(QChart* c, QChartView* v);
-    void placeCursor(QChart* c);
     void shareLegends();
     void showJoints(const Scenario& sc, const IlpResult& r);
     void showPath(const Scenario& sc, const IlpResult& r);
@@ -94,7 +92,6 @@ private:
     QList<QChartView*> views_;
     QList<QChartView*> strips_;
     QList<QChart*> timeCharts_;
-    QHash<const QChart*, QGraphicsLineItem*> cursorItems_;
     QHash<QWidget*, QLabel*> legends_; ///< each page's shared legend
     double cursor_ = 0.0;
     QPoint pressAt_; ///< where a press on a time chart's view began (a click or a drag?)
