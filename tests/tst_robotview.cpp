@@ -283,6 +283,17 @@ namespace {
 QVector3D q3(const Vec3& p) {
     return QVector3D(float(p.x()), float(p.y()), float(p.z()));
 }
+
+/// The window shown, the default scene opened and solved in it.
+void solveDefaultScene(MainWindow& w) {
+    w.show();
+    QVERIFY(QTest::qWaitForWindowExposed(&w));
+    QVERIFY(w.openScene(QString::fromStdString(scenePath("puma_tracked.json"))));
+    QSignalSpy done(w.runner(), &SolverRunner::finished);
+    w.run();
+    QTRY_COMPARE_WITH_TIMEOUT(done.count(), 1, 120000);
+    QTRY_VERIFY_WITH_TIMEOUT(w.lastResult().has_value(), 5000);
+}
 } // namespace
 
 void TstRobotView::iteratesBesideTheResult() {
@@ -423,13 +434,8 @@ void TstRobotView::timeCursorFollowsTheRobot() {
     // axis maps that time; a click on such a chart moves the robot to the time under it
     MainWindow w;
     w.resize(1600, 960);
-    w.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&w));
-    QVERIFY(w.openScene(QString::fromStdString(scenePath("puma_tracked.json"))));
-    QSignalSpy done(w.runner(), &SolverRunner::finished);
-    w.run();
-    QTRY_COMPARE_WITH_TIMEOUT(done.count(), 1, 120000);
-    QTRY_VERIFY_WITH_TIMEOUT(w.lastResult().has_value(), 5000);
+    solveDefaultScene(w);
+    if (QTest::currentTestFailed()) return;
     ResultCharts* charts = w.resultCharts();
     RobotView* v = w.robotView();
     for (int k = 0; k < charts->count(); ++k)
@@ -477,13 +483,8 @@ void TstRobotView::presentationWithTheRobot() {
     // View > Present with the 3D view: the robot and the chosen chart share the screen, the
     // chart's cursor moves with the robot; Solve > Step explains the step in large type
     MainWindow w;
-    w.show();
-    QVERIFY(QTest::qWaitForWindowExposed(&w));
-    QVERIFY(w.openScene(QString::fromStdString(scenePath("puma_tracked.json"))));
-    QSignalSpy done(w.runner(), &SolverRunner::finished);
-    w.run();
-    QTRY_COMPARE_WITH_TIMEOUT(done.count(), 1, 120000);
-    QTRY_VERIFY_WITH_TIMEOUT(w.lastResult().has_value(), 5000);
+    solveDefaultScene(w);
+    if (QTest::currentTestFailed()) return;
     w.setPresenting(true);
     QTRY_VERIFY(w.isFullScreen());
     PresentationView* p = w.presentation();
