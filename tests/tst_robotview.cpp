@@ -3,6 +3,7 @@
 
 #include "TestSupport.h"
 
+#include "AnimationExport.h"
 #include "LoadHistoryChart.h"
 #include "MainWindow.h"
 #include "ObstacleTable.h"
@@ -16,7 +17,11 @@
 #include "transcription/Transcription.h"
 
 #include <QChartView>
+#include <QDir>
 #include <QDockWidget>
+#include <QFileInfo>
+#include <QImage>
+#include <QLabel>
 #include <QScreen>
 #include <QSettings>
 #include <QSplitter>
@@ -60,6 +65,7 @@ private slots:
     void firstStartShowsTheRobot();
     void timeCursorFollowsTheRobot();
     void presentationWithTheRobot();
+    void animationExportedFrameByFrame();
 };
 
 void TstRobotView::followsTheTrajectory() {
@@ -521,6 +527,77 @@ void TstRobotView::presentationWithTheRobot() {
     w.cancelRun();
     w.setPresenting(false);
     QTRY_VERIFY(!w.isFullScreen());
+}
+
+namespace {
+/// Whether the frame shows the load's orange (kLoad, lit) within 4 px of `at`.
+bool orangeNear(const QImage& frame, QPointF at) {
+    for (int dy = -4; dy <= 4; ++dy)
+        for (int dx = -4; dx <= 4; ++dx) {
+            const QPoint p(int(std::lround(at.x())) + dx, int(std::lround(at.y())) + dy);
+            if (!frame.rect().contains(p)) continue;
+            const QColor c = frame.pixelColor(p);
+            if (c.red() > 150 && c.red() - c.blue() > 100 && c.green() > c.blue() + 40 &&
+                c.red() > c.green())
+                return true;
+        }
+    return false;
+}
+} // namespace
+
+void TstRobotView::animationExportedFrameByFrame() {
+    // File > Export animation at 10 frames per second of the default scene (T = 2.4 s): 25
+    // PNG frames, frame k at t = k / 10: the load sphere is where the optimal trajectory puts
+    // the tool at that time (projected by the view's camera) and not where it is 1.2 s later;
+    // without ffmpeg the video is skipped and the status line says so
+    MainWindow w;
+    w.resize(1400, 900);
+    solveDefaultScene(w);
+    if (QTest::currentTestFailed()) return;
+    TemporaryDir dir;
+    const QString folder = qEnvironmentVariableIsSet("MAXLOAD_KEEP_FRAMES")
+                               ? qEnvironmentVariable("MAXLOAD_KEEP_FRAMES")
+                               : QString::fromStdString(dir.filePath("frames"));
+    AnimationExport* job = w.exportAnimation(folder, 10);
+    QVERIFY(job);
+    QCOMPARE(job->frameCount(), 25);
+    QSignalSpy finished(job, &AnimationExport::finished);
+    QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 1, 120000);
+    const QString message = finished.at(0).at(1).toString();
+    QVERIFY2(finished.at(0).at(0).toBool(), qPrintable(message));
+    QCOMPARE(QDir(folder).entryList({"frame_*.png"}, QDir::Files).size(), 25);
+    if (AnimationExport::ffmpeg().isEmpty()) {
+        QVERIFY2(message.contains("the video was skipped: ffmpeg is not installed"),
+                 qPrintable(message));
+        QTRY_VERIFY(w.findChild<QLabel*>("progress")->text().contains("ffmpeg is not installed"));
+    } else {
+        QVERIFY(QFileInfo(QDir(folder).filePath("animation.mp4")).size() > 0);
+    }
+    const Trajectory& t = w.lastResult()->optimal;
+    RobotView* v = w.robotView();
+    for (int k : {0, 7, 12, 24}) {
+        const QImage frame(
+            QDir(folder).filePath(QString("frame_%1.png").arg(k, 5, 10, QChar('0'))));
+        QVERIFY(!frame.isNull());
+        auto toolAt = [&](double time) {
+            const double s = std::min(time / t.h(), double(t.points));
+            const int j = std::min(int(s), t.points - 1);
+            return q3(toolPosition(w.scenario()->model, positionAt(t, j, s - j)));
+        };
+        const QPointF here = v->projectToFrame(toolAt(0.1 * k), frame.size());
+        const QPointF later =
+            v->projectToFrame(toolAt(std::fmod(0.1 * k + 1.2, 2.4)), frame.size());
+        QVERIFY2(
+            orangeNear(frame, here),
+            qPrintable(QString("frame %1: no load at %2, %3").arg(k).arg(here.x()).arg(here.y())));
+        if (QLineF(here, later).length() > 30)
+            QVERIFY2(!orangeNear(frame, later),
+                     qPrintable(QString("frame %1: the load 1.2 s away too").arg(k)));
+    }
+    // a bad rate: refused, nothing started
+    AnimationExport bad(v, folder, 0);
+    QVERIFY(!bad.start());
+    QVERIFY(bad.error().contains("1 to 120"));
 }
 
 QTEST_MAIN(TstRobotView)

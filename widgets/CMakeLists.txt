@@ -8,6 +8,7 @@ add_library(maxload_widgets STATIC
     ResultCharts.cpp
     TimeCursor.cpp
     PresentationView.cpp
+    AnimationExport.cpp
     WhyPanel.cpp
     SceneEditor.cpp
     ChartExport.cpp

@@ -4,6 +4,7 @@
 #include "TaskEditor.h"
 #include "WhyPanel.h"
 
+#include "AnimationExport.h"
 #include "BaseEditor.h"
 #include "ChartExport.h"
 #include "Icons.h"
@@ -40,6 +41,7 @@
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QMimeData>
+#include <QProgressDialog>
 #include <QSaveFile>
 #include <QScreen>
 #include <QSettings>
@@ -143,6 +145,43 @@ void MainWindow::createResultViews() {
     if (robot_)
         connect(robot_, &RobotView::timeChanged, present_, &PresentationView::setTimeCursor);
     setCentralWidget(central_);
+}
+
+void MainWindow::exportAnimationDialog() {
+    if (!robot_) return;
+    QSettings settings;
+    const QString folder =
+        QFileDialog::getExistingDirectory(this, tr("Export animation: the folder for its frames"),
+                                          settings.value("export/animationFolder").toString());
+    if (folder.isEmpty()) return;
+    bool ok = false;
+    const int fps = QInputDialog::getInt(this, tr("Export animation"),
+                                         tr("Frames per second of motion:"), 25, 1, 120, 1, &ok);
+    if (!ok) return;
+    settings.setValue("export/animationFolder", folder);
+    exportAnimation(folder, fps);
+}
+
+AnimationExport* MainWindow::exportAnimation(const QString& folder, double fps) {
+    if (!robot_) return nullptr;
+    auto* job = new AnimationExport(robot_, folder, fps, this);
+    if (!job->start()) {
+        QMessageBox::warning(this, tr("Export animation"), job->error());
+        delete job;
+        return nullptr;
+    }
+    auto* dialog = new QProgressDialog(tr("Exporting the animation, frame by frame..."),
+                                       tr("Cancel"), 0, job->frameCount(), this);
+    dialog->setMinimumDuration(500);
+    connect(job, &AnimationExport::progress, dialog, &QProgressDialog::setValue);
+    connect(dialog, &QProgressDialog::canceled, job, &AnimationExport::cancel);
+    connect(job, &AnimationExport::finished, this, [this, job, dialog](bool ok, const QString& m) {
+        dialog->deleteLater();
+        job->deleteLater();
+        progress_->setText(ok ? tr("Animation exported: %1").arg(m)
+                              : tr("Animation not exported: %1").arg(m));
+    });
+    return job;
 }
 
 void MainWindow::setPresenting(bool on) {
@@ -263,6 +302,11 @@ void MainWindow::createActions() {
     connect(exportCsvAct_, &QAction::triggered, this, &MainWindow::exportCsv);
     exportJsonAct_ = new QAction(tr("Export summary as &JSON..."), this);
     connect(exportJsonAct_, &QAction::triggered, this, &MainWindow::exportJson);
+    exportAnimationAct_ = new QAction(tr("Export &animation..."), this);
+    exportAnimationAct_->setToolTip(tr("The 3D animation as PNG frames for slides, and as a "
+                                       "video where ffmpeg is installed"));
+    exportAnimationAct_->setEnabled(options_.robotView);
+    connect(exportAnimationAct_, &QAction::triggered, this, &MainWindow::exportAnimationDialog);
     saveAsAct_ = new QAction(tr("Save scene &as..."), this);
     saveAsAct_->setShortcut(QKeySequence::SaveAs);
     connect(saveAsAct_, &QAction::triggered, this, [this] {
@@ -309,6 +353,7 @@ void MainWindow::createMenusAndToolBar() {
     file->addSeparator();
     file->addAction(exportCsvAct_);
     file->addAction(exportJsonAct_);
+    file->addAction(exportAnimationAct_);
     file->addSeparator();
     file->addAction(quitAct_);
     auto* editMenu = menuBar()->addMenu(tr("&Edit"));

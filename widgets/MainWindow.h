@@ -25,6 +25,7 @@ namespace maxload {
 
 class LoadHistoryChart;
 class SceneEditor;
+class AnimationExport;
 class PresentationView;
 class RobotView;
 class JointTable;
@@ -105,6 +106,10 @@ public:
     void setPresenting(bool on);
     bool isPresenting() const { return presenting_; }
     PresentationView* presentation() const { return present_; }
+    /// File > Export animation: the 3D animation as PNG frames (and a video with ffmpeg) in
+    /// `folder` at `fps`; the running export (null, its error shown, if it cannot start; and
+    /// without a 3D view). Its end is said in the status line.
+    AnimationExport* exportAnimation(const QString& folder, double fps);
     /// Fonts and lines in presentation mode against the normal ones.
     static constexpr double kPresentScale = 1.6;
 
@@ -168,6 +173,7 @@ private:
     QSplitter* central_ = nullptr;        ///< that column beside the result tabs
     PresentationView* present_ = nullptr; ///< in the result tabs' place while presenting
     QAction* presentAct_ = nullptr;
+    QAction* exportAnimationAct_ = nullptr;
     bool presenting_ = false;
     /// what presentation mode changed, to put back
     struct BeforePresenting {
@@ -202,6 +208,7 @@ private:
     QAction *saveAct_, *saveAsAct_, *resetAct_, *quitAct_;
     void exportCsv();
     void exportJson();
+    void exportAnimationDialog();
     void importUrdfFromDialog();
     bool saveText(const QString& path, const std::string& text);
     QElapsedTimer runClock_;

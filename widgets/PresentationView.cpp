@@ -30,7 +30,8 @@ QAbstractAxis* copyAxis(const QAbstractAxis* a, double scale) {
         // (Qt 6.4: its getters are not const)
         auto* from = const_cast<QCategoryAxis*>(cat);
         c->setStartValue(from->startValue());
-        for (const QString& label : from->categoriesLabels()) c->append(label, from->endValue(label));
+        for (const QString& label : from->categoriesLabels())
+            c->append(label, from->endValue(label));
         c->setLabelsPosition(from->labelsPosition());
         out = c;
     } else if (const auto* v = qobject_cast<const QValueAxis*>(a)) {

@@ -31,6 +31,7 @@
 #include <Qt3DRender/QCamera>
 #include <Qt3DRender/QDirectionalLight>
 #include <Qt3DRender/QGeometryRenderer>
+#include <Qt3DRender/QRenderCapture>
 #include <cmath>
 #include <numbers>
 
@@ -219,6 +220,22 @@ RobotView::RobotView(QWidget* parent) : QWidget(parent), window_(new Qt3DExtras:
     viewIso();
 }
 
+Qt3DRender::QRenderCaptureReply* RobotView::captureFrame() {
+    if (!capture_) { // (the capture node above the frame graph, as Qt 3D's example does)
+        capture_ = new Qt3DRender::QRenderCapture;
+        window_->activeFrameGraph()->setParent(capture_);
+        window_->setActiveFrameGraph(capture_);
+    }
+    return capture_->requestCapture();
+}
+
+QPointF RobotView::projectToFrame(const QVector3D& p, const QSize& size) const {
+    auto* cam = window_->camera();
+    const QVector4D clip = cam->projectionMatrix() * cam->viewMatrix() * QVector4D(p, 1.0f);
+    const QVector3D ndc = clip.toVector3DAffine();
+    return QPointF((ndc.x() + 1) / 2 * size.width(), (1 - ndc.y()) / 2 * size.height());
+}
+
 void RobotView::viewFront() {
     window_->camera()->setPosition(QVector3D(1.0f, -3.2f, 0.4f));
     window_->camera()->setUpVector(QVector3D(0, 0, 1));
@@ -233,6 +250,11 @@ void RobotView::viewIso() {
     window_->camera()->setPosition(QVector3D(2.9f, -2.3f, 1.7f));
     window_->camera()->setUpVector(QVector3D(0, 0, 1));
     window_->camera()->setViewCenter(QVector3D(1.0f, 0.2f, -0.1f));
+}
+
+double RobotView::duration() const {
+    const Trajectory* t = current();
+    return t ? t->duration : 0.0;
 }
 
 const Trajectory* RobotView::current() const {

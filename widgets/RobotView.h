@@ -23,6 +23,10 @@ namespace Qt3DCore {
 class QEntity;
 class QTransform;
 } // namespace Qt3DCore
+namespace Qt3DRender {
+class QRenderCapture;
+class QRenderCaptureReply;
+} // namespace Qt3DRender
 namespace Qt3DExtras {
 class Qt3DWindow;
 class QPhongMaterial;
@@ -59,6 +63,8 @@ public:
     /// Show the instant t (s) of the chosen trajectory.
     void setTime(double t);
     double time() const { return time_; }
+    /// The shown trajectory's T (s); 0 with none.
+    double duration() const;
     void setShowOptimal(bool optimal);
     void play();
     void pause();
@@ -70,6 +76,12 @@ public:
     bool nearSingular() const { return nearSingular_; }
     std::vector<int> jointsAtLimit() const { return atLimit_; }
     Qt3DExtras::Qt3DWindow* window3d() const { return window_; }
+    /// Asks Qt 3D for the next rendered frame (the animation export): its reply's completed()
+    /// carries the image; null without a scene.
+    Qt3DRender::QRenderCaptureReply* captureFrame();
+    /// Where world point p falls in a captured frame of `size` pixels (the camera's
+    /// projection; for tests of the exported frames).
+    QPointF projectToFrame(const QVector3D& p, const QSize& size) const;
     /// Collision bodies drawn (0 without a geometry section), and which are closer than d_min
     /// to another body at this instant (indices into RobotGeometry::world()).
     int geometryBodyCount() const { return int(bodyTransforms_.size()); }
@@ -116,6 +128,7 @@ private:
     const Trajectory* current() const;
 
     Qt3DExtras::Qt3DWindow* window_;
+    Qt3DRender::QRenderCapture* capture_ = nullptr; ///< in the frame graph once asked for
     Qt3DCore::QEntity* root_ = nullptr;
     Qt3DCore::QEntity* dynamicRoot_ = nullptr;
     std::vector<Qt3DCore::QTransform*> linkTransforms_;
