@@ -7,6 +7,7 @@ add_library(maxload_core STATIC
     scene/SceneLoader.cpp
     scene/SceneText.cpp
     scene/SceneOverride.cpp
+    scene/SceneDiff.cpp
     scene/ReadJoints.cpp
     scene/ReadTask.cpp
     scene/ReadSolver.cpp

@@ -16,6 +16,7 @@
 #include "PresentationView.h"
 #include "RedundancyEditor.h"
 #include "ResultCharts.h"
+#include "RunsPanel.h"
 #include "SceneEditor.h"
 #include "SolverRunner.h"
 #include "SweepPanel.h"
@@ -26,6 +27,7 @@
 #include "checks/Utilization.h"
 #include "dynamics/GroundReaction.h"
 #include "kinematics/Kinematics.h"
+#include "report/Export.h"
 #include "report/ResultReport.h"
 #include "scene/UrdfScene.h"
 #include "trajectory/InitialTrajectory.h"
@@ -50,6 +52,7 @@
 #include <QMenu>
 #include <QMessageBox>
 #include <QProcess>
+#include <QPushButton>
 #include <QRegularExpression>
 #include <QScreen>
 #include <QScrollBar>
@@ -192,6 +195,7 @@ private slots:
     void chartsReadWell_data();
     void chartsReadWell();
     void presentationMode();
+    void runsKeptAndCompared();
 };
 
 void TstGui::runOnWorkerThread() {
@@ -1672,6 +1676,59 @@ void TstGui::presentationMode() {
     QTRY_VERIFY(w.findChild<QDockWidget*>("scenarioDock")->isVisible());
     QCOMPARE(summary->font().pointSizeF(), summaryPoints);
     QTRY_COMPARE(w.geometry().size(), before.size());
+}
+
+void TstGui::runsKeptAndCompared() {
+    // two runs, the default scene and then theta1's K1 raised by 10 %: both kept with the
+    // change in words; compared, the table's m_L is each run's JSON m_load to the printed
+    // digits, the first run is drawn beside the second on the charts; the first run's scene
+    // restored as one undoable edit
+    MainWindow w(kTestWindow);
+    w.show();
+    QVERIFY(w.openScene(QString::fromStdString(scenePath("puma_tracked.json"))));
+    solveInWindow(w);
+    if (QTest::currentTestFailed()) return;
+    QVERIFY(w.sceneEditor()->setValue("joints.theta1.motor.K1", "33"));
+    solveInWindow(w);
+    if (QTest::currentTestFailed()) return;
+    RunsPanel* runs = w.runsPanel();
+    QTRY_COMPARE(runs->runCount(), 2);
+    QCOMPARE(runs->run(0).change, QString("the first run"));
+    QVERIFY2(runs->run(1).change.contains("joints.theta1.motor.K1: 30.0 -> 33"),
+             qPrintable(runs->run(1).change));
+    runs->compare(0, 1);
+    QTableWidget* t = runs->comparison();
+    QCOMPARE(t->rowCount(), RunsPanel::comparedQuantities().size());
+    for (int k = 0; k < 2; ++k) {
+        const KeptRun& run = runs->run(k);
+        const auto json = resultSummaryJson(run.scenario, run.result);
+        const double printed = t->item(0, k)->text().toDouble();
+        const int digits = int(t->item(0, k)->text().section('.', 1).size());
+        QVERIFY2(std::fabs(printed - json["m_load"].get<double>()) <= 0.5 * std::pow(10.0, -digits),
+                 qPrintable(t->item(0, k)->text()));
+        QCOMPARE(t->item(1, k)->text(),
+                 run.result.tracking.executable ? QString("yes") : QString("no"));
+        QCOMPARE(t->item(4, k)->text(), QString::number(run.result.lpSolves));
+    }
+    QVERIFY(runs->run(1).result.loadMass > runs->run(0).result.loadMass); // (a stronger shoulder)
+    // the first run beside the second on the charts: its q, node by node
+    const auto beside = w.resultCharts()->iterateSeries();
+    QVERIFY(!beside.isEmpty());
+    QCOMPARE(beside.front()->name(), QString("run 1"));
+    for (int j = 0; j <= runs->run(0).result.optimal.points; j += 10)
+        QCOMPARE(beside.front()->at(j).y(), runs->run(0).result.optimal.q(0, j));
+    // run 1's scene back, and undone
+    const Json second = w.sceneEditor()->document();
+    QSignalSpy restore(runs, &RunsPanel::restoreRequested);
+    runs->list()->clearSelection();
+    runs->list()->selectRow(0);
+    auto* button = runs->findChild<QPushButton*>();
+    QVERIFY(button && button->isEnabled());
+    button->click();
+    QCOMPARE(restore.count(), 1);
+    QCOMPARE(w.sceneEditor()->document(), runs->run(0).document);
+    w.undoStack()->undo();
+    QCOMPARE(w.sceneEditor()->document(), second);
 }
 
 QTEST_MAIN(TstGui)

@@ -9,6 +9,7 @@
 #include "kinematics/Kinematics.h"
 #include "scene/BaseConversion.h"
 #include "scene/Expression.h"
+#include "scene/SceneDiff.h"
 #include "trajectory/InitialTrajectory.h"
 
 #include <fstream>
@@ -954,6 +955,27 @@ MAXLOAD_TEST(baseKindConversionRefusals) {
     bad["task"]["duration"] = -1;
     e = conversionRefusal(bad, true);
     VERIFY2(refusedAt(e, "/task/duration", ""), e ? e->what() : "accepted");
+}
+
+// The scene's change in words (scene/SceneDiff.h): an array element by its name, old and new
+// values; an added and a removed key; equal documents: nothing.
+MAXLOAD_TEST(sceneChangesInWords) {
+    const Json before = readSceneDocument(scenePath("puma_tracked.json")).doc;
+    Json after = before;
+    COMPARE(sceneChanges(before, after).size(), size_t(0));
+    after["joints"][1]["motor"]["K1"] = 33.0;
+    after["task"]["duration"] = 2.0;
+    after["solver"]["note"] = "tried";
+    after["task"].erase("end_tolerance");
+    const std::vector<std::string> c = sceneChanges(before, after);
+    auto has = [&](const std::string& line) {
+        return std::find(c.begin(), c.end(), line) != c.end();
+    };
+    VERIFY2(has("joints.theta1.motor.K1: 30.0 -> 33.0"), c.empty() ? "" : c.front());
+    VERIFY(has("task.duration: 2.4 -> 2.0"));
+    VERIFY(has("solver.note: added (tried)"));
+    VERIFY(has("task.end_tolerance: removed"));
+    COMPARE(c.size(), size_t(4));
 }
 
 MAXLOAD_TEST_MAIN("TstScene")

@@ -78,13 +78,21 @@ void AnimationExport::next() {
     if (done_ == frames_) return makeVideo();
     const int k = done_;
     view_->setTime(frameTime(k));
+    capture(k, 0);
+}
+
+/// Frame k's capture; the first one may be of a frame already on its way when the pose
+/// changed (Qt 3D syncs its scene a frame apart), so the second one is kept.
+void AnimationExport::capture(int k, int attempt) {
     Qt3DRender::QRenderCaptureReply* reply = view_->captureFrame();
     if (!reply) return finish(false, tr("the 3D view has nothing to draw"));
     watchdog_->start();
-    connect(reply, &Qt3DRender::QRenderCaptureReply::completed, this, [this, reply, k] {
+    connect(reply, &Qt3DRender::QRenderCaptureReply::completed, this, [this, reply, k, attempt] {
         watchdog_->stop();
-        frameCaptured(k, reply->image());
         reply->deleteLater();
+        if (!running_) return;
+        if (attempt == 0) return capture(k, 1);
+        frameCaptured(k, reply->image());
     });
 }
 

@@ -39,6 +39,7 @@ signals:
 
 private:
     void next();
+    void capture(int k, int attempt);
     void frameCaptured(int k, const QImage& image);
     void makeVideo();
     void finish(bool ok, const QString& message);

@@ -9,6 +9,7 @@ add_library(maxload_widgets STATIC
     TimeCursor.cpp
     PresentationView.cpp
     AnimationExport.cpp
+    RunsPanel.cpp
     WhyPanel.cpp
     SceneEditor.cpp
     ChartExport.cpp

@@ -17,6 +17,7 @@
 #include "RedundancyEditor.h"
 #include "ResultCharts.h"
 #include "RobotView.h"
+#include "RunsPanel.h"
 #include "SceneEditor.h"
 #include "UrdfImportDialog.h"
 #include "kinematics/Kinematics.h"
@@ -117,6 +118,11 @@ void MainWindow::createResultViews() {
     results_->addTab(why_, tr("Why this load"));
     sweep_ = new SweepPanel;
     results_->addTab(sweep_, tr("Sweep"));
+    runs_ = new RunsPanel;
+    runs_->setObjectName("runsPanel");
+    results_->addTab(runs_, tr("Runs"));
+    connect(runs_, &RunsPanel::compared, this, &MainWindow::compareRuns);
+    connect(runs_, &RunsPanel::restoreRequested, this, &MainWindow::restoreRun);
     summary_ = new QTextBrowser;
     summary_->setObjectName("summary");
     summary_->setMinimumWidth(240);
@@ -145,6 +151,49 @@ void MainWindow::createResultViews() {
     if (robot_)
         connect(robot_, &RobotView::timeChanged, present_, &PresentationView::setTimeCursor);
     setCentralWidget(central_);
+}
+
+/// Runs a and b of the Runs tab compared: b's result on the charts and in 3D, a's trajectory
+/// beside it (the same robot only); (-1, -1): back to the last result.
+void MainWindow::compareRuns(int a, int b) {
+    const bool comparing = a >= 0 && b >= 0;
+    const KeptRun* shown = comparing ? &runs_->run(b) : nullptr;
+    if (!shown && result_ && scenario_) { // (the last result, as it was)
+        results_->showResult(*scenario_, *result_);
+        if (robot_) robot_->setResult(*scenario_, *result_);
+        return;
+    }
+    if (!shown) return;
+    results_->showResult(shown->scenario, shown->result);
+    if (robot_) robot_->setResult(shown->scenario, shown->result);
+    const KeptRun& other = runs_->run(a);
+    QList<IterateOverlay> beside;
+    if (other.result.optimal.q.rows() == shown->result.optimal.q.rows())
+        beside.append(
+            {std::make_shared<const Trajectory>(other.result.optimal),
+             tr("run %1 (m_L = %2 kg)").arg(other.number).arg(other.result.loadMass, 0, 'f', 4),
+             tr("run %1").arg(other.number), false});
+    results_->showIterates(shown->scenario, beside);
+    if (robot_) robot_->showIterates(beside);
+    progress_->setText(
+        beside.isEmpty()
+            ? tr("Run %1 shown; run %2 is of another robot: compared in the table only")
+                  .arg(shown->number)
+                  .arg(other.number)
+            : tr("Run %1 shown, run %2 beside it (dash-dot) on every chart and in 3D")
+                  .arg(shown->number)
+                  .arg(other.number));
+}
+
+/// A kept run's scene back in the editors, as one undoable edit.
+void MainWindow::restoreRun(int k) {
+    QString error;
+    if (!editor_->setEditedDocument(runs_->run(k).document,
+                                    tr("restore run %1's scene").arg(runs_->run(k).number), &error))
+        QMessageBox::warning(this, tr("Restore a run's scene"), error);
+    else
+        progress_->setText(
+            tr("Run %1's scene restored (Undo takes it back)").arg(runs_->run(k).number));
 }
 
 void MainWindow::exportAnimationDialog() {
@@ -748,6 +797,7 @@ void MainWindow::onFinished(const IlpResult& r) {
     if (scenario_) report_ = makeResultReport(*scenario_, r);
     if (scenario_) results_->showResult(*scenario_, r);
     if (presenting_) present_->refresh(); // (the chosen chart, of the new result)
+    if (scenario_) runs_->addRun(editor_->document(), *scenario_, r);
     if (scenario_) why_->setResult(editor_->document(), *scenario_, r);
     if (scenario_ && robot_) robot_->setResult(*scenario_, r);
     motors_->setResult(&r);

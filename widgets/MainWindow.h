@@ -27,6 +27,7 @@ class LoadHistoryChart;
 class SceneEditor;
 class AnimationExport;
 class PresentationView;
+class RunsPanel;
 class RobotView;
 class JointTable;
 class MotorEditor;
@@ -106,6 +107,7 @@ public:
     void setPresenting(bool on);
     bool isPresenting() const { return presenting_; }
     PresentationView* presentation() const { return present_; }
+    RunsPanel* runsPanel() const { return runs_; }
     /// File > Export animation: the 3D animation as PNG frames (and a video with ffmpeg) in
     /// `folder` at `fps`; the running export (null, its error shown, if it cannot start; and
     /// without a 3D view). Its end is said in the status line.
@@ -174,6 +176,9 @@ private:
     PresentationView* present_ = nullptr; ///< in the result tabs' place while presenting
     QAction* presentAct_ = nullptr;
     QAction* exportAnimationAct_ = nullptr;
+    RunsPanel* runs_ = nullptr;
+    void compareRuns(int a, int b);
+    void restoreRun(int k);
     bool presenting_ = false;
     /// what presentation mode changed, to put back
     struct BeforePresenting {
