@@ -29,6 +29,8 @@ done
 run "$out" --prefix main-window --step 3 scenes/puma_tracked.json
 # the iteration inspector: LP 4's candidate beside the result on the Joints tab and in 3D
 run "$out" --prefix main-window --inspect 4 scenes/puma_tracked.json
+# two runs compared: the default scene, then theta1's K1 raised by 10 %
+run "$out" --prefix main-window --compare joints.theta1.motor.K1=33 scenes/puma_tracked.json
 # on the crate scene, LP 28, rejected, beside the trajectory it was linearized about
 run "$tmp" --prefix obstacle-scene --inspect 28 scenes/puma_tracked_obstacle.json
 cp "$tmp/obstacle-scene-iteration-inspector.png" "$out/obstacle-scene-inspector-rejected.png"

@@ -13,6 +13,8 @@
 #include "MainWindow.h"
 #include "ResultCharts.h"
 #include "RobotView.h"
+#include "RunsPanel.h"
+#include "SceneEditor.h"
 #include "SweepPanel.h"
 #include "UrdfImportDialog.h"
 #include "WhyPanel.h"
@@ -82,6 +84,14 @@ int main(int argc, char** argv) {
     // with its candidate beside the result, in 3D too: PREFIX-iteration-inspector.png, and
     // exit
     int inspect = -1;
+    // --compare PATH=VALUE: the scene solved, then again with PATH set to VALUE; the Runs tab
+    // comparing the two (PREFIX-runs-compared.png) and the Torques tab with the first run
+    // beside the second (PREFIX-runs-overlaid.png), and exit
+    QString compareEdit;
+    if (const auto k = args.indexOf("--compare"); k >= 0 && k + 1 < args.size()) {
+        compareEdit = args[k + 1];
+        args.remove(k, 2);
+    }
     // --step N: Solve > Step N times; the summary then says what LP N did:
     // PREFIX-step-explanation.png, and exit
     int steps = 0;
@@ -157,6 +167,41 @@ int main(int argc, char** argv) {
                              });
                          });
         QTimer::singleShot(200, &w, [&w] { w.step(); });
+        return app.exec();
+    }
+    if (!compareEdit.isEmpty()) {
+        const QString path = compareEdit.section('=', 0, 0), value = compareEdit.section('=', 1);
+        QObject::connect(
+            w.runner(), &maxload::SolverRunner::finished, &w, [&w, shotDir, prefix, path, value] {
+                QTimer::singleShot(300, &w, [&w, shotDir, prefix, path, value] {
+                    maxload::RunsPanel* runs = w.runsPanel();
+                    if (runs->runCount() == 1) { // the first run: the change, solved again
+                        if (!w.sceneEditor()->setValue(path, value)) {
+                            std::fprintf(stderr, "maxload-screenshots: %s\n",
+                                         qPrintable(w.sceneEditor()->lastError()));
+                            QApplication::exit(2);
+                        }
+                        w.run();
+                        return;
+                    }
+                    auto settle = [] {
+                        for (int k = 0; k < 16; ++k)
+                            QApplication::processEvents(), QThread::msleep(25);
+                    };
+                    runs->compare(0, 1);
+                    w.resultCharts()->setCurrentWidget(runs);
+                    settle();
+                    w.screen()->grabWindow(w.winId()).save(
+                        QDir(shotDir).filePath(prefix + "-runs-compared.png"));
+                    w.resultCharts()->setCurrentIndex(3); // Torques (Figs. 6-8)
+                    if (auto* v = w.robotView()) v->setTime(1.0);
+                    settle();
+                    w.screen()->grabWindow(w.winId()).save(
+                        QDir(shotDir).filePath(prefix + "-runs-overlaid.png"));
+                    QApplication::quit();
+                });
+            });
+        QTimer::singleShot(200, &w, [&w] { w.run(); });
         return app.exec();
     }
     if (inspect >= 0) {

@@ -56,6 +56,7 @@ RunsPanel::RunsPanel(QWidget* parent)
     list_->setObjectName("runList");
     list_->setHorizontalHeaderLabels({tr("run"), tr("time"), tr("change against the run before"),
                                       tr("m_L [kg]"), tr("verdicts"), tr("seconds")});
+    list_->horizontalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
     list_->horizontalHeader()->setSectionResizeMode(2, QHeaderView::Stretch);
     list_->verticalHeader()->hide();
     list_->setSelectionBehavior(QAbstractItemView::SelectRows);
