@@ -1651,6 +1651,7 @@ void TstGui::presentationMode() {
     const auto* b = static_cast<QXYSeries*>(shown->series().back());
     QCOMPARE(b->points(), a->points());
     QCOMPARE(b->name(), a->name());
+    const QList<QPointF> firstResult = a->points(); // (the chart goes with its result)
     // large: 1.5x and more
     QVERIFY(shown->titleFont().pointSizeF() >= 1.5 * source->titleFont().pointSizeF());
     for (int k = 0; k < 2; ++k)
@@ -1666,9 +1667,17 @@ void TstGui::presentationMode() {
                                 .arg(p->view()->height())
                                 .arg(screen.width())
                                 .arg(screen.height())));
-    // a new result: the same chart, of it
+    // a new result (theta1's K1 raised): the same chart, of it, point by point
+    QVERIFY(w.sceneEditor()->setValue("joints.theta1.motor.K1", "33"));
     solveInWindow(w);
     QTRY_COMPARE(p->view()->chart()->title(), QString("theta1"));
+    for (QChartView* v : w.resultCharts()->chartViews())
+        if (v->chart()->title() == "theta1" &&
+            v->chart()->axes(Qt::Horizontal).front()->titleText() == "t [s]")
+            source = v->chart();
+    QCOMPARE(static_cast<QXYSeries*>(p->view()->chart()->series().back())->points(),
+             static_cast<QXYSeries*>(source->series().back())->points());
+    QVERIFY(static_cast<QXYSeries*>(source->series().back())->points() != firstResult);
     // F11 ends it
     QTest::keyClick(&w, Qt::Key_F11);
     QTRY_VERIFY(!w.isFullScreen());
@@ -1676,6 +1685,15 @@ void TstGui::presentationMode() {
     QTRY_VERIFY(w.findChild<QDockWidget*>("scenarioDock")->isVisible());
     QCOMPARE(summary->font().pointSizeF(), summaryPoints);
     QTRY_COMPARE(w.geometry().size(), before.size());
+    // closed while presenting: the next start has the layout presenting replaced
+    w.setPresenting(true);
+    QTRY_VERIFY(w.isFullScreen());
+    w.close();
+    MainWindow again(kTestWindow);
+    again.show();
+    QVERIFY(!again.isFullScreen() && !again.isPresenting());
+    QTRY_VERIFY(again.findChild<QDockWidget*>("scenarioDock")->isVisible());
+    QVERIFY(again.resultCharts()->isVisible());
 }
 
 void TstGui::runsKeptAndCompared() {
@@ -1717,6 +1735,15 @@ void TstGui::runsKeptAndCompared() {
     QCOMPARE(beside.front()->name(), QString("run 1"));
     for (int j = 0; j <= runs->run(0).result.optimal.points; j += 10)
         QCOMPARE(beside.front()->at(j).y(), runs->run(0).result.optimal.q(0, j));
+    // selecting one row ends the comparison: the last result again, with its own scene
+    runs->list()->clearSelection();
+    runs->list()->selectRow(0);
+    QVERIFY(w.resultCharts()->iterateSeries().isEmpty());
+    {
+        QChart* q0 = w.resultCharts()->chartViews().front()->chart();
+        const auto* optimal = static_cast<QXYSeries*>(q0->series()[1]);
+        QCOMPARE(optimal->at(20).y(), runs->run(1).result.optimal.q(0, 20));
+    }
     // run 1's scene back, and undone
     const Json second = w.sceneEditor()->document();
     QSignalSpy restore(runs, &RunsPanel::restoreRequested);
@@ -1729,6 +1756,13 @@ void TstGui::runsKeptAndCompared() {
     QCOMPARE(w.sceneEditor()->document(), runs->run(0).document);
     w.undoStack()->undo();
     QCOMPARE(w.sceneEditor()->document(), second);
+    // a run of another file: opened as a new unsaved scene, the open file left alone
+    QVERIFY(w.openScene(QString::fromStdString(scenePath("puma_tracked_obstacle.json"))));
+    runs->list()->clearSelection();
+    runs->list()->selectRow(0);
+    button->click();
+    QCOMPARE(w.sceneEditor()->document(), runs->run(0).document);
+    QVERIFY2(w.windowTitle().startsWith("run 1's scene"), qPrintable(w.windowTitle()));
 }
 
 QTEST_MAIN(TstGui)

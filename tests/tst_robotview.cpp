@@ -594,6 +594,13 @@ void TstRobotView::animationExportedFrameByFrame() {
             QVERIFY2(!orangeNear(frame, later),
                      qPrintable(QString("frame %1: the load 1.2 s away too").arg(k)));
     }
+    // again into the same folder at 5 per second: 13 frames there, none left of the 25
+    AnimationExport* again = w.exportAnimation(folder, 5);
+    QVERIFY(again);
+    QSignalSpy second(again, &AnimationExport::finished);
+    QTRY_COMPARE_WITH_TIMEOUT(second.count(), 1, 120000);
+    QVERIFY(second.at(0).at(0).toBool());
+    QCOMPARE(QDir(folder).entryList({"frame_*.png"}, QDir::Files).size(), 13);
     // a bad rate: refused, nothing started
     AnimationExport bad(v, folder, 0);
     QVERIFY(!bad.start());

@@ -976,6 +976,20 @@ MAXLOAD_TEST(sceneChangesInWords) {
     VERIFY(has("solver.note: added (tried)"));
     VERIFY(has("task.end_tolerance: removed"));
     COMPARE(c.size(), size_t(4));
+    // array elements by their names: the first of two removed is that one, not a rename of
+    // the other; one added is named; a name with '/' and '~' (JSON Pointer's escapes) kept
+    Json two = before, one = before;
+    two["geometry"]["obstacles"] = Json::array(
+        {{{"name", "crate"}, {"shape", "box"}}, {{"name", "shelf/top~1"}, {"shape", "box"}}});
+    one["geometry"]["obstacles"] = Json::array({{{"name", "shelf/top~1"}, {"shape", "box"}}});
+    COMPARE(sceneChanges(two, one), std::vector<std::string>{"geometry.obstacles.crate: removed"});
+    const std::vector<std::string> added = sceneChanges(one, two);
+    COMPARE(added.size(), size_t(1));
+    VERIFY2(added.front().rfind("geometry.obstacles.crate: added (", 0) == 0, added.front());
+    two["geometry"]["obstacles"][1]["shape"] = "sphere";
+    const std::vector<std::string> both = sceneChanges(one, two);
+    VERIFY(std::find(both.begin(), both.end(),
+                     "geometry.obstacles.shelf/top~1.shape: box -> sphere") != both.end());
 }
 
 MAXLOAD_TEST_MAIN("TstScene")

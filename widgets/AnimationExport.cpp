@@ -57,6 +57,10 @@ bool AnimationExport::start() {
     }
     duration_ = view_->duration();
     frames_ = int(std::floor(duration_ * fps_ + 1e-9)) + 1;
+    // a former export's frames and video go: a shorter one would leave its tail for ffmpeg
+    QDir dir(folder_);
+    for (const QString& f : dir.entryList({"frame_?????.png", "animation.mp4"}, QDir::Files))
+        dir.remove(f);
     timeBefore_ = view_->time();
     view_->pause();
     done_ = 0;
@@ -67,7 +71,12 @@ bool AnimationExport::start() {
 
 void AnimationExport::cancel() {
     cancelled_ = true;
-    if (ffmpeg_) ffmpeg_->kill();
+    if (ffmpeg_) {
+        ffmpeg_->kill();
+        return;
+    }
+    // (now, not after the capture on its way)
+    finish(false, tr("cancelled: %1 of %2 frames written").arg(done_).arg(frames_));
 }
 
 /// The next frame: the view at its instant, then the frame Qt 3D renders of it.
@@ -133,6 +142,10 @@ void AnimationExport::makeVideo() {
                                               .arg(QString::fromLocal8Bit(
                                                   ffmpeg_->readAllStandardError().right(300))));
         finish(true, frames + tr(", and animation.mp4"));
+    });
+    connect(ffmpeg_, &QProcess::errorOccurred, this, [this, frames](QProcess::ProcessError e) {
+        if (e == QProcess::FailedToStart)
+            finish(false, frames + tr("; ffmpeg did not start: %1").arg(ffmpeg_->errorString()));
     });
     // (even sizes: H.264 in yuv420p needs them)
     ffmpeg_->start(tool, {"-y", "-loglevel", "error", "-framerate", QString::number(fps_), "-i",

@@ -153,47 +153,69 @@ void MainWindow::createResultViews() {
     setCentralWidget(central_);
 }
 
+namespace {
+/// The same joints, by name and kind: one run's trajectory means something on the other's
+/// robot.
+bool sameRobot(const RobotModel& a, const RobotModel& b) {
+    if (a.dof() != b.dof()) return false;
+    for (int i = 0; i < a.dof(); ++i)
+        if (a.joint(i).name != b.joint(i).name || a.joint(i).type != b.joint(i).type) return false;
+    return true;
+}
+} // namespace
+
 /// Runs a and b of the Runs tab compared: b's result on the charts and in 3D, a's trajectory
-/// beside it (the same robot only); (-1, -1): back to the last result.
+/// beside it (the same robot only); (-1, -1): back to the last result, with its own scenario.
 void MainWindow::compareRuns(int a, int b) {
-    const bool comparing = a >= 0 && b >= 0;
-    const KeptRun* shown = comparing ? &runs_->run(b) : nullptr;
-    if (!shown && result_ && scenario_) { // (the last result, as it was)
-        results_->showResult(*scenario_, *result_);
-        if (robot_) robot_->setResult(*scenario_, *result_);
+    if (a < 0 || b < 0) {
+        if (result_ && resultScenario_) {
+            results_->showResult(*resultScenario_, *result_);
+            if (robot_) robot_->setResult(*resultScenario_, *result_);
+        }
         return;
     }
-    if (!shown) return;
-    results_->showResult(shown->scenario, shown->result);
-    if (robot_) robot_->setResult(shown->scenario, shown->result);
+    const KeptRun& shown = runs_->run(b);
     const KeptRun& other = runs_->run(a);
+    results_->showResult(shown.scenario, shown.result);
+    if (robot_) robot_->setResult(shown.scenario, shown.result);
     QList<IterateOverlay> beside;
-    if (other.result.optimal.q.rows() == shown->result.optimal.q.rows())
+    if (sameRobot(other.scenario.model, shown.scenario.model))
         beside.append(
             {std::make_shared<const Trajectory>(other.result.optimal),
              tr("run %1 (m_L = %2 kg)").arg(other.number).arg(other.result.loadMass, 0, 'f', 4),
              tr("run %1").arg(other.number), false});
-    results_->showIterates(shown->scenario, beside);
+    results_->showIterates(shown.scenario, beside);
     if (robot_) robot_->showIterates(beside);
     progress_->setText(
         beside.isEmpty()
             ? tr("Run %1 shown; run %2 is of another robot: compared in the table only")
-                  .arg(shown->number)
+                  .arg(shown.number)
                   .arg(other.number)
             : tr("Run %1 shown, run %2 beside it (dash-dot) on every chart and in 3D")
-                  .arg(shown->number)
+                  .arg(shown.number)
                   .arg(other.number));
 }
 
-/// A kept run's scene back in the editors, as one undoable edit.
+/// A kept run's scene back: as one undoable edit of the open scene when it was solved from
+/// it, else as a new unsaved scene (Save asks where: the open file is not overwritten).
 void MainWindow::restoreRun(int k) {
+    const KeptRun run = runs_->run(k); // (a copy: opening a scene may change the panel)
+    if (run.scenePath != scenePath_) {
+        if (!maybeDiscard()) return;
+        showDocument(SceneDocument{run.document, {}, -1}, QString(),
+                     tr("run %1's scene").arg(run.number));
+        progress_->setText(
+            tr("Run %1's scene opened, unsaved (it was of %2)")
+                .arg(run.number)
+                .arg(run.scenePath.isEmpty() ? tr("an unsaved scene") : run.scenePath));
+        return;
+    }
     QString error;
-    if (!editor_->setEditedDocument(runs_->run(k).document,
-                                    tr("restore run %1's scene").arg(runs_->run(k).number), &error))
+    if (!editor_->setEditedDocument(run.document, tr("restore run %1's scene").arg(run.number),
+                                    &error))
         QMessageBox::warning(this, tr("Restore a run's scene"), error);
     else
-        progress_->setText(
-            tr("Run %1's scene restored (Undo takes it back)").arg(runs_->run(k).number));
+        progress_->setText(tr("Run %1's scene restored (Undo takes it back)").arg(run.number));
 }
 
 void MainWindow::exportAnimationDialog() {
@@ -221,7 +243,8 @@ AnimationExport* MainWindow::exportAnimation(const QString& folder, double fps) 
     }
     auto* dialog = new QProgressDialog(tr("Exporting the animation, frame by frame..."),
                                        tr("Cancel"), 0, job->frameCount(), this);
-    dialog->setMinimumDuration(500);
+    dialog->setMinimumDuration(0);
+    dialog->setWindowModality(Qt::WindowModal); // (no Play, scrub or solve under the frames)
     connect(job, &AnimationExport::progress, dialog, &QProgressDialog::setValue);
     connect(dialog, &QProgressDialog::canceled, job, &AnimationExport::cancel);
     connect(job, &AnimationExport::finished, this, [this, job, dialog](bool ok, const QString& m) {
@@ -242,11 +265,9 @@ void MainWindow::setPresenting(bool on) {
         return f;
     };
     if (on) {
-        beforePresenting_ = {saveGeometry(),
-                             saveState(),
-                             central_->saveState(),
-                             summary_->font(),
-                             robot_ ? robot_->font() : QFont(),
+        beforePresenting_ = {saveGeometry(),        saveState(),
+                             central_->saveState(), column_->saveState(),
+                             summary_->font(),      robot_ ? robot_->font() : QFont(),
                              isMaximized()};
         for (QDockWidget* d : findChildren<QDockWidget*>()) d->hide();
         for (QToolBar* t : findChildren<QToolBar*>()) t->hide();
@@ -282,6 +303,7 @@ void MainWindow::setPresenting(bool on) {
     restoreGeometry(beforePresenting_.geometry);
     restoreState(beforePresenting_.state); // (the dock and the toolbar where they were)
     central_->restoreState(beforePresenting_.central);
+    column_->restoreState(beforePresenting_.column);
 }
 
 /// At first start: the robot 45 % of its column's height, the column as wide as the summary
@@ -513,6 +535,7 @@ void MainWindow::showDocument(const SceneDocument& sd, const QString& path, cons
     why_->clear();
     if (robot_) robot_->clearResult();
     result_.reset();
+    resultScenario_.reset();
     report_.reset();
     motors_->setResult(nullptr);
     setWindowTitle(tr("%1[*] - MaxLoad").arg(title));
@@ -715,6 +738,7 @@ void MainWindow::resetToInitial() {
     if (robot_ && scenario_) robot_->setScenario(*scenario_, &editor_->initial());
     motors_->setResult(nullptr);
     result_.reset();
+    resultScenario_.reset();
     report_.reset();
     showSummary(nullptr);
     progress_->setText(tr("Reset to the initial trajectory"));
@@ -794,10 +818,11 @@ void MainWindow::onFinished(const IlpResult& r) {
     chart_->flush();
     if (r.optimalSource == ResultSource::Ilp) chart_->setFinalLoad(r.lpSolves, r.loadMass);
     result_ = r;
+    resultScenario_ = scenario_;
     if (scenario_) report_ = makeResultReport(*scenario_, r);
     if (scenario_) results_->showResult(*scenario_, r);
     if (presenting_) present_->refresh(); // (the chosen chart, of the new result)
-    if (scenario_) runs_->addRun(editor_->document(), *scenario_, r);
+    if (scenario_) runs_->addRun(editor_->document(), *scenario_, r, scenePath_);
     if (scenario_) why_->setResult(editor_->document(), *scenario_, r);
     if (scenario_ && robot_) robot_->setResult(*scenario_, r);
     motors_->setResult(&r);
@@ -1094,6 +1119,7 @@ void MainWindow::closeEvent(QCloseEvent* e) {
         e->ignore();
         return;
     }
+    setPresenting(false); // (the layout to keep is the one it replaced)
     QSettings settings;
     settings.setValue("mainWindow/geometry", saveGeometry());
     settings.setValue("mainWindow/state", saveState());

@@ -182,12 +182,13 @@ private:
     bool presenting_ = false;
     /// what presentation mode changed, to put back
     struct BeforePresenting {
-        QByteArray geometry, state, central;
+        QByteArray geometry, state, central, column;
         QFont summaryFont, infoFont;
         bool maximized = false;
     } beforePresenting_;
     std::optional<IlpResult> result_;
-    std::optional<ResultReport> report_; ///< of result_ (report/ResultReport.h)
+    std::optional<Scenario> resultScenario_; ///< the scenario result_ was solved with
+    std::optional<ResultReport> report_;     ///< of result_ (report/ResultReport.h)
     SceneEditor* editor_;
     JointTable* joints_;
     RobotView* robot_ = nullptr; ///< null with MainWindowOptions::robotView off

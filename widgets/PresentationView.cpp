@@ -13,6 +13,7 @@
 #include <QScatterSeries>
 #include <QVBoxLayout>
 #include <QValueAxis>
+#include <algorithm>
 
 namespace maxload {
 
@@ -118,12 +119,24 @@ void PresentationView::refresh() {
     const QString chosen = chooser_->currentText();
     chooser_->blockSignals(true);
     chooser_->clear();
-    for (int k = 0; k < charts_->count(); ++k)
+    const QList<QChartView*> views = charts_->chartViews();
+    for (int k = 0; k < charts_->count(); ++k) {
+        QList<QChartView*> page;
         for (QChartView* v : charts_->widget(k)->findChildren<QChartView*>())
-            if (charts_->chartViews().contains(v) && !charts_->torqueStrips().contains(v) &&
+            if (views.contains(v) && !charts_->torqueStrips().contains(v) &&
                 !v->chart()->title().isEmpty())
-                chooser_->addItem(charts_->tabText(k) + ": " + v->chart()->title(),
-                                  QVariant::fromValue(static_cast<QObject*>(v)));
+                page.append(v);
+        for (QChartView* v : page) {
+            QString entry = charts_->tabText(k) + ": " + v->chart()->title();
+            // (the Joints tab's q and qd charts share their joint's name: told by their axis)
+            const int same = int(std::count_if(page.begin(), page.end(), [v](QChartView* o) {
+                return o->chart()->title() == v->chart()->title();
+            }));
+            const auto y = v->chart()->axes(Qt::Vertical);
+            if (same > 1 && !y.isEmpty()) entry += ", " + y.front()->titleText();
+            chooser_->addItem(entry, int(views.indexOf(v)));
+        }
+    }
     const int keep = chooser_->findText(chosen);
     chooser_->setCurrentIndex(keep >= 0 ? keep : chooser_->count() > 0 ? 0 : -1);
     chooser_->blockSignals(false);
@@ -145,8 +158,10 @@ void PresentationView::setTimeCursor(double t) {
 
 void PresentationView::showChosen() {
     QChart* old = view_->chart();
-    auto* source = qobject_cast<QChartView*>(chooser_->currentData().value<QObject*>());
-    if (!charts_->chartViews().contains(source)) source = nullptr; // (a result since replaced)
+    // (by its place among the result's views: refresh() lists them anew for each result)
+    const QList<QChartView*> views = charts_->chartViews();
+    const int at = chooser_->currentData().isValid() ? chooser_->currentData().toInt() : -1;
+    QChartView* source = at >= 0 && at < views.size() ? views[at] : nullptr;
     QChart* copy = source ? scaledCopy(source->chart(), scale_) : new QChart;
     view_->setChart(copy); // (the view takes it)
     delete old;

@@ -20,6 +20,7 @@
 #include <QLegendMarker>
 #include <QLineSeries>
 #include <QMouseEvent>
+#include <QRubberBand>
 #include <QScatterSeries>
 #include <QToolTip>
 #include <QVBoxLayout>
@@ -309,7 +310,9 @@ bool ResultCharts::eventFilter(QObject* watched, QEvent* e) {
     const QRectF area = c->plotArea();
     if (!x || !area.contains(local) || area.width() <= 0) return false;
     emit timeClicked(x->min() + (x->max() - x->min()) * (local.x() - area.left()) / area.width());
-    return false;
+    // a click, not a zoom: the rubber band the press began goes, its release is ours
+    if (auto* band = view->findChild<QRubberBand*>()) band->hide();
+    return true;
 }
 
 void ResultCharts::showResult(const Scenario& sc, const IlpResult& r) {

@@ -5,6 +5,7 @@
 
 #include <QHBoxLayout>
 #include <QHeaderView>
+#include <QItemSelection>
 #include <QLabel>
 #include <QPushButton>
 #include <QSplitter>
@@ -85,8 +86,10 @@ RunsPanel::RunsPanel(QWidget* parent)
     });
 }
 
-void RunsPanel::addRun(const Json& document, const Scenario& sc, const IlpResult& r) {
-    KeptRun run{int(runs_.size()) + 1, QDateTime::currentDateTime(), document, sc, r, {}};
+void RunsPanel::addRun(const Json& document, const Scenario& sc, const IlpResult& r,
+                       const QString& scenePath) {
+    KeptRun run{
+        int(runs_.size()) + 1, QDateTime::currentDateTime(), document, sc, r, {}, scenePath};
     for (IterationReport& it : run.result.iterations) it.candidate.reset();
     if (runs_.empty()) {
         run.change = tr("the first run");
@@ -110,9 +113,12 @@ void RunsPanel::addRun(const Json& document, const Scenario& sc, const IlpResult
 }
 
 void RunsPanel::compare(int a, int b) {
-    list_->clearSelection();
-    list_->selectRow(a);
-    list_->selectRow(b);
+    // (one selection change, not three)
+    QItemSelection both;
+    for (int row : {a, b})
+        both.select(list_->model()->index(row, 0),
+                    list_->model()->index(row, list_->columnCount() - 1));
+    list_->selectionModel()->select(both, QItemSelectionModel::ClearAndSelect);
 }
 
 void RunsPanel::selectionChanged() {
@@ -120,9 +126,11 @@ void RunsPanel::selectionChanged() {
     restore_->setEnabled(rows.size() == 1);
     if (rows.size() != 2) {
         table_->setRowCount(0);
-        emit compared(-1, -1);
+        if (comparing_) emit compared(-1, -1); // (only a comparison that ends redraws)
+        comparing_ = false;
         return;
     }
+    comparing_ = true;
     const int a = std::min(rows[0].row(), rows[1].row()),
               b = std::max(rows[0].row(), rows[1].row());
     fillComparison(a, b);

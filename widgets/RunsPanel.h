@@ -25,6 +25,7 @@ struct KeptRun {
     Scenario scenario; ///< of `document`
     IlpResult result;  ///< its iterations' candidates dropped (memory)
     QString change;    ///< against the run before, in words
+    QString scenePath; ///< the file it was solved from (empty: an unsaved scene)
 };
 
 class RunsPanel : public QWidget {
@@ -32,7 +33,8 @@ class RunsPanel : public QWidget {
 public:
     explicit RunsPanel(QWidget* parent = nullptr);
     /// Keeps a finished solve of `document`.
-    void addRun(const Json& document, const Scenario& sc, const IlpResult& r);
+    void addRun(const Json& document, const Scenario& sc, const IlpResult& r,
+                const QString& scenePath = QString());
     int runCount() const { return int(runs_.size()); }
     const KeptRun& run(int k) const { return runs_[size_t(k)]; }
     /// Selects runs a and b (indices) and compares them.
@@ -56,6 +58,7 @@ private:
     QTableWidget* table_;
     QLabel* hint_;
     QPushButton* restore_;
+    bool comparing_ = false; ///< two runs are selected (compared(a, b) was sent)
 };
 
 } // namespace maxload

@@ -21,28 +21,37 @@ std::vector<std::string> tokensOf(const std::string& pointer) {
     return out;
 }
 
-/// The pointer as a dotted path in `doc`, an array element by its "name" where it has one.
-std::string dottedPath(const Json& doc, const std::string& pointer) {
+/// The pointer as a dotted path ("/joints/theta1/motor/K1" -> joints.theta1.motor.K1).
+std::string dottedPath(const std::string& pointer) {
     std::string out;
-    const Json* at = &doc;
-    for (const std::string& t : tokensOf(pointer)) {
-        std::string part = t;
-        const Json* next = nullptr;
-        if (at && at->is_array() && !t.empty() &&
-            t.find_first_not_of("0123456789") == std::string::npos) {
-            const size_t k = std::stoul(t);
-            if (k < at->size()) {
-                next = &(*at)[k];
-                if (next->is_object() && next->contains("name") && (*next)["name"].is_string())
-                    part = (*next)["name"].get<std::string>();
-            }
-        } else if (at && at->is_object() && at->contains(t)) {
-            next = &(*at)[t];
-        }
-        out += (out.empty() ? "" : ".") + part;
-        at = next;
-    }
+    for (const std::string& t : tokensOf(pointer)) out += (out.empty() ? "" : ".") + t;
     return out.empty() ? std::string("(the whole scene)") : out;
+}
+
+/// j with each array of objects that all have distinct string names turned into an object by
+/// those names: elements are compared by name, not by place (removing the first of two
+/// obstacles removes it, it does not rename the second).
+Json keyedByName(const Json& j) {
+    if (j.is_object()) {
+        Json out = Json::object();
+        for (auto it = j.begin(); it != j.end(); ++it) out[it.key()] = keyedByName(it.value());
+        return out;
+    }
+    if (!j.is_array()) return j;
+    Json byName = Json::object();
+    bool named = !j.empty();
+    for (const Json& e : j) {
+        if (!e.is_object() || !e.contains("name") || !e["name"].is_string() ||
+            byName.contains(e["name"].get<std::string>())) {
+            named = false;
+            break;
+        }
+        byName[e["name"].get<std::string>()] = keyedByName(e);
+    }
+    if (named) return byName;
+    Json out = Json::array();
+    for (const Json& e : j) out.push_back(keyedByName(e));
+    return out;
 }
 
 std::string shortText(const Json& v) {
@@ -52,14 +61,14 @@ std::string shortText(const Json& v) {
 } // namespace
 
 std::vector<std::string> sceneChanges(const Json& before, const Json& after) {
+    const Json a = keyedByName(before), b = keyedByName(after);
     std::vector<std::string> out;
-    for (const Json& op : Json::diff(before, after)) {
+    for (const Json& op : Json::diff(a, b)) {
         const std::string kind = op.value("op", ""), pointer = op.value("path", "");
-        // (named in the document the path exists in: the old one for a removal)
-        const std::string path = dottedPath(kind == "remove" ? before : after, pointer);
+        const std::string path = dottedPath(pointer);
         if (kind == "replace") {
             const Json::json_pointer p(pointer);
-            out.push_back(path + ": " + shortText(before.at(p)) + " -> " + shortText(op["value"]));
+            out.push_back(path + ": " + shortText(a.at(p)) + " -> " + shortText(op["value"]));
         } else if (kind == "add") {
             out.push_back(path + ": added (" + shortText(op["value"]) + ")");
         } else if (kind == "remove") {
