@@ -107,10 +107,12 @@ MAXLOAD_TEST(kktResidualTellsAnUnfinishedIlpFromAnOptimum) {
     {
         TemporaryDir dir;
         std::ofstream(dir.filePath("ipopt.opt")) << "max_iter 0\n";
-        const std::filesystem::path was = std::filesystem::current_path();
-        std::filesystem::current_path(dir.path());
+        struct InFolder { // (back where it was whatever the solve does)
+            std::filesystem::path was = std::filesystem::current_path();
+            explicit InFolder(const std::string& p) { std::filesystem::current_path(p); }
+            ~InFolder() { std::filesystem::current_path(was); }
+        } in(dir.path());
         refined = IlpSolver(sc).solve();
-        std::filesystem::current_path(was);
     }
     VERIFY(refined.optimality.certified);
     // the stated objective did not fall, and the load rose
