@@ -89,6 +89,14 @@ MainWindow::MainWindow(const MainWindowOptions& options, QWidget* parent)
     if (!central_->restoreState(settings.value("mainWindow/central").toByteArray()) ||
         !column_->restoreState(settings.value("mainWindow/column").toByteArray()))
         QTimer::singleShot(0, this, &MainWindow::sizeCentralAtFirstStart);
+    // the editors as wide as they ask, whatever split was restored (one saved on a smaller
+    // screen squeezed the obstacle table into scrolling)
+    QTimer::singleShot(0, this, [this] {
+        auto* dock = findChild<QDockWidget*>("scenarioDock");
+        if (dock && dock->isVisible() && !dock->isFloating() &&
+            dock->width() < dock->sizeHint().width())
+            resizeDocks({dock}, {dock->sizeHint().width()}, Qt::Horizontal);
+    });
     editTabs_->setCurrentIndex(settings.value("mainWindow/editor", 0).toInt());
     updateActions();
     showSummary(nullptr);
