@@ -27,7 +27,6 @@ public:
     void setTimeCursor(double t);
     QChartView* view() const { return view_; }
     QComboBox* chooser() const { return chooser_; }
-    double scale() const { return scale_; }
 
 private:
     void showChosen();

@@ -775,7 +775,8 @@ void RobotView::markHighlights(const Trajectory& t, int node) {
 /// singularity), the base on its track, the load sphere at the tool point.
 void RobotView::placeLinks(const VecX& q, double loadMass) {
     const RobotModel& m = sc_->model;
-    const auto ends = segmentEnds(q);
+    const std::vector<Eigen::Isometry3d> frames = jointFrames(m, q);
+    const auto ends = segmentEnds(q, frames);
     for (size_t k = 0; k < segments_.size(); ++k) {
         const auto [i, c] = segments_[k];
         placeSegment(linkTransforms_[k], ends[k].first, ends[k].second);
@@ -784,17 +785,16 @@ void RobotView::placeLinks(const VecX& q, double loadMass) {
         linkMaterials_[k]->setDiffuse(limit ? kAtLimit : nearSingular_ ? kSingular : kLink);
     }
     if (baseTransform_ && !m.base().joints.empty()) // the carriage: the base's last joint
-        baseTransform_->setTranslation(
-            qv(jointFrames(m, q)[size_t(m.base().joints.back())].translation()) +
-            QVector3D(0, 0, -carriageDrop_));
+        baseTransform_->setTranslation(qv(frames[size_t(m.base().joints.back())].translation()) +
+                                       QVector3D(0, 0, -carriageDrop_));
     loadRadius_ = float(sc_->geometry.displayedLoadRadius(loadMass));
     loadTransform_->setTranslation(qv(toolPosition(m, q)));
     loadTransform_->setScale(loadRadius_);
 }
 
-std::vector<std::pair<QVector3D, QVector3D>> RobotView::segmentEnds(const VecX& q) const {
+std::vector<std::pair<QVector3D, QVector3D>>
+RobotView::segmentEnds(const VecX& q, const std::vector<Eigen::Isometry3d>& frames) const {
     const RobotModel& m = sc_->model;
-    const std::vector<Eigen::Isometry3d> frames = jointFrames(m, q);
     auto origin = [&](int i) -> Vec3 { return frames[size_t(i)].translation(); };
     const Vec3 tool = toolPosition(m, q);
     std::vector<std::pair<QVector3D, QVector3D>> ends;
@@ -870,7 +870,7 @@ void RobotView::placeIterates() {
         const double s = std::clamp(time_ / t.h(), 0.0, double(t.points));
         const int j = std::min(int(std::floor(s)), t.points - 1);
         const VecX q = positionAt(t, j, s - j);
-        const auto ends = segmentEnds(q);
+        const auto ends = segmentEnds(q, jointFrames(sc_->model, q));
         for (size_t k = 0; k < g.links.size() && k < ends.size(); ++k)
             placeSegment(g.links[k], ends[k].first, ends[k].second);
         g.tool->setTranslation(qv(toolPosition(sc_->model, q)));

@@ -119,7 +119,8 @@ private:
     void placeLinks(const VecX& q, double loadMass);
     /// Each drawn link's ends at q (segments_' order; a column down to the carriage under a
     /// joint on the base with no offset to the next).
-    std::vector<std::pair<QVector3D, QVector3D>> segmentEnds(const VecX& q) const;
+    std::vector<std::pair<QVector3D, QVector3D>>
+    segmentEnds(const VecX& q, const std::vector<Eigen::Isometry3d>& frames) const;
     void placeIterates();
     std::vector<QVector3D> toolPathVertices(const Trajectory& t) const;
     void placeBase(const Trajectory& t, int j, double s, const VecX& q);

@@ -53,7 +53,7 @@ QStringList RunsPanel::comparedQuantities() {
 
 RunsPanel::RunsPanel(QWidget* parent)
     : QWidget(parent), list_(new QTableWidget(0, 6)), table_(new QTableWidget(0, 3)),
-      hint_(new QLabel), restore_(new QPushButton(tr("Restore its scene"))) {
+      restore_(new QPushButton(tr("Restore its scene"))) {
     list_->setObjectName("runList");
     list_->setHorizontalHeaderLabels({tr("run"), tr("time"), tr("change against the run before"),
                                       tr("m_L [kg]"), tr("verdicts"), tr("seconds")});
@@ -65,13 +65,14 @@ RunsPanel::RunsPanel(QWidget* parent)
     table_->setObjectName("runComparison");
     table_->verticalHeader()->setSectionResizeMode(QHeaderView::ResizeToContents);
     table_->horizontalHeader()->setSectionResizeMode(QHeaderView::Stretch);
-    hint_->setWordWrap(true);
-    hint_->setText(tr("Every solve is kept here. Select two runs to compare them: their "
-                      "figures side by side, and the other run's trajectory drawn beside the "
-                      "result on every chart."));
+    auto* hint = new QLabel;
+    hint->setWordWrap(true);
+    hint->setText(tr("Every solve is kept here. Select two runs to compare them: their "
+                     "figures side by side, and the other run's trajectory drawn beside the "
+                     "result on every chart."));
     restore_->setEnabled(false);
     auto* buttons = new QHBoxLayout;
-    buttons->addWidget(hint_, 1);
+    buttons->addWidget(hint, 1);
     buttons->addWidget(restore_);
     auto* split = new QSplitter(Qt::Vertical);
     split->addWidget(list_);

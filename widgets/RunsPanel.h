@@ -56,7 +56,6 @@ private:
     std::vector<KeptRun> runs_;
     QTableWidget* list_;
     QTableWidget* table_;
-    QLabel* hint_;
     QPushButton* restore_;
     bool comparing_ = false; ///< two runs are selected (compared(a, b) was sent)
 };
